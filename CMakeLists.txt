@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.22)
+project(mapray LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+set(MAPRAY_WARNINGS -Wall -Wextra)
+
+# Our headers are included as "renderer/core/x.h", "textures/x.h", "shadows/x.h".
+function(mapray_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${MAPRAY_WARNINGS})
+endfunction()
+
+mapray_library(mapray_core renderer/core/*.cpp)
+target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm PkgConfig::OIIO Threads::Threads)
+
+mapray_library(mapray_textures textures/*.cpp)
+target_link_libraries(mapray_textures PUBLIC mapray_core)
+
+mapray_library(mapray_shadows shadows/*.cpp)
+target_link_libraries(mapray_shadows PUBLIC mapray_core)
+
+file(GLOB renderer_sources CONFIGURE_DEPENDS renderer/*.cpp renderer/scene/*.cpp)
+add_library(mapray_renderer STATIC ${renderer_sources})
+target_include_directories(mapray_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mapray_renderer PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
+                      tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+# Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.
+target_compile_definitions(mapray_renderer PRIVATE
+                           MAPRAY_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+
+add_executable(mapray renderer/cli/main.cpp)
+target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
+
+# Tests: one gtest binary mirroring the tree, run by ctest.
+enable_testing()
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp tests/test_util.cpp)
+add_executable(mapray_tests ${test_sources})
+target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_tests PRIVATE mapray_renderer GTest::gtest GTest::gtest_main)
+target_compile_definitions(mapray_tests PRIVATE
+                           MAPRAY_EXE="$<TARGET_FILE:mapray>"
+                           MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(mapray_tests mapray)
+include(GoogleTest)
+gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
+
+# Microbenchmarks (Google Benchmark), run by hand: build/mapray_microbench
+file(GLOB bench_sources CONFIGURE_DEPENDS tests/bench/*.cpp)
+if(bench_sources)
+  add_executable(mapray_microbench ${bench_sources})
+  target_link_libraries(mapray_microbench PRIVATE mapray_renderer benchmark::benchmark)
+endif()

@@ -1,0 +1,51 @@
+// `mapray compare`: render a scene as written (approx) and with every approximation swapped
+// for its reference, on the same pixels, and report error, time and memory side by side.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/metrics.h"
+#include "renderer/render.h"
+#include "renderer/scene/scene_loader.h"
+
+namespace mapray {
+
+struct CompareOptions {
+  std::string out_dir;
+  std::optional<int> reference_spp;  // overrides render.reference_spp of the scene
+  RenderOptions render;
+};
+
+// The metrics of one approximate film against its reference.
+struct Comparison {
+  ImageMetrics image;
+  std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
+};
+
+// Both results must come from the same scene at the same resolution. Throws RuntimeFailure
+// when the films do not match (size, missing channels).
+Comparison compare_renders(const RenderResult& approx, const RenderResult& reference);
+
+struct CompareResult {
+  Comparison comparison;
+  float error_scale = 0.0f;                  // error mapped to the top of error.png's colour bar
+  double approx_s = 0.0, reference_s = 0.0;  // render times
+  double approx_build_s = 0.0, reference_build_s = 0.0;  // build times
+  std::string report_json_path, report_html_path;
+};
+
+// Loads the scene (with overrides), renders it and to_reference(scene, reference_spp), and
+// writes into out_dir (created if needed): approx.exr, reference.exr (every film channel),
+// approx.png, reference.png, error.png, report.json, report.html. Each file is written to a
+// temporary name and renamed, so a failure leaves no partial file.
+// Throws SceneError, IoError, RuntimeFailure.
+CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,
+                          const CompareOptions& options);
+
+// Writes `text` to `path` + ".tmp" and renames it over `path`. Throws IoError.
+void write_text_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace mapray

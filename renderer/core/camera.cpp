@@ -1,0 +1,66 @@
+#include "renderer/core/camera.h"
+
+#include <cmath>
+
+namespace mapray {
+
+CameraFrame CameraFrame::look_at(const glm::vec3& position, const glm::vec3& target,
+                                 const glm::vec3& up) {
+  CameraFrame f;
+  f.position = position;
+  f.forward = glm::normalize(target - position);
+  f.right = glm::normalize(glm::cross(f.forward, up));
+  f.up = glm::cross(f.right, f.forward);
+  return f;
+}
+
+Camera::Camera(Projection projection, const CameraFrame& frame, float fov_or_height, int width,
+               int height)
+    : projection_(projection), frame_(frame), width_(width), height_(height) {
+  // The film spans [-half_w, half_w] x [-half_h, half_h] at unit distance (perspective) or in
+  // world units (orthographic).
+  float half_h = projection == Projection::kPerspective
+                     ? std::tan(glm::radians(fov_or_height) * 0.5f)
+                     : fov_or_height * 0.5f;
+  float pixel = 2.0f * half_h / static_cast<float>(height);
+  step_x_ = frame.right * pixel;
+  step_y_ = -frame.up * pixel;
+}
+
+glm::vec3 Camera::film_vector(float x, float y) const {
+  return (x - 0.5f * width_) * step_x_ + (y - 0.5f * height_) * step_y_;
+}
+
+Ray Camera::generate(float x, float y) const {
+  Ray ray;
+  if (projection_ == Projection::kPerspective) {
+    ray.origin = frame_.position;
+    ray.direction = glm::normalize(frame_.forward + film_vector(x, y));
+  } else {
+    ray.origin = frame_.position + film_vector(x, y);
+    ray.direction = frame_.forward;
+  }
+  return ray;
+}
+
+RayDifferential Camera::differential(float x, float y) const {
+  RayDifferential diff;
+  diff.valid = true;
+  if (projection_ == Projection::kOrthographic) {
+    diff.dorigin_dx = step_x_;
+    diff.dorigin_dy = step_y_;
+    return diff;
+  }
+  // d = D / |D|  =>  dd = (dD (D.D) - D (D.dD)) / |D|^3  (Igehy eq. 12).
+  glm::vec3 unnormalised = frame_.forward + film_vector(x, y);
+  float dd = glm::dot(unnormalised, unnormalised);
+  float scale = 1.0f / (dd * std::sqrt(dd));
+  auto derive = [&](const glm::vec3& step) {
+    return (step * dd - unnormalised * glm::dot(unnormalised, step)) * scale;
+  };
+  diff.ddirection_dx = derive(step_x_);
+  diff.ddirection_dy = derive(step_y_);
+  return diff;
+}
+
+}  // namespace mapray

@@ -1,0 +1,48 @@
+// Perspective (vertical field of view) and orthographic cameras. Both generate a ray for a
+// film position in pixels and its exact differential per pixel step (Igehy 1999).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/ray.h"
+
+namespace mapray {
+
+struct CameraFrame {
+  glm::vec3 position{0.0f};
+  glm::vec3 forward{0.0f, 0.0f, -1.0f};  // unit
+  glm::vec3 right{1.0f, 0.0f, 0.0f};     // unit
+  glm::vec3 up{0.0f, 1.0f, 0.0f};        // unit
+  // Orthonormal frame looking from position to look_at; up must not be parallel to the view.
+  static CameraFrame look_at(const glm::vec3& position, const glm::vec3& target,
+                             const glm::vec3& up);
+};
+
+class Camera {
+ public:
+  enum class Projection { kPerspective, kOrthographic };
+
+  // fov_or_height: vertical field of view in degrees (perspective) or view height in world
+  // units (orthographic).
+  Camera(Projection projection, const CameraFrame& frame, float fov_or_height, int width,
+         int height);
+
+  // (x, y) in pixels, (0, 0) the top-left corner of the film, y down.
+  Ray generate(float x, float y) const;
+  RayDifferential differential(float x, float y) const;
+
+  const CameraFrame& frame() const { return frame_; }
+  Projection projection() const { return projection_; }
+
+ private:
+  // The unnormalised direction (perspective) or origin offset (orthographic) for a film point.
+  glm::vec3 film_vector(float x, float y) const;
+
+  Projection projection_;
+  CameraFrame frame_;
+  int width_, height_;
+  glm::vec3 step_x_;  // change of film_vector per pixel step in x
+  glm::vec3 step_y_;  // ... in y
+};
+
+}  // namespace mapray

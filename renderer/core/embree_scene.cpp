@@ -1,0 +1,193 @@
+#include "renderer/core/embree_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "renderer/core/errors.h"
+
+namespace mapray {
+
+EmbreeDevice::EmbreeDevice(int threads) {
+  std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+  device_ = rtcNewDevice(config.c_str());
+  if (!device_) throw RuntimeFailure("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(device_, &EmbreeDevice::on_error, this);
+  rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeDevice::on_memory, this);
+}
+
+EmbreeDevice::~EmbreeDevice() { rtcReleaseDevice(device_); }
+
+void EmbreeDevice::on_error(void* self, RTCError code, const char* message) {
+  auto* device = static_cast<EmbreeDevice*>(self);
+  std::lock_guard<std::mutex> lock(device->error_mutex_);
+  if (device->error_.empty())
+    device->error_ = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+bool EmbreeDevice::on_memory(void* self, ssize_t bytes, bool /*post*/) {
+  static_cast<EmbreeDevice*>(self)->allocated_bytes_ += bytes;
+  return true;
+}
+
+void EmbreeDevice::check(const char* during) const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  if (error_.empty()) return;
+  std::string message = error_ + " (during " + during + ")";
+  error_.clear();
+  throw RuntimeFailure(message);
+}
+
+EmbreeScene::EmbreeScene(EmbreeDevice& device) : device_(device) {
+  bytes_before_ = device.allocated_bytes();
+  scene_ = rtcNewScene(device.handle());
+  device.check("rtcNewScene");
+  // Context filter functions let all_hits() see every crossing without a per-geometry filter.
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+}
+
+EmbreeScene::~EmbreeScene() { rtcReleaseScene(scene_); }
+
+unsigned EmbreeScene::attach(RTCGeometry geometry) {
+  rtcCommitGeometry(geometry);
+  unsigned id = rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  device_.check("attaching geometry");
+  ++geometry_count_;
+  return id;
+}
+
+unsigned EmbreeScene::add_triangles(const TriangleMesh& mesh) {
+  RTCGeometry geometry = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree-owned buffers: Embree pads them as its SIMD loads require.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3,
+      mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(unsigned) * 3,
+      mesh.triangles.size()));
+  device_.check("allocating a triangle mesh");
+  if (!mesh.positions.empty())
+    std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  if (!mesh.triangles.empty())
+    std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+  return attach(geometry);
+}
+
+unsigned EmbreeScene::add_sphere(const glm::vec3& center, float radius) {
+  RTCGeometry geometry = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(float) * 4, 1));
+  device_.check("allocating a sphere");
+  point[0] = center.x;
+  point[1] = center.y;
+  point[2] = center.z;
+  point[3] = radius;
+  return attach(geometry);
+}
+
+void EmbreeScene::commit() {
+  auto start = std::chrono::steady_clock::now();
+  rtcCommitScene(scene_);
+  device_.check("building the BVH");
+  build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  memory_bytes_ = static_cast<uint64_t>(std::max<int64_t>(0, device_.allocated_bytes() - bytes_before_));
+  RTCBounds bounds;
+  rtcGetSceneBounds(scene_, &bounds);
+  lower_ = {bounds.lower_x, bounds.lower_y, bounds.lower_z};
+  upper_ = {bounds.upper_x, bounds.upper_y, bounds.upper_z};
+}
+
+namespace {
+
+RTCRay to_rtc(const Ray& ray) {
+  RTCRay r;
+  r.org_x = ray.origin.x;
+  r.org_y = ray.origin.y;
+  r.org_z = ray.origin.z;
+  r.dir_x = ray.direction.x;
+  r.dir_y = ray.direction.y;
+  r.dir_z = ray.direction.z;
+  r.tnear = ray.tmin;
+  r.tfar = ray.tmax;
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
+HitRecord from_rtc(float t, const RTCHit& h) {
+  HitRecord hit;
+  hit.t = t;
+  hit.geom_id = h.geomID;
+  hit.prim_id = h.primID;
+  hit.u = h.u;
+  hit.v = h.v;
+  hit.geometric_normal = {h.Ng_x, h.Ng_y, h.Ng_z};
+  return hit;
+}
+
+// An intersect context that carries the collector to the filter callback.
+struct AllHitsContext {
+  RTCIntersectContext context;
+  std::vector<HitRecord>* hits;
+};
+
+void collect_hit(const RTCFilterFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<const AllHitsContext*>(args->context);
+  RTCRay ray = rtcGetRayFromRayN(args->ray, args->N, 0);
+  RTCHit hit = rtcGetHitFromHitN(args->hit, args->N, 0);
+  ctx->hits->push_back(from_rtc(ray.tfar, hit));
+  args->valid[0] = 0;  // reject, so traversal goes on to the next crossing
+}
+
+}  // namespace
+
+bool EmbreeScene::intersect(const Ray& ray, HitRecord& hit) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rayhit;
+  rayhit.ray = to_rtc(ray);
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &rayhit);
+  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit = from_rtc(rayhit.ray.tfar, rayhit.hit);
+  return true;
+}
+
+bool EmbreeScene::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = to_rtc(ray);
+  rtcOccluded1(scene_, &context, &r);
+  return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+void EmbreeScene::all_hits(const Ray& ray, std::vector<HitRecord>& hits) const {
+  hits.clear();
+  AllHitsContext ctx;
+  rtcInitIntersectContext(&ctx.context);
+  ctx.context.filter = &collect_hit;
+  ctx.hits = &hits;
+  RTCRayHit rayhit;
+  rayhit.ray = to_rtc(ray);
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &ctx.context, &rayhit);
+  std::sort(hits.begin(), hits.end(), [](const HitRecord& a, const HitRecord& b) {
+    if (a.t != b.t) return a.t < b.t;
+    if (a.geom_id != b.geom_id) return a.geom_id < b.geom_id;
+    return a.prim_id < b.prim_id;
+  });
+  // A crossing may be reported more than once while Embree tests overlapping BVH leaves.
+  hits.erase(std::unique(hits.begin(), hits.end(),
+                         [](const HitRecord& a, const HitRecord& b) {
+                           return a.t == b.t && a.geom_id == b.geom_id && a.prim_id == b.prim_id;
+                         }),
+             hits.end());
+}
+
+}  // namespace mapray

@@ -1,0 +1,93 @@
+// RAII wrappers for an Embree 3 device and scene: triangle meshes and analytic spheres, with
+// closest-hit, any-hit (occlusion) and all-hits queries.
+//
+// Embree's error callback only records the error; the wrapper throws RuntimeFailure after the
+// call returns, so no exception crosses Embree's C API.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/mesh.h"
+#include "renderer/core/ray.h"
+
+namespace mapray {
+
+class EmbreeDevice {
+ public:
+  // threads = 0: Embree's default (all cores).
+  explicit EmbreeDevice(int threads = 0);
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  RTCDevice handle() const { return device_; }
+  // Throws RuntimeFailure if Embree reported an error since the last check.
+  void check(const char* during) const;
+  // Bytes Embree currently holds, from its memory monitor.
+  int64_t allocated_bytes() const { return allocated_bytes_.load(); }
+
+ private:
+  static void on_error(void* self, RTCError code, const char* message);
+  static bool on_memory(void* self, ssize_t bytes, bool post);
+
+  RTCDevice device_ = nullptr;
+  mutable std::mutex error_mutex_;
+  mutable std::string error_;
+  std::atomic<int64_t> allocated_bytes_{0};
+};
+
+struct HitRecord {
+  float t = kInfinity;
+  unsigned geom_id = RTC_INVALID_GEOMETRY_ID;
+  unsigned prim_id = RTC_INVALID_GEOMETRY_ID;
+  float u = 0.0f, v = 0.0f;   // barycentrics of vertices 1 and 2 (triangles)
+  glm::vec3 geometric_normal{0.0f};  // unnormalised, as Embree reports it
+};
+
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(EmbreeDevice& device);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Geometry IDs are dense and in insertion order (0, 1, 2, ...).
+  unsigned add_triangles(const TriangleMesh& mesh);
+  unsigned add_sphere(const glm::vec3& center, float radius);
+  // Builds the BVH. Queries are valid only after commit.
+  void commit();
+
+  bool intersect(const Ray& ray, HitRecord& hit) const;
+  bool occluded(const Ray& ray) const;
+  // Every surface crossing in (tmin, tmax), sorted by t (an intersection filter keeps the
+  // traversal going). For shadow volumes' crossing counts and similar queries.
+  void all_hits(const Ray& ray, std::vector<HitRecord>& hits) const;
+
+  RTCScene handle() const { return scene_; }
+  uint64_t memory_bytes() const { return memory_bytes_; }  // BVH and geometry buffers
+  double build_s() const { return build_s_; }
+  glm::vec3 bounds_lower() const { return lower_; }
+  glm::vec3 bounds_upper() const { return upper_; }
+  unsigned geometry_count() const { return geometry_count_; }
+
+ private:
+  unsigned attach(RTCGeometry geometry);
+
+  EmbreeDevice& device_;
+  RTCScene scene_ = nullptr;
+  unsigned geometry_count_ = 0;
+  int64_t bytes_before_ = 0;
+  uint64_t memory_bytes_ = 0;
+  double build_s_ = 0.0;
+  glm::vec3 lower_{0.0f}, upper_{0.0f};
+};
+
+}  // namespace mapray

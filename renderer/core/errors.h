@@ -1,0 +1,58 @@
+// Typed errors of the library. Only the CLI's main turns them into messages and exit codes.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace mapray {
+
+// Where a value came from: a scene file (or a `--set` override) and its 1-based line/column.
+struct FileLoc {
+  std::string file;
+  int line = 0;
+  int column = 0;
+
+  std::string str() const {
+    if (line <= 0) return file;
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
+};
+
+// A scene that cannot be rendered as written: exit code 2.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(FileLoc loc, const std::string& message)
+      : std::runtime_error(loc.str() + ": error: " + message), loc_(std::move(loc)),
+        message_(message) {}
+  const FileLoc& loc() const { return loc_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  FileLoc loc_;
+  std::string message_;
+};
+
+// Bad command-line usage: exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file that cannot be read or written, named by path: exit code 1 unless it is a scene input.
+class IoError : public std::runtime_error {
+ public:
+  IoError(const std::string& path, const std::string& message)
+      : std::runtime_error(path + ": error: " + message), path_(path) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Embree or another library failed at run time: exit code 1.
+class RuntimeFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace mapray

@@ -1,0 +1,228 @@
+// Image I/O through OpenImageIO.
+//
+// Writes go to a temporary file beside the target ("name.tmp.exr": OIIO picks the format from
+// the last extension) which is renamed into place, so a reader never sees a half-written image
+// and a failed write leaves nothing behind. Reads return the stored values as floats without any
+// colour conversion: whether 8-bit data are sRGB is the caller's decision (see
+// textures/image_texture.h).
+#include "renderer/core/image.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include <OpenImageIO/imageio.h>
+
+#include "renderer/core/errors.h"
+
+namespace mapray {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A header claiming more than this many floats is treated as corrupt rather than allocated
+// (16384 x 16384 RGBA is 4 GiB already).
+constexpr uint64_t kMaxReadFloats = uint64_t(1) << 30;
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// OIIO's error strings sometimes end in a newline; messages are one line.
+std::string one_line(std::string message, const char* fallback) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  return message.empty() ? std::string(fallback) : message;
+}
+
+fs::path temp_path_for(const fs::path& target) {
+  fs::path tmp = target;
+  tmp.replace_filename(target.stem().string() + ".tmp" + target.extension().string());
+  return tmp;
+}
+
+void remove_quietly(const fs::path& p) {
+  std::error_code ignored;
+  fs::remove(p, ignored);
+}
+
+// Writes `data` (laid out as `spec` says, of type `format`) to `path` through a temporary file.
+void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec,
+                        OIIO::TypeDesc format, const void* data) {
+  const fs::path target(path);
+  const fs::path tmp = temp_path_for(target);
+  std::string failure;
+  {
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) {
+      throw IoError(path, "cannot create an image writer: " +
+                              one_line(OIIO::geterror(), "unknown format"));
+    }
+    if (!out->open(tmp.string(), spec)) {
+      failure = "cannot open for writing: " + one_line(out->geterror(), "open failed");
+    } else if (!out->write_image(format, data)) {
+      failure = "cannot write pixels: " + one_line(out->geterror(), "write failed");
+      out->close();
+    } else if (!out->close()) {
+      failure = "cannot finish the file: " + one_line(out->geterror(), "close failed");
+    }
+  }  // `out` is destroyed here, so the temporary is closed before it is removed or renamed.
+  if (!failure.empty()) {
+    remove_quietly(tmp);
+    throw IoError(path, failure);
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    remove_quietly(tmp);
+    throw IoError(path, "cannot move " + tmp.string() + " into place: " + ec.message());
+  }
+}
+
+uint8_t encode_srgb8(float linear) {
+  // NaN and negative radiance both clamp to black; std::clamp would pass NaN through.
+  if (!(linear > 0.0f)) return 0;
+  if (linear >= 1.0f) return 255;
+  return static_cast<uint8_t>(std::lround(linear_to_srgb(linear) * 255.0f));
+}
+
+}  // namespace
+
+Image::Image(int width, int height, std::vector<std::string> channel_names)
+    : width_(width), height_(height), names_(std::move(channel_names)) {
+  if (width < 0 || height < 0) throw std::invalid_argument("Image: negative size");
+  data_.assign(size_t(width) * size_t(height) * names_.size(), 0.0f);
+}
+
+int Image::channel_index(const std::string& name) const {
+  for (size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Image Image::select(const std::vector<std::string>& names) const {
+  std::vector<int> source;
+  source.reserve(names.size());
+  for (const std::string& name : names) {
+    const int index = channel_index(name);
+    if (index < 0) throw std::invalid_argument("Image::select: no channel named '" + name + "'");
+    source.push_back(index);
+  }
+  Image result(width_, height_, names);
+  const size_t pixels = size_t(width_) * size_t(height_);
+  const size_t in_stride = names_.size();
+  const size_t out_stride = names.size();
+  for (size_t p = 0; p < pixels; ++p) {
+    for (size_t c = 0; c < out_stride; ++c) {
+      result.data_[p * out_stride + c] = data_[p * in_stride + source[c]];
+    }
+  }
+  return result;
+}
+
+float srgb_to_linear(float v) {
+  if (v <= 0.04045f) return v / 12.92f;
+  return std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+float linear_to_srgb(float v) {
+  if (v <= 0.0031308f) return v * 12.92f;
+  return 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+bool is_supported_output(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".exr" || ext == ".png";
+}
+
+void write_image(const Image& image, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".exr" && ext != ".png") {
+    throw IoError(path, "unsupported image extension '" + ext + "' (expected .exr or .png)");
+  }
+  if (image.width() <= 0 || image.height() <= 0 || image.channels() <= 0) {
+    throw IoError(path, "cannot write an empty image");
+  }
+  if (ext == ".exr") {
+    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channel_names();
+    // The default names marked channel 3 as alpha; with our names only a real "A" is alpha
+    // (and "Z" depth), otherwise an AOV such as "coverage" would be treated as alpha.
+    spec.alpha_channel = image.channel_index("A");
+    spec.z_channel = image.channel_index("Z");
+    spec.attribute("compression", "zip");
+    write_through_temp(path, spec, OIIO::TypeDesc::FLOAT, image.data().data());
+    return;
+  }
+  // PNG: the first three channels; a one- or two-channel image is written as grey.
+  const int w = image.width(), h = image.height();
+  const int c = image.channels();
+  std::vector<unsigned char> rgb(size_t(w) * size_t(h) * 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float* px = image.pixel(x, y);
+      unsigned char* out = &rgb[(size_t(y) * w + x) * 3];
+      for (int k = 0; k < 3; ++k) out[k] = encode_srgb8(px[c >= 3 ? k : 0]);
+    }
+  }
+  write_png_rgb8(path, w, h, rgb);
+}
+
+void write_png_rgb8(const std::string& path, int width, int height,
+                    const std::vector<unsigned char>& rgb) {
+  if (lower_extension(path) != ".png") {
+    throw IoError(path, "write_png_rgb8 needs a .png path");
+  }
+  if (width <= 0 || height <= 0) throw IoError(path, "cannot write an empty image");
+  if (rgb.size() != size_t(width) * size_t(height) * 3) {
+    throw IoError(path, "expected " + std::to_string(size_t(width) * size_t(height) * 3) +
+                            " bytes of RGB pixels, got " + std::to_string(rgb.size()));
+  }
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  write_through_temp(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+}
+
+Image read_image(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IoError(path, "file not found");
+  if (fs::is_directory(path, ec)) throw IoError(path, "is a directory, not an image");
+
+  // PNG/TIFF readers premultiply unassociated alpha by default, which would darken colours
+  // wherever alpha < 1; textures ignore alpha, so keep the stored colour values.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) throw IoError(path, one_line(OIIO::geterror(), "cannot open as an image"));
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep) throw IoError(path, "deep images are not supported");
+  if (spec.depth > 1) throw IoError(path, "volume images are not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    throw IoError(path, "image has no pixels");
+  }
+  const uint64_t floats = uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.nchannels);
+  if (floats > kMaxReadFloats) {
+    throw IoError(path, "image is too large (" + std::to_string(spec.width) + "x" +
+                            std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
+                            ")");
+  }
+  std::vector<std::string> names = spec.channelnames;
+  names.resize(spec.nchannels);
+  Image image(spec.width, spec.height, std::move(names));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data())) {
+    throw IoError(path, "cannot read pixels: " + one_line(in->geterror(), "read failed"));
+  }
+  in->close();
+  return image;
+}
+
+}  // namespace mapray

@@ -1,0 +1,51 @@
+// Rays and their differentials (Igehy 1999, "Tracing Ray Differentials").
+//
+// A differential is the first-order change of a ray's origin and direction per pixel step in
+// x and y. It travels with the ray, is transferred to each hit's tangent plane, and through
+// perfect mirror reflection, so every hit knows the size of its pixel footprint.
+#pragma once
+
+#include <limits>
+
+#include <glm/glm.hpp>
+
+namespace mapray {
+
+inline constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+struct Ray {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit length
+  float tmin = 0.0f;
+  float tmax = kInfinity;
+};
+
+struct RayDifferential {
+  glm::vec3 dorigin_dx{0.0f}, dorigin_dy{0.0f};
+  glm::vec3 ddirection_dx{0.0f}, ddirection_dy{0.0f};
+  bool valid = false;  // false: no footprint known (lookups fall back to a point sample)
+};
+
+// Derivatives of the hit point with respect to pixel x and y, on the surface's tangent plane.
+struct HitDifferential {
+  glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};
+};
+
+// Transfers a differential to a hit at distance t on a surface with unit normal n:
+// dt/dx = -((dP + t dD) . n) / (D . n);  dP'/dx = dP + t dD + (dt/dx) D.
+// At grazing angles D . n -> 0; the result is clamped rather than made infinite.
+HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, float t,
+                                const glm::vec3& n);
+
+// The differential of the mirror-reflected ray leaving the hit (Igehy eq. 14):
+// R = D - 2 (D.n) n;  dR = dD - 2 [ (D.n) dn + (dD.n + D.dn) n ].
+// dn_dx/dn_dy are the derivatives of the unit shading normal across the footprint.
+RayDifferential reflect_differential(const Ray& ray, const RayDifferential& diff,
+                                     const HitDifferential& hit, const glm::vec3& n,
+                                     const glm::vec3& dn_dx, const glm::vec3& dn_dy);
+
+inline glm::vec3 reflect(const glm::vec3& d, const glm::vec3& n) {
+  return d - 2.0f * glm::dot(d, n) * n;
+}
+
+}  // namespace mapray

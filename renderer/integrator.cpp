@@ -1,0 +1,248 @@
+#include "renderer/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+#include "renderer/core/sampling.h"
+#include "shadows/ray_shadow.h"
+
+namespace mapray {
+
+namespace {
+
+constexpr float kInvPi = glm::one_over_pi<float>();
+constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
+
+// Least-squares barycentric coordinates (a, b) of a tangent vector d = a e1 + b e2.
+// A degenerate triangle gives (0, 0): no footprint rather than NaN.
+glm::vec2 barycentric_delta(const glm::vec3& e1, const glm::vec3& e2, const glm::vec3& d) {
+  float a11 = glm::dot(e1, e1), a12 = glm::dot(e1, e2), a22 = glm::dot(e2, e2);
+  float det = a11 * a22 - a12 * a12;
+  if (!(std::abs(det) > 1e-20f * a11 * a22) || !std::isfinite(det)) return {0.0f, 0.0f};
+  float r1 = glm::dot(e1, d), r2 = glm::dot(e2, d);
+  return {(a22 * r1 - a12 * r2) / det, (a11 * r2 - a12 * r1) / det};
+}
+
+glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n) {
+  float magnitude = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return p + (1e-4f * magnitude) * n;
+}
+
+}  // namespace
+
+Integrator::Integrator(const BuiltScene& scene)
+    : scene_(scene), strata_(strata_grid(scene.render.spp)) {}
+
+std::vector<std::string> Integrator::channel_names() const {
+  std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z"};
+  for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
+  return names;
+}
+
+bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const {
+  HitRecord record;
+  if (!scene_.scene->intersect(ray, record)) return false;
+  const Surface& surface = scene_.surfaces[record.geom_id];
+  hit.t = record.t;
+  hit.material = surface.material;
+  if (surface.kind == Surface::Kind::kSphere) {
+    glm::vec3 n = glm::normalize(ray.origin + record.t * ray.direction - surface.center);
+    hit.position = surface.center + surface.radius * n;
+    float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
+    hit.geometric_normal = hit.shading_normal = side * n;
+    hit.dp = transfer_to_hit(ray, diff, record.t, n);
+    // The outward unit normal changes by dp / r across the footprint.
+    hit.dn_dx = side * hit.dp.dp_dx / surface.radius;
+    hit.dn_dy = side * hit.dp.dp_dy / surface.radius;
+    // Spherical uv: u around the y axis, v from the north pole (v = 0) to the south (v = 1).
+    float ring = std::max(n.x * n.x + n.z * n.z, 1e-12f);
+    hit.uv = {0.5f + std::atan2(n.z, n.x) * kInvTwoPi,
+              std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi};
+    auto duv = [&](const glm::vec3& dp) {
+      glm::vec3 dn = dp / surface.radius;
+      return glm::vec2((n.x * dn.z - n.z * dn.x) / ring * kInvTwoPi,
+                       -dn.y / std::sqrt(ring) * kInvPi);
+    };
+    hit.duv_dx = duv(hit.dp.dp_dx);
+    hit.duv_dy = duv(hit.dp.dp_dy);
+    return true;
+  }
+
+  const TriangleMesh& mesh = *surface.mesh;
+  const glm::uvec3& tri = mesh.triangles[record.prim_id];
+  float b1 = record.u, b2 = record.v;
+  const glm::vec3& p0 = mesh.positions[tri.x];
+  glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
+  hit.position = p0 + b1 * e1 + b2 * e2;
+  glm::vec3 ng = glm::cross(e1, e2);
+  float ng_length = glm::length(ng);
+  ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
+  float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
+  hit.geometric_normal = side * ng;
+  hit.dp = transfer_to_hit(ray, diff, record.t, ng);
+  glm::vec2 bx = barycentric_delta(e1, e2, hit.dp.dp_dx);
+  glm::vec2 by = barycentric_delta(e1, e2, hit.dp.dp_dy);
+
+  if (!mesh.normals.empty()) {
+    const glm::vec3& n0 = mesh.normals[tri.x];
+    glm::vec3 dn1 = mesh.normals[tri.y] - n0, dn2 = mesh.normals[tri.z] - n0;
+    glm::vec3 n = n0 + b1 * dn1 + b2 * dn2;
+    float length = glm::length(n);
+    if (length > 1e-12f) {
+      glm::vec3 unit = n / length;
+      // Keep the interpolated normal on the side the ray came from.
+      float shading_side = glm::dot(unit, hit.geometric_normal) < 0.0f ? -1.0f : 1.0f;
+      hit.shading_normal = shading_side * unit;
+      // d(n/|n|) = (dn - (n.dn) n) / |n|
+      auto derive = [&](const glm::vec2& b) {
+        glm::vec3 dn = b.x * dn1 + b.y * dn2;
+        return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
+      };
+      hit.dn_dx = derive(bx);
+      hit.dn_dy = derive(by);
+    } else {
+      hit.shading_normal = hit.geometric_normal;
+    }
+  } else {
+    hit.shading_normal = hit.geometric_normal;
+    hit.dn_dx = hit.dn_dy = glm::vec3(0.0f);
+  }
+
+  if (!mesh.uvs.empty()) {
+    const glm::vec2& uv0 = mesh.uvs[tri.x];
+    glm::vec2 duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
+    hit.uv = uv0 + b1 * duv1 + b2 * duv2;
+    hit.duv_dx = bx.x * duv1 + bx.y * duv2;
+    hit.duv_dy = by.x * duv1 + by.y * duv2;
+  } else {
+    hit.uv = hit.duv_dx = hit.duv_dy = glm::vec2(0.0f);
+  }
+  return true;
+}
+
+glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& material) const {
+  if (!material.albedo_texture) return material.albedo;
+  TextureQuery query;
+  query.uv = hit.uv;
+  query.duv_dx = hit.duv_dx;
+  query.duv_dy = hit.duv_dy;
+  query.p = hit.position;
+  query.dp_dx = hit.dp.dp_dx;
+  query.dp_dy = hit.dp.dp_dy;
+  return material.albedo * material.albedo_texture->eval(query);
+}
+
+glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albedo, Rng& rng,
+                                   float* visibility_out, RayCounts& counts,
+                                   std::vector<RecordedRay>* log) const {
+  ShadingPoint point{hit.position, hit.geometric_normal, hit.shading_normal};
+  glm::vec3 brdf = albedo * kInvPi;
+  glm::vec3 radiance(0.0f);
+  for (size_t l = 0; l < scene_.lights.size(); ++l) {
+    const Light& light = *scene_.lights[l];
+    const ShadowTechnique& shadow = light.shadow();
+    float visible = 0.0f;
+    int reachable = 0;
+    for (int k = 0; k < light.sample_count(); ++k) {
+      glm::vec2 u = rng.next_2d();
+      LightSample sample;
+      glm::vec3 weight;
+      if (!light.sample(hit.position, k, u, sample, weight)) continue;
+      float cos_shading = glm::dot(hit.shading_normal, sample.wi);
+      // A light below the geometric surface cannot reach it, whatever the shading normal says.
+      if (cos_shading <= 0.0f || glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
+      ++reachable;
+      float v = shadow.visibility(point, sample);
+      if (shadow.traces_rays()) {
+        ++counts.shadow;
+        if (log) log->push_back({shadow_ray(point, sample), true});
+      }
+      visible += v;
+      if (v > 0.0f) radiance += brdf * weight * (cos_shading * v);
+    }
+    if (visibility_out) visibility_out[l] += reachable > 0 ? visible / reachable : 0.0f;
+  }
+  return radiance;
+}
+
+void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
+                              std::vector<RecordedRay>* log) const {
+  const int channels = channel_count();
+  std::fill(out, out + channels, 0.0f);
+  const int spp = scene_.render.spp;
+  const uint64_t pixel_index = static_cast<uint64_t>(y) * scene_.render.width + x;
+  int primary_hits = 0, shaded = 0;
+  glm::vec3 sum(0.0f);
+  for (int s = 0; s < spp; ++s) {
+    Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
+    glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, rng.next_2d());
+    Ray ray = scene_.camera->generate(film.x, film.y);
+    RayDifferential diff = scene_.camera->differential(film.x, film.y);
+    glm::vec3 throughput(1.0f);
+    glm::vec3 radiance(0.0f);
+    for (int depth = 0;; ++depth) {
+      if (depth == 0) {
+        ++counts.camera;
+      } else {
+        ++counts.reflection;
+      }
+      if (log) log->push_back({ray, false});
+      SurfaceHit hit;
+      if (!intersect(ray, diff, hit)) {
+        radiance += throughput * scene_.render.background;
+        break;
+      }
+      const SurfaceMaterial& material = scene_.materials[hit.material];
+      if (depth == 0) {
+        ++primary_hits;
+        out[kDepth] += hit.t;
+        out[kNormalX] += hit.shading_normal.x;
+        out[kNormalY] += hit.shading_normal.y;
+        out[kNormalZ] += hit.shading_normal.z;
+      }
+      if (material.type == MaterialType::kDiffuse) {
+        float* visibility = nullptr;
+        if (depth == 0) {
+          ++shaded;
+          visibility = out + kFirstLight;
+        }
+        radiance += throughput * direct_light(hit, albedo(hit, material), rng, visibility,
+                                              counts, log);
+        break;
+      }
+      // Perfect mirror.
+      if (depth >= scene_.render.max_depth) break;
+      throughput *= material.reflectance;
+      if (throughput == glm::vec3(0.0f)) break;
+      Ray reflected;
+      reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
+      reflected.origin = offset_origin(hit.position, hit.geometric_normal);
+      diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
+      ray = reflected;
+    }
+    sum += radiance;
+  }
+  float inv_spp = 1.0f / static_cast<float>(spp);
+  out[kR] = sum.x * inv_spp;
+  out[kG] = sum.y * inv_spp;
+  out[kB] = sum.z * inv_spp;
+  out[kCoverage] = static_cast<float>(shaded) * inv_spp;
+  if (primary_hits > 0) {
+    float inv_hits = 1.0f / static_cast<float>(primary_hits);
+    out[kDepth] *= inv_hits;
+    glm::vec3 n(out[kNormalX], out[kNormalY], out[kNormalZ]);
+    float length = glm::length(n);
+    if (length > 0.0f) n /= length;
+    out[kNormalX] = n.x;
+    out[kNormalY] = n.y;
+    out[kNormalZ] = n.z;
+  }
+  if (shaded > 0) {
+    float inv_shaded = 1.0f / static_cast<float>(shaded);
+    for (int c = kFirstLight; c < channels; ++c) out[c] *= inv_shaded;
+  }
+}
+
+}  // namespace mapray

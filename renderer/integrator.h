@@ -1,0 +1,75 @@
+// Direct lighting plus perfect-mirror bounces, one pixel at a time.
+//
+// Every pixel sample draws from its own deterministic stream (sampling.h) and the pixel's
+// samples are summed in a fixed order, so a pixel's value never depends on threads or tiles.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "renderer/core/ray.h"
+#include "renderer/scene/build.h"
+#include "shadows/shadow_technique.h"
+
+namespace mapray {
+
+struct RayCounts {
+  uint64_t camera = 0;
+  uint64_t shadow = 0;
+  uint64_t reflection = 0;
+  void add(const RayCounts& o) {
+    camera += o.camera;
+    shadow += o.shadow;
+    reflection += o.reflection;
+  }
+};
+
+// A ray exactly as the renderer traced it, for replaying through raw Embree (bench).
+struct RecordedRay {
+  Ray ray;
+  bool occlusion = false;  // rtcOccluded1 (shadow) rather than rtcIntersect1
+};
+
+// Film channel layout shared by the integrator, compare and bench.
+enum FilmChannel : int { kR, kG, kB, kCoverage, kDepth, kNormalX, kNormalY, kNormalZ, kFirstLight };
+
+// Where a ray meets a surface, with everything shading needs.
+struct SurfaceHit {
+  float t = 0.0f;
+  glm::vec3 position{0.0f};
+  glm::vec3 geometric_normal{0.0f};  // unit, facing the incoming ray
+  glm::vec3 shading_normal{0.0f};    // unit, same side as geometric_normal
+  glm::vec2 uv{0.0f};
+  HitDifferential dp;                     // footprint on the tangent plane
+  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};   // footprint in uv (least squares)
+  glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};     // change of the shading normal across it
+  int material = 0;
+};
+
+class Integrator {
+ public:
+  explicit Integrator(const BuiltScene& scene);
+
+  std::vector<std::string> channel_names() const;
+  int channel_count() const { return kFirstLight + static_cast<int>(scene_.lights.size()); }
+
+  // Renders every sample of pixel (x, y) and writes the pixel's channels to out.
+  // log, when given, receives every ray traced, in order.
+  void render_pixel(int x, int y, float* out, RayCounts& counts,
+                    std::vector<RecordedRay>* log) const;
+
+  // Closest hit with its differential geometry; false on a miss.
+  bool intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const;
+
+ private:
+  glm::vec3 direct_light(const SurfaceHit& hit, const glm::vec3& albedo, class Rng& rng,
+                         float* visibility_out, RayCounts& counts,
+                         std::vector<RecordedRay>* log) const;
+  glm::vec3 albedo(const SurfaceHit& hit, const SurfaceMaterial& material) const;
+
+  const BuiltScene& scene_;
+  glm::ivec2 strata_;
+};
+
+}  // namespace mapray

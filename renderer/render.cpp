@@ -1,0 +1,99 @@
+#include "renderer/render.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "renderer/frame.h"
+#include "renderer/progress.h"
+
+namespace mapray {
+
+namespace {
+
+constexpr int kTileSize = 16;
+
+uint64_t peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB
+}
+
+}  // namespace
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
+                         std::vector<RecordedRay>* log) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                              static_cast<size_t>(resolve_threads(options.threads)));
+  Integrator integrator(scene);
+  const int width = scene.render.width, height = scene.render.height;
+  FrameOutput output;
+  output.film = Image(width, height, integrator.channel_names());
+  const int tiles_x = (width + kTileSize - 1) / kTileSize;
+  const int tiles_y = (height + kTileSize - 1) / kTileSize;
+  const int tile_count = tiles_x * tiles_y;
+  std::vector<std::vector<RecordedRay>> tile_logs(log ? tile_count : 0);
+  std::mutex counts_mutex;
+
+  auto start = std::chrono::steady_clock::now();
+  {
+    ProgressBar progress(options.progress_label, static_cast<uint64_t>(tile_count),
+                         options.progress);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tile_count, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int tile = range.begin(); tile != range.end(); ++tile) {
+            int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+            int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+            RayCounts counts;
+            std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
+            for (int y = y0; y < y1; ++y)
+              for (int x = x0; x < x1; ++x)
+                integrator.render_pixel(x, y, output.film.pixel(x, y), counts, tile_log);
+            std::lock_guard<std::mutex> lock(counts_mutex);
+            output.counts.add(counts);
+            progress.advance(1);
+          }
+        },
+        tbb::simple_partitioner());
+  }
+  output.render_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (log) {
+    size_t total = 0;
+    for (const auto& t : tile_logs) total += t.size();
+    log->reserve(log->size() + total);
+    for (auto& t : tile_logs) log->insert(log->end(), t.begin(), t.end());
+  }
+  return output;
+}
+
+RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
+  std::unique_ptr<BuiltScene> scene = build_scene(desc, resolve_threads(options.threads));
+  FrameOutput frame = render_frame(*scene, options);
+  RenderResult result;
+  result.film = std::move(frame.film);
+  result.render_s = frame.render_s;
+  result.build_s = scene->build_s;
+  result.camera_rays = frame.counts.camera;
+  result.shadow_rays = frame.counts.shadow;
+  result.reflection_rays = frame.counts.reflection;
+  result.structures = scene->structures;
+  for (const auto& light : scene->lights) result.light_names.push_back(light->name());
+  result.peak_rss_bytes = peak_rss_bytes();
+  return result;
+}
+
+}  // namespace mapray

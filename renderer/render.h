@@ -1,0 +1,50 @@
+// One render of a scene description: build what it uses, trace every pixel, return the film.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "renderer/core/image.h"
+#include "renderer/scene/scene_desc.h"
+
+namespace mapray {
+
+struct RenderOptions {
+  int threads = 0;          // 0: all cores
+  bool progress = false;    // progress bar on stderr
+  std::string progress_label = "render";
+};
+
+// Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name
+// such as "bvh", "texture.wood", "mesh.bunny", "shadow.key".
+struct StructureStats {
+  uint64_t memory_bytes = 0;
+  double build_s = 0.0;
+};
+
+struct RenderResult {
+  // Channels: R, G, B, coverage (fraction of samples whose primary hit was shaded by direct
+  // light), depth, N.x, N.y, N.z, then vis.NAME per light (mean visibility 0..1).
+  Image film;
+  double render_s = 0.0;  // tracing and shading only
+  double build_s = 0.0;   // everything built before the frame
+  uint64_t camera_rays = 0;
+  uint64_t shadow_rays = 0;
+  uint64_t reflection_rays = 0;
+  uint64_t peak_rss_bytes = 0;
+  std::map<std::string, StructureStats> structures;
+  std::vector<std::string> light_names;
+
+  uint64_t total_rays() const { return camera_rays + shadow_rays + reflection_rays; }
+  uint64_t total_memory_bytes() const {
+    uint64_t sum = 0;
+    for (const auto& [name, s] : structures) sum += s.memory_bytes;
+    return sum;
+  }
+};
+
+// Throws SceneError (bad assets found at build), RuntimeFailure (Embree).
+RenderResult render_scene(const SceneDesc& scene, const RenderOptions& options);
+
+}  // namespace mapray

@@ -1,0 +1,56 @@
+// SceneDesc → the structures a frame needs: Embree BVH, world-space meshes, materials with
+// their textures, lights with their shadow techniques, the camera.
+//
+// Lazy: only objects' materials are built, only those materials' textures are loaded, and
+// only lights get shadow techniques. Nothing a scene declares but does not use is built.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/core/camera.h"
+#include "renderer/core/embree_scene.h"
+#include "renderer/lights.h"
+#include "renderer/render.h"
+#include "renderer/scene/scene_desc.h"
+#include "textures/texture.h"
+
+namespace mapray {
+
+struct SurfaceMaterial {
+  MaterialType type = MaterialType::kDiffuse;
+  glm::vec3 albedo{0.8f};  // multiplies the texture, if any
+  std::shared_ptr<const Texture> albedo_texture;
+  glm::vec3 reflectance{1.0f};
+};
+
+// What shading needs of one Embree geometry, indexed by its geometry ID.
+struct Surface {
+  enum class Kind { kTriangles, kSphere };
+  Kind kind = Kind::kTriangles;
+  std::shared_ptr<const TriangleMesh> mesh;  // world space (triangles)
+  glm::vec3 center{0.0f};                    // sphere
+  float radius = 0.0f;                       // sphere
+  int material = 0;
+};
+
+struct BuiltScene {
+  std::unique_ptr<EmbreeDevice> device;
+  std::unique_ptr<EmbreeScene> scene;
+  std::unique_ptr<Camera> camera;
+  std::vector<Surface> surfaces;
+  std::vector<SurfaceMaterial> materials;
+  std::vector<std::unique_ptr<Light>> lights;
+  RenderDesc render;
+  std::map<std::string, StructureStats> structures;
+  double build_s = 0.0;
+};
+
+// Throws SceneError for assets that turn out unreadable, RuntimeFailure for Embree errors.
+std::unique_ptr<BuiltScene> build_scene(const SceneDesc& scene, int threads);
+
+Camera make_camera(const CameraDesc& desc, int width, int height);
+
+}  // namespace mapray

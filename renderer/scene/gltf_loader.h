@@ -1,0 +1,32 @@
+// Loads the triangle geometry and base colours of a glTF 2.0 file (.gltf or .glb).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/mesh.h"
+#include "textures/texture.h"
+
+namespace mapray {
+
+// One mesh primitive, with its node transforms already applied: positions are in the glTF
+// file's root space, which the scene object's transform then places in the world.
+struct GltfPrimitive {
+  TriangleMesh mesh;
+  glm::vec3 base_color_factor{1.0f};  // linear RGB; alpha is ignored
+  // Linear-RGB base colour (decoded from sRGB), multiplied by the factor when shading; null when
+  // the material has no baseColorTexture. Primitives using one glTF texture share the object.
+  std::shared_ptr<Texture> base_color_texture;
+};
+
+// Loads every TRIANGLES primitive reachable from the default scene (the first scene when none
+// is marked default; every root node when the file has no scenes). Reads POSITION (required),
+// NORMAL and TEXCOORD_0 (optional), indexed or not. Any malformed or unsupported content throws
+// SceneError(file_loc, "<path>: <what is wrong>"); file_loc is where the scene names the file.
+std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc);
+
+}  // namespace mapray

@@ -1,0 +1,146 @@
+// The plain description of a scene, as parsed and validated from a TOML file (and `--set`
+// overrides). No Embree, no pixels: build.h turns it into renderable structures, lazily.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/errors.h"
+
+namespace mapray {
+
+struct TransformDesc {
+  glm::vec3 translate{0.0f};
+  glm::vec3 rotate_deg{0.0f};  // Euler angles, applied X then Y then Z
+  glm::vec3 scale{1.0f};
+  FileLoc loc;
+  glm::mat4 world_from_object() const;
+};
+
+struct RenderDesc {
+  int width = 640;
+  int height = 480;
+  int spp = 4;
+  std::optional<int> reference_spp;  // compare's reference spp; defaults to spp
+  int max_depth = 4;                 // mirror bounces
+  unsigned seed = 1;
+  glm::vec3 background{0.0f};
+  FileLoc loc;
+};
+
+enum class CameraType { kPerspective, kOrthographic };
+
+struct CameraDesc {
+  CameraType type = CameraType::kPerspective;
+  glm::vec3 position{0.0f, 0.0f, 5.0f};
+  glm::vec3 look_at{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_deg = 45.0f;  // vertical, perspective only
+  float height = 2.0f;    // view height in world units, orthographic only
+  FileLoc loc;
+};
+
+enum class TextureType { kImage, kCheckerboard, kConstant };
+enum class WrapMode { kRepeat, kClamp, kMirror };
+enum class ColorSpace { kAuto, kSrgb, kLinear };
+
+struct TextureDesc {
+  std::string name;
+  TextureType type = TextureType::kConstant;
+  // image
+  std::string file;        // resolved against the scene file's folder
+  FileLoc file_loc;        // where `file` was written: missing/unreadable files point here
+  ColorSpace colorspace = ColorSpace::kAuto;  // auto: sRGB for 8-bit formats, linear for float
+  WrapMode wrap = WrapMode::kRepeat;
+  std::string filter = "bilinear";  // only "bilinear" until mip-maps land
+  // checkerboard
+  glm::vec3 color_a{0.9f};
+  glm::vec3 color_b{0.1f};
+  // constant
+  glm::vec3 value{0.5f};
+  // all: uv scale (tiling)
+  glm::vec2 uv_scale{1.0f};
+  FileLoc loc;
+};
+
+// A colour that is either a constant or a named texture.
+struct ColorParam {
+  glm::vec3 value{0.8f};
+  std::string texture;  // empty: constant
+  FileLoc loc;
+};
+
+enum class MaterialType { kDiffuse, kMirror };
+
+struct MaterialDesc {
+  std::string name;
+  MaterialType type = MaterialType::kDiffuse;
+  ColorParam albedo;               // diffuse
+  glm::vec3 reflectance{1.0f};     // mirror
+  FileLoc loc;
+};
+
+enum class LightType { kPoint, kSpot, kDirectional, kRect };
+
+struct ShadowDesc {
+  std::string method = "ray";  // technique name, resolved by shadows/shadow_factory.h
+  FileLoc loc;
+};
+
+struct LightDesc {
+  std::string name;
+  LightType type = LightType::kPoint;
+  glm::vec3 position{0.0f, 5.0f, 0.0f};  // point, spot, rect (centre)
+  glm::vec3 look_at{0.0f};               // spot axis, rect facing
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
+  glm::vec3 intensity{10.0f};   // point, spot: W/sr
+  glm::vec3 irradiance{1.0f};   // directional: W/m^2 on a surface facing the light
+  glm::vec3 radiance{1.0f};     // rect: W/(m^2 sr), emitted from one side
+  float inner_angle_deg = 20.0f;  // spot: full intensity inside (half-angle)
+  float outer_angle_deg = 30.0f;  // spot: zero outside (half-angle)
+  glm::vec2 size{1.0f};           // rect: width, height
+  int samples = 16;               // rect: stratified shadow rays per shading point
+  ShadowDesc shadow;
+  FileLoc loc;
+};
+
+enum class ObjectType { kPlane, kSphere, kBox, kMesh };
+
+struct ObjectDesc {
+  std::string name;
+  ObjectType type = ObjectType::kPlane;
+  std::string material;  // empty only for meshes, which then use their glTF materials
+  FileLoc material_loc;
+  TransformDesc transform;
+  glm::vec2 size{1.0f};       // plane: extent in x and z (object space, normal +y)
+  glm::vec3 box_size{1.0f};   // box: extent in x, y, z, centred at the origin
+  float radius = 1.0f;        // sphere (analytic)
+  int subdivisions = 1;       // plane, box: quads per edge (tessellation for benchmarks)
+  std::string file;           // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
+  FileLoc file_loc;
+  FileLoc loc;
+};
+
+struct SceneDesc {
+  std::string path;  // the scene file
+  std::string dir;   // its folder; relative asset paths resolve against it
+  RenderDesc render;
+  CameraDesc camera;
+  std::map<std::string, TextureDesc> textures;
+  std::map<std::string, MaterialDesc> materials;
+  std::map<std::string, LightDesc> lights;
+  std::map<std::string, ObjectDesc> objects;
+};
+
+// Caps on sizes so a typo cannot ask for terabytes.
+inline constexpr int kMaxResolution = 16384;
+inline constexpr int kMaxSpp = 65536;
+inline constexpr int kMaxDepth = 64;
+inline constexpr int kMaxSubdivisions = 2048;
+inline constexpr int kMaxLightSamples = 4096;
+
+}  // namespace mapray

@@ -1,0 +1,169 @@
+// Typed, range-checked reads of one TOML table that remember which keys were asked for, so
+// that a key left over at the end (a typo, a key another type would use) is a SceneError with
+// a did-you-mean instead of a silently rendered default.
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <toml++/toml.h>
+
+#include "renderer/core/errors.h"
+
+namespace mapray {
+
+// A `--set path=value` is parsed as the TOML document `v = value`; columns reported for it
+// are counted from the start of `value`, so this prefix is subtracted.
+inline constexpr std::string_view kOverrideValuePrefix = "v = ";
+
+// Turns toml++ source regions into FileLocs. Nodes parsed from the scene file carry its path;
+// anything else came from a `--set` argument (source "--set path"), whose columns are shifted
+// back by kOverrideValuePrefix.
+class SourceMap {
+ public:
+  explicit SourceMap(std::string scene_path) : scene_path_(std::move(scene_path)) {}
+
+  FileLoc loc(const toml::source_region& region) const;
+  const std::string& scene_path() const { return scene_path_; }
+
+ private:
+  std::string scene_path_;
+};
+
+// The accepted interval of a number, for checks and for messages ("must be in (0, 180)").
+struct Range {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = -kInf;
+  double hi = kInf;
+  bool lo_open = false;
+  bool hi_open = false;
+  bool nonzero = false;
+
+  static Range any() { return {}; }
+  static Range at_least(double lo) { return {lo, kInf, false, false, false}; }
+  static Range above(double lo) { return {lo, kInf, true, false, false}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false, false}; }
+  static Range open(double lo, double hi) { return {lo, hi, true, true, false}; }
+  static Range non_zero() { return {-kInf, kInf, false, false, true}; }
+
+  bool contains(double x) const;
+  std::string str() const;  // "in [0, 1]", ">= 0", "> 0", "nonzero"
+};
+
+// The name among `candidates` closest to `word` (Levenshtein distance <= 2 or <= a third of
+// the length), if any.
+std::optional<std::string> closest_match(std::string_view word,
+                                         const std::vector<std::string>& candidates);
+// "; did you mean 'x'?" or "".
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+// "a, b, c"
+std::string join(const std::vector<std::string>& items, std::string_view separator = ", ");
+// "string", "integer", "float", "array", ...
+std::string type_name(const toml::node& node);
+// Shortest decimal that reads back as `x` (for messages).
+std::string format_number(double x);
+
+class TableReader {
+ public:
+  // `name` is the dotted path of the table ("lights.key"); `fallback` locates it when the
+  // table has no source (the document root, or a table made by a `--set`).
+  TableReader(const toml::table& table, std::string name, const SourceMap& sources,
+              FileLoc fallback);
+
+  const std::string& name() const { return name_; }
+  // "in [lights.key]", or "at the top level" for the document root.
+  std::string where() const { return name_.empty() ? "at the top level" : "in [" + name_ + "]"; }
+  const SourceMap& sources() const { return sources_; }
+  FileLoc loc() const { return loc_; }
+  FileLoc loc_of(const toml::node& node) const { return sources_.loc(node.source()); }
+  // Where `key`'s value was written, or the table's position when it is absent.
+  FileLoc loc_of(std::string_view key) const;
+
+  // The value at `key` (nullptr when absent); marks the key as known.
+  const toml::node* get(std::string_view key);
+  // Same, but a missing key is an error at the table's position; `expected` says what to write.
+  const toml::node& require(std::string_view key, std::string_view expected = {});
+
+  int64_t integer(std::string_view key, int64_t fallback, int64_t lo, int64_t hi);
+  std::optional<int64_t> optional_integer(std::string_view key, int64_t lo, int64_t hi);
+  glm::ivec2 ivec2(std::string_view key, glm::ivec2 fallback, int64_t lo, int64_t hi);
+  double number(std::string_view key, double fallback, Range range);
+  glm::vec2 vec2(std::string_view key, glm::vec2 fallback, Range range);
+  glm::vec3 vec3(std::string_view key, glm::vec3 fallback, Range range);
+  // A scalar (all three components equal: grey, uniform) or a 3-array.
+  glm::vec3 scalar_or_vec3(std::string_view key, glm::vec3 fallback, Range range);
+  std::string string(std::string_view key, std::string fallback);
+  std::string required_string(std::string_view key);
+
+  // A string that must be one of `names`.
+  std::string one_of(std::string_view key, std::string fallback,
+                     const std::vector<std::string>& names);
+
+  // A string that must be one of `choices` (by name).
+  template <typename T>
+  using Choices = std::initializer_list<std::pair<std::string_view, T>>;
+  template <typename T>
+  T choice(std::string_view key, T fallback, Choices<T> choices) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    return pick(*node, key, choices);
+  }
+  template <typename T>
+  T required_choice(std::string_view key, Choices<T> choices) {
+    return pick(require(key, "one of: " + quoted_names(choices)), key, choices);
+  }
+
+  // The sub-table at `key`, inline (`k = { ... }`) or not (`[name.k]`); nullopt when absent.
+  std::optional<TableReader> table(std::string_view key);
+
+  // Throws on the first key (in document order) that was never asked for.
+  void finish() const;
+
+  // Checks of one node, named `what` in messages ("'size[1]'").
+  int64_t as_integer(const toml::node& node, std::string_view what, int64_t lo, int64_t hi) const;
+  double as_number(const toml::node& node, std::string_view what, Range range) const;
+  const std::string& as_string(const toml::node& node, std::string_view what) const;
+
+  [[noreturn]] void fail(const toml::node& node, const std::string& message) const;
+  [[noreturn]] void fail(const FileLoc& loc, const std::string& message) const;
+
+ private:
+  template <typename T>
+  static std::string quoted_names(Choices<T> choices) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : choices) names.push_back("\"" + std::string(name) + "\"");
+    return join(names);
+  }
+  template <typename T>
+  T pick(const toml::node& node, std::string_view key, Choices<T> choices) const {
+    const std::string& word = as_string(node, quote(key));
+    std::vector<std::string> names;
+    for (const auto& [name, value] : choices) {
+      if (name == word) return value;
+      names.emplace_back(name);
+    }
+    fail_choice(node, key, word, names);
+  }
+  [[noreturn]] void fail_choice(const toml::node& node, std::string_view key,
+                                const std::string& word,
+                                const std::vector<std::string>& names) const;
+  static std::string quote(std::string_view key) { return "'" + std::string(key) + "'"; }
+  const toml::array& as_array(const toml::node& node, std::string_view key, size_t size,
+                              std::string_view element) const;
+  void note_key(std::string_view key);
+
+  const toml::table& table_;
+  std::string name_;
+  const SourceMap& sources_;
+  FileLoc loc_;
+  std::vector<std::string> known_keys_;
+};
+
+}  // namespace mapray

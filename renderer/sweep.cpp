@@ -1,0 +1,327 @@
+#include "renderer/sweep.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include "renderer/compare.h"
+#include "renderer/core/errors.h"
+#include "renderer/metrics.h"
+
+#ifndef MAPRAY_TOOLS_DIR
+#define MAPRAY_TOOLS_DIR "tools"
+#endif
+
+extern char** environ;
+
+namespace mapray {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A product this large is a typo (a missing comma split), not a sweep anyone will wait for.
+constexpr size_t kMaxConfigurations = 10000;
+
+std::string trim(const std::string& s) {
+  const char* space = " \t\r\n";
+  const size_t begin = s.find_first_not_of(space);
+  if (begin == std::string::npos) return "";
+  return s.substr(begin, s.find_last_not_of(space) - begin + 1);
+}
+
+std::string format_number(double value, const char* format) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (std::isnan(value)) return "nan";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+struct ProcessOutcome {
+  bool started = false;
+  int exit_code = -1;
+  std::string output;  // stdout and stderr, interleaved
+};
+
+// Runs argv[0] (searched on PATH when it has no '/') without a shell, so paths need no
+// quoting, and captures its output so the library itself prints nothing.
+ProcessOutcome run_process(const std::vector<std::string>& args) {
+  ProcessOutcome outcome;
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) {
+    outcome.output = std::string("pipe: ") + std::strerror(errno);
+    return outcome;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (spawn_error != 0) {
+    close(fds[0]);
+    outcome.output = args[0] + ": " + std::strerror(spawn_error);
+    return outcome;
+  }
+  outcome.started = true;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n > 0) {
+      outcome.output.append(buffer, size_t(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return outcome;
+}
+
+std::string tail(const std::string& text, size_t max_chars = 2000) {
+  const std::string t = trim(text);
+  return t.size() <= max_chars ? t : "..." + t.substr(t.size() - max_chars);
+}
+
+void plot(const std::string& csv_path, const std::string& png_path, const std::string& title) {
+  const fs::path script = fs::path(MAPRAY_TOOLS_DIR) / "plot_sweep.py";
+  if (!fs::exists(script)) {
+    throw RuntimeFailure("sweep: plot script not found: " + script.string() + " (" + csv_path +
+                         " was written)");
+  }
+  // Debian's interpreter first: it has python3-matplotlib, which a python3 earlier on PATH
+  // (a virtualenv, pyenv) often lacks.
+  std::vector<std::string> interpreters;
+  if (access("/usr/bin/python3", X_OK) == 0) interpreters.push_back("/usr/bin/python3");
+  interpreters.push_back("python3");
+
+  std::string failures;
+  for (const std::string& python : interpreters) {
+    const ProcessOutcome outcome =
+        run_process({python, script.string(), csv_path, png_path, "--title", title});
+    if (outcome.started && outcome.exit_code == 0) return;
+    failures += "\n" + python +
+                (outcome.started ? " exited with " + std::to_string(outcome.exit_code)
+                                 : std::string(" could not be started")) +
+                ": " + tail(outcome.output);
+  }
+  throw RuntimeFailure("sweep: plotting " + csv_path + " failed (the CSV was written):" + failures);
+}
+
+std::string describe(const std::vector<Vary>& varies, const std::vector<size_t>& choice) {
+  std::string s;
+  for (size_t i = 0; i < varies.size(); ++i) {
+    if (i) s += " ";
+    s += varies[i].path + "=" + varies[i].values[choice[i]];
+  }
+  return s;
+}
+
+}  // namespace
+
+Vary parse_vary(const std::string& argument) {
+  const auto fail = [&](const std::string& why) -> UsageError {
+    return UsageError("--vary " + argument + ": " + why + " (expected PATH=V1,V2,...)");
+  };
+  const size_t equals = argument.find('=');
+  if (equals == std::string::npos) throw fail("no '='");
+  Vary vary;
+  vary.path = trim(argument.substr(0, equals));
+  if (vary.path.empty()) throw fail("empty path");
+
+  const std::string text = argument.substr(equals + 1);
+  std::vector<char> open;  // closing brackets still expected, innermost last
+  char quote = 0;          // the quote character of the string being read, or 0
+  std::string current;
+  const auto finish_value = [&]() {
+    std::string value = trim(current);
+    if (value.empty()) throw fail("empty value");
+    vary.values.push_back(std::move(value));
+    current.clear();
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote) {
+      current += c;
+      // TOML basic strings ("...") have backslash escapes; literal strings ('...') do not.
+      if (quote == '"' && c == '\\' && i + 1 < text.size()) {
+        current += text[++i];
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    switch (c) {
+      case '"':
+      case '\'':
+        quote = c;
+        break;
+      case '[':
+        open.push_back(']');
+        break;
+      case '{':
+        open.push_back('}');
+        break;
+      case ']':
+      case '}':
+        if (open.empty() || open.back() != c) {
+          throw fail(std::string("unbalanced '") + c + "'");
+        }
+        open.pop_back();
+        break;
+      case ',':
+        if (open.empty()) {
+          finish_value();
+          continue;
+        }
+        break;
+      default:
+        break;
+    }
+    current += c;
+  }
+  if (quote) throw fail(std::string("unterminated ") + quote + " string");
+  if (!open.empty()) throw fail(std::string("missing '") + open.back() + "'");
+  finish_value();
+  return vary;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
+                      const std::vector<Vary>& varies, const SweepOptions& options) {
+  if (varies.empty()) throw UsageError("sweep: give at least one --vary PATH=V1,V2,...");
+  std::set<std::string> paths;
+  size_t count = 1;
+  for (const Vary& vary : varies) {
+    if (!paths.insert(vary.path).second) {
+      throw UsageError("sweep: --vary " + vary.path + " is given twice");
+    }
+    if (vary.values.empty()) throw UsageError("sweep: --vary " + vary.path + " has no values");
+    count *= vary.values.size();
+    if (count > kMaxConfigurations) {
+      throw UsageError("sweep: more than " + std::to_string(kMaxConfigurations) +
+                       " configurations");
+    }
+  }
+
+  const SceneDesc base = load_scene(scene_path, overrides);
+  const SceneDesc reference_scene = to_reference(base, options.reference_spp);
+
+  // Load every configuration first: a bad value in the last one must not cost the renders
+  // of all the others.
+  std::vector<std::vector<size_t>> choices;
+  std::vector<SceneDesc> scenes;
+  std::vector<size_t> choice(varies.size(), 0);
+  for (size_t n = 0; n < count; ++n) {
+    std::vector<Override> config = overrides;
+    for (size_t i = 0; i < varies.size(); ++i) {
+      config.push_back({varies[i].path, varies[i].values[choice[i]]});
+    }
+    SceneDesc scene = load_scene(scene_path, config);
+    if (scene.render.width != reference_scene.render.width ||
+        scene.render.height != reference_scene.render.height) {
+      throw UsageError("sweep: " + describe(varies, choice) + " renders " +
+                       std::to_string(scene.render.width) + "x" +
+                       std::to_string(scene.render.height) + " but the reference is " +
+                       std::to_string(reference_scene.render.width) + "x" +
+                       std::to_string(reference_scene.render.height) +
+                       "; a sweep compares the same pixels, so it cannot vary the resolution");
+    }
+    scenes.push_back(std::move(scene));
+    choices.push_back(choice);
+    // Odometer step, last --vary fastest.
+    for (size_t i = varies.size(); i-- > 0;) {
+      if (++choice[i] < varies[i].values.size()) break;
+      choice[i] = 0;
+    }
+  }
+
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) throw IoError(options.out_dir, "cannot create directory: " + ec.message());
+
+  RenderOptions render = options.render;
+  render.progress_label = "reference";
+  const RenderResult reference = render_scene(reference_scene, render);
+  if (options.log) {
+    *options.log << "sweep: reference " << format_number(reference.build_s, "%.3f") << " s build + "
+                 << format_number(reference.render_s, "%.3f") << " s render\n";
+  }
+
+  std::ostringstream csv;
+  for (const Vary& vary : varies) csv << csv_field(vary.path) << ",";
+  csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
+  for (const std::string& light : reference.light_names) {
+    csv << "," << csv_field(light + ".mismatch_fraction") << ","
+        << csv_field(light + ".false_shadow_fraction") << ","
+        << csv_field(light + ".false_lit_fraction");
+  }
+  csv << "\n";
+
+  for (size_t n = 0; n < scenes.size(); ++n) {
+    render.progress_label = "config " + std::to_string(n + 1) + "/" + std::to_string(count);
+    const RenderResult approx = render_scene(scenes[n], render);
+    const Comparison comparison = compare_renders(approx, reference);
+    // Build time counts: for map-based techniques it is much of the cost being traded.
+    const double time_s = approx.build_s + approx.render_s;
+
+    for (size_t i = 0; i < varies.size(); ++i) {
+      csv << csv_field(varies[i].values[choices[n][i]]) << ",";
+    }
+    csv << format_number(time_s, "%.6f") << "," << approx.total_memory_bytes() << ","
+        << format_number(comparison.image.rmse, "%.9g") << ","
+        << format_number(comparison.image.psnr_db, "%.6f") << ","
+        << format_number(comparison.image.ssim, "%.9g");
+    for (const std::string& light : reference.light_names) {
+      const VisibilityMetrics& v = comparison.lights.at(light);
+      csv << "," << format_number(v.mismatch_fraction, "%.9g") << ","
+          << format_number(v.false_shadow_fraction, "%.9g") << ","
+          << format_number(v.false_lit_fraction, "%.9g");
+    }
+    csv << "\n";
+    if (options.log) {
+      *options.log << "sweep: [" << n + 1 << "/" << count << "] " << describe(varies, choices[n])
+                   << ": " << format_number(time_s, "%.3f") << " s, rmse "
+                   << format_number(comparison.image.rmse, "%.4g") << ", ssim "
+                   << format_number(comparison.image.ssim, "%.4f") << "\n";
+    }
+  }
+
+  SweepResult result;
+  result.configurations = int(count);
+  result.csv_path = (fs::path(options.out_dir) / "sweep.csv").string();
+  result.plot_path = (fs::path(options.out_dir) / "sweep.png").string();
+  write_text_file_atomic(result.csv_path, csv.str());
+  plot(result.csv_path, result.plot_path, scene_path);
+  return result;
+}
+
+}  // namespace mapray
