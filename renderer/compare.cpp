@@ -156,8 +156,8 @@ std::string make_report_html(const ReportInputs& in) {
   const ImageMetrics& m = in.comparison.image;
   std::ostringstream h;
   auto row = [&h](const std::string& label, const std::string& a, const std::string& b) {
-    h << "<tr><th>" << html_escape(label) << "</th><td>" << html_escape(a) << "</td><td>"
-      << html_escape(b) << "</td></tr>\n";
+    h << "<tr><th class=\"l\">" << html_escape(label) << "</th><td>" << html_escape(a)
+      << "</td><td>" << html_escape(b) << "</td></tr>\n";
   };
 
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"

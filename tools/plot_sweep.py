@@ -66,8 +66,14 @@ def plot(varied, rows, out_path, title):
     ax.scatter(times, errors, color="#888888", zorder=2, label="configuration")
     ax.plot([times[i] for i in front], [errors[i] for i in front], "-o", color="#c0392b",
             zorder=3, label="Pareto front (min time, min error)")
+    # Configurations that land on the same point (the varied setting had no effect) share
+    # one label instead of overprinting each other.
+    labels = {}
     for t, e, label in rows:
-        ax.annotate(label, (t, e), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        labels.setdefault((t, e), []).append(label)
+    for (t, e), names in labels.items():
+        ax.annotate(" | ".join(names), (t, e), textcoords="offset points", xytext=(5, 4),
+                    fontsize=8)
 
     # A log axis shows errors spanning decades, but it cannot hold a zero error.
     if min(errors) > 0 and max(errors) > min(errors):
@@ -76,7 +82,10 @@ def plot(varied, rows, out_path, title):
     ax.set_ylabel("RMSE vs reference (linear radiance)")
     ax.set_title(title + ("\nvaried: " + ", ".join(varied) if varied else ""))
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    ax.margins(x=0.15, y=0.1)  # room for the labels of the outermost points
+    # Below the axes, where it cannot cover a point or a label.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8,
+              frameon=False)
     fig.tight_layout()
 
     temporary = out_path + ".tmp"

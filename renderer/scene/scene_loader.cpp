@@ -19,6 +19,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/toml_reader.h"
+#include "shadows/shadow_factory.h"
 
 namespace mapray {
 namespace {
@@ -27,10 +28,11 @@ namespace fs = std::filesystem;
 
 constexpr int64_t kFormatVersion = 1;
 
-// Shadow techniques a light may name; grows with shadows/shadow_factory.h.
-const std::vector<std::string> kShadowMethods = {"ray"};
 // Texture filters; only bilinear until mip-maps land.
-const std::vector<std::string> kTextureFilters = {"bilinear"};
+const std::vector<std::string>& texture_filter_names() {
+  static const std::vector<std::string> names = {"bilinear"};
+  return names;
+}
 
 std::string format_vec3(const glm::vec3& v) {
   return "[" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + "]";
@@ -255,7 +257,7 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
                               {{"repeat", WrapMode::kRepeat},
                                {"clamp", WrapMode::kClamp},
                                {"mirror", WrapMode::kMirror}});
-      texture.filter = r.one_of("filter", texture.filter, kTextureFilters);
+      texture.filter = r.one_of("filter", texture.filter, texture_filter_names());
       break;
     case TextureType::kCheckerboard:
       texture.color_a = r.vec3("color_a", texture.color_a, Range::at_least(0));
@@ -319,7 +321,7 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
   std::optional<TableReader> table = light.table("shadow");
   if (!table) return shadow;
   shadow.loc = table->loc();
-  shadow.method = table->one_of("method", shadow.method, kShadowMethods);
+  shadow.method = table->one_of("method", shadow.method, shadow_method_names());
   table->finish();
   return shadow;
 }

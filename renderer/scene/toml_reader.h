@@ -57,8 +57,9 @@ struct Range {
   std::string str() const;  // "in [0, 1]", ">= 0", "> 0", "nonzero"
 };
 
-// The name among `candidates` closest to `word` (Levenshtein distance <= 2 or <= a third of
-// the length), if any.
+// The name among `candidates` closest to `word`, if any is close: at most 2 edits (or a third of
+// the length for long words), an edit being an insertion, deletion, substitution or swap of
+// neighbours, and never more edits than half the word.
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 // "; did you mean 'x'?" or "".

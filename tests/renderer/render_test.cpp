@@ -1,0 +1,180 @@
+// Closed-form checks of the renderer and its determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/constants.hpp>
+
+#include "renderer/integrator.h"
+#include "renderer/render.h"
+#include "renderer/scene/scene_loader.h"
+
+namespace mapray {
+namespace {
+
+RenderOptions quiet_options(int threads = 0) {
+  RenderOptions options;
+  options.threads = threads;
+  options.progress = false;
+  return options;
+}
+
+// A 4x4 plane at y = 0 seen from straight above by an orthographic camera, 64x64 pixels,
+// lit by a point light at height 2.
+constexpr char kLambertScene[] = R"(
+format = 1
+[render]
+resolution = [64, 64]
+spp = 16
+[camera]
+type = "orthographic"
+position = [0, 5, 0]
+look_at = [0, 0, 0]
+up = [0, 0, -1]
+height = 4
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[lights.key]
+type = "point"
+position = [0, 2, 0]
+intensity = 10
+[objects.floor]
+type = "plane"
+material = "grey"
+size = [4, 4]
+)";
+
+// L = albedo/pi * I * cos(theta) / r^2, with cos(theta) = h / r.
+TEST(RenderClosedForm, LambertianPlaneUnderPointLight) {
+  SceneDesc scene = load_scene_from_string(kLambertScene, "lambert.toml");
+  RenderResult result = render_scene(scene, quiet_options());
+  const Image& film = result.film;
+  const float pixel = 4.0f / 64.0f;
+  double worst = 0.0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      // Pixel centre in world space: image right = +x, image down = +z.
+      float wx = -2.0f + (x + 0.5f) * pixel, wz = -2.0f + (y + 0.5f) * pixel;
+      float r2 = wx * wx + wz * wz + 4.0f;
+      float expected = 0.5f / glm::pi<float>() * 10.0f * (2.0f / std::sqrt(r2)) / r2;
+      // Tolerance: 16 jittered samples over a pixel where the relative gradient is at most
+      // ~0.75 per unit: the sample mean's relative error is below 0.5%; 1% is a safe bound.
+      double error = std::abs(film.at(x, y, kR) - expected) / expected;
+      worst = std::max(worst, error);
+      EXPECT_NEAR(film.at(x, y, kCoverage), 1.0f, 0.0f);
+      EXPECT_NEAR(film.at(x, y, kFirstLight), 1.0f, 0.0f);
+    }
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_EQ(result.shadow_rays, 64u * 64u * 16u);
+}
+
+// A sphere of radius R centred at height c under a point light at height H casts a disk of
+// radius H tan(asin(R / (H - c))) on the plane y = 0.
+TEST(RenderClosedForm, SphereShadowHasAnalyticArea) {
+  const float R = 0.5f, c = 1.0f, H = 2.0f, extent = 6.0f;
+  const int res = 256;
+  SceneDesc scene = load_scene_from_string(R"(
+format = 1
+[render]
+resolution = [256, 256]
+spp = 1
+[camera]
+type = "orthographic"
+position = [0, 10, 0]
+look_at = [0, 0, 0]
+up = [0, 0, -1]
+height = 6
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[lights.key]
+type = "point"
+position = [0, 2, 0]
+intensity = 10
+[objects.floor]
+type = "plane"
+material = "grey"
+size = [6, 6]
+[objects.ball]
+type = "sphere"
+material = "grey"
+radius = 0.5
+transform = { translate = [0, 1, 0] }
+)",
+                                           "shadow.toml");
+  RenderResult result = render_scene(scene, quiet_options());
+  const Image& film = result.film;
+  const float pixel = extent / res;
+  int in_shadow = 0;
+  for (int y = 0; y < res; ++y) {
+    for (int x = 0; x < res; ++x) {
+      bool on_sphere = film.at(x, y, kDepth) < 9.5f;  // the floor is at depth 10
+      bool shadowed_floor = !on_sphere && film.at(x, y, kFirstLight) < 0.5f;
+      // The sphere's silhouette lies inside the shadow disk, which it hides from the camera.
+      if (on_sphere || shadowed_floor) ++in_shadow;
+    }
+  }
+  float shadow_radius = H * std::tan(std::asin(R / (H - c)));
+  float expected = glm::pi<float>() * shadow_radius * shadow_radius;
+  float measured = in_shadow * pixel * pixel;
+  float rim = 2.0f * glm::pi<float>() * shadow_radius * pixel;  // one pixel around the edge
+  EXPECT_NEAR(measured, expected, rim) << "expected " << expected << ", measured " << measured;
+}
+
+TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
+  SceneDesc scene = load_scene_from_string(kLambertScene, "lambert.toml",
+                                           {{"render.spp", "3"}, {"render.resolution", "[37, 29]"}});
+  RenderResult one = render_scene(scene, quiet_options(1));
+  RenderResult two = render_scene(scene, quiet_options(2));
+  ASSERT_EQ(one.film.data().size(), two.film.data().size());
+  EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(),
+                           one.film.data().size() * sizeof(float)));
+}
+
+// A mirror tilted 45 degrees turns the camera's rays down onto a floor lit at 45 degrees by a
+// directional light parallel to the mirror (so the mirror casts no shadow on it).
+TEST(RenderMirror, ReflectionSeesTheLitFloor) {
+  SceneDesc scene = load_scene_from_string(R"(
+format = 1
+[render]
+resolution = [32, 32]
+spp = 4
+max_depth = 2
+[camera]
+type = "orthographic"
+position = [0, 0.5, 5]
+look_at = [0, 0.5, 0]
+height = 0.5
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[materials.glass]
+type = "mirror"
+reflectance = [0.5, 0.5, 0.5]
+[lights.sun]
+type = "directional"
+direction = [0, -1, -1]
+irradiance = 4.44288294
+[objects.floor]
+type = "plane"
+material = "grey"
+size = [20, 20]
+[objects.mirror]
+type = "plane"
+material = "glass"
+size = [4, 4]
+transform = { translate = [0, 0.5, 0], rotate = [-45, 0, 0] }
+)",
+                                           "mirror.toml");
+  RenderResult result = render_scene(scene, quiet_options());
+  // Floor radiance = albedo/pi * E * cos(45) = 0.5; seen through a mirror of reflectance 0.5: 0.25.
+  EXPECT_NEAR(result.film.at(16, 16, kR), 0.25f, 1e-4f);
+  EXPECT_EQ(result.film.at(16, 16, kCoverage), 0.0f);  // mirror pixels shade no direct light
+  EXPECT_GT(result.reflection_rays, 0u);
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,173 @@
+// Bad scenes: each must fail with a SceneError at the exact line:col of the offending value (or
+// key), saying what was expected. The same scenes are then fed to the `mapray` executable,
+// which must print `file:line:col: error:` and exit with code 2 without writing an image.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "renderer/core/errors.h"
+#include "renderer/scene/scene_loader.h"
+
+namespace mapray {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadScene {
+  const char* name;  // also the file name: NAME.toml
+  const char* toml;
+  int line;
+  int column;
+  const char* message;  // a substring of SceneError::message()
+};
+
+// A valid tail, appended to every scene so that only the line under test is wrong.
+constexpr const char* kValidTail = R"(
+[materials.steel]
+type = "mirror"
+[objects.ball]
+type = "sphere"
+material = "steel"
+)";
+
+const std::vector<BadScene>& bad_scenes() {
+  static const std::vector<BadScene> scenes = {
+      {"syntax_error", "format = 1\n[render]\nspp = = 4\n", 3, 7,
+       "Error while parsing value"},
+      {"unknown_key", "format = 1\n[lights.key]\ntype = \"point\"\nintensty = 50\n", 4, 1,
+       "unknown key 'intensty' in [lights.key]; did you mean 'intensity'?"},
+      {"wrong_type", "format = 1\n[camera]\nfov = \"wide\"\n", 3, 7,
+       "expected a number for 'fov', got string"},
+      {"nan", "format = 1\n[camera]\nposition = [0, nan, 5]\n", 3, 16,
+       "value must be finite for 'position[1]', got nan"},
+      {"infinite", "format = 1\n[lights.sun]\ntype = \"directional\"\nirradiance = inf\n", 4, 14,
+       "value must be finite for 'irradiance', got inf"},
+      {"missing_texture",
+       "format = 1\n[textures.wood]\ntype = \"image\"\nfile = \"no_such_wood.png\"\n", 4, 8,
+       "texture file not found: "},
+      {"negative_resolution", "format = 1\n[render]\nresolution = [-640, 480]\n", 3, 15,
+       "'resolution[0]' must be in 1..16384, got -640"},
+      {"huge_resolution", "format = 1\n[render]\nresolution = [640, 100000]\n", 3, 20,
+       "'resolution[1]' must be in 1..16384, got 100000"},
+      {"int_beyond_int_range", "format = 1\n[render]\nspp = 9223372036854775807\n", 3, 7,
+       "'spp' must be in 1..65536, got 9223372036854775807"},
+      {"float_for_int", "format = 1\n[render]\nspp = 4.0\n", 3, 7,
+       "expected an integer for 'spp', got float"},
+      {"unknown_light_type", "format = 1\n[lights.key]\ntype = \"spto\"\n", 3, 8,
+       "'type' must be one of \"point\", \"spot\", \"directional\", \"rect\", got \"spto\"; "
+       "did you mean \"spot\"?"},
+      {"unknown_shadow_method",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
+       "'method' must be one of \"ray\", got \"rya\"; did you mean \"ray\"?"},
+      {"unknown_material",
+       "format = 1\n[objects.floor]\ntype = \"plane\"\nmaterial = \"stel\"\n", 4, 12,
+       "no material named 'stel' in [materials]; did you mean 'steel'?"},
+      {"unknown_texture",
+       "format = 1\n[materials.wood]\ntype = \"diffuse\"\nalbedo = \"wod\"\n", 4, 10,
+       "no texture named 'wod'"},
+      {"missing_type", "format = 1\n[objects.floor]\nmaterial = \"steel\"\n", 2, 1,
+       "missing required key 'type' in [objects.floor]"},
+      {"unknown_section", "format = 1\n[camrea]\nfov = 30\n", 2, 2,
+       "unknown key 'camrea' at the top level; did you mean 'camera'?"},
+      {"key_of_another_type", "format = 1\n[camera]\ntype = \"orthographic\"\nfov = 30\n", 4, 1,
+       "unknown key 'fov' in [camera]; expected one of: type, position, look_at, up, height"},
+      {"bad_name", "format = 1\n[lights.\"key light\"]\ntype = \"point\"\n", 2, 9,
+       "invalid light name 'key light'"},
+      {"sphere_scale_not_uniform",
+       "format = 1\n[objects.ball2]\ntype = \"sphere\"\nmaterial = \"steel\"\n"
+       "transform = { scale = [1, 2, 1] }\n",
+       5, 23, "a sphere's transform scale must be uniform"},
+      {"spot_angles", "format = 1\n[lights.s]\ntype = \"spot\"\ninner_angle = 40\n", 4, 15,
+       "'inner_angle' (40) must be <= 'outer_angle' (30)"},
+      {"camera_up_parallel", "format = 1\n[camera]\nposition = [0, 5, 0]\nup = [0, 2, 0]\n", 4, 6,
+       "'up' [0, 2, 0] must not be parallel to the view direction"},
+      {"format_version", "format = 2\n", 1, 10, "unsupported scene format 2"},
+  };
+  return scenes;
+}
+
+// Where the scenes are written (and, for load_scene_from_string, what they are called, so that
+// relative texture paths resolve to the same missing file in both tests).
+fs::path scene_dir() { return fs::temp_directory_path() / "mapray_scene_errors_test"; }
+
+std::string scene_path(const BadScene& scene) {
+  return (scene_dir() / (std::string(scene.name) + ".toml")).string();
+}
+
+std::string scene_text(const BadScene& scene) { return std::string(scene.toml) + kValidTail; }
+
+TEST(SceneErrors, EachBadSceneFailsAtItsLineAndColumn) {
+  for (const BadScene& scene : bad_scenes()) {
+    SCOPED_TRACE(scene.name);
+    const std::string path = scene_path(scene);
+    try {
+      load_scene_from_string(scene_text(scene), path);
+      ADD_FAILURE() << "expected SceneError";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.loc().file, path);
+      EXPECT_EQ(e.loc().line, scene.line) << e.what();
+      EXPECT_EQ(e.loc().column, scene.column) << e.what();
+      EXPECT_NE(e.message().find(scene.message), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(SceneErrors, MissingTextureNamesTheResolvedPath) {
+  const BadScene& scene = bad_scenes()[5];
+  ASSERT_STREQ(scene.name, "missing_texture");
+  try {
+    load_scene_from_string(scene_text(scene), scene_path(scene));
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.message(), "texture file not found: " + (scene_dir() / "no_such_wood.png").string());
+  }
+}
+
+TEST(SceneErrors, ValidTailAloneLoads) {
+  EXPECT_NO_THROW(load_scene_from_string(std::string("format = 1\n") + kValidTail, "ok.toml"));
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// CLI TEST: needs the `mapray` executable (renderer/cli/main.cpp), which CMake builds before
+// the tests. `mapray render BAD.toml -o OUT.png --quiet` must print `BAD.toml:LINE:COL: error:`
+// on stderr, exit with code 2 and write no image.
+TEST(SceneErrorsCli, RenderReportsFileLineColAndExitsWith2) {
+  ASSERT_TRUE(fs::exists(MAPRAY_EXE)) << "the mapray executable is not built: " << MAPRAY_EXE;
+  fs::create_directories(scene_dir());
+  for (const BadScene& scene : bad_scenes()) {
+    SCOPED_TRACE(scene.name);
+    const std::string path = scene_path(scene);
+    std::ofstream(path, std::ios::binary) << scene_text(scene);
+    const fs::path image = scene_dir() / (std::string(scene.name) + ".png");
+    const fs::path errors = scene_dir() / (std::string(scene.name) + ".stderr");
+    fs::remove(image);
+    const std::string command = std::string("'") + MAPRAY_EXE + "' render '" + path + "' -o '" +
+                                image.string() + "' --quiet 2>'" + errors.string() + "'";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << command;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+    const std::string expected = std::string(scene.name) + ".toml:" + std::to_string(scene.line) +
+                                 ":" + std::to_string(scene.column) + ": error:";
+    const std::string stderr_text = read_file(errors);
+    EXPECT_NE(stderr_text.find(expected), std::string::npos)
+        << "expected '" << expected << "' in stderr:\n"
+        << stderr_text;
+    EXPECT_FALSE(fs::exists(image));
+  }
+  fs::remove_all(scene_dir());
+}
+
+}  // namespace
+}  // namespace mapray

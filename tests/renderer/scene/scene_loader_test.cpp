@@ -1,0 +1,485 @@
+// The scene loader on good input: every key lands in its SceneDesc field, defaults apply,
+// `--set` overrides are spliced in and validated like the file, and to_reference swaps
+// approximations for references.
+#include "renderer/scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/errors.h"
+#include "renderer/scene/scene_desc.h"
+
+namespace mapray {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A folder of its own under the system temp dir, removed at the end of the test.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / ("mapray_scene_loader_test_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+    return file.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+void expect_vec3(const glm::vec3& actual, const glm::vec3& expected) {
+  EXPECT_FLOAT_EQ(actual.x, expected.x);
+  EXPECT_FLOAT_EQ(actual.y, expected.y);
+  EXPECT_FLOAT_EQ(actual.z, expected.z);
+}
+
+// Exercises every key of the format once.
+constexpr const char* kFullScene = R"(format = 1
+
+[render]
+resolution = [320, 200]
+spp = 16
+reference_spp = 256
+max_depth = 3
+seed = 7
+background = [0.1, 0.2, 0.3]
+
+[camera]
+type = "perspective"
+position = [0, 2, 6]
+look_at = [0, 1, 0]
+up = [0, 1, 0]
+fov = 50
+
+[textures.bricks]
+type = "image"
+file = "assets/bricks.png"
+colorspace = "srgb"
+wrap = "mirror"
+filter = "bilinear"
+uv_scale = [4, 2]
+
+[textures.checker]
+type = "checkerboard"
+color_a = [1, 1, 1]
+color_b = [0, 0, 0.5]
+
+[textures.grey]
+type = "constant"
+value = [0.25, 0.25, 0.25]
+
+[materials.wall]
+type = "diffuse"
+albedo = "bricks"
+
+[materials.red]
+type = "diffuse"
+albedo = [0.8, 0.1, 0.1]
+
+[materials.chrome]
+type = "mirror"
+reflectance = [0.9, 0.9, 0.8]
+
+[lights.key]
+type = "point"
+position = [1, 4, 2]
+intensity = 50
+shadow = { method = "ray" }
+
+[lights.spot]
+type = "spot"
+position = [0, 5, 0]
+look_at = [0, 0, 0]
+intensity = [10, 20, 30]
+inner_angle = 15
+outer_angle = 25.5
+
+[lights.sun]
+type = "directional"
+direction = [0, -1, -1]
+irradiance = 2.5
+
+[lights.panel]
+type = "rect"
+position = [0, 3, 0]
+look_at = [0, 0, 0]
+size = [2, 0.5]
+radiance = [4, 4, 3]
+samples = 64
+
+[lights.panel.shadow]
+method = "ray"
+
+[objects.floor]
+type = "plane"
+material = "wall"
+size = [10, 8]
+subdivisions = 4
+
+[objects.ball]
+type = "sphere"
+material = "chrome"
+radius = 0.75
+transform = { translate = [1, 0.75, 0], scale = 2 }
+
+[objects.crate]
+type = "box"
+material = "red"
+size = [1, 2, 3]
+subdivisions = 2
+
+[objects.crate.transform]
+rotate = [0, 45, 0]
+scale = [1, 2, 3]
+
+[objects.cube]
+type = "mesh"
+file = "assets/cube.glb"
+)";
+
+class FullSceneTest : public ::testing::Test {
+ protected:
+  FullSceneTest() : dir_("full") {
+    dir_.write("assets/bricks.png", "not really a png: the loader only checks it can be read");
+    dir_.write("assets/cube.glb", "glTF");
+    scene_path_ = dir_.write("scene.toml", kFullScene);
+  }
+  TempDir dir_;
+  std::string scene_path_;
+};
+
+TEST_F(FullSceneTest, EveryKeyRoundTrips) {
+  const SceneDesc scene = load_scene(scene_path_);
+  EXPECT_EQ(scene.path, scene_path_);
+  EXPECT_EQ(scene.dir, dir_.path().string());
+
+  EXPECT_EQ(scene.render.width, 320);
+  EXPECT_EQ(scene.render.height, 200);
+  EXPECT_EQ(scene.render.spp, 16);
+  EXPECT_EQ(scene.render.reference_spp, 256);
+  EXPECT_EQ(scene.render.max_depth, 3);
+  EXPECT_EQ(scene.render.seed, 7u);
+  expect_vec3(scene.render.background, {0.1f, 0.2f, 0.3f});
+  EXPECT_EQ(scene.render.loc.line, 3);
+
+  EXPECT_EQ(scene.camera.type, CameraType::kPerspective);
+  expect_vec3(scene.camera.position, {0, 2, 6});
+  expect_vec3(scene.camera.look_at, {0, 1, 0});
+  expect_vec3(scene.camera.up, {0, 1, 0});
+  EXPECT_FLOAT_EQ(scene.camera.fov_deg, 50.0f);  // an integer where a float is expected
+
+  ASSERT_EQ(scene.textures.size(), 3u);
+  const TextureDesc& bricks = scene.textures.at("bricks");
+  EXPECT_EQ(bricks.name, "bricks");
+  EXPECT_EQ(bricks.type, TextureType::kImage);
+  EXPECT_EQ(bricks.file, (dir_.path() / "assets" / "bricks.png").string());
+  EXPECT_EQ(bricks.file_loc.file, scene_path_);
+  EXPECT_EQ(bricks.file_loc.line, 20);
+  EXPECT_EQ(bricks.file_loc.column, 8);
+  EXPECT_EQ(bricks.colorspace, ColorSpace::kSrgb);
+  EXPECT_EQ(bricks.wrap, WrapMode::kMirror);
+  EXPECT_EQ(bricks.filter, "bilinear");
+  EXPECT_FLOAT_EQ(bricks.uv_scale.x, 4.0f);
+  EXPECT_FLOAT_EQ(bricks.uv_scale.y, 2.0f);
+  const TextureDesc& checker = scene.textures.at("checker");
+  EXPECT_EQ(checker.type, TextureType::kCheckerboard);
+  expect_vec3(checker.color_a, {1, 1, 1});
+  expect_vec3(checker.color_b, {0, 0, 0.5f});
+  EXPECT_FLOAT_EQ(checker.uv_scale.x, 1.0f);
+  const TextureDesc& grey = scene.textures.at("grey");
+  EXPECT_EQ(grey.type, TextureType::kConstant);
+  expect_vec3(grey.value, glm::vec3(0.25f));
+
+  ASSERT_EQ(scene.materials.size(), 3u);
+  EXPECT_EQ(scene.materials.at("wall").albedo.texture, "bricks");
+  EXPECT_EQ(scene.materials.at("wall").albedo.loc.line, 37);
+  EXPECT_EQ(scene.materials.at("red").type, MaterialType::kDiffuse);
+  EXPECT_TRUE(scene.materials.at("red").albedo.texture.empty());
+  expect_vec3(scene.materials.at("red").albedo.value, {0.8f, 0.1f, 0.1f});
+  EXPECT_EQ(scene.materials.at("chrome").type, MaterialType::kMirror);
+  expect_vec3(scene.materials.at("chrome").reflectance, {0.9f, 0.9f, 0.8f});
+
+  ASSERT_EQ(scene.lights.size(), 4u);
+  const LightDesc& key = scene.lights.at("key");
+  EXPECT_EQ(key.type, LightType::kPoint);
+  expect_vec3(key.position, {1, 4, 2});
+  expect_vec3(key.intensity, glm::vec3(50.0f));  // a scalar is grey
+  EXPECT_EQ(key.shadow.method, "ray");
+  EXPECT_EQ(key.shadow.loc.line, 51);
+  const LightDesc& spot = scene.lights.at("spot");
+  EXPECT_EQ(spot.type, LightType::kSpot);
+  expect_vec3(spot.intensity, {10, 20, 30});
+  EXPECT_FLOAT_EQ(spot.inner_angle_deg, 15.0f);
+  EXPECT_FLOAT_EQ(spot.outer_angle_deg, 25.5f);
+  const LightDesc& sun = scene.lights.at("sun");
+  EXPECT_EQ(sun.type, LightType::kDirectional);
+  expect_vec3(sun.direction, {0, -1, -1});
+  expect_vec3(sun.irradiance, glm::vec3(2.5f));
+  EXPECT_EQ(sun.shadow.method, "ray");  // the default
+  const LightDesc& panel = scene.lights.at("panel");
+  EXPECT_EQ(panel.type, LightType::kRect);
+  EXPECT_FLOAT_EQ(panel.size.x, 2.0f);
+  EXPECT_FLOAT_EQ(panel.size.y, 0.5f);
+  expect_vec3(panel.radiance, {4, 4, 3});
+  EXPECT_EQ(panel.samples, 64);
+  EXPECT_EQ(panel.shadow.loc.line, 74);
+
+  ASSERT_EQ(scene.objects.size(), 4u);
+  const ObjectDesc& floor = scene.objects.at("floor");
+  EXPECT_EQ(floor.type, ObjectType::kPlane);
+  EXPECT_EQ(floor.material, "wall");
+  EXPECT_EQ(floor.material_loc.line, 79);
+  EXPECT_EQ(floor.material_loc.column, 12);
+  EXPECT_FLOAT_EQ(floor.size.x, 10.0f);
+  EXPECT_FLOAT_EQ(floor.size.y, 8.0f);
+  EXPECT_EQ(floor.subdivisions, 4);
+  const ObjectDesc& ball = scene.objects.at("ball");
+  EXPECT_EQ(ball.type, ObjectType::kSphere);
+  EXPECT_FLOAT_EQ(ball.radius, 0.75f);
+  expect_vec3(ball.transform.translate, {1, 0.75f, 0});
+  expect_vec3(ball.transform.scale, glm::vec3(2.0f));
+  const ObjectDesc& crate = scene.objects.at("crate");
+  EXPECT_EQ(crate.type, ObjectType::kBox);
+  expect_vec3(crate.box_size, {1, 2, 3});
+  EXPECT_EQ(crate.subdivisions, 2);
+  expect_vec3(crate.transform.rotate_deg, {0, 45, 0});
+  expect_vec3(crate.transform.scale, {1, 2, 3});
+  const ObjectDesc& cube = scene.objects.at("cube");
+  EXPECT_EQ(cube.type, ObjectType::kMesh);
+  EXPECT_TRUE(cube.material.empty());
+  EXPECT_EQ(cube.file, (dir_.path() / "assets" / "cube.glb").string());
+  EXPECT_EQ(cube.file_loc.line, 101);
+}
+
+constexpr const char* kMinimalScene = R"(format = 1
+[materials.m]
+type = "diffuse"
+[objects.ball]
+type = "sphere"
+material = "m"
+)";
+
+TEST(SceneLoader, DefaultsApplyWhenKeysAreAbsent) {
+  const SceneDesc scene = load_scene_from_string(kMinimalScene, "minimal.toml");
+  EXPECT_EQ(scene.path, "minimal.toml");
+  EXPECT_EQ(scene.dir, ".");
+  const RenderDesc render;
+  EXPECT_EQ(scene.render.width, render.width);
+  EXPECT_EQ(scene.render.height, render.height);
+  EXPECT_EQ(scene.render.spp, render.spp);
+  EXPECT_FALSE(scene.render.reference_spp.has_value());
+  EXPECT_EQ(scene.render.max_depth, render.max_depth);
+  EXPECT_EQ(scene.render.seed, render.seed);
+  EXPECT_EQ(scene.render.loc.file, "minimal.toml");
+  const CameraDesc camera;
+  EXPECT_EQ(scene.camera.type, camera.type);
+  expect_vec3(scene.camera.position, camera.position);
+  EXPECT_FLOAT_EQ(scene.camera.fov_deg, camera.fov_deg);
+  EXPECT_TRUE(scene.lights.empty());  // zero lights is allowed
+  const MaterialDesc material;
+  expect_vec3(scene.materials.at("m").albedo.value, material.albedo.value);
+  const ObjectDesc& ball = scene.objects.at("ball");
+  EXPECT_EQ(ball.name, "ball");
+  EXPECT_EQ(ball.loc.line, 4);
+  EXPECT_FLOAT_EQ(ball.radius, 1.0f);
+  expect_vec3(ball.transform.scale, glm::vec3(1.0f));
+}
+
+TEST(SceneLoader, OrthographicCameraReadsHeight) {
+  const std::string text = std::string(kMinimalScene) +
+                           "[camera]\ntype = \"orthographic\"\nheight = 3.5\n"
+                           "position = [0, 10, 0]\nlook_at = [0, 0, 0]\nup = [0, 0, -1]\n";
+  const SceneDesc scene = load_scene_from_string(text, "ortho.toml");
+  EXPECT_EQ(scene.camera.type, CameraType::kOrthographic);
+  EXPECT_FLOAT_EQ(scene.camera.height, 3.5f);
+}
+
+TEST(SceneLoader, DirIsTheParentFolderOfThePath) {
+  EXPECT_EQ(load_scene_from_string(kMinimalScene, "scenes/a/b.toml").dir, "scenes/a");
+  EXPECT_EQ(load_scene_from_string(kMinimalScene, "/abs/b.toml").dir, "/abs");
+}
+
+TEST(SceneLoader, MissingFileIsASceneErrorWithoutLine) {
+  try {
+    load_scene("/nonexistent/mapray/scene.toml");
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().file, "/nonexistent/mapray/scene.toml");
+    EXPECT_EQ(e.loc().line, 0);
+    EXPECT_NE(e.message().find("cannot read scene file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TransformDesc, ScalesThenRotatesXThenYThenZThenTranslates) {
+  TransformDesc transform;
+  transform.translate = {1, 2, 3};
+  transform.rotate_deg = {90, 90, 0};
+  transform.scale = glm::vec3(2.0f);
+  // (0,1,0) · 2 → (0,2,0); about X by 90° → (0,0,2); about Y by 90° → (2,0,0); + t.
+  const glm::vec4 p = transform.world_from_object() * glm::vec4(0, 1, 0, 1);
+  EXPECT_NEAR(p.x, 3.0f, 1e-5f);
+  EXPECT_NEAR(p.y, 2.0f, 1e-5f);
+  EXPECT_NEAR(p.z, 3.0f, 1e-5f);
+  EXPECT_FLOAT_EQ(p.w, 1.0f);
+
+  TransformDesc z_only;
+  z_only.rotate_deg = {0, 0, 90};
+  const glm::vec4 x = z_only.world_from_object() * glm::vec4(1, 0, 0, 0);
+  EXPECT_NEAR(x.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(x.y, 1.0f, 1e-6f);
+  EXPECT_EQ(TransformDesc().world_from_object(), glm::mat4(1.0f));
+}
+
+// The reference page's complete example (its last ```toml block) must stay a valid scene. It
+// is anchored in scenes/, where its assets live.
+TEST(SceneFormatDoc, CompleteExampleLoads) {
+  const fs::path doc = fs::path(MAPRAY_SOURCE_DIR) / "docs" / "scene-format.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc;
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string markdown = text.str();
+  const size_t begin = markdown.rfind("```toml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const size_t end = markdown.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = markdown.substr(begin + 8, end - begin - 8);
+  const std::string path = (fs::path(MAPRAY_SOURCE_DIR) / "scenes" / "example.toml").string();
+  const SceneDesc scene = load_scene_from_string(example, path);
+  EXPECT_EQ(scene.objects.size(), 4u);
+  EXPECT_EQ(scene.lights.size(), 2u);
+}
+
+// --- overrides -------------------------------------------------------------------------------
+
+TEST(ParseOverride, SplitsAtTheFirstEquals) {
+  const Override o = parse_override("lights.key.intensity=[1, 2, 3]");
+  EXPECT_EQ(o.path, "lights.key.intensity");
+  EXPECT_EQ(o.value, "[1, 2, 3]");
+  EXPECT_EQ(parse_override("a.b=x=y").value, "x=y");
+  EXPECT_EQ(parse_override("render.spp=").value, "");
+}
+
+TEST(ParseOverride, RejectsMissingEqualsOrPath) {
+  EXPECT_THROW(parse_override("render.spp"), UsageError);
+  EXPECT_THROW(parse_override("=5"), UsageError);
+  EXPECT_THROW(parse_override(""), UsageError);
+}
+
+TEST(Overrides, ReplaceExistingValuesAndCreateTables) {
+  const SceneDesc scene = load_scene_from_string(
+      kMinimalScene, "o.toml",
+      {parse_override("render.spp=32"), parse_override("render.resolution=[64, 48]"),
+       parse_override("objects.ball.radius=2.5"), parse_override("lights.fill.type=spot"),
+       parse_override("lights.fill.intensity=[1, 2, 3]"),
+       parse_override("lights.fill.shadow.method=ray"),  // a bare word is a string
+       parse_override("objects.ball.transform={ translate = [0, 1, 0] }")});
+  EXPECT_EQ(scene.render.spp, 32);
+  EXPECT_EQ(scene.render.width, 64);
+  EXPECT_EQ(scene.render.height, 48);
+  EXPECT_FLOAT_EQ(scene.objects.at("ball").radius, 2.5f);
+  const LightDesc& fill = scene.lights.at("fill");
+  EXPECT_EQ(fill.type, LightType::kSpot);
+  expect_vec3(fill.intensity, {1, 2, 3});
+  EXPECT_EQ(fill.shadow.method, "ray");
+  expect_vec3(scene.objects.at("ball").transform.translate, {0, 1, 0});
+}
+
+TEST(Overrides, LaterOverridesWin) {
+  const SceneDesc scene = load_scene_from_string(
+      kMinimalScene, "o.toml", {parse_override("render.spp=2"), parse_override("render.spp=3")});
+  EXPECT_EQ(scene.render.spp, 3);
+}
+
+// Errors in an overridden value point at the --set argument, columns counted in the value.
+TEST(Overrides, AreValidatedLikeTheFile) {
+  struct Case {
+    const char* argument;
+    const char* file;
+    int column;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"render.spp=0", "--set render.spp", 1, "'spp' must be in 1..65536, got 0"},
+      {"render.spp=4.5", "--set render.spp", 1, "expected an integer for 'spp', got float"},
+      {"render.resolution=[640, -1]", "--set render.resolution", 7,
+       "'resolution[1]' must be in 1..16384, got -1"},
+      {"camera.fov=nan", "--set camera.fov", 1, "value must be finite"},
+      {"camera.fvo=30", "--set camera.fvo", 1,
+       "unknown key 'fvo' in [camera]; did you mean 'fov'?"},
+      {"objects.ball.material=steel", "--set objects.ball.material", 1,
+       "no material named 'steel'"},
+      {"lights.k.type=point", "--set lights.k.type", 1, ""},  // valid: checked below
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.argument);
+    if (*c.message == '\0') {
+      EXPECT_NO_THROW(load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)}));
+      continue;
+    }
+    try {
+      load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)});
+      ADD_FAILURE() << "expected SceneError";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.loc().file, c.file) << e.what();
+      EXPECT_EQ(e.loc().line, 1) << e.what();
+      EXPECT_EQ(e.loc().column, c.column) << e.what();
+      EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Overrides, PathThroughANonTableIsAnError) {
+  const std::string text = std::string(kMinimalScene) + "[render]\nspp = 4\n";
+  try {
+    load_scene_from_string(text, "o.toml", {parse_override("render.spp.x=1")});
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().file, "--set render.spp.x");
+    EXPECT_EQ(e.loc().line, 1);
+    EXPECT_NE(e.message().find("'render.spp' is integer, not a table"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(load_scene_from_string(text, "o.toml", {parse_override("render..spp=1")}),
+               SceneError);
+}
+
+// --- to_reference ----------------------------------------------------------------------------
+
+TEST(ToReference, SwapsShadowMethodsAndRaisesSpp) {
+  SceneDesc scene = load_scene_from_string(
+      std::string(kMinimalScene) +
+          "[render]\nspp = 4\nreference_spp = 64\n[lights.a]\ntype = \"point\"\n"
+          "[textures.t]\ntype = \"constant\"\n",
+      "r.toml");
+  scene.lights.at("a").shadow.method = "map";  // an approximation, once shadow maps exist
+  const SceneDesc reference = to_reference(scene);
+  EXPECT_EQ(reference.lights.at("a").shadow.method, "ray");
+  EXPECT_EQ(reference.textures.at("t").filter, "bilinear");
+  EXPECT_EQ(reference.render.spp, 64);
+  EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
+  // Pure: the input is untouched.
+  EXPECT_EQ(scene.lights.at("a").shadow.method, "map");
+  EXPECT_EQ(scene.render.spp, 4);
+
+  scene.render.reference_spp.reset();
+  EXPECT_EQ(to_reference(scene).render.spp, 4);
+}
+
+}  // namespace
+}  // namespace mapray

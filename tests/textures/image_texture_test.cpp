@@ -1,0 +1,187 @@
+// ImageTexture: bilinear weights, wrap modes per texel index, orientation and colour decoding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
+#include "tests/test_util.h"
+#include "textures/image_texture.h"
+#include "textures/texture_factory.h"
+
+namespace mapray {
+namespace {
+
+// A width x height grey image whose texel (x, y) holds x + 10 y.
+Image ramp(int width, int height) {
+  Image image(width, height, {"Y"});
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) image.at(x, y, 0) = float(x + 10 * y);
+  }
+  return image;
+}
+
+glm::vec2 centre(int x, int y, int width, int height) {
+  return {(float(x) + 0.5f) / float(width), (float(y) + 0.5f) / float(height)};
+}
+
+constexpr float kTol = 1e-4f;
+
+TEST(ImageTexture, TexelCentresReturnTexelValues) {
+  const ImageTexture texture(ramp(4, 3), WrapMode::kClamp);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      EXPECT_NEAR(texture.lookup(centre(x, y, 4, 3)).x, float(x + 10 * y), kTol) << x << "," << y;
+    }
+  }
+}
+
+TEST(ImageTexture, MidpointsAverageNeighbours) {
+  const ImageTexture texture(ramp(4, 3), WrapMode::kClamp);
+  // Between texels (1,1) and (2,1): u = 2/4.
+  EXPECT_NEAR(texture.lookup({0.5f, 1.5f / 3.0f}).x, (11.0f + 12.0f) / 2.0f, kTol);
+  // Between rows 0 and 1 at column 3: v = 1/3.
+  EXPECT_NEAR(texture.lookup({3.5f / 4.0f, 1.0f / 3.0f}).x, (3.0f + 13.0f) / 2.0f, kTol);
+  // The corner shared by (0,0), (1,0), (0,1), (1,1).
+  EXPECT_NEAR(texture.lookup({0.25f, 1.0f / 3.0f}).x, (0.0f + 1.0f + 10.0f + 11.0f) / 4.0f, kTol);
+  // A quarter of the way: weights 3/4, 1/4.
+  EXPECT_NEAR(texture.lookup({(1.5f + 0.25f) / 4.0f, 0.5f / 3.0f}).x, 1.25f, kTol);
+}
+
+TEST(ImageTexture, VZeroIsTheTopRow) {
+  // glTF convention: uv (0, 0) is the image's top-left; row 0 of an Image is its top row.
+  const ImageTexture texture(ramp(2, 2), WrapMode::kClamp);
+  EXPECT_NEAR(texture.lookup({0.0f, 0.0f}).x, 0.0f, kTol);
+  EXPECT_NEAR(texture.lookup({0.0f, 1.0f}).x, 10.0f, kTol);
+}
+
+// On a 4x1 ramp 0 1 2 3 the sample at u = -0.25 sits halfway between texels -2 and -1 and the
+// one at u = 1.25 halfway between texels 4 and 5; the wrap mode decides which texels those are.
+TEST(ImageTexture, WrapModesOutsideTheUnitSquare) {
+  struct Case {
+    WrapMode mode;
+    float at_minus_quarter, at_one_and_quarter;
+  };
+  const Case cases[] = {
+      {WrapMode::kRepeat, 2.5f, 0.5f},  // texels 2,3 and 0,1: same as u = 0.75 and 0.25
+      {WrapMode::kClamp, 0.0f, 3.0f},   // the edge texels
+      {WrapMode::kMirror, 0.5f, 2.5f},  // texels 1,0 and 3,2: same as u = 0.25 and 0.75
+  };
+  for (const Case& c : cases) {
+    const ImageTexture texture(ramp(4, 1), c.mode);
+    EXPECT_NEAR(texture.lookup({-0.25f, 0.5f}).x, c.at_minus_quarter, kTol) << int(c.mode);
+    EXPECT_NEAR(texture.lookup({1.25f, 0.5f}).x, c.at_one_and_quarter, kTol) << int(c.mode);
+  }
+  // Repeat across the seam blends the last and first texels.
+  const ImageTexture repeat(ramp(4, 1), WrapMode::kRepeat);
+  EXPECT_NEAR(repeat.lookup({0.0f, 0.5f}).x, 1.5f, kTol);
+  EXPECT_NEAR(repeat.lookup({7.0f, 0.5f}).x, 1.5f, kTol);
+  EXPECT_NEAR(repeat.lookup({-3.0f + 0.125f, 0.5f}).x, 0.0f, kTol);
+}
+
+TEST(ImageTexture, UvScaleTiles) {
+  const ImageTexture texture(ramp(4, 1), WrapMode::kRepeat, {2.0f, 1.0f});
+  EXPECT_NEAR(texture.lookup({0.5f / 8.0f, 0.5f}).x, 0.0f, kTol);
+  EXPECT_NEAR(texture.lookup({0.5f + 3.5f / 8.0f, 0.5f}).x, 3.0f, kTol);
+  TextureQuery query;
+  query.uv = {0.5f + 1.5f / 8.0f, 0.5f};
+  EXPECT_NEAR(texture.eval(query).x, 1.0f, kTol);
+}
+
+TEST(ImageTexture, OneByOneIsConstantForEveryWrap) {
+  Image image(1, 1, {"R", "G", "B"});
+  image.at(0, 0, 0) = 0.25f;
+  image.at(0, 0, 1) = 0.5f;
+  image.at(0, 0, 2) = 0.75f;
+  for (WrapMode mode : {WrapMode::kRepeat, WrapMode::kClamp, WrapMode::kMirror}) {
+    const ImageTexture texture(image, mode);
+    for (glm::vec2 uv : {glm::vec2(0.0f), glm::vec2(0.3f, 0.9f), glm::vec2(-5.5f, 17.25f)}) {
+      const glm::vec3 c = texture.lookup(uv);
+      EXPECT_FLOAT_EQ(c.x, 0.25f);
+      EXPECT_FLOAT_EQ(c.y, 0.5f);
+      EXPECT_FLOAT_EQ(c.z, 0.75f);
+    }
+  }
+}
+
+TEST(ImageTexture, ChannelsGreyReplicatedAlphaIgnored) {
+  Image grey_alpha(1, 1, {"Y", "A"});
+  grey_alpha.at(0, 0, 0) = 0.4f;
+  grey_alpha.at(0, 0, 1) = 0.0f;
+  EXPECT_EQ(ImageTexture(grey_alpha, WrapMode::kRepeat).lookup({0.5f, 0.5f}), glm::vec3(0.4f));
+  Image rgba(2, 3, {"R", "G", "B", "A"});
+  rgba.at(0, 0, 0) = 1.0f;
+  rgba.at(0, 0, 3) = 0.0f;
+  const ImageTexture texture(rgba, WrapMode::kClamp);
+  EXPECT_EQ(texture.lookup({0.0f, 0.0f}), glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(texture.memory_bytes(), 2u * 3u * sizeof(glm::vec3));
+  EXPECT_THROW(ImageTexture(Image(0, 0, {"R"}), WrapMode::kRepeat), std::invalid_argument);
+}
+
+TEST(ImageTexture, NonFiniteUvGivesNan) {
+  const ImageTexture texture(ramp(2, 2), WrapMode::kRepeat);
+  EXPECT_TRUE(std::isnan(texture.lookup({std::nanf(""), 0.5f}).x));
+  EXPECT_TRUE(std::isnan(texture.lookup({INFINITY, 0.5f}).x));
+}
+
+TextureDesc image_desc(const std::string& file, ColorSpace colorspace) {
+  TextureDesc desc;
+  desc.name = "t";
+  desc.type = TextureType::kImage;
+  desc.file = file;
+  desc.file_loc = {"scene.toml", 7, 9};
+  desc.colorspace = colorspace;
+  desc.wrap = WrapMode::kClamp;
+  return desc;
+}
+
+TEST(LoadImageTexture, AutoDecodesSrgbFromEightBitAndKeepsFloatLinear) {
+  const auto dir = test::temp_dir("image-texture");
+  const std::string png = (dir / "code188.png").string();
+  write_png_rgb8(png, 1, 1, {188, 188, 188});
+  Image half(1, 1, {"R", "G", "B"});
+  half.data() = {0.5f, 0.5f, 0.5f};
+  const std::string exr = (dir / "half.exr").string();
+  write_image(half, exr);
+
+  const glm::vec2 uv(0.5f);
+  const float code = 188.0f / 255.0f;
+  TextureQuery query;
+  query.uv = uv;
+  // sRGB code 188 is linear 0.50289 (IEC 61966-2-1).
+  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kAuto))->eval(query).x, 0.50289f,
+              1e-4f);
+  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kSrgb))->eval(query).y,
+              srgb_to_linear(code), 1e-6f);
+  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kLinear))->eval(query).z, code,
+              1e-6f);
+  EXPECT_NEAR(load_image_texture(image_desc(exr, ColorSpace::kAuto))->eval(query).x, 0.5f, 1e-6f);
+  EXPECT_NEAR(load_image_texture(image_desc(exr, ColorSpace::kSrgb))->eval(query).x,
+              srgb_to_linear(0.5f), 1e-6f);
+}
+
+TEST(LoadImageTexture, CommittedAssetsLoad) {
+  const auto assets = test::source_dir() / "scenes" / "assets";
+  for (const char* name : {"marble_256.png", "bricks_512.png"}) {
+    auto texture = make_texture(image_desc((assets / name).string(), ColorSpace::kAuto));
+    EXPECT_GT(texture->memory_bytes(), 0u) << name;
+  }
+}
+
+TEST(LoadImageTexture, MissingFileIsASceneErrorAtTheFileKey) {
+  const auto dir = test::temp_dir("image-texture-missing");
+  const std::string path = (dir / "nope.png").string();
+  try {
+    load_image_texture(image_desc(path, ColorSpace::kAuto));
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 7);
+    EXPECT_EQ(e.loc().column, 9);
+    EXPECT_EQ(e.message(), "cannot read texture '" + path + "': file not found");
+  }
+  const std::string garbage = test::write_file(dir / "bad.png", "garbage").string();
+  EXPECT_THROW(load_image_texture(image_desc(garbage, ColorSpace::kAuto)), SceneError);
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,322 @@
+#!/usr/bin/env python3
+"""Generates the small assets under scenes/assets/ (standard library only, deterministic).
+
+    python3 tools/make_assets.py [output_dir]      # default: scenes/assets next to this script
+
+Writes
+  marble_256.png       256x256 photo-like marble (fBm-warped veins), tiles seamlessly
+  bricks_512.png       512x512 fine running-bond bricks (32x16 px), tiles seamlessly; its high
+                       frequencies make minification aliasing easy to see
+  textured_cube.gltf   a cube with normals, UVs and a base-colour texture, buffer and image
+                       embedded as base64 data URIs
+  textured_cube.glb    the same model as binary glTF (image stored in a buffer view)
+
+The cube mesh spans [-0.5, 0.5]^3 and sits under two nodes: "cube" (scale 2) inside "base"
+(translation 0, 1, 0), so with the node transforms applied it spans [-1, 0, -1]..[1, 2, 1]:
+a two-unit cube resting on y = 0. Every face maps the whole texture with uv (0, 0) at the face's
+top-left as seen from outside (glTF convention: v = 0 is the image's top row). The texture has a
+red marker in its top-left corner so a flipped v is obvious (and testable).
+"""
+
+import base64
+import json
+import math
+import os
+import struct
+import sys
+import zlib
+
+# --------------------------------------------------------------------------------------------
+# PNG (8-bit RGB)
+
+
+def _paeth(a, b, c):
+    p = a + b - c
+    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+    if pa <= pb and pa <= pc:
+        return a
+    return b if pb <= pc else c
+
+
+def _filter_row(row, prev, bpp):
+    """Returns the filtered row with the smallest sum of absolute (signed) bytes."""
+    n = len(row)
+    candidates = []
+    candidates.append(bytes([0]) + bytes(row))
+    candidates.append(bytes([1]) + bytes((row[i] - (row[i - bpp] if i >= bpp else 0)) & 255
+                                         for i in range(n)))
+    candidates.append(bytes([2]) + bytes((row[i] - prev[i]) & 255 for i in range(n)))
+    candidates.append(bytes([3]) + bytes(
+        (row[i] - (((row[i - bpp] if i >= bpp else 0) + prev[i]) >> 1)) & 255 for i in range(n)))
+    candidates.append(bytes([4]) + bytes(
+        (row[i] - _paeth(row[i - bpp] if i >= bpp else 0, prev[i],
+                         prev[i - bpp] if i >= bpp else 0)) & 255 for i in range(n)))
+
+    def cost(f):
+        return sum(b if b < 128 else 256 - b for b in f[1:])
+
+    return min(candidates, key=cost)
+
+
+def png_bytes(width, height, rgb):
+    """rgb: bytes-like of width*height*3 values, row 0 = top."""
+    assert len(rgb) == width * height * 3
+    stride = width * 3
+    raw = bytearray()
+    prev = bytes(stride)
+    for y in range(height):
+        row = rgb[y * stride:(y + 1) * stride]
+        raw += _filter_row(row, prev, 3)
+        prev = row
+
+    def chunk(tag, data):
+        return (struct.pack(">I", len(data)) + tag + data +
+                struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
+            chunk(b"sRGB", b"\x00") +  # perceptual rendering intent: the data are sRGB
+            chunk(b"IDAT", zlib.compress(bytes(raw), 9)) + chunk(b"IEND", b""))
+
+
+# --------------------------------------------------------------------------------------------
+# Deterministic tileable noise
+
+
+def _hash(x, y, seed):
+    h = (x * 374761393 + y * 668265263 + seed * 2246822519) & 0xFFFFFFFF
+    h = ((h ^ (h >> 13)) * 1274126177) & 0xFFFFFFFF
+    return (h ^ (h >> 16)) / 4294967295.0
+
+
+def _smooth(t):
+    return t * t * (3.0 - 2.0 * t)
+
+
+def value_noise(x, y, period, seed):
+    """Value noise on an integer lattice that repeats every `period` cells."""
+    xi, yi = math.floor(x), math.floor(y)
+    fx, fy = _smooth(x - xi), _smooth(y - yi)
+    x0, x1 = xi % period, (xi + 1) % period
+    y0, y1 = yi % period, (yi + 1) % period
+    a = _hash(x0, y0, seed)
+    b = _hash(x1, y0, seed)
+    c = _hash(x0, y1, seed)
+    d = _hash(x1, y1, seed)
+    return (a + (b - a) * fx) * (1 - fy) + (c + (d - c) * fx) * fy
+
+
+def fbm(u, v, base_period, octaves, seed):
+    """Fractal sum over u, v in [0, 1): tiles with period 1 in both."""
+    total, amplitude, norm = 0.0, 1.0, 0.0
+    period = base_period
+    for o in range(octaves):
+        total += amplitude * value_noise(u * period, v * period, period, seed + o)
+        norm += amplitude
+        amplitude *= 0.5
+        period *= 2
+    return total / norm
+
+
+def to_byte(v):
+    return max(0, min(255, int(round(v * 255.0))))
+
+
+def mix(a, b, t):
+    return tuple(a[i] + (b[i] - a[i]) * t for i in range(3))
+
+
+# --------------------------------------------------------------------------------------------
+# Textures (colours are sRGB-encoded values in 0..1)
+
+
+def marble(size=256):
+    out = bytearray()
+    vein = (0.28, 0.25, 0.27)
+    stone = (0.88, 0.85, 0.80)
+    warm = (0.80, 0.66, 0.52)
+    for y in range(size):
+        v = y / size
+        for x in range(size):
+            u = x / size
+            n = fbm(u, v, 4, 5, 11)
+            # Veins: a periodic function of position warped by noise (period 1 keeps tiling).
+            s = math.sin(2.0 * math.pi * (2.0 * u + 1.0 * v) + 9.0 * n)
+            vein_weight = (1.0 - abs(s)) ** 6
+            tint = fbm(u, v, 2, 3, 29)
+            base = mix(stone, warm, max(0.0, min(1.0, (tint - 0.35) * 2.0)))
+            c = mix(base, vein, vein_weight * 0.85)
+            grain = 0.9 + 0.2 * fbm(u, v, 32, 2, 47)
+            out += bytes(to_byte(ch * grain) for ch in c)
+    return out
+
+
+def bricks(size=512, brick_w=32, brick_h=16, mortar=2):
+    out = bytearray()
+    mortar_colour = (0.74, 0.72, 0.68)
+    for y in range(size):
+        row = y // brick_h
+        shift = (brick_w // 2) if row % 2 else 0
+        for x in range(size):
+            xs = (x + shift) % size
+            column = xs // brick_w
+            in_mortar = (y % brick_h) < mortar or (xs % brick_w) < mortar
+            u, v = x / size, y / size
+            if in_mortar:
+                c = mortar_colour
+                g = 0.92 + 0.16 * fbm(u, v, 64, 2, 5)
+            else:
+                r = _hash(column, row, 71)
+                c = mix((0.62, 0.24, 0.16), (0.45, 0.20, 0.15), r)
+                if _hash(column, row, 83) > 0.85:
+                    c = mix(c, (0.30, 0.25, 0.22), 0.5)  # occasional dark brick
+                g = 0.85 + 0.3 * fbm(u, v, 32, 3, 97)
+            out += bytes(to_byte(ch * g) for ch in c)
+    return out
+
+
+def crate(size=128):
+    """Planks with a frame and a diagonal brace; a red marker in the top-left corner."""
+    out = bytearray()
+    frame = size // 12
+    for y in range(size):
+        for x in range(size):
+            u, v = x / size, y / size
+            grain = fbm(u * 0.25, v, 8, 4, 131)
+            wood = mix((0.72, 0.52, 0.30), (0.52, 0.34, 0.18), grain)
+            plank_seam = (y % (size // 4)) < 2
+            on_frame = x < frame or y < frame or x >= size - frame or y >= size - frame
+            on_brace = abs(x - y) < frame // 2 + 1
+            if on_frame or on_brace:
+                c = mix(wood, (0.30, 0.18, 0.08), 0.6)
+            elif plank_seam:
+                c = mix(wood, (0.15, 0.09, 0.04), 0.7)
+            else:
+                c = wood
+            if x < size // 8 and y < size // 8:
+                c = (0.85, 0.10, 0.08)  # orientation marker: top-left of the image
+            out += bytes(to_byte(ch) for ch in c)
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# glTF cube
+
+
+def cube_geometry():
+    # (outward normal, right, up) per face as seen from outside; right x up = normal keeps the
+    # triangles counter-clockwise from outside.
+    faces = [
+        ((1, 0, 0), (0, 0, -1), (0, 1, 0)),
+        ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+        ((0, 1, 0), (1, 0, 0), (0, 0, -1)),
+        ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+        ((0, 0, 1), (1, 0, 0), (0, 1, 0)),
+        ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
+    ]
+    positions, normals, uvs, indices = [], [], [], []
+    for n, r, up in faces:
+        base = len(positions)
+        # uv (0,0) top-left, (1,0) top-right, (1,1) bottom-right, (0,1) bottom-left.
+        for (su, sv), uv in (((-1, 1), (0, 0)), ((1, 1), (1, 0)), ((1, -1), (1, 1)),
+                             ((-1, -1), (0, 1))):
+            positions.append(tuple(0.5 * n[i] + 0.5 * su * r[i] + 0.5 * sv * up[i]
+                                   for i in range(3)))
+            normals.append(n)
+            uvs.append(uv)
+        tl, tr, br, bl = base, base + 1, base + 2, base + 3
+        indices += [bl, br, tr, bl, tr, tl]
+    return positions, normals, uvs, indices
+
+
+def pad4(data, fill=b"\x00"):
+    return data + fill * ((4 - len(data) % 4) % 4)
+
+
+def cube_gltf(texture_png, binary):
+    positions, normals, uvs, indices = cube_geometry()
+    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
+    nrm_bytes = b"".join(struct.pack("<3f", *n) for n in normals)
+    uv_bytes = b"".join(struct.pack("<2f", *t) for t in uvs)
+    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
+    geometry = pos_bytes + nrm_bytes + uv_bytes + idx_bytes
+    offsets = [0, len(pos_bytes), len(pos_bytes) + len(nrm_bytes),
+               len(pos_bytes) + len(nrm_bytes) + len(uv_bytes)]
+    buffer = geometry + (pad4(texture_png) if binary else b"")
+
+    buffer_views = [
+        {"buffer": 0, "byteOffset": offsets[0], "byteLength": len(pos_bytes), "target": 34962},
+        {"buffer": 0, "byteOffset": offsets[1], "byteLength": len(nrm_bytes), "target": 34962},
+        {"buffer": 0, "byteOffset": offsets[2], "byteLength": len(uv_bytes), "target": 34962},
+        {"buffer": 0, "byteOffset": offsets[3], "byteLength": 2 * len(indices), "target": 34963},
+    ]
+    if binary:
+        buffer_views.append({"buffer": 0, "byteOffset": len(geometry),
+                             "byteLength": len(texture_png)})
+        image = {"bufferView": 4, "mimeType": "image/png", "name": "crate"}
+        buffers = [{"byteLength": len(buffer)}]
+    else:
+        image = {"uri": "data:image/png;base64," + base64.b64encode(texture_png).decode("ascii"),
+                 "name": "crate"}
+        buffers = [{"byteLength": len(buffer),
+                    "uri": "data:application/octet-stream;base64," +
+                           base64.b64encode(buffer).decode("ascii")}]
+
+    doc = {
+        "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
+        "scene": 0,
+        "scenes": [{"name": "scene", "nodes": [0]}],
+        "nodes": [
+            {"name": "base", "translation": [0.0, 1.0, 0.0], "children": [1]},
+            {"name": "cube", "scale": [2.0, 2.0, 2.0], "mesh": 0},
+        ],
+        "meshes": [{"name": "cube", "primitives": [{
+            "attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+            "indices": 3, "material": 0, "mode": 4}]}],
+        "materials": [{"name": "crate", "pbrMetallicRoughness": {
+            "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "baseColorTexture": {"index": 0},
+            "metallicFactor": 0.0, "roughnessFactor": 1.0}}],
+        "textures": [{"sampler": 0, "source": 0}],
+        "samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}],
+        "images": [image],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
+             "min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5]},
+            {"bufferView": 1, "componentType": 5126, "count": len(normals), "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5126, "count": len(uvs), "type": "VEC2"},
+            {"bufferView": 3, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
+        ],
+        "bufferViews": buffer_views,
+        "buffers": buffers,
+    }
+    text = json.dumps(doc, indent=1)
+    if not binary:
+        return (text + "\n").encode("utf-8")
+    json_chunk = pad4(text.encode("utf-8"), b" ")
+    bin_chunk = pad4(buffer)
+    total = 12 + 8 + len(json_chunk) + 8 + len(bin_chunk)
+    return (struct.pack("<4sII", b"glTF", 2, total) +
+            struct.pack("<I4s", len(json_chunk), b"JSON") + json_chunk +
+            struct.pack("<I4s", len(bin_chunk), b"BIN\x00") + bin_chunk)
+
+
+def main():
+    out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "assets")
+    os.makedirs(out_dir, exist_ok=True)
+
+    def write(name, data):
+        path = os.path.join(out_dir, name)
+        with open(path, "wb") as f:
+            f.write(data)
+        print(f"{path}: {len(data)} bytes")
+
+    write("marble_256.png", png_bytes(256, 256, marble(256)))
+    write("bricks_512.png", png_bytes(512, 512, bricks(512)))
+    crate_png = png_bytes(128, 128, crate(128))
+    write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
+    write("textured_cube.glb", cube_gltf(crate_png, binary=True))
+
+
+if __name__ == "__main__":
+    main()
