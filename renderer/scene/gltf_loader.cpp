@@ -27,11 +27,14 @@ namespace {
 // More elements than this in one accessor is taken as a corrupt count rather than allocated.
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
 
+// tinygltf's messages can span lines and quote whole base64 buffers; a scene error is one line.
 std::string one_line(std::string s) {
+  constexpr size_t kMaxLength = 240;
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   for (char& c : s) {
     if (c == '\n') c = ' ';
   }
+  if (s.size() > kMaxLength) s = s.substr(0, kMaxLength) + "...";
   return s;
 }
 

@@ -320,6 +320,16 @@ void TableReader::finish() const {
   fail(loc_of(first->str()), message);
 }
 
+std::string TableReader::quote(std::string_view key) {
+  // Appended piecewise: "'" + std::string(key) trips a GCC 12 -Wrestrict false positive.
+  std::string out;
+  out.reserve(key.size() + 2);
+  out += '\'';
+  out += key;
+  out += '\'';
+  return out;
+}
+
 void TableReader::fail(const toml::node& node, const std::string& message) const {
   fail(loc_of(node), message);
 }

@@ -155,7 +155,7 @@ class TableReader {
   [[noreturn]] void fail_choice(const toml::node& node, std::string_view key,
                                 const std::string& word,
                                 const std::vector<std::string>& names) const;
-  static std::string quote(std::string_view key) { return "'" + std::string(key) + "'"; }
+  static std::string quote(std::string_view key);
   const toml::array& as_array(const toml::node& node, std::string_view key, size_t size,
                               std::string_view element) const;
   void note_key(std::string_view key);

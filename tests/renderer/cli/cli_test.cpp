@@ -1,0 +1,118 @@
+// The `mapray` command as a user runs it: exit codes, outputs, help.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+const std::string kExe = MAPRAY_EXE;
+
+constexpr char kScene[] = R"(
+format = 1
+[render]
+resolution = [24, 16]
+spp = 1
+[camera]
+position = [0, 2, 4]
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[lights.key]
+type = "point"
+position = [0, 3, 0]
+intensity = 10
+[objects.floor]
+type = "plane"
+material = "grey"
+size = [4, 4]
+)";
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* command : {"render", "compare", "sweep", "bench"})
+    EXPECT_EQ(test::run_command(kExe + " " + command + " --help > /dev/null"), 0) << command;
+  EXPECT_EQ(test::run_command(kExe + " --help > /dev/null"), 0);
+  EXPECT_EQ(test::run_command(kExe + " frobnicate 2> /dev/null"), 2);
+  EXPECT_EQ(test::run_command(kExe + " render 2> /dev/null"), 2);  // missing SCENE
+}
+
+TEST(Cli, RenderWritesTheImageAndASummary) {
+  auto dir = test::temp_dir("cli");
+  auto scene = test::write_file(dir / "s.toml", kScene);
+  for (const char* name : {"out.png", "out.exr"}) {
+    auto out = dir / name;
+    ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " + out.string() +
+                                " --threads 1 --set lights.key.intensity=20 > " +
+                                (dir / "stdout.txt").string()),
+              0);
+    EXPECT_TRUE(std::filesystem::exists(out)) << name;
+    std::string summary = read(dir / "stdout.txt");
+    EXPECT_NE(summary.find("rays/s"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("memory"), std::string::npos) << summary;
+  }
+  // --quiet prints nothing.
+  ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "q.png").string() + " --quiet > " +
+                              (dir / "quiet.txt").string() + " 2>&1"),
+            0);
+  EXPECT_EQ(read(dir / "quiet.txt"), "");
+}
+
+TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
+  auto dir = test::temp_dir("cli-usage");
+  auto scene = test::write_file(dir / "s.toml", kScene);
+  auto err = (dir / "err.txt").string();
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "x.jpg").string() + " 2> " + err),
+            2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.jpg"));
+  EXPECT_NE(read(err).find(".exr or .png"), std::string::npos) << read(err);
+
+  // A --set value is validated like the file and its error names the --set argument.
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "y.png").string() + " --set render.spp=0 2> " + err),
+            2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "y.png"));
+  EXPECT_NE(read(err).find("--set render.spp"), std::string::npos) << read(err);
+
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "z.png").string() + " --set novalue 2> " + err),
+            2);
+  EXPECT_EQ(test::run_command(kExe + " render " + (dir / "missing.toml").string() + " -o " +
+                              (dir / "m.png").string() + " 2> " + err),
+            2);
+  EXPECT_NE(read(err).find("missing.toml"), std::string::npos) << read(err);
+}
+
+TEST(Cli, UnwritableOutputIsARuntimeFailure) {
+  auto dir = test::temp_dir("cli-io");
+  auto scene = test::write_file(dir / "s.toml", kScene);
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "no/such/folder/out.png").string() + " 2> /dev/null"),
+            1);
+}
+
+TEST(Cli, BenchWritesTheRatio) {
+  auto dir = test::temp_dir("cli-bench");
+  auto scene = test::write_file(dir / "s.toml", kScene);
+  ASSERT_EQ(test::run_command(kExe + " bench " + scene.string() + " -o " + (dir / "b").string() +
+                              " --repeats 1 --quiet"),
+            0);
+  std::string json = read(dir / "b" / "bench.json");
+  for (const char* key : {"embree_rays_per_s", "render_rays_per_s", "render_to_embree_ratio",
+                          "threads", "structures"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,63 @@
+// The build models no more than the scene needs: what no object uses is never loaded.
+#include <gtest/gtest.h>
+
+#include "renderer/render.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+TEST(LazyBuild, UnusedTexturesAndMaterialsAreNeverLoaded) {
+  auto dir = test::temp_dir("lazy");
+  // Exists (so the loader accepts it) but is no image: loading it would fail the render.
+  test::write_file(dir / "broken.png", "this is not a png");
+  test::write_file(dir / "used.png", "");  // replaced below by a real texture
+  std::filesystem::copy_file(test::source_dir() / "scenes/assets/marble_256.png", dir / "used.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  auto scene_path = test::write_file(dir / "lazy.toml", R"(
+format = 1
+[render]
+resolution = [16, 16]
+spp = 1
+[camera]
+position = [0, 3, 3]
+[textures.broken]
+type = "image"
+file = "broken.png"
+[textures.used]
+type = "image"
+file = "used.png"
+[materials.spare]
+type = "diffuse"
+albedo = "broken"
+[materials.marble]
+type = "diffuse"
+albedo = "used"
+[objects.floor]
+type = "plane"
+material = "marble"
+size = [4, 4]
+)");
+  SceneDesc scene = load_scene(scene_path.string());
+  RenderOptions options;
+  options.progress = false;
+  RenderResult result = render_scene(scene, options);
+  EXPECT_EQ(result.structures.count("texture.broken"), 0u);
+  ASSERT_EQ(result.structures.count("texture.used"), 1u);
+  EXPECT_EQ(result.structures.at("texture.used").memory_bytes, 256u * 256u * 3u * sizeof(float));
+  EXPECT_GT(result.structures.at("bvh").memory_bytes, 0u);
+
+  // The same broken texture, once used, is a scene error naming the file.
+  scene = load_scene(scene_path.string(), {{"objects.floor.material", "\"spare\""}});
+  try {
+    render_scene(scene, options);
+    FAIL() << "a used unreadable texture must fail";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.png"), std::string::npos) << e.what();
+    EXPECT_GT(e.loc().line, 0);
+  }
+}
+
+}  // namespace
+}  // namespace mapray
