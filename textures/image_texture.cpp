@@ -49,12 +49,6 @@ float reduce_coordinate(float s, WrapMode mode) {
 }
 
 // IoError's what() is "<path>: error: <reason>"; the scene error names the path itself.
-std::string io_reason(const IoError& e) {
-  const std::string what = e.what();
-  const std::string prefix = e.path() + ": error: ";
-  return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
-}
-
 // True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
 // convention, while integer samples are display-encoded (sRGB) by convention.
 bool stores_float_samples(const std::string& path) {
@@ -111,22 +105,17 @@ glm::vec3 ImageTexture::lookup(glm::vec2 uv) const {
   return glm::mix(top, bottom, fy);
 }
 
-std::shared_ptr<Texture> load_image_texture(const TextureDesc& desc) {
-  Image image;
-  bool float_samples = false;
-  try {
-    image = read_image(desc.file);
-    float_samples = stores_float_samples(desc.file);
-  } catch (const IoError& e) {
-    throw SceneError(desc.file_loc, "cannot read texture '" + desc.file + "': " + io_reason(e));
-  }
+std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
+                                                 WrapMode wrap, glm::vec2 uv_scale) {
+  Image image = read_image(path);
+  const bool float_samples = stores_float_samples(path);
   // Files with named colour channels may carry others (alpha, AOVs) in any position.
   if (image.channel_index("R") >= 0 && image.channel_index("G") >= 0 &&
       image.channel_index("B") >= 0) {
     image = image.select({"R", "G", "B"});
   }
   bool decode_srgb = false;
-  switch (desc.colorspace) {
+  switch (colorspace) {
     case ColorSpace::kAuto:
       decode_srgb = !float_samples;
       break;
@@ -140,7 +129,7 @@ std::shared_ptr<Texture> load_image_texture(const TextureDesc& desc) {
   if (decode_srgb) {
     for (float& v : image.data()) v = srgb_to_linear(v);
   }
-  return std::make_shared<ImageTexture>(image, desc.wrap, desc.uv_scale);
+  return std::make_shared<ImageTexture>(image, wrap, uv_scale);
 }
 
 }  // namespace mapray

@@ -18,8 +18,9 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/image.h"
-#include "renderer/scene/scene_desc.h"
+#include "textures/color_space.h"
 #include "textures/texture.h"
+#include "textures/wrap_mode.h"
 
 namespace mapray {
 
@@ -49,10 +50,11 @@ class ImageTexture : public Texture {
   std::vector<glm::vec3> texels_;  // row-major, row 0 at v = 0 (the image's top row)
 };
 
-// Reads desc.file and builds an ImageTexture with desc.wrap and desc.uv_scale. Colour space:
-// auto decodes sRGB from integer formats (8/16-bit PNG, JPEG, TIFF) and keeps float formats (EXR,
-// HDR) linear; srgb or linear forces one. Throws SceneError at desc.file_loc when the file cannot
-// be read.
-std::shared_ptr<Texture> load_image_texture(const TextureDesc& desc);
+// Reads an image file into an ImageTexture. Colour space: auto decodes sRGB from integer formats
+// (8/16-bit PNG, JPEG, TIFF) and keeps float formats (EXR, HDR) linear; srgb or linear forces
+// one. Throws IoError naming the path when the file cannot be read.
+std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
+                                                 WrapMode wrap,
+                                                 glm::vec2 uv_scale = glm::vec2(1.0f));
 
 }  // namespace mapray

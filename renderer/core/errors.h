@@ -42,11 +42,13 @@ class UsageError : public std::runtime_error {
 class IoError : public std::runtime_error {
  public:
   IoError(const std::string& path, const std::string& message)
-      : std::runtime_error(path + ": error: " + message), path_(path) {}
+      : std::runtime_error(path + ": error: " + message), path_(path), message_(message) {}
   const std::string& path() const { return path_; }
+  const std::string& message() const { return message_; }
 
  private:
   std::string path_;
+  std::string message_;
 };
 
 // Embree or another library failed at run time: exit code 1.

@@ -55,16 +55,16 @@ void remove_quietly(const fs::path& p) {
 }
 
 // Writes `data` (laid out as `spec` says, of type `format`) to `path` through a temporary file.
-void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec,
-                        OIIO::TypeDesc format, const void* data) {
+void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,
+                        const void* data) {
   const fs::path target(path);
   const fs::path tmp = temp_path_for(target);
   std::string failure;
   {
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) {
-      throw IoError(path, "cannot create an image writer: " +
-                              one_line(OIIO::geterror(), "unknown format"));
+      throw IoError(
+          path, "cannot create an image writer: " + one_line(OIIO::geterror(), "unknown format"));
     }
     if (!out->open(tmp.string(), spec)) {
       failure = "cannot open for writing: " + one_line(out->geterror(), "open failed");

@@ -5,7 +5,7 @@
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "shadows/shadow_factory.h"
-#include "textures/texture_factory.h"
+#include "renderer/scene/texture_factory.h"
 
 namespace mapray {
 

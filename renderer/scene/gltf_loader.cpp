@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -223,8 +224,8 @@ class GltfLoader {
     if (!node.translation.empty()) {
       if (node.translation.size() != 3) fail(what + ": translation must have 3 numbers");
       check_finite(node.translation, "translation");
-      t = glm::translate(glm::mat4(1.0f), glm::vec3(node.translation[0], node.translation[1],
-                                                    node.translation[2]));
+      t = glm::translate(glm::mat4(1.0f),
+                         glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
     }
     if (!node.rotation.empty()) {
       if (node.rotation.size() != 4) fail(what + ": rotation must have 4 numbers (x, y, z, w)");
@@ -255,7 +256,8 @@ class GltfLoader {
       }
       // A node reached twice means a cycle or a shared child: not a tree, as glTF requires.
       if (visited_[index]) {
-        fail("node " + std::to_string(index) + " is reached twice (the node hierarchy must be a tree)");
+        fail("node " + std::to_string(index) +
+             " is reached twice (the node hierarchy must be a tree)");
       }
       visited_[index] = true;
       const tinygltf::Node& node = model_.nodes[index];
@@ -312,8 +314,7 @@ class GltfLoader {
     if (buffer_view.byteStride != 0) {
       if (buffer_view.byteStride < element_bytes) {
         fail(view_name + ": byteStride " + std::to_string(buffer_view.byteStride) +
-             " is smaller than the " + std::to_string(element_bytes) + "-byte elements of " +
-             name);
+             " is smaller than the " + std::to_string(element_bytes) + "-byte elements of " + name);
       }
       view.stride = buffer_view.byteStride;
     }
@@ -335,13 +336,14 @@ class GltfLoader {
   std::vector<float> read_floats(const ElementView& view, const std::string& what,
                                  bool allow_normalized) const {
     const bool is_float = view.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool is_unorm = view.normalized &&
-                          (view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                           view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    const bool is_unorm =
+        view.normalized && (view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                            view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
     if (!is_float && !(allow_normalized && is_unorm)) {
       fail(what + ": component type " + std::to_string(view.component_type) +
-           (allow_normalized ? " is not supported (expected FLOAT or normalized UNSIGNED_BYTE/SHORT)"
-                             : " is not supported (expected FLOAT)"));
+           (allow_normalized
+                ? " is not supported (expected FLOAT or normalized UNSIGNED_BYTE/SHORT)"
+                : " is not supported (expected FLOAT)"));
     }
     std::vector<float> values(view.count * size_t(view.components), 0.0f);
     if (view.data == nullptr) return values;
@@ -431,7 +433,8 @@ class GltfLoader {
     std::memcpy(mesh.positions.data(), xyz.data(), xyz.size() * sizeof(float));
 
     if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
-      const ElementView normals = view_accessor(normal->second, what + " NORMAL", TINYGLTF_TYPE_VEC3);
+      const ElementView normals =
+          view_accessor(normal->second, what + " NORMAL", TINYGLTF_TYPE_VEC3);
       if (normals.count != vertex_count) {
         fail(what + ": NORMAL has " + std::to_string(normals.count) + " elements, POSITION has " +
              std::to_string(vertex_count));
@@ -443,8 +446,8 @@ class GltfLoader {
     if (const auto uv = source.attributes.find("TEXCOORD_0"); uv != source.attributes.end()) {
       const ElementView uvs = view_accessor(uv->second, what + " TEXCOORD_0", TINYGLTF_TYPE_VEC2);
       if (uvs.count != vertex_count) {
-        fail(what + ": TEXCOORD_0 has " + std::to_string(uvs.count) +
-             " elements, POSITION has " + std::to_string(vertex_count));
+        fail(what + ": TEXCOORD_0 has " + std::to_string(uvs.count) + " elements, POSITION has " +
+             std::to_string(vertex_count));
       }
       const std::vector<float> st = read_floats(uvs, what + " TEXCOORD_0", true);
       mesh.uvs.resize(vertex_count);
@@ -453,7 +456,8 @@ class GltfLoader {
 
     std::vector<uint32_t> indices;
     if (source.indices >= 0) {
-      const ElementView view = view_accessor(source.indices, what + " indices", TINYGLTF_TYPE_SCALAR);
+      const ElementView view =
+          view_accessor(source.indices, what + " indices", TINYGLTF_TYPE_SCALAR);
       indices = read_indices(view, what + " indices");
       for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertex_count) {
@@ -551,9 +555,8 @@ class GltfLoader {
         {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
     Image linear(image.width, image.height, kNames[image.component - 1]);
     // Alpha (the last channel of 2- and 4-channel images) is coverage, not colour: no decode.
-    const int colour_channels = (image.component == 2 || image.component == 4)
-                                    ? image.component - 1
-                                    : image.component;
+    const int colour_channels =
+        (image.component == 2 || image.component == 4) ? image.component - 1 : image.component;
     const float max_value = image.bits == 8 ? 255.0f : 65535.0f;
     std::vector<float>& out = linear.data();
     for (size_t i = 0; i < samples; ++i) {

@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
+#include "textures/color_space.h"
+#include "textures/wrap_mode.h"
 
 namespace mapray {
 
@@ -45,8 +47,6 @@ struct CameraDesc {
 };
 
 enum class TextureType { kImage, kCheckerboard, kConstant };
-enum class WrapMode { kRepeat, kClamp, kMirror };
-enum class ColorSpace { kAuto, kSrgb, kLinear };
 
 struct TextureDesc {
   std::string name;

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <utility>
 
-#include <glm/glm.hpp>
 #include <toml++/toml.h>
+#include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/toml_reader.h"
@@ -139,8 +139,8 @@ SceneDesc SceneReader::read() {
 }
 
 template <typename Read>
-void SceneReader::for_each_entry(TableReader& root, std::string_view section,
-                                 std::string_view kind, Read&& read) {
+void SceneReader::for_each_entry(TableReader& root, std::string_view section, std::string_view kind,
+                                 Read&& read) {
   const toml::node* node = root.get(section);
   if (!node) return;
   const toml::table* entries = node->as_table();
@@ -193,9 +193,9 @@ CameraDesc SceneReader::read_camera(std::optional<TableReader> table) const {
   if (!table) return camera;
   TableReader& r = *table;
   camera.loc = r.loc();
-  camera.type = r.choice("type", camera.type,
-                         {{"perspective", CameraType::kPerspective},
-                          {"orthographic", CameraType::kOrthographic}});
+  camera.type = r.choice(
+      "type", camera.type,
+      {{"perspective", CameraType::kPerspective}, {"orthographic", CameraType::kOrthographic}});
   camera.position = r.vec3("position", camera.position, Range::any());
   camera.look_at = r.vec3("look_at", camera.look_at, Range::any());
   camera.up = r.vec3("up", camera.up, Range::any());
@@ -219,8 +219,8 @@ CameraDesc SceneReader::read_camera(std::optional<TableReader> table) const {
   return camera;
 }
 
-std::string SceneReader::read_file(TableReader& table, std::string_view key,
-                                   std::string_view kind, FileLoc& loc) const {
+std::string SceneReader::read_file(TableReader& table, std::string_view key, std::string_view kind,
+                                   FileLoc& loc) const {
   const std::string file = table.required_string(key);
   const toml::node& node = *table.get(key);
   loc = table.loc_of(node);
@@ -243,9 +243,10 @@ std::string SceneReader::read_file(TableReader& table, std::string_view key,
 TextureDesc SceneReader::read_texture(TableReader& r) const {
   TextureDesc texture;
   texture.loc = r.loc();
-  texture.type = r.required_choice<TextureType>("type", {{"image", TextureType::kImage},
-                                             {"checkerboard", TextureType::kCheckerboard},
-                                             {"constant", TextureType::kConstant}});
+  texture.type =
+      r.required_choice<TextureType>("type", {{"image", TextureType::kImage},
+                                              {"checkerboard", TextureType::kCheckerboard},
+                                              {"constant", TextureType::kConstant}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_file(r, "file", "texture", texture.file_loc);
@@ -273,8 +274,7 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
 }
 
 void SceneReader::check_reference(const TableReader& table, std::string_view key,
-                                  const std::string& name,
-                                  const std::vector<std::string>& entries,
+                                  const std::string& name, const std::vector<std::string>& entries,
                                   std::string_view kind) const {
   if (std::find(entries.begin(), entries.end(), name) != entries.end()) return;
   std::string message = "no " + std::string(kind) + " named '" + name + "'";
@@ -297,11 +297,10 @@ MaterialDesc SceneReader::read_material(TableReader& r) const {
       const toml::node* albedo = r.get("albedo");
       if (albedo && albedo->is_string()) {
         material.albedo.texture = albedo->as_string()->get();
-        check_reference(r, "albedo", material.albedo.texture, names_of(scene_.textures),
-                        "texture");
+        check_reference(r, "albedo", material.albedo.texture, names_of(scene_.textures), "texture");
       } else if (albedo && !albedo->is_array()) {
-        r.fail(*albedo, "expected [r, g, b] or a texture name for 'albedo', got " +
-                            type_name(*albedo));
+        r.fail(*albedo,
+               "expected [r, g, b] or a texture name for 'albedo', got " + type_name(*albedo));
       } else {
         material.albedo.value = r.vec3("albedo", material.albedo.value, Range::closed(0, 1));
       }
@@ -330,9 +329,9 @@ LightDesc SceneReader::read_light(TableReader& r) const {
   LightDesc light;
   light.loc = r.loc();
   light.type = r.required_choice<LightType>("type", {{"point", LightType::kPoint},
-                                           {"spot", LightType::kSpot},
-                                           {"directional", LightType::kDirectional},
-                                           {"rect", LightType::kRect}});
+                                                     {"spot", LightType::kSpot},
+                                                     {"directional", LightType::kDirectional},
+                                                     {"rect", LightType::kRect}});
   const Range power = Range::at_least(0);
   auto require_distinct_look_at = [&] {
     if (light.look_at == light.position) {
@@ -349,10 +348,10 @@ LightDesc SceneReader::read_light(TableReader& r) const {
       light.position = r.vec3("position", light.position, Range::any());
       light.look_at = r.vec3("look_at", light.look_at, Range::any());
       light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
-      light.inner_angle_deg = static_cast<float>(
-          r.number("inner_angle", light.inner_angle_deg, Range::open(0, 90)));
-      light.outer_angle_deg = static_cast<float>(
-          r.number("outer_angle", light.outer_angle_deg, Range::open(0, 90)));
+      light.inner_angle_deg =
+          static_cast<float>(r.number("inner_angle", light.inner_angle_deg, Range::open(0, 90)));
+      light.outer_angle_deg =
+          static_cast<float>(r.number("outer_angle", light.outer_angle_deg, Range::open(0, 90)));
       require_distinct_look_at();
       if (light.inner_angle_deg > light.outer_angle_deg) {
         r.fail(r.loc_of(r.get("inner_angle") ? "inner_angle" : "outer_angle"),
@@ -404,9 +403,9 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
   ObjectDesc object;
   object.loc = r.loc();
   object.type = r.required_choice<ObjectType>("type", {{"plane", ObjectType::kPlane},
-                                            {"sphere", ObjectType::kSphere},
-                                            {"box", ObjectType::kBox},
-                                            {"mesh", ObjectType::kMesh}});
+                                                       {"sphere", ObjectType::kSphere},
+                                                       {"box", ObjectType::kBox},
+                                                       {"mesh", ObjectType::kMesh}});
   if (object.type == ObjectType::kMesh) {
     object.material = r.string("material", "");
   } else {
@@ -477,8 +476,8 @@ toml::table parse_override_value(const std::string& value, const std::string& so
   try {
     return toml::parse(prefix + toml_quote(value), std::string_view(source));
   } catch (const toml::parse_error& error) {
-    throw SceneError(FileLoc{source, 1, 1}, "invalid --set value: " +
-                                                std::string(error.description()));
+    throw SceneError(FileLoc{source, 1, 1},
+                     "invalid --set value: " + std::string(error.description()));
   }
 }
 
@@ -548,8 +547,8 @@ SceneDesc load_scene(const std::string& path, const std::vector<Override>& overr
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = fs::exists(path, error);
-    throw SceneError(FileLoc{path}, std::string("cannot read scene file") +
-                                        (exists ? "" : ": no such file"));
+    throw SceneError(FileLoc{path},
+                     std::string("cannot read scene file") + (exists ? "" : ": no such file"));
   }
   std::ostringstream text;
   text << in.rdbuf();

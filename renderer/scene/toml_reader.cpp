@@ -90,16 +90,26 @@ std::string join(const std::vector<std::string>& items, std::string_view separat
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array";
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    case toml::node_type::date: return "date";
-    case toml::node_type::time: return "time";
-    case toml::node_type::date_time: return "date-time";
-    case toml::node_type::none: break;
+    case toml::node_type::table:
+      return "table";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "float";
+    case toml::node_type::boolean:
+      return "boolean";
+    case toml::node_type::date:
+      return "date";
+    case toml::node_type::time:
+      return "time";
+    case toml::node_type::date_time:
+      return "date-time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
@@ -140,9 +150,9 @@ const toml::node& TableReader::require(std::string_view key, std::string_view ex
       continue;
     }
     if (closest_match(present.str(), {std::string(key)})) {
-      fail(sources_.loc(present.source()), "unknown key '" + std::string(present.str()) +
-                                               "' " + where() + "; did you mean '" +
-                                               std::string(key) + "'?");
+      fail(sources_.loc(present.source()), "unknown key '" + std::string(present.str()) + "' " +
+                                               where() + "; did you mean '" + std::string(key) +
+                                               "'?");
     }
   }
   std::string message = "missing required key '" + std::string(key) + "' " + where();
@@ -158,8 +168,8 @@ int64_t TableReader::as_integer(const toml::node& node, std::string_view what, i
   }
   const int64_t x = value->get();
   if (x < lo || x > hi) {
-    fail(node, std::string(what) + " must be in " + std::to_string(lo) + ".." +
-                   std::to_string(hi) + ", got " + std::to_string(x));
+    fail(node, std::string(what) + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                   ", got " + std::to_string(x));
   }
   return x;
 }
@@ -192,8 +202,8 @@ const std::string& TableReader::as_string(const toml::node& node, std::string_vi
   return value->get();
 }
 
-const toml::array& TableReader::as_array(const toml::node& node, std::string_view key,
-                                         size_t size, std::string_view element) const {
+const toml::array& TableReader::as_array(const toml::node& node, std::string_view key, size_t size,
+                                         std::string_view element) const {
   const toml::array* array = node.as_array();
   const std::string expected = "expected an array of " + std::to_string(size) + " " +
                                std::string(element) + " for " + quote(key) + ", got ";
@@ -206,8 +216,7 @@ int64_t TableReader::integer(std::string_view key, int64_t fallback, int64_t lo,
   return optional_integer(key, lo, hi).value_or(fallback);
 }
 
-std::optional<int64_t> TableReader::optional_integer(std::string_view key, int64_t lo,
-                                                     int64_t hi) {
+std::optional<int64_t> TableReader::optional_integer(std::string_view key, int64_t lo, int64_t hi) {
   const toml::node* node = get(key);
   if (!node) return std::nullopt;
   return as_integer(*node, quote(key), lo, hi);
@@ -339,8 +348,7 @@ void TableReader::fail(const FileLoc& loc, const std::string& message) const {
   throw SceneError(loc.line > 0 ? loc : loc_, message);
 }
 
-void TableReader::fail_choice(const toml::node& node, std::string_view key,
-                              const std::string& word,
+void TableReader::fail_choice(const toml::node& node, std::string_view key, const std::string& word,
                               const std::vector<std::string>& names) const {
   std::vector<std::string> quoted;
   for (const std::string& name : names) quoted.push_back("\"" + name + "\"");

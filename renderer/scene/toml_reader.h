@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <toml++/toml.h>
+#include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
 

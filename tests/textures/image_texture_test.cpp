@@ -7,7 +7,6 @@
 #include "renderer/core/image.h"
 #include "tests/test_util.h"
 #include "textures/image_texture.h"
-#include "textures/texture_factory.h"
 
 namespace mapray {
 namespace {
@@ -122,65 +121,6 @@ TEST(ImageTexture, NonFiniteUvGivesNan) {
   const ImageTexture texture(ramp(2, 2), WrapMode::kRepeat);
   EXPECT_TRUE(std::isnan(texture.lookup({std::nanf(""), 0.5f}).x));
   EXPECT_TRUE(std::isnan(texture.lookup({INFINITY, 0.5f}).x));
-}
-
-TextureDesc image_desc(const std::string& file, ColorSpace colorspace) {
-  TextureDesc desc;
-  desc.name = "t";
-  desc.type = TextureType::kImage;
-  desc.file = file;
-  desc.file_loc = {"scene.toml", 7, 9};
-  desc.colorspace = colorspace;
-  desc.wrap = WrapMode::kClamp;
-  return desc;
-}
-
-TEST(LoadImageTexture, AutoDecodesSrgbFromEightBitAndKeepsFloatLinear) {
-  const auto dir = test::temp_dir("image-texture");
-  const std::string png = (dir / "code188.png").string();
-  write_png_rgb8(png, 1, 1, {188, 188, 188});
-  Image half(1, 1, {"R", "G", "B"});
-  half.data() = {0.5f, 0.5f, 0.5f};
-  const std::string exr = (dir / "half.exr").string();
-  write_image(half, exr);
-
-  const glm::vec2 uv(0.5f);
-  const float code = 188.0f / 255.0f;
-  TextureQuery query;
-  query.uv = uv;
-  // sRGB code 188 is linear 0.50289 (IEC 61966-2-1).
-  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kAuto))->eval(query).x, 0.50289f,
-              1e-4f);
-  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kSrgb))->eval(query).y,
-              srgb_to_linear(code), 1e-6f);
-  EXPECT_NEAR(load_image_texture(image_desc(png, ColorSpace::kLinear))->eval(query).z, code,
-              1e-6f);
-  EXPECT_NEAR(load_image_texture(image_desc(exr, ColorSpace::kAuto))->eval(query).x, 0.5f, 1e-6f);
-  EXPECT_NEAR(load_image_texture(image_desc(exr, ColorSpace::kSrgb))->eval(query).x,
-              srgb_to_linear(0.5f), 1e-6f);
-}
-
-TEST(LoadImageTexture, CommittedAssetsLoad) {
-  const auto assets = test::source_dir() / "scenes" / "assets";
-  for (const char* name : {"marble_256.png", "bricks_512.png"}) {
-    auto texture = make_texture(image_desc((assets / name).string(), ColorSpace::kAuto));
-    EXPECT_GT(texture->memory_bytes(), 0u) << name;
-  }
-}
-
-TEST(LoadImageTexture, MissingFileIsASceneErrorAtTheFileKey) {
-  const auto dir = test::temp_dir("image-texture-missing");
-  const std::string path = (dir / "nope.png").string();
-  try {
-    load_image_texture(image_desc(path, ColorSpace::kAuto));
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 7);
-    EXPECT_EQ(e.loc().column, 9);
-    EXPECT_EQ(e.message(), "cannot read texture '" + path + "': file not found");
-  }
-  const std::string garbage = test::write_file(dir / "bad.png", "garbage").string();
-  EXPECT_THROW(load_image_texture(image_desc(garbage, ColorSpace::kAuto)), SceneError);
 }
 
 }  // namespace

@@ -64,6 +64,47 @@ TEST(CameraDifferentials, OrthographicMovesOriginsOnly) {
   EXPECT_EQ(diff.ddirection_dx, glm::vec3(0.0f));
 }
 
+// After a bounce off a mirror sphere, the reflected differential predicts the neighbouring
+// pixels' reflected rays (origins and directions).
+TEST(CameraDifferentials, MirrorSphereReflectionMatchesFiniteDifferences) {
+  Camera camera = perspective_camera();
+  const glm::vec3 centre(0.0f, 0.2f, 0.0f);
+  const float radius = 1.0f;
+  struct Bounce {
+    Ray ray;
+    float t;
+    glm::vec3 p, n;
+  };
+  auto bounce = [&](float x, float y) {
+    Bounce b;
+    b.ray = camera.generate(x, y);
+    glm::vec3 oc = b.ray.origin - centre;
+    float half_b = glm::dot(oc, b.ray.direction);
+    float disc = half_b * half_b - (glm::dot(oc, oc) - radius * radius);
+    EXPECT_GT(disc, 0.0f);
+    b.t = -half_b - std::sqrt(disc);
+    b.p = b.ray.origin + b.t * b.ray.direction;
+    b.n = (b.p - centre) / radius;
+    return b;
+  };
+  const glm::vec2 px(175.5f, 110.5f);
+  Bounce here = bounce(px.x, px.y);
+  RayDifferential diff = camera.differential(px.x, px.y);
+  HitDifferential dp = transfer_to_hit(here.ray, diff, here.t, here.n);
+  RayDifferential reflected = reflect_differential(here.ray, diff, dp, here.n, dp.dp_dx / radius,
+                                                   dp.dp_dy / radius);
+  auto reflected_dir = [&](float x, float y) {
+    Bounce b = bounce(x, y);
+    return reflect(b.ray.direction, b.n);
+  };
+  expect_near_vec(reflected.dorigin_dx, 0.5f * (bounce(px.x + 1, px.y).p - bounce(px.x - 1, px.y).p),
+                  2e-3f);
+  expect_near_vec(reflected.ddirection_dx,
+                  0.5f * (reflected_dir(px.x + 1, px.y) - reflected_dir(px.x - 1, px.y)), 5e-3f);
+  expect_near_vec(reflected.ddirection_dy,
+                  0.5f * (reflected_dir(px.x, px.y + 1) - reflected_dir(px.x, px.y - 1)), 5e-3f);
+}
+
 // At grazing incidence the transfer stays finite (clamped), never NaN or infinite.
 TEST(CameraDifferentials, GrazingTransferIsFinite) {
   Ray ray;

@@ -26,8 +26,8 @@ size_t file_count(const fs::path& dir) {
 
 TEST(ImageIo, ExrRoundTripKeepsChannelNamesAndValues) {
   const fs::path dir = test::temp_dir("image-exr");
-  const std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y",
-                                          "N.z", "vis.key"};
+  const std::vector<std::string> names = {"R",   "G",   "B",   "coverage", "depth",
+                                          "N.x", "N.y", "N.z", "vis.key"};
   Image image(5, 3, names);
   for (size_t i = 0; i < image.data().size(); ++i) {
     // Values a half-float file would round: the EXR must store full floats.

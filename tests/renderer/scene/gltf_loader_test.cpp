@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 
 const FileLoc kLoc{"scene.toml", 12, 8};
 
-fs::path asset(const char* name) { return test::source_dir() / "scenes" / "assets" / name; }
+fs::path asset(const char* name) {
+  return test::source_dir() / "scenes" / "assets" / name;
+}
 
 std::string base64(const std::vector<unsigned char>& bytes) {
   static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -41,8 +43,8 @@ struct TriangleGltf {
   std::string scene = R"("scene": 0, "scenes": [{"nodes": [0]}],)";
   std::string nodes = R"([{"mesh": 0}])";
   int mode = 4;
-  int position_count = 3;          // the accessor's count; more than 3 reads past the buffer
-  std::vector<uint16_t> indices;   // empty: not indexed
+  int position_count = 3;         // the accessor's count; more than 3 reads past the buffer
+  std::vector<uint16_t> indices;  // empty: not indexed
 };
 
 std::string make_gltf(const TriangleGltf& t) {
@@ -71,11 +73,12 @@ std::string make_gltf(const TriangleGltf& t) {
     json += ", {\"bufferView\": 2, \"componentType\": 5123, \"count\": " +
             std::to_string(t.indices.size()) + ", \"type\": \"SCALAR\"}";
   }
-  json += "], \"bufferViews\": [{\"buffer\": 0, \"byteOffset\": 0, \"byteLength\": 36}, "
-          "{\"buffer\": 0, \"byteOffset\": 36, \"byteLength\": 36}";
+  json +=
+      "], \"bufferViews\": [{\"buffer\": 0, \"byteOffset\": 0, \"byteLength\": 36}, "
+      "{\"buffer\": 0, \"byteOffset\": 36, \"byteLength\": 36}";
   if (!t.indices.empty()) {
-    json += ", {\"buffer\": 0, \"byteOffset\": 72, \"byteLength\": " +
-            std::to_string(index_bytes) + "}";
+    json += ", {\"buffer\": 0, \"byteOffset\": 72, \"byteLength\": " + std::to_string(index_bytes) +
+            "}";
   }
   json += "], \"buffers\": [{\"byteLength\": " + std::to_string(buffer.size()) +
           ", \"uri\": \"data:application/octet-stream;base64," + base64(buffer) + "\"}]}";

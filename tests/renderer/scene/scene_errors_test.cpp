@@ -38,8 +38,7 @@ material = "steel"
 
 const std::vector<BadScene>& bad_scenes() {
   static const std::vector<BadScene> scenes = {
-      {"syntax_error", "format = 1\n[render]\nspp = = 4\n", 3, 7,
-       "Error while parsing value"},
+      {"syntax_error", "format = 1\n[render]\nspp = = 4\n", 3, 7, "Error while parsing value"},
       {"unknown_key", "format = 1\n[lights.key]\ntype = \"point\"\nintensty = 50\n", 4, 1,
        "unknown key 'intensty' in [lights.key]; did you mean 'intensity'?"},
       {"wrong_type", "format = 1\n[camera]\nfov = \"wide\"\n", 3, 7,
@@ -65,12 +64,10 @@ const std::vector<BadScene>& bad_scenes() {
       {"unknown_shadow_method",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
        "'method' must be one of \"ray\", got \"rya\"; did you mean \"ray\"?"},
-      {"unknown_material",
-       "format = 1\n[objects.floor]\ntype = \"plane\"\nmaterial = \"stel\"\n", 4, 12,
-       "no material named 'stel' in [materials]; did you mean 'steel'?"},
-      {"unknown_texture",
-       "format = 1\n[materials.wood]\ntype = \"diffuse\"\nalbedo = \"wod\"\n", 4, 10,
-       "no texture named 'wod'"},
+      {"unknown_material", "format = 1\n[objects.floor]\ntype = \"plane\"\nmaterial = \"stel\"\n",
+       4, 12, "no material named 'stel' in [materials]; did you mean 'steel'?"},
+      {"unknown_texture", "format = 1\n[materials.wood]\ntype = \"diffuse\"\nalbedo = \"wod\"\n", 4,
+       10, "no texture named 'wod'"},
       {"missing_type", "format = 1\n[objects.floor]\nmaterial = \"steel\"\n", 2, 1,
        "missing required key 'type' in [objects.floor]"},
       {"unknown_section", "format = 1\n[camrea]\nfov = 30\n", 2, 2,
@@ -94,13 +91,17 @@ const std::vector<BadScene>& bad_scenes() {
 
 // Where the scenes are written (and, for load_scene_from_string, what they are called, so that
 // relative texture paths resolve to the same missing file in both tests).
-fs::path scene_dir() { return fs::temp_directory_path() / "mapray_scene_errors_test"; }
+fs::path scene_dir() {
+  return fs::temp_directory_path() / "mapray_scene_errors_test";
+}
 
 std::string scene_path(const BadScene& scene) {
   return (scene_dir() / (std::string(scene.name) + ".toml")).string();
 }
 
-std::string scene_text(const BadScene& scene) { return std::string(scene.toml) + kValidTail; }
+std::string scene_text(const BadScene& scene) {
+  return std::string(scene.toml) + kValidTail;
+}
 
 TEST(SceneErrors, EachBadSceneFailsAtItsLineAndColumn) {
   for (const BadScene& scene : bad_scenes()) {
@@ -125,7 +126,8 @@ TEST(SceneErrors, MissingTextureNamesTheResolvedPath) {
     load_scene_from_string(scene_text(scene), scene_path(scene));
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.message(), "texture file not found: " + (scene_dir() / "no_such_wood.png").string());
+    EXPECT_EQ(e.message(),
+              "texture file not found: " + (scene_dir() / "no_such_wood.png").string());
   }
 }
 

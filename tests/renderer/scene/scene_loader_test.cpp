@@ -429,7 +429,8 @@ TEST(Overrides, AreValidatedLikeTheFile) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.argument);
     if (*c.message == '\0') {
-      EXPECT_NO_THROW(load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)}));
+      EXPECT_NO_THROW(
+          load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)}));
       continue;
     }
     try {

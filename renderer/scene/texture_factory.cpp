@@ -1,4 +1,4 @@
-#include "textures/texture_factory.h"
+#include "renderer/scene/texture_factory.h"
 
 #include "renderer/core/errors.h"
 #include "textures/checkerboard.h"
@@ -16,7 +16,11 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
         throw SceneError(desc.loc, "texture '" + desc.name + "': filter '" + desc.filter +
                                        "' is not implemented (expected 'bilinear')");
       }
-      return load_image_texture(desc);
+      try {
+        return load_image_texture(desc.file, desc.colorspace, desc.wrap, desc.uv_scale);
+      } catch (const IoError& e) {
+        throw SceneError(desc.file_loc, "cannot read texture '" + desc.file + "': " + e.message());
+      }
     case TextureType::kCheckerboard:
       return std::make_shared<CheckerboardTexture>(desc.color_a, desc.color_b, desc.uv_scale);
     case TextureType::kConstant:

@@ -1,0 +1,115 @@
+// make_texture: scene texture descriptions to textures, with errors pointing into the scene.
+#include <gtest/gtest.h>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
+#include "renderer/scene/texture_factory.h"
+#include "tests/test_util.h"
+#include "textures/checkerboard.h"
+
+namespace mapray {
+namespace {
+
+const glm::vec3 kA(0.9f, 0.8f, 0.7f);
+const glm::vec3 kB(0.1f, 0.2f, 0.3f);
+
+TextureDesc image_desc(const std::string& file, ColorSpace colorspace) {
+  TextureDesc desc;
+  desc.type = TextureType::kImage;
+  desc.file = file;
+  desc.file_loc = {"scene.toml", 7, 9};
+  desc.colorspace = colorspace;
+  desc.wrap = WrapMode::kClamp;
+  return desc;
+}
+
+TEST(LoadImageTexture, AutoDecodesSrgbFromEightBitAndKeepsFloatLinear) {
+  const auto dir = test::temp_dir("image-texture");
+  const std::string png = (dir / "code188.png").string();
+  write_png_rgb8(png, 1, 1, {188, 188, 188});
+  Image half(1, 1, {"R", "G", "B"});
+  half.data() = {0.5f, 0.5f, 0.5f};
+  const std::string exr = (dir / "half.exr").string();
+  write_image(half, exr);
+
+  const glm::vec2 uv(0.5f);
+  const float code = 188.0f / 255.0f;
+  TextureQuery query;
+  query.uv = uv;
+  // sRGB code 188 is linear 0.50289 (IEC 61966-2-1).
+  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kAuto))->eval(query).x, 0.50289f,
+              1e-4f);
+  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kSrgb))->eval(query).y,
+              srgb_to_linear(code), 1e-6f);
+  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kLinear))->eval(query).z, code, 1e-6f);
+  EXPECT_NEAR(make_texture(image_desc(exr, ColorSpace::kAuto))->eval(query).x, 0.5f, 1e-6f);
+  EXPECT_NEAR(make_texture(image_desc(exr, ColorSpace::kSrgb))->eval(query).x,
+              srgb_to_linear(0.5f), 1e-6f);
+}
+
+TEST(LoadImageTexture, CommittedAssetsLoad) {
+  const auto assets = test::source_dir() / "scenes" / "assets";
+  for (const char* name : {"marble_256.png", "bricks_512.png"}) {
+    auto texture = make_texture(image_desc((assets / name).string(), ColorSpace::kAuto));
+    EXPECT_GT(texture->memory_bytes(), 0u) << name;
+  }
+}
+
+TEST(LoadImageTexture, MissingFileIsASceneErrorAtTheFileKey) {
+  const auto dir = test::temp_dir("image-texture-missing");
+  const std::string path = (dir / "nope.png").string();
+  try {
+    make_texture(image_desc(path, ColorSpace::kAuto));
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 7);
+    EXPECT_EQ(e.loc().column, 9);
+    EXPECT_EQ(e.message(), "cannot read texture '" + path + "': file not found");
+  }
+  const std::string garbage = test::write_file(dir / "bad.png", "garbage").string();
+  EXPECT_THROW(make_texture(image_desc(garbage, ColorSpace::kAuto)), SceneError);
+}
+
+TEST(TextureFactory, BuildsEachType) {
+  TextureDesc checker;
+  checker.type = TextureType::kCheckerboard;
+  checker.color_a = kA;
+  checker.color_b = kB;
+  checker.uv_scale = {2.0f, 2.0f};
+  auto board = make_texture(checker);
+  ASSERT_NE(dynamic_cast<const CheckerboardTexture*>(board.get()), nullptr);
+  TextureQuery query;
+  query.uv = {0.75f, 0.25f};  // floor(1.5) + floor(0.5) = 1
+  EXPECT_EQ(board->eval(query), kB);
+
+  TextureDesc constant;
+  constant.type = TextureType::kConstant;
+  constant.value = glm::vec3(0.25f);
+  EXPECT_EQ(make_texture(constant)->eval(query), glm::vec3(0.25f));
+}
+
+TEST(TextureFactory, ImageErrorsPointIntoTheScene) {
+  TextureDesc desc;
+  desc.name = "wall";
+  desc.type = TextureType::kImage;
+  desc.file = "/nonexistent/wall.png";
+  desc.file_loc = {"scene.toml", 3, 8};
+  desc.loc = {"scene.toml", 2, 1};
+  try {
+    make_texture(desc);
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 3);
+  }
+  desc.filter = "trilinear";
+  try {
+    make_texture(desc);
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_NE(e.message().find("trilinear"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mapray
