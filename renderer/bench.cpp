@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include "renderer/core/errors.h"
 #include "renderer/frame.h"
@@ -21,8 +21,7 @@ namespace mapray {
 namespace {
 
 // Traces the recorded rays through Embree with no shading: the limit the renderer can reach.
-double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& rays,
-                      int threads) {
+double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& rays, int threads) {
   tbb::global_control control(tbb::global_control::max_allowed_parallelism,
                               static_cast<size_t>(threads));
   std::atomic<uint64_t> hits{0};
@@ -37,8 +36,7 @@ double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& 
                       }
                       hits += local;  // keeps the queries observable
                     });
-  double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (hits.load() > rays.size()) throw RuntimeFailure("bench: impossible hit count");
   return seconds;
 }
@@ -105,7 +103,8 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
       RenderOptions scaled = render_options;
       scaled.threads = t;
       double best = 1e300;
-      for (int i = 0; i < repeats; ++i) best = std::min(best, render_frame(*scene, scaled).render_s);
+      for (int i = 0; i < repeats; ++i)
+        best = std::min(best, render_frame(*scene, scaled).render_s);
       json["thread_scaling"].push_back(
           {{"threads", t}, {"render_s", best}, {"render_rays_per_s", ray_count / best}});
     }

@@ -208,8 +208,8 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
           ++shaded;
           visibility = out + kFirstLight;
         }
-        radiance += throughput * direct_light(hit, albedo(hit, material), rng, visibility,
-                                              counts, log);
+        radiance +=
+            throughput * direct_light(hit, albedo(hit, material), rng, visibility, counts, log);
         break;
       }
       // Perfect mirror.

@@ -41,9 +41,9 @@ struct SurfaceHit {
   glm::vec3 geometric_normal{0.0f};  // unit, facing the incoming ray
   glm::vec3 shading_normal{0.0f};    // unit, same side as geometric_normal
   glm::vec2 uv{0.0f};
-  HitDifferential dp;                     // footprint on the tangent plane
-  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};   // footprint in uv (least squares)
-  glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};     // change of the shading normal across it
+  HitDifferential dp;                    // footprint on the tangent plane
+  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  // footprint in uv (least squares)
+  glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};    // change of the shading normal across it
   int material = 0;
 };
 

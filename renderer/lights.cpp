@@ -58,10 +58,18 @@ Light::Light(const LightDesc& desc) : name_(desc.name), type_(desc.type) {
 ShadowLight Light::shadow_light() const {
   ShadowLight light;
   switch (type_) {
-    case LightType::kPoint: light.kind = ShadowLight::Kind::kPoint; break;
-    case LightType::kSpot: light.kind = ShadowLight::Kind::kSpot; break;
-    case LightType::kDirectional: light.kind = ShadowLight::Kind::kDirectional; break;
-    case LightType::kRect: light.kind = ShadowLight::Kind::kRect; break;
+    case LightType::kPoint:
+      light.kind = ShadowLight::Kind::kPoint;
+      break;
+    case LightType::kSpot:
+      light.kind = ShadowLight::Kind::kSpot;
+      break;
+    case LightType::kDirectional:
+      light.kind = ShadowLight::Kind::kDirectional;
+      break;
+    case LightType::kRect:
+      light.kind = ShadowLight::Kind::kRect;
+      break;
   }
   light.position = position_;
   light.direction = axis_;

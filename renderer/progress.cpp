@@ -6,10 +6,14 @@
 
 namespace mapray {
 
-bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool stderr_is_terminal() {
+  return isatty(STDERR_FILENO) == 1;
+}
 
 ProgressBar::ProgressBar(std::string label, uint64_t total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled),
+    : label_(std::move(label)),
+      total_(total),
+      enabled_(enabled),
       start_(std::chrono::steady_clock::now()) {
   if (!enabled_) return;
   drawer_ = std::thread([this] {
@@ -40,7 +44,8 @@ void ProgressBar::draw(bool final) const {
   for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '=' : ' ';
   bar[kWidth] = '\0';
   char eta[32] = "--";
-  if (fraction > 0.0) std::snprintf(eta, sizeof(eta), "%.1fs", elapsed * (1.0 - fraction) / fraction);
+  if (fraction > 0.0)
+    std::snprintf(eta, sizeof(eta), "%.1fs", elapsed * (1.0 - fraction) / fraction);
   std::fprintf(stderr, "\r%s [%s] %3d%%  elapsed %.1fs  ETA %s   %s", label_.c_str(), bar,
                static_cast<int>(fraction * 100.0 + 0.5), elapsed, final ? "0.0s" : eta,
                final ? "\n" : "");

@@ -69,8 +69,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
         },
         tbb::simple_partitioner());
   }
-  output.render_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  output.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (log) {
     size_t total = 0;
     for (const auto& t : tile_logs) total += t.size();

@@ -11,8 +11,8 @@
 namespace mapray {
 
 struct RenderOptions {
-  int threads = 0;          // 0: all cores
-  bool progress = false;    // progress bar on stderr
+  int threads = 0;        // 0: all cores
+  bool progress = false;  // progress bar on stderr
   std::string progress_label = "render";
 };
 

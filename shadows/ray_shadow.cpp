@@ -20,7 +20,9 @@ Ray shadow_ray(const ShadingPoint& point, const LightSample& sample) {
   return ray;
 }
 
-void RayShadow::build(const ShadowBuildContext& context) { scene_ = &context.scene; }
+void RayShadow::build(const ShadowBuildContext& context) {
+  scene_ = &context.scene;
+}
 
 float RayShadow::visibility(const ShadingPoint& point, const LightSample& sample) const {
   return scene_->occluded(shadow_ray(point, sample)) ? 0.0f : 1.0f;

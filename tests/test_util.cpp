@@ -13,9 +13,9 @@ namespace mapray::test {
 
 std::filesystem::path temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
-  auto dir = std::filesystem::temp_directory_path() /
-             ("mapray-test-" + tag + "-" + std::to_string(getpid()) + "-" +
-              std::to_string(counter++));
+  auto dir =
+      std::filesystem::temp_directory_path() /
+      ("mapray-test-" + tag + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -35,6 +35,8 @@ int run_command(const std::string& command) {
   return WEXITSTATUS(status);
 }
 
-std::filesystem::path source_dir() { return MAPRAY_SOURCE_DIR; }
+std::filesystem::path source_dir() {
+  return MAPRAY_SOURCE_DIR;
+}
 
 }  // namespace mapray::test

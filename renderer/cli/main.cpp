@@ -35,7 +35,8 @@ struct CommonOptions {
     command.add_option("--threads", threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     command.add_flag("--quiet,-q", quiet, "No progress bar and no summary line");
-    command.add_flag("--progress", progress, "Show the progress bar even when stderr is not a terminal");
+    command.add_flag("--progress", progress,
+                     "Show the progress bar even when stderr is not a terminal");
   }
 
   std::vector<Override> overrides() const {
@@ -71,12 +72,12 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   write_image(result.film, output);
   if (!common.quiet) {
     double rays_per_s = result.render_s > 0 ? result.total_rays() / result.render_s : 0.0;
-    std::printf("%s: %dx%d, %d spp, render %.2f s (build %.2f s), %.2f Mrays/s, peak memory %s, "
-                "structures %s\n",
-                output.c_str(), scene.render.width, scene.render.height, scene.render.spp,
-                result.render_s, result.build_s, rays_per_s * 1e-6,
-                megabytes(result.peak_rss_bytes).c_str(),
-                megabytes(result.total_memory_bytes()).c_str());
+    std::printf(
+        "%s: %dx%d, %d spp, render %.2f s (build %.2f s), %.2f Mrays/s, peak memory %s, "
+        "structures %s\n",
+        output.c_str(), scene.render.width, scene.render.height, scene.render.spp, result.render_s,
+        result.build_s, rays_per_s * 1e-6, megabytes(result.peak_rss_bytes).c_str(),
+        megabytes(result.total_memory_bytes()).c_str());
   }
   return 0;
 }
@@ -144,10 +145,11 @@ int main(int argc, char** argv) {
       CompareResult result = run_compare(scene_path, common.overrides(), options);
       if (!common.quiet) {
         const ImageMetrics& m = result.comparison.image;
-        std::printf("compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
-                    "%.2f s -> %s\n",
-                    m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
-                    result.report_html_path.c_str());
+        std::printf(
+            "compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
+            "%.2f s -> %s\n",
+            m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
+            result.report_html_path.c_str());
       }
       return 0;
     }

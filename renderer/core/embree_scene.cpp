@@ -16,7 +16,9 @@ EmbreeDevice::EmbreeDevice(int threads) {
   rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeDevice::on_memory, this);
 }
 
-EmbreeDevice::~EmbreeDevice() { rtcReleaseDevice(device_); }
+EmbreeDevice::~EmbreeDevice() {
+  rtcReleaseDevice(device_);
+}
 
 void EmbreeDevice::on_error(void* self, RTCError code, const char* message) {
   auto* device = static_cast<EmbreeDevice*>(self);
@@ -47,7 +49,9 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device) : device_(device) {
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 }
 
-EmbreeScene::~EmbreeScene() { rtcReleaseScene(scene_); }
+EmbreeScene::~EmbreeScene() {
+  rtcReleaseScene(scene_);
+}
 
 unsigned EmbreeScene::attach(RTCGeometry geometry) {
   rtcCommitGeometry(geometry);
@@ -61,12 +65,12 @@ unsigned EmbreeScene::attach(RTCGeometry geometry) {
 unsigned EmbreeScene::add_triangles(const TriangleMesh& mesh) {
   RTCGeometry geometry = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
   // Embree-owned buffers: Embree pads them as its SIMD loads require.
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3,
-      mesh.positions.size()));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(unsigned) * 3,
-      mesh.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, sizeof(float) * 3,
+                                                               mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              sizeof(unsigned) * 3, mesh.triangles.size()));
   device_.check("allocating a triangle mesh");
   if (!mesh.positions.empty())
     std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
@@ -92,7 +96,8 @@ void EmbreeScene::commit() {
   rtcCommitScene(scene_);
   device_.check("building the BVH");
   build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  memory_bytes_ = static_cast<uint64_t>(std::max<int64_t>(0, device_.allocated_bytes() - bytes_before_));
+  memory_bytes_ =
+      static_cast<uint64_t>(std::max<int64_t>(0, device_.allocated_bytes() - bytes_before_));
   RTCBounds bounds;
   rtcGetSceneBounds(scene_, &bounds);
   lower_ = {bounds.lower_x, bounds.lower_y, bounds.lower_z};

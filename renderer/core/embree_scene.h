@@ -48,7 +48,7 @@ struct HitRecord {
   float t = kInfinity;
   unsigned geom_id = RTC_INVALID_GEOMETRY_ID;
   unsigned prim_id = RTC_INVALID_GEOMETRY_ID;
-  float u = 0.0f, v = 0.0f;   // barycentrics of vertices 1 and 2 (triangles)
+  float u = 0.0f, v = 0.0f;          // barycentrics of vertices 1 and 2 (triangles)
   glm::vec3 geometric_normal{0.0f};  // unnormalised, as Embree reports it
 };
 

@@ -22,7 +22,8 @@ struct FileLoc {
 class SceneError : public std::runtime_error {
  public:
   SceneError(FileLoc loc, const std::string& message)
-      : std::runtime_error(loc.str() + ": error: " + message), loc_(std::move(loc)),
+      : std::runtime_error(loc.str() + ": error: " + message),
+        loc_(std::move(loc)),
         message_(message) {}
   const FileLoc& loc() const { return loc_; }
   const std::string& message() const { return message_; }

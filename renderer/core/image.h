@@ -24,7 +24,9 @@ class Image {
     return data_[(size_t(y) * width_ + x) * names_.size() + c];
   }
   float* pixel(int x, int y) { return &data_[(size_t(y) * width_ + x) * names_.size()]; }
-  const float* pixel(int x, int y) const { return &data_[(size_t(y) * width_ + x) * names_.size()]; }
+  const float* pixel(int x, int y) const {
+    return &data_[(size_t(y) * width_ + x) * names_.size()];
+  }
   std::vector<float>& data() { return data_; }
   const std::vector<float>& data() const { return data_; }
 

@@ -4,8 +4,8 @@
 
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
-#include "shadows/shadow_factory.h"
 #include "renderer/scene/texture_factory.h"
+#include "shadows/shadow_factory.h"
 
 namespace mapray {
 
@@ -135,8 +135,8 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   out->render = desc.render;
   out->device = std::make_unique<EmbreeDevice>(threads);
   out->scene = std::make_unique<EmbreeScene>(*out->device);
-  out->camera = std::make_unique<Camera>(make_camera(desc.camera, desc.render.width,
-                                                     desc.render.height));
+  out->camera =
+      std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
   Builder(desc, *out).build_objects();
   out->scene->commit();
   out->structures["bvh"] = {out->scene->memory_bytes(), out->scene->build_s()};

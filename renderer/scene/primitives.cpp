@@ -5,8 +5,7 @@ namespace mapray {
 namespace {
 
 // Appends a grid over the parallelogram origin + s*edge_u + t*edge_v, s,t in [0,1].
-void append_grid(TriangleMesh& mesh, glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v,
-                 int n) {
+void append_grid(TriangleMesh& mesh, glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, int n) {
   glm::vec3 normal = glm::normalize(glm::cross(edge_v, edge_u));
   auto base = static_cast<unsigned>(mesh.positions.size());
   for (int j = 0; j <= n; ++j) {
@@ -41,12 +40,12 @@ TriangleMesh make_box(glm::vec3 size, int subdivisions) {
   glm::vec3 h = 0.5f * size;
   glm::vec3 x(size.x, 0, 0), y(0, size.y, 0), z(0, 0, size.z);
   // Each face: origin, edge_u, edge_v with cross(edge_v, edge_u) pointing outwards.
-  append_grid(mesh, {-h.x, h.y, -h.z}, x, z, subdivisions);    // +y
-  append_grid(mesh, {-h.x, -h.y, h.z}, x, -z, subdivisions);   // -y
-  append_grid(mesh, {h.x, -h.y, -h.z}, z, y, subdivisions);    // +x
-  append_grid(mesh, {-h.x, -h.y, h.z}, -z, y, subdivisions);   // -x
-  append_grid(mesh, {h.x, -h.y, h.z}, -x, y, subdivisions);    // +z
-  append_grid(mesh, {-h.x, -h.y, -h.z}, x, y, subdivisions);   // -z
+  append_grid(mesh, {-h.x, h.y, -h.z}, x, z, subdivisions);   // +y
+  append_grid(mesh, {-h.x, -h.y, h.z}, x, -z, subdivisions);  // -y
+  append_grid(mesh, {h.x, -h.y, -h.z}, z, y, subdivisions);   // +x
+  append_grid(mesh, {-h.x, -h.y, h.z}, -z, y, subdivisions);  // -x
+  append_grid(mesh, {h.x, -h.y, h.z}, -x, y, subdivisions);   // +z
+  append_grid(mesh, {-h.x, -h.y, -h.z}, x, y, subdivisions);  // -z
   return mesh;
 }
 

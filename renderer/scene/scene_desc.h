@@ -52,8 +52,8 @@ struct TextureDesc {
   std::string name;
   TextureType type = TextureType::kConstant;
   // image
-  std::string file;        // resolved against the scene file's folder
-  FileLoc file_loc;        // where `file` was written: missing/unreadable files point here
+  std::string file;  // resolved against the scene file's folder
+  FileLoc file_loc;  // where `file` was written: missing/unreadable files point here
   ColorSpace colorspace = ColorSpace::kAuto;  // auto: sRGB for 8-bit formats, linear for float
   WrapMode wrap = WrapMode::kRepeat;
   std::string filter = "bilinear";  // only "bilinear" until mip-maps land
@@ -79,8 +79,8 @@ enum class MaterialType { kDiffuse, kMirror };
 struct MaterialDesc {
   std::string name;
   MaterialType type = MaterialType::kDiffuse;
-  ColorParam albedo;               // diffuse
-  glm::vec3 reflectance{1.0f};     // mirror
+  ColorParam albedo;            // diffuse
+  glm::vec3 reflectance{1.0f};  // mirror
   FileLoc loc;
 };
 
@@ -94,16 +94,16 @@ struct ShadowDesc {
 struct LightDesc {
   std::string name;
   LightType type = LightType::kPoint;
-  glm::vec3 position{0.0f, 5.0f, 0.0f};  // point, spot, rect (centre)
-  glm::vec3 look_at{0.0f};               // spot axis, rect facing
+  glm::vec3 position{0.0f, 5.0f, 0.0f};    // point, spot, rect (centre)
+  glm::vec3 look_at{0.0f};                 // spot axis, rect facing
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
-  glm::vec3 intensity{10.0f};   // point, spot: W/sr
-  glm::vec3 irradiance{1.0f};   // directional: W/m^2 on a surface facing the light
-  glm::vec3 radiance{1.0f};     // rect: W/(m^2 sr), emitted from one side
-  float inner_angle_deg = 20.0f;  // spot: full intensity inside (half-angle)
-  float outer_angle_deg = 30.0f;  // spot: zero outside (half-angle)
-  glm::vec2 size{1.0f};           // rect: width, height
-  int samples = 16;               // rect: stratified shadow rays per shading point
+  glm::vec3 intensity{10.0f};              // point, spot: W/sr
+  glm::vec3 irradiance{1.0f};              // directional: W/m^2 on a surface facing the light
+  glm::vec3 radiance{1.0f};                // rect: W/(m^2 sr), emitted from one side
+  float inner_angle_deg = 20.0f;           // spot: full intensity inside (half-angle)
+  float outer_angle_deg = 30.0f;           // spot: zero outside (half-angle)
+  glm::vec2 size{1.0f};                    // rect: width, height
+  int samples = 16;                        // rect: stratified shadow rays per shading point
   ShadowDesc shadow;
   FileLoc loc;
 };
@@ -116,11 +116,11 @@ struct ObjectDesc {
   std::string material;  // empty only for meshes, which then use their glTF materials
   FileLoc material_loc;
   TransformDesc transform;
-  glm::vec2 size{1.0f};       // plane: extent in x and z (object space, normal +y)
-  glm::vec3 box_size{1.0f};   // box: extent in x, y, z, centred at the origin
-  float radius = 1.0f;        // sphere (analytic)
-  int subdivisions = 1;       // plane, box: quads per edge (tessellation for benchmarks)
-  std::string file;           // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
+  glm::vec2 size{1.0f};      // plane: extent in x and z (object space, normal +y)
+  glm::vec3 box_size{1.0f};  // box: extent in x, y, z, centred at the origin
+  float radius = 1.0f;       // sphere (analytic)
+  int subdivisions = 1;      // plane, box: quads per edge (tessellation for benchmarks)
+  std::string file;          // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
   FileLoc file_loc;
   FileLoc loc;
 };

@@ -1,4 +1,4 @@
-// Scene format 1 (docs/scene-format.md is the reference of every key read here).
+// Scene format 1 (every key read here is listed in the README's scene file reference).
 //
 // The file is parsed by toml++, `--set` overrides are spliced into the parsed document, and only
 // then is anything validated, so an override is checked exactly like the line it replaces.

@@ -64,8 +64,8 @@ TEST(Compare, ExactSceneComparesToItselfWithZeroError) {
   EXPECT_EQ(result.comparison.image.rmse, 0.0);
   EXPECT_EQ(result.comparison.image.ssim, 1.0);
 
-  for (const char* name : {"approx.exr", "reference.exr", "error.png", "report.json",
-                           "report.html"})
+  for (const char* name :
+       {"approx.exr", "reference.exr", "error.png", "report.json", "report.html"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / name)) << name;
 
   nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));

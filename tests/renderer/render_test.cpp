@@ -125,8 +125,8 @@ transform = { translate = [0, 1, 0] }
 }
 
 TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
-  SceneDesc scene = load_scene_from_string(kLambertScene, "lambert.toml",
-                                           {{"render.spp", "3"}, {"render.resolution", "[37, 29]"}});
+  SceneDesc scene = load_scene_from_string(
+      kLambertScene, "lambert.toml", {{"render.spp", "3"}, {"render.resolution", "[37, 29]"}});
   RenderResult one = render_scene(scene, quiet_options(1));
   RenderResult two = render_scene(scene, quiet_options(2));
   ASSERT_EQ(one.film.data().size(), two.film.data().size());

@@ -61,10 +61,10 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
     EXPECT_NE(summary.find("memory"), std::string::npos) << summary;
   }
   // --quiet prints nothing.
-  ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "q.png").string() + " --quiet > " +
-                              (dir / "quiet.txt").string() + " 2>&1"),
-            0);
+  ASSERT_EQ(
+      test::run_command(kExe + " render " + scene.string() + " -o " + (dir / "q.png").string() +
+                        " --quiet > " + (dir / "quiet.txt").string() + " 2>&1"),
+      0);
   EXPECT_EQ(read(dir / "quiet.txt"), "");
 }
 

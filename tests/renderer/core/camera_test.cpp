@@ -16,9 +16,9 @@ Camera perspective_camera() {
 // the tolerance relative to the derivative itself.
 void expect_near_vec(const glm::vec3& a, const glm::vec3& b, float relative) {
   float scale = std::max(glm::length(a), glm::length(b));
-  EXPECT_LT(glm::length(a - b), relative * scale) << "(" << a.x << "," << a.y << "," << a.z
-                                                  << ") vs (" << b.x << "," << b.y << ","
-                                                  << b.z << ")";
+  EXPECT_LT(glm::length(a - b), relative * scale)
+      << "(" << a.x << "," << a.y << "," << a.z << ") vs (" << b.x << "," << b.y << "," << b.z
+      << ")";
 }
 
 TEST(CameraDifferentials, PerspectiveDirectionsMatchFiniteDifferences) {
@@ -91,14 +91,14 @@ TEST(CameraDifferentials, MirrorSphereReflectionMatchesFiniteDifferences) {
   Bounce here = bounce(px.x, px.y);
   RayDifferential diff = camera.differential(px.x, px.y);
   HitDifferential dp = transfer_to_hit(here.ray, diff, here.t, here.n);
-  RayDifferential reflected = reflect_differential(here.ray, diff, dp, here.n, dp.dp_dx / radius,
-                                                   dp.dp_dy / radius);
+  RayDifferential reflected =
+      reflect_differential(here.ray, diff, dp, here.n, dp.dp_dx / radius, dp.dp_dy / radius);
   auto reflected_dir = [&](float x, float y) {
     Bounce b = bounce(x, y);
     return reflect(b.ray.direction, b.n);
   };
-  expect_near_vec(reflected.dorigin_dx, 0.5f * (bounce(px.x + 1, px.y).p - bounce(px.x - 1, px.y).p),
-                  2e-3f);
+  expect_near_vec(reflected.dorigin_dx,
+                  0.5f * (bounce(px.x + 1, px.y).p - bounce(px.x - 1, px.y).p), 2e-3f);
   expect_near_vec(reflected.ddirection_dx,
                   0.5f * (reflected_dir(px.x + 1, px.y) - reflected_dir(px.x - 1, px.y)), 5e-3f);
   expect_near_vec(reflected.ddirection_dy,

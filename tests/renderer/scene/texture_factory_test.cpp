@@ -37,14 +37,13 @@ TEST(LoadImageTexture, AutoDecodesSrgbFromEightBitAndKeepsFloatLinear) {
   TextureQuery query;
   query.uv = uv;
   // sRGB code 188 is linear 0.50289 (IEC 61966-2-1).
-  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kAuto))->eval(query).x, 0.50289f,
-              1e-4f);
-  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kSrgb))->eval(query).y,
-              srgb_to_linear(code), 1e-6f);
+  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kAuto))->eval(query).x, 0.50289f, 1e-4f);
+  EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kSrgb))->eval(query).y, srgb_to_linear(code),
+              1e-6f);
   EXPECT_NEAR(make_texture(image_desc(png, ColorSpace::kLinear))->eval(query).z, code, 1e-6f);
   EXPECT_NEAR(make_texture(image_desc(exr, ColorSpace::kAuto))->eval(query).x, 0.5f, 1e-6f);
-  EXPECT_NEAR(make_texture(image_desc(exr, ColorSpace::kSrgb))->eval(query).x,
-              srgb_to_linear(0.5f), 1e-6f);
+  EXPECT_NEAR(make_texture(image_desc(exr, ColorSpace::kSrgb))->eval(query).x, srgb_to_linear(0.5f),
+              1e-6f);
 }
 
 TEST(LoadImageTexture, CommittedAssetsLoad) {
