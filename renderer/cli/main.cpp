@@ -69,6 +69,10 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
   SceneDesc scene = load_scene(scene_path, overrides);
   RenderResult result = render_scene(scene, common.render_options("render"));
+  // Created only now, so a scene error leaves nothing behind.
+  std::filesystem::path parent = std::filesystem::path(output).parent_path();
+  std::error_code ignored;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
   write_image(result.film, output);
   if (!common.quiet) {
     double rays_per_s = result.render_s > 0 ? result.total_rays() / result.render_s : 0.0;

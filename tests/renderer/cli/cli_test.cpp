@@ -97,9 +97,16 @@ TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
 TEST(Cli, UnwritableOutputIsARuntimeFailure) {
   auto dir = test::temp_dir("cli-io");
   auto scene = test::write_file(dir / "s.toml", kScene);
+  // The output's folder would have to be made inside a regular file.
+  test::write_file(dir / "file", "");
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "no/such/folder/out.png").string() + " 2> /dev/null"),
+                              (dir / "file/out.png").string() + " 2> /dev/null"),
             1);
+  // A missing folder is created.
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
+                              (dir / "new/folder/out.png").string() + " --quiet"),
+            0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "new/folder/out.png"));
 }
 
 TEST(Cli, BenchWritesTheRatio) {
