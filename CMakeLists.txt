@@ -24,6 +24,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 set(MAPRAY_WARNINGS -Wall -Wextra)
+# sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
+add_compile_options(-fno-math-errno)
 
 # Our headers are included as "renderer/core/x.h", "textures/x.h", "shadows/x.h".
 function(mapray_library name)

@@ -33,7 +33,10 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n) {
 }  // namespace
 
 Integrator::Integrator(const BuiltScene& scene)
-    : scene_(scene), strata_(strata_grid(scene.render.spp)) {}
+    : scene_(scene), strata_(strata_grid(scene.render.spp)) {
+  for (const SurfaceMaterial& material : scene.materials)
+    if (material.albedo_texture) needs_footprint_ = true;
+}
 
 std::vector<std::string> Integrator::channel_names() const {
   std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z"};
@@ -52,10 +55,12 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
     hit.position = surface.center + surface.radius * n;
     float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
     hit.geometric_normal = hit.shading_normal = side * n;
-    hit.dp = transfer_to_hit(ray, diff, record.t, n);
+    const bool textured = scene_.materials[surface.material].albedo_texture != nullptr;
+    if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, n);
     // The outward unit normal changes by dp / r across the footprint.
     hit.dn_dx = side * hit.dp.dp_dx / surface.radius;
     hit.dn_dy = side * hit.dp.dp_dy / surface.radius;
+    if (!textured) return true;
     // Spherical uv: u around the y axis, v from the north pole (v = 0) to the south (v = 1).
     float ring = std::max(n.x * n.x + n.z * n.z, 1e-12f);
     hit.uv = {0.5f + std::atan2(n.z, n.x) * kInvTwoPi,
@@ -70,22 +75,33 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
     return true;
   }
 
+  // Embree's geometric normal and the ray give the point without touching the mesh arrays;
+  // vertex data (cache misses on big meshes) are read only for smooth normals or textures.
+  glm::vec3 ng = record.geometric_normal;
+  float ng_length = glm::length(ng);
+  ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
+  float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
+  hit.geometric_normal = hit.shading_normal = side * ng;
+  if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, ng);
   const TriangleMesh& mesh = *surface.mesh;
+  const bool smooth = !mesh.normals.empty();
+  const bool textured = !mesh.uvs.empty() && scene_.materials[surface.material].albedo_texture;
+  if (!smooth && !textured) {
+    hit.position = ray.origin + record.t * ray.direction;
+    return true;
+  }
   const glm::uvec3& tri = mesh.triangles[record.prim_id];
   float b1 = record.u, b2 = record.v;
   const glm::vec3& p0 = mesh.positions[tri.x];
   glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
   hit.position = p0 + b1 * e1 + b2 * e2;
-  glm::vec3 ng = glm::cross(e1, e2);
-  float ng_length = glm::length(ng);
-  ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
-  float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
-  hit.geometric_normal = side * ng;
-  hit.dp = transfer_to_hit(ray, diff, record.t, ng);
-  glm::vec2 bx = barycentric_delta(e1, e2, hit.dp.dp_dx);
-  glm::vec2 by = barycentric_delta(e1, e2, hit.dp.dp_dy);
+  glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
+  if (diff.valid) {
+    bx = barycentric_delta(e1, e2, hit.dp.dp_dx);
+    by = barycentric_delta(e1, e2, hit.dp.dp_dy);
+  }
 
-  if (!mesh.normals.empty()) {
+  if (smooth) {
     const glm::vec3& n0 = mesh.normals[tri.x];
     glm::vec3 dn1 = mesh.normals[tri.y] - n0, dn2 = mesh.normals[tri.z] - n0;
     glm::vec3 n = n0 + b1 * dn1 + b2 * dn2;
@@ -100,24 +116,19 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
         glm::vec3 dn = b.x * dn1 + b.y * dn2;
         return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
       };
-      hit.dn_dx = derive(bx);
-      hit.dn_dy = derive(by);
-    } else {
-      hit.shading_normal = hit.geometric_normal;
+      if (diff.valid) {
+        hit.dn_dx = derive(bx);
+        hit.dn_dy = derive(by);
+      }
     }
-  } else {
-    hit.shading_normal = hit.geometric_normal;
-    hit.dn_dx = hit.dn_dy = glm::vec3(0.0f);
   }
 
-  if (!mesh.uvs.empty()) {
+  if (textured) {
     const glm::vec2& uv0 = mesh.uvs[tri.x];
     glm::vec2 duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
     hit.uv = uv0 + b1 * duv1 + b2 * duv2;
     hit.duv_dx = bx.x * duv1 + bx.y * duv2;
     hit.duv_dy = by.x * duv1 + by.y * duv2;
-  } else {
-    hit.uv = hit.duv_dx = hit.duv_dy = glm::vec2(0.0f);
   }
   return true;
 }
@@ -179,7 +190,8 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
     Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
     glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, rng.next_2d());
     Ray ray = scene_.camera->generate(film.x, film.y);
-    RayDifferential diff = scene_.camera->differential(film.x, film.y);
+    RayDifferential diff;
+    if (needs_footprint_) diff = scene_.camera->differential(film.x, film.y);
     glm::vec3 throughput(1.0f);
     glm::vec3 radiance(0.0f);
     for (int depth = 0;; ++depth) {

@@ -59,7 +59,8 @@ class Integrator {
   void render_pixel(int x, int y, float* out, RayCounts& counts,
                     std::vector<RecordedRay>* log) const;
 
-  // Closest hit with its differential geometry; false on a miss.
+  // Closest hit with its differential geometry (the footprint only when diff is valid); false
+  // on a miss.
   bool intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const;
 
  private:
@@ -70,6 +71,9 @@ class Integrator {
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;
+  // Ray differentials cost a third of a camera ray's shading; only textures read them, so a
+  // scene without textures skips them.
+  bool needs_footprint_ = false;
 };
 
 }  // namespace mapray

@@ -6,20 +6,18 @@ namespace {
 
 // Appends a grid over the parallelogram origin + s*edge_u + t*edge_v, s,t in [0,1].
 void append_grid(TriangleMesh& mesh, glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, int n) {
-  glm::vec3 normal = glm::normalize(glm::cross(edge_v, edge_u));
   auto base = static_cast<unsigned>(mesh.positions.size());
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
       float s = static_cast<float>(i) / n, t = static_cast<float>(j) / n;
       mesh.positions.push_back(origin + s * edge_u + t * edge_v);
-      mesh.normals.push_back(normal);
       mesh.uvs.push_back({s, t});
     }
   }
   auto index = [&](int i, int j) { return base + static_cast<unsigned>(j * (n + 1) + i); };
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      // Wound so that cross(p1 - p0, p2 - p0) points along `normal`.
+      // Wound so that cross(p1 - p0, p2 - p0) = cross(edge_v, edge_u) points outwards.
       mesh.triangles.push_back({index(i, j), index(i, j + 1), index(i + 1, j)});
       mesh.triangles.push_back({index(i + 1, j), index(i, j + 1), index(i + 1, j + 1)});
     }

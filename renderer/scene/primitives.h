@@ -1,4 +1,5 @@
-// Built-in tessellated shapes, in object space, with normals and uvs.
+// Built-in tessellated shapes, in object space, with uvs. They are flat-faced, so they carry no
+// vertex normals: the geometric normal is the shading normal, and nothing is stored twice.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -11,7 +12,7 @@ namespace mapray {
 // subdivisions x subdivisions quads (2 triangles each).
 TriangleMesh make_plane(glm::vec2 size, int subdivisions);
 
-// An axis-aligned box centred at the origin with outward normals; every face is a plane mesh
+// An axis-aligned box centred at the origin, wound outwards; every face is a plane mesh
 // with its own uv square.
 TriangleMesh make_box(glm::vec3 size, int subdivisions);
 
