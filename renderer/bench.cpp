@@ -5,14 +5,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
 #include "renderer/frame.h"
 #include "renderer/scene/build.h"
 
@@ -22,10 +22,10 @@ namespace {
 
 // Traces the recorded rays through Embree with no shading: the limit the renderer can reach.
 double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& rays, int threads) {
-  tbb::global_control control(tbb::global_control::max_allowed_parallelism,
-                              static_cast<size_t>(threads));
+  tbb::task_arena arena(threads);
   std::atomic<uint64_t> hits{0};
   auto start = std::chrono::steady_clock::now();
+  arena.execute([&] {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
                     [&](const tbb::blocked_range<size_t>& range) {
                       uint64_t local = 0;
@@ -36,20 +36,10 @@ double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& 
                       }
                       hits += local;  // keeps the queries observable
                     });
+  });
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (hits.load() > rays.size()) throw RuntimeFailure("bench: impossible hit count");
   return seconds;
-}
-
-void write_json_atomically(const nlohmann::json& json, const std::filesystem::path& path) {
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp);
-    out << json.dump(2) << "\n";
-    if (!out) throw IoError(path.string(), "cannot write");
-  }
-  std::filesystem::rename(temp, path);
 }
 
 }  // namespace
@@ -57,6 +47,10 @@ void write_json_atomically(const nlohmann::json& json, const std::filesystem::pa
 std::string run_bench(const std::string& scene_path, const std::vector<Override>& overrides,
                       const BenchOptions& options) {
   SceneDesc desc = load_scene(scene_path, overrides);
+  // The folder first: a bench that cannot write its result should fail before it runs.
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) throw IoError(options.out_dir, "cannot create the folder: " + ec.message());
   const int threads = resolve_threads(options.render.threads);
   std::unique_ptr<BuiltScene> scene = build_scene(desc, threads);
   RenderOptions render_options = options.render;
@@ -96,7 +90,9 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   json["embree_rays_per_s"] = ray_count / embree_s;
   json["render_to_embree_ratio"] = embree_s / render_s;
   for (const auto& [name, stats] : scene->structures)
-    json["structures"][name] = {{"memory_bytes", stats.memory_bytes}, {"build_s", stats.build_s}};
+    json["structures"][name] = {{"memory_bytes", stats.memory_bytes},
+                                {"build_s", stats.build_s},
+                                {"extra_primitives", stats.extra_primitives}};
 
   if (options.thread_scaling) {
     for (int t = 1; t <= threads; ++t) {
@@ -110,8 +106,8 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
     }
   }
 
-  std::filesystem::create_directories(options.out_dir);
-  write_json_atomically(json, std::filesystem::path(options.out_dir) / "bench.json");
+  write_text_file_atomic((std::filesystem::path(options.out_dir) / "bench.json").string(),
+                         json.dump(2) + "\n");
 
   char summary[256];
   std::snprintf(summary, sizeof(summary),

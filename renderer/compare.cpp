@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/core/text.h"
 #include "renderer/core/errors.h"
 #include "renderer/heatmap.h"
 
@@ -44,14 +45,6 @@ std::string html_escape(const std::string& s) {
     }
   }
   return out;
-}
-
-std::string format_number(double value, const char* format = "%.6g") {
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (std::isnan(value)) return "nan";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
 }
 
 std::string format_bytes(uint64_t bytes) {
@@ -256,29 +249,6 @@ Image display_rgb(const Image& film) {
 }
 
 }  // namespace
-
-void write_text_file_atomic(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path, "cannot open " + temporary + " for writing");
-    out.write(text.data(), std::streamsize(text.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw IoError(path, "write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw IoError(path, "cannot rename " + temporary + ": " + ec.message());
-  }
-}
 
 Comparison compare_renders(const RenderResult& approx, const RenderResult& reference) {
   Comparison comparison;

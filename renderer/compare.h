@@ -45,7 +45,5 @@ struct CompareResult {
 CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,
                           const CompareOptions& options);
 
-// Writes `text` to `path` + ".tmp" and renames it over `path`. Throws IoError.
-void write_text_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace mapray

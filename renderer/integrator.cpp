@@ -15,19 +15,20 @@ namespace {
 constexpr float kInvPi = glm::one_over_pi<float>();
 constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
 
-// Least-squares barycentric coordinates (a, b) of a tangent vector d = a e1 + b e2.
-// A degenerate triangle gives (0, 0): no footprint rather than NaN.
-glm::vec2 barycentric_delta(const glm::vec3& e1, const glm::vec3& e2, const glm::vec3& d) {
+// Least-squares barycentric changes (a, b) with d = a e1 + b e2, for the footprint's two
+// tangent vectors. A degenerate triangle gives zeros: no footprint rather than NaN.
+void barycentric_deltas(const glm::vec3& e1, const glm::vec3& e2, const HitDifferential& dp,
+                        glm::vec2& bx, glm::vec2& by) {
   float a11 = glm::dot(e1, e1), a12 = glm::dot(e1, e2), a22 = glm::dot(e2, e2);
   float det = a11 * a22 - a12 * a12;
-  if (!(std::abs(det) > 1e-20f * a11 * a22) || !std::isfinite(det)) return {0.0f, 0.0f};
-  float r1 = glm::dot(e1, d), r2 = glm::dot(e2, d);
-  return {(a22 * r1 - a12 * r2) / det, (a11 * r2 - a12 * r1) / det};
-}
-
-glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& n) {
-  float magnitude = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  return p + (1e-4f * magnitude) * n;
+  if (!(std::abs(det) > 1e-20f * a11 * a22) || !std::isfinite(det)) return;
+  float inv_det = 1.0f / det;
+  auto solve = [&](const glm::vec3& d) {
+    float r1 = glm::dot(e1, d), r2 = glm::dot(e2, d);
+    return glm::vec2((a22 * r1 - a12 * r2) * inv_det, (a11 * r2 - a12 * r1) * inv_det);
+  };
+  bx = solve(dp.dp_dx);
+  by = solve(dp.dp_dy);
 }
 
 }  // namespace
@@ -41,21 +42,23 @@ Integrator::Integrator(const BuiltScene& scene)
 std::vector<std::string> Integrator::channel_names() const {
   std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z"};
   for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
+  for (const auto& light : scene_.lights) names.push_back("reach." + light->name());
   return names;
 }
 
 bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const {
   HitRecord record;
   if (!scene_.scene->intersect(ray, record)) return false;
-  const Surface& surface = scene_.surfaces[record.geom_id];
+  const SurfaceGeometry& surface = scene_.geometry[record.geom_id];
   hit.t = record.t;
-  hit.material = surface.material;
-  if (surface.kind == Surface::Kind::kSphere) {
+  hit.geometry_id = record.geom_id;
+  hit.material = scene_.geometry_material[record.geom_id];
+  const bool textured = scene_.materials[hit.material].albedo_texture != nullptr;
+  if (surface.kind == SurfaceGeometry::Kind::kSphere) {
     glm::vec3 n = glm::normalize(ray.origin + record.t * ray.direction - surface.center);
     hit.position = surface.center + surface.radius * n;
     float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
     hit.geometric_normal = hit.shading_normal = side * n;
-    const bool textured = scene_.materials[surface.material].albedo_texture != nullptr;
     if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, n);
     // The outward unit normal changes by dp / r across the footprint.
     hit.dn_dx = side * hit.dp.dp_dx / surface.radius;
@@ -85,8 +88,8 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
   if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, ng);
   const TriangleMesh& mesh = *surface.mesh;
   const bool smooth = !mesh.normals.empty();
-  const bool textured = !mesh.uvs.empty() && scene_.materials[surface.material].albedo_texture;
-  if (!smooth && !textured) {
+  const bool uvs = textured && !mesh.uvs.empty();
+  if (!smooth && !uvs) {
     hit.position = ray.origin + record.t * ray.direction;
     return true;
   }
@@ -96,10 +99,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
   glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
   hit.position = p0 + b1 * e1 + b2 * e2;
   glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
-  if (diff.valid) {
-    bx = barycentric_delta(e1, e2, hit.dp.dp_dx);
-    by = barycentric_delta(e1, e2, hit.dp.dp_dy);
-  }
+  if (diff.valid) barycentric_deltas(e1, e2, hit.dp, bx, by);
 
   if (smooth) {
     const glm::vec3& n0 = mesh.normals[tri.x];
@@ -123,7 +123,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
     }
   }
 
-  if (textured) {
+  if (uvs) {
     const glm::vec2& uv0 = mesh.uvs[tri.x];
     glm::vec2 duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
     hit.uv = uv0 + b1 * duv1 + b2 * duv2;
@@ -148,7 +148,14 @@ glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& mater
 glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albedo, Rng& rng,
                                    float* visibility_out, RayCounts& counts,
                                    std::vector<RecordedRay>* log) const {
-  ShadingPoint point{hit.position, hit.geometric_normal, hit.shading_normal};
+  ShadingPoint point;
+  point.position = hit.position;
+  point.geometric_normal = hit.geometric_normal;
+  point.shading_normal = hit.shading_normal;
+  point.dp_dx = hit.dp.dp_dx;
+  point.dp_dy = hit.dp.dp_dy;
+  point.geometry_id = hit.geometry_id;
+  point.spawn_offset = spawn_offset(hit.position, hit.t);
   glm::vec3 brdf = albedo * kInvPi;
   glm::vec3 radiance(0.0f);
   for (size_t l = 0; l < scene_.lights.size(); ++l) {
@@ -165,15 +172,19 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
       // A light below the geometric surface cannot reach it, whatever the shading normal says.
       if (cos_shading <= 0.0f || glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
       ++reachable;
-      float v = shadow.visibility(point, sample);
-      if (shadow.traces_rays()) {
-        ++counts.shadow;
-        if (log) log->push_back({shadow_ray(point, sample), true});
-      }
+      ShadowQueryStats query;
+      float v = shadow.visibility(point, sample, query);
+      counts.shadow += query.rays;
+      // A technique that traced, traced exactly this ray (ray_shadow.h).
+      if (log && query.rays > 0) log->push_back({shadow_ray(point, sample), true});
       visible += v;
       if (v > 0.0f) radiance += brdf * weight * (cos_shading * v);
     }
-    if (visibility_out) visibility_out[l] += reachable > 0 ? visible / reachable : 0.0f;
+    // Sums for now; render_pixel turns them into means.
+    if (visibility_out) {
+      visibility_out[l] += visible;
+      visibility_out[scene_.lights.size() + l] += static_cast<float>(reachable);
+    }
   }
   return radiance;
 }
@@ -230,7 +241,8 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       if (throughput == glm::vec3(0.0f)) break;
       Ray reflected;
       reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
-      reflected.origin = offset_origin(hit.position, hit.geometric_normal);
+      reflected.origin = spawn_origin(hit.position, hit.geometric_normal, reflected.direction,
+                                      spawn_offset(hit.position, hit.t));
       diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
       ray = reflected;
     }
@@ -253,7 +265,13 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
   }
   if (shaded > 0) {
     float inv_shaded = 1.0f / static_cast<float>(shaded);
-    for (int c = kFirstLight; c < channels; ++c) out[c] *= inv_shaded;
+    const size_t lights = scene_.lights.size();
+    float* visible = out + kFirstLight;
+    float* reachable = visible + lights;
+    for (size_t l = 0; l < lights; ++l) {
+      visible[l] = reachable[l] > 0.0f ? visible[l] / reachable[l] : 0.0f;
+      reachable[l] *= inv_shaded / static_cast<float>(scene_.lights[l]->sample_count());
+    }
   }
 }
 

@@ -32,6 +32,9 @@ struct RecordedRay {
 };
 
 // Film channel layout shared by the integrator, compare and bench.
+// After the fixed channels: vis.NAME for every light (mean visibility over the light samples
+// that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
+// (the fraction of light samples that can: outside a spot cone or facing away it is 0).
 enum FilmChannel : int { kR, kG, kB, kCoverage, kDepth, kNormalX, kNormalY, kNormalZ, kFirstLight };
 
 // Where a ray meets a surface, with everything shading needs.
@@ -44,6 +47,7 @@ struct SurfaceHit {
   HitDifferential dp;                    // footprint on the tangent plane
   glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  // footprint in uv (least squares)
   glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};    // change of the shading normal across it
+  unsigned geometry_id = 0;
   int material = 0;
 };
 
@@ -52,7 +56,7 @@ class Integrator {
   explicit Integrator(const BuiltScene& scene);
 
   std::vector<std::string> channel_names() const;
-  int channel_count() const { return kFirstLight + static_cast<int>(scene_.lights.size()); }
+  int channel_count() const { return kFirstLight + 2 * static_cast<int>(scene_.lights.size()); }
 
   // Renders every sample of pixel (x, y) and writes the pixel's channels to out.
   // log, when given, receives every ray traced, in order.

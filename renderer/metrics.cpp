@@ -160,15 +160,16 @@ VisibilityMetrics compare_visibility(const Image& approx, const Image& reference
   const std::string channel = "vis." + light_name;
   const int va = require_channel(approx, channel, "approx");
   const int vr = require_channel(reference, channel, "reference");
-  const int coverage = require_channel(reference, "coverage", "reference");
+  const int reach = require_channel(reference, "reach." + light_name, "reference");
 
   VisibilityMetrics metrics;
   long long false_shadow = 0, false_lit = 0;
   double squared = 0.0;
   for (int y = 0; y < reference.height(); ++y) {
     for (int x = 0; x < reference.width(); ++x) {
-      // Background and unlit-by-construction pixels carry no visibility to compare.
-      if (!(reference.at(x, y, coverage) > 0.0f)) continue;
+      // Background, and points the light cannot reach (outside a spot cone, facing away),
+      // carry no visibility to compare.
+      if (!(reference.at(x, y, reach) > 0.0f)) continue;
       ++metrics.shading_pixels;
       const float a = approx.at(x, y, va), r = reference.at(x, y, vr);
       const bool approx_shadowed = a < kShadowedBelow, reference_shadowed = r < kShadowedBelow;

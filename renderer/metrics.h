@@ -31,14 +31,14 @@ struct VisibilityMetrics {
   double false_shadow_fraction = 0.0;  // approx shadowed, reference lit (acne)
   double false_lit_fraction = 0.0;     // approx lit, reference shadowed (leaks)
   double visibility_rmse = 0.0;
-  long long shading_pixels = 0;  // reference pixels with coverage > 0
+  long long shading_pixels = 0;  // reference pixels the light reaches (reach.NAME > 0)
 };
 
 // A pixel is shadowed when its visibility is below this.
 inline constexpr float kShadowedBelow = 0.5f;
 
 // Compares channel `vis.<light_name>` of both films over the pixels whose reference
-// "coverage" is > 0; fractions are of those pixels (0 when there are none). Throws
+// `reach.<light_name>` is > 0; fractions are of those pixels (0 when there are none). Throws
 // std::invalid_argument when the sizes differ or a channel is missing.
 VisibilityMetrics compare_visibility(const Image& approx, const Image& reference,
                                      const std::string& light_name);

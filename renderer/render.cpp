@@ -8,8 +8,8 @@
 #include <thread>
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "renderer/frame.h"
 #include "renderer/progress.h"
@@ -35,8 +35,8 @@ int resolve_threads(int requested) {
 
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
                          std::vector<RecordedRay>* log) {
-  tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
-                              static_cast<size_t>(resolve_threads(options.threads)));
+  // An arena, not a global limit: a reference and an approximation may render side by side.
+  tbb::task_arena arena(resolve_threads(options.threads));
   Integrator integrator(scene);
   const int width = scene.render.width, height = scene.render.height;
   FrameOutput output;
@@ -51,6 +51,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   {
     ProgressBar progress(options.progress_label, static_cast<uint64_t>(tile_count),
                          options.progress);
+    arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tile_count, 1),
         [&](const tbb::blocked_range<int>& range) {
@@ -68,6 +69,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
           }
         },
         tbb::simple_partitioner());
+    });
   }
   output.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (log) {

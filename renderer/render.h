@@ -21,11 +21,13 @@ struct RenderOptions {
 struct StructureStats {
   uint64_t memory_bytes = 0;
   double build_s = 0.0;
+  uint64_t extra_primitives = 0;  // geometry a technique generated (shadow volumes, ...)
 };
 
 struct RenderResult {
   // Channels: R, G, B, coverage (fraction of samples whose primary hit was shaded by direct
-  // light), depth, N.x, N.y, N.z, then vis.NAME per light (mean visibility 0..1).
+  // light), depth, N.x, N.y, N.z, then vis.NAME per light (mean visibility 0..1 over the light
+  // samples that reach the pixel), then reach.NAME per light (fraction of samples that do).
   Image film;
   double render_s = 0.0;  // tracing and shading only
   double build_s = 0.0;   // everything built before the frame

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "renderer/core/text.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/metrics.h"
@@ -31,21 +32,6 @@ namespace fs = std::filesystem;
 
 // A product this large is a typo (a missing comma split), not a sweep anyone will wait for.
 constexpr size_t kMaxConfigurations = 10000;
-
-std::string trim(const std::string& s) {
-  const char* space = " \t\r\n";
-  const size_t begin = s.find_first_not_of(space);
-  if (begin == std::string::npos) return "";
-  return s.substr(begin, s.find_last_not_of(space) - begin + 1);
-}
-
-std::string format_number(double value, const char* format) {
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (std::isnan(value)) return "nan";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 struct ProcessOutcome {
   bool started = false;

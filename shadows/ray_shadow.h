@@ -1,9 +1,10 @@
 // Exact shadow rays: one rtcOccluded1 query from the shading point to the light sample.
 //
 // The reference for every other shadow technique. Its only tuning is the self-intersection
-// offset: the origin moves off the surface along the geometric normal by an amount that
-// scales with the point's magnitude (float precision), so it has no acne on flat surfaces but
-// can miss contact shadows thinner than that offset.
+// offset (ShadingPoint::spawn_offset, from spawn_offset() in ray.h): the origin moves off the
+// surface along the geometric normal by an amount that grows with the point's magnitude and
+// its distance from the camera, so it has no acne but misses contact shadows and occluders
+// thinner than that offset.
 #pragma once
 
 #include "shadows/shadow_technique.h"
@@ -13,10 +14,10 @@ namespace mapray {
 class RayShadow final : public ShadowTechnique {
  public:
   void build(const ShadowBuildContext& context) override;
-  float visibility(const ShadingPoint& point, const LightSample& sample) const override;
+  float visibility(const ShadingPoint& point, const LightSample& sample,
+                   ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override { return {}; }
   bool is_reference() const override { return true; }
-  bool traces_rays() const override { return true; }
 
  private:
   const EmbreeScene* scene_ = nullptr;

@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "renderer/core/embree_scene.h"
+#include "renderer/core/surface_geometry.h"
 
 namespace mapray {
 
@@ -23,7 +25,9 @@ struct ShadowLight {
 };
 
 struct ShadowBuildContext {
-  const EmbreeScene& scene;  // the occluders (the whole scene)
+  EmbreeDevice& device;      // for the geometry a technique builds (volumes, projections)
+  const EmbreeScene& scene;  // the occluders, for rays and for rendering maps
+  const std::vector<SurfaceGeometry>& geometry;  // by Embree geometry ID, with object names
   ShadowLight light;
   glm::vec3 scene_lower{0.0f}, scene_upper{0.0f};
 };
@@ -32,32 +36,40 @@ struct ShadingPoint {
   glm::vec3 position{0.0f};
   glm::vec3 geometric_normal{0.0f};  // unit, facing the incoming ray
   glm::vec3 shading_normal{0.0f};    // unit, facing the incoming ray
+  glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};  // the pixel footprint (zero when not traced)
+  unsigned geometry_id = 0;            // which surface: receivers and occluders are named
+  float spawn_offset = 0.0f;           // distance a ray leaving the point starts off it
 };
 
 // One point on the light that the shading point is tested against.
 struct LightSample {
-  glm::vec3 position{0.0f};  // on the light (ignored for directional lights)
+  glm::vec3 position{0.0f};  // on the light (unused for directional lights)
   glm::vec3 wi{0.0f};        // unit, from the shading point towards the light
   float distance = 0.0f;     // to the sample; infinity for directional lights
 };
 
 struct TechniqueStats {
   uint64_t memory_bytes = 0;
-  double build_s = 0.0;
   uint64_t extra_primitives = 0;  // geometry the technique generated (volumes, projections)
+};
+
+// Per-thread counters a query adds to, so ray counts stay exact for techniques that trace
+// only sometimes (a hybrid's fallback).
+struct ShadowQueryStats {
+  uint64_t rays = 0;
 };
 
 class ShadowTechnique {
  public:
   virtual ~ShadowTechnique() = default;
+  // Built once per frame, before any query; build time is measured by the caller.
   virtual void build(const ShadowBuildContext& context) = 0;
-  // 0 (shadowed) .. 1 (lit). Thread-safe after build.
-  virtual float visibility(const ShadingPoint& point, const LightSample& sample) const = 0;
+  // 0 (shadowed) .. 1 (lit). Thread-safe after build. Traced rays are added to stats.
+  virtual float visibility(const ShadingPoint& point, const LightSample& sample,
+                           ShadowQueryStats& stats) const = 0;
   virtual TechniqueStats stats() const = 0;
   // True for the ground-truth technique (exact rays): compare swaps every other one for it.
   virtual bool is_reference() const = 0;
-  // Shadow rays traced, for ray counts in reports (0 for lookup-only techniques).
-  virtual bool traces_rays() const = 0;
 };
 
 }  // namespace mapray

@@ -103,14 +103,16 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "Render a scene file to .exr or .png");
   render->add_option("scene", scene_path, "Scene file (.toml)")->required();
   render->add_option("-o,--output", output, "Output image (.exr keeps AOVs; .png is sRGB)");
-  render->add_option("--spp", spp, "Samples per pixel (overrides render.spp)");
+  render->add_option("--spp", spp, "Samples per pixel (overrides render.spp)")
+      ->check(CLI::Range(1, kMaxSpp));
   common.add_to(*render);
 
   CLI::App* compare = app.add_subcommand(
       "compare", "Render the scene and its reference; write images, error heatmap and report");
   compare->add_option("scene", scene_path, "Scene file (.toml)")->required();
   compare->add_option("-o,--output", output, "Output folder")->required();
-  compare->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference");
+  compare->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
+      ->check(CLI::Range(1, kMaxSpp));
   common.add_to(*compare);
 
   CLI::App* sweep = app.add_subcommand(
@@ -120,13 +122,15 @@ int main(int argc, char** argv) {
       ->required()
       ->type_name("PATH=VALUES");
   sweep->add_option("-o,--output", output, "Output folder")->required();
-  sweep->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference");
+  sweep->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
+      ->check(CLI::Range(1, kMaxSpp));
   common.add_to(*sweep);
 
   CLI::App* bench = app.add_subcommand(
       "bench", "Measure the renderer against raw Embree traversal of the same rays");
   scene_path = "scenes/bench/cornell.toml";
-  bench->add_option("scene", scene_path, "Scene file (default: scenes/bench/cornell.toml)");
+  bench->add_option("scene", scene_path,
+                    "Scene file (default: scenes/bench/cornell.toml, from the current folder)");
   bench->add_option("-o,--output", output, "Output folder")->required();
   bench->add_option("--repeats", repeats, "Best of N timings")->check(CLI::Range(1, 100));
   bench->add_flag("--thread-scaling", thread_scaling, "Also time 1..N threads");

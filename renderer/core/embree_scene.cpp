@@ -1,6 +1,7 @@
 #include "renderer/core/embree_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 
@@ -164,11 +165,12 @@ bool EmbreeScene::intersect(const Ray& ray, HitRecord& hit) const {
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
+  if (!(ray.tmax > ray.tmin)) return false;  // an empty interval holds no occluder
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r = to_rtc(ray);
   rtcOccluded1(scene_, &context, &r);
-  return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+  return r.tfar == -kInfinity;  // Embree sets tfar to -inf on a hit
 }
 
 void EmbreeScene::all_hits(const Ray& ray, std::vector<HitRecord>& hits) const {
@@ -187,10 +189,13 @@ void EmbreeScene::all_hits(const Ray& ray, std::vector<HitRecord>& hits) const {
     if (a.geom_id != b.geom_id) return a.geom_id < b.geom_id;
     return a.prim_id < b.prim_id;
   });
-  // A crossing may be reported more than once while Embree tests overlapping BVH leaves.
+  // One crossing of a surface can be reported twice: a ray through an edge or vertex that
+  // triangles share hits each of them (at t equal to rounding). Counted once, as the surface
+  // is crossed once; crossings of distinct surfaces are never this close.
   hits.erase(std::unique(hits.begin(), hits.end(),
                          [](const HitRecord& a, const HitRecord& b) {
-                           return a.t == b.t && a.geom_id == b.geom_id && a.prim_id == b.prim_id;
+                           return a.geom_id == b.geom_id &&
+                                  std::abs(a.t - b.t) <= 1e-6f * std::max(1.0f, std::abs(a.t));
                          }),
              hits.end());
 }

@@ -17,6 +17,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "renderer/core/text.h"
 #include "renderer/core/errors.h"
 
 namespace mapray {
@@ -34,13 +35,6 @@ std::string lower_extension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-// OIIO's error strings sometimes end in a newline; messages are one line.
-std::string one_line(std::string message, const char* fallback) {
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  std::replace(message.begin(), message.end(), '\n', ' ');
-  return message.empty() ? std::string(fallback) : message;
 }
 
 fs::path temp_path_for(const fs::path& target) {

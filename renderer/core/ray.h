@@ -5,6 +5,8 @@
 // perfect mirror reflection, so every hit knows the size of its pixel footprint.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <glm/glm.hpp>
@@ -43,6 +45,19 @@ HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, flo
 RayDifferential reflect_differential(const Ray& ray, const RayDifferential& diff,
                                      const HitDifferential& hit, const glm::vec3& n,
                                      const glm::vec3& dn_dx, const glm::vec3& dn_dy);
+
+// How far a ray leaving a hit at point p, reached at distance t, must start off the surface
+// to clear it: float spacing grows with |p|, and the hit point's own error grows with t.
+inline float spawn_offset(const glm::vec3& p, float t) {
+  float magnitude = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return 1e-4f * magnitude + 4e-6f * t;
+}
+
+// The origin of a ray leaving p in direction d: moved by offset along n, to d's side.
+inline glm::vec3 spawn_origin(const glm::vec3& p, const glm::vec3& n, const glm::vec3& d,
+                              float offset) {
+  return p + (glm::dot(n, d) < 0.0f ? -offset : offset) * n;
+}
 
 inline glm::vec3 reflect(const glm::vec3& d, const glm::vec3& n) {
   return d - 2.0f * glm::dot(d, n) * n;

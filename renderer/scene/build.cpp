@@ -1,6 +1,7 @@
 #include "renderer/scene/build.h"
 
 #include <chrono>
+#include <set>
 
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
@@ -53,71 +54,80 @@ class Builder {
     return texture;
   }
 
-  void add_mesh(const std::string& key, TriangleMesh mesh, const glm::mat4& world_from_object,
+  void add_surface(SurfaceGeometry geometry, int material) {
+    out_.geometry.push_back(std::move(geometry));
+    out_.geometry_material.push_back(material);
+  }
+
+  void add_mesh(const ObjectDesc& object, TriangleMesh mesh, const glm::mat4& world_from_object,
                 int material) {
     mesh.transform(world_from_object);
     auto shared = std::make_shared<const TriangleMesh>(std::move(mesh));
-    out_.structures[key].memory_bytes += shared->memory_bytes();
+    out_.structures["mesh." + object.name].memory_bytes += shared->memory_bytes();
     out_.scene->add_triangles(*shared);
-    Surface surface;
-    surface.kind = Surface::Kind::kTriangles;
-    surface.mesh = shared;
-    surface.material = material;
-    out_.surfaces.push_back(surface);
+    SurfaceGeometry geometry;
+    geometry.kind = SurfaceGeometry::Kind::kTriangles;
+    geometry.object = object.name;
+    geometry.mesh = shared;
+    add_surface(std::move(geometry), material);
+  }
+
+  // A glTF primitive's own material, its texture counted once however many primitives share it.
+  int gltf_material(const ObjectDesc& object, const GltfPrimitive& primitive) {
+    SurfaceMaterial own;
+    own.albedo = primitive.base_color_factor;
+    own.albedo_texture = primitive.base_color_texture;
+    if (own.albedo_texture && counted_textures_.insert(own.albedo_texture.get()).second)
+      out_.structures["texture." + object.name].memory_bytes += own.albedo_texture->memory_bytes();
+    out_.materials.push_back(own);
+    return static_cast<int>(out_.materials.size()) - 1;
   }
 
   void build_object(const ObjectDesc& object) {
     glm::mat4 world_from_object = object.transform.world_from_object();
-    const std::string key = "mesh." + object.name;
     auto start = std::chrono::steady_clock::now();
     switch (object.type) {
       case ObjectType::kPlane:
-        add_mesh(key, make_plane(object.size, object.subdivisions), world_from_object,
+        add_mesh(object, make_plane(object.size, object.subdivisions), world_from_object,
                  material_index(object.material));
         break;
       case ObjectType::kBox:
-        add_mesh(key, make_box(object.box_size, object.subdivisions), world_from_object,
+        add_mesh(object, make_box(object.box_size, object.subdivisions), world_from_object,
                  material_index(object.material));
         break;
       case ObjectType::kSphere: {
         // The loader guarantees a uniform scale, so the sphere stays a sphere.
-        Surface surface;
-        surface.kind = Surface::Kind::kSphere;
-        surface.center = glm::vec3(world_from_object * glm::vec4(0, 0, 0, 1));
-        surface.radius = object.radius * std::abs(object.transform.scale.x);
-        surface.material = material_index(object.material);
-        out_.scene->add_sphere(surface.center, surface.radius);
-        out_.surfaces.push_back(surface);
+        SurfaceGeometry sphere;
+        sphere.kind = SurfaceGeometry::Kind::kSphere;
+        sphere.object = object.name;
+        sphere.center = glm::vec3(world_from_object * glm::vec4(0, 0, 0, 1));
+        sphere.radius = object.radius * std::abs(object.transform.scale.x);
+        out_.scene->add_sphere(sphere.center, sphere.radius);
+        add_surface(std::move(sphere), material_index(object.material));
         break;
       }
       case ObjectType::kMesh: {
-        std::vector<GltfPrimitive> primitives = load_gltf(object.file, object.file_loc);
+        const bool own_materials = object.material.empty();
+        std::vector<GltfPrimitive> primitives =
+            load_gltf(object.file, object.file_loc,
+                      own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip);
         for (GltfPrimitive& primitive : primitives) {
-          int material;
-          if (!object.material.empty()) {
-            material = material_index(object.material);
-          } else {
-            SurfaceMaterial own;
-            own.albedo = primitive.base_color_factor;
-            own.albedo_texture = primitive.base_color_texture;
-            if (own.albedo_texture)
-              out_.structures["texture." + object.name].memory_bytes +=
-                  own.albedo_texture->memory_bytes();
-            out_.materials.push_back(own);
-            material = static_cast<int>(out_.materials.size()) - 1;
-          }
-          add_mesh(key, std::move(primitive.mesh), world_from_object, material);
+          int material = own_materials ? gltf_material(object, primitive)
+                                       : material_index(object.material);
+          add_mesh(object, std::move(primitive.mesh), world_from_object, material);
         }
         break;
       }
     }
-    if (object.type != ObjectType::kSphere) out_.structures[key].build_s = seconds_since(start);
+    if (object.type != ObjectType::kSphere)
+      out_.structures["mesh." + object.name].build_s = seconds_since(start);
   }
 
   const SceneDesc& desc_;
   BuiltScene& out_;
   std::map<std::string, int> material_indices_;
   std::map<std::string, std::shared_ptr<const Texture>> textures_;
+  std::set<const Texture*> counted_textures_;
 };
 
 }  // namespace
@@ -148,13 +158,15 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     if (!technique)
       throw SceneError(light_desc.shadow.loc,
                        "unknown shadow method '" + light_desc.shadow.method + "'");
-    ShadowBuildContext context{*out->scene, light->shadow_light(), out->scene->bounds_lower(),
-                               out->scene->bounds_upper()};
+    ShadowBuildContext context{*out->device,          *out->scene,
+                               out->geometry,         light->shadow_light(),
+                               out->scene->bounds_lower(), out->scene->bounds_upper()};
     technique->build(context);
     TechniqueStats stats = technique->stats();
     // Exact rays build nothing; list only techniques that hold something.
     if (stats.memory_bytes > 0 || !technique->is_reference())
-      out->structures["shadow." + name] = {stats.memory_bytes, seconds_since(technique_start)};
+      out->structures["shadow." + name] = {stats.memory_bytes, seconds_since(technique_start),
+                                           stats.extra_primitives};
     light->set_shadow(std::move(technique));
     out->lights.push_back(std::move(light));
   }

@@ -12,6 +12,7 @@
 
 #include "renderer/core/camera.h"
 #include "renderer/core/embree_scene.h"
+#include "renderer/core/surface_geometry.h"
 #include "renderer/lights.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
@@ -26,21 +27,13 @@ struct SurfaceMaterial {
   glm::vec3 reflectance{1.0f};
 };
 
-// What shading needs of one Embree geometry, indexed by its geometry ID.
-struct Surface {
-  enum class Kind { kTriangles, kSphere };
-  Kind kind = Kind::kTriangles;
-  std::shared_ptr<const TriangleMesh> mesh;  // world space (triangles)
-  glm::vec3 center{0.0f};                    // sphere
-  float radius = 0.0f;                       // sphere
-  int material = 0;
-};
 
 struct BuiltScene {
   std::unique_ptr<EmbreeDevice> device;
   std::unique_ptr<EmbreeScene> scene;
   std::unique_ptr<Camera> camera;
-  std::vector<Surface> surfaces;
+  std::vector<SurfaceGeometry> geometry;  // by Embree geometry ID
+  std::vector<int> geometry_material;     // by Embree geometry ID: index into materials
   std::vector<SurfaceMaterial> materials;
   std::vector<std::unique_ptr<Light>> lights;
   RenderDesc render;

@@ -18,6 +18,7 @@
 // library itself defines TINYGLTF_IMPLEMENTATION.
 #include <tiny_gltf.h>
 
+#include "renderer/core/text.h"
 #include "renderer/core/image.h"
 #include "textures/image_texture.h"
 
@@ -27,17 +28,6 @@ namespace {
 
 // More elements than this in one accessor is taken as a corrupt count rather than allocated.
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
-
-// tinygltf's messages can span lines and quote whole base64 buffers; a scene error is one line.
-std::string one_line(std::string s) {
-  constexpr size_t kMaxLength = 240;
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  for (char& c : s) {
-    if (c == '\n') c = ' ';
-  }
-  if (s.size() > kMaxLength) s = s.substr(0, kMaxLength) + "...";
-  return s;
-}
 
 int component_size(int component_type) {
   switch (component_type) {
@@ -132,7 +122,8 @@ T load_unaligned(const unsigned char* p) {
 
 class GltfLoader {
  public:
-  GltfLoader(const std::string& path, const FileLoc& loc) : path_(path), loc_(loc) {}
+  GltfLoader(const std::string& path, const FileLoc& loc, GltfMaterials materials)
+      : path_(path), loc_(loc), materials_(materials) {}
 
   std::vector<GltfPrimitive> load() {
     read_model();
@@ -164,6 +155,8 @@ class GltfLoader {
     file.close();
 
     tinygltf::TinyGLTF parser;
+    // Images nobody will look at are not decoded.
+    if (materials_ == GltfMaterials::kSkip) parser.SetImageLoader(&skip_image, nullptr);
     std::string err, warn;
     bool ok = false;
     try {
@@ -479,7 +472,7 @@ class GltfLoader {
       mesh.triangles[t] = glm::uvec3(indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
     }
 
-    read_material(source.material, what, primitive);
+    if (materials_ == GltfMaterials::kLoad) read_material(source.material, what, primitive);
     return primitive;
   }
 
@@ -494,7 +487,8 @@ class GltfLoader {
     if (pbr.baseColorFactor.size() != 4) fail(name + ": baseColorFactor must have 4 numbers");
     for (int c = 0; c < 3; ++c) {
       const double v = pbr.baseColorFactor[c];
-      if (!std::isfinite(v)) fail(name + ": baseColorFactor has a non-finite value");
+      if (!std::isfinite(v) || v < 0.0 || v > 1.0)
+        fail(name + ": baseColorFactor must hold numbers in 0..1");
       primitive.base_color_factor[c] = float(v);
     }
     const tinygltf::TextureInfo& info = pbr.baseColorTexture;
@@ -572,8 +566,14 @@ class GltfLoader {
     return result;
   }
 
+  static bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                         const unsigned char*, int, void*) {
+    return true;
+  }
+
   std::string path_;
   FileLoc loc_;
+  GltfMaterials materials_;
   tinygltf::Model model_;
   std::vector<bool> visited_;
   std::map<int, std::shared_ptr<Texture>> textures_;
@@ -582,8 +582,9 @@ class GltfLoader {
 
 }  // namespace
 
-std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc) {
-  return GltfLoader(path, file_loc).load();
+std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc,
+                                     GltfMaterials materials) {
+  return GltfLoader(path, file_loc, materials).load();
 }
 
 }  // namespace mapray

@@ -27,6 +27,10 @@ struct GltfPrimitive {
 // is marked default; every root node when the file has no scenes). Reads POSITION (required),
 // NORMAL and TEXCOORD_0 (optional), indexed or not. Any malformed or unsupported content throws
 // SceneError(file_loc, "<path>: <what is wrong>"); file_loc is where the scene names the file.
-std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc);
+// kSkip leaves base colours at their defaults and decodes no image: for objects whose scene
+// material replaces the file's.
+enum class GltfMaterials { kLoad, kSkip };
+std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc,
+                                     GltfMaterials materials = GltfMaterials::kLoad);
 
 }  // namespace mapray

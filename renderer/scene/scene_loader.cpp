@@ -7,11 +7,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <toml++/toml.h>
@@ -28,14 +32,94 @@ namespace fs = std::filesystem;
 
 constexpr int64_t kFormatVersion = 1;
 
+// Scene-wide cap on every coordinate and length (positions, sizes, radii, translations, and
+// sizes times scale). A float's spacing is 1 at 1e7, so beyond it a hit point cannot be offset
+// off its surface; far beyond it (around 1e18) Embree's own checks assert and abort the whole
+// process, which no exception can report. Scenes measured in metres stay well inside.
+constexpr double kMaxCoordinate = 1e7;
+// Smallest magnitude of a transform's scale factor: below it the inverse transform (normals)
+// leaves float range.
+constexpr double kMinScale = 1e-6;
+
+Range coordinate_range() {
+  return Range::closed(-kMaxCoordinate, kMaxCoordinate);
+}
+Range length_range() {
+  return Range::above_up_to(0, kMaxCoordinate);
+}
+
+// `v` normalised as the renderer does it (in float), or nullopt when that is not a finite unit
+// vector: `v` is zero, or its squared length overflows or underflows.
+std::optional<glm::vec3> normalized(const glm::vec3& v) {
+  const glm::vec3 n = glm::normalize(v);
+  if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return std::nullopt;
+  if (std::abs(glm::length(n) - 1.0f) > 1e-3f) return std::nullopt;
+  return n;
+}
+
 // Texture filters; only bilinear until mip-maps land.
 const std::vector<std::string>& texture_filter_names() {
   static const std::vector<std::string> names = {"bilinear"};
   return names;
 }
 
+// Shortest decimal that reads back as the float `x` ("0.1", not "0.10000000149011612").
+std::string format_float(float x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, result.ptr);
+}
+
 std::string format_vec3(const glm::vec3& v) {
-  return "[" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + "]";
+  return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
+}
+
+// `key` must hold a direction the renderer can normalise.
+glm::vec3 require_direction(const TableReader& r, std::string_view key, const glm::vec3& v) {
+  if (v == glm::vec3(0.0f)) r.fail(r.loc_of(key), "'" + std::string(key) + "' must be nonzero");
+  const std::optional<glm::vec3> n = normalized(v);
+  if (!n) {
+    r.fail(r.loc_of(key), "'" + std::string(key) + "' " + format_vec3(v) +
+                              " cannot be normalised in float (its squared length overflows or "
+                              "underflows); give its components magnitudes in about 1e-18..1e18");
+  }
+  return *n;
+}
+
+// The direction from `position` to `look_at`; they must differ by a normalisable vector. Errors
+// point at look_at if it was written, else at position.
+glm::vec3 require_look_direction(TableReader& r, const glm::vec3& position,
+                                 const glm::vec3& look_at) {
+  const FileLoc at = r.loc_of(r.get("look_at") ? "look_at" : "position");
+  if (look_at == position) {
+    r.fail(at, "'position' and 'look_at' must differ, both are " + format_vec3(position));
+  }
+  const std::optional<glm::vec3> n = normalized(look_at - position);
+  if (!n) {
+    r.fail(at, "'look_at' - 'position' = " + format_vec3(look_at - position) +
+                   " is too short to give a direction; move 'look_at' further from 'position'");
+  }
+  return *n;
+}
+
+// A length (element `index` of the array at `key`, or the number at `key` when index < 0)
+// times the transform's scale along it must stay within kMaxCoordinate.
+void check_scaled_length(TableReader& r, std::string_view key, int index, float length,
+                         float scale) {
+  const double scaled = static_cast<double>(length) * std::abs(static_cast<double>(scale));
+  if (scaled <= kMaxCoordinate) return;
+  // Only a written length can exceed the cap: the defaults are 1 and |scale| <= kMaxCoordinate.
+  const toml::node* node = r.get(key);
+  std::string what = "'" + std::string(key) + "'";
+  if (index >= 0) {
+    what = "'" + std::string(key) + "[" + std::to_string(index) + "]'";
+    if (node && node->is_array()) node = node->as_array()->get(static_cast<size_t>(index));
+  }
+  const std::string message = what + " " + format_float(length) + " times the transform's scale " +
+                              format_float(scale) + " is " + format_number(scaled) +
+                              "; the scaled length must be <= " + format_number(kMaxCoordinate);
+  if (node) r.fail(*node, message);
+  r.fail(r.loc(), message);
 }
 
 bool is_valid_name(std::string_view name) {
@@ -196,22 +280,17 @@ CameraDesc SceneReader::read_camera(std::optional<TableReader> table) const {
   camera.type = r.choice(
       "type", camera.type,
       {{"perspective", CameraType::kPerspective}, {"orthographic", CameraType::kOrthographic}});
-  camera.position = r.vec3("position", camera.position, Range::any());
-  camera.look_at = r.vec3("look_at", camera.look_at, Range::any());
+  camera.position = r.vec3("position", camera.position, coordinate_range());
+  camera.look_at = r.vec3("look_at", camera.look_at, coordinate_range());
   camera.up = r.vec3("up", camera.up, Range::any());
   if (camera.type == CameraType::kPerspective) {
     camera.fov_deg = static_cast<float>(r.number("fov", camera.fov_deg, Range::open(0, 180)));
   } else {
-    camera.height = static_cast<float>(r.number("height", camera.height, Range::above(0)));
+    camera.height = static_cast<float>(r.number("height", camera.height, length_range()));
   }
-  const glm::vec3 view = camera.look_at - camera.position;
-  if (glm::length(view) == 0.0f) {
-    r.fail(r.loc_of(r.get("look_at") ? "look_at" : "position"),
-           "'position' and 'look_at' must differ, both are " + format_vec3(camera.position));
-  }
-  const float up_length = glm::length(camera.up);
-  if (up_length == 0.0f ||
-      glm::length(glm::cross(glm::normalize(view), camera.up / up_length)) < 1e-6f) {
+  const glm::vec3 view = require_look_direction(r, camera.position, camera.look_at);
+  const glm::vec3 up = require_direction(r, "up", camera.up);
+  if (glm::length(glm::cross(view, up)) < 1e-6f) {
     r.fail(r.loc_of("up"), "'up' " + format_vec3(camera.up) +
                                " must not be parallel to the view direction (look_at - position)");
   }
@@ -261,11 +340,12 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
       texture.filter = r.one_of("filter", texture.filter, texture_filter_names());
       break;
     case TextureType::kCheckerboard:
-      texture.color_a = r.vec3("color_a", texture.color_a, Range::at_least(0));
-      texture.color_b = r.vec3("color_b", texture.color_b, Range::at_least(0));
+      // Textures supply albedo, so they obey albedo's range.
+      texture.color_a = r.vec3("color_a", texture.color_a, Range::closed(0, 1));
+      texture.color_b = r.vec3("color_b", texture.color_b, Range::closed(0, 1));
       break;
     case TextureType::kConstant:
-      texture.value = r.vec3("value", texture.value, Range::at_least(0));
+      texture.value = r.vec3("value", texture.value, Range::closed(0, 1));
       break;
   }
   texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
@@ -333,46 +413,38 @@ LightDesc SceneReader::read_light(TableReader& r) const {
                                                      {"directional", LightType::kDirectional},
                                                      {"rect", LightType::kRect}});
   const Range power = Range::at_least(0);
-  auto require_distinct_look_at = [&] {
-    if (light.look_at == light.position) {
-      r.fail(r.loc_of(r.get("look_at") ? "look_at" : "position"),
-             "'position' and 'look_at' must differ, both are " + format_vec3(light.position));
-    }
-  };
   switch (light.type) {
     case LightType::kPoint:
-      light.position = r.vec3("position", light.position, Range::any());
+      light.position = r.vec3("position", light.position, coordinate_range());
       light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
       break;
     case LightType::kSpot:
-      light.position = r.vec3("position", light.position, Range::any());
-      light.look_at = r.vec3("look_at", light.look_at, Range::any());
+      light.position = r.vec3("position", light.position, coordinate_range());
+      light.look_at = r.vec3("look_at", light.look_at, coordinate_range());
       light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
       light.inner_angle_deg =
           static_cast<float>(r.number("inner_angle", light.inner_angle_deg, Range::open(0, 90)));
       light.outer_angle_deg =
           static_cast<float>(r.number("outer_angle", light.outer_angle_deg, Range::open(0, 90)));
-      require_distinct_look_at();
+      require_look_direction(r, light.position, light.look_at);
       if (light.inner_angle_deg > light.outer_angle_deg) {
         r.fail(r.loc_of(r.get("inner_angle") ? "inner_angle" : "outer_angle"),
-               "'inner_angle' (" + format_number(light.inner_angle_deg) +
-                   ") must be <= 'outer_angle' (" + format_number(light.outer_angle_deg) + ")");
+               "'inner_angle' (" + format_float(light.inner_angle_deg) +
+                   ") must be <= 'outer_angle' (" + format_float(light.outer_angle_deg) + ")");
       }
       break;
     case LightType::kDirectional:
       light.direction = r.vec3("direction", light.direction, Range::any());
-      if (glm::length(light.direction) == 0.0f) {
-        r.fail(r.loc_of("direction"), "'direction' must be nonzero");
-      }
+      require_direction(r, "direction", light.direction);
       light.irradiance = r.scalar_or_vec3("irradiance", light.irradiance, power);
       break;
     case LightType::kRect:
-      light.position = r.vec3("position", light.position, Range::any());
-      light.look_at = r.vec3("look_at", light.look_at, Range::any());
-      light.size = r.vec2("size", light.size, Range::above(0));
+      light.position = r.vec3("position", light.position, coordinate_range());
+      light.look_at = r.vec3("look_at", light.look_at, coordinate_range());
+      light.size = r.vec2("size", light.size, length_range());
       light.radiance = r.scalar_or_vec3("radiance", light.radiance, power);
       light.samples = static_cast<int>(r.integer("samples", light.samples, 1, kMaxLightSamples));
-      require_distinct_look_at();
+      require_look_direction(r, light.position, light.look_at);
       break;
   }
   light.shadow = read_shadow(r);
@@ -387,9 +459,10 @@ TransformDesc SceneReader::read_transform(TableReader& object, bool uniform_scal
   if (!table) return transform;
   TableReader& t = *table;
   transform.loc = t.loc();
-  transform.translate = t.vec3("translate", transform.translate, Range::any());
+  transform.translate = t.vec3("translate", transform.translate, coordinate_range());
   transform.rotate_deg = t.vec3("rotate", transform.rotate_deg, Range::any());
-  transform.scale = t.scalar_or_vec3("scale", transform.scale, Range::non_zero());
+  transform.scale =
+      t.scalar_or_vec3("scale", transform.scale, Range::magnitude(kMinScale, kMaxCoordinate));
   const glm::vec3 s = transform.scale;
   if (uniform_scale && !(s.x == s.y && s.y == s.z)) {
     t.fail(t.loc_of("scale"),
@@ -416,19 +489,25 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
     check_reference(r, "material", object.material, names_of(scene_.materials), "material");
   }
   object.transform = read_transform(r, object.type == ObjectType::kSphere);
+  const glm::vec3 scale = object.transform.scale;
   switch (object.type) {
     case ObjectType::kPlane:
-      object.size = r.vec2("size", object.size, Range::above(0));
+      object.size = r.vec2("size", object.size, length_range());
+      // The plane spans x and z.
+      check_scaled_length(r, "size", 0, object.size.x, scale.x);
+      check_scaled_length(r, "size", 1, object.size.y, scale.z);
       object.subdivisions =
           static_cast<int>(r.integer("subdivisions", object.subdivisions, 1, kMaxSubdivisions));
       break;
     case ObjectType::kBox:
-      object.box_size = r.vec3("size", object.box_size, Range::above(0));
+      object.box_size = r.vec3("size", object.box_size, length_range());
+      for (int i = 0; i < 3; ++i) check_scaled_length(r, "size", i, object.box_size[i], scale[i]);
       object.subdivisions =
           static_cast<int>(r.integer("subdivisions", object.subdivisions, 1, kMaxSubdivisions));
       break;
     case ObjectType::kSphere:
-      object.radius = static_cast<float>(r.number("radius", object.radius, Range::above(0)));
+      object.radius = static_cast<float>(r.number("radius", object.radius, length_range()));
+      check_scaled_length(r, "radius", -1, object.radius, scale.x);
       break;
     case ObjectType::kMesh: {
       object.file = read_file(r, "file", "mesh", object.file_loc);

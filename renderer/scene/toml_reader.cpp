@@ -18,6 +18,7 @@ FileLoc SourceMap::loc(const toml::source_region& region) const {
 
 bool Range::contains(double x) const {
   if (nonzero && x == 0.0) return false;
+  if (std::abs(x) < min_magnitude) return false;
   if (lo_open ? !(x > lo) : !(x >= lo)) return false;
   if (hi_open ? !(x < hi) : !(x <= hi)) return false;
   return true;
@@ -26,6 +27,10 @@ bool Range::contains(double x) const {
 std::string Range::str() const {
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
+  if (min_magnitude > 0 && has_lo && has_hi && lo == -hi) {
+    return "in [" + format_number(lo) + ", " + format_number(-min_magnitude) + "] or [" +
+           format_number(min_magnitude) + ", " + format_number(hi) + "]";
+  }
   if (has_lo && has_hi) {
     return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
            format_number(hi) + (hi_open ? ")" : "]");

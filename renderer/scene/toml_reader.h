@@ -45,16 +45,22 @@ struct Range {
   bool lo_open = false;
   bool hi_open = false;
   bool nonzero = false;
+  double min_magnitude = 0.0;  // |x| >= min_magnitude as well
 
   static Range any() { return {}; }
   static Range at_least(double lo) { return {lo, kInf, false, false, false}; }
   static Range above(double lo) { return {lo, kInf, true, false, false}; }
   static Range closed(double lo, double hi) { return {lo, hi, false, false, false}; }
   static Range open(double lo, double hi) { return {lo, hi, true, true, false}; }
+  // (lo, hi]
+  static Range above_up_to(double lo, double hi) { return {lo, hi, true, false, false}; }
   static Range non_zero() { return {-kInf, kInf, false, false, true}; }
+  // lo <= |x| <= hi, either sign.
+  static Range magnitude(double lo, double hi) { return {-hi, hi, false, false, lo > 0, lo}; }
 
   bool contains(double x) const;
-  std::string str() const;  // "in [0, 1]", ">= 0", "> 0", "nonzero"
+  // "in [0, 1]", ">= 0", "> 0", "in (0, 1]", "nonzero", "in [-2, -1] or [1, 2]"
+  std::string str() const;
 };
 
 // The name among `candidates` closest to `word`, if any is close: at most 2 edits (or a third of

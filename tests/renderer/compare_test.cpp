@@ -1,8 +1,13 @@
 // compare and sweep end to end: a scene with only exact techniques compares to itself with
-// zero error, and every promised output is written.
+// zero error, every promised output is written, a reference that really differs gives
+// nonzero error, and report.json / sweep.csv carry the numbers that were computed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -83,35 +88,87 @@ TEST(Compare, ExactSceneComparesToItselfWithZeroError) {
   EXPECT_GT(report["memory_bytes"]["approx"]["bvh"].get<double>(), 0.0);
 }
 
-TEST(Sweep, ExactConfigurationsHaveZeroError) {
+// A reference at 8 spp against the approximation at 2 spp: different pixel samples and
+// rect-light strata, so the images differ (the panel's soft shadow, the sphere's edges). The
+// numbers in report.json must be the ones returned.
+TEST(Compare, HigherReferenceSppDiffersAndReportMatchesResult) {
+  auto dir = test::temp_dir("compare-spp");
+  auto scene = test::write_file(dir / "exact.toml", kExactScene);
+  CompareOptions options;
+  options.out_dir = (dir / "out").string();
+  options.reference_spp = 8;
+  options.render = quiet();
+  CompareResult result = run_compare(scene.string(), {}, options);
+  const ImageMetrics& m = result.comparison.image;
+  EXPECT_GT(m.rmse, 0.0);
+  EXPECT_TRUE(std::isfinite(m.rmse));
+  EXPECT_TRUE(std::isfinite(m.psnr_db));
+  // psnr = 10 log10(1 / mse), peak 1.
+  EXPECT_NEAR(m.psnr_db, -20.0 * std::log10(m.rmse), 1e-9 * std::abs(m.psnr_db));
+  EXPECT_LT(m.ssim, 1.0);
+  EXPECT_GT(m.ssim, 0.0);
+
+  nlohmann::json report = nlohmann::json::parse(std::ifstream(result.report_json_path));
+  // JSON numbers round-trip doubles exactly (nlohmann prints 17 significant digits).
+  ASSERT_TRUE(report["metrics"]["psnr_db"].is_number()) << report["metrics"];
+  EXPECT_EQ(report["metrics"]["rmse"].get<double>(), m.rmse);
+  EXPECT_EQ(report["metrics"]["psnr_db"].get<double>(), m.psnr_db);
+  EXPECT_EQ(report["metrics"]["ssim"].get<double>(), m.ssim);
+  EXPECT_EQ(report["spp"]["approx"].get<int>(), 2);
+  EXPECT_EQ(report["spp"]["reference"].get<int>(), 8);
+  EXPECT_EQ(report["time_s"]["approx"].get<double>(), result.approx_s);
+  EXPECT_EQ(report["time_s"]["reference"].get<double>(), result.reference_s);
+  EXPECT_EQ(report["time_s"]["approx_build"].get<double>(), result.approx_build_s);
+  EXPECT_EQ(report["time_s"]["reference_build"].get<double>(), result.reference_build_s);
+  ASSERT_EQ(result.comparison.lights.size(), 2u);
+  for (const auto& [light, v] : result.comparison.lights) {
+    const auto& vis = report["lights"][light]["visibility"];
+    EXPECT_EQ(vis["mismatch_fraction"].get<double>(), v.mismatch_fraction) << light;
+    EXPECT_EQ(vis["false_shadow_fraction"].get<double>(), v.false_shadow_fraction) << light;
+    EXPECT_EQ(vis["false_lit_fraction"].get<double>(), v.false_lit_fraction) << light;
+    EXPECT_EQ(vis["rmse"].get<double>(), v.visibility_rmse) << light;
+    EXPECT_EQ(vis["shading_pixels"].get<long long>(), v.shading_pixels) << light;
+    // A mismatch is either a false shadow or a false lit pixel.
+    EXPECT_DOUBLE_EQ(v.mismatch_fraction, v.false_shadow_fraction + v.false_lit_fraction) << light;
+  }
+}
+
+// Splits one CSV line on commas (no field here is quoted).
+std::vector<std::string> split_csv(const std::string& row) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (size_t comma; (comma = row.find(',', start)) != std::string::npos; start = comma + 1)
+    fields.push_back(row.substr(start, comma - start));
+  fields.push_back(row.substr(start));
+  return fields;
+}
+
+// The reference is the base scene (spp 2, already exact), so the spp = 2 configuration is the
+// reference itself (rmse exactly 0) and spp = 1 is not (fewer pixel samples and rect strata).
+TEST(Sweep, OnlyTheConfigurationEqualToTheReferenceHasZeroError) {
   auto dir = test::temp_dir("sweep");
   auto scene = test::write_file(dir / "exact.toml", kExactScene);
   SweepOptions options;
   options.out_dir = (dir / "out").string();
   options.render = quiet();
-  std::vector<Vary> varies = {parse_vary("lights.key.shadow.method=ray"),
-                              parse_vary("render.max_depth=1,4")};
+  std::vector<Vary> varies = {parse_vary("render.spp=1,2")};
   SweepResult result = run_sweep(scene.string(), {}, varies, options);
   EXPECT_EQ(result.configurations, 2);
   std::ifstream csv(result.csv_path);
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("lights.key.shadow.method,render.max_depth,time_s,memory_bytes,rmse", 0),
-            0u)
-      << header;
-  int rows = 0;
+  EXPECT_EQ(header.rfind("render.spp,time_s,memory_bytes,rmse,psnr_db,ssim", 0), 0u) << header;
+  std::map<std::string, double> rmse_by_spp;
   while (std::getline(csv, row)) {
-    ++rows;
-    // Columns: method, depth, time_s, memory_bytes, rmse, ...
-    std::vector<std::string> fields;
-    size_t start = 0;
-    for (size_t comma; (comma = row.find(',', start)) != std::string::npos; start = comma + 1)
-      fields.push_back(row.substr(start, comma - start));
-    fields.push_back(row.substr(start));
-    ASSERT_GE(fields.size(), 5u);
-    EXPECT_EQ(std::stod(fields[4]), 0.0) << row;
+    // Columns: spp, time_s, memory_bytes, rmse, ...
+    std::vector<std::string> fields = split_csv(row);
+    ASSERT_GE(fields.size(), 4u) << row;
+    EXPECT_TRUE(rmse_by_spp.emplace(fields[0], std::stod(fields[3])).second) << row;
   }
-  EXPECT_EQ(rows, 2);
+  ASSERT_EQ(rmse_by_spp.size(), 2u);
+  ASSERT_TRUE(rmse_by_spp.count("1") && rmse_by_spp.count("2"));
+  EXPECT_EQ(rmse_by_spp["2"], 0.0);
+  EXPECT_GT(rmse_by_spp["1"], 0.0);
   EXPECT_TRUE(std::filesystem::exists(result.plot_path));
 }
 

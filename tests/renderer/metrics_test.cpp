@@ -102,19 +102,19 @@ TEST(ErrorImage, IsMeanAbsoluteRgbDifference) {
   EXPECT_NEAR(error.at(1, 0, 0), 0.2f, 1e-6f);
 }
 
-// A 4x4 film by hand. Row 0 is background (coverage 0) and must be ignored whatever its
+// A 4x4 film by hand. Row 0 is out of the light's reach and must be ignored whatever its
 // visibility says; the 12 shading pixels hold 2 false shadows and 1 false lit pixel.
 TEST(VisibilityMetrics, ClassifiesAHandMadeFilm) {
-  const std::vector<std::string> channels = {"R", "G", "B", "coverage", "vis.key"};
+  const std::vector<std::string> channels = {"R", "G", "B", "reach.key", "vis.key"};
   Image reference(4, 4, channels), approx(4, 4, channels);
   const float ref_vis[4][4] = {
-      {1, 1, 0, 0},  // background
+      {1, 1, 0, 0},  // unreached
       {1, 1, 1, 1},
       {0, 0, 1, 1},
       {0, 0, 0, 0.5f},  // 0.5 counts as lit
   };
   const float approx_vis[4][4] = {
-      {0, 0, 1, 1},     // background: differences here do not count
+      {0, 0, 1, 1},     // unreached: differences here do not count
       {0.4f, 1, 1, 0},  // two false shadows (0.4 and 0)
       {0, 0, 1, 1},
       {0, 0.6f, 0, 1},  // one false lit (0.6)
@@ -122,7 +122,7 @@ TEST(VisibilityMetrics, ClassifiesAHandMadeFilm) {
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 4; ++x) {
       reference.at(x, y, 3) = y == 0 ? 0.0f : 1.0f;
-      approx.at(x, y, 3) = 1.0f;  // only the reference's coverage decides
+      approx.at(x, y, 3) = 1.0f;  // only the reference's reach decides
       reference.at(x, y, 4) = ref_vis[y][x];
       approx.at(x, y, 4) = approx_vis[y][x];
     }
@@ -139,7 +139,7 @@ TEST(VisibilityMetrics, ClassifiesAHandMadeFilm) {
 }
 
 TEST(VisibilityMetrics, NoShadingPixelsGivesZeros) {
-  Image film(2, 2, {"R", "G", "B", "coverage", "vis.key"});
+  Image film(2, 2, {"R", "G", "B", "reach.key", "vis.key"});
   const VisibilityMetrics v = compare_visibility(film, film, "key");
   EXPECT_EQ(v.shading_pixels, 0);
   EXPECT_EQ(v.mismatch_fraction, 0.0);

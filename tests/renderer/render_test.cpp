@@ -9,6 +9,7 @@
 #include "renderer/integrator.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -124,11 +125,23 @@ transform = { translate = [0, 1, 0] }
   EXPECT_NEAR(measured, expected, rim) << "expected " << expected << ", measured " << measured;
 }
 
+// The showcase holds every feature whose evaluation could depend on the thread: a rect light
+// (stratified shadow rays), image textures (ray differentials), a mirror (reflection rays)
+// and a glTF mesh. A sample's stream is a function of (pixel, sample, seed) only, so one and
+// two threads must write the same bits.
 TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
-  SceneDesc scene = load_scene_from_string(
-      kLambertScene, "lambert.toml", {{"render.spp", "3"}, {"render.resolution", "[37, 29]"}});
+  SceneDesc scene = load_scene((test::source_dir() / "scenes" / "showcase.toml").string(),
+                               {{"render.resolution", "[64, 40]"}, {"render.spp", "2"}});
+  ASSERT_EQ(scene.render.width, 64);
+  ASSERT_EQ(scene.render.height, 40);
   RenderResult one = render_scene(scene, quiet_options(1));
   RenderResult two = render_scene(scene, quiet_options(2));
+  // The features are really exercised: mirror bounces and a rect light's many shadow rays.
+  EXPECT_GT(one.reflection_rays, 0u);
+  EXPECT_GT(one.shadow_rays, one.camera_rays);
+  EXPECT_EQ(one.camera_rays, two.camera_rays);
+  EXPECT_EQ(one.shadow_rays, two.shadow_rays);
+  EXPECT_EQ(one.reflection_rays, two.reflection_rays);
   ASSERT_EQ(one.film.data().size(), two.film.data().size());
   EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(),
                            one.film.data().size() * sizeof(float)));

@@ -13,6 +13,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -85,14 +86,106 @@ const std::vector<BadScene>& bad_scenes() {
       {"camera_up_parallel", "format = 1\n[camera]\nposition = [0, 5, 0]\nup = [0, 2, 0]\n", 4, 6,
        "'up' [0, 2, 0] must not be parallel to the view direction"},
       {"format_version", "format = 2\n", 1, 10, "unsupported scene format 2"},
+      // Coordinates and lengths are capped at 1e7 (beyond it Embree aborts the process).
+      {"camera_position_huge", "format = 1\n[camera]\nposition = [2e18, 1, 4]\n", 3, 13,
+       "'position[0]' must be in [-1e+07, 1e+07], got 2e+18"},
+      {"camera_look_at_huge", "format = 1\n[camera]\nlook_at = [0, 0, -1.5e7]\n", 3, 18,
+       "'look_at[2]' must be in [-1e+07, 1e+07], got -1.5e+07"},
+      {"camera_opposite_huge",
+       "format = 1\n[camera]\nposition = [3e38, 0, 0]\nlook_at = [-3e38, 0, 0]\n", 3, 13,
+       "'position[0]' must be in [-1e+07, 1e+07], got 3e+38"},
+      {"ortho_height_huge", "format = 1\n[camera]\ntype = \"orthographic\"\nheight = 3e38\n", 4, 10,
+       "'height' must be in (0, 1e+07], got 3e+38"},
+      {"camera_view_too_short",
+       "format = 1\n[camera]\nposition = [0, 0, 0]\nlook_at = [0, 0, 1e-30]\n", 4, 11,
+       "'look_at' - 'position' = [0, 0, 1e-30] is too short to give a direction"},
+      {"camera_up_zero", "format = 1\n[camera]\nup = [0, 0, 0]\n", 3, 6, "'up' must be nonzero"},
+      {"camera_up_huge", "format = 1\n[camera]\nup = [3e38, 0, 0]\n", 3, 6,
+       "'up' [3e+38, 0, 0] cannot be normalised in float"},
+      {"point_position_huge", "format = 1\n[lights.k]\ntype = \"point\"\nposition = [0, 1e8, 0]\n",
+       4, 16, "'position[1]' must be in [-1e+07, 1e+07], got 1e+08"},
+      {"spot_look_at_huge", "format = 1\n[lights.s]\ntype = \"spot\"\nlook_at = [0, 0, -5e7]\n", 4,
+       18, "'look_at[2]' must be in [-1e+07, 1e+07], got -5e+07"},
+      {"spot_axis_too_short",
+       "format = 1\n[lights.s]\ntype = \"spot\"\nposition = [0, 0, 0]\nlook_at = [1e-25, 0, 0]\n",
+       5, 11, "'look_at' - 'position' = [1e-25, 0, 0] is too short to give a direction"},
+      {"rect_position_huge", "format = 1\n[lights.r]\ntype = \"rect\"\nposition = [-2e7, 0, 0]\n",
+       4, 13, "'position[0]' must be in [-1e+07, 1e+07], got -2e+07"},
+      {"rect_size_huge", "format = 1\n[lights.r]\ntype = \"rect\"\nsize = [1, 2e7]\n", 4, 12,
+       "'size[1]' must be in (0, 1e+07], got 2e+07"},
+      {"rect_axis_too_short", "format = 1\n[lights.r]\ntype = \"rect\"\nlook_at = [0, 5, 1e-30]\n",
+       4, 11, "'look_at' - 'position' = [0, 0, 1e-30] is too short to give a direction"},
+      {"directional_zero",
+       "format = 1\n[lights.sun]\ntype = \"directional\"\ndirection = [0, 0, 0]\n", 4, 13,
+       "'direction' must be nonzero"},
+      {"directional_huge",
+       "format = 1\n[lights.sun]\ntype = \"directional\"\ndirection = [0, -3e38, 0]\n", 4, 13,
+       "'direction' [0, -3e+38, 0] cannot be normalised in float"},
+      {"directional_tiny",
+       "format = 1\n[lights.sun]\ntype = \"directional\"\ndirection = [1e-30, 0, 0]\n", 4, 13,
+       "'direction' [1e-30, 0, 0] cannot be normalised in float"},
+      {"translate_huge",
+       "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\n"
+       "transform = { translate = [1e9, 0, 0] }\n",
+       5, 28, "'translate[0]' must be in [-1e+07, 1e+07], got 1e+09"},
+      {"scale_tiny",
+       "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\ntransform = { scale = 1e-7 "
+       "}\n",
+       5, 23, "'scale' must be in [-1e+07, -1e-06] or [1e-06, 1e+07], got 1e-07"},
+      {"scale_zero_component",
+       "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\n"
+       "transform = { scale = [1, 0, 1] }\n",
+       5, 27, "'scale[1]' must be in [-1e+07, -1e-06] or [1e-06, 1e+07], got 0"},
+      {"scale_huge",
+       "format = 1\n[objects.b]\ntype = \"sphere\"\nmaterial = \"steel\"\n"
+       "transform = { scale = -1e8 }\n",
+       5, 23, "'scale' must be in [-1e+07, -1e-06] or [1e-06, 1e+07], got -1e+08"},
+      {"sphere_radius_huge",
+       "format = 1\n[objects.b]\ntype = \"sphere\"\nmaterial = \"steel\"\nradius = 1e30\n", 5, 10,
+       "'radius' must be in (0, 1e+07], got 1e+30"},
+      {"sphere_scaled_radius_huge",
+       "format = 1\n[objects.b]\ntype = \"sphere\"\nmaterial = \"steel\"\nradius = 1e4\n"
+       "transform = { scale = -1e4 }\n",
+       5, 10,
+       "'radius' 10000 times the transform's scale -10000 is 1e+08; the scaled length must be <= "
+       "1e+07"},
+      {"plane_size_huge",
+       "format = 1\n[objects.p]\ntype = \"plane\"\nmaterial = \"steel\"\nsize = [2e7, 1]\n", 5, 9,
+       "'size[0]' must be in (0, 1e+07], got 2e+07"},
+      {"plane_scaled_size_huge",
+       "format = 1\n[objects.p]\ntype = \"plane\"\nmaterial = \"steel\"\nsize = [1, 1e6]\n"
+       "transform = { scale = [1, 1, 100] }\n",
+       5, 12, "'size[1]' 1000000 times the transform's scale 100 is 1e+08"},
+      {"box_size_huge",
+       "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\nsize = [1, 1, 1e10]\n", 5,
+       15, "'size[2]' must be in (0, 1e+07], got 1e+10"},
+      {"box_scaled_size_huge",
+       "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\nsize = [1, 2e4, 1]\n"
+       "[objects.b.transform]\nscale = [1, 1e3, 1]\n",
+       5, 12, "'size[1]' 20000 times the transform's scale 1000 is 2e+07"},
+      // Texture colours are albedos, so they are in [0, 1].
+      {"checker_color_above_one",
+       "format = 1\n[textures.c]\ntype = \"checkerboard\"\ncolor_a = [1, 2, 1]\n", 4, 15,
+       "'color_a[1]' must be in [0, 1], got 2"},
+      {"checker_color_b_above_one",
+       "format = 1\n[textures.c]\ntype = \"checkerboard\"\ncolor_b = [0.5, 0.5, 1.5]\n", 4, 22,
+       "'color_b[2]' must be in [0, 1], got 1.5"},
+      {"constant_value_above_one",
+       "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [1.5, 0, 0]\n", 4, 10,
+       "'value[0]' must be in [0, 1], got 1.5"},
+      {"constant_value_negative",
+       "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [0, -0.1, 0]\n", 4, 13,
+       "'value[1]' must be in [0, 1], got -0.1"},
   };
   return scenes;
 }
 
 // Where the scenes are written (and, for load_scene_from_string, what they are called, so that
-// relative texture paths resolve to the same missing file in both tests).
-fs::path scene_dir() {
-  return fs::temp_directory_path() / "mapray_scene_errors_test";
+// relative texture paths resolve to the same missing file in both tests). One fresh folder per
+// process, so that concurrent runs do not collide.
+const fs::path& scene_dir() {
+  static const fs::path dir = test::temp_dir("scene-errors");
+  return dir;
 }
 
 std::string scene_path(const BadScene& scene) {

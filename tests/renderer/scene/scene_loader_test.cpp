@@ -15,20 +15,18 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/scene_desc.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A folder of its own under the system temp dir, removed at the end of the test.
+// A fresh folder of its own under the system temp dir (unique per process, so concurrent runs
+// do not collide), removed at the end of the test.
 class TempDir {
  public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("mapray_scene_loader_test_" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
+  explicit TempDir(const std::string& name) : path_(test::temp_dir("scene-loader-" + name)) {}
   ~TempDir() { fs::remove_all(path_); }
   const fs::path& path() const { return path_; }
   std::string write(const std::string& name, const std::string& text) const {
@@ -309,6 +307,29 @@ TEST(SceneLoader, OrthographicCameraReadsHeight) {
   EXPECT_FLOAT_EQ(scene.camera.height, 3.5f);
 }
 
+// The coordinate cap (1e7) and the scale floor (1e-6) are inclusive, and a scaled length may
+// reach the cap.
+TEST(SceneLoader, ValuesAtTheLimitsLoad) {
+  const std::string text =
+      std::string(kMinimalScene) +
+      "radius = 1e4\ntransform = { translate = [1e7, -1e7, 1e7], scale = -1e3 }\n"
+      "[objects.tiny]\ntype = \"box\"\nmaterial = \"m\"\nsize = [1e7, 1, 1e-30]\n"
+      "transform = { scale = [1, 1e7, 1e-6] }\n"
+      "[camera]\ntype = \"orthographic\"\nheight = 1e7\n"
+      "position = [1e7, 1e7, 1e7]\nlook_at = [-1e7, -1e7, -1e7]\n"
+      "up = [0, 1e18, 1e-18]\n"
+      "[lights.panel]\ntype = \"rect\"\nposition = [-1e7, 0, 0]\n"
+      "look_at = [1e7, 0, 0]\nsize = [1e7, 1e7]\n"
+      "[lights.sun]\ntype = \"directional\"\ndirection = [1e-18, -1e18, 0]\n"
+      "[textures.t]\ntype = \"checkerboard\"\ncolor_a = [0, 0, 0]\n"
+      "color_b = [1, 1, 1]\n";
+  const SceneDesc scene = load_scene_from_string(text, "limits.toml");
+  EXPECT_FLOAT_EQ(scene.objects.at("ball").radius, 1e4f);
+  expect_vec3(scene.objects.at("tiny").transform.scale, {1, 1e7f, 1e-6f});
+  EXPECT_FLOAT_EQ(scene.camera.height, 1e7f);
+  expect_vec3(scene.lights.at("sun").direction, {1e-18f, -1e18f, 0});
+}
+
 TEST(SceneLoader, DirIsTheParentFolderOfThePath) {
   EXPECT_EQ(load_scene_from_string(kMinimalScene, "scenes/a/b.toml").dir, "scenes/a");
   EXPECT_EQ(load_scene_from_string(kMinimalScene, "/abs/b.toml").dir, "/abs");
@@ -424,6 +445,12 @@ TEST(Overrides, AreValidatedLikeTheFile) {
        "unknown key 'fvo' in [camera]; did you mean 'fov'?"},
       {"objects.ball.material=steel", "--set objects.ball.material", 1,
        "no material named 'steel'"},
+      {"camera.position=[2e18,1,4]", "--set camera.position", 2,
+       "'position[0]' must be in [-1e+07, 1e+07], got 2e+18"},
+      {"objects.ball.radius=1e8", "--set objects.ball.radius", 1,
+       "'radius' must be in (0, 1e+07], got 1e+08"},
+      {"objects.ball.transform.scale=1e-9", "--set objects.ball.transform.scale", 1,
+       "'scale' must be in [-1e+07, -1e-06] or [1e-06, 1e+07], got 1e-09"},
       {"lights.k.type=point", "--set lights.k.type", 1, ""},  // valid: checked below
   };
   for (const Case& c : cases) {

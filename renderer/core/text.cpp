@@ -1,0 +1,59 @@
+#include "renderer/core/text.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "renderer/core/errors.h"
+
+namespace mapray {
+
+std::string trim(const std::string& text) {
+  const char* space = " \t\r\n";
+  const size_t begin = text.find_first_not_of(space);
+  if (begin == std::string::npos) return "";
+  return text.substr(begin, text.find_last_not_of(space) - begin + 1);
+}
+
+std::string one_line(std::string message, const std::string& fallback, size_t max_length) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  message = trim(message);
+  if (message.empty()) return fallback;
+  if (message.size() > max_length) message = message.substr(0, max_length) + "...";
+  return message;
+}
+
+std::string format_number(double value, const char* format) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (std::isnan(value)) return "nan";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+void write_text_file_atomic(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const std::string temporary = path + ".tmp";
+  std::error_code ignored;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError(path, "cannot open " + temporary + " for writing");
+    out.write(text.data(), std::streamsize(text.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      fs::remove(temporary, ignored);
+      throw IoError(path, "write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) {
+    fs::remove(temporary, ignored);
+    throw IoError(path, "cannot rename " + temporary + ": " + ec.message());
+  }
+}
+
+}  // namespace mapray

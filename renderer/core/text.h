@@ -1,0 +1,23 @@
+// Small string helpers for messages, reports and CSV.
+#pragma once
+
+#include <string>
+
+namespace mapray {
+
+// Without leading and trailing white space.
+std::string trim(const std::string& text);
+
+// Library messages (OIIO, tinygltf) can span lines or quote whole buffers; an error is one line
+// of at most max_length characters. An empty message becomes `fallback`.
+std::string one_line(std::string message, const std::string& fallback = "",
+                     size_t max_length = 240);
+
+// printf-formatted, with "inf", "-inf" and "nan" spelt out the same on every platform.
+std::string format_number(double value, const char* format = "%.6g");
+
+// Writes text to path + ".tmp", then renames it over path, so a failure leaves no partial
+// file. Throws IoError.
+void write_text_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace mapray

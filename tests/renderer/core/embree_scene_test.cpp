@@ -1,0 +1,70 @@
+// The Embree wrapper's three queries on shapes with known answers.
+#include <gtest/gtest.h>
+
+#include "renderer/core/embree_scene.h"
+#include "renderer/scene/primitives.h"
+
+namespace mapray {
+namespace {
+
+Ray ray_from(glm::vec3 origin, glm::vec3 direction, float tmax = kInfinity) {
+  Ray ray;
+  ray.origin = origin;
+  ray.direction = glm::normalize(direction);
+  ray.tmax = tmax;
+  return ray;
+}
+
+TEST(EmbreeScene, ClosestHitAndOcclusion) {
+  EmbreeDevice device(1);
+  EmbreeScene scene(device);
+  unsigned plane = scene.add_triangles(make_plane({2.0f, 2.0f}, 1));
+  unsigned ball = scene.add_sphere({0.0f, 1.0f, 0.0f}, 0.5f);
+  scene.commit();
+  EXPECT_EQ(plane, 0u);
+  EXPECT_EQ(ball, 1u);
+
+  HitRecord hit;
+  ASSERT_TRUE(scene.intersect(ray_from({0, 5, 0}, {0, -1, 0}), hit));
+  EXPECT_EQ(hit.geom_id, ball);
+  EXPECT_NEAR(hit.t, 3.5f, 1e-5f);
+  ASSERT_TRUE(scene.intersect(ray_from({0.8f, 5, 0}, {0, -1, 0}), hit));
+  EXPECT_EQ(hit.geom_id, plane);
+  EXPECT_NEAR(hit.t, 5.0f, 1e-5f);
+  EXPECT_FALSE(scene.intersect(ray_from({3, 5, 0}, {0, -1, 0}), hit));
+
+  EXPECT_TRUE(scene.occluded(ray_from({0, 5, 0}, {0, -1, 0})));
+  EXPECT_FALSE(scene.occluded(ray_from({0, 5, 0}, {0, -1, 0}, 3.0f)));  // stops short
+  // An empty interval holds nothing (a light closer than the shadow-ray offset).
+  EXPECT_FALSE(scene.occluded(ray_from({0, 5, 0}, {0, -1, 0}, -1.0f)));
+  EXPECT_GT(scene.memory_bytes(), 0u);
+  EXPECT_EQ(scene.bounds_lower().y, 0.0f);
+  EXPECT_NEAR(scene.bounds_upper().y, 1.5f, 1e-6f);
+}
+
+TEST(EmbreeScene, AllHitsCountsEachCrossingOnce) {
+  EmbreeDevice device(1);
+  EmbreeScene scene(device);
+  scene.add_triangles(make_box({2.0f, 2.0f, 2.0f}, 1));  // closed: two crossings per line
+  scene.add_sphere({0.0f, 0.0f, 5.0f}, 1.0f);
+  scene.commit();
+  std::vector<HitRecord> hits;
+
+  // Along a face diagonal of the box's front and back: the shared edge of two triangles.
+  scene.all_hits(ray_from({-3, -3, 0}, {1, 1, 0}), hits);
+  ASSERT_EQ(hits.size(), 2u);
+  EXPECT_LT(hits[0].t, hits[1].t);
+
+  // Through the box and the sphere: box in and out, sphere in and out, in order of t.
+  scene.all_hits(ray_from({0, 0, -5}, {0, 0, 1}), hits);
+  ASSERT_EQ(hits.size(), 4u);
+  const float expected[4] = {4.0f, 6.0f, 9.0f, 11.0f};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(hits[i].t, expected[i], 1e-4f) << i;
+
+  // A limited interval keeps only the crossings inside it.
+  scene.all_hits(ray_from({0, 0, -5}, {0, 0, 1}, 7.0f), hits);
+  EXPECT_EQ(hits.size(), 2u);
+}
+
+}  // namespace
+}  // namespace mapray
