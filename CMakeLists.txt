@@ -28,8 +28,9 @@ set(MAPRAY_WARNINGS -Wall -Wextra)
 add_compile_options(-fno-math-errno)
 
 # Our headers are included as "renderer/core/x.h", "textures/x.h", "shadows/x.h".
+# Each pattern names one folder (not recursive): a library is the folders it lists.
 function(mapray_library name)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${ARGN})
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${MAPRAY_WARNINGS})
@@ -44,10 +45,7 @@ target_link_libraries(mapray_textures PUBLIC mapray_core)
 mapray_library(mapray_shadows shadows/*.cpp)
 target_link_libraries(mapray_shadows PUBLIC mapray_core)
 
-file(GLOB renderer_sources CONFIGURE_DEPENDS renderer/*.cpp renderer/scene/*.cpp)
-add_library(mapray_renderer STATIC ${renderer_sources})
-target_include_directories(mapray_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(mapray_renderer PRIVATE ${MAPRAY_WARNINGS})
+mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.

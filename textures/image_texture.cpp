@@ -48,7 +48,6 @@ float reduce_coordinate(float s, WrapMode mode) {
   }
 }
 
-// IoError's what() is "<path>: error: <reason>"; the scene error names the path itself.
 // True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
 // convention, while integer samples are display-encoded (sRGB) by convention.
 bool stores_float_samples(const std::string& path) {

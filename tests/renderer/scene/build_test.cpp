@@ -59,5 +59,37 @@ size = [4, 4]
   }
 }
 
+// A glTF object whose material the scene replaces decodes none of the file's images.
+TEST(LazyBuild, OverriddenGltfMaterialsLoadNoTexture) {
+  const std::string cube = (test::source_dir() / "scenes/assets/textured_cube.glb").string();
+  std::string scene_text = R"(
+format = 1
+[render]
+resolution = [16, 16]
+spp = 1
+[camera]
+position = [0, 3, 6]
+look_at = [0, 1, 0]
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[objects.cube]
+type = "mesh"
+file = "FILE"
+)";
+  scene_text.replace(scene_text.find("FILE"), 4, cube);
+  RenderOptions options;
+  options.progress = false;
+  RenderResult own = render_scene(load_scene_from_string(scene_text, "own.toml"), options);
+  ASSERT_EQ(own.structures.count("texture.cube"), 1u);
+  EXPECT_GT(own.structures.at("texture.cube").memory_bytes, 0u);
+
+  RenderResult replaced = render_scene(
+      load_scene_from_string(scene_text, "replaced.toml", {{"objects.cube.material", "grey"}}),
+      options);
+  EXPECT_EQ(replaced.structures.count("texture.cube"), 0u);
+  EXPECT_GT(replaced.structures.at("mesh.cube").memory_bytes, 0u);
+}
+
 }  // namespace
 }  // namespace mapray
