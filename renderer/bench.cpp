@@ -26,16 +26,17 @@ double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& 
   std::atomic<uint64_t> hits{0};
   auto start = std::chrono::steady_clock::now();
   arena.execute([&] {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
-                    [&](const tbb::blocked_range<size_t>& range) {
-                      uint64_t local = 0;
-                      HitRecord hit;
-                      for (size_t i = range.begin(); i != range.end(); ++i) {
-                        const RecordedRay& r = rays[i];
-                        local += r.occlusion ? scene.occluded(r.ray) : scene.intersect(r.ray, hit);
-                      }
-                      hits += local;  // keeps the queries observable
-                    });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        uint64_t local = 0;
+                        HitRecord hit;
+                        for (size_t i = range.begin(); i != range.end(); ++i) {
+                          const RecordedRay& r = rays[i];
+                          local +=
+                              r.occlusion ? scene.occluded(r.ray) : scene.intersect(r.ray, hit);
+                        }
+                        hits += local;  // keeps the queries observable
+                      });
   });
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (hits.load() > rays.size()) throw RuntimeFailure("bench: impossible hit count");

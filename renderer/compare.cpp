@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/core/text.h"
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
 #include "renderer/heatmap.h"
 
 namespace mapray {

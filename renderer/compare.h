@@ -45,5 +45,4 @@ struct CompareResult {
 CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,
                           const CompareOptions& options);
 
-
 }  // namespace mapray

@@ -52,23 +52,23 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
     ProgressBar progress(options.progress_label, static_cast<uint64_t>(tile_count),
                          options.progress);
     arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, tile_count, 1),
-        [&](const tbb::blocked_range<int>& range) {
-          for (int tile = range.begin(); tile != range.end(); ++tile) {
-            int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
-            int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
-            RayCounts counts;
-            std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
-            for (int y = y0; y < y1; ++y)
-              for (int x = x0; x < x1; ++x)
-                integrator.render_pixel(x, y, output.film.pixel(x, y), counts, tile_log);
-            std::lock_guard<std::mutex> lock(counts_mutex);
-            output.counts.add(counts);
-            progress.advance(1);
-          }
-        },
-        tbb::simple_partitioner());
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, tile_count, 1),
+          [&](const tbb::blocked_range<int>& range) {
+            for (int tile = range.begin(); tile != range.end(); ++tile) {
+              int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+              int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+              RayCounts counts;
+              std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
+              for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                  integrator.render_pixel(x, y, output.film.pixel(x, y), counts, tile_log);
+              std::lock_guard<std::mutex> lock(counts_mutex);
+              output.counts.add(counts);
+              progress.advance(1);
+            }
+          },
+          tbb::simple_partitioner());
     });
   }
   output.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

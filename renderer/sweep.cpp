@@ -14,9 +14,9 @@
 #include <sstream>
 #include <system_error>
 
-#include "renderer/core/text.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
 #include "renderer/metrics.h"
 
 #ifndef MAPRAY_TOOLS_DIR

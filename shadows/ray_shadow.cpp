@@ -6,8 +6,7 @@ namespace mapray {
 
 Ray shadow_ray(const ShadingPoint& point, const LightSample& sample) {
   Ray ray;
-  ray.origin =
-      spawn_origin(point.position, point.geometric_normal, sample.wi, point.spawn_offset);
+  ray.origin = spawn_origin(point.position, point.geometric_normal, sample.wi, point.spawn_offset);
   ray.direction = sample.wi;
   ray.tmin = 0.0f;
   // Stop short of the light sample itself. A light nearer than the offset leaves an empty
@@ -17,7 +16,9 @@ Ray shadow_ray(const ShadingPoint& point, const LightSample& sample) {
   return ray;
 }
 
-void RayShadow::build(const ShadowBuildContext& context) { scene_ = &context.scene; }
+void RayShadow::build(const ShadowBuildContext& context) {
+  scene_ = &context.scene;
+}
 
 float RayShadow::visibility(const ShadingPoint& point, const LightSample& sample,
                             ShadowQueryStats& stats) const {

@@ -34,8 +34,8 @@ struct ShadowBuildContext {
 
 struct ShadingPoint {
   glm::vec3 position{0.0f};
-  glm::vec3 geometric_normal{0.0f};  // unit, facing the incoming ray
-  glm::vec3 shading_normal{0.0f};    // unit, facing the incoming ray
+  glm::vec3 geometric_normal{0.0f};    // unit, facing the incoming ray
+  glm::vec3 shading_normal{0.0f};      // unit, facing the incoming ray
   glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};  // the pixel footprint (zero when not traced)
   unsigned geometry_id = 0;            // which surface: receivers and occluders are named
   float spawn_offset = 0.0f;           // distance a ray leaving the point starts off it

@@ -1,8 +1,8 @@
 #include "renderer/core/embree_scene.h"
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "renderer/core/errors.h"

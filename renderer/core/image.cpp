@@ -17,8 +17,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "renderer/core/text.h"
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
 
 namespace mapray {
 

@@ -112,8 +112,8 @@ class Builder {
             load_gltf(object.file, object.file_loc,
                       own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip);
         for (GltfPrimitive& primitive : primitives) {
-          int material = own_materials ? gltf_material(object, primitive)
-                                       : material_index(object.material);
+          int material =
+              own_materials ? gltf_material(object, primitive) : material_index(object.material);
           add_mesh(object, std::move(primitive.mesh), world_from_object, material);
         }
         break;
@@ -158,9 +158,12 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     if (!technique)
       throw SceneError(light_desc.shadow.loc,
                        "unknown shadow method '" + light_desc.shadow.method + "'");
-    ShadowBuildContext context{*out->device,          *out->scene,
-                               out->geometry,         light->shadow_light(),
-                               out->scene->bounds_lower(), out->scene->bounds_upper()};
+    ShadowBuildContext context{*out->device,
+                               *out->scene,
+                               out->geometry,
+                               light->shadow_light(),
+                               out->scene->bounds_lower(),
+                               out->scene->bounds_upper()};
     technique->build(context);
     TechniqueStats stats = technique->stats();
     // Exact rays build nothing; list only techniques that hold something.

@@ -27,7 +27,6 @@ struct SurfaceMaterial {
   glm::vec3 reflectance{1.0f};
 };
 
-
 struct BuiltScene {
   std::unique_ptr<EmbreeDevice> device;
   std::unique_ptr<EmbreeScene> scene;

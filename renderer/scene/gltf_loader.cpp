@@ -18,8 +18,8 @@
 // library itself defines TINYGLTF_IMPLEMENTATION.
 #include <tiny_gltf.h>
 
-#include "renderer/core/text.h"
 #include "renderer/core/image.h"
+#include "renderer/core/text.h"
 #include "textures/image_texture.h"
 
 namespace mapray {

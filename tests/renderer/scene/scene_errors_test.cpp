@@ -155,7 +155,7 @@ const std::vector<BadScene>& bad_scenes() {
       {"plane_scaled_size_huge",
        "format = 1\n[objects.p]\ntype = \"plane\"\nmaterial = \"steel\"\nsize = [1, 1e6]\n"
        "transform = { scale = [1, 1, 100] }\n",
-       5, 12, "'size[1]' 1000000 times the transform's scale 100 is 1e+08"},
+       5, 12, "'size[1]' 1e+06 times the transform's scale 100 is 1e+08"},
       {"box_size_huge",
        "format = 1\n[objects.b]\ntype = \"box\"\nmaterial = \"steel\"\nsize = [1, 1, 1e10]\n", 5,
        15, "'size[2]' must be in (0, 1e+07], got 1e+10"},
@@ -182,10 +182,17 @@ const std::vector<BadScene>& bad_scenes() {
 
 // Where the scenes are written (and, for load_scene_from_string, what they are called, so that
 // relative texture paths resolve to the same missing file in both tests). One fresh folder per
-// process, so that concurrent runs do not collide.
+// process, so that concurrent runs do not collide, removed when the process ends.
 const fs::path& scene_dir() {
-  static const fs::path dir = test::temp_dir("scene-errors");
-  return dir;
+  struct Dir {
+    fs::path path = test::temp_dir("scene-errors");
+    ~Dir() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
 }
 
 std::string scene_path(const BadScene& scene) {
@@ -240,7 +247,6 @@ std::string read_file(const fs::path& path) {
 // on stderr, exit with code 2 and write no image.
 TEST(SceneErrorsCli, RenderReportsFileLineColAndExitsWith2) {
   ASSERT_TRUE(fs::exists(MAPRAY_EXE)) << "the mapray executable is not built: " << MAPRAY_EXE;
-  fs::create_directories(scene_dir());
   for (const BadScene& scene : bad_scenes()) {
     SCOPED_TRACE(scene.name);
     const std::string path = scene_path(scene);
@@ -261,7 +267,6 @@ TEST(SceneErrorsCli, RenderReportsFileLineColAndExitsWith2) {
         << stderr_text;
     EXPECT_FALSE(fs::exists(image));
   }
-  fs::remove_all(scene_dir());
 }
 
 }  // namespace
