@@ -62,6 +62,14 @@ class Builder {
   void add_mesh(const ObjectDesc& object, TriangleMesh mesh, const glm::mat4& world_from_object,
                 int material) {
     mesh.transform(world_from_object);
+    // The loader caps what the scene file says; a glTF file's vertices are known only now.
+    for (const glm::vec3& p : mesh.positions) {
+      if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(float(kMaxCoordinate))))))
+        throw SceneError(object.file_loc.line > 0 ? object.file_loc : object.loc,
+                         "object '" + object.name + "' has a vertex at (" + std::to_string(p.x) +
+                             ", " + std::to_string(p.y) + ", " + std::to_string(p.z) +
+                             "), beyond the coordinate cap of 1e7");
+    }
     auto shared = std::make_shared<const TriangleMesh>(std::move(mesh));
     out_.structures["mesh." + object.name].memory_bytes += shared->memory_bytes();
     out_.scene->add_triangles(*shared);

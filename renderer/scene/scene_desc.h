@@ -142,5 +142,10 @@ inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxDepth = 64;
 inline constexpr int kMaxSubdivisions = 2048;
 inline constexpr int kMaxLightSamples = 4096;
+// Scene-wide cap on every coordinate and length (positions, sizes, radii, translations, sizes
+// times scale, glTF vertices once placed). A float's spacing is 1 at 1e7, so beyond it a hit
+// point cannot be offset off its surface; far beyond it (around 1e18) Embree's own checks
+// assert and abort the whole process, which no exception can report.
+inline constexpr double kMaxCoordinate = 1e7;
 
 }  // namespace mapray

@@ -32,13 +32,8 @@ namespace fs = std::filesystem;
 
 constexpr int64_t kFormatVersion = 1;
 
-// Scene-wide cap on every coordinate and length (positions, sizes, radii, translations, and
-// sizes times scale). A float's spacing is 1 at 1e7, so beyond it a hit point cannot be offset
-// off its surface; far beyond it (around 1e18) Embree's own checks assert and abort the whole
-// process, which no exception can report. Scenes measured in metres stay well inside.
-constexpr double kMaxCoordinate = 1e7;
-// Smallest magnitude of a transform's scale factor: below it the inverse transform (normals)
-// leaves float range.
+// Smallest magnitude of a transform's scale factor: below it a unit-sized object spans only a
+// few float steps at ordinary coordinates, a degenerate shape in all but name.
 constexpr double kMinScale = 1e-6;
 
 Range coordinate_range() {
