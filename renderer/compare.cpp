@@ -293,6 +293,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   write_image(display_rgb(approx.film), out("approx.png"));
   write_image(display_rgb(reference.film), out("reference.png"));
   result.error_scale = write_heatmap(error_image(approx.film, reference.film), out("error.png"));
+  // The approximation's mip levels in false colour (0 where nothing is mip-mapped).
+  write_heatmap(approx.film.select({"lod"}), out("lod.png"));
 
   const ReportInputs inputs{
       scene_path,        overrides,         scene, reference_scene, approx, reference,

@@ -39,7 +39,8 @@ struct CompareResult {
 
 // Loads the scene (with overrides), renders it and to_reference(scene, reference_spp), and
 // writes into out_dir (created if needed): approx.exr, reference.exr (every film channel),
-// approx.png, reference.png, error.png, report.json, report.html. Each file is written to a
+// approx.png, reference.png, error.png, lod.png (the approximation's mip levels in false colour),
+// report.json, report.html. Each file is written to a
 // temporary name and renamed, so a failure leaves no partial file.
 // Throws SceneError, IoError, RuntimeFailure.
 CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,

@@ -31,6 +31,12 @@ void barycentric_deltas(const glm::vec3& e1, const glm::vec3& e2, const HitDiffe
   by = solve(dp.dp_dy);
 }
 
+// The footprint on the tangent plane, from whichever the ray carries.
+HitDifferential hit_footprint(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
+                              float t, const glm::vec3& n) {
+  return diff.valid ? transfer_to_hit(ray, diff, t, n) : cone_footprint(ray, cone, t, n);
+}
+
 }  // namespace
 
 Integrator::Integrator(const BuiltScene& scene)
@@ -40,13 +46,15 @@ Integrator::Integrator(const BuiltScene& scene)
 }
 
 std::vector<std::string> Integrator::channel_names() const {
-  std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z"};
+  std::vector<std::string> names = {"R",   "G",   "B",   "coverage", "depth",
+                                    "N.x", "N.y", "N.z", "lod"};
   for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
   for (const auto& light : scene_.lights) names.push_back("reach." + light->name());
   return names;
 }
 
-bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const {
+bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
+                           SurfaceHit& hit) const {
   HitRecord record;
   if (!scene_.scene->intersect(ray, record)) return false;
   const SurfaceGeometry& surface = scene_.geometry[record.geom_id];
@@ -59,7 +67,8 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
     hit.position = surface.center + surface.radius * n;
     float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
     hit.geometric_normal = hit.shading_normal = side * n;
-    if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, n);
+    const bool footprint = diff.valid || cone.valid;
+    if (footprint) hit.dp = hit_footprint(ray, diff, cone, record.t, n);
     // The outward unit normal changes by dp / r across the footprint.
     hit.dn_dx = side * hit.dp.dp_dx / surface.radius;
     hit.dn_dy = side * hit.dp.dp_dy / surface.radius;
@@ -85,7 +94,8 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
   ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
   float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
   hit.geometric_normal = hit.shading_normal = side * ng;
-  if (diff.valid) hit.dp = transfer_to_hit(ray, diff, record.t, ng);
+  const bool footprint = diff.valid || cone.valid;
+  if (footprint) hit.dp = hit_footprint(ray, diff, cone, record.t, ng);
   const TriangleMesh& mesh = *surface.mesh;
   const bool smooth = !mesh.normals.empty();
   const bool uvs = textured && !mesh.uvs.empty();
@@ -99,7 +109,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
   glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
   hit.position = p0 + b1 * e1 + b2 * e2;
   glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
-  if (diff.valid) barycentric_deltas(e1, e2, hit.dp, bx, by);
+  if (footprint) barycentric_deltas(e1, e2, hit.dp, bx, by);
 
   if (smooth) {
     const glm::vec3& n0 = mesh.normals[tri.x];
@@ -116,7 +126,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
         glm::vec3 dn = b.x * dn1 + b.y * dn2;
         return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
       };
-      if (diff.valid) {
+      if (footprint) {
         hit.dn_dx = derive(bx);
         hit.dn_dy = derive(by);
       }
@@ -133,7 +143,8 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, SurfaceH
   return true;
 }
 
-glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& material) const {
+glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
+                             float* level_out) const {
   if (!material.albedo_texture) return material.albedo;
   TextureQuery query;
   query.uv = hit.uv;
@@ -142,6 +153,7 @@ glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& mater
   query.p = hit.position;
   query.dp_dx = hit.dp.dp_dx;
   query.dp_dy = hit.dp.dp_dy;
+  if (level_out) *level_out += material.albedo_texture->level(query);
   return material.albedo * material.albedo_texture->eval(query);
 }
 
@@ -202,7 +214,14 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
     glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, rng.next_2d());
     Ray ray = scene_.camera->generate(film.x, film.y);
     RayDifferential diff;
-    if (needs_footprint_) diff = scene_.camera->differential(film.x, film.y);
+    RayCone cone;
+    if (needs_footprint_) {
+      if (scene_.render.lod == LodMethod::kCones) {
+        cone = scene_.camera->cone();
+      } else {
+        diff = scene_.camera->differential(film.x, film.y);
+      }
+    }
     glm::vec3 throughput(1.0f);
     glm::vec3 radiance(0.0f);
     for (int depth = 0;; ++depth) {
@@ -213,7 +232,7 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       }
       if (log) log->push_back({ray, false});
       SurfaceHit hit;
-      if (!intersect(ray, diff, hit)) {
+      if (!intersect(ray, diff, cone, hit)) {
         radiance += throughput * scene_.render.background;
         break;
       }
@@ -227,12 +246,14 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       }
       if (material.type == MaterialType::kDiffuse) {
         float* visibility = nullptr;
+        float* level = nullptr;
         if (depth == 0) {
           ++shaded;
           visibility = out + kFirstLight;
+          level = out + kLod;
         }
-        radiance +=
-            throughput * direct_light(hit, albedo(hit, material), rng, visibility, counts, log);
+        radiance += throughput * direct_light(hit, albedo(hit, material, level), rng, visibility,
+                                              counts, log);
         break;
       }
       // Perfect mirror.
@@ -243,7 +264,14 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
       reflected.origin = spawn_origin(hit.position, hit.geometric_normal, reflected.direction,
                                       spawn_offset(hit.position, hit.t));
-      diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
+      if (diff.valid)
+        diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
+      if (cone.valid) {
+        // The normal's turn per unit length across the footprint's minor axis.
+        float across = glm::length(hit.dp.dp_dy);
+        float curvature = across > 0.0f ? glm::length(hit.dn_dy) / across : 0.0f;
+        cone = reflect_cone(cone, hit.t, curvature);
+      }
       ray = reflected;
     }
     sum += radiance;
@@ -265,6 +293,7 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
   }
   if (shaded > 0) {
     float inv_shaded = 1.0f / static_cast<float>(shaded);
+    out[kLod] *= inv_shaded;
     const size_t lights = scene_.lights.size();
     float* visible = out + kFirstLight;
     float* reachable = visible + lights;

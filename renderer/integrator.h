@@ -35,7 +35,19 @@ struct RecordedRay {
 // After the fixed channels: vis.NAME for every light (mean visibility over the light samples
 // that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
 // (the fraction of light samples that can: outside a spot cone or facing away it is 0).
-enum FilmChannel : int { kR, kG, kB, kCoverage, kDepth, kNormalX, kNormalY, kNormalZ, kFirstLight };
+// kLod: the mean mip level of the albedo lookups at the pixel's shaded points.
+enum FilmChannel : int {
+  kR,
+  kG,
+  kB,
+  kCoverage,
+  kDepth,
+  kNormalX,
+  kNormalY,
+  kNormalZ,
+  kLod,
+  kFirstLight
+};
 
 // Where a ray meets a surface, with everything shading needs.
 struct SurfaceHit {
@@ -63,15 +75,18 @@ class Integrator {
   void render_pixel(int x, int y, float* out, RayCounts& counts,
                     std::vector<RecordedRay>* log) const;
 
-  // Closest hit with its differential geometry (the footprint only when diff is valid); false
-  // on a miss.
-  bool intersect(const Ray& ray, const RayDifferential& diff, SurfaceHit& hit) const;
+  // Closest hit with its differential geometry; false on a miss. The footprint comes from diff
+  // when it is valid, else from cone when that is; with neither there is none.
+  bool intersect(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
+                 SurfaceHit& hit) const;
 
  private:
   glm::vec3 direct_light(const SurfaceHit& hit, const glm::vec3& albedo, class Rng& rng,
                          float* visibility_out, RayCounts& counts,
                          std::vector<RecordedRay>* log) const;
-  glm::vec3 albedo(const SurfaceHit& hit, const SurfaceMaterial& material) const;
+  // Adds the lookup's mip level to *level_out when given.
+  glm::vec3 albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
+                   float* level_out) const;
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;

@@ -1,4 +1,5 @@
-// Point-sampled uv checkerboard; see checkerboard.h for the method and its failure modes.
+// uv checkerboard, point-sampled or box-filtered; see checkerboard.h for the method and its
+// failure modes.
 #include "textures/checkerboard.h"
 
 #include <cmath>
@@ -17,14 +18,45 @@ int floor_parity(float s) {
   return m != 0.0 ? 1 : 0;
 }
 
+// Antiderivative of the square wave that is +1 where floor(x) is even and -1 where it is odd:
+// a triangle wave of period 2 rising on [0, 1) and falling on [1, 2).
+double square_wave_integral(double x) {
+  const double f = x - 2.0 * std::floor(0.5 * x);
+  return f < 1.0 ? f : 2.0 - f;
+}
+
+// Mean of that square wave over [x - w/2, x + w/2].
+double square_wave_mean(double x, double w) {
+  if (!(w > 1e-9)) return floor_parity(float(x)) == 0 ? 1.0 : -1.0;
+  if (!std::isfinite(w)) return 0.0;  // an unbounded footprint sees the average
+  return (square_wave_integral(x + 0.5 * w) - square_wave_integral(x - 0.5 * w)) / w;
+}
+
 }  // namespace
 
-CheckerboardTexture::CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale)
-    : color_a_(color_a), color_b_(color_b), uv_scale_(uv_scale) {}
+CheckerboardTexture::CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale,
+                                         Filter filter)
+    : color_a_(color_a), color_b_(color_b), uv_scale_(uv_scale), filter_(filter) {}
 
 glm::vec3 CheckerboardTexture::eval(const TextureQuery& query) const {
-  // The footprint is ignored (point sampling); see the header.
-  return lookup(query.uv);
+  if (filter_ == Filter::kPoint) return lookup(query.uv);
+  // The box bounding the footprint parallelogram spanned by the two pixel steps.
+  const glm::vec2 width = glm::abs(query.duv_dx) + glm::abs(query.duv_dy);
+  return box_filtered(query.uv, width);
+}
+
+glm::vec3 CheckerboardTexture::box_filtered(glm::vec2 uv, glm::vec2 width) const {
+  const glm::vec2 s = uv * uv_scale_;
+  if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
+    return glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  }
+  const glm::vec2 w = width * glm::abs(uv_scale_);
+  const double product = square_wave_mean(double(s.x), double(w.x)) *
+                         square_wave_mean(double(s.y), double(w.y));
+  // Inside one square the colour is exact, not a rounded blend.
+  if (product >= 1.0) return color_a_;
+  if (product <= -1.0) return color_b_;
+  return 0.5f * (color_a_ + color_b_) + (0.5f * float(product)) * (color_a_ - color_b_);
 }
 
 glm::vec3 CheckerboardTexture::lookup(glm::vec2 uv) const {

@@ -1,11 +1,16 @@
 // A procedural checkerboard in uv: squares of size 1/uv_scale, color_a where
 // floor(u * su) + floor(v * sv) is even, color_b where it is odd.
 //
-// Method: point sampling at the hit's uv (exact, no stored data).
-// Known failure modes: the footprint is ignored, so at grazing angles or far away, where a pixel
-// covers many squares, the result aliases into moire instead of converging to the average of
-// the two colours; only pixel supersampling fixes it for now. A box-filtered (analytically
-// integrated) checker over the footprint is planned with the mip-map work.
+// Method: `point` samples at the hit's uv (exact, no stored data; the reference when
+// supersampled). `box` integrates the checkerboard analytically over the axis-aligned box that
+// bounds the pixel footprint in uv: the board is (a+b)/2 + (a-b)/2 s(u) s(v) with s a square
+// wave, and the mean of a square wave over an interval is a difference of its antiderivative
+// (a triangle wave), so the filtered value is exact for that box (pbrt-v3 8.3's checkerboard
+// antialiasing works the same way).
+// Known failure modes: point sampling aliases into moire where a pixel covers many squares.
+// The box filter bounds a slanted (anisotropic) footprint by an axis-aligned box, so it
+// overblurs footprints that are diagonal in uv, and a box, unlike a pixel's reconstruction
+// filter, leaves some aliasing at the Nyquist limit.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -16,18 +21,24 @@ namespace mapray {
 
 class CheckerboardTexture : public Texture {
  public:
-  CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale = glm::vec2(1.0f));
+  enum class Filter { kPoint, kBox };
+
+  CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale = glm::vec2(1.0f),
+                      Filter filter = Filter::kPoint);
 
   glm::vec3 eval(const TextureQuery& query) const override;
   size_t memory_bytes() const override { return 0; }
 
   // Point sample at uv (uv_scale is applied first).
   glm::vec3 lookup(glm::vec2 uv) const;
+  // Mean over the box centred at uv with full widths `width` in uv.
+  glm::vec3 box_filtered(glm::vec2 uv, glm::vec2 width) const;
 
  private:
   glm::vec3 color_a_;
   glm::vec3 color_b_;
   glm::vec2 uv_scale_;
+  Filter filter_;
 };
 
 }  // namespace mapray

@@ -1,4 +1,5 @@
-// Bilinear level-0 image texture; see image_texture.h for the method and its failure modes.
+// Nearest, bilinear, trilinear and EWA image lookups; see image_texture.h for the methods and
+// their failure modes, mip_pyramid.h for the pyramid and ewa.h for the elliptical filter.
 #include "textures/image_texture.h"
 
 #include <algorithm>
@@ -9,43 +10,59 @@
 #include <OpenImageIO/imageio.h>
 
 #include "renderer/core/errors.h"
+#include "textures/ewa.h"
 
 namespace mapray {
 
 namespace {
 
-// Texel index `i` folded into [0, n) by the wrap mode. Wrapping indices rather than uv makes
-// the clamp and mirror seams exact: the bilinear pair straddling an edge picks the right texels.
-int wrap_index(int i, int n, WrapMode mode) {
-  switch (mode) {
-    case WrapMode::kClamp:
-      return std::clamp(i, 0, n - 1);
-    case WrapMode::kMirror: {
-      const int period = 2 * n;
-      int m = i % period;
-      if (m < 0) m += period;
-      return m < n ? m : period - 1 - m;
-    }
-    case WrapMode::kRepeat:
-    default: {
-      int m = i % n;
-      return m < 0 ? m + n : m;
-    }
-  }
-}
+constexpr float kMinAnisotropy = 1.0f;
+constexpr float kMaxAnisotropy = 64.0f;
+
+// Beyond this many image widths from the edge no EWA ellipse reaches back into the image (its
+// radius on any level it is evaluated on is below 2 * kMaxAnisotropy + 1 texels, at most that
+// many image widths on a 1-texel-wide level), so clamp coordinates may be pulled in to here.
+constexpr float kEwaClampReach = 1024.0f;
 
 // Brings a texture coordinate into a small range with the same wrapped value, so the later
 // float-to-int conversion cannot overflow and large tiling factors keep their precision.
-float reduce_coordinate(float s, WrapMode mode) {
+// `clamp_reach`: how far outside [0, 1] a clamped coordinate must stay distinct (a bilinear tap
+// reaches at most one texel, at most one image width, beyond its sample).
+float reduce_coordinate(float s, WrapMode mode, float clamp_reach = 1.0f) {
   switch (mode) {
     case WrapMode::kClamp:
-      return std::clamp(s, -1.0f, 2.0f);  // beyond [0, 1] every index clamps to the edge anyway
+      return std::clamp(s, -clamp_reach, 1.0f + clamp_reach);
     case WrapMode::kMirror:
       return s - 2.0f * std::floor(0.5f * s);  // the mirror period is 2
     case WrapMode::kRepeat:
     default:
       return s - std::floor(s);
   }
+}
+
+// `level` clamped to [0, top]; NaN (an undefined footprint) gives 0, the unfiltered lookup.
+float clamp_level(float level, int top) {
+  if (!(level > 0.0f)) return 0.0f;
+  return std::min(level, float(top));
+}
+
+// 0 for NaN, so a half-broken footprint keeps its valid part.
+float finite_or_zero(float v) {
+  return std::isnan(v) ? 0.0f : v;
+}
+
+bool uses_pyramid(TextureFilter filter) {
+  return filter == TextureFilter::kTrilinear || filter == TextureFilter::kEwa;
+}
+
+const ImageSampling& validated(const ImageSampling& sampling) {
+  if (!(sampling.max_anisotropy >= kMinAnisotropy && sampling.max_anisotropy <= kMaxAnisotropy)) {
+    throw std::invalid_argument("ImageTexture: max_anisotropy must be in [1, 64]");
+  }
+  if (!std::isfinite(sampling.lod_bias)) {
+    throw std::invalid_argument("ImageTexture: lod_bias must be finite");
+  }
+  return sampling;
 }
 
 // True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
@@ -61,51 +78,155 @@ bool stores_float_samples(const std::string& path) {
 
 }  // namespace
 
-ImageTexture::ImageTexture(const Image& image, WrapMode wrap, glm::vec2 uv_scale)
-    : width_(image.width()), height_(image.height()), wrap_(wrap), uv_scale_(uv_scale) {
-  const int channels = image.channels();
-  if (width_ <= 0 || height_ <= 0 || channels <= 0) {
-    throw std::invalid_argument("ImageTexture: empty image");
-  }
-  const bool grey = channels < 3;  // 1: grey, 2: grey + alpha
-  texels_.resize(size_t(width_) * size_t(height_));
-  for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) {
-      const float* p = image.pixel(x, y);
-      texels_[size_t(y) * width_ + x] = grey ? glm::vec3(p[0]) : glm::vec3(p[0], p[1], p[2]);
-    }
-  }
-}
+ImageTexture::ImageTexture(const Image& linear, const ImageSampling& sampling)
+    : sampling_(validated(sampling)),
+      pyramid_(linear, uses_pyramid(sampling.filter) ? MipPyramid::Levels::kAll
+                                                     : MipPyramid::Levels::kBaseOnly),
+      lod_scale_(std::exp2(sampling.lod_bias)) {}
+
+ImageTexture::ImageTexture(const Image& linear, WrapMode wrap, glm::vec2 uv_scale)
+    : ImageTexture(
+          linear,
+          ImageSampling{.filter = TextureFilter::kBilinear, .wrap = wrap, .uv_scale = uv_scale}) {}
 
 glm::vec3 ImageTexture::eval(const TextureQuery& query) const {
-  // The footprint (duv_dx, duv_dy) is ignored until the mip-map pyramid exists.
-  return lookup(query.uv);
-}
-
-glm::vec3 ImageTexture::lookup(glm::vec2 uv) const {
-  const glm::vec2 s = uv * uv_scale_;
+  const glm::vec2 s = query.uv * sampling_.uv_scale;
   if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
     // A broken uv upstream shows up as NaN pixels instead of a plausible colour.
     return glm::vec3(std::numeric_limits<float>::quiet_NaN());
   }
+  const WrapMode wrap = sampling_.wrap;
+  switch (sampling_.filter) {
+    case TextureFilter::kNearest:
+      return nearest({reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
+    case TextureFilter::kBilinear:
+      return bilinear(0, {reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
+    case TextureFilter::kTrilinear:
+      return trilinear({reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)},
+                       trilinear_level(query));
+    case TextureFilter::kEwa:
+      return ewa({reduce_coordinate(s.x, wrap, kEwaClampReach),
+                  reduce_coordinate(s.y, wrap, kEwaClampReach)},
+                 query);
+  }
+  return bilinear(0, {reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
+}
+
+float ImageTexture::level(const TextureQuery& query) const {
+  switch (sampling_.filter) {
+    case TextureFilter::kTrilinear:
+      return trilinear_level(query);
+    case TextureFilter::kEwa: {
+      glm::vec2 a, b;
+      footprint_texels(query, a, b);
+      const EwaEllipse e = ewa_ellipse(lod_scale_ * a, lod_scale_ * b, sampling_.max_anisotropy);
+      return clamp_level(std::log2(e.minor_radius), pyramid_.levels() - 1);
+    }
+    case TextureFilter::kNearest:
+    case TextureFilter::kBilinear:
+      break;
+  }
+  return 0.0f;
+}
+
+glm::vec3 ImageTexture::lookup(glm::vec2 uv) const {
+  const glm::vec2 s = uv * sampling_.uv_scale;
+  if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
+    return glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  }
+  const WrapMode wrap = sampling_.wrap;
+  return bilinear(0, {reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
+}
+
+glm::vec3 ImageTexture::lookup_level(glm::vec2 uv, float level) const {
+  const glm::vec2 s = uv * sampling_.uv_scale;
+  if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
+    return glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  }
+  const WrapMode wrap = sampling_.wrap;
+  return trilinear({reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)},
+                   clamp_level(level, pyramid_.levels() - 1));
+}
+
+void ImageTexture::footprint_texels(const TextureQuery& query, glm::vec2& a, glm::vec2& b) const {
+  const glm::vec2 texels_per_uv =
+      sampling_.uv_scale * glm::vec2(float(pyramid_.width(0)), float(pyramid_.height(0)));
+  a = query.duv_dx * texels_per_uv;
+  b = query.duv_dy * texels_per_uv;
+  a = {finite_or_zero(a.x), finite_or_zero(a.y)};
+  b = {finite_or_zero(b.x), finite_or_zero(b.y)};
+}
+
+float ImageTexture::trilinear_level(const TextureQuery& query) const {
+  glm::vec2 a, b;
+  footprint_texels(query, a, b);
+  // log2 of the longer axis: squared lengths save the square roots (0.5 log2 of the square). A
+  // length beyond float range squares to infinity, which clamps to the coarsest level.
+  const float longest_sq = std::max(glm::dot(a, a), glm::dot(b, b));
+  return clamp_level(0.5f * std::log2(longest_sq) + sampling_.lod_bias, pyramid_.levels() - 1);
+}
+
+glm::vec3 ImageTexture::nearest(glm::vec2 s) const {
+  const TexelGrid grid = pyramid_.grid(0);
+  const WrapMode wrap = sampling_.wrap;
+  const int x = wrap_texel_index(int(std::floor(s.x * float(grid.width))), grid.width, wrap);
+  const int y = wrap_texel_index(int(std::floor(s.y * float(grid.height))), grid.height, wrap);
+  return grid.at(x, y);
+}
+
+glm::vec3 ImageTexture::bilinear(int level, glm::vec2 s) const {
+  const TexelGrid grid = pyramid_.grid(level);
+  const WrapMode wrap = sampling_.wrap;
   // Texel centres sit at half-integers: texel i covers [i, i + 1) in x = s * width.
-  const float x = reduce_coordinate(s.x, wrap_) * float(width_) - 0.5f;
-  const float y = reduce_coordinate(s.y, wrap_) * float(height_) - 0.5f;
+  const float x = s.x * float(grid.width) - 0.5f;
+  const float y = s.y * float(grid.height) - 0.5f;
   const float x_floor = std::floor(x);
   const float y_floor = std::floor(y);
   const float fx = x - x_floor;
   const float fy = y - y_floor;
-  const int x0 = wrap_index(int(x_floor), width_, wrap_);
-  const int x1 = wrap_index(int(x_floor) + 1, width_, wrap_);
-  const int y0 = wrap_index(int(y_floor), height_, wrap_);
-  const int y1 = wrap_index(int(y_floor) + 1, height_, wrap_);
-  const glm::vec3 top = glm::mix(texel(x0, y0), texel(x1, y0), fx);
-  const glm::vec3 bottom = glm::mix(texel(x0, y1), texel(x1, y1), fx);
+  const int xi = int(x_floor);
+  const int yi = int(y_floor);
+  const int x0 = wrap_texel_index(xi, grid.width, wrap);
+  const int x1 = wrap_texel_index(xi + 1, grid.width, wrap);
+  const glm::vec3* row0 = grid.row(wrap_texel_index(yi, grid.height, wrap));
+  const glm::vec3* row1 = grid.row(wrap_texel_index(yi + 1, grid.height, wrap));
+  const glm::vec3 top = glm::mix(row0[x0], row0[x1], fx);
+  const glm::vec3 bottom = glm::mix(row1[x0], row1[x1], fx);
   return glm::mix(top, bottom, fy);
 }
 
+glm::vec3 ImageTexture::trilinear(glm::vec2 s, float level) const {
+  const int fine = int(level);  // level is clamped to [0, levels - 1]
+  const float t = level - float(fine);
+  const glm::vec3 c = bilinear(fine, s);
+  if (t <= 0.0f || fine + 1 >= pyramid_.levels()) return c;
+  return glm::mix(c, bilinear(fine + 1, s), t);
+}
+
+glm::vec3 ImageTexture::ewa(glm::vec2 s, const TextureQuery& query) const {
+  glm::vec2 a, b;
+  footprint_texels(query, a, b);
+  const EwaEllipse e = ewa_ellipse(lod_scale_ * a, lod_scale_ * b, sampling_.max_anisotropy);
+  const int top = pyramid_.levels() - 1;
+  const float level = clamp_level(std::log2(e.minor_radius), top);
+  // The coarsest level is 1x1 (the image mean): every filter over it returns that texel.
+  if (level >= float(top)) return pyramid_.texel(top, 0, 0);
+  const glm::vec2 size0(float(pyramid_.width(0)), float(pyramid_.height(0)));
+  const auto on_level = [&](int l) {
+    if (l == top) return pyramid_.texel(top, 0, 0);
+    const TexelGrid grid = pyramid_.grid(l);
+    const glm::vec2 scale = glm::vec2(float(grid.width), float(grid.height)) / size0;
+    return ewa_average(grid, scale, s, e, sampling_.wrap);
+  };
+  const int fine = int(level);
+  const float t = level - float(fine);
+  const glm::vec3 c = on_level(fine);
+  if (t <= 0.0f) return c;
+  return glm::mix(c, on_level(fine + 1), t);
+}
+
 std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
-                                                 WrapMode wrap, glm::vec2 uv_scale) {
+                                                 const ImageSampling& sampling) {
   Image image = read_image(path);
   const bool float_samples = stores_float_samples(path);
   // Files with named colour channels may carry others (alpha, AOVs) in any position.
@@ -128,7 +249,7 @@ std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorS
   if (decode_srgb) {
     for (float& v : image.data()) v = srgb_to_linear(v);
   }
-  return std::make_shared<ImageTexture>(image, wrap, uv_scale);
+  return std::make_shared<ImageTexture>(image, sampling);
 }
 
 }  // namespace mapray

@@ -19,6 +19,8 @@ class Texture {
   virtual ~Texture() = default;
   // Linear RGB.
   virtual glm::vec3 eval(const TextureQuery& query) const = 0;
+  // The continuous mip level the lookup used (0 for unfiltered lookups), for the LOD AOV.
+  virtual float level(const TextureQuery&) const { return 0.0f; }
   // Bytes held (pixels, pyramids), for the memory report.
   virtual size_t memory_bytes() const = 0;
 };

@@ -175,6 +175,17 @@ def bricks(size=512, brick_w=32, brick_h=16, mortar=2):
     return out
 
 
+def fine_checker(size=512, square=8):
+    """A black-and-white checker with fine detail: the worst case for minification (moire)."""
+    out = bytearray()
+    light, dark = 0.9, 0.08
+    for y in range(size):
+        for x in range(size):
+            v = light if ((x // square) + (y // square)) % 2 == 0 else dark
+            out += bytes((to_byte(v),) * 3)
+    return out
+
+
 def crate(size=128):
     """Planks with a frame and a diagonal brace; a red marker in the top-left corner."""
     out = bytearray()
@@ -313,6 +324,7 @@ def main():
 
     write("marble_256.png", png_bytes(256, 256, marble(256)))
     write("bricks_512.png", png_bytes(512, 512, bricks(512)))
+    write("checker_fine_512.png", png_bytes(512, 512, fine_checker(512)))
     crate_png = png_bytes(128, 128, crate(128))
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))

@@ -13,6 +13,7 @@
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/heatmap.h"
 #include "renderer/progress.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
@@ -61,10 +62,12 @@ std::string megabytes(uint64_t bytes) {
 }
 
 int run_render(const std::string& scene_path, std::string output, std::optional<int> spp,
-               const CommonOptions& common) {
+               const std::string& lod_png, const CommonOptions& common) {
   if (output.empty()) output = std::filesystem::path(scene_path).stem().string() + ".exr";
   if (!is_supported_output(output))
     throw UsageError("-o " + output + ": the output must end in .exr or .png");
+  if (!lod_png.empty() && std::filesystem::path(lod_png).extension() != ".png")
+    throw UsageError("--lod-png " + lod_png + ": the file must end in .png");
   std::vector<Override> overrides = common.overrides();
   if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
   SceneDesc scene = load_scene(scene_path, overrides);
@@ -74,6 +77,7 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   std::error_code ignored;
   if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
   write_image(result.film, output);
+  if (!lod_png.empty()) write_heatmap(result.film.select({"lod"}), lod_png);
   if (!common.quiet) {
     double rays_per_s = result.render_s > 0 ? result.total_rays() / result.render_s : 0.0;
     std::printf(
@@ -94,7 +98,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "mapray 0.1");
 
   CommonOptions common;
-  std::string scene_path, output;
+  std::string scene_path, output, lod_png;
   std::optional<int> spp, reference_spp;
   std::vector<std::string> varies;
   int repeats = 3;
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
   render->add_option("-o,--output", output, "Output image (.exr keeps AOVs; .png is sRGB)");
   render->add_option("--spp", spp, "Samples per pixel (overrides render.spp)")
       ->check(CLI::Range(1, kMaxSpp));
+  render->add_option("--lod-png", lod_png, "Also write the mip level AOV in false colour");
   common.add_to(*render);
 
   CLI::App* compare = app.add_subcommand(
@@ -144,7 +149,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*render) return run_render(scene_path, output, spp, common);
+    if (*render) return run_render(scene_path, output, spp, lod_png, common);
     if (*compare) {
       CompareOptions options;
       options.out_dir = output;

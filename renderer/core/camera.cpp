@@ -22,9 +22,9 @@ Camera::Camera(Projection projection, const CameraFrame& frame, float fov_or_hei
   float half_h = projection == Projection::kPerspective
                      ? std::tan(glm::radians(fov_or_height) * 0.5f)
                      : fov_or_height * 0.5f;
-  float pixel = 2.0f * half_h / static_cast<float>(height);
-  step_x_ = frame.right * pixel;
-  step_y_ = -frame.up * pixel;
+  pixel_ = 2.0f * half_h / static_cast<float>(height);
+  step_x_ = frame.right * pixel_;
+  step_y_ = -frame.up * pixel_;
 }
 
 glm::vec3 Camera::film_vector(float x, float y) const {
@@ -41,6 +41,17 @@ Ray Camera::generate(float x, float y) const {
     ray.direction = frame_.forward;
   }
   return ray;
+}
+
+RayCone Camera::cone() const {
+  RayCone cone;
+  cone.valid = true;
+  if (projection_ == Projection::kPerspective) {
+    cone.spread = pixel_;  // small-angle: atan(pixel) ~ pixel at these sizes
+  } else {
+    cone.width = pixel_;
+  }
+  return cone;
 }
 
 RayDifferential Camera::differential(float x, float y) const {

@@ -30,6 +30,9 @@ class Camera {
   // (x, y) in pixels, (0, 0) the top-left corner of the film, y down.
   Ray generate(float x, float y) const;
   RayDifferential differential(float x, float y) const;
+  // The pixel's cone: a perspective camera's spreads by one pixel's angle from a point; an
+  // orthographic camera's keeps one pixel's width.
+  RayCone cone() const;
 
   const CameraFrame& frame() const { return frame_; }
   Projection projection() const { return projection_; }
@@ -43,6 +46,7 @@ class Camera {
   int width_, height_;
   glm::vec3 step_x_;  // change of film_vector per pixel step in x
   glm::vec3 step_y_;  // ... in y
+  float pixel_ = 0.0f;  // pixel size at unit distance (perspective) or in world units
 };
 
 }  // namespace mapray

@@ -30,6 +30,34 @@ HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, flo
   return hit;
 }
 
+HitDifferential cone_footprint(const Ray& ray, const RayCone& cone, float t, const glm::vec3& n) {
+  HitDifferential hit;
+  if (!cone.valid) return hit;
+  const float width = cone.width + cone.spread * t;
+  const glm::vec3& d = ray.direction;
+  const float cosine = std::max(std::abs(glm::dot(d, n)), kMinCosine);
+  glm::vec3 major = d - glm::dot(d, n) * n;
+  float length = glm::length(major);
+  if (length > 1e-6f) {
+    major /= length;
+  } else {  // head-on: any tangent will do
+    major = glm::normalize(std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
+                                                : glm::cross(n, glm::vec3(0, 1, 0)));
+  }
+  hit.dp_dx = major * (width / cosine);
+  hit.dp_dy = glm::cross(n, major) * width;
+  return hit;
+}
+
+RayCone reflect_cone(const RayCone& cone, float t, float curvature) {
+  RayCone out;
+  if (!cone.valid) return out;
+  out.width = cone.width + cone.spread * t;
+  out.spread = cone.spread + 2.0f * curvature * out.width;
+  out.valid = true;
+  return out;
+}
+
 RayDifferential reflect_differential(const Ray& ray, const RayDifferential& diff,
                                      const HitDifferential& hit, const glm::vec3& n,
                                      const glm::vec3& dn_dx, const glm::vec3& dn_dy) {

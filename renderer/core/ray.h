@@ -28,6 +28,15 @@ struct RayDifferential {
   bool valid = false;  // false: no footprint known (lookups fall back to a point sample)
 };
 
+// A ray cone (Akenine-Moller et al., "Texture Level of Detail Strategies for Real-Time Ray
+// Tracing", Ray Tracing Gems 2019, ch. 20): the pixel's footprint as one width that grows by
+// `spread` per unit distance. Cheaper than a differential and isotropic across the ray.
+struct RayCone {
+  float width = 0.0f;   // at the ray's origin
+  float spread = 0.0f;  // angle (radians) the width grows by per unit distance
+  bool valid = false;
+};
+
 // Derivatives of the hit point with respect to pixel x and y, on the surface's tangent plane.
 struct HitDifferential {
   glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};
@@ -38,6 +47,15 @@ struct HitDifferential {
 // At grazing angles D . n -> 0; the result is clamped rather than made infinite.
 HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, float t,
                                 const glm::vec3& n);
+
+// The footprint of a cone at a hit at distance t on a surface with unit normal n, as two
+// tangent vectors: the cone's width stretched by 1/|cos| along the ray's projection (the
+// major axis) and the width across it. Clamped at grazing angles like transfer_to_hit.
+HitDifferential cone_footprint(const Ray& ray, const RayCone& cone, float t, const glm::vec3& n);
+
+// The cone leaving a mirror at the hit: the width it reached, and a spread widened by twice
+// the normal's turn across it (curvature times width; 0 for flat surfaces).
+RayCone reflect_cone(const RayCone& cone, float t, float curvature);
 
 // The differential of the mirror-reflected ray leaving the hit (Igehy eq. 14):
 // R = D - 2 (D.n) n;  dR = dD - 2 [ (D.n) dn + (dD.n + D.dn) n ].

@@ -23,6 +23,12 @@ struct TransformDesc {
   glm::mat4 world_from_object() const;
 };
 
+// How the integrator sizes texture footprints.
+enum class LodMethod {
+  kDifferentials,  // ray differentials (Igehy 1999): anisotropic, exact to first order
+  kCones,          // ray cones (Akenine-Moller et al. 2019): one isotropic width per ray
+};
+
 struct RenderDesc {
   int width = 640;
   int height = 480;
@@ -31,6 +37,7 @@ struct RenderDesc {
   int max_depth = 4;                 // mirror bounces
   unsigned seed = 1;
   glm::vec3 background{0.0f};
+  LodMethod lod = LodMethod::kDifferentials;
   FileLoc loc;
 };
 
@@ -56,7 +63,11 @@ struct TextureDesc {
   FileLoc file_loc;  // where `file` was written: missing/unreadable files point here
   ColorSpace colorspace = ColorSpace::kAuto;  // auto: sRGB for 8-bit formats, linear for float
   WrapMode wrap = WrapMode::kRepeat;
-  std::string filter = "bilinear";  // only "bilinear" until mip-maps land
+  // image: nearest | bilinear | trilinear | ewa; checkerboard: point | box. The loader sets the
+  // type's default (trilinear, box); texture_filter_names() lists them with their references.
+  std::string filter;
+  float max_anisotropy = 8.0f;  // image, ewa: longest/shortest footprint axis kept
+  float lod_bias = 0.0f;        // image, mip-mapped filters: added to the selected level
   // checkerboard
   glm::vec3 color_a{0.9f};
   glm::vec3 color_b{0.1f};
@@ -142,6 +153,8 @@ inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxDepth = 64;
 inline constexpr int kMaxSubdivisions = 2048;
 inline constexpr int kMaxLightSamples = 4096;
+// compare's reference spp when a scene approximates something and names none.
+inline constexpr int kDefaultReferenceSpp = 256;
 // Scene-wide cap on every coordinate and length (positions, sizes, radii, translations, sizes
 // times scale, glTF vertices once placed). A float's spacing is 1 at 1e7, so beyond it a hit
 // point cannot be offset off its surface; far beyond it (around 1e18) Embree's own checks

@@ -52,9 +52,14 @@ std::optional<glm::vec3> normalized(const glm::vec3& v) {
   return n;
 }
 
-// Texture filters; only bilinear until mip-maps land.
-const std::vector<std::string>& texture_filter_names() {
-  static const std::vector<std::string> names = {"bilinear"};
+// Filters per texture type: the first is the default, the second the reference that compare
+// swaps in (rendered at the reference spp).
+const std::vector<std::string>& image_filter_names() {
+  static const std::vector<std::string> names = {"trilinear", "bilinear", "nearest", "ewa"};
+  return names;
+}
+const std::vector<std::string>& checkerboard_filter_names() {
+  static const std::vector<std::string> names = {"box", "point"};
   return names;
 }
 
@@ -262,6 +267,8 @@ RenderDesc SceneReader::read_render(std::optional<TableReader> table) const {
   render.seed = static_cast<unsigned>(
       r.integer("seed", render.seed, 0, std::numeric_limits<uint32_t>::max()));
   render.background = r.vec3("background", render.background, Range::at_least(0));
+  render.lod = r.choice("lod", render.lod,
+                        {{"differentials", LodMethod::kDifferentials}, {"cones", LodMethod::kCones}});
   r.finish();
   return render;
 }
@@ -332,9 +339,15 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
                               {{"repeat", WrapMode::kRepeat},
                                {"clamp", WrapMode::kClamp},
                                {"mirror", WrapMode::kMirror}});
-      texture.filter = r.one_of("filter", texture.filter, texture_filter_names());
+      texture.filter = r.one_of("filter", image_filter_names()[0], image_filter_names());
+      texture.max_anisotropy =
+          static_cast<float>(r.number("max_anisotropy", texture.max_anisotropy, Range::closed(1, 64)));
+      texture.lod_bias =
+          static_cast<float>(r.number("lod_bias", texture.lod_bias, Range::closed(-16, 16)));
       break;
     case TextureType::kCheckerboard:
+      texture.filter =
+          r.one_of("filter", checkerboard_filter_names()[0], checkerboard_filter_names());
       // Textures supply albedo, so they obey albedo's range.
       texture.color_a = r.vec3("color_a", texture.color_a, Range::closed(0, 1));
       texture.color_b = r.vec3("color_b", texture.color_b, Range::closed(0, 1));
@@ -646,12 +659,27 @@ SceneDesc load_scene_from_string(const std::string& toml_text, const std::string
 
 SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp) {
   SceneDesc reference = scene;
-  for (auto& [name, light] : reference.lights) light.shadow.method = "ray";
-  // Texture filters stay as they are: "bilinear" is the only filter and its own reference.
+  bool approximates = false;
+  for (auto& [name, light] : reference.lights) {
+    approximates |= light.shadow.method != "ray";
+    light.shadow.method = "ray";
+  }
+  // Filtered lookups give way to level 0 sampled by many pixel samples.
+  for (auto& [name, texture] : reference.textures) {
+    const std::string* exact = nullptr;
+    if (texture.type == TextureType::kImage) exact = &image_filter_names()[1];
+    if (texture.type == TextureType::kCheckerboard) exact = &checkerboard_filter_names()[1];
+    if (!exact) continue;
+    approximates |= texture.filter != *exact;
+    texture.filter = *exact;
+  }
   if (reference_spp) {
     reference.render.spp = *reference_spp;
   } else if (scene.render.reference_spp) {
     reference.render.spp = *scene.render.reference_spp;
+  } else if (approximates) {
+    // A supersampled reference: its own noise must stay below the error it measures.
+    reference.render.spp = std::max(kDefaultReferenceSpp, scene.render.spp);
   }
   return reference;
 }

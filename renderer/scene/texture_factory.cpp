@@ -7,22 +7,37 @@
 
 namespace mapray {
 
+namespace {
+
+ImageSampling image_sampling(const TextureDesc& desc) {
+  ImageSampling sampling;
+  // The loader admits only these names (and the default), so no other can reach here.
+  if (desc.filter == "nearest") sampling.filter = TextureFilter::kNearest;
+  if (desc.filter == "bilinear") sampling.filter = TextureFilter::kBilinear;
+  if (desc.filter == "trilinear") sampling.filter = TextureFilter::kTrilinear;
+  if (desc.filter == "ewa") sampling.filter = TextureFilter::kEwa;
+  sampling.wrap = desc.wrap;
+  sampling.uv_scale = desc.uv_scale;
+  sampling.max_anisotropy = desc.max_anisotropy;
+  sampling.lod_bias = desc.lod_bias;
+  return sampling;
+}
+
+}  // namespace
+
 std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
   switch (desc.type) {
     case TextureType::kImage:
-      // Only level-0 bilinear exists; refusing other names keeps a requested filter from
-      // silently rendering as bilinear.
-      if (desc.filter != "bilinear") {
-        throw SceneError(desc.loc, "texture '" + desc.name + "': filter '" + desc.filter +
-                                       "' is not implemented (expected 'bilinear')");
-      }
       try {
-        return load_image_texture(desc.file, desc.colorspace, desc.wrap, desc.uv_scale);
+        return load_image_texture(desc.file, desc.colorspace, image_sampling(desc));
       } catch (const IoError& e) {
         throw SceneError(desc.file_loc, "cannot read texture '" + desc.file + "': " + e.message());
       }
     case TextureType::kCheckerboard:
-      return std::make_shared<CheckerboardTexture>(desc.color_a, desc.color_b, desc.uv_scale);
+      return std::make_shared<CheckerboardTexture>(
+          desc.color_a, desc.color_b, desc.uv_scale,
+          desc.filter == "point" ? CheckerboardTexture::Filter::kPoint
+                                 : CheckerboardTexture::Filter::kBox);
     case TextureType::kConstant:
       return std::make_shared<ConstantTexture>(desc.value);
   }

@@ -50,7 +50,7 @@ class Footprint : public ::testing::Test {
   Probe probe(float x, float y) const {
     Probe p;
     Ray ray = scene_->camera->generate(x, y);
-    p.hit = integrator_->intersect(ray, scene_->camera->differential(x, y), p.surface);
+    p.hit = integrator_->intersect(ray, scene_->camera->differential(x, y), RayCone{}, p.surface);
     return p;
   }
   // Central differences agree with the analytic footprint to second order in the pixel size.
@@ -95,6 +95,73 @@ TEST_F(Footprint, SphereMatchesNeighbouringPixels) {
   // The ball is in the middle of the frame; avoid its seam (u = 0) and its poles.
   expect_matches_neighbours(100.5f, 75.5f, geometry_of("ball"));
   expect_matches_neighbours(92.5f, 70.5f, geometry_of("ball"));
+}
+
+// After a bounce off a mirror sphere, the reflected differential still predicts where the
+// neighbouring pixels' reflected rays land on the wall behind the camera's view.
+TEST(FootprintAfterMirror, SphereReflectionMatchesNeighbouringPixels) {
+  constexpr char kMirrorScene[] = R"(
+format = 1
+[render]
+resolution = [160, 120]
+spp = 1
+[camera]
+position = [0, 1, 4]
+look_at = [0, 1, 0]
+fov = 30
+[textures.checker]
+type = "checkerboard"
+uv_scale = [8, 8]
+[materials.board]
+type = "diffuse"
+albedo = "checker"
+[materials.mirror]
+type = "mirror"
+[objects.wall]
+type = "plane"
+material = "board"
+size = [40, 40]
+transform = { translate = [0, 1, 8], rotate = [-90, 0, 0] }
+[objects.ball]
+type = "sphere"
+material = "mirror"
+radius = 1
+transform = { translate = [0, 1, 0] }
+)";
+  auto scene = build_scene(load_scene_from_string(kMirrorScene, "mirror.toml"), 1);
+  Integrator integrator(*scene);
+  struct Bounce {
+    bool ok = false;
+    SurfaceHit first, second;
+  };
+  // The integrator's own mirror step: reflect about the shading normal, carry the differential.
+  auto bounce = [&](float x, float y) {
+    Bounce b;
+    Ray ray = scene->camera->generate(x, y);
+    RayDifferential diff = scene->camera->differential(x, y);
+    if (!integrator.intersect(ray, diff, RayCone{}, b.first)) return b;
+    Ray reflected;
+    reflected.direction = glm::normalize(reflect(ray.direction, b.first.shading_normal));
+    reflected.origin = spawn_origin(b.first.position, b.first.geometric_normal,
+                                    reflected.direction, spawn_offset(b.first.position, b.first.t));
+    RayDifferential out = reflect_differential(ray, diff, b.first.dp, b.first.shading_normal,
+                                               b.first.dn_dx, b.first.dn_dy);
+    b.ok = integrator.intersect(reflected, out, RayCone{}, b.second);
+    return b;
+  };
+  for (glm::vec2 px : {glm::vec2(80.5f, 60.5f), glm::vec2(70.5f, 52.5f), glm::vec2(88.5f, 66.5f)}) {
+    Bounce c = bounce(px.x, px.y), l = bounce(px.x - 1, px.y), r = bounce(px.x + 1, px.y),
+           u = bounce(px.x, px.y - 1), d = bounce(px.x, px.y + 1);
+    for (const Bounce* b : {&c, &l, &r, &u, &d}) ASSERT_TRUE(b->ok) << px.x << "," << px.y;
+    auto near = [](glm::vec3 a, glm::vec3 b, const char* what) {
+      float scale = std::max(glm::length(a), glm::length(b));
+      EXPECT_LE(glm::length(a - b), 3e-2f * scale) << what;
+    };
+    near(c.second.dp.dp_dx, 0.5f * (r.second.position - l.second.position), "dp/dx");
+    near(c.second.dp.dp_dy, 0.5f * (d.second.position - u.second.position), "dp/dy");
+    // The sphere spreads the footprint: the wall footprint is far larger than a direct view's.
+    EXPECT_GT(glm::length(c.second.dp.dp_dx), 5.0f * glm::length(c.first.dp.dp_dx));
+  }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// ImageTexture: bilinear weights, wrap modes per texel index, orientation and colour decoding.
+// ImageTexture: bilinear weights, wrap modes per texel index, orientation and colour decoding,
+// the sampling settings (filter, memory held, validation). Filtered lookups: filtering_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +122,115 @@ TEST(ImageTexture, NonFiniteUvGivesNan) {
   const ImageTexture texture(ramp(2, 2), WrapMode::kRepeat);
   EXPECT_TRUE(std::isnan(texture.lookup({std::nanf(""), 0.5f}).x));
   EXPECT_TRUE(std::isnan(texture.lookup({INFINITY, 0.5f}).x));
+}
+
+ImageSampling with_filter(TextureFilter filter, WrapMode wrap = WrapMode::kRepeat) {
+  ImageSampling sampling;
+  sampling.filter = filter;
+  sampling.wrap = wrap;
+  return sampling;
+}
+
+TEST(ImageTexture, BilinearSamplingMatchesTheWrapConstructor) {
+  const Image image = ramp(5, 3);
+  ImageSampling sampling = with_filter(TextureFilter::kBilinear, WrapMode::kMirror);
+  sampling.uv_scale = {1.5f, 2.0f};
+  const ImageTexture texture(image, sampling);
+  const ImageTexture old_style(image, WrapMode::kMirror, {1.5f, 2.0f});
+  TextureQuery query;
+  query.duv_dx = {0.5f, 0.0f};  // ignored by bilinear
+  for (glm::vec2 uv : {glm::vec2(0.1f, 0.2f), glm::vec2(0.77f, -0.4f), glm::vec2(3.3f, 1.9f)}) {
+    query.uv = uv;
+    EXPECT_EQ(texture.eval(query), old_style.eval(query));
+    EXPECT_EQ(texture.eval(query), texture.lookup(uv));
+  }
+  EXPECT_EQ(old_style.sampling().filter, TextureFilter::kBilinear);
+  EXPECT_EQ(texture.level(query), 0.0f);
+}
+
+TEST(ImageTexture, NearestPicksTheTexelUnderUv) {
+  const ImageTexture texture(ramp(4, 3), with_filter(TextureFilter::kNearest, WrapMode::kClamp));
+  TextureQuery query;
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      // Anywhere inside the texel, not only at its centre.
+      query.uv = {(float(x) + 0.9f) / 4.0f, (float(y) + 0.1f) / 3.0f};
+      EXPECT_EQ(texture.eval(query).x, float(x + 10 * y));
+    }
+  }
+  query.uv = {7.0f, -2.0f};  // clamped to the top-right texel
+  EXPECT_EQ(texture.eval(query).x, 3.0f);
+  const ImageTexture repeat(ramp(4, 1), with_filter(TextureFilter::kNearest));
+  query.uv = {-0.1f, 0.5f};  // texel 3 of the previous tile
+  EXPECT_EQ(repeat.eval(query).x, 3.0f);
+}
+
+// The pyramid exists only for the filters that read it, and level 0 is held once.
+TEST(ImageTexture, MemoryHoldsOnlyTheLevelsTheFilterReads) {
+  const Image image = ramp(64, 64);
+  const size_t level0 = 64u * 64u * sizeof(glm::vec3);
+  const MipPyramid full(image);
+  for (TextureFilter filter : {TextureFilter::kNearest, TextureFilter::kBilinear}) {
+    const ImageTexture texture(image, with_filter(filter));
+    EXPECT_EQ(texture.memory_bytes(), level0);
+    EXPECT_EQ(texture.pyramid().levels(), 1);
+  }
+  for (TextureFilter filter : {TextureFilter::kTrilinear, TextureFilter::kEwa}) {
+    const ImageTexture texture(image, with_filter(filter));
+    EXPECT_EQ(texture.pyramid().levels(), 7);
+    EXPECT_EQ(texture.memory_bytes(), full.memory_bytes());
+    EXPECT_LT(texture.memory_bytes(), level0 * 4 / 3 + sizeof(glm::vec3));
+  }
+  EXPECT_EQ(ImageSampling{}.filter, TextureFilter::kTrilinear);
+}
+
+TEST(ImageTexture, RejectsOutOfRangeSampling) {
+  const Image image = ramp(2, 2);
+  for (float anisotropy : {0.5f, 65.0f, std::nanf(""), INFINITY}) {
+    ImageSampling sampling;
+    sampling.max_anisotropy = anisotropy;
+    EXPECT_THROW(ImageTexture(image, sampling), std::invalid_argument) << anisotropy;
+  }
+  for (float bias : {std::nanf(""), INFINITY, -INFINITY}) {
+    ImageSampling sampling;
+    sampling.lod_bias = bias;
+    EXPECT_THROW(ImageTexture(image, sampling), std::invalid_argument) << bias;
+  }
+  ImageSampling edges;
+  edges.max_anisotropy = 1.0f;
+  EXPECT_NO_THROW(ImageTexture(image, edges));
+  edges.max_anisotropy = 64.0f;
+  EXPECT_NO_THROW(ImageTexture(image, edges));
+}
+
+TEST(ImageTexture, NonFiniteUvGivesNanForEveryFilter) {
+  for (TextureFilter filter : {TextureFilter::kNearest, TextureFilter::kBilinear,
+                               TextureFilter::kTrilinear, TextureFilter::kEwa}) {
+    const ImageTexture texture(ramp(4, 4), with_filter(filter));
+    TextureQuery query;
+    query.uv = {std::nanf(""), 0.5f};
+    EXPECT_TRUE(std::isnan(texture.eval(query).x)) << int(filter);
+    query.uv = {0.5f, -INFINITY};
+    EXPECT_TRUE(std::isnan(texture.eval(query).x)) << int(filter);
+  }
+}
+
+TEST(LoadImageTexture, AppliesTheSampling) {
+  const auto dir = test::temp_dir("image-texture-sampling");
+  Image image(8, 4, {"R", "G", "B"});
+  for (float& v : image.data()) v = 0.25f;
+  const std::string path = (dir / "flat.exr").string();
+  write_image(image, path);
+  ImageSampling sampling = with_filter(TextureFilter::kEwa, WrapMode::kClamp);
+  sampling.max_anisotropy = 4.0f;
+  const auto texture = load_image_texture(path, ColorSpace::kAuto, sampling);
+  EXPECT_EQ(texture->sampling().filter, TextureFilter::kEwa);
+  EXPECT_EQ(texture->wrap(), WrapMode::kClamp);
+  EXPECT_EQ(texture->sampling().max_anisotropy, 4.0f);
+  EXPECT_EQ(texture->pyramid().levels(), 4);
+  TextureQuery query;
+  query.uv = {0.5f, 0.5f};
+  EXPECT_NEAR(texture->eval(query).y, 0.25f, 1e-6f);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ file = "broken.png"
 [textures.used]
 type = "image"
 file = "used.png"
+filter = "bilinear"
 [materials.spare]
 type = "diffuse"
 albedo = "broken"
@@ -47,6 +48,12 @@ size = [4, 4]
   ASSERT_EQ(result.structures.count("texture.used"), 1u);
   EXPECT_EQ(result.structures.at("texture.used").memory_bytes, 256u * 256u * 3u * sizeof(float));
   EXPECT_GT(result.structures.at("bvh").memory_bytes, 0u);
+
+  // A mip-mapped filter adds its pyramid: about a third more (4/3 of level 0 in all).
+  RenderResult mipped = render_scene(
+      load_scene(scene_path.string(), {{"textures.used.filter", "trilinear"}}), options);
+  EXPECT_NEAR(double(mipped.structures.at("texture.used").memory_bytes),
+              4.0 / 3.0 * 256 * 256 * 3 * sizeof(float), 0.01 * 256 * 256 * 3 * sizeof(float));
 
   // The same broken texture, once used, is a scene error naming the file.
   scene = load_scene(scene_path.string(), {{"objects.floor.material", "\"spare\""}});

@@ -489,24 +489,36 @@ TEST(Overrides, PathThroughANonTableIsAnError) {
 
 // --- to_reference ----------------------------------------------------------------------------
 
-TEST(ToReference, SwapsShadowMethodsAndRaisesSpp) {
+TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
+  const std::string image = (fs::path(MAPRAY_SOURCE_DIR) / "scenes/assets/marble_256.png").string();
   SceneDesc scene = load_scene_from_string(
       std::string(kMinimalScene) +
           "[render]\nspp = 4\nreference_spp = 64\n[lights.a]\ntype = \"point\"\n"
-          "[textures.t]\ntype = \"constant\"\n",
+          "[textures.t]\ntype = \"constant\"\n"
+          "[textures.photo]\ntype = \"image\"\nfile = \"" + image + "\"\nfilter = \"ewa\"\n"
+          "[textures.board]\ntype = \"checkerboard\"\n",
       "r.toml");
   scene.lights.at("a").shadow.method = "map";  // an approximation, once shadow maps exist
   const SceneDesc reference = to_reference(scene);
   EXPECT_EQ(reference.lights.at("a").shadow.method, "ray");
-  EXPECT_EQ(reference.textures.at("t").filter, "bilinear");
+  EXPECT_EQ(reference.textures.at("photo").filter, "bilinear");  // level 0, supersampled
+  EXPECT_EQ(reference.textures.at("board").filter, "point");
+  EXPECT_EQ(reference.textures.at("t").filter, "");  // constants have no filter
   EXPECT_EQ(reference.render.spp, 64);
   EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
   // Pure: the input is untouched.
   EXPECT_EQ(scene.lights.at("a").shadow.method, "map");
+  EXPECT_EQ(scene.textures.at("photo").filter, "ewa");
   EXPECT_EQ(scene.render.spp, 4);
 
+  // With no reference spp named, an approximating scene gets a supersampled reference...
   scene.render.reference_spp.reset();
-  EXPECT_EQ(to_reference(scene).render.spp, 4);
+  EXPECT_EQ(to_reference(scene).render.spp, kDefaultReferenceSpp);
+  // ...and a scene that is already exact keeps its spp, so it compares to itself exactly.
+  SceneDesc exact = reference;
+  exact.render.spp = 4;
+  exact.render.reference_spp.reset();
+  EXPECT_EQ(to_reference(exact).render.spp, 4);
 }
 
 }  // namespace

@@ -100,14 +100,6 @@ TEST(TextureFactory, ImageErrorsPointIntoTheScene) {
   } catch (const SceneError& e) {
     EXPECT_EQ(e.loc().line, 3);
   }
-  desc.filter = "trilinear";
-  try {
-    make_texture(desc);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 2);
-    EXPECT_NE(e.message().find("trilinear"), std::string::npos);
-  }
 }
 
 }  // namespace
