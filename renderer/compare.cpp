@@ -250,12 +250,21 @@ Image display_rgb(const Image& film) {
 
 }  // namespace
 
-Comparison compare_renders(const RenderResult& approx, const RenderResult& reference) {
+Comparison compare_renders(const RenderResult& approx, const RenderResult& reference,
+                           const std::optional<PixelRegion>& region) {
   Comparison comparison;
+  const Image& full = reference.film;
+  if (region && (region->x1 > full.width() || region->y1 > full.height()))
+    throw UsageError("--region lies outside the " + std::to_string(full.width()) + "x" +
+                     std::to_string(full.height()) + " image");
+  auto measured = [&](const Image& film) {
+    return region ? film.crop(region->x0, region->y0, region->x1, region->y1) : film;
+  };
   try {
-    comparison.image = compare_images(approx.film, reference.film);
+    const Image a = measured(approx.film), r = measured(reference.film);
+    comparison.image = compare_images(a, r);
     for (const std::string& light : reference.light_names) {
-      comparison.lights[light] = compare_visibility(approx.film, reference.film, light);
+      comparison.lights[light] = compare_visibility(a, r, light);
     }
   } catch (const std::invalid_argument& e) {
     // Both films come from one scene, so a mismatch is a renderer bug, not user input.
@@ -282,7 +291,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   const RenderResult reference = render_scene(reference_scene, render);
 
   CompareResult result;
-  result.comparison = compare_renders(approx, reference);
+  result.comparison = compare_renders(approx, reference, options.region);
   result.approx_s = approx.render_s;
   result.reference_s = reference.render_s;
   result.approx_build_s = approx.build_s;

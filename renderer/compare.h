@@ -15,7 +15,8 @@ namespace mapray {
 
 struct CompareOptions {
   std::string out_dir;
-  std::optional<int> reference_spp;  // overrides render.reference_spp of the scene
+  std::optional<int> reference_spp;   // overrides render.reference_spp of the scene
+  std::optional<PixelRegion> region;  // metrics over these pixels only
   RenderOptions render;
 };
 
@@ -27,7 +28,9 @@ struct Comparison {
 
 // Both results must come from the same scene at the same resolution. Throws RuntimeFailure
 // when the films do not match (size, missing channels).
-Comparison compare_renders(const RenderResult& approx, const RenderResult& reference);
+// Metrics cover `region` when given (UsageError when it leaves the image), else every pixel.
+Comparison compare_renders(const RenderResult& approx, const RenderResult& reference,
+                           const std::optional<PixelRegion>& region = std::nullopt);
 
 struct CompareResult {
   Comparison comparison;

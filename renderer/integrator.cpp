@@ -15,21 +15,25 @@ namespace {
 constexpr float kInvPi = glm::one_over_pi<float>();
 constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
 
-// Least-squares barycentric changes (a, b) with d = a e1 + b e2, for the footprint's two
-// tangent vectors. A degenerate triangle gives zeros: no footprint rather than NaN.
-void barycentric_deltas(const glm::vec3& e1, const glm::vec3& e2, const HitDifferential& dp,
-                        glm::vec2& bx, glm::vec2& by) {
-  float a11 = glm::dot(e1, e1), a12 = glm::dot(e1, e2), a22 = glm::dot(e2, e2);
-  float det = a11 * a22 - a12 * a12;
-  if (!(std::abs(det) > 1e-20f * a11 * a22) || !std::isfinite(det)) return;
-  float inv_det = 1.0f / det;
-  auto solve = [&](const glm::vec3& d) {
-    float r1 = glm::dot(e1, d), r2 = glm::dot(e2, d);
-    return glm::vec2((a22 * r1 - a12 * r2) * inv_det, (a11 * r2 - a12 * r1) * inv_det);
-  };
-  bx = solve(dp.dp_dx);
-  by = solve(dp.dp_dy);
-}
+// Least-squares coordinates (a, b) of vectors d = a e1 + b e2 in the plane of e1 and e2.
+// Degenerate axes give zeros: no footprint rather than NaN.
+class PlaneBasis {
+ public:
+  PlaneBasis(const glm::vec3& e1, const glm::vec3& e2) : e1_(e1), e2_(e2) {
+    a11_ = glm::dot(e1, e1), a12_ = glm::dot(e1, e2), a22_ = glm::dot(e2, e2);
+    float det = a11_ * a22_ - a12_ * a12_;
+    if (std::abs(det) > 1e-20f * a11_ * a22_ && std::isfinite(det)) inv_det_ = 1.0f / det;
+  }
+  glm::vec2 coordinates(const glm::vec3& d) const {
+    float r1 = glm::dot(e1_, d), r2 = glm::dot(e2_, d);
+    return glm::vec2((a22_ * r1 - a12_ * r2) * inv_det_, (a11_ * r2 - a12_ * r1) * inv_det_);
+  }
+
+ private:
+  glm::vec3 e1_, e2_;
+  float a11_, a12_, a22_;
+  float inv_det_ = 0.0f;
+};
 
 // The footprint on the tangent plane, from whichever the ray carries.
 HitDifferential hit_footprint(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
@@ -46,8 +50,7 @@ Integrator::Integrator(const BuiltScene& scene)
 }
 
 std::vector<std::string> Integrator::channel_names() const {
-  std::vector<std::string> names = {"R",   "G",   "B",   "coverage", "depth",
-                                    "N.x", "N.y", "N.z", "lod"};
+  std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z", "lod"};
   for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
   for (const auto& light : scene_.lights) names.push_back("reach." + light->name());
   return names;
@@ -109,7 +112,11 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
   glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
   hit.position = p0 + b1 * e1 + b2 * e2;
   glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
-  if (footprint) barycentric_deltas(e1, e2, hit.dp, bx, by);
+  if (footprint) {
+    PlaneBasis edges(e1, e2);
+    bx = edges.coordinates(hit.dp.dp_dx);
+    by = edges.coordinates(hit.dp.dp_dy);
+  }
 
   if (smooth) {
     const glm::vec3& n0 = mesh.normals[tri.x];
@@ -144,9 +151,10 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
 }
 
 glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
-                             float* level_out) const {
+                             glm::vec2 to_footprint_centre, float* level_out) const {
   if (!material.albedo_texture) return material.albedo;
   TextureQuery query;
+  query.to_footprint_centre = to_footprint_centre;
   query.uv = hit.uv;
   query.duv_dx = hit.duv_dx;
   query.duv_dy = hit.duv_dy;
@@ -211,15 +219,25 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
   glm::vec3 sum(0.0f);
   for (int s = 0; s < spp; ++s) {
     Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
-    glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, rng.next_2d());
+    const glm::vec2 jitter = rng.next_2d();
+    glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, jitter);
+    // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
+    const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
+    const glm::vec2 to_centre = glm::vec2(0.5f) - jitter;
     Ray ray = scene_.camera->generate(film.x, film.y);
     RayDifferential diff;
     RayCone cone;
     if (needs_footprint_) {
       if (scene_.render.lod == LodMethod::kCones) {
-        cone = scene_.camera->cone();
+        cone = scene_.camera->cone(ray);
+        cone.width *= std::sqrt(stratum.x * stratum.y);
+        cone.spread *= std::sqrt(stratum.x * stratum.y);
       } else {
         diff = scene_.camera->differential(film.x, film.y);
+        diff.ddirection_dx *= stratum.x;
+        diff.dorigin_dx *= stratum.x;
+        diff.ddirection_dy *= stratum.y;
+        diff.dorigin_dy *= stratum.y;
       }
     }
     glm::vec3 throughput(1.0f);
@@ -252,8 +270,23 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
           visibility = out + kFirstLight;
           level = out + kLod;
         }
-        radiance += throughput * direct_light(hit, albedo(hit, material, level), rng, visibility,
-                                              counts, log);
+        // A differential's steps follow the pixel's axes, so the sample's offset in the
+        // stratum carries over to the footprint. A cone's axes do not: where the stratum's
+        // central camera ray meets the tangent plane is the centre, in the cone's axes
+        // (known for camera rays only; after a bounce the cone is centred on the sample).
+        glm::vec2 offset = diff.valid ? to_centre : glm::vec2(0.0f);
+        if (cone.valid && depth == 0 && material.albedo_texture) {
+          glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
+          Ray central = scene_.camera->generate(centre.x, centre.y);
+          float along = glm::dot(central.direction, hit.geometric_normal);
+          if (std::abs(along) > 1e-6f) {
+            float t = glm::dot(hit.position - central.origin, hit.geometric_normal) / along;
+            glm::vec3 delta = central.origin + t * central.direction - hit.position;
+            offset = PlaneBasis(hit.dp.dp_dx, hit.dp.dp_dy).coordinates(delta);
+          }
+        }
+        radiance += throughput * direct_light(hit, albedo(hit, material, offset, level), rng,
+                                              visibility, counts, log);
         break;
       }
       // Perfect mirror.

@@ -86,7 +86,7 @@ class Integrator {
                          std::vector<RecordedRay>* log) const;
   // Adds the lookup's mip level to *level_out when given.
   glm::vec3 albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
-                   float* level_out) const;
+                   glm::vec2 to_footprint_centre, float* level_out) const;
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;

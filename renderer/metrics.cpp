@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <vector>
+
+#include "renderer/core/errors.h"
 
 namespace mapray {
 namespace {
@@ -152,6 +155,16 @@ ImageMetrics compare_images(const Image& approx, const Image& reference) {
       mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(1.0 / mse);
   metrics.ssim = ssim(approx, reference);
   return metrics;
+}
+
+PixelRegion parse_region(const std::string& text) {
+  PixelRegion r;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &r.x0, &r.y0, &r.x1, &r.y1, &tail) != 4 ||
+      r.x0 < 0 || r.y0 < 0 || r.x1 <= r.x0 || r.y1 <= r.y0)
+    throw UsageError("--region " + text +
+                     ": expected X0,Y0,X1,Y1 in pixels with 0 <= X0 < X1 and 0 <= Y0 < Y1");
+  return r;
 }
 
 VisibilityMetrics compare_visibility(const Image& approx, const Image& reference,

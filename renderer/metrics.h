@@ -34,6 +34,15 @@ struct VisibilityMetrics {
   long long shading_pixels = 0;  // reference pixels the light reaches (reach.NAME > 0)
 };
 
+// The pixels x0 <= x < x1, y0 <= y < y1 that metrics are measured over (e.g. the far half of
+// a plane, where minification happens).
+struct PixelRegion {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// "X0,Y0,X1,Y1" → a region. Throws UsageError when malformed or empty.
+PixelRegion parse_region(const std::string& text);
+
 // A pixel is shadowed when its visibility is below this.
 inline constexpr float kShadowedBelow = 0.5f;
 

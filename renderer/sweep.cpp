@@ -4,6 +4,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cerrno>
 #include <cmath>
@@ -275,9 +276,14 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   for (size_t n = 0; n < scenes.size(); ++n) {
     render.progress_label = "config " + std::to_string(n + 1) + "/" + std::to_string(count);
     const RenderResult approx = render_scene(scenes[n], render);
-    const Comparison comparison = compare_renders(approx, reference);
+    const Comparison comparison = compare_renders(approx, reference, options.region);
     // Build time counts: for map-based techniques it is much of the cost being traded.
-    const double time_s = approx.build_s + approx.render_s;
+    double time_s = approx.build_s + approx.render_s;
+    // Renders are deterministic, so repeats only tighten the time (best of N: noise only adds).
+    for (int repeat = 1; repeat < options.repeats; ++repeat) {
+      const RenderResult again = render_scene(scenes[n], render);
+      time_s = std::min(time_s, again.build_s + again.render_s);
+    }
 
     for (size_t i = 0; i < varies.size(); ++i) {
       csv << csv_field(varies[i].values[choices[n][i]]) << ",";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/metrics.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
 
@@ -26,7 +27,9 @@ Vary parse_vary(const std::string& argument);
 
 struct SweepOptions {
   std::string out_dir;
-  std::optional<int> reference_spp;  // overrides render.reference_spp of the scene
+  std::optional<int> reference_spp;   // overrides render.reference_spp of the scene
+  std::optional<PixelRegion> region;  // metrics over these pixels only
+  int repeats = 1;                    // time_s is the best of this many renders
   RenderOptions render;
   std::ostream* log = nullptr;  // one line per configuration, when set
 };

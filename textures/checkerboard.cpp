@@ -42,7 +42,10 @@ glm::vec3 CheckerboardTexture::eval(const TextureQuery& query) const {
   if (filter_ == Filter::kPoint) return lookup(query.uv);
   // The box bounding the footprint parallelogram spanned by the two pixel steps.
   const glm::vec2 width = glm::abs(query.duv_dx) + glm::abs(query.duv_dy);
-  return box_filtered(query.uv, width);
+  // An unbounded footprint has no finite centre; the sample stands in for it.
+  glm::vec2 centre = query.footprint_centre_uv();
+  if (!std::isfinite(centre.x) || !std::isfinite(centre.y)) centre = query.uv;
+  return box_filtered(centre, width);
 }
 
 glm::vec3 CheckerboardTexture::box_filtered(glm::vec2 uv, glm::vec2 width) const {
@@ -51,8 +54,8 @@ glm::vec3 CheckerboardTexture::box_filtered(glm::vec2 uv, glm::vec2 width) const
     return glm::vec3(std::numeric_limits<float>::quiet_NaN());
   }
   const glm::vec2 w = width * glm::abs(uv_scale_);
-  const double product = square_wave_mean(double(s.x), double(w.x)) *
-                         square_wave_mean(double(s.y), double(w.y));
+  const double product =
+      square_wave_mean(double(s.x), double(w.x)) * square_wave_mean(double(s.y), double(w.y));
   // Inside one square the colour is exact, not a rounded blend.
   if (product >= 1.0) return color_a_;
   if (product <= -1.0) return color_b_;

@@ -163,17 +163,14 @@ glm::vec3 ewa_average(const TexelGrid& grid, glm::vec2 grid_per_level0, glm::vec
       rows ? EllipseWalk{cx, cy, qa, qb, qc, half_height, grid.width, grid.height, 1, grid.width}
            : EllipseWalk{cy, cx, qc, qb, qa, half_width, grid.height, grid.width, grid.width, 1};
   const WeightedSum total = walk_ellipse(grid.texels, walk, wrap);
-  const int count = total.count;
-  const float weight_sum = total.weight;
-  const glm::vec3 sum = total.sum;
-  if (texels_read) *texels_read = count;
-  if (!(weight_sum > 0.0f)) {
+  if (texels_read) *texels_read = total.count;
+  if (!(total.weight > 0.0f)) {
     // Unreachable for finite input (see the one-texel floor); the nearest texel keeps it finite.
     const int x = wrap_texel_index(int(std::floor(cx + 0.5f)), grid.width, wrap);
     const int y = wrap_texel_index(int(std::floor(cy + 0.5f)), grid.height, wrap);
     return grid.at(x, y);
   }
-  return sum / weight_sum;
+  return total.sum / total.weight;
 }
 
 }  // namespace mapray

@@ -1,26 +1,32 @@
 // Elliptical weighted average (EWA) filtering of a texel grid (Heckbert 1989, "Fundamentals of
-// Texture Mapping and Image Warping", section 3.5.8; pbrt-v4's texture filtering chapter
+// Texture Mapping and Image Warping", UC Berkeley MS thesis; pbrt-v4's texture filtering chapter
 // describes the same filter).
 //
 // Method: the pixel's footprint in texture space is the ellipse spanned by the two footprint
 // vectors (the change of texel position per pixel step in x and in y):
 // {c + a cos t + b sin t}. Its quadratic form Q(d) = d^T (a a^T + b b^T)^-1 d is < 1 inside.
 // Every texel centre inside gets the weight exp(-alpha Q) - exp(-alpha), alpha = 2 (a Gaussian
-// with sigma = half the footprint radius, shifted to reach 0 on the boundary), read from a
+// with sigma = half the footprint radius, shifted to reach 0 on the boundary), evaluated as a
 // cubic fit (within 0.06% of the peak); the result is the weighted sum over the sum of weights.
 // The principal axes come from the eigen-decomposition of a a^T + b b^T (so sheared footprints keep
 // their true shape), the minor one is lengthened to major / max_anisotropy, and the caller picks
 // the mip level where the minor radius is 1 to 2 texels, so an ellipse covers pi * minor * major,
-// at most 4 pi max_anisotropy texels, whatever its size. Rows are walked over the ellipse's exact
-// span (a quadratic per row), with Q updated by forward differences along the row.
+// at most 4 pi max_anisotropy texels, whatever its size. Lines of texels (rows, or columns when
+// the ellipse is taller than wide, so lines are long) are walked over the ellipse's exact span (a
+// quadratic per line), with Q updated by forward differences along the line.
 //
 // Known failure modes: cost grows linearly with the anisotropy (25 to 100 texels a level at
-// 8:1, a quarter more when the next coarser level is blended in), and footprints beyond
-// max_anisotropy are blurred across their minor axis to keep it bounded. The ellipse comes from a
-// first-order (affine) footprint, wrong where the surface curves or the projection changes fast
-// within a pixel. On a level the ellipse is never narrower than one texel, so under magnification
-// EWA is a radius-1 Gaussian, a little softer than bilinear. On non-power-of-two levels the level's
-// texel is not exactly 2^l level-0 texels; the ellipse is mapped with each level's true scale.
+// 8:1, a quarter more when the next coarser level is blended in), and diagonal ellipses cost more
+// per texel than axis-aligned ones (shorter lines). Footprints beyond max_anisotropy are blurred
+// across their minor axis to keep the cost bounded. The Gaussian is evaluated on an already
+// box-filtered level, so the total filter is about 15% wider than trilinear's for the same
+// isotropic footprint (slightly softer). The ellipse comes from a first-order (affine) footprint,
+// wrong where the surface curves or the projection changes fast within a pixel. On a level the
+// ellipse is never narrower than one texel, so under magnification EWA is a radius-1 Gaussian,
+// a little softer than bilinear. On non-power-of-two levels the level's texel is not exactly 2^l
+// level-0 texels; the ellipse is mapped with each level's true scale per axis, and on very
+// elongated images (4096x1) the short axis stops at 1 texel, so coarse-level ellipses wrap over
+// it many times (cost grows with the aspect ratio).
 #pragma once
 
 #include <glm/glm.hpp>

@@ -19,10 +19,17 @@ namespace {
 constexpr float kMinAnisotropy = 1.0f;
 constexpr float kMaxAnisotropy = 64.0f;
 
-// Beyond this many image widths from the edge no EWA ellipse reaches back into the image (its
-// radius on any level it is evaluated on is below 2 * kMaxAnisotropy + 1 texels, at most that
-// many image widths on a 1-texel-wide level), so clamp coordinates may be pulled in to here.
-constexpr float kEwaClampReach = 1024.0f;
+// How many image sizes beyond an edge an EWA ellipse can reach: on level l its major radius is
+// below max_anisotropy 2^(l + 1) level-0 texels (the level comes from the minor radius), and
+// 2^(l + 1) <= max(w, h) on every level but the 1x1 one (never walked), so it reaches at most
+// max_anisotropy max(w, h) / min(w, h) image sizes, plus the one-texel floor (at most one image
+// size); doubled for margin. Clamp coordinates farther out see only edge texels, so they may be
+// pulled in to here, keeping texel indices small; a whole number of image sizes, so the pulled-in
+// coordinate keeps its phase on every level's texel grid (the same weights).
+float ewa_clamp_reach(int width, int height, float max_anisotropy) {
+  const float aspect = float(std::max(width, height)) / float(std::min(width, height));
+  return std::ceil(2.0f * max_anisotropy * aspect + 2.0f);
+}
 
 // Brings a texture coordinate into a small range with the same wrapped value, so the later
 // float-to-int conversion cannot overflow and large tiling factors keep their precision.
@@ -82,7 +89,9 @@ ImageTexture::ImageTexture(const Image& linear, const ImageSampling& sampling)
     : sampling_(validated(sampling)),
       pyramid_(linear, uses_pyramid(sampling.filter) ? MipPyramid::Levels::kAll
                                                      : MipPyramid::Levels::kBaseOnly),
-      lod_scale_(std::exp2(sampling.lod_bias)) {}
+      lod_scale_(std::exp2(sampling.lod_bias)),
+      ewa_clamp_reach_(
+          ewa_clamp_reach(pyramid_.width(0), pyramid_.height(0), sampling.max_anisotropy)) {}
 
 ImageTexture::ImageTexture(const Image& linear, WrapMode wrap, glm::vec2 uv_scale)
     : ImageTexture(
@@ -90,7 +99,15 @@ ImageTexture::ImageTexture(const Image& linear, WrapMode wrap, glm::vec2 uv_scal
           ImageSampling{.filter = TextureFilter::kBilinear, .wrap = wrap, .uv_scale = uv_scale}) {}
 
 glm::vec3 ImageTexture::eval(const TextureQuery& query) const {
-  const glm::vec2 s = query.uv * sampling_.uv_scale;
+  // Footprint filters integrate over the footprint, so they centre on it; point lookups
+  // (nearest, bilinear) stay at the sample. A broken footprint (NaN or infinite derivatives: the
+  // centre is then not finite) stays at the sample too, so it never turns a valid uv into NaN.
+  glm::vec2 uv = query.uv;
+  if (uses_pyramid(sampling_.filter)) {
+    const glm::vec2 centre = query.footprint_centre_uv();
+    if (std::isfinite(centre.x) && std::isfinite(centre.y)) uv = centre;
+  }
+  const glm::vec2 s = uv * sampling_.uv_scale;
   if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
     // A broken uv upstream shows up as NaN pixels instead of a plausible colour.
     return glm::vec3(std::numeric_limits<float>::quiet_NaN());
@@ -105,8 +122,8 @@ glm::vec3 ImageTexture::eval(const TextureQuery& query) const {
       return trilinear({reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)},
                        trilinear_level(query));
     case TextureFilter::kEwa:
-      return ewa({reduce_coordinate(s.x, wrap, kEwaClampReach),
-                  reduce_coordinate(s.y, wrap, kEwaClampReach)},
+      return ewa({reduce_coordinate(s.x, wrap, ewa_clamp_reach_),
+                  reduce_coordinate(s.y, wrap, ewa_clamp_reach_)},
                  query);
   }
   return bilinear(0, {reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
@@ -116,12 +133,8 @@ float ImageTexture::level(const TextureQuery& query) const {
   switch (sampling_.filter) {
     case TextureFilter::kTrilinear:
       return trilinear_level(query);
-    case TextureFilter::kEwa: {
-      glm::vec2 a, b;
-      footprint_texels(query, a, b);
-      const EwaEllipse e = ewa_ellipse(lod_scale_ * a, lod_scale_ * b, sampling_.max_anisotropy);
-      return clamp_level(std::log2(e.minor_radius), pyramid_.levels() - 1);
-    }
+    case TextureFilter::kEwa:
+      return ewa_level(ewa_footprint(query));
     case TextureFilter::kNearest:
     case TextureFilter::kBilinear:
       break;
@@ -203,12 +216,21 @@ glm::vec3 ImageTexture::trilinear(glm::vec2 s, float level) const {
   return glm::mix(c, bilinear(fine + 1, s), t);
 }
 
-glm::vec3 ImageTexture::ewa(glm::vec2 s, const TextureQuery& query) const {
+EwaEllipse ImageTexture::ewa_footprint(const TextureQuery& query) const {
   glm::vec2 a, b;
   footprint_texels(query, a, b);
-  const EwaEllipse e = ewa_ellipse(lod_scale_ * a, lod_scale_ * b, sampling_.max_anisotropy);
+  return ewa_ellipse(lod_scale_ * a, lod_scale_ * b, sampling_.max_anisotropy);
+}
+
+float ImageTexture::ewa_level(const EwaEllipse& e) const {
+  // The level where the minor radius is 1 to 2 texels (a zero radius: log2 is -inf, level 0).
+  return clamp_level(std::log2(e.minor_radius), pyramid_.levels() - 1);
+}
+
+glm::vec3 ImageTexture::ewa(glm::vec2 s, const TextureQuery& query) const {
+  const EwaEllipse e = ewa_footprint(query);
   const int top = pyramid_.levels() - 1;
-  const float level = clamp_level(std::log2(e.minor_radius), top);
+  const float level = ewa_level(e);
   // The coarsest level is 1x1 (the image mean): every filter over it returns that texel.
   if (level >= float(top)) return pyramid_.texel(top, 0, 0);
   const glm::vec2 size0(float(pyramid_.width(0)), float(pyramid_.height(0)));

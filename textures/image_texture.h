@@ -18,8 +18,11 @@
 //              the minor radius is 1-2 texels; like trilinear it blends the two levels around
 //              that level (continuous in the level, no bands where the level changes; the coarser
 //              level has a quarter of the texels, so blending costs ~25% more than one level).
-// A zero footprint selects level 0, an infinite one the 1x1 level (the image mean); NaN
-// derivatives count as zero (the unfiltered lookup), so a broken footprint never makes NaN.
+// Trilinear and EWA centre on the footprint (TextureQuery::footprint_centre_uv: a jittered
+// sample's stratum), nearest and bilinear stay at the sample's uv. A zero footprint selects
+// level 0, an infinite one the 1x1 level (the image mean); NaN derivatives count as zero (the
+// unfiltered lookup) and a footprint centre that is not finite falls back to the sample's uv, so
+// a broken footprint never makes NaN.
 // A non-finite uv does give NaN, so a broken uv upstream shows up instead of a plausible colour.
 //
 // Memory: level 0 as linear RGB floats (12 bytes a texel, three times an 8-bit file), plus the
@@ -30,8 +33,10 @@
 // under strong magnification. Trilinear is isotropic: the level follows the longer footprint
 // axis, so anisotropic footprints (a floor at grazing angles) are overblurred along the shorter
 // one; it also inherits the box pyramid's leaks and, on non-power-of-two sizes, a level whose
-// texel is not exactly 2^l level-0 texels. EWA's cost grows with the anisotropy, footprints
-// beyond max_anisotropy are blurred across their minor axis like trilinear's, and under
+// texel is not exactly 2^l level-0 texels. EWA's cost grows with the anisotropy (about 4x
+// trilinear's at 1:1, 20x at 8:1 in tests/bench/texture_bench.cpp), footprints beyond
+// max_anisotropy are blurred across their minor axis like trilinear's, its Gaussian on a
+// box-filtered level is ~15% wider than trilinear for isotropic footprints, and under
 // magnification it is a radius-one-texel Gaussian, a little softer than bilinear. Both mip-mapped
 // filters assume the footprint is an affine image of the pixel (first-order ray differentials),
 // and a repeat texture that is not seamless bleeds its opposite edges together on coarse levels.
@@ -44,6 +49,7 @@
 
 #include "renderer/core/image.h"
 #include "textures/color_space.h"
+#include "textures/ewa.h"
 #include "textures/mip_pyramid.h"
 #include "textures/texture.h"
 #include "textures/texture_filter.h"
@@ -87,12 +93,17 @@ class ImageTexture : public Texture {
   glm::vec3 trilinear(glm::vec2 s, float level) const;
   glm::vec3 ewa(glm::vec2 s, const TextureQuery& query) const;
   float trilinear_level(const TextureQuery& query) const;
+  // The footprint ellipse in level-0 texels (lod_bias and the anisotropy clamp applied) and the
+  // level EWA filters it on.
+  EwaEllipse ewa_footprint(const TextureQuery& query) const;
+  float ewa_level(const EwaEllipse& ellipse) const;
   // The footprint vectors in level-0 texels, NaN components zeroed.
   void footprint_texels(const TextureQuery& query, glm::vec2& a, glm::vec2& b) const;
 
   ImageSampling sampling_;
   MipPyramid pyramid_;
-  float lod_scale_ = 1.0f;  // 2^lod_bias, EWA's footprint scale
+  float lod_scale_ = 1.0f;        // 2^lod_bias, EWA's footprint scale
+  float ewa_clamp_reach_ = 1.0f;  // image sizes beyond an edge an EWA ellipse can reach
 };
 
 // Reads an image file into an ImageTexture. Colour space: auto decodes sRGB from integer formats

@@ -7,11 +7,21 @@ namespace mapray {
 
 // The footprint is computed once per hit by the integrator (from ray differentials) and handed
 // to every lookup; no texture recomputes it.
+// The footprint is the area one pixel sample stands for (its stratum of the pixel), spanned
+// by the two derivative vectors; the sample itself lies somewhere inside it.
 struct TextureQuery {
-  glm::vec2 uv{0.0f};
-  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};
+  glm::vec2 uv{0.0f};                    // at the sample
+  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  // per stratum step in x and y
   glm::vec3 p{0.0f};
   glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};
+  // From the sample to the centre of its footprint, in steps of (duv_dx, duv_dy). A filter
+  // that integrates over the footprint centres on it; a point lookup stays at the sample, so
+  // jittered samples still average point lookups correctly.
+  glm::vec2 to_footprint_centre{0.0f};
+
+  glm::vec2 footprint_centre_uv() const {
+    return uv + to_footprint_centre.x * duv_dx + to_footprint_centre.y * duv_dy;
+  }
 };
 
 class Texture {

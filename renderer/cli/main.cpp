@@ -101,7 +101,9 @@ int main(int argc, char** argv) {
   std::string scene_path, output, lod_png;
   std::optional<int> spp, reference_spp;
   std::vector<std::string> varies;
+  std::string region;
   int repeats = 3;
+  int sweep_repeats = 1;
   bool thread_scaling = false;
 
   CLI::App* render = app.add_subcommand("render", "Render a scene file to .exr or .png");
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
   compare->add_option("-o,--output", output, "Output folder")->required();
   compare->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
       ->check(CLI::Range(1, kMaxSpp));
+  compare->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
   common.add_to(*compare);
 
   CLI::App* sweep = app.add_subcommand(
@@ -129,6 +132,11 @@ int main(int argc, char** argv) {
   sweep->add_option("-o,--output", output, "Output folder")->required();
   sweep->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
       ->check(CLI::Range(1, kMaxSpp));
+  sweep->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
+  sweep
+      ->add_option("--repeats", sweep_repeats,
+                   "Time each configuration as the best of N renders (default 1)")
+      ->check(CLI::Range(1, 100));
   common.add_to(*sweep);
 
   CLI::App* bench = app.add_subcommand(
@@ -154,6 +162,7 @@ int main(int argc, char** argv) {
       CompareOptions options;
       options.out_dir = output;
       options.reference_spp = reference_spp;
+      if (!region.empty()) options.region = parse_region(region);
       options.render = common.render_options("compare");
       CompareResult result = run_compare(scene_path, common.overrides(), options);
       if (!common.quiet) {
@@ -172,6 +181,8 @@ int main(int argc, char** argv) {
       SweepOptions options;
       options.out_dir = output;
       options.reference_spp = reference_spp;
+      if (!region.empty()) options.region = parse_region(region);
+      options.repeats = sweep_repeats;
       options.render = common.render_options("sweep");
       if (!common.quiet) options.log = &std::cout;
       SweepResult result = run_sweep(scene_path, common.overrides(), parsed, options);

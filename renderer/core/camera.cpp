@@ -43,11 +43,13 @@ Ray Camera::generate(float x, float y) const {
   return ray;
 }
 
-RayCone Camera::cone() const {
+RayCone Camera::cone(const Ray& ray) const {
   RayCone cone;
   cone.valid = true;
   if (projection_ == Projection::kPerspective) {
-    cone.spread = pixel_;  // small-angle: atan(pixel) ~ pixel at these sizes
+    const float cos_off_axis = std::max(glm::dot(ray.direction, frame_.forward), 0.0f);
+    // Small-angle: atan(pixel) ~ pixel at these sizes.
+    cone.spread = pixel_ * cos_off_axis * std::sqrt(cos_off_axis);
   } else {
     cone.width = pixel_;
   }

@@ -30,9 +30,11 @@ class Camera {
   // (x, y) in pixels, (0, 0) the top-left corner of the film, y down.
   Ray generate(float x, float y) const;
   RayDifferential differential(float x, float y) const;
-  // The pixel's cone: a perspective camera's spreads by one pixel's angle from a point; an
-  // orthographic camera's keeps one pixel's width.
-  RayCone cone() const;
+  // The cone of the pixel a ray goes through: a perspective camera's starts at the eye and
+  // spreads by the angle the pixel subtends along the ray (one pixel at the centre, shrinking
+  // by cos^1.5 of the angle off axis: the geometric mean of the tangential cos and radial cos^2
+  // that a differential resolves separately); an orthographic camera's keeps one pixel's width.
+  RayCone cone(const Ray& ray) const;
 
   const CameraFrame& frame() const { return frame_; }
   Projection projection() const { return projection_; }
@@ -44,8 +46,8 @@ class Camera {
   Projection projection_;
   CameraFrame frame_;
   int width_, height_;
-  glm::vec3 step_x_;  // change of film_vector per pixel step in x
-  glm::vec3 step_y_;  // ... in y
+  glm::vec3 step_x_;    // change of film_vector per pixel step in x
+  glm::vec3 step_y_;    // ... in y
   float pixel_ = 0.0f;  // pixel size at unit distance (perspective) or in world units
 };
 

@@ -123,6 +123,15 @@ Image Image::select(const std::vector<std::string>& names) const {
   return result;
 }
 
+Image Image::crop(int x0, int y0, int x1, int y1) const {
+  x0 = std::clamp(x0, 0, width_), x1 = std::clamp(x1, x0, width_);
+  y0 = std::clamp(y0, 0, height_), y1 = std::clamp(y1, y0, height_);
+  Image result(x1 - x0, y1 - y0, names_);
+  const size_t row = size_t(x1 - x0) * names_.size();
+  for (int y = y0; y < y1; ++y) std::copy_n(pixel(x0, y), row, result.pixel(0, y - y0));
+  return result;
+}
+
 float srgb_to_linear(float v) {
   if (v <= 0.04045f) return v / 12.92f;
   return std::pow((v + 0.055f) / 1.055f, 2.4f);

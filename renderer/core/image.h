@@ -32,6 +32,8 @@ class Image {
 
   // A new image holding the named channels only (each must exist).
   Image select(const std::vector<std::string>& names) const;
+  // The pixels x0 <= x < x1, y0 <= y < y1 (clamped to the image), every channel.
+  Image crop(int x0, int y0, int x1, int y1) const;
 
  private:
   int width_ = 0;

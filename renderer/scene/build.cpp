@@ -118,7 +118,8 @@ class Builder {
         const bool own_materials = object.material.empty();
         std::vector<GltfPrimitive> primitives =
             load_gltf(object.file, object.file_loc,
-                      own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip);
+                      own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip,
+                      image_filter(object.texture_filter));
         for (GltfPrimitive& primitive : primitives) {
           int material =
               own_materials ? gltf_material(object, primitive) : material_index(object.material);

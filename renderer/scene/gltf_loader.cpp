@@ -122,8 +122,9 @@ T load_unaligned(const unsigned char* p) {
 
 class GltfLoader {
  public:
-  GltfLoader(const std::string& path, const FileLoc& loc, GltfMaterials materials)
-      : path_(path), loc_(loc), materials_(materials) {}
+  GltfLoader(const std::string& path, const FileLoc& loc, GltfMaterials materials,
+             TextureFilter filter)
+      : path_(path), loc_(loc), materials_(materials), filter_(filter) {}
 
   std::vector<GltfPrimitive> load() {
     read_model();
@@ -561,7 +562,10 @@ class GltfLoader {
       const bool colour = int(i % size_t(image.component)) < colour_channels;
       out[i] = colour ? srgb_to_linear(stored) : stored;
     }
-    auto result = std::make_shared<ImageTexture>(linear, wrap_mode(source.sampler, name));
+    ImageSampling sampling;
+    sampling.filter = filter_;
+    sampling.wrap = wrap_mode(source.sampler, name);
+    auto result = std::make_shared<ImageTexture>(linear, sampling);
     textures_.emplace(texture_index, result);
     return result;
   }
@@ -574,6 +578,7 @@ class GltfLoader {
   std::string path_;
   FileLoc loc_;
   GltfMaterials materials_;
+  TextureFilter filter_;
   tinygltf::Model model_;
   std::vector<bool> visited_;
   std::map<int, std::shared_ptr<Texture>> textures_;
@@ -583,8 +588,8 @@ class GltfLoader {
 }  // namespace
 
 std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc,
-                                     GltfMaterials materials) {
-  return GltfLoader(path, file_loc, materials).load();
+                                     GltfMaterials materials, TextureFilter filter) {
+  return GltfLoader(path, file_loc, materials, filter).load();
 }
 
 }  // namespace mapray

@@ -10,6 +10,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
 #include "textures/texture.h"
+#include "textures/texture_filter.h"
 
 namespace mapray {
 
@@ -30,7 +31,9 @@ struct GltfPrimitive {
 // kSkip leaves base colours at their defaults and decodes no image: for objects whose scene
 // material replaces the file's.
 enum class GltfMaterials { kLoad, kSkip };
+// Base-colour textures are looked up with `filter` (mip pyramids built only when it needs them).
 std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc,
-                                     GltfMaterials materials = GltfMaterials::kLoad);
+                                     GltfMaterials materials = GltfMaterials::kLoad,
+                                     TextureFilter filter = TextureFilter::kTrilinear);
 
 }  // namespace mapray

@@ -133,6 +133,7 @@ struct ObjectDesc {
   int subdivisions = 1;      // plane, box: quads per edge (tessellation for benchmarks)
   std::string file;          // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
   FileLoc file_loc;
+  std::string texture_filter;  // mesh: filter of the file's base-colour textures (as images')
   FileLoc loc;
 };
 

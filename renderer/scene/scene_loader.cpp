@@ -267,8 +267,9 @@ RenderDesc SceneReader::read_render(std::optional<TableReader> table) const {
   render.seed = static_cast<unsigned>(
       r.integer("seed", render.seed, 0, std::numeric_limits<uint32_t>::max()));
   render.background = r.vec3("background", render.background, Range::at_least(0));
-  render.lod = r.choice("lod", render.lod,
-                        {{"differentials", LodMethod::kDifferentials}, {"cones", LodMethod::kCones}});
+  render.lod =
+      r.choice("lod", render.lod,
+               {{"differentials", LodMethod::kDifferentials}, {"cones", LodMethod::kCones}});
   r.finish();
   return render;
 }
@@ -340,8 +341,8 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
                                {"clamp", WrapMode::kClamp},
                                {"mirror", WrapMode::kMirror}});
       texture.filter = r.one_of("filter", image_filter_names()[0], image_filter_names());
-      texture.max_anisotropy =
-          static_cast<float>(r.number("max_anisotropy", texture.max_anisotropy, Range::closed(1, 64)));
+      texture.max_anisotropy = static_cast<float>(
+          r.number("max_anisotropy", texture.max_anisotropy, Range::closed(1, 64)));
       texture.lod_bias =
           static_cast<float>(r.number("lod_bias", texture.lod_bias, Range::closed(-16, 16)));
       break;
@@ -524,6 +525,8 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
       if (extension != ".gltf" && extension != ".glb") {
         r.fail(object.file_loc, "mesh 'file' must be glTF 2.0 (.gltf or .glb), got " + object.file);
       }
+      // The file's base-colour textures are image textures like any other.
+      object.texture_filter = r.one_of("filter", image_filter_names()[0], image_filter_names());
       break;
     }
   }
@@ -672,6 +675,11 @@ SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp)
     if (!exact) continue;
     approximates |= texture.filter != *exact;
     texture.filter = *exact;
+  }
+  for (auto& [name, object] : reference.objects) {
+    if (object.type != ObjectType::kMesh) continue;
+    approximates |= object.texture_filter != image_filter_names()[1];
+    object.texture_filter = image_filter_names()[1];
   }
   if (reference_spp) {
     reference.render.spp = *reference_spp;

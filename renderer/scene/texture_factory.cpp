@@ -11,11 +11,7 @@ namespace {
 
 ImageSampling image_sampling(const TextureDesc& desc) {
   ImageSampling sampling;
-  // The loader admits only these names (and the default), so no other can reach here.
-  if (desc.filter == "nearest") sampling.filter = TextureFilter::kNearest;
-  if (desc.filter == "bilinear") sampling.filter = TextureFilter::kBilinear;
-  if (desc.filter == "trilinear") sampling.filter = TextureFilter::kTrilinear;
-  if (desc.filter == "ewa") sampling.filter = TextureFilter::kEwa;
+  sampling.filter = image_filter(desc.filter);
   sampling.wrap = desc.wrap;
   sampling.uv_scale = desc.uv_scale;
   sampling.max_anisotropy = desc.max_anisotropy;
@@ -24,6 +20,14 @@ ImageSampling image_sampling(const TextureDesc& desc) {
 }
 
 }  // namespace
+
+TextureFilter image_filter(const std::string& name) {
+  // The loader admits only these names, so no other can reach here.
+  if (name == "nearest") return TextureFilter::kNearest;
+  if (name == "bilinear") return TextureFilter::kBilinear;
+  if (name == "ewa") return TextureFilter::kEwa;
+  return TextureFilter::kTrilinear;
+}
 
 std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
   switch (desc.type) {
@@ -34,10 +38,10 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
         throw SceneError(desc.file_loc, "cannot read texture '" + desc.file + "': " + e.message());
       }
     case TextureType::kCheckerboard:
-      return std::make_shared<CheckerboardTexture>(
-          desc.color_a, desc.color_b, desc.uv_scale,
-          desc.filter == "point" ? CheckerboardTexture::Filter::kPoint
-                                 : CheckerboardTexture::Filter::kBox);
+      return std::make_shared<CheckerboardTexture>(desc.color_a, desc.color_b, desc.uv_scale,
+                                                   desc.filter == "point"
+                                                       ? CheckerboardTexture::Filter::kPoint
+                                                       : CheckerboardTexture::Filter::kBox);
     case TextureType::kConstant:
       return std::make_shared<ConstantTexture>(desc.value);
   }

@@ -5,11 +5,15 @@
 
 #include "renderer/scene/scene_desc.h"
 #include "textures/texture.h"
+#include "textures/texture_filter.h"
 
 namespace mapray {
 
 // Builds the texture `desc` describes (reading image files). Throws SceneError pointing into the
 // scene file when the file cannot be read or a setting is not implemented.
 std::shared_ptr<Texture> make_texture(const TextureDesc& desc);
+
+// An image filter's scene name ("nearest", "bilinear", "trilinear", "ewa") as the enum.
+TextureFilter image_filter(const std::string& name);
 
 }  // namespace mapray

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "renderer/integrator.h"
 #include "renderer/render.h"
@@ -17,8 +18,7 @@ namespace {
 // about x.
 SceneDesc tilted_plane(float tilt_deg, float view_height, const std::string& lod,
                        float plane_size = 8.0f) {
-  const std::string texture =
-      (test::source_dir() / "scenes/assets/checker_fine_512.png").string();
+  const std::string texture = (test::source_dir() / "scenes/assets/checker_fine_512.png").string();
   std::string text = R"(
 format = 1
 [render]
@@ -47,15 +47,24 @@ material = "board"
 size = [8, 8]
 )";
   text.replace(text.find("FILE"), 4, texture);
+  // Values written with a stream: GCC 12 warns (-Wrestrict, falsely) on chains of string +.
+  auto toml = [](auto... values) {
+    std::ostringstream out;
+    const char* separator = "";
+    out << "[";
+    ((out << separator << values, separator = ", "), ...);
+    out << "]";
+    return out.str();
+  };
+  std::ostringstream lod_name;
+  lod_name << '"' << lod << '"';
   return load_scene_from_string(
       text, "lod.toml",
       {{"camera.height", std::to_string(view_height)},
-       {"objects.board.transform.rotate", "[" + std::to_string(tilt_deg) + ", 0, 0]"},
-       {"render.lod", "\"" + lod + "\""},
-       {"objects.board.size", "[" + std::to_string(plane_size) + ", " + std::to_string(plane_size) +
-                                  "]"},
-       {"textures.checker.uv_scale", "[" + std::to_string(plane_size / 8.0f) + ", " +
-                                         std::to_string(plane_size / 8.0f) + "]"}});
+       {"objects.board.transform.rotate", toml(tilt_deg, 0, 0)},
+       {"render.lod", lod_name.str()},
+       {"objects.board.size", toml(plane_size, plane_size)},
+       {"textures.checker.uv_scale", toml(plane_size / 8.0f, plane_size / 8.0f)}});
 }
 
 float centre_level(const SceneDesc& scene) {

@@ -378,6 +378,29 @@ TEST(FilterFailureModes, DegenerateAndNanFootprintsNeverGiveNan) {
   }
 }
 
+// Footprint filters centre on the footprint (the sample's stratum), point lookups stay at the
+// sample; an offset times a broken derivative (NaN or infinite) falls back to the sample.
+TEST(FilterFailureModes, FilteredLookupsCentreOnTheFootprint) {
+  const int size = 64;
+  const Image image = waves(size, size, 16.0f);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (TextureFilter filter : kFilters) {
+    const ImageTexture texture(image, sampling(filter));
+    TextureQuery offset = iso_query({0.3f, 0.6f}, 4.0f, size, size);
+    offset.to_footprint_centre = {0.5f, -0.25f};
+    TextureQuery centred = offset;
+    centred.to_footprint_centre = {0.0f, 0.0f};
+    const bool filtered = filter == TextureFilter::kTrilinear || filter == TextureFilter::kEwa;
+    if (filtered) centred.uv = offset.footprint_centre_uv();
+    EXPECT_LT(max_abs_diff(texture.eval(offset), texture.eval(centred)), 1e-6f) << int(filter);
+    for (float bad : {std::numeric_limits<float>::quiet_NaN(), inf}) {
+      TextureQuery broken = offset;
+      broken.duv_dx = {bad, 0.0f};
+      ASSERT_TRUE(finite(texture.eval(broken))) << int(filter);
+    }
+  }
+}
+
 TEST(FilterFailureModes, OneByOneIsConstantForEveryFilterAndFootprint) {
   Image image(1, 1, {"R", "G", "B"});
   image.data() = {0.25f, 0.5f, 0.75f};
