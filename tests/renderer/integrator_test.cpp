@@ -2,9 +2,12 @@
 // pixels' hits, on a textured plane and a textured sphere.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "renderer/integrator.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
+#include "textures/image_texture.h"
 
 namespace mapray {
 namespace {
@@ -142,8 +145,8 @@ transform = { translate = [0, 1, 0] }
     if (!integrator.intersect(ray, diff, RayCone{}, b.first)) return b;
     Ray reflected;
     reflected.direction = glm::normalize(reflect(ray.direction, b.first.shading_normal));
-    reflected.origin = spawn_origin(b.first.position, b.first.geometric_normal,
-                                    reflected.direction, spawn_offset(b.first.position, b.first.t));
+    reflected.origin = spawn_origin(b.first.position, b.first.geometric_normal, reflected.direction,
+                                    spawn_offset(b.first.position, b.first.t));
     RayDifferential out = reflect_differential(ray, diff, b.first.dp, b.first.shading_normal,
                                                b.first.dn_dx, b.first.dn_dy);
     b.ok = integrator.intersect(reflected, out, RayCone{}, b.second);
@@ -161,6 +164,56 @@ transform = { translate = [0, 1, 0] }
     near(c.second.dp.dp_dy, 0.5f * (d.second.position - u.second.position), "dp/dy");
     // The sphere spreads the footprint: the wall footprint is far larger than a direct view's.
     EXPECT_GT(glm::length(c.second.dp.dp_dx), 5.0f * glm::length(c.first.dp.dp_dx));
+  }
+}
+
+// Degenerate uv mappings (all three uvs equal, or on one line) give a finite footprint and a
+// finite mip level, never NaN: the level falls back towards 0 where uv does not change.
+TEST(FootprintDegenerate, ZeroAreaUvTrianglesStayFinite) {
+  Image checker(8, 8, {"R", "G", "B"});
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      for (int c = 0; c < 3; ++c) checker.at(x, y, c) = float((x + y) % 2);
+  for (const std::vector<glm::vec2>& uvs :
+       {std::vector<glm::vec2>(4, glm::vec2(0.3f, 0.7f)),                 // a point
+        std::vector<glm::vec2>{{0, 0}, {1, 1}, {0.5f, 0.5f}, {2, 2}}}) {  // a line
+    BuiltScene scene;
+    scene.render.width = scene.render.height = 16;
+    scene.render.spp = 1;
+    scene.device = std::make_unique<EmbreeDevice>(1);
+    scene.scene = std::make_unique<EmbreeScene>(*scene.device);
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->positions = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}};
+    mesh->uvs = uvs;
+    mesh->triangles = {{0, 1, 2}, {2, 1, 3}};
+    scene.scene->add_triangles(*mesh);
+    scene.scene->commit();
+    SurfaceGeometry geometry;
+    geometry.mesh = mesh;
+    scene.geometry.push_back(geometry);
+    scene.geometry_material.push_back(0);
+    for (TextureFilter filter : {TextureFilter::kTrilinear, TextureFilter::kEwa}) {
+      SurfaceMaterial material;
+      ImageSampling sampling;
+      sampling.filter = filter;
+      material.albedo_texture = std::make_shared<ImageTexture>(checker, sampling);
+      scene.materials = {material};
+      scene.camera = std::make_unique<Camera>(Camera::Projection::kPerspective,
+                                              CameraFrame::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0}),
+                                              40.0f, 16, 16);
+      Integrator integrator(scene);
+      SurfaceHit hit;
+      Ray ray = scene.camera->generate(8.5f, 8.5f);
+      ASSERT_TRUE(
+          integrator.intersect(ray, scene.camera->differential(8.5f, 8.5f), RayCone{}, hit));
+      for (float v : {hit.duv_dx.x, hit.duv_dx.y, hit.duv_dy.x, hit.duv_dy.y})
+        EXPECT_TRUE(std::isfinite(v));
+      std::vector<float> pixel(integrator.channel_count());
+      RayCounts counts;
+      integrator.render_pixel(8, 8, pixel.data(), counts, nullptr);
+      for (float v : pixel) EXPECT_TRUE(std::isfinite(v));
+      EXPECT_GE(pixel[kLod], 0.0f);
+    }
   }
 }
 

@@ -472,6 +472,48 @@ TEST(Overrides, AreValidatedLikeTheFile) {
   }
 }
 
+// The mip-mapping keys: filters per texture type, their knobs' ranges, the LOD method.
+TEST(Overrides, TextureFilterKeysAreValidated) {
+  const std::string image = (fs::path(MAPRAY_SOURCE_DIR) / "scenes/assets/marble_256.png").string();
+  const std::string scene = std::string(kMinimalScene) +
+                            "[textures.board]\ntype = \"checkerboard\"\n"
+                            "[textures.photo]\ntype = \"image\"\nfile = \"" +
+                            image + "\"\n";
+  const SceneDesc defaults = load_scene_from_string(scene, "f.toml");
+  EXPECT_EQ(defaults.textures.at("photo").filter, "trilinear");
+  EXPECT_EQ(defaults.textures.at("board").filter, "box");
+  EXPECT_EQ(defaults.textures.at("photo").max_anisotropy, 8.0f);
+  EXPECT_EQ(defaults.render.lod, LodMethod::kDifferentials);
+  const SceneDesc set = load_scene_from_string(scene, "f.toml",
+                                               {{"textures.photo.filter", "ewa"},
+                                                {"textures.photo.max_anisotropy", "16"},
+                                                {"textures.photo.lod_bias", "-0.5"},
+                                                {"render.lod", "cones"}});
+  EXPECT_EQ(set.textures.at("photo").filter, "ewa");
+  EXPECT_EQ(set.textures.at("photo").max_anisotropy, 16.0f);
+  EXPECT_EQ(set.textures.at("photo").lod_bias, -0.5f);
+  EXPECT_EQ(set.render.lod, LodMethod::kCones);
+
+  const std::pair<Override, const char*> bad[] = {
+      {{"textures.photo.filter", "trilinar"}, "did you mean \"trilinear\""},
+      {{"textures.board.filter", "trilinear"}, "\"box\", \"point\""},
+      {{"textures.photo.max_anisotropy", "0.5"}, "'max_anisotropy' must be in [1, 64]"},
+      {{"textures.photo.lod_bias", "inf"}, "value must be finite"},
+      {{"textures.board.lod_bias", "1"}, "unknown key 'lod_bias'"},
+      {{"render.lod", "cone"}, "did you mean \"cones\""},
+  };
+  for (const auto& [override_, message] : bad) {
+    SCOPED_TRACE(override_.path + "=" + override_.value);
+    try {
+      load_scene_from_string(scene, "f.toml", {override_});
+      ADD_FAILURE() << "expected SceneError";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.loc().file, "--set " + override_.path) << e.what();
+      EXPECT_NE(e.message().find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Overrides, PathThroughANonTableIsAnError) {
   const std::string text = std::string(kMinimalScene) + "[render]\nspp = 4\n";
   try {
@@ -495,7 +537,9 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
       std::string(kMinimalScene) +
           "[render]\nspp = 4\nreference_spp = 64\n[lights.a]\ntype = \"point\"\n"
           "[textures.t]\ntype = \"constant\"\n"
-          "[textures.photo]\ntype = \"image\"\nfile = \"" + image + "\"\nfilter = \"ewa\"\n"
+          "[textures.photo]\ntype = \"image\"\nfile = \"" +
+          image +
+          "\"\nfilter = \"ewa\"\n"
           "[textures.board]\ntype = \"checkerboard\"\n",
       "r.toml");
   scene.lights.at("a").shadow.method = "map";  // an approximation, once shadow maps exist
