@@ -209,6 +209,32 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
   return radiance;
 }
 
+void Integrator::camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum,
+                                  RayDifferential& diff, RayCone& cone) const {
+  if (scene_.render.lod == LodMethod::kCones) {
+    cone = scene_.camera->cone(ray);
+    const float scale = std::sqrt(stratum.x * stratum.y);
+    cone.width *= scale;
+    cone.spread *= scale;
+    return;
+  }
+  diff = scene_.camera->differential(film.x, film.y);
+  diff.dorigin_dx *= stratum.x;
+  diff.ddirection_dx *= stratum.x;
+  diff.dorigin_dy *= stratum.y;
+  diff.ddirection_dy *= stratum.y;
+}
+
+glm::vec2 Integrator::cone_footprint_centre(const SurfaceHit& hit, glm::vec2 centre) const {
+  // Where the stratum's central camera ray meets the hit's tangent plane, in the cone's axes.
+  Ray central = scene_.camera->generate(centre.x, centre.y);
+  float along = glm::dot(central.direction, hit.geometric_normal);
+  if (!(std::abs(along) > 1e-6f)) return glm::vec2(0.0f);
+  float t = glm::dot(hit.position - central.origin, hit.geometric_normal) / along;
+  glm::vec3 delta = central.origin + t * central.direction - hit.position;
+  return PlaneBasis(hit.dp.dp_dx, hit.dp.dp_dy).coordinates(delta);
+}
+
 void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
                               std::vector<RecordedRay>* log) const {
   const int channels = channel_count();
@@ -227,19 +253,7 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
     Ray ray = scene_.camera->generate(film.x, film.y);
     RayDifferential diff;
     RayCone cone;
-    if (needs_footprint_) {
-      if (scene_.render.lod == LodMethod::kCones) {
-        cone = scene_.camera->cone(ray);
-        cone.width *= std::sqrt(stratum.x * stratum.y);
-        cone.spread *= std::sqrt(stratum.x * stratum.y);
-      } else {
-        diff = scene_.camera->differential(film.x, film.y);
-        diff.ddirection_dx *= stratum.x;
-        diff.dorigin_dx *= stratum.x;
-        diff.ddirection_dy *= stratum.y;
-        diff.dorigin_dy *= stratum.y;
-      }
-    }
+    if (needs_footprint_) camera_footprint(ray, film, stratum, diff, cone);
     glm::vec3 throughput(1.0f);
     glm::vec3 radiance(0.0f);
     for (int depth = 0;; ++depth) {
@@ -271,19 +285,13 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
           level = out + kLod;
         }
         // A differential's steps follow the pixel's axes, so the sample's offset in the
-        // stratum carries over to the footprint. A cone's axes do not: where the stratum's
-        // central camera ray meets the tangent plane is the centre, in the cone's axes
-        // (known for camera rays only; after a bounce the cone is centred on the sample).
-        glm::vec2 offset = diff.valid ? to_centre : glm::vec2(0.0f);
+        // stratum carries over to the footprint; a cone's must be found (camera rays only:
+        // after a bounce the cone is centred on the sample).
+        glm::vec2 offset(0.0f);
+        if (diff.valid) offset = to_centre;
         if (cone.valid && depth == 0 && material.albedo_texture) {
           glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
-          Ray central = scene_.camera->generate(centre.x, centre.y);
-          float along = glm::dot(central.direction, hit.geometric_normal);
-          if (std::abs(along) > 1e-6f) {
-            float t = glm::dot(hit.position - central.origin, hit.geometric_normal) / along;
-            glm::vec3 delta = central.origin + t * central.direction - hit.position;
-            offset = PlaneBasis(hit.dp.dp_dx, hit.dp.dp_dy).coordinates(delta);
-          }
+          offset = cone_footprint_centre(hit, centre);
         }
         radiance += throughput * direct_light(hit, albedo(hit, material, offset, level), rng,
                                               visibility, counts, log);

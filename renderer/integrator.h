@@ -81,6 +81,12 @@ class Integrator {
                  SurfaceHit& hit) const;
 
  private:
+  // The camera ray's footprint: one stratum of the pixel, as a differential or a cone.
+  void camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum, RayDifferential& diff,
+                        RayCone& cone) const;
+  // The centre of a camera cone's footprint at hit, in steps of its two axes; `centre` is the
+  // film position of the sample's stratum centre.
+  glm::vec2 cone_footprint_centre(const SurfaceHit& hit, glm::vec2 centre) const;
   glm::vec3 direct_light(const SurfaceHit& hit, const glm::vec3& albedo, class Rng& rng,
                          float* visibility_out, RayCounts& counts,
                          std::vector<RecordedRay>* log) const;
