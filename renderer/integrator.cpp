@@ -241,7 +241,7 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
   std::fill(out, out + channels, 0.0f);
   const int spp = scene_.render.spp;
   const uint64_t pixel_index = static_cast<uint64_t>(y) * scene_.render.width + x;
-  int primary_hits = 0, shaded = 0;
+  int primary_hits = 0, shaded = 0, textured = 0;
   glm::vec3 sum(0.0f);
   for (int s = 0; s < spp; ++s) {
     Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
@@ -282,7 +282,10 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
         if (depth == 0) {
           ++shaded;
           visibility = out + kFirstLight;
-          level = out + kLod;
+          if (material.albedo_texture) {
+            ++textured;
+            level = out + kLod;
+          }
         }
         // A differential's steps follow the pixel's axes, so the sample's offset in the
         // stratum carries over to the footprint; a cone's must be found (camera rays only:
@@ -308,9 +311,11 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       if (diff.valid)
         diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
       if (cone.valid) {
-        // The normal's turn per unit length across the footprint's minor axis.
+        // The normal's turn per unit length across the footprint's minor axis, signed: it
+        // turns with the step on a convex surface, against it on a concave one.
         float across = glm::length(hit.dp.dp_dy);
         float curvature = across > 0.0f ? glm::length(hit.dn_dy) / across : 0.0f;
+        if (glm::dot(hit.dn_dy, hit.dp.dp_dy) < 0.0f) curvature = -curvature;
         cone = reflect_cone(cone, hit.t, curvature);
       }
       ray = reflected;
@@ -334,7 +339,7 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
   }
   if (shaded > 0) {
     float inv_shaded = 1.0f / static_cast<float>(shaded);
-    out[kLod] *= inv_shaded;
+    if (textured > 0) out[kLod] /= static_cast<float>(textured);
     const size_t lights = scene_.lights.size();
     float* visible = out + kFirstLight;
     float* reachable = visible + lights;

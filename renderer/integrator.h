@@ -35,7 +35,8 @@ struct RecordedRay {
 // After the fixed channels: vis.NAME for every light (mean visibility over the light samples
 // that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
 // (the fraction of light samples that can: outside a spot cone or facing away it is 0).
-// kLod: the mean mip level of the albedo lookups at the pixel's shaded points.
+// kLod: the mean mip level of the textured albedo lookups at the pixel's camera-ray hits (mirror
+// reflections' lookups are not included).
 enum FilmChannel : int {
   kR,
   kG,

@@ -33,7 +33,8 @@ HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, flo
 HitDifferential cone_footprint(const Ray& ray, const RayCone& cone, float t, const glm::vec3& n) {
   HitDifferential hit;
   if (!cone.valid) return hit;
-  const float width = cone.width + cone.spread * t;
+  // Past a concave mirror's focus the width goes through zero; its size is what matters.
+  const float width = std::abs(cone.width + cone.spread * t);
   const glm::vec3& d = ray.direction;
   const float cosine = std::max(std::abs(glm::dot(d, n)), kMinCosine);
   glm::vec3 major = d - glm::dot(d, n) * n;

@@ -53,8 +53,9 @@ HitDifferential transfer_to_hit(const Ray& ray, const RayDifferential& diff, flo
 // major axis) and the width across it. Clamped at grazing angles like transfer_to_hit.
 HitDifferential cone_footprint(const Ray& ray, const RayCone& cone, float t, const glm::vec3& n);
 
-// The cone leaving a mirror at the hit: the width it reached, and a spread widened by twice
-// the normal's turn across it (curvature times width; 0 for flat surfaces).
+// The cone leaving a mirror at the hit: the width it reached, and a spread changed by twice
+// the normal's turn across it (curvature times width): wider off convex surfaces (curvature
+// > 0), narrower, even converging, off concave ones (< 0); unchanged off flat ones.
 RayCone reflect_cone(const RayCone& cone, float t, float curvature);
 
 // The differential of the mirror-reflected ray leaving the hit (Igehy eq. 14):

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -667,18 +668,26 @@ SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp)
     approximates |= light.shadow.method != "ray";
     light.shadow.method = "ray";
   }
-  // Filtered lookups give way to level 0 sampled by many pixel samples.
+  // Filtered lookups give way to level 0 sampled by many pixel samples. Only what objects use
+  // counts as approximating: a declared but unused texture changes no pixel.
+  std::set<std::string> used_textures;
+  for (const auto& [name, object] : scene.objects) {
+    auto material = scene.materials.find(object.material);
+    if (material != scene.materials.end() && !material->second.albedo.texture.empty())
+      used_textures.insert(material->second.albedo.texture);
+  }
   for (auto& [name, texture] : reference.textures) {
     const std::string* exact = nullptr;
     if (texture.type == TextureType::kImage) exact = &image_filter_names()[1];
     if (texture.type == TextureType::kCheckerboard) exact = &checkerboard_filter_names()[1];
     if (!exact) continue;
-    approximates |= texture.filter != *exact;
+    approximates |= used_textures.count(name) > 0 && texture.filter != *exact;
     texture.filter = *exact;
   }
   for (auto& [name, object] : reference.objects) {
     if (object.type != ObjectType::kMesh) continue;
-    approximates |= object.texture_filter != image_filter_names()[1];
+    // A mesh's own (glTF) textures only; a scene material replaces them.
+    approximates |= object.material.empty() && object.texture_filter != image_filter_names()[1];
     object.texture_filter = image_filter_names()[1];
   }
   if (reference_spp) {

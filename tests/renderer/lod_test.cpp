@@ -72,6 +72,7 @@ float centre_level(const SceneDesc& scene) {
   options.progress = false;
   RenderResult result = render_scene(scene, options);
   EXPECT_GT(result.film.at(32, 32, kCoverage), 0.0f);
+  for (int c : {kR, kG, kB}) EXPECT_TRUE(std::isfinite(result.film.at(32, 32, c)));
   return result.film.at(32, 32, kLod);
 }
 
@@ -90,6 +91,15 @@ TEST(LodSelection, KnownDistanceAndAngleGiveTheAnalyticLevel) {
             << lod << ", tilt " << tilt << ", height " << height;
       }
     }
+  }
+}
+
+// Each sample's footprint is its stratum: 16 spp (4x4 strata) is two levels finer than 1 spp.
+TEST(LodSelection, FootprintsShrinkToTheSampleStratum) {
+  for (const char* lod : {"differentials", "cones"}) {
+    SceneDesc scene = tilted_plane(0.0f, 8.0f, lod);
+    scene.render.spp = 16;
+    EXPECT_NEAR(centre_level(scene), expected_level(0.0f, 8.0f) - 2.0f, 0.1f) << lod;
   }
 }
 

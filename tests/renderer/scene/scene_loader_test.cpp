@@ -565,5 +565,27 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
   EXPECT_EQ(to_reference(exact).render.spp, 4);
 }
 
+// Only what an object uses counts as an approximation: a glTF mesh whose material the scene
+// replaces, or a texture no material of an object uses, leaves the reference at spp.
+TEST(ToReference, OnlyUsedApproximationsRaiseTheSpp) {
+  const std::string cube =
+      (fs::path(MAPRAY_SOURCE_DIR) / "scenes/assets/textured_cube.glb").string();
+  const std::string image = (fs::path(MAPRAY_SOURCE_DIR) / "scenes/assets/marble_256.png").string();
+  const std::string text =
+      "format = 1\n[render]\nspp = 4\n"
+      "[materials.red]\ntype = \"diffuse\"\nalbedo = [0.8, 0.1, 0.1]\n"
+      "[textures.unused]\ntype = \"image\"\nfile = \"" +
+      image +
+      "\"\n"
+      "[objects.crate]\ntype = \"mesh\"\nfile = \"" +
+      cube + "\"\n";
+  const SceneDesc replaced =
+      load_scene_from_string(text, "m.toml", {{"objects.crate.material", "red"}});
+  EXPECT_EQ(to_reference(replaced).render.spp, 4);
+  EXPECT_EQ(to_reference(replaced).objects.at("crate").texture_filter, "bilinear");
+  const SceneDesc own = load_scene_from_string(text, "m.toml");
+  EXPECT_EQ(to_reference(own).render.spp, kDefaultReferenceSpp);
+}
+
 }  // namespace
 }  // namespace mapray
