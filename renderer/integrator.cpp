@@ -46,7 +46,8 @@ HitDifferential hit_footprint(const Ray& ray, const RayDifferential& diff, const
 Integrator::Integrator(const BuiltScene& scene)
     : scene_(scene), strata_(strata_grid(scene.render.spp)) {
   for (const SurfaceMaterial& material : scene.materials)
-    if (material.albedo_texture) needs_footprint_ = true;
+    if (material.albedo_texture && material.albedo_texture->uses_footprint())
+      needs_footprint_ = true;
 }
 
 std::vector<std::string> Integrator::channel_names() const {

@@ -97,8 +97,8 @@ class Integrator {
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;
-  // Ray differentials cost a third of a camera ray's shading; only textures read them, so a
-  // scene without textures skips them.
+  // Ray differentials cost a third of a camera ray's shading; only footprint filters read
+  // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
 };
 

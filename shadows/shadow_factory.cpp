@@ -1,16 +1,18 @@
 #include "shadows/shadow_factory.h"
 
 #include "shadows/ray_shadow.h"
+#include "shadows/shadow_map.h"
 
 namespace mapray {
 
 const std::vector<std::string>& shadow_method_names() {
-  static const std::vector<std::string> names = {"ray"};
+  static const std::vector<std::string> names = {"ray", "map"};
   return names;
 }
 
-std::unique_ptr<ShadowTechnique> make_shadow_technique(const std::string& method) {
-  if (method == "ray") return std::make_unique<RayShadow>();
+std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings) {
+  if (settings.method == "ray") return std::make_unique<RayShadow>();
+  if (settings.method == "map") return std::make_unique<ShadowMap>(settings);
   return nullptr;
 }
 

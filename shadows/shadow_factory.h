@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "shadows/shadow_settings.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {
@@ -12,7 +13,7 @@ namespace mapray {
 // The method names scene files may use.
 const std::vector<std::string>& shadow_method_names();
 
-// nullptr for an unknown name (the scene loader has already rejected those).
-std::unique_ptr<ShadowTechnique> make_shadow_technique(const std::string& method);
+// nullptr for an unknown method (the scene loader has already rejected those).
+std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings);
 
 }  // namespace mapray

@@ -28,6 +28,7 @@ class CheckerboardTexture : public Texture {
 
   glm::vec3 eval(const TextureQuery& query) const override;
   size_t memory_bytes() const override { return 0; }
+  bool uses_footprint() const override { return filter_ == Filter::kBox; }
 
   // Point sample at uv (uv_scale is applied first).
   glm::vec3 lookup(glm::vec2 uv) const;

@@ -70,6 +70,9 @@ class ImageTexture : public Texture {
   glm::vec3 eval(const TextureQuery& query) const override;
   // The continuous level eval uses: 0 for nearest and bilinear, in [0, levels - 1] otherwise.
   float level(const TextureQuery& query) const override;
+  bool uses_footprint() const override {
+    return sampling_.filter == TextureFilter::kTrilinear || sampling_.filter == TextureFilter::kEwa;
+  }
   // Level 0 plus the levels built; level 0 is held once.
   size_t memory_bytes() const override { return pyramid_.memory_bytes(); }
 

@@ -29,6 +29,8 @@ class Texture {
   virtual ~Texture() = default;
   // Linear RGB.
   virtual glm::vec3 eval(const TextureQuery& query) const = 0;
+  // Whether eval reads the footprint; when no texture does, the integrator skips computing it.
+  virtual bool uses_footprint() const { return false; }
   // The continuous mip level the lookup used (0 for unfiltered lookups), for the LOD AOV.
   virtual float level(const TextureQuery&) const { return 0.0f; }
   // Bytes held (pixels, pyramids), for the memory report.

@@ -163,7 +163,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   for (const auto& [name, light_desc] : desc.lights) {
     auto light = std::make_unique<Light>(light_desc);
     auto technique_start = std::chrono::steady_clock::now();
-    std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow.method);
+    std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow);
     if (!technique)
       throw SceneError(light_desc.shadow.loc,
                        "unknown shadow method '" + light_desc.shadow.method + "'");

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
+#include "shadows/shadow_settings.h"
 #include "textures/color_space.h"
 #include "textures/wrap_mode.h"
 
@@ -97,8 +98,8 @@ struct MaterialDesc {
 
 enum class LightType { kPoint, kSpot, kDirectional, kRect };
 
-struct ShadowDesc {
-  std::string method = "ray";  // technique name, resolved by shadows/shadow_factory.h
+// The technique's settings (shadows/shadow_settings.h) and where the scene wrote them.
+struct ShadowDesc : ShadowSettings {
   FileLoc loc;
 };
 
@@ -154,6 +155,7 @@ inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxDepth = 64;
 inline constexpr int kMaxSubdivisions = 2048;
 inline constexpr int kMaxLightSamples = 4096;
+inline constexpr int kMaxShadowMapResolution = 16384;
 // compare's reference spp when a scene approximates something and names none.
 inline constexpr int kDefaultReferenceSpp = 256;
 // Scene-wide cap on every coordinate and length (positions, sizes, radii, translations, sizes

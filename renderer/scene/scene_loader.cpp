@@ -411,6 +411,22 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
   if (!table) return shadow;
   shadow.loc = table->loc();
   shadow.method = table->one_of("method", shadow.method, shadow_method_names());
+  if (shadow.method == "map") {
+    shadow.resolution =
+        static_cast<int>(table->integer("resolution", shadow.resolution, 16, kMaxShadowMapResolution));
+    shadow.constant_bias = static_cast<float>(
+        table->number("constant_bias", shadow.constant_bias, Range::closed(0, kMaxCoordinate)));
+    shadow.slope_bias =
+        static_cast<float>(table->number("slope_bias", shadow.slope_bias, Range::closed(0, 1000)));
+    shadow.normal_offset = static_cast<float>(
+        table->number("normal_offset", shadow.normal_offset, Range::closed(0, 1000)));
+    shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none"});
+    shadow.pcf_size = static_cast<int>(table->integer("pcf_size", shadow.pcf_size, 1, 31));
+    if (shadow.pcf_size % 2 == 0)
+      table->fail(table->loc_of("pcf_size"),
+                  "'pcf_size' must be odd (a kernel centred on the texel), got " +
+                      std::to_string(shadow.pcf_size));
+  }
   table->finish();
   return shadow;
 }

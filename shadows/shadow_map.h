@@ -1,0 +1,114 @@
+// Shadow maps: depth from the light, then one (or pcf_size^2) depth tests per shading point.
+//
+// Method (lecture slides "texture mapping with depth information"; Williams 1978, "Casting
+// curved shadows on curved surfaces"): pass 1 stores, per texel, the distance from the light
+// to the first surface along the ray through the texel centre (one Embree ray per texel, not a
+// rasteriser, so the map is exact at its texel centres). Pass 2 transforms a shading point
+// with the light's view-projection to (x', y', z') and calls it lit when
+// z' - bias <= ShadowMap(x', y').
+//
+// Maps per light kind:
+//   spot         one perspective map, glm::lookAt + glm::perspective, fov = 2 * outer angle
+//                (square frustum: the cone is inscribed in it). Spots wider than
+//                kMaxSpotHalfAngle use the cube map instead (a frustum that wide spends its
+//                texels on the rim).
+//   point        a cube map: six 90-degree perspective faces (no field-of-view hole).
+//   rect         the cube map at the rectangle's centre: an approximation that gives hard
+//                shadows for an area light (PCSS-style penumbrae are later work).
+//   directional  one orthographic map (glm::ortho) fitted to the scene bounds seen along the
+//                light direction.
+// Conventions: GLM's right-handed view space looking down -z, clip space with x, y in
+// [-1, 1] after the divide; texel (i, j) covers ndc x in [2i/N - 1, 2(i+1)/N - 1], row j
+// likewise in y (row 0 at ndc y = -1). Stored depth is the Euclidean distance from the light
+// (perspective faces) or the distance along the light direction from the map's near plane
+// (orthographic), +inf where the texel's ray hits nothing.
+//
+// Bias, with w = world size of one texel at the point's depth (perpendicular to the light),
+// theta = angle between the normal turned to face the light and the direction to the light:
+//   normal offset (Holbert 2011, "Saying goodbye to shadow acne"): the point moves along
+//     that normal by normal_offset * w before it is projected and its depth measured;
+//   depth bias = constant_bias + slope_bias * w * min(tan(theta), kMaxBiasTan).
+// A point-sampled planar receiver differs from its texel's centre depth by up to
+// 0.5 * w * tan(theta), so slope_bias = 1 or normal_offset = 1 removes acne from planes.
+//
+// Filters: "none" tests the nearest texel; "pcf" (Reeves, Salesin and Cook 1987, "Rendering
+// antialiased shadows with depth maps") tests pcf_size x pcf_size texels around the projected
+// point and returns the fraction lit: it filters test results, never depths. Taps clamp to the
+// face's edge (cube-map taps do not cross to the neighbouring face).
+//
+// Out-of-map rule: a point outside a spot map's frustum or behind the spot light is lit (the
+// spot cone is inside the frustum, so the light's own falloff already makes it dark); a point
+// outside the directional map's rectangle or in front of its near plane (no occluder can lie
+// between it and the light inside the scene bounds) is lit; a point at the light is lit.
+//
+// Known failure modes: shadow acne (self-shadowing stripes) with too little bias, worst at
+// grazing light; peter-panning (shadows detached from their contact) with too much constant
+// bias or normal offset; aliasing where one texel covers many pixels (blocky edges), worst
+// when light and eye face each other (dueling frusta); PCF taps far from the centre need
+// more slope bias than the single test (wide kernels bring acne back at grazing angles);
+// spot field of view is limited (wide cones lose resolution or fall back to the cube map);
+// occluders thinner than the bias vanish; light leaks at cube-face seams under PCF clamping.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shadows/shadow_settings.h"
+#include "shadows/shadow_technique.h"
+
+namespace mapray {
+
+class ShadowMap final : public ShadowTechnique {
+ public:
+  static constexpr float kMaxBiasTan = 10.0f;
+  static constexpr float kMaxSpotHalfAngle = 1.0472f;  // 60 degrees
+
+  explicit ShadowMap(const ShadowSettings& settings);
+
+  void build(const ShadowBuildContext& context) override;
+  float visibility(const ShadingPoint& point, const LightSample& sample,
+                   ShadowQueryStats& stats) const override;
+  TechniqueStats stats() const override;
+  bool is_reference() const override { return false; }
+
+  int face_count() const { return face_count_; }
+  int resolution() const { return resolution_; }
+
+ private:
+  struct Face {
+    glm::mat4 light_from_world{1.0f};  // glm::lookAt
+    glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
+    glm::mat3 world_from_light_rotation{1.0f};
+    bool orthographic = false;
+    float tan_half_fov = 1.0f;      // perspective
+    float ortho_texel_size = 0.0f;  // orthographic: world size of one texel
+    float near_z = 0.0f;            // orthographic: view z of the near plane
+    std::vector<float> depth;       // resolution^2, row-major, row 0 at ndc y = -1
+  };
+
+  void add_perspective_face(const glm::vec3& eye, const glm::vec3& forward, const glm::vec3& up,
+                            float half_angle);
+  void build_cube(const glm::vec3& eye);
+  void build_orthographic(const ShadowBuildContext& context);
+  void render_face(Face& face, const EmbreeScene& scene) const;
+  // The face a world point falls in (cube maps: the major axis of the direction from the light).
+  int face_of(const glm::vec3& p) const;
+  // World size of one texel at p's depth in `face`.
+  float texel_world_size(const Face& face, const glm::vec3& p) const;
+  // Depth as stored in the map (Euclidean or orthographic) of a world point.
+  float depth_of(const Face& face, const glm::vec3& p) const;
+
+  int resolution_;
+  float constant_bias_, slope_bias_, normal_offset_;
+  int pcf_radius_;  // 0 for filter "none"
+  ShadowLight::Kind kind_ = ShadowLight::Kind::kPoint;
+  glm::vec3 light_position_{0.0f};
+  glm::vec3 light_direction_{0.0f, -1.0f, 0.0f};  // directional travel
+  bool cube_ = false;
+  int face_count_ = 0;
+  std::array<Face, 6> faces_;
+};
+
+}  // namespace mapray

@@ -1,0 +1,388 @@
+// Shadow maps against exact shadow rays: measured false-shadow / false-lit fractions on
+// receivers, with the tolerances stated at each assertion.
+#include "shadows/shadow_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/core/embree_scene.h"
+#include "renderer/scene/primitives.h"
+#include "shadows/ray_shadow.h"
+#include "shadows/shadow_factory.h"
+
+namespace mapray {
+namespace {
+
+struct TestScene {
+  EmbreeDevice device;
+  EmbreeScene scene{device};
+  std::vector<SurfaceGeometry> geometry;  // unused by the map and by rays
+
+  void add_mesh(TriangleMesh mesh, const glm::mat4& world_from_object = glm::mat4(1.0f)) {
+    mesh.transform(world_from_object);
+    scene.add_triangles(mesh);
+  }
+  void add_floor(float size = 20.0f) { add_mesh(make_plane({size, size}, 1)); }
+
+  ShadowBuildContext context(const ShadowLight& light) {
+    return ShadowBuildContext{
+        device, scene, geometry, light, scene.bounds_lower(), scene.bounds_upper()};
+  }
+};
+
+ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg) {
+  ShadowLight light;
+  light.kind = ShadowLight::Kind::kSpot;
+  light.position = position;
+  light.direction = glm::normalize(look_at - position);
+  light.outer_angle_rad = glm::radians(outer_deg);
+  return light;
+}
+
+ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal) {
+  ShadingPoint point;
+  point.position = p;
+  point.geometric_normal = normal;
+  point.shading_normal = normal;
+  point.spawn_offset = spawn_offset(p, 5.0f);  // as if seen from a camera 5 units away
+  return point;
+}
+
+LightSample light_sample(const ShadowLight& light, const glm::vec3& p) {
+  LightSample sample;
+  if (light.kind == ShadowLight::Kind::kDirectional) {
+    sample.wi = -light.direction;
+    sample.distance = kInfinity;
+  } else {
+    sample.position = light.position;
+    sample.distance = glm::length(light.position - p);
+    sample.wi = (light.position - p) / sample.distance;
+  }
+  return sample;
+}
+
+ShadowSettings map_settings(int resolution, const std::string& filter, float constant_bias,
+                            float slope_bias, float normal_offset, int pcf_size = 5) {
+  ShadowSettings settings;
+  settings.method = "map";
+  settings.resolution = resolution;
+  settings.filter = filter;
+  settings.constant_bias = constant_bias;
+  settings.slope_bias = slope_bias;
+  settings.normal_offset = normal_offset;
+  settings.pcf_size = pcf_size;
+  return settings;
+}
+
+struct Comparison {
+  int points = 0;
+  int false_shadow = 0;  // ray lit, map < 0.5
+  int false_lit = 0;     // ray shadowed, map >= 0.5
+  int ray_shadowed = 0;
+  double mismatch() const { return double(false_shadow + false_lit) / points; }
+};
+
+Comparison compare(const ShadowTechnique& map, const ShadowTechnique& ray, const ShadowLight& light,
+                   const std::vector<ShadingPoint>& points) {
+  Comparison c;
+  ShadowQueryStats map_stats, ray_stats;
+  for (const ShadingPoint& point : points) {
+    const LightSample sample = light_sample(light, point.position);
+    const float v_map = map.visibility(point, sample, map_stats);
+    const float v_ray = ray.visibility(point, sample, ray_stats);
+    EXPECT_FALSE(std::isnan(v_map));
+    ++c.points;
+    if (v_ray < 0.5f) ++c.ray_shadowed;
+    if (std::abs(v_map - v_ray) >= 0.5f) (v_ray > 0.5f ? c.false_shadow : c.false_lit)++;
+  }
+  EXPECT_EQ(map_stats.rays, 0u);  // a map query traces nothing
+  return c;
+}
+
+// Random floor points (y = 0, normal +y) inside the spot cone shrunk to `cone_fraction`.
+std::vector<ShadingPoint> floor_points_in_cone(const ShadowLight& light, float cone_fraction,
+                                               glm::vec2 lower, glm::vec2 upper, int count) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<float> ux(lower.x, upper.x), uz(lower.y, upper.y);
+  const float cos_limit = std::cos(cone_fraction * light.outer_angle_rad);
+  std::vector<ShadingPoint> points;
+  while (static_cast<int>(points.size()) < count) {
+    const glm::vec3 p(ux(rng), 0.0f, uz(rng));
+    if (glm::dot(glm::normalize(p - light.position), light.direction) < cos_limit) continue;
+    points.push_back(shading_point(p, {0.0f, 1.0f, 0.0f}));
+  }
+  return points;
+}
+
+struct Techniques {
+  std::unique_ptr<ShadowTechnique> map;
+  RayShadow ray;
+};
+
+Techniques build(TestScene& s, const ShadowLight& light, const ShadowSettings& settings) {
+  Techniques t;
+  t.map = make_shadow_technique(settings);
+  EXPECT_NE(t.map, nullptr);
+  t.map->build(s.context(light));
+  t.ray.build(s.context(light));
+  return t;
+}
+
+// A plane lit at 80 degrees from its normal (narrow spot, so every point is near 80).
+class AcneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    s.add_floor(60.0f);
+    s.scene.commit();
+    const float angle = glm::radians(80.0f);
+    light = spot_light({-5.0f * std::sin(angle), 5.0f * std::cos(angle), 0.0f}, {0, 0, 0}, 10.0f);
+    points = floor_points_in_cone(light, 0.8f, {-3.0f, -3.0f}, {25.0f, 3.0f}, 20000);
+  }
+  double false_shadow(const ShadowSettings& settings) {
+    Techniques t = build(s, light, settings);
+    const Comparison c = compare(*t.map, t.ray, light, points);
+    EXPECT_EQ(c.ray_shadowed, 0);  // nothing occludes the plane
+    return double(c.false_shadow) / c.points;
+  }
+  TestScene s;
+  ShadowLight light;
+  std::vector<ShadingPoint> points;
+};
+
+TEST_F(AcneTest, ZeroBiasPointSampledMapShadowsAboutHalfThePlane) {
+  const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 0.0f, 0.0f));
+  std::printf("acne, no bias: false shadow %.4f\n", fraction);
+  EXPECT_GT(fraction, 0.25);  // half the points lie behind their texel centre's depth
+}
+
+TEST_F(AcneTest, SlopeScaledBiasRemovesAcne) {
+  const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 1.0f, 0.0f));
+  std::printf("acne, slope bias 1: false shadow %.5f\n", fraction);
+  EXPECT_LT(fraction, 0.001);
+}
+
+TEST_F(AcneTest, NormalOffsetRemovesAcne) {
+  const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 0.0f, 1.0f));
+  std::printf("acne, normal offset 1: false shadow %.5f\n", fraction);
+  EXPECT_LT(fraction, 0.001);
+}
+
+TEST_F(AcneTest, DefaultsWithPcfMeasured) {
+  // Reported, not a closed form: PCF taps 2 texels out need more slope bias at 80 degrees.
+  const double fraction = false_shadow(map_settings(2048, "pcf", 0.0f, 1.0f, 1.0f, 5));
+  std::printf("acne, defaults + pcf 5x5: false shadow %.5f\n", fraction);
+  EXPECT_LT(fraction, 0.05);
+}
+
+// A thin box (a plate 0.1 wide) standing on the floor, lit from about 45 degrees: with constant
+// bias b, floor points whose depth exceeds the plate's lit face by less than b are lit. The
+// light path from the plate's lit face to a floor point e from it is (e + W) / cos(alpha), so
+// the false-lit gap is about e = b cos(alpha) - W.
+TEST(ShadowMapTest, PeterPanningGapGrowsWithConstantBias) {
+  TestScene s;
+  s.add_floor(20.0f);
+  const float width = 0.1f;
+  s.add_mesh(make_box({width, 1.0f, 1.0f}, 1),
+             glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)));
+  s.scene.commit();
+  const ShadowLight light = spot_light({-3.0f, 3.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, 30.0f);
+  const float step = 0.001f;
+  std::vector<ShadingPoint> line;
+  for (int k = 1; k <= 800; ++k) {
+    line.push_back(shading_point({0.5f * width + k * step, 0.0f, 0.013f}, {0, 1, 0}));
+  }
+  const float cos_alpha = 3.05f / std::sqrt(3.05f * 3.05f + 9.0f);
+  std::vector<float> gaps;
+  for (float bias : {0.25f, 0.45f, 0.65f}) {
+    Techniques t = build(s, light, map_settings(2048, "none", bias, 0.0f, 0.0f));
+    ShadowQueryStats stats;
+    int gap = 0;
+    for (const ShadingPoint& point : line) {
+      const LightSample sample = light_sample(light, point.position);
+      ASSERT_EQ(t.ray.visibility(point, sample, stats), 0.0f);  // the plate's shadow
+      if (t.map->visibility(point, sample, stats) < 0.5f) break;
+      ++gap;
+    }
+    gaps.push_back(gap * step);
+    std::printf("peter-panning: bias %.2f gap %.4f (closed form %.4f)\n", bias, gap * step,
+                bias * cos_alpha - width);
+    EXPECT_NEAR(gap * step, bias * cos_alpha - width, 0.02);
+  }
+  EXPECT_GT(gaps[0], 0.0f);
+  EXPECT_LT(gaps[0], gaps[1]);
+  EXPECT_LT(gaps[1], gaps[2]);
+}
+
+// A sphere over a floor under a spot light.
+void add_sphere_over_floor(TestScene& s) {
+  s.add_floor(20.0f);
+  s.scene.add_sphere({0.0f, 1.5f, 0.0f}, 1.0f);
+  s.scene.commit();
+}
+
+TEST(ShadowMapTest, SpotPcfAgreesWithRays) {
+  TestScene s;
+  add_sphere_over_floor(s);
+  const ShadowLight light = spot_light({1.0f, 6.0f, 1.0f}, {0, 0, 0}, 35.0f);
+  Techniques t = build(s, light, map_settings(2048, "pcf", 0.0f, 1.0f, 1.0f, 5));
+  const auto points = floor_points_in_cone(light, 1.0f, {-5.0f, -5.0f}, {5.0f, 5.0f}, 20000);
+  const Comparison c = compare(*t.map, t.ray, light, points);
+  std::printf("spot pcf 5x5: shadowed %.3f, mismatch %.5f (false shadow %d, false lit %d)\n",
+              double(c.ray_shadowed) / c.points, c.mismatch(), c.false_shadow, c.false_lit);
+  EXPECT_GT(c.ray_shadowed, c.points / 20);  // the test sees a real shadow
+  EXPECT_LE(c.mismatch(), 0.01);
+  EXPECT_EQ(t.map->stats().memory_bytes, 2048u * 2048u * sizeof(float));
+  EXPECT_EQ(t.map->stats().extra_primitives, 0u);
+  EXPECT_FALSE(t.map->is_reference());
+}
+
+TEST(ShadowMapTest, PcfIsFractionalOnlyAtShadowEdges) {
+  TestScene s;
+  add_sphere_over_floor(s);
+  const glm::vec3 centre(0.0f, 1.5f, 0.0f);
+  const ShadowLight light = spot_light({1.0f, 6.0f, 1.0f}, {0, 0, 0}, 35.0f);
+  Techniques t = build(s, light, map_settings(2048, "pcf", 0.0f, 1.0f, 1.0f, 5));
+  const auto points = floor_points_in_cone(light, 0.95f, {-5.0f, -5.0f}, {5.0f, 5.0f}, 40000);
+  ShadowQueryStats stats;
+  int fractional = 0, far_from_edge = 0;
+  for (const ShadingPoint& point : points) {
+    const LightSample sample = light_sample(light, point.position);
+    const float v = t.map->visibility(point, sample, stats);
+    ASSERT_FALSE(std::isnan(v));
+    ASSERT_GE(v, 0.0f);
+    ASSERT_LE(v, 1.0f);
+    if (v > 0.0f && v < 1.0f) ++fractional;
+    // Distance from the sphere's centre to the segment point -> light: the shadow edge is
+    // where it equals the radius. 0.05 is many PCF kernels wide at the sphere.
+    const glm::vec3 d = sample.wi;
+    const glm::vec3 to_centre = centre - point.position;
+    const float line_distance = glm::length(to_centre - glm::dot(to_centre, d) * d);
+    if (std::abs(line_distance - 1.0f) > 0.05f) {
+      ++far_from_edge;
+      const float expected = line_distance < 1.0f ? 0.0f : 1.0f;
+      ASSERT_EQ(v, expected) << "at " << point.position.x << ", " << point.position.z;
+    }
+  }
+  std::printf("pcf: %d fractional of %zu, %d far from the edge exact\n", fractional, points.size(),
+              far_from_edge);
+  EXPECT_GT(fractional, 20);
+  // Degenerate queries: at the light, behind it, outside the frustum, no normal, NaN.
+  const glm::vec3 odd[] = {
+      light.position, light.position - light.direction, {50.0f, 0.0f, 50.0f}, {0.0f, 0.0f, 0.0f}};
+  for (const glm::vec3& p : odd) {
+    for (const glm::vec3& n : {glm::vec3(0, 1, 0), glm::vec3(0.0f)}) {
+      const float v = t.map->visibility(shading_point(p, n), light_sample(light, p), stats);
+      EXPECT_FALSE(std::isnan(v));
+    }
+  }
+  const glm::vec3 nan_p(std::nanf(""), 0.0f, 0.0f);
+  EXPECT_FALSE(std::isnan(t.map->visibility(shading_point(nan_p, {0, 1, 0}), {}, stats)));
+  EXPECT_EQ(stats.rays, 0u);
+}
+
+// Occluders on every side of a point light inside a closed room, including towards a cube
+// corner and a cube edge: the cube map finds them all.
+TEST(ShadowMapTest, PointLightCubeMapHasNoFieldOfViewHole) {
+  TestScene s;
+  const float half = 5.0f;
+  s.add_mesh(make_box(glm::vec3(2.0f * half), 1));
+  std::vector<glm::vec3> directions = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1},
+                                       {1, 1, 1},  {1, -1, 0}, {-1, 0.3f, 0.8f}};
+  for (glm::vec3& d : directions) {
+    d = glm::normalize(d);
+    s.scene.add_sphere(2.0f * d, 0.4f);
+  }
+  s.scene.commit();
+  ShadowLight light;
+  light.kind = ShadowLight::Kind::kPoint;
+  light.position = glm::vec3(0.0f);
+  Techniques t = build(s, light, map_settings(1024, "none", 0.0f, 1.0f, 1.0f));
+  EXPECT_EQ(t.map->stats().memory_bytes, 6u * 1024u * 1024u * sizeof(float));
+
+  ShadowQueryStats stats;
+  // The wall point straight behind each occluder, and its inward normal.
+  for (const glm::vec3& d : directions) {
+    const glm::vec3 a = glm::abs(d);
+    const float major = std::max({a.x, a.y, a.z});
+    const glm::vec3 p = d * (half / major);
+    glm::vec3 n(0.0f);
+    if (a.x == major)
+      n.x = -glm::sign(d.x);
+    else if (a.y == major)
+      n.y = -glm::sign(d.y);
+    else
+      n.z = -glm::sign(d.z);
+    const ShadingPoint point = shading_point(p, n);
+    EXPECT_EQ(t.ray.visibility(point, light_sample(light, p), stats), 0.0f);
+    EXPECT_EQ(t.map->visibility(point, light_sample(light, p), stats), 0.0f)
+        << "occluder towards " << d.x << ", " << d.y << ", " << d.z;
+  }
+  // Random wall points on all six walls.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> u(-half + 0.05f, half - 0.05f);
+  std::vector<ShadingPoint> points;
+  for (int k = 0; k < 30000; ++k) {
+    const int axis = k % 3;
+    const float side = (k / 3) % 2 ? 1.0f : -1.0f;
+    glm::vec3 p(u(rng), u(rng), u(rng)), n(0.0f);
+    p[axis] = side * half;
+    n[axis] = -side;
+    points.push_back(shading_point(p, n));
+  }
+  const Comparison c = compare(*t.map, t.ray, light, points);
+  std::printf("cube map: shadowed %.3f, mismatch %.5f\n", double(c.ray_shadowed) / c.points,
+              c.mismatch());
+  EXPECT_GT(c.ray_shadowed, 100);
+  EXPECT_LE(c.mismatch(), 0.01);
+}
+
+TEST(ShadowMapTest, DirectionalOrthographicMapAgreesWithRays) {
+  TestScene s;
+  add_sphere_over_floor(s);
+  ShadowLight light;
+  light.kind = ShadowLight::Kind::kDirectional;
+  light.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  Techniques t = build(s, light, map_settings(2048, "none", 0.0f, 1.0f, 1.0f));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-4.0f, 4.0f);
+  std::vector<ShadingPoint> points;
+  for (int k = 0; k < 20000; ++k)
+    points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
+  const Comparison c = compare(*t.map, t.ray, light, points);
+  std::printf("directional: shadowed %.3f, mismatch %.5f\n", double(c.ray_shadowed) / c.points,
+              c.mismatch());
+  EXPECT_GT(c.ray_shadowed, c.points / 50);
+  EXPECT_LE(c.mismatch(), 0.01);
+  // Beyond the map (outside the scene bounds): lit by rule.
+  ShadowQueryStats stats;
+  const glm::vec3 far(100.0f, 0.0f, 0.0f);
+  EXPECT_EQ(t.map->visibility(shading_point(far, {0, 1, 0}), light_sample(light, far), stats),
+            1.0f);
+}
+
+TEST(ShadowMapTest, BuildIsDeterministic) {
+  TestScene s;
+  add_sphere_over_floor(s);
+  const ShadowLight light = spot_light({1.0f, 6.0f, 1.0f}, {0, 0, 0}, 35.0f);
+  const ShadowSettings settings = map_settings(256, "pcf", 0.0f, 1.0f, 1.0f, 3);
+  ShadowMap a(settings), b(settings);
+  a.build(s.context(light));
+  b.build(s.context(light));
+  const auto points = floor_points_in_cone(light, 1.0f, {-5.0f, -5.0f}, {5.0f, 5.0f}, 2000);
+  ShadowQueryStats stats;
+  for (const ShadingPoint& point : points) {
+    const LightSample sample = light_sample(light, point.position);
+    ASSERT_EQ(a.visibility(point, sample, stats), b.visibility(point, sample, stats));
+  }
+}
+
+}  // namespace
+}  // namespace mapray
