@@ -103,6 +103,20 @@ TEST(LodSelection, FootprintsShrinkToTheSampleStratum) {
   }
 }
 
+// A perspective camera 10 units above the plane, 30° vertical field of view over 64 pixels:
+// one pixel at the image centre spans 10 * 2 tan(15°) / 64 world units, 64 texels each.
+TEST(LodSelection, PerspectiveCentrePixelGivesTheAnalyticLevel) {
+  const float pixel = 10.0f * 2.0f * std::tan(glm::radians(15.0f)) / 64.0f;
+  const float expected = std::log2(pixel * 64.0f);
+  for (const char* lod : {"differentials", "cones"}) {
+    SceneDesc scene = tilted_plane(0.0f, 1.0f, lod, 64.0f);
+    scene.camera.type = CameraType::kPerspective;
+    scene.camera.position = {0.0f, 10.0f, 0.0f};
+    scene.camera.fov_deg = 30.0f;
+    EXPECT_NEAR(centre_level(scene), expected, 0.1f) << lod;
+  }
+}
+
 TEST(LodSelection, MagnificationIsLevelZeroAndFarAwayIsTheLastLevel) {
   // Half a texel per pixel: magnified.
   EXPECT_EQ(centre_level(tilted_plane(0.0f, 0.5f, "differentials")), 0.0f);
