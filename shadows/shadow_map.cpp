@@ -43,6 +43,7 @@ void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forw
   // only need to be positive and ordered.
   face.clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);
   face.world_from_light_rotation = glm::transpose(glm::mat3(face.light_from_world));
+  face.light_from_clip = glm::inverse(face.clip_from_light);
   face.tan_half_fov = std::tan(half_angle);
 }
 
@@ -75,6 +76,7 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
   face.near_z = view_upper.z;  // view space looks down -z: the largest z is nearest the light
   face.clip_from_light = glm::ortho(view_lower.x, view_upper.x, view_lower.y, view_upper.y,
                                     -view_upper.z, -view_lower.z);
+  face.light_from_clip = glm::inverse(face.clip_from_light);
   face.ortho_texel_size =
       std::max(view_upper.x - view_lower.x, view_upper.y - view_lower.y) / resolution_;
 }
@@ -83,7 +85,6 @@ void ShadowMap::render_face(Face& face, const EmbreeScene& scene) const {
   const int n = resolution_;
   face.depth.assign(static_cast<size_t>(n) * n, kInfinity);
   const glm::mat4 world_from_light = glm::inverse(face.light_from_world);
-  const glm::mat4 light_from_clip = glm::inverse(face.clip_from_light);
   tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
     for (int j = rows.begin(); j < rows.end(); ++j) {
       const float ndc_y = 2.0f * (j + 0.5f) / n - 1.0f;
@@ -91,7 +92,7 @@ void ShadowMap::render_face(Face& face, const EmbreeScene& scene) const {
         const float ndc_x = 2.0f * (i + 0.5f) / n - 1.0f;
         Ray ray;
         if (face.orthographic) {
-          glm::vec4 view = light_from_clip * glm::vec4(ndc_x, ndc_y, 0.0f, 1.0f);
+          glm::vec4 view = face.light_from_clip * glm::vec4(ndc_x, ndc_y, 0.0f, 1.0f);
           view.z = face.near_z;
           view.w = 1.0f;
           ray.origin = glm::vec3(world_from_light * view);
@@ -193,11 +194,36 @@ float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*samp
   const int cj = std::clamp(static_cast<int>(std::floor((ndc.y + 1.0f) * 0.5f * n)), 0, n - 1);
   const float* depths = face.depth.data();
   if (pcf_radius_ == 0) return depths[static_cast<size_t>(cj) * n + ci] >= threshold ? 1.0f : 0.0f;
+  // Each tap compares against the depth the receiver's tangent plane has along that tap's
+  // texel-centre ray (receiver-plane depth): without it, taps k texels out on a plane tilted by
+  // theta sit k * w * tan(theta) deeper and a wide kernel brings acne back.
+  const glm::vec3 view_q = glm::vec3(face.light_from_world * glm::vec4(q, 1.0f));
+  const glm::vec3 view_normal = glm::transpose(face.world_from_light_rotation) * normal;
+  const float plane_offset = glm::dot(view_q, view_normal);  // the light is the view origin
+  const float max_change = (pcf_radius_ + 1) * 1.5f * texel * kMaxBiasTan;
+  const float bias = threshold - depth;  // negative of the total bias
+  const float scale = 2.0f / n;
   int lit = 0;
   for (int dj = -pcf_radius_; dj <= pcf_radius_; ++dj) {
-    const size_t row = static_cast<size_t>(std::clamp(cj + dj, 0, n - 1)) * n;
+    const int j = std::clamp(cj + dj, 0, n - 1);
+    const float tap_y = (j + 0.5f) * scale - 1.0f;
+    const size_t row = static_cast<size_t>(j) * n;
     for (int di = -pcf_radius_; di <= pcf_radius_; ++di) {
-      lit += depths[row + std::clamp(ci + di, 0, n - 1)] >= threshold ? 1 : 0;
+      const int i = std::clamp(ci + di, 0, n - 1);
+      const float tap_x = (i + 0.5f) * scale - 1.0f;
+      float tap_depth = depth;
+      if (face.orthographic) {
+        const glm::vec4 view = face.light_from_clip * glm::vec4(tap_x, tap_y, 0.0f, 1.0f);
+        const glm::vec3 lateral(view.x - view_q.x, view.y - view_q.y, 0.0f);
+        const float denominator = -view_normal.z;  // the light travels along view -z
+        if (denominator < -1e-6f) tap_depth = depth - glm::dot(lateral, view_normal) / denominator;
+      } else {
+        const glm::vec3 dir(tap_x * face.tan_half_fov, tap_y * face.tan_half_fov, -1.0f);
+        const float denominator = glm::dot(dir, view_normal);
+        if (denominator < -1e-6f) tap_depth = plane_offset / denominator * glm::length(dir);
+      }
+      tap_depth = std::clamp(tap_depth, depth - max_change, depth + max_change);
+      lit += depths[row + i] >= tap_depth + bias ? 1 : 0;
     }
   }
   const int taps = (2 * pcf_radius_ + 1) * (2 * pcf_radius_ + 1);

@@ -33,8 +33,11 @@
 //
 // Filters: "none" tests the nearest texel; "pcf" (Reeves, Salesin and Cook 1987, "Rendering
 // antialiased shadows with depth maps") tests pcf_size x pcf_size texels around the projected
-// point and returns the fraction lit: it filters test results, never depths. Taps clamp to the
-// face's edge (cube-map taps do not cross to the neighbouring face).
+// point and returns the fraction lit: it filters test results, never depths. Each tap compares
+// the stored depth with the depth of the receiver's tangent plane along that tap's texel-centre
+// ray (receiver-plane depth, as in Isidoro 2006), minus the same bias: a tap k texels out on a
+// plane tilted by theta is k * w * tan(theta) deeper, which a single bias cannot cover without
+// peter-panning. Taps clamp to the face's edge (cube-map taps do not cross to the neighbour).
 //
 // Out-of-map rule: a point outside a spot map's frustum or behind the spot light is lit (the
 // spot cone is inside the frustum, so the light's own falloff already makes it dark); a point
@@ -80,6 +83,7 @@ class ShadowMap final : public ShadowTechnique {
   struct Face {
     glm::mat4 light_from_world{1.0f};  // glm::lookAt
     glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
+    glm::mat4 light_from_clip{1.0f};
     glm::mat3 world_from_light_rotation{1.0f};
     bool orthographic = false;
     float tan_half_fov = 1.0f;      // perspective

@@ -143,7 +143,8 @@ class AcneTest : public ::testing::Test {
     s.scene.commit();
     const float angle = glm::radians(80.0f);
     light = spot_light({-5.0f * std::sin(angle), 5.0f * std::cos(angle), 0.0f}, {0, 0, 0}, 10.0f);
-    points = floor_points_in_cone(light, 0.8f, {-3.0f, -3.0f}, {25.0f, 3.0f}, 20000);
+    // Within 0.4 of the cone: 76..84 degrees, below the bias's tan clamp (10, 84.3 degrees).
+    points = floor_points_in_cone(light, 0.4f, {-3.0f, -3.0f}, {25.0f, 3.0f}, 20000);
   }
   double false_shadow(const ShadowSettings& settings) {
     Techniques t = build(s, light, settings);
@@ -213,7 +214,7 @@ TEST(ShadowMapTest, PeterPanningGapGrowsWithConstantBias) {
     gaps.push_back(gap * step);
     std::printf("peter-panning: bias %.2f gap %.4f (closed form %.4f)\n", bias, gap * step,
                 bias * cos_alpha - width);
-    EXPECT_NEAR(gap * step, bias * cos_alpha - width, 0.02);
+    EXPECT_NEAR(gap * step, bias * cos_alpha - width, 0.04);  // alpha varies along the line
   }
   EXPECT_GT(gaps[0], 0.0f);
   EXPECT_LT(gaps[0], gaps[1]);

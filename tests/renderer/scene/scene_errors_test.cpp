@@ -64,7 +64,7 @@ const std::vector<BadScene>& bad_scenes() {
        "did you mean \"spot\"?"},
       {"unknown_shadow_method",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
-       "'method' must be one of \"ray\", got \"rya\"; did you mean \"ray\"?"},
+       "'method' must be one of \"ray\", \"map\", got \"rya\"; did you mean \"ray\"?"},
       {"unknown_material", "format = 1\n[objects.floor]\ntype = \"plane\"\nmaterial = \"stel\"\n",
        4, 12, "no material named 'stel' in [materials]; did you mean 'steel'?"},
       {"unknown_texture", "format = 1\n[materials.wood]\ntype = \"diffuse\"\nalbedo = \"wod\"\n", 4,
