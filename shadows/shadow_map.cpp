@@ -203,26 +203,35 @@ float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*samp
   const float max_change = (pcf_radius_ + 1) * 1.5f * texel * kMaxBiasTan;
   const float bias = threshold - depth;  // negative of the total bias
   const float scale = 2.0f / n;
+  // The plane's depth along the ray through texel (i, j).
+  auto plane_depth = [&](int i, int j) {
+    const float tap_x = (i + 0.5f) * scale - 1.0f;
+    const float tap_y = (j + 0.5f) * scale - 1.0f;
+    if (face.orthographic) {
+      const glm::vec4 view = face.light_from_clip * glm::vec4(tap_x, tap_y, 0.0f, 1.0f);
+      const glm::vec3 lateral(view.x - view_q.x, view.y - view_q.y, 0.0f);
+      const float denominator = -view_normal.z;  // the light travels along view -z
+      return denominator < -1e-6f ? depth - glm::dot(lateral, view_normal) / denominator : depth;
+    }
+    const glm::vec3 dir(tap_x * face.tan_half_fov, tap_y * face.tan_half_fov, -1.0f);
+    const float denominator = glm::dot(dir, view_normal);
+    return denominator < -1e-6f ? plane_offset / denominator * glm::length(dir) : depth;
+  };
+  // Across a few texels the plane's depth is linear in the texel offset (exactly so for the
+  // orthographic map; to second order in the kernel's angle for perspective ones), so three
+  // evaluations give every tap's depth and the loop is a load and a compare.
+  const float centre_depth = plane_depth(ci, cj);
+  const float step_i = plane_depth(ci + 1, cj) - centre_depth;
+  const float step_j = plane_depth(ci, cj + 1) - centre_depth;
   int lit = 0;
   for (int dj = -pcf_radius_; dj <= pcf_radius_; ++dj) {
     const int j = std::clamp(cj + dj, 0, n - 1);
-    const float tap_y = (j + 0.5f) * scale - 1.0f;
     const size_t row = static_cast<size_t>(j) * n;
+    const float row_depth = centre_depth + step_j * static_cast<float>(j - cj);
     for (int di = -pcf_radius_; di <= pcf_radius_; ++di) {
       const int i = std::clamp(ci + di, 0, n - 1);
-      const float tap_x = (i + 0.5f) * scale - 1.0f;
-      float tap_depth = depth;
-      if (face.orthographic) {
-        const glm::vec4 view = face.light_from_clip * glm::vec4(tap_x, tap_y, 0.0f, 1.0f);
-        const glm::vec3 lateral(view.x - view_q.x, view.y - view_q.y, 0.0f);
-        const float denominator = -view_normal.z;  // the light travels along view -z
-        if (denominator < -1e-6f) tap_depth = depth - glm::dot(lateral, view_normal) / denominator;
-      } else {
-        const glm::vec3 dir(tap_x * face.tan_half_fov, tap_y * face.tan_half_fov, -1.0f);
-        const float denominator = glm::dot(dir, view_normal);
-        if (denominator < -1e-6f) tap_depth = plane_offset / denominator * glm::length(dir);
-      }
-      tap_depth = std::clamp(tap_depth, depth - max_change, depth + max_change);
+      const float tap_depth = std::clamp(row_depth + step_i * static_cast<float>(i - ci),
+                                         depth - max_change, depth + max_change);
       lit += depths[row + i] >= tap_depth + bias ? 1 : 0;
     }
   }
