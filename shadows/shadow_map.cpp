@@ -44,6 +44,7 @@ void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forw
   face.clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);
   face.world_from_light_rotation = glm::transpose(glm::mat3(face.light_from_world));
   face.light_from_clip = glm::inverse(face.clip_from_light);
+  face.clip_from_world = face.clip_from_light * face.light_from_world;
   face.tan_half_fov = std::tan(half_angle);
 }
 
@@ -77,6 +78,7 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
   face.clip_from_light = glm::ortho(view_lower.x, view_upper.x, view_lower.y, view_upper.y,
                                     -view_upper.z, -view_lower.z);
   face.light_from_clip = glm::inverse(face.clip_from_light);
+  face.clip_from_world = face.clip_from_light * face.light_from_world;
   face.ortho_texel_size =
       std::max(view_upper.x - view_lower.x, view_upper.y - view_lower.y) / resolution_;
 }
@@ -174,7 +176,7 @@ float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*samp
   const float texel = texel_world_size(faces_[face_of(point.position)], point.position);
   const glm::vec3 q = point.position + normal * (normal_offset_ * texel);
   const Face& face = faces_[face_of(q)];
-  const glm::vec4 clip = face.clip_from_light * face.light_from_world * glm::vec4(q, 1.0f);
+  const glm::vec4 clip = face.clip_from_world * glm::vec4(q, 1.0f);
   if (!(clip.w > 0.0f)) return 1.0f;  // behind the light (w = -view z; ortho w = 1)
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
   if (!cube_ && !(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return 1.0f;

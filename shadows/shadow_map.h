@@ -84,6 +84,7 @@ class ShadowMap final : public ShadowTechnique {
     glm::mat4 light_from_world{1.0f};  // glm::lookAt
     glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
     glm::mat4 light_from_clip{1.0f};
+    glm::mat4 clip_from_world{1.0f};  // the product, once, for lookups
     glm::mat3 world_from_light_rotation{1.0f};
     bool orthographic = false;
     float tan_half_fov = 1.0f;      // perspective
