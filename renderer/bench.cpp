@@ -62,12 +62,7 @@ std::vector<std::vector<VisibilityQuery>> visibility_queries(const BuiltScene& s
       SurfaceHit hit;
       if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
       if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
-      ShadingPoint point;
-      point.position = hit.position;
-      point.geometric_normal = hit.geometric_normal;
-      point.shading_normal = hit.shading_normal;
-      point.geometry_id = hit.geometry_id;
-      point.spawn_offset = spawn_offset(hit.position, hit.t);
+      const ShadingPoint point = shading_point(hit);
       for (size_t l = 0; l < scene.lights.size(); ++l) {
         LightSample sample;
         glm::vec3 weight;

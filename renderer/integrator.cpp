@@ -43,6 +43,18 @@ HitDifferential hit_footprint(const Ray& ray, const RayDifferential& diff, const
 
 }  // namespace
 
+ShadingPoint shading_point(const SurfaceHit& hit) {
+  ShadingPoint point;
+  point.position = hit.position;
+  point.geometric_normal = hit.geometric_normal;
+  point.shading_normal = hit.shading_normal;
+  point.dp_dx = hit.dp.dp_dx;
+  point.dp_dy = hit.dp.dp_dy;
+  point.geometry_id = hit.geometry_id;
+  point.spawn_offset = spawn_offset(hit.position, hit.t);
+  return point;
+}
+
 Integrator::Integrator(const BuiltScene& scene)
     : scene_(scene), strata_(strata_grid(scene.render.spp)) {
   for (const SurfaceMaterial& material : scene.materials)
@@ -169,14 +181,7 @@ glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& mater
 glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albedo, Rng& rng,
                                    float* visibility_out, RayCounts& counts,
                                    std::vector<RecordedRay>* log) const {
-  ShadingPoint point;
-  point.position = hit.position;
-  point.geometric_normal = hit.geometric_normal;
-  point.shading_normal = hit.shading_normal;
-  point.dp_dx = hit.dp.dp_dx;
-  point.dp_dy = hit.dp.dp_dy;
-  point.geometry_id = hit.geometry_id;
-  point.spawn_offset = spawn_offset(hit.position, hit.t);
+  const ShadingPoint point = shading_point(hit);
   glm::vec3 brdf = albedo * kInvPi;
   glm::vec3 radiance(0.0f);
   for (size_t l = 0; l < scene_.lights.size(); ++l) {

@@ -64,6 +64,9 @@ struct SurfaceHit {
   int material = 0;
 };
 
+// What a shadow technique is told about a hit.
+ShadingPoint shading_point(const SurfaceHit& hit);
+
 class Integrator {
  public:
   explicit Integrator(const BuiltScene& scene);

@@ -16,11 +16,6 @@ float smoothstep(float edge0, float edge1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-// Any unit vector not parallel to n, to build the rect light's edges.
-glm::vec3 perpendicular_up(const glm::vec3& n) {
-  return std::abs(n.y) < 0.999f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
-}
-
 }  // namespace
 
 Light::Light(const LightDesc& desc) : name_(desc.name), type_(desc.type) {
@@ -43,7 +38,7 @@ Light::Light(const LightDesc& desc) : name_(desc.name), type_(desc.type) {
     case LightType::kRect: {
       power_ = desc.radiance;
       axis_ = glm::normalize(desc.look_at - desc.position);
-      glm::vec3 u = glm::normalize(glm::cross(perpendicular_up(axis_), axis_));
+      glm::vec3 u = glm::normalize(glm::cross(axis_not_parallel_to(axis_), axis_));
       glm::vec3 v = glm::cross(axis_, u);
       edge_u_ = u * desc.size.x;
       edge_v_ = v * desc.size.y;

@@ -11,11 +11,6 @@ namespace mapray {
 
 namespace {
 
-// Any up vector not parallel to `forward`.
-glm::vec3 up_for(const glm::vec3& forward) {
-  return std::abs(forward.y) < 0.99f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
-}
-
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -51,7 +46,8 @@ void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forw
 void ShadowMap::build_cube(const glm::vec3& eye) {
   cube_ = true;
   for (int f = 0; f < kCubeFaces; ++f) {
-    add_perspective_face(eye, kCubeForward[f], up_for(kCubeForward[f]), glm::radians(45.0f));
+    add_perspective_face(eye, kCubeForward[f], axis_not_parallel_to(kCubeForward[f]),
+                         glm::radians(45.0f));
   }
 }
 
@@ -60,7 +56,8 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
   const glm::vec3 centre = 0.5f * (lower + upper);
   Face& face = faces_[face_count_++];
   face.orthographic = true;
-  face.light_from_world = glm::lookAt(centre, centre + light_direction_, up_for(light_direction_));
+  face.light_from_world =
+      glm::lookAt(centre, centre + light_direction_, axis_not_parallel_to(light_direction_));
   face.world_from_light_rotation = glm::transpose(glm::mat3(face.light_from_world));
   glm::vec3 view_lower(kInfinity), view_upper(-kInfinity);
   for (int corner = 0; corner < 8; ++corner) {
@@ -124,8 +121,8 @@ void ShadowMap::build(const ShadowBuildContext& context) {
   switch (kind_) {
     case ShadowLight::Kind::kSpot:
       if (context.light.outer_angle_rad <= kMaxSpotHalfAngle) {
-        add_perspective_face(light_position_, light_direction_, up_for(light_direction_),
-                             context.light.outer_angle_rad);
+        add_perspective_face(light_position_, light_direction_,
+                             axis_not_parallel_to(light_direction_), context.light.outer_angle_rad);
       } else {
         build_cube(light_position_);
       }
