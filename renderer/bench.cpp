@@ -51,24 +51,31 @@ struct VisibilityQuery {
   LightSample sample;
 };
 
-// The frame's primary hits on diffuse surfaces (one camera ray through each pixel centre),
-// with each light's sample towards them where it can reach them.
+// The frame's primary hits on diffuse surfaces (one camera ray through each pixel centre, in
+// the renderer's tile order, so the queries have the frame's memory locality), with each
+// light's sample towards them where it can reach them.
 std::vector<std::vector<VisibilityQuery>> visibility_queries(const BuiltScene& scene) {
   Integrator integrator(scene);
   std::vector<std::vector<VisibilityQuery>> queries(scene.lights.size());
-  for (int y = 0; y < scene.render.height; ++y) {
-    for (int x = 0; x < scene.render.width; ++x) {
-      Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
-      SurfaceHit hit;
-      if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
-      if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
-      const ShadingPoint point = shading_point(hit);
-      for (size_t l = 0; l < scene.lights.size(); ++l) {
-        LightSample sample;
-        glm::vec3 weight;
-        if (!scene.lights[l]->sample(hit.position, 0, glm::vec2(0.5f), sample, weight)) continue;
-        if (glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
-        queries[l].push_back({point, sample});
+  const int width = scene.render.width, height = scene.render.height;
+  for (int y0 = 0; y0 < height; y0 += kRenderTileSize) {
+    for (int x0 = 0; x0 < width; x0 += kRenderTileSize) {
+      for (int y = y0; y < std::min(y0 + kRenderTileSize, height); ++y) {
+        for (int x = x0; x < std::min(x0 + kRenderTileSize, width); ++x) {
+          Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
+          SurfaceHit hit;
+          if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
+          if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
+          const ShadingPoint point = shading_point(hit);
+          for (size_t l = 0; l < scene.lights.size(); ++l) {
+            LightSample sample;
+            glm::vec3 weight;
+            if (!scene.lights[l]->sample(hit.position, 0, glm::vec2(0.5f), sample, weight))
+              continue;
+            if (glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
+            queries[l].push_back({point, sample});
+          }
+        }
       }
     }
   }

@@ -10,6 +10,10 @@
 
 namespace mapray {
 
+// Pixels per side of the square tiles the frame is shaded in (row-major tile order, pixels
+// row-major within a tile).
+inline constexpr int kRenderTileSize = 16;
+
 struct FrameOutput {
   Image film;
   double render_s = 0.0;

@@ -18,8 +18,6 @@ namespace mapray {
 
 namespace {
 
-constexpr int kTileSize = 16;
-
 uint64_t peak_rss_bytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -41,8 +39,8 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   const int width = scene.render.width, height = scene.render.height;
   FrameOutput output;
   output.film = Image(width, height, integrator.channel_names());
-  const int tiles_x = (width + kTileSize - 1) / kTileSize;
-  const int tiles_y = (height + kTileSize - 1) / kTileSize;
+  const int tiles_x = (width + kRenderTileSize - 1) / kRenderTileSize;
+  const int tiles_y = (height + kRenderTileSize - 1) / kRenderTileSize;
   const int tile_count = tiles_x * tiles_y;
   std::vector<std::vector<RecordedRay>> tile_logs(log ? tile_count : 0);
   std::mutex counts_mutex;
@@ -56,8 +54,8 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
           tbb::blocked_range<int>(0, tile_count, 1),
           [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
-              int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
-              int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+              int x0 = (tile % tiles_x) * kRenderTileSize, y0 = (tile / tiles_x) * kRenderTileSize;
+              int x1 = std::min(x0 + kRenderTileSize, width), y1 = std::min(y0 + kRenderTileSize, height);
               RayCounts counts;
               std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
               for (int y = y0; y < y1; ++y)

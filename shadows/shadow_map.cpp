@@ -20,6 +20,24 @@ constexpr int kCubeFaces = 6;
 const glm::vec3 kCubeForward[kCubeFaces] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                             {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
+// Taps of a (2r + 1)^2 kernel inside the map that pass: depth row j, tap k (from the kernel's
+// corner) passes when it is at least first + k * step_i + j * step_j.
+inline int count_lit_taps(int r, const float* corner, int stride, float first, float step_i,
+                          float step_j) {
+  int lit = 0;
+  for (int j = 0; j <= 2 * r; ++j) {
+    const float* row = corner + static_cast<size_t>(j) * stride;
+    const float row_first = first + step_j * static_cast<float>(j);
+    for (int k = 0; k <= 2 * r; ++k) lit += row[k] >= row_first + step_i * static_cast<float>(k);
+  }
+  return lit;
+}
+
+template <int R>
+int count_lit_taps(const float* corner, int stride, float first, float step_i, float step_j) {
+  return count_lit_taps(R, corner, stride, first, step_i, step_j);  // R known: unrolled
+}
+
 }  // namespace
 
 ShadowMap::ShadowMap(const ShadowSettings& settings)
@@ -37,10 +55,12 @@ void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forw
   // Only x and y of the projection are used (depth is the Euclidean distance), so near and far
   // only need to be positive and ordered.
   face.clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);
-  face.world_from_light_rotation = glm::transpose(glm::mat3(face.light_from_world));
+  face.light_rotation = glm::mat3(face.light_from_world);
+  face.world_from_light_rotation = glm::transpose(face.light_rotation);
   face.light_from_clip = glm::inverse(face.clip_from_light);
   face.clip_from_world = face.clip_from_light * face.light_from_world;
   face.tan_half_fov = std::tan(half_angle);
+  face.texel_per_depth = 2.0f * face.tan_half_fov / resolution_;
 }
 
 void ShadowMap::build_cube(const glm::vec3& eye) {
@@ -58,7 +78,8 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
   face.orthographic = true;
   face.light_from_world =
       glm::lookAt(centre, centre + light_direction_, axis_not_parallel_to(light_direction_));
-  face.world_from_light_rotation = glm::transpose(glm::mat3(face.light_from_world));
+  face.light_rotation = glm::mat3(face.light_from_world);
+  face.world_from_light_rotation = glm::transpose(face.light_rotation);
   glm::vec3 view_lower(kInfinity), view_upper(-kInfinity);
   for (int corner = 0; corner < 8; ++corner) {
     const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
@@ -76,8 +97,8 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
                                     -view_upper.z, -view_lower.z);
   face.light_from_clip = glm::inverse(face.clip_from_light);
   face.clip_from_world = face.clip_from_light * face.light_from_world;
-  face.ortho_texel_size =
-      std::max(view_upper.x - view_lower.x, view_upper.y - view_lower.y) / resolution_;
+  face.half_extent = 0.5f * glm::vec2(view_upper - view_lower);
+  face.ortho_texel_size = 2.0f * std::max(face.half_extent.x, face.half_extent.y) / resolution_;
 }
 
 void ShadowMap::render_face(Face& face, const EmbreeScene& scene) const {
@@ -135,7 +156,9 @@ void ShadowMap::build(const ShadowBuildContext& context) {
       build_orthographic(context);
       break;
   }
-  for (int f = 0; f < face_count_; ++f) render_face(faces_[f], context.scene);
+  for (int f = 0; f < face_count_; ++f) {
+    render_face(faces_[f], context.scene);
+  }
 }
 
 int ShadowMap::face_of(const glm::vec3& p) const {
@@ -147,101 +170,171 @@ int ShadowMap::face_of(const glm::vec3& p) const {
   return v.z >= 0.0f ? 4 : 5;
 }
 
-float ShadowMap::texel_world_size(const Face& face, const glm::vec3& p) const {
-  if (face.orthographic) return face.ortho_texel_size;
-  const float view_depth = -(face.light_from_world * glm::vec4(p, 1.0f)).z;
-  return 2.0f * face.tan_half_fov * std::max(view_depth, 0.0f) / resolution_;
-}
-
-float ShadowMap::depth_of(const Face& face, const glm::vec3& p) const {
-  if (face.orthographic) return face.near_z - (face.light_from_world * glm::vec4(p, 1.0f)).z;
-  return glm::length(p - light_position_);
-}
-
 float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
                             ShadowQueryStats& /*stats*/) const {
-  if (face_count_ == 0 || !finite(point.position)) return 1.0f;
-  const bool directional = kind_ == ShadowLight::Kind::kDirectional;
-  // The map's own light position (a rect light's centre), not the sample's.
-  glm::vec3 to_light = directional ? -light_direction_ : light_position_ - point.position;
-  const float distance = glm::length(to_light);
-  if (!(distance > 0.0f)) return 1.0f;
-  to_light /= distance;
-  glm::vec3 normal = point.geometric_normal;
-  if (glm::dot(normal, to_light) < 0.0f) normal = -normal;
+  return lookup(point, -1.0f).visibility;
+}
 
-  const float texel = texel_world_size(faces_[face_of(point.position)], point.position);
-  const glm::vec3 q = point.position + normal * (normal_offset_ * texel);
-  const Face& face = faces_[face_of(q)];
-  const glm::vec4 clip = face.clip_from_world * glm::vec4(q, 1.0f);
-  if (!(clip.w > 0.0f)) return 1.0f;  // behind the light (w = -view z; ortho w = 1)
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  if (!cube_ && !(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return 1.0f;
-  const float depth = depth_of(face, q);
-  if (face.orthographic && depth < 0.0f) return 1.0f;
+ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_y,
+                                       const glm::vec3& view_normal, float plane_offset) const {
+  SeamTap tap;
+  const glm::vec3 dir(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f);
+  const float denominator = glm::dot(dir, view_normal);
+  tap.plane_depth =
+      denominator < -1e-6f ? plane_offset / denominator * glm::length(dir) : kInfinity;
+  const glm::vec3 world_dir = face.world_from_light_rotation * dir;
+  const Face& other = faces_[face_of(light_position_ + world_dir)];
+  // Cube faces share the light as their origin, so a direction needs only the rotation.
+  const glm::vec3 view = glm::transpose(other.world_from_light_rotation) * world_dir;
+  if (!(view.z < 0.0f)) return tap;
+  const float scale = 0.5f * resolution_ / (-view.z * other.tan_half_fov);
+  const int n = resolution_;
+  const int i = std::clamp(static_cast<int>(std::floor(view.x * scale + 0.5f * n)), 0, n - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(view.y * scale + 0.5f * n)), 0, n - 1);
+  tap.stored = other.depth[static_cast<size_t>(j) * n + i];
+  return tap;
+}
 
-  const float cos_theta = glm::dot(normal, to_light);
-  float tan_theta = kMaxBiasTan;
-  if (cos_theta > 0.0f) {
-    tan_theta =
-        std::min(std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta)) / cos_theta, kMaxBiasTan);
+ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band) const {
+  const Lookup lit{1.0f, false};
+  if (face_count_ == 0 || !finite(point.position)) return lit;
+  // Everything below is in the light's view space, where the light (a rect light's centre for
+  // its cube map) is the origin and, for the orthographic map, shines along -z.
+  const Face* face = &faces_[face_of(point.position)];
+  const glm::vec3 view_p = glm::vec3(face->light_from_world * glm::vec4(point.position, 1.0f));
+  const glm::vec3 to_light = face->orthographic ? glm::vec3(0.0f, 0.0f, 1.0f) : -view_p;
+  const float to_light_length2 = glm::dot(to_light, to_light);
+  if (!(to_light_length2 > 0.0f)) return lit;
+  glm::vec3 normal = point.geometric_normal;  // world space, turned to face the light
+  glm::vec3 view_normal = face->light_rotation * normal;
+  float n_dot_l = glm::dot(view_normal, to_light);  // cos(theta) * |to_light|
+  if (n_dot_l < 0.0f) {
+    normal = -normal;
+    view_normal = -view_normal;
+    n_dot_l = -n_dot_l;
   }
-  const float threshold = depth - (constant_bias_ + slope_bias_ * texel * tan_theta);
+  const float texel = face->orthographic
+                          ? face->ortho_texel_size
+                          : face->texel_per_depth * std::max(-view_p.z, 0.0f);
+  const float offset = normal_offset_ * texel;
+  glm::vec3 view_q = view_p + view_normal * offset;
+  glm::vec3 q = point.position + normal * offset;
+  if (cube_) {  // the offset may cross into the next face
+    const Face* q_face = &faces_[face_of(q)];
+    if (q_face != face) {
+      face = q_face;
+      view_q = glm::vec3(face->light_from_world * glm::vec4(q, 1.0f));
+      view_normal = face->light_rotation * normal;
+    }
+  }
+  // The lookup proper: the light's 4x4 view-projection.
+  const glm::vec4 clip = face->clip_from_world * glm::vec4(q, 1.0f);
+  if (!(clip.w > 0.0f)) return lit;  // behind the light (w = -view z; ortho w = 1)
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  if (!cube_ && !(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return lit;
+  const float depth = face->orthographic ? face->near_z - view_q.z : glm::length(view_q);
+  if (face->orthographic && depth < 0.0f) return lit;
+
+  float tan_theta = kMaxBiasTan;
+  if (n_dot_l > 0.0f) {
+    const float sin_length = std::sqrt(std::max(0.0f, to_light_length2 - n_dot_l * n_dot_l));
+    tan_theta = std::min(sin_length / n_dot_l, kMaxBiasTan);
+  }
+  const float total_bias = constant_bias_ + slope_bias_ * texel * tan_theta;
+  const float threshold = depth - total_bias;
+  const bool want_unsure = unsure_band >= 0.0f;
+  const float band = want_unsure ? unsure_band * std::max(total_bias, texel) : 0.0f;
 
   const int n = resolution_;
   const int ci = std::clamp(static_cast<int>(std::floor((ndc.x + 1.0f) * 0.5f * n)), 0, n - 1);
   const int cj = std::clamp(static_cast<int>(std::floor((ndc.y + 1.0f) * 0.5f * n)), 0, n - 1);
-  const float* depths = face.depth.data();
-  if (pcf_radius_ == 0) return depths[static_cast<size_t>(cj) * n + ci] >= threshold ? 1.0f : 0.0f;
+  const float* depths = face->depth.data();
+  if (pcf_radius_ == 0) {
+    const float stored = depths[static_cast<size_t>(cj) * n + ci];
+    return {stored >= threshold ? 1.0f : 0.0f,
+            want_unsure && std::abs(stored - threshold) < band};
+  }
   // Each tap compares against the depth the receiver's tangent plane has along that tap's
   // texel-centre ray (receiver-plane depth): without it, taps k texels out on a plane tilted by
-  // theta sit k * w * tan(theta) deeper and a wide kernel brings acne back.
-  const glm::vec3 view_q = glm::vec3(face.light_from_world * glm::vec4(q, 1.0f));
-  const glm::vec3 view_normal = glm::transpose(face.world_from_light_rotation) * normal;
+  // theta sit k * w * tan(theta) deeper and a wide kernel brings acne back. Across a few texels
+  // that depth is linear in the texel offset (exactly for the orthographic map; to first order
+  // in the kernel's angle, 2.5e-3 rad for 5 taps of a 2048 map, for perspective ones), so its
+  // gradient at q gives every tap's depth and the loop is a load and a compare.
   const float plane_offset = glm::dot(view_q, view_normal);  // the light is the view origin
-  const float max_change = (pcf_radius_ + 1) * 1.5f * texel * kMaxBiasTan;
-  const float bias = threshold - depth;  // negative of the total bias
-  const float scale = 2.0f / n;
-  // The plane's depth along the ray through texel (i, j).
-  auto plane_depth = [&](int i, int j) {
-    const float tap_x = (i + 0.5f) * scale - 1.0f;
-    const float tap_y = (j + 0.5f) * scale - 1.0f;
-    if (face.orthographic) {
-      const glm::vec4 view = face.light_from_clip * glm::vec4(tap_x, tap_y, 0.0f, 1.0f);
-      const glm::vec3 lateral(view.x - view_q.x, view.y - view_q.y, 0.0f);
-      const float denominator = -view_normal.z;  // the light travels along view -z
-      return denominator < -1e-6f ? depth - glm::dot(lateral, view_normal) / denominator : depth;
-    }
-    const glm::vec3 dir(tap_x * face.tan_half_fov, tap_y * face.tan_half_fov, -1.0f);
-    const float denominator = glm::dot(dir, view_normal);
-    return denominator < -1e-6f ? plane_offset / denominator * glm::length(dir) : depth;
-  };
-  // Across a few texels the plane's depth is linear in the texel offset (exactly so for the
-  // orthographic map; to second order in the kernel's angle for perspective ones), so three
-  // evaluations give every tap's depth and the loop is a load and a compare.
-  const float centre_depth = plane_depth(ci, cj);
-  const float step_i = plane_depth(ci + 1, cj) - centre_depth;
-  const float step_j = plane_depth(ci, cj + 1) - centre_depth;
-  int lit = 0;
-  for (int dj = -pcf_radius_; dj <= pcf_radius_; ++dj) {
-    const int j = std::clamp(cj + dj, 0, n - 1);
-    const size_t row = static_cast<size_t>(j) * n;
-    const float row_depth = centre_depth + step_j * static_cast<float>(j - cj);
-    for (int di = -pcf_radius_; di <= pcf_radius_; ++di) {
-      const int i = std::clamp(ci + di, 0, n - 1);
-      const float tap_depth = std::clamp(row_depth + step_i * static_cast<float>(i - ci),
-                                         depth - max_change, depth + max_change);
-      lit += depths[row + i] >= tap_depth + bias ? 1 : 0;
+  glm::vec2 gradient(0.0f);  // d(plane depth) / d(ndc)
+  if (face->orthographic) {
+    // A lateral step l moves the plane's depth by (l . m) / m_z; one ndc unit is half_extent.
+    if (view_normal.z > 1e-6f) gradient = glm::vec2(view_normal) / view_normal.z * face->half_extent;
+  } else {
+    // Along dir = (x t, y t, -1) the plane is at depth D = (q . m) |dir| / (dir . m), so
+    // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself.
+    const glm::vec3 dir = view_q / -view_q.z;
+    const float dir_dot_m = glm::dot(dir, view_normal);
+    if (dir_dot_m < -1e-6f) {
+      const float t = face->tan_half_fov;
+      gradient = depth * t *
+                 (glm::vec2(dir) / glm::dot(dir, dir) - glm::vec2(view_normal) / dir_dot_m);
     }
   }
-  const int taps = (2 * pcf_radius_ + 1) * (2 * pcf_radius_ + 1);
-  return static_cast<float>(lit) / static_cast<float>(taps);
+  const float max_change = (pcf_radius_ + 1) * 1.5f * texel * kMaxBiasTan;
+  const float scale = 2.0f / n;
+  auto clamp_change = [&](float d) {
+    return std::clamp(d, depth - max_change, depth + max_change);
+  };
+  const float step_i = gradient.x * scale, step_j = gradient.y * scale;
+  const float centre_depth = depth + gradient.x * ((ci + 0.5f) * scale - 1.0f - ndc.x) +
+                             gradient.y * ((cj + 0.5f) * scale - 1.0f - ndc.y);
+  const int r = pcf_radius_;
+  const bool kernel_inside = ci >= r && ci + r < n && cj >= r && cj + r < n;
+  const int taps = (2 * r + 1) * (2 * r + 1);
+
+  int lit_taps = 0;
+  bool unsure = false;
+  // The common case, a kernel inside the face on a receiver whose tap depths need no clamping:
+  // per row, a threshold that grows by step_i per tap, compared with contiguous depths.
+  const float spread = (std::abs(step_i) + std::abs(step_j)) * static_cast<float>(r);
+  if (kernel_inside && !want_unsure && std::abs(centre_depth - depth) + spread <= max_change) {
+    const float* corner = depths + static_cast<size_t>(cj - r) * n + (ci - r);
+    const float first = centre_depth - (step_i + step_j) * static_cast<float>(r) - total_bias;
+    switch (r) {  // the usual widths unrolled (3x3, 5x5, 7x7)
+      case 1: lit_taps = count_lit_taps<1>(corner, n, first, step_i, step_j); break;
+      case 2: lit_taps = count_lit_taps<2>(corner, n, first, step_i, step_j); break;
+      case 3: lit_taps = count_lit_taps<3>(corner, n, first, step_i, step_j); break;
+      default: lit_taps = count_lit_taps(r, corner, n, first, step_i, step_j); break;
+    }
+    return {static_cast<float>(lit_taps) / static_cast<float>(taps), false};
+  }
+
+  auto test_tap = [&](float stored, float tap_depth) {
+    const float tap_threshold = tap_depth - total_bias;
+    lit_taps += stored >= tap_threshold ? 1 : 0;
+    if (want_unsure && std::abs(stored - tap_threshold) < band) unsure = true;
+  };
+  for (int dj = -r; dj <= r; ++dj) {
+    const int j = std::clamp(cj + dj, 0, n - 1);
+    const size_t row = static_cast<size_t>(j) * n;
+    for (int di = -r; di <= r; ++di) {
+      const int i = std::clamp(ci + di, 0, n - 1);
+      if (cube_ && (i != ci + di || j != cj + dj)) {
+        // Off this face: the tap continues on the face its direction points into.
+        const SeamTap tap = seam_tap(*face, (ci + di + 0.5f) * scale - 1.0f,
+                                     (cj + dj + 0.5f) * scale - 1.0f, view_normal, plane_offset);
+        test_tap(tap.stored, clamp_change(tap.plane_depth));
+        continue;
+      }
+      const float row_depth = centre_depth + step_j * static_cast<float>(j - cj);
+      test_tap(depths[row + i], clamp_change(row_depth + step_i * static_cast<float>(i - ci)));
+    }
+  }
+  if (want_unsure && lit_taps != 0 && lit_taps != taps) unsure = true;
+  return {static_cast<float>(lit_taps) / static_cast<float>(taps), unsure};
 }
 
 TechniqueStats ShadowMap::stats() const {
   TechniqueStats stats;
-  for (int f = 0; f < face_count_; ++f)
+  for (int f = 0; f < face_count_; ++f) {
     stats.memory_bytes += faces_[f].depth.size() * sizeof(float);
+  }
   stats.extra_primitives = 0;
   return stats;
 }

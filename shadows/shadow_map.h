@@ -37,7 +37,9 @@
 // the stored depth with the depth of the receiver's tangent plane along that tap's texel-centre
 // ray (receiver-plane depth, as in Isidoro 2006), minus the same bias: a tap k texels out on a
 // plane tilted by theta is k * w * tan(theta) deeper, which a single bias cannot cover without
-// peter-panning. Taps clamp to the face's edge (cube-map taps do not cross to the neighbour).
+// peter-panning. Cube-map taps that fall off a face continue on the neighbouring face (the
+// tap's direction is looked up in the face it points into); taps of single maps clamp to the
+// edge.
 //
 // Out-of-map rule: a point outside a spot map's frustum or behind the spot light is lit (the
 // spot cone is inside the frustum, so the light's own falloff already makes it dark); a point
@@ -50,7 +52,7 @@
 // when light and eye face each other (dueling frusta); PCF taps far from the centre need
 // more slope bias than the single test (wide kernels bring acne back at grazing angles);
 // spot field of view is limited (wide cones lose resolution or fall back to the cube map);
-// occluders thinner than the bias vanish; light leaks at cube-face seams under PCF clamping.
+// occluders thinner than the bias vanish.
 #pragma once
 
 #include <array>
@@ -76,6 +78,15 @@ class ShadowMap final : public ShadowTechnique {
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
 
+  // A lookup and whether the map is sure of it: with unsure_band > 0, a fractional PCF result
+  // or any tap whose stored depth lies within unsure_band * max(total bias, texel size) of its
+  // threshold is unsure (the hybrid technique traces a ray for those).
+  struct Lookup {
+    float visibility = 1.0f;
+    bool unsure = false;
+  };
+  Lookup lookup(const ShadingPoint& point, float unsure_band) const;
+
   int face_count() const { return face_count_; }
   int resolution() const { return resolution_; }
 
@@ -85,9 +96,12 @@ class ShadowMap final : public ShadowTechnique {
     glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
     glm::mat4 light_from_clip{1.0f};
     glm::mat4 clip_from_world{1.0f};  // the product, once, for lookups
+    glm::mat3 light_rotation{1.0f};  // of light_from_world, for directions
     glm::mat3 world_from_light_rotation{1.0f};
     bool orthographic = false;
     float tan_half_fov = 1.0f;      // perspective
+    float texel_per_depth = 0.0f;   // perspective: world size of one texel per unit view depth
+    glm::vec2 half_extent{0.0f};    // orthographic: half the map's width and height
     float ortho_texel_size = 0.0f;  // orthographic: world size of one texel
     float near_z = 0.0f;            // orthographic: view z of the near plane
     std::vector<float> depth;       // resolution^2, row-major, row 0 at ndc y = -1
@@ -98,13 +112,16 @@ class ShadowMap final : public ShadowTechnique {
   void build_cube(const glm::vec3& eye);
   void build_orthographic(const ShadowBuildContext& context);
   void render_face(Face& face, const EmbreeScene& scene) const;
+  // Stored depth and receiver-plane depth (view-space plane through the origin-relative
+  // offset `plane_offset`, normal `view_normal`) of a cube-map tap off the edge of `face`.
+  struct SeamTap {
+    float stored = kInfinity;
+    float plane_depth = 0.0f;
+  };
+  SeamTap seam_tap(const Face& face, float ndc_x, float ndc_y, const glm::vec3& view_normal,
+                   float plane_offset) const;
   // The face a world point falls in (cube maps: the major axis of the direction from the light).
   int face_of(const glm::vec3& p) const;
-  // World size of one texel at p's depth in `face`.
-  float texel_world_size(const Face& face, const glm::vec3& p) const;
-  // Depth as stored in the map (Euclidean or orthographic) of a world point.
-  float depth_of(const Face& face, const glm::vec3& p) const;
-
   int resolution_;
   float constant_bias_, slope_bias_, normal_offset_;
   int pcf_radius_;  // 0 for filter "none"
