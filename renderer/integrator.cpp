@@ -52,6 +52,7 @@ ShadingPoint shading_point(const SurfaceHit& hit) {
   point.dp_dy = hit.dp.dp_dy;
   point.geometry_id = hit.geometry_id;
   point.spawn_offset = spawn_offset(hit.position, hit.t);
+  point.view_origin = hit.ray_origin;
   return point;
 }
 
@@ -75,6 +76,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
   if (!scene_.scene->intersect(ray, record)) return false;
   const SurfaceGeometry& surface = scene_.geometry[record.geom_id];
   hit.t = record.t;
+  hit.ray_origin = ray.origin;
   hit.geometry_id = record.geom_id;
   hit.material = scene_.geometry_material[record.geom_id];
   const bool textured = scene_.materials[hit.material].albedo_texture != nullptr;

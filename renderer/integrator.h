@@ -62,6 +62,7 @@ struct SurfaceHit {
   glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};    // change of the shading normal across it
   unsigned geometry_id = 0;
   int material = 0;
+  glm::vec3 ray_origin{0.0f};  // of the ray that found the hit (the eye for camera rays)
 };
 
 // What a shadow technique is told about a hit.

@@ -2,18 +2,28 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace mapray {
 
 struct ShadowSettings {
   std::string method = "ray";  // a name from shadow_method_names()
-  // Shadow maps (method "map"):
+  // Shadow maps (methods "map" and "hybrid"); resolution also sizes "projective" images:
   int resolution = 2048;       // texels per side (per cube face for point lights)
   float constant_bias = 0.0f;  // world units subtracted from the compared depth
   float slope_bias = 1.0f;     // texels of depth per unit tan(angle to the light)
   float normal_offset = 1.0f;  // texels the lookup point moves along the surface normal
   std::string filter = "pcf";  // "none" (one texel) | "pcf" (percentage-closer, pcf_size²)
   int pcf_size = 5;            // odd kernel width in texels
+  // Hybrid: a lookup is unsure (and traced) when it is fractional or a tap's stored depth is
+  // within band * max(total bias, texel size) of its threshold.
+  float band = 2.0f;
+  // Shadow volumes (method "volume"): "zpass" counts crossings from the eye to the point,
+  // "zfail" from the point away from the eye to infinity.
+  std::string counting = "zpass";
+  // Planar and projective shadows: the objects that cast (empty: every object that is not a
+  // receiver) and the objects that receive (planar: exactly one, a plane).
+  std::vector<std::string> occluders, receivers;
 };
 
 }  // namespace mapray

@@ -39,6 +39,8 @@ struct ShadingPoint {
   glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};  // the pixel footprint (zero when not traced)
   unsigned geometry_id = 0;            // which surface: receivers and occluders are named
   float spawn_offset = 0.0f;           // distance a ray leaving the point starts off it
+  glm::vec3 view_origin{0.0f};         // where the ray that found the point started (the eye
+                                       // for camera rays): shadow volumes count along it
 };
 
 // One point on the light that the shading point is tested against.
@@ -51,6 +53,9 @@ struct LightSample {
 struct TechniqueStats {
   uint64_t memory_bytes = 0;
   uint64_t extra_primitives = 0;  // geometry the technique generated (volumes, projections)
+  // What the technique found wrong with its input and will get wrong because of it (an open
+  // mesh under shadow volumes): printed at build and written to compare's report.
+  std::vector<std::string> warnings;
 };
 
 // Per-thread counters a query adds to, so ray counts stay exact for techniques that trace
