@@ -15,6 +15,7 @@
 #include "renderer/core/text.h"
 #include "renderer/frame.h"
 #include "renderer/integrator.h"
+#include "renderer/light_queries.h"
 #include "renderer/scene/build.h"
 #include "shadows/ray_shadow.h"
 
@@ -43,67 +44,6 @@ double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& 
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (hits.load() > rays.size()) throw RuntimeFailure("bench: impossible hit count");
   return seconds;
-}
-
-// One visibility query as the renderer makes it: a shading point and a light sample.
-struct VisibilityQuery {
-  ShadingPoint point;
-  LightSample sample;
-};
-
-// The frame's primary hits on diffuse surfaces (one camera ray through each pixel centre, in
-// the renderer's tile order, so the queries have the frame's memory locality), with each
-// light's sample towards them where it can reach them.
-std::vector<std::vector<VisibilityQuery>> visibility_queries(const BuiltScene& scene) {
-  Integrator integrator(scene);
-  std::vector<std::vector<VisibilityQuery>> queries(scene.lights.size());
-  const int width = scene.render.width, height = scene.render.height;
-  for (int y0 = 0; y0 < height; y0 += kRenderTileSize) {
-    for (int x0 = 0; x0 < width; x0 += kRenderTileSize) {
-      for (int y = y0; y < std::min(y0 + kRenderTileSize, height); ++y) {
-        for (int x = x0; x < std::min(x0 + kRenderTileSize, width); ++x) {
-          Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
-          SurfaceHit hit;
-          if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
-          if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
-          const ShadingPoint point = shading_point(hit);
-          for (size_t l = 0; l < scene.lights.size(); ++l) {
-            LightSample sample;
-            glm::vec3 weight;
-            if (!scene.lights[l]->sample(hit.position, 0, glm::vec2(0.5f), sample, weight))
-              continue;
-            if (glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
-            queries[l].push_back({point, sample});
-          }
-        }
-      }
-    }
-  }
-  return queries;
-}
-
-// Seconds to answer every query with the technique (parallel, best of `repeats`); the answers
-// go to `visibility`.
-double time_queries(const ShadowTechnique& technique, const std::vector<VisibilityQuery>& queries,
-                    int threads, int repeats, std::vector<float>& visibility) {
-  visibility.assign(queries.size(), 0.0f);
-  tbb::task_arena arena(threads);
-  double best = 1e300;
-  for (int r = 0; r < repeats; ++r) {
-    auto start = std::chrono::steady_clock::now();
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, queries.size(), 1024),
-                        [&](const tbb::blocked_range<size_t>& range) {
-                          ShadowQueryStats stats;
-                          for (size_t i = range.begin(); i != range.end(); ++i)
-                            visibility[i] =
-                                technique.visibility(queries[i].point, queries[i].sample, stats);
-                        });
-    });
-    best = std::min(
-        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return best;
 }
 
 }  // namespace
@@ -160,28 +100,19 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
 
   // Per light: its technique's visibility queries alone against exact shadow rays, over the
   // same shading points.
-  const auto queries = visibility_queries(*scene);
-  for (size_t l = 0; l < scene->lights.size(); ++l) {
-    const Light& light = *scene->lights[l];
-    RayShadow rays;
-    rays.build(ShadowBuildContext{*scene->device, *scene->scene, scene->geometry,
-                                  light.shadow_light(), scene->scene->bounds_lower(),
-                                  scene->scene->bounds_upper()});
-    std::vector<float> technique_visibility, ray_visibility;
-    const double technique_s =
-        time_queries(light.shadow(), queries[l], threads, repeats, technique_visibility);
-    const double ray_s = time_queries(rays, queries[l], threads, repeats, ray_visibility);
-    size_t mismatches = 0;
-    for (size_t i = 0; i < queries[l].size(); ++i)
-      mismatches += std::abs(technique_visibility[i] - ray_visibility[i]) >= 0.5f;
-    const double n = static_cast<double>(queries[l].size());
-    auto structure = scene->structures.find("shadow." + light.name());
-    json["lights"][light.name()] = {
-        {"queries", queries[l].size()},
-        {"technique_queries_per_s", technique_s > 0 ? n / technique_s : 0.0},
-        {"ray_queries_per_s", ray_s > 0 ? n / ray_s : 0.0},
-        {"technique_to_ray_speedup", technique_s > 0 ? ray_s / technique_s : 0.0},
-        {"mismatch_fraction", n > 0 ? double(mismatches) / n : 0.0},
+  for (const LightQueryStats& light : light_query_stats(*scene, threads, repeats)) {
+    auto structure = scene->structures.find("shadow." + light.light);
+    const double n = static_cast<double>(light.queries);
+    json["lights"][light.light] = {
+        {"queries", light.queries},
+        {"technique_queries_per_s", light.technique_s > 0 ? n / light.technique_s : 0.0},
+        {"ray_queries_per_s", light.ray_s > 0 ? n / light.ray_s : 0.0},
+        {"technique_to_ray_speedup", light.technique_s > 0 ? light.ray_s / light.technique_s : 0.0},
+        {"traced_fraction", light.traced_fraction},
+        {"mismatch_fraction", light.mismatch_fraction},
+        {"false_shadow_fraction", light.false_shadow_fraction},
+        {"false_lit_fraction", light.false_lit_fraction},
+        {"visibility_rmse", light.visibility_rmse},
         {"build_s", structure == scene->structures.end() ? 0.0 : structure->second.build_s}};
   }
 

@@ -116,7 +116,34 @@ nlohmann::json make_report_json(const ReportInputs& in) {
 
   json lights = json::object();
   for (const auto& [name, v] : in.comparison.lights) {
+    json technique = {{"build_s", 0.0},
+                      {"memory_bytes", 0},
+                      {"extra_primitives", 0},
+                      {"warnings", json::array()}};
+    if (auto it = in.approx.structures.find("shadow." + name); it != in.approx.structures.end()) {
+      technique = {{"build_s", it->second.build_s},
+                   {"memory_bytes", it->second.memory_bytes},
+                   {"extra_primitives", it->second.extra_primitives},
+                   {"warnings", it->second.warnings}};
+    }
+    // The technique's queries alone, against exact rays on the same primary hits.
+    for (const LightQueryStats& q : in.approx.light_queries) {
+      if (q.light != name) continue;
+      const double n = static_cast<double>(q.queries);
+      technique["lookups"] = {
+          {"queries", q.queries},
+          {"technique_s", q.technique_s},
+          {"ray_s", q.ray_s},
+          {"technique_ns_per_query", n > 0 ? q.technique_s / n * 1e9 : 0.0},
+          {"ray_ns_per_query", n > 0 ? q.ray_s / n * 1e9 : 0.0},
+          {"traced_fraction", q.traced_fraction},
+          {"mismatch_fraction", q.mismatch_fraction},
+          {"false_shadow_fraction", q.false_shadow_fraction},
+          {"false_lit_fraction", q.false_lit_fraction},
+          {"visibility_rmse", q.visibility_rmse}};
+    }
     lights[name] = {
+        {"technique", technique},
         {"shadow_method",
          {{"approx", shadow_method(in.approx_scene, name)},
           {"reference", shadow_method(in.reference_scene, name)}}},
@@ -286,7 +313,9 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
 
   RenderOptions render = options.render;
   render.progress_label = "approx";
+  render.light_queries = true;
   const RenderResult approx = render_scene(scene, render);
+  render.light_queries = false;
   render.progress_label = "reference";
   const RenderResult reference = render_scene(reference_scene, render);
 

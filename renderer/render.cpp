@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include "renderer/frame.h"
+#include "renderer/light_queries.h"
 #include "renderer/progress.h"
 
 namespace mapray {
@@ -91,6 +92,7 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.reflection_rays = frame.counts.reflection;
   result.structures = scene->structures;
   for (const auto& light : scene->lights) result.light_names.push_back(light->name());
+  if (options.light_queries) result.light_queries = light_query_stats(*scene, resolve_threads(options.threads), 1);
   result.peak_rss_bytes = peak_rss_bytes();
   return result;
 }

@@ -4,8 +4,10 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "renderer/core/image.h"
+#include "renderer/light_query_stats.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -14,6 +16,8 @@ struct RenderOptions {
   int threads = 0;        // 0: all cores
   bool progress = false;  // progress bar on stderr
   std::string progress_label = "render";
+  // Also time each light's visibility queries alone (light_queries.h) while the scene is built.
+  bool light_queries = false;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name
@@ -22,6 +26,7 @@ struct StructureStats {
   uint64_t memory_bytes = 0;
   double build_s = 0.0;
   uint64_t extra_primitives = 0;  // geometry a technique generated (shadow volumes, ...)
+  std::vector<std::string> warnings;  // what the technique found wrong with its input
 };
 
 struct RenderResult {
@@ -37,6 +42,7 @@ struct RenderResult {
   uint64_t peak_rss_bytes = 0;
   std::map<std::string, StructureStats> structures;
   std::vector<std::string> light_names;
+  std::vector<LightQueryStats> light_queries;  // when RenderOptions::light_queries
 
   uint64_t total_rays() const { return camera_rays + shadow_rays + reflection_rays; }
   uint64_t total_memory_bytes() const {

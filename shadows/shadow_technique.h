@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,13 @@ struct TechniqueStats {
 // only sometimes (a hybrid's fallback).
 struct ShadowQueryStats {
   uint64_t rays = 0;
+};
+
+// A technique's settings that the scene cannot satisfy (a planar receiver that is not a
+// plane, a named object with no geometry): the scene builder reports it at the shadow table.
+class ShadowSetupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class ShadowTechnique {

@@ -22,4 +22,10 @@ struct TriangleMesh {
   void transform(const glm::mat4& world_from_object);
 };
 
+// A closed, welded sphere (one vertex per pole, shared seams: a 2-manifold), wound outwards:
+// `rings` latitude bands of 2 * rings quads. Its facets lie inside the true sphere by at most
+// radius * (1 - cos(pi / (2 * rings))) (3e-4 radius for 64 rings). For techniques that need
+// triangles where the scene has an analytic sphere (projected or extruded shadows).
+TriangleMesh sphere_mesh(const glm::vec3& center, float radius, int rings);
+
 }  // namespace mapray

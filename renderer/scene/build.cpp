@@ -1,6 +1,7 @@
 #include "renderer/scene/build.h"
 
 #include <chrono>
+#include <cstdio>
 #include <set>
 
 #include "renderer/scene/gltf_loader.h"
@@ -49,7 +50,9 @@ class Builder {
     if (found != textures_.end()) return found->second;
     auto start = std::chrono::steady_clock::now();
     std::shared_ptr<const Texture> texture = make_texture(desc_.textures.at(name));
-    out_.structures["texture." + name] = {texture->memory_bytes(), seconds_since(start)};
+    StructureStats& stats = out_.structures["texture." + name];
+    stats.memory_bytes = texture->memory_bytes();
+    stats.build_s = seconds_since(start);
     textures_[name] = texture;
     return texture;
   }
@@ -158,7 +161,8 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
       std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
   Builder(desc, *out).build_objects();
   out->scene->commit();
-  out->structures["bvh"] = {out->scene->memory_bytes(), out->scene->build_s()};
+  out->structures["bvh"].memory_bytes = out->scene->memory_bytes();
+  out->structures["bvh"].build_s = out->scene->build_s();
 
   for (const auto& [name, light_desc] : desc.lights) {
     auto light = std::make_unique<Light>(light_desc);
@@ -173,12 +177,18 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
                                light->shadow_light(),
                                out->scene->bounds_lower(),
                                out->scene->bounds_upper()};
-    technique->build(context);
+    try {
+      technique->build(context);
+    } catch (const ShadowSetupError& e) {
+      throw SceneError(light_desc.shadow.loc, "light '" + name + "': " + e.what());
+    }
     TechniqueStats stats = technique->stats();
+    for (const std::string& warning : stats.warnings)
+      std::fprintf(stderr, "warning: light '%s': %s\n", name.c_str(), warning.c_str());
     // Exact rays build nothing; list only techniques that hold something.
     if (stats.memory_bytes > 0 || !technique->is_reference())
       out->structures["shadow." + name] = {stats.memory_bytes, seconds_since(technique_start),
-                                           stats.extra_primitives};
+                                           stats.extra_primitives, stats.warnings};
     light->set_shadow(std::move(technique));
     out->lights.push_back(std::move(light));
   }

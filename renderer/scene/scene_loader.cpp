@@ -159,6 +159,8 @@ class SceneReader {
   MaterialDesc read_material(TableReader& table) const;
   LightDesc read_light(TableReader& table) const;
   ShadowDesc read_shadow(TableReader& light) const;
+  // A string or an array of strings, each the name of an object in the scene.
+  std::vector<std::string> read_object_list(TableReader& table, std::string_view key) const;
   ObjectDesc read_object(TableReader& table) const;
   TransformDesc read_transform(TableReader& object, bool uniform_scale) const;
 
@@ -173,6 +175,7 @@ class SceneReader {
   SourceMap sources_;
   std::string path_;
   SceneDesc scene_;
+  std::vector<std::string> object_names_;  // known before lights are read (shadows name them)
 };
 
 SceneDesc SceneReader::read() {
@@ -207,6 +210,9 @@ SceneDesc SceneReader::read() {
     material.name = name;
     scene_.materials.emplace(name, std::move(material));
   });
+  if (const toml::node* objects = root.get("objects"); objects && objects->as_table()) {
+    for (auto&& [key, value] : *objects->as_table()) object_names_.emplace_back(key.str());
+  }
   for_each_entry(root, "lights", "light", [&](const std::string& name, TableReader& table) {
     LightDesc light = read_light(table);
     light.name = name;
@@ -411,9 +417,12 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
   if (!table) return shadow;
   shadow.loc = table->loc();
   shadow.method = table->one_of("method", shadow.method, shadow_method_names());
-  if (shadow.method == "map") {
-    shadow.resolution =
-        static_cast<int>(table->integer("resolution", shadow.resolution, 16, kMaxShadowMapResolution));
+  const std::string& method = shadow.method;
+  if (method == "map" || method == "hybrid" || method == "projective") {
+    shadow.resolution = static_cast<int>(
+        table->integer("resolution", shadow.resolution, 16, kMaxShadowMapResolution));
+  }
+  if (method == "map" || method == "hybrid") {
     shadow.constant_bias = static_cast<float>(
         table->number("constant_bias", shadow.constant_bias, Range::closed(0, kMaxCoordinate)));
     shadow.slope_bias =
@@ -427,8 +436,43 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
                   "'pcf_size' must be odd (a kernel centred on the texel), got " +
                       std::to_string(shadow.pcf_size));
   }
+  if (method == "hybrid")
+    shadow.band = static_cast<float>(table->number("band", shadow.band, Range::closed(0, 100)));
+  if (method == "planar") {
+    shadow.receivers = {table->required_string("receiver")};
+    check_reference(*table, "receiver", shadow.receivers.front(), object_names_, "object");
+    shadow.occluders = read_object_list(*table, "occluders");
+  }
+  if (method == "projective") {
+    if (!table->get("occluders"))
+      table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");
+    shadow.occluders = read_object_list(*table, "occluders");
+    shadow.receivers = read_object_list(*table, "receivers");
+  }
   table->finish();
   return shadow;
+}
+
+std::vector<std::string> SceneReader::read_object_list(TableReader& table,
+                                                       std::string_view key) const {
+  const toml::node* node = table.get(key);
+  if (!node) return {};
+  std::vector<const toml::node*> items;
+  if (const toml::array* array = node->as_array()) {
+    for (const toml::node& item : *array) items.push_back(&item);
+  } else {
+    items.push_back(node);
+  }
+  if (items.empty()) table.fail(*node, "'" + std::string(key) + "' names no object");
+  std::vector<std::string> names;
+  for (const toml::node* item : items) {
+    const std::string& name = table.as_string(*item, "'" + std::string(key) + "' entries");
+    if (std::find(object_names_.begin(), object_names_.end(), name) == object_names_.end())
+      table.fail(*item, "no object named '" + name + "' in [objects]" +
+                            did_you_mean(name, object_names_));
+    names.push_back(name);
+  }
+  return names;
 }
 
 LightDesc SceneReader::read_light(TableReader& r) const {

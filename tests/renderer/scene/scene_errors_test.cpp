@@ -64,7 +64,36 @@ const std::vector<BadScene>& bad_scenes() {
        "did you mean \"spot\"?"},
       {"unknown_shadow_method",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
-       "'method' must be one of \"ray\", \"map\", got \"rya\"; did you mean \"ray\"?"},
+       "'method' must be one of \"ray\", \"map\", \"hybrid\", \"planar\", \"projective\", "
+       "got \"rya\"; did you mean \"ray\"?"},
+      {"planar_unknown_receiver",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"planar\", receiver = \"flor\" }\n"
+       "[objects.floor]\ntype = \"plane\"\n",
+       4, 42, "no object named 'flor' in [objects]; did you mean 'floor'?"},
+      {"planar_without_receiver",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"planar\" }\n", 4, 10,
+       "'receiver'"},
+      {"projective_without_occluders",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"projective\" }\n", 4,
+       10, "projective shadows need 'occluders'"},
+      {"projective_unknown_occluder",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"projective\", occluders = [\"crate\", \"cube\"] }\n"
+       "[objects.crate]\ntype = \"box\"\n",
+       4, 57, "no object named 'cube' in [objects]"},
+      {"projective_occluder_not_a_string",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"projective\", occluders = [3] }\n",
+       4, 48, "expected a string for 'occluders' entries, got integer"},
+      {"map_key_on_planar",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"planar\", receiver = \"floor\", pcf_size = 3 }\n"
+       "[objects.floor]\ntype = \"plane\"\n",
+       4, 51, "unknown key 'pcf_size' in [lights.key.shadow]"},
+      {"hybrid_band_negative",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"hybrid\", band = -1 }\n",
+       4, 38, "'band' must be in [0, 100], got -1"},
       {"unknown_material", "format = 1\n[objects.floor]\ntype = \"plane\"\nmaterial = \"stel\"\n",
        4, 12, "no material named 'stel' in [materials]; did you mean 'steel'?"},
       {"unknown_texture", "format = 1\n[materials.wood]\ntype = \"diffuse\"\nalbedo = \"wod\"\n", 4,

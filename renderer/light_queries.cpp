@@ -1,0 +1,111 @@
+#include "renderer/light_queries.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "renderer/frame.h"
+#include "renderer/integrator.h"
+#include "shadows/ray_shadow.h"
+
+namespace mapray {
+
+std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& scene) {
+  Integrator integrator(scene);
+  std::vector<std::vector<VisibilityQuery>> queries(scene.lights.size());
+  const int width = scene.render.width, height = scene.render.height;
+  for (int y0 = 0; y0 < height; y0 += kRenderTileSize) {
+    for (int x0 = 0; x0 < width; x0 += kRenderTileSize) {
+      for (int y = y0; y < std::min(y0 + kRenderTileSize, height); ++y) {
+        for (int x = x0; x < std::min(x0 + kRenderTileSize, width); ++x) {
+          Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
+          SurfaceHit hit;
+          if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
+          if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
+          const ShadingPoint point = shading_point(hit);
+          for (size_t l = 0; l < scene.lights.size(); ++l) {
+            LightSample sample;
+            glm::vec3 weight;
+            if (!scene.lights[l]->sample(hit.position, 0, glm::vec2(0.5f), sample, weight))
+              continue;
+            if (glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
+            queries[l].push_back({point, sample});
+          }
+        }
+      }
+    }
+  }
+  return queries;
+}
+
+QueryAnswers answer_queries(const ShadowTechnique& technique,
+                            const std::vector<VisibilityQuery>& queries, int threads, int repeats) {
+  QueryAnswers answers;
+  answers.visibility.assign(queries.size(), 0.0f);
+  tbb::task_arena arena(threads);
+  double best = 1e300;
+  for (int r = 0; r < std::max(1, repeats); ++r) {
+    tbb::combinable<uint64_t> rays([] { return uint64_t{0}; });
+    auto start = std::chrono::steady_clock::now();
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, queries.size(), 1024),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          ShadowQueryStats stats;
+                          for (size_t i = range.begin(); i != range.end(); ++i) {
+                            answers.visibility[i] = technique.visibility(
+                                queries[i].point, queries[i].sample, stats);
+                          }
+                          rays.local() += stats.rays;
+                        });
+    });
+    best = std::min(
+        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    answers.rays = rays.combine(std::plus<uint64_t>());
+  }
+  answers.seconds = best;
+  return answers;
+}
+
+std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads,
+                                               int repeats) {
+  const auto queries = primary_hit_queries(scene);
+  std::vector<LightQueryStats> out;
+  for (size_t l = 0; l < scene.lights.size(); ++l) {
+    const Light& light = *scene.lights[l];
+    RayShadow rays;
+    rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry,
+                                  light.shadow_light(), scene.scene->bounds_lower(),
+                                  scene.scene->bounds_upper()});
+    const QueryAnswers technique = answer_queries(light.shadow(), queries[l], threads, repeats);
+    const QueryAnswers exact = answer_queries(rays, queries[l], threads, repeats);
+    LightQueryStats stats;
+    stats.light = light.name();
+    stats.queries = queries[l].size();
+    stats.technique_s = technique.seconds;
+    stats.ray_s = exact.seconds;
+    size_t false_shadow = 0, false_lit = 0;
+    double squared = 0.0;
+    for (size_t i = 0; i < queries[l].size(); ++i) {
+      const float a = technique.visibility[i], r = exact.visibility[i];
+      squared += double(a - r) * double(a - r);
+      if (std::abs(a - r) >= 0.5f) ++(r > a ? false_shadow : false_lit);
+    }
+    if (stats.queries > 0) {
+      const double n = static_cast<double>(stats.queries);
+      stats.traced_fraction = static_cast<double>(technique.rays) / n;
+      stats.false_shadow_fraction = static_cast<double>(false_shadow) / n;
+      stats.false_lit_fraction = static_cast<double>(false_lit) / n;
+      stats.mismatch_fraction = stats.false_shadow_fraction + stats.false_lit_fraction;
+      stats.visibility_rmse = std::sqrt(squared / n);
+    }
+    out.push_back(stats);
+  }
+  return out;
+}
+
+}  // namespace mapray

@@ -1,0 +1,167 @@
+#include "shadows/projective_shadow.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "shadows/object_selection.h"
+
+namespace mapray {
+
+ProjectiveShadow::ProjectiveShadow(const ShadowSettings& settings)
+    : settings_(settings), resolution_(std::max(1, settings.resolution)) {}
+
+void ProjectiveShadow::build(const ShadowBuildContext& context) {
+  warnings_.clear();
+  // Receivers: the named objects, or everything that is not a named occluder.
+  std::vector<bool> occluders;
+  if (settings_.receivers.empty()) {
+    occluders = select_objects(context.geometry, settings_.occluders, "occluder");
+    receiver_.assign(context.geometry.size(), false);
+    for (size_t id = 0; id < context.geometry.size(); ++id) receiver_[id] = !occluders[id];
+  } else {
+    receiver_ = select_objects(context.geometry, settings_.receivers, "receiver");
+    occluders = select_occluders(context.geometry, settings_.occluders, receiver_);
+  }
+
+  // The occluders alone, for the image.
+  EmbreeScene scene(context.device);
+  glm::vec3 lower(kInfinity), upper(-kInfinity);
+  bool any = false;
+  for (size_t id = 0; id < context.geometry.size(); ++id) {
+    if (!occluders[id]) continue;
+    const SurfaceGeometry& g = context.geometry[id];
+    if (g.kind == SurfaceGeometry::Kind::kSphere) {
+      scene.add_sphere(g.center, g.radius);
+    } else if (g.mesh) {
+      scene.add_triangles(*g.mesh);
+    } else {
+      continue;
+    }
+    any = true;
+  }
+  scene.commit();
+  image_.assign(static_cast<size_t>(resolution_) * resolution_, 0.0f);
+  if (!any) return;
+  lower = scene.bounds_lower();
+  upper = scene.bounds_upper();
+
+  const ShadowLight& light = context.light;
+  const bool orthographic = light.kind == ShadowLight::Kind::kDirectional;
+  const glm::vec3 centre = 0.5f * (lower + upper);
+  glm::mat4 light_from_world(1.0f), clip_from_light(1.0f);
+  if (orthographic) {
+    const glm::vec3 travel = glm::normalize(light.direction);
+    light_from_world = glm::lookAt(centre, centre + travel, axis_not_parallel_to(travel));
+    glm::vec3 view_lower(kInfinity), view_upper(-kInfinity);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
+                            (corner & 4) ? upper.z : lower.z);
+      const glm::vec3 view = glm::vec3(light_from_world * glm::vec4(world, 1.0f));
+      view_lower = glm::min(view_lower, view);
+      view_upper = glm::max(view_upper, view);
+    }
+    const float pad = 1e-3f * std::max(1.0f, glm::length(view_upper - view_lower));
+    clip_from_light = glm::ortho(view_lower.x - pad, view_upper.x + pad, view_lower.y - pad,
+                                 view_upper.y + pad, -1.0f, 1.0f);  // depth unused
+  } else {
+    glm::vec3 forward;
+    float half_angle;
+    if (light.kind == ShadowLight::Kind::kSpot) {
+      forward = glm::normalize(light.direction);
+      half_angle = std::min(light.outer_angle_rad, 0.5f * kMaxFieldOfView);
+    } else {
+      // The narrowest square frustum around the box: its corners' largest angle off the axis
+      // towards the box's centre, in x and y of the light's view.
+      forward = centre - light.position;
+      forward = glm::length(forward) > 0.0f ? glm::normalize(forward) : glm::vec3(0, -1, 0);
+      const glm::mat4 view = glm::lookAt(light.position, light.position + forward,
+                                         axis_not_parallel_to(forward));
+      float max_tan = 0.0f;
+      bool behind = false;
+      for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
+                              (corner & 4) ? upper.z : lower.z);
+        const glm::vec3 v = glm::vec3(view * glm::vec4(world, 1.0f));
+        if (!(v.z < 0.0f)) {
+          behind = true;
+          continue;
+        }
+        max_tan = std::max({max_tan, std::abs(v.x / v.z), std::abs(v.y / v.z)});
+      }
+      half_angle = std::atan(max_tan * 1.001f);
+      if (behind || half_angle > 0.5f * kMaxFieldOfView) {
+        half_angle = 0.5f * kMaxFieldOfView;
+        warnings_.push_back(
+            "projective shadows: the occluders surround the light; the image covers only a "
+            "160-degree cone towards them");
+      }
+    }
+    light_from_world = glm::lookAt(light.position, light.position + forward,
+                                   axis_not_parallel_to(forward));
+    clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);  // depth unused
+  }
+  clip_from_world_ = clip_from_light * light_from_world;
+
+  const glm::mat4 world_from_clip = glm::inverse(clip_from_world_);
+  const int n = resolution_;
+  tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
+    for (int j = rows.begin(); j < rows.end(); ++j) {
+      for (int i = 0; i < n; ++i) {
+        const float x = 2.0f * (i + 0.5f) / n - 1.0f, y = 2.0f * (j + 0.5f) / n - 1.0f;
+        Ray ray;
+        if (orthographic) {
+          glm::vec4 near = world_from_clip * glm::vec4(x, y, -1.0f, 1.0f);
+          ray.origin = glm::vec3(near) / near.w;
+          // Start before the occluders: back along the light by the bounds' size.
+          ray.direction = glm::normalize(light.direction);
+          ray.origin -= ray.direction * (2.0f * glm::length(upper - lower) + 1.0f);
+        } else {
+          glm::vec4 far = world_from_clip * glm::vec4(x, y, 1.0f, 1.0f);
+          ray.origin = light.position;
+          ray.direction = glm::normalize(glm::vec3(far) / far.w - light.position);
+        }
+        ray.tmin = 0.0f;
+        ray.tmax = kInfinity;
+        if (scene.occluded(ray)) image_[static_cast<size_t>(j) * n + i] = 1.0f;
+      }
+    }
+  });
+}
+
+float ProjectiveShadow::coverage(float x, float y) const {
+  const int n = resolution_;
+  const float fx = x - 0.5f, fy = y - 0.5f;  // texel centres at half-integers
+  const int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
+  const float tx = fx - i0, ty = fy - j0;
+  auto at = [&](int i, int j) {
+    i = std::clamp(i, 0, n - 1);
+    j = std::clamp(j, 0, n - 1);
+    return image_[static_cast<size_t>(j) * n + i];
+  };
+  return (1.0f - ty) * ((1.0f - tx) * at(i0, j0) + tx * at(i0 + 1, j0)) +
+         ty * ((1.0f - tx) * at(i0, j0 + 1) + tx * at(i0 + 1, j0 + 1));
+}
+
+float ProjectiveShadow::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
+                                   ShadowQueryStats& /*stats*/) const {
+  if (point.geometry_id >= receiver_.size() || !receiver_[point.geometry_id]) return 1.0f;
+  const glm::vec4 clip = clip_from_world_ * glm::vec4(point.position, 1.0f);
+  if (!(clip.w > 0.0f)) return 1.0f;  // behind the light: no anti-shadow
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  if (!(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return 1.0f;
+  const float scale = 0.5f * resolution_;
+  return 1.0f - coverage((ndc.x + 1.0f) * scale, (ndc.y + 1.0f) * scale);
+}
+
+TechniqueStats ProjectiveShadow::stats() const {
+  TechniqueStats stats;
+  stats.memory_bytes = image_.size() * sizeof(float);
+  stats.warnings = warnings_;
+  return stats;
+}
+
+}  // namespace mapray
