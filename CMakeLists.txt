@@ -58,7 +58,8 @@ target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
 
 # Tests: one gtest binary mirroring the tree, run by ctest.
 enable_testing()
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp tests/test_util.cpp)
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp tests/test_util.cpp
+     tests/shadows/shadow_test_scene.cpp)
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_tests PRIVATE mapray_renderer GTest::gtest GTest::gtest_main)

@@ -20,22 +20,39 @@ constexpr int kCubeFaces = 6;
 const glm::vec3 kCubeForward[kCubeFaces] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                             {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
-// Taps of a (2r + 1)^2 kernel inside the map that pass: depth row j, tap k (from the kernel's
-// corner) passes when it is at least first + k * step_i + j * step_j.
-inline int count_lit_taps(int r, const float* corner, int stride, float first, float step_i,
-                          float step_j) {
+// Taps of a (2r + 1)^2 kernel inside the map: depth row j, tap k (from the kernel's corner)
+// passes when it is at least its threshold first + k * step_i + j * step_j, and is near when
+// it lies within `band` of it (counted only when Near, for the hybrid technique).
+struct TapCounts {
   int lit = 0;
+  int near = 0;
+};
+
+template <bool Near>
+inline TapCounts count_kernel_taps(int r, const float* corner, int stride, float first,
+                                   float step_i, float step_j, float band) {
+  TapCounts counts;
   for (int j = 0; j <= 2 * r; ++j) {
     const float* row = corner + static_cast<size_t>(j) * stride;
     const float row_first = first + step_j * static_cast<float>(j);
-    for (int k = 0; k <= 2 * r; ++k) lit += row[k] >= row_first + step_i * static_cast<float>(k);
+    for (int k = 0; k <= 2 * r; ++k) {
+      const float threshold = row_first + step_i * static_cast<float>(k);
+      counts.lit += row[k] >= threshold;
+      if constexpr (Near) counts.near += std::abs(row[k] - threshold) < band;
+    }
   }
-  return lit;
+  return counts;
 }
 
-template <int R>
-int count_lit_taps(const float* corner, int stride, float first, float step_i, float step_j) {
-  return count_lit_taps(R, corner, stride, first, step_i, step_j);  // R known: unrolled
+template <bool Near>
+TapCounts count_taps(int r, const float* corner, int stride, float first, float step_i,
+                     float step_j, float band) {
+  switch (r) {  // the usual widths with the radius known, so the loops unroll (3x3, 5x5, 7x7)
+    case 1: return count_kernel_taps<Near>(1, corner, stride, first, step_i, step_j, band);
+    case 2: return count_kernel_taps<Near>(2, corner, stride, first, step_i, step_j, band);
+    case 3: return count_kernel_taps<Near>(3, corner, stride, first, step_i, step_j, band);
+    default: return count_kernel_taps<Near>(r, corner, stride, first, step_i, step_j, band);
+  }
 }
 
 }  // namespace
@@ -293,16 +310,14 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   // The common case, a kernel inside the face on a receiver whose tap depths need no clamping:
   // per row, a threshold that grows by step_i per tap, compared with contiguous depths.
   const float spread = (std::abs(step_i) + std::abs(step_j)) * static_cast<float>(r);
-  if (kernel_inside && !want_unsure && std::abs(centre_depth - depth) + spread <= max_change) {
+  if (kernel_inside && std::abs(centre_depth - depth) + spread <= max_change) {
     const float* corner = depths + static_cast<size_t>(cj - r) * n + (ci - r);
     const float first = centre_depth - (step_i + step_j) * static_cast<float>(r) - total_bias;
-    switch (r) {  // the usual widths unrolled (3x3, 5x5, 7x7)
-      case 1: lit_taps = count_lit_taps<1>(corner, n, first, step_i, step_j); break;
-      case 2: lit_taps = count_lit_taps<2>(corner, n, first, step_i, step_j); break;
-      case 3: lit_taps = count_lit_taps<3>(corner, n, first, step_i, step_j); break;
-      default: lit_taps = count_lit_taps(r, corner, n, first, step_i, step_j); break;
-    }
-    return {static_cast<float>(lit_taps) / static_cast<float>(taps), false};
+    const TapCounts counts =
+        want_unsure ? count_taps<true>(r, corner, n, first, step_i, step_j, band)
+                    : count_taps<false>(r, corner, n, first, step_i, step_j, band);
+    return {static_cast<float>(counts.lit) / static_cast<float>(taps),
+            want_unsure && (counts.near > 0 || (counts.lit != 0 && counts.lit != taps))};
   }
 
   auto test_tap = [&](float stored, float tap_depth) {

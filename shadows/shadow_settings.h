@@ -17,7 +17,7 @@ struct ShadowSettings {
   int pcf_size = 5;            // odd kernel width in texels
   // Hybrid: a lookup is unsure (and traced) when it is fractional or a tap's stored depth is
   // within band * max(total bias, texel size) of its threshold.
-  float band = 2.0f;
+  float band = 0.5f;
   // Shadow volumes (method "volume"): "zpass" counts crossings from the eye to the point,
   // "zfail" from the point away from the eye to infinity.
   std::string counting = "zpass";

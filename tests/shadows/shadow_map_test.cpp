@@ -16,57 +16,15 @@
 #include "renderer/scene/primitives.h"
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_factory.h"
+#include "tests/shadows/shadow_test_scene.h"
 
 namespace mapray {
 namespace {
 
-struct TestScene {
-  EmbreeDevice device;
-  EmbreeScene scene{device};
-  std::vector<SurfaceGeometry> geometry;  // unused by the map and by rays
-
-  void add_mesh(TriangleMesh mesh, const glm::mat4& world_from_object = glm::mat4(1.0f)) {
-    mesh.transform(world_from_object);
-    scene.add_triangles(mesh);
-  }
-  void add_floor(float size = 20.0f) { add_mesh(make_plane({size, size}, 1)); }
-
-  ShadowBuildContext context(const ShadowLight& light) {
-    return ShadowBuildContext{
-        device, scene, geometry, light, scene.bounds_lower(), scene.bounds_upper()};
-  }
-};
-
-ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg) {
-  ShadowLight light;
-  light.kind = ShadowLight::Kind::kSpot;
-  light.position = position;
-  light.direction = glm::normalize(look_at - position);
-  light.outer_angle_rad = glm::radians(outer_deg);
-  return light;
-}
-
-ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal) {
-  ShadingPoint point;
-  point.position = p;
-  point.geometric_normal = normal;
-  point.shading_normal = normal;
-  point.spawn_offset = spawn_offset(p, 5.0f);  // as if seen from a camera 5 units away
-  return point;
-}
-
-LightSample light_sample(const ShadowLight& light, const glm::vec3& p) {
-  LightSample sample;
-  if (light.kind == ShadowLight::Kind::kDirectional) {
-    sample.wi = -light.direction;
-    sample.distance = kInfinity;
-  } else {
-    sample.position = light.position;
-    sample.distance = glm::length(light.position - p);
-    sample.wi = (light.position - p) / sample.distance;
-  }
-  return sample;
-}
+using test::light_sample;
+using test::shading_point;
+using test::spot_light;
+using TestScene = test::ShadowTestScene;
 
 ShadowSettings map_settings(int resolution, const std::string& filter, float constant_bias,
                             float slope_bias, float normal_offset, int pcf_size = 5) {
@@ -81,28 +39,12 @@ ShadowSettings map_settings(int resolution, const std::string& filter, float con
   return settings;
 }
 
-struct Comparison {
-  int points = 0;
-  int false_shadow = 0;  // ray lit, map < 0.5
-  int false_lit = 0;     // ray shadowed, map >= 0.5
-  int ray_shadowed = 0;
-  double mismatch() const { return double(false_shadow + false_lit) / points; }
-};
+using Comparison = test::Tally;
 
 Comparison compare(const ShadowTechnique& map, const ShadowTechnique& ray, const ShadowLight& light,
                    const std::vector<ShadingPoint>& points) {
-  Comparison c;
-  ShadowQueryStats map_stats, ray_stats;
-  for (const ShadingPoint& point : points) {
-    const LightSample sample = light_sample(light, point.position);
-    const float v_map = map.visibility(point, sample, map_stats);
-    const float v_ray = ray.visibility(point, sample, ray_stats);
-    EXPECT_FALSE(std::isnan(v_map));
-    ++c.points;
-    if (v_ray < 0.5f) ++c.ray_shadowed;
-    if (std::abs(v_map - v_ray) >= 0.5f) (v_ray > 0.5f ? c.false_shadow : c.false_lit)++;
-  }
-  EXPECT_EQ(map_stats.rays, 0u);  // a map query traces nothing
+  const Comparison c = test::tally(map, ray, light, points);
+  EXPECT_EQ(c.technique_rays, 0u);  // a map query traces nothing
   return c;
 }
 

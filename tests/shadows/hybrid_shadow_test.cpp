@@ -1,0 +1,89 @@
+// Hybrid shadows: the map's answers where it is sure, exact rays where it is not.
+#include "shadows/hybrid_shadow.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/scene/primitives.h"
+#include "shadows/ray_shadow.h"
+#include "shadows/shadow_map.h"
+#include "tests/shadows/shadow_test_scene.h"
+
+namespace mapray {
+namespace {
+
+using test::shading_point;
+using test::ShadowTestScene;
+using test::spot_light;
+
+ShadowSettings settings(const char* method, float constant_bias = 0.0f) {
+  ShadowSettings s;
+  s.method = method;
+  s.resolution = 1024;
+  s.constant_bias = constant_bias;
+  return s;
+}
+
+std::vector<ShadingPoint> floor_points(int count) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  std::vector<ShadingPoint> points;
+  for (int k = 0; k < count; ++k) points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
+  return points;
+}
+
+struct HybridScene {
+  ShadowTestScene s;
+  ShadowLight light = spot_light({2.0f, 6.0f, 1.0f}, {0, 0, 0}, 40.0f);
+  RayShadow ray;
+  HybridScene() {
+    s.add_floor(20.0f);
+    s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 8),
+               glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), 0.4f,
+                           glm::vec3(0, 1, 0)),
+               "block");
+    s.add_sphere({1.5f, 0.6f, -1.0f}, 0.6f, "ball");
+    s.scene.commit();
+    ray.build(s.context(light));
+  }
+  test::Tally run(const ShadowTechnique& t) { return test::tally(t, ray, light, floor_points(60000)); }
+};
+
+TEST(HybridShadow, TracesFewRaysAndFixesTheMapsMistakes) {
+  HybridScene scene;
+  ShadowMap map(settings("map"));
+  map.build(scene.s.context(scene.light));
+  HybridShadow hybrid(settings("hybrid"));
+  hybrid.build(scene.s.context(scene.light));
+  const test::Tally m = scene.run(map), h = scene.run(hybrid);
+  const double traced = double(h.technique_rays) / h.points;
+  std::printf("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points\n",
+              m.mismatch(), h.mismatch(), traced);
+  EXPECT_GT(m.ray_shadowed, m.points / 50);
+  EXPECT_LE(h.mismatch(), 0.001);  // the target
+  EXPECT_LE(h.mismatch(), m.mismatch());
+  EXPECT_LE(traced, 0.10);  // the target
+  EXPECT_GT(traced, 0.0);   // it does fall back, at the edges
+}
+
+TEST(HybridShadow, PeterPanningGapIsTraced) {
+  HybridScene scene;
+  // Far too much constant bias: the map leaks light at every contact.
+  ShadowMap map(settings("map", 0.3f));
+  map.build(scene.s.context(scene.light));
+  HybridShadow hybrid(settings("hybrid", 0.3f));
+  hybrid.build(scene.s.context(scene.light));
+  const test::Tally m = scene.run(map), h = scene.run(hybrid);
+  std::printf("bias 0.3: map false lit %d, hybrid false lit %d (traced %.4f)\n", m.false_lit,
+              h.false_lit, double(h.technique_rays) / h.points);
+  EXPECT_GT(m.false_lit, 100);
+  EXPECT_LE(h.false_lit, m.false_lit / 20);
+}
+
+}  // namespace
+}  // namespace mapray
