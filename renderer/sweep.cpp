@@ -271,7 +271,16 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
         << csv_field(light + ".false_shadow_fraction") << ","
         << csv_field(light + ".false_lit_fraction");
   }
+  // The light's technique on its own, against exact rays at the same points (light_queries.h):
+  // free of the pixel-sampling noise in the image-based figures above.
+  for (const std::string& light : reference.light_names) {
+    for (const char* column : {".lookup_mismatch_fraction", ".lookup_false_shadow_fraction",
+                               ".lookup_false_lit_fraction", ".lookup_ns", ".ray_ns",
+                               ".traced_fraction", ".build_s"})
+      csv << "," << csv_field(light + column);
+  }
   csv << "\n";
+  render.light_queries = true;
 
   for (size_t n = 0; n < scenes.size(); ++n) {
     render.progress_label = "config " + std::to_string(n + 1) + "/" + std::to_string(count);
@@ -297,6 +306,20 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
       csv << "," << format_number(v.mismatch_fraction, "%.9g") << ","
           << format_number(v.false_shadow_fraction, "%.9g") << ","
           << format_number(v.false_lit_fraction, "%.9g");
+    }
+    for (const std::string& light : reference.light_names) {
+      LightQueryStats q;
+      for (const LightQueryStats& s : approx.light_queries)
+        if (s.light == light) q = s;
+      const double n = q.queries > 0 ? static_cast<double>(q.queries) : 1.0;
+      auto structure = approx.structures.find("shadow." + light);
+      const double build_s = structure == approx.structures.end() ? 0.0 : structure->second.build_s;
+      csv << "," << format_number(q.mismatch_fraction, "%.9g") << ","
+          << format_number(q.false_shadow_fraction, "%.9g") << ","
+          << format_number(q.false_lit_fraction, "%.9g") << ","
+          << format_number(q.technique_s / n * 1e9, "%.6g") << ","
+          << format_number(q.ray_s / n * 1e9, "%.6g") << ","
+          << format_number(q.traced_fraction, "%.9g") << "," << format_number(build_s, "%.6f");
     }
     csv << "\n";
     if (options.log) {

@@ -16,6 +16,7 @@ ProjectiveShadow::ProjectiveShadow(const ShadowSettings& settings)
 
 void ProjectiveShadow::build(const ShadowBuildContext& context) {
   warnings_.clear();
+  light_view_rays_ = 0;
   // Receivers: the named objects, or everything that is not a named occluder.
   std::vector<bool> occluders;
   if (settings_.receivers.empty()) {
@@ -108,6 +109,7 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
 
   const glm::mat4 world_from_clip = glm::inverse(clip_from_world_);
   const int n = resolution_;
+  light_view_rays_ = static_cast<uint64_t>(n) * n;
   tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
     for (int j = rows.begin(); j < rows.end(); ++j) {
       for (int i = 0; i < n; ++i) {
@@ -160,6 +162,7 @@ float ProjectiveShadow::visibility(const ShadingPoint& point, const LightSample&
 TechniqueStats ProjectiveShadow::stats() const {
   TechniqueStats stats;
   stats.memory_bytes = image_.size() * sizeof(float);
+  stats.light_view_rays = light_view_rays_;
   stats.warnings = warnings_;
   return stats;
 }

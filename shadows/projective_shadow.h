@@ -49,6 +49,7 @@ class ProjectiveShadow final : public ShadowTechnique {
   glm::mat4 clip_from_world_{1.0f};
   std::vector<float> image_;  // coverage, row-major, row 0 at ndc y = -1
   std::vector<std::string> warnings_;
+  uint64_t light_view_rays_ = 0;
 };
 
 }  // namespace mapray

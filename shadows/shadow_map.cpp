@@ -351,6 +351,7 @@ TechniqueStats ShadowMap::stats() const {
     stats.memory_bytes += faces_[f].depth.size() * sizeof(float);
   }
   stats.extra_primitives = 0;
+  stats.light_view_rays = static_cast<uint64_t>(face_count_) * resolution_ * resolution_;
   return stats;
 }
 

@@ -54,6 +54,7 @@ struct LightSample {
 struct TechniqueStats {
   uint64_t memory_bytes = 0;
   uint64_t extra_primitives = 0;  // geometry the technique generated (volumes, projections)
+  uint64_t light_view_rays = 0;   // rays traced from the light at build (maps, images)
   // What the technique found wrong with its input and will get wrong because of it (an open
   // mesh under shadow volumes): printed at build and written to compare's report.
   std::vector<std::string> warnings;

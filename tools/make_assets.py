@@ -10,6 +10,8 @@ Writes
   textured_cube.gltf   a cube with normals, UVs and a base-colour texture, buffer and image
                        embedded as base64 data URIs
   textured_cube.glb    the same model as binary glTF (image stored in a buffer view)
+  l_block.gltf         a closed L-shaped prism (positions and indices only): a concave
+                       object that shadows itself, for the shadow homework scenes
 
 The cube mesh spans [-0.5, 0.5]^3 and sits under two nodes: "cube" (scale 2) inside "base"
 (translation 0, 1, 0), so with the node transforms applied it spans [-1, 0, -1]..[1, 2, 1]:
@@ -311,6 +313,55 @@ def cube_gltf(texture_png, binary):
             struct.pack("<I4s", len(bin_chunk), b"BIN\x00") + bin_chunk)
 
 
+def l_block_geometry():
+    """A closed, welded L-shaped prism: the L (foot along +x, arm along +y, 0.5 thick) in the
+    xy plane, extruded over z in [-0.5, 0.5]. Concave, so it shadows itself."""
+    outline = [(0.0, 0.0), (2.0, 0.0), (2.0, 0.5), (0.5, 0.5), (0.5, 2.0), (0.0, 2.0)]
+    n = len(outline)
+    positions = [(x, y, 0.5) for x, y in outline] + [(x, y, -0.5) for x, y in outline]
+    indices = []
+    # Caps: a fan from (0, 0), which sees the whole L; front counter-clockwise from +z.
+    for k in range(1, n - 1):
+        indices += [0, k, k + 1]
+        indices += [n, n + k + 1, n + k]
+    # Sides: the outline runs counter-clockwise, so outward is to the right of each edge.
+    for i in range(n):
+        j = (i + 1) % n
+        indices += [n + i, n + j, j, n + i, j, i]
+    return positions, indices
+
+
+def l_block_gltf():
+    positions, indices = l_block_geometry()
+    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
+    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
+    buffer = pos_bytes + idx_bytes
+    lower = [min(p[i] for p in positions) for i in range(3)]
+    upper = [max(p[i] for p in positions) for i in range(3)]
+    doc = {
+        "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
+        "scene": 0,
+        "scenes": [{"name": "scene", "nodes": [0]}],
+        "nodes": [{"name": "l_block", "mesh": 0}],
+        "meshes": [{"name": "l_block", "primitives": [{
+            "attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
+             "min": lower, "max": upper},
+            {"bufferView": 1, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": len(pos_bytes), "target": 34962},
+            {"buffer": 0, "byteOffset": len(pos_bytes), "byteLength": 2 * len(indices),
+             "target": 34963},
+        ],
+        "buffers": [{"byteLength": len(buffer),
+                     "uri": "data:application/octet-stream;base64," +
+                            base64.b64encode(buffer).decode("ascii")}],
+    }
+    return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "assets")
@@ -328,6 +379,7 @@ def main():
     crate_png = png_bytes(128, 128, crate(128))
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))
+    write("l_block.gltf", l_block_gltf())
 
 
 if __name__ == "__main__":

@@ -2,9 +2,12 @@
 """Charts a `mapray sweep` CSV: error (RMSE) against time, one point per configuration,
 with the Pareto front (no other point is both faster and more accurate) marked and joined.
 
-Usage: plot_sweep.py SWEEP.csv OUT.png [--title TITLE]
+Usage: plot_sweep.py SWEEP.csv OUT.png [--title TITLE] [--x COLUMN] [--y COLUMN[,COLUMN...]]
 
 The varied settings are the columns before `time_s`; each point is labelled with them.
+--x and --y pick other columns (default time_s and rmse). When --x is a varied setting, each
+--y column is drawn as a line against it instead (e.g. a bias sweep's false shadow and false
+lit fractions: acne on one side, peter-panning on the other).
 Needs matplotlib only (Debian: python3-matplotlib). The PNG is written to a temporary name
 and renamed, so a failure leaves no partial chart.
 """
@@ -21,27 +24,32 @@ matplotlib.use("Agg")  # no display on build machines
 import matplotlib.pyplot as plt  # noqa: E402  (must follow the backend choice)
 
 
-def read_rows(path):
+def read_rows(path, x_column="time_s", y_columns=("rmse",)):
+    """(varied columns, rows): each row is (x, [y...], label)."""
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
         fields = reader.fieldnames or []
-        if "time_s" not in fields or "rmse" not in fields:
-            raise ValueError(f"{path}: expected columns time_s and rmse, got {fields}")
+        if "time_s" not in fields:
+            raise ValueError(f"{path}: expected a time_s column, got {fields}")
+        for column in (x_column, *y_columns):
+            if column not in fields:
+                raise ValueError(f"{path}: no column {column!r}; the columns are {fields}")
         varied = fields[: fields.index("time_s")]
         rows = []
         for line, row in enumerate(reader, start=2):
             try:
-                time_s = float(row["time_s"])
-                rmse = float(row["rmse"])
+                x = float(row[x_column])
+                ys = [float(row[c]) for c in y_columns]
             except (TypeError, ValueError):
-                raise ValueError(f"{path}:{line}: time_s and rmse must be numbers")
-            if not (math.isfinite(time_s) and math.isfinite(rmse)):
+                raise ValueError(f"{path}:{line}: {x_column} and {', '.join(y_columns)} must be "
+                                 "numbers")
+            if not all(math.isfinite(v) for v in (x, *ys)):
                 continue  # a NaN film cannot be placed on the chart
             label = ", ".join(row[v] for v in varied) if len(varied) == 1 else ", ".join(
                 f"{v.rsplit('.', 1)[-1]}={row[v]}" for v in varied)
-            rows.append((time_s, rmse, label))
+            rows.append((x, ys, label))
     if not rows:
-        raise ValueError(f"{path}: no rows with finite time_s and rmse")
+        raise ValueError(f"{path}: no rows with finite {x_column} and {', '.join(y_columns)}")
     return varied, rows
 
 
@@ -57,29 +65,51 @@ def pareto_front(points):
     return front
 
 
-def plot(varied, rows, out_path, title):
-    times = [r[0] for r in rows]
-    errors = [r[1] for r in rows]
-    front = pareto_front([(t, e) for t, e, _ in rows])
+def axis_label(column):
+    if column == "time_s":
+        return "time (s, build + render)"
+    if column == "rmse":
+        return "RMSE vs reference (linear radiance)"
+    return column
 
+
+def plot(varied, rows, out_path, title, x_column="time_s", y_columns=("rmse",)):
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=120)
-    ax.scatter(times, errors, color="#888888", zorder=2, label="configuration")
-    ax.plot([times[i] for i in front], [errors[i] for i in front], "-o", color="#c0392b",
-            zorder=3, label="Pareto front (min time, min error)")
-    # Configurations that land on the same point (the varied setting had no effect) share
-    # one label instead of overprinting each other.
-    labels = {}
-    for t, e, label in rows:
-        labels.setdefault((t, e), []).append(label)
-    for (t, e), names in labels.items():
-        ax.annotate(" | ".join(names), (t, e), textcoords="offset points", xytext=(5, 4),
-                    fontsize=8)
+    xs = [r[0] for r in rows]
+    all_ys = [y for r in rows for y in r[1]]
+    if x_column in varied:
+        # A setting on x: one line per measured column, in the setting's order.
+        order = sorted(range(len(rows)), key=lambda i: rows[i][0])
+        for k, column in enumerate(y_columns):
+            ax.plot([xs[i] for i in order], [rows[i][1][k] for i in order], "-o",
+                    label=column, zorder=3)
+        positive_x = [x for x in xs if x > 0]
+        if positive_x and max(positive_x) > 100 * min(positive_x):  # settings spanning decades
+            ax.set_xscale("symlog", linthresh=min(positive_x))
+    else:
+        points = [(r[0], r[1][0]) for r in rows]
+        front = pareto_front(points)
+        ax.scatter([p[0] for p in points], [p[1] for p in points], color="#888888", zorder=2,
+                   label="configuration")
+        ax.plot([points[i][0] for i in front], [points[i][1] for i in front], "-o",
+                color="#c0392b", zorder=3, label="Pareto front (min x, min error)")
+        # Configurations that land on the same point (the varied setting had no effect) share
+        # one label instead of overprinting each other.
+        labels = {}
+        for x, ys, label in rows:
+            labels.setdefault((x, ys[0]), []).append(label)
+        for (x, y), names in labels.items():
+            ax.annotate(" | ".join(names), (x, y), textcoords="offset points", xytext=(5, 4),
+                        fontsize=8)
 
     # A log axis shows errors spanning decades, but it cannot hold a zero error.
-    if min(errors) > 0 and max(errors) > min(errors):
+    positive = [y for y in all_ys if y > 0]
+    if positive and len(positive) == len(all_ys) and max(all_ys) > min(all_ys):
         ax.set_yscale("log")
-    ax.set_xlabel("time (s, build + render)")
-    ax.set_ylabel("RMSE vs reference (linear radiance)")
+    elif positive and max(positive) > 100 * min(positive):
+        ax.set_yscale("symlog", linthresh=min(positive))
+    ax.set_xlabel(axis_label(x_column))
+    ax.set_ylabel(axis_label(y_columns[0]) if len(y_columns) == 1 else "fraction of points")
     ax.set_title(title + ("\nvaried: " + ", ".join(varied) if varied else ""))
     ax.grid(True, which="both", alpha=0.3)
     ax.margins(x=0.15, y=0.1)  # room for the labels of the outermost points
@@ -103,11 +133,14 @@ def main():
     parser.add_argument("csv", help="sweep.csv written by `mapray sweep`")
     parser.add_argument("png", help="chart to write")
     parser.add_argument("--title", help="chart title (default: the CSV's folder name)")
+    parser.add_argument("--x", default="time_s", help="column on x (default time_s)")
+    parser.add_argument("--y", default="rmse", help="column(s) on y, comma-separated")
     args = parser.parse_args()
     title = args.title or os.path.basename(os.path.dirname(os.path.abspath(args.csv)))
+    y_columns = tuple(c for c in args.y.split(",") if c)
     try:
-        varied, rows = read_rows(args.csv)
-        plot(varied, rows, args.png, "sweep: " + title)
+        varied, rows = read_rows(args.csv, args.x, y_columns)
+        plot(varied, rows, args.png, "sweep: " + title, args.x, y_columns)
     except (OSError, ValueError) as e:
         print(f"plot_sweep: error: {e}", file=sys.stderr)
         return 1

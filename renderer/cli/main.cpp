@@ -13,7 +13,9 @@
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/frame.h"
 #include "renderer/heatmap.h"
+#include "renderer/homework.h"
 #include "renderer/progress.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
@@ -149,6 +151,16 @@ int main(int argc, char** argv) {
   bench->add_flag("--thread-scaling", thread_scaling, "Also time 1..N threads");
   common.add_to(*bench);
 
+  CLI::App* report = app.add_subcommand("report", "Measured reports over sets of scenes");
+  report->require_subcommand(1);
+  CLI::App* homework = report->add_subcommand(
+      "homework", "The lecture's shadow-technique table, each cell measured against exact rays");
+  std::string homework_scenes = "scenes/shadows/homework";
+  homework->add_option("--scenes", homework_scenes,
+                       "Folder of the homework scenes (default: scenes/shadows/homework)");
+  homework->add_option("-o,--output", output, "Output folder")->required();
+  common.add_to(*homework);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -189,6 +201,15 @@ int main(int argc, char** argv) {
       if (!common.quiet)
         std::printf("sweep: %d configurations -> %s, %s\n", result.configurations,
                     result.csv_path.c_str(), result.plot_path.c_str());
+      return 0;
+    }
+    if (*homework) {
+      HomeworkOptions options;
+      options.scenes_dir = homework_scenes;
+      options.out_dir = output;
+      options.threads = resolve_threads(common.render_options("homework").threads);
+      const std::string table = run_homework(options);
+      if (!common.quiet) std::printf("%s-> %s/homework.md\n", table.c_str(), output.c_str());
       return 0;
     }
     if (*bench) {

@@ -327,5 +327,74 @@ TEST(ShadowMapTest, BuildIsDeterministic) {
   }
 }
 
+// The documented out-of-map rule: a spot map covers the square around the cone; a point beyond
+// it is lit (the light's own falloff makes it dark), even where an occluder shadows it. Spots
+// wider than kMaxSpotHalfAngle switch to the cube map and have no hole.
+TEST(ShadowMapTest, SpotFieldOfViewRule) {
+  TestScene s;
+  s.add_floor(60.0f);
+  // An occluder far off the axis of a spot looking straight down.
+  s.scene.add_sphere({4.0f, 1.0f, 0.0f}, 0.5f);
+  s.scene.commit();
+  const glm::vec3 shadowed(4.8f, 0.0f, 0.0f);  // behind the sphere, 58 degrees off the axis
+  const ShadingPoint point = shading_point(shadowed, {0, 1, 0});
+  ShadowQueryStats stats;
+  for (float outer : {30.0f, 70.0f}) {
+    const ShadowLight light = spot_light({0.0f, 3.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, outer);
+    Techniques t = build(s, light, map_settings(1024, "none", 0.0f, 1.0f, 1.0f));
+    const LightSample sample = light_sample(light, shadowed);
+    ASSERT_EQ(t.ray.visibility(point, sample, stats), 0.0f);
+    const ShadowMap& map = static_cast<const ShadowMap&>(*t.map);
+    if (outer == 30.0f) {
+      EXPECT_EQ(map.face_count(), 1);
+      EXPECT_EQ(t.map->visibility(point, sample, stats), 1.0f);  // outside the frustum: lit
+    } else {
+      EXPECT_EQ(map.face_count(), 6);  // wider than 60 degrees: the cube map
+      EXPECT_EQ(t.map->visibility(point, sample, stats), 0.0f);
+    }
+  }
+}
+
+// Dueling frusta: the light faces the camera, so near the camera one shadow-map texel covers
+// many pixels. Camera-visible floor points near the camera, against map resolution.
+TEST(ShadowMapTest, DuelingFrustaErrorFallsWithResolution) {
+  TestScene s;
+  s.add_floor(40.0f);
+  // Thin posts between the light and the camera: their shadows run towards the camera.
+  for (int k = -4; k <= 4; ++k)
+    s.add_mesh(make_box({0.05f, 1.0f, 0.05f}, 1),
+               glm::translate(glm::mat4(1.0f), glm::vec3(0.3f * k, 0.5f, -1.0f)));
+  s.scene.commit();
+  const ShadowLight light = spot_light({0.0f, 2.0f, -6.0f}, {0.0f, 0.0f, 2.0f}, 40.0f);
+  const glm::vec3 eye(0.0f, 1.0f, 4.0f);
+  std::vector<ShadingPoint> points;
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      // A grid of camera rays down onto the floor in front of the eye.
+      const glm::vec3 target(-2.0f + 4.0f * i / 199.0f, 0.0f, 3.5f - 4.0f * j / 199.0f);
+      Ray ray{eye, glm::normalize(target - eye)};
+      HitRecord hit;
+      if (!s.scene.intersect(ray, hit)) continue;
+      const glm::vec3 p = eye + hit.t * ray.direction;
+      if (std::abs(p.y) > 1e-4f) continue;  // floor points only
+      ShadingPoint point = shading_point(p, {0, 1, 0});
+      point.spawn_offset = spawn_offset(p, hit.t);
+      points.push_back(point);
+    }
+  }
+  std::vector<double> mismatch;
+  for (int resolution : {256, 1024, 4096}) {
+    Techniques t = build(s, light, map_settings(resolution, "none", 0.0f, 1.0f, 1.0f));
+    const Comparison c = compare(*t.map, t.ray, light, points);
+    std::printf("dueling frusta %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
+                double(c.ray_shadowed) / c.points, c.mismatch());
+    EXPECT_GT(c.ray_shadowed, c.points / 20);
+    mismatch.push_back(c.mismatch());
+  }
+  EXPECT_GT(mismatch[0], 2.0 * mismatch[1]);  // error shrinks with the texel size
+  EXPECT_GT(mismatch[1], 2.0 * mismatch[2]);
+  EXPECT_GT(mismatch[0], 0.01);  // and at 256^2 it is gross: posts' shadows break up
+}
+
 }  // namespace
 }  // namespace mapray
