@@ -130,17 +130,16 @@ nlohmann::json make_report_json(const ReportInputs& in) {
     for (const LightQueryStats& q : in.approx.light_queries) {
       if (q.light != name) continue;
       const double n = static_cast<double>(q.queries);
-      technique["lookups"] = {
-          {"queries", q.queries},
-          {"technique_s", q.technique_s},
-          {"ray_s", q.ray_s},
-          {"technique_ns_per_query", n > 0 ? q.technique_s / n * 1e9 : 0.0},
-          {"ray_ns_per_query", n > 0 ? q.ray_s / n * 1e9 : 0.0},
-          {"traced_fraction", q.traced_fraction},
-          {"mismatch_fraction", q.mismatch_fraction},
-          {"false_shadow_fraction", q.false_shadow_fraction},
-          {"false_lit_fraction", q.false_lit_fraction},
-          {"visibility_rmse", q.visibility_rmse}};
+      technique["lookups"] = {{"queries", q.queries},
+                              {"technique_s", q.technique_s},
+                              {"ray_s", q.ray_s},
+                              {"technique_ns_per_query", n > 0 ? q.technique_s / n * 1e9 : 0.0},
+                              {"ray_ns_per_query", n > 0 ? q.ray_s / n * 1e9 : 0.0},
+                              {"traced_fraction", q.traced_fraction},
+                              {"mismatch_fraction", q.mismatch_fraction},
+                              {"false_shadow_fraction", q.false_shadow_fraction},
+                              {"false_lit_fraction", q.false_lit_fraction},
+                              {"visibility_rmse", q.visibility_rmse}};
     }
     lights[name] = {
         {"technique", technique},

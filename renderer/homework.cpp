@@ -33,8 +33,7 @@ std::vector<Override> method_overrides(const std::string& method,
   if (method == "planar") o.push_back({shadow + "receiver", "\"floor\""});
   if (method == "projective") {
     std::string list = "[";
-    for (size_t i = 0; i < casters.size(); ++i)
-      list += (i ? ", \"" : "\"") + casters[i] + "\"";
+    for (size_t i = 0; i < casters.size(); ++i) list += (i ? ", \"" : "\"") + casters[i] + "\"";
     o.push_back({shadow + "occluders", list + "]"});
   }
   if (method == "projective" || method == "map")
@@ -73,14 +72,15 @@ Measurement measure(const std::string& scene_path, const std::string& method,
   for (size_t i = 0; i < queries.size(); ++i) {
     if (scene->geometry[queries[i].point.geometry_id].object != object) continue;
     ++m.points;
-    const bool ray_dark = exact.visibility[i] < 0.5f, technique_dark = technique.visibility[i] < 0.5f;
+    const bool ray_dark = exact.visibility[i] < 0.5f,
+               technique_dark = technique.visibility[i] < 0.5f;
     m.ray_shadowed += ray_dark;
     both += ray_dark && technique_dark;
     disagree += ray_dark != technique_dark;
   }
   if (m.points == 0)
-    throw SceneError(FileLoc{scene_path, 1, 1}, "the light reaches no visible point of '" +
-                                                    object + "': the homework cannot measure it");
+    throw SceneError(FileLoc{scene_path, 1, 1}, "the light reaches no visible point of '" + object +
+                                                    "': the homework cannot measure it");
   m.reproduced = m.ray_shadowed ? double(both) / double(m.ray_shadowed) : 0.0;
   m.mismatch = double(disagree) / double(m.points);
   return m;
@@ -135,27 +135,26 @@ std::string run_homework(const HomeworkOptions& options) {
   std::ostringstream md;
   md << "| method | self-shadowing: the block's own shadow reproduced | curved receiver: the "
         "dome's shadow reproduced | renders from the light: rays at build | extra primitives "
-        "(box + sphere) | resolution artifacts: floor mismatch at "
+        "(curved-receiver scene) | resolution artifacts: floor mismatch at "
      << kLowResolution << "² / " << kHighResolution << "² |\n|---|---|---|---|---|---|\n";
   for (const std::string& method : methods) {
-    const Measurement self = measure(self_shadow, method, {"block"}, kHighResolution, "block",
-                                     options.threads);
-    const Measurement dome = measure(curved, method, {"box"}, kHighResolution, "dome",
-                                     options.threads);
+    const Measurement self =
+        measure(self_shadow, method, {"block"}, kHighResolution, "block", options.threads);
+    const Measurement dome =
+        measure(curved, method, {"box"}, kHighResolution, "dome", options.threads);
     const bool image_based = method == "projective" || method == "map";
-    const Measurement low = measure(resolution, method, {"box", "ball"}, kLowResolution, "floor",
-                                    options.threads);
-    const Measurement high =
-        image_based ? measure(resolution, method, {"box", "ball"}, kHighResolution, "floor",
-                              options.threads)
-                    : low;
+    const Measurement low =
+        measure(resolution, method, {"box", "ball"}, kLowResolution, "floor", options.threads);
+    const Measurement high = image_based ? measure(resolution, method, {"box", "ball"},
+                                                   kHighResolution, "floor", options.threads)
+                                         : low;
     json[method] = {{"self_shadow", to_json(self)},
                     {"curved_receiver", to_json(dome)},
                     {"resolution_low", to_json(low)},
                     {"resolution_high", to_json(high)}};
-    md << "| " << method << " | " << percent(self.reproduced) << " | "
-       << percent(dome.reproduced) << " | " << count(dome.stats.light_view_rays) << " | "
-       << count(dome.stats.extra_primitives) << " | "
+    md << "| " << method << " | " << percent(self.reproduced) << " | " << percent(dome.reproduced)
+       << " | " << count(dome.stats.light_view_rays) << " | " << count(dome.stats.extra_primitives)
+       << " | "
        << (image_based ? percent(low.mismatch) + " / " + percent(high.mismatch)
                        : percent(low.mismatch) + " (no resolution)")
        << " |\n";

@@ -57,8 +57,8 @@ QueryAnswers answer_queries(const ShadowTechnique& technique,
                         [&](const tbb::blocked_range<size_t>& range) {
                           ShadowQueryStats stats;
                           for (size_t i = range.begin(); i != range.end(); ++i) {
-                            answers.visibility[i] = technique.visibility(
-                                queries[i].point, queries[i].sample, stats);
+                            answers.visibility[i] =
+                                technique.visibility(queries[i].point, queries[i].sample, stats);
                           }
                           rays.local() += stats.rays;
                         });
@@ -71,16 +71,14 @@ QueryAnswers answer_queries(const ShadowTechnique& technique,
   return answers;
 }
 
-std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads,
-                                               int repeats) {
+std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads, int repeats) {
   const auto queries = primary_hit_queries(scene);
   std::vector<LightQueryStats> out;
   for (size_t l = 0; l < scene.lights.size(); ++l) {
     const Light& light = *scene.lights[l];
     RayShadow rays;
-    rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry,
-                                  light.shadow_light(), scene.scene->bounds_lower(),
-                                  scene.scene->bounds_upper()});
+    rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry, light.shadow_light(),
+                                  scene.scene->bounds_lower(), scene.scene->bounds_upper()});
     const QueryAnswers technique = answer_queries(light.shadow(), queries[l], threads, repeats);
     const QueryAnswers exact = answer_queries(rays, queries[l], threads, repeats);
     LightQueryStats stats;

@@ -56,7 +56,8 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
           [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
               int x0 = (tile % tiles_x) * kRenderTileSize, y0 = (tile / tiles_x) * kRenderTileSize;
-              int x1 = std::min(x0 + kRenderTileSize, width), y1 = std::min(y0 + kRenderTileSize, height);
+              int x1 = std::min(x0 + kRenderTileSize, width),
+                  y1 = std::min(y0 + kRenderTileSize, height);
               RayCounts counts;
               std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
               for (int y = y0; y < y1; ++y)
@@ -92,7 +93,8 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.reflection_rays = frame.counts.reflection;
   result.structures = scene->structures;
   for (const auto& light : scene->lights) result.light_names.push_back(light->name());
-  if (options.light_queries) result.light_queries = light_query_stats(*scene, resolve_threads(options.threads), 1);
+  if (options.light_queries)
+    result.light_queries = light_query_stats(*scene, resolve_threads(options.threads), 1);
   result.peak_rss_bytes = peak_rss_bytes();
   return result;
 }

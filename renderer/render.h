@@ -25,7 +25,7 @@ struct RenderOptions {
 struct StructureStats {
   uint64_t memory_bytes = 0;
   double build_s = 0.0;
-  uint64_t extra_primitives = 0;  // geometry a technique generated (shadow volumes, ...)
+  uint64_t extra_primitives = 0;      // geometry a technique generated (shadow volumes, ...)
   std::vector<std::string> warnings;  // what the technique found wrong with its input
 };
 

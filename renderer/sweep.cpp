@@ -274,9 +274,9 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   // The light's technique on its own, against exact rays at the same points (light_queries.h):
   // free of the pixel-sampling noise in the image-based figures above.
   for (const std::string& light : reference.light_names) {
-    for (const char* column : {".lookup_mismatch_fraction", ".lookup_false_shadow_fraction",
-                               ".lookup_false_lit_fraction", ".lookup_ns", ".ray_ns",
-                               ".traced_fraction", ".build_s"})
+    for (const char* column :
+         {".lookup_mismatch_fraction", ".lookup_false_shadow_fraction",
+          ".lookup_false_lit_fraction", ".lookup_ns", ".ray_ns", ".traced_fraction", ".build_s"})
       csv << "," << csv_field(light + column);
   }
   csv << "\n";

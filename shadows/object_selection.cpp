@@ -5,8 +5,8 @@
 namespace mapray {
 
 namespace {
-// 64 rings keep a tessellated sphere within 3e-4 of its radius (mesh.h).
-constexpr int kSphereRings = 64;
+// Level 5 keeps a tessellated sphere within 1.4e-4 of its radius (mesh.h), as shadow volumes.
+constexpr int kSphereLevel = 5;
 }  // namespace
 
 std::vector<bool> select_objects(const std::vector<SurfaceGeometry>& geometry,
@@ -45,7 +45,10 @@ TriangleMesh selected_triangles(const std::vector<SurfaceGeometry>& geometry,
     if (!selected[id]) continue;
     const SurfaceGeometry& g = geometry[id];
     if (g.kind == SurfaceGeometry::Kind::kSphere) {
-      append(sphere_mesh(g.center, g.radius, kSphereRings));
+      static const UnitSphereMesh unit = unit_sphere_mesh(kSphereLevel);
+      TriangleMesh sphere = unit.mesh;
+      for (glm::vec3& p : sphere.positions) p = g.center + g.radius * p;
+      append(sphere);
     } else if (g.mesh) {
       append(*g.mesh);
     }

@@ -39,8 +39,8 @@ Plane receiver_plane(const TriangleMesh& mesh, const std::string& name) {
   const float tolerance = 1e-4f * std::max(1.0f, glm::length(upper - lower));
   for (const glm::vec3& p : mesh.positions) {
     if (std::abs(plane.height(p)) > tolerance)
-      throw ShadowSetupError("planar shadows: receiver '" + name +
-                             "' is not flat (a vertex lies " + std::to_string(plane.height(p)) +
+      throw ShadowSetupError("planar shadows: receiver '" + name + "' is not flat (a vertex lies " +
+                             std::to_string(plane.height(p)) +
                              " off the plane of its largest triangle)");
   }
   return plane;

@@ -79,8 +79,8 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
       // towards the box's centre, in x and y of the light's view.
       forward = centre - light.position;
       forward = glm::length(forward) > 0.0f ? glm::normalize(forward) : glm::vec3(0, -1, 0);
-      const glm::mat4 view = glm::lookAt(light.position, light.position + forward,
-                                         axis_not_parallel_to(forward));
+      const glm::mat4 view =
+          glm::lookAt(light.position, light.position + forward, axis_not_parallel_to(forward));
       float max_tan = 0.0f;
       bool behind = false;
       for (int corner = 0; corner < 8; ++corner) {
@@ -101,8 +101,8 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
             "160-degree cone towards them");
       }
     }
-    light_from_world = glm::lookAt(light.position, light.position + forward,
-                                   axis_not_parallel_to(forward));
+    light_from_world =
+        glm::lookAt(light.position, light.position + forward, axis_not_parallel_to(forward));
     clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);  // depth unused
   }
   clip_from_world_ = clip_from_light * light_from_world;

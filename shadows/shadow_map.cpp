@@ -48,10 +48,14 @@ template <bool Near>
 TapCounts count_taps(int r, const float* corner, int stride, float first, float step_i,
                      float step_j, float band) {
   switch (r) {  // the usual widths with the radius known, so the loops unroll (3x3, 5x5, 7x7)
-    case 1: return count_kernel_taps<Near>(1, corner, stride, first, step_i, step_j, band);
-    case 2: return count_kernel_taps<Near>(2, corner, stride, first, step_i, step_j, band);
-    case 3: return count_kernel_taps<Near>(3, corner, stride, first, step_i, step_j, band);
-    default: return count_kernel_taps<Near>(r, corner, stride, first, step_i, step_j, band);
+    case 1:
+      return count_kernel_taps<Near>(1, corner, stride, first, step_i, step_j, band);
+    case 2:
+      return count_kernel_taps<Near>(2, corner, stride, first, step_i, step_j, band);
+    case 3:
+      return count_kernel_taps<Near>(3, corner, stride, first, step_i, step_j, band);
+    default:
+      return count_kernel_taps<Near>(r, corner, stride, first, step_i, step_j, band);
   }
 }
 
@@ -62,7 +66,8 @@ ShadowMap::ShadowMap(const ShadowSettings& settings)
       constant_bias_(settings.constant_bias),
       slope_bias_(settings.slope_bias),
       normal_offset_(settings.normal_offset),
-      pcf_radius_(settings.filter == "pcf" ? std::max(0, settings.pcf_size / 2) : 0) {}
+      pcf_radius_(settings.filter == "pcf" ? std::max(0, settings.pcf_size / 2) : 0),
+      pcss_(settings.filter == "pcss") {}
 
 void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forward,
                                      const glm::vec3& up, float half_angle) {
@@ -156,6 +161,11 @@ void ShadowMap::build(const ShadowBuildContext& context) {
   kind_ = context.light.kind;
   light_position_ = context.light.position;
   light_direction_ = glm::normalize(context.light.direction);
+  // PCSS sizes penumbrae by the light's width: a rectangle's equal-area square.
+  light_size_ =
+      kind_ == ShadowLight::Kind::kRect
+          ? std::sqrt(glm::length(context.light.edge_u) * glm::length(context.light.edge_v))
+          : 0.0f;
   switch (kind_) {
     case ShadowLight::Kind::kSpot:
       if (context.light.outer_angle_rad <= kMaxSpotHalfAngle) {
@@ -230,9 +240,8 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
     view_normal = -view_normal;
     n_dot_l = -n_dot_l;
   }
-  const float texel = face->orthographic
-                          ? face->ortho_texel_size
-                          : face->texel_per_depth * std::max(-view_p.z, 0.0f);
+  const float texel = face->orthographic ? face->ortho_texel_size
+                                         : face->texel_per_depth * std::max(-view_p.z, 0.0f);
   const float offset = normal_offset_ * texel;
   glm::vec3 view_q = view_p + view_normal * offset;
   glm::vec3 q = point.position + normal * offset;
@@ -266,10 +275,9 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   const int ci = std::clamp(static_cast<int>(std::floor((ndc.x + 1.0f) * 0.5f * n)), 0, n - 1);
   const int cj = std::clamp(static_cast<int>(std::floor((ndc.y + 1.0f) * 0.5f * n)), 0, n - 1);
   const float* depths = face->depth.data();
-  if (pcf_radius_ == 0) {
+  if (pcf_radius_ == 0 && !pcss_) {
     const float stored = depths[static_cast<size_t>(cj) * n + ci];
-    return {stored >= threshold ? 1.0f : 0.0f,
-            want_unsure && std::abs(stored - threshold) < band};
+    return {stored >= threshold ? 1.0f : 0.0f, want_unsure && std::abs(stored - threshold) < band};
   }
   // Each tap compares against the depth the receiver's tangent plane has along that tap's
   // texel-centre ray (receiver-plane depth): without it, taps k texels out on a plane tilted by
@@ -278,10 +286,11 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   // in the kernel's angle, 2.5e-3 rad for 5 taps of a 2048 map, for perspective ones), so its
   // gradient at q gives every tap's depth and the loop is a load and a compare.
   const float plane_offset = glm::dot(view_q, view_normal);  // the light is the view origin
-  glm::vec2 gradient(0.0f);  // d(plane depth) / d(ndc)
+  glm::vec2 gradient(0.0f);                                  // d(plane depth) / d(ndc)
   if (face->orthographic) {
     // A lateral step l moves the plane's depth by (l . m) / m_z; one ndc unit is half_extent.
-    if (view_normal.z > 1e-6f) gradient = glm::vec2(view_normal) / view_normal.z * face->half_extent;
+    if (view_normal.z > 1e-6f)
+      gradient = glm::vec2(view_normal) / view_normal.z * face->half_extent;
   } else {
     // Along dir = (x t, y t, -1) the plane is at depth D = (q . m) |dir| / (dir . m), so
     // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself.
@@ -289,11 +298,12 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
     const float dir_dot_m = glm::dot(dir, view_normal);
     if (dir_dot_m < -1e-6f) {
       const float t = face->tan_half_fov;
-      gradient = depth * t *
-                 (glm::vec2(dir) / glm::dot(dir, dir) - glm::vec2(view_normal) / dir_dot_m);
+      gradient =
+          depth * t * (glm::vec2(dir) / glm::dot(dir, dir) - glm::vec2(view_normal) / dir_dot_m);
     }
   }
-  const float max_change = (pcf_radius_ + 1) * 1.5f * texel * kMaxBiasTan;
+  const float max_change =
+      ((pcss_ ? kMaxPcssRadius : pcf_radius_) + 1) * 1.5f * texel * kMaxBiasTan;
   const float scale = 2.0f / n;
   auto clamp_change = [&](float d) {
     return std::clamp(d, depth - max_change, depth + max_change);
@@ -301,48 +311,95 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   const float step_i = gradient.x * scale, step_j = gradient.y * scale;
   const float centre_depth = depth + gradient.x * ((ci + 0.5f) * scale - 1.0f - ndc.x) +
                              gradient.y * ((cj + 0.5f) * scale - 1.0f - ndc.y);
+  // The stored depth and receiver-plane depth of the tap (di, dj) texels from the centre.
+  // Off the face, cube-map taps continue on the face their direction points into; a single
+  // map's taps clamp to its edge.
+  auto tap = [&](int di, int dj, float& stored, float& tap_depth) {
+    const int i = ci + di, j = cj + dj;
+    if (i >= 0 && i < n && j >= 0 && j < n) {
+      stored = depths[static_cast<size_t>(j) * n + i];
+      tap_depth = clamp_change(centre_depth + step_i * static_cast<float>(di) +
+                               step_j * static_cast<float>(dj));
+    } else if (cube_) {
+      const SeamTap seam = seam_tap(*face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
+                                    view_normal, plane_offset);
+      stored = seam.stored;
+      tap_depth = clamp_change(seam.plane_depth);
+    } else {
+      const int ic = std::clamp(i, 0, n - 1), jc = std::clamp(j, 0, n - 1);
+      stored = depths[static_cast<size_t>(jc) * n + ic];
+      tap_depth = clamp_change(centre_depth + step_i * static_cast<float>(ic - ci) +
+                               step_j * static_cast<float>(jc - cj));
+    }
+  };
+  if (pcss_) return pcss(tap, depth, texel, total_bias);
+
   const int r = pcf_radius_;
   const bool kernel_inside = ci >= r && ci + r < n && cj >= r && cj + r < n;
   const int taps = (2 * r + 1) * (2 * r + 1);
-
-  int lit_taps = 0;
-  bool unsure = false;
   // The common case, a kernel inside the face on a receiver whose tap depths need no clamping:
   // per row, a threshold that grows by step_i per tap, compared with contiguous depths.
   const float spread = (std::abs(step_i) + std::abs(step_j)) * static_cast<float>(r);
   if (kernel_inside && std::abs(centre_depth - depth) + spread <= max_change) {
     const float* corner = depths + static_cast<size_t>(cj - r) * n + (ci - r);
     const float first = centre_depth - (step_i + step_j) * static_cast<float>(r) - total_bias;
-    const TapCounts counts =
-        want_unsure ? count_taps<true>(r, corner, n, first, step_i, step_j, band)
-                    : count_taps<false>(r, corner, n, first, step_i, step_j, band);
+    const TapCounts counts = want_unsure
+                                 ? count_taps<true>(r, corner, n, first, step_i, step_j, band)
+                                 : count_taps<false>(r, corner, n, first, step_i, step_j, band);
     return {static_cast<float>(counts.lit) / static_cast<float>(taps),
             want_unsure && (counts.near > 0 || (counts.lit != 0 && counts.lit != taps))};
   }
-
-  auto test_tap = [&](float stored, float tap_depth) {
-    const float tap_threshold = tap_depth - total_bias;
-    lit_taps += stored >= tap_threshold ? 1 : 0;
-    if (want_unsure && std::abs(stored - tap_threshold) < band) unsure = true;
-  };
+  int lit_taps = 0;
+  bool unsure = false;
   for (int dj = -r; dj <= r; ++dj) {
-    const int j = std::clamp(cj + dj, 0, n - 1);
-    const size_t row = static_cast<size_t>(j) * n;
     for (int di = -r; di <= r; ++di) {
-      const int i = std::clamp(ci + di, 0, n - 1);
-      if (cube_ && (i != ci + di || j != cj + dj)) {
-        // Off this face: the tap continues on the face its direction points into.
-        const SeamTap tap = seam_tap(*face, (ci + di + 0.5f) * scale - 1.0f,
-                                     (cj + dj + 0.5f) * scale - 1.0f, view_normal, plane_offset);
-        test_tap(tap.stored, clamp_change(tap.plane_depth));
-        continue;
-      }
-      const float row_depth = centre_depth + step_j * static_cast<float>(j - cj);
-      test_tap(depths[row + i], clamp_change(row_depth + step_i * static_cast<float>(i - ci)));
+      float stored, tap_depth;
+      tap(di, dj, stored, tap_depth);
+      const float tap_threshold = tap_depth - total_bias;
+      lit_taps += stored >= tap_threshold ? 1 : 0;
+      if (want_unsure && std::abs(stored - tap_threshold) < band) unsure = true;
     }
   }
   if (want_unsure && lit_taps != 0 && lit_taps != taps) unsure = true;
   return {static_cast<float>(lit_taps) / static_cast<float>(taps), unsure};
+}
+
+template <class Tap>
+ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel,
+                                  float total_bias) const {
+  // Blocker search over the light's extent seen at the receiver's depth (blockers nearer the
+  // light than half the receiver's distance are partly missed), on a grid of kPcssGrid^2 taps.
+  const int half = kPcssGrid / 2;
+  const float search = std::clamp(0.5f * light_size_ / texel, 1.0f, float(kMaxPcssRadius));
+  float blocker_sum = 0.0f;
+  int blockers = 0;
+  for (int gj = -half; gj <= half; ++gj) {
+    for (int gi = -half; gi <= half; ++gi) {
+      float stored, tap_depth;
+      tap(static_cast<int>(std::lround(gi * search / half)),
+          static_cast<int>(std::lround(gj * search / half)), stored, tap_depth);
+      if (stored < tap_depth - total_bias) {
+        blocker_sum += stored;
+        ++blockers;
+      }
+    }
+  }
+  if (blockers == 0) return {1.0f, false};
+  // Similar triangles: a light of width L, blockers at d_b, receiver at d_r cast a penumbra
+  // L (d_r - d_b) / d_b wide on the receiver; the kernel spans it.
+  const float blocker_depth = std::max(blocker_sum / blockers, 1e-6f);
+  const float penumbra = light_size_ * std::max(depth - blocker_depth, 0.0f) / blocker_depth;
+  const float radius = std::clamp(0.5f * penumbra / texel, 1.0f, float(kMaxPcssRadius));
+  int lit = 0;
+  for (int gj = -half; gj <= half; ++gj) {
+    for (int gi = -half; gi <= half; ++gi) {
+      float stored, tap_depth;
+      tap(static_cast<int>(std::lround(gi * radius / half)),
+          static_cast<int>(std::lround(gj * radius / half)), stored, tap_depth);
+      lit += stored >= tap_depth - total_bias;
+    }
+  }
+  return {static_cast<float>(lit) / float(kPcssGrid * kPcssGrid), false};
 }
 
 TechniqueStats ShadowMap::stats() const {

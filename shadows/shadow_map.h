@@ -69,6 +69,8 @@ class ShadowMap final : public ShadowTechnique {
  public:
   static constexpr float kMaxBiasTan = 10.0f;
   static constexpr float kMaxSpotHalfAngle = 1.0472f;  // 60 degrees
+  static constexpr int kPcssGrid = 9;                  // blocker-search and filter taps per side
+  static constexpr int kMaxPcssRadius = 16;            // texels: the widest penumbra PCSS filters
 
   explicit ShadowMap(const ShadowSettings& settings);
 
@@ -96,7 +98,7 @@ class ShadowMap final : public ShadowTechnique {
     glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
     glm::mat4 light_from_clip{1.0f};
     glm::mat4 clip_from_world{1.0f};  // the product, once, for lookups
-    glm::mat3 light_rotation{1.0f};  // of light_from_world, for directions
+    glm::mat3 light_rotation{1.0f};   // of light_from_world, for directions
     glm::mat3 world_from_light_rotation{1.0f};
     bool orthographic = false;
     float tan_half_fov = 1.0f;      // perspective
@@ -118,6 +120,8 @@ class ShadowMap final : public ShadowTechnique {
     float stored = kInfinity;
     float plane_depth = 0.0f;
   };
+  template <class Tap>
+  Lookup pcss(const Tap& tap, float depth, float texel, float total_bias) const;
   SeamTap seam_tap(const Face& face, float ndc_x, float ndc_y, const glm::vec3& view_normal,
                    float plane_offset) const;
   // The face a world point falls in (cube maps: the major axis of the direction from the light).
@@ -125,6 +129,8 @@ class ShadowMap final : public ShadowTechnique {
   int resolution_;
   float constant_bias_, slope_bias_, normal_offset_;
   int pcf_radius_;  // 0 for filter "none"
+  bool pcss_;       // filter "pcss" (area lights)
+  float light_size_ = 0.0f;
   ShadowLight::Kind kind_ = ShadowLight::Kind::kPoint;
   glm::vec3 light_position_{0.0f};
   glm::vec3 light_direction_{0.0f, -1.0f, 0.0f};  // directional travel

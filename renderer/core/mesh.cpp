@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 
-#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
 namespace mapray {
@@ -29,34 +30,57 @@ void TriangleMesh::transform(const glm::mat4& world_from_object) {
   }
 }
 
-TriangleMesh sphere_mesh(const glm::vec3& center, float radius, int rings) {
-  rings = std::max(rings, 2);
-  const int segments = 2 * rings;
-  TriangleMesh mesh;
-  mesh.positions.push_back(center + glm::vec3(0.0f, radius, 0.0f));  // north pole: 0
-  for (int ring = 1; ring < rings; ++ring) {
-    const float theta = glm::pi<float>() * ring / rings;
-    for (int s = 0; s < segments; ++s) {
-      const float phi = glm::two_pi<float>() * s / segments;
-      mesh.positions.push_back(center + radius * glm::vec3(std::sin(theta) * std::cos(phi),
-                                                           std::cos(theta),
-                                                           -std::sin(theta) * std::sin(phi)));
+// Icosahedron, each face split in four `level` times with shared edge midpoints (so it stays
+// welded), pushed to the unit sphere, then scaled to straddle it.
+UnitSphereMesh unit_sphere_mesh(int level) {
+  UnitSphereMesh sphere;
+  TriangleMesh& m = sphere.mesh;
+  const float g = 0.5f * (1.0f + std::sqrt(5.0f));
+  m.positions = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
+  for (glm::vec3& p : m.positions) p = glm::normalize(p);
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int l = 0; l < level; ++l) {
+    std::unordered_map<uint64_t, unsigned> midpoints;
+    auto midpoint = [&](unsigned a, unsigned b) {
+      const uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      const auto it = midpoints.find(key);
+      if (it != midpoints.end()) return it->second;
+      const unsigned index = static_cast<unsigned>(m.positions.size());
+      m.positions.push_back(glm::normalize(m.positions[a] + m.positions[b]));
+      midpoints.emplace(key, index);
+      return index;
+    };
+    std::vector<glm::uvec3> finer;
+    finer.reserve(4 * m.triangles.size());
+    for (const glm::uvec3& t : m.triangles) {
+      const unsigned ab = midpoint(t.x, t.y), bc = midpoint(t.y, t.z), ca = midpoint(t.z, t.x);
+      finer.push_back({t.x, ab, ca});
+      finer.push_back({t.y, bc, ab});
+      finer.push_back({t.z, ca, bc});
+      finer.push_back({ab, bc, ca});
     }
+    m.triangles = std::move(finer);
   }
-  const unsigned south = static_cast<unsigned>(mesh.positions.size());
-  mesh.positions.push_back(center - glm::vec3(0.0f, radius, 0.0f));
-  auto vertex = [&](int ring, int s) {  // ring 1 .. rings - 1
-    return 1u + static_cast<unsigned>((ring - 1) * segments + (s % segments));
-  };
-  for (int s = 0; s < segments; ++s) {
-    mesh.triangles.push_back({0u, vertex(1, s), vertex(1, s + 1)});
-    for (int ring = 1; ring + 1 < rings; ++ring) {
-      mesh.triangles.push_back({vertex(ring, s), vertex(ring + 1, s), vertex(ring + 1, s + 1)});
-      mesh.triangles.push_back({vertex(ring, s), vertex(ring + 1, s + 1), vertex(ring, s + 1)});
+  // Wound outwards whatever the table's order; facets are nearest the centre at their planes.
+  float inner = 1.0f;
+  for (glm::uvec3& t : m.triangles) {
+    const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+    glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    if (glm::dot(n, a + b + c) < 0.0f) {
+      std::swap(t.y, t.z);
+      n = -n;
     }
-    mesh.triangles.push_back({vertex(rings - 1, s), south, vertex(rings - 1, s + 1)});
+    inner = std::min(inner, glm::dot(n, a));
   }
-  return mesh;
+  // Vertices at s, facets down to s * inner: s = 2 / (1 + inner) centres the error on 1.
+  const float scale = 2.0f / (1.0f + inner);
+  for (glm::vec3& p : m.positions) p *= scale;
+  sphere.tolerance = (1.0f - inner) / (1.0f + inner);
+  return sphere;
 }
 
 }  // namespace mapray

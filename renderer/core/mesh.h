@@ -22,10 +22,15 @@ struct TriangleMesh {
   void transform(const glm::mat4& world_from_object);
 };
 
-// A closed, welded sphere (one vertex per pole, shared seams: a 2-manifold), wound outwards:
-// `rings` latitude bands of 2 * rings quads. Its facets lie inside the true sphere by at most
-// radius * (1 - cos(pi / (2 * rings))) (3e-4 radius for 64 rings). For techniques that need
-// triangles where the scene has an analytic sphere (projected or extruded shadows).
-TriangleMesh sphere_mesh(const glm::vec3& center, float radius, int rings);
+// A closed, welded, outward-wound unit sphere (a 2-manifold): an icosahedron whose faces are
+// split in four `level` times, scaled so that its facets straddle the true sphere; every
+// point of it lies within `tolerance` of radius 1 (level 5: 20480 triangles, 1.4e-4). For
+// techniques that need triangles where the scene has an analytic sphere (extruded or
+// projected shadows).
+struct UnitSphereMesh {
+  TriangleMesh mesh;
+  float tolerance = 0.0f;
+};
+UnitSphereMesh unit_sphere_mesh(int level);
 
 }  // namespace mapray

@@ -158,7 +158,7 @@ class SceneReader {
   TextureDesc read_texture(TableReader& table) const;
   MaterialDesc read_material(TableReader& table) const;
   LightDesc read_light(TableReader& table) const;
-  ShadowDesc read_shadow(TableReader& light) const;
+  ShadowDesc read_shadow(TableReader& light, LightType light_type) const;
   // A string or an array of strings, each the name of an object in the scene.
   std::vector<std::string> read_object_list(TableReader& table, std::string_view key) const;
   ObjectDesc read_object(TableReader& table) const;
@@ -410,7 +410,7 @@ MaterialDesc SceneReader::read_material(TableReader& r) const {
   return material;
 }
 
-ShadowDesc SceneReader::read_shadow(TableReader& light) const {
+ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) const {
   ShadowDesc shadow;
   shadow.loc = light.loc();
   std::optional<TableReader> table = light.table("shadow");
@@ -429,7 +429,10 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
         static_cast<float>(table->number("slope_bias", shadow.slope_bias, Range::closed(0, 1000)));
     shadow.normal_offset = static_cast<float>(
         table->number("normal_offset", shadow.normal_offset, Range::closed(0, 1000)));
-    shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none"});
+    shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none", "pcss"});
+    if (shadow.filter == "pcss" && light_type != LightType::kRect)
+      table->fail(table->loc_of("filter"),
+                  "'filter' \"pcss\" sizes penumbrae by the light's area: it needs a rect light");
     shadow.pcf_size = static_cast<int>(table->integer("pcf_size", shadow.pcf_size, 1, 31));
     if (shadow.pcf_size % 2 == 0)
       table->fail(table->loc_of("pcf_size"),
@@ -438,6 +441,10 @@ ShadowDesc SceneReader::read_shadow(TableReader& light) const {
   }
   if (method == "hybrid")
     shadow.band = static_cast<float>(table->number("band", shadow.band, Range::closed(0, 100)));
+  if (method == "volume") {
+    shadow.counting = table->one_of("counting", shadow.counting, {"zpass", "zfail"});
+    shadow.occluders = read_object_list(*table, "occluders");
+  }
   if (method == "planar") {
     shadow.receivers = {table->required_string("receiver")};
     check_reference(*table, "receiver", shadow.receivers.front(), object_names_, "object");
@@ -468,8 +475,8 @@ std::vector<std::string> SceneReader::read_object_list(TableReader& table,
   for (const toml::node* item : items) {
     const std::string& name = table.as_string(*item, "'" + std::string(key) + "' entries");
     if (std::find(object_names_.begin(), object_names_.end(), name) == object_names_.end())
-      table.fail(*item, "no object named '" + name + "' in [objects]" +
-                            did_you_mean(name, object_names_));
+      table.fail(*item,
+                 "no object named '" + name + "' in [objects]" + did_you_mean(name, object_names_));
     names.push_back(name);
   }
   return names;
@@ -517,7 +524,7 @@ LightDesc SceneReader::read_light(TableReader& r) const {
       require_look_direction(r, light.position, light.look_at);
       break;
   }
-  light.shadow = read_shadow(r);
+  light.shadow = read_shadow(r, light.type);
   r.finish();
   return light;
 }

@@ -33,7 +33,8 @@ std::vector<ShadingPoint> floor_points(int count) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f);
   std::vector<ShadingPoint> points;
-  for (int k = 0; k < count; ++k) points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
+  for (int k = 0; k < count; ++k)
+    points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
   return points;
 }
 
@@ -43,15 +44,16 @@ struct HybridScene {
   RayShadow ray;
   HybridScene() {
     s.add_floor(20.0f);
-    s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 8),
+    s.add_mesh("block", make_box({1.0f, 1.0f, 1.0f}, 8),
                glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), 0.4f,
-                           glm::vec3(0, 1, 0)),
-               "block");
-    s.add_sphere({1.5f, 0.6f, -1.0f}, 0.6f, "ball");
+                           glm::vec3(0, 1, 0)));
+    s.add_sphere("ball", {1.5f, 0.6f, -1.0f}, 0.6f);
     s.scene.commit();
     ray.build(s.context(light));
   }
-  test::Tally run(const ShadowTechnique& t) { return test::tally(t, ray, light, floor_points(60000)); }
+  test::Tally run(const ShadowTechnique& t) {
+    return test::tally(t, ray, light, floor_points(60000));
+  }
 };
 
 TEST(HybridShadow, TracesFewRaysAndFixesTheMapsMistakes) {
@@ -62,8 +64,8 @@ TEST(HybridShadow, TracesFewRaysAndFixesTheMapsMistakes) {
   hybrid.build(scene.s.context(scene.light));
   const test::Tally m = scene.run(map), h = scene.run(hybrid);
   const double traced = double(h.technique_rays) / h.points;
-  std::printf("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points\n",
-              m.mismatch(), h.mismatch(), traced);
+  std::printf("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points\n", m.mismatch(),
+              h.mismatch(), traced);
   EXPECT_GT(m.ray_shadowed, m.points / 50);
   EXPECT_LE(h.mismatch(), 0.001);  // the target
   EXPECT_LE(h.mismatch(), m.mismatch());

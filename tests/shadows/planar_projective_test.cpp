@@ -4,13 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <random>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/core/mesh.h"
 #include "renderer/scene/primitives.h"
 #include "shadows/planar_shadow.h"
 #include "shadows/projective_shadow.h"
@@ -25,7 +23,9 @@ using test::point_light;
 using test::shading_point;
 using test::ShadowTestScene;
 
-glm::mat4 translate(const glm::vec3& t) { return glm::translate(glm::mat4(1.0f), t); }
+glm::mat4 translate(const glm::vec3& t) {
+  return glm::translate(glm::mat4(1.0f), t);
+}
 
 // Random points on the floor (geometry 0, y = 0, normal +y) in [-half, half]^2.
 std::vector<ShadingPoint> floor_points(float half, int count, unsigned floor_id = 0) {
@@ -50,8 +50,8 @@ ShadowSettings fake_settings(const char* method, std::vector<std::string> occlud
 // A box and a sphere over the floor.
 void add_box_and_sphere(ShadowTestScene& s) {
   s.add_floor(20.0f);
-  s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 1), translate({-1.0f, 1.5f, 0.0f}), "box");
-  s.add_sphere({1.2f, 1.2f, 0.5f}, 0.6f, "ball");
+  s.add_mesh("box", make_box({1.0f, 1.0f, 1.0f}, 1), translate({-1.0f, 1.5f, 0.0f}));
+  s.add_sphere("ball", {1.2f, 1.2f, 0.5f}, 0.6f);
   s.scene.commit();
 }
 
@@ -71,16 +71,15 @@ TEST(PlanarShadow, AgreesWithRaysOnItsPlane) {
   // Exact geometry: only the sphere's tessellation (3e-4 of its radius) and ties differ.
   EXPECT_LE(t.mismatch(), 1e-3);
   EXPECT_EQ(t.technique_rays, 0u);
-  // 12 box triangles plus the tessellated sphere's 2 * 128 segments * 63 bands (two rows of
-  // caps, two triangles a quad between), none clipped away.
-  EXPECT_EQ(planar.stats().extra_primitives, 12u + 2u * 128u * 63u);
+  // 12 box triangles plus the tessellated sphere's 20 * 4^5, none clipped away.
+  EXPECT_EQ(planar.stats().extra_primitives, 12u + 20u * 1024u);
 }
 
 TEST(PlanarShadow, OccludersBelowThePlaneOrBehindTheLightCastNothing) {
   ShadowTestScene s;
   s.add_floor(20.0f);
-  s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 1), translate({0.0f, -2.0f, 0.0f}), "under");
-  s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 1), translate({0.3f, 9.0f, 0.0f}), "above_light");
+  s.add_mesh("under", make_box({1.0f, 1.0f, 1.0f}, 1), translate({0.0f, -2.0f, 0.0f}));
+  s.add_mesh("above_light", make_box({1.0f, 1.0f, 1.0f}, 1), translate({0.3f, 9.0f, 0.0f}));
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 5.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
@@ -97,7 +96,7 @@ TEST(PlanarShadow, StraddlingOccluderIsClippedAtThePlaneAndBelowTheLight) {
   ShadowTestScene s;
   s.add_floor(40.0f);
   // A tall pole through the floor and past the light's height, beside the light.
-  s.add_mesh(make_box({0.2f, 12.0f, 0.2f}, 1), translate({1.0f, 2.0f, 0.0f}), "pole");
+  s.add_mesh("pole", make_box({0.2f, 12.0f, 0.2f}, 1), translate({1.0f, 2.0f, 0.0f}));
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 5.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
@@ -115,8 +114,8 @@ TEST(PlanarShadow, StraddlingOccluderIsClippedAtThePlaneAndBelowTheLight) {
 TEST(PlanarShadow, OtherReceiversGetNoShadowsByDesign) {
   ShadowTestScene s;
   s.add_floor(20.0f);
-  s.add_mesh(make_box({2.0f, 1.0f, 2.0f}, 1), translate({0.0f, 0.5f, 0.0f}), "table");
-  s.add_mesh(make_box({0.5f, 0.5f, 0.5f}, 1), translate({0.0f, 2.0f, 0.0f}), "cup");
+  s.add_mesh("table", make_box({2.0f, 1.0f, 2.0f}, 1), translate({0.0f, 0.5f, 0.0f}));
+  s.add_mesh("cup", make_box({0.5f, 0.5f, 0.5f}, 1), translate({0.0f, 2.0f, 0.0f}));
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 6.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
@@ -138,8 +137,8 @@ TEST(PlanarShadow, OtherReceiversGetNoShadowsByDesign) {
 TEST(PlanarShadow, ReceiverMustBeFlat) {
   ShadowTestScene s;
   s.add_floor(20.0f);
-  s.add_mesh(make_box({1.0f, 1.0f, 1.0f}, 1), glm::mat4(1.0f), "box");
-  s.add_sphere({0.0f, 3.0f, 0.0f}, 1.0f, "ball");
+  s.add_mesh("box", make_box({1.0f, 1.0f, 1.0f}, 1), glm::mat4(1.0f));
+  s.add_sphere("ball", {0.0f, 3.0f, 0.0f}, 1.0f);
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 6.0f, 0.0f});
   PlanarShadow on_box(fake_settings("planar", {}, {"box"}));
@@ -158,7 +157,8 @@ TEST(ProjectiveShadow, AgreesWithRaysOnAReceiverBeyondTheOccluders) {
   ray.build(s.context(light));
   std::vector<double> mismatch;
   for (int resolution : {64, 1024}) {
-    ProjectiveShadow projective(fake_settings("projective", {"box", "ball"}, {"floor"}, resolution));
+    ProjectiveShadow projective(
+        fake_settings("projective", {"box", "ball"}, {"floor"}, resolution));
     projective.build(s.context(light));
     const test::Tally t = test::tally(projective, ray, light, floor_points(5.0f, 40000));
     std::printf("projective %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
@@ -167,7 +167,7 @@ TEST(ProjectiveShadow, AgreesWithRaysOnAReceiverBeyondTheOccluders) {
     EXPECT_EQ(projective.stats().memory_bytes, size_t(resolution) * resolution * sizeof(float));
     mismatch.push_back(t.mismatch());
   }
-  EXPECT_LE(mismatch[1], 0.005);          // edges within a texel of the 1024 image
+  EXPECT_LE(mismatch[1], 0.005);            // edges within a texel of the 1024 image
   EXPECT_GT(mismatch[0], 4 * mismatch[1]);  // resolution artifacts: blocky at 64
 }
 
@@ -175,8 +175,8 @@ TEST(ProjectiveShadow, ReceiverBetweenLightAndOccluderIsFalselyShadowed) {
   ShadowTestScene s;
   s.add_floor(20.0f);
   // A small plate high up, between the light and the ball.
-  s.add_mesh(make_plane({0.6f, 0.6f}, 1), translate({0.0f, 4.0f, 0.0f}), "plate");
-  s.add_sphere({0.0f, 1.0f, 0.0f}, 0.8f, "ball");
+  s.add_mesh("plate", make_plane({0.6f, 0.6f}, 1), translate({0.0f, 4.0f, 0.0f}));
+  s.add_sphere("ball", {0.0f, 1.0f, 0.0f}, 0.8f);
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 6.0f, 0.0f});
   ProjectiveShadow projective(fake_settings("projective", {"ball"}, {"plate", "floor"}));
@@ -186,7 +186,8 @@ TEST(ProjectiveShadow, ReceiverBetweenLightAndOccluderIsFalselyShadowed) {
   std::vector<ShadingPoint> plate;
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-0.1f, 0.1f);  // inside the ball's cone
-  for (int k = 0; k < 2000; ++k) plate.push_back(shading_point({u(rng), 4.0f, u(rng)}, {0, 1, 0}, 1));
+  for (int k = 0; k < 2000; ++k)
+    plate.push_back(shading_point({u(rng), 4.0f, u(rng)}, {0, 1, 0}, 1));
   const test::Tally t = test::tally(projective, ray, light, plate);
   std::printf("projective, receiver in front of the occluder: false shadow %.3f\n",
               double(t.false_shadow) / t.points);
@@ -197,7 +198,7 @@ TEST(ProjectiveShadow, ReceiverBetweenLightAndOccluderIsFalselyShadowed) {
 TEST(ProjectiveShadow, NothingBehindTheLightAndNothingOnOccluders) {
   ShadowTestScene s;
   s.add_floor(20.0f);
-  s.add_sphere({0.0f, 3.0f, 0.0f}, 0.5f, "ball");
+  s.add_sphere("ball", {0.0f, 3.0f, 0.0f}, 0.5f);
   s.scene.commit();
   const ShadowLight light = point_light({0.0f, 5.0f, 0.0f});
   ProjectiveShadow projective(fake_settings("projective", {"ball"}, {}));
@@ -210,28 +211,7 @@ TEST(ProjectiveShadow, NothingBehindTheLightAndNothingOnOccluders) {
   EXPECT_EQ(projective.visibility(below, light_sample(light, below.position), stats), 0.0f);
   // The ball's underside (an occluder, not a receiver) gets no shadow.
   const ShadingPoint underside = shading_point({0.0f, 2.5f, 0.0f}, {0, -1, 0}, 1);
-  EXPECT_EQ(projective.visibility(underside, light_sample(light, underside.position), stats),
-            1.0f);
-}
-
-TEST(SphereMesh, IsClosedAndWoundOutwards) {
-  const TriangleMesh mesh = sphere_mesh({1.0f, 2.0f, 3.0f}, 2.0f, 16);
-  // Signed volume by the divergence theorem: positive when wound outwards.
-  double volume = 0.0;
-  std::map<std::pair<unsigned, unsigned>, int> edges;
-  for (const glm::uvec3& t : mesh.triangles) {
-    const glm::dvec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
-    volume += glm::dot(a, glm::cross(b, c)) / 6.0;
-    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
-  }
-  const double exact = 4.0 / 3.0 * M_PI * 8.0;
-  EXPECT_NEAR(volume, exact, 0.05 * exact);  // inscribed facets: a little less
-  EXPECT_LT(volume, exact);
-  // Each directed edge once, and its reverse once: closed, consistently wound.
-  for (const auto& [edge, count] : edges) {
-    EXPECT_EQ(count, 1);
-    EXPECT_EQ(edges.count({edge.second, edge.first}), 1u);
-  }
+  EXPECT_EQ(projective.visibility(underside, light_sample(light, underside.position), stats), 1.0f);
 }
 
 }  // namespace

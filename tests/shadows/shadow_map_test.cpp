@@ -132,7 +132,7 @@ TEST(ShadowMapTest, PeterPanningGapGrowsWithConstantBias) {
   TestScene s;
   s.add_floor(20.0f);
   const float width = 0.1f;
-  s.add_mesh(make_box({width, 1.0f, 1.0f}, 1),
+  s.add_mesh("mesh", make_box({width, 1.0f, 1.0f}, 1),
              glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)));
   s.scene.commit();
   const ShadowLight light = spot_light({-3.0f, 3.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, 30.0f);
@@ -235,7 +235,7 @@ TEST(ShadowMapTest, PcfIsFractionalOnlyAtShadowEdges) {
 TEST(ShadowMapTest, PointLightCubeMapHasNoFieldOfViewHole) {
   TestScene s;
   const float half = 5.0f;
-  s.add_mesh(make_box(glm::vec3(2.0f * half), 1));
+  s.add_mesh("mesh", make_box(glm::vec3(2.0f * half), 1));
   std::vector<glm::vec3> directions = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1},
                                        {1, 1, 1},  {1, -1, 0}, {-1, 0.3f, 0.8f}};
@@ -362,7 +362,7 @@ TEST(ShadowMapTest, DuelingFrustaErrorFallsWithResolution) {
   s.add_floor(40.0f);
   // Thin posts between the light and the camera: their shadows run towards the camera.
   for (int k = -4; k <= 4; ++k)
-    s.add_mesh(make_box({0.05f, 1.0f, 0.05f}, 1),
+    s.add_mesh("mesh", make_box({0.05f, 1.0f, 0.05f}, 1),
                glm::translate(glm::mat4(1.0f), glm::vec3(0.3f * k, 0.5f, -1.0f)));
   s.scene.commit();
   const ShadowLight light = spot_light({0.0f, 2.0f, -6.0f}, {0.0f, 0.0f, 2.0f}, 40.0f);

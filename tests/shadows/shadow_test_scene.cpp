@@ -8,32 +8,35 @@
 
 namespace mapray::test {
 
-void ShadowTestScene::add_mesh(TriangleMesh mesh, const glm::mat4& world_from_object,
-                               const std::string& name) {
+unsigned ShadowTestScene::add_mesh(const std::string& name, TriangleMesh mesh,
+                                   const glm::mat4& world_from_object) {
   mesh.transform(world_from_object);
   const unsigned id = scene.add_triangles(mesh);
   if (geometry.size() <= id) geometry.resize(id + 1);
   geometry[id].kind = SurfaceGeometry::Kind::kTriangles;
   geometry[id].object = name;
   geometry[id].mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+  return id;
 }
 
-void ShadowTestScene::add_floor(float size, const std::string& name) {
-  add_mesh(make_plane({size, size}, 1), glm::mat4(1.0f), name);
+unsigned ShadowTestScene::add_floor(float size, const std::string& name) {
+  return add_mesh(name, make_plane({size, size}, 1));
 }
 
-void ShadowTestScene::add_sphere(const glm::vec3& center, float radius, const std::string& name) {
+unsigned ShadowTestScene::add_sphere(const std::string& name, const glm::vec3& center,
+                                     float radius) {
   const unsigned id = scene.add_sphere(center, radius);
   if (geometry.size() <= id) geometry.resize(id + 1);
   geometry[id].kind = SurfaceGeometry::Kind::kSphere;
   geometry[id].object = name;
   geometry[id].center = center;
   geometry[id].radius = radius;
+  return id;
 }
 
 ShadowBuildContext ShadowTestScene::context(const ShadowLight& light) {
-  return ShadowBuildContext{device, scene, geometry, light, scene.bounds_lower(),
-                            scene.bounds_upper()};
+  return ShadowBuildContext{
+      device, scene, geometry, light, scene.bounds_lower(), scene.bounds_upper()};
 }
 
 ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg) {
@@ -49,6 +52,13 @@ ShadowLight point_light(const glm::vec3& position) {
   ShadowLight light;
   light.kind = ShadowLight::Kind::kPoint;
   light.position = position;
+  return light;
+}
+
+ShadowLight directional_light(const glm::vec3& direction) {
+  ShadowLight light;
+  light.kind = ShadowLight::Kind::kDirectional;
+  light.direction = glm::normalize(direction);
   return light;
 }
 
@@ -73,6 +83,43 @@ LightSample light_sample(const ShadowLight& light, const glm::vec3& p) {
     sample.wi = (light.position - p) / sample.distance;
   }
   return sample;
+}
+
+std::vector<ShadingPoint> camera_points(const ShadowTestScene& s, const glm::vec3& eye,
+                                        const glm::vec3& look_at, float fov_deg, int n) {
+  const glm::vec3 forward = glm::normalize(look_at - eye);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, axis_not_parallel_to(forward)));
+  const glm::vec3 up = glm::cross(right, forward);
+  const float tan_half = std::tan(0.5f * glm::radians(fov_deg));
+  std::vector<ShadingPoint> points;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const float x = (2.0f * (i + 0.5f) / n - 1.0f) * tan_half;
+      const float y = (1.0f - 2.0f * (j + 0.5f) / n) * tan_half;
+      Ray ray;
+      ray.origin = eye;
+      ray.direction = glm::normalize(forward + x * right + y * up);
+      HitRecord hit;
+      if (!s.scene.intersect(ray, hit)) continue;
+      const SurfaceGeometry& g = s.geometry[hit.geom_id];
+      ShadingPoint point;
+      glm::vec3 normal;
+      if (g.kind == SurfaceGeometry::Kind::kSphere) {
+        normal = glm::normalize(eye + hit.t * ray.direction - g.center);
+        point.position = g.center + g.radius * normal;
+      } else {
+        normal = glm::normalize(hit.geometric_normal);
+        point.position = eye + hit.t * ray.direction;
+      }
+      if (glm::dot(normal, ray.direction) > 0.0f) normal = -normal;
+      point.geometric_normal = point.shading_normal = normal;
+      point.geometry_id = hit.geom_id;
+      point.spawn_offset = spawn_offset(point.position, hit.t);
+      point.view_origin = eye;
+      points.push_back(point);
+    }
+  }
+  return points;
 }
 
 Tally tally(const ShadowTechnique& technique, const ShadowTechnique& ray, const ShadowLight& light,

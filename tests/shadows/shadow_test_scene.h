@@ -22,20 +22,26 @@ struct ShadowTestScene {
   EmbreeScene scene{device};
   std::vector<SurfaceGeometry> geometry;
 
-  // The mesh, moved to world space, as object `name`.
-  void add_mesh(TriangleMesh mesh, const glm::mat4& world_from_object = glm::mat4(1.0f),
-                const std::string& name = "mesh");
-  void add_floor(float size = 20.0f, const std::string& name = "floor");
-  void add_sphere(const glm::vec3& center, float radius, const std::string& name = "sphere");
+  // Object `name`: the mesh moved to world space. Returns its geometry ID.
+  unsigned add_mesh(const std::string& name, TriangleMesh mesh,
+                    const glm::mat4& world_from_object = glm::mat4(1.0f));
+  unsigned add_floor(float size = 20.0f, const std::string& name = "floor");
+  unsigned add_sphere(const std::string& name, const glm::vec3& center, float radius);
   ShadowBuildContext context(const ShadowLight& light);
 };
 
 ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg);
 ShadowLight point_light(const glm::vec3& position);
+ShadowLight directional_light(const glm::vec3& direction);
 
 // A point seen from a camera 5 units away (its spawn offset), normal as given.
 ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal, unsigned geometry_id = 0);
 LightSample light_sample(const ShadowLight& light, const glm::vec3& p);
+
+// The first hits of an n x n grid of camera rays, as the integrator turns hits into points:
+// normals facing the eye, spheres' points on the analytic surface, view_origin = eye.
+std::vector<ShadingPoint> camera_points(const ShadowTestScene& s, const glm::vec3& eye,
+                                        const glm::vec3& look_at, float fov_deg, int n);
 
 struct Tally {
   int points = 0;

@@ -64,7 +64,8 @@ const std::vector<BadScene>& bad_scenes() {
        "did you mean \"spot\"?"},
       {"unknown_shadow_method",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
-       "'method' must be one of \"ray\", \"map\", \"hybrid\", \"planar\", \"projective\", "
+       "'method' must be one of \"ray\", \"map\", \"hybrid\", \"volume\", \"planar\", "
+       "\"projective\", "
        "got \"rya\"; did you mean \"ray\"?"},
       {"planar_unknown_receiver",
        "format = 1\n[lights.key]\ntype = \"point\"\n"
@@ -91,6 +92,13 @@ const std::vector<BadScene>& bad_scenes() {
        "shadow = { method = \"planar\", receiver = \"floor\", pcf_size = 3 }\n"
        "[objects.floor]\ntype = \"plane\"\n",
        4, 51, "unknown key 'pcf_size' in [lights.key.shadow]"},
+      {"pcss_on_a_point_light",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"map\", filter = \"pcss\" }\n",
+       4, 37, "needs a rect light"},
+      {"volume_counting_typo",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"volume\", counting = \"z-fail\" }\n",
+       4, 42, "'counting' must be one of \"zpass\", \"zfail\", got \"z-fail\""},
       {"hybrid_band_negative",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"hybrid\", band = -1 }\n",
        4, 38, "'band' must be in [0, 100], got -1"},

@@ -1,0 +1,130 @@
+// Shadow volumes: the region each occluder darkens, built as a closed triangle mesh, and a
+// signed count of the mesh's faces crossed per shading point.
+//
+// Method (Crow 1977, "Shadow algorithms for computer graphics"; Heidmann 1991, stencil
+// counting; z-fail: Carmack 2000, Everitt and Kilgard 2002, "Practical and robust stenciled
+// shadow volumes"). build() turns each occluder into one Embree geometry of the technique's
+// own scene, wound with outward normals:
+//   front cap  the occluder's light-facing triangles, unchanged;
+//   sides      every silhouette edge (light-facing triangle on one side only) extruded away
+//              from the light into a quad (two triangles);
+//   far cap    the light-facing triangles moved to the far distance, wound the other way.
+// This is the union of one prism per light-facing triangle (walls shared by two prisms cancel),
+// so its winding number at a point is the number of light-facing triangles between the point
+// and the light. The classic far cap (the back-facing triangles moved away) bounds the same
+// region for a closed mesh with the light outside it; this one is also closed for open meshes
+// (a floor's volume is the space below it), and a light inside a closed mesh (a room) gets an
+// empty volume rather than one filling the room. Light-facing: cross(b - a, c - a) points to
+// the light's side of the triangle; an edge-on triangle (exactly 0) is not, its prism is empty.
+// Edges are found after welding vertices closer than 1e-6 of the mesh's size, since scene
+// meshes split vertices at creases (a box has 24).
+//
+// Far distance: directional lights move each vertex along the light direction to a plane past
+// the scene bounds. Point, spot and rect lights move it along its ray from the light to a
+// distance D, with D large enough that every far triangle (a flat chord of that sphere) stays
+// 1.5 times farther than the farthest bounds corner. Rect lights use their centre: hard
+// shadows, an approximation. Receivers beyond the far distance are lit.
+//
+// Counting: a crossing is +1 where the ray enters a volume (dot(direction, outward normal)
+// < 0) and -1 where it leaves. W is taken at q, the origin an exact shadow ray starts from
+// (spawn_origin in ray.h: spawn_offset along the geometric normal, to the light's side).
+// Along the normal, not back along the eye ray, so that grazing views still clear the
+// surface; to the light's side, not the eye's, so that both ask the same question of the same
+// point: a light-facing face has q outside its own front cap, a face turned from the light has
+// q inside its mesh, in the prisms of the faces in front of it. (Towards the eye, unlit faces
+// at grazing light came out lit in a band offset / tan(angle) wide along silhouette edges.)
+//   "zpass"  from view_origin to q: the count is W(q) - W(eye), right while the eye is in no
+//            volume.
+//   "zfail"  from q away from the eye to infinity; W(q) = -count: right wherever the eye is.
+// Non-zero W: shadowed (0); zero: lit (1). A query is one all-hits traversal of the volume
+// scene; ShadowQueryStats::rays counts exact shadow rays only and stays 0.
+//
+// Spheres are tessellated: an icosahedron subdivided kSphereLevel times, scaled so that the
+// facets straddle the true sphere; its silhouette is within sphere_tolerance() * radius
+// (about 1.4e-4 radius) of the true one, so cast shadows are that far off. A point on a
+// sphere ignores its own sphere's volume and uses the exact test dot(p - centre, to light)
+// < 0 instead: the facets would move its terminator by about sqrt(2 * tolerance) radians.
+//
+// Requires closed, consistently wound 2-manifold meshes. Only light-facing triangles are in
+// the volume, so where light reaches the back of a triangle through a hole (a box with its
+// lid off) the mesh casts nothing there. Meshes with boundary edges (one triangle), edges of
+// more than two triangles, or two triangles wound the same way along an edge get a warning
+// naming the object and the counts; their volume is built regardless.
+//
+// Known failure modes: z-pass with the eye inside a volume (in a shadow, or a view origin on
+// a surface, as for mirror rays) offsets every count by the eye's winding number and inverts
+// the shadows; edge-on ties: EmbreeScene::all_hits merges one volume's crossings at equal t,
+// right for a ray through an edge two faces share (one crossing reported twice) but wrong for
+// a ray that only grazes a fold (+1 and -1 merged into one), and Embree's triangle test is not
+// watertight, so a ray exactly through an edge may miss both faces; occluder features thinner
+// than spawn_offset; far triangles spanning nearly 180 degrees from a point light (a big floor
+// with the light just above it) cap D at kMaxFarScale times the bounds and warn; cost grows
+// with the volume faces a query crosses, and the long thin side quads make a poor BVH.
+// settings.occluders names the objects that cast (empty: every object).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shadows/shadow_settings.h"
+#include "shadows/shadow_technique.h"
+
+namespace mapray {
+
+class ShadowVolume final : public ShadowTechnique {
+ public:
+  static constexpr int kSphereLevel = 5;         // 20480 triangles per sphere
+  static constexpr float kMaxFarScale = 1.0e4f;  // cap on D, in farthest-corner distances
+
+  explicit ShadowVolume(const ShadowSettings& settings);
+
+  void build(const ShadowBuildContext& context) override;
+  float visibility(const ShadingPoint& point, const LightSample& sample,
+                   ShadowQueryStats& stats) const override;
+  TechniqueStats stats() const override;
+  bool is_reference() const override { return false; }
+
+  // The count the method measures at the point (W(q) above; for z-pass relative to the eye),
+  // without the point's own sphere, if it is on one.
+  int crossing_count(const ShadingPoint& point) const;
+  bool zfail() const { return zfail_; }
+
+  // The unit sphere used for spheres (closed, welded, wound outwards) and its relative
+  // silhouette error: every facet and vertex lies within tolerance of radius 1.
+  static const TriangleMesh& unit_sphere();
+  static float sphere_tolerance();
+
+ private:
+  struct Volume {
+    unsigned source = 0;  // Embree geometry ID of the occluder in the scene
+    bool sphere = false;
+    glm::vec3 center{0.0f};
+  };
+  struct Light {
+    bool directional = false;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+  };
+
+  // Adds one occluder's volume; returns its triangle count.
+  uint64_t add_volume(const TriangleMesh& mesh, const std::string& object, glm::vec3 lower,
+                      glm::vec3 upper);
+  int count(const ShadingPoint& point, unsigned skip_geometry) const;
+  glm::vec3 to_light(const glm::vec3& p) const {
+    return light_.directional ? -light_.direction : light_.position - p;
+  }
+
+  bool zfail_ = false;
+  std::vector<std::string> occluders_;
+  Light light_;
+  std::unique_ptr<EmbreeScene> volumes_;
+  std::vector<Volume> volume_info_;  // by volume geometry ID
+  std::vector<unsigned> volume_of_;  // by scene geometry ID: volume geometry ID or none
+  uint64_t extra_primitives_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace mapray
