@@ -70,7 +70,7 @@ class ShadowMap final : public ShadowTechnique {
   static constexpr float kMaxBiasTan = 10.0f;
   static constexpr float kMaxSpotHalfAngle = 1.0472f;  // 60 degrees
   static constexpr int kPcssGrid = 9;                  // blocker-search and filter taps per side
-  static constexpr int kMaxPcssRadius = 16;            // texels: the widest penumbra PCSS filters
+  static constexpr int kMaxPcssRadius = 128;           // texels: the widest penumbra PCSS filters
 
   explicit ShadowMap(const ShadowSettings& settings);
 

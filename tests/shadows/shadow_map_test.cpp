@@ -396,5 +396,65 @@ TEST(ShadowMapTest, DuelingFrustaErrorFallsWithResolution) {
   EXPECT_GT(mismatch[0], 0.01);  // and at 256^2 it is gross: posts' shadows break up
 }
 
+// PCSS against a rect light's true soft shadow (the visible fraction of the light, 16 x 16
+// stratified exact rays): its penumbra widens with the distance from the blocker, which
+// fixed-size PCF cannot follow.
+TEST(ShadowMapTest, PcssFollowsAnAreaLightsPenumbra) {
+  TestScene s;
+  s.add_floor(20.0f);
+  s.add_mesh("block", make_box({1.0f, 1.0f, 1.0f}, 1),
+             glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.5f, 0.0f)));
+  s.scene.commit();
+  ShadowLight light;
+  light.kind = ShadowLight::Kind::kRect;
+  light.position = {0.5f, 5.0f, 0.3f};
+  light.direction = {0.0f, -1.0f, 0.0f};
+  light.edge_u = {1.5f, 0.0f, 0.0f};
+  light.edge_v = {0.0f, 0.0f, 1.5f};
+  RayShadow ray;
+  ray.build(s.context(light));
+  ShadowMap pcss(map_settings(1024, "pcss", 0.0f, 1.0f, 1.0f));
+  pcss.build(s.context(light));
+  ShadowMap pcf(map_settings(1024, "pcf", 0.0f, 1.0f, 1.0f, 5));
+  pcf.build(s.context(light));
+
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+  double pcss_squared = 0.0, pcf_squared = 0.0;
+  int penumbra = 0;
+  ShadowQueryStats stats;
+  for (int k = 0; k < 4000; ++k) {
+    const glm::vec3 p(u(rng), 0.0f, u(rng));
+    const ShadingPoint point = shading_point(p, {0, 1, 0});
+    double visible = 0.0;
+    for (int j = 0; j < 16; ++j) {
+      for (int i = 0; i < 16; ++i) {
+        const glm::vec3 q = light.position + ((i + 0.5f) / 16 - 0.5f) * light.edge_u +
+                            ((j + 0.5f) / 16 - 0.5f) * light.edge_v;
+        LightSample sample;
+        sample.position = q;
+        sample.distance = glm::length(q - p);
+        sample.wi = (q - p) / sample.distance;
+        visible += ray.visibility(point, sample, stats);
+      }
+    }
+    visible /= 256.0;
+    if (visible <= 0.02 || visible >= 0.98) continue;  // the penumbra only
+    ++penumbra;
+    const LightSample centre = light_sample(light, p);
+    const double a = pcss.visibility(point, centre, stats) - visible;
+    const double b = pcf.visibility(point, centre, stats) - visible;
+    pcss_squared += a * a;
+    pcf_squared += b * b;
+  }
+  const double pcss_rmse = std::sqrt(pcss_squared / penumbra);
+  const double pcf_rmse = std::sqrt(pcf_squared / penumbra);
+  std::printf("penumbra points %d: visibility RMSE pcss %.4f, pcf 5x5 %.4f\n", penumbra,
+              pcss_rmse, pcf_rmse);
+  EXPECT_GT(penumbra, 500);
+  EXPECT_LT(pcss_rmse, 0.5 * pcf_rmse);
+  EXPECT_LT(pcss_rmse, 0.12);
+}
+
 }  // namespace
 }  // namespace mapray
