@@ -7,7 +7,9 @@ Usage: plot_sweep.py SWEEP.csv OUT.png [--title TITLE] [--x COLUMN] [--y COLUMN[
 The varied settings are the columns before `time_s`; each point is labelled with them.
 --x and --y pick other columns (default time_s and rmse). When --x is a varied setting, each
 --y column is drawn as a line against it instead (e.g. a bias sweep's false shadow and false
-lit fractions: acne on one side, peter-panning on the other).
+lit fractions: acne on one side, peter-panning on the other). --group COLUMN (a varied
+setting) draws one coloured line per value of it, the points labelled with the other settings
+(e.g. map resolution along lines of one PCF size each).
 Needs matplotlib only (Debian: python3-matplotlib). The PNG is written to a temporary name
 and renamed, so a failure leaves no partial chart.
 """
@@ -24,14 +26,14 @@ matplotlib.use("Agg")  # no display on build machines
 import matplotlib.pyplot as plt  # noqa: E402  (must follow the backend choice)
 
 
-def read_rows(path, x_column="time_s", y_columns=("rmse",)):
-    """(varied columns, rows): each row is (x, [y...], label)."""
+def read_rows(path, x_column="time_s", y_columns=("rmse",), group=None):
+    """(varied columns, rows): each row is (x, [y...], label, group value)."""
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
         fields = reader.fieldnames or []
         if "time_s" not in fields:
             raise ValueError(f"{path}: expected a time_s column, got {fields}")
-        for column in (x_column, *y_columns):
+        for column in (x_column, *y_columns, *([group] if group else [])):
             if column not in fields:
                 raise ValueError(f"{path}: no column {column!r}; the columns are {fields}")
         varied = fields[: fields.index("time_s")]
@@ -45,9 +47,10 @@ def read_rows(path, x_column="time_s", y_columns=("rmse",)):
                                  "numbers")
             if not all(math.isfinite(v) for v in (x, *ys)):
                 continue  # a NaN film cannot be placed on the chart
-            label = ", ".join(row[v] for v in varied) if len(varied) == 1 else ", ".join(
-                f"{v.rsplit('.', 1)[-1]}={row[v]}" for v in varied)
-            rows.append((x, ys, label))
+            named = [v for v in varied if v != group]
+            label = ", ".join(row[v] for v in named) if len(named) == 1 else ", ".join(
+                f"{v.rsplit('.', 1)[-1]}={row[v]}" for v in named)
+            rows.append((x, ys, label, row[group] if group else None))
     if not rows:
         raise ValueError(f"{path}: no rows with finite {x_column} and {', '.join(y_columns)}")
     return varied, rows
@@ -73,11 +76,30 @@ def axis_label(column):
     return column
 
 
-def plot(varied, rows, out_path, title, x_column="time_s", y_columns=("rmse",)):
+def plot(varied, rows, out_path, title, x_column="time_s", y_columns=("rmse",), group=None):
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=120)
     xs = [r[0] for r in rows]
     all_ys = [y for r in rows for y in r[1]]
-    if x_column in varied:
+    if group:
+        values = []
+        for r in rows:
+            if r[3] not in values:
+                values.append(r[3])
+        for value in values:
+            members = [r for r in rows if r[3] == value]  # the sweep's order of the others
+            ax.plot([r[0] for r in members], [r[1][0] for r in members], "-o", zorder=3,
+                    label=f"{group.rsplit('.', 1)[-1]} = {value}")
+        # The other settings once per x (the lines share them), above the highest point.
+        tops = {}
+        for x, ys, label, _ in rows:
+            if label not in tops or ys[0] > tops[label][1]:
+                tops[label] = (x, ys[0])
+        for label, (x, y) in tops.items():
+            ax.annotate(label, (x, y), textcoords="offset points", xytext=(0, 8), fontsize=8,
+                        ha="center")
+        if min(xs) > 0 and max(xs) > 10 * min(xs):
+            ax.set_xscale("log")
+    elif x_column in varied:
         # A setting on x: one line per measured column, in the setting's order.
         order = sorted(range(len(rows)), key=lambda i: rows[i][0])
         for k, column in enumerate(y_columns):
@@ -96,7 +118,7 @@ def plot(varied, rows, out_path, title, x_column="time_s", y_columns=("rmse",)):
         # Configurations that land on the same point (the varied setting had no effect) share
         # one label instead of overprinting each other.
         labels = {}
-        for x, ys, label in rows:
+        for x, ys, label, _ in rows:
             labels.setdefault((x, ys[0]), []).append(label)
         for (x, y), names in labels.items():
             ax.annotate(" | ".join(names), (x, y), textcoords="offset points", xytext=(5, 4),
@@ -135,12 +157,15 @@ def main():
     parser.add_argument("--title", help="chart title (default: the CSV's folder name)")
     parser.add_argument("--x", default="time_s", help="column on x (default time_s)")
     parser.add_argument("--y", default="rmse", help="column(s) on y, comma-separated")
+    parser.add_argument("--group", help="a varied column: one line per value")
     args = parser.parse_args()
     title = args.title or os.path.basename(os.path.dirname(os.path.abspath(args.csv)))
     y_columns = tuple(c for c in args.y.split(",") if c)
     try:
-        varied, rows = read_rows(args.csv, args.x, y_columns)
-        plot(varied, rows, args.png, "sweep: " + title, args.x, y_columns)
+        varied, rows = read_rows(args.csv, args.x, y_columns, args.group)
+        if args.group and args.group not in varied:
+            raise ValueError(f"--group {args.group} is not a varied setting ({varied})")
+        plot(varied, rows, args.png, "sweep: " + title, args.x, y_columns, args.group)
     except (OSError, ValueError) as e:
         print(f"plot_sweep: error: {e}", file=sys.stderr)
         return 1

@@ -418,44 +418,43 @@ ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) co
   shadow.loc = table->loc();
   shadow.method = table->one_of("method", shadow.method, shadow_method_names());
   const std::string& method = shadow.method;
-  if (method == "map" || method == "hybrid" || method == "projective") {
-    shadow.resolution = static_cast<int>(
-        table->integer("resolution", shadow.resolution, 16, kMaxShadowMapResolution));
-  }
-  if (method == "map" || method == "hybrid") {
-    shadow.constant_bias = static_cast<float>(
-        table->number("constant_bias", shadow.constant_bias, Range::closed(0, kMaxCoordinate)));
-    shadow.slope_bias =
-        static_cast<float>(table->number("slope_bias", shadow.slope_bias, Range::closed(0, 1000)));
-    shadow.normal_offset = static_cast<float>(
-        table->number("normal_offset", shadow.normal_offset, Range::closed(0, 1000)));
-    shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none", "pcss"});
-    if (shadow.filter == "pcss" && light_type != LightType::kRect)
-      table->fail(table->loc_of("filter"),
-                  "'filter' \"pcss\" sizes penumbrae by the light's area: it needs a rect light");
-    shadow.pcf_size = static_cast<int>(table->integer("pcf_size", shadow.pcf_size, 1, 31));
-    if (shadow.pcf_size % 2 == 0)
-      table->fail(table->loc_of("pcf_size"),
-                  "'pcf_size' must be odd (a kernel centred on the texel), got " +
-                      std::to_string(shadow.pcf_size));
-  }
-  if (method == "hybrid")
-    shadow.band = static_cast<float>(table->number("band", shadow.band, Range::closed(0, 100)));
-  if (method == "volume") {
-    shadow.counting = table->one_of("counting", shadow.counting, {"zpass", "zfail"});
-    shadow.occluders = read_object_list(*table, "occluders");
+  // Every method's keys are read and checked whatever the method, so that a `--set` or a
+  // sweep can switch methods on a scene written for another; a method ignores the others.
+  shadow.resolution = static_cast<int>(
+      table->integer("resolution", shadow.resolution, 16, kMaxShadowMapResolution));
+  shadow.constant_bias = static_cast<float>(
+      table->number("constant_bias", shadow.constant_bias, Range::closed(0, kMaxCoordinate)));
+  shadow.slope_bias =
+      static_cast<float>(table->number("slope_bias", shadow.slope_bias, Range::closed(0, 1000)));
+  shadow.normal_offset = static_cast<float>(
+      table->number("normal_offset", shadow.normal_offset, Range::closed(0, 1000)));
+  shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none", "pcss"});
+  if (shadow.filter == "pcss" && light_type != LightType::kRect)
+    table->fail(table->loc_of("filter"),
+                "'filter' \"pcss\" sizes penumbrae by the light's area: it needs a rect light");
+  shadow.pcf_size = static_cast<int>(table->integer("pcf_size", shadow.pcf_size, 1, 31));
+  if (shadow.pcf_size % 2 == 0)
+    table->fail(table->loc_of("pcf_size"),
+                "'pcf_size' must be odd (a kernel centred on the texel), got " +
+                    std::to_string(shadow.pcf_size));
+  shadow.band = static_cast<float>(table->number("band", shadow.band, Range::closed(0, 100)));
+  shadow.counting = table->one_of("counting", shadow.counting, {"zpass", "zfail"});
+  shadow.occluders = read_object_list(*table, "occluders");
+  shadow.receivers = read_object_list(*table, "receivers");
+  if (table->get("receiver")) {
+    const std::string receiver = table->required_string("receiver");
+    check_reference(*table, "receiver", receiver, object_names_, "object");
+    if (method == "planar") shadow.receivers = {receiver};
   }
   if (method == "planar") {
-    shadow.receivers = {table->required_string("receiver")};
-    check_reference(*table, "receiver", shadow.receivers.front(), object_names_, "object");
-    shadow.occluders = read_object_list(*table, "occluders");
+    if (!table->get("receiver"))
+      table->fail(table->loc(), "planar shadows need 'receiver': the plane they fall on");
+    if (table->get("receivers"))
+      table->fail(table->loc_of("receivers"),
+                  "planar shadows fall on one plane: write 'receiver', not 'receivers'");
   }
-  if (method == "projective") {
-    if (!table->get("occluders"))
-      table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");
-    shadow.occluders = read_object_list(*table, "occluders");
-    shadow.receivers = read_object_list(*table, "receivers");
-  }
+  if (method == "projective" && shadow.occluders.empty())
+    table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");
   table->finish();
   return shadow;
 }

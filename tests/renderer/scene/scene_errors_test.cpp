@@ -74,7 +74,7 @@ const std::vector<BadScene>& bad_scenes() {
        4, 42, "no object named 'flor' in [objects]; did you mean 'floor'?"},
       {"planar_without_receiver",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"planar\" }\n", 4, 10,
-       "'receiver'"},
+       "planar shadows need 'receiver'"},
       {"projective_without_occluders",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"projective\" }\n", 4,
        10, "projective shadows need 'occluders'"},
@@ -87,11 +87,16 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[lights.key]\ntype = \"point\"\n"
        "shadow = { method = \"projective\", occluders = [3] }\n",
        4, 48, "expected a string for 'occluders' entries, got integer"},
-      {"map_key_on_planar",
+      {"shadow_key_of_no_method",
        "format = 1\n[lights.key]\ntype = \"point\"\n"
-       "shadow = { method = \"planar\", receiver = \"floor\", pcf_size = 3 }\n"
+       "shadow = { method = \"planar\", receiver = \"floor\", pcf_sise = 3 }\n"
        "[objects.floor]\ntype = \"plane\"\n",
-       4, 51, "unknown key 'pcf_size' in [lights.key.shadow]"},
+       4, 51, "unknown key 'pcf_sise' in [lights.key.shadow]"},
+      {"planar_with_receivers",
+       "format = 1\n[lights.key]\ntype = \"point\"\n"
+       "shadow = { method = \"planar\", receiver = \"floor\", receivers = [\"floor\"] }\n"
+       "[objects.floor]\ntype = \"plane\"\n",
+       4, 63, "write 'receiver', not 'receivers'"},
       {"pcss_on_a_point_light",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"map\", filter = \"pcss\" }\n",
        4, 37, "needs a rect light"},
