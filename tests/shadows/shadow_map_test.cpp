@@ -449,8 +449,8 @@ TEST(ShadowMapTest, PcssFollowsAnAreaLightsPenumbra) {
   }
   const double pcss_rmse = std::sqrt(pcss_squared / penumbra);
   const double pcf_rmse = std::sqrt(pcf_squared / penumbra);
-  std::printf("penumbra points %d: visibility RMSE pcss %.4f, pcf 5x5 %.4f\n", penumbra,
-              pcss_rmse, pcf_rmse);
+  std::printf("penumbra points %d: visibility RMSE pcss %.4f, pcf 5x5 %.4f\n", penumbra, pcss_rmse,
+              pcf_rmse);
   EXPECT_GT(penumbra, 500);
   EXPECT_LT(pcss_rmse, 0.5 * pcf_rmse);
   EXPECT_LT(pcss_rmse, 0.12);
