@@ -172,5 +172,37 @@ TEST(Sweep, OnlyTheConfigurationEqualToTheReferenceHasZeroError) {
   EXPECT_TRUE(std::filesystem::exists(result.plot_path));
 }
 
+// Per light, report.json carries the technique's own figures: build time, memory, generated
+// primitives, warnings, and its lookups against exact rays on the same points.
+TEST(Compare, ReportCarriesTechniqueFiguresAndWarnings) {
+  auto dir = test::temp_dir("compare-technique");
+  auto scene = test::write_file(dir / "exact.toml", kExactScene);
+  CompareOptions options;
+  options.out_dir = (dir / "out").string();
+  options.render = quiet();
+  // Shadow volumes over an open floor: a warning naming it.
+  run_compare(scene.string(), {{"lights.key.shadow.method", "\"volume\""}}, options);
+  nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
+  const auto& technique = report["lights"]["key"]["technique"];
+  EXPECT_GT(technique["extra_primitives"].get<uint64_t>(), 0u);
+  EXPECT_GT(technique["memory_bytes"].get<uint64_t>(), 0u);
+  EXPECT_GT(technique["build_s"].get<double>(), 0.0);
+  ASSERT_EQ(technique["warnings"].size(), 1u);
+  EXPECT_NE(technique["warnings"][0].get<std::string>().find("'floor'"), std::string::npos);
+  const auto& lookups = technique["lookups"];
+  EXPECT_GT(lookups["queries"].get<uint64_t>(), 500u);
+  EXPECT_GT(lookups["technique_ns_per_query"].get<double>(), 0.0);
+  EXPECT_GT(lookups["ray_ns_per_query"].get<double>(), 0.0);
+  EXPECT_EQ(lookups["traced_fraction"].get<double>(), 0.0);
+  EXPECT_LE(lookups["mismatch_fraction"].get<double>(), 0.01);
+
+  // A hybrid reports the share of queries it traced.
+  run_compare(scene.string(), {{"lights.key.shadow.method", "\"hybrid\""}}, options);
+  report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
+  const double traced = report["lights"]["key"]["technique"]["lookups"]["traced_fraction"];
+  EXPECT_GT(traced, 0.0);
+  EXPECT_LT(traced, 0.5);
+}
+
 }  // namespace
 }  // namespace mapray
