@@ -456,5 +456,39 @@ TEST(ShadowMapTest, PcssFollowsAnAreaLightsPenumbra) {
   EXPECT_LT(pcss_rmse, 0.12);
 }
 
+// Cube-map PCF across a face seam: a shadow edge just past the seam between the -y and +x
+// faces must reach the kernels of points just before it, as it would inside one face (clamped
+// taps would read the point's own edge texel and stay fully lit).
+TEST(ShadowMapTest, CubePcfContinuesAcrossFaceSeams) {
+  TestScene s;
+  // The floor 1 below a point light at the origin: the seam runs along x = 1.
+  s.add_mesh("floor", make_plane({8.0f, 8.0f}, 1),
+             glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -1.0f, 0.0f)));
+  // A slab at y = -0.5 whose shadow on the floor starts at x = 1.002 (on the +x face).
+  s.add_mesh("slab", make_box({0.25f, 0.02f, 1.0f}, 1),
+             glm::translate(glm::mat4(1.0f), glm::vec3(0.501f + 0.125f, -0.5f + 0.01f, 0.0f)));
+  s.scene.commit();
+  const ShadowLight light = test::point_light({0.0f, 0.0f, 0.0f});
+  // No normal offset: it would move the lookup across the seam onto the +x face.
+  Techniques t = build(s, light, map_settings(512, "pcf", 0.0f, 1.0f, 0.0f, 5));
+  // A -y face texel at the seam covers about 2 * 2 / 512 floor units.
+  const float texel = 4.0f / 512.0f;
+  ShadowQueryStats stats;
+  for (float z : {-0.3f, 0.0f, 0.3f}) {
+    const glm::vec3 near_seam(1.0f - 0.5f * texel, -1.0f, z);
+    const glm::vec3 inside(1.0f - 4.0f * texel, -1.0f, z);
+    const ShadingPoint a = shading_point(near_seam, {0, 1, 0});
+    const ShadingPoint b = shading_point(inside, {0, 1, 0});
+    EXPECT_EQ(t.ray.visibility(a, light_sample(light, near_seam), stats), 1.0f);
+    const float v_near = t.map->visibility(a, light_sample(light, near_seam), stats);
+    const float v_inside = t.map->visibility(b, light_sample(light, inside), stats);
+    std::printf("seam: z %.1f, pcf at half a texel from the seam %.2f, 4 texels in %.2f\n", z,
+                v_near, v_inside);
+    EXPECT_GT(v_near, 0.0f);
+    EXPECT_LT(v_near, 0.9f);  // the neighbouring face's shadow is in the kernel
+    EXPECT_EQ(v_inside, 1.0f);
+  }
+}
+
 }  // namespace
 }  // namespace mapray
