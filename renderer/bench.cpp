@@ -14,10 +14,8 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/frame.h"
-#include "renderer/integrator.h"
 #include "renderer/light_queries.h"
 #include "renderer/scene/build.h"
-#include "shadows/ray_shadow.h"
 
 namespace mapray {
 

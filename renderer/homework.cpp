@@ -1,20 +1,16 @@
 #include "renderer/homework.h"
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
-#include "renderer/frame.h"
 #include "renderer/light_queries.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
-#include "shadows/ray_shadow.h"
 
 namespace mapray {
 
@@ -60,20 +56,16 @@ Measurement measure(const std::string& scene_path, const std::string& method,
                      "a homework scene has exactly one light, named 'key'");
   const Light& light = *scene->lights[0];
   const std::vector<VisibilityQuery> queries = primary_hit_queries(*scene)[0];
-  RayShadow rays;
-  rays.build(ShadowBuildContext{*scene->device, *scene->scene, scene->geometry,
-                                light.shadow_light(), scene->scene->bounds_lower(),
-                                scene->scene->bounds_upper()});
-  const QueryAnswers technique = answer_queries(light.shadow(), queries, threads, 1);
-  const QueryAnswers exact = answer_queries(rays, queries, threads, 1);
+  const QueryAnswers technique = answer_queries(light.shadow(), light, queries, threads, 1);
+  const QueryAnswers exact = exact_answers(*scene, light, queries, threads, 1);
   Measurement m;
   m.stats = light.shadow().stats();
   uint64_t both = 0, disagree = 0;
   for (size_t i = 0; i < queries.size(); ++i) {
     if (scene->geometry[queries[i].point.geometry_id].object != object) continue;
     ++m.points;
-    const bool ray_dark = exact.visibility[i] < 0.5f,
-               technique_dark = technique.visibility[i] < 0.5f;
+    const bool ray_dark = shadowed(exact.visibility[i]),
+               technique_dark = shadowed(technique.visibility[i]);
     m.ray_shadowed += ray_dark;
     both += ray_dark && technique_dark;
     disagree += ray_dark != technique_dark;

@@ -191,6 +191,7 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
     const ShadowTechnique& shadow = light.shadow();
     float visible = 0.0f;
     int reachable = 0;
+    float shared_visibility = -1.0f;  // set once by a technique that ignores the sample
     for (int k = 0; k < light.sample_count(); ++k) {
       glm::vec2 u = rng.next_2d();
       LightSample sample;
@@ -200,11 +201,16 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
       // A light below the geometric surface cannot reach it, whatever the shading normal says.
       if (cos_shading <= 0.0f || glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
       ++reachable;
-      ShadowQueryStats query;
-      float v = shadow.visibility(point, sample, query);
-      counts.shadow += query.rays;
-      // A technique that traced, traced exactly this ray (ray_shadow.h).
-      if (log && query.rays > 0) log->push_back({shadow_ray(point, sample), true});
+      // A technique that ignores the sample answers once for all of the light's samples.
+      float v = shared_visibility;
+      if (v < 0.0f) {
+        ShadowQueryStats query;
+        v = shadow.visibility(point, sample, query);
+        counts.shadow += query.rays;
+        // A technique that traced, traced exactly this ray (ray_shadow.h).
+        if (log && query.rays > 0) log->push_back({shadow_ray(point, sample), true});
+        if (!shadow.uses_light_sample()) shared_visibility = v;
+      }
       visible += v;
       if (v > 0.0f) radiance += brdf * weight * (cos_shading * v);
     }

@@ -43,44 +43,76 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
   return queries;
 }
 
-QueryAnswers answer_queries(const ShadowTechnique& technique,
+QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light,
                             const std::vector<VisibilityQuery>& queries, int threads, int repeats) {
   QueryAnswers answers;
   answers.visibility.assign(queries.size(), 0.0f);
+  const int samples = light.sample_count();
   tbb::task_arena arena(threads);
   double best = 1e300;
   for (int r = 0; r < std::max(1, repeats); ++r) {
     tbb::combinable<uint64_t> rays([] { return uint64_t{0}; });
+    tbb::combinable<uint64_t> asked([] { return uint64_t{0}; });
     auto start = std::chrono::steady_clock::now();
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, queries.size(), 1024),
-                        [&](const tbb::blocked_range<size_t>& range) {
-                          ShadowQueryStats stats;
-                          for (size_t i = range.begin(); i != range.end(); ++i) {
-                            answers.visibility[i] =
-                                technique.visibility(queries[i].point, queries[i].sample, stats);
-                          }
-                          rays.local() += stats.rays;
-                        });
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, queries.size(), 1024),
+          [&](const tbb::blocked_range<size_t>& range) {
+            ShadowQueryStats stats;
+            uint64_t local_asked = 0;
+            for (size_t i = range.begin(); i != range.end(); ++i) {
+              const VisibilityQuery& q = queries[i];
+              if (samples == 1) {
+                answers.visibility[i] = technique.visibility(q.point, q.sample, stats);
+                ++local_asked;
+                continue;
+              }
+              // Every stratum's centre that reaches the point, as the renderer asks: once per
+              // sample, or once for all of them when the technique ignores the sample.
+              float sum = 0.0f;
+              int reached = 0;
+              for (int k = 0; k < samples; ++k) {
+                LightSample sample;
+                glm::vec3 weight;
+                if (!light.sample(q.point.position, k, glm::vec2(0.5f), sample, weight)) continue;
+                if (glm::dot(q.point.geometric_normal, sample.wi) <= 0.0f) continue;
+                sum += technique.visibility(q.point, sample, stats);
+                ++reached;
+                if (!technique.uses_light_sample()) break;
+              }
+              answers.visibility[i] = reached > 0 ? sum / static_cast<float>(reached) : 1.0f;
+              local_asked += static_cast<uint64_t>(reached);
+            }
+            rays.local() += stats.rays;
+            asked.local() += local_asked;
+          });
     });
     best = std::min(
         best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     answers.rays = rays.combine(std::plus<uint64_t>());
+    answers.samples = asked.combine(std::plus<uint64_t>());
   }
   answers.seconds = best;
   return answers;
 }
 
-std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads, int repeats) {
+QueryAnswers exact_answers(const BuiltScene& scene, const Light& light,
+                           const std::vector<VisibilityQuery>& queries, int threads, int repeats) {
+  RayShadow rays;
+  rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry, light.shadow_light(),
+                                scene.scene->bounds_lower(), scene.scene->bounds_upper()});
+  return answer_queries(rays, light, queries, threads, repeats);
+}
+
+std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads,
+                                               int repeats) {
   const auto queries = primary_hit_queries(scene);
   std::vector<LightQueryStats> out;
   for (size_t l = 0; l < scene.lights.size(); ++l) {
     const Light& light = *scene.lights[l];
-    RayShadow rays;
-    rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry, light.shadow_light(),
-                                  scene.scene->bounds_lower(), scene.scene->bounds_upper()});
-    const QueryAnswers technique = answer_queries(light.shadow(), queries[l], threads, repeats);
-    const QueryAnswers exact = answer_queries(rays, queries[l], threads, repeats);
+    const QueryAnswers technique =
+        answer_queries(light.shadow(), light, queries[l], threads, repeats);
+    const QueryAnswers exact = exact_answers(scene, light, queries[l], threads, repeats);
     LightQueryStats stats;
     stats.light = light.name();
     stats.queries = queries[l].size();
@@ -91,15 +123,18 @@ std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int thre
     for (size_t i = 0; i < queries[l].size(); ++i) {
       const float a = technique.visibility[i], r = exact.visibility[i];
       squared += double(a - r) * double(a - r);
-      if (std::abs(a - r) >= 0.5f) ++(r > a ? false_shadow : false_lit);
+      if (shadowed(a) && !shadowed(r)) ++false_shadow;
+      if (!shadowed(a) && shadowed(r)) ++false_lit;
     }
-    if (stats.queries > 0) {
-      const double n = static_cast<double>(stats.queries);
-      stats.traced_fraction = static_cast<double>(technique.rays) / n;
-      stats.false_shadow_fraction = static_cast<double>(false_shadow) / n;
-      stats.false_lit_fraction = static_cast<double>(false_lit) / n;
+    if (!queries[l].empty()) {
+      const double points = static_cast<double>(queries[l].size());
+      // Of the light samples the renderer would test (all of them for exact rays).
+      stats.traced_fraction =
+          exact.samples ? double(technique.rays) / double(exact.samples) : 0.0;
+      stats.false_shadow_fraction = static_cast<double>(false_shadow) / points;
+      stats.false_lit_fraction = static_cast<double>(false_lit) / points;
       stats.mismatch_fraction = stats.false_shadow_fraction + stats.false_lit_fraction;
-      stats.visibility_rmse = std::sqrt(squared / n);
+      stats.visibility_rmse = std::sqrt(squared / points);
     }
     out.push_back(stats);
   }

@@ -9,9 +9,10 @@ namespace mapray {
 
 struct LightQueryStats {
   std::string light;
-  uint64_t queries = 0;
+  uint64_t queries = 0;  // shading points: each one's visibility over all its light samples
   double technique_s = 0.0, ray_s = 0.0;  // all queries, best of the repeats
-  double traced_fraction = 0.0;           // queries for which the technique traced an exact ray
+  double traced_fraction = 0.0;  // of the light samples, those the technique traced a ray for
+  // Of the shading points (a point's visibility is its mean over the light's samples):
   double mismatch_fraction = 0.0, false_shadow_fraction = 0.0, false_lit_fraction = 0.0;
   double visibility_rmse = 0.0;
 };

@@ -39,6 +39,7 @@ class PlanarShadow final : public ShadowTechnique {
                    ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
+  bool uses_light_sample() const override { return false; }
 
  private:
   ShadowSettings settings_;

@@ -39,6 +39,7 @@ class ProjectiveShadow final : public ShadowTechnique {
                    ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
+  bool uses_light_sample() const override { return false; }
 
  private:
   float coverage(float x, float y) const;  // bilinear, in texel units

@@ -189,8 +189,11 @@ void ShadowMap::build(const ShadowBuildContext& context) {
 }
 
 int ShadowMap::face_of(const glm::vec3& p) const {
+  return cube_ ? face_of_direction(p - light_position_) : 0;
+}
+
+int ShadowMap::face_of_direction(const glm::vec3& v) const {
   if (!cube_) return 0;
-  const glm::vec3 v = p - light_position_;
   const glm::vec3 a = glm::abs(v);
   if (a.x >= a.y && a.x >= a.z) return v.x >= 0.0f ? 0 : 1;
   if (a.y >= a.z) return v.y >= 0.0f ? 2 : 3;
@@ -202,17 +205,26 @@ float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*samp
   return lookup(point, -1.0f).visibility;
 }
 
-ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_y,
-                                       const glm::vec3& view_normal, float plane_offset) const {
-  SeamTap tap;
+float ShadowMap::plane_depth_along(const Face& face, float ndc_x, float ndc_y,
+                                   const glm::vec3& view_normal, float plane_offset,
+                                   float fallback) {
   const glm::vec3 dir(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f);
   const float denominator = glm::dot(dir, view_normal);
-  tap.plane_depth =
-      denominator < -1e-6f ? plane_offset / denominator * glm::length(dir) : kInfinity;
-  const glm::vec3 world_dir = face.world_from_light_rotation * dir;
-  const Face& other = faces_[face_of(light_position_ + world_dir)];
+  // A ray that runs along the plane or away from it never meets it: keep the point's depth
+  // (as a flat kernel would) rather than compare with infinity.
+  return denominator < -1e-6f ? plane_offset / denominator * glm::length(dir) : fallback;
+}
+
+ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_y,
+                                       const glm::vec3& view_normal, float plane_offset,
+                                       float fallback) const {
+  SeamTap tap;
+  tap.plane_depth = plane_depth_along(face, ndc_x, ndc_y, view_normal, plane_offset, fallback);
+  const glm::vec3 world_dir = face.world_from_light_rotation *
+                              glm::vec3(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f);
+  const Face& other = faces_[face_of_direction(world_dir)];
   // Cube faces share the light as their origin, so a direction needs only the rotation.
-  const glm::vec3 view = glm::transpose(other.world_from_light_rotation) * world_dir;
+  const glm::vec3 view = other.light_rotation * world_dir;
   if (!(view.z < 0.0f)) return tap;
   const float scale = 0.5f * resolution_ / (-view.z * other.tan_half_fov);
   const int n = resolution_;
@@ -314,15 +326,21 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   // The stored depth and receiver-plane depth of the tap (di, dj) texels from the centre.
   // Off the face, cube-map taps continue on the face their direction points into; a single
   // map's taps clamp to its edge.
+  // Taps beyond kLinearTaps texels (PCSS's wide kernels) take the exact plane depth along
+  // their ray: the linear step is only good for a few texels.
   auto tap = [&](int di, int dj, float& stored, float& tap_depth) {
     const int i = ci + di, j = cj + dj;
     if (i >= 0 && i < n && j >= 0 && j < n) {
       stored = depths[static_cast<size_t>(j) * n + i];
-      tap_depth = clamp_change(centre_depth + step_i * static_cast<float>(di) +
-                               step_j * static_cast<float>(dj));
+      const bool linear = face->orthographic || (std::abs(di) <= kLinearTaps &&
+                                                 std::abs(dj) <= kLinearTaps);
+      tap_depth = clamp_change(
+          linear ? centre_depth + step_i * static_cast<float>(di) + step_j * static_cast<float>(dj)
+                 : plane_depth_along(*face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
+                                     view_normal, plane_offset, depth));
     } else if (cube_) {
       const SeamTap seam = seam_tap(*face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
-                                    view_normal, plane_offset);
+                                    view_normal, plane_offset, depth);
       stored = seam.stored;
       tap_depth = clamp_change(seam.plane_depth);
     } else {
@@ -332,7 +350,7 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
                                step_j * static_cast<float>(jc - cj));
     }
   };
-  if (pcss_) return pcss(tap, depth, texel, total_bias);
+  if (pcss_) return pcss(tap, depth, texel, total_bias, want_unsure, band);
 
   const int r = pcf_radius_;
   const bool kernel_inside = ci >= r && ci + r < n && cj >= r && cj + r < n;
@@ -365,14 +383,15 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
 }
 
 template <class Tap>
-ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel,
-                                  float total_bias) const {
+ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel, float total_bias,
+                                  bool want_unsure, float band) const {
   // Blocker search over the light's extent seen at the receiver's depth (blockers nearer the
   // light than half the receiver's distance are partly missed), on a grid of kPcssGrid^2 taps.
   const int half = kPcssGrid / 2;
   const float search = std::clamp(0.5f * light_size_ / texel, 1.0f, float(kMaxPcssRadius));
   float blocker_sum = 0.0f;
   int blockers = 0;
+  bool near = false;  // a tap within the hybrid's band of its threshold
   for (int gj = -half; gj <= half; ++gj) {
     for (int gi = -half; gi <= half; ++gi) {
       float stored, tap_depth;
@@ -382,9 +401,10 @@ ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel,
         blocker_sum += stored;
         ++blockers;
       }
+      if (want_unsure && std::abs(stored - (tap_depth - total_bias)) < band) near = true;
     }
   }
-  if (blockers == 0) return {1.0f, false};
+  if (blockers == 0) return {1.0f, near};
   // Similar triangles: a light of width L, blockers at d_b, receiver at d_r cast a penumbra
   // L (d_r - d_b) / d_b wide on the receiver; the kernel spans it.
   const float blocker_depth = std::max(blocker_sum / blockers, 1e-6f);
@@ -397,9 +417,12 @@ ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel,
       tap(static_cast<int>(std::lround(gi * radius / half)),
           static_cast<int>(std::lround(gj * radius / half)), stored, tap_depth);
       lit += stored >= tap_depth - total_bias;
+      if (want_unsure && std::abs(stored - (tap_depth - total_bias)) < band) near = true;
     }
   }
-  return {static_cast<float>(lit) / float(kPcssGrid * kPcssGrid), false};
+  const int taps = kPcssGrid * kPcssGrid;
+  return {static_cast<float>(lit) / static_cast<float>(taps),
+          want_unsure && (near || (lit != 0 && lit != taps))};
 }
 
 TechniqueStats ShadowMap::stats() const {

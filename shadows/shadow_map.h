@@ -69,7 +69,9 @@ class ShadowMap final : public ShadowTechnique {
  public:
   static constexpr float kMaxBiasTan = 10.0f;
   static constexpr float kMaxSpotHalfAngle = 1.0472f;  // 60 degrees
-  static constexpr int kPcssGrid = 9;                  // blocker-search and filter taps per side
+  static constexpr int kPcssGrid = 9;  // blocker-search and filter taps per side (odd)
+  static_assert(kPcssGrid % 2 == 1, "a PCSS grid is centred on the point's texel");
+  static constexpr int kLinearTaps = 4;  // texels over which the receiver plane counts as linear
   static constexpr int kMaxPcssRadius = 128;           // texels: the widest penumbra PCSS filters
 
   explicit ShadowMap(const ShadowSettings& settings);
@@ -79,6 +81,7 @@ class ShadowMap final : public ShadowTechnique {
                    ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
+  bool uses_light_sample() const override { return false; }
 
   // A lookup and whether the map is sure of it: with unsure_band > 0, a fractional PCF result
   // or any tap whose stored depth lies within unsure_band * max(total bias, texel size) of its
@@ -121,11 +124,17 @@ class ShadowMap final : public ShadowTechnique {
     float plane_depth = 0.0f;
   };
   template <class Tap>
-  Lookup pcss(const Tap& tap, float depth, float texel, float total_bias) const;
+  Lookup pcss(const Tap& tap, float depth, float texel, float total_bias, bool want_unsure,
+              float band) const;
+  // Depth of the view-space plane (normal, offset) along the ray through (ndc_x, ndc_y) of
+  // `face`; `fallback` where the ray never meets it.
+  static float plane_depth_along(const Face& face, float ndc_x, float ndc_y,
+                                 const glm::vec3& view_normal, float plane_offset, float fallback);
   SeamTap seam_tap(const Face& face, float ndc_x, float ndc_y, const glm::vec3& view_normal,
-                   float plane_offset) const;
+                   float plane_offset, float fallback) const;
   // The face a world point falls in (cube maps: the major axis of the direction from the light).
   int face_of(const glm::vec3& p) const;
+  int face_of_direction(const glm::vec3& direction_from_light) const;
   int resolution_;
   float constant_bias_, slope_bias_, normal_offset_;
   int pcf_radius_;  // 0 for filter "none"

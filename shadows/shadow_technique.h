@@ -84,6 +84,9 @@ class ShadowTechnique {
   virtual TechniqueStats stats() const = 0;
   // True for the ground-truth technique (exact rays): compare swaps every other one for it.
   virtual bool is_reference() const = 0;
+  // False when the answer ignores the light sample (maps, volumes, projections built from one
+  // light position): callers then ask once per shading point, not once per sample.
+  virtual bool uses_light_sample() const { return true; }
 };
 
 }  // namespace mapray

@@ -86,6 +86,7 @@ class ShadowVolume final : public ShadowTechnique {
                    ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
+  bool uses_light_sample() const override { return false; }
 
   // The count the method measures at the point (W(q) above; for z-pass relative to the eye),
   // without the point's own sphere, if it is on one.
