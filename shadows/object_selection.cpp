@@ -4,11 +4,6 @@
 
 namespace mapray {
 
-namespace {
-// Level 5 keeps a tessellated sphere within 1.4e-4 of its radius (mesh.h), as shadow volumes.
-constexpr int kSphereLevel = 5;
-}  // namespace
-
 std::vector<bool> select_objects(const std::vector<SurfaceGeometry>& geometry,
                                  const std::vector<std::string>& names, const char* role) {
   std::vector<bool> selected(geometry.size(), false);
@@ -45,10 +40,7 @@ TriangleMesh selected_triangles(const std::vector<SurfaceGeometry>& geometry,
     if (!selected[id]) continue;
     const SurfaceGeometry& g = geometry[id];
     if (g.kind == SurfaceGeometry::Kind::kSphere) {
-      static const UnitSphereMesh unit = unit_sphere_mesh(kSphereLevel);
-      TriangleMesh sphere = unit.mesh;
-      for (glm::vec3& p : sphere.positions) p = g.center + g.radius * p;
-      append(sphere);
+      append(shadow_sphere(g.center, g.radius));
     } else if (g.mesh) {
       append(*g.mesh);
     }

@@ -20,7 +20,7 @@ std::vector<bool> select_occluders(const std::vector<SurfaceGeometry>& geometry,
                                    const std::vector<std::string>& names,
                                    const std::vector<bool>& receivers);
 
-// The selected geometry as world-space triangles (spheres tessellated by unit_sphere_mesh()).
+// The selected geometry as world-space triangles (spheres tessellated by shadow_sphere()).
 TriangleMesh selected_triangles(const std::vector<SurfaceGeometry>& geometry,
                                 const std::vector<bool>& selected);
 

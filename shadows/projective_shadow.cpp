@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "renderer/core/bounds.h"
 #include "shadows/object_selection.h"
 
 namespace mapray {
@@ -45,7 +46,7 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
     any = true;
   }
   scene.commit();
-  image_.assign(static_cast<size_t>(resolution_) * resolution_, 0.0f);
+  image_.assign(static_cast<size_t>(resolution_) * resolution_, 0);
   if (!any) return;
   lower = scene.bounds_lower();
   upper = scene.bounds_upper();
@@ -57,14 +58,8 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
   if (orthographic) {
     const glm::vec3 travel = glm::normalize(light.direction);
     light_from_world = glm::lookAt(centre, centre + travel, axis_not_parallel_to(travel));
-    glm::vec3 view_lower(kInfinity), view_upper(-kInfinity);
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
-                            (corner & 4) ? upper.z : lower.z);
-      const glm::vec3 view = glm::vec3(light_from_world * glm::vec4(world, 1.0f));
-      view_lower = glm::min(view_lower, view);
-      view_upper = glm::max(view_upper, view);
-    }
+    const Bounds view = transformed_bounds(light_from_world, lower, upper);
+    const glm::vec3 view_lower = view.lower, view_upper = view.upper;
     const float pad = 1e-3f * std::max(1.0f, glm::length(view_upper - view_lower));
     clip_from_light = glm::ortho(view_lower.x - pad, view_upper.x + pad, view_lower.y - pad,
                                  view_upper.y + pad, -1.0f, 1.0f);  // depth unused
@@ -84,16 +79,15 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
       float max_tan = 0.0f;
       bool behind = false;
       for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
-                              (corner & 4) ? upper.z : lower.z);
-        const glm::vec3 v = glm::vec3(view * glm::vec4(world, 1.0f));
+        const glm::vec3 v = glm::vec3(view * glm::vec4(box_corner(lower, upper, corner), 1.0f));
         if (!(v.z < 0.0f)) {
           behind = true;
           continue;
         }
         max_tan = std::max({max_tan, std::abs(v.x / v.z), std::abs(v.y / v.z)});
       }
-      half_angle = std::atan(max_tan * 1.001f);
+      // At least a milliradian: a box seen as a point still gets a frustum.
+      half_angle = std::max(std::atan(max_tan * 1.001f), 1e-3f);
       if (behind || half_angle > 0.5f * kMaxFieldOfView) {
         half_angle = 0.5f * kMaxFieldOfView;
         warnings_.push_back(
@@ -128,7 +122,7 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
         }
         ray.tmin = 0.0f;
         ray.tmax = kInfinity;
-        if (scene.occluded(ray)) image_[static_cast<size_t>(j) * n + i] = 1.0f;
+        if (scene.occluded(ray)) image_[static_cast<size_t>(j) * n + i] = 1;
       }
     }
   });
@@ -142,7 +136,7 @@ float ProjectiveShadow::coverage(float x, float y) const {
   auto at = [&](int i, int j) {
     i = std::clamp(i, 0, n - 1);
     j = std::clamp(j, 0, n - 1);
-    return image_[static_cast<size_t>(j) * n + i];
+    return static_cast<float>(image_[static_cast<size_t>(j) * n + i]);
   };
   return (1.0f - ty) * ((1.0f - tx) * at(i0, j0) + tx * at(i0 + 1, j0)) +
          ty * ((1.0f - tx) * at(i0, j0 + 1) + tx * at(i0 + 1, j0 + 1));
@@ -161,7 +155,7 @@ float ProjectiveShadow::visibility(const ShadingPoint& point, const LightSample&
 
 TechniqueStats ProjectiveShadow::stats() const {
   TechniqueStats stats;
-  stats.memory_bytes = image_.size() * sizeof(float);
+  stats.memory_bytes = image_.size() * sizeof(image_[0]);
   stats.light_view_rays = light_view_rays_;
   stats.warnings = warnings_;
   return stats;

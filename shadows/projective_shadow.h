@@ -19,6 +19,8 @@
 // blocky or blurred edges (resolution artifacts).
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -48,7 +50,7 @@ class ProjectiveShadow final : public ShadowTechnique {
   int resolution_;
   std::vector<bool> receiver_;  // by geometry ID
   glm::mat4 clip_from_world_{1.0f};
-  std::vector<float> image_;  // coverage, row-major, row 0 at ndc y = -1
+  std::vector<uint8_t> image_;  // 1 where an occluder covers the texel; row 0 at ndc y = -1
   std::vector<std::string> warnings_;
   uint64_t light_view_rays_ = 0;
 };

@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "renderer/core/bounds.h"
+
 namespace mapray {
 
 namespace {
-
-bool finite(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 // Cube faces in the order face_of() returns them: +x, -x, +y, -y, +z, -z.
 constexpr int kCubeFaces = 6;
@@ -102,14 +101,8 @@ void ShadowMap::build_orthographic(const ShadowBuildContext& context) {
       glm::lookAt(centre, centre + light_direction_, axis_not_parallel_to(light_direction_));
   face.light_rotation = glm::mat3(face.light_from_world);
   face.world_from_light_rotation = glm::transpose(face.light_rotation);
-  glm::vec3 view_lower(kInfinity), view_upper(-kInfinity);
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 world((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
-                          (corner & 4) ? upper.z : lower.z);
-    const glm::vec3 view = glm::vec3(face.light_from_world * glm::vec4(world, 1.0f));
-    view_lower = glm::min(view_lower, view);
-    view_upper = glm::max(view_upper, view);
-  }
+  const Bounds view = transformed_bounds(face.light_from_world, lower, upper);
+  glm::vec3 view_lower = view.lower, view_upper = view.upper;
   // A margin so that surfaces on the bounds fall inside the map, not on its edge.
   const float pad = 1e-3f * std::max(1.0f, glm::length(view_upper - view_lower));
   view_lower -= pad;
@@ -183,9 +176,18 @@ void ShadowMap::build(const ShadowBuildContext& context) {
       build_orthographic(context);
       break;
   }
-  for (int f = 0; f < face_count_; ++f) {
-    render_face(faces_[f], context.scene);
+  const double bytes = double(face_count_) * resolution_ * resolution_ * sizeof(float);
+  if (bytes > double(kMaxMapBytes)) {
+    char message[160];
+    std::snprintf(message, sizeof(message),
+                  "a %d-face %d^2 shadow map needs %.1f GiB, over the %.0f GiB budget: lower "
+                  "'resolution'",
+                  face_count_, resolution_, bytes / double(1ull << 30),
+                  double(kMaxMapBytes) / double(1ull << 30));
+    face_count_ = 0;
+    throw ShadowSetupError(message);
   }
+  for (int f = 0; f < face_count_; ++f) render_face(faces_[f], context.scene);
 }
 
 int ShadowMap::face_of(const glm::vec3& p) const {
@@ -236,7 +238,7 @@ ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_
 
 ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band) const {
   const Lookup lit{1.0f, false};
-  if (face_count_ == 0 || !finite(point.position)) return lit;
+  if (face_count_ == 0 || !all_finite(point.position)) return lit;
   // Everything below is in the light's view space, where the light (a rect light's centre for
   // its cube map) is the origin and, for the orthographic map, shines along -z.
   const Face* face = &faces_[face_of(point.position)];

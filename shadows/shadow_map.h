@@ -13,8 +13,9 @@
 //                kMaxSpotHalfAngle use the cube map instead (a frustum that wide spends its
 //                texels on the rim).
 //   point        a cube map: six 90-degree perspective faces (no field-of-view hole).
-//   rect         the cube map at the rectangle's centre: an approximation that gives hard
-//                shadows for an area light (PCSS-style penumbrae are later work).
+//   rect         the cube map at the rectangle's centre: hard shadows for an area light
+//                unless filter "pcss" widens them into penumbrae; either way, surfaces the
+//                centre does not see but part of the light does stay dark.
 //   directional  one orthographic map (glm::ortho) fitted to the scene bounds seen along the
 //                light direction.
 // Conventions: GLM's right-handed view space looking down -z, clip space with x, y in
@@ -37,7 +38,12 @@
 // the stored depth with the depth of the receiver's tangent plane along that tap's texel-centre
 // ray (receiver-plane depth, as in Isidoro 2006), minus the same bias: a tap k texels out on a
 // plane tilted by theta is k * w * tan(theta) deeper, which a single bias cannot cover without
-// peter-panning. Cube-map taps that fall off a face continue on the neighbouring face (the
+// peter-panning. "pcss" (Fernando 2005, "Percentage-closer soft shadows"; rect lights): a
+// kPcssGrid^2 blocker search over the light's width seen at the receiver's depth gives the
+// mean blocker depth d_b; the penumbra a light of width L (its equal-area square) casts at the
+// receiver's depth d_r is L (d_r - d_b) / d_b; a kPcssGrid^2 PCF spread over it (at most
+// kMaxPcssRadius texels) is the answer. Taps beyond kLinearTaps use the exact receiver-plane
+// depth along their ray. Cube-map taps that fall off a face continue on the neighbouring face (the
 // tap's direction is looked up in the face it points into); taps of single maps clamp to the
 // edge.
 //
@@ -71,6 +77,8 @@ class ShadowMap final : public ShadowTechnique {
   static constexpr float kMaxSpotHalfAngle = 1.0472f;  // 60 degrees
   static constexpr int kPcssGrid = 9;  // blocker-search and filter taps per side (odd)
   static_assert(kPcssGrid % 2 == 1, "a PCSS grid is centred on the point's texel");
+  static constexpr uint64_t kMaxMapBytes = 4ull << 30;  // depth of all faces (a 16384² spot
+                                                        // map fits; a 16384² cube does not)
   static constexpr int kLinearTaps = 4;  // texels over which the receiver plane counts as linear
   static constexpr int kMaxPcssRadius = 128;           // texels: the widest penumbra PCSS filters
 
@@ -83,7 +91,7 @@ class ShadowMap final : public ShadowTechnique {
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }
 
-  // A lookup and whether the map is sure of it: with unsure_band > 0, a fractional PCF result
+  // A lookup and whether the map is sure of it: with unsure_band >= 0, a fractional result
   // or any tap whose stored depth lies within unsure_band * max(total bias, texel size) of its
   // threshold is unsure (the hybrid technique traces a ray for those).
   struct Lookup {

@@ -13,7 +13,9 @@ struct ShadowSettings {
   float constant_bias = 0.0f;  // world units subtracted from the compared depth
   float slope_bias = 1.0f;     // texels of depth per unit tan(angle to the light)
   float normal_offset = 1.0f;  // texels the lookup point moves along the surface normal
-  std::string filter = "pcf";  // "none" (one texel) | "pcf" (percentage-closer, pcf_size²)
+  // "none" (one texel) | "pcf" (percentage-closer, pcf_size²) | "pcss" (rect lights: PCF over
+  // the penumbra estimated from the blockers' depth)
+  std::string filter = "pcf";
   int pcf_size = 5;            // odd kernel width in texels
   // Hybrid: a lookup is unsure (and traced) when it is fractional or a tap's stored depth is
   // within band * max(total bias, texel size) of its threshold.
@@ -21,8 +23,9 @@ struct ShadowSettings {
   // Shadow volumes (method "volume"): "zpass" counts crossings from the eye to the point,
   // "zfail" from the point away from the eye to infinity.
   std::string counting = "zpass";
-  // Planar and projective shadows: the objects that cast (empty: every object that is not a
-  // receiver) and the objects that receive (planar: exactly one, a plane).
+  // The objects that cast (volume: empty is every object; planar: empty is every object but
+  // the receiver; projective: required) and those that receive (planar: exactly one, flat;
+  // projective: empty is every object that is not an occluder).
   std::vector<std::string> occluders, receivers;
 };
 

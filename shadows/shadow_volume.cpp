@@ -6,6 +6,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "renderer/core/bounds.h"
 #include "shadows/object_selection.h"
 
 namespace mapray {
@@ -13,10 +14,6 @@ namespace mapray {
 namespace {
 
 constexpr unsigned kNone = std::numeric_limits<unsigned>::max();
-
-bool finite(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 float max_abs(const glm::vec3& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
@@ -48,7 +45,7 @@ Welded weld(const TriangleMesh& mesh) {
   Welded out;
   glm::vec3 lower(kInfinity), upper(-kInfinity);
   for (const glm::vec3& p : mesh.positions) {
-    if (!finite(p)) continue;
+    if (!all_finite(p)) continue;
     lower = glm::min(lower, p);
     upper = glm::max(upper, p);
   }
@@ -59,7 +56,7 @@ Welded weld(const TriangleMesh& mesh) {
   std::vector<unsigned> remap(mesh.positions.size(), kNone);
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::vec3 p = mesh.positions[i];
-    if (!finite(p)) continue;  // its triangles are dropped
+    if (!all_finite(p)) continue;  // its triangles are dropped
     // Cells are eps wide, so a match within eps is in this cell or a neighbour.
     const Cell cell{static_cast<int64_t>(std::floor(p.x / eps)),
                     static_cast<int64_t>(std::floor(p.y / eps)),
@@ -115,10 +112,6 @@ float origin_distance(const glm::vec3& u0, const glm::vec3& u1, const glm::vec3&
   return inside ? std::abs(plane) : edges;
 }
 
-const UnitSphereMesh& unit_sphere_data() {
-  static const UnitSphereMesh sphere = unit_sphere_mesh(ShadowVolume::kSphereLevel);
-  return sphere;
-}
 
 // One directed-edge use: low -> high (+1) or high -> low (-1), by a light-facing triangle?
 struct EdgeUse {
@@ -130,18 +123,18 @@ struct EdgeUse {
 }  // namespace
 
 const TriangleMesh& ShadowVolume::unit_sphere() {
-  return unit_sphere_data().mesh;
+  return shadow_unit_sphere().mesh;
 }
 
 float ShadowVolume::sphere_tolerance() {
-  return unit_sphere_data().tolerance;
+  return shadow_unit_sphere().tolerance;
 }
 
 ShadowVolume::ShadowVolume(const ShadowSettings& settings)
     : zfail_(settings.counting == "zfail"), occluders_(settings.occluders) {}
 
 uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& object,
-                                  glm::vec3 lower, glm::vec3 upper) {
+                                  glm::vec3 lower, glm::vec3 upper, unsigned& volume_id) {
   const Welded w = weld(mesh);
   const size_t triangle_count = w.triangles.size();
   std::vector<bool> lit(triangle_count, false);
@@ -211,8 +204,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
   if (light_.directional) {
     float reach = -kInfinity;
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
-                        (corner & 4) ? upper.z : lower.z);
+      const glm::vec3 p = box_corner(lower, upper, corner);
       reach = std::max(reach, glm::dot(p, light_.direction));
     }
     far_distance = reach + std::max(0.5f * glm::length(size),
@@ -220,8 +212,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
   } else {
     float reach = 0.0f;
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
-                        (corner & 4) ? upper.z : lower.z);
+      const glm::vec3 p = box_corner(lower, upper, corner);
       reach = std::max(reach, glm::length(p - light_.position));
     }
     reach = std::max(reach, 1e-3f);
@@ -269,7 +260,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
     const glm::vec3 n = glm::cross(volume.positions[b] - volume.positions[a],
                                    volume.positions[c] - volume.positions[a]);
     // Zero area (a side quad of an edge pointing at the light) has no crossings to count.
-    if (finite(n) && glm::dot(n, n) > 0.0f) volume.triangles.push_back({a, b, c});
+    if (all_finite(n) && glm::dot(n, n) > 0.0f) volume.triangles.push_back({a, b, c});
   };
   for (size_t k = 0; k < triangle_count; ++k) {
     if (!lit[k]) continue;
@@ -285,7 +276,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
     emit(nb, fa, fb);
   }
   if (volume.triangles.empty()) return 0;
-  volumes_->add_triangles(volume);
+  volume_id = volumes_->add_triangles(volume);
   return volume.triangles.size();
 }
 
@@ -321,12 +312,11 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
     if (!selected[id]) continue;
     const SurfaceGeometry& g = context.geometry[id];
     if (g.kind == SurfaceGeometry::Kind::kSphere && g.radius > 0.0f) {
-      spheres[id] = unit_sphere();
-      for (glm::vec3& p : spheres[id].positions) p = g.center + g.radius * p;
+      spheres[id] = shadow_sphere(g.center, g.radius);
     }
     if (const TriangleMesh* mesh = mesh_of(id)) {
       for (const glm::vec3& p : mesh->positions) {
-        if (!finite(p)) continue;
+        if (!all_finite(p)) continue;
         lower = glm::min(lower, p);
         upper = glm::max(upper, p);
       }
@@ -341,19 +331,20 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
     const TriangleMesh* mesh = mesh_of(id);
     if (!mesh) continue;
     const SurfaceGeometry& g = context.geometry[id];
-    const uint64_t added = add_volume(*mesh, g.object, lower, upper);
+    unsigned volume_id = kNone;
+    const uint64_t added = add_volume(*mesh, g.object, lower, upper, volume_id);
     if (added == 0) continue;
-    volume_of_[id] = static_cast<unsigned>(volume_info_.size());
-    volume_info_.push_back(
-        {static_cast<unsigned>(id), g.kind == SurfaceGeometry::Kind::kSphere, g.center});
+    volume_of_[id] = volume_id;
+    if (volume_info_.size() <= volume_id) volume_info_.resize(volume_id + 1);
+    volume_info_[volume_id] = {g.kind == SurfaceGeometry::Kind::kSphere, g.center};
     extra_primitives_ += added;
   }
   volumes_->commit();
 }
 
 int ShadowVolume::count(const ShadingPoint& point, unsigned skip_geometry) const {
-  if (!volumes_ || !finite(point.position) || !finite(point.view_origin)) return 0;
-  const glm::vec3 n = finite(point.geometric_normal) ? point.geometric_normal : glm::vec3(0.0f);
+  if (!volumes_ || !all_finite(point.position) || !all_finite(point.view_origin)) return 0;
+  const glm::vec3 n = all_finite(point.geometric_normal) ? point.geometric_normal : glm::vec3(0.0f);
   // The shadow ray's origin (header): off the surface to the light's side.
   const glm::vec3 q = spawn_origin(point.position, n, to_light(point.position), point.spawn_offset);
   // Embree rejects rays starting beyond about 1.8e18; nothing is built out there.
@@ -397,7 +388,7 @@ int ShadowVolume::crossing_count(const ShadingPoint& point) const {
 
 float ShadowVolume::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
                                ShadowQueryStats& /*stats*/) const {
-  if (!volumes_ || !finite(point.position)) return 1.0f;
+  if (!volumes_ || !all_finite(point.position)) return 1.0f;
   if (point.geometry_id < volume_of_.size()) {
     const unsigned v = volume_of_[point.geometry_id];
     if (v != kNone && volume_info_[v].sphere) {

@@ -69,6 +69,7 @@
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/mesh.h"
 #include "shadows/shadow_settings.h"
 #include "shadows/shadow_technique.h"
 
@@ -76,7 +77,7 @@ namespace mapray {
 
 class ShadowVolume final : public ShadowTechnique {
  public:
-  static constexpr int kSphereLevel = 5;         // 20480 triangles per sphere
+  static constexpr int kSphereLevel = kShadowSphereLevel;  // 20480 triangles per sphere
   static constexpr float kMaxFarScale = 1.0e4f;  // cap on D, in farthest-corner distances
 
   explicit ShadowVolume(const ShadowSettings& settings);
@@ -100,8 +101,7 @@ class ShadowVolume final : public ShadowTechnique {
 
  private:
   struct Volume {
-    unsigned source = 0;  // Embree geometry ID of the occluder in the scene
-    bool sphere = false;
+    bool sphere = false;  // the occluder is an analytic sphere
     glm::vec3 center{0.0f};
   };
   struct Light {
@@ -110,9 +110,10 @@ class ShadowVolume final : public ShadowTechnique {
     glm::vec3 direction{0.0f, -1.0f, 0.0f};
   };
 
-  // Adds one occluder's volume; returns its triangle count.
+  // Adds one occluder's volume; returns its triangle count and sets volume_id (its geometry
+  // ID in the volume scene) when it is not empty.
   uint64_t add_volume(const TriangleMesh& mesh, const std::string& object, glm::vec3 lower,
-                      glm::vec3 upper);
+                      glm::vec3 upper, unsigned& volume_id);
   int count(const ShadingPoint& point, unsigned skip_geometry) const;
   glm::vec3 to_light(const glm::vec3& p) const {
     return light_.directional ? -light_.direction : light_.position - p;

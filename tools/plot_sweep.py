@@ -3,6 +3,7 @@
 with the Pareto front (no other point is both faster and more accurate) marked and joined.
 
 Usage: plot_sweep.py SWEEP.csv OUT.png [--title TITLE] [--x COLUMN] [--y COLUMN[,COLUMN...]]
+                    [--group COLUMN]
 
 The varied settings are the columns before `time_s`; each point is labelled with them.
 --x and --y pick other columns (default time_s and rmse). When --x is a varied setting, each
@@ -162,6 +163,10 @@ def main():
     title = args.title or os.path.basename(os.path.dirname(os.path.abspath(args.csv)))
     y_columns = tuple(c for c in args.y.split(",") if c)
     try:
+        if not y_columns:
+            raise ValueError("--y names no column")
+        if args.group and len(y_columns) != 1:
+            raise ValueError("--group draws one --y column")
         varied, rows = read_rows(args.csv, args.x, y_columns, args.group)
         if args.group and args.group not in varied:
             raise ValueError(f"--group {args.group} is not a varied setting ({varied})")

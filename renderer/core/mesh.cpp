@@ -83,4 +83,15 @@ UnitSphereMesh unit_sphere_mesh(int level) {
   return sphere;
 }
 
+const UnitSphereMesh& shadow_unit_sphere() {
+  static const UnitSphereMesh sphere = unit_sphere_mesh(kShadowSphereLevel);
+  return sphere;
+}
+
+TriangleMesh shadow_sphere(const glm::vec3& center, float radius) {
+  TriangleMesh mesh = shadow_unit_sphere().mesh;
+  for (glm::vec3& p : mesh.positions) p = center + radius * p;
+  return mesh;
+}
+
 }  // namespace mapray

@@ -33,4 +33,10 @@ struct UnitSphereMesh {
 };
 UnitSphereMesh unit_sphere_mesh(int level);
 
+// What shadow techniques use for an analytic sphere: level kShadowSphereLevel, built once.
+inline constexpr int kShadowSphereLevel = 5;
+const UnitSphereMesh& shadow_unit_sphere();
+// That sphere at `center` with `radius`, in world space.
+TriangleMesh shadow_sphere(const glm::vec3& center, float radius);
+
 }  // namespace mapray

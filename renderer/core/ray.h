@@ -78,6 +78,11 @@ inline glm::vec3 spawn_origin(const glm::vec3& p, const glm::vec3& n, const glm:
   return p + (glm::dot(n, d) < 0.0f ? -offset : offset) * n;
 }
 
+// No component is infinite or NaN.
+inline bool all_finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
 // A unit axis not parallel to the unit vector d (to build a frame around d).
 inline glm::vec3 axis_not_parallel_to(const glm::vec3& d) {
   return std::abs(d.y) < 0.999f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);

@@ -449,9 +449,6 @@ ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) co
   if (method == "planar") {
     if (!table->get("receiver"))
       table->fail(table->loc(), "planar shadows need 'receiver': the plane they fall on");
-    if (table->get("receivers"))
-      table->fail(table->loc_of("receivers"),
-                  "planar shadows fall on one plane: write 'receiver', not 'receivers'");
   }
   if (method == "projective" && shadow.occluders.empty())
     table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");

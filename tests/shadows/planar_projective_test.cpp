@@ -164,7 +164,7 @@ TEST(ProjectiveShadow, AgreesWithRaysOnAReceiverBeyondTheOccluders) {
     std::printf("projective %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
                 double(t.ray_shadowed) / t.points, t.mismatch());
     EXPECT_GT(t.ray_shadowed, t.points / 50);
-    EXPECT_EQ(projective.stats().memory_bytes, size_t(resolution) * resolution * sizeof(float));
+    EXPECT_EQ(projective.stats().memory_bytes, size_t(resolution) * resolution);  // a byte each
     mismatch.push_back(t.mismatch());
   }
   EXPECT_LE(mismatch[1], 0.005);            // edges within a texel of the 1024 image

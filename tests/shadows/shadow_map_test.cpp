@@ -490,5 +490,22 @@ TEST(ShadowMapTest, CubePcfContinuesAcrossFaceSeams) {
   }
 }
 
+// A cube map past the memory budget is refused before anything is allocated or traced.
+TEST(ShadowMapTest, CubeMapOverTheMemoryBudgetIsAnError) {
+  TestScene s;
+  add_sphere_over_floor(s);
+  ShadowMap map(map_settings(16384, "pcf", 0.0f, 1.0f, 1.0f));
+  try {
+    map.build(s.context(test::point_light({0.0f, 5.0f, 0.0f})));
+    FAIL() << "no error";
+  } catch (const ShadowSetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("6-face 16384^2 shadow map needs 6.0 GiB"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(map.stats().memory_bytes, 0u);
+  EXPECT_EQ(map.face_count(), 0);
+}
+
 }  // namespace
 }  // namespace mapray

@@ -92,11 +92,6 @@ const std::vector<BadScene>& bad_scenes() {
        "shadow = { method = \"planar\", receiver = \"floor\", pcf_sise = 3 }\n"
        "[objects.floor]\ntype = \"plane\"\n",
        4, 51, "unknown key 'pcf_sise' in [lights.key.shadow]"},
-      {"planar_with_receivers",
-       "format = 1\n[lights.key]\ntype = \"point\"\n"
-       "shadow = { method = \"planar\", receiver = \"floor\", receivers = [\"floor\"] }\n"
-       "[objects.floor]\ntype = \"plane\"\n",
-       4, 63, "write 'receiver', not 'receivers'"},
       {"pcss_on_a_point_light",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"map\", filter = \"pcss\" }\n",
        4, 37, "needs a rect light"},
