@@ -13,6 +13,7 @@
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/core/warnings.h"
 #include "renderer/frame.h"
 #include "renderer/heatmap.h"
 #include "renderer/homework.h"
@@ -94,6 +95,15 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
 
 }  // namespace
 
+// Prints the warnings the command's builds reported (scene problems that make a technique
+// wrong somewhere), whether it succeeded or not.
+struct WarningPrinter {
+  ~WarningPrinter() {
+    for (const std::string& warning : take_warnings())
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  }
+};
+
 int main(int argc, char** argv) {
   CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
   app.require_subcommand(1);
@@ -168,6 +178,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  const WarningPrinter warning_printer;
   try {
     if (*render) return run_render(scene_path, output, spp, lod_png, common);
     if (*compare) {

@@ -1,9 +1,9 @@
 #include "renderer/scene/build.h"
 
 #include <chrono>
-#include <cstdio>
 #include <set>
 
+#include "renderer/core/warnings.h"
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
@@ -184,7 +184,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     }
     TechniqueStats stats = technique->stats();
     for (const std::string& warning : stats.warnings)
-      std::fprintf(stderr, "warning: light '%s': %s\n", name.c_str(), warning.c_str());
+      report_warning("light '" + name + "': " + warning);
     // Exact rays build nothing; list only techniques that hold something.
     if (stats.memory_bytes > 0 || !technique->is_reference())
       out->structures["shadow." + name] = {stats.memory_bytes, seconds_since(technique_start),

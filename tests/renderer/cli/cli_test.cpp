@@ -39,7 +39,7 @@ std::string read(const std::filesystem::path& path) {
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* command : {"render", "compare", "sweep", "bench"})
+  for (const char* command : {"render", "compare", "sweep", "bench", "report homework"})
     EXPECT_EQ(test::run_command(kExe + " " + command + " --help > /dev/null"), 0) << command;
   EXPECT_EQ(test::run_command(kExe + " --help > /dev/null"), 0);
   EXPECT_EQ(test::run_command(kExe + " frobnicate 2> /dev/null"), 2);
@@ -66,6 +66,23 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
                         " --quiet > " + (dir / "quiet.txt").string() + " 2>&1"),
       0);
   EXPECT_EQ(read(dir / "quiet.txt"), "");
+}
+
+// A technique's warning (shadow volumes over the open floor) reaches stderr, once, even with
+// --quiet (the library reports it; only the command line prints).
+TEST(Cli, TechniqueWarningsArePrintedOnce) {
+  auto dir = test::temp_dir("cli-warnings");
+  auto scene = test::write_file(dir / "s.toml", kScene);
+  ASSERT_EQ(test::run_command(kExe + " compare " + scene.string() + " -o " +
+                              (dir / "out").string() +
+                              " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
+                              (dir / "stderr.txt").string()),
+            0);
+  const std::string err = read(dir / "stderr.txt");
+  const std::string warning = "warning: light 'key': shadow volume: mesh 'floor' is open";
+  const size_t first = err.find(warning);
+  ASSERT_NE(first, std::string::npos) << err;
+  EXPECT_EQ(err.find(warning, first + 1), std::string::npos) << err;
 }
 
 TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
