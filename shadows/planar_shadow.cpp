@@ -69,13 +69,12 @@ void PlanarShadow::build(const ShadowBuildContext& context) {
     throw ShadowSetupError("planar shadows need exactly one receiver plane");
   const std::string& name = settings_.receivers.front();
   receiver_ = select_objects(context.geometry, settings_.receivers, "receiver");
-  TriangleMesh receiver_mesh;
   for (size_t id = 0; id < context.geometry.size(); ++id) {
     if (!receiver_[id]) continue;
     if (context.geometry[id].kind != SurfaceGeometry::Kind::kTriangles)
       throw ShadowSetupError("planar shadows: receiver '" + name + "' is not a plane");
   }
-  receiver_mesh = selected_triangles(context.geometry, receiver_);
+  const TriangleMesh receiver_mesh = selected_triangles(context.geometry, receiver_);
   Plane plane = receiver_plane(receiver_mesh, name);
 
   const ShadowLight& light = context.light;

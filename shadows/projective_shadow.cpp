@@ -91,8 +91,8 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
       if (behind || half_angle > 0.5f * kMaxFieldOfView) {
         half_angle = 0.5f * kMaxFieldOfView;
         warnings_.push_back(
-            "projective shadows: the occluders surround the light; the image covers only a "
-            "160-degree cone towards them");
+            "projective shadows: the occluders reach or surround the light; the image covers "
+            "only a 160-degree cone towards them");
       }
     }
     light_from_world =
