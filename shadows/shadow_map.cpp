@@ -222,8 +222,9 @@ ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_
                                        float fallback) const {
   SeamTap tap;
   tap.plane_depth = plane_depth_along(face, ndc_x, ndc_y, view_normal, plane_offset, fallback);
-  const glm::vec3 world_dir = face.world_from_light_rotation *
-                              glm::vec3(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f);
+  const glm::vec3 world_dir =
+      face.world_from_light_rotation *
+      glm::vec3(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f);
   const Face& other = faces_[face_of_direction(world_dir)];
   // Cube faces share the light as their origin, so a direction needs only the rotation.
   const glm::vec3 view = other.light_rotation * world_dir;
@@ -307,54 +308,27 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
       gradient = glm::vec2(view_normal) / view_normal.z * face->half_extent;
   } else {
     // Along dir = (x t, y t, -1) the plane is at depth D = (q . m) |dir| / (dir . m), so
-    // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself.
-    const glm::vec3 dir = view_q / -view_q.z;
-    const float dir_dot_m = glm::dot(dir, view_normal);
-    if (dir_dot_m < -1e-6f) {
-      const float t = face->tan_half_fov;
-      gradient =
-          depth * t * (glm::vec2(dir) / glm::dot(dir, dir) - glm::vec2(view_normal) / dir_dot_m);
+    // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself;
+    // with D = |q| = depth that is t (-q.z) (q_x / |q| - |q| m_x / (q . m)).
+    const float w = -view_q.z;
+    if (plane_offset < -1e-6f * w) {
+      gradient = face->tan_half_fov * w *
+                 (glm::vec2(view_q) / depth - glm::vec2(view_normal) * (depth / plane_offset));
     }
   }
   const float max_change =
       ((pcss_ ? kMaxPcssRadius : pcf_radius_) + 1) * 1.5f * texel * kMaxBiasTan;
   const float scale = 2.0f / n;
-  auto clamp_change = [&](float d) {
-    return std::clamp(d, depth - max_change, depth + max_change);
-  };
   const float step_i = gradient.x * scale, step_j = gradient.y * scale;
   const float centre_depth = depth + gradient.x * ((ci + 0.5f) * scale - 1.0f - ndc.x) +
                              gradient.y * ((cj + 0.5f) * scale - 1.0f - ndc.y);
-  // The stored depth and receiver-plane depth of the tap (di, dj) texels from the centre.
-  // Off the face, cube-map taps continue on the face their direction points into; a single
-  // map's taps clamp to its edge.
-  // Taps beyond kLinearTaps texels (PCSS's wide kernels) take the exact plane depth along
-  // their ray: the linear step is only good for a few texels.
-  auto tap = [&](int di, int dj, float& stored, float& tap_depth) {
-    const int i = ci + di, j = cj + dj;
-    if (i >= 0 && i < n && j >= 0 && j < n) {
-      stored = depths[static_cast<size_t>(j) * n + i];
-      const bool linear = face->orthographic || (std::abs(di) <= kLinearTaps &&
-                                                 std::abs(dj) <= kLinearTaps);
-      tap_depth = clamp_change(
-          linear ? centre_depth + step_i * static_cast<float>(di) + step_j * static_cast<float>(dj)
-                 : plane_depth_along(*face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
-                                     view_normal, plane_offset, depth));
-    } else if (cube_) {
-      const SeamTap seam = seam_tap(*face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
-                                    view_normal, plane_offset, depth);
-      stored = seam.stored;
-      tap_depth = clamp_change(seam.plane_depth);
-    } else {
-      const int ic = std::clamp(i, 0, n - 1), jc = std::clamp(j, 0, n - 1);
-      stored = depths[static_cast<size_t>(jc) * n + ic];
-      tap_depth = clamp_change(centre_depth + step_i * static_cast<float>(ic - ci) +
-                               step_j * static_cast<float>(jc - cj));
-    }
-  };
-  if (pcss_) return pcss(tap, depth, texel, total_bias, want_unsure, band);
-
   const int r = pcf_radius_;
+  auto receiver = [&] {
+    return Receiver{face,       ci,         cj,           depth,        texel,
+                    total_bias, band,       want_unsure,  centre_depth, step_i,
+                    step_j,     max_change, plane_offset, view_normal};
+  };
+  if (pcss_) return pcss(receiver());
   const bool kernel_inside = ci >= r && ci + r < n && cj >= r && cj + r < n;
   const int taps = (2 * r + 1) * (2 * r + 1);
   // The common case, a kernel inside the face on a receiver whose tap depths need no clamping:
@@ -369,24 +343,60 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
     return {static_cast<float>(counts.lit) / static_cast<float>(taps),
             want_unsure && (counts.near > 0 || (counts.lit != 0 && counts.lit != taps))};
   }
+  return edge_pcf(receiver());
+}
+
+void ShadowMap::tap(const Receiver& rc, int di, int dj, float& stored, float& tap_depth) const {
+  const Face& face = *rc.face;
+  const int n = resolution_;
+  const float scale = 2.0f / n;
+  const int i = rc.ci + di, j = rc.cj + dj;
+  auto clamp_change = [&](float d) {
+    return std::clamp(d, rc.depth - rc.max_change, rc.depth + rc.max_change);
+  };
+  if (i >= 0 && i < n && j >= 0 && j < n) {
+    stored = face.depth[static_cast<size_t>(j) * n + i];
+    const bool linear =
+        face.orthographic || (std::abs(di) <= kLinearTaps && std::abs(dj) <= kLinearTaps);
+    tap_depth = clamp_change(linear ? rc.centre_depth + rc.step_i * static_cast<float>(di) +
+                                          rc.step_j * static_cast<float>(dj)
+                                    : plane_depth_along(face, (i + 0.5f) * scale - 1.0f,
+                                                        (j + 0.5f) * scale - 1.0f, rc.view_normal,
+                                                        rc.plane_offset, rc.depth));
+  } else if (cube_) {
+    const SeamTap seam = seam_tap(face, (i + 0.5f) * scale - 1.0f, (j + 0.5f) * scale - 1.0f,
+                                  rc.view_normal, rc.plane_offset, rc.depth);
+    stored = seam.stored;
+    tap_depth = clamp_change(seam.plane_depth);
+  } else {
+    const int ic = std::clamp(i, 0, n - 1), jc = std::clamp(j, 0, n - 1);
+    stored = face.depth[static_cast<size_t>(jc) * n + ic];
+    tap_depth = clamp_change(rc.centre_depth + rc.step_i * static_cast<float>(ic - rc.ci) +
+                             rc.step_j * static_cast<float>(jc - rc.cj));
+  }
+}
+
+ShadowMap::Lookup ShadowMap::edge_pcf(const Receiver& rc) const {
+  const int r = pcf_radius_;
+  const int taps = (2 * r + 1) * (2 * r + 1);
   int lit_taps = 0;
   bool unsure = false;
   for (int dj = -r; dj <= r; ++dj) {
     for (int di = -r; di <= r; ++di) {
       float stored, tap_depth;
-      tap(di, dj, stored, tap_depth);
-      const float tap_threshold = tap_depth - total_bias;
+      tap(rc, di, dj, stored, tap_depth);
+      const float tap_threshold = tap_depth - rc.total_bias;
       lit_taps += stored >= tap_threshold ? 1 : 0;
-      if (want_unsure && std::abs(stored - tap_threshold) < band) unsure = true;
+      if (rc.want_unsure && std::abs(stored - tap_threshold) < rc.band) unsure = true;
     }
   }
-  if (want_unsure && lit_taps != 0 && lit_taps != taps) unsure = true;
+  if (rc.want_unsure && lit_taps != 0 && lit_taps != taps) unsure = true;
   return {static_cast<float>(lit_taps) / static_cast<float>(taps), unsure};
 }
 
-template <class Tap>
-ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel, float total_bias,
-                                  bool want_unsure, float band) const {
+ShadowMap::Lookup ShadowMap::pcss(const Receiver& rc) const {
+  const float depth = rc.depth, texel = rc.texel, total_bias = rc.total_bias, band = rc.band;
+  const bool want_unsure = rc.want_unsure;
   // Blocker search over the light's extent seen at the receiver's depth (blockers nearer the
   // light than half the receiver's distance are partly missed), on a grid of kPcssGrid^2 taps.
   const int half = kPcssGrid / 2;
@@ -397,7 +407,7 @@ ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel, floa
   for (int gj = -half; gj <= half; ++gj) {
     for (int gi = -half; gi <= half; ++gi) {
       float stored, tap_depth;
-      tap(static_cast<int>(std::lround(gi * search / half)),
+      tap(rc, static_cast<int>(std::lround(gi * search / half)),
           static_cast<int>(std::lround(gj * search / half)), stored, tap_depth);
       if (stored < tap_depth - total_bias) {
         blocker_sum += stored;
@@ -416,7 +426,7 @@ ShadowMap::Lookup ShadowMap::pcss(const Tap& tap, float depth, float texel, floa
   for (int gj = -half; gj <= half; ++gj) {
     for (int gi = -half; gi <= half; ++gi) {
       float stored, tap_depth;
-      tap(static_cast<int>(std::lround(gi * radius / half)),
+      tap(rc, static_cast<int>(std::lround(gi * radius / half)),
           static_cast<int>(std::lround(gj * radius / half)), stored, tap_depth);
       lit += stored >= tap_depth - total_bias;
       if (want_unsure && std::abs(stored - (tap_depth - total_bias)) < band) near = true;

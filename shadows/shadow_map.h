@@ -80,7 +80,7 @@ class ShadowMap final : public ShadowTechnique {
   static constexpr uint64_t kMaxMapBytes = 4ull << 30;  // depth of all faces (a 16384² spot
                                                         // map fits; a 16384² cube does not)
   static constexpr int kLinearTaps = 4;  // texels over which the receiver plane counts as linear
-  static constexpr int kMaxPcssRadius = 128;           // texels: the widest penumbra PCSS filters
+  static constexpr int kMaxPcssRadius = 128;  // texels: the widest penumbra PCSS filters
 
   explicit ShadowMap(const ShadowSettings& settings);
 
@@ -131,9 +131,25 @@ class ShadowMap final : public ShadowTechnique {
     float stored = kInfinity;
     float plane_depth = 0.0f;
   };
-  template <class Tap>
-  Lookup pcss(const Tap& tap, float depth, float texel, float total_bias, bool want_unsure,
-              float band) const;
+  // What a kernel's taps need to know of the receiver (the lookup's slow paths).
+  struct Receiver {
+    const Face* face;
+    int ci, cj;  // the centre texel
+    float depth, texel, total_bias, band;
+    bool want_unsure;
+    float centre_depth, step_i, step_j;  // receiver-plane depth at the centre, per texel
+    float max_change;                    // bound on a tap's depth change
+    float plane_offset;
+    glm::vec3 view_normal;
+  };
+  // The stored depth and receiver-plane depth of the tap (di, dj) texels from the centre. Off
+  // the face, cube-map taps continue on the face their direction points into; a single map's
+  // taps clamp to its edge. Taps beyond kLinearTaps take the exact plane depth along their ray.
+  void tap(const Receiver& receiver, int di, int dj, float& stored, float& tap_depth) const;
+  // PCF whose kernel leaves the face or needs clamped depths; PCSS. Kept out of line so that
+  // the common lookup stays small.
+  [[gnu::noinline]] Lookup edge_pcf(const Receiver& receiver) const;
+  [[gnu::noinline]] Lookup pcss(const Receiver& receiver) const;
   // Depth of the view-space plane (normal, offset) along the ray through (ndc_x, ndc_y) of
   // `face`; `fallback` where the ray never meets it.
   static float plane_depth_along(const Face& face, float ndc_x, float ndc_y,
