@@ -38,7 +38,7 @@ def read_rows(path, x_column="time_s", y_columns=("rmse",), group=None):
             if column not in fields:
                 raise ValueError(f"{path}: no column {column!r}; the columns are {fields}")
         varied = fields[: fields.index("time_s")]
-        rows = []
+        raw = []
         for line, row in enumerate(reader, start=2):
             try:
                 x = float(row[x_column])
@@ -48,10 +48,15 @@ def read_rows(path, x_column="time_s", y_columns=("rmse",), group=None):
                                  "numbers")
             if not all(math.isfinite(v) for v in (x, *ys)):
                 continue  # a NaN film cannot be placed on the chart
-            named = [v for v in varied if v != group]
-            label = ", ".join(row[v] for v in named) if len(named) == 1 else ", ".join(
-                f"{v.rsplit('.', 1)[-1]}={row[v]}" for v in named)
-            rows.append((x, ys, label, row[group] if group else None))
+            raw.append((x, ys, row))
+    # Labels name the settings that change between points (not a --vary with one value).
+    named = [v for v in varied if v != group and len({r[v] for _, _, r in raw}) > 1]
+    rows = []
+    for x, ys, row in raw:
+        label = ", ".join(row[v] for v in named) if len(named) == 1 else ", ".join(
+            f"{v.rsplit('.', 1)[-1]}={row[v]}" for v in named)
+        rows.append((x, ys, label, row[group] if group else None))
+    varied = [v for v in varied if len({r[v] for _, _, r in raw}) > 1] or varied
     if not rows:
         raise ValueError(f"{path}: no rows with finite {x_column} and {', '.join(y_columns)}")
     return varied, rows
