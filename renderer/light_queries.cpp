@@ -104,8 +104,7 @@ QueryAnswers exact_answers(const BuiltScene& scene, const Light& light,
   return answer_queries(rays, light, queries, threads, repeats);
 }
 
-std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads,
-                                               int repeats) {
+std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads, int repeats) {
   const auto queries = primary_hit_queries(scene);
   std::vector<LightQueryStats> out;
   for (size_t l = 0; l < scene.lights.size(); ++l) {
@@ -129,8 +128,7 @@ std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int thre
     if (!queries[l].empty()) {
       const double points = static_cast<double>(queries[l].size());
       // Of the light samples the renderer would test (all of them for exact rays).
-      stats.traced_fraction =
-          exact.samples ? double(technique.rays) / double(exact.samples) : 0.0;
+      stats.traced_fraction = exact.samples ? double(technique.rays) / double(exact.samples) : 0.0;
       stats.false_shadow_fraction = static_cast<double>(false_shadow) / points;
       stats.false_lit_fraction = static_cast<double>(false_lit) / points;
       stats.mismatch_fraction = stats.false_shadow_fraction + stats.false_lit_fraction;

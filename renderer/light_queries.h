@@ -42,7 +42,9 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
 QueryAnswers exact_answers(const BuiltScene& scene, const Light& light,
                            const std::vector<VisibilityQuery>& queries, int threads, int repeats);
 
-inline bool shadowed(float visibility) { return visibility < 0.5f; }
+inline bool shadowed(float visibility) {
+  return visibility < 0.5f;
+}
 
 // Every light's technique against exact rays over its queries.
 std::vector<LightQueryStats> light_query_stats(const BuiltScene& scene, int threads, int repeats);

@@ -16,7 +16,7 @@ struct ShadowSettings {
   // "none" (one texel) | "pcf" (percentage-closer, pcf_size²) | "pcss" (rect lights: PCF over
   // the penumbra estimated from the blockers' depth)
   std::string filter = "pcf";
-  int pcf_size = 5;            // odd kernel width in texels
+  int pcf_size = 5;  // odd kernel width in texels
   // Hybrid: a lookup is unsure (and traced) when it is fractional or a tap's stored depth is
   // within band * max(total bias, texel size) of its threshold.
   float band = 0.5f;

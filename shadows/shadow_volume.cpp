@@ -112,7 +112,6 @@ float origin_distance(const glm::vec3& u0, const glm::vec3& u1, const glm::vec3&
   return inside ? std::abs(plane) : edges;
 }
 
-
 // One directed-edge use: low -> high (+1) or high -> low (-1), by a light-facing triangle?
 struct EdgeUse {
   uint64_t key;

@@ -78,7 +78,7 @@ namespace mapray {
 class ShadowVolume final : public ShadowTechnique {
  public:
   static constexpr int kSphereLevel = kShadowSphereLevel;  // 20480 triangles per sphere
-  static constexpr float kMaxFarScale = 1.0e4f;  // cap on D, in farthest-corner distances
+  static constexpr float kMaxFarScale = 1.0e4f;            // cap on D, in farthest-corner distances
 
   explicit ShadowVolume(const ShadowSettings& settings);
 

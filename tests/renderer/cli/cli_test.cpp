@@ -73,11 +73,11 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
 TEST(Cli, TechniqueWarningsArePrintedOnce) {
   auto dir = test::temp_dir("cli-warnings");
   auto scene = test::write_file(dir / "s.toml", kScene);
-  ASSERT_EQ(test::run_command(kExe + " compare " + scene.string() + " -o " +
-                              (dir / "out").string() +
-                              " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
-                              (dir / "stderr.txt").string()),
-            0);
+  ASSERT_EQ(
+      test::run_command(kExe + " compare " + scene.string() + " -o " + (dir / "out").string() +
+                        " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
+                        (dir / "stderr.txt").string()),
+      0);
   const std::string err = read(dir / "stderr.txt");
   const std::string warning = "warning: light 'key': shadow volume: mesh 'floor' is open";
   const size_t first = err.find(warning);

@@ -76,8 +76,8 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"planar\" }\n", 4, 10,
        "planar shadows need 'receiver'"},
       {"projective_without_occluders",
-       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"projective\" }\n", 4,
-       10, "projective shadows need 'occluders'"},
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"projective\" }\n", 4, 10,
+       "projective shadows need 'occluders'"},
       {"projective_unknown_occluder",
        "format = 1\n[lights.key]\ntype = \"point\"\n"
        "shadow = { method = \"projective\", occluders = [\"crate\", \"cube\"] }\n"
@@ -93,7 +93,8 @@ const std::vector<BadScene>& bad_scenes() {
        "[objects.floor]\ntype = \"plane\"\n",
        4, 51, "unknown key 'pcf_sise' in [lights.key.shadow]"},
       {"pcss_on_a_point_light",
-       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"map\", filter = \"pcss\" }\n",
+       "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"map\", filter = \"pcss\" "
+       "}\n",
        4, 37, "needs a rect light"},
       {"volume_counting_typo",
        "format = 1\n[lights.key]\ntype = \"point\"\n"
