@@ -364,6 +364,9 @@ int ShadowVolume::count(const ShadingPoint& point, unsigned skip_geometry) const
     ray.direction = length > 0.0f && std::isfinite(length) ? d / length : glm::vec3(0, -1, 0);
     ray.tmax = kInfinity;
   }
+  // Most rays cross no volume face at all: an occlusion query settles those without the
+  // all-hits traversal (a count of zero).
+  if (!volumes_->occluded(ray)) return 0;
   thread_local std::vector<HitRecord> hits;
   volumes_->all_hits(ray, hits);
   int sum = 0;
