@@ -121,14 +121,6 @@ struct EdgeUse {
 
 }  // namespace
 
-const TriangleMesh& ShadowVolume::unit_sphere() {
-  return shadow_unit_sphere().mesh;
-}
-
-float ShadowVolume::sphere_tolerance() {
-  return shadow_unit_sphere().tolerance;
-}
-
 ShadowVolume::ShadowVolume(const ShadowSettings& settings)
     : zfail_(settings.counting == "zfail"), occluders_(settings.occluders) {}
 

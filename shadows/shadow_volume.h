@@ -39,8 +39,9 @@
 // Non-zero W: shadowed (0); zero: lit (1). A query is one all-hits traversal of the volume
 // scene; ShadowQueryStats::rays counts exact shadow rays only and stays 0.
 //
-// Spheres are tessellated: an icosahedron subdivided kSphereLevel times, scaled so that the
-// facets straddle the true sphere; its silhouette is within sphere_tolerance() * radius
+// Spheres are tessellated by shadow_sphere() (mesh.h): an icosahedron subdivided
+// kShadowSphereLevel times, scaled so that the facets straddle the true sphere; its silhouette
+// is within shadow_unit_sphere().tolerance * radius
 // (about 1.4e-4 radius) of the true one, so cast shadows are that far off. A point on a
 // sphere ignores its own sphere's volume and uses the exact test dot(p - centre, to light)
 // < 0 instead: the facets would move its terminator by about sqrt(2 * tolerance) radians.
@@ -77,8 +78,7 @@ namespace mapray {
 
 class ShadowVolume final : public ShadowTechnique {
  public:
-  static constexpr int kSphereLevel = kShadowSphereLevel;  // 20480 triangles per sphere
-  static constexpr float kMaxFarScale = 1.0e4f;            // cap on D, in farthest-corner distances
+  static constexpr float kMaxFarScale = 1.0e4f;  // cap on D, in farthest-corner distances
 
   explicit ShadowVolume(const ShadowSettings& settings);
 
@@ -93,11 +93,6 @@ class ShadowVolume final : public ShadowTechnique {
   // without the point's own sphere, if it is on one.
   int crossing_count(const ShadingPoint& point) const;
   bool zfail() const { return zfail_; }
-
-  // The unit sphere used for spheres (closed, welded, wound outwards) and its relative
-  // silhouette error: every facet and vertex lies within tolerance of radius 1.
-  static const TriangleMesh& unit_sphere();
-  static float sphere_tolerance();
 
  private:
   struct Volume {

@@ -12,7 +12,6 @@
 #include "renderer/scene/primitives.h"
 #include "shadows/planar_shadow.h"
 #include "shadows/projective_shadow.h"
-#include "shadows/ray_shadow.h"
 #include "tests/shadows/shadow_test_scene.h"
 
 namespace mapray {
@@ -61,9 +60,7 @@ TEST(PlanarShadow, AgreesWithRaysOnItsPlane) {
   const ShadowLight light = point_light({0.5f, 6.0f, 1.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
   planar.build(s.context(light));
-  RayShadow ray;
-  ray.build(s.context(light));
-  const test::Tally t = test::tally(planar, ray, light, floor_points(5.0f, 40000));
+  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(5.0f, 40000));
   std::printf("planar on its plane: shadowed %.3f, mismatch %.5f, %llu projected triangles\n",
               double(t.ray_shadowed) / t.points, t.mismatch(),
               static_cast<unsigned long long>(planar.stats().extra_primitives));
@@ -101,9 +98,7 @@ TEST(PlanarShadow, StraddlingOccluderIsClippedAtThePlaneAndBelowTheLight) {
   const ShadowLight light = point_light({0.0f, 5.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
   planar.build(s.context(light));
-  RayShadow ray;
-  ray.build(s.context(light));
-  const test::Tally t = test::tally(planar, ray, light, floor_points(15.0f, 40000));
+  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(15.0f, 40000));
   std::printf("planar, pole through floor and light height: shadowed %.3f, mismatch %.5f\n",
               double(t.ray_shadowed) / t.points, t.mismatch());
   EXPECT_GT(t.ray_shadowed, 100);
@@ -120,14 +115,12 @@ TEST(PlanarShadow, OtherReceiversGetNoShadowsByDesign) {
   const ShadowLight light = point_light({0.0f, 6.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
   planar.build(s.context(light));
-  RayShadow ray;
-  ray.build(s.context(light));
   // The table's top (geometry 1) under the cup.
   std::vector<ShadingPoint> top;
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-0.9f, 0.9f);
   for (int k = 0; k < 5000; ++k) top.push_back(shading_point({u(rng), 1.0f, u(rng)}, {0, 1, 0}, 1));
-  const test::Tally t = test::tally(planar, ray, light, top);
+  const test::Tally t = test::tally_against_rays(planar, s, light, top);
   std::printf("planar, shadow on another object: ray shadowed %d, planar shadowed %d\n",
               t.ray_shadowed, t.technique_shadowed);
   EXPECT_GT(t.ray_shadowed, 500);
@@ -153,14 +146,12 @@ TEST(ProjectiveShadow, AgreesWithRaysOnAReceiverBeyondTheOccluders) {
   ShadowTestScene s;
   add_box_and_sphere(s);
   const ShadowLight light = point_light({0.5f, 6.0f, 1.0f});
-  RayShadow ray;
-  ray.build(s.context(light));
   std::vector<double> mismatch;
   for (int resolution : {64, 1024}) {
     ProjectiveShadow projective(
         fake_settings("projective", {"box", "ball"}, {"floor"}, resolution));
     projective.build(s.context(light));
-    const test::Tally t = test::tally(projective, ray, light, floor_points(5.0f, 40000));
+    const test::Tally t = test::tally_against_rays(projective, s, light, floor_points(5.0f, 40000));
     std::printf("projective %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
                 double(t.ray_shadowed) / t.points, t.mismatch());
     EXPECT_GT(t.ray_shadowed, t.points / 50);
@@ -181,14 +172,12 @@ TEST(ProjectiveShadow, ReceiverBetweenLightAndOccluderIsFalselyShadowed) {
   const ShadowLight light = point_light({0.0f, 6.0f, 0.0f});
   ProjectiveShadow projective(fake_settings("projective", {"ball"}, {"plate", "floor"}));
   projective.build(s.context(light));
-  RayShadow ray;
-  ray.build(s.context(light));
   std::vector<ShadingPoint> plate;
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-0.1f, 0.1f);  // inside the ball's cone
   for (int k = 0; k < 2000; ++k)
     plate.push_back(shading_point({u(rng), 4.0f, u(rng)}, {0, 1, 0}, 1));
-  const test::Tally t = test::tally(projective, ray, light, plate);
+  const test::Tally t = test::tally_against_rays(projective, s, light, plate);
   std::printf("projective, receiver in front of the occluder: false shadow %.3f\n",
               double(t.false_shadow) / t.points);
   EXPECT_EQ(t.ray_shadowed, 0);

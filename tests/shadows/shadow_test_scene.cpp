@@ -140,4 +140,11 @@ Tally tally(const ShadowTechnique& technique, const ShadowTechnique& ray, const 
   return t;
 }
 
+Tally tally_against_rays(const ShadowTechnique& technique, ShadowTestScene& s,
+                         const ShadowLight& light, const std::vector<ShadingPoint>& points) {
+  RayShadow ray;
+  ray.build(s.context(light));
+  return tally(technique, ray, light, points);
+}
+
 }  // namespace mapray::test

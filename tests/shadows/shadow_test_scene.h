@@ -56,5 +56,8 @@ struct Tally {
 // Every point through both (no NaN allowed).
 Tally tally(const ShadowTechnique& technique, const ShadowTechnique& ray, const ShadowLight& light,
             const std::vector<ShadingPoint>& points);
+// The same against exact rays built on the scene.
+Tally tally_against_rays(const ShadowTechnique& technique, ShadowTestScene& s,
+                         const ShadowLight& light, const std::vector<ShadingPoint>& points);
 
 }  // namespace mapray::test

@@ -74,7 +74,7 @@ Agreement agree(const ShadowTechnique& volume, const ShadowTechnique& ray, const
     const glm::vec3 to_centre = edge.center - origin;
     const float along = glm::dot(to_centre, sample.wi);
     const float line = glm::length(to_centre - along * sample.wi);
-    const float slack = 2.0f * ShadowVolume::sphere_tolerance() * edge.radius;
+    const float slack = 2.0f * shadow_unit_sphere().tolerance * edge.radius;
     if (along > 0.0f && std::abs(line - edge.radius) <= slack) ++a.at_sphere_edge;
   }
   EXPECT_EQ(volume_stats.rays, 0u);  // counts against the volume scene are not shadow rays
@@ -107,11 +107,11 @@ struct BoxSphereFloor {
 };
 
 TEST(ShadowVolumeTest, UnitSphereIsWithinItsTolerance) {
-  const TriangleMesh& sphere = ShadowVolume::unit_sphere();
-  const float tolerance = ShadowVolume::sphere_tolerance();
+  const TriangleMesh& sphere = shadow_unit_sphere().mesh;
+  const float tolerance = shadow_unit_sphere().tolerance;
   std::printf("sphere: %zu triangles, silhouette within %.2e of the radius\n",
               sphere.triangles.size(), tolerance);
-  EXPECT_EQ(sphere.triangles.size(), 20u << (2 * ShadowVolume::kSphereLevel));
+  EXPECT_EQ(sphere.triangles.size(), 20u << (2 * kShadowSphereLevel));
   EXPECT_LT(tolerance, 2e-4f);  // the header's figure
   EXPECT_GT(tolerance, 0.0f);
   for (const glm::vec3& p : sphere.positions) EXPECT_NEAR(glm::length(p), 1.0f, 1.01f * tolerance);
