@@ -129,12 +129,11 @@ nlohmann::json make_report_json(const ReportInputs& in) {
     // The technique's queries alone, against exact rays on the same primary hits.
     for (const LightQueryStats& q : in.approx.light_queries) {
       if (q.light != name) continue;
-      const double n = static_cast<double>(q.queries);
       technique["lookups"] = {{"queries", q.queries},
                               {"technique_s", q.technique_s},
                               {"ray_s", q.ray_s},
-                              {"technique_ns_per_query", n > 0 ? q.technique_s / n * 1e9 : 0.0},
-                              {"ray_ns_per_query", n > 0 ? q.ray_s / n * 1e9 : 0.0},
+                              {"technique_ns_per_query", q.technique_ns_per_query()},
+                              {"ray_ns_per_query", q.ray_ns_per_query()},
                               {"traced_fraction", q.traced_fraction},
                               {"mismatch_fraction", q.mismatch_fraction},
                               {"false_shadow_fraction", q.false_shadow_fraction},

@@ -15,6 +15,14 @@ struct LightQueryStats {
   // Of the shading points (a point's visibility is its mean over the light's samples):
   double mismatch_fraction = 0.0, false_shadow_fraction = 0.0, false_lit_fraction = 0.0;
   double visibility_rmse = 0.0;
+
+  double technique_ns_per_query() const { return per_query_ns(technique_s); }
+  double ray_ns_per_query() const { return per_query_ns(ray_s); }
+
+ private:
+  double per_query_ns(double seconds) const {
+    return queries > 0 ? seconds / static_cast<double>(queries) * 1e9 : 0.0;
+  }
 };
 
 }  // namespace mapray

@@ -311,14 +311,13 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
       LightQueryStats q;
       for (const LightQueryStats& s : approx.light_queries)
         if (s.light == light) q = s;
-      const double n = q.queries > 0 ? static_cast<double>(q.queries) : 1.0;
       auto structure = approx.structures.find("shadow." + light);
       const double build_s = structure == approx.structures.end() ? 0.0 : structure->second.build_s;
       csv << "," << format_number(q.mismatch_fraction, "%.9g") << ","
           << format_number(q.false_shadow_fraction, "%.9g") << ","
           << format_number(q.false_lit_fraction, "%.9g") << ","
-          << format_number(q.technique_s / n * 1e9, "%.6g") << ","
-          << format_number(q.ray_s / n * 1e9, "%.6g") << ","
+          << format_number(q.technique_ns_per_query(), "%.6g") << ","
+          << format_number(q.ray_ns_per_query(), "%.6g") << ","
           << format_number(q.traced_fraction, "%.9g") << "," << format_number(build_s, "%.6f");
     }
     csv << "\n";
