@@ -62,7 +62,7 @@ Measurement measure(const std::string& scene_path, const std::string& method,
   m.stats = light.shadow().stats();
   uint64_t both = 0, disagree = 0;
   for (size_t i = 0; i < queries.size(); ++i) {
-    if (scene->geometry[queries[i].point.geometry_id].object != object) continue;
+    if (scene->shapes[queries[i].point.geometry_id]->object() != object) continue;
     ++m.points;
     const bool ray_dark = shadowed(exact.visibility[i]),
                technique_dark = shadowed(technique.visibility[i]);

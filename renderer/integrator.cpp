@@ -5,6 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/core/plane_basis.h"
 #include "renderer/core/sampling.h"
 #include "shadows/ray_shadow.h"
 
@@ -13,33 +14,6 @@ namespace mapray {
 namespace {
 
 constexpr float kInvPi = glm::one_over_pi<float>();
-constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
-
-// Least-squares coordinates (a, b) of vectors d = a e1 + b e2 in the plane of e1 and e2.
-// Degenerate axes give zeros: no footprint rather than NaN.
-class PlaneBasis {
- public:
-  PlaneBasis(const glm::vec3& e1, const glm::vec3& e2) : e1_(e1), e2_(e2) {
-    a11_ = glm::dot(e1, e1), a12_ = glm::dot(e1, e2), a22_ = glm::dot(e2, e2);
-    float det = a11_ * a22_ - a12_ * a12_;
-    if (std::abs(det) > 1e-20f * a11_ * a22_ && std::isfinite(det)) inv_det_ = 1.0f / det;
-  }
-  glm::vec2 coordinates(const glm::vec3& d) const {
-    float r1 = glm::dot(e1_, d), r2 = glm::dot(e2_, d);
-    return glm::vec2((a22_ * r1 - a12_ * r2) * inv_det_, (a11_ * r2 - a12_ * r1) * inv_det_);
-  }
-
- private:
-  glm::vec3 e1_, e2_;
-  float a11_, a12_, a22_;
-  float inv_det_ = 0.0f;
-};
-
-// The footprint on the tangent plane, from whichever the ray carries.
-HitDifferential hit_footprint(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
-                              float t, const glm::vec3& n) {
-  return diff.valid ? transfer_to_hit(ray, diff, t, n) : cone_footprint(ray, cone, t, n);
-}
 
 }  // namespace
 
@@ -58,9 +32,11 @@ ShadingPoint shading_point(const SurfaceHit& hit) {
 
 Integrator::Integrator(const BuiltScene& scene)
     : scene_(scene), strata_(strata_grid(scene.render.spp)) {
-  for (const SurfaceMaterial& material : scene.materials)
+  for (const SurfaceMaterial& material : scene.materials) {
     if (material.albedo_texture && material.albedo_texture->uses_footprint())
       needs_footprint_ = true;
+    hit_fields_.push_back(material.albedo_texture ? kHitUv : 0u);
+  }
 }
 
 std::vector<std::string> Integrator::channel_names() const {
@@ -72,96 +48,13 @@ std::vector<std::string> Integrator::channel_names() const {
 
 bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
                            SurfaceHit& hit) const {
-  HitRecord record;
-  if (!scene_.scene->intersect(ray, record)) return false;
-  const SurfaceGeometry& surface = scene_.geometry[record.geom_id];
-  hit.t = record.t;
+  TracedRay traced{ray, diff, cone, HitRecord{}};
+  if (!scene_.scene->intersect(ray, traced.record)) return false;
+  const unsigned id = traced.record.geom_id;
   hit.ray_origin = ray.origin;
-  hit.geometry_id = record.geom_id;
-  hit.material = scene_.geometry_material[record.geom_id];
-  const bool textured = scene_.materials[hit.material].albedo_texture != nullptr;
-  if (surface.kind == SurfaceGeometry::Kind::kSphere) {
-    glm::vec3 n = glm::normalize(ray.origin + record.t * ray.direction - surface.center);
-    hit.position = surface.center + surface.radius * n;
-    float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
-    hit.geometric_normal = hit.shading_normal = side * n;
-    const bool footprint = diff.valid || cone.valid;
-    if (footprint) hit.dp = hit_footprint(ray, diff, cone, record.t, n);
-    // The outward unit normal changes by dp / r across the footprint.
-    hit.dn_dx = side * hit.dp.dp_dx / surface.radius;
-    hit.dn_dy = side * hit.dp.dp_dy / surface.radius;
-    if (!textured) return true;
-    // Spherical uv: u around the y axis, v from the north pole (v = 0) to the south (v = 1).
-    float ring = std::max(n.x * n.x + n.z * n.z, 1e-12f);
-    hit.uv = {0.5f + std::atan2(n.z, n.x) * kInvTwoPi,
-              std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi};
-    auto duv = [&](const glm::vec3& dp) {
-      glm::vec3 dn = dp / surface.radius;
-      return glm::vec2((n.x * dn.z - n.z * dn.x) / ring * kInvTwoPi,
-                       -dn.y / std::sqrt(ring) * kInvPi);
-    };
-    hit.duv_dx = duv(hit.dp.dp_dx);
-    hit.duv_dy = duv(hit.dp.dp_dy);
-    return true;
-  }
-
-  // Embree's geometric normal and the ray give the point without touching the mesh arrays;
-  // vertex data (cache misses on big meshes) are read only for smooth normals or textures.
-  glm::vec3 ng = record.geometric_normal;
-  float ng_length = glm::length(ng);
-  ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
-  float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
-  hit.geometric_normal = hit.shading_normal = side * ng;
-  const bool footprint = diff.valid || cone.valid;
-  if (footprint) hit.dp = hit_footprint(ray, diff, cone, record.t, ng);
-  const TriangleMesh& mesh = *surface.mesh;
-  const bool smooth = !mesh.normals.empty();
-  const bool uvs = textured && !mesh.uvs.empty();
-  if (!smooth && !uvs) {
-    hit.position = ray.origin + record.t * ray.direction;
-    return true;
-  }
-  const glm::uvec3& tri = mesh.triangles[record.prim_id];
-  float b1 = record.u, b2 = record.v;
-  const glm::vec3& p0 = mesh.positions[tri.x];
-  glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
-  hit.position = p0 + b1 * e1 + b2 * e2;
-  glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
-  if (footprint) {
-    PlaneBasis edges(e1, e2);
-    bx = edges.coordinates(hit.dp.dp_dx);
-    by = edges.coordinates(hit.dp.dp_dy);
-  }
-
-  if (smooth) {
-    const glm::vec3& n0 = mesh.normals[tri.x];
-    glm::vec3 dn1 = mesh.normals[tri.y] - n0, dn2 = mesh.normals[tri.z] - n0;
-    glm::vec3 n = n0 + b1 * dn1 + b2 * dn2;
-    float length = glm::length(n);
-    if (length > 1e-12f) {
-      glm::vec3 unit = n / length;
-      // Keep the interpolated normal on the side the ray came from.
-      float shading_side = glm::dot(unit, hit.geometric_normal) < 0.0f ? -1.0f : 1.0f;
-      hit.shading_normal = shading_side * unit;
-      // d(n/|n|) = (dn - (n.dn) n) / |n|
-      auto derive = [&](const glm::vec2& b) {
-        glm::vec3 dn = b.x * dn1 + b.y * dn2;
-        return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
-      };
-      if (footprint) {
-        hit.dn_dx = derive(bx);
-        hit.dn_dy = derive(by);
-      }
-    }
-  }
-
-  if (uvs) {
-    const glm::vec2& uv0 = mesh.uvs[tri.x];
-    glm::vec2 duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
-    hit.uv = uv0 + b1 * duv1 + b2 * duv2;
-    hit.duv_dx = bx.x * duv1 + bx.y * duv2;
-    hit.duv_dy = by.x * duv1 + by.y * duv2;
-  }
+  hit.geometry_id = id;
+  hit.material = scene_.geometry_material[id];
+  scene_.shapes[id]->fill({&traced, 1}, hit_fields_[hit.material], {&hit, 1});
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer/core/ray.h"
+#include "renderer/core/surface_hit.h"
 #include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 
@@ -50,21 +51,6 @@ enum FilmChannel : int {
   kFirstLight
 };
 
-// Where a ray meets a surface, with everything shading needs.
-struct SurfaceHit {
-  float t = 0.0f;
-  glm::vec3 position{0.0f};
-  glm::vec3 geometric_normal{0.0f};  // unit, facing the incoming ray
-  glm::vec3 shading_normal{0.0f};    // unit, same side as geometric_normal
-  glm::vec2 uv{0.0f};
-  HitDifferential dp;                    // footprint on the tangent plane
-  glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  // footprint in uv (least squares)
-  glm::vec3 dn_dx{0.0f}, dn_dy{0.0f};    // change of the shading normal across it
-  unsigned geometry_id = 0;
-  int material = 0;
-  glm::vec3 ray_origin{0.0f};  // of the ray that found the hit (the eye for camera rays)
-};
-
 // What a shadow technique is told about a hit.
 ShadingPoint shading_point(const SurfaceHit& hit);
 
@@ -104,6 +90,7 @@ class Integrator {
   // Ray differentials cost a third of a camera ray's shading; only footprint filters read
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
+  std::vector<HitFields> hit_fields_;  // by material: what its shading reads from a hit
 };
 
 }  // namespace mapray

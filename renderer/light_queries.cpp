@@ -99,7 +99,7 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
 QueryAnswers exact_answers(const BuiltScene& scene, const Light& light,
                            const std::vector<VisibilityQuery>& queries, int threads, int repeats) {
   RayShadow rays;
-  rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.geometry, light.shadow_light(),
+  rays.build(ShadowBuildContext{*scene.device, *scene.scene, scene.shapes, light.shadow_light(),
                                 scene.scene->bounds_lower(), scene.scene->bounds_upper()});
   return answer_queries(rays, light, queries, threads, repeats);
 }

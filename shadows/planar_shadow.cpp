@@ -68,13 +68,13 @@ void PlanarShadow::build(const ShadowBuildContext& context) {
   if (settings_.receivers.size() != 1)
     throw ShadowSetupError("planar shadows need exactly one receiver plane");
   const std::string& name = settings_.receivers.front();
-  receiver_ = select_objects(context.geometry, settings_.receivers, "receiver");
-  for (size_t id = 0; id < context.geometry.size(); ++id) {
+  receiver_ = select_objects(context.shapes, settings_.receivers, "receiver");
+  for (size_t id = 0; id < context.shapes.size(); ++id) {
     if (!receiver_[id]) continue;
-    if (context.geometry[id].kind != SurfaceGeometry::Kind::kTriangles)
+    if (context.shapes[id]->tessellated())
       throw ShadowSetupError("planar shadows: receiver '" + name + "' is not a plane");
   }
-  const TriangleMesh receiver_mesh = selected_triangles(context.geometry, receiver_);
+  const TriangleMesh receiver_mesh = selected_triangles(context.shapes, receiver_);
   Plane plane = receiver_plane(receiver_mesh, name);
 
   const ShadowLight& light = context.light;
@@ -92,7 +92,7 @@ void PlanarShadow::build(const ShadowBuildContext& context) {
   TriangleMesh projected;
   if (side != 0.0f) {
     const TriangleMesh occluders = selected_triangles(
-        context.geometry, select_occluders(context.geometry, settings_.occluders, receiver_));
+        context.shapes, select_occluders(context.shapes, settings_.occluders, receiver_));
     // Above the plane and, for a point light, below the height where projection runs away.
     const float ceiling = light_height * (1.0f - 1.0f / kMaxProjectionScale);
     auto project = [&](const glm::vec3& v) {

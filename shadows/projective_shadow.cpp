@@ -21,28 +21,22 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
   // Receivers: the named objects, or everything that is not a named occluder.
   std::vector<bool> occluders;
   if (settings_.receivers.empty()) {
-    occluders = select_objects(context.geometry, settings_.occluders, "occluder");
-    receiver_.assign(context.geometry.size(), false);
-    for (size_t id = 0; id < context.geometry.size(); ++id) receiver_[id] = !occluders[id];
+    occluders = select_objects(context.shapes, settings_.occluders, "occluder");
+    receiver_.assign(context.shapes.size(), false);
+    for (size_t id = 0; id < context.shapes.size(); ++id) receiver_[id] = !occluders[id];
   } else {
-    receiver_ = select_objects(context.geometry, settings_.receivers, "receiver");
-    occluders = select_occluders(context.geometry, settings_.occluders, receiver_);
+    receiver_ = select_objects(context.shapes, settings_.receivers, "receiver");
+    occluders = select_occluders(context.shapes, settings_.occluders, receiver_);
   }
 
   // The occluders alone, for the image.
   EmbreeScene scene(context.device);
   glm::vec3 lower(kInfinity), upper(-kInfinity);
   bool any = false;
-  for (size_t id = 0; id < context.geometry.size(); ++id) {
+  for (size_t id = 0; id < context.shapes.size(); ++id) {
     if (!occluders[id]) continue;
-    const SurfaceGeometry& g = context.geometry[id];
-    if (g.kind == SurfaceGeometry::Kind::kSphere) {
-      scene.add_sphere(g.center, g.radius);
-    } else if (g.mesh) {
-      scene.add_triangles(*g.mesh);
-    } else {
-      continue;
-    }
+    if (!context.shapes[id]) continue;
+    context.shapes[id]->add_to(scene);
     any = true;
   }
   scene.commit();

@@ -11,7 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/core/surface_geometry.h"
+#include "renderer/core/shape.h"
 
 namespace mapray {
 
@@ -28,7 +28,7 @@ struct ShadowLight {
 struct ShadowBuildContext {
   EmbreeDevice& device;      // for the geometry a technique builds (volumes, projections)
   const EmbreeScene& scene;  // the occluders, for rays and for rendering maps
-  const std::vector<SurfaceGeometry>& geometry;  // by Embree geometry ID, with object names
+  const std::vector<std::shared_ptr<const Shape>>& shapes;  // by Embree geometry ID
   ShadowLight light;
   glm::vec3 scene_lower{0.0f}, scene_upper{0.0f};
 };

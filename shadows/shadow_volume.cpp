@@ -274,7 +274,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
 void ShadowVolume::build(const ShadowBuildContext& context) {
   volumes_ = std::make_unique<EmbreeScene>(context.device);
   volume_info_.clear();
-  volume_of_.assign(context.geometry.size(), kNone);
+  volume_of_.assign(context.shapes.size(), kNone);
   extra_primitives_ = 0;
   warnings_.clear();
   light_ = Light{};
@@ -284,28 +284,20 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
   if (dir_length > 0.0f && std::isfinite(dir_length))
     light_.direction = context.light.direction / dir_length;
 
-  std::vector<bool> selected(context.geometry.size(), true);
-  if (!occluders_.empty()) selected = select_objects(context.geometry, occluders_, "occluder");
+  std::vector<bool> selected(context.shapes.size(), true);
+  if (!occluders_.empty()) selected = select_objects(context.shapes, occluders_, "occluder");
 
   // World-space meshes first: the far distance needs bounds that hold every occluder.
-  std::vector<TriangleMesh> spheres(context.geometry.size());
+  std::vector<std::shared_ptr<const TriangleMesh>> meshes(context.shapes.size());
   glm::vec3 lower = context.scene_lower, upper = context.scene_upper;
   if (!(lower.x <= upper.x && lower.y <= upper.y && lower.z <= upper.z)) {
     lower = glm::vec3(kInfinity);
     upper = glm::vec3(-kInfinity);
   }
-  auto mesh_of = [&](size_t id) -> const TriangleMesh* {
-    const SurfaceGeometry& g = context.geometry[id];
-    if (g.kind == SurfaceGeometry::Kind::kSphere) return g.radius > 0.0f ? &spheres[id] : nullptr;
-    return g.mesh.get();
-  };
-  for (size_t id = 0; id < context.geometry.size(); ++id) {
-    if (!selected[id]) continue;
-    const SurfaceGeometry& g = context.geometry[id];
-    if (g.kind == SurfaceGeometry::Kind::kSphere && g.radius > 0.0f) {
-      spheres[id] = shadow_sphere(g.center, g.radius);
-    }
-    if (const TriangleMesh* mesh = mesh_of(id)) {
+  for (size_t id = 0; id < context.shapes.size(); ++id) {
+    if (!selected[id] || !context.shapes[id]) continue;
+    meshes[id] = context.shapes[id]->triangles();
+    if (const TriangleMesh* mesh = meshes[id].get()) {
       for (const glm::vec3& p : mesh->positions) {
         if (!all_finite(p)) continue;
         lower = glm::min(lower, p);
@@ -317,17 +309,16 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
     volumes_->commit();
     return;
   }
-  for (size_t id = 0; id < context.geometry.size(); ++id) {
-    if (!selected[id]) continue;
-    const TriangleMesh* mesh = mesh_of(id);
+  for (size_t id = 0; id < context.shapes.size(); ++id) {
+    const TriangleMesh* mesh = meshes[id].get();
     if (!mesh) continue;
-    const SurfaceGeometry& g = context.geometry[id];
+    const Shape& shape = *context.shapes[id];
     unsigned volume_id = kNone;
-    const uint64_t added = add_volume(*mesh, g.object, lower, upper, volume_id);
+    const uint64_t added = add_volume(*mesh, shape.object(), lower, upper, volume_id);
     if (added == 0) continue;
     volume_of_[id] = volume_id;
     if (volume_info_.size() <= volume_id) volume_info_.resize(volume_id + 1);
-    volume_info_[volume_id] = {g.kind == SurfaceGeometry::Kind::kSphere, g.center};
+    volume_info_[volume_id] = {shape.knows_self_shadowing() ? &shape : nullptr};
     extra_primitives_ += added;
   }
   volumes_->commit();
@@ -375,7 +366,7 @@ int ShadowVolume::crossing_count(const ShadingPoint& point) const {
   unsigned skip = kNone;
   if (point.geometry_id < volume_of_.size()) {
     const unsigned v = volume_of_[point.geometry_id];
-    if (v != kNone && volume_info_[v].sphere) skip = v;
+    if (v != kNone && volume_info_[v].exact) skip = v;
   }
   return count(point, skip);
 }
@@ -385,11 +376,9 @@ float ShadowVolume::visibility(const ShadingPoint& point, const LightSample& /*s
   if (!volumes_ || !all_finite(point.position)) return 1.0f;
   if (point.geometry_id < volume_of_.size()) {
     const unsigned v = volume_of_[point.geometry_id];
-    if (v != kNone && volume_info_[v].sphere) {
-      // Exact self-shadowing of the analytic sphere, towards the light the volume uses.
-      if (glm::dot(point.position - volume_info_[v].center, to_light(point.position)) < 0.0f)
-        return 0.0f;
-    }
+    const Shape* exact = v != kNone ? volume_info_[v].exact : nullptr;
+    // Exact self-shadowing of the analytic surface, towards the light the volume uses.
+    if (exact && exact->faces_away(point.position, to_light(point.position))) return 0.0f;
   }
   return crossing_count(point) == 0 ? 1.0f : 0.0f;
 }

@@ -90,14 +90,15 @@ class ShadowVolume final : public ShadowTechnique {
   bool uses_light_sample() const override { return false; }
 
   // The count the method measures at the point (W(q) above; for z-pass relative to the eye),
-  // without the point's own sphere, if it is on one.
+  // without the volume of the point's own exact surface (a sphere's), if it is on one.
   int crossing_count(const ShadingPoint& point) const;
   bool zfail() const { return zfail_; }
 
  private:
   struct Volume {
-    bool sphere = false;  // the occluder is an analytic sphere
-    glm::vec3 center{0.0f};
+    // The occluder, when it is a tessellated surface that answers self-shadowing exactly
+    // (Shape::faces_away): its own points skip its volume and ask it instead.
+    const Shape* exact = nullptr;
   };
   struct Light {
     bool directional = false;

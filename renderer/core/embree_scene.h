@@ -60,7 +60,11 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   // Geometry IDs are dense and in insertion order (0, 1, 2, ...).
+  // A copy of the mesh's arrays, owned by Embree.
   unsigned add_triangles(const TriangleMesh& mesh);
+  // Embree reads the mesh's own arrays, which must outlive the scene and stay readable 4
+  // bytes past the last vertex (Embree's 16-byte loads): no second copy of a big mesh.
+  unsigned add_shared_triangles(const TriangleMesh& mesh);
   unsigned add_sphere(const glm::vec3& center, float radius);
   // Builds the BVH. Queries are valid only after commit.
   void commit();

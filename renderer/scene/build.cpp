@@ -7,6 +7,8 @@
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
+#include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/sphere.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -57,9 +59,12 @@ class Builder {
     return texture;
   }
 
-  void add_surface(SurfaceGeometry geometry, int material) {
-    out_.geometry.push_back(std::move(geometry));
-    out_.geometry_material.push_back(material);
+  void add_shape(std::shared_ptr<const Shape> shape, int material) {
+    const unsigned id = shape->add_to(*out_.scene);
+    if (out_.shapes.size() <= id) out_.shapes.resize(id + 1);
+    out_.shapes[id] = std::move(shape);
+    if (out_.geometry_material.size() <= id) out_.geometry_material.resize(id + 1);
+    out_.geometry_material[id] = material;
   }
 
   void add_mesh(const ObjectDesc& object, TriangleMesh mesh, const glm::mat4& world_from_object,
@@ -73,14 +78,9 @@ class Builder {
                              ", " + std::to_string(p.y) + ", " + std::to_string(p.z) +
                              "), beyond the coordinate cap of 1e7");
     }
-    auto shared = std::make_shared<const TriangleMesh>(std::move(mesh));
-    out_.structures["mesh." + object.name].memory_bytes += shared->memory_bytes();
-    out_.scene->add_triangles(*shared);
-    SurfaceGeometry geometry;
-    geometry.kind = SurfaceGeometry::Kind::kTriangles;
-    geometry.object = object.name;
-    geometry.mesh = shared;
-    add_surface(std::move(geometry), material);
+    auto shape = std::make_shared<const MeshShape>(object.name, world_from_object, std::move(mesh));
+    out_.structures["mesh." + object.name].memory_bytes += shape->memory_bytes();
+    add_shape(std::move(shape), material);
   }
 
   // A glTF primitive's own material, its texture counted once however many primitives share it.
@@ -108,13 +108,10 @@ class Builder {
         break;
       case ObjectType::kSphere: {
         // The loader guarantees a uniform scale, so the sphere stays a sphere.
-        SurfaceGeometry sphere;
-        sphere.kind = SurfaceGeometry::Kind::kSphere;
-        sphere.object = object.name;
-        sphere.center = glm::vec3(world_from_object * glm::vec4(0, 0, 0, 1));
-        sphere.radius = object.radius * std::abs(object.transform.scale.x);
-        out_.scene->add_sphere(sphere.center, sphere.radius);
-        add_surface(std::move(sphere), material_index(object.material));
+        add_shape(
+            std::make_shared<const SphereShape>(object.name, world_from_object,
+                                                object.radius * std::abs(object.transform.scale.x)),
+            material_index(object.material));
         break;
       }
       case ObjectType::kMesh: {
@@ -173,7 +170,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
                        "unknown shadow method '" + light_desc.shadow.method + "'");
     ShadowBuildContext context{*out->device,
                                *out->scene,
-                               out->geometry,
+                               out->shapes,
                                light->shadow_light(),
                                out->scene->bounds_lower(),
                                out->scene->bounds_upper()};

@@ -12,7 +12,7 @@
 
 #include "renderer/core/camera.h"
 #include "renderer/core/embree_scene.h"
-#include "renderer/core/surface_geometry.h"
+#include "renderer/core/shape.h"
 #include "renderer/lights.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
@@ -31,8 +31,8 @@ struct BuiltScene {
   std::unique_ptr<EmbreeDevice> device;
   std::unique_ptr<EmbreeScene> scene;
   std::unique_ptr<Camera> camera;
-  std::vector<SurfaceGeometry> geometry;  // by Embree geometry ID
-  std::vector<int> geometry_material;     // by Embree geometry ID: index into materials
+  std::vector<std::shared_ptr<const Shape>> shapes;  // by Embree geometry ID
+  std::vector<int> geometry_material;                // by Embree geometry ID: index into materials
   std::vector<SurfaceMaterial> materials;
   std::vector<std::unique_ptr<Light>> lights;
   RenderDesc render;

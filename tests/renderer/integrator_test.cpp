@@ -7,6 +7,7 @@
 #include "renderer/integrator.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/shapes/mesh_shape.h"
 #include "textures/image_texture.h"
 
 namespace mapray {
@@ -77,8 +78,8 @@ class Footprint : public ::testing::Test {
   }
 
   unsigned geometry_of(const std::string& object) const {
-    for (unsigned id = 0; id < scene_->geometry.size(); ++id)
-      if (scene_->geometry[id].object == object) return id;
+    for (unsigned id = 0; id < scene_->shapes.size(); ++id)
+      if (scene_->shapes[id]->object() == object) return id;
     ADD_FAILURE() << "no geometry for " << object;
     return 0;
   }
@@ -182,15 +183,14 @@ TEST(FootprintDegenerate, ZeroAreaUvTrianglesStayFinite) {
     scene.render.spp = 1;
     scene.device = std::make_unique<EmbreeDevice>(1);
     scene.scene = std::make_unique<EmbreeScene>(*scene.device);
-    auto mesh = std::make_shared<TriangleMesh>();
-    mesh->positions = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}};
-    mesh->uvs = uvs;
-    mesh->triangles = {{0, 1, 2}, {2, 1, 3}};
-    scene.scene->add_triangles(*mesh);
+    TriangleMesh mesh;
+    mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}};
+    mesh.uvs = uvs;
+    mesh.triangles = {{0, 1, 2}, {2, 1, 3}};
+    auto shape = std::make_shared<const MeshShape>("quad", glm::mat4(1.0f), std::move(mesh));
+    shape->add_to(*scene.scene);
     scene.scene->commit();
-    SurfaceGeometry geometry;
-    geometry.mesh = mesh;
-    scene.geometry.push_back(geometry);
+    scene.shapes.push_back(shape);
     scene.geometry_material.push_back(0);
     for (TextureFilter filter : {TextureFilter::kTrilinear, TextureFilter::kEwa}) {
       SurfaceMaterial material;

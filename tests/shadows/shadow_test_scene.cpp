@@ -4,19 +4,18 @@
 
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "renderer/scene/primitives.h"
+#include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/sphere.h"
 
 namespace mapray::test {
 
 unsigned ShadowTestScene::add_mesh(const std::string& name, TriangleMesh mesh,
                                    const glm::mat4& world_from_object) {
   mesh.transform(world_from_object);
-  const unsigned id = scene.add_triangles(mesh);
-  if (geometry.size() <= id) geometry.resize(id + 1);
-  geometry[id].kind = SurfaceGeometry::Kind::kTriangles;
-  geometry[id].object = name;
-  geometry[id].mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
-  return id;
+  return add(std::make_shared<const MeshShape>(name, world_from_object, std::move(mesh)));
 }
 
 unsigned ShadowTestScene::add_floor(float size, const std::string& name) {
@@ -25,18 +24,20 @@ unsigned ShadowTestScene::add_floor(float size, const std::string& name) {
 
 unsigned ShadowTestScene::add_sphere(const std::string& name, const glm::vec3& center,
                                      float radius) {
-  const unsigned id = scene.add_sphere(center, radius);
-  if (geometry.size() <= id) geometry.resize(id + 1);
-  geometry[id].kind = SurfaceGeometry::Kind::kSphere;
-  geometry[id].object = name;
-  geometry[id].center = center;
-  geometry[id].radius = radius;
+  return add(
+      std::make_shared<const SphereShape>(name, glm::translate(glm::mat4(1.0f), center), radius));
+}
+
+unsigned ShadowTestScene::add(std::shared_ptr<const Shape> shape) {
+  const unsigned id = shape->add_to(scene);
+  if (shapes.size() <= id) shapes.resize(id + 1);
+  shapes[id] = std::move(shape);
   return id;
 }
 
 ShadowBuildContext ShadowTestScene::context(const ShadowLight& light) {
   return ShadowBuildContext{
-      device, scene, geometry, light, scene.bounds_lower(), scene.bounds_upper()};
+      device, scene, shapes, light, scene.bounds_lower(), scene.bounds_upper()};
 }
 
 ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg) {
@@ -99,21 +100,14 @@ std::vector<ShadingPoint> camera_points(const ShadowTestScene& s, const glm::vec
       Ray ray;
       ray.origin = eye;
       ray.direction = glm::normalize(forward + x * right + y * up);
-      HitRecord hit;
-      if (!s.scene.intersect(ray, hit)) continue;
-      const SurfaceGeometry& g = s.geometry[hit.geom_id];
+      TracedRay traced{ray, RayDifferential{}, RayCone{}, HitRecord{}};
+      if (!s.scene.intersect(ray, traced.record)) continue;
+      SurfaceHit hit;
+      s.shapes[traced.record.geom_id]->fill({&traced, 1}, 0, {&hit, 1});
       ShadingPoint point;
-      glm::vec3 normal;
-      if (g.kind == SurfaceGeometry::Kind::kSphere) {
-        normal = glm::normalize(eye + hit.t * ray.direction - g.center);
-        point.position = g.center + g.radius * normal;
-      } else {
-        normal = glm::normalize(hit.geometric_normal);
-        point.position = eye + hit.t * ray.direction;
-      }
-      if (glm::dot(normal, ray.direction) > 0.0f) normal = -normal;
-      point.geometric_normal = point.shading_normal = normal;
-      point.geometry_id = hit.geom_id;
+      point.position = hit.position;
+      point.geometric_normal = point.shading_normal = hit.geometric_normal;
+      point.geometry_id = traced.record.geom_id;
       point.spawn_offset = spawn_offset(point.position, hit.t);
       point.view_origin = eye;
       points.push_back(point);

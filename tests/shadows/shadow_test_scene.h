@@ -10,7 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/core/surface_geometry.h"
+#include "renderer/core/shape.h"
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_settings.h"
 #include "shadows/shadow_technique.h"
@@ -20,13 +20,14 @@ namespace mapray::test {
 struct ShadowTestScene {
   EmbreeDevice device;
   EmbreeScene scene{device};
-  std::vector<SurfaceGeometry> geometry;
+  std::vector<std::shared_ptr<const Shape>> shapes;  // by geometry ID
 
   // Object `name`: the mesh moved to world space. Returns its geometry ID.
   unsigned add_mesh(const std::string& name, TriangleMesh mesh,
                     const glm::mat4& world_from_object = glm::mat4(1.0f));
   unsigned add_floor(float size = 20.0f, const std::string& name = "floor");
   unsigned add_sphere(const std::string& name, const glm::vec3& center, float radius);
+  unsigned add(std::shared_ptr<const Shape> shape);
   ShadowBuildContext context(const ShadowLight& light);
 };
 

@@ -1,0 +1,137 @@
+#include "renderer/shapes/mesh_shape.h"
+
+#include <cmath>
+#include <utility>
+
+#include "renderer/core/plane_basis.h"
+
+namespace mapray {
+
+namespace {
+
+// dp/du and dp/dv of a triangle from its edges and their uv deltas (pbrt's construction);
+// a frame around the normal where the uvs are degenerate.
+void uv_tangents(const glm::vec3& e1, const glm::vec3& e2, const glm::vec2& duv1,
+                 const glm::vec2& duv2, const glm::vec3& n, glm::vec3& dpdu, glm::vec3& dpdv) {
+  const float det = duv1.x * duv2.y - duv1.y * duv2.x;
+  if (std::abs(det) > 1e-12f && std::isfinite(det)) {
+    const float inv = 1.0f / det;
+    dpdu = (duv2.y * e1 - duv1.y * e2) * inv;
+    dpdv = (duv1.x * e2 - duv2.x * e1) * inv;
+    if (all_finite(dpdu) && all_finite(dpdv)) return;
+  }
+  dpdu = glm::normalize(glm::cross(axis_not_parallel_to(n), n));
+  dpdv = glm::cross(n, dpdu);
+}
+
+}  // namespace
+
+MeshShape::MeshShape(std::string object, const glm::mat4& world_from_object, TriangleMesh mesh)
+    : Shape(std::move(object), world_from_object) {
+  // Embree reads vertices with 16-byte loads, so the array must stay readable 4 bytes past
+  // its last vertex: keep spare capacity behind it.
+  if (mesh.positions.capacity() < mesh.positions.size() + 1) {
+    std::vector<glm::vec3> padded;
+    padded.reserve(mesh.positions.size() + 1);
+    padded.assign(mesh.positions.begin(), mesh.positions.end());
+    mesh.positions = std::move(padded);
+  }
+  mesh_ = std::make_shared<const TriangleMesh>(std::move(mesh));
+}
+
+unsigned MeshShape::add_to(EmbreeScene& scene) const {
+  return scene.add_shared_triangles(*mesh_);
+}
+
+void MeshShape::fill(std::span<const TracedRay> rays, HitFields fields,
+                     std::span<SurfaceHit> hits) const {
+  for (size_t i = 0; i < rays.size(); ++i) fill_one(rays[i], fields, hits[i]);
+}
+
+void MeshShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const {
+  const Ray& ray = traced.ray;
+  const HitRecord& record = traced.record;
+  hit.shape = this;
+  hit.t = record.t;
+  // Embree's geometric normal and the ray give the point without touching the mesh arrays;
+  // vertex data (cache misses on big meshes) are read only for smooth normals or textures.
+  glm::vec3 ng = record.geometric_normal;
+  float ng_length = glm::length(ng);
+  ng = ng_length > 0.0f ? ng / ng_length : -ray.direction;
+  float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
+  hit.geometric_normal = hit.shading_normal = side * ng;
+  const bool footprint = traced.diff.valid || traced.cone.valid;
+  if (footprint) hit.dp = hit_footprint(traced, record.t, ng);
+  const TriangleMesh& mesh = *mesh_;
+  const bool smooth = !mesh.normals.empty();
+  const bool uvs = (fields & kHitUv) && !mesh.uvs.empty();
+  const bool tangents = (fields & kHitTangents) != 0;
+  if (!smooth && !uvs && !tangents) {
+    hit.position = ray.origin + record.t * ray.direction;
+    fill_object_point(fields, hit);
+    return;
+  }
+  const glm::uvec3& tri = mesh.triangles[record.prim_id];
+  float b1 = record.u, b2 = record.v;
+  const glm::vec3& p0 = mesh.positions[tri.x];
+  glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
+  hit.position = p0 + b1 * e1 + b2 * e2;
+  fill_object_point(fields, hit);
+  glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
+  if (footprint) {
+    PlaneBasis edges(e1, e2);
+    bx = edges.coordinates(hit.dp.dp_dx);
+    by = edges.coordinates(hit.dp.dp_dy);
+  }
+
+  glm::vec3 dn1(0.0f), dn2(0.0f), normal_scale(0.0f);  // for dndu, dndv
+  if (smooth) {
+    const glm::vec3& n0 = mesh.normals[tri.x];
+    dn1 = mesh.normals[tri.y] - n0, dn2 = mesh.normals[tri.z] - n0;
+    glm::vec3 n = n0 + b1 * dn1 + b2 * dn2;
+    float length = glm::length(n);
+    if (length > 1e-12f) {
+      glm::vec3 unit = n / length;
+      // Keep the interpolated normal on the side the ray came from.
+      float shading_side = glm::dot(unit, hit.geometric_normal) < 0.0f ? -1.0f : 1.0f;
+      hit.shading_normal = shading_side * unit;
+      // d(n/|n|) = (dn - (n.dn) n) / |n|
+      auto derive = [&](const glm::vec2& b) {
+        glm::vec3 dn = b.x * dn1 + b.y * dn2;
+        return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
+      };
+      if (footprint) {
+        hit.dn_dx = derive(bx);
+        hit.dn_dy = derive(by);
+      }
+      normal_scale = glm::vec3(shading_side / length);
+    }
+  }
+
+  glm::vec2 duv1(0.0f), duv2(0.0f);
+  if (!mesh.uvs.empty() && (uvs || tangents)) {
+    const glm::vec2& uv0 = mesh.uvs[tri.x];
+    duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
+    if (uvs) {
+      hit.uv = uv0 + b1 * duv1 + b2 * duv2;
+      hit.duv_dx = bx.x * duv1 + bx.y * duv2;
+      hit.duv_dy = by.x * duv1 + by.y * duv2;
+    }
+  }
+  if (tangents) {
+    uv_tangents(e1, e2, duv1, duv2, hit.geometric_normal, hit.dpdu, hit.dpdv);
+    // The shading normal's change along u and v: the barycentric change along them, through
+    // the vertex normals' differences (zero on flat-faced meshes).
+    const PlaneBasis edges(e1, e2);
+    const glm::vec3 unit = hit.shading_normal;
+    auto derive = [&](const glm::vec3& dp) {
+      const glm::vec2 b = edges.coordinates(dp);
+      const glm::vec3 dn = b.x * dn1 + b.y * dn2;
+      return normal_scale * (dn - glm::dot(unit, dn) * unit);
+    };
+    hit.dndu = derive(hit.dpdu);
+    hit.dndv = derive(hit.dpdv);
+  }
+}
+
+}  // namespace mapray

@@ -1,0 +1,78 @@
+#include "renderer/shapes/sphere.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+namespace mapray {
+
+namespace {
+
+constexpr float kInvPi = glm::one_over_pi<float>();
+constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
+
+}  // namespace
+
+SphereShape::SphereShape(std::string object, const glm::mat4& world_from_object, float world_radius)
+    : Shape(std::move(object), world_from_object),
+      center_(world_from_object * glm::vec4(0, 0, 0, 1)),
+      radius_(world_radius) {}
+
+unsigned SphereShape::add_to(EmbreeScene& scene) const {
+  return scene.add_sphere(center_, radius_);
+}
+
+void SphereShape::fill(std::span<const TracedRay> rays, HitFields fields,
+                       std::span<SurfaceHit> hits) const {
+  for (size_t i = 0; i < rays.size(); ++i) fill_one(rays[i], fields, hits[i]);
+}
+
+void SphereShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const {
+  const Ray& ray = traced.ray;
+  hit.shape = this;
+  hit.t = traced.record.t;
+  glm::vec3 n = glm::normalize(ray.origin + hit.t * ray.direction - center_);
+  hit.position = center_ + radius_ * n;
+  float side = glm::dot(n, ray.direction) > 0.0f ? -1.0f : 1.0f;
+  hit.geometric_normal = hit.shading_normal = side * n;
+  const bool footprint = traced.diff.valid || traced.cone.valid;
+  if (footprint) hit.dp = hit_footprint(traced, hit.t, n);
+  // The outward unit normal changes by dp / r across the footprint.
+  hit.dn_dx = side * hit.dp.dp_dx / radius_;
+  hit.dn_dy = side * hit.dp.dp_dy / radius_;
+  fill_object_point(fields, hit);
+  if (fields & kHitTangents) {
+    // p = c + r (sin(theta) cos(phi), cos(theta), sin(theta) sin(phi)), phi = 2 pi (u - 1/2),
+    // theta = pi v.
+    const glm::vec3 d = hit.position - center_;
+    const float ring = std::sqrt(d.x * d.x + d.z * d.z);
+    const float cos_phi = ring > 0.0f ? d.x / ring : 1.0f,
+                sin_phi = ring > 0.0f ? d.z / ring : 0.0f;
+    hit.dpdu = glm::two_pi<float>() * glm::vec3(-d.z, 0.0f, d.x);
+    hit.dpdv = glm::pi<float>() * glm::vec3(d.y * cos_phi, -ring, d.y * sin_phi);
+    hit.dndu = side * hit.dpdu / radius_;
+    hit.dndv = side * hit.dpdv / radius_;
+  }
+  if (!(fields & kHitUv)) return;
+  float ring = std::max(n.x * n.x + n.z * n.z, 1e-12f);
+  hit.uv = {0.5f + std::atan2(n.z, n.x) * kInvTwoPi,
+            std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi};
+  auto duv = [&](const glm::vec3& dp) {
+    glm::vec3 dn = dp / radius_;
+    return glm::vec2((n.x * dn.z - n.z * dn.x) / ring * kInvTwoPi,
+                     -dn.y / std::sqrt(ring) * kInvPi);
+  };
+  hit.duv_dx = duv(hit.dp.dp_dx);
+  hit.duv_dy = duv(hit.dp.dp_dy);
+}
+
+std::shared_ptr<const TriangleMesh> SphereShape::triangles() const {
+  return std::make_shared<const TriangleMesh>(shadow_sphere(center_, radius_));
+}
+
+bool SphereShape::faces_away(const glm::vec3& p, const glm::vec3& d) const {
+  return glm::dot(p - center_, d) < 0.0f;
+}
+
+}  // namespace mapray

@@ -1,0 +1,36 @@
+// An analytic sphere (Embree's point-sphere primitive): the exact surface, exact normals and
+// their change across the footprint. uv: u around the object's y axis from +x towards +z,
+// v from the north pole (0) to the south (1); a seam at u = 0 and singular tangents at the poles.
+#pragma once
+
+#include "renderer/core/shape.h"
+
+namespace mapray {
+
+class SphereShape final : public Shape {
+ public:
+  // Centred at the object's origin; world_radius is the radius times the transform's scale,
+  // which must be uniform (the loader checks) so that the sphere stays a sphere.
+  SphereShape(std::string object, const glm::mat4& world_from_object, float world_radius);
+
+  const glm::vec3& center() const { return center_; }
+  float radius() const { return radius_; }
+
+  unsigned add_to(EmbreeScene& scene) const override;
+  void fill(std::span<const TracedRay> rays, HitFields fields,
+            std::span<SurfaceHit> hits) const override;
+  // shadow_sphere() (mesh.h): within shadow_unit_sphere().tolerance * radius of the surface.
+  std::shared_ptr<const TriangleMesh> triangles() const override;
+  bool tessellated() const override { return true; }
+  bool knows_self_shadowing() const override { return true; }
+  bool faces_away(const glm::vec3& p, const glm::vec3& d) const override;
+  size_t memory_bytes() const override { return 0; }
+
+ private:
+  void fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const;
+
+  glm::vec3 center_;
+  float radius_;
+};
+
+}  // namespace mapray
