@@ -37,6 +37,21 @@ Integrator::Integrator(const BuiltScene& scene)
       needs_footprint_ = true;
     hit_fields_.push_back(material.albedo_texture ? kHitUv : 0u);
   }
+  for (const auto& light : scene.lights)
+    if (light->visible()) visible_lights_.push_back(light.get());
+}
+
+bool Integrator::nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const {
+  bool seen = false;
+  for (const Light* light : visible_lights_) {
+    float t;
+    glm::vec3 emitted;
+    if (!light->emission(ray, tmax, t, emitted)) continue;
+    tmax = t;
+    radiance = emitted;
+    seen = true;
+  }
+  return seen;
 }
 
 std::vector<std::string> Integrator::channel_names() const {
@@ -87,9 +102,10 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
     float shared_visibility = -1.0f;  // set once by a technique that ignores the sample
     for (int k = 0; k < light.sample_count(); ++k) {
       glm::vec2 u = rng.next_2d();
-      LightSample sample;
-      glm::vec3 weight;
-      if (!light.sample(hit.position, k, u, sample, weight)) continue;
+      const LightAnswer answer = light.sample_one(hit.position, k, u);
+      if (!answer.reached) continue;
+      const LightSample& sample = answer.sample;
+      const glm::vec3& weight = answer.weight;
       float cos_shading = glm::dot(hit.shading_normal, sample.wi);
       // A light below the geometric surface cannot reach it, whatever the shading normal says.
       if (cos_shading <= 0.0f || glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
@@ -171,7 +187,13 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
       }
       if (log) log->push_back({ray, false});
       SurfaceHit hit;
-      if (!intersect(ray, diff, cone, hit)) {
+      const bool found = intersect(ray, diff, cone, hit);
+      glm::vec3 emitted;
+      if (nearest_emission(ray, found ? hit.t : kInfinity, emitted)) {
+        radiance += throughput * emitted;
+        break;
+      }
+      if (!found) {
         radiance += throughput * scene_.render.background;
         break;
       }

@@ -90,6 +90,10 @@ class Integrator {
   // Ray differentials cost a third of a camera ray's shading; only footprint filters read
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
+  std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
+  // The emitting surface a ray meets before tmax (a rect light's front face), if any.
+  bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
+
   std::vector<HitFields> hit_fields_;  // by material: what its shading reads from a hit
 };
 

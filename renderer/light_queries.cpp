@@ -29,12 +29,11 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
           if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
           const ShadingPoint point = shading_point(hit);
           for (size_t l = 0; l < scene.lights.size(); ++l) {
-            LightSample sample;
-            glm::vec3 weight;
-            if (!scene.lights[l]->sample(hit.position, 0, glm::vec2(0.5f), sample, weight))
-              continue;
-            if (glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
-            queries[l].push_back({point, sample});
+            const LightAnswer answer =
+                scene.lights[l]->sample_one(hit.position, 0, glm::vec2(0.5f));
+            if (!answer.reached) continue;
+            if (glm::dot(hit.geometric_normal, answer.sample.wi) <= 0.0f) continue;
+            queries[l].push_back({point, answer.sample});
           }
         }
       }
@@ -72,11 +71,10 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
               float sum = 0.0f;
               int reached = 0;
               for (int k = 0; k < samples; ++k) {
-                LightSample sample;
-                glm::vec3 weight;
-                if (!light.sample(q.point.position, k, glm::vec2(0.5f), sample, weight)) continue;
-                if (glm::dot(q.point.geometric_normal, sample.wi) <= 0.0f) continue;
-                sum += technique.visibility(q.point, sample, stats);
+                const LightAnswer answer = light.sample_one(q.point.position, k, glm::vec2(0.5f));
+                if (!answer.reached) continue;
+                if (glm::dot(q.point.geometric_normal, answer.sample.wi) <= 0.0f) continue;
+                sum += technique.visibility(q.point, answer.sample, stats);
                 ++reached;
                 if (!technique.uses_light_sample()) break;
               }

@@ -78,7 +78,7 @@ void PlanarShadow::build(const ShadowBuildContext& context) {
   Plane plane = receiver_plane(receiver_mesh, name);
 
   const ShadowLight& light = context.light;
-  const bool directional = light.kind == ShadowLight::Kind::kDirectional;
+  const bool directional = light.directional;
   const glm::vec3 travel = glm::normalize(light.direction);
   // Turn the plane's normal towards the light; a light in the plane (or shining along it)
   // casts nothing.

@@ -46,7 +46,7 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
   upper = scene.bounds_upper();
 
   const ShadowLight& light = context.light;
-  const bool orthographic = light.kind == ShadowLight::Kind::kDirectional;
+  const bool orthographic = light.directional;
   const glm::vec3 centre = 0.5f * (lower + upper);
   glm::mat4 light_from_world(1.0f), clip_from_light(1.0f);
   if (orthographic) {
@@ -60,9 +60,9 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
   } else {
     glm::vec3 forward;
     float half_angle;
-    if (light.kind == ShadowLight::Kind::kSpot) {
+    if (light.has_cone()) {
       forward = glm::normalize(light.direction);
-      half_angle = std::min(light.outer_angle_rad, 0.5f * kMaxFieldOfView);
+      half_angle = std::min(light.cone_half_angle_rad, 0.5f * kMaxFieldOfView);
     } else {
       // The narrowest square frustum around the box: its corners' largest angle off the axis
       // towards the box's centre, in x and y of the light's view.

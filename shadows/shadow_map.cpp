@@ -151,30 +151,20 @@ void ShadowMap::build(const ShadowBuildContext& context) {
   face_count_ = 0;
   cube_ = false;
   for (Face& face : faces_) face.depth.clear();
-  kind_ = context.light.kind;
   light_position_ = context.light.position;
   light_direction_ = glm::normalize(context.light.direction);
   // PCSS sizes penumbrae by the light's width: a rectangle's equal-area square.
+  const ShadowLight& light = context.light;
   light_size_ =
-      kind_ == ShadowLight::Kind::kRect
-          ? std::sqrt(glm::length(context.light.edge_u) * glm::length(context.light.edge_v))
-          : 0.0f;
-  switch (kind_) {
-    case ShadowLight::Kind::kSpot:
-      if (context.light.outer_angle_rad <= kMaxSpotHalfAngle) {
-        add_perspective_face(light_position_, light_direction_,
-                             axis_not_parallel_to(light_direction_), context.light.outer_angle_rad);
-      } else {
-        build_cube(light_position_);
-      }
-      break;
-    case ShadowLight::Kind::kPoint:
-    case ShadowLight::Kind::kRect:  // the centre as a point light (approximation, see header)
-      build_cube(light_position_);
-      break;
-    case ShadowLight::Kind::kDirectional:
-      build_orthographic(context);
-      break;
+      light.has_area() ? std::sqrt(glm::length(light.edge_u) * glm::length(light.edge_v)) : 0.0f;
+  if (light.directional) {
+    build_orthographic(context);
+  } else if (light.has_cone() && light.cone_half_angle_rad <= kMaxSpotHalfAngle) {
+    add_perspective_face(light_position_, light_direction_, axis_not_parallel_to(light_direction_),
+                         light.cone_half_angle_rad);
+  } else {
+    // Points, wide spots, and an area light's centre as a point (approximation, see header).
+    build_cube(light_position_);
   }
   const double bytes = double(face_count_) * resolution_ * resolution_ * sizeof(float);
   if (bytes > double(kMaxMapBytes)) {

@@ -164,7 +164,6 @@ class ShadowMap final : public ShadowTechnique {
   int pcf_radius_;  // 0 for filter "none"
   bool pcss_;       // filter "pcss" (area lights)
   float light_size_ = 0.0f;
-  ShadowLight::Kind kind_ = ShadowLight::Kind::kPoint;
   glm::vec3 light_position_{0.0f};
   glm::vec3 light_direction_{0.0f, -1.0f, 0.0f};  // directional travel
   bool cube_ = false;

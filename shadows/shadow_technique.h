@@ -15,14 +15,18 @@
 
 namespace mapray {
 
-// What a technique may know about its light: enough to place a map or a volume.
+// What a technique may know about its light: its shape and placement, enough to place a map
+// or a volume. Each light type fills it (renderer/lights/); techniques read the properties,
+// never a type name.
 struct ShadowLight {
-  enum class Kind { kPoint, kSpot, kDirectional, kRect };
-  Kind kind = Kind::kPoint;
-  glm::vec3 position{0.0f};                // point, spot, rect centre
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit: spot axis, directional travel, rect normal
-  float outer_angle_rad = 0.0f;            // spot cone half-angle
-  glm::vec3 edge_u{0.0f}, edge_v{0.0f};    // rect: full edge vectors
+  glm::vec3 position{0.0f};                // where light leaves (an area light's centre)
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit: cone axis, travel, or an area's normal
+  bool directional = false;                // parallel rays from infinitely far, along direction
+  float cone_half_angle_rad = 0.0f;        // > 0: light leaves only inside this cone (a spot)
+  glm::vec3 edge_u{0.0f}, edge_v{0.0f};    // an area light's full edge vectors (else zero)
+
+  bool has_cone() const { return cone_half_angle_rad > 0.0f; }
+  bool has_area() const { return edge_u != glm::vec3(0.0f) && edge_v != glm::vec3(0.0f); }
 };
 
 struct ShadowBuildContext {

@@ -278,7 +278,7 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
   extra_primitives_ = 0;
   warnings_.clear();
   light_ = Light{};
-  light_.directional = context.light.kind == ShadowLight::Kind::kDirectional;
+  light_.directional = context.light.directional;
   light_.position = context.light.position;  // a rect light's centre (header)
   const float dir_length = glm::length(context.light.direction);
   if (dir_length > 0.0f && std::isfinite(dir_length))

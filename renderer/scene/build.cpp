@@ -4,6 +4,7 @@
 #include <set>
 
 #include "renderer/core/warnings.h"
+#include "renderer/lights/light_factory.h"
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
@@ -162,7 +163,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   out->structures["bvh"].build_s = out->scene->build_s();
 
   for (const auto& [name, light_desc] : desc.lights) {
-    auto light = std::make_unique<Light>(light_desc);
+    std::unique_ptr<Light> light = make_light(light_desc);
     auto technique_start = std::chrono::steady_clock::now();
     std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow);
     if (!technique)

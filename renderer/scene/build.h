@@ -13,7 +13,7 @@
 #include "renderer/core/camera.h"
 #include "renderer/core/embree_scene.h"
 #include "renderer/core/shape.h"
-#include "renderer/lights.h"
+#include "renderer/lights/light.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
 #include "textures/texture.h"

@@ -377,6 +377,50 @@ TEST(RectLight, PointsBehindTheEmitterGetNothing) {
   }
 }
 
+// Camera rays see a rect light's front face at its radiance, and see through it from behind
+// (a one-sided emitter that blocks nothing): a 2 x 2 panel filling the middle of a 16-pixel
+// orthographic view 4 units wide covers pixels 4..11 exactly.
+constexpr const char* kPanelInView = R"(
+format = 1
+[render]
+resolution = [16, 16]
+spp = 1
+background = [0.25, 0.25, 0.25]
+[camera]
+type = "orthographic"
+position = [0, 0, 5]
+look_at = [0, 0, 0]
+height = 4
+[lights.panel]
+type = "rect"
+position = [0, 0, 0]
+look_at = [0, 0, 1]
+size = [2, 2]
+radiance = 3
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[objects.far]
+type = "sphere"
+radius = 0.1
+material = "grey"
+[objects.far.transform]
+translate = [0, 0, -100]
+)";
+
+TEST(RectLight, CameraSeesTheFrontFaceAtItsRadianceAndNothingFromBehind) {
+  const RenderResult front = render_text(kPanelInView, "panel.toml");
+  const RenderResult behind =
+      render_text(kPanelInView, "panel.toml", {{"lights.panel.look_at", "[0, 0, -1]"}});
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const bool on_panel = x >= 4 && x < 12 && y >= 4 && y < 12;
+      EXPECT_EQ(front.film.at(x, y, kR), on_panel ? 3.0f : 0.25f) << x << "," << y;
+      EXPECT_EQ(behind.film.at(x, y, kR), 0.25f) << x << "," << y;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // Shadow-ray offset at its limits
 

@@ -53,7 +53,7 @@ std::vector<ShadingPoint> floor_points_in_cone(const ShadowLight& light, float c
                                                glm::vec2 lower, glm::vec2 upper, int count) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> ux(lower.x, upper.x), uz(lower.y, upper.y);
-  const float cos_limit = std::cos(cone_fraction * light.outer_angle_rad);
+  const float cos_limit = std::cos(cone_fraction * light.cone_half_angle_rad);
   std::vector<ShadingPoint> points;
   while (static_cast<int>(points.size()) < count) {
     const glm::vec3 p(ux(rng), 0.0f, uz(rng));
@@ -245,7 +245,6 @@ TEST(ShadowMapTest, PointLightCubeMapHasNoFieldOfViewHole) {
   }
   s.scene.commit();
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kPoint;
   light.position = glm::vec3(0.0f);
   Techniques t = build(s, light, map_settings(1024, "none", 0.0f, 1.0f, 1.0f));
   EXPECT_EQ(t.map->stats().memory_bytes, 6u * 1024u * 1024u * sizeof(float));
@@ -291,7 +290,7 @@ TEST(ShadowMapTest, DirectionalOrthographicMapAgreesWithRays) {
   TestScene s;
   add_sphere_over_floor(s);
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kDirectional;
+  light.directional = true;
   light.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
   Techniques t = build(s, light, map_settings(2048, "none", 0.0f, 1.0f, 1.0f));
   std::mt19937 rng(7);
@@ -406,7 +405,6 @@ TEST(ShadowMapTest, PcssFollowsAnAreaLightsPenumbra) {
              glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.5f, 0.0f)));
   s.scene.commit();
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kRect;
   light.position = {0.5f, 5.0f, 0.3f};
   light.direction = {0.0f, -1.0f, 0.0f};
   light.edge_u = {1.5f, 0.0f, 0.0f};

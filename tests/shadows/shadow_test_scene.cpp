@@ -42,23 +42,21 @@ ShadowBuildContext ShadowTestScene::context(const ShadowLight& light) {
 
 ShadowLight spot_light(const glm::vec3& position, const glm::vec3& look_at, float outer_deg) {
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kSpot;
   light.position = position;
   light.direction = glm::normalize(look_at - position);
-  light.outer_angle_rad = glm::radians(outer_deg);
+  light.cone_half_angle_rad = glm::radians(outer_deg);
   return light;
 }
 
 ShadowLight point_light(const glm::vec3& position) {
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kPoint;
   light.position = position;
   return light;
 }
 
 ShadowLight directional_light(const glm::vec3& direction) {
   ShadowLight light;
-  light.kind = ShadowLight::Kind::kDirectional;
+  light.directional = true;
   light.direction = glm::normalize(direction);
   return light;
 }
@@ -75,7 +73,7 @@ ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal, unsigned
 
 LightSample light_sample(const ShadowLight& light, const glm::vec3& p) {
   LightSample sample;
-  if (light.kind == ShadowLight::Kind::kDirectional) {
+  if (light.directional) {
     sample.wi = -light.direction;
     sample.distance = kInfinity;
   } else {

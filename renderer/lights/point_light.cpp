@@ -1,0 +1,37 @@
+#include "renderer/lights/point_light.h"
+
+#include <cmath>
+
+namespace mapray {
+
+PointLight::PointLight(std::string name, const glm::vec3& position, const glm::vec3& intensity)
+    : Light(std::move(name), 1), position_(position), intensity_(intensity) {}
+
+bool sample_towards(const glm::vec3& position, const glm::vec3& p, LightSample& sample,
+                    float& dist2) {
+  glm::vec3 to_light = position - p;
+  dist2 = glm::dot(to_light, to_light);
+  if (!(dist2 > 0.0f)) return false;
+  float dist = std::sqrt(dist2);
+  sample.position = position;
+  sample.wi = to_light / dist;
+  sample.distance = dist;
+  return true;
+}
+
+void PointLight::sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const {
+  for (size_t i = 0; i < queries.size(); ++i) {
+    LightAnswer& a = answers[i];
+    float dist2 = 0.0f;
+    a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);
+    if (a.reached) a.weight = intensity_ * (1.0f / dist2);
+  }
+}
+
+ShadowLight PointLight::shadow_light() const {
+  ShadowLight light;
+  light.position = position_;
+  return light;
+}
+
+}  // namespace mapray

@@ -1,0 +1,30 @@
+// A one-sided rectangular area light of radiance L (W/(m^2 sr)), emitting from the side that
+// faces `look_at`. Shading points sample it with `samples` stratified points (area sampling,
+// pdf 1/A, converted to solid angle by cos / r^2). Camera and mirror rays see its front face
+// (emission()); from behind it is invisible, and it never blocks a shadow ray.
+#pragma once
+
+#include "renderer/lights/light.h"
+
+namespace mapray {
+
+class RectLight final : public Light {
+ public:
+  RectLight(std::string name, const glm::vec3& position, const glm::vec3& look_at, glm::vec2 size,
+            const glm::vec3& radiance, int samples);
+
+  void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
+  ShadowLight shadow_light() const override;
+  bool emission(const Ray& ray, float tmax, float& t, glm::vec3& radiance) const override;
+  bool visible() const override { return true; }
+
+ private:
+  LightAnswer sample_one_point(const LightQuery& query) const;
+
+  glm::vec3 position_, axis_, radiance_;
+  glm::vec3 edge_u_, edge_v_;  // full edge vectors
+  float area_;
+  glm::ivec2 strata_;
+};
+
+}  // namespace mapray

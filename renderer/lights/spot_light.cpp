@@ -1,0 +1,50 @@
+#include "renderer/lights/spot_light.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/lights/point_light.h"
+
+namespace mapray {
+
+namespace {
+
+float smoothstep(float edge0, float edge1, float x) {
+  if (edge0 == edge1) return x < edge0 ? 0.0f : 1.0f;
+  float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+}  // namespace
+
+SpotLight::SpotLight(std::string name, const glm::vec3& position, const glm::vec3& look_at,
+                     const glm::vec3& intensity, float inner_angle_deg, float outer_angle_deg)
+    : Light(std::move(name), 1),
+      position_(position),
+      axis_(glm::normalize(look_at - position)),
+      intensity_(intensity),
+      cos_inner_(std::cos(glm::radians(inner_angle_deg))),
+      cos_outer_(std::cos(glm::radians(outer_angle_deg))),
+      outer_angle_rad_(glm::radians(outer_angle_deg)) {}
+
+void SpotLight::sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const {
+  for (size_t i = 0; i < queries.size(); ++i) {
+    LightAnswer& a = answers[i];
+    float dist2 = 0.0f;
+    a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);
+    if (!a.reached) continue;
+    const float falloff = smoothstep(cos_outer_, cos_inner_, glm::dot(-a.sample.wi, axis_));
+    a.reached = falloff > 0.0f;
+    if (a.reached) a.weight = intensity_ * (falloff / dist2);
+  }
+}
+
+ShadowLight SpotLight::shadow_light() const {
+  ShadowLight light;
+  light.position = position_;
+  light.direction = axis_;
+  light.cone_half_angle_rad = outer_angle_rad_;
+  return light;
+}
+
+}  // namespace mapray
