@@ -46,7 +46,8 @@ mapray_library(mapray_shadows shadows/*.cpp)
 target_link_libraries(mapray_shadows PUBLIC mapray_core)
 
 mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp
-                renderer/shapes/*.cpp renderer/lights/*.cpp)
+                renderer/shapes/*.cpp renderer/lights/*.cpp
+                renderer/materials/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.

@@ -32,10 +32,9 @@ ShadingPoint shading_point(const SurfaceHit& hit) {
 
 Integrator::Integrator(const BuiltScene& scene)
     : scene_(scene), strata_(strata_grid(scene.render.spp)) {
-  for (const SurfaceMaterial& material : scene.materials) {
-    if (material.albedo_texture && material.albedo_texture->uses_footprint())
-      needs_footprint_ = true;
-    hit_fields_.push_back(material.albedo_texture ? kHitUv : 0u);
+  for (const auto& material : scene.materials) {
+    if (material->uses_footprint()) needs_footprint_ = true;
+    hit_fields_.push_back(material->hit_fields());
   }
   for (const auto& light : scene.lights)
     if (light->visible()) visible_lights_.push_back(light.get());
@@ -73,9 +72,7 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
   return true;
 }
 
-glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
-                             glm::vec2 to_footprint_centre, float* level_out) const {
-  if (!material.albedo_texture) return material.albedo;
+TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to_footprint_centre) {
   TextureQuery query;
   query.to_footprint_centre = to_footprint_centre;
   query.uv = hit.uv;
@@ -84,8 +81,13 @@ glm::vec3 Integrator::albedo(const SurfaceHit& hit, const SurfaceMaterial& mater
   query.p = hit.position;
   query.dp_dx = hit.dp.dp_dx;
   query.dp_dy = hit.dp.dp_dy;
-  if (level_out) *level_out += material.albedo_texture->level(query);
-  return material.albedo * material.albedo_texture->eval(query);
+  if ((fields & kHitObjectPoint) && hit.shape) {
+    const glm::mat3 object_from_world(hit.shape->object_from_world());
+    query.p_object = hit.object_point;
+    query.dp_object_dx = object_from_world * hit.dp.dp_dx;
+    query.dp_object_dy = object_from_world * hit.dp.dp_dy;
+  }
+  return query;
 }
 
 glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albedo, Rng& rng,
@@ -197,7 +199,20 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
         radiance += throughput * scene_.render.background;
         break;
       }
-      const SurfaceMaterial& material = scene_.materials[hit.material];
+      const Material& material = *scene_.materials[hit.material];
+      const HitFields fields = hit_fields_[hit.material];
+      // A differential's steps follow the pixel's axes, so the sample's offset in the
+      // stratum carries over to the footprint; a cone's must be found (camera rays only:
+      // after a bounce the cone is centred on the sample).
+      glm::vec2 offset(0.0f);
+      if (diff.valid) offset = to_centre;
+      if (cone.valid && depth == 0 && (fields & kHitUv)) {
+        glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
+        offset = cone_footprint_centre(hit, centre);
+      }
+      const TextureQuery query = fields ? texture_query(hit, fields, offset) : TextureQuery{};
+      Shading shading;
+      material.shade({&hit, 1}, {&query, 1}, depth == 0, {&shading, 1});
       if (depth == 0) {
         ++primary_hits;
         out[kDepth] += hit.t;
@@ -205,33 +220,22 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
         out[kNormalY] += hit.shading_normal.y;
         out[kNormalZ] += hit.shading_normal.z;
       }
-      if (material.type == MaterialType::kDiffuse) {
+      if (shading.scattering == Scattering::kDiffuse) {
         float* visibility = nullptr;
-        float* level = nullptr;
         if (depth == 0) {
           ++shaded;
           visibility = out + kFirstLight;
-          if (material.albedo_texture) {
+          if (shading.textured) {
             ++textured;
-            level = out + kLod;
+            out[kLod] += shading.level;
           }
         }
-        // A differential's steps follow the pixel's axes, so the sample's offset in the
-        // stratum carries over to the footprint; a cone's must be found (camera rays only:
-        // after a bounce the cone is centred on the sample).
-        glm::vec2 offset(0.0f);
-        if (diff.valid) offset = to_centre;
-        if (cone.valid && depth == 0 && material.albedo_texture) {
-          glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
-          offset = cone_footprint_centre(hit, centre);
-        }
-        radiance += throughput * direct_light(hit, albedo(hit, material, offset, level), rng,
-                                              visibility, counts, log);
+        radiance += throughput * direct_light(hit, shading.albedo, rng, visibility, counts, log);
         break;
       }
       // Perfect mirror.
       if (depth >= scene_.render.max_depth) break;
-      throughput *= material.reflectance;
+      throughput *= shading.reflectance;
       if (throughput == glm::vec3(0.0f)) break;
       Ray reflected;
       reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));

@@ -81,9 +81,6 @@ class Integrator {
   glm::vec3 direct_light(const SurfaceHit& hit, const glm::vec3& albedo, class Rng& rng,
                          float* visibility_out, RayCounts& counts,
                          std::vector<RecordedRay>* log) const;
-  // Adds the lookup's mip level to *level_out when given.
-  glm::vec3 albedo(const SurfaceHit& hit, const SurfaceMaterial& material,
-                   glm::vec2 to_footprint_centre, float* level_out) const;
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;

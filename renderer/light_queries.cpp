@@ -26,7 +26,7 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
           Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
           SurfaceHit hit;
           if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
-          if (scene.materials[hit.material].type != MaterialType::kDiffuse) continue;
+          if (!scene.materials[hit.material]->lit_by_lights()) continue;
           const ShadingPoint point = shading_point(hit);
           for (size_t l = 0; l < scene.lights.size(); ++l) {
             const LightAnswer answer =

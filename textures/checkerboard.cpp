@@ -38,7 +38,7 @@ CheckerboardTexture::CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, g
                                          Filter filter)
     : color_a_(color_a), color_b_(color_b), uv_scale_(uv_scale), filter_(filter) {}
 
-glm::vec3 CheckerboardTexture::eval(const TextureQuery& query) const {
+glm::vec3 CheckerboardTexture::filtered(const TextureQuery& query) const {
   if (filter_ == Filter::kPoint) return lookup(query.uv);
   // The box bounding the footprint parallelogram spanned by the two pixel steps.
   const glm::vec2 width = glm::abs(query.duv_dx) + glm::abs(query.duv_dy);

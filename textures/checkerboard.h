@@ -26,10 +26,14 @@ class CheckerboardTexture : public Texture {
   CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale = glm::vec2(1.0f),
                       Filter filter = Filter::kPoint);
 
-  glm::vec3 eval(const TextureQuery& query) const override;
+  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override {
+    for (size_t i = 0; i < queries.size(); ++i) out[i] = filtered(queries[i]);
+  }
   size_t memory_bytes() const override { return 0; }
   bool uses_footprint() const override { return filter_ == Filter::kBox; }
 
+  // One query, with the texture's filter.
+  glm::vec3 filtered(const TextureQuery& query) const;
   // Point sample at uv (uv_scale is applied first).
   glm::vec3 lookup(glm::vec2 uv) const;
   // Mean over the box centred at uv with full widths `width` in uv.

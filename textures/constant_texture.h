@@ -12,9 +12,10 @@ class ConstantTexture : public Texture {
  public:
   explicit ConstantTexture(glm::vec3 value) : value_(value) {}
 
-  glm::vec3 eval(const TextureQuery&) const override { return value_; }
+  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override {
+    for (size_t i = 0; i < queries.size(); ++i) out[i] = value_;
+  }
   size_t memory_bytes() const override { return 0; }
-  glm::vec3 value() const { return value_; }
 
  private:
   glm::vec3 value_;

@@ -98,7 +98,7 @@ ImageTexture::ImageTexture(const Image& linear, WrapMode wrap, glm::vec2 uv_scal
           linear,
           ImageSampling{.filter = TextureFilter::kBilinear, .wrap = wrap, .uv_scale = uv_scale}) {}
 
-glm::vec3 ImageTexture::eval(const TextureQuery& query) const {
+glm::vec3 ImageTexture::filtered(const TextureQuery& query) const {
   // Footprint filters integrate over the footprint, so they centre on it; point lookups
   // (nearest, bilinear) stay at the sample. A broken footprint (NaN or infinite derivatives: the
   // centre is then not finite) stays at the sample too, so it never turns a valid uv into NaN.

@@ -67,7 +67,11 @@ class ImageTexture : public Texture {
   // Level-0 bilinear, as before mip-maps existed (the glTF loader's textures use it).
   ImageTexture(const Image& linear, WrapMode wrap, glm::vec2 uv_scale = glm::vec2(1.0f));
 
-  glm::vec3 eval(const TextureQuery& query) const override;
+  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override {
+    for (size_t i = 0; i < queries.size(); ++i) out[i] = filtered(queries[i]);
+  }
+  // One query, with the texture's filter.
+  glm::vec3 filtered(const TextureQuery& query) const;
   // The continuous level eval uses: 0 for nearest and bilinear, in [0, levels - 1] otherwise.
   float level(const TextureQuery& query) const override;
   bool uses_footprint() const override {

@@ -1,5 +1,12 @@
-// A colour texture evaluated at a hit, filtered over the hit's footprint.
+// A texture evaluated at hits, filtered over each hit's footprint: an RGB colour (albedo) or
+// one channel (heights, masks, roughness).
+//
+// Batches: eval_rgb / eval_float answer a span of queries; a plain loop inside is fine until
+// the loops are SIMD. eval / eval_scalar are the same for one query.
 #pragma once
+
+#include <cstddef>
+#include <span>
 
 #include <glm/glm.hpp>
 
@@ -14,6 +21,11 @@ struct TextureQuery {
   glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  // per stratum step in x and y
   glm::vec3 p{0.0f};
   glm::vec3 dp_dx{0.0f}, dp_dy{0.0f};
+  // The point and its footprint in the hit object's own space, so that a solid texture
+  // follows its object when the object moves; filled only for materials that ask for it
+  // (kHitObjectPoint), else zero.
+  glm::vec3 p_object{0.0f};
+  glm::vec3 dp_object_dx{0.0f}, dp_object_dy{0.0f};
   // From the sample to the centre of its footprint, in steps of (duv_dx, duv_dy). A filter
   // that integrates over the footprint centres on it; a point lookup stays at the sample, so
   // jittered samples still average point lookups correctly.
@@ -27,8 +39,21 @@ struct TextureQuery {
 class Texture {
  public:
   virtual ~Texture() = default;
-  // Linear RGB.
-  virtual glm::vec3 eval(const TextureQuery& query) const = 0;
+  // Linear RGB at each query.
+  virtual void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const = 0;
+  // One channel at each query: an RGB texture gives its luminance (Rec. 709 weights).
+  virtual void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const;
+
+  glm::vec3 eval(const TextureQuery& query) const {
+    glm::vec3 value;
+    eval_rgb({&query, 1}, {&value, 1});
+    return value;
+  }
+  float eval_scalar(const TextureQuery& query) const {
+    float value;
+    eval_float({&query, 1}, {&value, 1});
+    return value;
+  }
   // Whether eval reads the footprint; when no texture does, the integrator skips computing it.
   virtual bool uses_footprint() const { return false; }
   // The continuous mip level the lookup used (0 for unfiltered lookups), for the LOD AOV.

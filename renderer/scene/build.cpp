@@ -5,6 +5,8 @@
 
 #include "renderer/core/warnings.h"
 #include "renderer/lights/light_factory.h"
+#include "renderer/materials/diffuse_material.h"
+#include "renderer/materials/mirror_material.h"
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
@@ -34,15 +36,20 @@ class Builder {
     auto found = material_indices_.find(name);
     if (found != material_indices_.end()) return found->second;
     const MaterialDesc& desc = desc_.materials.at(name);
-    SurfaceMaterial material;
-    material.type = desc.type;
-    material.reflectance = desc.reflectance;
-    material.albedo = desc.albedo.value;
-    if (!desc.albedo.texture.empty()) {
-      material.albedo = glm::vec3(1.0f);
-      material.albedo_texture = texture(desc.albedo.texture);
+    std::shared_ptr<const Material> material;
+    switch (desc.type) {
+      case MaterialType::kDiffuse:
+        // A texture's colour is the albedo itself (the constant stands in for a missing one).
+        material =
+            desc.albedo.texture.empty()
+                ? std::make_shared<DiffuseMaterial>(desc.albedo.value, nullptr)
+                : std::make_shared<DiffuseMaterial>(glm::vec3(1.0f), texture(desc.albedo.texture));
+        break;
+      case MaterialType::kMirror:
+        material = std::make_shared<MirrorMaterial>(desc.reflectance);
+        break;
     }
-    out_.materials.push_back(material);
+    out_.materials.push_back(std::move(material));
     int index = static_cast<int>(out_.materials.size()) - 1;
     material_indices_[name] = index;
     return index;
@@ -86,12 +93,11 @@ class Builder {
 
   // A glTF primitive's own material, its texture counted once however many primitives share it.
   int gltf_material(const ObjectDesc& object, const GltfPrimitive& primitive) {
-    SurfaceMaterial own;
-    own.albedo = primitive.base_color_factor;
-    own.albedo_texture = primitive.base_color_texture;
-    if (own.albedo_texture && counted_textures_.insert(own.albedo_texture.get()).second)
-      out_.structures["texture." + object.name].memory_bytes += own.albedo_texture->memory_bytes();
-    out_.materials.push_back(own);
+    const std::shared_ptr<const Texture>& texture = primitive.base_color_texture;
+    if (texture && counted_textures_.insert(texture.get()).second)
+      out_.structures["texture." + object.name].memory_bytes += texture->memory_bytes();
+    out_.materials.push_back(
+        std::make_shared<DiffuseMaterial>(primitive.base_color_factor, texture));
     return static_cast<int>(out_.materials.size()) - 1;
   }
 

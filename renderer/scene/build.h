@@ -14,18 +14,12 @@
 #include "renderer/core/embree_scene.h"
 #include "renderer/core/shape.h"
 #include "renderer/lights/light.h"
+#include "renderer/materials/material.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
 #include "textures/texture.h"
 
 namespace mapray {
-
-struct SurfaceMaterial {
-  MaterialType type = MaterialType::kDiffuse;
-  glm::vec3 albedo{0.8f};  // multiplies the texture, if any
-  std::shared_ptr<const Texture> albedo_texture;
-  glm::vec3 reflectance{1.0f};
-};
 
 struct BuiltScene {
   std::unique_ptr<EmbreeDevice> device;
@@ -33,7 +27,7 @@ struct BuiltScene {
   std::unique_ptr<Camera> camera;
   std::vector<std::shared_ptr<const Shape>> shapes;  // by Embree geometry ID
   std::vector<int> geometry_material;                // by Embree geometry ID: index into materials
-  std::vector<SurfaceMaterial> materials;
+  std::vector<std::shared_ptr<const Material>> materials;
   std::vector<std::unique_ptr<Light>> lights;
   RenderDesc render;
   std::map<std::string, StructureStats> structures;

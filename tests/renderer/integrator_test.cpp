@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "renderer/integrator.h"
+#include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
@@ -193,11 +194,10 @@ TEST(FootprintDegenerate, ZeroAreaUvTrianglesStayFinite) {
     scene.shapes.push_back(shape);
     scene.geometry_material.push_back(0);
     for (TextureFilter filter : {TextureFilter::kTrilinear, TextureFilter::kEwa}) {
-      SurfaceMaterial material;
       ImageSampling sampling;
       sampling.filter = filter;
-      material.albedo_texture = std::make_shared<ImageTexture>(checker, sampling);
-      scene.materials = {material};
+      scene.materials = {std::make_shared<DiffuseMaterial>(
+          glm::vec3(0.8f), std::make_shared<ImageTexture>(checker, sampling))};
       scene.camera = std::make_unique<Camera>(Camera::Projection::kPerspective,
                                               CameraFrame::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0}),
                                               40.0f, 16, 16);

@@ -1,0 +1,52 @@
+// How a surface scatters light, evaluated at hits: a material reads its textures at the hit's
+// footprint and may replace the hit's shading normal (the slot bump and normal mapping use).
+// Each type is one file (diffuse_material.h, mirror_material.h); build.cpp makes them.
+//
+// Batches: shade() answers a span of hits; a plain loop inside is fine until the loops are
+// SIMD.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/surface_hit.h"
+#include "textures/texture.h"
+
+namespace mapray {
+
+// What the integrator does next at a hit.
+enum class Scattering {
+  kDiffuse,  // Lambertian: direct light from every light, weighted by albedo / pi; the path ends
+  kMirror,   // perfect specular reflection, weighted by reflectance; the path goes on
+};
+
+struct Shading {
+  Scattering scattering = Scattering::kDiffuse;
+  glm::vec3 albedo{0.0f};       // kDiffuse
+  glm::vec3 reflectance{0.0f};  // kMirror
+  // The mip level of the albedo lookup, when the material has a texture and levels were asked.
+  bool textured = false;
+  float level = 0.0f;
+};
+
+class Material {
+ public:
+  virtual ~Material() = default;
+
+  // The optional hit fields shade() reads (uv for textures, object points for solid ones).
+  virtual HitFields hit_fields() const = 0;
+  // Whether its textures filter over the footprint (else the integrator skips computing it).
+  virtual bool uses_footprint() const = 0;
+  // Whether the light's direct illumination shades it (diffuse surfaces; light queries and
+  // reports count their points).
+  virtual bool lit_by_lights() const = 0;
+
+  // shading[i] at hits[i], with queries[i] the texture query there. May change
+  // hits[i].shading_normal. `levels`: also report the albedo lookups' mip levels.
+  virtual void shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries, bool levels,
+                     std::span<Shading> shading) const = 0;
+};
+
+}  // namespace mapray
