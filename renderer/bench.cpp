@@ -15,6 +15,7 @@
 #include "renderer/core/text.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
+#include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
 
 namespace mapray {
@@ -92,27 +93,15 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   json["embree_rays_per_s"] = ray_count / embree_s;
   json["render_to_embree_ratio"] = embree_s / render_s;
   for (const auto& [name, stats] : scene->structures)
-    json["structures"][name] = {{"memory_bytes", stats.memory_bytes},
-                                {"build_s", stats.build_s},
-                                {"extra_primitives", stats.extra_primitives}};
+    json["structures"][name] = {{"memory_bytes", stats.memory_bytes}, {"build_s", stats.build_s}};
 
-  // Per light: its technique's visibility queries alone against exact shadow rays, over the
-  // same shading points.
-  for (const LightQueryStats& light : light_query_stats(*scene, threads, repeats)) {
-    auto structure = scene->structures.find("shadow." + light.light);
-    const double n = static_cast<double>(light.queries);
-    json["lights"][light.light] = {
-        {"queries", light.queries},
-        {"technique_queries_per_s", light.technique_s > 0 ? n / light.technique_s : 0.0},
-        {"ray_queries_per_s", light.ray_s > 0 ? n / light.ray_s : 0.0},
-        {"technique_to_ray_speedup", light.technique_s > 0 ? light.ray_s / light.technique_s : 0.0},
-        {"traced_fraction", light.traced_fraction},
-        {"mismatch_fraction", light.mismatch_fraction},
-        {"false_shadow_fraction", light.false_shadow_fraction},
-        {"false_lit_fraction", light.false_lit_fraction},
-        {"visibility_rmse", light.visibility_rmse},
-        {"build_s", structure == scene->structures.end() ? 0.0 : structure->second.build_s}};
-  }
+  // Per approximation, its figures (figures.h); a shadow technique's lookups are its visibility
+  // queries alone against exact shadow rays over the same shading points, best of the repeats.
+  std::map<std::string, Figures> figures = scene->figures;
+  for (const LightQueryStats& q : light_query_stats(*scene, threads, repeats))
+    figures[light_shadow_name(q.light)].lookups = q;
+  json["approximations"] = nlohmann::json::object();
+  for (const auto& [name, f] : figures) json["approximations"][name] = figures_json(f);
 
   if (options.thread_scaling) {
     for (int t = 1; t <= threads; ++t) {

@@ -77,7 +77,14 @@ nlohmann::json memory_json(const RenderResult& result) {
 
 std::string shadow_method(const SceneDesc& scene, const std::string& light) {
   auto it = scene.lights.find(light);
-  return it == scene.lights.end() ? std::string() : it->second.shadow.method;
+  return it == scene.lights.end()
+             ? std::string()
+             : std::string(name_of(shadow_method_names(), it->second.shadow.method));
+}
+
+// Whether `name` was swapped for its reference in this comparison.
+bool swapped(const Approximation& a, const std::optional<std::string>& only) {
+  return !only || *only == a.name;
 }
 
 struct ReportInputs {
@@ -89,6 +96,7 @@ struct ReportInputs {
   const RenderResult& reference;
   const Comparison& comparison;
   float error_scale;
+  const std::optional<std::string>& only;
 };
 
 nlohmann::json make_report_json(const ReportInputs& in) {
@@ -114,34 +122,27 @@ nlohmann::json make_report_json(const ReportInputs& in) {
                        {"psnr_db", finite_or_null(m.psnr_db)},
                        {"ssim", finite_or_null(m.ssim)}};
 
+  // Each approximation as written, its reference, and its figures (figures.h) in the
+  // approximate render; a shadow technique's lookups are its queries alone against exact rays
+  // on the same primary hits.
+  json approximations = json::object();
+  for (const Approximation& a : mapray::approximations(in.approx_scene)) {
+    auto figures = in.approx.figures.find(a.name);
+    approximations[a.name] = {
+        {"setting", a.setting},
+        {"reference", a.reference},
+        {"is_reference", a.is_reference},
+        {"in_use", a.in_use},
+        {"swapped", swapped(a, in.only)},
+        {"figures",
+         figures_json(figures == in.approx.figures.end() ? Figures{} : figures->second)}};
+  }
+  report["approximations"] = approximations;
+  report["only"] = in.only ? json(*in.only) : json(nullptr);
+
   json lights = json::object();
   for (const auto& [name, v] : in.comparison.lights) {
-    json technique = {{"build_s", 0.0},
-                      {"memory_bytes", 0},
-                      {"extra_primitives", 0},
-                      {"warnings", json::array()}};
-    if (auto it = in.approx.structures.find("shadow." + name); it != in.approx.structures.end()) {
-      technique = {{"build_s", it->second.build_s},
-                   {"memory_bytes", it->second.memory_bytes},
-                   {"extra_primitives", it->second.extra_primitives},
-                   {"warnings", it->second.warnings}};
-    }
-    // The technique's queries alone, against exact rays on the same primary hits.
-    for (const LightQueryStats& q : in.approx.light_queries) {
-      if (q.light != name) continue;
-      technique["lookups"] = {{"queries", q.queries},
-                              {"technique_s", q.technique_s},
-                              {"ray_s", q.ray_s},
-                              {"technique_ns_per_query", q.technique_ns_per_query()},
-                              {"ray_ns_per_query", q.ray_ns_per_query()},
-                              {"traced_fraction", q.traced_fraction},
-                              {"mismatch_fraction", q.mismatch_fraction},
-                              {"false_shadow_fraction", q.false_shadow_fraction},
-                              {"false_lit_fraction", q.false_lit_fraction},
-                              {"visibility_rmse", q.visibility_rmse}};
-    }
     lights[name] = {
-        {"technique", technique},
         {"shadow_method",
          {{"approx", shadow_method(in.approx_scene, name)},
           {"reference", shadow_method(in.reference_scene, name)}}},
@@ -214,6 +215,34 @@ std::string make_report_html(const ReportInputs& in) {
     << "</td></tr>\n"
     << "<tr><th class=\"l\">SSIM (tone-mapped luma)</th><td>" << format_number(m.ssim, "%.5f")
     << "</td></tr>\n</table>\n";
+
+  h << "<h2>Approximations</h2>\n";
+  const std::vector<Approximation> approximations = mapray::approximations(in.approx_scene);
+  if (approximations.empty()) {
+    h << "<p>None: the scene is its own reference.</p>\n";
+  } else {
+    h << "<table>\n<tr><th class=\"l\">approximation</th><th class=\"l\">setting</th>"
+      << "<th class=\"l\">reference</th><th>build (s)</th><th>memory</th>"
+      << "<th>lookup ns (technique / ray)</th><th>lookup mismatch</th></tr>\n";
+    for (const Approximation& a : approximations) {
+      const auto found = in.approx.figures.find(a.name);
+      const Figures f = found == in.approx.figures.end() ? Figures{} : found->second;
+      std::string state = !a.in_use ? " (unused)" : !swapped(a, in.only) ? " (kept)" : "";
+      h << "<tr><th class=\"l\">" << html_escape(a.name) << "</th><td class=\"l\">"
+        << html_escape(a.setting) << "</td><td class=\"l\">" << html_escape(a.reference + state)
+        << "</td><td>" << format_number(f.build_s, "%.3f") << "</td><td>"
+        << format_bytes(f.memory_bytes) << "</td><td>";
+      if (f.lookups) {
+        h << format_number(f.lookups->technique_ns_per_query(), "%.1f") << " / "
+          << format_number(f.lookups->ray_ns_per_query(), "%.1f") << "</td><td>"
+          << format_number(100.0 * f.lookups->mismatch_fraction, "%.3f") << " %";
+      } else {
+        h << "-</td><td>-";
+      }
+      h << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
 
   h << "<h2>Visibility per light</h2>\n";
   if (in.comparison.lights.empty()) {
@@ -301,7 +330,7 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
 CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,
                           const CompareOptions& options) {
   const SceneDesc scene = load_scene(scene_path, overrides);
-  const SceneDesc reference_scene = to_reference(scene, options.reference_spp);
+  const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
 
   // Create the folder before the (long) renders so a bad path fails at once.
   std::error_code ec;
@@ -333,8 +362,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   write_heatmap(approx.film.select({"lod"}), out("lod.png"));
 
   const ReportInputs inputs{
-      scene_path,        overrides,         scene, reference_scene, approx, reference,
-      result.comparison, result.error_scale};
+      scene_path,        overrides,          scene,       reference_scene, approx, reference,
+      result.comparison, result.error_scale, options.only};
   result.report_json_path = out("report.json");
   write_text_file_atomic(result.report_json_path, make_report_json(inputs).dump(2) + "\n");
   result.report_html_path = out("report.html");

@@ -9,6 +9,7 @@
 
 #include "renderer/metrics.h"
 #include "renderer/render.h"
+#include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 
 namespace mapray {
@@ -17,6 +18,9 @@ struct CompareOptions {
   std::string out_dir;
   std::optional<int> reference_spp;   // overrides render.reference_spp of the scene
   std::optional<PixelRegion> region;  // metrics over these pixels only
+  // Swap only this approximation (an approximation.h name) for its reference; everything
+  // else, samples per pixel included, stays as written.
+  std::optional<std::string> only;
   RenderOptions render;
 };
 

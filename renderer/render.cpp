@@ -14,6 +14,7 @@
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
 #include "renderer/progress.h"
+#include "renderer/scene/approximation.h"
 
 namespace mapray {
 
@@ -92,9 +93,12 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.shadow_rays = frame.counts.shadow;
   result.reflection_rays = frame.counts.reflection;
   result.structures = scene->structures;
+  result.figures = scene->figures;
   for (const auto& light : scene->lights) result.light_names.push_back(light->name());
-  if (options.light_queries)
-    result.light_queries = light_query_stats(*scene, resolve_threads(options.threads), 1);
+  if (options.light_queries) {
+    for (const LightQueryStats& q : light_query_stats(*scene, resolve_threads(options.threads), 1))
+      result.figures[light_shadow_name(q.light)].lookups = q;
+  }
   result.peak_rss_bytes = peak_rss_bytes();
   return result;
 }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "renderer/core/image.h"
-#include "renderer/light_query_stats.h"
+#include "renderer/figures.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -21,12 +21,10 @@ struct RenderOptions {
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name
-// such as "bvh", "texture.wood", "mesh.bunny", "shadow.key".
+// such as "bvh", "texture.wood", "mesh.bunny", "shadow.key": where the memory goes.
 struct StructureStats {
   uint64_t memory_bytes = 0;
   double build_s = 0.0;
-  uint64_t extra_primitives = 0;      // geometry a technique generated (shadow volumes, ...)
-  std::vector<std::string> warnings;  // what the technique found wrong with its input
 };
 
 struct RenderResult {
@@ -42,7 +40,9 @@ struct RenderResult {
   uint64_t peak_rss_bytes = 0;
   std::map<std::string, StructureStats> structures;
   std::vector<std::string> light_names;
-  std::vector<LightQueryStats> light_queries;  // when RenderOptions::light_queries
+  // Per approximation (approximation.h names them): its cost, and with
+  // RenderOptions::light_queries its lookups against the reference's.
+  std::map<std::string, Figures> figures;
 
   uint64_t total_rays() const { return camera_rays + shadow_rays + reflection_rays; }
   uint64_t total_memory_bytes() const {

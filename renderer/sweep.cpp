@@ -220,7 +220,10 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   }
 
   const SceneDesc base = load_scene(scene_path, overrides);
-  const SceneDesc reference_scene = to_reference(base, options.reference_spp);
+  const SceneDesc reference_scene = to_reference(base, options.reference_spp, options.only);
+  // Each approximation's figures (figures.h), as columns named after it: the base scene's
+  // approximations, so that every configuration writes the same columns.
+  const std::vector<Approximation> measured = approximations(base);
 
   // Load every configuration first: a bad value in the last one must not cost the renders
   // of all the others.
@@ -271,13 +274,11 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
         << csv_field(light + ".false_shadow_fraction") << ","
         << csv_field(light + ".false_lit_fraction");
   }
-  // The light's technique on its own, against exact rays at the same points (light_queries.h):
-  // free of the pixel-sampling noise in the image-based figures above.
-  for (const std::string& light : reference.light_names) {
-    for (const char* column :
-         {".lookup_mismatch_fraction", ".lookup_false_shadow_fraction",
-          ".lookup_false_lit_fraction", ".lookup_ns", ".ray_ns", ".traced_fraction", ".build_s"})
-      csv << "," << csv_field(light + column);
+  // A shadow technique's lookups are its queries alone, against exact rays at the same points
+  // (light_queries.h): free of the pixel-sampling noise in the image-based figures above.
+  for (const Approximation& a : measured) {
+    for (const auto& [column, value] : figure_columns(Figures{}, a.has_lookups))
+      csv << "," << csv_field(a.name + "." + column);
   }
   csv << "\n";
   render.light_queries = true;
@@ -307,18 +308,11 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
           << format_number(v.false_shadow_fraction, "%.9g") << ","
           << format_number(v.false_lit_fraction, "%.9g");
     }
-    for (const std::string& light : reference.light_names) {
-      LightQueryStats q;
-      for (const LightQueryStats& s : approx.light_queries)
-        if (s.light == light) q = s;
-      auto structure = approx.structures.find("shadow." + light);
-      const double build_s = structure == approx.structures.end() ? 0.0 : structure->second.build_s;
-      csv << "," << format_number(q.mismatch_fraction, "%.9g") << ","
-          << format_number(q.false_shadow_fraction, "%.9g") << ","
-          << format_number(q.false_lit_fraction, "%.9g") << ","
-          << format_number(q.technique_ns_per_query(), "%.6g") << ","
-          << format_number(q.ray_ns_per_query(), "%.6g") << ","
-          << format_number(q.traced_fraction, "%.9g") << "," << format_number(build_s, "%.6f");
+    for (const Approximation& a : measured) {
+      const auto found = approx.figures.find(a.name);
+      const Figures figures = found == approx.figures.end() ? Figures{} : found->second;
+      for (const auto& [column, value] : figure_columns(figures, a.has_lookups))
+        csv << "," << format_number(value, "%.9g");
     }
     csv << "\n";
     if (options.log) {

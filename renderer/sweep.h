@@ -30,6 +30,7 @@ struct SweepOptions {
   std::optional<int> reference_spp;   // overrides render.reference_spp of the scene
   std::optional<PixelRegion> region;  // metrics over these pixels only
   int repeats = 1;                    // time_s is the best of this many renders
+  std::optional<std::string> only;    // as CompareOptions::only
   RenderOptions render;
   std::ostream* log = nullptr;  // one line per configuration, when set
 };

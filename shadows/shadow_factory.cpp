@@ -9,19 +9,21 @@
 
 namespace mapray {
 
-const std::vector<std::string>& shadow_method_names() {
-  static const std::vector<std::string> names = {"ray",    "map",    "hybrid",
-                                                 "volume", "planar", "projective"};
-  return names;
-}
-
 std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings) {
-  if (settings.method == "ray") return std::make_unique<RayShadow>();
-  if (settings.method == "map") return std::make_unique<ShadowMap>(settings);
-  if (settings.method == "hybrid") return std::make_unique<HybridShadow>(settings);
-  if (settings.method == "volume") return std::make_unique<ShadowVolume>(settings);
-  if (settings.method == "planar") return std::make_unique<PlanarShadow>(settings);
-  if (settings.method == "projective") return std::make_unique<ProjectiveShadow>(settings);
+  switch (settings.method) {
+    case ShadowMethod::kRay:
+      return std::make_unique<RayShadow>();
+    case ShadowMethod::kMap:
+      return std::make_unique<ShadowMap>(settings);
+    case ShadowMethod::kHybrid:
+      return std::make_unique<HybridShadow>(settings);
+    case ShadowMethod::kVolume:
+      return std::make_unique<ShadowVolume>(settings);
+    case ShadowMethod::kPlanar:
+      return std::make_unique<PlanarShadow>(settings);
+    case ShadowMethod::kProjective:
+      return std::make_unique<ProjectiveShadow>(settings);
+  }
   return nullptr;
 }
 

@@ -10,10 +10,7 @@
 
 namespace mapray {
 
-// The method names scene files may use.
-const std::vector<std::string>& shadow_method_names();
-
-// nullptr for an unknown method (the scene loader has already rejected those).
+// Every method has one; the enum leaves no name unmatched.
 std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings);
 
 }  // namespace mapray

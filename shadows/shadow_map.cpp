@@ -65,8 +65,8 @@ ShadowMap::ShadowMap(const ShadowSettings& settings)
       constant_bias_(settings.constant_bias),
       slope_bias_(settings.slope_bias),
       normal_offset_(settings.normal_offset),
-      pcf_radius_(settings.filter == "pcf" ? std::max(0, settings.pcf_size / 2) : 0),
-      pcss_(settings.filter == "pcss") {}
+      pcf_radius_(settings.filter == ShadowFilter::kPcf ? std::max(0, settings.pcf_size / 2) : 0),
+      pcss_(settings.filter == ShadowFilter::kPcss) {}
 
 void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forward,
                                      const glm::vec3& up, float half_angle) {

@@ -122,7 +122,7 @@ struct EdgeUse {
 }  // namespace
 
 ShadowVolume::ShadowVolume(const ShadowSettings& settings)
-    : zfail_(settings.counting == "zfail"), occluders_(settings.occluders) {}
+    : zfail_(settings.counting == VolumeCounting::kZfail), occluders_(settings.occluders) {}
 
 uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& object,
                                   glm::vec3 lower, glm::vec3 upper, unsigned& volume_id) {

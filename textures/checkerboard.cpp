@@ -38,6 +38,11 @@ CheckerboardTexture::CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, g
                                          Filter filter)
     : color_a_(color_a), color_b_(color_b), uv_scale_(uv_scale), filter_(filter) {}
 
+const NamedValues<CheckerboardTexture::Filter>& CheckerboardTexture::filter_names() {
+  static const NamedValues<Filter> names = {{"box", Filter::kBox}, {"point", Filter::kPoint}};
+  return names;
+}
+
 glm::vec3 CheckerboardTexture::filtered(const TextureQuery& query) const {
   if (filter_ == Filter::kPoint) return lookup(query.uv);
   // The box bounding the footprint parallelogram spanned by the two pixel steps.

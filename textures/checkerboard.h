@@ -15,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/named_values.h"
 #include "textures/texture.h"
 
 namespace mapray {
@@ -22,6 +23,10 @@ namespace mapray {
 class CheckerboardTexture : public Texture {
  public:
   enum class Filter { kPoint, kBox };
+  // The exact board, supersampled at the reference spp.
+  static constexpr Filter kReferenceFilter = Filter::kPoint;
+  // Scene names, the default (box) first.
+  static const NamedValues<Filter>& filter_names();
 
   CheckerboardTexture(glm::vec3 color_a, glm::vec3 color_b, glm::vec2 uv_scale = glm::vec2(1.0f),
                       Filter filter = Filter::kPoint);

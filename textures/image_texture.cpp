@@ -85,6 +85,14 @@ bool stores_float_samples(const std::string& path) {
 
 }  // namespace
 
+const NamedValues<TextureFilter>& image_filter_names() {
+  static const NamedValues<TextureFilter> names = {{"trilinear", TextureFilter::kTrilinear},
+                                                   {"bilinear", TextureFilter::kBilinear},
+                                                   {"nearest", TextureFilter::kNearest},
+                                                   {"ewa", TextureFilter::kEwa}};
+  return names;
+}
+
 ImageTexture::ImageTexture(const Image& linear, const ImageSampling& sampling)
     : sampling_(validated(sampling)),
       pyramid_(linear, uses_pyramid(sampling.filter) ? MipPyramid::Levels::kAll

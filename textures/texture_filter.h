@@ -14,11 +14,16 @@
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/named_values.h"
 #include "textures/wrap_mode.h"
 
 namespace mapray {
 
 enum class TextureFilter { kNearest, kBilinear, kTrilinear, kEwa };
+// Level 0 bilinear: what compare swaps every filter for (and supersamples at the reference spp).
+inline constexpr TextureFilter kReferenceImageFilter = TextureFilter::kBilinear;
+// Scene names, the default (trilinear) first.
+const NamedValues<TextureFilter>& image_filter_names();
 
 struct ImageSampling {
   TextureFilter filter = TextureFilter::kTrilinear;

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
   std::optional<int> spp, reference_spp;
   std::vector<std::string> varies;
   std::string region;
+  std::optional<std::string> only;
   int repeats = 3;
   int sweep_repeats = 1;
   bool thread_scaling = false;
@@ -133,6 +134,8 @@ int main(int argc, char** argv) {
   compare->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
       ->check(CLI::Range(1, kMaxSpp));
   compare->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
+  compare->add_option("--only", only,
+                      "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
   common.add_to(*compare);
 
   CLI::App* sweep = app.add_subcommand(
@@ -145,6 +148,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
       ->check(CLI::Range(1, kMaxSpp));
   sweep->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
+  sweep->add_option("--only", only,
+                    "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
   sweep
       ->add_option("--repeats", sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
@@ -186,6 +191,7 @@ int main(int argc, char** argv) {
       options.out_dir = output;
       options.reference_spp = reference_spp;
       if (!region.empty()) options.region = parse_region(region);
+      options.only = only;
       options.render = common.render_options("compare");
       CompareResult result = run_compare(scene_path, common.overrides(), options);
       if (!common.quiet) {
@@ -206,6 +212,7 @@ int main(int argc, char** argv) {
       options.reference_spp = reference_spp;
       if (!region.empty()) options.region = parse_region(region);
       options.repeats = sweep_repeats;
+      options.only = only;
       options.render = common.render_options("sweep");
       if (!common.quiet) options.log = &std::cout;
       SweepResult result = run_sweep(scene_path, common.overrides(), parsed, options);

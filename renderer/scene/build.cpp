@@ -7,6 +7,7 @@
 #include "renderer/lights/light_factory.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
+#include "renderer/scene/approximation.h"
 #include "renderer/scene/gltf_loader.h"
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
@@ -63,6 +64,9 @@ class Builder {
     StructureStats& stats = out_.structures["texture." + name];
     stats.memory_bytes = texture->memory_bytes();
     stats.build_s = seconds_since(start);
+    Figures& figures = out_.figures[texture_name(name)];
+    figures.memory_bytes = stats.memory_bytes;
+    figures.build_s = stats.build_s;
     textures_[name] = texture;
     return texture;
   }
@@ -94,8 +98,10 @@ class Builder {
   // A glTF primitive's own material, its texture counted once however many primitives share it.
   int gltf_material(const ObjectDesc& object, const GltfPrimitive& primitive) {
     const std::shared_ptr<const Texture>& texture = primitive.base_color_texture;
-    if (texture && counted_textures_.insert(texture.get()).second)
+    if (texture && counted_textures_.insert(texture.get()).second) {
       out_.structures["texture." + object.name].memory_bytes += texture->memory_bytes();
+      out_.figures[object_textures_name(object.name)].memory_bytes += texture->memory_bytes();
+    }
     out_.materials.push_back(
         std::make_shared<DiffuseMaterial>(primitive.base_color_factor, texture));
     return static_cast<int>(out_.materials.size()) - 1;
@@ -123,10 +129,9 @@ class Builder {
       }
       case ObjectType::kMesh: {
         const bool own_materials = object.material.empty();
-        std::vector<GltfPrimitive> primitives =
-            load_gltf(object.file, object.file_loc,
-                      own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip,
-                      image_filter(object.texture_filter));
+        std::vector<GltfPrimitive> primitives = load_gltf(
+            object.file, object.file_loc,
+            own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip, object.texture_filter);
         for (GltfPrimitive& primitive : primitives) {
           int material =
               own_materials ? gltf_material(object, primitive) : material_index(object.material);
@@ -172,9 +177,6 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     std::unique_ptr<Light> light = make_light(light_desc);
     auto technique_start = std::chrono::steady_clock::now();
     std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow);
-    if (!technique)
-      throw SceneError(light_desc.shadow.loc,
-                       "unknown shadow method '" + light_desc.shadow.method + "'");
     ShadowBuildContext context{*out->device,
                                *out->scene,
                                out->shapes,
@@ -190,9 +192,12 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     for (const std::string& warning : stats.warnings)
       report_warning("light '" + name + "': " + warning);
     // Exact rays build nothing; list only techniques that hold something.
+    const double build_s = seconds_since(technique_start);
     if (stats.memory_bytes > 0 || !technique->is_reference())
-      out->structures["shadow." + name] = {stats.memory_bytes, seconds_since(technique_start),
-                                           stats.extra_primitives, stats.warnings};
+      out->structures["shadow." + name] = {stats.memory_bytes, build_s};
+    out->figures[light_shadow_name(name)] = {
+        build_s,        stats.memory_bytes, stats.extra_primitives, stats.light_view_rays,
+        stats.warnings, std::nullopt};
     light->set_shadow(std::move(technique));
     out->lights.push_back(std::move(light));
   }

@@ -31,6 +31,7 @@ struct BuiltScene {
   std::vector<std::unique_ptr<Light>> lights;
   RenderDesc render;
   std::map<std::string, StructureStats> structures;
+  std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)
   double build_s = 0.0;
 };
 

@@ -11,7 +11,9 @@
 
 #include "renderer/core/errors.h"
 #include "shadows/shadow_settings.h"
+#include "textures/checkerboard.h"
 #include "textures/color_space.h"
+#include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
 
 namespace mapray {
@@ -64,9 +66,9 @@ struct TextureDesc {
   FileLoc file_loc;  // where `file` was written: missing/unreadable files point here
   ColorSpace colorspace = ColorSpace::kAuto;  // auto: sRGB for 8-bit formats, linear for float
   WrapMode wrap = WrapMode::kRepeat;
-  // image: nearest | bilinear | trilinear | ewa; checkerboard: point | box. The loader sets the
-  // type's default (trilinear, box); texture_filter_names() lists them with their references.
-  std::string filter;
+  // image_filter_names() (texture_filter.h) and CheckerboardTexture::filter_names() list them.
+  TextureFilter image_filter = TextureFilter::kTrilinear;
+  CheckerboardTexture::Filter checker_filter = CheckerboardTexture::Filter::kBox;
   float max_anisotropy = 8.0f;  // image, ewa: longest/shortest footprint axis kept
   float lod_bias = 0.0f;        // image, mip-mapped filters: added to the selected level
   // checkerboard
@@ -134,7 +136,7 @@ struct ObjectDesc {
   int subdivisions = 1;      // plane, box: quads per edge (tessellation for benchmarks)
   std::string file;          // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
   FileLoc file_loc;
-  std::string texture_filter;  // mesh: filter of the file's base-colour textures (as images')
+  TextureFilter texture_filter = TextureFilter::kTrilinear;  // mesh: its glTF textures' filter
   FileLoc loc;
 };
 

@@ -53,17 +53,6 @@ std::optional<glm::vec3> normalized(const glm::vec3& v) {
   return n;
 }
 
-// Filters per texture type: the first is the default, the second the reference that compare
-// swaps in (rendered at the reference spp).
-const std::vector<std::string>& image_filter_names() {
-  static const std::vector<std::string> names = {"trilinear", "bilinear", "nearest", "ewa"};
-  return names;
-}
-const std::vector<std::string>& checkerboard_filter_names() {
-  static const std::vector<std::string> names = {"box", "point"};
-  return names;
-}
-
 // Shortest decimal that reads back as the float `x` ("0.1", not "0.10000000149011612").
 std::string format_float(float x) {
   char buffer[32];
@@ -347,15 +336,15 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
                               {{"repeat", WrapMode::kRepeat},
                                {"clamp", WrapMode::kClamp},
                                {"mirror", WrapMode::kMirror}});
-      texture.filter = r.one_of("filter", image_filter_names()[0], image_filter_names());
+      texture.image_filter = r.choice("filter", texture.image_filter, image_filter_names());
       texture.max_anisotropy = static_cast<float>(
           r.number("max_anisotropy", texture.max_anisotropy, Range::closed(1, 64)));
       texture.lod_bias =
           static_cast<float>(r.number("lod_bias", texture.lod_bias, Range::closed(-16, 16)));
       break;
     case TextureType::kCheckerboard:
-      texture.filter =
-          r.one_of("filter", checkerboard_filter_names()[0], checkerboard_filter_names());
+      texture.checker_filter =
+          r.choice("filter", texture.checker_filter, CheckerboardTexture::filter_names());
       // Textures supply albedo, so they obey albedo's range.
       texture.color_a = r.vec3("color_a", texture.color_a, Range::closed(0, 1));
       texture.color_b = r.vec3("color_b", texture.color_b, Range::closed(0, 1));
@@ -416,8 +405,8 @@ ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) co
   std::optional<TableReader> table = light.table("shadow");
   if (!table) return shadow;
   shadow.loc = table->loc();
-  shadow.method = table->one_of("method", shadow.method, shadow_method_names());
-  const std::string& method = shadow.method;
+  shadow.method = table->choice("method", shadow.method, shadow_method_names());
+  const ShadowMethod method = shadow.method;
   // Every method's keys are read and checked whatever the method, so that a `--set` or a
   // sweep can switch methods on a scene written for another; a method ignores the others.
   shadow.resolution = static_cast<int>(
@@ -428,8 +417,8 @@ ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) co
       static_cast<float>(table->number("slope_bias", shadow.slope_bias, Range::closed(0, 1000)));
   shadow.normal_offset = static_cast<float>(
       table->number("normal_offset", shadow.normal_offset, Range::closed(0, 1000)));
-  shadow.filter = table->one_of("filter", shadow.filter, {"pcf", "none", "pcss"});
-  if (shadow.filter == "pcss" && light_type != LightType::kRect)
+  shadow.filter = table->choice("filter", shadow.filter, shadow_filter_names());
+  if (shadow.filter == ShadowFilter::kPcss && light_type != LightType::kRect)
     table->fail(table->loc_of("filter"),
                 "'filter' \"pcss\" sizes penumbrae by the light's area: it needs a rect light");
   shadow.pcf_size = static_cast<int>(table->integer("pcf_size", shadow.pcf_size, 1, 31));
@@ -438,19 +427,19 @@ ShadowDesc SceneReader::read_shadow(TableReader& light, LightType light_type) co
                 "'pcf_size' must be odd (a kernel centred on the texel), got " +
                     std::to_string(shadow.pcf_size));
   shadow.band = static_cast<float>(table->number("band", shadow.band, Range::closed(0, 100)));
-  shadow.counting = table->one_of("counting", shadow.counting, {"zpass", "zfail"});
+  shadow.counting = table->choice("counting", shadow.counting, volume_counting_names());
   shadow.occluders = read_object_list(*table, "occluders");
   shadow.receivers = read_object_list(*table, "receivers");
   if (table->get("receiver")) {
     const std::string receiver = table->required_string("receiver");
     check_reference(*table, "receiver", receiver, object_names_, "object");
-    if (method == "planar") shadow.receivers = {receiver};
+    if (method == ShadowMethod::kPlanar) shadow.receivers = {receiver};
   }
-  if (method == "planar") {
+  if (method == ShadowMethod::kPlanar) {
     if (!table->get("receiver"))
       table->fail(table->loc(), "planar shadows need 'receiver': the plane they fall on");
   }
-  if (method == "projective" && shadow.occluders.empty())
+  if (method == ShadowMethod::kProjective && shadow.occluders.empty())
     table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");
   table->finish();
   return shadow;
@@ -590,7 +579,7 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
         r.fail(object.file_loc, "mesh 'file' must be glTF 2.0 (.gltf or .glb), got " + object.file);
       }
       // The file's base-colour textures are image textures like any other.
-      object.texture_filter = r.one_of("filter", image_filter_names()[0], image_filter_names());
+      object.texture_filter = r.choice("filter", object.texture_filter, image_filter_names());
       break;
     }
   }
@@ -722,46 +711,6 @@ SceneDesc load_scene_from_string(const std::string& toml_text, const std::string
   }
   for (const Override& override_ : overrides) apply_override(document, override_);
   return SceneReader(document, path).read();
-}
-
-SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp) {
-  SceneDesc reference = scene;
-  bool approximates = false;
-  for (auto& [name, light] : reference.lights) {
-    approximates |= light.shadow.method != "ray";
-    light.shadow.method = "ray";
-  }
-  // Filtered lookups give way to level 0 sampled by many pixel samples. Only what objects use
-  // counts as approximating: a declared but unused texture changes no pixel.
-  std::set<std::string> used_textures;
-  for (const auto& [name, object] : scene.objects) {
-    auto material = scene.materials.find(object.material);
-    if (material != scene.materials.end() && !material->second.albedo.texture.empty())
-      used_textures.insert(material->second.albedo.texture);
-  }
-  for (auto& [name, texture] : reference.textures) {
-    const std::string* exact = nullptr;
-    if (texture.type == TextureType::kImage) exact = &image_filter_names()[1];
-    if (texture.type == TextureType::kCheckerboard) exact = &checkerboard_filter_names()[1];
-    if (!exact) continue;
-    approximates |= used_textures.count(name) > 0 && texture.filter != *exact;
-    texture.filter = *exact;
-  }
-  for (auto& [name, object] : reference.objects) {
-    if (object.type != ObjectType::kMesh) continue;
-    // A mesh's own (glTF) textures only; a scene material replaces them.
-    approximates |= object.material.empty() && object.texture_filter != image_filter_names()[1];
-    object.texture_filter = image_filter_names()[1];
-  }
-  if (reference_spp) {
-    reference.render.spp = *reference_spp;
-  } else if (scene.render.reference_spp) {
-    reference.render.spp = *scene.render.reference_spp;
-  } else if (approximates) {
-    // A supersampled reference: its own noise must stay below the error it measures.
-    reference.render.spp = std::max(kDefaultReferenceSpp, scene.render.spp);
-  }
-  return reference;
 }
 
 }  // namespace mapray

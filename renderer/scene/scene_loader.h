@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -26,9 +27,5 @@ SceneDesc load_scene(const std::string& path, const std::vector<Override>& overr
 // Same, from TOML text (tests); `path` names it in messages and anchors relative assets.
 SceneDesc load_scene_from_string(const std::string& toml_text, const std::string& path,
                                  const std::vector<Override>& overrides = {});
-
-// The scene with every approximation replaced by its reference (shadow method → "ray", ...)
-// and spp raised to `reference_spp` (or render.reference_spp, or left as is).
-SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp = std::nullopt);
 
 }  // namespace mapray

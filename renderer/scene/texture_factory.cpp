@@ -11,7 +11,7 @@ namespace {
 
 ImageSampling image_sampling(const TextureDesc& desc) {
   ImageSampling sampling;
-  sampling.filter = image_filter(desc.filter);
+  sampling.filter = desc.image_filter;
   sampling.wrap = desc.wrap;
   sampling.uv_scale = desc.uv_scale;
   sampling.max_anisotropy = desc.max_anisotropy;
@@ -20,14 +20,6 @@ ImageSampling image_sampling(const TextureDesc& desc) {
 }
 
 }  // namespace
-
-TextureFilter image_filter(const std::string& name) {
-  // The loader admits only these names, so no other can reach here.
-  if (name == "nearest") return TextureFilter::kNearest;
-  if (name == "bilinear") return TextureFilter::kBilinear;
-  if (name == "ewa") return TextureFilter::kEwa;
-  return TextureFilter::kTrilinear;
-}
 
 std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
   switch (desc.type) {
@@ -39,9 +31,7 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
       }
     case TextureType::kCheckerboard:
       return std::make_shared<CheckerboardTexture>(desc.color_a, desc.color_b, desc.uv_scale,
-                                                   desc.filter == "point"
-                                                       ? CheckerboardTexture::Filter::kPoint
-                                                       : CheckerboardTexture::Filter::kBox);
+                                                   desc.checker_filter);
     case TextureType::kConstant:
       return std::make_shared<ConstantTexture>(desc.value);
   }

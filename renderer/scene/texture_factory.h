@@ -13,7 +13,4 @@ namespace mapray {
 // scene file when the file cannot be read or a setting is not implemented.
 std::shared_ptr<Texture> make_texture(const TextureDesc& desc);
 
-// An image filter's scene name ("nearest", "bilinear", "trilinear", "ewa") as the enum.
-TextureFilter image_filter(const std::string& name);
-
 }  // namespace mapray

@@ -288,17 +288,6 @@ std::string TableReader::required_string(std::string_view key) {
   return as_string(require(key, "a string"), quote(key));
 }
 
-std::string TableReader::one_of(std::string_view key, std::string fallback,
-                                const std::vector<std::string>& names) {
-  const toml::node* node = get(key);
-  if (!node) return fallback;
-  const std::string& word = as_string(*node, quote(key));
-  if (std::find(names.begin(), names.end(), word) == names.end()) {
-    fail_choice(*node, key, word, names);
-  }
-  return word;
-}
-
 std::optional<TableReader> TableReader::table(std::string_view key) {
   const toml::node* node = get(key);
   if (!node) return std::nullopt;

@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/named_values.h"
 
 namespace mapray {
 
@@ -109,21 +110,17 @@ class TableReader {
   std::string string(std::string_view key, std::string fallback);
   std::string required_string(std::string_view key);
 
-  // A string that must be one of `names`.
-  std::string one_of(std::string_view key, std::string fallback,
-                     const std::vector<std::string>& names);
-
-  // A string that must be one of `choices` (by name).
+  // A string that must be one of `choices` (by name), as its value.
   template <typename T>
-  using Choices = std::initializer_list<std::pair<std::string_view, T>>;
+  using Choices = NamedValues<T>;
   template <typename T>
-  T choice(std::string_view key, T fallback, Choices<T> choices) {
+  T choice(std::string_view key, T fallback, const Choices<T>& choices) {
     const toml::node* node = get(key);
     if (!node) return fallback;
     return pick(*node, key, choices);
   }
   template <typename T>
-  T required_choice(std::string_view key, Choices<T> choices) {
+  T required_choice(std::string_view key, const Choices<T>& choices) {
     return pick(require(key, "one of: " + quoted_names(choices)), key, choices);
   }
 
@@ -143,13 +140,13 @@ class TableReader {
 
  private:
   template <typename T>
-  static std::string quoted_names(Choices<T> choices) {
+  static std::string quoted_names(const Choices<T>& choices) {
     std::vector<std::string> names;
     for (const auto& [name, value] : choices) names.push_back("\"" + std::string(name) + "\"");
     return join(names);
   }
   template <typename T>
-  T pick(const toml::node& node, std::string_view key, Choices<T> choices) const {
+  T pick(const toml::node& node, std::string_view key, const Choices<T>& choices) const {
     const std::string& word = as_string(node, quote(key));
     std::vector<std::string> names;
     for (const auto& [name, value] : choices) {

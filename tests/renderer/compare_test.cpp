@@ -183,7 +183,7 @@ TEST(Compare, ReportCarriesTechniqueFiguresAndWarnings) {
   // Shadow volumes over an open floor: a warning naming it.
   run_compare(scene.string(), {{"lights.key.shadow.method", "\"volume\""}}, options);
   nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
-  const auto& technique = report["lights"]["key"]["technique"];
+  const auto& technique = report["approximations"]["lights.key.shadow"]["figures"];
   EXPECT_GT(technique["extra_primitives"].get<uint64_t>(), 0u);
   EXPECT_GT(technique["memory_bytes"].get<uint64_t>(), 0u);
   EXPECT_GT(technique["build_s"].get<double>(), 0.0);
@@ -199,9 +199,81 @@ TEST(Compare, ReportCarriesTechniqueFiguresAndWarnings) {
   // A hybrid reports the share of queries it traced.
   run_compare(scene.string(), {{"lights.key.shadow.method", "\"hybrid\""}}, options);
   report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
-  const double traced = report["lights"]["key"]["technique"]["lookups"]["traced_fraction"];
+  const double traced =
+      report["approximations"]["lights.key.shadow"]["figures"]["lookups"]["traced_fraction"];
   EXPECT_GT(traced, 0.0);
   EXPECT_LT(traced, 0.5);
+}
+
+// --only swaps one approximation and keeps everything else, samples included: a spot light's
+// exact rays over a box-filtered checker floor at 4 spp compare with zero error when only the
+// shadow is swapped, while the full reference (point-sampled board, 256 spp) differs by the
+// filter and the pixel noise. With a shadow map, --only measures the map alone.
+constexpr char kSpotOverChecker[] = R"(
+format = 1
+[render]
+resolution = [48, 32]
+spp = 4
+[camera]
+position = [0, 3, 5]
+look_at = [0, 0, 0]
+fov = 45
+[textures.board]
+type = "checkerboard"
+uv_scale = [16, 16]
+[materials.floor]
+type = "diffuse"
+albedo = "board"
+[materials.grey]
+type = "diffuse"
+albedo = [0.6, 0.6, 0.6]
+[lights.spot]
+type = "spot"
+position = [1, 4, 1]
+look_at = [0, 0, 0]
+intensity = 40
+shadow = { method = "ray", resolution = 256 }
+[objects.floor]
+type = "plane"
+material = "floor"
+size = [8, 8]
+[objects.ball]
+type = "sphere"
+material = "grey"
+radius = 0.5
+transform = { translate = [0, 0.5, 0] }
+)";
+
+TEST(Compare, OnlySwapsTheNamedApproximationOnTheSameSamples) {
+  auto dir = test::temp_dir("compare-only");
+  auto scene = test::write_file(dir / "spot.toml", kSpotOverChecker);
+  CompareOptions options;
+  options.out_dir = (dir / "out").string();
+  options.render = quiet();
+  const double full = run_compare(scene.string(), {}, options).comparison.image.rmse;
+  EXPECT_GT(full, 0.0);  // the filter and the pixel noise
+  options.only = "lights.spot.shadow";
+  EXPECT_EQ(run_compare(scene.string(), {}, options).comparison.image.rmse, 0.0);
+
+  const std::vector<Override> map = {{"lights.spot.shadow.method", "map"}};
+  const CompareResult only_map = run_compare(scene.string(), map, options);
+  EXPECT_GT(only_map.comparison.image.rmse, 0.0);
+  nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
+  EXPECT_EQ(report["only"], "lights.spot.shadow");
+  EXPECT_EQ(report["spp"]["reference"].get<int>(), 4);
+  EXPECT_TRUE(report["approximations"]["lights.spot.shadow"]["swapped"].get<bool>());
+  EXPECT_FALSE(report["approximations"]["textures.board"]["swapped"].get<bool>());
+  EXPECT_EQ(report["approximations"]["lights.spot.shadow"]["setting"], "method = \"map\"");
+  EXPECT_EQ(report["approximations"]["lights.spot.shadow"]["reference"], "method = \"ray\"");
+
+  options.only = "lights.spot.shadw";
+  try {
+    run_compare(scene.string(), {}, options);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'lights.spot.shadow'"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

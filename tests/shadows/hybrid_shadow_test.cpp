@@ -23,7 +23,7 @@ using test::spot_light;
 
 ShadowSettings settings(const char* method, float constant_bias = 0.0f) {
   ShadowSettings s;
-  s.method = method;
+  s.method = value_of(shadow_method_names(), method);
   s.resolution = 1024;
   s.constant_bias = constant_bias;
   return s;

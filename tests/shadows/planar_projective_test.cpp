@@ -39,7 +39,7 @@ std::vector<ShadingPoint> floor_points(float half, int count, unsigned floor_id 
 ShadowSettings fake_settings(const char* method, std::vector<std::string> occluders,
                              std::vector<std::string> receivers, int resolution = 1024) {
   ShadowSettings settings;
-  settings.method = method;
+  settings.method = value_of(shadow_method_names(), method);
   settings.occluders = std::move(occluders);
   settings.receivers = std::move(receivers);
   settings.resolution = resolution;

@@ -29,9 +29,9 @@ using TestScene = test::ShadowTestScene;
 ShadowSettings map_settings(int resolution, const std::string& filter, float constant_bias,
                             float slope_bias, float normal_offset, int pcf_size = 5) {
   ShadowSettings settings;
-  settings.method = "map";
+  settings.method = ShadowMethod::kMap;
   settings.resolution = resolution;
-  settings.filter = filter;
+  settings.filter = value_of(shadow_filter_names(), filter);
   settings.constant_bias = constant_bias;
   settings.slope_bias = slope_bias;
   settings.normal_offset = normal_offset;

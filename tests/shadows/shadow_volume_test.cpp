@@ -31,8 +31,8 @@ using TestScene = test::ShadowTestScene;
 ShadowSettings volume_settings(const std::string& counting,
                                std::vector<std::string> occluders = {}) {
   ShadowSettings settings;
-  settings.method = "volume";
-  settings.counting = counting;
+  settings.method = ShadowMethod::kVolume;
+  settings.counting = value_of(volume_counting_names(), counting);
   settings.occluders = std::move(occluders);
   return settings;
 }

@@ -191,7 +191,7 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   EXPECT_EQ(bricks.file_loc.column, 8);
   EXPECT_EQ(bricks.colorspace, ColorSpace::kSrgb);
   EXPECT_EQ(bricks.wrap, WrapMode::kMirror);
-  EXPECT_EQ(bricks.filter, "bilinear");
+  EXPECT_EQ(bricks.image_filter, TextureFilter::kBilinear);
   EXPECT_FLOAT_EQ(bricks.uv_scale.x, 4.0f);
   EXPECT_FLOAT_EQ(bricks.uv_scale.y, 2.0f);
   const TextureDesc& checker = scene.textures.at("checker");
@@ -217,7 +217,7 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   EXPECT_EQ(key.type, LightType::kPoint);
   expect_vec3(key.position, {1, 4, 2});
   expect_vec3(key.intensity, glm::vec3(50.0f));  // a scalar is grey
-  EXPECT_EQ(key.shadow.method, "ray");
+  EXPECT_EQ(key.shadow.method, ShadowMethod::kRay);
   EXPECT_EQ(key.shadow.loc.line, 51);
   const LightDesc& spot = scene.lights.at("spot");
   EXPECT_EQ(spot.type, LightType::kSpot);
@@ -228,7 +228,7 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   EXPECT_EQ(sun.type, LightType::kDirectional);
   expect_vec3(sun.direction, {0, -1, -1});
   expect_vec3(sun.irradiance, glm::vec3(2.5f));
-  EXPECT_EQ(sun.shadow.method, "ray");  // the default
+  EXPECT_EQ(sun.shadow.method, ShadowMethod::kRay);  // the default
   const LightDesc& panel = scene.lights.at("panel");
   EXPECT_EQ(panel.type, LightType::kRect);
   EXPECT_FLOAT_EQ(panel.size.x, 2.0f);
@@ -417,7 +417,7 @@ TEST(Overrides, ReplaceExistingValuesAndCreateTables) {
   const LightDesc& fill = scene.lights.at("fill");
   EXPECT_EQ(fill.type, LightType::kSpot);
   expect_vec3(fill.intensity, {1, 2, 3});
-  EXPECT_EQ(fill.shadow.method, "ray");
+  EXPECT_EQ(fill.shadow.method, ShadowMethod::kRay);
   expect_vec3(scene.objects.at("ball").transform.translate, {0, 1, 0});
 }
 
@@ -480,8 +480,8 @@ TEST(Overrides, TextureFilterKeysAreValidated) {
                             "[textures.photo]\ntype = \"image\"\nfile = \"" +
                             image + "\"\n";
   const SceneDesc defaults = load_scene_from_string(scene, "f.toml");
-  EXPECT_EQ(defaults.textures.at("photo").filter, "trilinear");
-  EXPECT_EQ(defaults.textures.at("board").filter, "box");
+  EXPECT_EQ(defaults.textures.at("photo").image_filter, TextureFilter::kTrilinear);
+  EXPECT_EQ(defaults.textures.at("board").checker_filter, CheckerboardTexture::Filter::kBox);
   EXPECT_EQ(defaults.textures.at("photo").max_anisotropy, 8.0f);
   EXPECT_EQ(defaults.render.lod, LodMethod::kDifferentials);
   const SceneDesc set = load_scene_from_string(scene, "f.toml",
@@ -489,7 +489,7 @@ TEST(Overrides, TextureFilterKeysAreValidated) {
                                                 {"textures.photo.max_anisotropy", "16"},
                                                 {"textures.photo.lod_bias", "-0.5"},
                                                 {"render.lod", "cones"}});
-  EXPECT_EQ(set.textures.at("photo").filter, "ewa");
+  EXPECT_EQ(set.textures.at("photo").image_filter, TextureFilter::kEwa);
   EXPECT_EQ(set.textures.at("photo").max_anisotropy, 16.0f);
   EXPECT_EQ(set.textures.at("photo").lod_bias, -0.5f);
   EXPECT_EQ(set.render.lod, LodMethod::kCones);
@@ -542,17 +542,21 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
           "\"\nfilter = \"ewa\"\n"
           "[textures.board]\ntype = \"checkerboard\"\n",
       "r.toml");
-  scene.lights.at("a").shadow.method = "map";  // an approximation, once shadow maps exist
+  scene.lights.at("a").shadow.method =
+      ShadowMethod::kMap;  // an approximation, once shadow maps exist
   const SceneDesc reference = to_reference(scene);
-  EXPECT_EQ(reference.lights.at("a").shadow.method, "ray");
-  EXPECT_EQ(reference.textures.at("photo").filter, "bilinear");  // level 0, supersampled
-  EXPECT_EQ(reference.textures.at("board").filter, "point");
-  EXPECT_EQ(reference.textures.at("t").filter, "");  // constants have no filter
+  EXPECT_EQ(reference.lights.at("a").shadow.method, ShadowMethod::kRay);
+  EXPECT_EQ(reference.textures.at("photo").image_filter,
+            TextureFilter::kBilinear);  // level 0, supersampled
+  EXPECT_EQ(reference.textures.at("board").checker_filter, CheckerboardTexture::Filter::kPoint);
+  // Constants have no filter: nothing to swap.
+  for (const Approximation& approximation : approximations(scene))
+    EXPECT_NE(approximation.name, "textures.t");
   EXPECT_EQ(reference.render.spp, 64);
   EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
   // Pure: the input is untouched.
-  EXPECT_EQ(scene.lights.at("a").shadow.method, "map");
-  EXPECT_EQ(scene.textures.at("photo").filter, "ewa");
+  EXPECT_EQ(scene.lights.at("a").shadow.method, ShadowMethod::kMap);
+  EXPECT_EQ(scene.textures.at("photo").image_filter, TextureFilter::kEwa);
   EXPECT_EQ(scene.render.spp, 4);
 
   // With no reference spp named, an approximating scene gets a supersampled reference...
@@ -582,7 +586,7 @@ TEST(ToReference, OnlyUsedApproximationsRaiseTheSpp) {
   const SceneDesc replaced =
       load_scene_from_string(text, "m.toml", {{"objects.crate.material", "red"}});
   EXPECT_EQ(to_reference(replaced).render.spp, 4);
-  EXPECT_EQ(to_reference(replaced).objects.at("crate").texture_filter, "bilinear");
+  EXPECT_EQ(to_reference(replaced).objects.at("crate").texture_filter, TextureFilter::kBilinear);
   const SceneDesc own = load_scene_from_string(text, "m.toml");
   EXPECT_EQ(to_reference(own).render.spp, kDefaultReferenceSpp);
 }

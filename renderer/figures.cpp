@@ -1,0 +1,54 @@
+#include "renderer/figures.h"
+
+namespace mapray {
+
+namespace {
+
+// Every lookup figure by name, in the schema's order.
+std::vector<std::pair<std::string, double>> lookup_values(const LightQueryStats& q) {
+  const double n = static_cast<double>(q.queries);
+  return {{"queries", n},
+          {"technique_s", q.technique_s},
+          {"ray_s", q.ray_s},
+          {"technique_ns_per_query", q.technique_ns_per_query()},
+          {"ray_ns_per_query", q.ray_ns_per_query()},
+          {"technique_to_ray_speedup", q.technique_s > 0 ? q.ray_s / q.technique_s : 0.0},
+          {"technique_queries_per_s", q.technique_s > 0 ? n / q.technique_s : 0.0},
+          {"ray_queries_per_s", q.ray_s > 0 ? n / q.ray_s : 0.0},
+          {"traced_fraction", q.traced_fraction},
+          {"mismatch_fraction", q.mismatch_fraction},
+          {"false_shadow_fraction", q.false_shadow_fraction},
+          {"false_lit_fraction", q.false_lit_fraction},
+          {"visibility_rmse", q.visibility_rmse}};
+}
+
+}  // namespace
+
+nlohmann::json figures_json(const Figures& f) {
+  nlohmann::json json = {{"build_s", f.build_s},
+                         {"memory_bytes", f.memory_bytes},
+                         {"extra_primitives", f.extra_primitives},
+                         {"light_view_rays", f.light_view_rays},
+                         {"warnings", f.warnings}};
+  if (f.lookups) {
+    nlohmann::json lookups = nlohmann::json::object();
+    for (const auto& [name, value] : lookup_values(*f.lookups)) lookups[name] = value;
+    lookups["queries"] = f.lookups->queries;  // an exact count, not a double
+    json["lookups"] = lookups;
+  }
+  return json;
+}
+
+std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, bool with_lookups) {
+  std::vector<std::pair<std::string, double>> columns = {
+      {"build_s", f.build_s},
+      {"memory_bytes", static_cast<double>(f.memory_bytes)},
+      {"extra_primitives", static_cast<double>(f.extra_primitives)},
+      {"light_view_rays", static_cast<double>(f.light_view_rays)}};
+  if (!with_lookups) return columns;
+  for (auto& [name, value] : lookup_values(f.lookups.value_or(LightQueryStats{})))
+    columns.emplace_back("lookups." + name, value);
+  return columns;
+}
+
+}  // namespace mapray

@@ -1,0 +1,43 @@
+// The one schema of an approximation's cost and error, written by compare (report.json), sweep
+// (sweep.csv columns) and bench (bench.json) alike, keyed by the approximation's name
+// (renderer/scene/approximation.h).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/light_query_stats.h"
+
+namespace mapray {
+
+struct Figures {
+  // What the build made for it.
+  double build_s = 0.0;
+  uint64_t memory_bytes = 0;
+  uint64_t extra_primitives = 0;  // geometry it generated (shadow volumes, projected shadows)
+  uint64_t light_view_rays = 0;   // rays traced from a light at build (maps, images)
+  std::vector<std::string> warnings;
+  // Its queries alone against the reference's at the same points (light_queries.h), when the
+  // approximation answers queries that can be timed on their own (shadow techniques).
+  std::optional<LightQueryStats> lookups;
+};
+
+// {"build_s", "memory_bytes", "extra_primitives", "light_view_rays", "warnings", "lookups": {
+// "queries", "technique_s", "ray_s", "technique_ns_per_query", "ray_ns_per_query",
+// "technique_to_ray_speedup", "technique_queries_per_s", "ray_queries_per_s",
+// "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
+// "visibility_rmse"}}; "lookups" only when measured.
+nlohmann::json figures_json(const Figures& figures);
+
+// The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...); the
+// lookup columns (zero when not measured) only when `with_lookups`, so that a sweep's columns
+// do not depend on what each configuration measured.
+std::vector<std::pair<std::string, double>> figure_columns(const Figures& figures,
+                                                           bool with_lookups);
+
+}  // namespace mapray

@@ -1,0 +1,127 @@
+#include "renderer/scene/approximation.h"
+
+#include <algorithm>
+#include <set>
+
+#include "renderer/scene/toml_reader.h"
+
+namespace mapray {
+
+namespace {
+
+template <typename T>
+std::string setting(const char* key, const NamedValues<T>& names, T value) {
+  return std::string(key) + " = \"" + std::string(name_of(names, value)) + "\"";
+}
+
+// A light's shadow method: exact rays are the reference.
+void declare_shadows(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, light] : scene.lights) {
+    const ShadowMethod method = light.shadow.method;
+    out.push_back({light_shadow_name(name), setting("method", shadow_method_names(), method),
+                   setting("method", shadow_method_names(), kReferenceShadowMethod),
+                   method == kReferenceShadowMethod, true, true, [name](SceneDesc& s) {
+                     s.lights.at(name).shadow.method = kReferenceShadowMethod;
+                   }});
+  }
+}
+
+// The textures objects' materials read.
+std::set<std::string> used_textures(const SceneDesc& scene) {
+  std::set<std::string> used;
+  for (const auto& [name, object] : scene.objects) {
+    auto material = scene.materials.find(object.material);
+    if (material != scene.materials.end() && !material->second.albedo.texture.empty())
+      used.insert(material->second.albedo.texture);
+  }
+  return used;
+}
+
+// A texture's filter: level 0 (images) or the exact board (checkerboards), supersampled by the
+// reference's pixel samples. Constants are exact.
+void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
+  const std::set<std::string> used = used_textures(scene);
+  for (const auto& [name, texture] : scene.textures) {
+    const bool in_use = used.count(name) > 0;
+    if (texture.type == TextureType::kImage) {
+      out.push_back(
+          {texture_name(name), setting("filter", image_filter_names(), texture.image_filter),
+           setting("filter", image_filter_names(), kReferenceImageFilter),
+           texture.image_filter == kReferenceImageFilter, in_use, false,
+           [name](SceneDesc& s) { s.textures.at(name).image_filter = kReferenceImageFilter; }});
+    } else if (texture.type == TextureType::kCheckerboard) {
+      using Board = CheckerboardTexture;
+      out.push_back(
+          {texture_name(name), setting("filter", Board::filter_names(), texture.checker_filter),
+           setting("filter", Board::filter_names(), Board::kReferenceFilter),
+           texture.checker_filter == Board::kReferenceFilter, in_use, false,
+           [name](SceneDesc& s) { s.textures.at(name).checker_filter = Board::kReferenceFilter; }});
+    }
+  }
+}
+
+// A glTF mesh's own base-colour textures (a scene material replaces them: not in use then).
+void declare_mesh_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, object] : scene.objects) {
+    if (object.type != ObjectType::kMesh) continue;
+    out.push_back(
+        {object_textures_name(name), setting("filter", image_filter_names(), object.texture_filter),
+         setting("filter", image_filter_names(), kReferenceImageFilter),
+         object.texture_filter == kReferenceImageFilter, object.material.empty(), false,
+         [name](SceneDesc& s) { s.objects.at(name).texture_filter = kReferenceImageFilter; }});
+  }
+}
+
+}  // namespace
+
+std::string light_shadow_name(const std::string& light) {
+  return "lights." + light + ".shadow";
+}
+std::string texture_name(const std::string& texture) {
+  return "textures." + texture;
+}
+std::string object_textures_name(const std::string& object) {
+  return "objects." + object;
+}
+
+std::vector<Approximation> approximations(const SceneDesc& scene) {
+  std::vector<Approximation> out;
+  declare_shadows(scene, out);
+  declare_textures(scene, out);
+  declare_mesh_textures(scene, out);
+  return out;
+}
+
+SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp,
+                       const std::optional<std::string>& only) {
+  SceneDesc reference = scene;
+  const std::vector<Approximation> all = approximations(scene);
+  bool approximates = false, found = false;
+  for (const Approximation& a : all) {
+    if (only && a.name != *only) continue;
+    found = true;
+    approximates |= a.in_use && !a.is_reference;
+    a.swap_for_reference(reference);
+  }
+  if (only && !found) {
+    std::vector<std::string> names;
+    for (const Approximation& a : all) names.push_back(a.name);
+    throw UsageError("--only " + *only + ": no approximation of that name in the scene" +
+                     (names.empty()
+                          ? std::string(" (it has none)")
+                          : did_you_mean(*only, names) + " (it has: " + join(names) + ")"));
+  }
+  if (reference_spp) {
+    reference.render.spp = *reference_spp;
+  } else if (only) {
+    // The same samples: the difference is the approximation's alone.
+  } else if (scene.render.reference_spp) {
+    reference.render.spp = *scene.render.reference_spp;
+  } else if (approximates) {
+    // A supersampled reference: its own noise must stay below the error it measures.
+    reference.render.spp = std::max(kDefaultReferenceSpp, scene.render.spp);
+  }
+  return reference;
+}
+
+}  // namespace mapray

@@ -1,0 +1,49 @@
+// Every approximation a scene uses, declared in one place: its name (the scene table it
+// configures), its setting and the reference's, whether it already is the reference, how
+// to_reference rewrites it, and whether it answers timed lookups. compare, sweep and bench
+// read this list (and the Figures keyed by the same names) instead of knowing the families.
+//
+// A new family (a bump level, a baked grid, an environment map) adds one declare_* function
+// to approximation.cpp.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/scene/scene_desc.h"
+
+namespace mapray {
+
+struct Approximation {
+  std::string name;       // "lights.spot.shadow", "textures.wood", "objects.crate"
+  std::string setting;    // as configured, e.g. "method = \"map\""
+  std::string reference;  // the reference's, e.g. "method = \"ray\""
+  bool is_reference = false;
+  // False when nothing an object renders reads it (a texture no object's material uses).
+  bool in_use = true;
+  // Whether its queries are timed against the reference's alone (Figures::lookups).
+  bool has_lookups = false;
+  // Rewrites this setting of `scene` into the reference's; nothing else changes.
+  std::function<void(SceneDesc&)> swap_for_reference;
+};
+
+// In a stable order: lights, then textures, then objects, each by name.
+std::vector<Approximation> approximations(const SceneDesc& scene);
+
+// The names approximations() uses, for the builder's Figures.
+std::string light_shadow_name(const std::string& light);
+std::string texture_name(const std::string& texture);
+std::string object_textures_name(const std::string& object);
+
+// The scene with every approximation in use swapped for its reference, or with `only` that
+// one (UsageError naming the choices when no approximation has that name). Samples per pixel:
+// `reference_spp` when given; else with `only`, the scene's own (so that the error measured
+// is that approximation's alone, on the same sample positions); else render.reference_spp,
+// or kDefaultReferenceSpp (at least the scene's) when anything approximates. Pure: the input
+// is untouched.
+SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp = std::nullopt,
+                       const std::optional<std::string>& only = std::nullopt);
+
+}  // namespace mapray

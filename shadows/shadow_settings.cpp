@@ -1,0 +1,25 @@
+#include "shadows/shadow_settings.h"
+
+namespace mapray {
+
+const NamedValues<ShadowMethod>& shadow_method_names() {
+  static const NamedValues<ShadowMethod> names = {
+      {"ray", ShadowMethod::kRay},       {"map", ShadowMethod::kMap},
+      {"hybrid", ShadowMethod::kHybrid}, {"volume", ShadowMethod::kVolume},
+      {"planar", ShadowMethod::kPlanar}, {"projective", ShadowMethod::kProjective}};
+  return names;
+}
+
+const NamedValues<ShadowFilter>& shadow_filter_names() {
+  static const NamedValues<ShadowFilter> names = {
+      {"pcf", ShadowFilter::kPcf}, {"none", ShadowFilter::kNone}, {"pcss", ShadowFilter::kPcss}};
+  return names;
+}
+
+const NamedValues<VolumeCounting>& volume_counting_names() {
+  static const NamedValues<VolumeCounting> names = {{"zpass", VolumeCounting::kZpass},
+                                                    {"zfail", VolumeCounting::kZfail}};
+  return names;
+}
+
+}  // namespace mapray
