@@ -103,6 +103,118 @@ unsigned EmbreeScene::add_sphere(const glm::vec3& center, float radius) {
   return attach(geometry);
 }
 
+namespace {
+
+void analytic_bounds(const RTCBoundsFunctionArguments* args) {
+  glm::vec3 lower, upper;
+  static_cast<const AnalyticSurface*>(args->geometryUserPtr)->bounds(lower, upper);
+  *args->bounds_o = RTCBounds{lower.x, lower.y, lower.z, 0.0f, upper.x, upper.y, upper.z, 0.0f};
+}
+
+// Lane i of a packet as a single ray.
+Ray lane_ray(RTCRayN* rays, unsigned n, unsigned i) {
+  Ray ray;
+  ray.origin = {RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i)};
+  ray.direction = {RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i)};
+  ray.tmin = RTCRayN_tnear(rays, n, i);
+  ray.tmax = RTCRayN_tfar(rays, n, i);
+  return ray;
+}
+
+RTCHit potential_hit(const AnalyticSurface::Crossing& c, unsigned geom_id, unsigned prim_id) {
+  RTCHit hit{};
+  hit.Ng_x = c.normal.x;
+  hit.Ng_y = c.normal.y;
+  hit.Ng_z = c.normal.z;
+  hit.u = c.uv.x;
+  hit.v = c.uv.y;
+  hit.primID = prim_id;
+  hit.geomID = geom_id;
+  hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return hit;
+}
+
+// Each lane's crossings inside its interval, offered to the filters nearest first; the first
+// one they accept is the lane's hit.
+void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* surface = static_cast<const AnalyticSurface*>(args->geometryUserPtr);
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Ray ray = lane_ray(rays, args->N, i);
+    AnalyticSurface::Crossing crossings[AnalyticSurface::kMaxCrossings];
+    const int count = surface->crossings(ray, crossings);
+    for (int k = 0; k < count; ++k) {
+      const AnalyticSurface::Crossing& c = crossings[k];
+      if (!(c.t > ray.tmin && c.t < RTCRayN_tfar(rays, args->N, i))) continue;
+      RTCRayHit single;
+      single.ray = rtcGetRayFromRayN(rays, args->N, i);
+      single.hit = potential_hit(c, args->geomID, args->primID);
+      const float previous_tfar = single.ray.tfar;
+      single.ray.tfar = c.t;
+      int valid = -1;
+      RTCFilterFunctionNArguments filter;
+      filter.valid = &valid;
+      filter.geometryUserPtr = args->geometryUserPtr;
+      filter.context = args->context;
+      filter.ray = reinterpret_cast<RTCRayN*>(&single.ray);
+      filter.hit = reinterpret_cast<RTCHitN*>(&single.hit);
+      filter.N = 1;
+      rtcFilterIntersection(args, &filter);
+      if (valid != -1) {
+        single.ray.tfar = previous_tfar;
+        continue;
+      }
+      RTCRayN_tfar(rays, args->N, i) = c.t;
+      rtcCopyHitToHitN(hits, &single.hit, args->N, i);
+      break;
+    }
+  }
+}
+
+void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* surface = static_cast<const AnalyticSurface*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Ray ray = lane_ray(args->ray, args->N, i);
+    AnalyticSurface::Crossing crossings[AnalyticSurface::kMaxCrossings];
+    const int count = surface->crossings(ray, crossings);
+    for (int k = 0; k < count; ++k) {
+      const AnalyticSurface::Crossing& c = crossings[k];
+      if (!(c.t > ray.tmin && c.t < ray.tmax)) continue;
+      RTCRay single = rtcGetRayFromRayN(args->ray, args->N, i);
+      RTCHit hit = potential_hit(c, args->geomID, args->primID);
+      single.tfar = c.t;
+      int valid = -1;
+      RTCFilterFunctionNArguments filter;
+      filter.valid = &valid;
+      filter.geometryUserPtr = args->geometryUserPtr;
+      filter.context = args->context;
+      filter.ray = reinterpret_cast<RTCRayN*>(&single);
+      filter.hit = reinterpret_cast<RTCHitN*>(&hit);
+      filter.N = 1;
+      rtcFilterOcclusion(args, &filter);
+      if (valid != -1) continue;
+      RTCRayN_tfar(args->ray, args->N, i) = -kInfinity;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+unsigned EmbreeScene::add_analytic(const AnalyticSurface& surface) {
+  RTCGeometry geometry = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geometry, 1);
+  rtcSetGeometryUserData(geometry, const_cast<AnalyticSurface*>(&surface));
+  rtcSetGeometryBoundsFunction(geometry, &analytic_bounds, nullptr);
+  rtcSetGeometryIntersectFunction(geometry, &analytic_intersect);
+  rtcSetGeometryOccludedFunction(geometry, &analytic_occluded);
+  device_.check("creating an analytic surface");
+  return attach(geometry);
+}
+
 void EmbreeScene::commit() {
   auto start = std::chrono::steady_clock::now();
   rtcCommitScene(scene_);

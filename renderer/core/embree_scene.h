@@ -52,6 +52,24 @@ struct HitRecord {
   glm::vec3 geometric_normal{0.0f};  // unnormalised, as Embree reports it
 };
 
+// A surface Embree cannot intersect by itself (its user geometry): it reports where the line of
+// a ray crosses it, nearest first, and Embree keeps the first one inside the ray's interval that
+// its filters accept (so all_hits and occlusion queries see it like any other geometry).
+class AnalyticSurface {
+ public:
+  static constexpr int kMaxCrossings = 4;
+  struct Crossing {
+    float t = 0.0f;
+    glm::vec3 normal{0.0f};  // outward, any length
+    glm::vec2 uv{0.0f};      // reported as the hit's u, v
+  };
+  virtual ~AnalyticSurface() = default;
+  virtual void bounds(glm::vec3& lower, glm::vec3& upper) const = 0;
+  // The line's crossings in increasing t (any t, the caller clips); at most kMaxCrossings.
+  // Must not throw: it runs inside Embree's traversal.
+  virtual int crossings(const Ray& ray, Crossing* out) const noexcept = 0;
+};
+
 class EmbreeScene {
  public:
   explicit EmbreeScene(EmbreeDevice& device);
@@ -66,6 +84,8 @@ class EmbreeScene {
   // bytes past the last vertex (Embree's 16-byte loads): no second copy of a big mesh.
   unsigned add_shared_triangles(const TriangleMesh& mesh);
   unsigned add_sphere(const glm::vec3& center, float radius);
+  // The surface must outlive the scene.
+  unsigned add_analytic(const AnalyticSurface& surface);
   // Builds the BVH. Queries are valid only after commit.
   void commit();
 

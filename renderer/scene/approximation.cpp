@@ -4,6 +4,7 @@
 #include <set>
 
 #include "renderer/scene/toml_reader.h"
+#include "renderer/shapes/gltf_mesh.h"
 
 namespace mapray {
 
@@ -63,12 +64,18 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
 // A glTF mesh's own base-colour textures (a scene material replaces them: not in use then).
 void declare_mesh_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, object] : scene.objects) {
-    if (object.type != ObjectType::kMesh) continue;
-    out.push_back(
-        {object_textures_name(name), setting("filter", image_filter_names(), object.texture_filter),
-         setting("filter", image_filter_names(), kReferenceImageFilter),
-         object.texture_filter == kReferenceImageFilter, object.material.empty(), false,
-         [name](SceneDesc& s) { s.objects.at(name).texture_filter = kReferenceImageFilter; }});
+    const auto* mesh = dynamic_cast<const GltfMeshDesc*>(object.shape.get());
+    if (!mesh) continue;
+    out.push_back({object_textures_name(name),
+                   setting("filter", image_filter_names(), mesh->texture_filter),
+                   setting("filter", image_filter_names(), kReferenceImageFilter),
+                   mesh->texture_filter == kReferenceImageFilter, object.material.empty(), false,
+                   [name](SceneDesc& s) {
+                     ObjectDesc& o = s.objects.at(name);
+                     auto swapped = std::make_shared<GltfMeshDesc>(o.shape_as<GltfMeshDesc>());
+                     swapped->texture_filter = kReferenceImageFilter;
+                     o.shape = std::move(swapped);
+                   }});
   }
 }
 

@@ -8,11 +8,7 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/gltf_loader.h"
-#include "renderer/scene/primitives.h"
 #include "renderer/scene/texture_factory.h"
-#include "renderer/shapes/mesh_shape.h"
-#include "renderer/shapes/sphere.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -79,69 +75,51 @@ class Builder {
     out_.geometry_material[id] = material;
   }
 
-  void add_mesh(const ObjectDesc& object, TriangleMesh mesh, const glm::mat4& world_from_object,
-                int material) {
-    mesh.transform(world_from_object);
-    // The loader caps what the scene file says; a glTF file's vertices are known only now.
-    for (const glm::vec3& p : mesh.positions) {
-      if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(float(kMaxCoordinate))))))
-        throw SceneError(object.file_loc.line > 0 ? object.file_loc : object.loc,
-                         "object '" + object.name + "' has a vertex at (" + std::to_string(p.x) +
-                             ", " + std::to_string(p.y) + ", " + std::to_string(p.z) +
-                             "), beyond the coordinate cap of 1e7");
+  // Receives one object's shapes: each with the object's material, or its file's own.
+  class ObjectSink final : public ShapeSink {
+   public:
+    ObjectSink(Builder& builder, const ObjectDesc& object) : builder_(builder), object_(object) {}
+    void add(std::shared_ptr<const Shape> shape) override {
+      builder_.add_object_shape(object_, std::move(shape),
+                                builder_.material_index(object_.material));
     }
-    auto shape = std::make_shared<const MeshShape>(object.name, world_from_object, std::move(mesh));
-    out_.structures["mesh." + object.name].memory_bytes += shape->memory_bytes();
+    void add_with_base_color(std::shared_ptr<const Shape> shape, const glm::vec3& factor,
+                             std::shared_ptr<const Texture> texture) override {
+      builder_.add_object_shape(object_, std::move(shape),
+                                builder_.file_material(object_, factor, std::move(texture)));
+    }
+
+   private:
+    Builder& builder_;
+    const ObjectDesc& object_;
+  };
+
+  void add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
+                        int material) {
+    // Shapes that hold vertex arrays (meshes) are listed with them.
+    if (!shape->tessellated())
+      out_.structures["mesh." + object.name].memory_bytes += shape->memory_bytes();
     add_shape(std::move(shape), material);
   }
 
-  // A glTF primitive's own material, its texture counted once however many primitives share it.
-  int gltf_material(const ObjectDesc& object, const GltfPrimitive& primitive) {
-    const std::shared_ptr<const Texture>& texture = primitive.base_color_texture;
+  // A file's own material (a glTF base colour), its texture counted once however many
+  // primitives share it.
+  int file_material(const ObjectDesc& object, const glm::vec3& factor,
+                    std::shared_ptr<const Texture> texture) {
     if (texture && counted_textures_.insert(texture.get()).second) {
       out_.structures["texture." + object.name].memory_bytes += texture->memory_bytes();
       out_.figures[object_textures_name(object.name)].memory_bytes += texture->memory_bytes();
     }
-    out_.materials.push_back(
-        std::make_shared<DiffuseMaterial>(primitive.base_color_factor, texture));
+    out_.materials.push_back(std::make_shared<DiffuseMaterial>(factor, std::move(texture)));
     return static_cast<int>(out_.materials.size()) - 1;
   }
 
   void build_object(const ObjectDesc& object) {
-    glm::mat4 world_from_object = object.transform.world_from_object();
     auto start = std::chrono::steady_clock::now();
-    switch (object.type) {
-      case ObjectType::kPlane:
-        add_mesh(object, make_plane(object.size, object.subdivisions), world_from_object,
-                 material_index(object.material));
-        break;
-      case ObjectType::kBox:
-        add_mesh(object, make_box(object.box_size, object.subdivisions), world_from_object,
-                 material_index(object.material));
-        break;
-      case ObjectType::kSphere: {
-        // The loader guarantees a uniform scale, so the sphere stays a sphere.
-        add_shape(
-            std::make_shared<const SphereShape>(object.name, world_from_object,
-                                                object.radius * std::abs(object.transform.scale.x)),
-            material_index(object.material));
-        break;
-      }
-      case ObjectType::kMesh: {
-        const bool own_materials = object.material.empty();
-        std::vector<GltfPrimitive> primitives = load_gltf(
-            object.file, object.file_loc,
-            own_materials ? GltfMaterials::kLoad : GltfMaterials::kSkip, object.texture_filter);
-        for (GltfPrimitive& primitive : primitives) {
-          int material =
-              own_materials ? gltf_material(object, primitive) : material_index(object.material);
-          add_mesh(object, std::move(primitive.mesh), world_from_object, material);
-        }
-        break;
-      }
-    }
-    if (object.type != ObjectType::kSphere)
-      out_.structures["mesh." + object.name].build_s = seconds_since(start);
+    ObjectSink sink(*this, object);
+    object.shape->build(object, sink);
+    auto mesh = out_.structures.find("mesh." + object.name);
+    if (mesh != out_.structures.end()) mesh->second.build_s = seconds_since(start);
   }
 
   const SceneDesc& desc_;

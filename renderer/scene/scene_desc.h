@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
+#include "renderer/shapes/shape_desc.h"
 #include "shadows/shadow_settings.h"
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
@@ -122,22 +124,20 @@ struct LightDesc {
   FileLoc loc;
 };
 
-enum class ObjectType { kPlane, kSphere, kBox, kMesh };
-
 struct ObjectDesc {
   std::string name;
-  ObjectType type = ObjectType::kPlane;
-  std::string material;  // empty only for meshes, which then use their glTF materials
+  const ShapeType* type = nullptr;         // shape_types() (renderer/shapes/shape_desc.h)
+  std::shared_ptr<const ShapeDesc> shape;  // the type's own keys
+  std::string material;  // empty only for types with their own materials (glTF meshes)
   FileLoc material_loc;
   TransformDesc transform;
-  glm::vec2 size{1.0f};      // plane: extent in x and z (object space, normal +y)
-  glm::vec3 box_size{1.0f};  // box: extent in x, y, z, centred at the origin
-  float radius = 1.0f;       // sphere (analytic)
-  int subdivisions = 1;      // plane, box: quads per edge (tessellation for benchmarks)
-  std::string file;          // mesh: glTF 2.0 (.gltf/.glb), resolved against the scene folder
-  FileLoc file_loc;
-  TextureFilter texture_filter = TextureFilter::kTrilinear;  // mesh: its glTF textures' filter
   FileLoc loc;
+
+  // The shape's keys as their type (the caller knows it; std::bad_cast otherwise).
+  template <typename T>
+  const T& shape_as() const {
+    return dynamic_cast<const T&>(*shape);
+  }
 };
 
 struct SceneDesc {

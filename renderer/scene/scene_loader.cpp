@@ -24,6 +24,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/toml_reader.h"
+#include "renderer/scene/value_checks.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -36,81 +37,6 @@ constexpr int64_t kFormatVersion = 1;
 // Smallest magnitude of a transform's scale factor: below it a unit-sized object spans only a
 // few float steps at ordinary coordinates, a degenerate shape in all but name.
 constexpr double kMinScale = 1e-6;
-
-Range coordinate_range() {
-  return Range::closed(-kMaxCoordinate, kMaxCoordinate);
-}
-Range length_range() {
-  return Range::above_up_to(0, kMaxCoordinate);
-}
-
-// `v` normalised as the renderer does it (in float), or nullopt when that is not a finite unit
-// vector: `v` is zero, or its squared length overflows or underflows.
-std::optional<glm::vec3> normalized(const glm::vec3& v) {
-  const glm::vec3 n = glm::normalize(v);
-  if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return std::nullopt;
-  if (std::abs(glm::length(n) - 1.0f) > 1e-3f) return std::nullopt;
-  return n;
-}
-
-// Shortest decimal that reads back as the float `x` ("0.1", not "0.10000000149011612").
-std::string format_float(float x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, result.ptr);
-}
-
-std::string format_vec3(const glm::vec3& v) {
-  return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
-}
-
-// `key` must hold a direction the renderer can normalise.
-glm::vec3 require_direction(const TableReader& r, std::string_view key, const glm::vec3& v) {
-  if (v == glm::vec3(0.0f)) r.fail(r.loc_of(key), "'" + std::string(key) + "' must be nonzero");
-  const std::optional<glm::vec3> n = normalized(v);
-  if (!n) {
-    r.fail(r.loc_of(key), "'" + std::string(key) + "' " + format_vec3(v) +
-                              " cannot be normalised in float (its squared length overflows or "
-                              "underflows); give its components magnitudes in about 1e-18..1e18");
-  }
-  return *n;
-}
-
-// The direction from `position` to `look_at`; they must differ by a normalisable vector. Errors
-// point at look_at if it was written, else at position.
-glm::vec3 require_look_direction(TableReader& r, const glm::vec3& position,
-                                 const glm::vec3& look_at) {
-  const FileLoc at = r.loc_of(r.get("look_at") ? "look_at" : "position");
-  if (look_at == position) {
-    r.fail(at, "'position' and 'look_at' must differ, both are " + format_vec3(position));
-  }
-  const std::optional<glm::vec3> n = normalized(look_at - position);
-  if (!n) {
-    r.fail(at, "'look_at' - 'position' = " + format_vec3(look_at - position) +
-                   " is too short to give a direction; move 'look_at' further from 'position'");
-  }
-  return *n;
-}
-
-// A length (element `index` of the array at `key`, or the number at `key` when index < 0)
-// times the transform's scale along it must stay within kMaxCoordinate.
-void check_scaled_length(TableReader& r, std::string_view key, int index, float length,
-                         float scale) {
-  const double scaled = static_cast<double>(length) * std::abs(static_cast<double>(scale));
-  if (scaled <= kMaxCoordinate) return;
-  // Only a written length can exceed the cap: the defaults are 1 and |scale| <= kMaxCoordinate.
-  const toml::node* node = r.get(key);
-  std::string what = "'" + std::string(key) + "'";
-  if (index >= 0) {
-    what = "'" + std::string(key) + "[" + std::to_string(index) + "]'";
-    if (node && node->is_array()) node = node->as_array()->get(static_cast<size_t>(index));
-  }
-  const std::string message = what + " " + format_float(length) + " times the transform's scale " +
-                              format_float(scale) + " is " + format_number(scaled) +
-                              "; the scaled length must be <= " + format_number(kMaxCoordinate);
-  if (node) r.fail(*node, message);
-  r.fail(r.loc(), message);
-}
 
 bool is_valid_name(std::string_view name) {
   if (name.empty()) return false;
@@ -151,11 +77,8 @@ class SceneReader {
   // A string or an array of strings, each the name of an object in the scene.
   std::vector<std::string> read_object_list(TableReader& table, std::string_view key) const;
   ObjectDesc read_object(TableReader& table) const;
-  TransformDesc read_transform(TableReader& object, bool uniform_scale) const;
+  TransformDesc read_transform(TableReader& object, const ShapeType* type) const;
 
-  // A file named by `key`, resolved against the scene folder; must exist and be readable.
-  std::string read_file(TableReader& table, std::string_view key, std::string_view kind,
-                        FileLoc& loc) const;
   // `key` names an entry of `entries` (a [materials] or [textures] name).
   void check_reference(const TableReader& table, std::string_view key, const std::string& name,
                        const std::vector<std::string>& entries, std::string_view kind) const;
@@ -297,27 +220,6 @@ CameraDesc SceneReader::read_camera(std::optional<TableReader> table) const {
   return camera;
 }
 
-std::string SceneReader::read_file(TableReader& table, std::string_view key, std::string_view kind,
-                                   FileLoc& loc) const {
-  const std::string file = table.required_string(key);
-  const toml::node& node = *table.get(key);
-  loc = table.loc_of(node);
-  if (file.empty()) table.fail(node, "'" + std::string(key) + "' must not be empty");
-  fs::path resolved(file);
-  if (resolved.is_relative()) resolved = fs::path(scene_.dir) / resolved;
-  const std::string path = resolved.lexically_normal().string();
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (!fs::exists(status)) table.fail(node, std::string(kind) + " file not found: " + path);
-  if (fs::is_directory(status)) {
-    table.fail(node, std::string(kind) + " file is a directory: " + path);
-  }
-  if (!std::ifstream(path, std::ios::binary)) {
-    table.fail(node, "cannot read " + std::string(kind) + " file: " + path);
-  }
-  return path;
-}
-
 TextureDesc SceneReader::read_texture(TableReader& r) const {
   TextureDesc texture;
   texture.loc = r.loc();
@@ -327,7 +229,7 @@ TextureDesc SceneReader::read_texture(TableReader& r) const {
                                               {"constant", TextureType::kConstant}});
   switch (texture.type) {
     case TextureType::kImage:
-      texture.file = read_file(r, "file", "texture", texture.file_loc);
+      texture.file = read_asset_file(r, "file", "texture", scene_.dir, texture.file_loc);
       texture.colorspace = r.choice("colorspace", texture.colorspace,
                                     {{"auto", ColorSpace::kAuto},
                                      {"srgb", ColorSpace::kSrgb},
@@ -514,7 +416,7 @@ LightDesc SceneReader::read_light(TableReader& r) const {
   return light;
 }
 
-TransformDesc SceneReader::read_transform(TableReader& object, bool uniform_scale) const {
+TransformDesc SceneReader::read_transform(TableReader& object, const ShapeType* type) const {
   TransformDesc transform;
   transform.loc = object.loc();
   std::optional<TableReader> table = object.table("transform");
@@ -526,9 +428,10 @@ TransformDesc SceneReader::read_transform(TableReader& object, bool uniform_scal
   transform.scale =
       t.scalar_or_vec3("scale", transform.scale, Range::magnitude(kMinScale, kMaxCoordinate));
   const glm::vec3 s = transform.scale;
-  if (uniform_scale && !(s.x == s.y && s.y == s.z)) {
-    t.fail(t.loc_of("scale"),
-           "a sphere's transform scale must be uniform (one number), got " + format_vec3(s));
+  if (type->uniform_scale && !(s.x == s.y && s.y == s.z)) {
+    t.fail(t.loc_of("scale"), "a " + std::string(type->name) +
+                                  "'s transform scale must be uniform (one number), got " +
+                                  format_vec3(s));
   }
   t.finish();
   return transform;
@@ -537,11 +440,8 @@ TransformDesc SceneReader::read_transform(TableReader& object, bool uniform_scal
 ObjectDesc SceneReader::read_object(TableReader& r) const {
   ObjectDesc object;
   object.loc = r.loc();
-  object.type = r.required_choice<ObjectType>("type", {{"plane", ObjectType::kPlane},
-                                                       {"sphere", ObjectType::kSphere},
-                                                       {"box", ObjectType::kBox},
-                                                       {"mesh", ObjectType::kMesh}});
-  if (object.type == ObjectType::kMesh) {
+  object.type = r.required_choice<const ShapeType*>("type", shape_types());
+  if (object.type->own_materials) {
     object.material = r.string("material", "");
   } else {
     object.material = r.required_string("material");
@@ -550,39 +450,9 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
   if (r.get("material")) {
     check_reference(r, "material", object.material, names_of(scene_.materials), "material");
   }
-  object.transform = read_transform(r, object.type == ObjectType::kSphere);
-  const glm::vec3 scale = object.transform.scale;
-  switch (object.type) {
-    case ObjectType::kPlane:
-      object.size = r.vec2("size", object.size, length_range());
-      // The plane spans x and z.
-      check_scaled_length(r, "size", 0, object.size.x, scale.x);
-      check_scaled_length(r, "size", 1, object.size.y, scale.z);
-      object.subdivisions =
-          static_cast<int>(r.integer("subdivisions", object.subdivisions, 1, kMaxSubdivisions));
-      break;
-    case ObjectType::kBox:
-      object.box_size = r.vec3("size", object.box_size, length_range());
-      for (int i = 0; i < 3; ++i) check_scaled_length(r, "size", i, object.box_size[i], scale[i]);
-      object.subdivisions =
-          static_cast<int>(r.integer("subdivisions", object.subdivisions, 1, kMaxSubdivisions));
-      break;
-    case ObjectType::kSphere:
-      object.radius = static_cast<float>(r.number("radius", object.radius, length_range()));
-      check_scaled_length(r, "radius", -1, object.radius, scale.x);
-      break;
-    case ObjectType::kMesh: {
-      object.file = read_file(r, "file", "mesh", object.file_loc);
-      std::string extension = fs::path(object.file).extension().string();
-      for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (extension != ".gltf" && extension != ".glb") {
-        r.fail(object.file_loc, "mesh 'file' must be glTF 2.0 (.gltf or .glb), got " + object.file);
-      }
-      // The file's base-colour textures are image textures like any other.
-      object.texture_filter = r.choice("filter", object.texture_filter, image_filter_names());
-      break;
-    }
-  }
+  object.transform = read_transform(r, object.type);
+  ShapeReading reading{r, object.transform, scene_.dir};
+  object.shape = object.type->read(reading);
   r.finish();
   return object;
 }

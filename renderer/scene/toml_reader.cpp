@@ -284,6 +284,14 @@ std::string TableReader::string(std::string_view key, std::string fallback) {
   return node ? as_string(*node, quote(key)) : fallback;
 }
 
+bool TableReader::boolean(std::string_view key, bool fallback) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  if (!node->is_boolean())
+    fail(*node, "expected true or false for " + quote(key) + ", got " + type_name(*node));
+  return node->as_boolean()->get();
+}
+
 std::string TableReader::required_string(std::string_view key) {
   return as_string(require(key, "a string"), quote(key));
 }

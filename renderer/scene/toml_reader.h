@@ -109,6 +109,7 @@ class TableReader {
   glm::vec3 scalar_or_vec3(std::string_view key, glm::vec3 fallback, Range range);
   std::string string(std::string_view key, std::string fallback);
   std::string required_string(std::string_view key);
+  bool boolean(std::string_view key, bool fallback);
 
   // A string that must be one of `choices` (by name), as its value.
   template <typename T>

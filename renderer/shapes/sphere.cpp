@@ -5,6 +5,9 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/scene/scene_desc.h"
+#include "renderer/scene/value_checks.h"
+
 namespace mapray {
 
 namespace {
@@ -13,6 +16,20 @@ constexpr float kInvPi = glm::one_over_pi<float>();
 constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
 
 }  // namespace
+
+std::shared_ptr<const ShapeDesc> SphereDesc::read(ShapeReading& reading) {
+  auto desc = std::make_shared<SphereDesc>();
+  TableReader& r = reading.table;
+  desc->radius = static_cast<float>(r.number("radius", desc->radius, length_range()));
+  check_scaled_length(r, "radius", -1, desc->radius, reading.transform.scale.x);
+  return desc;
+}
+
+void SphereDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
+  // The scale is uniform (the loader checks), so the sphere stays a sphere.
+  sink.add(std::make_shared<const SphereShape>(object.name, object.transform.world_from_object(),
+                                               radius * std::abs(object.transform.scale.x)));
+}
 
 SphereShape::SphereShape(std::string object, const glm::mat4& world_from_object, float world_radius)
     : Shape(std::move(object), world_from_object),

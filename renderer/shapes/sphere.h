@@ -1,11 +1,23 @@
-// An analytic sphere (Embree's point-sphere primitive): the exact surface, exact normals and
-// their change across the footprint. uv: u around the object's y axis from +x towards +z,
-// v from the north pole (0) to the south (1); a seam at u = 0 and singular tangents at the poles.
+// `type = "sphere"`: an analytic sphere (Embree's point-sphere primitive) centred at the
+// object's origin, key `radius`; the transform's scale must be uniform. The exact surface, exact
+// normals and their change across the footprint. uv: u around the object's y axis from +x
+// towards +z, v from the north pole (0) to the south (1); a seam at u = 0 and singular
+// tangents at the poles.
 #pragma once
 
+#include <memory>
+
 #include "renderer/core/shape.h"
+#include "renderer/shapes/shape_desc.h"
 
 namespace mapray {
+
+struct SphereDesc final : ShapeDesc {
+  float radius = 1.0f;
+
+  void build(const ObjectDesc& object, ShapeSink& sink) const override;
+  static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
+};
 
 class SphereShape final : public Shape {
  public:

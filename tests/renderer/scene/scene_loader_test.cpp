@@ -2,6 +2,10 @@
 // `--set` overrides are spliced in and validated like the file, and to_reference swaps
 // approximations for references.
 #include "renderer/scene/scene_loader.h"
+#include "renderer/shapes/box.h"
+#include "renderer/shapes/gltf_mesh.h"
+#include "renderer/shapes/plane.h"
+#include "renderer/shapes/sphere.h"
 
 #include <gtest/gtest.h>
 
@@ -239,29 +243,29 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
 
   ASSERT_EQ(scene.objects.size(), 4u);
   const ObjectDesc& floor = scene.objects.at("floor");
-  EXPECT_EQ(floor.type, ObjectType::kPlane);
+  EXPECT_EQ(floor.type->name, "plane");
   EXPECT_EQ(floor.material, "wall");
   EXPECT_EQ(floor.material_loc.line, 79);
   EXPECT_EQ(floor.material_loc.column, 12);
-  EXPECT_FLOAT_EQ(floor.size.x, 10.0f);
-  EXPECT_FLOAT_EQ(floor.size.y, 8.0f);
-  EXPECT_EQ(floor.subdivisions, 4);
+  EXPECT_FLOAT_EQ(floor.shape_as<PlaneDesc>().size.x, 10.0f);
+  EXPECT_FLOAT_EQ(floor.shape_as<PlaneDesc>().size.y, 8.0f);
+  EXPECT_EQ(floor.shape_as<PlaneDesc>().subdivisions, 4);
   const ObjectDesc& ball = scene.objects.at("ball");
-  EXPECT_EQ(ball.type, ObjectType::kSphere);
-  EXPECT_FLOAT_EQ(ball.radius, 0.75f);
+  EXPECT_EQ(ball.type->name, "sphere");
+  EXPECT_FLOAT_EQ(ball.shape_as<SphereDesc>().radius, 0.75f);
   expect_vec3(ball.transform.translate, {1, 0.75f, 0});
   expect_vec3(ball.transform.scale, glm::vec3(2.0f));
   const ObjectDesc& crate = scene.objects.at("crate");
-  EXPECT_EQ(crate.type, ObjectType::kBox);
-  expect_vec3(crate.box_size, {1, 2, 3});
-  EXPECT_EQ(crate.subdivisions, 2);
+  EXPECT_EQ(crate.type->name, "box");
+  expect_vec3(crate.shape_as<BoxDesc>().size, {1, 2, 3});
+  EXPECT_EQ(crate.shape_as<BoxDesc>().subdivisions, 2);
   expect_vec3(crate.transform.rotate_deg, {0, 45, 0});
   expect_vec3(crate.transform.scale, {1, 2, 3});
   const ObjectDesc& cube = scene.objects.at("cube");
-  EXPECT_EQ(cube.type, ObjectType::kMesh);
+  EXPECT_EQ(cube.type->name, "mesh");
   EXPECT_TRUE(cube.material.empty());
-  EXPECT_EQ(cube.file, (dir_.path() / "assets" / "cube.glb").string());
-  EXPECT_EQ(cube.file_loc.line, 101);
+  EXPECT_EQ(cube.shape_as<GltfMeshDesc>().file, (dir_.path() / "assets" / "cube.glb").string());
+  EXPECT_EQ(cube.shape_as<GltfMeshDesc>().file_loc.line, 101);
 }
 
 constexpr const char* kMinimalScene = R"(format = 1
@@ -294,7 +298,7 @@ TEST(SceneLoader, DefaultsApplyWhenKeysAreAbsent) {
   const ObjectDesc& ball = scene.objects.at("ball");
   EXPECT_EQ(ball.name, "ball");
   EXPECT_EQ(ball.loc.line, 4);
-  EXPECT_FLOAT_EQ(ball.radius, 1.0f);
+  EXPECT_FLOAT_EQ(ball.shape_as<SphereDesc>().radius, 1.0f);
   expect_vec3(ball.transform.scale, glm::vec3(1.0f));
 }
 
@@ -324,7 +328,7 @@ TEST(SceneLoader, ValuesAtTheLimitsLoad) {
       "[textures.t]\ntype = \"checkerboard\"\ncolor_a = [0, 0, 0]\n"
       "color_b = [1, 1, 1]\n";
   const SceneDesc scene = load_scene_from_string(text, "limits.toml");
-  EXPECT_FLOAT_EQ(scene.objects.at("ball").radius, 1e4f);
+  EXPECT_FLOAT_EQ(scene.objects.at("ball").shape_as<SphereDesc>().radius, 1e4f);
   expect_vec3(scene.objects.at("tiny").transform.scale, {1, 1e7f, 1e-6f});
   EXPECT_FLOAT_EQ(scene.camera.height, 1e7f);
   expect_vec3(scene.lights.at("sun").direction, {1e-18f, -1e18f, 0});
@@ -413,7 +417,7 @@ TEST(Overrides, ReplaceExistingValuesAndCreateTables) {
   EXPECT_EQ(scene.render.spp, 32);
   EXPECT_EQ(scene.render.width, 64);
   EXPECT_EQ(scene.render.height, 48);
-  EXPECT_FLOAT_EQ(scene.objects.at("ball").radius, 2.5f);
+  EXPECT_FLOAT_EQ(scene.objects.at("ball").shape_as<SphereDesc>().radius, 2.5f);
   const LightDesc& fill = scene.lights.at("fill");
   EXPECT_EQ(fill.type, LightType::kSpot);
   expect_vec3(fill.intensity, {1, 2, 3});
@@ -586,7 +590,8 @@ TEST(ToReference, OnlyUsedApproximationsRaiseTheSpp) {
   const SceneDesc replaced =
       load_scene_from_string(text, "m.toml", {{"objects.crate.material", "red"}});
   EXPECT_EQ(to_reference(replaced).render.spp, 4);
-  EXPECT_EQ(to_reference(replaced).objects.at("crate").texture_filter, TextureFilter::kBilinear);
+  EXPECT_EQ(to_reference(replaced).objects.at("crate").shape_as<GltfMeshDesc>().texture_filter,
+            TextureFilter::kBilinear);
   const SceneDesc own = load_scene_from_string(text, "m.toml");
   EXPECT_EQ(to_reference(own).render.spp, kDefaultReferenceSpp);
 }

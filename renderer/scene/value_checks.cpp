@@ -1,0 +1,108 @@
+#include "renderer/scene/value_checks.h"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace mapray {
+
+namespace fs = std::filesystem;
+
+Range coordinate_range() {
+  return Range::closed(-kMaxCoordinate, kMaxCoordinate);
+}
+Range length_range() {
+  return Range::above_up_to(0, kMaxCoordinate);
+}
+
+// `v` normalised as the renderer does it (in float), or nullopt when that is not a finite unit
+// vector: `v` is zero, or its squared length overflows or underflows.
+std::optional<glm::vec3> normalized(const glm::vec3& v) {
+  const glm::vec3 n = glm::normalize(v);
+  if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return std::nullopt;
+  if (std::abs(glm::length(n) - 1.0f) > 1e-3f) return std::nullopt;
+  return n;
+}
+
+// Shortest decimal that reads back as the float `x` ("0.1", not "0.10000000149011612").
+std::string format_float(float x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, result.ptr);
+}
+
+std::string format_vec3(const glm::vec3& v) {
+  return "[" + format_float(v.x) + ", " + format_float(v.y) + ", " + format_float(v.z) + "]";
+}
+
+// `key` must hold a direction the renderer can normalise.
+glm::vec3 require_direction(const TableReader& r, std::string_view key, const glm::vec3& v) {
+  if (v == glm::vec3(0.0f)) r.fail(r.loc_of(key), "'" + std::string(key) + "' must be nonzero");
+  const std::optional<glm::vec3> n = normalized(v);
+  if (!n) {
+    r.fail(r.loc_of(key), "'" + std::string(key) + "' " + format_vec3(v) +
+                              " cannot be normalised in float (its squared length overflows or "
+                              "underflows); give its components magnitudes in about 1e-18..1e18");
+  }
+  return *n;
+}
+
+// The direction from `position` to `look_at`; they must differ by a normalisable vector. Errors
+// point at look_at if it was written, else at position.
+glm::vec3 require_look_direction(TableReader& r, const glm::vec3& position,
+                                 const glm::vec3& look_at) {
+  const FileLoc at = r.loc_of(r.get("look_at") ? "look_at" : "position");
+  if (look_at == position) {
+    r.fail(at, "'position' and 'look_at' must differ, both are " + format_vec3(position));
+  }
+  const std::optional<glm::vec3> n = normalized(look_at - position);
+  if (!n) {
+    r.fail(at, "'look_at' - 'position' = " + format_vec3(look_at - position) +
+                   " is too short to give a direction; move 'look_at' further from 'position'");
+  }
+  return *n;
+}
+
+// A length (element `index` of the array at `key`, or the number at `key` when index < 0)
+// times the transform's scale along it must stay within kMaxCoordinate.
+void check_scaled_length(TableReader& r, std::string_view key, int index, float length,
+                         float scale) {
+  const double scaled = static_cast<double>(length) * std::abs(static_cast<double>(scale));
+  if (scaled <= kMaxCoordinate) return;
+  // Only a written length can exceed the cap: the defaults are 1 and |scale| <= kMaxCoordinate.
+  const toml::node* node = r.get(key);
+  std::string what = "'" + std::string(key) + "'";
+  if (index >= 0) {
+    what = "'" + std::string(key) + "[" + std::to_string(index) + "]'";
+    if (node && node->is_array()) node = node->as_array()->get(static_cast<size_t>(index));
+  }
+  const std::string message = what + " " + format_float(length) + " times the transform's scale " +
+                              format_float(scale) + " is " + format_number(scaled) +
+                              "; the scaled length must be <= " + format_number(kMaxCoordinate);
+  if (node) r.fail(*node, message);
+  r.fail(r.loc(), message);
+}
+
+std::string read_asset_file(TableReader& table, std::string_view key, std::string_view kind,
+                            const std::string& scene_dir, FileLoc& loc) {
+  const std::string file = table.required_string(key);
+  const toml::node& node = *table.get(key);
+  loc = table.loc_of(node);
+  if (file.empty()) table.fail(node, "'" + std::string(key) + "' must not be empty");
+  fs::path resolved(file);
+  if (resolved.is_relative()) resolved = fs::path(scene_dir) / resolved;
+  const std::string path = resolved.lexically_normal().string();
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) table.fail(node, std::string(kind) + " file not found: " + path);
+  if (fs::is_directory(status)) {
+    table.fail(node, std::string(kind) + " file is a directory: " + path);
+  }
+  if (!std::ifstream(path, std::ios::binary)) {
+    table.fail(node, "cannot read " + std::string(kind) + " file: " + path);
+  }
+  return path;
+}
+
+}  // namespace mapray
