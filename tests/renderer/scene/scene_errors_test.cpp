@@ -119,6 +119,16 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[objects.ball2]\ntype = \"sphere\"\nmaterial = \"steel\"\n"
        "transform = { scale = [1, 2, 1] }\n",
        5, 23, "a sphere's transform scale must be uniform"},
+      {"cylinder_scale_not_uniform",
+       "format = 1\n[objects.tube]\ntype = \"cylinder\"\nmaterial = \"steel\"\n"
+       "transform = { scale = [1, 2, 1] }\n",
+       5, 23, "a cylinder's transform scale must be uniform"},
+      {"cylinder_capped_not_bool",
+       "format = 1\n[objects.tube]\ntype = \"cylinder\"\nmaterial = \"steel\"\ncapped = 1\n", 5,
+       10, "expected true or false for 'capped', got integer"},
+      {"cylinder_height_zero",
+       "format = 1\n[objects.tube]\ntype = \"cylinder\"\nmaterial = \"steel\"\nheight = 0\n", 5,
+       10, "'height' must be in (0, 1e+07], got 0"},
       {"spot_angles", "format = 1\n[lights.s]\ntype = \"spot\"\ninner_angle = 40\n", 4, 15,
        "'inner_angle' (40) must be <= 'outer_angle' (30)"},
       {"camera_up_parallel", "format = 1\n[camera]\nposition = [0, 5, 0]\nup = [0, 2, 0]\n", 4, 6,
