@@ -12,8 +12,8 @@ void HybridShadow::build(const ShadowBuildContext& context) {
   rays_.build(context);
 }
 
-float HybridShadow::visibility(const ShadingPoint& point, const LightSample& sample,
-                               ShadowQueryStats& stats) const {
+float HybridShadow::visibility_at(const ShadingPoint& point, const LightSample& sample,
+                                  ShadowQueryStats& stats) const {
   const ShadowMap::Lookup lookup = map_.lookup(point, band_);
   return lookup.unsure ? rays_.visibility(point, sample, stats) : lookup.visibility;
 }

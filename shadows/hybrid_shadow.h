@@ -23,8 +23,8 @@ class HybridShadow final : public ShadowTechnique {
   explicit HybridShadow(const ShadowSettings& settings);
 
   void build(const ShadowBuildContext& context) override;
-  float visibility(const ShadingPoint& point, const LightSample& sample,
-                   ShadowQueryStats& stats) const override;
+  float visibility_at(const ShadingPoint& point, const LightSample& sample,
+                      ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override { return map_.stats(); }
   bool is_reference() const override { return false; }
 

@@ -119,8 +119,8 @@ void PlanarShadow::build(const ShadowBuildContext& context) {
   projected_triangles_ = projected.triangles.size();
 }
 
-float PlanarShadow::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
-                               ShadowQueryStats& /*stats*/) const {
+float PlanarShadow::visibility_at(const ShadingPoint& point, const LightSample& /*sample*/,
+                                  ShadowQueryStats& /*stats*/) const {
   if (point.geometry_id >= receiver_.size() || !receiver_[point.geometry_id]) return 1.0f;
   // Across the plane at the point: the projected triangles lie in it.
   const float reach = std::max(point.spawn_offset, 1e-5f * (1.0f + glm::length(point.position)));

@@ -136,8 +136,8 @@ float ProjectiveShadow::coverage(float x, float y) const {
          ty * ((1.0f - tx) * at(i0, j0 + 1) + tx * at(i0 + 1, j0 + 1));
 }
 
-float ProjectiveShadow::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
-                                   ShadowQueryStats& /*stats*/) const {
+float ProjectiveShadow::visibility_at(const ShadingPoint& point, const LightSample& /*sample*/,
+                                      ShadowQueryStats& /*stats*/) const {
   if (point.geometry_id >= receiver_.size() || !receiver_[point.geometry_id]) return 1.0f;
   const glm::vec4 clip = clip_from_world_ * glm::vec4(point.position, 1.0f);
   if (!(clip.w > 0.0f)) return 1.0f;  // behind the light: no anti-shadow

@@ -37,8 +37,8 @@ class ProjectiveShadow final : public ShadowTechnique {
   explicit ProjectiveShadow(const ShadowSettings& settings);
 
   void build(const ShadowBuildContext& context) override;
-  float visibility(const ShadingPoint& point, const LightSample& sample,
-                   ShadowQueryStats& stats) const override;
+  float visibility_at(const ShadingPoint& point, const LightSample& sample,
+                      ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }

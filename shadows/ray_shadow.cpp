@@ -20,8 +20,8 @@ void RayShadow::build(const ShadowBuildContext& context) {
   scene_ = &context.scene;
 }
 
-float RayShadow::visibility(const ShadingPoint& point, const LightSample& sample,
-                            ShadowQueryStats& stats) const {
+float RayShadow::visibility_at(const ShadingPoint& point, const LightSample& sample,
+                               ShadowQueryStats& stats) const {
   ++stats.rays;
   return scene_->occluded(shadow_ray(point, sample)) ? 0.0f : 1.0f;
 }

@@ -14,8 +14,8 @@ namespace mapray {
 class RayShadow final : public ShadowTechnique {
  public:
   void build(const ShadowBuildContext& context) override;
-  float visibility(const ShadingPoint& point, const LightSample& sample,
-                   ShadowQueryStats& stats) const override;
+  float visibility_at(const ShadingPoint& point, const LightSample& sample,
+                      ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override { return {}; }
   bool is_reference() const override { return true; }
 

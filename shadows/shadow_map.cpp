@@ -192,8 +192,8 @@ int ShadowMap::face_of_direction(const glm::vec3& v) const {
   return v.z >= 0.0f ? 4 : 5;
 }
 
-float ShadowMap::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
-                            ShadowQueryStats& /*stats*/) const {
+float ShadowMap::visibility_at(const ShadingPoint& point, const LightSample& /*sample*/,
+                               ShadowQueryStats& /*stats*/) const {
   return lookup(point, -1.0f).visibility;
 }
 

@@ -85,8 +85,8 @@ class ShadowMap final : public ShadowTechnique {
   explicit ShadowMap(const ShadowSettings& settings);
 
   void build(const ShadowBuildContext& context) override;
-  float visibility(const ShadingPoint& point, const LightSample& sample,
-                   ShadowQueryStats& stats) const override;
+  float visibility_at(const ShadingPoint& point, const LightSample& sample,
+                      ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }

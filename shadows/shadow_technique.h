@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,15 +83,30 @@ class ShadowTechnique {
   virtual ~ShadowTechnique() = default;
   // Built once per frame, before any query; build time is measured by the caller.
   virtual void build(const ShadowBuildContext& context) = 0;
-  // 0 (shadowed) .. 1 (lit). Thread-safe after build. Traced rays are added to stats.
-  virtual float visibility(const ShadingPoint& point, const LightSample& sample,
-                           ShadowQueryStats& stats) const = 0;
+  // visible[i] for points[i] towards samples[i]: 0 (shadowed) .. 1 (lit). Thread-safe after
+  // build. Traced rays are added to stats. The batch seam: a technique may answer a span at
+  // once (packets, SIMD); by default it loops over visibility_at.
+  virtual void visibility(std::span<const ShadingPoint> points,
+                          std::span<const LightSample> samples, std::span<float> visible,
+                          ShadowQueryStats& stats) const {
+    for (size_t i = 0; i < points.size(); ++i)
+      visible[i] = visibility_at(points[i], samples[i], stats);
+  }
+  // One point.
+  float visibility(const ShadingPoint& point, const LightSample& sample,
+                   ShadowQueryStats& stats) const {
+    return visibility_at(point, sample, stats);
+  }
   virtual TechniqueStats stats() const = 0;
   // True for the ground-truth technique (exact rays): compare swaps every other one for it.
   virtual bool is_reference() const = 0;
   // False when the answer ignores the light sample (maps, volumes, projections built from one
   // light position): callers then ask once per shading point, not once per sample.
   virtual bool uses_light_sample() const { return true; }
+
+ protected:
+  virtual float visibility_at(const ShadingPoint& point, const LightSample& sample,
+                              ShadowQueryStats& stats) const = 0;
 };
 
 }  // namespace mapray

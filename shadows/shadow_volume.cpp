@@ -371,8 +371,8 @@ int ShadowVolume::crossing_count(const ShadingPoint& point) const {
   return count(point, skip);
 }
 
-float ShadowVolume::visibility(const ShadingPoint& point, const LightSample& /*sample*/,
-                               ShadowQueryStats& /*stats*/) const {
+float ShadowVolume::visibility_at(const ShadingPoint& point, const LightSample& /*sample*/,
+                                  ShadowQueryStats& /*stats*/) const {
   if (!volumes_ || !all_finite(point.position)) return 1.0f;
   if (point.geometry_id < volume_of_.size()) {
     const unsigned v = volume_of_[point.geometry_id];
