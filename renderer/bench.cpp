@@ -51,9 +51,7 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
                       const BenchOptions& options) {
   SceneDesc desc = load_scene(scene_path, overrides);
   // The folder first: a bench that cannot write its result should fail before it runs.
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) throw IoError(options.out_dir, "cannot create the folder: " + ec.message());
+  create_output_folder(options.out_dir);
   const int threads = resolve_threads(options.render.threads);
   std::unique_ptr<BuiltScene> scene = build_scene(desc, threads);
   RenderOptions render_options = options.render;

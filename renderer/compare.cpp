@@ -333,9 +333,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
 
   // Create the folder before the (long) renders so a bad path fails at once.
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw IoError(options.out_dir, "cannot create directory: " + ec.message());
+  create_output_folder(options.out_dir);
   auto out = [&](const char* name) { return (fs::path(options.out_dir) / name).string(); };
 
   RenderOptions render = options.render;

@@ -118,9 +118,7 @@ std::string run_homework(const HomeworkOptions& options) {
   };
   const std::string self_shadow = scene("self-shadow.toml"), curved = scene("curved-receiver.toml"),
                     resolution = scene("resolution.toml");
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw IoError(options.out_dir, "cannot create the folder: " + ec.message());
+  create_output_folder(options.out_dir);
 
   const std::vector<std::string> methods = {"planar", "projective", "map", "volume"};
   nlohmann::json json;

@@ -7,6 +7,7 @@
 
 #include "renderer/core/plane_basis.h"
 #include "renderer/core/sampling.h"
+#include "renderer/lights/reaching_samples.h"
 #include "shadows/ray_shadow.h"
 
 namespace mapray {
@@ -100,31 +101,26 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
     const Light& light = *scene_.lights[l];
     const ShadowTechnique& shadow = light.shadow();
     float visible = 0.0f;
-    int reachable = 0;
     float shared_visibility = -1.0f;  // set once by a technique that ignores the sample
-    for (int k = 0; k < light.sample_count(); ++k) {
-      glm::vec2 u = rng.next_2d();
-      const LightAnswer answer = light.sample_one(hit.position, k, u);
-      if (!answer.reached) continue;
-      const LightSample& sample = answer.sample;
-      const glm::vec3& weight = answer.weight;
-      float cos_shading = glm::dot(hit.shading_normal, sample.wi);
-      // A light below the geometric surface cannot reach it, whatever the shading normal says.
-      if (cos_shading <= 0.0f || glm::dot(hit.geometric_normal, sample.wi) <= 0.0f) continue;
-      ++reachable;
-      // A technique that ignores the sample answers once for all of the light's samples.
-      float v = shared_visibility;
-      if (v < 0.0f) {
-        ShadowQueryStats query;
-        v = shadow.visibility(point, sample, query);
-        counts.shadow += query.rays;
-        // A technique that traced, traced exactly this ray (ray_shadow.h).
-        if (log && query.rays > 0) log->push_back({shadow_ray(point, sample), true});
-        if (!shadow.uses_light_sample()) shared_visibility = v;
-      }
-      visible += v;
-      if (v > 0.0f) radiance += brdf * weight * (cos_shading * v);
-    }
+    const int reachable = visit_reaching_samples(
+        light, hit.position, hit.geometric_normal, hit.shading_normal,
+        [&] { return rng.next_2d(); },
+        [&](const LightAnswer& answer, float cos_shading) {
+          const LightSample& sample = answer.sample;
+          // A technique that ignores the sample answers once for all of the light's samples.
+          float v = shared_visibility;
+          if (v < 0.0f) {
+            ShadowQueryStats query;
+            v = shadow.visibility(point, sample, query);
+            counts.shadow += query.rays;
+            // A technique that traced, traced exactly this ray (ray_shadow.h).
+            if (log && query.rays > 0) log->push_back({shadow_ray(point, sample), true});
+            if (!shadow.uses_light_sample()) shared_visibility = v;
+          }
+          visible += v;
+          if (v > 0.0f) radiance += brdf * answer.weight * (cos_shading * v);
+          return true;
+        });
     // Sums for now; render_pixel turns them into means.
     if (visibility_out) {
       visibility_out[l] += visible;

@@ -11,6 +11,7 @@
 
 #include "renderer/frame.h"
 #include "renderer/integrator.h"
+#include "renderer/lights/reaching_samples.h"
 #include "shadows/ray_shadow.h"
 
 namespace mapray {
@@ -19,22 +20,20 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
   Integrator integrator(scene);
   std::vector<std::vector<VisibilityQuery>> queries(scene.lights.size());
   const int width = scene.render.width, height = scene.render.height;
-  for (int y0 = 0; y0 < height; y0 += kRenderTileSize) {
-    for (int x0 = 0; x0 < width; x0 += kRenderTileSize) {
-      for (int y = y0; y < std::min(y0 + kRenderTileSize, height); ++y) {
-        for (int x = x0; x < std::min(x0 + kRenderTileSize, width); ++x) {
-          Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
-          SurfaceHit hit;
-          if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
-          if (!scene.materials[hit.material]->lit_by_lights()) continue;
-          const ShadingPoint point = shading_point(hit);
-          for (size_t l = 0; l < scene.lights.size(); ++l) {
-            const LightAnswer answer =
-                scene.lights[l]->sample_one(hit.position, 0, glm::vec2(0.5f));
-            if (!answer.reached) continue;
-            if (glm::dot(hit.geometric_normal, answer.sample.wi) <= 0.0f) continue;
-            queries[l].push_back({point, answer.sample});
-          }
+  for (int tile = 0; tile < tile_count(width, height); ++tile) {
+    const PixelTile t = frame_tile(tile, width, height);
+    for (int y = t.y0; y < t.y1; ++y) {
+      for (int x = t.x0; x < t.x1; ++x) {
+        Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
+        SurfaceHit hit;
+        if (!integrator.intersect(ray, RayDifferential{}, RayCone{}, hit)) continue;
+        if (!scene.materials[hit.material]->lit_by_lights()) continue;
+        const ShadingPoint point = shading_point(hit);
+        for (size_t l = 0; l < scene.lights.size(); ++l) {
+          const LightAnswer answer = scene.lights[l]->sample_one(hit.position, 0, glm::vec2(0.5f));
+          if (!answer.reached) continue;
+          if (glm::dot(hit.geometric_normal, answer.sample.wi) <= 0.0f) continue;
+          queries[l].push_back({point, answer.sample});
         }
       }
     }
@@ -69,15 +68,13 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
               // Every stratum's centre that reaches the point, as the renderer asks: once per
               // sample, or once for all of them when the technique ignores the sample.
               float sum = 0.0f;
-              int reached = 0;
-              for (int k = 0; k < samples; ++k) {
-                const LightAnswer answer = light.sample_one(q.point.position, k, glm::vec2(0.5f));
-                if (!answer.reached) continue;
-                if (glm::dot(q.point.geometric_normal, answer.sample.wi) <= 0.0f) continue;
-                sum += technique.visibility(q.point, answer.sample, stats);
-                ++reached;
-                if (!technique.uses_light_sample()) break;
-              }
+              const glm::vec3& n = q.point.geometric_normal;
+              const int reached = visit_reaching_samples(
+                  light, q.point.position, n, n, [] { return glm::vec2(0.5f); },
+                  [&](const LightAnswer& answer, float) {
+                    sum += technique.visibility(q.point, answer.sample, stats);
+                    return technique.uses_light_sample();
+                  });
               answers.visibility[i] = reached > 0 ? sum / static_cast<float>(reached) : 1.0f;
               local_asked += static_cast<uint64_t>(reached);
             }

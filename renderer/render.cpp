@@ -41,28 +41,23 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   const int width = scene.render.width, height = scene.render.height;
   FrameOutput output;
   output.film = Image(width, height, integrator.channel_names());
-  const int tiles_x = (width + kRenderTileSize - 1) / kRenderTileSize;
-  const int tiles_y = (height + kRenderTileSize - 1) / kRenderTileSize;
-  const int tile_count = tiles_x * tiles_y;
-  std::vector<std::vector<RecordedRay>> tile_logs(log ? tile_count : 0);
+  const int tiles = tile_count(width, height);
+  std::vector<std::vector<RecordedRay>> tile_logs(log ? tiles : 0);
   std::mutex counts_mutex;
 
   auto start = std::chrono::steady_clock::now();
   {
-    ProgressBar progress(options.progress_label, static_cast<uint64_t>(tile_count),
-                         options.progress);
+    ProgressBar progress(options.progress_label, static_cast<uint64_t>(tiles), options.progress);
     arena.execute([&] {
       tbb::parallel_for(
-          tbb::blocked_range<int>(0, tile_count, 1),
+          tbb::blocked_range<int>(0, tiles, 1),
           [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
-              int x0 = (tile % tiles_x) * kRenderTileSize, y0 = (tile / tiles_x) * kRenderTileSize;
-              int x1 = std::min(x0 + kRenderTileSize, width),
-                  y1 = std::min(y0 + kRenderTileSize, height);
+              const PixelTile t = frame_tile(tile, width, height);
               RayCounts counts;
               std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
-              for (int y = y0; y < y1; ++y)
-                for (int x = x0; x < x1; ++x)
+              for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x)
                   integrator.render_pixel(x, y, output.film.pixel(x, y), counts, tile_log);
               std::lock_guard<std::mutex> lock(counts_mutex);
               output.counts.add(counts);

@@ -254,9 +254,7 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
     }
   }
 
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw IoError(options.out_dir, "cannot create directory: " + ec.message());
+  create_output_folder(options.out_dir);
 
   RenderOptions render = options.render;
   render.progress_label = "reference";

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/core/bounds.h"
+#include "shadows/light_view.h"
 #include "shadows/object_selection.h"
 
 namespace mapray {
@@ -98,27 +97,22 @@ void ProjectiveShadow::build(const ShadowBuildContext& context) {
   const glm::mat4 world_from_clip = glm::inverse(clip_from_world_);
   const int n = resolution_;
   light_view_rays_ = static_cast<uint64_t>(n) * n;
-  tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
-    for (int j = rows.begin(); j < rows.end(); ++j) {
-      for (int i = 0; i < n; ++i) {
-        const float x = 2.0f * (i + 0.5f) / n - 1.0f, y = 2.0f * (j + 0.5f) / n - 1.0f;
-        Ray ray;
-        if (orthographic) {
-          glm::vec4 near = world_from_clip * glm::vec4(x, y, -1.0f, 1.0f);
-          ray.origin = glm::vec3(near) / near.w;
-          // Start before the occluders: back along the light by the bounds' size.
-          ray.direction = glm::normalize(light.direction);
-          ray.origin -= ray.direction * (2.0f * glm::length(upper - lower) + 1.0f);
-        } else {
-          glm::vec4 far = world_from_clip * glm::vec4(x, y, 1.0f, 1.0f);
-          ray.origin = light.position;
-          ray.direction = glm::normalize(glm::vec3(far) / far.w - light.position);
-        }
-        ray.tmin = 0.0f;
-        ray.tmax = kInfinity;
-        if (scene.occluded(ray)) image_[static_cast<size_t>(j) * n + i] = 1;
-      }
+  render_light_view(n, [&](int i, int j, glm::vec2 ndc) {
+    Ray ray;
+    if (orthographic) {
+      glm::vec4 near = world_from_clip * glm::vec4(ndc.x, ndc.y, -1.0f, 1.0f);
+      ray.origin = glm::vec3(near) / near.w;
+      // Start before the occluders: back along the light by the bounds' size.
+      ray.direction = glm::normalize(light.direction);
+      ray.origin -= ray.direction * (2.0f * glm::length(upper - lower) + 1.0f);
+    } else {
+      glm::vec4 far = world_from_clip * glm::vec4(ndc.x, ndc.y, 1.0f, 1.0f);
+      ray.origin = light.position;
+      ray.direction = glm::normalize(glm::vec3(far) / far.w - light.position);
     }
+    ray.tmin = 0.0f;
+    ray.tmax = kInfinity;
+    if (scene.occluded(ray)) image_[static_cast<size_t>(j) * n + i] = 1;
   });
 }
 

@@ -4,11 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/core/bounds.h"
+#include "shadows/light_view.h"
 
 namespace mapray {
 
@@ -120,30 +119,24 @@ void ShadowMap::render_face(Face& face, const EmbreeScene& scene) const {
   const int n = resolution_;
   face.depth.assign(static_cast<size_t>(n) * n, kInfinity);
   const glm::mat4 world_from_light = glm::inverse(face.light_from_world);
-  tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
-    for (int j = rows.begin(); j < rows.end(); ++j) {
-      const float ndc_y = 2.0f * (j + 0.5f) / n - 1.0f;
-      for (int i = 0; i < n; ++i) {
-        const float ndc_x = 2.0f * (i + 0.5f) / n - 1.0f;
-        Ray ray;
-        if (face.orthographic) {
-          glm::vec4 view = face.light_from_clip * glm::vec4(ndc_x, ndc_y, 0.0f, 1.0f);
-          view.z = face.near_z;
-          view.w = 1.0f;
-          ray.origin = glm::vec3(world_from_light * view);
-          ray.direction = light_direction_;
-        } else {
-          const glm::vec3 view_dir = glm::normalize(
-              glm::vec3(ndc_x * face.tan_half_fov, ndc_y * face.tan_half_fov, -1.0f));
-          ray.origin = light_position_;
-          ray.direction = glm::normalize(face.world_from_light_rotation * view_dir);
-        }
-        ray.tmin = 0.0f;
-        ray.tmax = kInfinity;
-        HitRecord hit;
-        if (scene.intersect(ray, hit)) face.depth[static_cast<size_t>(j) * n + i] = hit.t;
-      }
+  render_light_view(n, [&](int i, int j, glm::vec2 ndc) {
+    Ray ray;
+    if (face.orthographic) {
+      glm::vec4 view = face.light_from_clip * glm::vec4(ndc.x, ndc.y, 0.0f, 1.0f);
+      view.z = face.near_z;
+      view.w = 1.0f;
+      ray.origin = glm::vec3(world_from_light * view);
+      ray.direction = light_direction_;
+    } else {
+      const glm::vec3 view_dir =
+          glm::normalize(glm::vec3(ndc.x * face.tan_half_fov, ndc.y * face.tan_half_fov, -1.0f));
+      ray.origin = light_position_;
+      ray.direction = glm::normalize(face.world_from_light_rotation * view_dir);
     }
+    ray.tmin = 0.0f;
+    ray.tmax = kInfinity;
+    HitRecord hit;
+    if (scene.intersect(ray, hit)) face.depth[static_cast<size_t>(j) * n + i] = hit.t;
   });
 }
 

@@ -33,6 +33,12 @@ std::string format_number(double value, const char* format) {
   return buffer;
 }
 
+void create_output_folder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw IoError(path, "cannot create the folder: " + ec.message());
+}
+
 void write_text_file_atomic(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const std::string temporary = path + ".tmp";

@@ -16,6 +16,9 @@ std::string one_line(std::string message, const std::string& fallback = "",
 // printf-formatted, with "inf", "-inf" and "nan" spelt out the same on every platform.
 std::string format_number(double value, const char* format = "%.6g");
 
+// Creates the folder `path` (and its parents) unless it exists. Throws IoError naming it.
+void create_output_folder(const std::string& path);
+
 // Writes text to path + ".tmp", then renames it over path, so a failure leaves no partial
 // file. Throws IoError.
 void write_text_file_atomic(const std::string& path, const std::string& text);
