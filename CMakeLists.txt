@@ -23,6 +23,18 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# OpenVDB ships only a find module, in its multiarch library folder (it also needs Boost's
+# iostreams config). Its folder joins the module path for this one call, so that its FindTBB
+# does not replace TBB's own config for anything else. Configuring prints a stray
+# "COMPONENT = openvdb" and a note on Imath's missing Python library: both harmless.
+find_path(MAPRAY_OPENVDB_MODULE_DIR FindOpenVDB.cmake PATHS ${CMAKE_SYSTEM_PREFIX_PATH}
+          PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB lib/cmake/OpenVDB
+          NO_DEFAULT_PATH)
+set(mapray_saved_module_path ${CMAKE_MODULE_PATH})
+list(APPEND CMAKE_MODULE_PATH ${MAPRAY_OPENVDB_MODULE_DIR})
+find_package(OpenVDB REQUIRED)
+set(CMAKE_MODULE_PATH ${mapray_saved_module_path})
+
 set(MAPRAY_WARNINGS -Wall -Wextra)
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
@@ -39,8 +51,11 @@ endfunction()
 mapray_library(mapray_core renderer/core/*.cpp)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm PkgConfig::OIIO Threads::Threads)
 
-mapray_library(mapray_textures textures/*.cpp)
+mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)
+# Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
+# unit); PRIVATE keeps them out of everything that links the textures.
+target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
 
 mapray_library(mapray_shadows shadows/*.cpp)
 target_link_libraries(mapray_shadows PUBLIC mapray_core)

@@ -1,0 +1,68 @@
+// A scalar field stored in a sparse OpenVDB float grid: the storage a solid texture is baked
+// into, and sampled from, when evaluating its procedure at every hit would cost too much.
+//
+// Method: voxel (i, j, k) holds the field's value at its centre, the world point
+// (i, j, k) * voxel_size. Lookups interpolate trilinearly between the eight voxel centres
+// around the point (OpenVDB's BoxSampler), so any field that is linear in x, y and z is
+// reproduced exactly, up to float rounding, wherever those eight voxels were filled.
+// Known failure modes: detail finer than two voxels is lost (a bake is a low-pass filter), and
+// within one voxel of the filled box's faces the lookup blends with the background value.
+//
+// OpenVDB's headers cost about half a minute of compile time per translation unit, so they stay
+// inside vdb_grid.cpp: this header names no OpenVDB type.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include <glm/glm.hpp>
+
+namespace mapray {
+
+// Voxel indices from `lower` to `upper`, both included.
+struct VoxelBox {
+  glm::ivec3 lower{0};
+  glm::ivec3 upper{-1};
+
+  bool empty() const { return glm::any(glm::lessThan(upper, lower)); }
+  uint64_t voxel_count() const {
+    if (empty()) return 0;
+    const glm::i64vec3 size = glm::i64vec3(upper) - glm::i64vec3(lower) + int64_t(1);
+    return uint64_t(size.x * size.y * size.z);
+  }
+};
+
+class VdbGrid {
+ public:
+  // Fills every voxel of `box` with `field(centre)`, the centre in world units. Every filled
+  // voxel is stored and active, even where its value equals the background; every other point
+  // holds `background`. Throws std::invalid_argument for a voxel size that is not positive and
+  // finite.
+  static VdbGrid from_field(const VoxelBox& box, float voxel_size,
+                            const std::function<float(const glm::vec3&)>& field,
+                            float background = 0.0f);
+
+  VdbGrid(VdbGrid&&) noexcept;
+  VdbGrid& operator=(VdbGrid&&) noexcept;
+  ~VdbGrid();
+
+  // The trilinear interpolation of the voxel values around the world point `p`. Safe to call
+  // from many threads at once.
+  float sample(const glm::vec3& p) const;
+  // The value stored at voxel (i, j, k), or the background.
+  float voxel(const glm::ivec3& ijk) const;
+
+  float voxel_size() const;
+  float background() const;
+  uint64_t active_voxel_count() const;
+  // Bytes held by the grid's tree (OpenVDB's own count: nodes, tiles and voxel buffers).
+  uint64_t memory_bytes() const;
+
+ private:
+  struct Impl;
+  explicit VdbGrid(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mapray
