@@ -23,6 +23,14 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# OpenSubdiv's CMake config names a static libosdCPU.a that Debian does not ship: find the
+# shared library and the headers instead.
+find_library(MAPRAY_OSD_CPU_LIBRARY osdCPU REQUIRED)
+find_path(MAPRAY_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+add_library(mapray_opensubdiv UNKNOWN IMPORTED)
+set_target_properties(mapray_opensubdiv PROPERTIES IMPORTED_LOCATION ${MAPRAY_OSD_CPU_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${MAPRAY_OSD_INCLUDE_DIR})
+
 # OpenVDB ships only a find module, in its multiarch library folder (it also needs Boost's
 # iostreams config). Its folder joins the module path for this one call, so that its FindTBB
 # does not replace TBB's own config for anything else. Configuring prints a stray
@@ -50,6 +58,8 @@ endfunction()
 
 mapray_library(mapray_core renderer/core/*.cpp)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm PkgConfig::OIIO Threads::Threads)
+# Only renderer/core/subdivision.cpp includes OpenSubdiv.
+target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
 mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)

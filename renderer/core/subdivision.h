@@ -1,0 +1,62 @@
+// Uniform subdivision surfaces through OpenSubdiv (Far): a polygon control cage refined `level`
+// times by Catmull-Clark (any faces in, quads out) or Loop (triangles in and out), with every
+// refined vertex also projected onto the limit surface. The start of displacement mapping: the
+// refined mesh is what a displacement map moves, the limit points and the level are what it is
+// measured against.
+//
+// Method: Far::TopologyRefinerFactory builds the cage's topology (interior edges smooth,
+// boundary corners kept sharp), TopologyRefiner::RefineUniform splits every face `level` times,
+// PrimvarRefiner::Interpolate carries the positions down the levels and PrimvarRefiner::Limit
+// evaluates the limit surface at the last level's vertices.
+// Known failure modes: uniform refinement multiplies the faces by 4 per level whether or not
+// the surface curves there (adaptive refinement is not done here), and the refined vertices
+// lie inside the cage's convex hull, so a coarse level shrinks the object (a cube's corners
+// move in by a quarter of its size at the limit).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/mesh.h"
+
+namespace mapray {
+
+// Faces of any number of vertices (three or more), listed one after another, counter-clockwise
+// seen from outside.
+struct PolygonMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<int> face_sizes;     // vertices of each face
+  std::vector<int> face_vertices;  // face 0's vertex indices, then face 1's, ...
+
+  size_t face_count() const { return face_sizes.size(); }
+  size_t memory_bytes() const {
+    return positions.size() * sizeof(glm::vec3) +
+           (face_sizes.size() + face_vertices.size()) * sizeof(int);
+  }
+};
+
+enum class SubdivisionScheme { kCatmullClark, kLoop };
+
+// The deepest level accepted: a cube at level 10 is already 6.3 M quads.
+inline constexpr int kMaxSubdivisionLevel = 10;
+
+struct SubdivisionResult {
+  PolygonMesh mesh;                        // the cage refined `level` times
+  std::vector<glm::vec3> limit_positions;  // each vertex of `mesh` moved onto the limit surface
+};
+
+// Refines `cage` uniformly. Throws std::invalid_argument for a level outside
+// 0..kMaxSubdivisionLevel, a face of fewer than three vertices, vertex indices out of range,
+// or a face that is not a triangle under Loop.
+SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme scheme, int level);
+
+// The mesh's faces split into triangles (fans from each face's first vertex), as Embree takes
+// them; no normals or uvs.
+TriangleMesh triangulate(const PolygonMesh& mesh);
+
+// The axis-aligned box [lower, upper] as six quads (a closed cage: 8 vertices, 12 edges).
+PolygonMesh box_cage(const glm::vec3& lower, const glm::vec3& upper);
+
+}  // namespace mapray
