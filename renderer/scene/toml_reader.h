@@ -32,7 +32,6 @@ class SourceMap {
   explicit SourceMap(std::string scene_path) : scene_path_(std::move(scene_path)) {}
 
   FileLoc loc(const toml::source_region& region) const;
-  const std::string& scene_path() const { return scene_path_; }
 
  private:
   std::string scene_path_;
@@ -88,7 +87,6 @@ class TableReader {
   const std::string& name() const { return name_; }
   // "in [lights.key]", or "at the top level" for the document root.
   std::string where() const { return name_.empty() ? "at the top level" : "in [" + name_ + "]"; }
-  const SourceMap& sources() const { return sources_; }
   FileLoc loc() const { return loc_; }
   FileLoc loc_of(const toml::node& node) const { return sources_.loc(node.source()); }
   // Where `key`'s value was written, or the table's position when it is absent.
