@@ -29,8 +29,9 @@ struct StructureStats {
 
 struct RenderResult {
   // Channels: R, G, B, coverage (fraction of samples whose primary hit was shaded by direct
-  // light), depth, N.x, N.y, N.z, then vis.NAME per light (mean visibility 0..1 over the light
-  // samples that reach the pixel), then reach.NAME per light (fraction of samples that do).
+  // light), depth, N.x, N.y, N.z, lod (mean mip level of the textured albedo lookups at camera
+  // ray hits), then vis.NAME per light (mean visibility 0..1 over the light samples that reach
+  // the pixel), then reach.NAME per light (fraction of samples that do).
   Image film;
   double render_s = 0.0;  // tracing and shading only
   double build_s = 0.0;   // everything built before the frame
