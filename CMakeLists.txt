@@ -82,6 +82,8 @@ target_compile_definitions(mapray_renderer PRIVATE
 add_executable(mapray renderer/cli/main.cpp)
 target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
+# `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.
+target_compile_definitions(mapray PRIVATE MAPRAY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 # Tests: one gtest binary mirroring the tree, run by ctest.
 enable_testing()

@@ -1,4 +1,4 @@
-// The `mapray` command: render, compare, sweep, bench.
+// The `mapray` command: render, compare, sweep, bench, report.
 // Exit codes: 0 success, 1 runtime failure, 2 usage or scene error.
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +21,12 @@
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/sweep.h"
+
+// Where `mapray bench` finds its default scene: the source tree's scenes/ (set by CMake), so
+// the default does not depend on the folder the command is run from.
+#ifndef MAPRAY_SCENES_DIR
+#define MAPRAY_SCENES_DIR "scenes"
+#endif
 
 namespace {
 
@@ -158,9 +164,9 @@ int main(int argc, char** argv) {
 
   CLI::App* bench = app.add_subcommand(
       "bench", "Measure the renderer against raw Embree traversal of the same rays");
-  scene_path = "scenes/bench/cornell.toml";
-  bench->add_option("scene", scene_path,
-                    "Scene file (default: scenes/bench/cornell.toml, from the current folder)");
+  const std::string default_bench_scene = std::string(MAPRAY_SCENES_DIR) + "/bench/cornell.toml";
+  scene_path = default_bench_scene;
+  bench->add_option("scene", scene_path, "Scene file (default: " + default_bench_scene + ")");
   bench->add_option("-o,--output", output, "Output folder")->required();
   bench->add_option("--repeats", repeats, "Best of N timings")->check(CLI::Range(1, 100));
   bench->add_flag("--thread-scaling", thread_scaling, "Also time 1..N threads");

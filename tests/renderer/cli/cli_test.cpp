@@ -138,5 +138,15 @@ TEST(Cli, BenchWritesTheRatio) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 
+TEST(Cli, BenchDefaultsToTheSourceTreesSceneFromAnyFolder) {
+  auto dir = test::temp_dir("cli-bench-default");
+  ASSERT_EQ(test::run_command("cd " + dir.string() + " && " + kExe +
+                              " bench -o b --repeats 1 --quiet --set render.resolution=[16,16]"),
+            0);
+  const std::string scene = (test::source_dir() / "scenes/bench/cornell.toml").string();
+  const std::string json = read(dir / "b" / "bench.json");
+  EXPECT_NE(json.find("\"scene\": \"" + scene + "\""), std::string::npos) << json;
+}
+
 }  // namespace
 }  // namespace mapray
