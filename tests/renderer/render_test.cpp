@@ -64,8 +64,8 @@ TEST(RenderClosedForm, LambertianPlaneUnderPointLight) {
       // ~0.75 per unit: the sample mean's relative error is below 0.5%; 1% is a safe bound.
       double error = std::abs(film.at(x, y, kR) - expected) / expected;
       worst = std::max(worst, error);
-      EXPECT_NEAR(film.at(x, y, kCoverage), 1.0f, 0.0f);
-      EXPECT_NEAR(film.at(x, y, kFirstLight), 1.0f, 0.0f);
+      EXPECT_EQ(film.at(x, y, kCoverage), 1.0f);    // every sample hits the floor
+      EXPECT_EQ(film.at(x, y, kFirstLight), 1.0f);  // and sees the light
     }
   }
   EXPECT_LT(worst, 0.01);

@@ -67,9 +67,9 @@ TEST(HybridShadow, TracesFewRaysAndFixesTheMapsMistakes) {
   std::printf("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points\n", m.mismatch(),
               h.mismatch(), traced);
   EXPECT_GT(m.ray_shadowed, m.points / 50);
-  EXPECT_LE(h.mismatch(), 0.001);  // the target
+  EXPECT_LE(h.mismatch(), 0.001);  // at most 0.1% of the points wrong (measured: none)
   EXPECT_LE(h.mismatch(), m.mismatch());
-  EXPECT_LE(traced, 0.10);  // the target
+  EXPECT_LE(traced, 0.10);  // at most 10% of the points traced (measured: 1.6%)
   EXPECT_GT(traced, 0.0);   // it does fall back, at the edges
 }
 
