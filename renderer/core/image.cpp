@@ -163,6 +163,8 @@ void write_image(const Image& image, const std::string& path) {
     spec.alpha_channel = image.channel_index("A");
     spec.z_channel = image.channel_index("Z");
     spec.attribute("compression", "zip");
+    // OpenImageIO stamps the time of writing when no date is given (it cannot be left out).
+    spec.attribute("DateTime", kExrDateTime);
     write_through_temp(path, spec, OIIO::TypeDesc::FLOAT, image.data().data());
     return;
   }

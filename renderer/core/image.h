@@ -49,7 +49,10 @@ float linear_to_srgb(float v);
 // Writes by extension: `.exr` keeps every channel as float; `.png` writes the first three
 // channels sRGB-encoded and clamped. Writes to a temporary file beside `path` and renames it,
 // so a failed write leaves no partial file. Throws IoError.
+// Two writes of one image are byte-identical files: an EXR's date (OpenImageIO's `DateTime`,
+// the EXR attribute `capDate`, which would otherwise be the time of writing) is kExrDateTime.
 void write_image(const Image& image, const std::string& path);
+inline constexpr char kExrDateTime[] = "1970:01:01 00:00:00";
 
 // Writes 8-bit RGB pixels that are already display-encoded (heatmaps, charts) as PNG.
 void write_png_rgb8(const std::string& path, int width, int height,

@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <OpenImageIO/imageio.h>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
@@ -18,6 +23,11 @@ namespace fs = std::filesystem;
 std::vector<std::string> sorted(std::vector<std::string> v) {
   std::sort(v.begin(), v.end());
   return v;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 size_t file_count(const fs::path& dir) {
@@ -51,6 +61,20 @@ TEST(ImageIo, ExrRoundTripKeepsChannelNamesAndValues) {
     }
   }
   EXPECT_EQ(file_count(dir), 1u);  // the temporary was renamed, not left beside it
+}
+
+TEST(ImageIo, ExrWritesOfOneImageAreByteIdentical) {
+  const fs::path dir = test::temp_dir("image-exr-date");
+  Image image(4, 2, {"R", "G", "B", "depth"});
+  for (size_t i = 0; i < image.data().size(); ++i) image.data()[i] = 0.25f * float(i);
+  const std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string();
+  write_image(image, a);
+  write_image(image, b);
+  EXPECT_EQ(read_bytes(a), read_bytes(b));
+  // The date is the fixed one, not the time of writing (which two quick writes could share).
+  auto in = OIIO::ImageInput::open(a);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("DateTime"), kExrDateTime);
 }
 
 TEST(ImageIo, PngIsClampedAndSrgbEncoded) {
