@@ -23,6 +23,26 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# OpenSubdiv's CMake config names a static libosdCPU.a that Debian does not ship: find the
+# shared library and the headers instead.
+find_library(MAPRAY_OSD_CPU_LIBRARY osdCPU REQUIRED)
+find_path(MAPRAY_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+add_library(mapray_opensubdiv UNKNOWN IMPORTED)
+set_target_properties(mapray_opensubdiv PROPERTIES IMPORTED_LOCATION ${MAPRAY_OSD_CPU_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${MAPRAY_OSD_INCLUDE_DIR})
+
+# OpenVDB ships only a find module, in its multiarch library folder (it also needs Boost's
+# iostreams config). Its folder joins the module path for this one call, so that its FindTBB
+# does not replace TBB's own config for anything else. Configuring prints a stray
+# "COMPONENT = openvdb" and a note on Imath's missing Python library: both harmless.
+find_path(MAPRAY_OPENVDB_MODULE_DIR FindOpenVDB.cmake PATHS ${CMAKE_SYSTEM_PREFIX_PATH}
+          PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB lib/cmake/OpenVDB
+          NO_DEFAULT_PATH)
+set(mapray_saved_module_path ${CMAKE_MODULE_PATH})
+list(APPEND CMAKE_MODULE_PATH ${MAPRAY_OPENVDB_MODULE_DIR})
+find_package(OpenVDB REQUIRED)
+set(CMAKE_MODULE_PATH ${mapray_saved_module_path})
+
 set(MAPRAY_WARNINGS -Wall -Wextra)
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
@@ -38,9 +58,14 @@ endfunction()
 
 mapray_library(mapray_core renderer/core/*.cpp)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm PkgConfig::OIIO Threads::Threads)
+# Only renderer/core/subdivision.cpp includes OpenSubdiv.
+target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
-mapray_library(mapray_textures textures/*.cpp)
+mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)
+# Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
+# unit); PRIVATE keeps them out of everything that links the textures.
+target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
 
 mapray_library(mapray_shadows shadows/*.cpp)
 target_link_libraries(mapray_shadows PUBLIC mapray_core)
@@ -57,6 +82,8 @@ target_compile_definitions(mapray_renderer PRIVATE
 add_executable(mapray renderer/cli/main.cpp)
 target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
+# `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.
+target_compile_definitions(mapray PRIVATE MAPRAY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 # Tests: one gtest binary mirroring the tree, run by ctest.
 enable_testing()
