@@ -175,4 +175,16 @@ float write_heatmap(const Image& error, const std::string& path) {
   return heatmap.scale;
 }
 
+void write_heat_pixels(const Image& error, float scale, const std::string& path) {
+  const int w = error.width(), h = error.height();
+  std::vector<unsigned char> rgb(size_t(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::array<unsigned char, 3> c = heat_color(error.at(x, y, 0) / scale);
+      std::copy(c.begin(), c.end(), rgb.begin() + (size_t(y) * w + x) * 3);
+    }
+  }
+  write_png_rgb8(path, w, h, rgb);
+}
+
 }  // namespace mapray

@@ -26,6 +26,10 @@ struct Heatmap {
 // error, or 1e-6 when every pixel is 0 (so identical images still get a well-defined bar).
 Heatmap make_heatmap(const Image& error);
 
+// Channel 0 of `error` through the colour map with `scale` at its top, no bar: crops that read
+// against a full heatmap of the same scale. Written as PNG (atomic). Throws IoError.
+void write_heat_pixels(const Image& error, float scale, const std::string& path);
+
 // make_heatmap, written as PNG via write_png_rgb8 (atomic). Returns the scale. Throws IoError.
 float write_heatmap(const Image& error, const std::string& path);
 

@@ -265,6 +265,10 @@ TEST(Compare, OnlySwapsTheNamedApproximationOnTheSameSamples) {
   EXPECT_FALSE(report["approximations"]["textures.board"]["swapped"].get<bool>());
   EXPECT_EQ(report["approximations"]["lights.spot.shadow"]["setting"], "method = \"map\"");
   EXPECT_EQ(report["approximations"]["lights.spot.shadow"]["reference"], "method = \"ray\"");
+  // The map's worst regions, cropped from both films and the error image.
+  ASSERT_FALSE(report["worst_regions"].empty());
+  for (const char* crop : {"crop_1_approx.png", "crop_1_reference.png", "crop_1_error.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / crop)) << crop;
 
   options.only = "lights.spot.shadw";
   try {
