@@ -1,5 +1,6 @@
 #include "renderer/scene/value_checks.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -103,6 +104,18 @@ std::string read_asset_file(TableReader& table, std::string_view key, std::strin
     table.fail(node, "cannot read " + std::string(kind) + " file: " + path);
   }
   return path;
+}
+
+void check_reference(const TableReader& table, std::string_view key, const std::string& name,
+                     const std::vector<std::string>& entries, std::string_view kind) {
+  if (std::find(entries.begin(), entries.end(), name) != entries.end()) return;
+  std::string message = "no " + std::string(kind) + " named '" + name + "'";
+  if (entries.empty()) {
+    message += "; the scene has no [" + std::string(kind) + "s]";
+  } else {
+    message += " in [" + std::string(kind) + "s]" + did_you_mean(name, entries);
+  }
+  table.fail(table.loc_of(key), message);
 }
 
 }  // namespace mapray

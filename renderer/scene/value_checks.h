@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -37,6 +38,11 @@ glm::vec3 require_look_direction(TableReader& r, const glm::vec3& position,
 // times the transform's scale along it must stay within kMaxCoordinate.
 void check_scaled_length(TableReader& r, std::string_view key, int index, float length,
                          float scale);
+
+// `name` (written at `key`) must be one of `entries`, the names of the scene's `kind`s
+// ("material" for [materials]); the error has a did-you-mean.
+void check_reference(const TableReader& table, std::string_view key, const std::string& name,
+                     const std::vector<std::string>& entries, std::string_view kind);
 
 // The file named by `key`, resolved against the scene folder; it must exist and be readable.
 // `kind` names it in messages ("texture", "mesh"); loc receives where the key was written.

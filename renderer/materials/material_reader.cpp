@@ -1,0 +1,35 @@
+#include "renderer/materials/material_reader.h"
+
+#include "renderer/scene/value_checks.h"
+
+namespace mapray {
+
+MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names) {
+  MaterialDesc material;
+  material.loc = r.loc();
+  material.type = r.required_choice<MaterialType>(
+      "type", {{"diffuse", MaterialType::kDiffuse}, {"mirror", MaterialType::kMirror}});
+  switch (material.type) {
+    case MaterialType::kDiffuse: {
+      material.albedo.loc = r.loc_of("albedo");
+      const toml::node* albedo = r.get("albedo");
+      if (albedo && albedo->is_string()) {
+        material.albedo.texture = albedo->as_string()->get();
+        check_reference(r, "albedo", material.albedo.texture, texture_names, "texture");
+      } else if (albedo && !albedo->is_array()) {
+        r.fail(*albedo,
+               "expected [r, g, b] or a texture name for 'albedo', got " + type_name(*albedo));
+      } else {
+        material.albedo.value = r.vec3("albedo", material.albedo.value, Range::closed(0, 1));
+      }
+      break;
+    }
+    case MaterialType::kMirror:
+      material.reflectance = r.vec3("reflectance", material.reflectance, Range::closed(0, 1));
+      break;
+  }
+  r.finish();
+  return material;
+}
+
+}  // namespace mapray
