@@ -77,7 +77,6 @@ void ShadowMap::add_perspective_face(const glm::vec3& eye, const glm::vec3& forw
   face.clip_from_light = glm::perspective(2.0f * half_angle, 1.0f, 1e-3f, 1e3f);
   face.light_rotation = glm::mat3(face.light_from_world);
   face.world_from_light_rotation = glm::transpose(face.light_rotation);
-  face.light_from_clip = glm::inverse(face.clip_from_light);
   face.clip_from_world = face.clip_from_light * face.light_from_world;
   face.tan_half_fov = std::tan(half_angle);
   face.texel_per_depth = 2.0f * face.tan_half_fov / resolution_;

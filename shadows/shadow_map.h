@@ -107,7 +107,7 @@ class ShadowMap final : public ShadowTechnique {
   struct Face {
     glm::mat4 light_from_world{1.0f};  // glm::lookAt
     glm::mat4 clip_from_light{1.0f};   // glm::perspective or glm::ortho
-    glm::mat4 light_from_clip{1.0f};
+    glm::mat4 light_from_clip{1.0f};   // orthographic faces: texel centres back to view space
     glm::mat4 clip_from_world{1.0f};  // the product, once, for lookups
     glm::mat3 light_rotation{1.0f};   // of light_from_world, for directions
     glm::mat3 world_from_light_rotation{1.0f};

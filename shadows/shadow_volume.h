@@ -92,7 +92,6 @@ class ShadowVolume final : public ShadowTechnique {
   // The count the method measures at the point (W(q) above; for z-pass relative to the eye),
   // without the volume of the point's own exact surface (a sphere's), if it is on one.
   int crossing_count(const ShadingPoint& point) const;
-  bool zfail() const { return zfail_; }
 
  private:
   struct Volume {
