@@ -32,8 +32,8 @@ struct Traced {
 class CylinderScene {
  public:
   explicit CylinderScene(bool capped, const glm::mat4& world_from_object = glm::mat4(1.0f))
-      : shape_(std::make_shared<CylinderShape>("tube", world_from_object, kRadius, kHeight,
-                                                capped)) {
+      : shape_(
+            std::make_shared<CylinderShape>("tube", world_from_object, kRadius, kHeight, capped)) {
     shape_->add_to(scene_);
     scene_.commit();
   }
@@ -160,7 +160,8 @@ TEST(Cylinder, TessellationIsClosedOutwardAndWithinTolerance) {
       const unsigned a = t[k], b = t[(k + 1) % 3];
       ++edges[{std::min(a, b), std::max(a, b)}];
     }
-    const glm::dvec3 p0 = mesh->positions[t.x], p1 = mesh->positions[t.y], p2 = mesh->positions[t.z];
+    const glm::dvec3 p0 = mesh->positions[t.x], p1 = mesh->positions[t.y],
+                     p2 = mesh->positions[t.z];
     volume += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
   }
   for (const auto& [edge, count] : edges) ASSERT_EQ(count, 2) << edge.first << "-" << edge.second;
