@@ -19,11 +19,6 @@ float max_abs(const glm::vec3& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
-struct Welded {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::uvec3> triangles;
-};
-
 struct Cell {
   int64_t x, y, z;
   bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
@@ -39,10 +34,11 @@ struct CellHash {
 };
 
 // Merges vertices within eps of each other (per coordinate) and drops the triangles that
-// collapse. eps is 1e-6 of the mesh's size or distance from the origin: above the rounding of
-// a corner computed once per face, far below any modelled feature.
-Welded weld(const TriangleMesh& mesh) {
-  Welded out;
+// collapse; the result has positions and triangles only. eps is 1e-6 of the mesh's size or
+// distance from the origin: above the rounding of a corner computed once per face, far below
+// any modelled feature.
+TriangleMesh weld(const TriangleMesh& mesh) {
+  TriangleMesh out;
   glm::vec3 lower(kInfinity), upper(-kInfinity);
   for (const glm::vec3& p : mesh.positions) {
     if (!all_finite(p)) continue;
@@ -119,34 +115,13 @@ struct EdgeUse {
   bool lit;
 };
 
-}  // namespace
-
-ShadowVolume::ShadowVolume(const ShadowSettings& settings)
-    : zfail_(settings.counting == VolumeCounting::kZfail), occluders_(settings.occluders) {}
-
-uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& object,
-                                  glm::vec3 lower, glm::vec3 upper, unsigned& volume_id) {
-  const Welded w = weld(mesh);
-  const size_t triangle_count = w.triangles.size();
-  std::vector<bool> lit(triangle_count, false);
-  for (size_t k = 0; k < triangle_count; ++k) {
-    const glm::uvec3 t = w.triangles[k];
-    const glm::vec3 a = w.positions[t.x], b = w.positions[t.y], c = w.positions[t.z];
-    const glm::vec3 n = glm::cross(b - a, c - a);
-    if (light_.directional) {
-      lit[k] = glm::dot(n, -light_.direction) > 0.0f;
-    } else {
-      // A triangle through the light has an empty prism (and a vertex at it, no direction).
-      if (a == light_.position || b == light_.position || c == light_.position) continue;
-      lit[k] = glm::dot(n, light_.position - (a + b + c) / 3.0f) > 0.0f;
-    }
-  }
-
-  // Edge uses sorted by edge: defects for the warning, silhouettes for the sides.
+// Every triangle's three edge uses, sorted by edge so that the uses of one edge are adjacent.
+std::vector<EdgeUse> sorted_edge_uses(const std::vector<glm::uvec3>& triangles,
+                                      const std::vector<bool>& lit) {
   std::vector<EdgeUse> uses;
-  uses.reserve(3 * triangle_count);
-  for (size_t k = 0; k < triangle_count; ++k) {
-    const glm::uvec3 t = w.triangles[k];
+  uses.reserve(3 * triangles.size());
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    const glm::uvec3 t = triangles[k];
     const unsigned corner[3] = {t.x, t.y, t.z};
     for (int e = 0; e < 3; ++e) {
       const unsigned u = corner[e], v = corner[(e + 1) % 3];
@@ -156,10 +131,20 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
   }
   std::sort(uses.begin(), uses.end(),
             [](const EdgeUse& a, const EdgeUse& b) { return a.key < b.key; });
+  return uses;
+}
+
+// What the edges of a welded mesh say: defects for the warning, silhouettes for the sides.
+struct EdgeSurvey {
   int boundary = 0, shared = 0, misoriented = 0;
   // Directed silhouette edges, each repeated |net| times: the net of the light-facing uses,
   // as the prisms' walls on the edge cancel in pairs.
   std::vector<std::pair<unsigned, unsigned>> silhouette;
+};
+
+EdgeSurvey survey_edges(const std::vector<glm::uvec3>& triangles, const std::vector<bool>& lit) {
+  const std::vector<EdgeUse> uses = sorted_edge_uses(triangles, lit);
+  EdgeSurvey survey;
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     int direction_sum = 0, net = 0;
@@ -168,82 +153,140 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
       if (uses[j].lit) net += uses[j].direction;
     }
     const size_t count = j - i;
-    if (count == 1) ++boundary;
-    if (count > 2) ++shared;
-    if (count == 2 && direction_sum != 0) ++misoriented;
+    if (count == 1) ++survey.boundary;
+    if (count > 2) ++survey.shared;
+    if (count == 2 && direction_sum != 0) ++survey.misoriented;
     const unsigned low = static_cast<unsigned>(uses[i].key >> 32);
     const unsigned high = static_cast<unsigned>(uses[i].key & 0xFFFFFFFFu);
     for (int r = 0; r < std::abs(net); ++r)
-      silhouette.push_back(net > 0 ? std::make_pair(low, high) : std::make_pair(high, low));
+      survey.silhouette.push_back(net > 0 ? std::make_pair(low, high) : std::make_pair(high, low));
     i = j;
   }
-  if (boundary > 0 || shared > 0 || misoriented > 0) {
-    std::string warning = "shadow volume: mesh '" + object + "' is open (" +
-                          std::to_string(boundary) + " boundary edges) or not 2-manifold (" +
-                          std::to_string(shared) + " edges shared by more than two triangles";
-    if (misoriented > 0)
-      warning += ", " + std::to_string(misoriented) + " edges whose triangles are wound alike";
-    warning +=
-        "): its shadow volume is wrong where those edges are on the silhouette (light through "
-        "them onto the back of its triangles casts nothing)";
-    warnings_.push_back(warning);
-  }
+  return survey;
+}
 
-  // The far distance.
-  float far_distance = 0.0f;  // point lights: from the light; directional: the plane's offset
+// The warning for an open or non-2-manifold mesh; empty when it is neither.
+std::string defect_warning(const std::string& object, const EdgeSurvey& survey) {
+  if (survey.boundary == 0 && survey.shared == 0 && survey.misoriented == 0) return {};
+  std::string warning = "shadow volume: mesh '" + object + "' is open (" +
+                        std::to_string(survey.boundary) + " boundary edges) or not 2-manifold (" +
+                        std::to_string(survey.shared) + " edges shared by more than two triangles";
+  if (survey.misoriented > 0)
+    warning += ", " + std::to_string(survey.misoriented) + " edges whose triangles are wound alike";
+  warning +=
+      "): its shadow volume is wrong where those edges are on the silhouette (light through "
+      "them onto the back of its triangles casts nothing)";
+  return warning;
+}
+
+}  // namespace
+
+ShadowVolume::ShadowVolume(const ShadowSettings& settings)
+    : zfail_(settings.counting == VolumeCounting::kZfail), occluders_(settings.occluders) {}
+
+uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& object,
+                                  glm::vec3 lower, glm::vec3 upper, unsigned& volume_id) {
+  const TriangleMesh welded = weld(mesh);
+  const std::vector<bool> lit = light_facing(welded);
+  const EdgeSurvey edges = survey_edges(welded.triangles, lit);
+  if (std::string warning = defect_warning(object, edges); !warning.empty())
+    warnings_.push_back(std::move(warning));
+  const float far = far_distance(welded, lit, lower, upper, object);
+  const TriangleMesh volume = extrude(welded, lit, edges.silhouette, far);
+  if (volume.triangles.empty()) return 0;
+  volume_id = volumes_->add_triangles(volume);
+  return volume.triangles.size();
+}
+
+std::vector<bool> ShadowVolume::light_facing(const TriangleMesh& welded) const {
+  std::vector<bool> lit(welded.triangles.size(), false);
+  for (size_t k = 0; k < welded.triangles.size(); ++k) {
+    const glm::uvec3 t = welded.triangles[k];
+    const glm::vec3 a = welded.positions[t.x], b = welded.positions[t.y], c = welded.positions[t.z];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    if (light_.directional) {
+      lit[k] = glm::dot(n, -light_.direction) > 0.0f;
+    } else {
+      // A triangle through the light has an empty prism (and a vertex at it, no direction).
+      if (a == light_.position || b == light_.position || c == light_.position) continue;
+      lit[k] = glm::dot(n, light_.position - (a + b + c) / 3.0f) > 0.0f;
+    }
+  }
+  return lit;
+}
+
+float ShadowVolume::far_distance(const TriangleMesh& welded, const std::vector<bool>& lit,
+                                 glm::vec3 lower, glm::vec3 upper, const std::string& object) {
+  if (light_.directional) return far_plane_offset(lower, upper);
+  return far_radius(welded, lit, lower, upper, object);
+}
+
+float ShadowVolume::far_plane_offset(glm::vec3 lower, glm::vec3 upper) const {
+  float reach = -kInfinity;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = box_corner(lower, upper, corner);
+    reach = std::max(reach, glm::dot(p, light_.direction));
+  }
   const glm::vec3 size = upper - lower;
-  if (light_.directional) {
-    float reach = -kInfinity;
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p = box_corner(lower, upper, corner);
-      reach = std::max(reach, glm::dot(p, light_.direction));
-    }
-    far_distance = reach + std::max(0.5f * glm::length(size),
-                                    1e-3f * std::max({1.0f, max_abs(lower), max_abs(upper)}));
-  } else {
-    float reach = 0.0f;
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p = box_corner(lower, upper, corner);
-      reach = std::max(reach, glm::length(p - light_.position));
-    }
-    reach = std::max(reach, 1e-3f);
-    float nearest = 1.0f;  // nearest approach of a far triangle, in units of D
-    for (size_t k = 0; k < triangle_count; ++k) {
-      if (!lit[k]) continue;
-      const glm::uvec3 t = w.triangles[k];
-      nearest =
-          std::min(nearest, origin_distance(glm::normalize(w.positions[t.x] - light_.position),
-                                            glm::normalize(w.positions[t.y] - light_.position),
-                                            glm::normalize(w.positions[t.z] - light_.position)));
-    }
-    float scale = std::max(2.0f, 1.5f / std::max(nearest, 1e-30f));
-    if (scale > kMaxFarScale) {
-      scale = kMaxFarScale;
-      warnings_.push_back("shadow volume: mesh '" + object +
-                          "' has triangles spanning nearly 180 degrees from the light: its "
-                          "volume ends inside the scene bounds");
-    }
-    far_distance = scale * reach;
-  }
-  auto far_of = [&](const glm::vec3& p) {
-    if (light_.directional)
-      return p + light_.direction * (far_distance - glm::dot(p, light_.direction));
-    return light_.position + far_distance * glm::normalize(p - light_.position);
-  };
+  return reach + std::max(0.5f * glm::length(size),
+                          1e-3f * std::max({1.0f, max_abs(lower), max_abs(upper)}));
+}
 
+float ShadowVolume::far_radius(const TriangleMesh& welded, const std::vector<bool>& lit,
+                               glm::vec3 lower, glm::vec3 upper, const std::string& object) {
+  float reach = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = box_corner(lower, upper, corner);
+    reach = std::max(reach, glm::length(p - light_.position));
+  }
+  reach = std::max(reach, 1e-3f);
+  float scale = std::max(2.0f, 1.5f / std::max(nearest_far_approach(welded, lit), 1e-30f));
+  if (scale > kMaxFarScale) {
+    scale = kMaxFarScale;
+    warnings_.push_back("shadow volume: mesh '" + object +
+                        "' has triangles spanning nearly 180 degrees from the light: its "
+                        "volume ends inside the scene bounds");
+  }
+  return scale * reach;
+}
+
+float ShadowVolume::nearest_far_approach(const TriangleMesh& welded,
+                                         const std::vector<bool>& lit) const {
+  float nearest = 1.0f;
+  for (size_t k = 0; k < welded.triangles.size(); ++k) {
+    if (!lit[k]) continue;
+    const glm::uvec3 t = welded.triangles[k];
+    nearest =
+        std::min(nearest, origin_distance(glm::normalize(welded.positions[t.x] - light_.position),
+                                          glm::normalize(welded.positions[t.y] - light_.position),
+                                          glm::normalize(welded.positions[t.z] - light_.position)));
+  }
+  return nearest;
+}
+
+glm::vec3 ShadowVolume::far_point(const glm::vec3& p, float far) const {
+  if (light_.directional) return p + light_.direction * (far - glm::dot(p, light_.direction));
+  return light_.position + far * glm::normalize(p - light_.position);
+}
+
+TriangleMesh ShadowVolume::extrude(const TriangleMesh& welded, const std::vector<bool>& lit,
+                                   const std::vector<std::pair<unsigned, unsigned>>& silhouette,
+                                   float far) const {
   TriangleMesh volume;
-  std::vector<unsigned> near_index(w.positions.size(), kNone), far_index(w.positions.size(), kNone);
+  // Each welded vertex is copied at most once to each end, when a face first uses it.
+  std::vector<unsigned> near_index(welded.positions.size(), kNone),
+      far_index(welded.positions.size(), kNone);
   auto near_vertex = [&](unsigned v) {
     if (near_index[v] == kNone) {
       near_index[v] = static_cast<unsigned>(volume.positions.size());
-      volume.positions.push_back(w.positions[v]);
+      volume.positions.push_back(welded.positions[v]);
     }
     return near_index[v];
   };
   auto far_vertex = [&](unsigned v) {
     if (far_index[v] == kNone) {
       far_index[v] = static_cast<unsigned>(volume.positions.size());
-      volume.positions.push_back(far_of(w.positions[v]));
+      volume.positions.push_back(far_point(welded.positions[v], far));
     }
     return far_index[v];
   };
@@ -253,9 +296,9 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
     // Zero area (a side quad of an edge pointing at the light) has no crossings to count.
     if (all_finite(n) && glm::dot(n, n) > 0.0f) volume.triangles.push_back({a, b, c});
   };
-  for (size_t k = 0; k < triangle_count; ++k) {
+  for (size_t k = 0; k < welded.triangles.size(); ++k) {
     if (!lit[k]) continue;
-    const glm::uvec3 t = w.triangles[k];
+    const glm::uvec3 t = welded.triangles[k];
     emit(near_vertex(t.x), near_vertex(t.y), near_vertex(t.z));  // front cap
     emit(far_vertex(t.x), far_vertex(t.z), far_vertex(t.y));     // far cap, reversed
   }
@@ -266,9 +309,7 @@ uint64_t ShadowVolume::add_volume(const TriangleMesh& mesh, const std::string& o
     emit(nb, na, fa);
     emit(nb, fa, fb);
   }
-  if (volume.triangles.empty()) return 0;
-  volume_id = volumes_->add_triangles(volume);
-  return volume.triangles.size();
+  return volume;
 }
 
 void ShadowVolume::build(const ShadowBuildContext& context) {

@@ -66,6 +66,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -110,6 +111,22 @@ class ShadowVolume final : public ShadowTechnique {
   // ID in the volume scene) when it is not empty.
   uint64_t add_volume(const TriangleMesh& mesh, const std::string& object, glm::vec3 lower,
                       glm::vec3 upper, unsigned& volume_id);
+  // add_volume's steps, on the occluder's welded mesh (positions and triangles only).
+  std::vector<bool> light_facing(const TriangleMesh& welded) const;  // by triangle
+  // Point lights: D, from the light; directional: the far plane's offset along the direction.
+  float far_distance(const TriangleMesh& welded, const std::vector<bool>& lit, glm::vec3 lower,
+                     glm::vec3 upper, const std::string& object);
+  float far_plane_offset(glm::vec3 lower, glm::vec3 upper) const;
+  float far_radius(const TriangleMesh& welded, const std::vector<bool>& lit, glm::vec3 lower,
+                   glm::vec3 upper, const std::string& object);
+  // The nearest approach of a far triangle to the light, in units of D (at most 1).
+  float nearest_far_approach(const TriangleMesh& welded, const std::vector<bool>& lit) const;
+  glm::vec3 far_point(const glm::vec3& p, float far) const;  // p moved to far_distance()
+  // Front cap, far cap and a side on each silhouette edge (a, b), directed as its
+  // light-facing triangle walks it; wound outwards, zero-area triangles left out.
+  TriangleMesh extrude(const TriangleMesh& welded, const std::vector<bool>& lit,
+                       const std::vector<std::pair<unsigned, unsigned>>& silhouette,
+                       float far) const;
   int count(const ShadingPoint& point, unsigned skip_geometry) const;
   glm::vec3 to_light(const glm::vec3& p) const {
     return light_.directional ? -light_.direction : light_.position - p;
