@@ -57,6 +57,14 @@ TapCounts count_taps(int r, const float* corner, int stride, float first, float 
   }
 }
 
+// min(tan(theta), kMaxBiasTan) for the slope bias, from |to_light|^2 and
+// n . to_light = |to_light| cos(theta); the cap where the light grazes or is behind.
+inline float bias_tan(float to_light_length2, float n_dot_l) {
+  if (!(n_dot_l > 0.0f)) return ShadowMap::kMaxBiasTan;
+  const float sin_length = std::sqrt(std::max(0.0f, to_light_length2 - n_dot_l * n_dot_l));
+  return std::min(sin_length / n_dot_l, ShadowMap::kMaxBiasTan);
+}
+
 }  // namespace
 
 ShadowMap::ShadowMap(const ShadowSettings& settings)
@@ -220,16 +228,14 @@ ShadowMap::SeamTap ShadowMap::seam_tap(const Face& face, float ndc_x, float ndc_
   return tap;
 }
 
-ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band) const {
-  const Lookup lit{1.0f, false};
-  if (face_count_ == 0 || !all_finite(point.position)) return lit;
+inline bool ShadowMap::project(const ShadingPoint& point, Projected& out) const {
   // Everything below is in the light's view space, where the light (a rect light's centre for
   // its cube map) is the origin and, for the orthographic map, shines along -z.
   const Face* face = &faces_[face_of(point.position)];
   const glm::vec3 view_p = glm::vec3(face->light_from_world * glm::vec4(point.position, 1.0f));
   const glm::vec3 to_light = face->orthographic ? glm::vec3(0.0f, 0.0f, 1.0f) : -view_p;
   const float to_light_length2 = glm::dot(to_light, to_light);
-  if (!(to_light_length2 > 0.0f)) return lit;
+  if (!(to_light_length2 > 0.0f)) return false;
   glm::vec3 normal = point.geometric_normal;  // world space, turned to face the light
   glm::vec3 view_normal = face->light_rotation * normal;
   float n_dot_l = glm::dot(view_normal, to_light);  // cos(theta) * |to_light|
@@ -253,63 +259,63 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   }
   // The lookup proper: the light's 4x4 view-projection.
   const glm::vec4 clip = face->clip_from_world * glm::vec4(q, 1.0f);
-  if (!(clip.w > 0.0f)) return lit;  // behind the light (w = -view z; ortho w = 1)
+  if (!(clip.w > 0.0f)) return false;  // behind the light (w = -view z; ortho w = 1)
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  if (!cube_ && !(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return lit;
+  if (!cube_ && !(std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f)) return false;
   const float depth = face->orthographic ? face->near_z - view_q.z : glm::length(view_q);
-  if (face->orthographic && depth < 0.0f) return lit;
+  if (face->orthographic && depth < 0.0f) return false;
+  const float tan_theta = bias_tan(to_light_length2, n_dot_l);
+  // Field by field: GCC 12 builds an aggregate assignment in a temporary and copies it, which
+  // made lookups about 10% slower (spot-bench).
+  out.face = face;
+  out.view_q = view_q;
+  out.view_normal = view_normal;
+  out.ndc = ndc;
+  out.depth = depth;
+  out.texel = texel;
+  out.total_bias = constant_bias_ + slope_bias_ * texel * tan_theta;
+  return true;
+}
 
-  float tan_theta = kMaxBiasTan;
-  if (n_dot_l > 0.0f) {
-    const float sin_length = std::sqrt(std::max(0.0f, to_light_length2 - n_dot_l * n_dot_l));
-    tan_theta = std::min(sin_length / n_dot_l, kMaxBiasTan);
+inline glm::vec2 ShadowMap::plane_depth_gradient(const Projected& p, float plane_offset) {
+  const Face& face = *p.face;
+  if (face.orthographic) {
+    // A lateral step l moves the plane's depth by (l . m) / m_z; one ndc unit is half_extent.
+    if (p.view_normal.z > 1e-6f)
+      return glm::vec2(p.view_normal) / p.view_normal.z * face.half_extent;
+    return glm::vec2(0.0f);
   }
-  const float total_bias = constant_bias_ + slope_bias_ * texel * tan_theta;
-  const float threshold = depth - total_bias;
-  const bool want_unsure = unsure_band >= 0.0f;
-  const float band = want_unsure ? unsure_band * std::max(total_bias, texel) : 0.0f;
+  // Along dir = (x t, y t, -1) the plane is at depth D = (q . m) |dir| / (dir . m), so
+  // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself;
+  // with D = |q| = depth that is t (-q.z) (q_x / |q| - |q| m_x / (q . m)).
+  const float w = -p.view_q.z;
+  if (!(plane_offset < -1e-6f * w)) return glm::vec2(0.0f);
+  return face.tan_half_fov * w *
+         (glm::vec2(p.view_q) / p.depth - glm::vec2(p.view_normal) * (p.depth / plane_offset));
+}
 
-  const int n = resolution_;
-  const int ci = std::clamp(static_cast<int>(std::floor((ndc.x + 1.0f) * 0.5f * n)), 0, n - 1);
-  const int cj = std::clamp(static_cast<int>(std::floor((ndc.y + 1.0f) * 0.5f * n)), 0, n - 1);
-  const float* depths = face->depth.data();
-  if (pcf_radius_ == 0 && !pcss_) {
-    const float stored = depths[static_cast<size_t>(cj) * n + ci];
-    return {stored >= threshold ? 1.0f : 0.0f, want_unsure && std::abs(stored - threshold) < band};
-  }
+inline ShadowMap::Lookup ShadowMap::kernel_lookup(const Projected& p, int ci, int cj, float band,
+                                                  bool want_unsure) const {
   // Each tap compares against the depth the receiver's tangent plane has along that tap's
   // texel-centre ray (receiver-plane depth): without it, taps k texels out on a plane tilted by
   // theta sit k * w * tan(theta) deeper and a wide kernel brings acne back. Across a few texels
   // that depth is linear in the texel offset (exactly for the orthographic map; to first order
   // in the kernel's angle, 2.5e-3 rad for 5 taps of a 2048 map, for perspective ones), so its
   // gradient at q gives every tap's depth and the loop is a load and a compare.
-  const float plane_offset = glm::dot(view_q, view_normal);  // the light is the view origin
-  glm::vec2 gradient(0.0f);                                  // d(plane depth) / d(ndc)
-  if (face->orthographic) {
-    // A lateral step l moves the plane's depth by (l . m) / m_z; one ndc unit is half_extent.
-    if (view_normal.z > 1e-6f)
-      gradient = glm::vec2(view_normal) / view_normal.z * face->half_extent;
-  } else {
-    // Along dir = (x t, y t, -1) the plane is at depth D = (q . m) |dir| / (dir . m), so
-    // d ln D / dx = t dir_x / |dir|^2 - t m_x / (dir . m), with dir = q / -q.z at q itself;
-    // with D = |q| = depth that is t (-q.z) (q_x / |q| - |q| m_x / (q . m)).
-    const float w = -view_q.z;
-    if (plane_offset < -1e-6f * w) {
-      gradient = face->tan_half_fov * w *
-                 (glm::vec2(view_q) / depth - glm::vec2(view_normal) * (depth / plane_offset));
-    }
-  }
+  const float plane_offset = glm::dot(p.view_q, p.view_normal);  // the light is the view origin
+  const glm::vec2 gradient = plane_depth_gradient(p, plane_offset);
+  const int n = resolution_;
   const float max_change =
-      ((pcss_ ? kMaxPcssRadius : pcf_radius_) + 1) * 1.5f * texel * kMaxBiasTan;
+      ((pcss_ ? kMaxPcssRadius : pcf_radius_) + 1) * 1.5f * p.texel * kMaxBiasTan;
   const float scale = 2.0f / n;
   const float step_i = gradient.x * scale, step_j = gradient.y * scale;
-  const float centre_depth = depth + gradient.x * ((ci + 0.5f) * scale - 1.0f - ndc.x) +
-                             gradient.y * ((cj + 0.5f) * scale - 1.0f - ndc.y);
+  const float centre_depth = p.depth + gradient.x * ((ci + 0.5f) * scale - 1.0f - p.ndc.x) +
+                             gradient.y * ((cj + 0.5f) * scale - 1.0f - p.ndc.y);
   const int r = pcf_radius_;
   auto receiver = [&] {
-    return Receiver{face,       ci,         cj,           depth,        texel,
-                    total_bias, band,       want_unsure,  centre_depth, step_i,
-                    step_j,     max_change, plane_offset, view_normal};
+    return Receiver{p.face,       ci,         cj,           p.depth,      p.texel,
+                    p.total_bias, band,       want_unsure,  centre_depth, step_i,
+                    step_j,       max_change, plane_offset, p.view_normal};
   };
   if (pcss_) return pcss(receiver());
   const bool kernel_inside = ci >= r && ci + r < n && cj >= r && cj + r < n;
@@ -317,9 +323,9 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
   // The common case, a kernel inside the face on a receiver whose tap depths need no clamping:
   // per row, a threshold that grows by step_i per tap, compared with contiguous depths.
   const float spread = (std::abs(step_i) + std::abs(step_j)) * static_cast<float>(r);
-  if (kernel_inside && std::abs(centre_depth - depth) + spread <= max_change) {
-    const float* corner = depths + static_cast<size_t>(cj - r) * n + (ci - r);
-    const float first = centre_depth - (step_i + step_j) * static_cast<float>(r) - total_bias;
+  if (kernel_inside && std::abs(centre_depth - p.depth) + spread <= max_change) {
+    const float* corner = p.face->depth.data() + static_cast<size_t>(cj - r) * n + (ci - r);
+    const float first = centre_depth - (step_i + step_j) * static_cast<float>(r) - p.total_bias;
     const TapCounts counts = want_unsure
                                  ? count_taps<true>(r, corner, n, first, step_i, step_j, band)
                                  : count_taps<false>(r, corner, n, first, step_i, step_j, band);
@@ -327,6 +333,24 @@ ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band
             want_unsure && (counts.near > 0 || (counts.lit != 0 && counts.lit != taps))};
   }
   return edge_pcf(receiver());
+}
+
+ShadowMap::Lookup ShadowMap::lookup(const ShadingPoint& point, float unsure_band) const {
+  const Lookup lit{1.0f, false};
+  if (face_count_ == 0 || !all_finite(point.position)) return lit;
+  Projected p;
+  if (!project(point, p)) return lit;
+  const bool want_unsure = unsure_band >= 0.0f;
+  const float band = want_unsure ? unsure_band * std::max(p.total_bias, p.texel) : 0.0f;
+  const int n = resolution_;
+  const int ci = std::clamp(static_cast<int>(std::floor((p.ndc.x + 1.0f) * 0.5f * n)), 0, n - 1);
+  const int cj = std::clamp(static_cast<int>(std::floor((p.ndc.y + 1.0f) * 0.5f * n)), 0, n - 1);
+  if (pcf_radius_ == 0 && !pcss_) {
+    const float threshold = p.depth - p.total_bias;
+    const float stored = p.face->depth[static_cast<size_t>(cj) * n + ci];
+    return {stored >= threshold ? 1.0f : 0.0f, want_unsure && std::abs(stored - threshold) < band};
+  }
+  return kernel_lookup(p, ci, cj, band, want_unsure);
 }
 
 void ShadowMap::tap(const Receiver& rc, int di, int dj, float& stored, float& tap_depth) const {

@@ -142,6 +142,24 @@ class ShadowMap final : public ShadowTechnique {
     float plane_offset;
     glm::vec3 view_normal;
   };
+  // lookup() in steps. project: the point as the map sees it, moved by the normal offset along
+  // its normal turned to the light, with its depth and bias; false where the out-of-map rule
+  // makes it lit. kernel_lookup: PCF or PCSS around the centre texel (ci, cj), on the
+  // receiver plane. Both always inline into lookup(), their one caller: the hot path of every
+  // shadow-map query pays no call and keeps its values in registers.
+  struct Projected {
+    const Face* face;
+    glm::vec3 view_q;       // the offset point, in the face's view space
+    glm::vec3 view_normal;  // turned to the light, in the same space
+    glm::vec2 ndc;
+    float depth, texel, total_bias;
+  };
+  [[gnu::always_inline]] bool project(const ShadingPoint& point, Projected& projected) const;
+  [[gnu::always_inline]] Lookup kernel_lookup(const Projected& projected, int ci, int cj,
+                                              float band, bool want_unsure) const;
+  // d(receiver-plane depth) / d(ndc) at the projected point, for the plane through it
+  // (plane_offset = view_q . view_normal); zero where the plane is edge-on or turned away.
+  static glm::vec2 plane_depth_gradient(const Projected& projected, float plane_offset);
   // The stored depth and receiver-plane depth of the tap (di, dj) texels from the centre. Off
   // the face, cube-map taps continue on the face their direction points into; a single map's
   // taps clamp to its edge. Taps beyond kLinearTaps take the exact plane depth along their ray.
