@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,16 @@ class ProjectiveShadow final : public ShadowTechnique {
   bool uses_light_sample() const override { return false; }
 
  private:
+  // build's steps. select_roles: sets receiver_ and returns the occluders, by geometry ID.
+  std::vector<bool> select_roles(const std::vector<std::shared_ptr<const Shape>>& shapes);
+  // A spot's cone, or the narrowest square frustum around the occluders' box (with a warning
+  // when that is wider than kMaxFieldOfView): the light's view-projection.
+  glm::mat4 perspective_frustum(const ShadowLight& light, glm::vec3 lower, glm::vec3 upper);
+  float bounding_half_angle(const glm::vec3& eye, const glm::vec3& forward, glm::vec3 lower,
+                            glm::vec3 upper);
+  // One occlusion ray per texel centre, through clip_from_world_, into image_.
+  void render_image(const EmbreeScene& occluders, const ShadowLight& light, glm::vec3 lower,
+                    glm::vec3 upper);
   float coverage(float x, float y) const;  // bilinear, in texel units
 
   ShadowSettings settings_;
