@@ -123,6 +123,126 @@ std::string describe(const std::vector<Vary>& varies, const std::vector<size_t>&
   return s;
 }
 
+// The size of the product of `varies`; UsageError for a path given twice, one with no values,
+// or a product over kMaxConfigurations.
+size_t count_configurations(const std::vector<Vary>& varies) {
+  if (varies.empty()) throw UsageError("sweep: give at least one --vary PATH=V1,V2,...");
+  std::set<std::string> paths;
+  size_t count = 1;
+  for (const Vary& vary : varies) {
+    if (!paths.insert(vary.path).second) {
+      throw UsageError("sweep: --vary " + vary.path + " is given twice");
+    }
+    if (vary.values.empty()) throw UsageError("sweep: --vary " + vary.path + " has no values");
+    count *= vary.values.size();
+    if (count > kMaxConfigurations) {
+      throw UsageError("sweep: more than " + std::to_string(kMaxConfigurations) +
+                       " configurations");
+    }
+  }
+  return count;
+}
+
+struct Configurations {
+  std::vector<std::vector<size_t>> choices;  // per configuration, a value index per --vary
+  std::vector<SceneDesc> scenes;
+};
+
+// Loads every configuration first: a bad value in the last one must not cost the renders
+// of all the others.
+Configurations load_configurations(const std::string& scene_path,
+                                   const std::vector<Override>& overrides,
+                                   const std::vector<Vary>& varies, size_t count,
+                                   const SceneDesc& reference_scene) {
+  Configurations out;
+  std::vector<size_t> choice(varies.size(), 0);
+  for (size_t n = 0; n < count; ++n) {
+    std::vector<Override> config = overrides;
+    for (size_t i = 0; i < varies.size(); ++i) {
+      config.push_back({varies[i].path, varies[i].values[choice[i]]});
+    }
+    SceneDesc scene = load_scene(scene_path, config);
+    if (scene.render.width != reference_scene.render.width ||
+        scene.render.height != reference_scene.render.height) {
+      throw UsageError("sweep: " + describe(varies, choice) + " renders " +
+                       std::to_string(scene.render.width) + "x" +
+                       std::to_string(scene.render.height) + " but the reference is " +
+                       std::to_string(reference_scene.render.width) + "x" +
+                       std::to_string(reference_scene.render.height) +
+                       "; a sweep compares the same pixels, so it cannot vary the resolution");
+    }
+    out.scenes.push_back(std::move(scene));
+    out.choices.push_back(choice);
+    // Odometer step, last --vary fastest.
+    for (size_t i = varies.size(); i-- > 0;) {
+      if (++choice[i] < varies[i].values.size()) break;
+      choice[i] = 0;
+    }
+  }
+  return out;
+}
+
+// What names the CSV's columns, the same for every row.
+struct Columns {
+  const std::vector<Vary>& varies;
+  const std::vector<std::string>& lights;      // the reference's
+  const std::vector<Approximation>& measured;  // the base scene's
+};
+
+void write_csv_header(std::ostream& csv, const Columns& columns) {
+  for (const Vary& vary : columns.varies) csv << csv_field(vary.path) << ",";
+  csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
+  for (const std::string& light : columns.lights) {
+    csv << "," << csv_field(light + ".mismatch_fraction") << ","
+        << csv_field(light + ".false_shadow_fraction") << ","
+        << csv_field(light + ".false_lit_fraction");
+  }
+  // A shadow technique's lookups are its queries alone, against exact rays at the same points
+  // (light_queries.h): free of the pixel-sampling noise in the image-based figures above.
+  for (const Approximation& a : columns.measured) {
+    for (const auto& [column, value] : figure_columns(Figures{}, a.has_lookups))
+      csv << "," << csv_field(a.name + "." + column);
+  }
+  csv << "\n";
+}
+
+void write_csv_row(std::ostream& csv, const Columns& columns, const std::vector<size_t>& choice,
+                   double time_s, const RenderResult& approx, const Comparison& comparison) {
+  for (size_t i = 0; i < columns.varies.size(); ++i) {
+    csv << csv_field(columns.varies[i].values[choice[i]]) << ",";
+  }
+  csv << format_number(time_s, "%.6f") << "," << approx.total_memory_bytes() << ","
+      << format_number(comparison.image.rmse, "%.9g") << ","
+      << format_number(comparison.image.psnr_db, "%.6f") << ","
+      << format_number(comparison.image.ssim, "%.9g");
+  for (const std::string& light : columns.lights) {
+    const VisibilityMetrics& v = comparison.lights.at(light);
+    csv << "," << format_number(v.mismatch_fraction, "%.9g") << ","
+        << format_number(v.false_shadow_fraction, "%.9g") << ","
+        << format_number(v.false_lit_fraction, "%.9g");
+  }
+  for (const Approximation& a : columns.measured) {
+    const auto found = approx.figures.find(a.name);
+    const Figures figures = found == approx.figures.end() ? Figures{} : found->second;
+    for (const auto& [column, value] : figure_columns(figures, a.has_lookups))
+      csv << "," << format_number(value, "%.9g");
+  }
+  csv << "\n";
+}
+
+// Build + render time, best of `repeats` renders (`first` is one). Build time counts: for
+// map-based techniques it is much of the cost being traded. Renders are deterministic, so
+// repeats only tighten the time (best of N: noise only adds).
+double best_time(const SceneDesc& scene, const RenderOptions& render, int repeats,
+                 const RenderResult& first) {
+  double time_s = first.build_s + first.render_s;
+  for (int repeat = 1; repeat < repeats; ++repeat) {
+    const RenderResult again = render_scene(scene, render);
+    time_s = std::min(time_s, again.build_s + again.render_s);
+  }
+  return time_s;
+}
+
 }  // namespace
 
 Vary parse_vary(const std::string& argument) {
@@ -204,55 +324,14 @@ std::string csv_field(const std::string& text) {
 
 SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                       const std::vector<Vary>& varies, const SweepOptions& options) {
-  if (varies.empty()) throw UsageError("sweep: give at least one --vary PATH=V1,V2,...");
-  std::set<std::string> paths;
-  size_t count = 1;
-  for (const Vary& vary : varies) {
-    if (!paths.insert(vary.path).second) {
-      throw UsageError("sweep: --vary " + vary.path + " is given twice");
-    }
-    if (vary.values.empty()) throw UsageError("sweep: --vary " + vary.path + " has no values");
-    count *= vary.values.size();
-    if (count > kMaxConfigurations) {
-      throw UsageError("sweep: more than " + std::to_string(kMaxConfigurations) +
-                       " configurations");
-    }
-  }
-
+  const size_t count = count_configurations(varies);
   const SceneDesc base = load_scene(scene_path, overrides);
   const SceneDesc reference_scene = to_reference(base, options.reference_spp, options.only);
   // Each approximation's figures (figures.h), as columns named after it: the base scene's
   // approximations, so that every configuration writes the same columns.
   const std::vector<Approximation> measured = approximations(base);
-
-  // Load every configuration first: a bad value in the last one must not cost the renders
-  // of all the others.
-  std::vector<std::vector<size_t>> choices;
-  std::vector<SceneDesc> scenes;
-  std::vector<size_t> choice(varies.size(), 0);
-  for (size_t n = 0; n < count; ++n) {
-    std::vector<Override> config = overrides;
-    for (size_t i = 0; i < varies.size(); ++i) {
-      config.push_back({varies[i].path, varies[i].values[choice[i]]});
-    }
-    SceneDesc scene = load_scene(scene_path, config);
-    if (scene.render.width != reference_scene.render.width ||
-        scene.render.height != reference_scene.render.height) {
-      throw UsageError("sweep: " + describe(varies, choice) + " renders " +
-                       std::to_string(scene.render.width) + "x" +
-                       std::to_string(scene.render.height) + " but the reference is " +
-                       std::to_string(reference_scene.render.width) + "x" +
-                       std::to_string(reference_scene.render.height) +
-                       "; a sweep compares the same pixels, so it cannot vary the resolution");
-    }
-    scenes.push_back(std::move(scene));
-    choices.push_back(choice);
-    // Odometer step, last --vary fastest.
-    for (size_t i = varies.size(); i-- > 0;) {
-      if (++choice[i] < varies[i].values.size()) break;
-      choice[i] = 0;
-    }
-  }
+  const Configurations configurations =
+      load_configurations(scene_path, overrides, varies, count, reference_scene);
 
   create_output_folder(options.out_dir);
 
@@ -264,58 +343,22 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
                  << format_number(reference.render_s, "%.3f") << " s render\n";
   }
 
+  const Columns columns{varies, reference.light_names, measured};
   std::ostringstream csv;
-  for (const Vary& vary : varies) csv << csv_field(vary.path) << ",";
-  csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
-  for (const std::string& light : reference.light_names) {
-    csv << "," << csv_field(light + ".mismatch_fraction") << ","
-        << csv_field(light + ".false_shadow_fraction") << ","
-        << csv_field(light + ".false_lit_fraction");
-  }
-  // A shadow technique's lookups are its queries alone, against exact rays at the same points
-  // (light_queries.h): free of the pixel-sampling noise in the image-based figures above.
-  for (const Approximation& a : measured) {
-    for (const auto& [column, value] : figure_columns(Figures{}, a.has_lookups))
-      csv << "," << csv_field(a.name + "." + column);
-  }
-  csv << "\n";
+  write_csv_header(csv, columns);
   render.light_queries = true;
 
-  for (size_t n = 0; n < scenes.size(); ++n) {
+  for (size_t n = 0; n < configurations.scenes.size(); ++n) {
+    const SceneDesc& scene = configurations.scenes[n];
     render.progress_label = "config " + std::to_string(n + 1) + "/" + std::to_string(count);
-    const RenderResult approx = render_scene(scenes[n], render);
+    const RenderResult approx = render_scene(scene, render);
     const Comparison comparison = compare_renders(approx, reference, options.region);
-    // Build time counts: for map-based techniques it is much of the cost being traded.
-    double time_s = approx.build_s + approx.render_s;
-    // Renders are deterministic, so repeats only tighten the time (best of N: noise only adds).
-    for (int repeat = 1; repeat < options.repeats; ++repeat) {
-      const RenderResult again = render_scene(scenes[n], render);
-      time_s = std::min(time_s, again.build_s + again.render_s);
-    }
-
-    for (size_t i = 0; i < varies.size(); ++i) {
-      csv << csv_field(varies[i].values[choices[n][i]]) << ",";
-    }
-    csv << format_number(time_s, "%.6f") << "," << approx.total_memory_bytes() << ","
-        << format_number(comparison.image.rmse, "%.9g") << ","
-        << format_number(comparison.image.psnr_db, "%.6f") << ","
-        << format_number(comparison.image.ssim, "%.9g");
-    for (const std::string& light : reference.light_names) {
-      const VisibilityMetrics& v = comparison.lights.at(light);
-      csv << "," << format_number(v.mismatch_fraction, "%.9g") << ","
-          << format_number(v.false_shadow_fraction, "%.9g") << ","
-          << format_number(v.false_lit_fraction, "%.9g");
-    }
-    for (const Approximation& a : measured) {
-      const auto found = approx.figures.find(a.name);
-      const Figures figures = found == approx.figures.end() ? Figures{} : found->second;
-      for (const auto& [column, value] : figure_columns(figures, a.has_lookups))
-        csv << "," << format_number(value, "%.9g");
-    }
-    csv << "\n";
+    const double time_s = best_time(scene, render, options.repeats, approx);
+    write_csv_row(csv, columns, configurations.choices[n], time_s, approx, comparison);
     if (options.log) {
-      *options.log << "sweep: [" << n + 1 << "/" << count << "] " << describe(varies, choices[n])
-                   << ": " << format_number(time_s, "%.3f") << " s, rmse "
+      *options.log << "sweep: [" << n + 1 << "/" << count << "] "
+                   << describe(varies, configurations.choices[n]) << ": "
+                   << format_number(time_s, "%.3f") << " s, rmse "
                    << format_number(comparison.image.rmse, "%.4g") << ", ssim "
                    << format_number(comparison.image.ssim, "%.4f") << "\n";
     }
