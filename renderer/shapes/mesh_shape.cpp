@@ -24,6 +24,96 @@ void uv_tangents(const glm::vec3& e1, const glm::vec3& e2, const glm::vec2& duv1
   dpdv = glm::cross(n, dpdu);
 }
 
+// The hit triangle where fill_one reads vertex data: its vertices, the hit's barycentrics
+// (b1, b2), its edges from vertex 0, and the barycentric change across the footprint.
+struct TrianglePoint {
+  glm::uvec3 tri;
+  float b1, b2;
+  glm::vec3 e1, e2;
+  glm::vec2 bx{0.0f}, by{0.0f};  // zero without a footprint
+};
+
+// Sets hit.position from the vertices (the barycentric point, not the ray's).
+TrianglePoint triangle_point(const TriangleMesh& mesh, const HitRecord& record, bool footprint,
+                             SurfaceHit& hit) {
+  TrianglePoint at;
+  at.tri = mesh.triangles[record.prim_id];
+  at.b1 = record.u, at.b2 = record.v;
+  const glm::vec3& p0 = mesh.positions[at.tri.x];
+  at.e1 = mesh.positions[at.tri.y] - p0, at.e2 = mesh.positions[at.tri.z] - p0;
+  hit.position = p0 + at.b1 * at.e1 + at.b2 * at.e2;
+  if (footprint) {
+    PlaneBasis edges(at.e1, at.e2);
+    at.bx = edges.coordinates(hit.dp.dp_dx);
+    at.by = edges.coordinates(hit.dp.dp_dy);
+  }
+  return at;
+}
+
+// The vertex normals' differences along the edges and the factor that turns a change of the
+// interpolated normal into one of the unit shading normal (zero: flat, or a vanishing normal).
+struct NormalChange {
+  glm::vec3 dn1{0.0f}, dn2{0.0f};
+  glm::vec3 scale{0.0f};
+};
+
+// The interpolated vertex normal as the shading normal, on the ray's side, with its change
+// across the footprint.
+NormalChange smooth_normal(const TriangleMesh& mesh, const TrianglePoint& at, bool footprint,
+                           SurfaceHit& hit) {
+  NormalChange change;
+  const glm::vec3& n0 = mesh.normals[at.tri.x];
+  change.dn1 = mesh.normals[at.tri.y] - n0, change.dn2 = mesh.normals[at.tri.z] - n0;
+  glm::vec3 n = n0 + at.b1 * change.dn1 + at.b2 * change.dn2;
+  float length = glm::length(n);
+  if (length > 1e-12f) {
+    glm::vec3 unit = n / length;
+    // Keep the interpolated normal on the side the ray came from.
+    float shading_side = glm::dot(unit, hit.geometric_normal) < 0.0f ? -1.0f : 1.0f;
+    hit.shading_normal = shading_side * unit;
+    // d(n/|n|) = (dn - (n.dn) n) / |n|
+    auto derive = [&](const glm::vec2& b) {
+      glm::vec3 dn = b.x * change.dn1 + b.y * change.dn2;
+      return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
+    };
+    if (footprint) {
+      hit.dn_dx = derive(at.bx);
+      hit.dn_dy = derive(at.by);
+    }
+    change.scale = glm::vec3(shading_side / length);
+  }
+  return change;
+}
+
+// The uv deltas along the edges (for tangents) and, with fill_uv, the hit's uv and its change
+// across the footprint.
+void interpolate_uv(const TriangleMesh& mesh, const TrianglePoint& at, bool fill_uv,
+                    SurfaceHit& hit, glm::vec2& duv1, glm::vec2& duv2) {
+  const glm::vec2& uv0 = mesh.uvs[at.tri.x];
+  duv1 = mesh.uvs[at.tri.y] - uv0, duv2 = mesh.uvs[at.tri.z] - uv0;
+  if (fill_uv) {
+    hit.uv = uv0 + at.b1 * duv1 + at.b2 * duv2;
+    hit.duv_dx = at.bx.x * duv1 + at.bx.y * duv2;
+    hit.duv_dy = at.by.x * duv1 + at.by.y * duv2;
+  }
+}
+
+// dp/du, dp/dv, and the shading normal's change along u and v: the barycentric change along
+// them, through the vertex normals' differences (zero on flat-faced meshes).
+void fill_tangents(const TrianglePoint& at, const glm::vec2& duv1, const glm::vec2& duv2,
+                   const NormalChange& normal_change, SurfaceHit& hit) {
+  uv_tangents(at.e1, at.e2, duv1, duv2, hit.geometric_normal, hit.dpdu, hit.dpdv);
+  const PlaneBasis edges(at.e1, at.e2);
+  const glm::vec3 unit = hit.shading_normal;
+  auto derive = [&](const glm::vec3& dp) {
+    const glm::vec2 b = edges.coordinates(dp);
+    const glm::vec3 dn = b.x * normal_change.dn1 + b.y * normal_change.dn2;
+    return normal_change.scale * (dn - glm::dot(unit, dn) * unit);
+  };
+  hit.dndu = derive(hit.dpdu);
+  hit.dndv = derive(hit.dpdv);
+}
+
 }  // namespace
 
 MeshShape::MeshShape(std::string object, const glm::mat4& world_from_object, TriangleMesh mesh)
@@ -71,67 +161,13 @@ void MeshShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& 
     fill_object_point(fields, hit);
     return;
   }
-  const glm::uvec3& tri = mesh.triangles[record.prim_id];
-  float b1 = record.u, b2 = record.v;
-  const glm::vec3& p0 = mesh.positions[tri.x];
-  glm::vec3 e1 = mesh.positions[tri.y] - p0, e2 = mesh.positions[tri.z] - p0;
-  hit.position = p0 + b1 * e1 + b2 * e2;
+  const TrianglePoint at = triangle_point(mesh, record, footprint, hit);
   fill_object_point(fields, hit);
-  glm::vec2 bx(0.0f), by(0.0f);  // barycentric change across the footprint
-  if (footprint) {
-    PlaneBasis edges(e1, e2);
-    bx = edges.coordinates(hit.dp.dp_dx);
-    by = edges.coordinates(hit.dp.dp_dy);
-  }
-
-  glm::vec3 dn1(0.0f), dn2(0.0f), normal_scale(0.0f);  // for dndu, dndv
-  if (smooth) {
-    const glm::vec3& n0 = mesh.normals[tri.x];
-    dn1 = mesh.normals[tri.y] - n0, dn2 = mesh.normals[tri.z] - n0;
-    glm::vec3 n = n0 + b1 * dn1 + b2 * dn2;
-    float length = glm::length(n);
-    if (length > 1e-12f) {
-      glm::vec3 unit = n / length;
-      // Keep the interpolated normal on the side the ray came from.
-      float shading_side = glm::dot(unit, hit.geometric_normal) < 0.0f ? -1.0f : 1.0f;
-      hit.shading_normal = shading_side * unit;
-      // d(n/|n|) = (dn - (n.dn) n) / |n|
-      auto derive = [&](const glm::vec2& b) {
-        glm::vec3 dn = b.x * dn1 + b.y * dn2;
-        return shading_side * (dn - glm::dot(unit, dn) * unit) / length;
-      };
-      if (footprint) {
-        hit.dn_dx = derive(bx);
-        hit.dn_dy = derive(by);
-      }
-      normal_scale = glm::vec3(shading_side / length);
-    }
-  }
-
+  const NormalChange normal_change =
+      smooth ? smooth_normal(mesh, at, footprint, hit) : NormalChange{};
   glm::vec2 duv1(0.0f), duv2(0.0f);
-  if (!mesh.uvs.empty() && (uvs || tangents)) {
-    const glm::vec2& uv0 = mesh.uvs[tri.x];
-    duv1 = mesh.uvs[tri.y] - uv0, duv2 = mesh.uvs[tri.z] - uv0;
-    if (uvs) {
-      hit.uv = uv0 + b1 * duv1 + b2 * duv2;
-      hit.duv_dx = bx.x * duv1 + bx.y * duv2;
-      hit.duv_dy = by.x * duv1 + by.y * duv2;
-    }
-  }
-  if (tangents) {
-    uv_tangents(e1, e2, duv1, duv2, hit.geometric_normal, hit.dpdu, hit.dpdv);
-    // The shading normal's change along u and v: the barycentric change along them, through
-    // the vertex normals' differences (zero on flat-faced meshes).
-    const PlaneBasis edges(e1, e2);
-    const glm::vec3 unit = hit.shading_normal;
-    auto derive = [&](const glm::vec3& dp) {
-      const glm::vec2 b = edges.coordinates(dp);
-      const glm::vec3 dn = b.x * dn1 + b.y * dn2;
-      return normal_scale * (dn - glm::dot(unit, dn) * unit);
-    };
-    hit.dndu = derive(hit.dpdu);
-    hit.dndv = derive(hit.dpdv);
-  }
+  if (!mesh.uvs.empty() && (uvs || tangents)) interpolate_uv(mesh, at, uvs, hit, duv1, duv2);
+  if (tangents) fill_tangents(at, duv1, duv2, normal_change, hit);
 }
 
 }  // namespace mapray
