@@ -173,7 +173,9 @@ TEST(Cylinder, TessellationIsClosedOutwardAndWithinTolerance) {
   EXPECT_LT(tolerance, 7e-5);
   for (const glm::vec3& p : mesh->positions) {
     const double rho = std::hypot(double(p.x), double(p.z));
-    if (rho > 0.0) EXPECT_NEAR(rho, kRadius * (1.0 + tolerance), 1e-6);
+    if (rho > 0.0) {
+      EXPECT_NEAR(rho, kRadius * (1.0 + tolerance), 1e-6);
+    }
   }
   EXPECT_EQ(CylinderScene(false).shape().triangles()->triangles.size(),
             2u * CylinderShape::kSegments);  // the side only
