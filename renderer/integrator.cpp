@@ -206,9 +206,13 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
         glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
         offset = cone_footprint_centre(hit, centre);
       }
-      const TextureQuery query = fields ? texture_query(hit, fields, offset) : TextureQuery{};
       Shading shading;
-      material.shade({&hit, 1}, {&query, 1}, depth == 0, {&shading, 1});
+      if (fields) {
+        const TextureQuery query = texture_query(hit, fields, offset);
+        material.shade({&hit, 1}, {&query, 1}, depth == 0, {&shading, 1});
+      } else {
+        material.shade({&hit, 1}, {}, depth == 0, {&shading, 1});
+      }
       if (depth == 0) {
         ++primary_hits;
         out[kDepth] += hit.t;

@@ -43,8 +43,9 @@ class Material {
   // reports count their points).
   virtual bool lit_by_lights() const = 0;
 
-  // shading[i] at hits[i], with queries[i] the texture query there. May change
-  // hits[i].shading_normal. `levels`: also report the albedo lookups' mip levels.
+  // shading[i] at hits[i], with queries[i] the texture query there (queries is empty when
+  // hit_fields() is 0: such a material reads no texture). May change hits[i].shading_normal.
+  // `levels`: also report the albedo lookups' mip levels.
   virtual void shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries, bool levels,
                      std::span<Shading> shading) const = 0;
 };
