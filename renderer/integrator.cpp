@@ -158,110 +158,116 @@ glm::vec2 Integrator::cone_footprint_centre(const SurfaceHit& hit, glm::vec2 cen
 
 void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
                               std::vector<RecordedRay>* log) const {
-  const int channels = channel_count();
-  std::fill(out, out + channels, 0.0f);
-  const int spp = scene_.render.spp;
-  const uint64_t pixel_index = static_cast<uint64_t>(y) * scene_.render.width + x;
-  int primary_hits = 0, shaded = 0, textured = 0;
+  std::fill(out, out + channel_count(), 0.0f);
+  PixelTally tally;
   glm::vec3 sum(0.0f);
-  for (int s = 0; s < spp; ++s) {
-    Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
-    const glm::vec2 jitter = rng.next_2d();
-    glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, jitter);
-    // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
-    const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
-    const glm::vec2 to_centre = glm::vec2(0.5f) - jitter;
-    Ray ray = scene_.camera->generate(film.x, film.y);
-    RayDifferential diff;
-    RayCone cone;
-    if (needs_footprint_) camera_footprint(ray, film, stratum, diff, cone);
-    glm::vec3 throughput(1.0f);
-    glm::vec3 radiance(0.0f);
-    for (int depth = 0;; ++depth) {
-      if (depth == 0) {
-        ++counts.camera;
-      } else {
-        ++counts.reflection;
-      }
-      if (log) log->push_back({ray, false});
-      SurfaceHit hit;
-      const bool found = intersect(ray, diff, cone, hit);
-      glm::vec3 emitted;
-      if (nearest_emission(ray, found ? hit.t : kInfinity, emitted)) {
-        radiance += throughput * emitted;
-        break;
-      }
-      if (!found) {
-        radiance += throughput * scene_.render.background;
-        break;
-      }
-      const Material& material = *scene_.materials[hit.material];
-      const HitFields fields = hit_fields_[hit.material];
-      // A differential's steps follow the pixel's axes, so the sample's offset in the
-      // stratum carries over to the footprint; a cone's must be found (camera rays only:
-      // after a bounce the cone is centred on the sample).
-      glm::vec2 offset(0.0f);
-      if (diff.valid) offset = to_centre;
-      if (cone.valid && depth == 0 && (fields & kHitUv)) {
-        glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
-        offset = cone_footprint_centre(hit, centre);
-      }
-      Shading shading;
-      if (fields) {
-        const TextureQuery query = texture_query(hit, fields, offset);
-        material.shade({&hit, 1}, {&query, 1}, depth == 0, {&shading, 1});
-      } else {
-        material.shade({&hit, 1}, {}, depth == 0, {&shading, 1});
-      }
-      if (depth == 0) {
-        ++primary_hits;
-        out[kDepth] += hit.t;
-        out[kNormalX] += hit.shading_normal.x;
-        out[kNormalY] += hit.shading_normal.y;
-        out[kNormalZ] += hit.shading_normal.z;
-      }
-      if (shading.scattering == Scattering::kDiffuse) {
-        float* visibility = nullptr;
-        if (depth == 0) {
-          ++shaded;
-          visibility = out + kFirstLight;
-          if (shading.textured) {
-            ++textured;
-            out[kLod] += shading.level;
-          }
-        }
-        radiance += throughput * direct_light(hit, shading.albedo, rng, visibility, counts, log);
-        break;
-      }
-      // Perfect mirror.
-      if (depth >= scene_.render.max_depth) break;
-      throughput *= shading.reflectance;
-      if (throughput == glm::vec3(0.0f)) break;
-      Ray reflected;
-      reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
-      reflected.origin = spawn_origin(hit.position, hit.geometric_normal, reflected.direction,
-                                      spawn_offset(hit.position, hit.t));
-      if (diff.valid)
-        diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
-      if (cone.valid) {
-        // The normal's turn per unit length across the footprint's minor axis, signed: it
-        // turns with the step on a convex surface, against it on a concave one.
-        float across = glm::length(hit.dp.dp_dy);
-        float curvature = across > 0.0f ? glm::length(hit.dn_dy) / across : 0.0f;
-        if (glm::dot(hit.dn_dy, hit.dp.dp_dy) < 0.0f) curvature = -curvature;
-        cone = reflect_cone(cone, hit.t, curvature);
-      }
-      ray = reflected;
+  for (int s = 0; s < scene_.render.spp; ++s) sum += trace_sample(x, y, s, out, tally, counts, log);
+  finish_pixel(sum, tally, out);
+}
+
+glm::vec3 Integrator::trace_sample(int x, int y, int s, float* out, PixelTally& tally,
+                                   RayCounts& counts, std::vector<RecordedRay>* log) const {
+  const uint64_t pixel_index = static_cast<uint64_t>(y) * scene_.render.width + x;
+  Rng rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
+  const glm::vec2 jitter = rng.next_2d();
+  glm::vec2 film = glm::vec2(x, y) + stratified_sample(s, strata_, jitter);
+  // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
+  const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
+  const glm::vec2 to_centre = glm::vec2(0.5f) - jitter;
+  Ray ray = scene_.camera->generate(film.x, film.y);
+  RayDifferential diff;
+  RayCone cone;
+  if (needs_footprint_) camera_footprint(ray, film, stratum, diff, cone);
+  glm::vec3 throughput(1.0f);
+  glm::vec3 radiance(0.0f);
+  for (int depth = 0;; ++depth) {
+    if (depth == 0) {
+      ++counts.camera;
+    } else {
+      ++counts.reflection;
     }
-    sum += radiance;
+    if (log) log->push_back({ray, false});
+    SurfaceHit hit;
+    const bool found = intersect(ray, diff, cone, hit);
+    glm::vec3 emitted(0.0f);
+    if (nearest_emission(ray, found ? hit.t : kInfinity, emitted))
+      return radiance + throughput * emitted;
+    if (!found) return radiance + throughput * scene_.render.background;
+    const Material& material = *scene_.materials[hit.material];
+    const HitFields fields = hit_fields_[hit.material];
+    // A differential's steps follow the pixel's axes, so the sample's offset in the
+    // stratum carries over to the footprint; a cone's must be found (camera rays only:
+    // after a bounce the cone is centred on the sample).
+    glm::vec2 offset(0.0f);
+    if (diff.valid) offset = to_centre;
+    if (cone.valid && depth == 0 && (fields & kHitUv)) {
+      glm::vec2 centre = glm::vec2(x, y) + stratified_sample(s, strata_, glm::vec2(0.5f));
+      offset = cone_footprint_centre(hit, centre);
+    }
+    Shading shading;
+    if (fields) {
+      const TextureQuery query = texture_query(hit, fields, offset);
+      material.shade({&hit, 1}, {&query, 1}, depth == 0, {&shading, 1});
+    } else {
+      material.shade({&hit, 1}, {}, depth == 0, {&shading, 1});
+    }
+    if (depth == 0) tally_primary_hit(hit, shading, out, tally);
+    if (shading.scattering == Scattering::kDiffuse) {
+      float* visibility = depth == 0 ? out + kFirstLight : nullptr;
+      return radiance +
+             throughput * direct_light(hit, shading.albedo, rng, visibility, counts, log);
+    }
+    // Perfect mirror.
+    if (depth >= scene_.render.max_depth) return radiance;
+    throughput *= shading.reflectance;
+    if (throughput == glm::vec3(0.0f)) return radiance;
+    reflect_ray(hit, ray, diff, cone);
   }
+}
+
+void Integrator::tally_primary_hit(const SurfaceHit& hit, const Shading& shading, float* out,
+                                   PixelTally& tally) const {
+  ++tally.primary_hits;
+  out[kDepth] += hit.t;
+  out[kNormalX] += hit.shading_normal.x;
+  out[kNormalY] += hit.shading_normal.y;
+  out[kNormalZ] += hit.shading_normal.z;
+  if (shading.scattering != Scattering::kDiffuse) return;
+  ++tally.shaded;
+  if (shading.textured) {
+    ++tally.textured;
+    out[kLod] += shading.level;
+  }
+}
+
+void Integrator::reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff,
+                             RayCone& cone) const {
+  Ray reflected;
+  reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
+  reflected.origin = spawn_origin(hit.position, hit.geometric_normal, reflected.direction,
+                                  spawn_offset(hit.position, hit.t));
+  if (diff.valid)
+    diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
+  if (cone.valid) {
+    // The normal's turn per unit length across the footprint's minor axis, signed: it
+    // turns with the step on a convex surface, against it on a concave one.
+    float across = glm::length(hit.dp.dp_dy);
+    float curvature = across > 0.0f ? glm::length(hit.dn_dy) / across : 0.0f;
+    if (glm::dot(hit.dn_dy, hit.dp.dp_dy) < 0.0f) curvature = -curvature;
+    cone = reflect_cone(cone, hit.t, curvature);
+  }
+  ray = reflected;
+}
+
+void Integrator::finish_pixel(const glm::vec3& sum, const PixelTally& tally, float* out) const {
+  const int spp = scene_.render.spp;
   float inv_spp = 1.0f / static_cast<float>(spp);
   out[kR] = sum.x * inv_spp;
   out[kG] = sum.y * inv_spp;
   out[kB] = sum.z * inv_spp;
-  out[kCoverage] = static_cast<float>(shaded) * inv_spp;
-  if (primary_hits > 0) {
-    float inv_hits = 1.0f / static_cast<float>(primary_hits);
+  out[kCoverage] = static_cast<float>(tally.shaded) * inv_spp;
+  if (tally.primary_hits > 0) {
+    float inv_hits = 1.0f / static_cast<float>(tally.primary_hits);
     out[kDepth] *= inv_hits;
     glm::vec3 n(out[kNormalX], out[kNormalY], out[kNormalZ]);
     float length = glm::length(n);
@@ -270,9 +276,9 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
     out[kNormalY] = n.y;
     out[kNormalZ] = n.z;
   }
-  if (shaded > 0) {
-    float inv_shaded = 1.0f / static_cast<float>(shaded);
-    if (textured > 0) out[kLod] /= static_cast<float>(textured);
+  if (tally.shaded > 0) {
+    float inv_shaded = 1.0f / static_cast<float>(tally.shaded);
+    if (tally.textured > 0) out[kLod] /= static_cast<float>(tally.textured);
     const size_t lights = scene_.lights.size();
     float* visible = out + kFirstLight;
     float* reachable = visible + lights;

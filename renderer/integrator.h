@@ -10,6 +10,7 @@
 
 #include "renderer/core/ray.h"
 #include "renderer/core/surface_hit.h"
+#include "renderer/materials/material.h"
 #include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 
@@ -88,6 +89,20 @@ class Integrator {
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
+  // What a pixel's samples found at their first hits, for its means.
+  struct PixelTally {
+    int primary_hits = 0, shaded = 0, textured = 0;
+  };
+  // One sample's radiance along its camera ray and mirror bounces; its first hit's AOVs are
+  // added to out and tally.
+  glm::vec3 trace_sample(int x, int y, int s, float* out, PixelTally& tally, RayCounts& counts,
+                         std::vector<RecordedRay>* log) const;
+  void tally_primary_hit(const SurfaceHit& hit, const Shading& shading, float* out,
+                         PixelTally& tally) const;
+  // The mirror-reflected ray leaving hit, with its differential or cone.
+  void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
+  // The sums in out become the pixel's means.
+  void finish_pixel(const glm::vec3& sum, const PixelTally& tally, float* out) const;
   // The emitting surface a ray meets before tmax (a rect light's front face), if any.
   bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
 

@@ -99,8 +99,6 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   return 0;
 }
 
-}  // namespace
-
 // Prints the warnings the command's builds reported (scene problems that make a technique
 // wrong somewhere), whether it succeeded or not.
 struct WarningPrinter {
@@ -110,11 +108,8 @@ struct WarningPrinter {
   }
 };
 
-int main(int argc, char** argv) {
-  CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "mapray 0.1");
-
+// Every option of every subcommand, filled by CLI11.
+struct Arguments {
   CommonOptions common;
   std::string scene_path, output, lod_png;
   std::optional<int> spp, reference_spp;
@@ -124,128 +119,134 @@ int main(int argc, char** argv) {
   int repeats = 3;
   int sweep_repeats = 1;
   bool thread_scaling = false;
+  std::string homework_scenes = "scenes/shadows/homework";
+};
 
-  CLI::App* render = app.add_subcommand("render", "Render a scene file to .exr or .png");
-  render->add_option("scene", scene_path, "Scene file (.toml)")->required();
-  render->add_option("-o,--output", output, "Output image (.exr keeps AOVs; .png is sRGB)");
-  render->add_option("--spp", spp, "Samples per pixel (overrides render.spp)")
+struct Commands {
+  CLI::App *render, *compare, *sweep, *bench, *homework;
+};
+
+Commands add_commands(CLI::App& app, Arguments& a) {
+  Commands c;
+  c.render = app.add_subcommand("render", "Render a scene file to .exr or .png");
+  c.render->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
+  c.render->add_option("-o,--output", a.output, "Output image (.exr keeps AOVs; .png is sRGB)");
+  c.render->add_option("--spp", a.spp, "Samples per pixel (overrides render.spp)")
       ->check(CLI::Range(1, kMaxSpp));
-  render->add_option("--lod-png", lod_png, "Also write the mip level AOV in false colour");
-  common.add_to(*render);
+  c.render->add_option("--lod-png", a.lod_png, "Also write the mip level AOV in false colour");
+  a.common.add_to(*c.render);
 
-  CLI::App* compare = app.add_subcommand(
+  c.compare = app.add_subcommand(
       "compare", "Render the scene and its reference; write images, error heatmap and report");
-  compare->add_option("scene", scene_path, "Scene file (.toml)")->required();
-  compare->add_option("-o,--output", output, "Output folder")->required();
-  compare->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
-      ->check(CLI::Range(1, kMaxSpp));
-  compare->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
-  compare->add_option("--only", only,
-                      "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
-  common.add_to(*compare);
-
-  CLI::App* sweep = app.add_subcommand(
-      "sweep", "Render every combination of varied settings against one reference");
-  sweep->add_option("scene", scene_path, "Scene file (.toml)")->required();
-  sweep->add_option("--vary", varies, "PATH=V1,V2,... (repeatable; cartesian product)")
-      ->required()
-      ->type_name("PATH=VALUES");
-  sweep->add_option("-o,--output", output, "Output folder")->required();
-  sweep->add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
-      ->check(CLI::Range(1, kMaxSpp));
-  sweep->add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
-  sweep->add_option("--only", only,
-                    "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
-  sweep
-      ->add_option("--repeats", sweep_repeats,
+  c.sweep = app.add_subcommand("sweep",
+                               "Render every combination of varied settings against one reference");
+  for (CLI::App* command : {c.compare, c.sweep}) {
+    command->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
+    if (command == c.sweep)
+      command->add_option("--vary", a.varies, "PATH=V1,V2,... (repeatable; cartesian product)")
+          ->required()
+          ->type_name("PATH=VALUES");
+    command->add_option("-o,--output", a.output, "Output folder")->required();
+    command->add_option("--reference-spp", a.reference_spp, "Samples per pixel of the reference")
+        ->check(CLI::Range(1, kMaxSpp));
+    command->add_option("--region", a.region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
+    command->add_option("--only", a.only,
+                        "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
+  }
+  c.sweep
+      ->add_option("--repeats", a.sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
       ->check(CLI::Range(1, 100));
-  common.add_to(*sweep);
+  a.common.add_to(*c.compare);
+  a.common.add_to(*c.sweep);
 
-  CLI::App* bench = app.add_subcommand(
+  c.bench = app.add_subcommand(
       "bench", "Measure the renderer against raw Embree traversal of the same rays");
   const std::string default_bench_scene = std::string(MAPRAY_SCENES_DIR) + "/bench/cornell.toml";
-  scene_path = default_bench_scene;
-  bench->add_option("scene", scene_path, "Scene file (default: " + default_bench_scene + ")");
-  bench->add_option("-o,--output", output, "Output folder")->required();
-  bench->add_option("--repeats", repeats, "Best of N timings")->check(CLI::Range(1, 100));
-  bench->add_flag("--thread-scaling", thread_scaling, "Also time 1..N threads");
-  common.add_to(*bench);
+  a.scene_path = default_bench_scene;
+  c.bench->add_option("scene", a.scene_path, "Scene file (default: " + default_bench_scene + ")");
+  c.bench->add_option("-o,--output", a.output, "Output folder")->required();
+  c.bench->add_option("--repeats", a.repeats, "Best of N timings")->check(CLI::Range(1, 100));
+  c.bench->add_flag("--thread-scaling", a.thread_scaling, "Also time 1..N threads");
+  a.common.add_to(*c.bench);
 
   CLI::App* report = app.add_subcommand("report", "Measured reports over sets of scenes");
   report->require_subcommand(1);
-  CLI::App* homework = report->add_subcommand(
+  c.homework = report->add_subcommand(
       "homework", "The lecture's shadow-technique table, each cell measured against exact rays");
-  std::string homework_scenes = "scenes/shadows/homework";
-  homework->add_option("--scenes", homework_scenes,
-                       "Folder of the homework scenes (default: scenes/shadows/homework)");
-  homework->add_option("-o,--output", output, "Output folder")->required();
-  common.add_to(*homework);
+  c.homework->add_option("--scenes", a.homework_scenes,
+                         "Folder of the homework scenes (default: scenes/shadows/homework)");
+  c.homework->add_option("-o,--output", a.output, "Output folder")->required();
+  a.common.add_to(*c.homework);
+  return c;
+}
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+int run_compare_command(const Arguments& a) {
+  CompareOptions options;
+  options.out_dir = a.output;
+  options.reference_spp = a.reference_spp;
+  if (!a.region.empty()) options.region = parse_region(a.region);
+  options.only = a.only;
+  options.render = a.common.render_options("compare");
+  CompareResult result = run_compare(a.scene_path, a.common.overrides(), options);
+  if (!a.common.quiet) {
+    const ImageMetrics& m = result.comparison.image;
+    std::printf(
+        "compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
+        "%.2f s -> %s\n",
+        m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
+        result.report_html_path.c_str());
   }
+  return 0;
+}
 
-  const WarningPrinter warning_printer;
+int run_sweep_command(const Arguments& a) {
+  std::vector<Vary> parsed;
+  for (const auto& v : a.varies) parsed.push_back(parse_vary(v));
+  SweepOptions options;
+  options.out_dir = a.output;
+  options.reference_spp = a.reference_spp;
+  if (!a.region.empty()) options.region = parse_region(a.region);
+  options.repeats = a.sweep_repeats;
+  options.only = a.only;
+  options.render = a.common.render_options("sweep");
+  if (!a.common.quiet) options.log = &std::cout;
+  SweepResult result = run_sweep(a.scene_path, a.common.overrides(), parsed, options);
+  if (!a.common.quiet)
+    std::printf("sweep: %d configurations -> %s, %s\n", result.configurations,
+                result.csv_path.c_str(), result.plot_path.c_str());
+  return 0;
+}
+
+int run_homework_command(const Arguments& a) {
+  HomeworkOptions options;
+  options.scenes_dir = a.homework_scenes;
+  options.out_dir = a.output;
+  options.threads = resolve_threads(a.common.render_options("homework").threads);
+  const std::string table = run_homework(options);
+  if (!a.common.quiet) std::printf("%s-> %s/homework.md\n", table.c_str(), a.output.c_str());
+  return 0;
+}
+
+int run_bench_command(const Arguments& a) {
+  BenchOptions options;
+  options.out_dir = a.output;
+  options.render = a.common.render_options("bench");
+  options.repeats = a.repeats;
+  options.thread_scaling = a.thread_scaling;
+  std::string summary = run_bench(a.scene_path, a.common.overrides(), options);
+  if (!a.common.quiet) std::printf("%s\n", summary.c_str());
+  return 0;
+}
+
+// Runs the parsed command; typed errors become messages and exit codes.
+int run_command(const Commands& c, const Arguments& a) {
   try {
-    if (*render) return run_render(scene_path, output, spp, lod_png, common);
-    if (*compare) {
-      CompareOptions options;
-      options.out_dir = output;
-      options.reference_spp = reference_spp;
-      if (!region.empty()) options.region = parse_region(region);
-      options.only = only;
-      options.render = common.render_options("compare");
-      CompareResult result = run_compare(scene_path, common.overrides(), options);
-      if (!common.quiet) {
-        const ImageMetrics& m = result.comparison.image;
-        std::printf(
-            "compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
-            "%.2f s -> %s\n",
-            m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
-            result.report_html_path.c_str());
-      }
-      return 0;
-    }
-    if (*sweep) {
-      std::vector<Vary> parsed;
-      for (const auto& v : varies) parsed.push_back(parse_vary(v));
-      SweepOptions options;
-      options.out_dir = output;
-      options.reference_spp = reference_spp;
-      if (!region.empty()) options.region = parse_region(region);
-      options.repeats = sweep_repeats;
-      options.only = only;
-      options.render = common.render_options("sweep");
-      if (!common.quiet) options.log = &std::cout;
-      SweepResult result = run_sweep(scene_path, common.overrides(), parsed, options);
-      if (!common.quiet)
-        std::printf("sweep: %d configurations -> %s, %s\n", result.configurations,
-                    result.csv_path.c_str(), result.plot_path.c_str());
-      return 0;
-    }
-    if (*homework) {
-      HomeworkOptions options;
-      options.scenes_dir = homework_scenes;
-      options.out_dir = output;
-      options.threads = resolve_threads(common.render_options("homework").threads);
-      const std::string table = run_homework(options);
-      if (!common.quiet) std::printf("%s-> %s/homework.md\n", table.c_str(), output.c_str());
-      return 0;
-    }
-    if (*bench) {
-      BenchOptions options;
-      options.out_dir = output;
-      options.render = common.render_options("bench");
-      options.repeats = repeats;
-      options.thread_scaling = thread_scaling;
-      std::string summary = run_bench(scene_path, common.overrides(), options);
-      if (!common.quiet) std::printf("%s\n", summary.c_str());
-      return 0;
-    }
+    if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
+    if (*c.compare) return run_compare_command(a);
+    if (*c.sweep) return run_sweep_command(a);
+    if (*c.homework) return run_homework_command(a);
+    if (*c.bench) return run_bench_command(a);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -260,4 +261,22 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mapray 0.1");
+  Arguments arguments;
+  const Commands commands = add_commands(app, arguments);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  const WarningPrinter warning_printer;
+  return run_command(commands, arguments);
 }
