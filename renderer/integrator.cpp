@@ -16,6 +16,25 @@ namespace {
 
 constexpr float kInvPi = glm::one_over_pi<float>();
 
+// The texture lookup at a hit: its footprint, and its object-space point when asked for.
+TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to_footprint_centre) {
+  TextureQuery query;
+  query.to_footprint_centre = to_footprint_centre;
+  query.uv = hit.uv;
+  query.duv_dx = hit.duv_dx;
+  query.duv_dy = hit.duv_dy;
+  query.p = hit.position;
+  query.dp_dx = hit.dp.dp_dx;
+  query.dp_dy = hit.dp.dp_dy;
+  if ((fields & kHitObjectPoint) && hit.shape) {
+    const glm::mat3 object_from_world(hit.shape->object_from_world());
+    query.p_object = hit.object_point;
+    query.dp_object_dx = object_from_world * hit.dp.dp_dx;
+    query.dp_object_dy = object_from_world * hit.dp.dp_dy;
+  }
+  return query;
+}
+
 }  // namespace
 
 ShadingPoint shading_point(const SurfaceHit& hit) {
@@ -71,24 +90,6 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
   hit.material = scene_.geometry_material[id];
   scene_.shapes[id]->fill({&traced, 1}, hit_fields_[hit.material], {&hit, 1});
   return true;
-}
-
-TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to_footprint_centre) {
-  TextureQuery query;
-  query.to_footprint_centre = to_footprint_centre;
-  query.uv = hit.uv;
-  query.duv_dx = hit.duv_dx;
-  query.duv_dy = hit.duv_dy;
-  query.p = hit.position;
-  query.dp_dx = hit.dp.dp_dx;
-  query.dp_dy = hit.dp.dp_dy;
-  if ((fields & kHitObjectPoint) && hit.shape) {
-    const glm::mat3 object_from_world(hit.shape->object_from_world());
-    query.p_object = hit.object_point;
-    query.dp_object_dx = object_from_world * hit.dp.dp_dx;
-    query.dp_object_dy = object_from_world * hit.dp.dp_dy;
-  }
-  return query;
 }
 
 glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albedo, Rng& rng,

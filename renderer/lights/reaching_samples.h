@@ -34,8 +34,10 @@ int visit_reaching_samples(const Light& light, const glm::vec3& p, const glm::ve
   LightQuery queries[kChunk];
   LightAnswer answers[kChunk];
   int reaching = 0;
-  for (int k0 = 0; k0 < count; k0 += kChunk) {
-    const int n = std::min(kChunk, count - k0);
+  // The first sample alone: a caller that stops at the first reaching one (a technique that
+  // ignores the sample, in the light queries' timing) asks for no more than it uses.
+  for (int k0 = 0; k0 < count; k0 += k0 == 0 ? 1 : kChunk) {
+    const int n = k0 == 0 ? 1 : std::min(kChunk, count - k0);
     for (int i = 0; i < n; ++i) queries[i] = {p, k0 + i, next_u()};
     light.sample({queries, size_t(n)}, {answers, size_t(n)});
     for (int i = 0; i < n; ++i) {
