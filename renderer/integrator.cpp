@@ -83,9 +83,13 @@ std::vector<std::string> Integrator::channel_names() const {
 bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const RayCone& cone,
                            SurfaceHit& hit) const {
   TracedRay traced{ray, diff, cone, HitRecord{}};
-  if (!scene_.scene->intersect(ray, traced.record)) return false;
+  return intersect(traced, hit);
+}
+
+bool Integrator::intersect(TracedRay& traced, SurfaceHit& hit) const {
+  if (!scene_.scene->intersect(traced.ray, traced.record)) return false;
   const unsigned id = traced.record.geom_id;
-  hit.ray_origin = ray.origin;
+  hit.ray_origin = traced.ray.origin;
   hit.geometry_id = id;
   hit.material = scene_.geometry_material[id];
   scene_.shapes[id]->fill({&traced, 1}, hit_fields_[hit.material], {&hit, 1});
@@ -175,9 +179,12 @@ glm::vec3 Integrator::trace_sample(int x, int y, int s, float* out, PixelTally& 
   // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
   const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
   const glm::vec2 to_centre = glm::vec2(0.5f) - jitter;
-  Ray ray = scene_.camera->generate(film.x, film.y);
-  RayDifferential diff;
-  RayCone cone;
+  // The path's ray with its footprint, traced in place (no copy per bounce).
+  TracedRay traced;
+  Ray& ray = traced.ray;
+  RayDifferential& diff = traced.diff;
+  RayCone& cone = traced.cone;
+  ray = scene_.camera->generate(film.x, film.y);
   if (needs_footprint_) camera_footprint(ray, film, stratum, diff, cone);
   glm::vec3 throughput(1.0f);
   glm::vec3 radiance(0.0f);
@@ -189,7 +196,7 @@ glm::vec3 Integrator::trace_sample(int x, int y, int s, float* out, PixelTally& 
     }
     if (log) log->push_back({ray, false});
     SurfaceHit hit;
-    const bool found = intersect(ray, diff, cone, hit);
+    const bool found = intersect(traced, hit);
     glm::vec3 emitted(0.0f);
     if (nearest_emission(ray, found ? hit.t : kInfinity, emitted))
       return radiance + throughput * emitted;

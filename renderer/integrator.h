@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer/core/ray.h"
+#include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/materials/material.h"
 #include "renderer/scene/build.h"
@@ -103,6 +104,8 @@ class Integrator {
   void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
   // The sums in out become the pixel's means.
   void finish_pixel(const glm::vec3& sum, const PixelTally& tally, float* out) const;
+  // The same for a ray that carries its footprint; its record receives Embree's hit.
+  bool intersect(TracedRay& traced, SurfaceHit& hit) const;
   // The emitting surface a ray meets before tmax (a rect light's front face), if any.
   bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
 
