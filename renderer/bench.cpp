@@ -15,6 +15,7 @@
 #include "renderer/core/text.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
+#include "renderer/memory_budget.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
 
@@ -50,6 +51,7 @@ double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& 
 std::string run_bench(const std::string& scene_path, const std::vector<Override>& overrides,
                       const BenchOptions& options) {
   SceneDesc desc = load_scene(scene_path, overrides);
+  check_memory_budget(desc, options.render.max_memory_bytes);
   // The folder first: a bench that cannot write its result should fail before it runs.
   create_output_folder(options.out_dir);
   const int threads = resolve_threads(options.render.threads);

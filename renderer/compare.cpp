@@ -15,6 +15,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/heatmap.h"
+#include "renderer/memory_budget.h"
 
 namespace mapray {
 namespace {
@@ -73,6 +74,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
                           const CompareOptions& options) {
   const SceneDesc scene = load_scene(scene_path, overrides);
   const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
+  // The approximation's film, the reference's and their error images are held together.
+  check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
 
   // Create the folder before the (long) renders so a bad path fails at once.
   create_output_folder(options.out_dir);

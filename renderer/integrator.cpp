@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/constants.hpp>
 
@@ -15,6 +16,9 @@ namespace mapray {
 namespace {
 
 constexpr float kInvPi = glm::one_over_pi<float>();
+// Radiance a sample may carry: the largest finite float (lights, textures and the background
+// are finite, but their products and sums may not be).
+constexpr float kMaxRadiance = std::numeric_limits<float>::max();
 
 // The texture lookup at a hit: its footprint, and its object-space point when asked for.
 TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to_footprint_centre) {
@@ -132,7 +136,9 @@ glm::vec3 Integrator::direct_light(const SurfaceHit& hit, const glm::vec3& albed
       visibility_out[scene_.lights.size() + l] += static_cast<float>(reachable);
     }
   }
-  return radiance;
+  // Many samples near the float maximum could sum to infinity; a throughput of zero in one
+  // channel would then make NaN of it.
+  return glm::min(radiance, glm::vec3(kMaxRadiance));
 }
 
 void Integrator::camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum,
@@ -165,8 +171,17 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
                               std::vector<RecordedRay>* log) const {
   std::fill(out, out + channel_count(), 0.0f);
   PixelTally tally;
-  glm::vec3 sum(0.0f);
-  for (int s = 0; s < scene_.render.spp; ++s) sum += trace_sample(x, y, s, out, tally, counts, log);
+  // Each sample is finite (radiance is clamped to the float maximum); their sum is taken in
+  // double so that even spp samples of that maximum do not overflow.
+  glm::dvec3 sum(0.0);
+  for (int s = 0; s < scene_.render.spp; ++s) {
+    const glm::vec3 sample = trace_sample(x, y, s, out, tally, counts, log);
+    if (glm::any(glm::isnan(sample))) {
+      ++counts.nan_samples;
+      continue;
+    }
+    sum += glm::dvec3(glm::min(sample, glm::vec3(kMaxRadiance)));
+  }
   finish_pixel(sum, tally, out);
 }
 
@@ -267,12 +282,12 @@ void Integrator::reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& d
   ray = reflected;
 }
 
-void Integrator::finish_pixel(const glm::vec3& sum, const PixelTally& tally, float* out) const {
+void Integrator::finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const {
   const int spp = scene_.render.spp;
   float inv_spp = 1.0f / static_cast<float>(spp);
-  out[kR] = sum.x * inv_spp;
-  out[kG] = sum.y * inv_spp;
-  out[kB] = sum.z * inv_spp;
+  out[kR] = static_cast<float>(sum.x / spp);
+  out[kG] = static_cast<float>(sum.y / spp);
+  out[kB] = static_cast<float>(sum.z / spp);
   out[kCoverage] = static_cast<float>(tally.shaded) * inv_spp;
   if (tally.primary_hits > 0) {
     float inv_hits = 1.0f / static_cast<float>(tally.primary_hits);

@@ -21,10 +21,13 @@ struct RayCounts {
   uint64_t camera = 0;
   uint64_t shadow = 0;
   uint64_t reflection = 0;
+  // Samples whose radiance came out NaN (a defect): dropped, so the pixel stays finite.
+  uint64_t nan_samples = 0;
   void add(const RayCounts& o) {
     camera += o.camera;
     shadow += o.shadow;
     reflection += o.reflection;
+    nan_samples += o.nan_samples;
   }
 };
 
@@ -103,7 +106,7 @@ class Integrator {
   // The mirror-reflected ray leaving hit, with its differential or cone.
   void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
   // The sums in out become the pixel's means.
-  void finish_pixel(const glm::vec3& sum, const PixelTally& tally, float* out) const;
+  void finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const;
   // The same for a ray that carries its footprint; its record receives Embree's hit.
   bool intersect(TracedRay& traced, SurfaceHit& hit) const;
   // The emitting surface a ray meets before tmax (a rect light's front face), if any.

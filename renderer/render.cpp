@@ -11,8 +11,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/core/warnings.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
+#include "renderer/memory_budget.h"
 #include "renderer/progress.h"
 #include "renderer/scene/approximation.h"
 
@@ -68,6 +70,11 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
     });
   }
   output.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (output.counts.nan_samples > 0) {
+    report_warning(std::to_string(output.counts.nan_samples) +
+                   " samples came out NaN and were left out of their pixels (a defect of "
+                   "mapray: please report the scene)");
+  }
   if (log) {
     size_t total = 0;
     for (const auto& t : tile_logs) total += t.size();
@@ -78,6 +85,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
 }
 
 RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
+  check_memory_budget(desc, options.max_memory_bytes);
   std::unique_ptr<BuiltScene> scene = build_scene(desc, resolve_threads(options.threads));
   FrameOutput frame = render_frame(*scene, options);
   RenderResult result;

@@ -18,6 +18,8 @@ struct RenderOptions {
   std::string progress_label = "render";
   // Also time each light's visibility queries alone (light_queries.h) while the scene is built.
   bool light_queries = false;
+  // A scene estimated to hold more (memory_budget.h) is refused before it is built; 0: none.
+  uint64_t max_memory_bytes = 0;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name

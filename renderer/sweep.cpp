@@ -18,6 +18,7 @@
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
+#include "renderer/memory_budget.h"
 #include "renderer/metrics.h"
 
 #ifndef MAPRAY_TOOLS_DIR
@@ -332,6 +333,7 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   const std::vector<Approximation> measured = approximations(base);
   const Configurations configurations =
       load_configurations(scene_path, overrides, varies, count, reference_scene);
+  check_memory_budget(reference_scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
 
   create_output_folder(options.out_dir);
 

@@ -10,6 +10,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
+#include "renderer/core/warnings.h"
 #include "textures/ewa.h"
 
 namespace mapray {
@@ -255,6 +257,33 @@ glm::vec3 ImageTexture::ewa(glm::vec2 s, const TextureQuery& query) const {
   return glm::mix(c, on_level(fine + 1), t);
 }
 
+void require_albedo_texels(Image& image, const std::string& path) {
+  const std::vector<std::string>& names = image.channel_names();
+  const int channels = image.channels();
+  size_t clamped = 0;
+  float lowest = 0.0f, highest = 1.0f;
+  std::vector<float>& data = image.data();
+  for (size_t i = 0; i < data.size(); ++i) {
+    float& v = data[i];
+    if (!std::isfinite(v)) {
+      const size_t texel = i / size_t(channels);
+      throw IoError(path, "texel (" + std::to_string(texel % size_t(image.width())) + ", " +
+                              std::to_string(texel / size_t(image.width())) + ") channel " +
+                              names[i % size_t(channels)] + " is " + format_number(v) +
+                              "; an albedo texture must hold finite values");
+    }
+    if (v >= 0.0f && v <= 1.0f) continue;
+    ++clamped;
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
+    v = std::clamp(v, 0.0f, 1.0f);
+  }
+  if (clamped == 0) return;
+  report_warning("texture " + path + ": " + std::to_string(clamped) + " texel value" +
+                 (clamped == 1 ? "" : "s") + " outside 0..1 (" + format_number(lowest) + " to " +
+                 format_number(highest) + ") clamped to 0..1, as an albedo must be");
+}
+
 std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
                                                  const ImageSampling& sampling) {
   Image image = read_image(path);
@@ -279,6 +308,7 @@ std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorS
   if (decode_srgb) {
     for (float& v : image.data()) v = srgb_to_linear(v);
   }
+  require_albedo_texels(image, path);
   return std::make_shared<ImageTexture>(image, sampling);
 }
 

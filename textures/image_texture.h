@@ -113,7 +113,11 @@ class ImageTexture : public Texture {
   float ewa_clamp_reach_ = 1.0f;  // image sizes beyond an edge an EWA ellipse can reach
 };
 
-// Reads an image file into an ImageTexture. Colour space: auto decodes sRGB from integer formats
+// Image textures are albedos: a texel that is not finite is an error (IoError naming the texel),
+// and values outside 0..1 are clamped with one warning (renderer/core/warnings.h) per image.
+void require_albedo_texels(Image& image, const std::string& path);
+
+// Reads an image file into an ImageTexture (its texels checked by require_albedo_texels). Colour space: auto decodes sRGB from integer formats
 // (8/16-bit PNG, JPEG, TIFF) and keeps float formats (EXR, HDR) linear; srgb or linear forces
 // one. Throws IoError naming the path when the file cannot be read.
 std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,

@@ -17,6 +17,7 @@
 #include "renderer/frame.h"
 #include "renderer/heatmap.h"
 #include "renderer/homework.h"
+#include "renderer/memory_budget.h"
 #include "renderer/progress.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
@@ -38,8 +39,13 @@ struct CommonOptions {
   int threads = 0;
   bool quiet = false;
   bool progress = false;
+  std::string max_memory;  // empty: default_memory_budget()
 
   void add_to(CLI::App& command) {
+    command.add_option("--max-memory", max_memory,
+                     "Refuse a render estimated to hold more memory (e.g. 8G, 512M; default: "
+                     "half of the physical memory)")
+        ->type_name("SIZE");
     command.add_option("--set", sets, "Override a scene value: PATH=VALUE (TOML), repeatable")
         ->type_name("PATH=VALUE");
     command.add_option("--threads", threads, "Worker threads (0: all cores)")
@@ -60,6 +66,8 @@ struct CommonOptions {
     options.threads = threads;
     options.progress = !quiet && (progress || stderr_is_terminal());
     options.progress_label = label;
+    options.max_memory_bytes =
+        max_memory.empty() ? default_memory_budget() : parse_byte_size(max_memory, "--max-memory");
     return options;
   }
 };

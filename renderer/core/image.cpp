@@ -18,6 +18,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/input_file.h"
 #include "renderer/core/text.h"
 
 namespace mapray {
@@ -197,10 +198,26 @@ void write_png_rgb8(const std::string& path, int width, int height,
   write_through_temp(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
 }
 
-Image read_image(const std::string& path) {
+namespace {
+
+void require_image_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw IoError(path, "file not found");
-  if (fs::is_directory(path, ec)) throw IoError(path, "is a directory, not an image");
+  if (const auto reason = not_a_regular_file(path)) throw IoError(path, "cannot read: " + *reason);
+}
+
+}  // namespace
+
+ImageHeader read_image_header(const std::string& path) {
+  require_image_file(path);
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw IoError(path, one_line(OIIO::geterror(), "cannot open as an image"));
+  const OIIO::ImageSpec& spec = in->spec();
+  return {spec.width, spec.height, spec.nchannels};
+}
+
+Image read_image(const std::string& path) {
+  require_image_file(path);
 
   // PNG/TIFF readers premultiply unassociated alpha by default, which would darken colours
   // wherever alpha < 1; textures ignore alpha, so keep the stored colour values.

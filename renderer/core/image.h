@@ -61,6 +61,12 @@ void write_png_rgb8(const std::string& path, int width, int height,
 // Reads any format OpenImageIO knows. Throws IoError naming the path.
 Image read_image(const std::string& path);
 
+// An image file's size as its header states it, without reading the pixels. Throws IoError.
+struct ImageHeader {
+  int width = 0, height = 0, channels = 0;
+};
+ImageHeader read_image_header(const std::string& path);
+
 // True when the extension is one write_image understands.
 bool is_supported_output(const std::string& path);
 

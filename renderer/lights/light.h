@@ -10,6 +10,8 @@
 // SIMD. sample_one() is the same for one point.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -36,6 +38,17 @@ struct LightAnswer {
   glm::vec3 weight{0.0f};
   bool reached = false;
 };
+
+// power * (numerator / denominator), at most the float maximum: a point almost touching the
+// light gets the largest finite weight, not infinity (which a zero component of the power, or
+// a zero throughput later, would turn into NaN).
+inline glm::vec3 light_weight(const glm::vec3& power, float numerator, float denominator) {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const float scale = numerator / denominator;
+  if (std::isfinite(scale)) return glm::min(power * scale, glm::vec3(kMax));
+  return {power.x > 0.0f ? kMax : 0.0f, power.y > 0.0f ? kMax : 0.0f,
+          power.z > 0.0f ? kMax : 0.0f};
+}
 
 class Light {
  public:

@@ -24,7 +24,7 @@ void PointLight::sample(std::span<const LightQuery> queries, std::span<LightAnsw
     LightAnswer& a = answers[i];
     float dist2 = 0.0f;
     a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);
-    if (a.reached) a.weight = intensity_ * (1.0f / dist2);
+    if (a.reached) a.weight = light_weight(intensity_, 1.0f, dist2);
   }
 }
 

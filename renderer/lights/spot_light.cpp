@@ -35,7 +35,7 @@ void SpotLight::sample(std::span<const LightQuery> queries, std::span<LightAnswe
     if (!a.reached) continue;
     const float falloff = smoothstep(cos_outer_, cos_inner_, glm::dot(-a.sample.wi, axis_));
     a.reached = falloff > 0.0f;
-    if (a.reached) a.weight = intensity_ * (falloff / dist2);
+    if (a.reached) a.weight = light_weight(intensity_, falloff, dist2);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -19,6 +20,7 @@
 #include <tiny_gltf.h>
 
 #include "renderer/core/image.h"
+#include "renderer/core/input_file.h"
 #include "renderer/core/text.h"
 #include "textures/image_texture.h"
 
@@ -28,6 +30,9 @@ namespace {
 
 // More elements than this in one accessor is taken as a corrupt count rather than allocated.
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
+
+// A glTF file, or a buffer or image it names, larger than this is refused before it is read.
+constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
 
 int component_size(int component_type) {
   switch (component_type) {
@@ -156,6 +161,9 @@ class GltfLoader {
     file.close();
 
     tinygltf::TinyGLTF parser;
+    // The file and every buffer or image it names are read through these: regular files only.
+    parser.SetFsCallbacks({&file_exists, &tinygltf::ExpandFilePath, &read_whole_file,
+                           &tinygltf::WriteWholeFile, nullptr});
     // Images nobody will look at are not decoded.
     if (materials_ == GltfMaterials::kSkip) parser.SetImageLoader(&skip_image, nullptr);
     std::string err, warn;
@@ -418,6 +426,12 @@ class GltfLoader {
     if (position == source.attributes.end()) fail(what + ": has no POSITION attribute");
     const ElementView positions =
         view_accessor(position->second, what + " POSITION", TINYGLTF_TYPE_VEC3);
+    // Without a buffer view an accessor is all zeros (sparse ones are refused): the file holds
+    // none of the vertices it counts, so nothing is allocated for them.
+    if (positions.data == nullptr && positions.count > 0) {
+      fail(what + " POSITION has no buffer view: its " + std::to_string(positions.count) +
+           " vertices would all be at the origin");
+    }
     const std::vector<float> xyz = read_floats(positions, what + " POSITION", false);
     if (positions.count > std::numeric_limits<uint32_t>::max()) {
       fail(what + ": too many vertices");
@@ -452,6 +466,10 @@ class GltfLoader {
     if (source.indices >= 0) {
       const ElementView view =
           view_accessor(source.indices, what + " indices", TINYGLTF_TYPE_SCALAR);
+      if (view.data == nullptr && view.count > 0) {
+        fail(what + " indices have no buffer view: all " + std::to_string(view.count) +
+             " would be 0, every triangle degenerate");
+      }
       indices = read_indices(view, what + " indices");
       for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertex_count) {
@@ -568,6 +586,23 @@ class GltfLoader {
     auto result = std::make_shared<ImageTexture>(linear, sampling);
     textures_.emplace(texture_index, result);
     return result;
+  }
+
+  // Without opening it (a FIFO would block): whether it is readable is read_whole_file's to say.
+  static bool file_exists(const std::string& path, void*) {
+    std::error_code error;
+    return std::filesystem::exists(path, error);
+  }
+
+  static bool read_whole_file(std::vector<unsigned char>* out, std::string* err,
+                              const std::string& path, void*) {
+    try {
+      *out = read_regular_file(path, kMaxFileBytes);
+      return true;
+    } catch (const IoError& e) {
+      if (err) *err += e.message() + "\n";
+      return false;
+    }
   }
 
   static bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,

@@ -1,9 +1,11 @@
 #include "renderer/scene/overrides.h"
 
+#include <algorithm>
 #include <sstream>
 #include <string_view>
 
 #include "renderer/core/errors.h"
+#include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
 
 namespace mapray {
@@ -33,6 +35,7 @@ std::string toml_quote(std::string_view text) {
 // `v = value` parsed with source "--set path"; the nodes keep that source for messages.
 toml::table parse_override_value(const std::string& value, const std::string& source) {
   const std::string prefix(kOverrideValuePrefix);
+  check_key_depth(value, source);
   try {
     toml::table parsed = toml::parse(prefix + value, std::string_view(source));
     if (parsed.size() == 1 && parsed.contains("v")) return parsed;
@@ -48,6 +51,13 @@ toml::table parse_override_value(const std::string& value, const std::string& so
 }
 
 void apply_override(toml::table& document, const Override& override_) {
+  // Checked before the path names anything: every node made below carries it as its source.
+  const auto parts = std::count(override_.path.begin(), override_.path.end(), '.') + 1;
+  if (parts > kMaxKeyParts) {
+    throw SceneError(FileLoc{"--set " + override_.path.substr(0, 40) + "..."},
+                     "the --set path has " + std::to_string(parts) + " parts; keys may nest at most " +
+                         std::to_string(kMaxKeyParts) + " levels deep");
+  }
   const std::string source = "--set " + override_.path;
   const FileLoc at{source, 1, 1};
   std::vector<std::string> keys;

@@ -25,6 +25,7 @@
 #include "renderer/lights/light_reader.h"
 #include "renderer/materials/material_reader.h"
 #include "renderer/scene/texture_reader.h"
+#include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
 
@@ -34,6 +35,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int64_t kFormatVersion = 1;
+
+// Scene files are a few kilobytes; meshes and images are separate files.
+constexpr size_t kMaxSceneBytes = size_t(64) << 20;
 
 // Smallest magnitude of a transform's scale factor: below it a unit-sized object spans only a
 // few float steps at ordinary coordinates, a degenerate shape in all but name.
@@ -252,27 +256,42 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
   return object;
 }
 
+// The scene file's text. A pipe is fine (`mapray render <(generate)`); a device or a socket
+// is not, and no scene is larger than kMaxSceneBytes (so /dev/zero behind a link ends too).
+std::string read_scene_text(const std::string& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) throw SceneError(FileLoc{path}, "cannot read scene file: no such file");
+  if (fs::is_directory(status)) {
+    throw SceneError(FileLoc{path}, "cannot read scene file: it is a directory");
+  }
+  if (!fs::is_regular_file(status) && status.type() != fs::file_type::fifo) {
+    throw SceneError(FileLoc{path}, "cannot read scene file: it is not a regular file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(FileLoc{path}, "cannot read scene file");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0) {
+    text.append(chunk, size_t(in.gcount()));
+    if (text.size() > kMaxSceneBytes) {
+      throw SceneError(FileLoc{path}, "cannot read scene file: it is larger than " +
+                                          std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    }
+  }
+  if (in.bad()) throw SceneError(FileLoc{path}, "cannot read scene file");
+  return text;
+}
+
 }  // namespace
 
 SceneDesc load_scene(const std::string& path, const std::vector<Override>& overrides) {
-  std::error_code error;
-  if (fs::is_directory(path, error)) {
-    throw SceneError(FileLoc{path}, "cannot read scene file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const bool exists = fs::exists(path, error);
-    throw SceneError(FileLoc{path},
-                     std::string("cannot read scene file") + (exists ? "" : ": no such file"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(FileLoc{path}, "cannot read scene file");
-  return load_scene_from_string(text.str(), path, overrides);
+  return load_scene_from_string(read_scene_text(path), path, overrides);
 }
 
 SceneDesc load_scene_from_string(const std::string& toml_text, const std::string& path,
                                  const std::vector<Override>& overrides) {
+  check_key_depth(toml_text, path);
   toml::table document;
   try {
     document = toml::parse(toml_text, std::string_view(path));

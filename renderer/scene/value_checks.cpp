@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "renderer/core/input_file.h"
+
 namespace mapray {
 
 namespace fs = std::filesystem;
@@ -94,11 +96,12 @@ std::string read_asset_file(TableReader& table, std::string_view key, std::strin
   fs::path resolved(file);
   if (resolved.is_relative()) resolved = fs::path(scene_dir) / resolved;
   const std::string path = resolved.lexically_normal().string();
+  // A FIFO would block the open below and a device (/dev/zero) never ends: only regular files
+  // (or symbolic links to them) are assets.
   std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (!fs::exists(status)) table.fail(node, std::string(kind) + " file not found: " + path);
-  if (fs::is_directory(status)) {
-    table.fail(node, std::string(kind) + " file is a directory: " + path);
+  if (!fs::exists(path, error)) table.fail(node, std::string(kind) + " file not found: " + path);
+  if (const auto reason = not_a_regular_file(path)) {
+    table.fail(node, "cannot use " + path + " as a " + std::string(kind) + " file: " + *reason);
   }
   if (!std::ifstream(path, std::ios::binary)) {
     table.fail(node, "cannot read " + std::string(kind) + " file: " + path);

@@ -25,4 +25,8 @@ void BoxDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
   sink.add(std::make_shared<const MeshShape>(object.name, world_from_object, std::move(mesh)));
 }
 
+uint64_t BoxDesc::estimated_bytes() const {
+  return 12 * uint64_t(subdivisions) * uint64_t(subdivisions) * kEstimatedBytesPerTriangle;
+}
+
 }  // namespace mapray

@@ -14,6 +14,7 @@ struct BoxDesc final : ShapeDesc {
   int subdivisions = 1;
 
   void build(const ObjectDesc& object, ShapeSink& sink) const override;
+  uint64_t estimated_bytes() const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 

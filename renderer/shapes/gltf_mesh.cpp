@@ -49,4 +49,11 @@ void GltfMeshDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
   }
 }
 
+uint64_t GltfMeshDesc::estimated_bytes() const {
+  std::error_code error;
+  const uint64_t file_bytes = std::filesystem::file_size(file, error);
+  if (error) return 0;
+  return file_bytes / kEstimatedFileBytesPerTriangle * kEstimatedBytesPerTriangle;
+}
+
 }  // namespace mapray

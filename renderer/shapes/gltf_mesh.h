@@ -19,6 +19,9 @@ struct GltfMeshDesc final : ShapeDesc {
   TextureFilter texture_filter = TextureFilter::kTrilinear;  // of the file's own textures
 
   void build(const ObjectDesc& object, ShapeSink& sink) const override;
+  // From the file's size: its geometry only (the decoded size of its images is not known
+  // before they are decoded).
+  uint64_t estimated_bytes() const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 

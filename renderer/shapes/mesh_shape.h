@@ -7,6 +7,14 @@
 
 namespace mapray {
 
+// What a mesh triangle costs while the scene is built, for memory estimates: measured at 82
+// bytes (vertices, indices and Embree's BVH) once built, and about twice that at the peak of
+// Embree's build.
+inline constexpr uint64_t kEstimatedBytesPerTriangle = 160;
+
+// A glTF file holds about 36 bytes per triangle (indices, positions, normals and uvs).
+inline constexpr uint64_t kEstimatedFileBytesPerTriangle = 36;
+
 class MeshShape final : public Shape {
  public:
   // `mesh` is already in world space (TriangleMesh::transform).

@@ -27,4 +27,8 @@ void PlaneDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
   sink.add(std::make_shared<const MeshShape>(object.name, world_from_object, std::move(mesh)));
 }
 
+uint64_t PlaneDesc::estimated_bytes() const {
+  return 2 * uint64_t(subdivisions) * uint64_t(subdivisions) * kEstimatedBytesPerTriangle;
+}
+
 }  // namespace mapray

@@ -3,6 +3,7 @@
 // box.h, sphere.h, cylinder.h, gltf_mesh.h); shape_types.cpp lists the types, one line each.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -37,6 +38,9 @@ class ShapeDesc {
   // Adds the object's shapes, in world space, to `sink`. Throws SceneError for assets that
   // turn out unreadable.
   virtual void build(const ObjectDesc& object, ShapeSink& sink) const = 0;
+  // What its built shapes will hold (vertices, indices and their share of the BVH), estimated
+  // before building for the memory budget; 0 for shapes that hold next to nothing.
+  virtual uint64_t estimated_bytes() const { return 0; }
 };
 
 // What a type's reader gets: the object's table (it reads its own keys; the table's finish()

@@ -1,0 +1,189 @@
+#include "renderer/memory_budget.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
+
+namespace mapray {
+
+namespace {
+
+// The film's channels beside the per-light ones (Integrator::channel_names).
+constexpr uint64_t kFilmChannels = 9;
+constexpr uint64_t kChannelsPerLight = 2;
+// A mip pyramid adds a third to its base level.
+constexpr double kPyramidFactor = 4.0 / 3.0;
+
+uint64_t film_bytes(const SceneDesc& scene) {
+  const uint64_t channels = kFilmChannels + kChannelsPerLight * scene.lights.size();
+  return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
+}
+
+// Depth maps store one float per texel (a cube of six faces for a point light); a projective
+// shadow image one texel per pixel of its map; the other methods store no map.
+uint64_t shadow_bytes(const LightDesc& light) {
+  const uint64_t texels = uint64_t(light.shadow.resolution) * uint64_t(light.shadow.resolution);
+  switch (light.shadow.method) {
+    case ShadowMethod::kMap:
+    case ShadowMethod::kHybrid:
+      return texels * sizeof(float) * (light.type == LightType::kPoint ? 6 : 1);
+    case ShadowMethod::kProjective:
+      return texels * sizeof(float);
+    default:
+      return 0;
+  }
+}
+
+// The image textures the scene's objects use (only those are loaded).
+std::set<std::string> used_image_textures(const SceneDesc& scene) {
+  std::set<std::string> used;
+  for (const auto& [name, object] : scene.objects) {
+    const auto material = scene.materials.find(object.material);
+    if (material == scene.materials.end()) continue;
+    const std::string& texture = material->second.albedo.texture;
+    const auto found = scene.textures.find(texture);
+    if (found != scene.textures.end() && found->second.type == TextureType::kImage) {
+      used.insert(texture);
+    }
+  }
+  return used;
+}
+
+uint64_t texture_bytes(const TextureDesc& texture) {
+  try {
+    const ImageHeader header = read_image_header(texture.file);
+    const double base = double(header.width) * double(header.height) * double(header.channels) *
+                        sizeof(float);
+    return uint64_t(base * kPyramidFactor);
+  } catch (const IoError& e) {
+    throw SceneError(texture.file_loc, "cannot read texture '" + texture.name + "': " + e.message());
+  }
+}
+
+// The limit of the process's control group (cgroup v2), or 0 when there is none.
+uint64_t cgroup_memory_limit() {
+  std::ifstream in("/sys/fs/cgroup/memory.max");
+  std::string text;
+  if (!(in >> text) || text == "max") return 0;
+  char* end = nullptr;
+  const unsigned long long limit = std::strtoull(text.c_str(), &end, 10);
+  return (end && *end == '\0') ? uint64_t(limit) : 0;
+}
+
+}  // namespace
+
+uint64_t MemoryEstimate::total_bytes() const {
+  uint64_t total = 0;
+  for (const MemoryItem& item : items) total += item.bytes;
+  return total;
+}
+
+std::string MemoryEstimate::describe(size_t max_items) const {
+  std::string text = format_bytes(total_bytes()) + " (";
+  for (size_t i = 0; i < items.size() && i < max_items; ++i) {
+    text += (i > 0 ? "; " : "") + items[i].what + ": " + format_bytes(items[i].bytes);
+  }
+  if (items.size() > max_items) text += "; ...";
+  return text + ")";
+}
+
+MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
+  MemoryEstimate estimate;
+  const uint64_t channels = kFilmChannels + kChannelsPerLight * scene.lights.size();
+  estimate.items.push_back({"film " + std::to_string(scene.render.width) + "x" +
+                                std::to_string(scene.render.height) + " x " +
+                                std::to_string(channels) + " channels" +
+                                (films > 1 ? " x " + std::to_string(films) + " images" : ""),
+                            film_bytes(scene) * uint64_t(std::max(films, 1))});
+  for (const auto& [name, light] : scene.lights) {
+    if (const uint64_t bytes = shadow_bytes(light)) {
+      estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
+    }
+  }
+  for (const std::string& name : used_image_textures(scene)) {
+    estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
+  }
+  for (const auto& [name, object] : scene.objects) {
+    if (const uint64_t bytes = object.shape->estimated_bytes()) {
+      estimate.items.push_back({"object '" + name + "'", bytes});
+    }
+  }
+  std::stable_sort(estimate.items.begin(), estimate.items.end(),
+                   [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });
+  return estimate;
+}
+
+void check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films) {
+  if (budget_bytes == 0) return;
+  const MemoryEstimate estimate = estimate_render_memory(scene, films);
+  if (estimate.total_bytes() <= budget_bytes) return;
+  throw SceneError(scene.render.loc,
+                   "this render would hold an estimated " + estimate.describe() +
+                       ", more than the memory budget of " + format_bytes(budget_bytes) +
+                       "; make its largest items smaller or raise --max-memory");
+}
+
+uint64_t default_memory_budget() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  uint64_t memory = pages > 0 && page_size > 0 ? uint64_t(pages) * uint64_t(page_size) : 0;
+  if (const uint64_t limit = cgroup_memory_limit(); limit > 0 && (memory == 0 || limit < memory)) {
+    memory = limit;
+  }
+  return memory / 2;  // 0 (no budget) only when the system does not say
+}
+
+uint64_t parse_byte_size(const std::string& text, const std::string& option) {
+  const auto fail = [&]() -> uint64_t {
+    throw UsageError(option + " " + text +
+                     ": expected a size such as 8G, 512M, 1.5GiB or a number of bytes");
+  };
+  size_t used = 0;
+  double number = 0.0;
+  try {
+    number = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return fail();
+  }
+  std::string unit = text.substr(used);
+  std::transform(unit.begin(), unit.end(), unit.begin(),
+                 [](unsigned char c) { return char(std::toupper(c)); });
+  double scale = 1.0;
+  if (!unit.empty() && unit != "B") {
+    const std::string prefixes = "KMGT";
+    const size_t power = prefixes.find(unit[0]);
+    const std::string rest = unit.substr(1);
+    if (power == std::string::npos || !(rest.empty() || rest == "B" || rest == "IB")) return fail();
+    scale = std::pow(1024.0, double(power + 1));
+  }
+  const double bytes = number * scale;
+  if (!std::isfinite(bytes) || bytes < 1.0 || bytes > 1e19) return fail();
+  return uint64_t(bytes);
+}
+
+std::string format_bytes(uint64_t bytes) {
+  static const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  double value = double(bytes);
+  int unit = 0;
+  while (value >= 1024.0 && unit < 5) {
+    value /= 1024.0;
+    ++unit;
+  }
+  char text[32];
+  if (unit == 0) {
+    std::snprintf(text, sizeof(text), "%llu B", static_cast<unsigned long long>(bytes));
+  } else {
+    std::snprintf(text, sizeof(text), "%.1f %s", value, kUnits[unit]);
+  }
+  return text;
+}
+
+}  // namespace mapray

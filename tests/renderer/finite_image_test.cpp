@@ -1,0 +1,155 @@
+// Legal but extreme values must give a finite, non-negative image: huge texture scales, a
+// background near the float maximum, a light almost touching a surface, image textures
+// whose texels are not colours.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
+#include "renderer/core/warnings.h"
+#include "renderer/render.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+// A textured plane under a point light, seen from above; `extra` is appended verbatim.
+std::string textured_scene(const std::string& texture, const std::string& extra = "") {
+  return R"(
+format = 1
+[render]
+resolution = [32, 24]
+spp = 4
+[camera]
+position = [0, 3, 3]
+look_at = [0, 0, 0]
+[textures.t]
+)" + texture + R"(
+[materials.m]
+type = "diffuse"
+albedo = "t"
+[lights.key]
+type = "point"
+position = [0, 2, 0]
+intensity = 10
+[objects.floor]
+type = "plane"
+material = "m"
+size = [4, 4]
+)" + extra;
+}
+
+// Every value of every channel is finite, and the colour channels are not negative.
+void expect_finite_image(const Image& film, const std::string& what) {
+  int bad = 0;
+  for (int y = 0; y < film.height(); ++y) {
+    for (int x = 0; x < film.width(); ++x) {
+      const float* px = film.pixel(x, y);
+      for (int c = 0; c < film.channels(); ++c) {
+        const bool colour = c < 3;
+        if (!std::isfinite(px[c]) || (colour && px[c] < 0.0f)) ++bad;
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0) << what;
+}
+
+Image render_text(const std::string& text, const std::string& dir = ".") {
+  const SceneDesc scene = load_scene_from_string(text, dir + "/extreme.toml");
+  RenderOptions options;
+  options.threads = 2;
+  return render_scene(scene, options).film;
+}
+
+std::string asset(const std::string& name) {
+  return (test::source_dir() / "scenes/assets" / name).string();
+}
+
+TEST(FiniteImage, HugeUvScaleWithEveryImageFilter) {
+  for (const char* lod : {"differentials", "cones"}) {
+    for (const char* filter : {"nearest", "bilinear", "trilinear", "ewa"}) {
+      for (const char* scale :
+           {"[1e30, 1e30]", "[3e38, -3e38]", "[1e-30, 1e-30]", "[3e38, 1]", "[1e-38, 3e38]"}) {
+        const std::string texture = "type = \"image\"\nfile = \"" + asset("bricks_512.png") +
+                                    "\"\nfilter = \"" + filter + "\"\nuv_scale = " + scale;
+        std::string scene = textured_scene(texture);
+        scene.replace(scene.find("spp = 4"), 7, "spp = 4\nlod = \"" + std::string(lod) + "\"");
+        expect_finite_image(render_text(scene), std::string(lod) + " " + filter + " " + scale);
+      }
+    }
+  }
+}
+
+TEST(FiniteImage, HugeUvScaleOnACheckerboard) {
+  for (const char* filter : {"point", "box"}) {
+    const std::string texture =
+        "type = \"checkerboard\"\nfilter = \"" + std::string(filter) + "\"\nuv_scale = [3e38, 3e38]";
+    expect_finite_image(render_text(textured_scene(texture)), filter);
+  }
+}
+
+TEST(FiniteImage, BackgroundNearTheFloatMaximumSummedOverSamples) {
+  const std::string text =
+      textured_scene("type = \"constant\"\nvalue = [0.5, 0.5, 0.5]") +
+      "[objects.floor.transform]\ntranslate = [100, 0, 0]\n";  // out of view: all background
+  std::string scene = text;
+  scene.replace(scene.find("spp = 4"), 7, "spp = 64\nbackground = [3.4e38, 3.4e38, 3.4e38]");
+  const Image film = render_text(scene);
+  expect_finite_image(film, "background");
+  EXPECT_GT(film.pixel(0, 0)[0], 1e38f);  // clamped, not dropped
+}
+
+TEST(FiniteImage, BrightLightAlmostTouchingTheSurface) {
+  for (const char* position : {"[0, 1e-30, 0]", "[0, 0, 0]", "[1e-20, 1e-25, 0]"}) {
+    std::string scene = textured_scene("type = \"constant\"\nvalue = [0.5, 0, 0.5]");
+    const std::string light = "position = [0, 2, 0]\nintensity = 10";
+    scene.replace(scene.find(light), light.size(),
+                  "position = " + std::string(position) + "\nintensity = [3e38, 0, 3e38]");
+    expect_finite_image(render_text(scene), position);
+  }
+}
+
+// An EXR texture written with the given value in one texel (the rest mid grey).
+std::string exr_with_texel(const std::filesystem::path& dir, float value) {
+  Image image(4, 4, {"R", "G", "B"});
+  for (float& v : image.data()) v = 0.5f;
+  image.pixel(1, 2)[1] = value;
+  const std::string path = (dir / "texels.exr").string();
+  write_image(image, path);
+  return path;
+}
+
+TEST(FiniteImage, NonFiniteTexelsAreAnErrorNamingTheTexel) {
+  const std::filesystem::path dir = test::temp_dir("texels");
+  for (float value : {NAN, INFINITY, -INFINITY}) {
+    const std::string texture = "type = \"image\"\nfile = \"" + exr_with_texel(dir, value) + "\"";
+    try {
+      render_text(textured_scene(texture));
+      ADD_FAILURE() << "no error for texel " << value;
+    } catch (const SceneError& e) {
+      EXPECT_NE(e.message().find("texel (1, 2)"), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("channel G"), std::string::npos) << e.what();
+      EXPECT_EQ(e.loc().line, 11) << e.what();  // the texture's `file` key
+    }
+  }
+}
+
+TEST(FiniteImage, AlbedoTexelsOutsideZeroToOneAreClampedWithAWarning) {
+  const std::filesystem::path dir = test::temp_dir("texels");
+  for (float value : {-1.59f, 40.0f}) {
+    take_warnings();
+    const std::string texture = "type = \"image\"\nfile = \"" + exr_with_texel(dir, value) + "\"";
+    const Image film = render_text(textured_scene(texture));
+    expect_finite_image(film, std::to_string(value));
+    const std::vector<std::string> warnings = take_warnings();
+    ASSERT_EQ(warnings.size(), 1u) << value;
+    EXPECT_NE(warnings[0].find("1 texel"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[0].find("clamped to 0..1"), std::string::npos) << warnings[0];
+  }
+}
+
+}  // namespace
+}  // namespace mapray
