@@ -42,7 +42,8 @@ struct FrameOutput {
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
                          std::vector<RecordedRay>* log = nullptr);
 
-// The number of threads to use for a requested count (0: all cores).
+// The number of threads to use for a requested count (0: all cores; more than TBB allows, one
+// per core by default, is capped there).
 int resolve_threads(int requested);
 
 }  // namespace mapray

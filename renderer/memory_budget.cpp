@@ -64,7 +64,7 @@ uint64_t texture_bytes(const TextureDesc& texture) {
                         sizeof(float);
     return uint64_t(base * kPyramidFactor);
   } catch (const IoError& e) {
-    throw SceneError(texture.file_loc, "cannot read texture '" + texture.name + "': " + e.message());
+    throw SceneError(texture.file_loc, "cannot read texture '" + texture.file + "': " + e.message());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -31,7 +32,11 @@ uint64_t peak_rss_bytes() {
 }  // namespace
 
 int resolve_threads(int requested) {
-  if (requested > 0) return requested;
+  // TBB runs at most this many threads (one per core unless the process says otherwise) and
+  // warns on stderr when an arena asks for more: a larger request is capped here instead.
+  const auto allowed = static_cast<int>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  if (requested > 0) return std::min(requested, std::max(allowed, 1));
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 

@@ -1,5 +1,6 @@
 // The `mapray` command: render, compare, sweep, bench, report.
 // Exit codes: 0 success, 1 runtime failure, 2 usage or scene error.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +14,8 @@
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/core/temporary_file.h"
+#include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
 #include "renderer/frame.h"
 #include "renderer/heatmap.h"
@@ -21,6 +24,7 @@
 #include "renderer/progress.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/scene/toml_reader.h"
 #include "renderer/sweep.h"
 
 // Where `mapray bench` finds its default scene: the source tree's scenes/ (set by CMake), so
@@ -78,6 +82,18 @@ std::string megabytes(uint64_t bytes) {
   return text;
 }
 
+// Whether two paths name the same file (through "..", "." and links to folders).
+bool same_file_path(const std::string& a, const std::string& b) {
+  std::error_code ignored;
+  return std::filesystem::weakly_canonical(a, ignored) == std::filesystem::weakly_canonical(b, ignored);
+}
+
+// The folder an output goes in, made with its parents when missing. Throws IoError.
+void create_parent_folder(const std::string& output) {
+  const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+  if (!parent.empty()) create_output_folder(parent.string());
+}
+
 int run_render(const std::string& scene_path, std::string output, std::optional<int> spp,
                const std::string& lod_png, const CommonOptions& common) {
   if (output.empty()) output = std::filesystem::path(scene_path).stem().string() + ".exr";
@@ -87,14 +103,20 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
     throw UsageError("--lod-png " + lod_png + ": the file must end in .png");
   std::vector<Override> overrides = common.overrides();
   if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
+  if (!lod_png.empty() && same_file_path(output, lod_png))
+    throw UsageError("--lod-png " + lod_png + " is the -o image; give it another name");
   SceneDesc scene = load_scene(scene_path, overrides);
   RenderResult result = render_scene(scene, common.render_options("render"));
-  // Created only now, so a scene error leaves nothing behind.
-  std::filesystem::path parent = std::filesystem::path(output).parent_path();
-  std::error_code ignored;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
-  write_image(result.film, output);
-  if (!lod_png.empty()) write_heatmap(result.film.select({"lod"}), lod_png);
+  // Folders are made only now, so a scene error leaves nothing behind; the image and its LOD
+  // heatmap appear together or not at all.
+  OutputGroup outputs;
+  create_parent_folder(output);
+  write_image(result.film, outputs.add(output));
+  if (!lod_png.empty()) {
+    create_parent_folder(lod_png);
+    write_heatmap(result.film.select({"lod"}), outputs.add(lod_png));
+  }
+  outputs.commit();
   if (!common.quiet) {
     double rays_per_s = result.render_s > 0 ? result.total_rays() / result.render_s : 0.0;
     std::printf(
@@ -112,7 +134,7 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
 struct WarningPrinter {
   ~WarningPrinter() {
     for (const std::string& warning : take_warnings())
-      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      std::fprintf(stderr, "warning: %s\n", printable(warning).c_str());
   }
 };
 
@@ -127,7 +149,7 @@ struct Arguments {
   int repeats = 3;
   int sweep_repeats = 1;
   bool thread_scaling = false;
-  std::string homework_scenes = "scenes/shadows/homework";
+  std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
 };
 
 struct Commands {
@@ -183,7 +205,7 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.homework = report->add_subcommand(
       "homework", "The lecture's shadow-technique table, each cell measured against exact rays");
   c.homework->add_option("--scenes", a.homework_scenes,
-                         "Folder of the homework scenes (default: scenes/shadows/homework)");
+                         "Folder of the homework scenes (default: " + a.homework_scenes + ")");
   c.homework->add_option("-o,--output", a.output, "Output folder")->required();
   a.common.add_to(*c.homework);
   return c;
@@ -273,18 +295,33 @@ int run_command(const Commands& c, const Arguments& a) {
 
 }  // namespace
 
+// CLI11 answers an unknown first word with only "A subcommand is required"; name it instead.
+bool is_unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands({})) names.push_back(command->get_name());
+  const std::string word = argv[1];
+  if (std::find(names.begin(), names.end(), word) != names.end()) return false;
+  std::fprintf(stderr, "mapray: error: unknown command '%s'; the commands are %s%s\n",
+               printable(word).c_str(), join(names, ", ").c_str(),
+               did_you_mean(word, names).c_str());
+  return true;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mapray 0.1");
   Arguments arguments;
   const Commands commands = add_commands(app, arguments);
+  if (is_unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  install_interrupt_cleanup();
   const WarningPrinter warning_printer;
   return run_command(commands, arguments);
 }

@@ -6,6 +6,26 @@
 
 namespace mapray {
 
+// `text` with every control byte (NUL, ESC, newline...) spelt as \xNN: a message may quote a
+// scene's string, and such bytes would cut it short (NUL) or reach the terminal raw (escape
+// sequences).
+inline std::string printable(const std::string& text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
 // Where a value came from: a scene file (or a `--set` override) and its 1-based line/column.
 struct FileLoc {
   std::string file;
@@ -22,7 +42,7 @@ struct FileLoc {
 class SceneError : public std::runtime_error {
  public:
   SceneError(FileLoc loc, const std::string& message)
-      : std::runtime_error(loc.str() + ": error: " + message),
+      : std::runtime_error(printable(loc.str() + ": error: " + message)),
         loc_(std::move(loc)),
         message_(message) {}
   const FileLoc& loc() const { return loc_; }
@@ -36,14 +56,16 @@ class SceneError : public std::runtime_error {
 // Bad command-line usage: exit code 2.
 class UsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& message) : std::runtime_error(printable(message)) {}
 };
 
 // A file that cannot be read or written, named by path: exit code 1 unless it is a scene input.
 class IoError : public std::runtime_error {
  public:
   IoError(const std::string& path, const std::string& message)
-      : std::runtime_error(path + ": error: " + message), path_(path), message_(message) {}
+      : std::runtime_error(printable(path + ": error: " + message)),
+        path_(path),
+        message_(message) {}
   const std::string& path() const { return path_; }
   const std::string& message() const { return message_; }
 

@@ -2,7 +2,7 @@
 //
 // Writes go to a temporary file beside the target ("name.tmp.exr": OIIO picks the format from
 // the last extension) which is renamed into place, so a reader never sees a half-written image
-// and a failed write leaves nothing behind. Reads return the stored values as floats without any
+// and a failed or interrupted write leaves nothing behind (temporary_file.h). Reads return the stored values as floats without any
 // colour conversion: whether 8-bit data are sRGB is the caller's decision (see
 // textures/image_texture.h).
 #include "renderer/core/image.h"
@@ -19,7 +19,10 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/stderr_capture.h"
+#include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
+#include "renderer/core/warnings.h"
 
 namespace mapray {
 
@@ -44,24 +47,18 @@ fs::path temp_path_for(const fs::path& target) {
   return tmp;
 }
 
-void remove_quietly(const fs::path& p) {
-  std::error_code ignored;
-  fs::remove(p, ignored);
-}
-
 // Writes `data` (laid out as `spec` says, of type `format`) to `path` through a temporary file.
 void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,
                         const void* data) {
-  const fs::path target(path);
-  const fs::path tmp = temp_path_for(target);
+  TemporaryFile tmp(temp_path_for(fs::path(path)).string());
   std::string failure;
   {
-    auto out = OIIO::ImageOutput::create(tmp.string());
+    auto out = OIIO::ImageOutput::create(tmp.path());
     if (!out) {
       throw IoError(
           path, "cannot create an image writer: " + one_line(OIIO::geterror(), "unknown format"));
     }
-    if (!out->open(tmp.string(), spec)) {
+    if (!out->open(tmp.path(), spec)) {
       failure = "cannot open for writing: " + one_line(out->geterror(), "open failed");
     } else if (!out->write_image(format, data)) {
       failure = "cannot write pixels: " + one_line(out->geterror(), "write failed");
@@ -70,16 +67,8 @@ void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec, OI
       failure = "cannot finish the file: " + one_line(out->geterror(), "close failed");
     }
   }  // `out` is destroyed here, so the temporary is closed before it is removed or renamed.
-  if (!failure.empty()) {
-    remove_quietly(tmp);
-    throw IoError(path, failure);
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    remove_quietly(tmp);
-    throw IoError(path, "cannot move " + tmp.string() + " into place: " + ec.message());
-  }
+  if (!failure.empty()) throw IoError(path, failure);
+  tmp.commit(path);
 }
 
 uint8_t encode_srgb8(float linear) {
@@ -206,18 +195,28 @@ void require_image_file(const std::string& path) {
   if (const auto reason = not_a_regular_file(path)) throw IoError(path, "cannot read: " + *reason);
 }
 
+// What the image libraries printed while a file was read: a warning if the read went well (an
+// error has its own message).
+void report_library_output(StderrCapture& capture, const std::string& path) {
+  const std::string printed = capture.finish();
+  if (!printed.empty()) report_warning(path + ": " + printed);
+}
+
 }  // namespace
 
 ImageHeader read_image_header(const std::string& path) {
   require_image_file(path);
+  StderrCapture capture;
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw IoError(path, one_line(OIIO::geterror(), "cannot open as an image"));
   const OIIO::ImageSpec& spec = in->spec();
+  report_library_output(capture, path);
   return {spec.width, spec.height, spec.nchannels};
 }
 
 Image read_image(const std::string& path) {
   require_image_file(path);
+  StderrCapture capture;
 
   // PNG/TIFF readers premultiply unassociated alpha by default, which would darken colours
   // wherever alpha < 1; textures ignore alpha, so keep the stored colour values.
@@ -244,6 +243,7 @@ Image read_image(const std::string& path) {
     throw IoError(path, "cannot read pixels: " + one_line(in->geterror(), "read failed"));
   }
   in->close();
+  report_library_output(capture, path);
   return image;
 }
 

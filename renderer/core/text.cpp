@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/temporary_file.h"
 
 namespace mapray {
 
@@ -40,26 +41,15 @@ void create_output_folder(const std::string& path) {
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const std::string temporary = path + ".tmp";
-  std::error_code ignored;
+  TemporaryFile temporary(path + ".tmp");
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path, "cannot open " + temporary + " for writing");
+    std::ofstream out(temporary.path(), std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError(path, "cannot open " + temporary.path() + " for writing");
     out.write(text.data(), std::streamsize(text.size()));
     out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(temporary, ignored);
-      throw IoError(path, "write failed");
-    }
+    if (!out) throw IoError(path, "write failed");
   }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ignored);
-    throw IoError(path, "cannot rename " + temporary + ": " + ec.message());
-  }
+  temporary.commit(path);
 }
 
 }  // namespace mapray
