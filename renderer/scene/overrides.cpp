@@ -85,8 +85,14 @@ void apply_override(toml::table& document, const Override& override_) {
       node = table->get(keys[i]);
     }
     if (!node->is_table()) {
-      throw SceneError(at, "cannot set '" + override_.path + "': '" + walked + "' is " +
-                               type_name(*node) + ", not a table");
+      // What is wrong is the scene's own value (a [[render]] array, say): point at it.
+      const toml::source_region& where = node->source();
+      const bool from_file = where.path && where.path->rfind("--set ", 0) != 0;
+      const FileLoc blamed =
+          from_file ? FileLoc{*where.path, int(where.begin.line), int(where.begin.column)} : at;
+      throw SceneError(blamed, "'" + walked + "' is " + type_name(*node) +
+                                   ", not a table, so --set " + override_.path +
+                                   " cannot set a key in it");
     }
     table = node->as_table();
   }

@@ -1,0 +1,83 @@
+// The memory a render will hold, estimated before it is built, and the budget it must fit.
+#include <gtest/gtest.h>
+
+#include "renderer/core/errors.h"
+#include "renderer/memory_budget.h"
+#include "renderer/scene/scene_loader.h"
+#include "renderer/shapes/mesh_shape.h"
+
+namespace mapray {
+namespace {
+
+constexpr char kScene[] = R"(format = 1
+[render]
+resolution = [1000, 500]
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[lights.key]
+type = "point"
+position = [0, 3, 0]
+shadow = { method = "map", resolution = 1024 }
+[lights.sun]
+type = "directional"
+[objects.floor]
+type = "plane"
+material = "grey"
+subdivisions = 100
+)";
+
+uint64_t item_bytes(const MemoryEstimate& estimate, const std::string& what) {
+  for (const MemoryItem& item : estimate.items) {
+    if (item.what.rfind(what, 0) == 0) return item.bytes;
+  }
+  return 0;
+}
+
+TEST(MemoryBudget, EstimatesTheFilmMapsAndMeshes) {
+  const SceneDesc scene = load_scene_from_string(kScene, "s.toml");
+  const MemoryEstimate estimate = estimate_render_memory(scene);
+  // 9 channels + 2 per light, floats.
+  EXPECT_EQ(item_bytes(estimate, "film 1000x500 x 13 channels"), 1000u * 500u * 13u * 4u);
+  // A point light's map is a cube of six depth faces; exact rays store nothing.
+  EXPECT_EQ(item_bytes(estimate, "shadow map of light 'key'"), 6u * 1024u * 1024u * 4u);
+  EXPECT_EQ(item_bytes(estimate, "shadow map of light 'sun'"), 0u);
+  EXPECT_EQ(item_bytes(estimate, "object 'floor'"), 2u * 100u * 100u * kEstimatedBytesPerTriangle);
+  EXPECT_EQ(estimate.items.front().what.rfind("film", 0), 0u);  // largest first (26 MB)
+  EXPECT_EQ(estimate_render_memory(scene, 3).total_bytes(),
+            estimate.total_bytes() + 2 * item_bytes(estimate, "film"));
+}
+
+TEST(MemoryBudget, RefusesAboveTheBudgetAtTheRenderTable) {
+  const SceneDesc scene = load_scene_from_string(kScene, "s.toml");
+  const uint64_t total = estimate_render_memory(scene).total_bytes();
+  EXPECT_NO_THROW(check_memory_budget(scene, total));
+  EXPECT_NO_THROW(check_memory_budget(scene, 0));  // no budget
+  try {
+    check_memory_budget(scene, total - 1);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_NE(e.message().find("more than the memory budget of"), std::string::npos);
+  }
+}
+
+TEST(MemoryBudget, ParsesSizes) {
+  EXPECT_EQ(parse_byte_size("512", "--max-memory"), 512u);
+  EXPECT_EQ(parse_byte_size("2K", "--max-memory"), 2048u);
+  EXPECT_EQ(parse_byte_size("1.5GiB", "--max-memory"), 1536ull << 20);
+  EXPECT_EQ(parse_byte_size("8g", "--max-memory"), 8ull << 30);
+  EXPECT_EQ(parse_byte_size("3MB", "--max-memory"), 3ull << 20);
+  for (const char* bad : {"", "0", "-1G", "1Q", "G", "1GG", "nan", "inf", "1e30T"})
+    EXPECT_THROW(parse_byte_size(bad, "--max-memory"), UsageError) << bad;
+  EXPECT_GT(default_memory_budget(), 0u);
+}
+
+TEST(MemoryBudget, FormatsBytes) {
+  EXPECT_EQ(format_bytes(512), "512 B");
+  EXPECT_EQ(format_bytes(1536), "1.5 KiB");
+  EXPECT_EQ(format_bytes(11ull << 30), "11.0 GiB");
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,54 @@
+// The bound on key nesting, checked before toml++ parses (and could overflow its stack).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "renderer/core/errors.h"
+#include "renderer/scene/toml_depth.h"
+
+namespace mapray {
+namespace {
+
+std::string dotted(int parts) {
+  std::string key = "a";
+  for (int i = 1; i < parts; ++i) key += ".a";
+  return key;
+}
+
+TEST(TomlDepth, AcceptsKeysUpToTheBound) {
+  EXPECT_NO_THROW(check_key_depth("[" + dotted(kMaxKeyParts) + "]\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth(dotted(kMaxKeyParts) + " = 1\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("a . \"b.c\" . 'd' = 1.5\n", "s.toml"));
+}
+
+TEST(TomlDepth, RefusesOnePartMoreAtTheKeysFirstPart) {
+  try {
+    check_key_depth("x = 1\n  " + dotted(kMaxKeyParts + 1) + " = 2\n", "s.toml");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_EQ(e.loc().column, 3);
+  }
+  EXPECT_THROW(check_key_depth("[[" + dotted(100) + "]]\n", "s.toml"), SceneError);
+  EXPECT_THROW(check_key_depth("x = {" + dotted(100) + " = 1}\n", "s.toml"), SceneError);
+  // Quoted parts count like bare ones.
+  std::string quoted = "\"q\"";
+  for (int i = 0; i < kMaxKeyParts; ++i) quoted += ".\"q\"";
+  EXPECT_THROW(check_key_depth(quoted + " = 1\n", "s.toml"), SceneError);
+}
+
+TEST(TomlDepth, DotsInStringsCommentsAndNumbersAreNoKeys) {
+  const std::string many_dots(5000, '.');
+  EXPECT_NO_THROW(check_key_depth("s = \"" + many_dots + "\"\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("s = '" + many_dots + "'\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("s = \"\"\"\n" + dotted(200) + "\n\"\"\"\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("s = '''\n" + dotted(200) + "\n'''\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("# " + dotted(200) + "\n", "s.toml"));
+  EXPECT_NO_THROW(check_key_depth("s = [1.5, 2.5, 3.5, 4.5, 1e-3, 1979-05-27T07:32:00.999]\n",
+                                  "s.toml"));
+  // An escaped quote does not end a string early.
+  EXPECT_NO_THROW(check_key_depth("s = \"\\\"" + dotted(200) + "\"\n", "s.toml"));
+}
+
+}  // namespace
+}  // namespace mapray
