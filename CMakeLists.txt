@@ -44,6 +44,15 @@ find_package(OpenVDB REQUIRED)
 set(CMAKE_MODULE_PATH ${mapray_saved_module_path})
 
 set(MAPRAY_WARNINGS -Wall -Wextra)
+# `make test-asan`: every target (and the libraries' own code) under AddressSanitizer and
+# UndefinedBehaviorSanitizer; any report ends the process, so a test or the fuzzer fails.
+# -O1 -g1 keeps the build and the suite fast enough to run in `make test`.
+option(MAPRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MAPRAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
 
@@ -98,6 +107,18 @@ target_compile_definitions(mapray_tests PRIVATE
 add_dependencies(mapray_tests mapray)
 include(GoogleTest)
 gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
+
+# The scene fuzzer (tests/fuzz/scene_fuzz.cpp): a bounded run is part of the suite, a long
+# one is `make fuzz`.
+file(GLOB fuzz_sources CONFIGURE_DEPENDS tests/fuzz/*.cpp)
+add_executable(mapray_fuzz ${fuzz_sources})
+target_compile_options(mapray_fuzz PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_fuzz PRIVATE mapray_renderer)
+set(MAPRAY_FUZZ_SECONDS 20 CACHE STRING "How long the suite's fuzz run lasts")
+add_test(NAME fuzz.scenes
+         COMMAND mapray_fuzz --corpus ${PROJECT_SOURCE_DIR}/scenes --seconds ${MAPRAY_FUZZ_SECONDS}
+                 --seed 1 --findings ${PROJECT_BINARY_DIR}/fuzz-findings)
+set_tests_properties(fuzz.scenes PROPERTIES TIMEOUT 600)
 
 # Microbenchmarks (Google Benchmark), run by hand: build/mapray_microbench
 file(GLOB bench_sources CONFIGURE_DEPENDS tests/bench/*.cpp)
