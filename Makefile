@@ -1,8 +1,16 @@
 # The two set-up commands of the README. Both install missing Debian packages first.
 BUILD_DIR ?= build
+ASAN_BUILD_DIR ?= build-asan
 JOBS ?= $(shell nproc)
+# `make fuzz`: how long, and which run (input i of a seed is always the same scene text).
+FUZZ_SECONDS ?= 600
+FUZZ_SEED ?= $(shell date +%s)
+# Any sanitizer report ends the process with an error, so the test or the fuzzer fails.
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build build-asan demo test test-asan fuzz bench clean
 
 deps:
 	bash tools/install-deps.sh
@@ -17,11 +25,27 @@ demo: build
 	@echo "image:  out/showcase/showcase.png"
 	@echo "report: out/showcase/report.html (metrics in out/showcase/report.json)"
 
+# The whole suite (with a 20 s fuzz run), then the whole suite again under the sanitizers
+# (with a 60 s fuzz run).
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	$(MAKE) test-asan
+
+build-asan: deps
+	cmake -S . -B $(ASAN_BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAPRAY_SANITIZE=ON \
+		-DMAPRAY_FUZZ_SECONDS=60
+	cmake --build $(ASAN_BUILD_DIR) -j $(JOBS)
+
+test-asan: build-asan
+	cd $(ASAN_BUILD_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
+
+# A long fuzz run under the sanitizers; findings land in $(ASAN_BUILD_DIR)/fuzz-long.
+fuzz: build-asan
+	$(SANITIZER_ENV) $(ASAN_BUILD_DIR)/mapray_fuzz --corpus scenes --seconds $(FUZZ_SECONDS) \
+		--seed $(FUZZ_SEED) --findings $(ASAN_BUILD_DIR)/fuzz-long
 
 bench: build
 	$(BUILD_DIR)/mapray bench scenes/bench/cornell.toml -o out/bench
 
 clean:
-	rm -rf $(BUILD_DIR) out
+	rm -rf $(BUILD_DIR) $(ASAN_BUILD_DIR) out

@@ -85,11 +85,14 @@ void apply_override(toml::table& document, const Override& override_) {
       node = table->get(keys[i]);
     }
     if (!node->is_table()) {
-      // What is wrong is the scene's own value (a [[render]] array, say): point at it.
+      // The scene format has no arrays of tables: a [[render]] in the file is the file's
+      // mistake, not the --set path's, so the message points at its line.
       const toml::source_region& where = node->source();
-      const bool from_file = where.path && where.path->rfind("--set ", 0) != 0;
+      const bool file_mistake = node->is_array_of_tables() && where.path &&
+                                where.path->rfind("--set ", 0) != 0;
       const FileLoc blamed =
-          from_file ? FileLoc{*where.path, int(where.begin.line), int(where.begin.column)} : at;
+          file_mistake ? FileLoc{*where.path, int(where.begin.line), int(where.begin.column)}
+                       : at;
       throw SceneError(blamed, "'" + walked + "' is " + type_name(*node) +
                                    ", not a table, so --set " + override_.path +
                                    " cannot set a key in it");
