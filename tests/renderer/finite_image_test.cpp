@@ -83,6 +83,30 @@ TEST(FiniteImage, HugeUvScaleWithEveryImageFilter) {
   }
 }
 
+// The committed scenes' own textures (on spheres, meshes and behind mirrors), scaled to the
+// float range with every image filter.
+TEST(FiniteImage, HugeUvScaleInTheCommittedScenes) {
+  for (const char* name : {"mip/checker-plane.toml", "mip/gltf-textured.toml",
+                           "mip/mirror-sphere.toml", "showcase.toml"}) {
+    const std::string path = (test::source_dir() / "scenes" / name).string();
+    const SceneDesc original = load_scene(path);
+    for (const auto& [texture, desc] : original.textures) {
+      for (const char* filter : {"trilinear", "ewa"}) {
+        std::vector<Override> overrides = {
+            {"render.resolution", "[32, 24]"},
+            {"render.spp", "2"},
+            {"textures." + texture + ".uv_scale", "[3e38, 3e38]"}};
+        if (desc.type == TextureType::kImage)
+          overrides.push_back({"textures." + texture + ".filter", filter});
+        RenderOptions options;
+        options.threads = 2;
+        expect_finite_image(render_scene(load_scene(path, overrides), options).film,
+                            std::string(name) + " " + texture + " " + filter);
+      }
+    }
+  }
+}
+
 TEST(FiniteImage, HugeUvScaleOnACheckerboard) {
   for (const char* filter : {"point", "box"}) {
     const std::string texture =
