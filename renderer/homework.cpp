@@ -113,7 +113,8 @@ std::string run_homework(const HomeworkOptions& options) {
   auto scene = [&](const char* name) {
     const fs::path path = dir / name;
     if (!fs::is_regular_file(path))
-      throw SceneError(FileLoc{path.string()}, "no such homework scene (--scenes names the folder)");
+      throw SceneError(FileLoc{path.string()},
+                       "no such homework scene (--scenes names the folder)");
     return path.string();
   };
   const std::string self_shadow = scene("self-shadow.toml"), curved = scene("curved-receiver.toml"),

@@ -21,7 +21,8 @@ struct RayCounts {
   uint64_t camera = 0;
   uint64_t shadow = 0;
   uint64_t reflection = 0;
-  // Samples whose radiance came out NaN (a defect): dropped, so the pixel stays finite.
+  // Samples whose radiance came out NaN (a defect): they count as black, so the pixel stays
+  // finite.
   uint64_t nan_samples = 0;
   void add(const RayCounts& o) {
     camera += o.camera;

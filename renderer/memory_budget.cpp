@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <set>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/core/text.h"
 
 namespace mapray {
 
@@ -60,11 +60,12 @@ std::set<std::string> used_image_textures(const SceneDesc& scene) {
 uint64_t texture_bytes(const TextureDesc& texture) {
   try {
     const ImageHeader header = read_image_header(texture.file);
-    const double base = double(header.width) * double(header.height) * double(header.channels) *
-                        sizeof(float);
+    const double base =
+        double(header.width) * double(header.height) * double(header.channels) * sizeof(float);
     return uint64_t(base * kPyramidFactor);
   } catch (const IoError& e) {
-    throw SceneError(texture.file_loc, "cannot read texture '" + texture.file + "': " + e.message());
+    throw SceneError(texture.file_loc,
+                     "cannot read texture '" + texture.file + "': " + e.message());
   }
 }
 
@@ -125,10 +126,10 @@ void check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int film
   if (budget_bytes == 0) return;
   const MemoryEstimate estimate = estimate_render_memory(scene, films);
   if (estimate.total_bytes() <= budget_bytes) return;
-  throw SceneError(scene.render.loc,
-                   "this render would hold an estimated " + estimate.describe() +
-                       ", more than the memory budget of " + format_bytes(budget_bytes) +
-                       "; make its largest items smaller or raise --max-memory");
+  throw SceneError(scene.render.loc, "this render would hold an estimated " + estimate.describe() +
+                                         ", more than the memory budget of " +
+                                         format_bytes(budget_bytes) +
+                                         "; make its largest items smaller or raise --max-memory");
 }
 
 uint64_t default_memory_budget() {
@@ -167,23 +168,6 @@ uint64_t parse_byte_size(const std::string& text, const std::string& option) {
   const double bytes = number * scale;
   if (!std::isfinite(bytes) || bytes < 1.0 || bytes > 1e19) return fail();
   return uint64_t(bytes);
-}
-
-std::string format_bytes(uint64_t bytes) {
-  static const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
-  double value = double(bytes);
-  int unit = 0;
-  while (value >= 1024.0 && unit < 5) {
-    value /= 1024.0;
-    ++unit;
-  }
-  char text[32];
-  if (unit == 0) {
-    std::snprintf(text, sizeof(text), "%llu B", static_cast<unsigned long long>(bytes));
-  } else {
-    std::snprintf(text, sizeof(text), "%.1f %s", value, kUnits[unit]);
-  }
-  return text;
 }
 
 }  // namespace mapray

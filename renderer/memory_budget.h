@@ -46,7 +46,4 @@ uint64_t default_memory_budget();
 // 1024. Throws UsageError naming `option` for anything else or for zero.
 uint64_t parse_byte_size(const std::string& text, const std::string& option);
 
-// "1.5 GiB", "640.0 MiB", "12.0 KiB", "512 B".
-std::string format_bytes(uint64_t bytes);
-
 }  // namespace mapray

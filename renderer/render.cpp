@@ -77,7 +77,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   output.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (output.counts.nan_samples > 0) {
     report_warning(std::to_string(output.counts.nan_samples) +
-                   " samples came out NaN and were left out of their pixels (a defect of "
+                   " samples came out NaN and count as black in their pixels (a defect of "
                    "mapray: please report the scene)");
   }
   if (log) {

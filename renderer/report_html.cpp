@@ -35,23 +35,6 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-std::string format_bytes(uint64_t bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
-  double value = double(bytes);
-  int unit = 0;
-  while (value >= 1024.0 && unit < 4) {
-    value /= 1024.0;
-    ++unit;
-  }
-  char buffer[64];
-  if (unit == 0) {
-    std::snprintf(buffer, sizeof buffer, "%llu B", static_cast<unsigned long long>(bytes));
-  } else {
-    std::snprintf(buffer, sizeof buffer, "%.2f %s", value, units[unit]);
-  }
-  return buffer;
-}
-
 std::string percent(double fraction) {
   return format_number(100.0 * fraction, "%.3f") + " %";
 }
@@ -144,7 +127,7 @@ void write_figure_rows(std::ostringstream& h, const Figures& f) {
       << "</td></tr>\n";
   };
   row("build (s)", format_number(f.build_s, "%.3f"));
-  row("memory", format_bytes(f.memory_bytes));
+  row("memory", format_bytes(f.memory_bytes, 2));
   if (f.extra_primitives) row("extra primitives", std::to_string(f.extra_primitives));
   if (f.light_view_rays) row("rays from the light at build", std::to_string(f.light_view_rays));
   for (const std::string& w : f.warnings) row("warning", w);
@@ -201,14 +184,14 @@ void write_costs(std::ostringstream& h, const ReportInputs& in) {
   row("build time (s)", format_number(in.approx.build_s, "%.3f"),
       format_number(in.reference.build_s, "%.3f"));
   row("rays", std::to_string(in.approx.total_rays()), std::to_string(in.reference.total_rays()));
-  row("memory (all structures)", format_bytes(in.approx.total_memory_bytes()),
-      format_bytes(in.reference.total_memory_bytes()));
+  row("memory (all structures)", format_bytes(in.approx.total_memory_bytes(), 2),
+      format_bytes(in.reference.total_memory_bytes(), 2));
   std::set<std::string> structures;
   for (const auto& [name, s] : in.approx.structures) structures.insert(name);
   for (const auto& [name, s] : in.reference.structures) structures.insert(name);
   auto bytes_of = [](const RenderResult& r, const std::string& name) -> std::string {
     auto it = r.structures.find(name);
-    return it == r.structures.end() ? "-" : format_bytes(it->second.memory_bytes);
+    return it == r.structures.end() ? "-" : format_bytes(it->second.memory_bytes, 2);
   };
   for (const std::string& name : structures)
     row("memory: " + name, bytes_of(in.approx, name), bytes_of(in.reference, name));

@@ -117,9 +117,10 @@ class ImageTexture : public Texture {
 // and values outside 0..1 are clamped with one warning (renderer/core/warnings.h) per image.
 void require_albedo_texels(Image& image, const std::string& path);
 
-// Reads an image file into an ImageTexture (its texels checked by require_albedo_texels). Colour space: auto decodes sRGB from integer formats
-// (8/16-bit PNG, JPEG, TIFF) and keeps float formats (EXR, HDR) linear; srgb or linear forces
-// one. Throws IoError naming the path when the file cannot be read.
+// Reads an image file into an ImageTexture, its texels checked by require_albedo_texels.
+// Colour space: auto decodes sRGB from integer formats (8/16-bit PNG, JPEG, TIFF) and keeps
+// float formats (EXR, HDR) linear; srgb or linear forces one. Throws IoError naming the path
+// when the file cannot be read.
 std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
                                                  const ImageSampling& sampling);
 

@@ -46,9 +46,10 @@ struct CommonOptions {
   std::string max_memory;  // empty: default_memory_budget()
 
   void add_to(CLI::App& command) {
-    command.add_option("--max-memory", max_memory,
-                     "Refuse a render estimated to hold more memory (e.g. 8G, 512M; default: "
-                     "half of the physical memory)")
+    command
+        .add_option("--max-memory", max_memory,
+                    "Refuse a render estimated to hold more memory (e.g. 8G, 512M; default: "
+                    "half of the physical memory)")
         ->type_name("SIZE");
     command.add_option("--set", sets, "Override a scene value: PATH=VALUE (TOML), repeatable")
         ->type_name("PATH=VALUE");
@@ -85,7 +86,8 @@ std::string megabytes(uint64_t bytes) {
 // Whether two paths name the same file (through "..", "." and links to folders).
 bool same_file_path(const std::string& a, const std::string& b) {
   std::error_code ignored;
-  return std::filesystem::weakly_canonical(a, ignored) == std::filesystem::weakly_canonical(b, ignored);
+  return std::filesystem::weakly_canonical(a, ignored) ==
+         std::filesystem::weakly_canonical(b, ignored);
 }
 
 // The folder an output goes in, made with its parents when missing. Throws IoError.

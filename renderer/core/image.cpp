@@ -2,9 +2,9 @@
 //
 // Writes go to a temporary file beside the target ("name.tmp.exr": OIIO picks the format from
 // the last extension) which is renamed into place, so a reader never sees a half-written image
-// and a failed or interrupted write leaves nothing behind (temporary_file.h). Reads return the stored values as floats without any
-// colour conversion: whether 8-bit data are sRGB is the caller's decision (see
-// textures/image_texture.h).
+// and a failed or interrupted write leaves nothing behind (temporary_file.h). Reads return the
+// stored values as floats without any colour conversion: whether 8-bit data are sRGB is the
+// caller's decision (see textures/image_texture.h).
 #include "renderer/core/image.h"
 
 #include <algorithm>

@@ -21,7 +21,9 @@ StderrCapture::StderrCapture() {
   }
 }
 
-StderrCapture::~StderrCapture() { finish(); }
+StderrCapture::~StderrCapture() {
+  finish();
+}
 
 std::string StderrCapture::finish() {
   if (capture_fd_ < 0) return "";

@@ -10,7 +10,7 @@ namespace mapray {
 
 class StderrCapture {
  public:
-  StderrCapture();  // captures nothing when stderr cannot be redirected
+  StderrCapture();   // captures nothing when stderr cannot be redirected
   ~StderrCapture();  // restores stderr
   StderrCapture(const StderrCapture&) = delete;
   StderrCapture& operator=(const StderrCapture&) = delete;

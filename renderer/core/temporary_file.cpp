@@ -68,7 +68,8 @@ void install_interrupt_cleanup() {
   }
 }
 
-TemporaryFile::TemporaryFile(std::string path) : path_(std::move(path)), slot_(register_path(path_)) {}
+TemporaryFile::TemporaryFile(std::string path)
+    : path_(std::move(path)), slot_(register_path(path_)) {}
 
 TemporaryFile::~TemporaryFile() {
   if (!committed_) remove_quietly(path_);
@@ -88,8 +89,7 @@ void TemporaryFile::commit(const std::string& target) {
 
 std::string OutputGroup::add(const std::string& target) {
   fs::path temporary(target);
-  temporary.replace_filename(temporary.stem().string() + ".part" +
-                             temporary.extension().string());
+  temporary.replace_filename(temporary.stem().string() + ".part" + temporary.extension().string());
   outputs_.push_back({target, std::make_unique<TemporaryFile>(temporary.string())});
   return outputs_.back().temporary->path();
 }

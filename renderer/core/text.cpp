@@ -34,6 +34,23 @@ std::string format_number(double value, const char* format) {
   return buffer;
 }
 
+std::string format_bytes(uint64_t bytes, int decimals) {
+  static const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  double value = double(bytes);
+  int unit = 0;
+  while (value >= 1024.0 && unit < 5) {
+    value /= 1024.0;
+    ++unit;
+  }
+  char text[64];
+  if (unit == 0) {
+    std::snprintf(text, sizeof(text), "%llu B", static_cast<unsigned long long>(bytes));
+  } else {
+    std::snprintf(text, sizeof(text), "%.*f %s", decimals, value, kUnits[unit]);
+  }
+  return text;
+}
+
 void create_output_folder(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);

@@ -1,6 +1,7 @@
 // Small string helpers for messages, reports and CSV.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace mapray {
@@ -15,6 +16,9 @@ std::string one_line(std::string message, const std::string& fallback = "",
 
 // printf-formatted, with "inf", "-inf" and "nan" spelt out the same on every platform.
 std::string format_number(double value, const char* format = "%.6g");
+
+// "1.5 GiB", "640.0 MiB", "512 B": powers of 1024 with `decimals` digits after the point.
+std::string format_bytes(uint64_t bytes, int decimals = 1);
 
 // Creates the folder `path` (and its parents) unless it exists. Throws IoError naming it.
 void create_output_folder(const std::string& path);

@@ -50,14 +50,19 @@ toml::table parse_override_value(const std::string& value, const std::string& so
   }
 }
 
+// Checked before the path names anything: every node made for it carries the whole path as
+// its source, so a path of 50,000 parts would take gigabytes (and nest as deep).
+void check_path_depth(const std::string& path) {
+  const auto parts = std::count(path.begin(), path.end(), '.') + 1;
+  if (parts <= kMaxKeyParts) return;
+  throw SceneError(FileLoc{"--set " + path.substr(0, 40) + "..."},
+                   "the --set path has " + std::to_string(parts) +
+                       " parts; keys may nest at most " + std::to_string(kMaxKeyParts) +
+                       " levels deep");
+}
+
 void apply_override(toml::table& document, const Override& override_) {
-  // Checked before the path names anything: every node made below carries it as its source.
-  const auto parts = std::count(override_.path.begin(), override_.path.end(), '.') + 1;
-  if (parts > kMaxKeyParts) {
-    throw SceneError(FileLoc{"--set " + override_.path.substr(0, 40) + "..."},
-                     "the --set path has " + std::to_string(parts) + " parts; keys may nest at most " +
-                         std::to_string(kMaxKeyParts) + " levels deep");
-  }
+  check_path_depth(override_.path);
   const std::string source = "--set " + override_.path;
   const FileLoc at{source, 1, 1};
   std::vector<std::string> keys;

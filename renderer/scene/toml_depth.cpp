@@ -68,9 +68,9 @@ class KeyDepthScan {
   void check() const {
     if (parts_ <= kMaxKeyParts) return;
     throw SceneError(FileLoc{source_, run_line_, run_column_},
-                     "a dotted key or table header has more than " +
-                         std::to_string(kMaxKeyParts) + " parts; keys may nest at most " +
-                         std::to_string(kMaxKeyParts) + " levels deep");
+                     "a dotted key or table header has more than " + std::to_string(kMaxKeyParts) +
+                         " parts; keys may nest at most " + std::to_string(kMaxKeyParts) +
+                         " levels deep");
   }
 
   // A quoted key part continues a run; a quoted value is skipped without effect on it.

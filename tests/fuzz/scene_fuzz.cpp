@@ -68,16 +68,26 @@ Options parse_options(int argc, char** argv) {
     if (i + 1 >= argc) usage("missing value after " + flag);
     const std::string value = argv[++i];
     try {
-      if (flag == "--corpus") o.corpus = value;
-      else if (flag == "--seconds") o.seconds = std::stod(value);
-      else if (flag == "--count") o.count = std::stoull(value);
-      else if (flag == "--seed") o.seed = std::stoull(value);
-      else if (flag == "--start") o.start = std::stoull(value);
-      else if (flag == "--findings") o.findings = value;
-      else if (flag == "--timeout") o.timeout_s = std::stod(value);
-      else if (flag == "--max-rss-mb") o.max_rss_mb = std::stoull(value);
-      else if (flag == "--print") o.print = std::stoll(value);
-      else usage("unknown option " + flag);
+      if (flag == "--corpus")
+        o.corpus = value;
+      else if (flag == "--seconds")
+        o.seconds = std::stod(value);
+      else if (flag == "--count")
+        o.count = std::stoull(value);
+      else if (flag == "--seed")
+        o.seed = std::stoull(value);
+      else if (flag == "--start")
+        o.start = std::stoull(value);
+      else if (flag == "--findings")
+        o.findings = value;
+      else if (flag == "--timeout")
+        o.timeout_s = std::stod(value);
+      else if (flag == "--max-rss-mb")
+        o.max_rss_mb = std::stoull(value);
+      else if (flag == "--print")
+        o.print = std::stoll(value);
+      else
+        usage("unknown option " + flag);
     } catch (const std::logic_error&) {
       usage("bad value for " + flag + ": " + value);
     }
@@ -189,8 +199,7 @@ class Watchdog {
       const auto started = Clock::time_point(Clock::duration(started_.load()));
       if (std::chrono::duration<double>(Clock::now() - started).count() < timeout_s_) continue;
       std::fprintf(stderr, "mapray_fuzz: FINDING: input %llu hangs (over %.0f s); it is %s\n",
-                   static_cast<unsigned long long>(index_.load()), timeout_s_,
-                   report_.c_str());
+                   static_cast<unsigned long long>(index_.load()), timeout_s_, report_.c_str());
       std::_Exit(3);
     }
   }
@@ -236,8 +245,12 @@ int run(const Options& o) {
       outcome = Outcome::kFinding;
     }
     switch (outcome) {
-      case Outcome::kRejected: ++rejected; break;
-      case Outcome::kRendered: ++rendered; break;
+      case Outcome::kRejected:
+        ++rejected;
+        break;
+      case Outcome::kRendered:
+        ++rendered;
+        break;
       case Outcome::kFinding: {
         ++found;
         const fs::path file = findings / ("finding-" + std::to_string(index) + ".toml");
@@ -254,9 +267,8 @@ int run(const Options& o) {
       "a scene error, %llu rendered, %llu findings, peak memory %llu MiB\n",
       static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.start),
       static_cast<unsigned long long>(index), static_cast<unsigned long long>(index - o.start),
-      elapsed, static_cast<unsigned long long>(rejected),
-      static_cast<unsigned long long>(rendered), static_cast<unsigned long long>(found),
-      static_cast<unsigned long long>(peak_rss_mb()));
+      elapsed, static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(rendered),
+      static_cast<unsigned long long>(found), static_cast<unsigned long long>(peak_rss_mb()));
   fs::remove(current);
   return found == 0 ? 0 : 1;
 }

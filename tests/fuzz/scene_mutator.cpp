@@ -29,14 +29,14 @@ class Random {
   uint64_t state_;
 };
 
+// clang-format off
 // Values at the edges of what the loader accepts, and just past them.
 const std::vector<std::string> kNumbers = {
-    "0",     "-0",     "1",         "-1",        "0.5",        "1e-45",      "1e-38",
-    "3.4e38", "3.5e38", "-3.4e38",  "1e308",     "inf",        "-inf",       "nan",
-    "16384", "16385",  "65536",     "65537",     "2147483647", "-2147483648", "4294967296",
-    "9223372036854775807", "-9223372036854775808", "1e7", "1.0000001e7", "1e-7", "2048", "64",
-    "[0, 0, 0]", "[1e30, 1e30]", "[3e38, 3e38, 3e38]", "[0, 1]", "[1, 0, 0]", "[]", "{}",
-    "true", "\"\""};
+    "0", "-0", "1", "-1", "0.5", "1e-45", "1e-38", "3.4e38", "3.5e38", "-3.4e38", "1e308",
+    "inf", "-inf", "nan", "16384", "16385", "65536", "65537", "2147483647", "-2147483648",
+    "4294967296", "9223372036854775807", "-9223372036854775808", "1e7", "1.0000001e7", "1e-7",
+    "2048", "64", "[0, 0, 0]", "[1e30, 1e30]", "[3e38, 3e38, 3e38]", "[0, 1]", "[1, 0, 0]",
+    "[]", "{}", "true", "\"\""};
 
 // Structure the parser must reject (or survive).
 const std::vector<std::string> kFragments = {
@@ -46,9 +46,10 @@ const std::vector<std::string> kFragments = {
 const std::vector<std::string> kOptionNames = {
     "ray", "map", "hybrid", "volume", "planar", "projective", "zpass", "zfail", "pcf", "pcss",
     "none", "nearest", "bilinear", "trilinear", "ewa", "point", "box", "cones", "differentials",
-    "orthographic", "perspective", "diffuse", "mirror", "plane", "sphere", "box", "cylinder",
-    "mesh", "image", "checkerboard", "constant", "spot", "rect", "directional", "srgb", "linear",
-    "auto", "clamp", "repeat", "mirror", "", "a.b", "../../etc/passwd"};
+    "orthographic", "perspective", "diffuse", "mirror", "plane", "sphere", "cylinder", "mesh",
+    "image", "checkerboard", "constant", "spot", "rect", "directional", "srgb", "linear", "auto",
+    "clamp", "repeat", "", "a.b", "../../etc/passwd"};
+// clang-format on
 
 std::vector<std::string> collect_keys(const std::vector<SeedScene>& seeds) {
   std::set<std::string> keys;
@@ -95,11 +96,11 @@ std::vector<std::pair<size_t, size_t>> number_spans(const std::string& text) {
     size_t begin = i;
     if (begin > 0 && (text[begin - 1] == '-' || text[begin - 1] == '+')) --begin;
     size_t end = i;
-    while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
-                                 text[end] == '.' || text[end] == 'e' || text[end] == 'E' ||
-                                 text[end] == '_' ||
-                                 ((text[end] == '-' || text[end] == '+') &&
-                                  (text[end - 1] == 'e' || text[end - 1] == 'E')))) {
+    while (end < text.size() &&
+           (std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '.' ||
+            text[end] == 'e' || text[end] == 'E' || text[end] == '_' ||
+            ((text[end] == '-' || text[end] == '+') &&
+             (text[end - 1] == 'e' || text[end - 1] == 'E')))) {
       ++end;
     }
     spans.emplace_back(begin, end);
@@ -212,10 +213,10 @@ Mutant SceneMutator::mutate(uint64_t seed, uint64_t index) const {
         break;
       }
       default: {  // a known key set to an edge value, where another key was
-        const std::string line = random.pick(keys_) + " = " +
-                                 (random.below(3) == 0 ? "\"" + random.pick(strings_) + "\""
-                                                       : random.pick(kNumbers)) +
-                                 "\n";
+        const std::string line =
+            random.pick(keys_) + " = " +
+            (random.below(3) == 0 ? "\"" + random.pick(strings_) + "\"" : random.pick(kNumbers)) +
+            "\n";
         text.insert(random.pick(lines), line);
         break;
       }

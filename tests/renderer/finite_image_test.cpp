@@ -27,7 +27,8 @@ spp = 4
 position = [0, 3, 3]
 look_at = [0, 0, 0]
 [textures.t]
-)" + texture + R"(
+)" + texture +
+         R"(
 [materials.m]
 type = "diffuse"
 albedo = "t"
@@ -92,10 +93,9 @@ TEST(FiniteImage, HugeUvScaleInTheCommittedScenes) {
     const SceneDesc original = load_scene(path);
     for (const auto& [texture, desc] : original.textures) {
       for (const char* filter : {"trilinear", "ewa"}) {
-        std::vector<Override> overrides = {
-            {"render.resolution", "[32, 24]"},
-            {"render.spp", "2"},
-            {"textures." + texture + ".uv_scale", "[3e38, 3e38]"}};
+        std::vector<Override> overrides = {{"render.resolution", "[32, 24]"},
+                                           {"render.spp", "2"},
+                                           {"textures." + texture + ".uv_scale", "[3e38, 3e38]"}};
         if (desc.type == TextureType::kImage)
           overrides.push_back({"textures." + texture + ".filter", filter});
         RenderOptions options;
@@ -109,8 +109,8 @@ TEST(FiniteImage, HugeUvScaleInTheCommittedScenes) {
 
 TEST(FiniteImage, HugeUvScaleOnACheckerboard) {
   for (const char* filter : {"point", "box"}) {
-    const std::string texture =
-        "type = \"checkerboard\"\nfilter = \"" + std::string(filter) + "\"\nuv_scale = [3e38, 3e38]";
+    const std::string texture = "type = \"checkerboard\"\nfilter = \"" + std::string(filter) +
+                                "\"\nuv_scale = [3e38, 3e38]";
     expect_finite_image(render_text(textured_scene(texture)), filter);
   }
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/text.h"
 #include "renderer/memory_budget.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
@@ -77,6 +78,7 @@ TEST(MemoryBudget, FormatsBytes) {
   EXPECT_EQ(format_bytes(512), "512 B");
   EXPECT_EQ(format_bytes(1536), "1.5 KiB");
   EXPECT_EQ(format_bytes(11ull << 30), "11.0 GiB");
+  EXPECT_EQ(format_bytes(1536, 2), "1.50 KiB");
 }
 
 }  // namespace

@@ -59,10 +59,10 @@ void expect_scene_error(const std::string& tag, const std::string& scene_text,
   const fs::path dir = test::temp_dir(tag);
   const fs::path scene = test::write_file(dir / "s.toml", scene_text);
   const fs::path err = dir / "err.txt";
-  EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "out.png").string() + " " +
-                       extra_args,
-                   err),
-            2)
+  EXPECT_EQ(
+      mapray("render " + scene.string() + " -o " + (dir / "out.png").string() + " " + extra_args,
+             err),
+      2)
       << tag << ": " << read(err);
   EXPECT_FALSE(fs::exists(dir / "out.png")) << tag;
   EXPECT_NE(read(err).find(message), std::string::npos) << tag << ": " << read(err);
@@ -97,12 +97,13 @@ TEST(HostileInput, OnlyRegularFilesAreAssets) {
                                     "[textures.t]\ntype = \"image\"\nfile = \"FILE\"\n"
                                     "[materials.m]\ntype = \"diffuse\"\nalbedo = \"t\"\n"
                                     "[objects.floor]\ntype = \"plane\"\nmaterial = \"m\"\n";
-  for (const auto& [file, kind] : {std::pair{"fifo.png", "a FIFO"},
-                                   std::pair{"zero.png", "a character device"}}) {
+  for (const auto& [file, kind] :
+       {std::pair{"fifo.png", "a FIFO"}, std::pair{"zero.png", "a character device"}}) {
     std::string text = texture_scene;
     text.replace(text.find("FILE"), 4, (dir / file).string());
-    expect_scene_error(file, text, "s.toml:16:8: error: cannot use " + (dir / file).string() +
-                                       " as a texture file: it is not a regular file (" + kind);
+    expect_scene_error(file, text,
+                       "s.toml:16:8: error: cannot use " + (dir / file).string() +
+                           " as a texture file: it is not a regular file (" + kind);
   }
   const std::string mesh = std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" +
                            (dir / "folder.gltf").string() + "\"\n";
@@ -112,7 +113,8 @@ TEST(HostileInput, OnlyRegularFilesAreAssets) {
 // A glTF file whose buffer is named by `uri`, holding one triangle.
 std::string gltf_with_buffer(const std::string& uri) {
   return R"({"asset": {"version": "2.0"},
-  "buffers": [{"uri": ")" + uri + R"(", "byteLength": 36}],
+  "buffers": [{"uri": ")" +
+         uri + R"(", "byteLength": 36}],
   "bufferViews": [{"buffer": 0, "byteLength": 36}],
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]})";
@@ -127,10 +129,10 @@ TEST(HostileInput, GltfBuffersAreRegularFilesToo) {
                                     std::pair{"fifo", "it is not a regular file (a FIFO)"},
                                     std::pair{"zero", "(a character device)"}}) {
     const fs::path gltf = test::write_file(dir / "m.gltf", gltf_with_buffer(uri));
-    expect_scene_error(std::string("buffer-") + uri,
-                       std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" +
-                           gltf.string() + "\"\n",
-                       reason);
+    expect_scene_error(
+        std::string("buffer-") + uri,
+        std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
+        reason);
   }
 }
 
@@ -140,10 +142,10 @@ TEST(HostileInput, CountsAFileClaimsMustBeHeldByTheFile) {
   const fs::path gltf = test::write_file(dir / "claim.gltf", R"({"asset": {"version": "2.0"},
   "accessors": [{"componentType": 5126, "count": 268435456, "type": "VEC3"}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]})");
-  expect_scene_error("claims",
-                     std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" +
-                         gltf.string() + "\"\n",
-                     "POSITION has no buffer view: its 268435456 vertices");
+  expect_scene_error(
+      "claims",
+      std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
+      "POSITION has no buffer view: its 268435456 vertices");
 }
 
 TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
@@ -153,10 +155,11 @@ TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
                      "16384x16384 x 11 channels: 11.0 GiB",
                      "--set 'render.resolution=[16384,16384]' --max-memory 1G");
   // A finely subdivided box: 50 million triangles.
-  expect_scene_error("budget-mesh",
-                     std::string(kScene) +
-                         "[objects.box]\ntype = \"box\"\nmaterial = \"grey\"\nsubdivisions = 2048\n",
-                     "(object 'box': 7.5 GiB", "--max-memory 2G");
+  expect_scene_error(
+      "budget-mesh",
+      std::string(kScene) +
+          "[objects.box]\ntype = \"box\"\nmaterial = \"grey\"\nsubdivisions = 2048\n",
+      "(object 'box': 7.5 GiB", "--max-memory 2G");
   expect_scene_error("budget-map", std::string(kScene) + kFloor,
                      "shadow map of light 'key': 1.5 GiB",
                      "--set lights.key.shadow.method=map --set lights.key.shadow.resolution=8192 "
@@ -171,8 +174,8 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
   const fs::path err = dir / "err.txt";
   test::write_file(dir / "file", "");
   // The heatmap cannot be written (its folder would be inside a file): no image either.
-  EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "a.png").string() +
-                       " --lod-png " + (dir / "file/lod.png").string(),
+  EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "a.png").string() + " --lod-png " +
+                       (dir / "file/lod.png").string(),
                    err),
             1);
   EXPECT_FALSE(fs::exists(dir / "a.png"));
@@ -185,8 +188,8 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
   EXPECT_TRUE(fs::exists(dir / "x/a.png"));
   EXPECT_TRUE(fs::exists(dir / "y/lod.png"));
   // One file cannot be both.
-  EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "b.png").string() +
-                       " --lod-png " + (dir / "./b.png").string(),
+  EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "b.png").string() + " --lod-png " +
+                       (dir / "./b.png").string(),
                    err),
             2);
   EXPECT_NE(read(err).find("is the -o image"), std::string::npos) << read(err);
@@ -213,8 +216,7 @@ done
 wait $pid
 echo "never saw the temporary"
 )");
-  ASSERT_EQ(test::run_command("bash " + script.string() + " > " + (dir / "out.txt").string()),
-            0);
+  ASSERT_EQ(test::run_command("bash " + script.string() + " > " + (dir / "out.txt").string()), 0);
   EXPECT_EQ(read(dir / "out.txt"), "status 130\n");  // 128 + SIGINT
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().filename().string().find("big"), std::string::npos) << entry.path();
@@ -246,9 +248,8 @@ TEST(HostileInput, MessagesComeAloneOnOneLine) {
   std::string array = std::string(kScene) + kFloor;
   array.replace(array.find("[render]"), 8, "[[render]]");
   const fs::path arrays = test::write_file(dir / "array.toml", array);
-  EXPECT_EQ(mapray("render " + arrays.string() + " -o " + (dir / "c.png").string() + " --spp 2",
-                   err),
-            2);
+  EXPECT_EQ(
+      mapray("render " + arrays.string() + " -o " + (dir / "c.png").string() + " --spp 2", err), 2);
   EXPECT_EQ(read(err).rfind(arrays.string() + ":2:1: error: 'render' is array", 0), 0u)
       << read(err);
 }

@@ -18,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void touch(const std::string& path) { std::ofstream(path) << "partial"; }
+void touch(const std::string& path) {
+  std::ofstream(path) << "partial";
+}
 
 TEST(TemporaryFile, CommitRenamesAndDestructionRemoves) {
   const fs::path dir = test::temp_dir("temporary");

@@ -44,8 +44,8 @@ TEST(TomlDepth, DotsInStringsCommentsAndNumbersAreNoKeys) {
   EXPECT_NO_THROW(check_key_depth("s = \"\"\"\n" + dotted(200) + "\n\"\"\"\n", "s.toml"));
   EXPECT_NO_THROW(check_key_depth("s = '''\n" + dotted(200) + "\n'''\n", "s.toml"));
   EXPECT_NO_THROW(check_key_depth("# " + dotted(200) + "\n", "s.toml"));
-  EXPECT_NO_THROW(check_key_depth("s = [1.5, 2.5, 3.5, 4.5, 1e-3, 1979-05-27T07:32:00.999]\n",
-                                  "s.toml"));
+  EXPECT_NO_THROW(
+      check_key_depth("s = [1.5, 2.5, 3.5, 4.5, 1e-3, 1979-05-27T07:32:00.999]\n", "s.toml"));
   // An escaped quote does not end a string early.
   EXPECT_NO_THROW(check_key_depth("s = \"\\\"" + dotted(200) + "\"\n", "s.toml"));
 }
