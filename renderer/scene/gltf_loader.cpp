@@ -3,6 +3,7 @@
 // stay inside their buffers, and a malformed file must end in a SceneError, not a crash.
 #include "renderer/scene/gltf_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -19,6 +20,7 @@
 // library itself defines TINYGLTF_IMPLEMENTATION.
 #include <tiny_gltf.h>
 
+#include "renderer/core/encoded_image_size.h"
 #include "renderer/core/image.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/text.h"
@@ -30,6 +32,9 @@ namespace {
 
 // More elements than this in one accessor is taken as a corrupt count rather than allocated.
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
+
+// An embedded image claiming more pixels than this (16384 x 16384) is not decoded.
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 
 // A glTF file, or a buffer or image it names, larger than this is refused before it is read.
 constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
@@ -165,7 +170,8 @@ class GltfLoader {
     parser.SetFsCallbacks({&file_exists, &tinygltf::ExpandFilePath, &read_whole_file,
                            &tinygltf::WriteWholeFile, nullptr});
     // Images nobody will look at are not decoded.
-    if (materials_ == GltfMaterials::kSkip) parser.SetImageLoader(&skip_image, nullptr);
+    parser.SetImageLoader(materials_ == GltfMaterials::kSkip ? &skip_image : &decode_image,
+                          nullptr);
     std::string err, warn;
     bool ok = false;
     try {
@@ -603,6 +609,26 @@ class GltfLoader {
       if (err) *err += e.message() + "\n";
       return false;
     }
+  }
+
+  // Decodes with tinygltf's own decoder once the header's size is known to be sane.
+  static bool decode_image(tinygltf::Image* image, const int index, std::string* err,
+                           std::string* warn, int width, int height, const unsigned char* bytes,
+                           int size, void* user_data) {
+    if (const auto claimed = encoded_image_size(bytes, size_t(std::max(size, 0)))) {
+      const bool sane = claimed->width > 0 && claimed->height > 0 &&
+                        uint64_t(claimed->width) * uint64_t(claimed->height) <= kMaxImagePixels;
+      if (!sane) {
+        if (err) {
+          *err += "image " + std::to_string(index) + " claims " + std::to_string(claimed->width) +
+                  "x" + std::to_string(claimed->height) + " pixels, more than " +
+                  std::to_string(kMaxImagePixels) + "\n";
+        }
+        return false;
+      }
+    }
+    return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size,
+                                   user_data);
   }
 
   static bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,

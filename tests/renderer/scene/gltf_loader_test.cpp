@@ -281,5 +281,20 @@ TEST(GltfLoader, NodeCycleIsASceneError) {
   expect_scene_error(make_gltf(t), "cycle", "node");
 }
 
+// A PNG whose header claims 20000 x 20000 pixels (1.6 GB decoded, 6.4 GB as float texels) in a
+// few bytes: it is refused before the decoder allocates.
+TEST(GltfLoader, AnEmbeddedImageClaimingTooManyPixelsIsNotDecoded) {
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                    0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+  for (uint32_t side : {20000u, 20000u}) {
+    for (int shift = 24; shift >= 0; shift -= 8) png.push_back((side >> shift) & 0xff);
+  }
+  png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});  // depth, colour type, ..., CRC
+  std::string json = make_gltf(TriangleGltf{});
+  json.pop_back();  // the closing brace
+  json += ", \"images\": [{\"uri\": \"data:image/png;base64," + base64(png) + "\"}]}";
+  expect_scene_error(json, "huge-image", "image 0 claims 20000x20000 pixels");
+}
+
 }  // namespace
 }  // namespace mapray
