@@ -57,6 +57,9 @@ enum FilmChannel : int {
   kFirstLight
 };
 
+// The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach.
+inline int film_channel_count(size_t lights) { return kFirstLight + 2 * static_cast<int>(lights); }
+
 // What a shadow technique is told about a hit.
 ShadingPoint shading_point(const SurfaceHit& hit);
 
@@ -65,7 +68,7 @@ class Integrator {
   explicit Integrator(const BuiltScene& scene);
 
   std::vector<std::string> channel_names() const;
-  int channel_count() const { return kFirstLight + 2 * static_cast<int>(scene_.lights.size()); }
+  int channel_count() const { return film_channel_count(scene_.lights.size()); }
 
   // Renders every sample of pixel (x, y) and writes the pixel's channels to out.
   // log, when given, receives every ray traced, in order.

@@ -11,19 +11,17 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
 #include "renderer/core/text.h"
+#include "renderer/integrator.h"
 
 namespace mapray {
 
 namespace {
 
-// The film's channels beside the per-light ones (Integrator::channel_names).
-constexpr uint64_t kFilmChannels = 9;
-constexpr uint64_t kChannelsPerLight = 2;
 // A mip pyramid adds a third to its base level.
 constexpr double kPyramidFactor = 4.0 / 3.0;
 
 uint64_t film_bytes(const SceneDesc& scene) {
-  const uint64_t channels = kFilmChannels + kChannelsPerLight * scene.lights.size();
+  const uint64_t channels = uint64_t(film_channel_count(scene.lights.size()));
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
@@ -98,7 +96,7 @@ std::string MemoryEstimate::describe(size_t max_items) const {
 
 MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   MemoryEstimate estimate;
-  const uint64_t channels = kFilmChannels + kChannelsPerLight * scene.lights.size();
+  const int channels = film_channel_count(scene.lights.size());
   estimate.items.push_back({"film " + std::to_string(scene.render.width) + "x" +
                                 std::to_string(scene.render.height) + " x " +
                                 std::to_string(channels) + " channels" +
