@@ -44,14 +44,15 @@ find_package(OpenVDB REQUIRED)
 set(CMAKE_MODULE_PATH ${mapray_saved_module_path})
 
 set(MAPRAY_WARNINGS -Wall -Wextra)
-# `make test-asan`: every target (and the libraries' own code) under AddressSanitizer and
-# UndefinedBehaviorSanitizer; any report ends the process, so a test or the fuzzer fails.
-# -O1 -g1 keeps the build and the suite fast enough to run in `make test`.
+# `make test-asan`: every target of ours under AddressSanitizer and UndefinedBehaviorSanitizer
+# (the Debian libraries are not instrumented, but ASan still sees their heap use); any report
+# ends the process, so a test or the fuzzer fails. -O1 -g1 keeps the build and the suite fast
+# enough to run in `make test`.
 option(MAPRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MAPRAY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1 -g1)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)

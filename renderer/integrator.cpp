@@ -171,8 +171,8 @@ void Integrator::render_pixel(int x, int y, float* out, RayCounts& counts,
                               std::vector<RecordedRay>* log) const {
   std::fill(out, out + channel_count(), 0.0f);
   PixelTally tally;
-  // Each sample is finite (radiance is clamped to the float maximum); their sum is taken in
-  // double so that even spp samples of that maximum do not overflow.
+  // Each sample is clamped to the float maximum (a NaN one, a defect, counts as black); their
+  // sum is taken in double so that even spp samples of that maximum do not overflow.
   glm::dvec3 sum(0.0);
   for (int s = 0; s < scene_.render.spp; ++s) {
     const glm::vec3 sample = trace_sample(x, y, s, out, tally, counts, log);

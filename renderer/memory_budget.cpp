@@ -19,6 +19,8 @@ namespace {
 
 // A mip pyramid adds a third to its base level.
 constexpr double kPyramidFactor = 4.0 / 3.0;
+// Estimates stop here (2^62 bytes), so that sums of them cannot wrap around.
+constexpr double kSaturated = 4611686018427387904.0;
 
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels = uint64_t(film_channel_count(scene.lights.size()));
@@ -58,9 +60,10 @@ std::set<std::string> used_image_textures(const SceneDesc& scene) {
 uint64_t texture_bytes(const TextureDesc& texture) {
   try {
     const ImageHeader header = read_image_header(texture.file);
-    const double base =
-        double(header.width) * double(header.height) * double(header.channels) * sizeof(float);
-    return uint64_t(base * kPyramidFactor);
+    const double bytes = double(header.width) * double(header.height) * double(header.channels) *
+                         sizeof(float) * kPyramidFactor;
+    // A hostile header can claim more than 64 bits count; it is refused either way.
+    return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
   } catch (const IoError& e) {
     throw SceneError(texture.file_loc,
                      "cannot read texture '" + texture.file + "': " + e.message());
@@ -81,7 +84,7 @@ uint64_t cgroup_memory_limit() {
 
 uint64_t MemoryEstimate::total_bytes() const {
   uint64_t total = 0;
-  for (const MemoryItem& item : items) total += item.bytes;
+  for (const MemoryItem& item : items) total = std::min(total + item.bytes, uint64_t(kSaturated));
   return total;
 }
 

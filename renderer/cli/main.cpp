@@ -85,9 +85,12 @@ std::string megabytes(uint64_t bytes) {
 
 // Whether two paths name the same file (through "..", "." and links to folders).
 bool same_file_path(const std::string& a, const std::string& b) {
-  std::error_code ignored;
-  return std::filesystem::weakly_canonical(a, ignored) ==
-         std::filesystem::weakly_canonical(b, ignored);
+  const auto resolved = [](const std::string& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
+    return error ? std::filesystem::absolute(path).lexically_normal() : canonical;
+  };
+  return resolved(a) == resolved(b);
 }
 
 // The folder an output goes in, made with its parents when missing. Throws IoError.

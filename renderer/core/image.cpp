@@ -1,7 +1,7 @@
 // Image I/O through OpenImageIO.
 //
-// Writes go to a temporary file beside the target ("name.tmp.exr": OIIO picks the format from
-// the last extension) which is renamed into place, so a reader never sees a half-written image
+// Writes go to a temporary file beside the target ("name.PID-N.tmp.exr": OIIO picks the format
+// from the last extension) which is renamed into place, so a reader never sees a half-written image
 // and a failed or interrupted write leaves nothing behind (temporary_file.h). Reads return the
 // stored values as floats without any colour conversion: whether 8-bit data are sRGB is the
 // caller's decision (see textures/image_texture.h).
@@ -41,16 +41,10 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-fs::path temp_path_for(const fs::path& target) {
-  fs::path tmp = target;
-  tmp.replace_filename(target.stem().string() + ".tmp" + target.extension().string());
-  return tmp;
-}
-
 // Writes `data` (laid out as `spec` says, of type `format`) to `path` through a temporary file.
 void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,
                         const void* data) {
-  TemporaryFile tmp(temp_path_for(fs::path(path)).string());
+  TemporaryFile tmp(unique_temporary_name(path, "tmp"));
   std::string failure;
   {
     auto out = OIIO::ImageOutput::create(tmp.path());

@@ -8,6 +8,9 @@
 
 namespace mapray {
 
+// The redirection is process-wide: it is meant for reads that run while no other thread writes
+// to stderr (images and meshes are read while the scene is built, before the frame's threads
+// and progress bar start).
 class StderrCapture {
  public:
   StderrCapture();   // captures nothing when stderr cannot be redirected

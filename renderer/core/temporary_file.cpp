@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 // nor follows pointers another thread may free. A slot's path is read only while it is ready.
 constexpr int kSlots = 32;
 constexpr size_t kMaxPath = 4096;
-enum SlotState : int { kFree = 0, kWriting = 1, kReady = 2 };
+// A slot's path is written while kWriting, read by the handler only after it has moved the
+// slot from kReady to kRemoving (so no thread can free and rewrite it meanwhile).
+enum SlotState : int { kFree = 0, kWriting = 1, kReady = 2, kRemoving = 3 };
 
 struct Slot {
   std::atomic<int> state{kFree};
@@ -41,12 +43,16 @@ int register_path(const std::string& path) {
 }
 
 void unregister_path(int slot) {
-  if (slot >= 0) g_slots[slot].state.store(kFree);
+  if (slot < 0) return;
+  int expected = kReady;
+  // While the handler removes this slot's file (on another thread) the slot stays taken.
+  while (!g_slots[slot].state.compare_exchange_weak(expected, kFree)) expected = kReady;
 }
 
 extern "C" void remove_temporaries_and_reraise(int signal_number) {
   for (Slot& slot : g_slots) {
-    if (slot.state.load() == kReady) unlink(slot.path);  // async-signal-safe
+    int expected = kReady;
+    if (slot.state.compare_exchange_strong(expected, kRemoving)) unlink(slot.path);
   }
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
@@ -61,11 +67,24 @@ void remove_quietly(const std::string& path) {
 
 void install_interrupt_cleanup() {
   for (int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction previous {};
+    sigaction(signal_number, nullptr, &previous);
+    // An ignored signal stays ignored (`nohup`, background jobs of a script).
+    if (previous.sa_handler == SIG_IGN) continue;
     struct sigaction action {};
     action.sa_handler = remove_temporaries_and_reraise;
     sigemptyset(&action.sa_mask);
     sigaction(signal_number, &action, nullptr);
   }
+}
+
+std::string unique_temporary_name(const std::string& target, const std::string& tag) {
+  static std::atomic<unsigned> counter{0};
+  fs::path path(target);
+  // The extension stays last: image writers choose the format from it.
+  path.replace_filename(path.stem().string() + "." + std::to_string(getpid()) + "-" +
+                        std::to_string(counter++) + "." + tag + path.extension().string());
+  return path.string();
 }
 
 TemporaryFile::TemporaryFile(std::string path)
@@ -88,9 +107,8 @@ void TemporaryFile::commit(const std::string& target) {
 }
 
 std::string OutputGroup::add(const std::string& target) {
-  fs::path temporary(target);
-  temporary.replace_filename(temporary.stem().string() + ".part" + temporary.extension().string());
-  outputs_.push_back({target, std::make_unique<TemporaryFile>(temporary.string())});
+  outputs_.push_back(
+      {target, std::make_unique<TemporaryFile>(unique_temporary_name(target, "part"))});
   return outputs_.back().temporary->path();
 }
 

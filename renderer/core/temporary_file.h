@@ -10,8 +10,13 @@
 
 namespace mapray {
 
-// Installs the signal handlers; the command line's main calls it once.
+// Installs the signal handlers (not over a signal the process ignores); the command line's
+// main calls it once.
 void install_interrupt_cleanup();
+
+// A name beside `target` that no other writer uses: "out.exr" → "out.PID-N.TAG.exr" (the
+// extension stays last, as image writers choose the format from it).
+std::string unique_temporary_name(const std::string& target, const std::string& tag);
 
 // One temporary file beside its target, registered for removal until it is committed.
 class TemporaryFile {
@@ -38,10 +43,10 @@ class TemporaryFile {
 // failure or an interrupt leaves none of them.
 class OutputGroup {
  public:
-  // The temporary to write for `target` ("out.exr" → "out.part.exr": the extension stays, as
-  // image writers choose the format from it).
+  // The temporary to write for `target`: unique_temporary_name(target, "part").
   std::string add(const std::string& target);
-  // Renames every file in the order added. Throws IoError.
+  // Renames every file in the order added. Throws IoError; a file already renamed then stays
+  // (renames within a folder fail only when the folder itself goes away).
   void commit();
 
  private:

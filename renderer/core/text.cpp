@@ -58,7 +58,7 @@ void create_output_folder(const std::string& path) {
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
-  TemporaryFile temporary(path + ".tmp");
+  TemporaryFile temporary(unique_temporary_name(path, "tmp"));
   {
     std::ofstream out(temporary.path(), std::ios::binary | std::ios::trunc);
     if (!out) throw IoError(path, "cannot open " + temporary.path() + " for writing");

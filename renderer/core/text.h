@@ -23,8 +23,8 @@ std::string format_bytes(uint64_t bytes, int decimals = 1);
 // Creates the folder `path` (and its parents) unless it exists. Throws IoError naming it.
 void create_output_folder(const std::string& path);
 
-// Writes text to path + ".tmp", then renames it over path, so a failure leaves no partial
-// file. Throws IoError.
+// Writes text to a temporary beside path (temporary_file.h), then renames it over path, so a
+// failure or an interrupt leaves no partial file. Throws IoError.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace mapray

@@ -33,10 +33,15 @@ namespace {
 // More elements than this in one accessor is taken as a corrupt count rather than allocated.
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
 
-// An embedded image claiming more pixels than this (16384 x 16384) is not decoded.
+// A file's images together may hold this many pixels (one 16384 x 16384 image); one claiming
+// more is not decoded.
 constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 
-// A glTF file, or a buffer or image it names, larger than this is refused before it is read.
+// Vertices, and triangles, that a file's nodes may instance in all: 2^26, about 10 GiB of
+// mesh and BVH at the memory budget's 160 bytes per triangle.
+constexpr uint64_t kMaxInstancedElements = uint64_t(1) << 26;
+
+// A glTF file and the buffers and images it names may hold this many bytes in all.
 constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
 
 int component_size(int component_type) {
@@ -167,11 +172,16 @@ class GltfLoader {
 
     tinygltf::TinyGLTF parser;
     // The file and every buffer or image it names are read through these: regular files only.
-    parser.SetFsCallbacks({&file_exists, &tinygltf::ExpandFilePath, &read_whole_file,
-                           &tinygltf::WriteWholeFile, nullptr});
+    tinygltf::FsCallbacks callbacks{};
+    callbacks.FileExists = &file_exists;
+    callbacks.ExpandFilePath = &tinygltf::ExpandFilePath;
+    callbacks.ReadWholeFile = &read_whole_file;
+    callbacks.WriteWholeFile = &tinygltf::WriteWholeFile;
+    callbacks.user_data = &totals_;
+    parser.SetFsCallbacks(callbacks);
     // Images nobody will look at are not decoded.
     parser.SetImageLoader(materials_ == GltfMaterials::kSkip ? &skip_image : &decode_image,
-                          nullptr);
+                          &totals_);
     std::string err, warn;
     bool ok = false;
     try {
@@ -438,6 +448,7 @@ class GltfLoader {
       fail(what + " POSITION has no buffer view: its " + std::to_string(positions.count) +
            " vertices would all be at the origin");
     }
+    hold(totals_.vertices, positions.count, "vertices");
     const std::vector<float> xyz = read_floats(positions, what + " POSITION", false);
     if (positions.count > std::numeric_limits<uint32_t>::max()) {
       fail(what + ": too many vertices");
@@ -476,6 +487,7 @@ class GltfLoader {
         fail(what + " indices have no buffer view: all " + std::to_string(view.count) +
              " would be 0, every triangle degenerate");
       }
+      hold(totals_.triangles, view.count / 3, "triangles");
       indices = read_indices(view, what + " indices");
       for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertex_count) {
@@ -485,6 +497,7 @@ class GltfLoader {
         }
       }
     } else {
+      hold(totals_.triangles, vertex_count / 3, "triangles");
       indices.resize(vertex_count);
       for (size_t i = 0; i < vertex_count; ++i) indices[i] = uint32_t(i);
     }
@@ -601,9 +614,11 @@ class GltfLoader {
   }
 
   static bool read_whole_file(std::vector<unsigned char>* out, std::string* err,
-                              const std::string& path, void*) {
+                              const std::string& path, void* user_data) {
+    ReadTotals& totals = *static_cast<ReadTotals*>(user_data);
     try {
-      *out = read_regular_file(path, kMaxFileBytes);
+      *out = read_regular_file(path, kMaxFileBytes - totals.file_bytes);
+      totals.file_bytes += out->size();
       return true;
     } catch (const IoError& e) {
       if (err) *err += e.message() + "\n";
@@ -611,24 +626,30 @@ class GltfLoader {
     }
   }
 
-  // Decodes with tinygltf's own decoder once the header's size is known to be sane.
+  // Decodes with tinygltf's own decoder once the header says a PNG or JPEG (the formats glTF
+  // allows) of a sane size, the file's images together within kMaxImagePixels.
   static bool decode_image(tinygltf::Image* image, const int index, std::string* err,
                            std::string* warn, int width, int height, const unsigned char* bytes,
                            int size, void* user_data) {
-    if (const auto claimed = encoded_image_size(bytes, size_t(std::max(size, 0)))) {
-      const bool sane = claimed->width > 0 && claimed->height > 0 &&
-                        uint64_t(claimed->width) * uint64_t(claimed->height) <= kMaxImagePixels;
-      if (!sane) {
-        if (err) {
-          *err += "image " + std::to_string(index) + " claims " + std::to_string(claimed->width) +
-                  "x" + std::to_string(claimed->height) + " pixels, more than " +
-                  std::to_string(kMaxImagePixels) + "\n";
-        }
-        return false;
-      }
+    ReadTotals& totals = *static_cast<ReadTotals*>(user_data);
+    const std::string name = "image " + std::to_string(index);
+    const auto claimed = encoded_image_size(bytes, size_t(std::max(size, 0)));
+    std::string problem;
+    if (!claimed) {
+      problem = name + " is neither a PNG nor a JPEG";
+    } else if (claimed->width <= 0 || claimed->height <= 0 ||
+               uint64_t(claimed->width) * uint64_t(claimed->height) >
+                   kMaxImagePixels - totals.image_pixels) {
+      problem = name + " claims " + std::to_string(claimed->width) + "x" +
+                std::to_string(claimed->height) + " pixels; the file's images may hold " +
+                std::to_string(kMaxImagePixels) + " in all";
     }
-    return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size,
-                                   user_data);
+    if (!problem.empty()) {
+      if (err) *err += problem + "\n";
+      return false;
+    }
+    totals.image_pixels += uint64_t(claimed->width) * uint64_t(claimed->height);
+    return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
   }
 
   static bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
@@ -636,6 +657,26 @@ class GltfLoader {
     return true;
   }
 
+  // What the file has asked to be held so far, each bounded: bytes read (the file, its buffers
+  // and images), decoded image pixels, and vertices and triangles as its nodes instance them
+  // (a mesh named by 10^5 nodes is held 10^5 times).
+  struct ReadTotals {
+    uint64_t file_bytes = 0;
+    uint64_t image_pixels = 0;
+    uint64_t vertices = 0;
+    uint64_t triangles = 0;
+  };
+
+  // Adds `count` to `total`, failing when it would pass kMaxInstancedElements.
+  void hold(uint64_t& total, uint64_t count, const std::string& what) {
+    if (count > kMaxInstancedElements - total) {
+      fail("its nodes instance more than " + std::to_string(kMaxInstancedElements) + " " + what +
+           " in all");
+    }
+    total += count;
+  }
+
+  ReadTotals totals_;
   std::string path_;
   FileLoc loc_;
   GltfMaterials materials_;

@@ -1,5 +1,7 @@
 #include "renderer/scene/toml_depth.h"
 
+#include <algorithm>
+
 #include "renderer/core/errors.h"
 
 namespace mapray {
@@ -40,6 +42,7 @@ class KeyDepthScan {
         advance();
       } else {
         end_run();
+        count_bracket(c);
         advance();
       }
     }
@@ -64,6 +67,20 @@ class KeyDepthScan {
     run_column_ = column_;
   }
   void end_run() { parts_ = 0; }
+
+  // Arrays, inline tables and headers open with [ or {: bounded too, so that 64-part keys in
+  // nested inline tables cannot multiply into thousands of levels.
+  void count_bracket(char c) {
+    if (c == ']' || c == '}') {
+      brackets_ = std::max(brackets_ - 1, 0);
+      return;
+    }
+    if (c != '[' && c != '{') return;
+    if (++brackets_ <= kMaxValueNesting) return;
+    throw SceneError(FileLoc{source_, line_, column_}, "arrays and inline tables nest more than " +
+                                                           std::to_string(kMaxValueNesting) +
+                                                           " levels deep here");
+  }
 
   void check() const {
     if (parts_ <= kMaxKeyParts) return;
@@ -99,6 +116,7 @@ class KeyDepthScan {
   size_t i_ = 0;
   int line_ = 1, column_ = 1;
   int parts_ = 0;
+  int brackets_ = 0;  // [ and { open at this point
   int run_line_ = 1, run_column_ = 1;
 };
 

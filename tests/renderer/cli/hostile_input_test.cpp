@@ -204,8 +204,10 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
 TEST(HostileInput, InterruptWhileWritingLeavesNothing) {
   const fs::path dir = test::temp_dir("sigint");
   const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
-  // The script waits for the temporary to appear, interrupts, and prints the exit status.
+  // The script waits for the temporary to appear, interrupts, and prints the exit status. Job
+  // control is on: a script's background job would otherwise start with SIGINT ignored.
   const fs::path script = test::write_file(dir / "interrupt.sh", R"(
+set -m
 cd ")" + dir.string() + R"(" || exit 3
 ")" + kExe + R"(" render s.toml -o big.exr --quiet --set 'render.resolution=[4096,4096]' &
 pid=$!

@@ -66,12 +66,30 @@ TEST(TemporaryFile, ASignalRemovesItAndStillEndsTheProcess) {
   }
 }
 
+// `nohup` and scripts' background jobs ignore SIGHUP or SIGINT: that stays so.
+TEST(TemporaryFile, AnIgnoredSignalStaysIgnored) {
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGHUP, SIG_IGN);
+    install_interrupt_cleanup();
+    std::raise(SIGHUP);
+    _exit(7);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 7);
+}
+
 TEST(OutputGroup, NothingAppearsUntilEveryFileIsWritten) {
   const fs::path dir = test::temp_dir("output-group");
   {
     OutputGroup group;
     touch(group.add((dir / "image.exr").string()));
-    EXPECT_EQ(fs::path(group.add((dir / "lod.png").string())).filename(), "lod.part.png");
+    const fs::path lod = group.add((dir / "lod.png").string());
+    EXPECT_EQ(lod.extension(), ".png");
+    EXPECT_EQ(lod.filename().string().rfind("lod.", 0), 0u);
+    EXPECT_NE(lod.filename(), "lod.png");
     // The second is never written: the group is dropped, and neither file appears.
   }
   EXPECT_TRUE(fs::is_empty(dir));
@@ -81,7 +99,9 @@ TEST(OutputGroup, NothingAppearsUntilEveryFileIsWritten) {
   group.commit();
   EXPECT_TRUE(fs::exists(dir / "image.exr"));
   EXPECT_TRUE(fs::exists(dir / "lod.png"));
-  EXPECT_FALSE(fs::exists(dir / "image.part.exr"));
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2u);  // no temporary left
 }
 
 }  // namespace

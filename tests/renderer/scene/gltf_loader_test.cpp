@@ -294,6 +294,12 @@ TEST(GltfLoader, AnEmbeddedImageClaimingTooManyPixelsIsNotDecoded) {
   json.pop_back();  // the closing brace
   json += ", \"images\": [{\"uri\": \"data:image/png;base64," + base64(png) + "\"}]}";
   expect_scene_error(json, "huge-image", "image 0 claims 20000x20000 pixels");
+  // glTF allows PNG and JPEG only; the decoder would also take BMP, PSD, TGA and others.
+  std::string bmp_json = make_gltf(TriangleGltf{});
+  bmp_json.pop_back();
+  bmp_json += ", \"images\": [{\"uri\": \"data:image/bmp;base64," +
+              base64({'B', 'M', 0, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0}) + "\"}]}";
+  expect_scene_error(bmp_json, "bmp-image", "image 0 is neither a PNG nor a JPEG");
 }
 
 }  // namespace

@@ -37,6 +37,28 @@ TEST(TomlDepth, RefusesOnePartMoreAtTheKeysFirstPart) {
   EXPECT_THROW(check_key_depth(quoted + " = 1\n", "s.toml"), SceneError);
 }
 
+TEST(TomlDepth, BoundsNestedArraysAndInlineTablesAtTheBracket) {
+  auto nested = [](int depth) {
+    std::string text = "x = ";
+    for (int i = 0; i < depth; ++i) text += (i % 2 ? "[" : "{a = ");
+    text += "1";
+    for (int i = depth - 1; i >= 0; --i) text += (i % 2 ? "]" : "}");
+    return text + "\n";
+  };
+  EXPECT_NO_THROW(check_key_depth(nested(kMaxValueNesting), "s.toml"));
+  try {
+    check_key_depth("y = 2\n" + nested(kMaxValueNesting + 1), "s.toml");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_NE(e.message().find("nest more than 64 levels"), std::string::npos) << e.what();
+  }
+  // Brackets in strings and comments do not count; closed ones free their level.
+  EXPECT_NO_THROW(check_key_depth("s = \"" + std::string(500, '[') + "\" # " +
+                                      std::string(500, '{') + "\n" + nested(60) + nested(60),
+                                  "s.toml"));
+}
+
 TEST(TomlDepth, DotsInStringsCommentsAndNumbersAreNoKeys) {
   const std::string many_dots(5000, '.');
   EXPECT_NO_THROW(check_key_depth("s = \"" + many_dots + "\"\n", "s.toml"));
