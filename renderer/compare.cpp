@@ -82,6 +82,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   auto out = [&](const char* name) { return (fs::path(options.out_dir) / name).string(); };
 
   RenderOptions render = options.render;
+  render.max_memory_bytes = 0;  // checked above, for everything the comparison holds
   render.progress_label = "approx";
   render.light_queries = true;
   const RenderResult approx = render_scene(scene, render);

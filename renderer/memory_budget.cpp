@@ -12,6 +12,7 @@
 #include "renderer/core/image.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator.h"
+#include "shadows/shadow_factory.h"
 
 namespace mapray {
 
@@ -25,21 +26,6 @@ constexpr double kSaturated = 4611686018427387904.0;
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels = uint64_t(film_channel_count(scene.lights.size()));
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
-}
-
-// Depth maps store one float per texel (a cube of six faces for a point light); a projective
-// shadow image one texel per pixel of its map; the other methods store no map.
-uint64_t shadow_bytes(const LightDesc& light) {
-  const uint64_t texels = uint64_t(light.shadow.resolution) * uint64_t(light.shadow.resolution);
-  switch (light.shadow.method) {
-    case ShadowMethod::kMap:
-    case ShadowMethod::kHybrid:
-      return texels * sizeof(float) * (light.type == LightType::kPoint ? 6 : 1);
-    case ShadowMethod::kProjective:
-      return texels * sizeof(float);
-    default:
-      return 0;
-  }
 }
 
 // The image textures the scene's objects use (only those are loaded).
@@ -106,7 +92,8 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
                                 (films > 1 ? " x " + std::to_string(films) + " images" : ""),
                             film_bytes(scene) * uint64_t(std::max(films, 1))});
   for (const auto& [name, light] : scene.lights) {
-    if (const uint64_t bytes = shadow_bytes(light)) {
+    const bool omnidirectional = light.type == LightType::kPoint;
+    if (const uint64_t bytes = estimated_shadow_bytes(light.shadow, omnidirectional)) {
       estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
     }
   }

@@ -333,11 +333,16 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   const std::vector<Approximation> measured = approximations(base);
   const Configurations configurations =
       load_configurations(scene_path, overrides, varies, count, reference_scene);
+  // Before any render: each configuration is held beside the reference and their errors.
   check_memory_budget(reference_scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
+  for (const SceneDesc& scene : configurations.scenes) {
+    check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
+  }
 
   create_output_folder(options.out_dir);
 
   RenderOptions render = options.render;
+  render.max_memory_bytes = 0;  // checked above
   render.progress_label = "reference";
   const RenderResult reference = render_scene(reference_scene, render);
   if (options.log) {

@@ -27,4 +27,20 @@ std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& set
   return nullptr;
 }
 
+uint64_t estimated_shadow_bytes(const ShadowSettings& settings, bool omnidirectional) {
+  const uint64_t texels = uint64_t(settings.resolution) * uint64_t(settings.resolution);
+  switch (settings.method) {
+    case ShadowMethod::kMap:
+    case ShadowMethod::kHybrid:
+      return texels * sizeof(float) * (omnidirectional ? 6 : 1);
+    case ShadowMethod::kProjective:
+      return texels * sizeof(uint8_t);
+    case ShadowMethod::kRay:
+    case ShadowMethod::kVolume:
+    case ShadowMethod::kPlanar:
+      return 0;
+  }
+  return 0;
+}
+
 }  // namespace mapray

@@ -164,6 +164,20 @@ TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
                      "shadow map of light 'key': 1.5 GiB",
                      "--set lights.key.shadow.method=map --set lights.key.shadow.resolution=8192 "
                      "--max-memory 1G");
+  // A sweep checks every configuration before its first render, and writes nothing.
+  {
+    const fs::path dir = test::temp_dir("budget-sweep");
+    const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
+    const fs::path err = dir / "err.txt";
+    EXPECT_EQ(mapray("sweep " + scene.string() + " -o " + (dir / "out").string() +
+                         " --set lights.key.shadow.method=map"
+                         " --vary lights.key.shadow.resolution=64,8192 --max-memory 1G",
+                     err),
+              2);
+    EXPECT_NE(read(err).find("shadow map of light 'key': 1.5 GiB"), std::string::npos)
+        << read(err);
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
   expect_scene_error("budget-usage", std::string(kScene) + kFloor,
                      "--max-memory lots: expected a size such as 8G", "--max-memory lots");
 }
