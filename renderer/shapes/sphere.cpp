@@ -7,6 +7,7 @@
 
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
+#include "renderer/shapes/mesh_shape.h"
 
 namespace mapray {
 
@@ -14,6 +15,24 @@ namespace {
 
 constexpr float kInvPi = glm::one_over_pi<float>();
 constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
+// Level 9 is 5.2 M triangles, the most a benchmark of growth needs.
+constexpr int kMaxTessellation = 9;
+
+uint64_t tessellated_triangles(int level) {
+  return 20ull << (2 * level);
+}
+
+// The sphere as a smooth-shaded icosphere of `level` in world space.
+TriangleMesh tessellated_sphere(int level, float radius, const glm::mat4& world_from_object) {
+  TriangleMesh mesh = unit_sphere_mesh(level).mesh;
+  mesh.normals.reserve(mesh.positions.size());
+  for (glm::vec3& p : mesh.positions) {
+    mesh.normals.push_back(glm::normalize(p));
+    p *= radius;
+  }
+  mesh.transform(world_from_object);
+  return mesh;
+}
 
 }  // namespace
 
@@ -22,13 +41,25 @@ std::shared_ptr<const ShapeDesc> SphereDesc::read(ShapeReading& reading) {
   TableReader& r = reading.table;
   desc->radius = static_cast<float>(r.number("radius", desc->radius, length_range()));
   check_scaled_length(r, "radius", -1, desc->radius, reading.transform.scale.x);
+  desc->tessellation =
+      static_cast<int>(r.integer("tessellation", desc->tessellation, 0, kMaxTessellation));
   return desc;
 }
 
 void SphereDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
+  if (tessellation > 0) {
+    const glm::mat4 world_from_object = object.transform.world_from_object();
+    sink.add(std::make_shared<const MeshShape>(
+        object.name, world_from_object, tessellated_sphere(tessellation, radius, world_from_object)));
+    return;
+  }
   // The scale is uniform (the loader checks), so the sphere stays a sphere.
   sink.add(std::make_shared<const SphereShape>(object.name, object.transform.world_from_object(),
                                                radius * std::abs(object.transform.scale.x)));
+}
+
+uint64_t SphereDesc::estimated_bytes() const {
+  return tessellation > 0 ? tessellated_triangles(tessellation) * kEstimatedBytesPerTriangle : 0;
 }
 
 SphereShape::SphereShape(std::string object, const glm::mat4& world_from_object, float world_radius)

@@ -2,7 +2,9 @@
 // object's origin, key `radius`; the transform's scale must be uniform. The exact surface, exact
 // normals and their change across the footprint. uv: u around the object's y axis from +x
 // towards +z, v from the north pole (0) to the south (1); a seam at u = 0 and singular
-// tangents at the poles.
+// tangents at the poles. Key `tessellation = L` (1..9) makes it a smooth-shaded icosphere mesh of
+// 20 * 4^L triangles instead (for benchmarks: a mesh that costs what a real model costs); such a
+// mesh has no uv.
 #pragma once
 
 #include <memory>
@@ -14,8 +16,10 @@ namespace mapray {
 
 struct SphereDesc final : ShapeDesc {
   float radius = 1.0f;
+  int tessellation = 0;  // 0: analytic; else the icosphere level
 
   void build(const ObjectDesc& object, ShapeSink& sink) const override;
+  uint64_t estimated_bytes() const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 
