@@ -23,26 +23,49 @@ namespace mapray {
 
 namespace {
 
-// Traces the recorded rays through Embree with no shading: the limit the renderer can reach.
-double replay_seconds(const EmbreeScene& scene, const std::vector<RecordedRay>& rays, int threads) {
+// The median of timings (these machines are noisy; the median is robust to one slow run).
+double median(std::vector<double> seconds) {
+  std::sort(seconds.begin(), seconds.end());
+  const size_t n = seconds.size();
+  return n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
+}
+
+// Traces the recorded rays through Embree with no shading: the limits the renderer can reach.
+// `packets`: each batch as the render traced it (coherent 16-wide packets); otherwise every
+// ray alone (rtcIntersect1 / rtcOccluded1).
+double replay_seconds(const EmbreeScene& scene, const RayLog& log, bool packets, int threads) {
   tbb::task_arena arena(threads);
   std::atomic<uint64_t> hits{0};
   auto start = std::chrono::steady_clock::now();
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        uint64_t local = 0;
-                        HitRecord hit;
-                        for (size_t i = range.begin(); i != range.end(); ++i) {
-                          const RecordedRay& r = rays[i];
-                          local +=
-                              r.occlusion ? scene.occluded(r.ray) : scene.intersect(r.ray, hit);
-                        }
-                        hits += local;  // keeps the queries observable
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, log.batches.size(), 64),
+        [&](const tbb::blocked_range<size_t>& range) {
+          uint64_t local = 0;
+          HitRecord hit;
+          std::vector<HitRecord> batch_hits;
+          std::vector<uint8_t> occluded;
+          for (size_t b = range.begin(); b != range.end(); ++b) {
+            const RayLog::Batch& batch = log.batches[b];
+            const std::span<const Ray> rays = log.batch_rays(batch);
+            if (!packets) {
+              for (const Ray& ray : rays)
+                local += batch.occlusion ? scene.occluded(ray) : scene.intersect(ray, hit);
+            } else if (batch.occlusion) {
+              occluded.resize(rays.size());
+              scene.occluded_batch(rays, occluded);
+              for (uint8_t o : occluded) local += o;
+            } else {
+              batch_hits.resize(rays.size());
+              scene.intersect_batch(rays, batch_hits);
+              for (const HitRecord& h : batch_hits) local += h.geom_id != RTC_INVALID_GEOMETRY_ID;
+            }
+          }
+          hits += local;  // keeps the queries observable
+        });
   });
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (hits.load() > rays.size()) throw RuntimeFailure("bench: impossible hit count");
+  if (hits.load() > log.rays.size()) throw RuntimeFailure("bench: impossible hit count");
   return seconds;
 }
 
@@ -60,24 +83,26 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   render_options.threads = threads;
   const int repeats = std::max(1, options.repeats);
 
-  // The renderer, best of N.
-  double render_s = 1e300;
+  // The same rays (the render is deterministic), replayed through Embree alone one by one and
+  // in the render's packets; the repeats alternate the three so that a slow spell of the
+  // machine touches them alike. Medians of N.
+  RayLog log;
+  render_options.progress = false;
+  render_frame(*scene, render_options, &log);
+  std::vector<double> render_times, single_times, packet_times;
   RayCounts counts;
   for (int i = 0; i < repeats; ++i) {
-    render_options.progress_label = "bench render " + std::to_string(i + 1);
     FrameOutput frame = render_frame(*scene, render_options);
-    render_s = std::min(render_s, frame.render_s);
+    render_times.push_back(frame.render_s);
     counts = frame.counts;
+    single_times.push_back(replay_seconds(*scene->scene, log, false, threads));
+    packet_times.push_back(replay_seconds(*scene->scene, log, true, threads));
   }
-  // The same rays (the render is deterministic), replayed through Embree alone, best of N.
-  std::vector<RecordedRay> rays;
-  render_options.progress = false;
-  render_frame(*scene, render_options, &rays);
-  double embree_s = 1e300;
-  for (int i = 0; i < repeats; ++i)
-    embree_s = std::min(embree_s, replay_seconds(*scene->scene, rays, threads));
+  const double render_s = median(render_times);
+  const double single_s = median(single_times), packet_s = median(packet_times);
+  const double embree_s = std::min(single_s, packet_s);
 
-  const double ray_count = static_cast<double>(rays.size());
+  const double ray_count = static_cast<double>(log.rays.size());
   nlohmann::json json;
   json["scene"] = scene_path;
   json["threads"] = threads;
@@ -87,11 +112,19 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   json["rays"] = {{"camera", counts.camera},
                   {"shadow", counts.shadow},
                   {"reflection", counts.reflection},
-                  {"total", rays.size()}};
-  json["time_s"] = {{"render", render_s}, {"embree", embree_s}, {"build", scene->build_s}};
+                  {"total", log.rays.size()},
+                  {"batches", log.batches.size()}};
+  json["time_s"] = {{"render", render_s},
+                    {"embree_single", single_s},
+                    {"embree_packet", packet_s},
+                    {"build", scene->build_s}};
   json["render_rays_per_s"] = ray_count / render_s;
-  json["embree_rays_per_s"] = ray_count / embree_s;
+  json["embree_rays_per_s"] = ray_count / single_s;
+  json["embree_packet_rays_per_s"] = ray_count / packet_s;
+  // Against the faster of the two limits.
   json["render_to_embree_ratio"] = embree_s / render_s;
+  json["render_to_single_ray_ratio"] = single_s / render_s;
+  json["render_to_packet_ratio"] = packet_s / render_s;
   for (const auto& [name, stats] : scene->structures)
     json["structures"][name] = {{"memory_bytes", stats.memory_bytes}, {"build_s", stats.build_s}};
 
@@ -107,11 +140,11 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
     for (int t = 1; t <= threads; ++t) {
       RenderOptions scaled = render_options;
       scaled.threads = t;
-      double best = 1e300;
-      for (int i = 0; i < repeats; ++i)
-        best = std::min(best, render_frame(*scene, scaled).render_s);
+      std::vector<double> times;
+      for (int i = 0; i < repeats; ++i) times.push_back(render_frame(*scene, scaled).render_s);
+      const double seconds = median(times);
       json["thread_scaling"].push_back(
-          {{"threads", t}, {"render_s", best}, {"render_rays_per_s", ray_count / best}});
+          {{"threads", t}, {"render_s", seconds}, {"render_rays_per_s", ray_count / seconds}});
     }
   }
 
@@ -120,10 +153,11 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
 
   char summary[256];
   std::snprintf(summary, sizeof(summary),
-                "bench: %.0f rays, render %.2f Mrays/s, embree %.2f Mrays/s, ratio %.3f, "
-                "%d threads -> %s/bench.json",
-                ray_count, ray_count / render_s * 1e-6, ray_count / embree_s * 1e-6,
-                embree_s / render_s, threads, options.out_dir.c_str());
+                "bench: %.0f rays, render %.2f Mrays/s, embree %.2f Mrays/s single, %.2f "
+                "Mrays/s packets, ratio %.3f, %d threads -> %s/bench.json",
+                ray_count, ray_count / render_s * 1e-6, ray_count / single_s * 1e-6,
+                ray_count / packet_s * 1e-6, embree_s / render_s, threads,
+                options.out_dir.c_str());
   return summary;
 }
 

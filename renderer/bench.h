@@ -12,7 +12,7 @@ namespace mapray {
 struct BenchOptions {
   std::string out_dir;
   RenderOptions render;
-  int repeats = 3;              // best of N for each timing (these machines are noisy)
+  int repeats = 5;              // median of N for each timing (these machines are noisy)
   bool thread_scaling = false;  // also render at 1, 2, ... threads up to render.threads
 };
 

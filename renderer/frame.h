@@ -18,9 +18,7 @@ inline constexpr int kRenderTileSize = 16;
 // The frame's tiles in render order: tile `index` of tile_count() covers [x0, x1) x [y0, y1).
 // Everything that walks the frame's pixels in the renderer's order (bench's replay, the light
 // queries) walks these.
-struct PixelTile {
-  int x0, y0, x1, y1;
-};
+using PixelTile = PixelRect;
 inline int tile_count(int width, int height) {
   return ((width + kRenderTileSize - 1) / kRenderTileSize) *
          ((height + kRenderTileSize - 1) / kRenderTileSize);
@@ -37,10 +35,10 @@ struct FrameOutput {
   RayCounts counts;
 };
 
-// log, when given, receives every ray traced, tile by tile in a fixed order (bench replays
-// them through raw Embree).
+// log, when given, receives every ray traced, tile by tile in a fixed order and in the batches
+// traced (bench replays them through raw Embree).
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
-                         std::vector<RecordedRay>* log = nullptr);
+                         RayLog* log = nullptr);
 
 // The number of threads to use for a requested count (0: all cores; more than TBB allows, one
 // per core by default, is capped there).

@@ -1,14 +1,22 @@
-// Direct lighting plus perfect-mirror bounces, one pixel at a time.
+// Direct lighting plus perfect-mirror bounces, traced and shaded in waves: a block of pixels
+// times a range of their samples (path_wave.h). Camera rays go to Embree as coherent 16-wide
+// packets (one sample over a 4x4 pixel block each), hits are filled per shape and shaded per
+// material as spans, light samples and shadow queries go per light as spans, and mirror
+// bounces form the wave's next depth.
 //
 // Every pixel sample draws from its own deterministic stream (sampling.h) and the pixel's
-// samples are summed in a fixed order, so a pixel's value never depends on threads or tiles.
+// samples are summed in a fixed order, so a pixel's value never depends on threads, tiles or
+// waves.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "renderer/core/ray.h"
+#include "renderer/core/ray_log.h"
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/materials/material.h"
@@ -32,12 +40,6 @@ struct RayCounts {
   }
 };
 
-// A ray exactly as the renderer traced it, for replaying through raw Embree (bench).
-struct RecordedRay {
-  Ray ray;
-  bool occlusion = false;  // rtcOccluded1 (shadow) rather than rtcIntersect1
-};
-
 // Film channel layout shared by the integrator, compare and bench.
 // After the fixed channels: vis.NAME for every light (mean visibility over the light samples
 // that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
@@ -57,11 +59,22 @@ enum FilmChannel : int {
   kFirstLight
 };
 
+// Radiance a sample may carry: the largest finite float (lights, textures and the background
+// are finite, but their products and sums may not be).
+inline constexpr float kMaxRadiance = std::numeric_limits<float>::max();
+
 // The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach.
 inline int film_channel_count(size_t lights) { return kFirstLight + 2 * static_cast<int>(lights); }
 
 // What a shadow technique is told about a hit.
 ShadingPoint shading_point(const SurfaceHit& hit);
+
+// A rectangle of the film: [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0, y0, x1, y1;
+};
+
+struct PathWave;
 
 class Integrator {
  public:
@@ -70,10 +83,27 @@ class Integrator {
   std::vector<std::string> channel_names() const;
   int channel_count() const { return film_channel_count(scene_.lights.size()); }
 
-  // Renders every sample of pixel (x, y) and writes the pixel's channels to out.
-  // log, when given, receives every ray traced, in order.
-  void render_pixel(int x, int y, float* out, RayCounts& counts,
-                    std::vector<RecordedRay>* log) const;
+  // Renders every sample of every pixel in rect; pixel(x, y) is where (x, y)'s channels go.
+  // log, when given, receives every ray traced, in the batches traced.
+  template <typename PixelOut>
+  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts,
+                   RayLog* log) const {
+    for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
+      for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
+        const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
+                              std::min(by + kBlockSize, rect.y1)};
+        glm::ivec2 pixels[kBlockSize * kBlockSize];
+        float* outs[kBlockSize * kBlockSize];
+        const int n = block_pixels(block, pixels);
+        for (int i = 0; i < n; ++i) outs[i] = pixel(pixels[i].x, pixels[i].y);
+        render_block(pixels, n, outs, counts, log);
+      }
+    }
+  }
+  // One pixel (for tests).
+  void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
+    render_rect(PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
+  }
 
   // Closest hit with its differential geometry; false on a miss. The footprint comes from diff
   // when it is valid, else from cone when that is; with neither there is none.
@@ -81,15 +111,50 @@ class Integrator {
                  SurfaceHit& hit) const;
 
  private:
+  // Pixels per side of a wave's block, and of a packet's (one packet is one sample over a
+  // packet block); a wave holds about kWavePaths paths.
+  static constexpr int kBlockSize = 8;
+  static constexpr int kPacketBlockSize = 4;
+  static constexpr int kWavePaths = 256;
+  struct PixelTally {
+    int primary_hits = 0, shaded = 0, textured = 0;
+  };
+  // A pixel's sums over the waves that trace its samples.
+  struct PixelSums {
+    float* out = nullptr;
+    glm::dvec3 radiance{0.0};
+    PixelTally tally;
+  };
+
+  // The block's pixels in wave order (packet blocks row by row, pixels row by row in each);
+  // returns how many.
+  static int block_pixels(const PixelRect& block, glm::ivec2* pixels);
+  // Every sample of the pixels; outs[i] receives pixels[i]'s channels.
+  void render_block(const glm::ivec2* pixels, int count, float* const* outs, RayCounts& counts,
+                    RayLog* log) const;
+  // Samples [s0, s1) of the wave's pixels, traced to the end of their paths.
+  void trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const;
+  void start_paths(PathWave& wave, int s0, int s1) const;
+  // The active paths' rays traced as one batch; found says which hit.
+  void trace_active(PathWave& wave, RayLog* log) const;
+  // Ends the paths that met a visible light or nothing; the others are hits to shade.
+  void end_missed_paths(PathWave& wave) const;
+  void fill_hits(PathWave& wave) const;
+  void shade_hits(PathWave& wave, int depth) const;
+  // The direct light of every path shaded diffuse at this depth, which ends them.
+  void light_diffuse_paths(PathWave& wave, int depth, RayCounts& counts, RayLog* log) const;
+  void light_batch(PathWave& wave, size_t light, int depth, ShadowQueryStats& stats) const;
+  // Mirror paths go on (next depth) or end.
+  void bounce_mirror_paths(PathWave& wave, int depth) const;
+  // Adds the wave's finished samples to their pixels, in sample order.
+  void add_wave_to_pixels(const PathWave& wave, PixelSums* sums, RayCounts& counts) const;
+
   // The camera ray's footprint: one stratum of the pixel, as a differential or a cone.
   void camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum, RayDifferential& diff,
                         RayCone& cone) const;
   // The centre of a camera cone's footprint at hit, in steps of its two axes; `centre` is the
   // film position of the sample's stratum centre.
   glm::vec2 cone_footprint_centre(const SurfaceHit& hit, glm::vec2 centre) const;
-  glm::vec3 direct_light(const SurfaceHit& hit, const glm::vec3& albedo, class Rng& rng,
-                         float* visibility_out, RayCounts& counts,
-                         std::vector<RecordedRay>* log) const;
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;
@@ -97,22 +162,12 @@ class Integrator {
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
-  // What a pixel's samples found at their first hits, for its means.
-  struct PixelTally {
-    int primary_hits = 0, shaded = 0, textured = 0;
-  };
-  // One sample's radiance along its camera ray and mirror bounces; its first hit's AOVs are
-  // added to out and tally.
-  glm::vec3 trace_sample(int x, int y, int s, float* out, PixelTally& tally, RayCounts& counts,
-                         std::vector<RecordedRay>* log) const;
-  void tally_primary_hit(const SurfaceHit& hit, const Shading& shading, float* out,
-                         PixelTally& tally) const;
   // The mirror-reflected ray leaving hit, with its differential or cone.
   void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
   // The sums in out become the pixel's means.
   void finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const;
-  // The same for a ray that carries its footprint; its record receives Embree's hit.
-  bool intersect(TracedRay& traced, SurfaceHit& hit) const;
+  // Fills hit from a traced ray whose record holds Embree's hit on the shape.
+  void fill_hit(const TracedRay& traced, SurfaceHit& hit) const;
   // The emitting surface a ray meets before tmax (a rect light's front face), if any.
   bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
 

@@ -41,7 +41,7 @@ int resolve_threads(int requested) {
 }
 
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
-                         std::vector<RecordedRay>* log) {
+                         RayLog* log) {
   // An arena, not a global limit: a reference and an approximation may render side by side.
   tbb::task_arena arena(resolve_threads(options.threads));
   Integrator integrator(scene);
@@ -49,7 +49,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   FrameOutput output;
   output.film = Image(width, height, integrator.channel_names());
   const int tiles = tile_count(width, height);
-  std::vector<std::vector<RecordedRay>> tile_logs(log ? tiles : 0);
+  std::vector<RayLog> tile_logs(log ? tiles : 0);
   std::mutex counts_mutex;
 
   auto start = std::chrono::steady_clock::now();
@@ -62,10 +62,9 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
             for (int tile = range.begin(); tile != range.end(); ++tile) {
               const PixelTile t = frame_tile(tile, width, height);
               RayCounts counts;
-              std::vector<RecordedRay>* tile_log = log ? &tile_logs[tile] : nullptr;
-              for (int y = t.y0; y < t.y1; ++y)
-                for (int x = t.x0; x < t.x1; ++x)
-                  integrator.render_pixel(x, y, output.film.pixel(x, y), counts, tile_log);
+              RayLog* tile_log = log ? &tile_logs[tile] : nullptr;
+              integrator.render_rect(
+                  t, [&](int x, int y) { return output.film.pixel(x, y); }, counts, tile_log);
               std::lock_guard<std::mutex> lock(counts_mutex);
               output.counts.add(counts);
               progress.advance(1);
@@ -82,9 +81,9 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
   }
   if (log) {
     size_t total = 0;
-    for (const auto& t : tile_logs) total += t.size();
-    log->reserve(log->size() + total);
-    for (auto& t : tile_logs) log->insert(log->end(), t.begin(), t.end());
+    for (const RayLog& t : tile_logs) total += t.rays.size();
+    log->rays.reserve(log->rays.size() + total);
+    for (const RayLog& t : tile_logs) log->append(t);
   }
   return output;
 }

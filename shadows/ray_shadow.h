@@ -1,4 +1,5 @@
-// Exact shadow rays: one rtcOccluded1 query from the shading point to the light sample.
+// Exact shadow rays: one occlusion query from the shading point to the light sample (a span of
+// points is traced as coherent packets).
 //
 // The reference for every other shadow technique. Its only tuning is the self-intersection
 // offset (ShadingPoint::spawn_offset, from spawn_offset() in ray.h): the origin moves off the
@@ -14,6 +15,9 @@ namespace mapray {
 class RayShadow final : public ShadowTechnique {
  public:
   void build(const ShadowBuildContext& context) override;
+  void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
+                  std::span<float> visible, ShadowQueryStats& stats) const override;
+  using ShadowTechnique::visibility;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,
                       ShadowQueryStats& stats) const override;
   TechniqueStats stats() const override { return {}; }

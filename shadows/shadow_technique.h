@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/embree_scene.h"
+#include "renderer/core/ray_log.h"
 #include "renderer/core/shape.h"
 
 namespace mapray {
@@ -69,6 +70,8 @@ struct TechniqueStats {
 // only sometimes (a hybrid's fallback).
 struct ShadowQueryStats {
   uint64_t rays = 0;
+  // When set, every ray traced is appended in the batch it was traced in (bench replays them).
+  RayLog* log = nullptr;
 };
 
 // A technique's settings that the scene cannot satisfy (a planar receiver that is not a

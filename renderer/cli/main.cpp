@@ -151,7 +151,7 @@ struct Arguments {
   std::vector<std::string> varies;
   std::string region;
   std::optional<std::string> only;
-  int repeats = 3;
+  int repeats = 5;
   int sweep_repeats = 1;
   bool thread_scaling = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
@@ -201,7 +201,7 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   a.scene_path = default_bench_scene;
   c.bench->add_option("scene", a.scene_path, "Scene file (default: " + default_bench_scene + ")");
   c.bench->add_option("-o,--output", a.output, "Output folder")->required();
-  c.bench->add_option("--repeats", a.repeats, "Best of N timings")->check(CLI::Range(1, 100));
+  c.bench->add_option("--repeats", a.repeats, "Median of N timings")->check(CLI::Range(1, 100));
   c.bench->add_flag("--thread-scaling", a.thread_scaling, "Also time 1..N threads");
   a.common.add_to(*c.bench);
 

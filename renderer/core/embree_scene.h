@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,12 @@ class EmbreeScene {
 
   bool intersect(const Ray& ray, HitRecord& hit) const;
   bool occluded(const Ray& ray) const;
+  // The same for a batch, traced as coherent packets of kPacketSize (embree_packets.cpp):
+  // hits[i] for rays[i] (geom_id RTC_INVALID_GEOMETRY_ID on a miss), occluded[i] 0 or 1. A
+  // batch of one is a single-ray query.
+  static constexpr int kPacketSize = 16;
+  void intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const;
+  void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> occluded) const;
   // Every surface crossing in (tmin, tmax), sorted by t (an intersection filter keeps the
   // traversal going). For shadow volumes' crossing counts and similar queries.
   void all_hits(const Ray& ray, std::vector<HitRecord>& hits) const;

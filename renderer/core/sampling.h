@@ -20,6 +20,7 @@ inline uint64_t mix64(uint64_t x) {  // splitmix64 finaliser
 // PCG32 (O'Neill 2014): small state, good statistics, cheap.
 class Rng {
  public:
+  Rng() = default;  // a placeholder, to be assigned a stream before use
   Rng(uint64_t pixel, uint64_t sample, uint64_t seed) {
     state_ = mix64(pixel ^ mix64(sample ^ mix64(seed)));
     inc_ = (mix64(seed + 0x632be59bd9b4e019ull) << 1u) | 1u;
@@ -40,8 +41,8 @@ class Rng {
   }
 
  private:
-  uint64_t state_;
-  uint64_t inc_;
+  uint64_t state_ = 0;
+  uint64_t inc_ = 1;
 };
 
 // Factor n into a strata grid cols x rows as close to square as possible (cols >= rows).

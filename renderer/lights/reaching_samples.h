@@ -10,6 +10,15 @@
 
 namespace mapray {
 
+// Whether a light sample counts at a point with these normals; cos_shading receives the cosine
+// at the shading normal.
+inline bool sample_reaches(const LightAnswer& answer, const glm::vec3& geometric_n,
+                           const glm::vec3& shading_n, float& cos_shading) {
+  if (!answer.reached) return false;
+  cos_shading = glm::dot(shading_n, answer.sample.wi);
+  return cos_shading > 0.0f && glm::dot(geometric_n, answer.sample.wi) > 0.0f;
+}
+
 // Calls visit(answer, cos_shading) for every sample that reaches the point, in sample order,
 // until visit returns false. next_u() is drawn for every sample in order, and a chunk's draws
 // come before its visits, so visit must not draw from the same stream. Samples are asked of
@@ -18,9 +27,7 @@ template <typename NextU, typename Visit>
 int visit_reaching_samples(const Light& light, const glm::vec3& p, const glm::vec3& geometric_n,
                            const glm::vec3& shading_n, NextU&& next_u, Visit&& visit) {
   auto reaches = [&](const LightAnswer& answer, float& cos_shading) {
-    if (!answer.reached) return false;
-    cos_shading = glm::dot(shading_n, answer.sample.wi);
-    return cos_shading > 0.0f && glm::dot(geometric_n, answer.sample.wi) > 0.0f;
+    return sample_reaches(answer, geometric_n, shading_n, cos_shading);
   };
   const int count = light.sample_count();
   float cos_shading = 0.0f;

@@ -1,0 +1,98 @@
+// Batches of rays through Embree's 16-wide packet queries (rtcIntersect16 / rtcOccluded16)
+// with the coherent flag: the renderer's camera, shadow and mirror rays, and bench's replay of
+// them, go through exactly these calls.
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+
+#include "renderer/core/embree_scene.h"
+
+namespace mapray {
+
+namespace {
+
+constexpr int kLanes = EmbreeScene::kPacketSize;
+
+void init_coherent(RTCIntersectContext& context) {
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+}
+
+// Lane i of a packet from a ray; an empty interval (tmax <= tmin) is left invalid.
+template <typename Packet>
+void load_lane(Packet& packet, int i, const Ray& ray) {
+  packet.org_x[i] = ray.origin.x;
+  packet.org_y[i] = ray.origin.y;
+  packet.org_z[i] = ray.origin.z;
+  packet.dir_x[i] = ray.direction.x;
+  packet.dir_y[i] = ray.direction.y;
+  packet.dir_z[i] = ray.direction.z;
+  packet.tnear[i] = ray.tmin;
+  packet.tfar[i] = ray.tmax;
+  packet.time[i] = 0.0f;
+  packet.mask[i] = 0xFFFFFFFFu;
+  packet.id[i] = 0;
+  packet.flags[i] = 0;
+}
+
+}  // namespace
+
+void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const {
+  if (rays.size() == 1) {
+    hits[0] = HitRecord{};
+    intersect(rays[0], hits[0]);
+    return;
+  }
+  for (size_t first = 0; first < rays.size(); first += kLanes) {
+    const int n = static_cast<int>(std::min<size_t>(kLanes, rays.size() - first));
+    alignas(64) int valid[kLanes];
+    alignas(64) RTCRayHit16 packet;
+    for (int i = 0; i < kLanes; ++i) {
+      valid[i] = i < n ? -1 : 0;
+      packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      if (i < n) load_lane(packet.ray, i, rays[first + i]);
+    }
+    RTCIntersectContext context;
+    init_coherent(context);
+    rtcIntersect16(valid, scene_, &context, &packet);
+    for (int i = 0; i < n; ++i) {
+      HitRecord& hit = hits[first + i];
+      hit.geom_id = packet.hit.geomID[i];
+      if (hit.geom_id == RTC_INVALID_GEOMETRY_ID) {
+        hit = HitRecord{};
+        continue;
+      }
+      hit.t = packet.ray.tfar[i];
+      hit.prim_id = packet.hit.primID[i];
+      hit.u = packet.hit.u[i];
+      hit.v = packet.hit.v[i];
+      hit.geometric_normal = {packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]};
+    }
+  }
+}
+
+void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> occluded) const {
+  if (rays.size() == 1) {
+    occluded[0] = this->occluded(rays[0]);
+    return;
+  }
+  for (size_t first = 0; first < rays.size(); first += kLanes) {
+    const int n = static_cast<int>(std::min<size_t>(kLanes, rays.size() - first));
+    alignas(64) int valid[kLanes];
+    alignas(64) RTCRay16 packet;
+    for (int i = 0; i < kLanes; ++i) {
+      // An empty interval holds no occluder (as occluded() answers).
+      const bool live = i < n && rays[first + i].tmax > rays[first + i].tmin;
+      valid[i] = live ? -1 : 0;
+      if (live) load_lane(packet, i, rays[first + i]);
+    }
+    RTCIntersectContext context;
+    init_coherent(context);
+    rtcOccluded16(valid, scene_, &context, &packet);
+    for (int i = 0; i < n; ++i)
+      occluded[first + i] = valid[i] != 0 && packet.tfar[i] == -kInfinity;
+  }
+}
+
+}  // namespace mapray

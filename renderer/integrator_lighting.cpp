@@ -1,0 +1,107 @@
+// The integrator's direct lighting over a wave: per light, every diffuse hit's light samples
+// are drawn and asked of the light as one span, and the samples that reach their points are
+// handed to the light's shadow technique as one span (integrator.h).
+#include <glm/gtc/constants.hpp>
+
+#include "renderer/integrator.h"
+#include "renderer/lights/reaching_samples.h"
+#include "renderer/path_wave.h"
+
+namespace mapray {
+
+namespace {
+
+constexpr float kInvPi = glm::one_over_pi<float>();
+
+}  // namespace
+
+void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& counts,
+                                     RayLog* log) const {
+  wave.lit.clear();
+  for (const uint32_t i : wave.active)
+    if (wave.found[i] && wave.shading[i].scattering == Scattering::kDiffuse) wave.lit.push_back(i);
+  if (wave.lit.empty()) return;
+  const size_t n = wave.lit.size();
+  wave.points.resize(n);
+  wave.direct.assign(n, glm::vec3(0.0f));
+  for (size_t j = 0; j < n; ++j) wave.points[j] = shading_point(wave.hits[wave.lit[j]]);
+  ShadowQueryStats stats;
+  stats.log = log;
+  for (size_t l = 0; l < scene_.lights.size(); ++l) light_batch(wave, l, depth, stats);
+  counts.shadow += stats.rays;
+  for (size_t j = 0; j < n; ++j) {
+    PathWave::Path& path = wave.paths[wave.lit[j]];
+    // Many samples near the float maximum could sum to infinity; a throughput of zero in one
+    // channel would then make NaN of it.
+    path.radiance = path.radiance + path.throughput * glm::min(wave.direct[j], glm::vec3(kMaxRadiance));
+    path.tracing = false;
+  }
+}
+
+void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQueryStats& stats) const {
+  const Light& light = *scene_.lights[l];
+  const ShadowTechnique& shadow = light.shadow();
+  const size_t n = wave.lit.size();
+  const size_t count = static_cast<size_t>(light.sample_count());
+  // Every path draws its samples in sample order from its own stream.
+  wave.light_queries.resize(n * count);
+  wave.answers.resize(n * count);
+  for (size_t j = 0; j < n; ++j) {
+    PathWave::Path& path = wave.paths[wave.lit[j]];
+    const glm::vec3& p = wave.hits[wave.lit[j]].position;
+    for (size_t k = 0; k < count; ++k)
+      wave.light_queries[j * count + k] = {p, static_cast<int>(k), path.rng.next_2d()};
+  }
+  light.sample(wave.light_queries, wave.answers);
+
+  // The visibility requests: every reaching sample, or a point's first one for a technique
+  // that ignores the sample (its answer then stands for all of the point's samples).
+  wave.cos_shading.resize(n * count);
+  wave.request.resize(n * count);
+  wave.request_points.clear();
+  wave.request_samples.clear();
+  for (size_t j = 0; j < n; ++j) {
+    const SurfaceHit& hit = wave.hits[wave.lit[j]];
+    int32_t shared = -1;
+    for (size_t k = 0; k < count; ++k) {
+      const size_t q = j * count + k;
+      wave.request[q] = -1;
+      if (!sample_reaches(wave.answers[q], hit.geometric_normal, hit.shading_normal,
+                          wave.cos_shading[q]))
+        continue;
+      if (shared >= 0) {
+        wave.request[q] = shared;
+        continue;
+      }
+      wave.request[q] = static_cast<int32_t>(wave.request_points.size());
+      wave.request_points.push_back(wave.points[j]);
+      wave.request_samples.push_back(wave.answers[q].sample);
+      if (!shadow.uses_light_sample()) shared = wave.request[q];
+    }
+  }
+  wave.visible.resize(wave.request_points.size());
+  if (!wave.visible.empty())
+    shadow.visibility(wave.request_points, wave.request_samples, wave.visible, stats);
+
+  const size_t lights = scene_.lights.size();
+  for (size_t j = 0; j < n; ++j) {
+    const glm::vec3 brdf = wave.shading[wave.lit[j]].albedo * kInvPi;
+    float visible = 0.0f;
+    int reachable = 0;
+    for (size_t k = 0; k < count; ++k) {
+      const size_t q = j * count + k;
+      if (wave.request[q] < 0) continue;
+      const float v = wave.visible[static_cast<size_t>(wave.request[q])];
+      ++reachable;
+      visible += v;
+      if (v > 0.0f) wave.direct[j] += brdf * wave.answers[q].weight * (wave.cos_shading[q] * v);
+    }
+    if (depth == 0) {
+      float* sums = &wave.light_sums[wave.lit[j] * 2 * lights];
+      sums[l] = visible;
+      sums[lights + l] = static_cast<float>(reachable);
+    }
+  }
+}
+
+}  // namespace mapray

@@ -1,0 +1,274 @@
+// The integrator's waves: paths started per block of pixels, traced as batches depth by depth,
+// and summed into their pixels in sample order (integrator.h).
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/integrator.h"
+#include "renderer/path_wave.h"
+
+namespace mapray {
+
+namespace {
+
+// The texture lookup at a hit: its footprint, and its object-space point when asked for.
+TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to_footprint_centre) {
+  TextureQuery query;
+  query.to_footprint_centre = to_footprint_centre;
+  query.uv = hit.uv;
+  query.duv_dx = hit.duv_dx;
+  query.duv_dy = hit.duv_dy;
+  query.p = hit.position;
+  query.dp_dx = hit.dp.dp_dx;
+  query.dp_dy = hit.dp.dp_dy;
+  if ((fields & kHitObjectPoint) && hit.shape) {
+    const glm::mat3 object_from_world(hit.shape->object_from_world());
+    query.p_object = hit.object_point;
+    query.dp_object_dx = object_from_world * hit.dp.dp_dx;
+    query.dp_object_dy = object_from_world * hit.dp.dp_dy;
+  }
+  return query;
+}
+
+// Runs of consecutive paths in [0, count) for which take(i) holds and key(i) is the same:
+// visit(first, end) for each, in order.
+template <typename Take, typename Key, typename Visit>
+void for_each_run(size_t count, Take&& take, Key&& key, Visit&& visit) {
+  size_t i = 0;
+  while (i < count) {
+    if (!take(i)) {
+      ++i;
+      continue;
+    }
+    size_t end = i + 1;
+    while (end < count && take(end) && key(end) == key(i)) ++end;
+    visit(i, end);
+    i = end;
+  }
+}
+
+}  // namespace
+
+int Integrator::block_pixels(const PixelRect& block, glm::ivec2* pixels) {
+  int n = 0;
+  for (int py = block.y0; py < block.y1; py += kPacketBlockSize)
+    for (int px = block.x0; px < block.x1; px += kPacketBlockSize)
+      for (int y = py; y < std::min(py + kPacketBlockSize, block.y1); ++y)
+        for (int x = px; x < std::min(px + kPacketBlockSize, block.x1); ++x) pixels[n++] = {x, y};
+  return n;
+}
+
+void Integrator::render_block(const glm::ivec2* pixels, int count, float* const* outs,
+                              RayCounts& counts, RayLog* log) const {
+  // One wave per thread, its storage kept from block to block.
+  thread_local PathWave wave;
+  wave.pixels.assign(pixels, pixels + count);
+  PixelSums sums[kBlockSize * kBlockSize];
+  for (int i = 0; i < count; ++i) {
+    sums[i].out = outs[i];
+    std::fill(outs[i], outs[i] + channel_count(), 0.0f);
+  }
+  const int spp = scene_.render.spp;
+  const int per_wave = std::clamp(kWavePaths / count, 1, spp);
+  for (int s0 = 0; s0 < spp; s0 += per_wave) {
+    trace_wave(wave, s0, std::min(spp, s0 + per_wave), counts, log);
+    add_wave_to_pixels(wave, sums, counts);
+  }
+  for (int i = 0; i < count; ++i) finish_pixel(sums[i].radiance, sums[i].tally, sums[i].out);
+}
+
+void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts,
+                            RayLog* log) const {
+  start_paths(wave, s0, s1);
+  for (int depth = 0;; ++depth) {
+    wave.active.clear();
+    for (uint32_t i = 0; i < wave.paths.size(); ++i)
+      if (wave.paths[i].tracing) wave.active.push_back(i);
+    if (wave.active.empty()) return;
+    (depth == 0 ? counts.camera : counts.reflection) += wave.active.size();
+    trace_active(wave, log);
+    end_missed_paths(wave);
+    fill_hits(wave);
+    shade_hits(wave, depth);
+    light_diffuse_paths(wave, depth, counts, log);
+    bounce_mirror_paths(wave, depth);
+  }
+}
+
+void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
+  const size_t pixels = wave.pixels.size();
+  const size_t count = pixels * static_cast<size_t>(s1 - s0);
+  wave.paths.resize(count);
+  wave.traced.resize(count);
+  wave.hits.resize(count);
+  wave.shading.resize(count);
+  wave.queries.resize(count);
+  wave.found.resize(count);
+  wave.primary.assign(count, PathWave::Primary{});
+  wave.light_sums.assign(count * 2 * scene_.lights.size(), 0.0f);
+  // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
+  const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
+  for (size_t i = 0; i < count; ++i) {
+    PathWave::Path& path = wave.paths[i];
+    const glm::ivec2 pixel = wave.pixels[i % pixels];
+    path.pixel = static_cast<int>(i % pixels);
+    path.sample = s0 + static_cast<int>(i / pixels);
+    const uint64_t pixel_index = static_cast<uint64_t>(pixel.y) * scene_.render.width + pixel.x;
+    path.rng = Rng(pixel_index, static_cast<uint64_t>(path.sample), scene_.render.seed);
+    const glm::vec2 jitter = path.rng.next_2d();
+    const glm::vec2 film = glm::vec2(pixel) + stratified_sample(path.sample, strata_, jitter);
+    path.to_centre = glm::vec2(0.5f) - jitter;
+    path.throughput = glm::vec3(1.0f);
+    path.radiance = glm::vec3(0.0f);
+    path.tracing = true;
+    TracedRay& traced = wave.traced[i];
+    traced = TracedRay{};
+    traced.ray = scene_.camera->generate(film.x, film.y);
+    if (needs_footprint_) camera_footprint(traced.ray, film, stratum, traced.diff, traced.cone);
+  }
+}
+
+void Integrator::trace_active(PathWave& wave, RayLog* log) const {
+  const size_t n = wave.active.size();
+  wave.batch_rays.resize(n);
+  wave.batch_hits.resize(n);
+  for (size_t k = 0; k < n; ++k) wave.batch_rays[k] = wave.traced[wave.active[k]].ray;
+  scene_.scene->intersect_batch(wave.batch_rays, wave.batch_hits);
+  if (log) log->add(wave.batch_rays, false);
+  std::fill(wave.found.begin(), wave.found.end(), 0);
+  for (size_t k = 0; k < n; ++k) {
+    const uint32_t i = wave.active[k];
+    wave.traced[i].record = wave.batch_hits[k];
+    wave.found[i] = wave.batch_hits[k].geom_id != RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+void Integrator::end_missed_paths(PathWave& wave) const {
+  for (const uint32_t i : wave.active) {
+    PathWave::Path& path = wave.paths[i];
+    const TracedRay& traced = wave.traced[i];
+    glm::vec3 emitted(0.0f);
+    const float t = wave.found[i] ? traced.record.t : kInfinity;
+    if (!visible_lights_.empty() && nearest_emission(traced.ray, t, emitted)) {
+      path.radiance = path.radiance + path.throughput * emitted;
+    } else if (!wave.found[i]) {
+      path.radiance = path.radiance + path.throughput * scene_.render.background;
+    } else {
+      continue;
+    }
+    path.tracing = false;
+    wave.found[i] = 0;
+  }
+}
+
+void Integrator::fill_hits(PathWave& wave) const {
+  // Each run of consecutive hits on one shape is filled as one span.
+  for_each_run(
+      wave.paths.size(), [&](size_t i) { return wave.found[i] != 0; },
+      [&](size_t i) { return wave.traced[i].record.geom_id; },
+      [&](size_t first, size_t end) {
+        const unsigned id = wave.traced[first].record.geom_id;
+        const int material = scene_.geometry_material[id];
+        for (size_t i = first; i < end; ++i) {
+          SurfaceHit& hit = wave.hits[i];
+          hit.ray_origin = wave.traced[i].ray.origin;
+          hit.geometry_id = id;
+          hit.material = material;
+        }
+        scene_.shapes[id]->fill({wave.traced.data() + first, end - first}, hit_fields_[material],
+                                {wave.hits.data() + first, end - first});
+      });
+}
+
+void Integrator::shade_hits(PathWave& wave, int depth) const {
+  for_each_run(
+      wave.paths.size(), [&](size_t i) { return wave.found[i] != 0; },
+      [&](size_t i) { return wave.hits[i].material; },
+      [&](size_t first, size_t end) {
+        const int m = wave.hits[first].material;
+        const HitFields fields = hit_fields_[m];
+        const size_t n = end - first;
+        std::span<const TextureQuery> queries;
+        if (fields) {
+          for (size_t i = first; i < end; ++i) {
+            const SurfaceHit& hit = wave.hits[i];
+            const TracedRay& traced = wave.traced[i];
+            const PathWave::Path& path = wave.paths[i];
+            // A differential's steps follow the pixel's axes, so the sample's offset in the
+            // stratum carries over to the footprint; a cone's must be found (camera rays
+            // only: after a bounce the cone is centred on the sample).
+            glm::vec2 offset(0.0f);
+            if (traced.diff.valid) offset = path.to_centre;
+            if (traced.cone.valid && depth == 0 && (fields & kHitUv)) {
+              const glm::vec2 centre = glm::vec2(wave.pixels[path.pixel]) +
+                                       stratified_sample(path.sample, strata_, glm::vec2(0.5f));
+              offset = cone_footprint_centre(hit, centre);
+            }
+            wave.queries[i] = texture_query(hit, fields, offset);
+          }
+          queries = {wave.queries.data() + first, n};
+        }
+        scene_.materials[m]->shade({wave.hits.data() + first, n}, queries, depth == 0,
+                                   {wave.shading.data() + first, n});
+        if (depth > 0) return;
+        for (size_t i = first; i < end; ++i) {
+          PathWave::Primary& primary = wave.primary[i];
+          const Shading& shading = wave.shading[i];
+          primary.hit = true;
+          primary.t = wave.hits[i].t;
+          primary.normal = wave.hits[i].shading_normal;
+          primary.shaded = shading.scattering == Scattering::kDiffuse;
+          primary.textured = primary.shaded && shading.textured;
+          primary.level = shading.level;
+        }
+      });
+}
+
+void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
+  for (const uint32_t i : wave.active) {
+    PathWave::Path& path = wave.paths[i];
+    if (!path.tracing) continue;  // ended by a miss, a light or direct lighting
+    const Shading& shading = wave.shading[i];
+    path.tracing = false;
+    if (depth >= scene_.render.max_depth) continue;
+    path.throughput *= shading.reflectance;
+    if (path.throughput == glm::vec3(0.0f)) continue;
+    TracedRay& traced = wave.traced[i];
+    reflect_ray(wave.hits[i], traced.ray, traced.diff, traced.cone);
+    path.tracing = true;
+  }
+}
+
+void Integrator::add_wave_to_pixels(const PathWave& wave, PixelSums* sums,
+                                    RayCounts& counts) const {
+  const size_t lights = scene_.lights.size();
+  // Sample-major, so every pixel receives its samples in order.
+  for (size_t i = 0; i < wave.paths.size(); ++i) {
+    const PathWave::Path& path = wave.paths[i];
+    PixelSums& pixel = sums[path.pixel];
+    // Each sample is clamped to the float maximum (a NaN one, a defect, counts as black);
+    // their sum is taken in double so that even spp samples of that maximum do not overflow.
+    if (glm::any(glm::isnan(path.radiance))) {
+      ++counts.nan_samples;
+    } else {
+      pixel.radiance += glm::dvec3(glm::min(path.radiance, glm::vec3(kMaxRadiance)));
+    }
+    const PathWave::Primary& primary = wave.primary[i];
+    if (!primary.hit) continue;
+    float* out = pixel.out;
+    ++pixel.tally.primary_hits;
+    out[kDepth] += primary.t;
+    out[kNormalX] += primary.normal.x;
+    out[kNormalY] += primary.normal.y;
+    out[kNormalZ] += primary.normal.z;
+    if (!primary.shaded) continue;
+    ++pixel.tally.shaded;
+    if (primary.textured) {
+      ++pixel.tally.textured;
+      out[kLod] += primary.level;
+    }
+    const float* light_sums = &wave.light_sums[i * 2 * lights];
+    for (size_t l = 0; l < 2 * lights; ++l) out[kFirstLight + l] += light_sums[l];
+  }
+}
+
+}  // namespace mapray

@@ -1,0 +1,66 @@
+// The paths of one wave: a block of pixels times a range of their samples, traced together
+// depth by depth (camera rays, then mirror bounces), so that tracing, hit filling, shading,
+// light sampling and shadow queries each run over a span (integrator.cpp). The arrays are
+// indexed by path; a thread keeps one wave and reuses its storage.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/sampling.h"
+#include "renderer/core/shape.h"
+#include "renderer/core/surface_hit.h"
+#include "renderer/lights/light.h"
+#include "renderer/materials/material.h"
+#include "shadows/shadow_technique.h"
+
+namespace mapray {
+
+struct PathWave {
+  struct Path {
+    int pixel = 0;  // index into pixels
+    int sample = 0;
+    Rng rng;
+    glm::vec3 throughput{1.0f};
+    glm::vec3 radiance{0.0f};  // what the path carries back once done
+    glm::vec2 to_centre{0.0f};  // from the sample to its stratum's centre, in pixels
+    bool tracing = false;       // has a ray to trace at the current depth
+  };
+  // What a path's camera ray found, for its pixel's AOVs.
+  struct Primary {
+    bool hit = false, shaded = false, textured = false;
+    float t = 0.0f, level = 0.0f;
+    glm::vec3 normal{0.0f};
+  };
+
+  std::vector<glm::ivec2> pixels;
+  std::vector<Path> paths;  // sample-major: paths[(s - first sample) * pixels + p]
+  std::vector<TracedRay> traced;
+  std::vector<SurfaceHit> hits;
+  std::vector<Shading> shading;
+  std::vector<TextureQuery> queries;
+  std::vector<Primary> primary;
+  std::vector<float> light_sums;  // per path: visibility sums, then reaching counts, per light
+
+  // Tracing: the paths with a ray at this depth, gathered into one contiguous batch.
+  std::vector<uint32_t> active;
+  std::vector<Ray> batch_rays;
+  std::vector<HitRecord> batch_hits;
+  std::vector<uint8_t> found;  // per path, at this depth
+
+  // Direct light: the paths shaded diffuse at this depth, and their queries.
+  std::vector<uint32_t> lit;
+  std::vector<ShadingPoint> points;   // per lit path
+  std::vector<glm::vec3> direct;      // per lit path
+  std::vector<LightQuery> light_queries;  // per lit path and light sample
+  std::vector<LightAnswer> answers;
+  std::vector<float> cos_shading;
+  std::vector<int32_t> request;  // which visibility answer a sample reads, -1 if none reaches
+  std::vector<ShadingPoint> request_points;
+  std::vector<LightSample> request_samples;
+  std::vector<float> visible;
+};
+
+}  // namespace mapray
