@@ -9,19 +9,6 @@
 
 namespace mapray {
 
-ShadingPoint shading_point(const SurfaceHit& hit) {
-  ShadingPoint point;
-  point.position = hit.position;
-  point.geometric_normal = hit.geometric_normal;
-  point.shading_normal = hit.shading_normal;
-  point.dp_dx = hit.dp.dp_dx;
-  point.dp_dy = hit.dp.dp_dy;
-  point.geometry_id = hit.geometry_id;
-  point.spawn_offset = spawn_offset(hit.position, hit.t);
-  point.view_origin = hit.ray_origin;
-  return point;
-}
-
 Integrator::Integrator(const BuiltScene& scene)
     : scene_(scene), strata_(strata_grid(scene.render.spp)) {
   for (const auto& material : scene.materials) {

@@ -66,8 +66,23 @@ inline constexpr float kMaxRadiance = std::numeric_limits<float>::max();
 // The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach.
 inline int film_channel_count(size_t lights) { return kFirstLight + 2 * static_cast<int>(lights); }
 
-// What a shadow technique is told about a hit.
-ShadingPoint shading_point(const SurfaceHit& hit);
+// What a shadow technique is told about a hit. Written in place by the renderer (one per lit
+// hit): a copy from the stack would stall on store forwarding.
+inline void set_shading_point(const SurfaceHit& hit, ShadingPoint& point) {
+  point.position = hit.position;
+  point.geometric_normal = hit.geometric_normal;
+  point.shading_normal = hit.shading_normal;
+  point.dp_dx = hit.dp.dp_dx;
+  point.dp_dy = hit.dp.dp_dy;
+  point.geometry_id = hit.geometry_id;
+  point.spawn_offset = spawn_offset(hit.position, hit.t);
+  point.view_origin = hit.ray_origin;
+}
+inline ShadingPoint shading_point(const SurfaceHit& hit) {
+  ShadingPoint point;
+  set_shading_point(hit, point);
+  return point;
+}
 
 // A rectangle of the film: [x0, x1) x [y0, y1).
 struct PixelRect {
@@ -113,7 +128,7 @@ class Integrator {
  private:
   // Pixels per side of a wave's block, and of a packet's (one packet is one sample over a
   // packet block); a wave holds about kWavePaths paths.
-  static constexpr int kBlockSize = 8;
+  static constexpr int kBlockSize = 16;
   static constexpr int kPacketBlockSize = 4;
   static constexpr int kWavePaths = 256;
   struct PixelTally {

@@ -24,7 +24,7 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
   const size_t n = wave.lit.size();
   wave.points.resize(n);
   wave.direct.assign(n, glm::vec3(0.0f));
-  for (size_t j = 0; j < n; ++j) wave.points[j] = shading_point(wave.hits[wave.lit[j]]);
+  for (size_t j = 0; j < n; ++j) set_shading_point(wave.hits[wave.lit[j]], wave.points[j]);
   ShadowQueryStats stats;
   stats.log = log;
   for (size_t l = 0; l < scene_.lights.size(); ++l) light_batch(wave, l, depth, stats);

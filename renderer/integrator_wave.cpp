@@ -105,25 +105,39 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
   wave.found.resize(count);
   wave.primary.assign(count, PathWave::Primary{});
   wave.light_sums.assign(count * 2 * scene_.lights.size(), 0.0f);
+  // Three tight passes rather than one long one, so that the processor overlaps the paths'
+  // divisions and square roots: streams and film points, camera rays, footprints.
+  wave.film.resize(count);
+  size_t i = 0;
+  for (int s = s0; s < s1; ++s) {
+    for (size_t p = 0; p < pixels; ++p, ++i) {
+      PathWave::Path& path = wave.paths[i];
+      const glm::ivec2 pixel = wave.pixels[p];
+      path.pixel = static_cast<int>(p);
+      path.sample = s;
+      const uint64_t pixel_index = static_cast<uint64_t>(pixel.y) * scene_.render.width + pixel.x;
+      path.rng = Rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
+      const glm::vec2 jitter = path.rng.next_2d();
+      wave.film[i] = glm::vec2(pixel) + stratified_sample(s, strata_, jitter);
+      path.to_centre = glm::vec2(0.5f) - jitter;
+      path.throughput = glm::vec3(1.0f);
+      path.radiance = glm::vec3(0.0f);
+      path.tracing = true;
+    }
+  }
+  // The record is Embree's to fill; a footprint is set only when asked for.
+  for (i = 0; i < count; ++i) {
+    TracedRay& traced = wave.traced[i];
+    scene_.camera->generate(wave.film[i].x, wave.film[i].y, traced.ray);
+    traced.diff.valid = false;
+    traced.cone.valid = false;
+  }
+  if (!needs_footprint_) return;
   // Footprints are the sample's stratum, not the whole pixel (else N samples blur N-fold).
   const glm::vec2 stratum = 1.0f / glm::vec2(strata_);
-  for (size_t i = 0; i < count; ++i) {
-    PathWave::Path& path = wave.paths[i];
-    const glm::ivec2 pixel = wave.pixels[i % pixels];
-    path.pixel = static_cast<int>(i % pixels);
-    path.sample = s0 + static_cast<int>(i / pixels);
-    const uint64_t pixel_index = static_cast<uint64_t>(pixel.y) * scene_.render.width + pixel.x;
-    path.rng = Rng(pixel_index, static_cast<uint64_t>(path.sample), scene_.render.seed);
-    const glm::vec2 jitter = path.rng.next_2d();
-    const glm::vec2 film = glm::vec2(pixel) + stratified_sample(path.sample, strata_, jitter);
-    path.to_centre = glm::vec2(0.5f) - jitter;
-    path.throughput = glm::vec3(1.0f);
-    path.radiance = glm::vec3(0.0f);
-    path.tracing = true;
+  for (i = 0; i < count; ++i) {
     TracedRay& traced = wave.traced[i];
-    traced = TracedRay{};
-    traced.ray = scene_.camera->generate(film.x, film.y);
-    if (needs_footprint_) camera_footprint(traced.ray, film, stratum, traced.diff, traced.cone);
+    camera_footprint(traced.ray, wave.film[i], stratum, traced.diff, traced.cone);
   }
 }
 

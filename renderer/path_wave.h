@@ -37,6 +37,7 @@ struct PathWave {
 
   std::vector<glm::ivec2> pixels;
   std::vector<Path> paths;  // sample-major: paths[(s - first sample) * pixels + p]
+  std::vector<glm::vec2> film;  // where the camera ray leaves the film, in pixels
   std::vector<TracedRay> traced;
   std::vector<SurfaceHit> hits;
   std::vector<Shading> shading;

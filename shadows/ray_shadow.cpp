@@ -5,18 +5,6 @@
 
 namespace mapray {
 
-Ray shadow_ray(const ShadingPoint& point, const LightSample& sample) {
-  Ray ray;
-  ray.origin = spawn_origin(point.position, point.geometric_normal, sample.wi, point.spawn_offset);
-  ray.direction = sample.wi;
-  ray.tmin = 0.0f;
-  // Stop short of the light sample itself. A light nearer than the offset leaves an empty
-  // interval: nothing can lie between, and occluded() reports it unoccluded.
-  ray.tmax = std::isinf(sample.distance) ? kInfinity
-                                         : sample.distance * (1.0f - 1e-4f) - point.spawn_offset;
-  return ray;
-}
-
 void RayShadow::build(const ShadowBuildContext& context) {
   scene_ = &context.scene;
 }
@@ -37,7 +25,7 @@ void RayShadow::visibility(std::span<const ShadingPoint> points,
   thread_local std::vector<uint8_t> occluded;
   rays.resize(points.size());
   occluded.resize(points.size());
-  for (size_t i = 0; i < points.size(); ++i) rays[i] = shadow_ray(points[i], samples[i]);
+  for (size_t i = 0; i < points.size(); ++i) set_shadow_ray(points[i], samples[i], rays[i]);
   scene_->occluded_batch(rays, occluded);
   for (size_t i = 0; i < points.size(); ++i) visible[i] = occluded[i] ? 0.0f : 1.0f;
   stats.rays += points.size();

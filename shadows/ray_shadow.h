@@ -8,6 +8,8 @@
 // thinner than that offset.
 #pragma once
 
+#include <cmath>
+
 #include "shadows/shadow_technique.h"
 
 namespace mapray {
@@ -28,7 +30,21 @@ class RayShadow final : public ShadowTechnique {
 };
 
 // The shadow ray a shading point traces towards a light sample (shared by every technique that
-// falls back to rays, and by the benchmark that replays the renderer's rays).
-Ray shadow_ray(const ShadingPoint& point, const LightSample& sample);
+// falls back to rays). Written in place: a struct built on the stack and then copied stalls the
+// copy's wide loads on the narrow stores (store forwarding), which batches felt.
+inline void set_shadow_ray(const ShadingPoint& point, const LightSample& sample, Ray& ray) {
+  ray.origin = spawn_origin(point.position, point.geometric_normal, sample.wi, point.spawn_offset);
+  ray.direction = sample.wi;
+  ray.tmin = 0.0f;
+  // Stop short of the light sample itself. A light nearer than the offset leaves an empty
+  // interval: nothing can lie between, and occluded() reports it unoccluded.
+  ray.tmax = std::isinf(sample.distance) ? kInfinity
+                                         : sample.distance * (1.0f - 1e-4f) - point.spawn_offset;
+}
+inline Ray shadow_ray(const ShadingPoint& point, const LightSample& sample) {
+  Ray ray;
+  set_shadow_ray(point, sample, ray);
+  return ray;
+}
 
 }  // namespace mapray

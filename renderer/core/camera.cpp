@@ -27,22 +27,6 @@ Camera::Camera(Projection projection, const CameraFrame& frame, float fov_or_hei
   step_y_ = -frame.up * pixel_;
 }
 
-glm::vec3 Camera::film_vector(float x, float y) const {
-  return (x - 0.5f * width_) * step_x_ + (y - 0.5f * height_) * step_y_;
-}
-
-Ray Camera::generate(float x, float y) const {
-  Ray ray;
-  if (projection_ == Projection::kPerspective) {
-    ray.origin = frame_.position;
-    ray.direction = glm::normalize(frame_.forward + film_vector(x, y));
-  } else {
-    ray.origin = frame_.position + film_vector(x, y);
-    ray.direction = frame_.forward;
-  }
-  return ray;
-}
-
 RayCone Camera::cone(const Ray& ray) const {
   RayCone cone;
   cone.valid = true;

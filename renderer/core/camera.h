@@ -27,8 +27,24 @@ class Camera {
   Camera(Projection projection, const CameraFrame& frame, float fov_or_height, int width,
          int height);
 
-  // (x, y) in pixels, (0, 0) the top-left corner of the film, y down.
-  Ray generate(float x, float y) const;
+  // (x, y) in pixels, (0, 0) the top-left corner of the film, y down. The renderer writes one
+  // per path in place (a copy from the stack would stall on store forwarding).
+  void generate(float x, float y, Ray& ray) const {
+    ray.tmin = 0.0f;
+    ray.tmax = kInfinity;
+    if (projection_ == Projection::kPerspective) {
+      ray.origin = frame_.position;
+      ray.direction = glm::normalize(frame_.forward + film_vector(x, y));
+    } else {
+      ray.origin = frame_.position + film_vector(x, y);
+      ray.direction = frame_.forward;
+    }
+  }
+  Ray generate(float x, float y) const {
+    Ray ray;
+    generate(x, y, ray);
+    return ray;
+  }
   RayDifferential differential(float x, float y) const;
   // The cone of the pixel a ray goes through: a perspective camera's starts at the eye and
   // spreads by the angle the pixel subtends along the ray (one pixel at the centre, shrinking
@@ -41,7 +57,9 @@ class Camera {
 
  private:
   // The unnormalised direction (perspective) or origin offset (orthographic) for a film point.
-  glm::vec3 film_vector(float x, float y) const;
+  glm::vec3 film_vector(float x, float y) const {
+    return (x - 0.5f * width_) * step_x_ + (y - 0.5f * height_) * step_y_;
+  }
 
   Projection projection_;
   CameraFrame frame_;
