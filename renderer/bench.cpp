@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <embree3/rtcore.h>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -69,11 +71,51 @@ double replay_seconds(const EmbreeScene& scene, const RayLog& log, bool packets,
   return seconds;
 }
 
+// A bare rtcCommitScene on the scene's own triangles (every mesh shape's arrays, shared as
+// mapray shares them, Embree's default flags and quality): what the BVH build is measured
+// against. Analytic shapes are left out.
+double bare_commit_seconds(const BuiltScene& built) {
+  RTCScene scene = rtcNewScene(built.device->handle());
+  for (const auto& shape : built.shapes) {
+    if (shape->tessellated()) continue;
+    const std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
+    if (mesh->positions.empty() || mesh->triangles.empty()) continue;
+    RTCGeometry geometry = rtcNewGeometry(built.device->handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               mesh->positions.data(), 0, sizeof(glm::vec3),
+                               mesh->positions.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               mesh->triangles.data(), 0, sizeof(glm::uvec3),
+                               mesh->triangles.size());
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  auto start = std::chrono::steady_clock::now();
+  rtcCommitScene(scene);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rtcReleaseScene(scene);
+  built.device->check("the bare BVH build");
+  return seconds;
+}
+
+// mapray's own BVH build again (its flags, its shapes), once the process is warm.
+double rebuild_bvh_seconds(const BuiltScene& built) {
+  EmbreeScene scene(*built.device);
+  for (const auto& shape : built.shapes) shape->add_to(scene);
+  scene.commit();
+  return scene.build_s();
+}
+
 }  // namespace
 
 std::string run_bench(const std::string& scene_path, const std::vector<Override>& overrides,
                       const BenchOptions& options) {
+  auto parse_start = std::chrono::steady_clock::now();
   SceneDesc desc = load_scene(scene_path, overrides);
+  const double parse_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - parse_start).count();
   check_memory_budget(desc, options.render.max_memory_bytes);
   // The folder first: a bench that cannot write its result should fail before it runs.
   create_output_folder(options.out_dir);
@@ -125,6 +167,25 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   json["render_to_embree_ratio"] = embree_s / render_s;
   json["render_to_single_ray_ratio"] = single_s / render_s;
   json["render_to_packet_ratio"] = packet_s / render_s;
+  // The build's parts, and Embree's share against a bare build of the same triangles.
+  const BuiltScene::Times& times = scene->build_times;
+  // The first build of a process also starts Embree's threads and faults in fresh memory, so
+  // both are compared warm: mapray's own BVH built again from its shapes, and the bare build,
+  // alternating, medians of the repeats.
+  std::vector<double> rebuild_times, bare_times;
+  for (int i = 0; i < repeats; ++i) {
+    rebuild_times.push_back(rebuild_bvh_seconds(*scene));
+    bare_times.push_back(bare_commit_seconds(*scene));
+  }
+  const double rebuild_s = median(rebuild_times), bare_s = median(bare_times);
+  json["build_s"] = {{"parse", parse_s},
+                     {"device", times.device_s},
+                     {"shapes", times.shapes_s},
+                     {"embree_bvh", times.bvh_s},
+                     {"shadows", times.shadows_s},
+                     {"embree_bvh_warm", rebuild_s},
+                     {"bare_rtc_commit_warm", bare_s},
+                     {"embree_to_bare_ratio", bare_s > 0.0 ? rebuild_s / bare_s : 0.0}};
   for (const auto& [name, stats] : scene->structures)
     json["structures"][name] = {{"memory_bytes", stats.memory_bytes}, {"build_s", stats.build_s}};
 

@@ -47,7 +47,7 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device) : device_(device) {
   device.check("rtcNewScene");
   // Context filter functions let all_hits() see every crossing without a per-geometry filter.
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
 }
 
 EmbreeScene::~EmbreeScene() {

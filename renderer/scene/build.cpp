@@ -144,10 +144,15 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   out->render = desc.render;
   out->device = std::make_unique<EmbreeDevice>(threads);
   out->scene = std::make_unique<EmbreeScene>(*out->device);
+  out->build_times.device_s = seconds_since(start);
+  auto shapes_start = std::chrono::steady_clock::now();
   out->camera =
       std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
   Builder(desc, *out).build_objects();
+  out->build_times.shapes_s = seconds_since(shapes_start);
   out->scene->commit();
+  out->build_times.bvh_s = out->scene->build_s();
+  auto shadows_start = std::chrono::steady_clock::now();
   out->structures["bvh"].memory_bytes = out->scene->memory_bytes();
   out->structures["bvh"].build_s = out->scene->build_s();
 
@@ -179,6 +184,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     light->set_shadow(std::move(technique));
     out->lights.push_back(std::move(light));
   }
+  out->build_times.shadows_s = seconds_since(shadows_start);
   out->build_s = seconds_since(start);
   return out;
 }

@@ -33,6 +33,11 @@ struct BuiltScene {
   std::map<std::string, StructureStats> structures;
   std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)
   double build_s = 0.0;
+  // Where build_s went: the Embree device, the shapes (meshes made, placed and handed to
+  // Embree), Embree's BVH build (rtcCommitScene), and every light's shadow technique.
+  struct Times {
+    double device_s = 0.0, shapes_s = 0.0, bvh_s = 0.0, shadows_s = 0.0;
+  } build_times;
 };
 
 // Throws SceneError for assets that turn out unreadable, RuntimeFailure for Embree errors.
