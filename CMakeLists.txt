@@ -67,7 +67,20 @@ function(mapray_library name)
 endfunction()
 
 mapray_library(mapray_core renderer/core/*.cpp)
-target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm PkgConfig::OIIO Threads::Threads)
+target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm Threads::Threads ${CMAKE_DL_LIBS})
+
+# OpenImageIO and the ~250 libraries it loads live in a module that mapray opens on its first
+# image read or write (renderer/core/image_file_module.h), so a start that reads no image
+# (`mapray --help`) does not relocate them. It sits beside every executable (the build folder).
+add_library(mapray_image_io MODULE renderer/image_io/oiio_image_io.cpp)
+target_include_directories(mapray_image_io PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(mapray_image_io PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_image_io PRIVATE PkgConfig::OIIO)
+set_target_properties(mapray_image_io PROPERTIES PREFIX "lib" OUTPUT_NAME mapray_image_io
+                      CXX_VISIBILITY_PRESET hidden)
+add_dependencies(mapray_core mapray_image_io)
+# Executables load only the libraries they call into.
+add_link_options(-Wl,--as-needed)
 # Only renderer/core/subdivision.cpp includes OpenSubdiv.
 target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
@@ -101,7 +114,9 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp tests/test_uti
      tests/shadows/shadow_test_scene.cpp)
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
-target_link_libraries(mapray_tests PRIVATE mapray_renderer GTest::gtest GTest::gtest_main)
+# image_test.cpp reads files back through OpenImageIO directly.
+target_link_libraries(mapray_tests PRIVATE mapray_renderer GTest::gtest GTest::gtest_main
+                      PkgConfig::OIIO)
 target_compile_definitions(mapray_tests PRIVATE
                            MAPRAY_EXE="$<TARGET_FILE:mapray>"
                            MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,12 +5,16 @@ JOBS ?= $(shell nproc)
 # `make fuzz`: how long, and which run (input i of a seed is always the same scene text).
 FUZZ_SECONDS ?= 600
 FUZZ_SEED ?= $(shell date +%s)
+# `make bench-peers`: the Mitsuba 3 environment (tools/peers/setup-mitsuba.sh) and the worker
+# threads of both renderers (0: all cores).
+MAPRAY_PEERS_VENV ?= out/peers-venv
+PEERS_THREADS ?= 0
 # Any sanitizer report ends the process with an error, so the test or the fuzzer fails.
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
 
-.PHONY: deps build build-asan demo test test-asan fuzz bench clean
+.PHONY: deps build build-asan demo test test-asan fuzz bench bench-peers clean
 
 deps:
 	bash tools/install-deps.sh
@@ -46,6 +50,13 @@ fuzz: build-asan
 
 bench: build
 	$(BUILD_DIR)/mapray bench scenes/bench/cornell.toml -o out/bench
+
+# The bench scenes in Mitsuba 3 beside mapray (tools/peers/README.md); results in
+# out/peers/mitsuba.json. Needs network access the first time; never part of build or test.
+bench-peers: build
+	MAPRAY_PEERS_VENV=$(MAPRAY_PEERS_VENV) bash tools/peers/setup-mitsuba.sh
+	$(MAPRAY_PEERS_VENV)/bin/python tools/peers/mitsuba_bench.py --threads $(PEERS_THREADS) \
+		--mapray $(BUILD_DIR)/mapray
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_BUILD_DIR) out

@@ -7,7 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
@@ -72,17 +71,6 @@ const ImageSampling& validated(const ImageSampling& sampling) {
     throw std::invalid_argument("ImageTexture: lod_bias must be finite");
   }
   return sampling;
-}
-
-// True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
-// convention, while integer samples are display-encoded (sRGB) by convention.
-bool stores_float_samples(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();  // clear OIIO's pending message; read_image already reported success
-    return false;
-  }
-  return in->spec().format.is_floating_point();
 }
 
 }  // namespace

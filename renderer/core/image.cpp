@@ -1,4 +1,4 @@
-// Image I/O through OpenImageIO.
+// Image I/O through OpenImageIO, in the image-file module (image_file_module.h).
 //
 // Writes go to a temporary file beside the target ("name.PID-N.tmp.exr": OIIO picks the format
 // from the last extension) which is renamed into place, so a reader never sees a half-written image
@@ -15,9 +15,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
-
 #include "renderer/core/errors.h"
+#include "renderer/core/image_file_module.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/stderr_capture.h"
 #include "renderer/core/temporary_file.h"
@@ -41,27 +40,13 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// Writes `data` (laid out as `spec` says, of type `format`) to `path` through a temporary file.
-void write_through_temp(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,
-                        const void* data) {
+// Writes `pixels` (laid out as `spec` says) to `path` through a temporary file.
+void write_through_temp(const std::string& path, const image_file::WriteSpec& spec,
+                        const void* pixels) {
+  const image_file::Functions& io = image_file::module();
   TemporaryFile tmp(unique_temporary_name(path, "tmp"));
-  std::string failure;
-  {
-    auto out = OIIO::ImageOutput::create(tmp.path());
-    if (!out) {
-      throw IoError(
-          path, "cannot create an image writer: " + one_line(OIIO::geterror(), "unknown format"));
-    }
-    if (!out->open(tmp.path(), spec)) {
-      failure = "cannot open for writing: " + one_line(out->geterror(), "open failed");
-    } else if (!out->write_image(format, data)) {
-      failure = "cannot write pixels: " + one_line(out->geterror(), "write failed");
-      out->close();
-    } else if (!out->close()) {
-      failure = "cannot finish the file: " + one_line(out->geterror(), "close failed");
-    }
-  }  // `out` is destroyed here, so the temporary is closed before it is removed or renamed.
-  if (!failure.empty()) throw IoError(path, failure);
+  const std::string failure = io.write(tmp.path(), spec, pixels);
+  if (!failure.empty()) throw IoError(path, one_line(failure));
   tmp.commit(path);
 }
 
@@ -140,16 +125,19 @@ void write_image(const Image& image, const std::string& path) {
     throw IoError(path, "cannot write an empty image");
   }
   if (ext == ".exr") {
-    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = image.channel_names();
+    image_file::WriteSpec spec;
+    spec.width = image.width();
+    spec.height = image.height();
+    spec.channels = image.channels();
+    spec.channel_names = image.channel_names();
     // The default names marked channel 3 as alpha; with our names only a real "A" is alpha
     // (and "Z" depth), otherwise an AOV such as "coverage" would be treated as alpha.
     spec.alpha_channel = image.channel_index("A");
     spec.z_channel = image.channel_index("Z");
-    spec.attribute("compression", "zip");
+    spec.compression = "zip";
     // OpenImageIO stamps the time of writing when no date is given (it cannot be left out).
-    spec.attribute("DateTime", kExrDateTime);
-    write_through_temp(path, spec, OIIO::TypeDesc::FLOAT, image.data().data());
+    spec.date_time = kExrDateTime;
+    write_through_temp(path, spec, image.data().data());
     return;
   }
   // PNG: the first three channels; a one- or two-channel image is written as grey.
@@ -176,9 +164,13 @@ void write_png_rgb8(const std::string& path, int width, int height,
     throw IoError(path, "expected " + std::to_string(size_t(width) * size_t(height) * 3) +
                             " bytes of RGB pixels, got " + std::to_string(rgb.size()));
   }
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  write_through_temp(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+  image_file::WriteSpec spec;
+  spec.width = width;
+  spec.height = height;
+  spec.channels = 3;
+  spec.uint8 = true;
+  spec.color_space = "sRGB";
+  write_through_temp(path, spec, rgb.data());
 }
 
 namespace {
@@ -196,47 +188,50 @@ void report_library_output(StderrCapture& capture, const std::string& path) {
   if (!printed.empty()) report_warning(path + ": " + printed);
 }
 
+// The file's spec, or IoError naming the path.
+image_file::Spec read_spec(const std::string& path) {
+  image_file::Spec spec;
+  const std::string failure = image_file::module().read_spec(path, spec);
+  if (!failure.empty()) throw IoError(path, one_line(failure, "cannot open as an image"));
+  return spec;
+}
+
 }  // namespace
 
 ImageHeader read_image_header(const std::string& path) {
   require_image_file(path);
   StderrCapture capture;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw IoError(path, one_line(OIIO::geterror(), "cannot open as an image"));
-  const OIIO::ImageSpec& spec = in->spec();
+  const image_file::Spec spec = read_spec(path);
   report_library_output(capture, path);
-  return {spec.width, spec.height, spec.nchannels};
+  return {spec.width, spec.height, spec.channels};
+}
+
+bool stores_float_samples(const std::string& path) {
+  require_image_file(path);
+  StderrCapture capture;
+  const image_file::Spec spec = read_spec(path);
+  report_library_output(capture, path);
+  return spec.float_samples;
 }
 
 Image read_image(const std::string& path) {
   require_image_file(path);
   StderrCapture capture;
-
-  // PNG/TIFF readers premultiply unassociated alpha by default, which would darken colours
-  // wherever alpha < 1; textures ignore alpha, so keep the stored colour values.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw IoError(path, one_line(OIIO::geterror(), "cannot open as an image"));
-  const OIIO::ImageSpec& spec = in->spec();
+  const image_file::Spec spec = read_spec(path);
   if (spec.deep) throw IoError(path, "deep images are not supported");
   if (spec.depth > 1) throw IoError(path, "volume images are not supported");
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0) {
     throw IoError(path, "image has no pixels");
   }
-  const uint64_t floats = uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.nchannels);
+  const uint64_t floats = uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.channels);
   if (floats > kMaxReadFloats) {
     throw IoError(path, "image is too large (" + std::to_string(spec.width) + "x" +
-                            std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
+                            std::to_string(spec.height) + "x" + std::to_string(spec.channels) +
                             ")");
   }
-  std::vector<std::string> names = spec.channelnames;
-  names.resize(spec.nchannels);
-  Image image(spec.width, spec.height, std::move(names));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data())) {
-    throw IoError(path, "cannot read pixels: " + one_line(in->geterror(), "read failed"));
-  }
-  in->close();
+  Image image(spec.width, spec.height, spec.channel_names);
+  const std::string failure = image_file::module().read_pixels(path, spec, image.data().data());
+  if (!failure.empty()) throw IoError(path, one_line(failure, "read failed"));
   report_library_output(capture, path);
   return image;
 }

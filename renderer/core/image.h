@@ -70,4 +70,8 @@ ImageHeader read_image_header(const std::string& path);
 // True when the extension is one write_image understands.
 bool is_supported_output(const std::string& path);
 
+// True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
+// convention, while integer samples are display-encoded (sRGB). Throws IoError naming the path.
+bool stores_float_samples(const std::string& path);
+
 }  // namespace mapray
