@@ -100,12 +100,13 @@ glm::vec3 ImageTexture::filtered(const TextureQuery& query) const {
   // Footprint filters integrate over the footprint, so they centre on it; point lookups
   // (nearest, bilinear) stay at the sample. A broken footprint (NaN or infinite derivatives: the
   // centre is then not finite) stays at the sample too, so it never turns a valid uv into NaN.
-  glm::vec2 uv = query.uv;
+  // A centre that the scale carries beyond the float range (a uv just past 1 times a scale near
+  // the float maximum) falls back to the sample too.
+  glm::vec2 s = query.uv * sampling_.uv_scale;
   if (uses_pyramid(sampling_.filter)) {
-    const glm::vec2 centre = query.footprint_centre_uv();
-    if (std::isfinite(centre.x) && std::isfinite(centre.y)) uv = centre;
+    const glm::vec2 centred = query.footprint_centre_uv() * sampling_.uv_scale;
+    if (std::isfinite(centred.x) && std::isfinite(centred.y)) s = centred;
   }
-  const glm::vec2 s = uv * sampling_.uv_scale;
   if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
     // A broken uv upstream shows up as NaN pixels instead of a plausible colour.
     return glm::vec3(std::numeric_limits<float>::quiet_NaN());

@@ -39,9 +39,7 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       texture.value = r.vec3("value", texture.value, Range::closed(0, 1));
       break;
   }
-  // Beyond a million repeats a float uv has no texel left to address (and a scale near the
-  // float maximum makes infinite, then NaN, texture coordinates).
-  texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::magnitude(1e-6, 1e6));
+  texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
   r.finish();
   return texture;
 }

@@ -107,6 +107,28 @@ TEST(FiniteImage, HugeUvScaleInTheCommittedScenes) {
   }
 }
 
+// A footprint centre just past uv 1 times a scale near the float maximum is beyond the float
+// range although the sample's own uv is not (a fuzz finding: NaN pixels with trilinear and
+// EWA lookups on the mirror-sphere scene's walls).
+TEST(FiniteImage, FootprintCentreScaledBeyondTheFloatRange) {
+  const std::string path = (test::source_dir() / "scenes/mip/mirror-sphere.toml").string();
+  for (const char* filter : {"trilinear", "ewa"}) {
+    for (const char* lod : {"differentials", "cones"}) {
+      const std::vector<Override> overrides = {{"textures.bricks.uv_scale", "[3.4e38, 2]"},
+                                               {"textures.bricks.filter", filter},
+                                               {"render.lod", lod}};
+      RenderOptions options;
+      options.threads = 2;
+      take_warnings();
+      const RenderResult result = render_scene(load_scene(path, overrides), options);
+      expect_finite_image(result.film, std::string(filter) + " " + lod);
+      // NaN samples count as black, so the film is finite either way: the warning tells.
+      for (const std::string& warning : take_warnings())
+        EXPECT_EQ(warning.find("NaN"), std::string::npos) << filter << " " << lod << ": " << warning;
+    }
+  }
+}
+
 TEST(FiniteImage, HugeUvScaleOnACheckerboard) {
   for (const char* filter : {"point", "box"}) {
     const std::string texture = "type = \"checkerboard\"\nfilter = \"" + std::string(filter) +

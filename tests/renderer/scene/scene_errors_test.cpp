@@ -224,10 +224,6 @@ const std::vector<BadScene>& bad_scenes() {
       {"constant_value_negative",
        "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [0, -0.1, 0]\n", 4, 13,
        "'value[1]' must be in [0, 1], got -0.1"},
-      // A scale near the float maximum made infinite texture coordinates and NaN pixels.
-      {"uv_scale_near_float_maximum",
-       "format = 1\n[textures.c]\ntype = \"checkerboard\"\nuv_scale = [3.4e38, 2]\n", 4, 13,
-       "'uv_scale[0]' must be"},
   };
   return scenes;
 }
