@@ -41,6 +41,27 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
   return queries;
 }
 
+namespace {
+
+// Queries [first, end) of a single-sample light, a span of up to kSpan at a time.
+void answer_in_spans(const ShadowTechnique& technique, const std::vector<VisibilityQuery>& queries,
+                     size_t first, size_t end, std::vector<float>& visibility,
+                     ShadowQueryStats& stats) {
+  constexpr size_t kSpan = 256;
+  ShadingPoint points[kSpan];
+  LightSample samples[kSpan];
+  for (size_t i0 = first; i0 < end; i0 += kSpan) {
+    const size_t n = std::min(kSpan, end - i0);
+    for (size_t k = 0; k < n; ++k) {
+      points[k] = queries[i0 + k].point;
+      samples[k] = queries[i0 + k].sample;
+    }
+    technique.visibility({points, n}, {samples, n}, {visibility.data() + i0, n}, stats);
+  }
+}
+
+}  // namespace
+
 QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light,
                             const std::vector<VisibilityQuery>& queries, int threads, int repeats) {
   QueryAnswers answers;
@@ -58,13 +79,16 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
           [&](const tbb::blocked_range<size_t>& range) {
             ShadowQueryStats stats;
             uint64_t local_asked = 0;
+            if (samples == 1) {
+              // In spans, as the renderer asks (exact rays as packets).
+              answer_in_spans(technique, queries, range.begin(), range.end(),
+                              answers.visibility, stats);
+              rays.local() += stats.rays;
+              asked.local() += range.size();
+              return;
+            }
             for (size_t i = range.begin(); i != range.end(); ++i) {
               const VisibilityQuery& q = queries[i];
-              if (samples == 1) {
-                answers.visibility[i] = technique.visibility(q.point, q.sample, stats);
-                ++local_asked;
-                continue;
-              }
               // Every stratum's centre that reaches the point, as the renderer asks: once per
               // sample, or once for all of them when the technique ignores the sample.
               float sum = 0.0f;

@@ -197,6 +197,12 @@ float ShadowMap::visibility_at(const ShadingPoint& point, const LightSample& /*s
   return lookup(point, -1.0f).visibility;
 }
 
+void ShadowMap::visibility(std::span<const ShadingPoint> points,
+                           std::span<const LightSample> /*samples*/, std::span<float> visible,
+                           ShadowQueryStats& /*stats*/) const {
+  for (size_t i = 0; i < points.size(); ++i) visible[i] = lookup(points[i], -1.0f).visibility;
+}
+
 float ShadowMap::plane_depth_along(const Face& face, float ndc_x, float ndc_y,
                                    const glm::vec3& view_normal, float plane_offset,
                                    float fallback) {

@@ -87,6 +87,10 @@ class ShadowMap final : public ShadowTechnique {
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,
                       ShadowQueryStats& stats) const override;
+  // A span of points, each looked up without a virtual call.
+  void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
+                  std::span<float> visible, ShadowQueryStats& stats) const override;
+  using ShadowTechnique::visibility;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }

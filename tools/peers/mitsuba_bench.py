@@ -7,7 +7,7 @@ albedos; meshes built here with numpy, as mapray tessellates them) and rendered 
 `independent` sampler: one camera ray and one shadow ray per pixel, as mapray's bench traces.
 Variants `scalar_rgb` and `llvm_ad_rgb`; a warm-up render first (JIT compilation, caches), then
 the median of --repeats timed renders, the image materialised inside the timing. mapray's time
-is `time_s.render` of `mapray bench` (its best of --repeats).
+is `time_s.render` of `mapray bench` (its median of --repeats).
 
 Runs with the virtual environment of tools/peers/setup-mitsuba.sh:
     out/peers-venv/bin/python tools/peers/mitsuba_bench.py --threads 2
@@ -341,7 +341,7 @@ def main():
         row["mapray"] = run_mapray(binary, scene_path, out_dir / "mapray" / stem, args.repeats,
                                    threads)
         print(f"   mapray               build {row['mapray']['build_s']:.3f} s  "
-              f"render best {row['mapray']['render_s']:.3f} s", flush=True)
+              f"render median {row['mapray']['render_s']:.3f} s", flush=True)
         row["ratio"] = {v: row["mitsuba"][v]["render_s"] / row["mapray"]["render_s"]
                         for v in VARIANTS}
         if args.validate:
@@ -354,7 +354,7 @@ def main():
     header = (f"{'scene':34s} {'triangles':>9s} {'mapray s':>9s} {'scalar_rgb s':>12s} "
               f"{'llvm_ad_rgb s':>13s} {'scalar/mapray':>13s} {'llvm/mapray':>11s}")
     print()
-    print(f"threads {threads}, 1 spp; mapray: best of {args.repeats}, "
+    print(f"threads {threads}, 1 spp; mapray: median of {args.repeats}, "
           f"Mitsuba: median of {args.repeats} after a warm-up")
     print(header)
     for r in results:
@@ -386,7 +386,7 @@ def main():
         "mitsuba_embree": bool(mi.MI_ENABLE_EMBREE),
         "python": platform.python_version(),
         "mitsuba_timing": "median of repeats after one warm-up render, image materialised",
-        "mapray_timing": "time_s.render of `mapray bench` (best of repeats)",
+        "mapray_timing": "time_s.render of `mapray bench` (median of repeats)",
         "scenes": results,
     }
     output.write_text(json.dumps(report, indent=2) + "\n")
