@@ -15,6 +15,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
+#include "renderer/equal_error_rays.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
 #include "renderer/memory_budget.h"
@@ -196,6 +197,18 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
     figures[light_shadow_name(q.light)].lookups = q;
   json["approximations"] = nlohmann::json::object();
   for (const auto& [name, f] : figures) json["approximations"][name] = figures_json(f);
+  // Area lights: the technique against stratified rays at equal visibility error.
+  for (const EqualErrorRays& e : equal_error_rays(desc, *scene, threads, repeats)) {
+    nlohmann::json rays = nlohmann::json::array();
+    for (const RayBudgetPoint& p : e.rays)
+      rays.push_back({{"samples", p.samples}, {"visibility_rmse", p.rmse}, {"seconds", p.seconds}});
+    json["equal_error"][e.light] = {{"truth_samples", e.truth_samples},
+                                    {"technique_visibility_rmse", e.technique_rmse},
+                                    {"technique_seconds", e.technique_s},
+                                    {"rays", rays},
+                                    {"rays_needed", e.rays_needed},
+                                    {"speedup_at_equal_rmse", e.speedup}};
+  }
 
   if (options.thread_scaling) {
     for (int t = 1; t <= threads; ++t) {

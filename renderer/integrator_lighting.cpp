@@ -58,7 +58,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   // that ignores the sample (its answer then stands for all of the point's samples).
   wave.cos_shading.resize(n * count);
   wave.request.resize(n * count);
-  wave.request_points.clear();
+  wave.request_owner.clear();
   wave.request_samples.clear();
   for (size_t j = 0; j < n; ++j) {
     const SurfaceHit& hit = wave.hits[wave.lit[j]];
@@ -73,15 +73,27 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
         wave.request[q] = shared;
         continue;
       }
-      wave.request[q] = static_cast<int32_t>(wave.request_points.size());
-      wave.request_points.push_back(wave.points[j]);
+      wave.request[q] = static_cast<int32_t>(wave.request_owner.size());
+      wave.request_owner.push_back(static_cast<uint32_t>(j));
       wave.request_samples.push_back(wave.answers[q].sample);
       if (!shadow.uses_light_sample()) shared = wave.request[q];
     }
   }
-  wave.visible.resize(wave.request_points.size());
-  if (!wave.visible.empty())
-    shadow.visibility(wave.request_points, wave.request_samples, wave.visible, stats);
+  const size_t requests = wave.request_owner.size();
+  wave.visible.resize(requests);
+  if (requests > 0) {
+    // At most one request per point, and every point asked (a point light seen from every
+    // point): the requests are the points themselves; otherwise a copy of each one's point.
+    const bool one_per_point = count == 1 || !shadow.uses_light_sample();
+    std::span<const ShadingPoint> points(wave.points);
+    if (!(one_per_point && requests == n)) {
+      wave.request_points.resize(requests);
+      for (size_t r = 0; r < requests; ++r)
+        wave.request_points[r] = wave.points[wave.request_owner[r]];
+      points = wave.request_points;
+    }
+    shadow.visibility(points, wave.request_samples, wave.visible, stats);
+  }
 
   const size_t lights = scene_.lights.size();
   for (size_t j = 0; j < n; ++j) {

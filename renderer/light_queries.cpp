@@ -87,18 +87,30 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
               asked.local() += range.size();
               return;
             }
+            std::vector<LightSample> sample_list;
+            std::vector<ShadingPoint> point_list;
+            std::vector<float> visible_list;
             for (size_t i = range.begin(); i != range.end(); ++i) {
               const VisibilityQuery& q = queries[i];
               // Every stratum's centre that reaches the point, as the renderer asks: once per
               // sample, or once for all of them when the technique ignores the sample.
+              // A technique that reads the samples gets them as one span (exact rays as
+              // packets), summed in sample order.
               float sum = 0.0f;
               const glm::vec3& n = q.point.geometric_normal;
+              sample_list.clear();
               const int reached = visit_reaching_samples(
                   light, q.point.position, n, n, [] { return glm::vec2(0.5f); },
                   [&](const LightAnswer& answer, float) {
-                    sum += technique.visibility(q.point, answer.sample, stats);
+                    sample_list.push_back(answer.sample);
                     return technique.uses_light_sample();
                   });
+              if (!sample_list.empty()) {
+                point_list.assign(sample_list.size(), q.point);
+                visible_list.resize(sample_list.size());
+                technique.visibility(point_list, sample_list, visible_list, stats);
+                for (float v : visible_list) sum += v;
+              }
               answers.visibility[i] = reached > 0 ? sum / static_cast<float>(reached) : 1.0f;
               local_asked += static_cast<uint64_t>(reached);
             }

@@ -59,6 +59,7 @@ struct PathWave {
   std::vector<LightAnswer> answers;
   std::vector<float> cos_shading;
   std::vector<int32_t> request;  // which visibility answer a sample reads, -1 if none reaches
+  std::vector<uint32_t> request_owner;  // the lit path (index into lit) of each answer
   std::vector<ShadingPoint> request_points;
   std::vector<LightSample> request_samples;
   std::vector<float> visible;
