@@ -92,6 +92,10 @@ target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
 
 mapray_library(mapray_shadows shadows/*.cpp)
 target_link_libraries(mapray_shadows PUBLIC mapray_core)
+# Its wide lookups must round as the scalar ones do: no fused multiply-adds where AVX-512 has
+# them.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)
 
 mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp
                 renderer/shapes/*.cpp renderer/lights/*.cpp

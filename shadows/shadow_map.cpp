@@ -200,7 +200,23 @@ float ShadowMap::visibility_at(const ShadingPoint& point, const LightSample& /*s
 void ShadowMap::visibility(std::span<const ShadingPoint> points,
                            std::span<const LightSample> /*samples*/, std::span<float> visible,
                            ShadowQueryStats& /*stats*/) const {
-  for (size_t i = 0; i < points.size(); ++i) visible[i] = lookup(points[i], -1.0f).visibility;
+  // The wide path covers one perspective map filtered by "none" or "pcf"; PCSS, cube and
+  // orthographic maps look up point by point.
+  const bool wide = face_count_ == 1 && !cube_ && !faces_[0].orthographic && !pcss_;
+  const SimdLanes lanes = wide ? simd_lanes_ : SimdLanes::kScalar;
+  if (lanes == SimdLanes::kScalar) {
+    for (size_t i = 0; i < points.size(); ++i) visible[i] = lookup(points[i], -1.0f).visibility;
+    return;
+  }
+  const size_t width = lanes == SimdLanes::k16 ? 16 : 8;
+  for (size_t first = 0; first < points.size(); first += width) {
+    const int count = static_cast<int>(std::min(width, points.size() - first));
+    if (lanes == SimdLanes::k16) {
+      wide_lookups_16(points.data() + first, count, visible.data() + first);
+    } else {
+      wide_lookups_8(points.data() + first, count, visible.data() + first);
+    }
+  }
 }
 
 float ShadowMap::plane_depth_along(const Face& face, float ndc_x, float ndc_y,

@@ -71,6 +71,12 @@
 
 namespace mapray {
 
+// How many points a span of shadow-map lookups handles at once (shadow_map_wide.cpp).
+enum class SimdLanes { kScalar, k8, k16 };
+// What the processor runs best: AVX2's 8 lanes, else one point at a time (16 lanes, with
+// AVX-512, when MAPRAY_SIMD_LANES=16 asks for them).
+SimdLanes best_simd_lanes();
+
 class ShadowMap final : public ShadowTechnique {
  public:
   static constexpr float kMaxBiasTan = 10.0f;
@@ -87,10 +93,13 @@ class ShadowMap final : public ShadowTechnique {
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,
                       ShadowQueryStats& stats) const override;
-  // A span of points, each looked up without a virtual call.
+  // A span: one perspective map with filter "none" or "pcf" is looked up 16 or 8 points wide
+  // (best_simd_lanes()), with answers identical to the point-by-point lookup's.
   void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
                   std::span<float> visible, ShadowQueryStats& stats) const override;
   using ShadowTechnique::visibility;
+  // Fewer lanes than the processor allows (tests compare every path).
+  void set_simd_lanes(SimdLanes lanes) { simd_lanes_ = lanes; }
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }
@@ -181,6 +190,13 @@ class ShadowMap final : public ShadowTechnique {
   // The face a world point falls in (cube maps: the major axis of the direction from the light).
   int face_of(const glm::vec3& p) const;
   int face_of_direction(const glm::vec3& direction_from_light) const;
+  // visibility() on up to W points (W lanes; shadow_map_wide.cpp).
+  template <int W>
+  void wide_lookups(const ShadingPoint* points, int count, float* visible) const;
+  void wide_lookups_16(const ShadingPoint* points, int count, float* visible) const;
+  void wide_lookups_8(const ShadingPoint* points, int count, float* visible) const;
+
+  SimdLanes simd_lanes_ = best_simd_lanes();
   int resolution_;
   float constant_bias_, slope_bias_, normal_offset_;
   int pcf_radius_;  // 0 for filter "none"

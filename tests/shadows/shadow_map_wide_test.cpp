@@ -1,0 +1,64 @@
+// The wide shadow-map lookups (16 and 8 lanes) answer every point exactly as the scalar
+// lookup does: on the spot-bench scene's primary hits (inside the cone, off the map, at the
+// block's edges where PCF kernels fall back), for one tap and PCF kernels.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "renderer/light_queries.h"
+#include "renderer/scene/build.h"
+#include "renderer/scene/scene_loader.h"
+#include "shadows/shadow_map.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
+  const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
+  for (const char* filter : {"{ filter = \"none\" }", "{ filter = \"pcf\", pcf_size = 3 }",
+                             "{ filter = \"pcf\", pcf_size = 5 }"}) {
+    const std::vector<Override> overrides = {
+        {"render.resolution", "[160, 120]"},
+        {"lights.spot.shadow",
+         std::string("{ method = \"map\", resolution = 512, ") + (filter + 2)}};
+    const SceneDesc desc = load_scene(path, overrides);
+    const auto scene = build_scene(desc, 2);
+    auto* map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
+    ASSERT_NE(map, nullptr);
+    const std::vector<VisibilityQuery> queries = primary_hit_queries(*scene)[0];
+    ASSERT_GT(queries.size(), 1000u);
+    std::vector<ShadingPoint> points;
+    std::vector<LightSample> samples;
+    std::vector<float> scalar;
+    ShadowQueryStats stats;
+    for (const VisibilityQuery& q : queries) {
+      points.push_back(q.point);
+      samples.push_back(q.sample);
+      scalar.push_back(map->visibility(q.point, q.sample, stats));
+    }
+    int fractional = 0;
+    for (float v : scalar) fractional += v > 0.0f && v < 1.0f;
+    if (std::strstr(filter, "pcf")) {
+      EXPECT_GT(fractional, 10) << filter;
+    }
+    std::vector<SimdLanes> lanes = {SimdLanes::kScalar};
+    if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
+    if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
+    for (SimdLanes l : lanes) {
+      map->set_simd_lanes(l);
+      // An odd count leaves a partial last group of lanes.
+      const size_t n = points.size() - 3;
+      std::vector<float> wide(n, -1.0f);
+      map->visibility({points.data(), n}, {samples.data(), n}, wide, stats);
+      int differ = 0;
+      for (size_t i = 0; i < n; ++i) differ += std::memcmp(&wide[i], &scalar[i], sizeof(float)) != 0;
+      EXPECT_EQ(differ, 0) << filter << " lanes " << static_cast<int>(l);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mapray
