@@ -140,6 +140,12 @@ add_test(NAME fuzz.scenes
                  --seed 1 --findings ${PROJECT_BINARY_DIR}/fuzz-findings)
 set_tests_properties(fuzz.scenes PROPERTIES TIMEOUT 600)
 
+# Texture lookups against OpenImageIO's TextureSystem, run by hand: make bench-textures.
+add_executable(mapray_texture_peers tests/peers/oiio_texture_compare.cpp)
+target_compile_options(mapray_texture_peers PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_texture_peers PRIVATE mapray_renderer PkgConfig::OIIO)
+target_compile_definitions(mapray_texture_peers PRIVATE MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Microbenchmarks (Google Benchmark), run by hand: build/mapray_microbench
 file(GLOB bench_sources CONFIGURE_DEPENDS tests/bench/*.cpp)
 if(bench_sources)

@@ -14,7 +14,7 @@ SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
 
-.PHONY: deps build build-asan demo test test-asan fuzz bench bench-peers clean
+.PHONY: deps build build-asan demo test test-asan fuzz bench bench-peers bench-textures bench-scaling clean
 
 deps:
 	bash tools/install-deps.sh
@@ -57,6 +57,15 @@ bench-peers: build
 	MAPRAY_PEERS_VENV=$(MAPRAY_PEERS_VENV) bash tools/peers/setup-mitsuba.sh
 	$(MAPRAY_PEERS_VENV)/bin/python tools/peers/mitsuba_bench.py --threads $(PEERS_THREADS) \
 		--mapray $(BUILD_DIR)/mapray
+
+# mapray's texture filters against OpenImageIO's TextureSystem on a mip scene's footprints.
+bench-textures: build
+	mkdir -p out/peers
+	$(BUILD_DIR)/mapray_texture_peers -o out/peers/textures.json
+
+# How frame and visibility-query time grow with triangles, per shadow method (about 10 min).
+bench-scaling: build
+	/usr/bin/env python3 tools/bench_scaling.py -o out/scaling --mapray $(BUILD_DIR)/mapray
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_BUILD_DIR) out
