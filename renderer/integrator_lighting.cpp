@@ -49,8 +49,12 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   for (size_t j = 0; j < n; ++j) {
     PathWave::Path& path = wave.paths[wave.lit[j]];
     const glm::vec3& p = wave.hits[wave.lit[j]].position;
-    for (size_t k = 0; k < count; ++k)
-      wave.light_queries[j * count + k] = {p, static_cast<int>(k), path.rng.next_2d()};
+    for (size_t k = 0; k < count; ++k) {
+      LightQuery& query = wave.light_queries[j * count + k];  // in place: no copy to stall on
+      query.p = p;
+      query.index = static_cast<int>(k);
+      query.u = path.rng.next_2d();
+    }
   }
   light.sample(wave.light_queries, wave.answers);
 
@@ -58,8 +62,9 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   // that ignores the sample (its answer then stands for all of the point's samples).
   wave.cos_shading.resize(n * count);
   wave.request.resize(n * count);
-  wave.request_owner.clear();
-  wave.request_samples.clear();
+  wave.request_owner.resize(n * count);
+  wave.request_samples.resize(n * count);
+  size_t requests = 0;
   for (size_t j = 0; j < n; ++j) {
     const SurfaceHit& hit = wave.hits[wave.lit[j]];
     int32_t shared = -1;
@@ -73,13 +78,13 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
         wave.request[q] = shared;
         continue;
       }
-      wave.request[q] = static_cast<int32_t>(wave.request_owner.size());
-      wave.request_owner.push_back(static_cast<uint32_t>(j));
-      wave.request_samples.push_back(wave.answers[q].sample);
+      wave.request[q] = static_cast<int32_t>(requests);
+      wave.request_owner[requests] = static_cast<uint32_t>(j);
+      wave.request_samples[requests] = wave.answers[q].sample;
+      ++requests;
       if (!shadow.uses_light_sample()) shared = wave.request[q];
     }
   }
-  const size_t requests = wave.request_owner.size();
   wave.visible.resize(requests);
   if (requests > 0) {
     // At most one request per point, and every point asked (a point light seen from every
@@ -92,7 +97,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
         wave.request_points[r] = wave.points[wave.request_owner[r]];
       points = wave.request_points;
     }
-    shadow.visibility(points, wave.request_samples, wave.visible, stats);
+    shadow.visibility(points, {wave.request_samples.data(), requests}, wave.visible, stats);
   }
 
   const size_t lights = scene_.lights.size();

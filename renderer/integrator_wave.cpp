@@ -103,8 +103,9 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
   wave.shading.resize(count);
   wave.queries.resize(count);
   wave.found.resize(count);
-  wave.primary.assign(count, PathWave::Primary{});
-  wave.light_sums.assign(count * 2 * scene_.lights.size(), 0.0f);
+  // Only a primary hit's fields are read, and every light writes its sums of a shaded one.
+  wave.primary.resize(count);
+  wave.light_sums.resize(count * 2 * scene_.lights.size());
   // Three tight passes rather than one long one, so that the processor overlaps the paths'
   // divisions and square roots: streams and film points, camera rays, footprints.
   wave.film.resize(count);
@@ -123,6 +124,7 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
       path.throughput = glm::vec3(1.0f);
       path.radiance = glm::vec3(0.0f);
       path.tracing = true;
+      wave.primary[i].hit = false;
     }
   }
   // The record is Embree's to fill; a footprint is set only when asked for.
