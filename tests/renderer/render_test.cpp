@@ -6,6 +6,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/frame.h"
 #include "renderer/integrator.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
@@ -145,6 +146,47 @@ TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
   ASSERT_EQ(one.film.data().size(), two.film.data().size());
   EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(),
                            one.film.data().size() * sizeof(float)));
+}
+
+// The ray log holds every ray the frame traced, each in the batch it was traced in: camera and
+// mirror rays as intersect batches (at most a wave's 256), shadow rays as occlusion batches,
+// their counts the frame's own; replayed through Embree the intersect batches hit what the
+// render's packets hit.
+TEST(RenderRayLog, HoldsTheFramesRaysInTheirBatches) {
+  SceneDesc desc = load_scene((test::source_dir() / "scenes" / "showcase.toml").string(),
+                              {{"render.resolution", "[48, 32]"}, {"render.spp", "2"}});
+  const auto scene = build_scene(desc, 2);
+  RayLog log;
+  const FrameOutput frame = render_frame(*scene, quiet_options(2), &log);
+  uint64_t traced = 0, occlusion = 0;
+  for (const RayLog::Batch& b : log.batches) {
+    EXPECT_GT(b.count, 0u);
+    if (!b.occlusion) {
+      EXPECT_LE(b.count, 256u);
+    }
+    traced += b.count;
+    if (b.occlusion) occlusion += b.count;
+  }
+  EXPECT_EQ(traced, log.rays.size());
+  EXPECT_EQ(traced, frame.counts.camera + frame.counts.shadow + frame.counts.reflection);
+  EXPECT_EQ(occlusion, frame.counts.shadow);
+  EXPECT_GT(frame.counts.reflection, 0u);
+  // A batch traced again as packets and one ray at a time finds the same surfaces.
+  size_t compared = 0, same = 0;
+  for (const RayLog::Batch& b : log.batches) {
+    if (b.occlusion) continue;
+    std::vector<HitRecord> hits(b.count);
+    scene->scene->intersect_batch(log.batch_rays(b), hits);
+    for (size_t i = 0; i < b.count; ++i) {
+      HitRecord single;
+      const bool found = scene->scene->intersect(log.batch_rays(b)[i], single);
+      ++compared;
+      same += found == (hits[i].geom_id != RTC_INVALID_GEOMETRY_ID) &&
+              (!found || (single.geom_id == hits[i].geom_id &&
+                          std::abs(single.t - hits[i].t) <= 1e-5f * std::max(1.0f, single.t)));
+    }
+  }
+  EXPECT_EQ(same, compared);
 }
 
 // A mirror tilted 45 degrees turns the camera's rays down onto a floor lit at 45 degrees by a

@@ -133,8 +133,9 @@ TEST(Cli, BenchWritesTheRatio) {
                               " --repeats 1 --quiet"),
             0);
   std::string json = read(dir / "b" / "bench.json");
-  for (const char* key : {"embree_rays_per_s", "render_rays_per_s", "render_to_embree_ratio",
-                          "threads", "structures"})
+  for (const char* key : {"embree_rays_per_s", "embree_packet_rays_per_s", "render_rays_per_s",
+                          "render_to_embree_ratio", "render_to_packet_ratio", "embree_bvh",
+                          "bare_rtc_commit_warm", "batches", "threads", "structures"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 

@@ -1,6 +1,8 @@
 // The Embree wrapper's three queries on shapes with known answers.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "renderer/core/embree_scene.h"
 #include "renderer/scene/primitives.h"
 
@@ -40,6 +42,38 @@ TEST(EmbreeScene, ClosestHitAndOcclusion) {
   EXPECT_GT(scene.memory_bytes(), 0u);
   EXPECT_EQ(scene.bounds_lower().y, 0.0f);
   EXPECT_NEAR(scene.bounds_upper().y, 1.5f, 1e-6f);
+}
+
+// Batches (16-wide packets, a partial last one, empty intervals) answer as single rays do.
+TEST(EmbreeScene, BatchesAnswerAsSingleRays) {
+  EmbreeDevice device(1);
+  EmbreeScene scene(device);
+  scene.add_triangles(make_plane({2.0f, 2.0f}, 4));
+  scene.add_sphere({0.0f, 1.0f, 0.0f}, 0.5f);
+  scene.commit();
+  std::vector<Ray> rays;
+  for (int i = 0; i < 37; ++i) {
+    const float x = -1.5f + 3.0f * i / 36.0f;
+    rays.push_back(ray_from({x, 5, 0.1f}, {0.02f * (i % 3), -1, 0}, i % 5 == 0 ? 3.0f : kInfinity));
+  }
+  rays[7].tmax = -1.0f;  // an empty interval
+  std::vector<HitRecord> hits(rays.size());
+  std::vector<uint8_t> occluded(rays.size());
+  scene.intersect_batch(rays, hits);
+  scene.occluded_batch(rays, occluded);
+  int found = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    HitRecord single;
+    const bool hit = scene.intersect(rays[i], single);
+    found += hit;
+    EXPECT_EQ(hits[i].geom_id, hit ? single.geom_id : RTC_INVALID_GEOMETRY_ID) << i;
+    if (hit) {
+      EXPECT_NEAR(hits[i].t, single.t, 1e-5f) << i;
+    }
+    EXPECT_EQ(bool(occluded[i]), scene.occluded(rays[i])) << i;
+  }
+  EXPECT_GT(found, 10);
+  EXPECT_LT(found, 37);
 }
 
 TEST(EmbreeScene, AllHitsCountsEachCrossingOnce) {
