@@ -50,16 +50,15 @@ std::vector<EqualErrorRays> equal_error_rays(const SceneDesc& desc, const BuiltS
     EqualErrorRays result;
     result.light = light.name();
     result.truth_samples = kTruthSamples;
-    const QueryAnswers truth = exact_answers(
-        scene, *light_with_samples(light_desc, kTruthSamples), points, threads, 1);
+    const QueryAnswers truth =
+        exact_answers(scene, *light_with_samples(light_desc, kTruthSamples), points, threads, 1);
     const QueryAnswers technique = answer_queries(light.shadow(), light, points, threads, repeats);
     result.technique_rmse = rmse(technique.visibility, truth.visibility);
     result.technique_s = technique.seconds;
     for (int samples : equal_error_sample_counts()) {
       const std::unique_ptr<Light> rays_light = light_with_samples(light_desc, samples);
-      const QueryAnswers rays =
-          exact_answers(scene, *rays_light, single_sample_points(*rays_light, points), threads,
-                        repeats);
+      const QueryAnswers rays = exact_answers(
+          scene, *rays_light, single_sample_points(*rays_light, points), threads, repeats);
       const RayBudgetPoint point{samples, rmse(rays.visibility, truth.visibility), rays.seconds};
       result.rays.push_back(point);
       if (result.rays_needed == 0 && point.rmse <= result.technique_rmse) {

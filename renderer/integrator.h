@@ -115,7 +115,8 @@ class Integrator {
       }
     }
   }
-  // One pixel (for tests).
+  // One pixel (for tests). A wave of one ray is traced with rtcIntersect1, not as a packet, so
+  // a pixel may differ from the frame's in the last bits where packets round differently.
   void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
     render_rect(PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
   }

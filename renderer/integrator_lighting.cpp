@@ -33,7 +33,8 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
     PathWave::Path& path = wave.paths[wave.lit[j]];
     // Many samples near the float maximum could sum to infinity; a throughput of zero in one
     // channel would then make NaN of it.
-    path.radiance = path.radiance + path.throughput * glm::min(wave.direct[j], glm::vec3(kMaxRadiance));
+    path.radiance =
+        path.radiance + path.throughput * glm::min(wave.direct[j], glm::vec3(kMaxRadiance));
     path.tracing = false;
   }
 }
@@ -114,7 +115,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
       if (v > 0.0f) wave.direct[j] += brdf * wave.answers[q].weight * (wave.cos_shading[q] * v);
     }
     if (depth == 0) {
-      float* sums = &wave.light_sums[wave.lit[j] * 2 * lights];
+      float* sums = wave.light_sums.data() + wave.lit[j] * 2 * lights;
       sums[l] = visible;
       sums[lights + l] = static_cast<float>(reachable);
     }

@@ -76,8 +76,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
   for (int i = 0; i < count; ++i) finish_pixel(sums[i].radiance, sums[i].tally, sums[i].out);
 }
 
-void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts,
-                            RayLog* log) const {
+void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const {
   start_paths(wave, s0, s1);
   for (int depth = 0;; ++depth) {
     wave.active.clear();
@@ -185,7 +184,10 @@ void Integrator::fill_hits(PathWave& wave) const {
         const unsigned id = wave.traced[first].record.geom_id;
         const int material = scene_.geometry_material[id];
         for (size_t i = first; i < end; ++i) {
+          // Fresh: a shape writes only what it computes (a flat mesh no normal change, a mesh
+          // without uv no uv), and the slot last held another path's hit.
           SurfaceHit& hit = wave.hits[i];
+          hit = SurfaceHit{};
           hit.ray_origin = wave.traced[i].ray.origin;
           hit.geometry_id = id;
           hit.material = material;
@@ -223,6 +225,8 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
           }
           queries = {wave.queries.data() + first, n};
         }
+        // Fresh too: a material sets only what applies (an untextured one no level).
+        std::fill(wave.shading.begin() + first, wave.shading.begin() + end, Shading{});
         scene_.materials[m]->shade({wave.hits.data() + first, n}, queries, depth == 0,
                                    {wave.shading.data() + first, n});
         if (depth > 0) return;
@@ -282,7 +286,7 @@ void Integrator::add_wave_to_pixels(const PathWave& wave, PixelSums* sums,
       ++pixel.tally.textured;
       out[kLod] += primary.level;
     }
-    const float* light_sums = &wave.light_sums[i * 2 * lights];
+    const float* light_sums = wave.light_sums.data() + i * 2 * lights;
     for (size_t l = 0; l < 2 * lights; ++l) out[kFirstLight + l] += light_sums[l];
   }
 }

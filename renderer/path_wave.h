@@ -1,6 +1,7 @@
 // The paths of one wave: a block of pixels times a range of their samples, traced together
 // depth by depth (camera rays, then mirror bounces), so that tracing, hit filling, shading,
-// light sampling and shadow queries each run over a span (integrator.cpp). The arrays are
+// light sampling and shadow queries each run over a span (integrator_wave.cpp,
+// integrator_lighting.cpp). The arrays are
 // indexed by path; a thread keeps one wave and reuses its storage.
 #pragma once
 
@@ -24,7 +25,7 @@ struct PathWave {
     int sample = 0;
     Rng rng;
     glm::vec3 throughput{1.0f};
-    glm::vec3 radiance{0.0f};  // what the path carries back once done
+    glm::vec3 radiance{0.0f};   // what the path carries back once done
     glm::vec2 to_centre{0.0f};  // from the sample to its stratum's centre, in pixels
     bool tracing = false;       // has a ray to trace at the current depth
   };
@@ -36,7 +37,7 @@ struct PathWave {
   };
 
   std::vector<glm::ivec2> pixels;
-  std::vector<Path> paths;  // sample-major: paths[(s - first sample) * pixels + p]
+  std::vector<Path> paths;      // sample-major: paths[(s - first sample) * pixels + p]
   std::vector<glm::vec2> film;  // where the camera ray leaves the film, in pixels
   std::vector<TracedRay> traced;
   std::vector<SurfaceHit> hits;
@@ -53,8 +54,8 @@ struct PathWave {
 
   // Direct light: the paths shaded diffuse at this depth, and their queries.
   std::vector<uint32_t> lit;
-  std::vector<ShadingPoint> points;   // per lit path
-  std::vector<glm::vec3> direct;      // per lit path
+  std::vector<ShadingPoint> points;       // per lit path
+  std::vector<glm::vec3> direct;          // per lit path
   std::vector<LightQuery> light_queries;  // per lit path and light sample
   std::vector<LightAnswer> answers;
   std::vector<float> cos_shading;

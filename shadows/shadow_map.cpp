@@ -202,7 +202,10 @@ void ShadowMap::visibility(std::span<const ShadingPoint> points,
                            ShadowQueryStats& /*stats*/) const {
   // The wide path covers one perspective map filtered by "none" or "pcf"; PCSS, cube and
   // orthographic maps look up point by point.
-  const bool wide = face_count_ == 1 && !cube_ && !faces_[0].orthographic && !pcss_;
+  // (The wide kernel reads a lane off the common case at the map's corner, so the kernel must
+  // fit in the map.)
+  const bool wide = face_count_ == 1 && !cube_ && !faces_[0].orthographic && !pcss_ &&
+                    2 * pcf_radius_ + 1 <= resolution_;
   const SimdLanes lanes = wide ? simd_lanes_ : SimdLanes::kScalar;
   if (lanes == SimdLanes::kScalar) {
     for (size_t i = 0; i < points.size(); ++i) visible[i] = lookup(points[i], -1.0f).visibility;

@@ -98,8 +98,8 @@ template <int W>
     sin_length[l] = std::sqrt(sin2[l]);
     depth[l] = std::sqrt(depth2[l]);
   }
-  const F tan_theta = n_dot_l > 0.0f ? min_of<F>(sin_length / n_dot_l, F{} + kMaxBiasTan)
-                                     : F{} + kMaxBiasTan;
+  const F tan_theta =
+      n_dot_l > 0.0f ? min_of<F>(sin_length / n_dot_l, F{} + kMaxBiasTan) : F{} + kMaxBiasTan;
   const I projected = live & finite & (length2 > 0.0f) & (cw > 0.0f) &
                       (abs_of<F, I>(ndc_x) <= 1.0f) & (abs_of<F, I>(ndc_y) <= 1.0f);
   const F bias = constant_bias_ + slope_bias_ * texel * tan_theta;
@@ -140,10 +140,8 @@ template <int W>
   const F centre_depth = depth + gx * ((fci + 0.5f) * scale - 1.0f - ndc_x) +
                          gy * ((fcj + 0.5f) * scale - 1.0f - ndc_y);
   const I inside = (ci >= r) & (ci + r < n) & (cj >= r) & (cj + r < n);
-  const F spread =
-      (abs_of<F, I>(step_i) + abs_of<F, I>(step_j)) * static_cast<float>(r);
-  const I common =
-      projected & inside & (abs_of<F, I>(centre_depth - depth) + spread <= max_change);
+  const F spread = (abs_of<F, I>(step_i) + abs_of<F, I>(step_j)) * static_cast<float>(r);
+  const I common = projected & inside & (abs_of<F, I>(centre_depth - depth) + spread <= max_change);
   const F first = centre_depth - (step_i + step_j) * static_cast<float>(r) - bias;
   // Lanes off the common case read a harmless corner and are answered by the scalar lookup.
   const I corner = common ? (cj - r) * n + (ci - r) : I{} + 0;
@@ -170,12 +168,12 @@ template <int W>
 }
 
 [[gnu::target("avx512f")]] void ShadowMap::wide_lookups_16(const ShadingPoint* points, int count,
-                                                          float* visible) const {
+                                                           float* visible) const {
   wide_lookups<16>(points, count, visible);
 }
 
 [[gnu::target("avx2")]] void ShadowMap::wide_lookups_8(const ShadingPoint* points, int count,
-                                                      float* visible) const {
+                                                       float* visible) const {
   wide_lookups<8>(points, count, visible);
 }
 

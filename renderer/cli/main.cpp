@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "renderer/core/image_file_module.h"
 #include "renderer/bench.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
@@ -277,6 +278,9 @@ int run_bench_command(const Arguments& a) {
 // Runs the parsed command; typed errors become messages and exit codes.
 int run_command(const Commands& c, const Arguments& a) {
   try {
+    // Every command but bench writes images: a missing image-file module is found before the
+    // work, not after it.
+    if (!*c.bench) image_file::module();
     if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
     if (*c.compare) return run_compare_command(a);
     if (*c.sweep) return run_sweep_command(a);

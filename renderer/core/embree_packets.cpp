@@ -18,7 +18,7 @@ void init_coherent(RTCIntersectContext& context) {
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
 }
 
-// Lane i of a packet from a ray; an empty interval (tmax <= tmin) is left invalid.
+// Lane i of a packet from a ray.
 template <typename Packet>
 void load_lane(Packet& packet, int i, const Ray& ray) {
   packet.org_x[i] = ray.origin.x;
@@ -82,7 +82,7 @@ void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> o
     alignas(64) int valid[kLanes];
     alignas(64) RTCRay16 packet;
     for (int i = 0; i < kLanes; ++i) {
-      // An empty interval holds no occluder (as occluded() answers).
+      // An empty interval holds no occluder (as occluded() answers): its lane stays invalid.
       const bool live = i < n && rays[first + i].tmax > rays[first + i].tmin;
       valid[i] = live ? -1 : 0;
       if (live) load_lane(packet, i, rays[first + i]);
@@ -90,8 +90,7 @@ void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> o
     RTCIntersectContext context;
     init_coherent(context);
     rtcOccluded16(valid, scene_, &context, &packet);
-    for (int i = 0; i < n; ++i)
-      occluded[first + i] = valid[i] != 0 && packet.tfar[i] == -kInfinity;
+    for (int i = 0; i < n; ++i) occluded[first + i] = valid[i] != 0 && packet.tfar[i] == -kInfinity;
   }
 }
 

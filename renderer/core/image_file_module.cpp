@@ -33,9 +33,19 @@ const Functions* load() {
   }
   using Entry = const Functions* (*)();
   auto entry = reinterpret_cast<Entry>(dlsym(handle, kEntryPoint));
-  const Functions* functions = entry ? entry() : nullptr;
-  if (!functions || functions->abi_version != kAbiVersion)
+  if (!entry) {
+    const char* why = dlerror();
+    dlclose(handle);
+    throw RuntimeFailure("the image-file module " + path + " has no " + kEntryPoint + ": " +
+                         (why ? why : "unknown error"));
+  }
+  const Functions* functions = entry();
+  // The interface passes C++ types: a module of another build could lay them out otherwise.
+  if (!functions || functions->abi_version != kAbiVersion ||
+      functions->spec_bytes != sizeof(Spec) || functions->write_spec_bytes != sizeof(WriteSpec)) {
+    dlclose(handle);
     throw RuntimeFailure("the image-file module " + path + " is not this build's");
+  }
   return functions;  // the module stays loaded for the process
 }
 

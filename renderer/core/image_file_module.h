@@ -7,6 +7,7 @@
 // errors, temporary files or warnings (image.cpp keeps those), so no state is duplicated.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct Spec {
 
 struct WriteSpec {
   int width = 0, height = 0, channels = 0;
-  bool uint8 = false;  // else 32-bit float samples
+  bool uint8 = false;                      // else 32-bit float samples
   std::vector<std::string> channel_names;  // empty: the format's defaults
   int alpha_channel = -1, z_channel = -1;
   std::string compression, date_time, color_space;  // empty: not set
@@ -30,6 +31,7 @@ struct WriteSpec {
 // Each returns "" on success, else what failed with the library's message.
 struct Functions {
   int abi_version;
+  size_t spec_bytes, write_spec_bytes;  // sizeof(Spec), sizeof(WriteSpec) as the module saw them
   std::string (*write)(const std::string& path, const WriteSpec& spec, const void* pixels);
   // Unassociated alpha is kept as stored (PNG and TIFF readers would premultiply it).
   std::string (*read_spec)(const std::string& path, Spec& spec);

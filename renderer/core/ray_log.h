@@ -25,8 +25,7 @@ struct RayLog {
     rays.insert(rays.end(), batch.begin(), batch.end());
   }
   void append(const RayLog& other) {
-    for (const Batch& b : other.batches)
-      add({other.rays.data() + b.first, b.count}, b.occlusion);
+    for (const Batch& b : other.batches) add({other.rays.data() + b.first, b.count}, b.occlusion);
   }
   std::span<const Ray> batch_rays(const Batch& b) const { return {rays.data() + b.first, b.count}; }
 };

@@ -31,7 +31,8 @@ std::string write(const std::string& path, const WriteSpec& spec, const void* pi
     out->close();
     return failure;
   }
-  if (!out->close()) return "cannot finish the file: " + message_or(out->geterror(), "close failed");
+  if (!out->close())
+    return "cannot finish the file: " + message_or(out->geterror(), "close failed");
   return "";
 }
 
@@ -68,7 +69,8 @@ std::string read_pixels(const std::string& path, const Spec& spec, float* pixels
   return "";
 }
 
-const Functions kFunctions = {kAbiVersion, &write, &read_spec, &read_pixels};
+const Functions kFunctions = {kAbiVersion, sizeof(Spec), sizeof(WriteSpec),
+                              &write,      &read_spec,   &read_pixels};
 
 }  // namespace
 

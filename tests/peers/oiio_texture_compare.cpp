@@ -40,8 +40,9 @@ struct Footprint {
   glm::vec2 st, dst_dx, dst_dy;  // texture coordinates (uv times uv_scale) and derivatives
 };
 
-// Every second pixel's primary hit, as texture coordinates of the ground's texture.
-std::vector<Footprint> scene_footprints(const SceneDesc& desc, glm::vec2 uv_scale) {
+// Every second pixel's primary hit on `object`, as coordinates of its texture.
+std::vector<Footprint> scene_footprints(const SceneDesc& desc, const std::string& object,
+                                        glm::vec2 uv_scale) {
   const auto scene = build_scene(desc, 2);
   Integrator integrator(*scene);
   std::vector<Footprint> out;
@@ -50,7 +51,8 @@ std::vector<Footprint> scene_footprints(const SceneDesc& desc, glm::vec2 uv_scal
       const float fx = x + 0.5f, fy = y + 0.5f;
       SurfaceHit hit;
       if (!integrator.intersect(scene->camera->generate(fx, fy),
-                                scene->camera->differential(fx, fy), RayCone{}, hit))
+                                scene->camera->differential(fx, fy), RayCone{}, hit) ||
+          hit.shape->object() != object)
         continue;
       out.push_back({hit.uv * uv_scale, hit.duv_dx * uv_scale, hit.duv_dy * uv_scale});
     }
@@ -101,7 +103,8 @@ Result measure(const std::string& name, const std::vector<Footprint>& fps,
   for (int pass = 0; pass < 5; ++pass) {
     const auto start = std::chrono::steady_clock::now();
     for (size_t i = 0; i < fps.size(); ++i) values[i] = lookup(fps[i]);
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(times.begin(), times.end());
   double squared = 0.0;
@@ -117,15 +120,17 @@ int run(int argc, char** argv) {
   std::string out_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--scene") scene_path = argv[i + 1];
-    else if (flag == "-o") out_path = argv[i + 1];
+    if (flag == "--scene")
+      scene_path = argv[i + 1];
+    else if (flag == "-o")
+      out_path = argv[i + 1];
   }
   const SceneDesc desc = load_scene(scene_path);
-  const TextureDesc& texture = desc.textures.begin()->second;
-  const std::filesystem::path file =
-      std::filesystem::path(scene_path).parent_path() / texture.file;
-  const Image image = linear_image(file.string());
-  const std::vector<Footprint> fps = scene_footprints(desc, texture.uv_scale);
+  // The texture of the first object's material (checker-plane has one object, the ground).
+  const ObjectDesc& ground = desc.objects.begin()->second;
+  const TextureDesc& texture = desc.textures.at(desc.materials.at(ground.material).albedo.texture);
+  const Image image = linear_image(texture.file);
+  const std::vector<Footprint> fps = scene_footprints(desc, ground.name, texture.uv_scale);
 
   ImageSampling sampling;
   sampling.filter = TextureFilter::kBilinear;

@@ -5,11 +5,13 @@
 #include <cmath>
 
 #include "renderer/integrator.h"
+#include "renderer/render.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "textures/image_texture.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -215,6 +217,68 @@ TEST(FootprintDegenerate, ZeroAreaUvTrianglesStayFinite) {
       EXPECT_GE(pixel[kLod], 0.0f);
     }
   }
+}
+
+}  // namespace
+}  // namespace mapray
+
+namespace mapray {
+namespace {
+
+// A wave's storage is reused from path to path: what a shading leaves must not leak into the
+// next. A textured floor and an untextured one, side by side, seen from above at the seam: the
+// untextured floor's pixels have no textured lookup (lod 0).
+TEST(WaveStorage, NothingLeaksFromOnePathToTheNext) {
+  const std::string checker =
+      (test::source_dir() / "scenes/assets/checker_fine_512.png").string();
+  const SceneDesc desc = load_scene_from_string(R"(
+format = 1
+[render]
+resolution = [64, 32]
+spp = 4
+[camera]
+position = [0, 3, 0.01]
+look_at = [0, 0, 0]
+fov = 60
+[textures.t]
+type = "image"
+file = ")" + checker + R"("
+[materials.textured]
+type = "diffuse"
+albedo = "t"
+[materials.plain]
+type = "diffuse"
+[lights.l]
+type = "point"
+position = [0, 2, 0]
+[objects.left]
+type = "plane"
+material = "textured"
+size = [4, 4]
+transform = { translate = [-2, 0, 0] }
+[objects.right]
+type = "plane"
+material = "plain"
+size = [4, 4]
+transform = { translate = [2, 0, 0] }
+)",
+                                                "wave.toml");
+  RenderOptions options;
+  options.threads = 1;
+  options.progress = false;
+  const Image film = render_scene(desc, options).film;
+  int textured = 0;
+  for (int y = 0; y < film.height(); ++y) {
+    for (int x = 0; x < film.width(); ++x) {
+      const float lod = film.at(x, y, kLod);
+      if (x >= film.width() / 2 + 2) {
+        EXPECT_EQ(lod, 0.0f) << x << "," << y;
+      } else if (x < film.width() / 2 - 2 && lod > 0.0f) {
+        ++textured;
+      }
+    }
+  }
+  EXPECT_GT(textured, 0);
 }
 
 }  // namespace

@@ -18,12 +18,14 @@ namespace {
 
 TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
   const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
-  for (const char* filter : {"{ filter = \"none\" }", "{ filter = \"pcf\", pcf_size = 3 }",
-                             "{ filter = \"pcf\", pcf_size = 5 }"}) {
+  // The last: a kernel wider than the map (the wide path must not read past it).
+  for (const char* filter : {"resolution = 512, filter = \"none\" }",
+                             "resolution = 512, filter = \"pcf\", pcf_size = 3 }",
+                             "resolution = 512, filter = \"pcf\", pcf_size = 5 }",
+                             "resolution = 16, filter = \"pcf\", pcf_size = 17 }"}) {
     const std::vector<Override> overrides = {
         {"render.resolution", "[160, 120]"},
-        {"lights.spot.shadow",
-         std::string("{ method = \"map\", resolution = 512, ") + (filter + 2)}};
+        {"lights.spot.shadow", std::string("{ method = \"map\", ") + filter}};
     const SceneDesc desc = load_scene(path, overrides);
     const auto scene = build_scene(desc, 2);
     auto* map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
@@ -49,12 +51,13 @@ TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
     if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
     for (SimdLanes l : lanes) {
       map->set_simd_lanes(l);
-      // An odd count leaves a partial last group of lanes.
-      const size_t n = points.size() - 3;
+      // A partial last group of lanes: 11 over a multiple of 16 (3 over one of 8).
+      const size_t n = points.size() - points.size() % 16 - 5;
       std::vector<float> wide(n, -1.0f);
       map->visibility({points.data(), n}, {samples.data(), n}, wide, stats);
       int differ = 0;
-      for (size_t i = 0; i < n; ++i) differ += std::memcmp(&wide[i], &scalar[i], sizeof(float)) != 0;
+      for (size_t i = 0; i < n; ++i)
+        differ += std::memcmp(&wide[i], &scalar[i], sizeof(float)) != 0;
       EXPECT_EQ(differ, 0) << filter << " lanes " << static_cast<int>(l);
     }
   }
