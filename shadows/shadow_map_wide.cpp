@@ -33,15 +33,15 @@ struct Lanes {
 
 // std::max / std::min as the scalar code calls them (b when a < b, else a), std::abs.
 template <typename F>
-[[gnu::always_inline]] inline F max_of(F a, F b) {
+[[gnu::always_inline]] inline F max_of(const F& a, const F& b) {
   return a < b ? b : a;
 }
 template <typename F>
-[[gnu::always_inline]] inline F min_of(F a, F b) {
+[[gnu::always_inline]] inline F min_of(const F& a, const F& b) {
   return b < a ? b : a;
 }
 template <typename F, typename I>
-[[gnu::always_inline]] inline F abs_of(F a) {
+[[gnu::always_inline]] inline F abs_of(const F& a) {
   return (F)((I)a & 0x7fffffff);
 }
 
