@@ -81,13 +81,7 @@ double bare_commit_seconds(const BuiltScene& built) {
     if (shape->tessellated()) continue;
     const std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
     if (mesh->positions.empty() || mesh->triangles.empty()) continue;
-    RTCGeometry geometry = rtcNewGeometry(built.device->handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                               mesh->positions.data(), 0, sizeof(glm::vec3),
-                               mesh->positions.size());
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                               mesh->triangles.data(), 0, sizeof(glm::uvec3),
-                               mesh->triangles.size());
+    RTCGeometry geometry = shared_triangle_geometry(built.device->handle(), *mesh);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);

@@ -40,13 +40,14 @@ std::vector<VisibilityQuery> single_sample_points(const Light& light,
 std::vector<EqualErrorRays> equal_error_rays(const SceneDesc& desc, const BuiltScene& scene,
                                              int threads, int repeats) {
   std::vector<EqualErrorRays> out;
-  std::vector<std::vector<VisibilityQuery>> queries;
-  size_t l = 0;
-  for (const auto& [name, light_desc] : desc.lights) {
-    const Light& light = *scene.lights[l++];
+  std::vector<std::vector<VisibilityQuery>> queries;  // made once, for the first light searched
+  size_t l = 0;  // scene.lights is built in desc.lights' order
+  for (auto it = desc.lights.begin(); it != desc.lights.end(); ++it, ++l) {
+    const LightDesc& light_desc = it->second;
+    const Light& light = *scene.lights[l];
     if (light.sample_count() <= 1 || light.shadow().is_reference()) continue;
     if (queries.empty()) queries = primary_hit_queries(scene);
-    const std::vector<VisibilityQuery>& points = queries[l - 1];
+    const std::vector<VisibilityQuery>& points = queries[l];
     EqualErrorRays result;
     result.light = light.name();
     result.truth_samples = kTruthSamples;

@@ -11,19 +11,17 @@
 
 namespace mapray {
 
-// Pixels per side of the square tiles the frame is shaded in (row-major tile order, pixels
-// row-major within a tile).
+// Pixels per side of the square tiles the frame is shaded in, in row-major tile order (within
+// a tile the integrator orders pixels for its packets, integrator.h).
 inline constexpr int kRenderTileSize = 16;
 
 // The frame's tiles in render order: tile `index` of tile_count() covers [x0, x1) x [y0, y1).
-// Everything that walks the frame's pixels in the renderer's order (bench's replay, the light
-// queries) walks these.
-using PixelTile = PixelRect;
+// Everything that walks the frame's pixels tile by tile (the light queries) walks these.
 inline int tile_count(int width, int height) {
   return ((width + kRenderTileSize - 1) / kRenderTileSize) *
          ((height + kRenderTileSize - 1) / kRenderTileSize);
 }
-inline PixelTile frame_tile(int index, int width, int height) {
+inline PixelRect frame_tile(int index, int width, int height) {
   const int tiles_x = (width + kRenderTileSize - 1) / kRenderTileSize;
   const int x0 = (index % tiles_x) * kRenderTileSize, y0 = (index / tiles_x) * kRenderTileSize;
   return {x0, y0, std::min(x0 + kRenderTileSize, width), std::min(y0 + kRenderTileSize, height)};

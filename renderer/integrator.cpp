@@ -47,14 +47,6 @@ bool Integrator::intersect(const Ray& ray, const RayDifferential& diff, const Ra
   return true;
 }
 
-void Integrator::fill_hit(const TracedRay& traced, SurfaceHit& hit) const {
-  const unsigned id = traced.record.geom_id;
-  hit.ray_origin = traced.ray.origin;
-  hit.geometry_id = id;
-  hit.material = scene_.geometry_material[id];
-  scene_.shapes[id]->fill({&traced, 1}, hit_fields_[hit.material], {&hit, 1});
-}
-
 void Integrator::camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum,
                                   RayDifferential& diff, RayCone& cone) const {
   if (scene_.render.lod == LodMethod::kCones) {

@@ -171,6 +171,17 @@ class Integrator {
   // The centre of a camera cone's footprint at hit, in steps of its two axes; `centre` is the
   // film position of the sample's stratum centre.
   glm::vec2 cone_footprint_centre(const SurfaceHit& hit, glm::vec2 centre) const;
+  // The mirror-reflected ray leaving hit, with its differential or cone.
+  void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
+  // The sums in out become the pixel's means.
+  void finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const;
+  // A fresh hit for a traced ray whose record holds Embree's hit: what the caller sets (ray
+  // origin, geometry, material) before the shape fills the rest.
+  void start_hit(const TracedRay& traced, SurfaceHit& hit) const;
+  // The whole hit, from the shape.
+  void fill_hit(const TracedRay& traced, SurfaceHit& hit) const;
+  // The emitting surface a ray meets before tmax (a rect light's front face), if any.
+  bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;
@@ -178,15 +189,6 @@ class Integrator {
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
-  // The mirror-reflected ray leaving hit, with its differential or cone.
-  void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
-  // The sums in out become the pixel's means.
-  void finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const;
-  // Fills hit from a traced ray whose record holds Embree's hit on the shape.
-  void fill_hit(const TracedRay& traced, SurfaceHit& hit) const;
-  // The emitting surface a ray meets before tmax (a rect light's front face), if any.
-  bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
-
   std::vector<HitFields> hit_fields_;  // by material: what its shading reads from a hit
 };
 

@@ -103,7 +103,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
 
   const size_t lights = scene_.lights.size();
   for (size_t j = 0; j < n; ++j) {
-    const glm::vec3 brdf = wave.shading[wave.lit[j]].albedo * kInvPi;
+    const glm::vec3 brdf = wave.shading[wave.lit[j]].albedo * kInvPi;  // Lambertian
     float visible = 0.0f;
     int reachable = 0;
     for (size_t k = 0; k < count; ++k) {

@@ -175,25 +175,31 @@ void Integrator::end_missed_paths(PathWave& wave) const {
   }
 }
 
+inline void Integrator::start_hit(const TracedRay& traced, SurfaceHit& hit) const {
+  // Fresh: a shape writes only what it computes (a flat mesh no normal change, a mesh without
+  // uv no uv), and a wave's slot last held another path's hit.
+  hit = SurfaceHit{};
+  hit.ray_origin = traced.ray.origin;
+  hit.geometry_id = traced.record.geom_id;
+  hit.material = scene_.geometry_material[hit.geometry_id];
+}
+
+void Integrator::fill_hit(const TracedRay& traced, SurfaceHit& hit) const {
+  start_hit(traced, hit);
+  scene_.shapes[hit.geometry_id]->fill({&traced, 1}, hit_fields_[hit.material], {&hit, 1});
+}
+
 void Integrator::fill_hits(PathWave& wave) const {
   // Each run of consecutive hits on one shape is filled as one span.
   for_each_run(
       wave.paths.size(), [&](size_t i) { return wave.found[i] != 0; },
       [&](size_t i) { return wave.traced[i].record.geom_id; },
       [&](size_t first, size_t end) {
-        const unsigned id = wave.traced[first].record.geom_id;
-        const int material = scene_.geometry_material[id];
-        for (size_t i = first; i < end; ++i) {
-          // Fresh: a shape writes only what it computes (a flat mesh no normal change, a mesh
-          // without uv no uv), and the slot last held another path's hit.
-          SurfaceHit& hit = wave.hits[i];
-          hit = SurfaceHit{};
-          hit.ray_origin = wave.traced[i].ray.origin;
-          hit.geometry_id = id;
-          hit.material = material;
-        }
-        scene_.shapes[id]->fill({wave.traced.data() + first, end - first}, hit_fields_[material],
-                                {wave.hits.data() + first, end - first});
+        for (size_t i = first; i < end; ++i) start_hit(wave.traced[i], wave.hits[i]);
+        const SurfaceHit& hit = wave.hits[first];
+        scene_.shapes[hit.geometry_id]->fill({wave.traced.data() + first, end - first},
+                                             hit_fields_[hit.material],
+                                             {wave.hits.data() + first, end - first});
       });
 }
 

@@ -21,7 +21,7 @@ std::vector<std::vector<VisibilityQuery>> primary_hit_queries(const BuiltScene& 
   std::vector<std::vector<VisibilityQuery>> queries(scene.lights.size());
   const int width = scene.render.width, height = scene.render.height;
   for (int tile = 0; tile < tile_count(width, height); ++tile) {
-    const PixelTile t = frame_tile(tile, width, height);
+    const PixelRect t = frame_tile(tile, width, height);
     for (int y = t.y0; y < t.y1; ++y) {
       for (int x = t.x0; x < t.x1; ++x) {
         Ray ray = scene.camera->generate(x + 0.5f, y + 0.5f);
@@ -92,10 +92,9 @@ QueryAnswers answer_queries(const ShadowTechnique& technique, const Light& light
             std::vector<float> visible_list;
             for (size_t i = range.begin(); i != range.end(); ++i) {
               const VisibilityQuery& q = queries[i];
-              // Every stratum's centre that reaches the point, as the renderer asks: once per
-              // sample, or once for all of them when the technique ignores the sample.
-              // A technique that reads the samples gets them as one span (exact rays as
-              // packets), summed in sample order.
+              // Every stratum's centre that reaches the point, as the renderer asks: as one span
+              // (exact rays as packets) summed in sample order, or only the first when the
+              // technique ignores the sample.
               float sum = 0.0f;
               const glm::vec3& n = q.point.geometric_normal;
               sample_list.clear();

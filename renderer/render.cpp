@@ -60,7 +60,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
           tbb::blocked_range<int>(0, tiles, 1),
           [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
-              const PixelTile t = frame_tile(tile, width, height);
+              const PixelRect t = frame_tile(tile, width, height);
               RayCounts counts;
               RayLog* tile_log = log ? &tile_logs[tile] : nullptr;
               integrator.render_rect(

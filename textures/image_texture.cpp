@@ -275,8 +275,8 @@ void require_albedo_texels(Image& image, const std::string& path) {
 
 std::shared_ptr<ImageTexture> load_image_texture(const std::string& path, ColorSpace colorspace,
                                                  const ImageSampling& sampling) {
-  Image image = read_image(path);
-  const bool float_samples = stores_float_samples(path);
+  bool float_samples = false;
+  Image image = read_image(path, &float_samples);
   // Files with named colour channels may carry others (alpha, AOVs) in any position.
   if (image.channel_index("R") >= 0 && image.channel_index("G") >= 0 &&
       image.channel_index("B") >= 0) {

@@ -7,8 +7,9 @@
 #   HEAD   a commit too; when left out, the work tree as it is (uncommitted edits included).
 #
 # Each commit is built (Release, Ninja) from a temporary `git worktree`, and only its `mapray`
-# binary is kept, in ${TMPDIR:-/tmp}/mapray-compare-renders/COMMIT-HASH/, so a second run
-# with the same commit does not build again. The work tree is built into a build folder of the
+# binary (with the image-file module it opens, libmapray_image_io.so) is kept, in
+# ${TMPDIR:-/tmp}/mapray-compare-renders/COMMIT-HASH/, so a second run with the same commit does
+# not build again. The work tree is built into a build folder of the
 # same cache (keyed by the work tree's path), incrementally.
 #
 # The scene files are HEAD's (the work tree's, or the HEAD commit's), rendered by both
@@ -88,12 +89,18 @@ configure_and_build() {  # SOURCE BUILD-DIR LOG
 # Prints the path of a mapray binary built from commit $1, building it when not cached.
 binary_of_commit() {
   local hash="$1" dir="$cache/$1"
-  if [ ! -x "$dir/mapray" ]; then
+  # Commits that open OpenImageIO as a module need it beside the binary.
+  local module=""
+  if git -C "$repo" cat-file -e "$hash:renderer/image_io/oiio_image_io.cpp" 2>/dev/null; then
+    module="libmapray_image_io.so"
+  fi
+  if [ ! -x "$dir/mapray" ] || { [ -n "$module" ] && [ ! -f "$dir/$module" ]; }; then
     echo "compare_renders: building ${hash:0:12} (once; cached in $dir)" >&2
     local src="$work/src-$hash" build="$work/build-$hash"
     git -C "$repo" worktree add --detach --quiet "$src" "$hash" >&2
     configure_and_build "$src" "$build" "$work/build-$hash.log"
     mkdir -p "$dir"
+    if [ -n "$module" ]; then cp "$build/$module" "$dir/$module"; fi
     cp "$build/mapray" "$dir/mapray.partial" && mv "$dir/mapray.partial" "$dir/mapray"
     git -C "$repo" worktree remove --force "$src" >/dev/null 2>&1 || true
     rm -rf "$build"

@@ -80,13 +80,18 @@ unsigned EmbreeScene::add_triangles(const TriangleMesh& mesh) {
   return attach(geometry);
 }
 
-unsigned EmbreeScene::add_shared_triangles(const TriangleMesh& mesh) {
-  if (mesh.positions.empty() || mesh.triangles.empty()) return add_triangles(mesh);
-  RTCGeometry geometry = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
+RTCGeometry shared_triangle_geometry(RTCDevice device, const TriangleMesh& mesh) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                              mesh.positions.data(), 0, sizeof(glm::vec3), mesh.positions.size());
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                              mesh.triangles.data(), 0, sizeof(glm::uvec3), mesh.triangles.size());
+  return geometry;
+}
+
+unsigned EmbreeScene::add_shared_triangles(const TriangleMesh& mesh) {
+  if (mesh.positions.empty() || mesh.triangles.empty()) return add_triangles(mesh);
+  RTCGeometry geometry = shared_triangle_geometry(device_.handle(), mesh);
   device_.check("sharing a triangle mesh");
   return attach(geometry);
 }

@@ -71,6 +71,10 @@ class AnalyticSurface {
   virtual int crossings(const Ray& ray, Crossing* out) const noexcept = 0;
 };
 
+// An Embree triangle geometry reading the mesh's own arrays (which must outlive it and stay
+// readable 4 bytes past the last vertex); the caller commits, attaches and releases it.
+RTCGeometry shared_triangle_geometry(RTCDevice device, const TriangleMesh& mesh);
+
 class EmbreeScene {
  public:
   explicit EmbreeScene(EmbreeDevice& device);

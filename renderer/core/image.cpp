@@ -206,15 +206,7 @@ ImageHeader read_image_header(const std::string& path) {
   return {spec.width, spec.height, spec.channels};
 }
 
-bool stores_float_samples(const std::string& path) {
-  require_image_file(path);
-  StderrCapture capture;
-  const image_file::Spec spec = read_spec(path);
-  report_library_output(capture, path);
-  return spec.float_samples;
-}
-
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, bool* float_samples) {
   require_image_file(path);
   StderrCapture capture;
   const image_file::Spec spec = read_spec(path);
@@ -233,6 +225,7 @@ Image read_image(const std::string& path) {
   const std::string failure = image_file::module().read_pixels(path, spec, image.data().data());
   if (!failure.empty()) throw IoError(path, one_line(failure, "read failed"));
   report_library_output(capture, path);
+  if (float_samples) *float_samples = spec.float_samples;
   return image;
 }
 

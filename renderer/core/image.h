@@ -58,8 +58,10 @@ inline constexpr char kExrDateTime[] = "1970:01:01 00:00:00";
 void write_png_rgb8(const std::string& path, int width, int height,
                     const std::vector<unsigned char>& rgb);
 
-// Reads any format OpenImageIO knows. Throws IoError naming the path.
-Image read_image(const std::string& path);
+// Reads any format OpenImageIO knows. Throws IoError naming the path. float_samples, when
+// given, receives whether the file stores floating-point samples (EXR, HDR, float TIFF): those
+// are linear by convention, integer samples display-encoded (sRGB).
+Image read_image(const std::string& path, bool* float_samples = nullptr);
 
 // An image file's size as its header states it, without reading the pixels. Throws IoError.
 struct ImageHeader {
@@ -69,9 +71,5 @@ ImageHeader read_image_header(const std::string& path);
 
 // True when the extension is one write_image understands.
 bool is_supported_output(const std::string& path);
-
-// True when the file stores floating-point samples (EXR, HDR, float TIFF): those are linear by
-// convention, while integer samples are display-encoded (sRGB). Throws IoError naming the path.
-bool stores_float_samples(const std::string& path);
 
 }  // namespace mapray
