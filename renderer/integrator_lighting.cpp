@@ -6,6 +6,7 @@
 #include "renderer/integrator.h"
 #include "renderer/lights/reaching_samples.h"
 #include "renderer/path_wave.h"
+#include "textures/bump.h"
 
 namespace mapray {
 
@@ -103,7 +104,8 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
 
   const size_t lights = scene_.lights.size();
   for (size_t j = 0; j < n; ++j) {
-    const glm::vec3 brdf = wave.shading[wave.lit[j]].albedo * kInvPi;  // Lambertian
+    const Shading& shading = wave.shading[wave.lit[j]];
+    const glm::vec3 brdf = shading.albedo * kInvPi;  // Lambertian
     float visible = 0.0f;
     int reachable = 0;
     for (size_t k = 0; k < count; ++k) {
@@ -112,7 +114,13 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
       const float v = wave.visible[static_cast<size_t>(wave.request[q])];
       ++reachable;
       visible += v;
-      if (v > 0.0f) wave.direct[j] += brdf * wave.answers[q].weight * (wave.cos_shading[q] * v);
+      if (!(v > 0.0f)) continue;
+      float cosine = wave.cos_shading[q];
+      if (shading.bump_shadowing) {
+        cosine *= bump_shadowing(shading.smooth_normal, wave.hits[wave.lit[j]].shading_normal,
+                                 wave.answers[q].sample.wi);
+      }
+      wave.direct[j] += brdf * wave.answers[q].weight * (cosine * v);
     }
     if (depth == 0) {
       float* sums = wave.light_sums.data() + wave.lit[j] * 2 * lights;

@@ -101,9 +101,12 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
   }
   for (const auto& [name, object] : scene.objects) {
-    if (const uint64_t bytes = object.shape->estimated_bytes()) {
-      estimate.items.push_back({"object '" + name + "'", bytes});
-    }
+    uint64_t bytes = object.shape->estimated_bytes();
+    // Each level splits every face in four; OpenSubdiv's refiner holds about as much again
+    // while it works.
+    if (!object.displacement.texture.empty() && bytes > 0)
+      bytes = std::min<uint64_t>(bytes << (2 * object.displacement.level + 1), uint64_t(1) << 62);
+    if (bytes > 0) estimate.items.push_back({"object '" + name + "'", bytes});
   }
   std::stable_sort(estimate.items.begin(), estimate.items.end(),
                    [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });

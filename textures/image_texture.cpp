@@ -128,6 +128,12 @@ glm::vec3 ImageTexture::filtered(const TextureQuery& query) const {
   return bilinear(0, {reduce_coordinate(s.x, wrap), reduce_coordinate(s.y, wrap)});
 }
 
+glm::vec2 ImageTexture::difference_step(const TextureQuery& query) const {
+  const float texels = std::exp2(level(query));
+  const glm::vec2 size(static_cast<float>(width()), static_cast<float>(height()));
+  return texels / (size * glm::abs(sampling_.uv_scale));
+}
+
 float ImageTexture::level(const TextureQuery& query) const {
   switch (sampling_.filter) {
     case TextureFilter::kTrilinear:

@@ -74,6 +74,8 @@ class ImageTexture : public Texture {
   glm::vec3 filtered(const TextureQuery& query) const;
   // The continuous level eval uses: 0 for nearest and bilinear, in [0, levels - 1] otherwise.
   float level(const TextureQuery& query) const override;
+  // One texel of the level `level` selects (level 0 for nearest and bilinear), in uv.
+  glm::vec2 difference_step(const TextureQuery& query) const override;
   bool uses_footprint() const override {
     return sampling_.filter == TextureFilter::kTrilinear || sampling_.filter == TextureFilter::kEwa;
   }

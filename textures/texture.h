@@ -54,6 +54,12 @@ class Texture {
     eval_float({&query, 1}, {&value, 1});
     return value;
   }
+  // The uv step at which the texture's value is differentiated (bump mapping's central
+  // differences, bump.h): the spacing of the detail this lookup resolves. By default half the
+  // box that bounds the footprint, at least kFinestDifferenceStep; images use one texel of the
+  // mip level the lookup selects.
+  virtual glm::vec2 difference_step(const TextureQuery& query) const;
+  static constexpr float kFinestDifferenceStep = 1e-4f;
   // Whether eval reads the footprint; when no texture does, the integrator skips computing it.
   virtual bool uses_footprint() const { return false; }
   // The continuous mip level the lookup used (0 for unfiltered lookups), for the LOD AOV.

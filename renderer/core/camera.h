@@ -54,6 +54,11 @@ class Camera {
 
   const CameraFrame& frame() const { return frame_; }
   Projection projection() const { return projection_; }
+  // The width of a pixel at `distance` from the eye on the view axis (world units; the same
+  // at every distance for an orthographic camera).
+  float pixel_size_at(float distance) const {
+    return projection_ == Projection::kPerspective ? pixel_ * distance : pixel_;
+  }
 
  private:
   // The unnormalised direction (perspective) or origin offset (orthographic) for a film point.

@@ -14,12 +14,15 @@ namespace {
 
 using namespace OpenSubdiv;
 
-// The vertex type PrimvarRefiner interpolates: a position, combined with weights.
-struct Point {
-  glm::vec3 p{0.0f};
-  void Clear(void* = nullptr) { p = glm::vec3(0.0f); }
-  void AddWithWeight(const Point& source, float weight) { p += weight * source.p; }
+// The types PrimvarRefiner interpolates, combined with weights: a position (or tangent), a uv.
+template <typename Vec>
+struct Primvar {
+  Vec p{0.0f};
+  void Clear(void* = nullptr) { p = Vec(0.0f); }
+  void AddWithWeight(const Primvar& source, float weight) { p += weight * source.p; }
 };
+using Point = Primvar<glm::vec3>;
+using Uv = Primvar<glm::vec2>;
 
 void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
   if (level < 0 || level > kMaxSubdivisionLevel) {
@@ -52,6 +55,64 @@ void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
                                   " vertices)");
     }
   }
+  for (int v : cage.corners) {
+    if (v < 0 || size_t(v) >= cage.positions.size()) {
+      throw std::invalid_argument("subdivide_uniform: corner vertex " + std::to_string(v) +
+                                  " is out of range");
+    }
+  }
+  if (cage.face_uvs.empty()) return;
+  if (cage.face_uvs.size() != cage.face_vertices.size()) {
+    throw std::invalid_argument("subdivide_uniform: " + std::to_string(cage.face_uvs.size()) +
+                                " uv indices for " + std::to_string(cage.face_vertices.size()) +
+                                " face corners");
+  }
+  for (int t : cage.face_uvs) {
+    if (t < 0 || size_t(t) >= cage.uvs.size()) {
+      throw std::invalid_argument("subdivide_uniform: uv index " + std::to_string(t) +
+                                  " is out of range (" + std::to_string(cage.uvs.size()) + " uvs)");
+    }
+  }
+}
+
+// Every level's values of one primvar, level after level from the cage's: `interpolate(l,
+// source, destination)` fills level l from level l - 1. Returns the last level's first value.
+template <typename Value, typename Count, typename Interpolate>
+Value* refine_levels(std::vector<Value>& values, int level, Count&& count_at,
+                     Interpolate&& interpolate) {
+  Value* source = values.data();
+  for (int l = 1; l <= level; ++l) {
+    Value* destination = source + count_at(l - 1);
+    interpolate(l, source, destination);
+    source = destination;
+  }
+  return source;
+}
+
+// Unit normals from the limit tangents, turned to the side the refined faces wind around.
+std::vector<glm::vec3> limit_normals(const PolygonMesh& mesh, const std::vector<Point>& du,
+                                     const std::vector<Point>& dv,
+                                     const std::vector<glm::vec3>& limit) {
+  std::vector<glm::vec3> winding(mesh.positions.size(), glm::vec3(0.0f));
+  size_t first = 0;
+  for (int size : mesh.face_sizes) {
+    const glm::vec3& p0 = limit[mesh.face_vertices[first]];
+    for (int i = 1; i + 1 < size; ++i) {
+      const glm::vec3 n = glm::cross(limit[mesh.face_vertices[first + i]] - p0,
+                                     limit[mesh.face_vertices[first + i + 1]] - p0);
+      for (int k : {0, i, i + 1}) winding[mesh.face_vertices[first + k]] += n;
+    }
+    first += size_t(size);
+  }
+  std::vector<glm::vec3> normals(limit.size(), glm::vec3(0.0f));
+  for (size_t v = 0; v < limit.size(); ++v) {
+    glm::vec3 n = glm::cross(du[v].p, dv[v].p);
+    const float length = glm::length(n);
+    if (!(length > 0.0f)) continue;
+    n /= length;
+    normals[v] = glm::dot(n, winding[v]) < 0.0f ? -n : n;
+  }
+  return normals;
 }
 
 }  // namespace
@@ -60,15 +121,30 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
   check_cage(cage, scheme, level);
   SubdivisionResult result;
   if (cage.face_sizes.empty()) return result;
+  const bool has_uv = !cage.face_uvs.empty();
 
   Far::TopologyDescriptor descriptor;
   descriptor.numVertices = static_cast<int>(cage.positions.size());
   descriptor.numFaces = static_cast<int>(cage.face_sizes.size());
   descriptor.numVertsPerFace = cage.face_sizes.data();
   descriptor.vertIndicesPerFace = cage.face_vertices.data();
+  const std::vector<float> corner_sharpness(cage.corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
+  descriptor.numCorners = static_cast<int>(cage.corners.size());
+  descriptor.cornerVertexIndices = cage.corners.data();
+  descriptor.cornerWeights = corner_sharpness.data();
+  Far::TopologyDescriptor::FVarChannel uv_channel;
+  if (has_uv) {
+    uv_channel.numValues = static_cast<int>(cage.uvs.size());
+    uv_channel.valueIndices = cage.face_uvs.data();
+    descriptor.numFVarChannels = 1;
+    descriptor.fvarChannels = &uv_channel;
+  }
 
   Sdc::Options sdc;
   sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  // The vertices' rules for uv too (corners of uv boundaries sharp), so that uv follows the
+  // positions wherever the cage has no uv seam.
+  sdc.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   const Sdc::SchemeType type =
       scheme == SubdivisionScheme::kLoop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK;
@@ -79,29 +155,24 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
   Far::TopologyRefiner::UniformOptions options(level);
   options.fullTopologyInLastLevel = true;
   refiner->RefineUniform(options);
+  Far::PrimvarRefiner primvars(*refiner);
 
-  // Every level's vertices, one level after another, starting with the cage's.
   std::vector<Point> points(size_t(refiner->GetNumVerticesTotal()));
   for (size_t v = 0; v < cage.positions.size(); ++v) points[v].p = cage.positions[v];
-  Far::PrimvarRefiner primvars(*refiner);
-  Point* source = points.data();
-  for (int l = 1; l <= level; ++l) {
-    Point* destination = source + refiner->GetLevel(l - 1).GetNumVertices();
-    primvars.Interpolate(l, source, destination);
-    source = destination;
-  }
+  const Point* refined = refine_levels(
+      points, level, [&](int l) { return refiner->GetLevel(l).GetNumVertices(); },
+      [&](int l, Point* from, Point* to) { primvars.Interpolate(l, from, to); });
 
   const Far::TopologyLevel& last = refiner->GetLevel(level);
-  const int vertex_count = last.GetNumVertices();
-  std::vector<Point> limit(static_cast<size_t>(vertex_count));
-  Point* limit_out = limit.data();  // Limit() takes its destination by reference
-  primvars.Limit(source, limit_out);
+  const size_t vertex_count = size_t(last.GetNumVertices());
+  std::vector<Point> limit(vertex_count), du(vertex_count), dv(vertex_count);
+  primvars.Limit(refined, limit, du, dv);
 
   PolygonMesh& mesh = result.mesh;
-  mesh.positions.resize(size_t(vertex_count));
-  result.limit_positions.resize(size_t(vertex_count));
-  for (int v = 0; v < vertex_count; ++v) {
-    mesh.positions[v] = source[v].p;
+  mesh.positions.resize(vertex_count);
+  result.limit_positions.resize(vertex_count);
+  for (size_t v = 0; v < vertex_count; ++v) {
+    mesh.positions[v] = refined[v].p;
     result.limit_positions[v] = limit[v].p;
   }
   mesh.face_sizes.reserve(size_t(last.GetNumFaces()));
@@ -110,6 +181,26 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
     const Far::ConstIndexArray face = last.GetFaceVertices(f);
     mesh.face_sizes.push_back(face.size());
     for (int i = 0; i < face.size(); ++i) mesh.face_vertices.push_back(face[i]);
+    if (!has_uv) continue;
+    const Far::ConstIndexArray values = last.GetFaceFVarValues(f);
+    for (int i = 0; i < values.size(); ++i) mesh.face_uvs.push_back(values[i]);
+  }
+  result.limit_normals = limit_normals(mesh, du, dv, result.limit_positions);
+  if (!has_uv) return result;
+
+  std::vector<Uv> uvs(size_t(refiner->GetNumFVarValuesTotal()));
+  for (size_t t = 0; t < cage.uvs.size(); ++t) uvs[t].p = cage.uvs[t];
+  const Uv* refined_uvs = refine_levels(
+      uvs, level, [&](int l) { return refiner->GetLevel(l).GetNumFVarValues(); },
+      [&](int l, Uv* from, Uv* to) { primvars.InterpolateFaceVarying(l, from, to); });
+  const size_t uv_count = size_t(last.GetNumFVarValues());
+  std::vector<Uv> limit_uvs(uv_count);
+  primvars.LimitFaceVarying(refined_uvs, limit_uvs);
+  mesh.uvs.resize(uv_count);
+  result.limit_uvs.resize(uv_count);
+  for (size_t t = 0; t < uv_count; ++t) {
+    mesh.uvs[t] = refined_uvs[t].p;
+    result.limit_uvs[t] = limit_uvs[t].p;
   }
   return result;
 }

@@ -5,9 +5,11 @@
 // measured against.
 //
 // Method: Far::TopologyRefinerFactory builds the cage's topology (interior edges smooth,
-// boundary corners kept sharp), TopologyRefiner::RefineUniform splits every face `level` times,
-// PrimvarRefiner::Interpolate carries the positions down the levels and PrimvarRefiner::Limit
-// evaluates the limit surface at the last level's vertices.
+// boundary corners kept sharp; uv as a face-varying channel), TopologyRefiner::RefineUniform
+// splits every face `level` times, PrimvarRefiner::Interpolate (and InterpolateFaceVarying)
+// carries the positions (and uvs) down the levels, and PrimvarRefiner::Limit (and
+// LimitFaceVarying) evaluates the limit surface, its tangents and its uv at the last level's
+// vertices.
 // Known failure modes: uniform refinement multiplies the faces by 4 per level whether or not
 // the surface curves there (adaptive refinement is not done here), and the refined vertices
 // lie inside the cage's convex hull, so a coarse level shrinks the object (a cube's corners
@@ -29,11 +31,20 @@ struct PolygonMesh {
   std::vector<glm::vec3> positions;
   std::vector<int> face_sizes;     // vertices of each face
   std::vector<int> face_vertices;  // face 0's vertex indices, then face 1's, ...
+  // Optional texture coordinates per face corner (face-varying: a vertex on a uv seam has one
+  // value on each side): face_uvs[i] indexes uvs for the corner face_vertices[i]. Both empty:
+  // no uv.
+  std::vector<glm::vec2> uvs;
+  std::vector<int> face_uvs;
+  // Vertices kept as sharp corners (infinitely sharp), besides the boundary's own corners of
+  // one face: where a boundary turns, so that a flat cage's outline stays as it is.
+  std::vector<int> corners;
 
   size_t face_count() const { return face_sizes.size(); }
   size_t memory_bytes() const {
     return positions.size() * sizeof(glm::vec3) +
-           (face_sizes.size() + face_vertices.size()) * sizeof(int);
+           (face_sizes.size() + face_vertices.size() + face_uvs.size()) * sizeof(int) +
+           uvs.size() * sizeof(glm::vec2);
   }
 };
 
@@ -43,13 +54,19 @@ enum class SubdivisionScheme { kCatmullClark, kLoop };
 inline constexpr int kMaxSubdivisionLevel = 10;
 
 struct SubdivisionResult {
-  PolygonMesh mesh;                        // the cage refined `level` times
+  PolygonMesh mesh;                        // the cage refined `level` times (uv too, if any)
   std::vector<glm::vec3> limit_positions;  // each vertex of `mesh` moved onto the limit surface
+  // The limit surface's unit normal there (from its two limit tangents), on the side the
+  // faces wind counter-clockwise around; zero where the tangents are parallel.
+  std::vector<glm::vec3> limit_normals;
+  std::vector<glm::vec2> limit_uvs;  // each of mesh.uvs at the limit
 };
 
-// Refines `cage` uniformly. Throws std::invalid_argument for a level outside
-// 0..kMaxSubdivisionLevel, a face of fewer than three vertices, vertex indices out of range,
-// or a face that is not a triangle under Loop.
+// Refines `cage` uniformly. uv is interpolated like the positions (smooth, corners of the uv
+// boundary kept), so that on a flat cage it stays an affine function of the position. Throws
+// std::invalid_argument for a level outside 0..kMaxSubdivisionLevel, a face of fewer than
+// three vertices, vertex or uv indices out of range, or a face that is not a triangle under
+// Loop.
 SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme scheme, int level);
 
 // The mesh's faces split into triangles (fans from each face's first vertex), as Embree takes

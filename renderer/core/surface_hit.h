@@ -32,6 +32,9 @@ struct SurfaceHit {
   // Derivatives of the point and of the shading normal (as filled, facing the ray) along u and
   // v (kHitTangents); where uv does not parameterise the surface, an arbitrary tangent frame.
   glm::vec3 dpdu{0.0f}, dpdv{0.0f}, dndu{0.0f}, dndv{0.0f};
+  // Whether the ray met the side the surface's outward normal faces (a mesh's: the side its
+  // triangles wind counter-clockwise around), which displacement moves towards (kHitTangents).
+  bool front_face = true;
   const Shape* shape = nullptr;  // its object_from_world() places object_point
   unsigned geometry_id = 0;
   int material = 0;

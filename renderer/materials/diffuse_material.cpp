@@ -2,8 +2,20 @@
 
 namespace mapray {
 
-DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const Texture> texture)
-    : albedo_(albedo), texture_(std::move(texture)) {}
+DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const Texture> texture,
+                                 BumpMap bump)
+    : albedo_(albedo), texture_(std::move(texture)), bump_(std::move(bump)) {}
+
+HitFields DiffuseMaterial::hit_fields() const {
+  HitFields fields = texture_ ? kHitUv : 0u;
+  if (bump_.height) fields |= kHitUv | kHitTangents;
+  return fields;
+}
+
+bool DiffuseMaterial::uses_footprint() const {
+  return (texture_ && texture_->uses_footprint()) ||
+         (bump_.height && bump_.height->uses_footprint());
+}
 
 void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries,
                             bool levels, std::span<Shading> shading) const {
@@ -11,6 +23,11 @@ void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQ
     Shading& s = shading[i];
     s.scattering = Scattering::kDiffuse;
     s.albedo = albedo_;
+    if (bump_.height) {
+      s.smooth_normal = hits[i].shading_normal;
+      hits[i].shading_normal = bumped_normal(bump_, hits[i], queries[i]);
+      s.bump_shadowing = bump_.terminator == BumpTerminator::kChiang;
+    }
     if (!texture_) continue;
     s.textured = true;
     if (levels) s.level = texture_->level(queries[i]);

@@ -29,6 +29,10 @@ struct Shading {
   // The mip level of the albedo lookup, when the material has a texture and levels were asked.
   bool textured = false;
   float level = 0.0f;
+  // A bump map tilted the hit's shading normal and asks for Chiang et al.'s terminator term
+  // (textures/bump.h) on each light's cosine; smooth_normal is the normal before bumping.
+  bool bump_shadowing = false;
+  glm::vec3 smooth_normal{0.0f};
 };
 
 class Material {

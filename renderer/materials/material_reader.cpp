@@ -4,6 +4,19 @@
 
 namespace mapray {
 
+namespace {
+
+void read_bump(TableReader& r, const std::vector<std::string>& texture_names, BumpDesc& bump) {
+  bump.loc = r.loc();
+  bump.texture = r.required_string("texture");
+  check_reference(r, "texture", bump.texture, texture_names, "texture");
+  bump.scale = static_cast<float>(r.number("scale", bump.scale, Range::closed(-1e6, 1e6)));
+  bump.terminator = r.choice("terminator", bump.terminator, bump_terminator_names());
+  r.finish();
+}
+
+}  // namespace
+
 MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names) {
   MaterialDesc material;
   material.loc = r.loc();
@@ -22,6 +35,7 @@ MaterialDesc read_material(TableReader& r, const std::vector<std::string>& textu
       } else {
         material.albedo.value = r.vec3("albedo", material.albedo.value, Range::closed(0, 1));
       }
+      if (std::optional<TableReader> bump = r.table("bump")) read_bump(*bump, texture_names, material.bump);
       break;
     }
     case MaterialType::kMirror:

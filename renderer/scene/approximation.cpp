@@ -32,8 +32,9 @@ std::set<std::string> used_textures(const SceneDesc& scene) {
   std::set<std::string> used;
   for (const auto& [name, object] : scene.objects) {
     auto material = scene.materials.find(object.material);
-    if (material != scene.materials.end() && !material->second.albedo.texture.empty())
-      used.insert(material->second.albedo.texture);
+    if (material == scene.materials.end()) continue;
+    if (!material->second.albedo.texture.empty()) used.insert(material->second.albedo.texture);
+    if (!material->second.bump.texture.empty()) used.insert(material->second.bump.texture);
   }
   return used;
 }
@@ -57,6 +58,13 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
            setting("filter", Board::filter_names(), Board::kReferenceFilter),
            texture.checker_filter == Board::kReferenceFilter, in_use, false,
            [name](SceneDesc& s) { s.textures.at(name).checker_filter = Board::kReferenceFilter; }});
+    } else if (texture.type == TextureType::kSine) {
+      using Sine = SineTexture;
+      out.push_back(
+          {texture_name(name), setting("filter", Sine::filter_names(), texture.sine_filter),
+           setting("filter", Sine::filter_names(), Sine::kReferenceFilter),
+           texture.sine_filter == Sine::kReferenceFilter, in_use, false,
+           [name](SceneDesc& s) { s.textures.at(name).sine_filter = Sine::kReferenceFilter; }});
     }
   }
 }
@@ -91,11 +99,69 @@ std::string object_textures_name(const std::string& object) {
   return "objects." + object;
 }
 
+std::string displacement_name(const std::string& object) {
+  return "objects." + object + ".displacement";
+}
+
+std::string bump_name(const std::string& material) { return "materials." + material + ".bump"; }
+
+namespace {
+
+constexpr const char* kSubPixelSetting = "level = (edges below 0.25 pixels)";
+
+std::string level_setting(const DisplacementDesc& displacement) {
+  return displacement.sub_pixel ? kSubPixelSetting
+                                : "level = " + std::to_string(displacement.level);
+}
+
+// Bump mapping imitates displacement: its reference displaces every object of the material
+// by the same height and scale, refined below the pixels, and shades it without the bump.
+void declare_bumps(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, material] : scene.materials) {
+    if (material.bump.texture.empty()) continue;
+    bool in_use = false;
+    for (const auto& [object_name, object] : scene.objects) in_use |= object.material == name;
+    out.push_back({bump_name(name), "bump (Blinn 1978)",
+                   std::string("displacement, ") + kSubPixelSetting, false, in_use, false,
+                   [name](SceneDesc& s) {
+                     MaterialDesc& m = s.materials.at(name);
+                     for (auto& [object_name, object] : s.objects) {
+                       if (object.material != name) continue;
+                       if (!object.displacement.texture.empty()) {
+                         throw UsageError("object '" + object_name +
+                                          "' has both a displacement and a bump map (material '" +
+                                          name + "'): its reference cannot add the two heights");
+                       }
+                       object.displacement.texture = m.bump.texture;
+                       object.displacement.scale = m.bump.scale;
+                       object.displacement.sub_pixel = true;
+                       object.displacement.loc = m.bump.loc;
+                     }
+                     m.bump = BumpDesc{};
+                   }});
+  }
+}
+
+// Displacement at a level: the reference refines until every edge is below a quarter pixel.
+void declare_displacements(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, object] : scene.objects) {
+    if (object.displacement.texture.empty()) continue;
+    out.push_back({displacement_name(name), level_setting(object.displacement), kSubPixelSetting,
+                   object.displacement.sub_pixel, true, false, [name](SceneDesc& s) {
+                     s.objects.at(name).displacement.sub_pixel = true;
+                   }});
+  }
+}
+
+}  // namespace
+
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;
   declare_shadows(scene, out);
   declare_textures(scene, out);
+  declare_bumps(scene, out);
   declare_mesh_textures(scene, out);
+  declare_displacements(scene, out);
   return out;
 }
 

@@ -36,6 +36,8 @@ std::vector<Approximation> approximations(const SceneDesc& scene);
 std::string light_shadow_name(const std::string& light);
 std::string texture_name(const std::string& texture);
 std::string object_textures_name(const std::string& object);
+std::string displacement_name(const std::string& object);
+std::string bump_name(const std::string& material);
 
 // The scene with every approximation in use swapped for its reference, or with `only` that
 // one (UsageError naming the choices when no approximation has that name). Samples per pixel:

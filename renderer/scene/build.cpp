@@ -9,6 +9,8 @@
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/texture_factory.h"
+#include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -37,10 +39,10 @@ class Builder {
     switch (desc.type) {
       case MaterialType::kDiffuse:
         // A texture's colour is the albedo itself (the constant stands in for a missing one).
-        material =
-            desc.albedo.texture.empty()
-                ? std::make_shared<DiffuseMaterial>(desc.albedo.value, nullptr)
-                : std::make_shared<DiffuseMaterial>(glm::vec3(1.0f), texture(desc.albedo.texture));
+        material = desc.albedo.texture.empty()
+                       ? std::make_shared<DiffuseMaterial>(desc.albedo.value, nullptr, bump(desc))
+                       : std::make_shared<DiffuseMaterial>(
+                             glm::vec3(1.0f), texture(desc.albedo.texture), bump(desc));
         break;
       case MaterialType::kMirror:
         material = std::make_shared<MirrorMaterial>(desc.reflectance);
@@ -50,6 +52,11 @@ class Builder {
     int index = static_cast<int>(out_.materials.size()) - 1;
     material_indices_[name] = index;
     return index;
+  }
+
+  BumpMap bump(const MaterialDesc& desc) {
+    if (desc.bump.texture.empty()) return {};
+    return {texture(desc.bump.texture), desc.bump.scale, desc.bump.terminator};
   }
 
   std::shared_ptr<const Texture> texture(const std::string& name) {
@@ -80,12 +87,12 @@ class Builder {
    public:
     ObjectSink(Builder& builder, const ObjectDesc& object) : builder_(builder), object_(object) {}
     void add(std::shared_ptr<const Shape> shape) override {
-      builder_.add_object_shape(object_, std::move(shape),
+      builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
                                 builder_.material_index(object_.material));
     }
     void add_with_base_color(std::shared_ptr<const Shape> shape, const glm::vec3& factor,
                              std::shared_ptr<const Texture> texture) override {
-      builder_.add_object_shape(object_, std::move(shape),
+      builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
                                 builder_.file_material(object_, factor, std::move(texture)));
     }
 
@@ -93,6 +100,45 @@ class Builder {
     Builder& builder_;
     const ObjectDesc& object_;
   };
+
+  // The shape as its object's displacement map moves it (the shape itself without one).
+  std::shared_ptr<const Shape> displaced(const ObjectDesc& object,
+                                         std::shared_ptr<const Shape> shape) {
+    const DisplacementDesc& desc = object.displacement;
+    if (desc.texture.empty()) return shape;
+    const std::string what = "object '" + object.name + "': ";
+    if (shape->tessellated()) {
+      throw SceneError(desc.loc, what + "displacement needs a mesh with texture coordinates, and a " +
+                                     std::string(object.type->name) + " is an analytic surface");
+    }
+    const std::shared_ptr<const TriangleMesh> cage = shape->triangles();
+    const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera) : desc.level;
+    DisplacementMap map{texture(desc.texture), desc.scale, level,
+                        desc.scheme.value_or(SubdivisionScheme::kLoop)};
+    DisplacedMesh result;
+    try {
+      result = displace(*cage, map);
+    } catch (const DisplacementError& e) {
+      throw SceneError(desc.loc, what + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(desc.loc, what + e.what());
+    }
+    Figures& figures = out_.figures[displacement_name(object.name)];
+    if (result.folded_triangles > 0) {
+      const std::string warning =
+          std::to_string(result.folded_triangles) + " of " +
+          std::to_string(result.mesh.triangles.size()) +
+          " displaced triangles fold over (the surface intersects itself): the height is large "
+          "against the surface's curvature or detail";
+      report_warning(what + warning);
+      figures.warnings.push_back(warning);
+    }
+    figures.build_s += result.refine_s + result.displace_s;
+    figures.memory_bytes += result.mesh.memory_bytes();
+    figures.extra_primitives += result.mesh.triangles.size() - cage->triangles.size();
+    return std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
+                                             std::move(result.mesh));
+  }
 
   void add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
                         int material) {

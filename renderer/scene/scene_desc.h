@@ -13,7 +13,10 @@
 #include "renderer/core/errors.h"
 #include "renderer/shapes/shape_desc.h"
 #include "shadows/shadow_settings.h"
+#include "renderer/core/subdivision.h"
+#include "textures/bump.h"
 #include "textures/checkerboard.h"
+#include "textures/sine_texture.h"
 #include "textures/color_space.h"
 #include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
@@ -58,7 +61,7 @@ struct CameraDesc {
   FileLoc loc;
 };
 
-enum class TextureType { kImage, kCheckerboard, kConstant };
+enum class TextureType { kImage, kCheckerboard, kConstant, kSine };
 
 struct TextureDesc {
   std::string name;
@@ -78,6 +81,9 @@ struct TextureDesc {
   glm::vec3 color_b{0.1f};
   // constant
   glm::vec3 value{0.5f};
+  // sine (a height field)
+  SineTexture::Wave wave;
+  SineTexture::Filter sine_filter = SineTexture::Filter::kBox;
   // all: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;
@@ -92,10 +98,19 @@ struct ColorParam {
 
 enum class MaterialType { kDiffuse, kMirror };
 
+// A diffuse material's bump map (textures/bump.h): the height texture's name, empty for none.
+struct BumpDesc {
+  std::string texture;
+  float scale = 1.0f;
+  BumpTerminator terminator = BumpTerminator::kChiang;
+  FileLoc loc;
+};
+
 struct MaterialDesc {
   std::string name;
   MaterialType type = MaterialType::kDiffuse;
   ColorParam albedo;            // diffuse
+  BumpDesc bump;                // diffuse
   glm::vec3 reflectance{1.0f};  // mirror
   FileLoc loc;
 };
@@ -124,6 +139,18 @@ struct LightDesc {
   FileLoc loc;
 };
 
+// An object's displacement map (renderer/shapes/displaced_mesh.h); texture empty for none.
+struct DisplacementDesc {
+  std::string texture;
+  float scale = 1.0f;
+  int level = 4;
+  std::optional<SubdivisionScheme> scheme;  // default: Loop for triangle meshes
+  // Instead of `level`: the level whose edges project below kSubPixelEdge pixels (the
+  // reference's; set by to_reference, never by the scene file).
+  bool sub_pixel = false;
+  FileLoc loc;
+};
+
 struct ObjectDesc {
   std::string name;
   const ShapeType* type = nullptr;         // shape_types() (renderer/shapes/shape_desc.h)
@@ -131,6 +158,7 @@ struct ObjectDesc {
   std::string material;  // empty only for types with their own materials (glTF meshes)
   FileLoc material_loc;
   TransformDesc transform;
+  DisplacementDesc displacement;
   FileLoc loc;
 
   // The shape's keys as their type (the caller knows it; std::bad_cast otherwise).

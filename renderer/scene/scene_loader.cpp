@@ -76,6 +76,7 @@ class SceneReader {
   RenderDesc read_render(std::optional<TableReader> table) const;
   CameraDesc read_camera(std::optional<TableReader> table) const;
   ObjectDesc read_object(TableReader& table) const;
+  DisplacementDesc read_displacement(TableReader& table) const;
   TransformDesc read_transform(TableReader& object, const ShapeType* type) const;
 
   const toml::table& root_;
@@ -236,6 +237,24 @@ TransformDesc SceneReader::read_transform(TableReader& object, const ShapeType* 
   return transform;
 }
 
+DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
+  DisplacementDesc displacement;
+  displacement.loc = r.loc();
+  displacement.texture = r.required_string("texture");
+  check_reference(r, "texture", displacement.texture, names_of(scene_.textures), "texture");
+  displacement.scale =
+      static_cast<float>(r.number("scale", displacement.scale, Range::closed(-1e6, 1e6)));
+  displacement.level =
+      static_cast<int>(r.integer("level", displacement.level, 0, kMaxSubdivisionLevel));
+  if (r.get("scheme")) {
+    displacement.scheme = r.choice("scheme", SubdivisionScheme::kLoop,
+                                   {{"loop", SubdivisionScheme::kLoop},
+                                    {"catmull-clark", SubdivisionScheme::kCatmullClark}});
+  }
+  r.finish();
+  return displacement;
+}
+
 ObjectDesc SceneReader::read_object(TableReader& r) const {
   ObjectDesc object;
   object.loc = r.loc();
@@ -250,6 +269,8 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
     check_reference(r, "material", object.material, names_of(scene_.materials), "material");
   }
   object.transform = read_transform(r, object.type);
+  if (std::optional<TableReader> displacement = r.table("displacement"))
+    object.displacement = read_displacement(*displacement);
   ShapeReading reading{r, object.transform, scene_.dir};
   object.shape = object.type->read(reading);
   r.finish();

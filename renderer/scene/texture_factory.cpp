@@ -4,6 +4,7 @@
 #include "textures/checkerboard.h"
 #include "textures/constant_texture.h"
 #include "textures/image_texture.h"
+#include "textures/sine_texture.h"
 
 namespace mapray {
 
@@ -34,6 +35,8 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
                                                    desc.checker_filter);
     case TextureType::kConstant:
       return std::make_shared<ConstantTexture>(desc.value);
+    case TextureType::kSine:
+      return std::make_shared<SineTexture>(desc.wave, desc.uv_scale, desc.sine_filter);
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");
 }

@@ -10,7 +10,8 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
   texture.type =
       r.required_choice<TextureType>("type", {{"image", TextureType::kImage},
                                               {"checkerboard", TextureType::kCheckerboard},
-                                              {"constant", TextureType::kConstant}});
+                                              {"constant", TextureType::kConstant},
+                                              {"sine", TextureType::kSine}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -37,6 +38,16 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       break;
     case TextureType::kConstant:
       texture.value = r.vec3("value", texture.value, Range::closed(0, 1));
+      break;
+    case TextureType::kSine:
+      texture.sine_filter = r.choice("filter", texture.sine_filter, SineTexture::filter_names());
+      texture.wave.amplitude = static_cast<float>(
+          r.number("amplitude", texture.wave.amplitude, Range::closed(-1e6, 1e6)));
+      texture.wave.wavenumber = static_cast<float>(
+          r.number("wavenumber", texture.wave.wavenumber, Range::closed(-1e6, 1e6)));
+      texture.wave.phase =
+          static_cast<float>(r.number("phase", texture.wave.phase, Range::closed(-1e6, 1e6)));
+      texture.wave.axis = r.choice("axis", texture.wave.axis, SineTexture::axis_names());
       break;
   }
   texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());

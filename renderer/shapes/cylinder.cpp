@@ -148,6 +148,7 @@ void CylinderShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceH
   }
   fill_object_point(fields, hit);
   if (fields & kHitTangents) {
+    hit.front_face = side > 0.0f;
     if (cap) {
       hit.dpdu = 2.0f * radius_ * e1_;
       hit.dpdv = 2.0f * radius_ * e2_;

@@ -167,7 +167,9 @@ void MeshShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& 
       smooth ? smooth_normal(mesh, at, footprint, hit) : NormalChange{};
   glm::vec2 duv1(0.0f), duv2(0.0f);
   if (!mesh.uvs.empty() && (uvs || tangents)) interpolate_uv(mesh, at, uvs, hit, duv1, duv2);
-  if (tangents) fill_tangents(at, duv1, duv2, normal_change, hit);
+  if (!tangents) return;
+  fill_tangents(at, duv1, duv2, normal_change, hit);
+  hit.front_face = glm::dot(glm::cross(at.e1, at.e2), ray.direction) < 0.0f;
 }
 
 }  // namespace mapray

@@ -91,6 +91,7 @@ void SphereShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit
   hit.dn_dy = side * hit.dp.dp_dy / radius_;
   fill_object_point(fields, hit);
   if (fields & kHitTangents) {
+    hit.front_face = side > 0.0f;
     // p = c + r (sin(theta) cos(phi), cos(theta), sin(theta) sin(phi)), phi = 2 pi (u - 1/2),
     // theta = pi v.
     const glm::vec3 d = hit.position - center_;

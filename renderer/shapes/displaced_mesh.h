@@ -1,0 +1,69 @@
+// Displacement mapping (the lecture's "use the texture map to displace the geometry"): an
+// object's triangle mesh is taken as a subdivision control cage, refined uniformly `level`
+// times by OpenSubdiv (renderer/core/subdivision.h), every refined vertex moved onto the limit
+// surface and then along the limit normal by scale * h(uv), with h a height texture read at
+// the vertex's limit uv (a point lookup: the refinement, not a filter, decides the detail).
+// The result is handed to Embree as an ordinary mesh; its shading normals are the displaced
+// faces' normals averaged at each vertex (area-weighted), so that the refined surface shades
+// smoothly and its silhouette is the displaced one.
+//
+// The cage: vertices at the same position are welded into one, uv stays per face corner, so a
+// uv seam does not split the surface. Every edge must be shared by at most two faces with
+// opposite windings (a 2-manifold, possibly with boundary); anything else is refused.
+// Known failure modes: uniform refinement spends triangles where the surface is flat as well;
+// the limit surface of a coarse cage is smaller than the cage (a plane's is the same plane);
+// at a uv seam a height that is not periodic moves the two sides apart (a crack); and a height
+// large against the surface's curvature or detail folds the surface over itself (reported as
+// a warning with the share of folded triangles).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "renderer/core/camera.h"
+#include "renderer/core/mesh.h"
+#include "renderer/core/subdivision.h"
+#include "textures/texture.h"
+
+namespace mapray {
+
+struct DisplacementMap {
+  std::shared_ptr<const Texture> height;
+  float scale = 1.0f;  // world units per unit of height
+  int level = 4;
+  SubdivisionScheme scheme = SubdivisionScheme::kLoop;
+};
+
+struct DisplacedMesh {
+  TriangleMesh mesh;
+  size_t cage_faces = 0;
+  size_t folded_triangles = 0;  // whose displaced normal turned against the limit surface's
+  double refine_s = 0.0;        // OpenSubdiv: topology, refinement, limit evaluation
+  double displace_s = 0.0;      // heights, moved vertices, normals
+};
+
+// What is wrong with a cage or its heights, as a sentence without the object's name.
+class DisplacementError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The reference's refinement: a uniform level at which every cage edge, split 2^level times,
+// projects to less than kSubPixelEdge pixels wherever it lies (at its nearest to the eye,
+// in front of the camera or not, since shadow and mirror rays see it too), capped so that the
+// refined mesh stays under kMaxSubPixelTriangles triangles and at kMaxSubdivisionLevel.
+// Edges the displacement stretches (steep heights) may still span more than that.
+inline constexpr float kSubPixelEdge = 0.25f;
+inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
+int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera);
+
+// The mesh (world space, with uvs) welded into a polygon cage with face-varying uv. Throws
+// DisplacementError for a mesh without uv or one that is not a 2-manifold.
+PolygonMesh welded_cage(const TriangleMesh& mesh);
+
+// The displaced surface of the mesh. Throws DisplacementError as welded_cage does, and for a
+// height that is not finite.
+DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map);
+
+}  // namespace mapray
