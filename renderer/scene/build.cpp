@@ -9,6 +9,8 @@
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/texture_factory.h"
+#include "renderer/scene/toml_reader.h"
+#include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
@@ -122,6 +124,12 @@ class Builder {
       throw SceneError(desc.loc, what + e.what());
     } catch (const std::invalid_argument& e) {
       throw SceneError(desc.loc, what + e.what());
+    }
+    for (const glm::vec3& p : result.mesh.positions) {
+      if (glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(float(kMaxCoordinate))))) continue;
+      throw SceneError(desc.loc, what + "the displaced surface reaches " + format_vec3(p) +
+                                     ", beyond the coordinate limit " +
+                                     format_number(kMaxCoordinate) + ": lower 'scale'");
     }
     Figures& figures = out_.figures[displacement_name(object.name)];
     if (result.folded_triangles > 0) {

@@ -116,6 +116,14 @@ SceneDesc SceneReader::read() {
   for_each_entry(root, "materials", "material", [&](const std::string& name, TableReader& table) {
     MaterialDesc material = read_material(table, names_of(scene_.textures));
     material.name = name;
+    // A height field goes negative: it is no colour.
+    const std::string& albedo = material.albedo.texture;
+    if (!albedo.empty() && scene_.textures.at(albedo).type == TextureType::kSine) {
+      throw SceneError(material.albedo.loc, "texture '" + albedo +
+                                                "' is a sine height field (values in [-amplitude, "
+                                                "amplitude]), not a colour for 'albedo'; use it "
+                                                "as a bump or displacement height");
+    }
     scene_.materials.emplace(name, std::move(material));
   });
   if (const toml::node* objects = root.get("objects"); objects && objects->as_table()) {

@@ -221,6 +221,32 @@ const std::vector<BadScene>& bad_scenes() {
       {"constant_value_above_one",
        "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [1.5, 0, 0]\n", 4, 10,
        "'value[0]' must be in [0, 1], got 1.5"},
+      // Bump and displacement maps name a height texture and stay in their ranges.
+      {"bump_unknown_texture",
+       "format = 1\n[materials.m]\ntype = \"diffuse\"\nbump = { texture = \"nope\" }\n", 4, 20,
+       "no texture named 'nope'"},
+      {"bump_without_texture",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[materials.m]\ntype = \"diffuse\"\n"
+       "bump = { scale = 2 }\n",
+       6, 8, "missing required key 'texture' in [materials.m.bump]"},
+      {"bump_bad_terminator",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[materials.m]\ntype = \"diffuse\"\n"
+       "bump = { texture = \"h\", terminator = \"soft\" }\n",
+       6, 38, "'terminator' must be one of \"chiang\", \"none\", got \"soft\""},
+      {"displacement_level_too_deep",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", level = 11 }\n",
+       7, 41, "'level' must be in 0..10, got 11"},
+      {"displacement_bad_scheme",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", scheme = \"butterfly\" }\n",
+       7, 42, "'scheme' must be one of \"loop\", \"catmull-clark\", got \"butterfly\""},
+      {"sine_as_albedo",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[materials.m]\ntype = \"diffuse\"\n"
+       "albedo = \"h\"\n",
+       6, 10, "texture 'h' is a sine height field"},
+      {"sine_amplitude_huge", "format = 1\n[textures.h]\ntype = \"sine\"\namplitude = 1e300\n", 4,
+       13, "value is too large for 'amplitude'"},
       {"constant_value_negative",
        "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [0, -0.1, 0]\n", 4, 13,
        "'value[1]' must be in [0, 1], got -0.1"},

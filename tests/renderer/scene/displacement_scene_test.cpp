@@ -1,0 +1,115 @@
+// Bump and displacement maps in scenes: what each does to the surface rays meet, what compare
+// takes as their reference, and the objects displacement refuses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "renderer/core/errors.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/build.h"
+#include "renderer/scene/scene_loader.h"
+
+namespace mapray {
+namespace {
+
+// A plane of side 2 whose height is sin(k u), 4 periods across, as a bump map or displaced.
+std::string sine_plane(const std::string& surface) {
+  return R"(format = 1
+[render]
+resolution = [32, 32]
+[camera]
+position = [0, 3, 3]
+[textures.h]
+type = "sine"
+wavenumber = 25.1327412   # 2 pi * 4
+filter = "point"
+[materials.m]
+type = "diffuse"
+)" + std::string(surface == "bump" ? "bump = { texture = \"h\", scale = 0.05 }\n" : "") +
+         R"([objects.p]
+type = "plane"
+material = "m"
+size = [2, 2]
+)" + (surface == "displaced" ? "displacement = { texture = \"h\", scale = 0.05, level = 6 }\n"
+                              : "");
+}
+
+// The highest and lowest points vertical rays find over the plane.
+std::pair<float, float> height_range(const BuiltScene& built) {
+  float highest = -INFINITY, lowest = INFINITY;
+  for (int i = 0; i < 400; ++i) {
+    Ray ray;
+    ray.origin = {-0.9f + 1.8f * (i + 0.5f) / 400.0f, 1.0f, 0.13f};
+    ray.direction = {0.0f, -1.0f, 0.0f};
+    HitRecord hit;
+    if (!built.scene->intersect(ray, hit)) continue;
+    const float y = 1.0f - hit.t;
+    highest = std::max(highest, y);
+    lowest = std::min(lowest, y);
+  }
+  return {highest, lowest};
+}
+
+// Displacement moves the surface by up to scale * amplitude (0.05, less what the level-6
+// vertices miss of the crests: 0.05 * (1 - cos(k / 2^7)) < 0.1%, plus the facets' sag
+// between vertices, under 0.2% at 16 edges per period); bump mapping leaves it flat.
+TEST(DisplacementScene, DisplacementMovesTheSurfaceBumpMappingDoesNot) {
+  const auto displaced = build_scene(load_scene_from_string(sine_plane("displaced"), "d.toml"), 1);
+  const auto [high, low] = height_range(*displaced);
+  EXPECT_NEAR(high, 0.05f, 0.05f * 0.01f);
+  EXPECT_NEAR(low, -0.05f, 0.05f * 0.01f);
+  const auto bumped = build_scene(load_scene_from_string(sine_plane("bump"), "b.toml"), 1);
+  const auto [flat_high, flat_low] = height_range(*bumped);
+  EXPECT_NEAR(flat_high, 0.0f, 1e-6f);
+  EXPECT_NEAR(flat_low, 0.0f, 1e-6f);
+
+  const Figures& figures = displaced->figures.at(displacement_name("p"));
+  EXPECT_EQ(figures.extra_primitives, (size_t(2) << 12) - 2);  // 2 * 4^6 triangles from 2
+  EXPECT_GT(figures.memory_bytes, 0u);
+}
+
+// compare's reference of a bump map is the displaced surface it imitates, refined below the
+// pixels, without the bump.
+TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
+  const SceneDesc scene = load_scene_from_string(sine_plane("bump"), "b.toml");
+  bool declared = false;
+  for (const Approximation& a : approximations(scene)) declared |= a.name == bump_name("m");
+  EXPECT_TRUE(declared);
+  const SceneDesc reference = to_reference(scene);
+  EXPECT_TRUE(reference.materials.at("m").bump.texture.empty());
+  const DisplacementDesc& displacement = reference.objects.at("p").displacement;
+  EXPECT_EQ(displacement.texture, "h");
+  EXPECT_EQ(displacement.scale, 0.05f);
+  EXPECT_TRUE(displacement.sub_pixel);
+
+  const SceneDesc displaced = load_scene_from_string(sine_plane("displaced"), "d.toml");
+  EXPECT_FALSE(displaced.objects.at("p").displacement.sub_pixel);
+  EXPECT_TRUE(to_reference(displaced).objects.at("p").displacement.sub_pixel);
+}
+
+TEST(DisplacementScene, AnalyticShapesAreRefusedAtTheirDisplacementKey) {
+  const std::string text = R"(format = 1
+[textures.h]
+type = "sine"
+[materials.m]
+type = "diffuse"
+[objects.s]
+type = "sphere"
+material = "m"
+displacement = { texture = "h" }
+)";
+  try {
+    build_scene(load_scene_from_string(text, "s.toml"), 1);
+    ADD_FAILURE() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 9);
+    EXPECT_EQ(e.loc().column, 16);
+    EXPECT_NE(e.message().find("object 's': displacement needs a mesh"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mapray
