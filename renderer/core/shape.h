@@ -51,6 +51,10 @@ class Shape {
   // mesh itself, or a tessellation of a curved surface (tessellated() is then true).
   virtual std::shared_ptr<const TriangleMesh> triangles() const = 0;
   virtual bool tessellated() const = 0;
+  // The surface as world-space triangles with the shape's own uv, as a displacement map's
+  // control cage (renderer/shapes/displaced_mesh.h): a mesh itself, a lat-long or tube
+  // tessellation of an analytic surface; null when the shape has none.
+  virtual std::shared_ptr<const TriangleMesh> uv_cage() const { return nullptr; }
   // Closed convex surfaces know exactly whether a point of theirs is in their own shadow: it
   // is when the surface at p faces away from the direction d towards the light. Lets a
   // technique that uses triangles() treat a tessellated surface's own points exactly. Others

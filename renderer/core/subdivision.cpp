@@ -55,11 +55,16 @@ void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
                                   " vertices)");
     }
   }
-  for (int v : cage.corners) {
+  auto check_vertex = [&](int v, const char* what) {
     if (v < 0 || size_t(v) >= cage.positions.size()) {
-      throw std::invalid_argument("subdivide_uniform: corner vertex " + std::to_string(v) +
-                                  " is out of range");
+      throw std::invalid_argument(std::string("subdivide_uniform: ") + what + " vertex " +
+                                  std::to_string(v) + " is out of range");
     }
+  };
+  for (int v : cage.corners) check_vertex(v, "corner");
+  for (const auto& [a, b] : cage.creases) {
+    check_vertex(a, "crease");
+    check_vertex(b, "crease");
   }
   if (cage.face_uvs.empty()) return;
   if (cage.face_uvs.size() != cage.face_vertices.size()) {
@@ -115,6 +120,25 @@ std::vector<glm::vec3> limit_normals(const PolygonMesh& mesh, const std::vector<
   return normals;
 }
 
+// The cage's face-varying uv carried down to the last level and onto the limit.
+void refine_uvs(const Far::TopologyRefiner& refiner, const Far::PrimvarRefiner& primvars,
+                const std::vector<glm::vec2>& cage_uvs, int level, SubdivisionResult& result) {
+  std::vector<Uv> uvs(size_t(refiner.GetNumFVarValuesTotal()));
+  for (size_t t = 0; t < cage_uvs.size(); ++t) uvs[t].p = cage_uvs[t];
+  const Uv* refined = refine_levels(
+      uvs, level, [&](int l) { return refiner.GetLevel(l).GetNumFVarValues(); },
+      [&](int l, Uv* from, Uv* to) { primvars.InterpolateFaceVarying(l, from, to); });
+  const size_t count = size_t(refiner.GetLevel(level).GetNumFVarValues());
+  std::vector<Uv> limit(count);
+  primvars.LimitFaceVarying(refined, limit);
+  result.mesh.uvs.resize(count);
+  result.limit_uvs.resize(count);
+  for (size_t t = 0; t < count; ++t) {
+    result.mesh.uvs[t] = refined[t].p;
+    result.limit_uvs[t] = limit[t].p;
+  }
+}
+
 }  // namespace
 
 SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
@@ -132,6 +156,12 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
   descriptor.numCorners = static_cast<int>(cage.corners.size());
   descriptor.cornerVertexIndices = cage.corners.data();
   descriptor.cornerWeights = corner_sharpness.data();
+  std::vector<int> crease_pairs;
+  for (const auto& [a, b] : cage.creases) crease_pairs.insert(crease_pairs.end(), {a, b});
+  const std::vector<float> crease_sharpness(cage.creases.size(), Sdc::Crease::SHARPNESS_INFINITE);
+  descriptor.numCreases = static_cast<int>(cage.creases.size());
+  descriptor.creaseVertexIndexPairs = crease_pairs.data();
+  descriptor.creaseWeights = crease_sharpness.data();
   Far::TopologyDescriptor::FVarChannel uv_channel;
   if (has_uv) {
     uv_channel.numValues = static_cast<int>(cage.uvs.size());
@@ -186,36 +216,26 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
     for (int i = 0; i < values.size(); ++i) mesh.face_uvs.push_back(values[i]);
   }
   result.limit_normals = limit_normals(mesh, du, dv, result.limit_positions);
-  if (!has_uv) return result;
-
-  std::vector<Uv> uvs(size_t(refiner->GetNumFVarValuesTotal()));
-  for (size_t t = 0; t < cage.uvs.size(); ++t) uvs[t].p = cage.uvs[t];
-  const Uv* refined_uvs = refine_levels(
-      uvs, level, [&](int l) { return refiner->GetLevel(l).GetNumFVarValues(); },
-      [&](int l, Uv* from, Uv* to) { primvars.InterpolateFaceVarying(l, from, to); });
-  const size_t uv_count = size_t(last.GetNumFVarValues());
-  std::vector<Uv> limit_uvs(uv_count);
-  primvars.LimitFaceVarying(refined_uvs, limit_uvs);
-  mesh.uvs.resize(uv_count);
-  result.limit_uvs.resize(uv_count);
-  for (size_t t = 0; t < uv_count; ++t) {
-    mesh.uvs[t] = refined_uvs[t].p;
-    result.limit_uvs[t] = limit_uvs[t].p;
-  }
+  if (has_uv) refine_uvs(*refiner, primvars, cage.uvs, level, result);
   return result;
+}
+
+std::vector<glm::uvec3> fan_triangles(const std::vector<int>& face_sizes,
+                                      const std::vector<int>& corners) {
+  std::vector<glm::uvec3> triangles;
+  size_t first = 0;
+  for (int size : face_sizes) {
+    for (int i = 1; i + 1 < size; ++i)
+      triangles.emplace_back(corners[first], corners[first + i], corners[first + i + 1]);
+    first += size_t(size);
+  }
+  return triangles;
 }
 
 TriangleMesh triangulate(const PolygonMesh& mesh) {
   TriangleMesh out;
   out.positions = mesh.positions;
-  size_t first = 0;
-  for (int size : mesh.face_sizes) {
-    for (int i = 1; i + 1 < size; ++i) {
-      out.triangles.emplace_back(mesh.face_vertices[first], mesh.face_vertices[first + i],
-                                 mesh.face_vertices[first + i + 1]);
-    }
-    first += size_t(size);
-  }
+  out.triangles = fan_triangles(mesh.face_sizes, mesh.face_vertices);
   return out;
 }
 

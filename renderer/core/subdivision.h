@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -39,6 +40,9 @@ struct PolygonMesh {
   // Vertices kept as sharp corners (infinitely sharp), besides the boundary's own corners of
   // one face: where a boundary turns, so that a flat cage's outline stays as it is.
   std::vector<int> corners;
+  // Edges kept as infinitely sharp creases, as vertex pairs: where the cage folds (a box's
+  // edges, a cylinder's rims), so that the limit surface keeps the fold.
+  std::vector<std::pair<int, int>> creases;
 
   size_t face_count() const { return face_sizes.size(); }
   size_t memory_bytes() const {
@@ -72,6 +76,9 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
 // The mesh's faces split into triangles (fans from each face's first vertex), as Embree takes
 // them; no normals or uvs.
 TriangleMesh triangulate(const PolygonMesh& mesh);
+// The same fans over any per-corner indices (face_vertices, or face_uvs).
+std::vector<glm::uvec3> fan_triangles(const std::vector<int>& face_sizes,
+                                      const std::vector<int>& corners);
 
 // The axis-aligned box [lower, upper] as six quads (a closed cage: 8 vertices, 12 edges).
 PolygonMesh box_cage(const glm::vec3& lower, const glm::vec3& upper);

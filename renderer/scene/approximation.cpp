@@ -127,15 +127,16 @@ void declare_bumps(const SceneDesc& scene, std::vector<Approximation>& out) {
                      MaterialDesc& m = s.materials.at(name);
                      for (auto& [object_name, object] : s.objects) {
                        if (object.material != name) continue;
-                       if (!object.displacement.texture.empty()) {
-                         throw UsageError("object '" + object_name +
-                                          "' has both a displacement and a bump map (material '" +
-                                          name + "'): its reference cannot add the two heights");
+                       DisplacementDesc& d = object.displacement;
+                       if (d.texture.empty()) {
+                         d.texture = m.bump.texture;
+                         d.scale = m.bump.scale;
+                         d.loc = m.bump.loc;
+                       } else {  // displaced and bumped: both heights
+                         d.bump_texture = m.bump.texture;
+                         d.bump_scale = m.bump.scale;
                        }
-                       object.displacement.texture = m.bump.texture;
-                       object.displacement.scale = m.bump.scale;
-                       object.displacement.sub_pixel = true;
-                       object.displacement.loc = m.bump.loc;
+                       d.sub_pixel = true;
                      }
                      m.bump = BumpDesc{};
                    }});

@@ -109,14 +109,18 @@ class Builder {
     const DisplacementDesc& desc = object.displacement;
     if (desc.texture.empty()) return shape;
     const std::string what = "object '" + object.name + "': ";
-    if (shape->tessellated()) {
-      throw SceneError(desc.loc, what + "displacement needs a mesh with texture coordinates, and a " +
-                                     std::string(object.type->name) + " is an analytic surface");
+    const std::shared_ptr<const TriangleMesh> cage = shape->uv_cage();
+    if (!cage) {
+      throw SceneError(desc.loc, what + "a " + std::string(object.type->name) +
+                                     " has no surface with uv to displace");
     }
-    const std::shared_ptr<const TriangleMesh> cage = shape->triangles();
     const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera) : desc.level;
     DisplacementMap map{texture(desc.texture), desc.scale, level,
-                        desc.scheme.value_or(SubdivisionScheme::kLoop)};
+                        desc.scheme.value_or(SubdivisionScheme::kLoop), desc.crease_angle};
+    if (!desc.bump_texture.empty()) {
+      map.bump_height = texture(desc.bump_texture);
+      map.bump_scale = desc.bump_scale;
+    }
     DisplacedMesh result;
     try {
       result = displace(*cage, map);

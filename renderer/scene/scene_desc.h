@@ -14,6 +14,7 @@
 #include "renderer/shapes/shape_desc.h"
 #include "shadows/shadow_settings.h"
 #include "renderer/core/subdivision.h"
+#include "renderer/shapes/displaced_mesh.h"
 #include "textures/bump.h"
 #include "textures/checkerboard.h"
 #include "textures/sine_texture.h"
@@ -145,6 +146,11 @@ struct DisplacementDesc {
   float scale = 1.0f;
   int level = 4;
   std::optional<SubdivisionScheme> scheme;  // default: Loop for triangle meshes
+  float crease_angle = kDefaultCreaseAngle;  // radians (the scene writes degrees)
+  // A bump map's height added to this one: to_reference's, for an object with both (the
+  // bump's reference is the displacement it imitates).
+  std::string bump_texture;
+  float bump_scale = 0.0f;
   // Instead of `level`: the level whose edges project below kSubPixelEdge pixels (the
   // reference's; set by to_reference, never by the scene file).
   bool sub_pixel = false;

@@ -254,6 +254,8 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
       static_cast<float>(r.number("scale", displacement.scale, Range::closed(-1e6, 1e6)));
   displacement.level =
       static_cast<int>(r.integer("level", displacement.level, 0, kMaxSubdivisionLevel));
+  displacement.crease_angle = glm::radians(static_cast<float>(
+      r.number("crease_angle", glm::degrees(displacement.crease_angle), Range::closed(0, 180))));
   if (r.get("scheme")) {
     displacement.scheme = r.choice("scheme", SubdivisionScheme::kLoop,
                                    {{"loop", SubdivisionScheme::kLoop},

@@ -174,6 +174,52 @@ void CylinderShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceH
   hit.duv_dy = duv(hit.dp.dp_dy);
 }
 
+std::shared_ptr<const TriangleMesh> CylinderShape::uv_cage() const {
+  constexpr int kAround = 64;
+  const float width = glm::two_pi<float>() * radius_ / kAround;
+  const int rows = std::max(1, static_cast<int>(std::lround(2.0f * half_height_ / width)));
+  auto mesh = std::make_shared<TriangleMesh>();
+  // The hits' uv: phi = 2 pi (u - 1/2) from -e1 through e2, v from the bottom. Every ring
+  // vertex is computed the same way wherever it appears (the seam, the caps' rims), so that
+  // welding closes the cage.
+  auto ring_point = [&](int i, float y) {
+    const float phi = glm::two_pi<float>() * (float(i % kAround) / kAround - 0.5f);
+    return center_ + y * axis_ + radius_ * (std::cos(phi) * e1_ + std::sin(phi) * e2_);
+  };
+  auto height = [&](int j) { return j == rows ? half_height_ : -half_height_ + 2.0f * half_height_ * float(j) / rows; };
+  for (int j = 0; j <= rows; ++j) {
+    for (int i = 0; i <= kAround; ++i) {
+      mesh->positions.push_back(ring_point(i, height(j)));
+      mesh->uvs.push_back({float(i) / kAround, float(j) / rows});
+    }
+  }
+  // Outwards is p_v x p_u here (phi turns from e1 towards e2 about the axis).
+  auto index = [](int i, int j) { return static_cast<unsigned>(j * (kAround + 1) + i); };
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < kAround; ++i) {
+      mesh->triangles.push_back({index(i, j), index(i, j + 1), index(i + 1, j)});
+      mesh->triangles.push_back({index(i + 1, j), index(i, j + 1), index(i + 1, j + 1)});
+    }
+  }
+  if (!capped_) return mesh;
+  for (const float side : {-1.0f, 1.0f}) {
+    const unsigned centre = static_cast<unsigned>(mesh->positions.size());
+    mesh->positions.push_back(center_ + side * half_height_ * axis_);
+    mesh->uvs.push_back(glm::vec2(0.5f));
+    for (int i = 0; i < kAround; ++i) {
+      mesh->positions.push_back(ring_point(i, side * half_height_));
+      const float phi = glm::two_pi<float>() * (float(i) / kAround - 0.5f);
+      mesh->uvs.push_back(0.5f + 0.5f * glm::vec2(std::cos(phi), std::sin(phi)));
+    }
+    for (int i = 0; i < kAround; ++i) {
+      const unsigned a = centre + 1 + i, b = centre + 1 + (i + 1) % kAround;
+      // The top faces +axis, the bottom -axis.
+      mesh->triangles.push_back(side > 0.0f ? glm::uvec3(centre, b, a) : glm::uvec3(centre, a, b));
+    }
+  }
+  return mesh;
+}
+
 std::shared_ptr<const TriangleMesh> CylinderShape::triangles() const {
   auto mesh = std::make_shared<TriangleMesh>();
   // Vertices at R s and chord midpoints at R s cos(pi / N): s = 2 / (1 + cos) centres the error.

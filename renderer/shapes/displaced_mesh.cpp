@@ -30,7 +30,6 @@ void check_manifold(const PolygonMesh& cage) {
     for (int i = 0; i < size; ++i) {
       const int a = cage.face_vertices[first + i];
       const int b = cage.face_vertices[first + (i + 1) % size];
-      if (a == b) throw DisplacementError("a face has two corners at one point (a degenerate face)");
       // Consistently wound faces run along a shared edge in opposite directions, so one
       // direction seen twice means a third face, or two faces wound the same way.
       if (++directed[{a, b}] > 1) {
@@ -73,11 +72,63 @@ std::vector<int> turning_boundary_vertices(const PolygonMesh& cage) {
   return corners;
 }
 
+// The edges where the two faces' normals part by more than `crease_angle` radians.
+std::vector<std::pair<int, int>> folded_edges(const PolygonMesh& cage, float crease_angle) {
+  std::map<std::pair<int, int>, glm::vec3> face_normal;  // directed edge -> its face's normal
+  size_t first = 0;
+  for (int size : cage.face_sizes) {
+    const glm::vec3& p0 = cage.positions[cage.face_vertices[first]];
+    const glm::vec3 n = glm::normalize(glm::cross(cage.positions[cage.face_vertices[first + 1]] - p0,
+                                                  cage.positions[cage.face_vertices[first + 2]] - p0));
+    for (int i = 0; i < size; ++i)
+      face_normal[{cage.face_vertices[first + i], cage.face_vertices[first + (i + 1) % size]}] = n;
+    first += size_t(size);
+  }
+  std::vector<std::pair<int, int>> creases;
+  const float cos_limit = std::cos(crease_angle);
+  for (const auto& [edge, n] : face_normal) {
+    if (edge.first > edge.second) continue;  // each undirected edge once
+    auto other = face_normal.find({edge.second, edge.first});
+    if (other == face_normal.end()) continue;  // a boundary: kept by the boundary rules
+    if (glm::dot(n, other->second) < cos_limit) creases.push_back(edge);
+  }
+  return creases;
+}
+
 // The refined vertex of each uv value (a value belongs to one vertex).
 std::vector<int> vertex_of_uv(const PolygonMesh& mesh) {
   std::vector<int> vertex(mesh.uvs.size(), 0);
   for (size_t i = 0; i < mesh.face_uvs.size(); ++i) vertex[mesh.face_uvs[i]] = mesh.face_vertices[i];
   return vertex;
+}
+
+glm::vec3 triangle_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  return glm::cross(b - a, c - a);
+}
+
+// The displaced faces' normals, area-weighted, summed per refined vertex (so that the two
+// sides of a uv seam agree) and set on each of its uv values. Returns how many faces turned
+// over against the same face on the limit surface (folded).
+size_t set_smooth_normals(const SubdivisionResult& refined, const std::vector<int>& vertex,
+                          TriangleMesh& mesh) {
+  const std::vector<glm::vec3>& limit = refined.limit_positions;
+  size_t folded = 0;
+  std::vector<glm::vec3> summed(limit.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& tri : mesh.triangles) {
+    const glm::vec3 n =
+        triangle_normal(mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+    const glm::vec3 before =
+        triangle_normal(limit[vertex[tri.x]], limit[vertex[tri.y]], limit[vertex[tri.z]]);
+    if (glm::dot(n, before) < 0.0f) ++folded;
+    for (int k = 0; k < 3; ++k) summed[vertex[tri[k]]] += n;
+  }
+  mesh.normals.resize(mesh.positions.size());
+  for (size_t t = 0; t < mesh.positions.size(); ++t) {
+    const glm::vec3& n = summed[vertex[t]];
+    const float length = glm::length(n);
+    mesh.normals[t] = length > 0.0f ? n / length : refined.limit_normals[vertex[t]];
+  }
+  return folded;
 }
 
 }  // namespace
@@ -110,7 +161,7 @@ int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera) {
   return level;
 }
 
-PolygonMesh welded_cage(const TriangleMesh& mesh) {
+PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
   if (mesh.uvs.size() != mesh.positions.size() || mesh.positions.empty()) {
     throw DisplacementError("displacement needs texture coordinates and its mesh has none");
   }
@@ -125,6 +176,10 @@ PolygonMesh welded_cage(const TriangleMesh& mesh) {
   }
   cage.uvs = mesh.uvs;
   for (const glm::uvec3& triangle : mesh.triangles) {
+    // A triangle with two corners at one point has no area and no edges of its own: left out
+    // (real files have them).
+    const int a = vertex_of[triangle.x], b = vertex_of[triangle.y], c = vertex_of[triangle.z];
+    if (a == b || b == c || c == a) continue;
     cage.face_sizes.push_back(3);
     for (int k = 0; k < 3; ++k) {
       cage.face_vertices.push_back(vertex_of[triangle[k]]);
@@ -133,13 +188,14 @@ PolygonMesh welded_cage(const TriangleMesh& mesh) {
   }
   check_manifold(cage);
   cage.corners = turning_boundary_vertices(cage);
+  cage.creases = folded_edges(cage, crease_angle);
   return cage;
 }
 
 DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map) {
   DisplacedMesh out;
   auto start = std::chrono::steady_clock::now();
-  const PolygonMesh cage = welded_cage(mesh);
+  const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
   out.cage_faces = cage.face_count();
   const SubdivisionResult refined = subdivide_uniform(cage, map.scheme, map.level);
   out.refine_s = seconds_since(start);
@@ -153,39 +209,20 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map) {
   for (size_t t = 0; t < faces.uvs.size(); ++t) {
     TextureQuery query;
     query.uv = refined.limit_uvs[t];
-    const float h = map.height->eval_scalar(query);
+    float h = map.scale * map.height->eval_scalar(query);
+    if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
     if (!std::isfinite(h)) {
       throw DisplacementError("its height texture is not finite at uv (" +
                               std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) +
                               ")");
     }
     const int v = vertex[t];
-    result.positions[t] = refined.limit_positions[v] + (map.scale * h) * refined.limit_normals[v];
+    result.positions[t] = refined.limit_positions[v] + h * refined.limit_normals[v];
   }
-  // Fans over each refined face (Loop's are triangles, Catmull-Clark's quads).
-  size_t first = 0;
-  for (int size : faces.face_sizes) {
-    for (int i = 1; i + 1 < size; ++i) {
-      result.triangles.emplace_back(faces.face_uvs[first], faces.face_uvs[first + i],
-                                    faces.face_uvs[first + i + 1]);
-    }
-    first += size_t(size);
-  }
-  // Smooth normals per welded vertex, so that the two sides of a uv seam agree.
-  std::vector<glm::vec3> summed(refined.limit_positions.size(), glm::vec3(0.0f));
-  for (const glm::uvec3& tri : result.triangles) {
-    const glm::vec3 n = glm::cross(result.positions[tri.y] - result.positions[tri.x],
-                                   result.positions[tri.z] - result.positions[tri.x]);
-    const glm::vec3& limit_n = refined.limit_normals[vertex[tri.x]];
-    if (glm::dot(n, limit_n) < 0.0f) ++out.folded_triangles;
-    for (int k = 0; k < 3; ++k) summed[vertex[tri[k]]] += n;
-  }
-  result.normals.resize(result.positions.size());
-  for (size_t t = 0; t < result.positions.size(); ++t) {
-    const glm::vec3& n = summed[vertex[t]];
-    const float length = glm::length(n);
-    result.normals[t] = length > 0.0f ? n / length : refined.limit_normals[vertex[t]];
-  }
+  // One output vertex per uv value: fans over each refined face's uv corners (Loop's faces
+  // are triangles, Catmull-Clark's quads).
+  result.triangles = fan_triangles(faces.face_sizes, faces.face_uvs);
+  out.folded_triangles = set_smooth_normals(refined, vertex, result);
   out.displace_s = seconds_since(start);
   return out;
 }

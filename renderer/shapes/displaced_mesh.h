@@ -8,8 +8,9 @@
 // smoothly and its silhouette is the displaced one.
 //
 // The cage: vertices at the same position are welded into one, uv stays per face corner, so a
-// uv seam does not split the surface. Every edge must be shared by at most two faces with
-// opposite windings (a 2-manifold, possibly with boundary); anything else is refused.
+// uv seam does not split the surface; a triangle whose corners weld together (no area) is
+// left out. Every edge must be shared by at most two faces with opposite windings (a
+// 2-manifold, possibly with boundary); anything else is refused.
 // Known failure modes: uniform refinement spends triangles where the surface is flat as well;
 // the limit surface of a coarse cage is smaller than the cage (a plane's is the same plane);
 // at a uv seam a height that is not periodic moves the two sides apart (a crack); and a height
@@ -28,11 +29,21 @@
 
 namespace mapray {
 
+// Where two cage faces meet at a sharper angle than this, their edge is a crease: a box
+// stays a box and a cylinder keeps its rims, while a sphere's cage (faces 6 degrees apart)
+// rounds off.
+inline constexpr float kDefaultCreaseAngle = 0.5235988f;  // 30 degrees
+
 struct DisplacementMap {
   std::shared_ptr<const Texture> height;
   float scale = 1.0f;  // world units per unit of height
   int level = 4;
   SubdivisionScheme scheme = SubdivisionScheme::kLoop;
+  // Cage edges whose faces meet at more than this (radians) stay sharp creases.
+  float crease_angle = kDefaultCreaseAngle;
+  // A second height added to the first (a bump map's, in a reference), or null.
+  std::shared_ptr<const Texture> bump_height;
+  float bump_scale = 0.0f;
 };
 
 struct DisplacedMesh {
@@ -58,9 +69,10 @@ inline constexpr float kSubPixelEdge = 0.25f;
 inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
 int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera);
 
-// The mesh (world space, with uvs) welded into a polygon cage with face-varying uv. Throws
+// The mesh (world space, with uvs) welded into a polygon cage with face-varying uv, its
+// turning boundary vertices corners and its edges sharper than crease_angle creases. Throws
 // DisplacementError for a mesh without uv or one that is not a 2-manifold.
-PolygonMesh welded_cage(const TriangleMesh& mesh);
+PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle = kDefaultCreaseAngle);
 
 // The displaced surface of the mesh. Throws DisplacementError as welded_cage does, and for a
 // height that is not finite.

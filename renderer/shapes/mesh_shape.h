@@ -27,6 +27,7 @@ class MeshShape final : public Shape {
             std::span<SurfaceHit> hits) const override;
   std::shared_ptr<const TriangleMesh> triangles() const override { return mesh_; }
   bool tessellated() const override { return false; }
+  std::shared_ptr<const TriangleMesh> uv_cage() const override { return mesh_; }
   size_t memory_bytes() const override { return mesh_->memory_bytes(); }
 
  private:

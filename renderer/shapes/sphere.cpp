@@ -116,6 +116,35 @@ void SphereShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit
   hit.duv_dy = duv(hit.dp.dp_dy);
 }
 
+std::shared_ptr<const TriangleMesh> SphereShape::uv_cage() const {
+  constexpr int kAround = 64, kRows = 32;
+  auto mesh = std::make_shared<TriangleMesh>();
+  // The hits' uv: phi = 2 pi (u - 1/2) from -x through +z, theta = pi v from +y.
+  // The seam's two columns and each pole's row are computed to the same bits, so that welding
+  // closes them (sin(pi) in float is not 0).
+  for (int j = 0; j <= kRows; ++j) {
+    const float theta = glm::pi<float>() * float(j) / kRows;
+    const float ring = (j == 0 || j == kRows) ? 0.0f : std::sin(theta);
+    const float height = j == 0 ? 1.0f : j == kRows ? -1.0f : std::cos(theta);
+    for (int i = 0; i <= kAround; ++i) {
+      const float phi = glm::two_pi<float>() * (float(i % kAround) / kAround - 0.5f);
+      mesh->positions.push_back(
+          center_ + radius_ * glm::vec3(ring * std::cos(phi), height, ring * std::sin(phi)));
+      mesh->uvs.push_back({float(i) / kAround, float(j) / kRows});
+    }
+  }
+  // cross(p_u, p_v) points outwards, so (a, b, c) and (a, c, d) wind counter-clockwise seen
+  // from outside; the poles' triangles that collapse are dropped when the cage is welded.
+  auto index = [](int i, int j) { return static_cast<unsigned>(j * (kAround + 1) + i); };
+  for (int j = 0; j < kRows; ++j) {
+    for (int i = 0; i < kAround; ++i) {
+      mesh->triangles.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
+      mesh->triangles.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
+    }
+  }
+  return mesh;
+}
+
 std::shared_ptr<const TriangleMesh> SphereShape::triangles() const {
   return std::make_shared<const TriangleMesh>(shadow_sphere(center_, radius_));
 }

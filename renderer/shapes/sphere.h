@@ -38,6 +38,8 @@ class SphereShape final : public Shape {
   // shadow_sphere() (mesh.h): within shadow_unit_sphere().tolerance * radius of the surface.
   std::shared_ptr<const TriangleMesh> triangles() const override;
   bool tessellated() const override { return true; }
+  // 64 x 32 quads in longitude and latitude, with the hits' uv (vertices on the surface).
+  std::shared_ptr<const TriangleMesh> uv_cage() const override;
   bool knows_self_shadowing() const override { return true; }
   bool faces_away(const glm::vec3& p, const glm::vec3& d) const override;
   size_t memory_bytes() const override { return 0; }

@@ -89,7 +89,8 @@ TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
   EXPECT_TRUE(to_reference(displaced).objects.at("p").displacement.sub_pixel);
 }
 
-TEST(DisplacementScene, AnalyticShapesAreRefusedAtTheirDisplacementKey) {
+// An icosphere mesh (`tessellation`) has no uv to read a height at.
+TEST(DisplacementScene, MeshesWithoutUvAreRefusedAtTheirDisplacementKey) {
   const std::string text = R"(format = 1
 [textures.h]
 type = "sine"
@@ -98,15 +99,17 @@ type = "diffuse"
 [objects.s]
 type = "sphere"
 material = "m"
+tessellation = 1
 displacement = { texture = "h" }
 )";
   try {
     build_scene(load_scene_from_string(text, "s.toml"), 1);
     ADD_FAILURE() << "expected SceneError";
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 9);
+    EXPECT_EQ(e.loc().line, 10);
     EXPECT_EQ(e.loc().column, 16);
-    EXPECT_NE(e.message().find("object 's': displacement needs a mesh"), std::string::npos)
+    EXPECT_NE(e.message().find("object 's': displacement needs texture coordinates"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -144,15 +144,20 @@ TEST(DisplacedMesh, FoldsAreCounted) {
   const auto steep = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 200.0f, 0.0f},
                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
   EXPECT_EQ(displaced_plane(steep, 1.0f, 5).folded_triangles, 0u);
-  // ...but a long box (a rounded tube at the limit, curved across, flat along) pushed inwards
-  // by more than its radius folds over across its length.
-  const DisplacedMesh folded = displace(make_box({0.5f, 0.5f, 4.0f}, 1),
-                                        {constant_height(1.0f), -1.0f, 3, SubdivisionScheme::kLoop});
+  // ...but a long box without creases (a rounded tube at the limit, curved across, flat
+  // along) pushed inwards by more than its radius folds over across its length.
+  const float no_creases = glm::pi<float>();
+  const DisplacedMesh folded =
+      displace(make_box({0.5f, 0.5f, 4.0f}, 1),
+               {constant_height(1.0f), -1.0f, 3, SubdivisionScheme::kLoop, no_creases});
   EXPECT_GT(folded.folded_triangles, folded.mesh.triangles.size() / 4);
-  // Pushed in by a tenth of its radius it does not.
-  const DisplacedMesh dented = displace(make_box({0.5f, 0.5f, 4.0f}, 1),
-                                        {constant_height(1.0f), -0.01f, 3, SubdivisionScheme::kLoop});
-  EXPECT_EQ(dented.folded_triangles, 0u);
+  // Pushed in by a tenth of its radius it does not, creased or not.
+  for (float crease_angle : {no_creases, kDefaultCreaseAngle}) {
+    const DisplacedMesh dented =
+        displace(make_box({0.5f, 0.5f, 4.0f}, 1),
+                 {constant_height(1.0f), -0.01f, 3, SubdivisionScheme::kLoop, crease_angle});
+    EXPECT_EQ(dented.folded_triangles, 0u) << "crease angle " << crease_angle;
+  }
 }
 
 // The sub-pixel level: the longest edge of a plane of side 2 seen from 4 units above its
