@@ -23,10 +23,52 @@ void TriangleMesh::transform(const glm::mat4& world_from_object) {
     if (length > 0.0f) n = t / length;
   }
 
+  // Tangents are vectors along the surface: the matrix itself. A mirror turns the bitangent
+  // (w cross(N, T)) the other way, so w turns too.
+  const glm::mat3 linear(world_from_object);
+  const bool mirrors = glm::determinant(linear) < 0.0f;
+  for (glm::vec4& t : tangents) {
+    const glm::vec3 moved = linear * glm::vec3(t);
+    const float length = glm::length(moved);
+    t = glm::vec4(length > 0.0f ? moved / length : glm::vec3(t), mirrors ? -t.w : t.w);
+  }
+
   // A mirroring transform turns counter-clockwise triangles clockwise; swapping two corners
   // keeps the geometric normal (from the winding) on the same side as the shading normals.
-  if (glm::determinant(glm::mat3(world_from_object)) < 0.0f) {
+  if (mirrors) {
     for (glm::uvec3& t : triangles) std::swap(t.y, t.z);
+  }
+}
+
+void generate_tangents(TriangleMesh& mesh) {
+  std::vector<glm::vec3> along_u(mesh.positions.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> along_v(mesh.positions.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 e1 = mesh.positions[t.y] - mesh.positions[t.x];
+    const glm::vec3 e2 = mesh.positions[t.z] - mesh.positions[t.x];
+    const glm::vec2 d1 = mesh.uvs[t.y] - mesh.uvs[t.x], d2 = mesh.uvs[t.z] - mesh.uvs[t.x];
+    // dp/du and dp/dv times the uv determinant; times its sign that is the area weight.
+    const float det = d1.x * d2.y - d1.y * d2.x;
+    if (det == 0.0f || !std::isfinite(det)) continue;
+    const float sign = det > 0.0f ? 1.0f : -1.0f;
+    const glm::vec3 u = sign * (d2.y * e1 - d1.y * e2), v = sign * (d1.x * e2 - d2.x * e1);
+    for (int k = 0; k < 3; ++k) {
+      along_u[t[k]] += u;
+      along_v[t[k]] += v;
+    }
+  }
+  mesh.tangents.resize(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3& n = mesh.normals[i];
+    glm::vec3 t = along_u[i] - glm::dot(along_u[i], n) * n;
+    const float length = glm::length(t);
+    if (length > 0.0f && std::isfinite(length)) {
+      t /= length;
+    } else {
+      t = glm::normalize(glm::cross(std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), n));
+    }
+    const float w = glm::dot(glm::cross(n, t), along_v[i]) < 0.0f ? -1.0f : 1.0f;
+    mesh.tangents[i] = glm::vec4(t, w);
   }
 }
 

@@ -35,6 +35,9 @@ struct SurfaceHit {
   // Whether the ray met the side the surface's outward normal faces (a mesh's: the side its
   // triangles wind counter-clockwise around), which displacement moves towards (kHitTangents).
   bool front_face = true;
+  // The mesh's interpolated TANGENT (mesh.h; kHitTangents on meshes that have them, else
+  // zero): the frame a normal map is read in.
+  glm::vec4 tangent{0.0f};
   const Shape* shape = nullptr;  // its object_from_world() places object_point
   unsigned geometry_id = 0;
   int material = 0;

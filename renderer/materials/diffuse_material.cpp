@@ -3,18 +3,22 @@
 namespace mapray {
 
 DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const Texture> texture,
-                                 BumpMap bump)
-    : albedo_(albedo), texture_(std::move(texture)), bump_(std::move(bump)) {}
+                                 BumpMap bump, NormalMap normal_map)
+    : albedo_(albedo),
+      texture_(std::move(texture)),
+      bump_(std::move(bump)),
+      normal_map_(std::move(normal_map)) {}
 
 HitFields DiffuseMaterial::hit_fields() const {
   HitFields fields = texture_ ? kHitUv : 0u;
-  if (bump_.height) fields |= kHitUv | kHitTangents;
+  if (bump_.height || normal_map_.texture) fields |= kHitUv | kHitTangents;
   return fields;
 }
 
 bool DiffuseMaterial::uses_footprint() const {
   return (texture_ && texture_->uses_footprint()) ||
-         (bump_.height && bump_.height->uses_footprint());
+         (bump_.height && bump_.height->uses_footprint()) ||
+         (normal_map_.texture && normal_map_.texture->uses_footprint());
 }
 
 void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries,
@@ -23,8 +27,12 @@ void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQ
     Shading& s = shading[i];
     s.scattering = Scattering::kDiffuse;
     s.albedo = albedo_;
+    if (normal_map_.texture || bump_.height) s.smooth_normal = hits[i].shading_normal;
+    if (normal_map_.texture) {
+      hits[i].shading_normal = mapped_normal(normal_map_, hits[i], queries[i]);
+      s.bump_shadowing = true;
+    }
     if (bump_.height) {
-      s.smooth_normal = hits[i].shading_normal;
       hits[i].shading_normal = bumped_normal(bump_, hits[i], queries[i]);
       s.bump_shadowing = bump_.terminator == BumpTerminator::kChiang;
     }

@@ -92,10 +92,10 @@ class Builder {
       builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
                                 builder_.material_index(object_.material));
     }
-    void add_with_base_color(std::shared_ptr<const Shape> shape, const glm::vec3& factor,
-                             std::shared_ptr<const Texture> texture) override {
+    void add_with_file_material(std::shared_ptr<const Shape> shape,
+                                const FileMaterial& material) override {
       builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
-                                builder_.file_material(object_, factor, std::move(texture)));
+                                builder_.file_material(object_, material));
     }
 
    private:
@@ -160,15 +160,17 @@ class Builder {
     add_shape(std::move(shape), material);
   }
 
-  // A file's own material (a glTF base colour), its texture counted once however many
-  // primitives share it.
-  int file_material(const ObjectDesc& object, const glm::vec3& factor,
-                    std::shared_ptr<const Texture> texture) {
-    if (texture && counted_textures_.insert(texture.get()).second) {
+  // A file's own material (a glTF base colour and normal map), its textures counted once
+  // however many primitives share them.
+  int file_material(const ObjectDesc& object, const FileMaterial& material) {
+    for (const Texture* texture : {material.base_color_texture.get(), material.normal_texture.get()}) {
+      if (!texture || !counted_textures_.insert(texture).second) continue;
       out_.structures["texture." + object.name].memory_bytes += texture->memory_bytes();
       out_.figures[object_textures_name(object.name)].memory_bytes += texture->memory_bytes();
     }
-    out_.materials.push_back(std::make_shared<DiffuseMaterial>(factor, std::move(texture)));
+    out_.materials.push_back(std::make_shared<DiffuseMaterial>(
+        material.base_color_factor, material.base_color_texture, BumpMap{},
+        NormalMap{material.normal_texture, material.normal_scale}));
     return static_cast<int>(out_.materials.size()) - 1;
   }
 

@@ -479,6 +479,17 @@ class GltfLoader {
       std::memcpy(mesh.uvs.data(), st.data(), st.size() * sizeof(float));
     }
 
+    if (const auto tangent = source.attributes.find("TANGENT"); tangent != source.attributes.end()) {
+      const ElementView tangents = view_accessor(tangent->second, what + " TANGENT", TINYGLTF_TYPE_VEC4);
+      if (tangents.count != vertex_count) {
+        fail(what + ": TANGENT has " + std::to_string(tangents.count) + " elements, POSITION has " +
+             std::to_string(vertex_count));
+      }
+      const std::vector<float> t = read_floats(tangents, what + " TANGENT", false);
+      mesh.tangents.resize(vertex_count);
+      std::memcpy(mesh.tangents.data(), t.data(), t.size() * sizeof(float));
+    }
+
     std::vector<uint32_t> indices;
     if (source.indices >= 0) {
       const ElementView view =
@@ -527,15 +538,37 @@ class GltfLoader {
       const double v = pbr.baseColorFactor[c];
       if (!std::isfinite(v) || v < 0.0 || v > 1.0)
         fail(name + ": baseColorFactor must hold numbers in 0..1");
-      primitive.base_color_factor[c] = float(v);
+      primitive.material.base_color_factor[c] = float(v);
     }
+    read_normal_texture(material.normalTexture, name, primitive);
     const tinygltf::TextureInfo& info = pbr.baseColorTexture;
     if (info.index < 0) return;
     if (info.texCoord != 0) {
       fail(name + ": baseColorTexture uses TEXCOORD_" + std::to_string(info.texCoord) +
            " (only TEXCOORD_0 is supported)");
     }
-    primitive.base_color_texture = texture(info.index);
+    primitive.material.base_color_texture = texture(info.index, Encoding::kSrgb);
+  }
+
+  // A normal map needs the mesh's uv and normals, and a tangent frame: the file's TANGENT, or
+  // one generated from the uv.
+  void read_normal_texture(const tinygltf::NormalTextureInfo& info, const std::string& name,
+                           GltfPrimitive& primitive) {
+    if (info.index < 0) return;
+    if (info.texCoord != 0) {
+      fail(name + ": normalTexture uses TEXCOORD_" + std::to_string(info.texCoord) +
+           " (only TEXCOORD_0 is supported)");
+    }
+    if (!std::isfinite(info.scale) || std::abs(info.scale) > 1e6)
+      fail(name + ": normalTexture.scale must be a finite number");
+    TriangleMesh& mesh = primitive.mesh;
+    if (mesh.uvs.empty() || mesh.normals.empty()) {
+      fail(name + ": normalTexture on a primitive without " +
+           (mesh.uvs.empty() ? "TEXCOORD_0" : "NORMAL") + " (a normal map needs both)");
+    }
+    if (mesh.tangents.empty()) generate_tangents(mesh);
+    primitive.material.normal_texture = texture(info.index, Encoding::kLinear);
+    primitive.material.normal_scale = float(info.scale);
   }
 
   WrapMode wrap_mode(int sampler_index, const std::string& name) const {
@@ -556,8 +589,13 @@ class GltfLoader {
     }
   }
 
-  std::shared_ptr<Texture> texture(int texture_index) {
-    if (const auto cached = textures_.find(texture_index); cached != textures_.end()) {
+  // How a texture's 8- or 16-bit samples encode their values: colours are sRGB, normal maps
+  // linear.
+  enum class Encoding { kSrgb, kLinear };
+
+  std::shared_ptr<Texture> texture(int texture_index, Encoding encoding) {
+    const auto key = std::make_pair(texture_index, encoding);
+    if (const auto cached = textures_.find(key); cached != textures_.end()) {
       return cached->second;
     }
     if (texture_index >= int(model_.textures.size())) {
@@ -597,13 +635,13 @@ class GltfLoader {
                            : float(load_unaligned<uint16_t>(&image.image[2 * i]))) /
           max_value;
       const bool colour = int(i % size_t(image.component)) < colour_channels;
-      out[i] = colour ? srgb_to_linear(stored) : stored;
+      out[i] = colour && encoding == Encoding::kSrgb ? srgb_to_linear(stored) : stored;
     }
     ImageSampling sampling;
     sampling.filter = filter_;
     sampling.wrap = wrap_mode(source.sampler, name);
     auto result = std::make_shared<ImageTexture>(linear, sampling);
-    textures_.emplace(texture_index, result);
+    textures_.emplace(key, result);
     return result;
   }
 
@@ -683,7 +721,7 @@ class GltfLoader {
   TextureFilter filter_;
   tinygltf::Model model_;
   std::vector<bool> visited_;
-  std::map<int, std::shared_ptr<Texture>> textures_;
+  std::map<std::pair<int, Encoding>, std::shared_ptr<Texture>> textures_;
   std::vector<GltfPrimitive> primitives_;
 };
 

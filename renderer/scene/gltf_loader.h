@@ -9,6 +9,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
+#include "renderer/shapes/shape_desc.h"
 #include "textures/texture.h"
 #include "textures/texture_filter.h"
 
@@ -16,17 +17,19 @@ namespace mapray {
 
 // One mesh primitive, with its node transforms already applied: positions are in the glTF
 // file's root space, which the scene object's transform then places in the world.
+// Its material: the base colour factor (linear RGB; alpha is ignored), the linear-RGB base
+// colour texture (decoded from sRGB, multiplied by the factor when shading; null without a
+// baseColorTexture), and the normalTexture (linear, null without one) with its scale.
+// Primitives using one glTF texture share the object.
 struct GltfPrimitive {
   TriangleMesh mesh;
-  glm::vec3 base_color_factor{1.0f};  // linear RGB; alpha is ignored
-  // Linear-RGB base colour (decoded from sRGB), multiplied by the factor when shading; null when
-  // the material has no baseColorTexture. Primitives using one glTF texture share the object.
-  std::shared_ptr<Texture> base_color_texture;
+  FileMaterial material;
 };
 
 // Loads every TRIANGLES primitive reachable from the default scene (the first scene when none
 // is marked default; every root node when the file has no scenes). Reads POSITION (required),
-// NORMAL and TEXCOORD_0 (optional), indexed or not. Any malformed or unsupported content throws
+// NORMAL, TEXCOORD_0 and TANGENT (optional), indexed or not; a primitive with a normalTexture
+// but no TANGENT gets generated tangents (generate_tangents, mesh.h). Any malformed or unsupported content throws
 // SceneError(file_loc, "<path>: <what is wrong>"); file_loc is where the scene names the file.
 // kSkip leaves base colours at their defaults and decodes no image: for objects whose scene
 // material replaces the file's.

@@ -41,8 +41,7 @@ void GltfMeshDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
     }
     auto shape = std::make_shared<const MeshShape>(object.name, world_from_object, std::move(mesh));
     if (own_materials) {
-      sink.add_with_base_color(std::move(shape), primitive.base_color_factor,
-                               primitive.base_color_texture);
+      sink.add_with_file_material(std::move(shape), primitive.material);
     } else {
       sink.add(std::move(shape));
     }

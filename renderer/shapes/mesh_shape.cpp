@@ -170,6 +170,11 @@ void MeshShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& 
   if (!tangents) return;
   fill_tangents(at, duv1, duv2, normal_change, hit);
   hit.front_face = glm::dot(glm::cross(at.e1, at.e2), ray.direction) < 0.0f;
+  if (mesh.tangents.empty()) return;
+  const glm::vec4& t0 = mesh.tangents[at.tri.x];
+  const glm::vec3 t = glm::vec3(t0) + at.b1 * glm::vec3(mesh.tangents[at.tri.y] - t0) +
+                      at.b2 * glm::vec3(mesh.tangents[at.tri.z] - t0);
+  hit.tangent = glm::vec4(t, t0.w);
 }
 
 }  // namespace mapray

@@ -21,14 +21,22 @@ class TableReader;
 struct ObjectDesc;
 struct TransformDesc;
 
+// A glTF file's own material, as far as mapray reads it.
+struct FileMaterial {
+  glm::vec3 base_color_factor{1.0f};
+  std::shared_ptr<const Texture> base_color_texture;  // null: none
+  std::shared_ptr<const Texture> normal_texture;      // linear; null: none
+  float normal_scale = 1.0f;
+};
+
 // Where a built object's shapes go (the scene builder): with the object's material, or, for a
-// glTF mesh without one, with its file's own base colour.
+// glTF mesh without one, with its file's own.
 class ShapeSink {
  public:
   virtual ~ShapeSink() = default;
   virtual void add(std::shared_ptr<const Shape> shape) = 0;
-  virtual void add_with_base_color(std::shared_ptr<const Shape> shape, const glm::vec3& factor,
-                                   std::shared_ptr<const Texture> texture) = 0;
+  virtual void add_with_file_material(std::shared_ptr<const Shape> shape,
+                                      const FileMaterial& material) = 0;
 };
 
 // One object's shape keys, as its type's reader found them. Immutable once read.

@@ -132,9 +132,9 @@ void check_committed_cube(const std::vector<GltfPrimitive>& primitives) {
   for (const glm::vec2& uv : mesh.uvs) {
     EXPECT_TRUE(uv.x >= 0.0f && uv.x <= 1.0f && uv.y >= 0.0f && uv.y <= 1.0f);
   }
-  EXPECT_EQ(cube.base_color_factor, glm::vec3(1.0f));
-  ASSERT_NE(cube.base_color_texture, nullptr);
-  const auto* texture = dynamic_cast<const ImageTexture*>(cube.base_color_texture.get());
+  EXPECT_EQ(cube.material.base_color_factor, glm::vec3(1.0f));
+  ASSERT_NE(cube.material.base_color_texture, nullptr);
+  const auto* texture = dynamic_cast<const ImageTexture*>(cube.material.base_color_texture.get());
   ASSERT_NE(texture, nullptr);
   EXPECT_EQ(texture->width(), 128);
   EXPECT_EQ(texture->height(), 128);
@@ -161,8 +161,8 @@ TEST(GltfLoader, NonIndexedTriangle) {
   EXPECT_EQ(primitives[0].mesh.triangles.size(), 1u);
   EXPECT_EQ(primitives[0].mesh.triangles[0], glm::uvec3(0, 1, 2));
   EXPECT_TRUE(primitives[0].mesh.uvs.empty());
-  EXPECT_EQ(primitives[0].base_color_texture, nullptr);
-  EXPECT_EQ(primitives[0].base_color_factor, glm::vec3(1.0f));
+  EXPECT_EQ(primitives[0].material.base_color_texture, nullptr);
+  EXPECT_EQ(primitives[0].material.base_color_factor, glm::vec3(1.0f));
 }
 
 TEST(GltfLoader, IndexedTriangles) {
