@@ -12,6 +12,8 @@ Writes
   textured_cube.glb    the same model as binary glTF (image stored in a buffer view)
   l_block.gltf         a closed L-shaped prism (positions and indices only): a concave
                        object that shadows itself, for the shadow homework scenes
+  normal_tile.gltf     a 2 x 2 square facing +y with a tangent-space normal map of domes
+                       (NORMAL and TEXCOORD_0, no TANGENT: the renderer generates them)
 
 The cube mesh spans [-0.5, 0.5]^3 and sits under two nodes: "cube" (scale 2) inside "base"
 (translation 0, 1, 0), so with the node transforms applied it spans [-1, 0, -1]..[1, 2, 1]:
@@ -313,6 +315,72 @@ def cube_gltf(texture_png, binary):
             struct.pack("<I4s", len(bin_chunk), b"BIN\x00") + bin_chunk)
 
 
+def dome_normals(size=128, cell=32, slope=1.5):
+    """A tangent-space normal map of a grid of round domes (x along +u, y along +v: the image's
+    rows go down as v grows, glTF's convention), encoded as (n + 1) / 2."""
+    def height(x, y):
+        cx, cy = (x % cell) / cell - 0.5, (y % cell) / cell - 0.5
+        return math.sqrt(max(0.0, 0.16 - cx * cx - cy * cy))
+    out = bytearray()
+    for y in range(size):
+        for x in range(size):
+            fx, fy = x + 0.5, y + 0.5
+            du = (height(fx + 0.5, fy) - height(fx - 0.5, fy)) * size / cell
+            dv = (height(fx, fy + 0.5) - height(fx, fy - 0.5)) * size / cell
+            n = (-slope * du, -slope * dv, 1.0)
+            length = math.sqrt(sum(c * c for c in n))
+            out += bytes(to_byte(0.5 * (c / length) + 0.5) for c in n)
+    return out
+
+
+def normal_tile_gltf(normal_png):
+    """A 2 x 2 square in the xz plane facing +y, uv (0,0) at (-1, -1), with NORMAL and
+    TEXCOORD_0 but no TANGENT (the renderer generates them) and a normal map of domes."""
+    positions = [(-1.0, 0.0, -1.0), (1.0, 0.0, -1.0), (1.0, 0.0, 1.0), (-1.0, 0.0, 1.0)]
+    normals = [(0.0, 1.0, 0.0)] * 4
+    uvs = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0)]
+    indices = [0, 2, 1, 0, 3, 2]  # counter-clockwise seen from +y
+    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
+    nrm_bytes = b"".join(struct.pack("<3f", *n) for n in normals)
+    uv_bytes = b"".join(struct.pack("<2f", *t) for t in uvs)
+    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
+    buffer = pos_bytes + nrm_bytes + uv_bytes + idx_bytes
+    offsets = [0, 48, 96, 128]
+    doc = {
+        "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "tile", "mesh": 0}],
+        "meshes": [{"name": "tile", "primitives": [{
+            "attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+            "indices": 3, "material": 0, "mode": 4}]}],
+        "materials": [{"name": "domes", "normalTexture": {"index": 0, "scale": 1.0},
+                       "pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.7, 0.7, 1.0],
+                                                "metallicFactor": 0.0, "roughnessFactor": 1.0}}],
+        "textures": [{"sampler": 0, "source": 0}],
+        "samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}],
+        "images": [{"uri": "data:image/png;base64," +
+                           base64.b64encode(normal_png).decode("ascii"), "name": "domes"}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [-1.0, 0.0, -1.0], "max": [1.0, 0.0, 1.0]},
+            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+            {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": offsets[0], "byteLength": 48, "target": 34962},
+            {"buffer": 0, "byteOffset": offsets[1], "byteLength": 48, "target": 34962},
+            {"buffer": 0, "byteOffset": offsets[2], "byteLength": 32, "target": 34962},
+            {"buffer": 0, "byteOffset": offsets[3], "byteLength": 12, "target": 34963},
+        ],
+        "buffers": [{"byteLength": len(buffer),
+                     "uri": "data:application/octet-stream;base64," +
+                            base64.b64encode(buffer).decode("ascii")}],
+    }
+    return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
+
+
 def l_block_geometry():
     """A closed, welded L-shaped prism: the L (foot along +x, arm along +y, 0.5 thick) in the
     xy plane, extruded over z in [-0.5, 0.5]. Concave, so it shadows itself."""
@@ -380,6 +448,7 @@ def main():
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))
     write("l_block.gltf", l_block_gltf())
+    write("normal_tile.gltf", normal_tile_gltf(png_bytes(128, 128, dome_normals(128))))
 
 
 if __name__ == "__main__":

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "renderer/core/errors.h"
 #include "renderer/scene/gltf_loader.h"
 #include "tests/test_util.h"
@@ -153,6 +155,41 @@ TEST(GltfLoader, LoadsCommittedTexturedCubeGltf) {
 
 TEST(GltfLoader, LoadsCommittedTexturedCubeGlb) {
   check_committed_cube(load_gltf(asset("textured_cube.glb").string(), kLoc));
+}
+
+// The normal tile (tools/make_assets.py) has NORMAL and TEXCOORD_0 but no TANGENT: its frame
+// is generated (u along +x, v along +z on a square facing +y: w = -1), and its normal map is
+// read as linear values (a flat texel stores 128/255, which sRGB would decode to 0.22).
+TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
+  const auto primitives = load_gltf(asset("normal_tile.gltf").string(), kLoc);
+  ASSERT_EQ(primitives.size(), 1u);
+  const GltfPrimitive& tile = primitives[0];
+  ASSERT_NE(tile.material.normal_texture, nullptr);
+  EXPECT_EQ(tile.material.normal_scale, 1.0f);
+  ASSERT_EQ(tile.mesh.tangents.size(), 4u);
+  for (const glm::vec4& t : tile.mesh.tangents) EXPECT_EQ(t, glm::vec4(1.0f, 0.0f, 0.0f, -1.0f));
+  const auto* map = dynamic_cast<const ImageTexture*>(tile.material.normal_texture.get());
+  ASSERT_NE(map, nullptr);
+  const glm::vec3 flat = map->lookup(glm::vec2(0.5f / 128.0f));
+  EXPECT_NEAR(flat.x, 128.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(flat.y, 128.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(flat.z, 1.0f, 1e-6f);
+}
+
+TEST(GltfLoader, NormalTextureNeedsUvAndTexcoordZero) {
+  std::ifstream in(asset("normal_tile.gltf"));
+  const nlohmann::json tile = nlohmann::json::parse(in);
+  nlohmann::json no_uv = tile;
+  no_uv["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
+  EXPECT_THROW(load_text(no_uv.dump(), "normal-no-uv"), SceneError);
+  nlohmann::json second_set = tile;
+  second_set["materials"][0]["normalTexture"]["texCoord"] = 1;
+  try {
+    load_text(second_set.dump(), "normal-texcoord-1");
+    ADD_FAILURE() << "expected SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(e.message().find("normalTexture uses TEXCOORD_1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GltfLoader, NonIndexedTriangle) {
