@@ -12,11 +12,23 @@
 #include "renderer/core/image.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator.h"
+#include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
 
 namespace {
+
+// A displaced object: its refined cage (a reference's at the sub-pixel cap), twice over, since
+// OpenSubdiv's refiner holds about as much again while it works.
+uint64_t displaced_bytes(const ObjectDesc& object) {
+  const DisplacementDesc& d = object.displacement;
+  const SubdivisionScheme scheme = d.scheme.value_or(SubdivisionScheme::kLoop);
+  double triangles = refined_triangles(object.shape->estimated_cage_triangles(), scheme,
+                                       d.sub_pixel ? kMaxSubdivisionLevel : d.level);
+  if (d.sub_pixel) triangles = std::min(triangles, double(kMaxSubPixelTriangles) * 1.5);
+  return static_cast<uint64_t>(std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
+}
 
 // A mip pyramid adds a third to its base level.
 constexpr double kPyramidFactor = 4.0 / 3.0;
@@ -102,10 +114,7 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   }
   for (const auto& [name, object] : scene.objects) {
     uint64_t bytes = object.shape->estimated_bytes();
-    // Each level splits every face in four; OpenSubdiv's refiner holds about as much again
-    // while it works.
-    if (!object.displacement.texture.empty() && bytes > 0)
-      bytes = std::min<uint64_t>(bytes << (2 * object.displacement.level + 1), uint64_t(1) << 62);
+    if (!object.displacement.texture.empty()) bytes = displaced_bytes(object);
     if (bytes > 0) estimate.items.push_back({"object '" + name + "'", bytes});
   }
   std::stable_sort(estimate.items.begin(), estimate.items.end(),

@@ -1,6 +1,7 @@
 // Tangent-space normal maps; see normal_map.h.
 #include "textures/normal_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mapray {
@@ -17,6 +18,9 @@ glm::vec3 mapped_normal(const NormalMap& map, const SurfaceHit& hit, const Textu
   glm::vec3 stored = 2.0f * map.texture->eval(query) - 1.0f;
   stored.x *= map.scale;
   stored.y *= map.scale;
+  // A stored normal below the surface (blue under one half) is laid on it: the mapped normal
+  // stays on the surface's side.
+  stored.z = std::max(stored.z, 0.0f);
   const glm::vec3 mapped = stored.x * t + stored.y * b + stored.z * n;
   const float length = glm::length(mapped);
   if (!(length > 0.0f) || !std::isfinite(length)) return hit.shading_normal;

@@ -23,7 +23,8 @@ float SineTexture::coordinate(glm::vec2 uv) const {
 }
 
 float SineTexture::point(glm::vec2 uv) const {
-  // In double: k * s grows large on a tiled plane, and float would lose the phase there.
+  // The angle in double: k * s grows large on a tiled plane, and float would lose the phase
+  // there (s itself is the float uv times the scale).
   const double angle = double(wave_.wavenumber) * double(coordinate(uv)) + double(wave_.phase);
   return static_cast<float>(double(wave_.amplitude) * std::sin(angle));
 }

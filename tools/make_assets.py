@@ -316,8 +316,9 @@ def cube_gltf(texture_png, binary):
 
 
 def dome_normals(size=128, cell=32, slope=1.5):
-    """A tangent-space normal map of a grid of round domes (x along +u, y along +v: the image's
-    rows go down as v grows, glTF's convention), encoded as (n + 1) / 2."""
+    """A tangent-space normal map of a grid of round domes, encoded as (n + 1) / 2 in glTF's
+    convention: +x to the right (increasing u), +y up the image (decreasing v: the rows go
+    down as v grows)."""
     def height(x, y):
         cx, cy = (x % cell) / cell - 0.5, (y % cell) / cell - 0.5
         return math.sqrt(max(0.0, 0.16 - cx * cx - cy * cy))
@@ -327,7 +328,7 @@ def dome_normals(size=128, cell=32, slope=1.5):
             fx, fy = x + 0.5, y + 0.5
             du = (height(fx + 0.5, fy) - height(fx - 0.5, fy)) * size / cell
             dv = (height(fx, fy + 0.5) - height(fx, fy - 0.5)) * size / cell
-            n = (-slope * du, -slope * dv, 1.0)
+            n = (-slope * du, slope * dv, 1.0)  # dv is down the rows: +y is up
             length = math.sqrt(sum(c * c for c in n))
             out += bytes(to_byte(0.5 * (c / length) + 0.5) for c in n)
     return out

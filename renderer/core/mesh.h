@@ -13,8 +13,9 @@ struct TriangleMesh {
   std::vector<glm::vec3> normals;  // per vertex, or empty (flat shading)
   std::vector<glm::vec2> uvs;      // per vertex, or empty (uv = 0)
   // Per vertex, or empty: the direction of increasing u (xyz, perpendicular to the normal) and,
-  // in w (+1 or -1), the side of the bitangent: B = w cross(N, T) points towards increasing v
-  // (glTF's TANGENT convention). Normal maps are read in this frame.
+  // in w (+1 or -1), the side of the bitangent B = w cross(N, T), which points up the image,
+  // towards decreasing v (glTF's TANGENT: a normal map's +y is up, and v = 0 is the image's
+  // top row). Normal maps are read in this frame.
   std::vector<glm::vec4> tangents;
   std::vector<glm::uvec3> triangles;
 
@@ -23,13 +24,15 @@ struct TriangleMesh {
            uvs.size() * sizeof(glm::vec2) + tangents.size() * sizeof(glm::vec4) +
            triangles.size() * sizeof(glm::uvec3);
   }
-  // Applies a world-from-object matrix to positions and (inverse-transpose) normals.
+  // Applies a world-from-object matrix to positions, (inverse-transpose) normals and tangents
+  // (w turns under a mirror).
   void transform(const glm::mat4& world_from_object);
 };
 
 // Tangents for a mesh with normals and uv that has none (a glTF file without TANGENT): per
-// vertex, the uv directions of its triangles summed (weighted by their area), made
-// perpendicular to the vertex normal, with w from the summed v direction. A vertex whose
+// vertex, the u directions of its triangles summed (each weighted by its triangle's uv area),
+// made perpendicular to the vertex normal, with w turning the bitangent against the summed v
+// direction. A vertex whose
 // triangles have no uv extent gets any tangent perpendicular to its normal.
 void generate_tangents(TriangleMesh& mesh);
 

@@ -95,8 +95,10 @@ Value* refine_levels(std::vector<Value>& values, int level, Count&& count_at,
 }
 
 // Unit normals from the limit tangents, turned to the side the refined faces wind around.
-std::vector<glm::vec3> limit_normals(const PolygonMesh& mesh, const std::vector<Point>& du,
-                                     const std::vector<Point>& dv,
+// On a crease or at a corner the tangents are one side's only (OpenSubdiv's masks there
+// follow one span of faces), so the normal is the mean of all the faces around the vertex.
+std::vector<glm::vec3> limit_normals(const Far::TopologyLevel& level, const PolygonMesh& mesh,
+                                     const std::vector<Point>& du, const std::vector<Point>& dv,
                                      const std::vector<glm::vec3>& limit) {
   std::vector<glm::vec3> winding(mesh.positions.size(), glm::vec3(0.0f));
   size_t first = 0;
@@ -111,9 +113,11 @@ std::vector<glm::vec3> limit_normals(const PolygonMesh& mesh, const std::vector<
   }
   std::vector<glm::vec3> normals(limit.size(), glm::vec3(0.0f));
   for (size_t v = 0; v < limit.size(); ++v) {
-    glm::vec3 n = glm::cross(du[v].p, dv[v].p);
+    const Sdc::Crease::Rule rule = level.GetVertexRule(static_cast<Far::Index>(v));
+    const bool sharp = rule == Sdc::Crease::RULE_CREASE || rule == Sdc::Crease::RULE_CORNER;
+    glm::vec3 n = sharp ? winding[v] : glm::cross(du[v].p, dv[v].p);
     const float length = glm::length(n);
-    if (!(length > 0.0f)) continue;
+    if (!(length > 0.0f) || !std::isfinite(length)) continue;
     n /= length;
     normals[v] = glm::dot(n, winding[v]) < 0.0f ? -n : n;
   }
@@ -215,7 +219,7 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
     const Far::ConstIndexArray values = last.GetFaceFVarValues(f);
     for (int i = 0; i < values.size(); ++i) mesh.face_uvs.push_back(values[i]);
   }
-  result.limit_normals = limit_normals(mesh, du, dv, result.limit_positions);
+  result.limit_normals = limit_normals(last, mesh, du, dv, result.limit_positions);
   if (has_uv) refine_uvs(*refiner, primvars, cage.uvs, level, result);
   return result;
 }

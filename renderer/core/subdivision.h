@@ -60,8 +60,9 @@ inline constexpr int kMaxSubdivisionLevel = 10;
 struct SubdivisionResult {
   PolygonMesh mesh;                        // the cage refined `level` times (uv too, if any)
   std::vector<glm::vec3> limit_positions;  // each vertex of `mesh` moved onto the limit surface
-  // The limit surface's unit normal there (from its two limit tangents), on the side the
-  // faces wind counter-clockwise around; zero where the tangents are parallel.
+  // The limit surface's unit normal there (from its two limit tangents; on a crease or at a
+  // corner the mean of the faces around it), on the side the faces wind counter-clockwise
+  // around; zero where it vanishes.
   std::vector<glm::vec3> limit_normals;
   std::vector<glm::vec2> limit_uvs;  // each of mesh.uvs at the limit
 };

@@ -132,6 +132,7 @@ void declare_bumps(const SceneDesc& scene, std::vector<Approximation>& out) {
                          d.texture = m.bump.texture;
                          d.scale = m.bump.scale;
                          d.loc = m.bump.loc;
+                         d.from_bump = true;
                        } else {  // displaced and bumped: both heights
                          d.bump_texture = m.bump.texture;
                          d.bump_scale = m.bump.scale;

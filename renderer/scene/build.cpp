@@ -108,15 +108,17 @@ class Builder {
                                          std::shared_ptr<const Shape> shape) {
     const DisplacementDesc& desc = object.displacement;
     if (desc.texture.empty()) return shape;
-    const std::string what = "object '" + object.name + "': ";
+    // A bump map's reference displaces its objects: say so, since the scene has no such key.
+    const std::string what = "object '" + object.name + "': " +
+                             (desc.from_bump ? "the reference of its material's bump map: " : "");
     const std::shared_ptr<const TriangleMesh> cage = shape->uv_cage();
     if (!cage) {
       throw SceneError(desc.loc, what + "a " + std::string(object.type->name) +
                                      " has no surface with uv to displace");
     }
-    const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera) : desc.level;
-    DisplacementMap map{texture(desc.texture), desc.scale, level,
-                        desc.scheme.value_or(SubdivisionScheme::kLoop), desc.crease_angle};
+    const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
+    const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera, scheme) : desc.level;
+    DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
     if (!desc.bump_texture.empty()) {
       map.bump_height = texture(desc.bump_texture);
       map.bump_scale = desc.bump_scale;
@@ -147,7 +149,8 @@ class Builder {
     }
     figures.build_s += result.refine_s + result.displace_s;
     figures.memory_bytes += result.mesh.memory_bytes();
-    figures.extra_primitives += result.mesh.triangles.size() - cage->triangles.size();
+    const size_t triangles = result.mesh.triangles.size();
+    figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
     return std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
                                              std::move(result.mesh));
   }

@@ -1,6 +1,7 @@
 // glTF 2.0 loading through tinygltf (parsing, base64/GLB containers, PNG/JPEG decoding), with
 // every index and byte range checked here: tinygltf validates the JSON, not whether accessors
 // stay inside their buffers, and a malformed file must end in a SceneError, not a crash.
+#include "renderer/core/warnings.h"
 #include "renderer/scene/gltf_loader.h"
 
 #include <algorithm>
@@ -563,8 +564,10 @@ class GltfLoader {
       fail(name + ": normalTexture.scale must be a finite number");
     TriangleMesh& mesh = primitive.mesh;
     if (mesh.uvs.empty() || mesh.normals.empty()) {
-      fail(name + ": normalTexture on a primitive without " +
-           (mesh.uvs.empty() ? "TEXCOORD_0" : "NORMAL") + " (a normal map needs both)");
+      report_warning(path_ + ": " + name + ": its normalTexture is not applied to a primitive " +
+                     "without " + (mesh.uvs.empty() ? "TEXCOORD_0" : "NORMAL") +
+                     " (a normal map needs both)");
+      return;
     }
     if (mesh.tangents.empty()) generate_tangents(mesh);
     primitive.material.normal_texture = texture(info.index, Encoding::kLinear);

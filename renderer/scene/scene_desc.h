@@ -154,6 +154,7 @@ struct DisplacementDesc {
   // Instead of `level`: the level whose edges project below kSubPixelEdge pixels (the
   // reference's; set by to_reference, never by the scene file).
   bool sub_pixel = false;
+  bool from_bump = false;  // made by to_reference from a bump map (the scene has none)
   FileLoc loc;
 };
 

@@ -174,12 +174,22 @@ void CylinderShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceH
   hit.duv_dy = duv(hit.dp.dp_dy);
 }
 
+int cylinder_cage_rows(float radius, float height) {
+  const double rows = double(height) / (glm::two_pi<double>() * double(radius) / 64.0);
+  if (!(rows < 4096.0)) return 4096;  // also a NaN
+  return std::max(1, static_cast<int>(std::lround(rows)));
+}
+
+uint64_t CylinderDesc::estimated_cage_triangles() const {
+  return 2 * 64 * uint64_t(cylinder_cage_rows(radius, height)) + (capped ? 2 * 64 : 0);
+}
+
 std::shared_ptr<const TriangleMesh> CylinderShape::uv_cage() const {
   constexpr int kAround = 64;
-  const float width = glm::two_pi<float>() * radius_ / kAround;
-  const int rows = std::max(1, static_cast<int>(std::lround(2.0f * half_height_ / width)));
+  const int rows = cylinder_cage_rows(radius_, 2.0f * half_height_);
   auto mesh = std::make_shared<TriangleMesh>();
-  // The hits' uv: phi = 2 pi (u - 1/2) from -e1 through e2, v from the bottom. Every ring
+  // The hits' uv: phi = 2 pi (u - 1/2), at -e1 for u = 0 and turning through -e2, e1, e2; v
+  // from the bottom. Every ring
   // vertex is computed the same way wherever it appears (the seam, the caps' rims), so that
   // welding closes the cage.
   auto ring_point = [&](int i, float y) {

@@ -18,12 +18,17 @@
 
 namespace mapray {
 
+// Rows of the displacement cage's side: quads about as tall as they are wide (64 around),
+// at most 4096.
+int cylinder_cage_rows(float radius, float height);
+
 struct CylinderDesc final : ShapeDesc {
   float radius = 1.0f;
   float height = 2.0f;
   bool capped = true;
 
   void build(const ObjectDesc& object, ShapeSink& sink) const override;
+  uint64_t estimated_cage_triangles() const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -19,6 +20,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 std::string format_point(const glm::vec3& p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
+}
+
+// The welded vertex of each position, and the welded positions: points closer than a millionth
+// of the mesh's extent are one (the built-in box computes a shared edge's points once per face,
+// a glTF file may round them differently). A spatial hash of cells that size finds them.
+std::vector<int> weld_positions(const std::vector<glm::vec3>& positions,
+                                std::vector<glm::vec3>& welded) {
+  glm::vec3 lower(INFINITY), upper(-INFINITY);
+  for (const glm::vec3& p : positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw DisplacementError("its mesh has a vertex that is not finite");
+    lower = glm::min(lower, p);
+    upper = glm::max(upper, p);
+  }
+  const glm::vec3 extent = upper - lower;
+  const float tolerance = std::max(1e-6f * std::max({extent.x, extent.y, extent.z}), 1e-30f);
+  using Cell = std::tuple<int64_t, int64_t, int64_t>;
+  auto cell_of = [&](const glm::vec3& p) {
+    const glm::vec3 c = glm::floor((p - lower) / tolerance);
+    return Cell{int64_t(c.x), int64_t(c.y), int64_t(c.z)};
+  };
+  std::map<Cell, std::vector<int>> cells;
+  std::vector<int> vertex_of(positions.size());
+  for (size_t v = 0; v < positions.size(); ++v) {
+    const glm::vec3& p = positions[v];
+    const auto [cx, cy, cz] = cell_of(p);
+    int found = -1;
+    for (int64_t dx = -1; dx <= 1 && found < 0; ++dx)
+      for (int64_t dy = -1; dy <= 1 && found < 0; ++dy)
+        for (int64_t dz = -1; dz <= 1 && found < 0; ++dz) {
+          const auto near = cells.find({cx + dx, cy + dy, cz + dz});
+          if (near == cells.end()) continue;
+          for (int w : near->second)
+            if (glm::all(glm::lessThanEqual(glm::abs(welded[w] - p), glm::vec3(tolerance)))) found = w;
+        }
+    if (found < 0) {
+      found = static_cast<int>(welded.size());
+      welded.push_back(p);
+      cells[{cx, cy, cz}].push_back(found);
+    }
+    vertex_of[v] = found;
+  }
+  return vertex_of;
 }
 
 // Each undirected edge must bound at most two faces, and two faces that share one must run
@@ -131,9 +175,52 @@ size_t set_smooth_normals(const SubdivisionResult& refined, const std::vector<in
   return folded;
 }
 
+// The offset of each refined vertex: scale times the height, averaged over the vertex's uv
+// values where a uv seam gives it several (a sphere's pole, a cylinder's rims), so that the
+// sides of a seam move together and no crack opens.
+std::vector<float> vertex_heights(const SubdivisionResult& refined, const std::vector<int>& vertex,
+                                  const DisplacementMap& map) {
+  std::vector<float> sum(refined.limit_positions.size(), 0.0f);
+  std::vector<int> count(sum.size(), 0);
+  for (size_t t = 0; t < refined.limit_uvs.size(); ++t) {
+    TextureQuery query;
+    query.uv = refined.limit_uvs[t];
+    float h = map.scale * map.height->eval_scalar(query);
+    if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
+    if (!std::isfinite(h)) {
+      throw DisplacementError("its height texture is not finite at uv (" +
+                              std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) +
+                              ")");
+    }
+    sum[vertex[t]] += h;
+    ++count[vertex[t]];
+  }
+  for (size_t v = 0; v < sum.size(); ++v)
+    if (count[v] > 1) sum[v] /= static_cast<float>(count[v]);
+  return sum;
+}
+
+// Refuses a level whose mesh would not fit: Loop splits each triangle in four per level,
+// Catmull-Clark makes three quads (six triangles) of it first.
+void check_refined_size(const PolygonMesh& cage, const DisplacementMap& map) {
+  const double triangles = refined_triangles(cage.face_count(), map.scheme, map.level);
+  if (triangles <= double(kMaxDisplacedTriangles)) return;
+  throw DisplacementError("level " + std::to_string(map.level) + " would make " +
+                          std::to_string(static_cast<uint64_t>(triangles)) +
+                          " triangles of its " + std::to_string(cage.face_count()) +
+                          " cage faces, more than " + std::to_string(kMaxDisplacedTriangles) +
+                          ": lower 'level'");
+}
+
 }  // namespace
 
-int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera) {
+double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level) {
+  const double per_level = std::ldexp(1.0, 2 * level);  // 4^level
+  if (scheme == SubdivisionScheme::kLoop || level == 0) return double(cage_triangles) * per_level;
+  return double(cage_triangles) * 1.5 * per_level;  // 6 * 4^(level - 1)
+}
+
+int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme) {
   const glm::vec3 eye = camera.frame().position;
   // The nearest an edge may be to the eye: a floor keeps an edge through the eye finite.
   auto distance_to = [&](const glm::vec3& a, const glm::vec3& b) {
@@ -151,12 +238,10 @@ int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera) {
     }
   }
   int level = 0;
-  size_t triangles = mesh.triangles.size();
   while (level < kMaxSubdivisionLevel && pixels >= kSubPixelEdge &&
-         triangles * 4 <= kMaxSubPixelTriangles) {
+         refined_triangles(mesh.triangles.size(), scheme, level + 1) <= double(kMaxSubPixelTriangles)) {
     ++level;
     pixels *= 0.5f;
-    triangles *= 4;
   }
   return level;
 }
@@ -166,14 +251,7 @@ PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
     throw DisplacementError("displacement needs texture coordinates and its mesh has none");
   }
   PolygonMesh cage;
-  std::map<std::tuple<float, float, float>, int> welded;
-  std::vector<int> vertex_of(mesh.positions.size());
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    const glm::vec3& p = mesh.positions[v];
-    auto [at, added] = welded.try_emplace({p.x, p.y, p.z}, static_cast<int>(cage.positions.size()));
-    if (added) cage.positions.push_back(p);
-    vertex_of[v] = at->second;
-  }
+  const std::vector<int> vertex_of = weld_positions(mesh.positions, cage.positions);
   cage.uvs = mesh.uvs;
   for (const glm::uvec3& triangle : mesh.triangles) {
     // A triangle with two corners at one point has no area and no edges of its own: left out
@@ -197,27 +275,20 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map) {
   auto start = std::chrono::steady_clock::now();
   const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
   out.cage_faces = cage.face_count();
+  check_refined_size(cage, map);
   const SubdivisionResult refined = subdivide_uniform(cage, map.scheme, map.level);
   out.refine_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
   const PolygonMesh& faces = refined.mesh;
   const std::vector<int> vertex = vertex_of_uv(faces);
+  const std::vector<float> heights = vertex_heights(refined, vertex, map);
   TriangleMesh& result = out.mesh;
   result.positions.resize(faces.uvs.size());
   result.uvs = refined.limit_uvs;
   for (size_t t = 0; t < faces.uvs.size(); ++t) {
-    TextureQuery query;
-    query.uv = refined.limit_uvs[t];
-    float h = map.scale * map.height->eval_scalar(query);
-    if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
-    if (!std::isfinite(h)) {
-      throw DisplacementError("its height texture is not finite at uv (" +
-                              std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) +
-                              ")");
-    }
     const int v = vertex[t];
-    result.positions[t] = refined.limit_positions[v] + h * refined.limit_normals[v];
+    result.positions[t] = refined.limit_positions[v] + heights[v] * refined.limit_normals[v];
   }
   // One output vertex per uv value: fans over each refined face's uv corners (Loop's faces
   // are triangles, Catmull-Clark's quads).

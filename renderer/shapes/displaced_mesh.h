@@ -11,16 +11,19 @@
 // uv seam does not split the surface; a triangle whose corners weld together (no area) is
 // left out. Every edge must be shared by at most two faces with opposite windings (a
 // 2-manifold, possibly with boundary); anything else is refused.
+// A vertex with several uv values (on a uv seam: a sphere's poles, a cylinder's rims) moves
+// by the mean of their heights, so the seam stays closed.
 // Known failure modes: uniform refinement spends triangles where the surface is flat as well;
 // the limit surface of a coarse cage is smaller than the cage (a plane's is the same plane);
-// at a uv seam a height that is not periodic moves the two sides apart (a crack); and a height
-// large against the surface's curvature or detail folds the surface over itself (reported as
-// a warning with the share of folded triangles).
+// across a uv seam a height that does not match itself is averaged (a ridge or step along the
+// seam instead of a crack); and a height large against the surface's curvature or detail folds
+// the surface over itself (reported as a warning with the number of folded triangles).
 #pragma once
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "renderer/core/camera.h"
 #include "renderer/core/mesh.h"
@@ -35,6 +38,15 @@ namespace mapray {
 inline constexpr float kDefaultCreaseAngle = 0.5235988f;  // 30 degrees
 
 struct DisplacementMap {
+  DisplacementMap(std::shared_ptr<const Texture> height_texture, float height_scale, int levels,
+                  SubdivisionScheme rules = SubdivisionScheme::kLoop,
+                  float crease = kDefaultCreaseAngle)
+      : height(std::move(height_texture)),
+        scale(height_scale),
+        level(levels),
+        scheme(rules),
+        crease_angle(crease) {}
+
   std::shared_ptr<const Texture> height;
   float scale = 1.0f;  // world units per unit of height
   int level = 4;
@@ -67,15 +79,20 @@ class DisplacementError : public std::runtime_error {
 // Edges the displacement stretches (steep heights) may still span more than that.
 inline constexpr float kSubPixelEdge = 0.25f;
 inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
-int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera);
+int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme);
+
+// The most triangles a displaced object may have (displace() refuses a level beyond it).
+inline constexpr size_t kMaxDisplacedTriangles = size_t(1) << 26;
+// How many triangles `level` makes of a triangle cage.
+double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level);
 
 // The mesh (world space, with uvs) welded into a polygon cage with face-varying uv, its
 // turning boundary vertices corners and its edges sharper than crease_angle creases. Throws
 // DisplacementError for a mesh without uv or one that is not a 2-manifold.
 PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle = kDefaultCreaseAngle);
 
-// The displaced surface of the mesh. Throws DisplacementError as welded_cage does, and for a
-// height that is not finite.
+// The displaced surface of the mesh. Throws DisplacementError as welded_cage does, for a
+// height that is not finite and for a level beyond kMaxDisplacedTriangles.
 DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map);
 
 }  // namespace mapray

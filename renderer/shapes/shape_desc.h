@@ -49,6 +49,8 @@ class ShapeDesc {
   // What its built shapes will hold (vertices, indices and their share of the BVH), estimated
   // before building for the memory budget; 0 for shapes that hold next to nothing.
   virtual uint64_t estimated_bytes() const { return 0; }
+  // The triangles of its displacement cage (Shape::uv_cage), estimated likewise.
+  virtual uint64_t estimated_cage_triangles() const;
 };
 
 // What a type's reader gets: the object's table (it reads its own keys; the table's finish()

@@ -1,11 +1,16 @@
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_mesh.h"
+#include "renderer/shapes/mesh_shape.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/shape_desc.h"
 #include "renderer/shapes/sphere.h"
 
 namespace mapray {
+
+uint64_t ShapeDesc::estimated_cage_triangles() const {
+  return estimated_bytes() / kEstimatedBytesPerTriangle;
+}
 
 const NamedValues<const ShapeType*>& shape_types() {
   static const ShapeType plane{"plane", false, false, &PlaneDesc::read};

@@ -116,10 +116,15 @@ void SphereShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit
   hit.duv_dy = duv(hit.dp.dp_dy);
 }
 
+uint64_t SphereDesc::estimated_cage_triangles() const {
+  return tessellation > 0 ? estimated_bytes() / kEstimatedBytesPerTriangle : 2 * 64 * 32;
+}
+
 std::shared_ptr<const TriangleMesh> SphereShape::uv_cage() const {
   constexpr int kAround = 64, kRows = 32;
   auto mesh = std::make_shared<TriangleMesh>();
-  // The hits' uv: phi = 2 pi (u - 1/2) from -x through +z, theta = pi v from +y.
+  // The hits' uv: phi = 2 pi (u - 1/2), at -x for u = 0 and turning through -z, +x, +z;
+  // theta = pi v from +y.
   // The seam's two columns and each pole's row are computed to the same bits, so that welding
   // closes them (sin(pi) in float is not 0).
   for (int j = 0; j <= kRows; ++j) {

@@ -20,6 +20,7 @@ struct SphereDesc final : ShapeDesc {
 
   void build(const ObjectDesc& object, ShapeSink& sink) const override;
   uint64_t estimated_bytes() const override;
+  uint64_t estimated_cage_triangles() const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 

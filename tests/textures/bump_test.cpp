@@ -112,6 +112,14 @@ TEST(Bump, ChiangTermFadesToTheSmoothTerminator) {
     previous = g;
   }
   EXPECT_NEAR(previous, 0.0f, 1e-6f);
+  // A known G: the light 60 degrees from the smooth normal and the bumped normal halfway
+  // between them (30 degrees from each): G = cos 60 / (cos 30 cos 30) = 2/3, and the cosine is
+  // scaled by -G^3 + G^2 + G = 22/27.
+  const glm::vec3 light = glm::normalize(glm::vec3(-std::sqrt(3.0f), 1.0f, 0.0f));
+  const glm::vec3 halfway = glm::normalize(glm::vec3(-1.0f, std::sqrt(3.0f), 0.0f));
+  EXPECT_NEAR(bump_shadowing(smooth, halfway, light), 22.0f / 27.0f, 1e-5f);
+  // Tilted all the way to the light: G = cos 60 / (1 cos 60) = 1, no shadowing.
+  EXPECT_NEAR(bump_shadowing(smooth, light, light), 1.0f, 1e-6f);
 }
 
 }  // namespace

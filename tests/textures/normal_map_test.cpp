@@ -21,21 +21,22 @@ void expect_near(const glm::vec3& a, const glm::vec3& b, float tolerance) {
 }
 
 // The built-in plane faces +y with u along +x and v along +z: T = +x, and B = w (N x T) =
-// w (-z) must point along +z, so w = -1.
-TEST(NormalMap, GeneratedTangentsFollowUAndV) {
+// w (-z) must point up the image, towards decreasing v (-z), so w = +1 (glTF's convention: a
+// normal map's +y is up the image, where v = 0 is the top row).
+TEST(NormalMap, GeneratedTangentsFollowGltfsFrame) {
   TriangleMesh plane = make_plane({2.0f, 2.0f}, 2);
   plane.normals.assign(plane.positions.size(), glm::vec3(0.0f, 1.0f, 0.0f));
   generate_tangents(plane);
   ASSERT_EQ(plane.tangents.size(), plane.positions.size());
   for (const glm::vec4& t : plane.tangents) {
     expect_near(glm::vec3(t), {1.0f, 0.0f, 0.0f}, 1e-6f);
-    EXPECT_EQ(t.w, -1.0f);
+    EXPECT_EQ(t.w, 1.0f);
   }
   // A mirror (x -> -x) turns the tangent with the surface and the bitangent's side with it.
   plane.transform(glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)));
   for (const glm::vec4& t : plane.tangents) {
     expect_near(glm::vec3(t), {-1.0f, 0.0f, 0.0f}, 1e-6f);
-    EXPECT_EQ(t.w, 1.0f);
+    EXPECT_EQ(t.w, -1.0f);
   }
 }
 

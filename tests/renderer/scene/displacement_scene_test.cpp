@@ -9,7 +9,9 @@
 #include "renderer/core/errors.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
+#include "renderer/scene/primitives.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/shapes/displaced_mesh.h"
 
 namespace mapray {
 namespace {
@@ -83,6 +85,15 @@ TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
   EXPECT_EQ(displacement.texture, "h");
   EXPECT_EQ(displacement.scale, 0.05f);
   EXPECT_TRUE(displacement.sub_pixel);
+
+  // Built, the plane is refined to the level at which its edges project below a quarter
+  // pixel in this camera (level 7 here), not to the scene's own.
+  const auto built = build_scene(reference, 1);
+  const int level = sub_pixel_level(make_plane({2.0f, 2.0f}, 1), *built->camera,
+                                    SubdivisionScheme::kLoop);
+  EXPECT_GE(level, 6);
+  EXPECT_EQ(built->figures.at(displacement_name("p")).extra_primitives,
+            (size_t(2) << (2 * level)) - 2);
 
   const SceneDesc displaced = load_scene_from_string(sine_plane("displaced"), "d.toml");
   EXPECT_FALSE(displaced.objects.at("p").displacement.sub_pixel);

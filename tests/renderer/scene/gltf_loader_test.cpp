@@ -158,7 +158,8 @@ TEST(GltfLoader, LoadsCommittedTexturedCubeGlb) {
 }
 
 // The normal tile (tools/make_assets.py) has NORMAL and TEXCOORD_0 but no TANGENT: its frame
-// is generated (u along +x, v along +z on a square facing +y: w = -1), and its normal map is
+// is generated (u along +x, v along +z on a square facing +y: the bitangent points to -z, up
+// the image, so w = +1), and its normal map is
 // read as linear values (a flat texel stores 128/255, which sRGB would decode to 0.22).
 TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
   const auto primitives = load_gltf(asset("normal_tile.gltf").string(), kLoc);
@@ -167,7 +168,7 @@ TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
   ASSERT_NE(tile.material.normal_texture, nullptr);
   EXPECT_EQ(tile.material.normal_scale, 1.0f);
   ASSERT_EQ(tile.mesh.tangents.size(), 4u);
-  for (const glm::vec4& t : tile.mesh.tangents) EXPECT_EQ(t, glm::vec4(1.0f, 0.0f, 0.0f, -1.0f));
+  for (const glm::vec4& t : tile.mesh.tangents) EXPECT_EQ(t, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
   const auto* map = dynamic_cast<const ImageTexture*>(tile.material.normal_texture.get());
   ASSERT_NE(map, nullptr);
   const glm::vec3 flat = map->lookup(glm::vec2(0.5f / 128.0f));
@@ -176,12 +177,16 @@ TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
   EXPECT_NEAR(flat.z, 1.0f, 1e-6f);
 }
 
+// A normal map needs uv (the file still loads, without it) and is read on TEXCOORD_0 only.
 TEST(GltfLoader, NormalTextureNeedsUvAndTexcoordZero) {
   std::ifstream in(asset("normal_tile.gltf"));
   const nlohmann::json tile = nlohmann::json::parse(in);
   nlohmann::json no_uv = tile;
   no_uv["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
-  EXPECT_THROW(load_text(no_uv.dump(), "normal-no-uv"), SceneError);
+  const auto without_uv = load_text(no_uv.dump(), "normal-no-uv");
+  ASSERT_EQ(without_uv.size(), 1u);
+  EXPECT_EQ(without_uv[0].material.normal_texture, nullptr);
+  EXPECT_TRUE(without_uv[0].mesh.tangents.empty());
   nlohmann::json second_set = tile;
   second_set["materials"][0]["normalTexture"]["texCoord"] = 1;
   try {

@@ -114,6 +114,11 @@ TEST(DisplacedMesh, ClosedCageStaysClosed) {
   }
   for (const auto& [edge, count] : uses) EXPECT_EQ(count, 2);
   EXPECT_EQ(box.mesh.triangles.size(), 12u * 64u);
+  // A box of 3 x 3 quads a face computes its shared edges' points once per face, and not to
+  // the same bits: they weld within a millionth of its size into one closed cage all the same.
+  const PolygonMesh cage = welded_cage(make_box({1.0f, 1.0f, 1.0f}, 3));
+  // Welded: 2 x 2 inner points per face, 2 per edge, the 8 corners.
+  EXPECT_EQ(cage.positions.size(), 6u * 4u + 12u * 2u + 8u);
 }
 
 TEST(DisplacedMesh, RefusesWhatItCannotDisplace) {
@@ -167,7 +172,7 @@ TEST(DisplacedMesh, SubPixelLevelBringsEdgesBelowAQuarterPixel) {
   const Camera camera(Camera::Projection::kPerspective,
                       CameraFrame::look_at({0, 4, 0}, {0, 0, 0}, {0, 0, -1}), 45.0f, 100, 100);
   const TriangleMesh plane = make_plane({2.0f, 2.0f}, 1);
-  const int level = sub_pixel_level(plane, camera);
+  const int level = sub_pixel_level(plane, camera, SubdivisionScheme::kLoop);
   const float diagonal = std::sqrt(8.0f) / camera.pixel_size_at(4.0f);  // in pixels
   EXPECT_LT(diagonal * std::ldexp(1.0f, -level), kSubPixelEdge);
   EXPECT_GE(diagonal * std::ldexp(1.0f, -(level - 1)), kSubPixelEdge);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "renderer/core/embree_scene.h"
@@ -12,6 +13,7 @@
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/sphere.h"
 #include "textures/constant_texture.h"
+#include "textures/sine_texture.h"
 
 namespace mapray {
 namespace {
@@ -70,6 +72,37 @@ TEST(UvCage, SphereCageIsClosedWithTheHitsUv) {
     EXPECT_LE(glm::length(p), 1.5f * (1.0f + 1e-6f));
     EXPECT_GE(glm::length(p), 1.5f * 0.995f);
   }
+}
+
+// Every edge of the displaced mesh, its positions compared exactly, shared by two triangles.
+void expect_watertight(const TriangleMesh& mesh) {
+  std::map<std::tuple<float, float, float>, int> id;
+  auto vertex = [&](unsigned v) {
+    const glm::vec3& p = mesh.positions[v];
+    return id.try_emplace({p.x, p.y, p.z}, int(id.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> uses;
+  for (const glm::uvec3& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = vertex(t[k]), b = vertex(t[(k + 1) % 3]);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  size_t open = 0;
+  for (const auto& [edge, count] : uses) open += count != 2;
+  EXPECT_EQ(open, 0u);
+}
+
+// A height that differs across the cages' own uv seams (the sphere's poles, where each pole
+// triangle has its own u, and the cylinder's rims, where cap and side meet) moves each seam
+// vertex once: the displaced surfaces stay closed.
+TEST(UvCage, DisplacedAcrossTheSeamsStaysClosed) {
+  const auto height = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 9.0f, 0.4f},
+                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
+  const SphereShape sphere("ball", glm::mat4(1.0f), 1.0f);
+  expect_watertight(displace(*sphere.uv_cage(), {height, 0.05f, 2}).mesh);
+  const CylinderShape tube("tube", glm::mat4(1.0f), 0.5f, 2.0f, true);
+  expect_watertight(displace(*tube.uv_cage(), {height, 0.05f, 2}).mesh);
 }
 
 TEST(UvCage, CylinderCageIsClosedWithTheHitsUvAndKeepsItsRims) {
