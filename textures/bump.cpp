@@ -51,8 +51,7 @@ float bump_shadowing(const glm::vec3& smooth_normal, const glm::vec3& bumped_nor
   const float cos_bumped = glm::dot(bumped_normal, wi);
   const float cos_between = glm::dot(smooth_normal, bumped_normal);
   if (!(cos_bumped > 0.0f) || !(cos_between > 0.0f)) return 1.0f;
-  const float g =
-      std::clamp(glm::dot(smooth_normal, wi) / (cos_bumped * cos_between), 0.0f, 1.0f);
+  const float g = std::clamp(glm::dot(smooth_normal, wi) / (cos_bumped * cos_between), 0.0f, 1.0f);
   return g * (g * (1.0f - g) + 1.0f);  // -g^3 + g^2 + g
 }
 

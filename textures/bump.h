@@ -8,9 +8,9 @@
 //   n' = n + sigma s (h_u (n x p_v) - h_v (n x p_u)) / |p_u x p_v|,
 // with sigma = +1 where p_u x p_v points outwards and -1 where it points inwards (the plane's
 // uv turns that way), normalised and turned back to the ray's side. A positive height raises
-// the surface outwards, as displacement does (displaced_mesh.h). h_u and h_v are central differences,
-// (h(u + du) - h(u - du)) / (2 du), each lookup filtered over the hit's footprint like any
-// texture lookup; the step du, dv is the texture's difference_step (one texel of the mip level
+// the surface outwards, as displacement does (displaced_mesh.h). h_u and h_v are central
+// differences, (h(u + du) - h(u - du)) / (2 du), each lookup filtered over the hit's footprint like
+// any texture lookup; the step du, dv is the texture's difference_step (one texel of the mip level
 // the footprint selects, or half the footprint for procedural heights), so that a bump map
 // seen from afar is differentiated at the scale it is filtered at and does not sparkle.
 //

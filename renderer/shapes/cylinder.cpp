@@ -189,14 +189,15 @@ std::shared_ptr<const TriangleMesh> CylinderShape::uv_cage() const {
   const int rows = cylinder_cage_rows(radius_, 2.0f * half_height_);
   auto mesh = std::make_shared<TriangleMesh>();
   // The hits' uv: phi = 2 pi (u - 1/2), at -e1 for u = 0 and turning through -e2, e1, e2; v
-  // from the bottom. Every ring
-  // vertex is computed the same way wherever it appears (the seam, the caps' rims), so that
-  // welding closes the cage.
+  // from the bottom. Every ring vertex is computed the same way wherever it appears (the seam,
+  // the caps' rims), so that welding closes the cage.
   auto ring_point = [&](int i, float y) {
     const float phi = glm::two_pi<float>() * (float(i % kAround) / kAround - 0.5f);
     return center_ + y * axis_ + radius_ * (std::cos(phi) * e1_ + std::sin(phi) * e2_);
   };
-  auto height = [&](int j) { return j == rows ? half_height_ : -half_height_ + 2.0f * half_height_ * float(j) / rows; };
+  auto height = [&](int j) {
+    return j == rows ? half_height_ : -half_height_ + 2.0f * half_height_ * float(j) / rows;
+  };
   for (int j = 0; j <= rows; ++j) {
     for (int i = 0; i <= kAround; ++i) {
       mesh->positions.push_back(ring_point(i, height(j)));

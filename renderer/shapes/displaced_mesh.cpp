@@ -53,7 +53,8 @@ std::vector<int> weld_positions(const std::vector<glm::vec3>& positions,
           const auto near = cells.find({cx + dx, cy + dy, cz + dz});
           if (near == cells.end()) continue;
           for (int w : near->second)
-            if (glm::all(glm::lessThanEqual(glm::abs(welded[w] - p), glm::vec3(tolerance)))) found = w;
+            if (glm::all(glm::lessThanEqual(glm::abs(welded[w] - p), glm::vec3(tolerance))))
+              found = w;
         }
     if (found < 0) {
       found = static_cast<int>(welded.size());
@@ -122,8 +123,9 @@ std::vector<std::pair<int, int>> folded_edges(const PolygonMesh& cage, float cre
   size_t first = 0;
   for (int size : cage.face_sizes) {
     const glm::vec3& p0 = cage.positions[cage.face_vertices[first]];
-    const glm::vec3 n = glm::normalize(glm::cross(cage.positions[cage.face_vertices[first + 1]] - p0,
-                                                  cage.positions[cage.face_vertices[first + 2]] - p0));
+    const glm::vec3 n =
+        glm::normalize(glm::cross(cage.positions[cage.face_vertices[first + 1]] - p0,
+                                  cage.positions[cage.face_vertices[first + 2]] - p0));
     for (int i = 0; i < size; ++i)
       face_normal[{cage.face_vertices[first + i], cage.face_vertices[first + (i + 1) % size]}] = n;
     first += size_t(size);
@@ -142,7 +144,8 @@ std::vector<std::pair<int, int>> folded_edges(const PolygonMesh& cage, float cre
 // The refined vertex of each uv value (a value belongs to one vertex).
 std::vector<int> vertex_of_uv(const PolygonMesh& mesh) {
   std::vector<int> vertex(mesh.uvs.size(), 0);
-  for (size_t i = 0; i < mesh.face_uvs.size(); ++i) vertex[mesh.face_uvs[i]] = mesh.face_vertices[i];
+  for (size_t i = 0; i < mesh.face_uvs.size(); ++i)
+    vertex[mesh.face_uvs[i]] = mesh.face_vertices[i];
   return vertex;
 }
 
@@ -189,8 +192,7 @@ std::vector<float> vertex_heights(const SubdivisionResult& refined, const std::v
     if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
     if (!std::isfinite(h)) {
       throw DisplacementError("its height texture is not finite at uv (" +
-                              std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) +
-                              ")");
+                              std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) + ")");
     }
     sum[vertex[t]] += h;
     ++count[vertex[t]];
@@ -206,10 +208,9 @@ void check_refined_size(const PolygonMesh& cage, const DisplacementMap& map) {
   const double triangles = refined_triangles(cage.face_count(), map.scheme, map.level);
   if (triangles <= double(kMaxDisplacedTriangles)) return;
   throw DisplacementError("level " + std::to_string(map.level) + " would make " +
-                          std::to_string(static_cast<uint64_t>(triangles)) +
-                          " triangles of its " + std::to_string(cage.face_count()) +
-                          " cage faces, more than " + std::to_string(kMaxDisplacedTriangles) +
-                          ": lower 'level'");
+                          std::to_string(static_cast<uint64_t>(triangles)) + " triangles of its " +
+                          std::to_string(cage.face_count()) + " cage faces, more than " +
+                          std::to_string(kMaxDisplacedTriangles) + ": lower 'level'");
 }
 
 }  // namespace
@@ -239,7 +240,8 @@ int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionS
   }
   int level = 0;
   while (level < kMaxSubdivisionLevel && pixels >= kSubPixelEdge &&
-         refined_triangles(mesh.triangles.size(), scheme, level + 1) <= double(kMaxSubPixelTriangles)) {
+         refined_triangles(mesh.triangles.size(), scheme, level + 1) <=
+             double(kMaxSubPixelTriangles)) {
     ++level;
     pixels *= 0.5f;
   }

@@ -34,8 +34,9 @@ type = "diffuse"
 type = "plane"
 material = "m"
 size = [2, 2]
-)" + (surface == "displaced" ? "displacement = { texture = \"h\", scale = 0.05, level = 6 }\n"
-                              : "");
+)" +
+         (surface == "displaced" ? "displacement = { texture = \"h\", scale = 0.05, level = 6 }\n"
+                                 : "");
 }
 
 // The highest and lowest points vertical rays find over the plane.
@@ -89,8 +90,8 @@ TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
   // Built, the plane is refined to the level at which its edges project below a quarter
   // pixel in this camera (level 7 here), not to the scene's own.
   const auto built = build_scene(reference, 1);
-  const int level = sub_pixel_level(make_plane({2.0f, 2.0f}, 1), *built->camera,
-                                    SubdivisionScheme::kLoop);
+  const int level =
+      sub_pixel_level(make_plane({2.0f, 2.0f}, 1), *built->camera, SubdivisionScheme::kLoop);
   EXPECT_GE(level, 6);
   EXPECT_EQ(built->figures.at(displacement_name("p")).extra_primitives,
             (size_t(2) << (2 * level)) - 2);

@@ -77,8 +77,8 @@ TEST(DisplacedMesh, HeightsMoveAlongTheOutwardNormal) {
 TEST(DisplacedMesh, SineSurfaceReachesItsAmplitude) {
   const float a = 1.0f, k = 2.0f * glm::pi<float>() * 4.0f, scale = 0.05f;
   const int level = 6;
-  const auto sine = std::make_shared<SineTexture>(SineTexture::Wave{a, k, 0.0f},
-                                                  glm::vec2(1.0f), SineTexture::Filter::kPoint);
+  const auto sine = std::make_shared<SineTexture>(SineTexture::Wave{a, k, 0.0f}, glm::vec2(1.0f),
+                                                  SineTexture::Filter::kPoint);
   const DisplacedMesh wavy = displaced_plane(sine, scale, level);
   float highest = -INFINITY, lowest = INFINITY;
   for (const glm::vec3& p : wavy.mesh.positions) {
@@ -97,8 +97,8 @@ TEST(DisplacedMesh, SineSurfaceReachesItsAmplitude) {
 // exactly): the box's six uv squares are welded into one closed cage, so refining it leaves
 // no crack along the faces' seams.
 TEST(DisplacedMesh, ClosedCageStaysClosed) {
-  const DisplacedMesh box =
-      displace(make_box({1.0f, 2.0f, 1.5f}, 1), {constant_height(0.0f), 1.0f, 3, SubdivisionScheme::kLoop});
+  const DisplacedMesh box = displace(make_box({1.0f, 2.0f, 1.5f}, 1),
+                                     {constant_height(0.0f), 1.0f, 3, SubdivisionScheme::kLoop});
   using Point = std::tuple<float, float, float>;
   std::map<Point, int> id;
   auto vertex = [&](unsigned v) {
