@@ -27,7 +27,8 @@ uint64_t displaced_bytes(const ObjectDesc& object) {
   double triangles = refined_triangles(object.shape->estimated_cage_triangles(), scheme,
                                        d.sub_pixel ? kMaxSubdivisionLevel : d.level);
   if (d.sub_pixel) triangles = std::min(triangles, double(kMaxSubPixelTriangles) * 1.5);
-  return static_cast<uint64_t>(std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
+  return static_cast<uint64_t>(
+      std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
 }
 
 // A mip pyramid adds a third to its base level.

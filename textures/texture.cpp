@@ -15,7 +15,8 @@ glm::vec2 Texture::difference_step(const TextureQuery& query) const {
   glm::vec2 half = 0.5f * (glm::abs(query.duv_dx) + glm::abs(query.duv_dy));
   // NaN (no footprint) or unbounded: the finest step, as for a point lookup.
   for (int k = 0; k < 2; ++k)
-    if (!std::isfinite(half[k]) || !(half[k] > kFinestDifferenceStep)) half[k] = kFinestDifferenceStep;
+    if (!std::isfinite(half[k]) || !(half[k] > kFinestDifferenceStep))
+      half[k] = kFinestDifferenceStep;
   return half;
 }
 

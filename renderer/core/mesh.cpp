@@ -65,7 +65,8 @@ void generate_tangents(TriangleMesh& mesh) {
     if (length > 0.0f && std::isfinite(length)) {
       t /= length;
     } else {
-      t = glm::normalize(glm::cross(std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), n));
+      t = glm::normalize(
+          glm::cross(std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), n));
     }
     // The bitangent points up the image, towards decreasing v (v = 0 is the top row).
     const float w = glm::dot(glm::cross(n, t), along_v[i]) > 0.0f ? -1.0f : 1.0f;

@@ -26,8 +26,8 @@ class DiffuseMaterial final : public Material {
  private:
   glm::vec3 albedo_;
   std::shared_ptr<const Texture> texture_;
-  BumpMap bump_;            // bump_.height null: none
-  NormalMap normal_map_;    // normal_map_.texture null: none
+  BumpMap bump_;          // bump_.height null: none
+  NormalMap normal_map_;  // normal_map_.texture null: none
 };
 
 }  // namespace mapray

@@ -35,7 +35,8 @@ MaterialDesc read_material(TableReader& r, const std::vector<std::string>& textu
       } else {
         material.albedo.value = r.vec3("albedo", material.albedo.value, Range::closed(0, 1));
       }
-      if (std::optional<TableReader> bump = r.table("bump")) read_bump(*bump, texture_names, material.bump);
+      if (std::optional<TableReader> bump = r.table("bump"))
+        read_bump(*bump, texture_names, material.bump);
       break;
     }
     case MaterialType::kMirror:

@@ -103,7 +103,9 @@ std::string displacement_name(const std::string& object) {
   return "objects." + object + ".displacement";
 }
 
-std::string bump_name(const std::string& material) { return "materials." + material + ".bump"; }
+std::string bump_name(const std::string& material) {
+  return "materials." + material + ".bump";
+}
 
 namespace {
 
@@ -149,9 +151,8 @@ void declare_displacements(const SceneDesc& scene, std::vector<Approximation>& o
   for (const auto& [name, object] : scene.objects) {
     if (object.displacement.texture.empty()) continue;
     out.push_back({displacement_name(name), level_setting(object.displacement), kSubPixelSetting,
-                   object.displacement.sub_pixel, true, false, [name](SceneDesc& s) {
-                     s.objects.at(name).displacement.sub_pixel = true;
-                   }});
+                   object.displacement.sub_pixel, true, false,
+                   [name](SceneDesc& s) { s.objects.at(name).displacement.sub_pixel = true; }});
   }
 }
 

@@ -166,7 +166,8 @@ class Builder {
   // A file's own material (a glTF base colour and normal map), its textures counted once
   // however many primitives share them.
   int file_material(const ObjectDesc& object, const FileMaterial& material) {
-    for (const Texture* texture : {material.base_color_texture.get(), material.normal_texture.get()}) {
+    for (const Texture* texture :
+         {material.base_color_texture.get(), material.normal_texture.get()}) {
       if (!texture || !counted_textures_.insert(texture).second) continue;
       out_.structures["texture." + object.name].memory_bytes += texture->memory_bytes();
       out_.figures[object_textures_name(object.name)].memory_bytes += texture->memory_bytes();

@@ -1,8 +1,8 @@
 // glTF 2.0 loading through tinygltf (parsing, base64/GLB containers, PNG/JPEG decoding), with
 // every index and byte range checked here: tinygltf validates the JSON, not whether accessors
 // stay inside their buffers, and a malformed file must end in a SceneError, not a crash.
-#include "renderer/core/warnings.h"
 #include "renderer/scene/gltf_loader.h"
+#include "renderer/core/warnings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -480,8 +480,10 @@ class GltfLoader {
       std::memcpy(mesh.uvs.data(), st.data(), st.size() * sizeof(float));
     }
 
-    if (const auto tangent = source.attributes.find("TANGENT"); tangent != source.attributes.end()) {
-      const ElementView tangents = view_accessor(tangent->second, what + " TANGENT", TINYGLTF_TYPE_VEC4);
+    if (const auto tangent = source.attributes.find("TANGENT");
+        tangent != source.attributes.end()) {
+      const ElementView tangents =
+          view_accessor(tangent->second, what + " TANGENT", TINYGLTF_TYPE_VEC4);
       if (tangents.count != vertex_count) {
         fail(what + ": TANGENT has " + std::to_string(tangents.count) + " elements, POSITION has " +
              std::to_string(vertex_count));

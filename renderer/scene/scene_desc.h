@@ -11,14 +11,14 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
-#include "renderer/shapes/shape_desc.h"
-#include "shadows/shadow_settings.h"
 #include "renderer/core/subdivision.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/shape_desc.h"
+#include "shadows/shadow_settings.h"
 #include "textures/bump.h"
 #include "textures/checkerboard.h"
-#include "textures/sine_texture.h"
 #include "textures/color_space.h"
+#include "textures/sine_texture.h"
 #include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
 
@@ -145,7 +145,7 @@ struct DisplacementDesc {
   std::string texture;
   float scale = 1.0f;
   int level = 4;
-  std::optional<SubdivisionScheme> scheme;  // default: Loop for triangle meshes
+  std::optional<SubdivisionScheme> scheme;   // default: Loop for triangle meshes
   float crease_angle = kDefaultCreaseAngle;  // radians (the scene writes degrees)
   // A bump map's height added to this one: to_reference's, for an object with both (the
   // bump's reference is the displacement it imitates).

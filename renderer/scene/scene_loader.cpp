@@ -257,9 +257,9 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
   displacement.crease_angle = glm::radians(static_cast<float>(
       r.number("crease_angle", glm::degrees(displacement.crease_angle), Range::closed(0, 180))));
   if (r.get("scheme")) {
-    displacement.scheme = r.choice("scheme", SubdivisionScheme::kLoop,
-                                   {{"loop", SubdivisionScheme::kLoop},
-                                    {"catmull-clark", SubdivisionScheme::kCatmullClark}});
+    displacement.scheme = r.choice(
+        "scheme", SubdivisionScheme::kLoop,
+        {{"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}});
   }
   r.finish();
   return displacement;

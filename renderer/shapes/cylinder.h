@@ -43,7 +43,8 @@ class CylinderShape final : public Shape, private AnalyticSurface {
             std::span<SurfaceHit> hits) const override;
   std::shared_ptr<const TriangleMesh> triangles() const override;
   bool tessellated() const override { return true; }
-  // 64 quads around by rows of about their width, and fans over the caps, with the hits' uv (vertices on the surface).
+  // 64 quads around by rows of about their width, and fans over the caps, with the hits' uv
+  // (vertices on the surface).
   std::shared_ptr<const TriangleMesh> uv_cage() const override;
   // Closed (capped) cylinders are convex; open tubes see their own inside.
   bool knows_self_shadowing() const override { return capped_; }
