@@ -458,40 +458,12 @@ class GltfLoader {
     mesh.positions.resize(vertex_count);
     std::memcpy(mesh.positions.data(), xyz.data(), xyz.size() * sizeof(float));
 
-    if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
-      const ElementView normals =
-          view_accessor(normal->second, what + " NORMAL", TINYGLTF_TYPE_VEC3);
-      if (normals.count != vertex_count) {
-        fail(what + ": NORMAL has " + std::to_string(normals.count) + " elements, POSITION has " +
-             std::to_string(vertex_count));
-      }
-      const std::vector<float> n = read_floats(normals, what + " NORMAL", false);
-      mesh.normals.resize(vertex_count);
-      std::memcpy(mesh.normals.data(), n.data(), n.size() * sizeof(float));
-    }
-    if (const auto uv = source.attributes.find("TEXCOORD_0"); uv != source.attributes.end()) {
-      const ElementView uvs = view_accessor(uv->second, what + " TEXCOORD_0", TINYGLTF_TYPE_VEC2);
-      if (uvs.count != vertex_count) {
-        fail(what + ": TEXCOORD_0 has " + std::to_string(uvs.count) + " elements, POSITION has " +
-             std::to_string(vertex_count));
-      }
-      const std::vector<float> st = read_floats(uvs, what + " TEXCOORD_0", true);
-      mesh.uvs.resize(vertex_count);
-      std::memcpy(mesh.uvs.data(), st.data(), st.size() * sizeof(float));
-    }
-
-    if (const auto tangent = source.attributes.find("TANGENT");
-        tangent != source.attributes.end()) {
-      const ElementView tangents =
-          view_accessor(tangent->second, what + " TANGENT", TINYGLTF_TYPE_VEC4);
-      if (tangents.count != vertex_count) {
-        fail(what + ": TANGENT has " + std::to_string(tangents.count) + " elements, POSITION has " +
-             std::to_string(vertex_count));
-      }
-      const std::vector<float> t = read_floats(tangents, what + " TANGENT", false);
-      mesh.tangents.resize(vertex_count);
-      std::memcpy(mesh.tangents.data(), t.data(), t.size() * sizeof(float));
-    }
+    read_vertex_attribute(source, "NORMAL", TINYGLTF_TYPE_VEC3, false, what, vertex_count,
+                          mesh.normals);
+    read_vertex_attribute(source, "TEXCOORD_0", TINYGLTF_TYPE_VEC2, true, what, vertex_count,
+                          mesh.uvs);
+    read_vertex_attribute(source, "TANGENT", TINYGLTF_TYPE_VEC4, false, what, vertex_count,
+                          mesh.tangents);
 
     std::vector<uint32_t> indices;
     if (source.indices >= 0) {
@@ -526,6 +498,24 @@ class GltfLoader {
 
     if (materials_ == GltfMaterials::kLoad) read_material(source.material, what, primitive);
     return primitive;
+  }
+
+  // An optional per-vertex attribute (NORMAL, TEXCOORD_0, TANGENT) into `out`, one element
+  // per vertex; left empty when the primitive has none.
+  template <typename Vec>
+  void read_vertex_attribute(const tinygltf::Primitive& source, const std::string& name, int type,
+                             bool allow_normalized, const std::string& what, size_t vertex_count,
+                             std::vector<Vec>& out) const {
+    const auto found = source.attributes.find(name);
+    if (found == source.attributes.end()) return;
+    const ElementView view = view_accessor(found->second, what + " " + name, type);
+    if (view.count != vertex_count) {
+      fail(what + ": " + name + " has " + std::to_string(view.count) + " elements, POSITION has " +
+           std::to_string(vertex_count));
+    }
+    const std::vector<float> values = read_floats(view, what + " " + name, allow_normalized);
+    out.resize(vertex_count);
+    std::memcpy(out.data(), values.data(), values.size() * sizeof(float));
   }
 
   void read_material(int material_index, const std::string& what, GltfPrimitive& primitive) {
