@@ -296,6 +296,9 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map) {
   // are triangles, Catmull-Clark's quads).
   result.triangles = fan_triangles(faces.face_sizes, faces.face_uvs);
   out.folded_triangles = set_smooth_normals(refined, vertex, result);
+  // A normal map needs a tangent frame: the cage's tangents do not carry over to the refined
+  // vertices, so the displaced surface's own are generated from its uv.
+  if (!mesh.tangents.empty()) generate_tangents(result);
   out.displace_s = seconds_since(start);
   return out;
 }

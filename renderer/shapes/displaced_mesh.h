@@ -5,7 +5,8 @@
 // the vertex's limit uv (a point lookup: the refinement, not a filter, decides the detail).
 // The result is handed to Embree as an ordinary mesh; its shading normals are the displaced
 // faces' normals averaged at each vertex (area-weighted), so that the refined surface shades
-// smoothly and its silhouette is the displaced one.
+// smoothly and its silhouette is the displaced one. A mesh with tangents (a glTF file's, for
+// its normal map) gets the displaced surface's own, generated from its uv (mesh.h).
 //
 // The cage: vertices at the same position are welded into one, uv stays per face corner, so a
 // uv seam does not split the surface; a triangle whose corners weld together (no area) is

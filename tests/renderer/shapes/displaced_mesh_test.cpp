@@ -121,6 +121,21 @@ TEST(DisplacedMesh, ClosedCageStaysClosed) {
   EXPECT_EQ(cage.positions.size(), 6u * 4u + 12u * 2u + 8u);
 }
 
+// A mesh with a tangent frame (a normal-mapped glTF mesh) keeps one once displaced: the
+// plane's, u along +x, whatever the height does to the surface.
+TEST(DisplacedMesh, TangentsAreGeneratedForTheDisplacedSurface) {
+  TriangleMesh plane = make_plane({2.0f, 2.0f}, 1);
+  plane.normals.assign(plane.positions.size(), glm::vec3(0.0f, 1.0f, 0.0f));
+  generate_tangents(plane);
+  const DisplacedMesh flat = displace(plane, {constant_height(0.0f), 1.0f, 3});
+  ASSERT_EQ(flat.mesh.tangents.size(), flat.mesh.positions.size());
+  for (const glm::vec4& t : flat.mesh.tangents) {
+    EXPECT_NEAR(t.x, 1.0f, 1e-5f);
+    EXPECT_EQ(t.w, 1.0f);
+  }
+  EXPECT_TRUE(displaced_plane(constant_height(0.0f), 1.0f, 3).mesh.tangents.empty());
+}
+
 TEST(DisplacedMesh, RefusesWhatItCannotDisplace) {
   TriangleMesh no_uv = make_plane({1.0f, 1.0f}, 1);
   no_uv.uvs.clear();
