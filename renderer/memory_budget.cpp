@@ -12,6 +12,7 @@
 #include "renderer/core/image.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator.h"
+#include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
 

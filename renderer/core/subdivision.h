@@ -54,6 +54,11 @@ struct PolygonMesh {
 
 enum class SubdivisionScheme { kCatmullClark, kLoop };
 
+// Where two cage faces meet at a sharper angle than this, their edge is a crease (what
+// displacement maps use, renderer/shapes/displaced_mesh.h): a box stays a box and a cylinder
+// keeps its rims, while a sphere's cage (faces 6 degrees apart) rounds off.
+inline constexpr float kDefaultCreaseAngle = 0.5235988f;  // 30 degrees
+
 // The deepest level accepted: a cube at level 10 is already 6.3 M quads.
 inline constexpr int kMaxSubdivisionLevel = 10;
 

@@ -39,32 +39,37 @@ std::set<std::string> used_textures(const SceneDesc& scene) {
   return used;
 }
 
-// A texture's filter: level 0 (images) or the exact board (checkerboards), supersampled by the
-// reference's pixel samples. Constants are exact.
+// A texture whose `filter` key is the approximation: `field` of its TextureDesc, whose
+// reference is `reference`.
+template <typename Filter>
+Approximation texture_filter(const std::string& name, const TextureDesc& texture, bool in_use,
+                             Filter TextureDesc::*field, const NamedValues<Filter>& names,
+                             Filter reference) {
+  return {texture_name(name),
+          setting("filter", names, texture.*field),
+          setting("filter", names, reference),
+          texture.*field == reference,
+          in_use,
+          false,
+          [name, field, reference](SceneDesc& s) { s.textures.at(name).*field = reference; }};
+}
+
+// A texture's filter: level 0 (images), the exact board (checkerboards) or the exact sine,
+// supersampled by the reference's pixel samples. Constants are exact.
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
   const std::set<std::string> used = used_textures(scene);
   for (const auto& [name, texture] : scene.textures) {
     const bool in_use = used.count(name) > 0;
     if (texture.type == TextureType::kImage) {
-      out.push_back(
-          {texture_name(name), setting("filter", image_filter_names(), texture.image_filter),
-           setting("filter", image_filter_names(), kReferenceImageFilter),
-           texture.image_filter == kReferenceImageFilter, in_use, false,
-           [name](SceneDesc& s) { s.textures.at(name).image_filter = kReferenceImageFilter; }});
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::image_filter,
+                                   image_filter_names(), kReferenceImageFilter));
     } else if (texture.type == TextureType::kCheckerboard) {
-      using Board = CheckerboardTexture;
-      out.push_back(
-          {texture_name(name), setting("filter", Board::filter_names(), texture.checker_filter),
-           setting("filter", Board::filter_names(), Board::kReferenceFilter),
-           texture.checker_filter == Board::kReferenceFilter, in_use, false,
-           [name](SceneDesc& s) { s.textures.at(name).checker_filter = Board::kReferenceFilter; }});
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::checker_filter,
+                                   CheckerboardTexture::filter_names(),
+                                   CheckerboardTexture::kReferenceFilter));
     } else if (texture.type == TextureType::kSine) {
-      using Sine = SineTexture;
-      out.push_back(
-          {texture_name(name), setting("filter", Sine::filter_names(), texture.sine_filter),
-           setting("filter", Sine::filter_names(), Sine::kReferenceFilter),
-           texture.sine_filter == Sine::kReferenceFilter, in_use, false,
-           [name](SceneDesc& s) { s.textures.at(name).sine_filter = Sine::kReferenceFilter; }});
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::sine_filter,
+                                   SineTexture::filter_names(), SineTexture::kReferenceFilter));
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <set>
 
+#include "renderer/core/stopwatch.h"
 #include "renderer/core/warnings.h"
 #include "renderer/lights/light_factory.h"
 #include "renderer/materials/diffuse_material.h"
@@ -18,10 +19,6 @@
 namespace mapray {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 class Builder {
  public:

@@ -12,7 +12,6 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/subdivision.h"
-#include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/shape_desc.h"
 #include "shadows/shadow_settings.h"
 #include "textures/bump.h"

@@ -10,13 +10,11 @@
 #include <tuple>
 #include <utility>
 
+#include "renderer/core/stopwatch.h"
+
 namespace mapray {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string format_point(const glm::vec3& p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
@@ -66,18 +64,24 @@ std::vector<int> weld_positions(const std::vector<glm::vec3>& positions,
   return vertex_of;
 }
 
-// Each undirected edge must bound at most two faces, and two faces that share one must run
-// along it in opposite directions.
-void check_manifold(const PolygonMesh& cage) {
-  std::map<std::pair<int, int>, int> directed;
+// Every directed edge of the cage (a, b: a face runs from a to b) with its face's unit normal.
+using DirectedEdges = std::map<std::pair<int, int>, glm::vec3>;
+
+// The cage's directed edges, refusing a cage that is not a 2-manifold: each undirected edge
+// must bound at most two faces, and two faces that share one must run along it in opposite
+// directions, so one direction seen twice means a third face, or two faces wound the same way.
+DirectedEdges manifold_edges(const PolygonMesh& cage) {
+  DirectedEdges edges;
   size_t first = 0;
   for (int size : cage.face_sizes) {
+    const glm::vec3& p0 = cage.positions[cage.face_vertices[first]];
+    const glm::vec3 n =
+        glm::normalize(glm::cross(cage.positions[cage.face_vertices[first + 1]] - p0,
+                                  cage.positions[cage.face_vertices[first + 2]] - p0));
     for (int i = 0; i < size; ++i) {
       const int a = cage.face_vertices[first + i];
       const int b = cage.face_vertices[first + (i + 1) % size];
-      // Consistently wound faces run along a shared edge in opposite directions, so one
-      // direction seen twice means a third face, or two faces wound the same way.
-      if (++directed[{a, b}] > 1) {
+      if (!edges.emplace(std::make_pair(a, b), n).second) {
         throw DisplacementError(
             "its mesh is not a 2-manifold: the edge from " + format_point(cage.positions[a]) +
             " to " + format_point(cage.positions[b]) +
@@ -86,20 +90,14 @@ void check_manifold(const PolygonMesh& cage) {
     }
     first += size_t(size);
   }
+  return edges;
 }
 
 // The boundary's vertices where it turns (or where more than one boundary passes): kept as
 // sharp corners, so that a plane's cage keeps its square outline at the limit.
-std::vector<int> turning_boundary_vertices(const PolygonMesh& cage) {
-  std::map<std::pair<int, int>, bool> edges;  // directed edge -> seen
-  size_t first = 0;
-  for (int size : cage.face_sizes) {
-    for (int i = 0; i < size; ++i)
-      edges[{cage.face_vertices[first + i], cage.face_vertices[first + (i + 1) % size]}] = true;
-    first += size_t(size);
-  }
+std::vector<int> turning_boundary_vertices(const PolygonMesh& cage, const DirectedEdges& edges) {
   std::map<int, std::vector<int>> neighbours;  // boundary vertex -> its boundary neighbours
-  for (const auto& [edge, seen] : edges) {
+  for (const auto& [edge, normal] : edges) {
     if (edges.count({edge.second, edge.first})) continue;
     neighbours[edge.first].push_back(edge.second);
     neighbours[edge.second].push_back(edge.first);
@@ -118,24 +116,13 @@ std::vector<int> turning_boundary_vertices(const PolygonMesh& cage) {
 }
 
 // The edges where the two faces' normals part by more than `crease_angle` radians.
-std::vector<std::pair<int, int>> folded_edges(const PolygonMesh& cage, float crease_angle) {
-  std::map<std::pair<int, int>, glm::vec3> face_normal;  // directed edge -> its face's normal
-  size_t first = 0;
-  for (int size : cage.face_sizes) {
-    const glm::vec3& p0 = cage.positions[cage.face_vertices[first]];
-    const glm::vec3 n =
-        glm::normalize(glm::cross(cage.positions[cage.face_vertices[first + 1]] - p0,
-                                  cage.positions[cage.face_vertices[first + 2]] - p0));
-    for (int i = 0; i < size; ++i)
-      face_normal[{cage.face_vertices[first + i], cage.face_vertices[first + (i + 1) % size]}] = n;
-    first += size_t(size);
-  }
+std::vector<std::pair<int, int>> folded_edges(const DirectedEdges& edges, float crease_angle) {
   std::vector<std::pair<int, int>> creases;
   const float cos_limit = std::cos(crease_angle);
-  for (const auto& [edge, n] : face_normal) {
+  for (const auto& [edge, n] : edges) {
     if (edge.first > edge.second) continue;  // each undirected edge once
-    auto other = face_normal.find({edge.second, edge.first});
-    if (other == face_normal.end()) continue;  // a boundary: kept by the boundary rules
+    auto other = edges.find({edge.second, edge.first});
+    if (other == edges.end()) continue;  // a boundary: kept by the boundary rules
     if (glm::dot(n, other->second) < cos_limit) creases.push_back(edge);
   }
   return creases;
@@ -266,9 +253,9 @@ PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
       cage.face_uvs.push_back(static_cast<int>(triangle[k]));
     }
   }
-  check_manifold(cage);
-  cage.corners = turning_boundary_vertices(cage);
-  cage.creases = folded_edges(cage, crease_angle);
+  const DirectedEdges edges = manifold_edges(cage);
+  cage.corners = turning_boundary_vertices(cage, edges);
+  cage.creases = folded_edges(edges, crease_angle);
   return cage;
 }
 

@@ -33,11 +33,6 @@
 
 namespace mapray {
 
-// Where two cage faces meet at a sharper angle than this, their edge is a crease: a box
-// stays a box and a cylinder keeps its rims, while a sphere's cage (faces 6 degrees apart)
-// rounds off.
-inline constexpr float kDefaultCreaseAngle = 0.5235988f;  // 30 degrees
-
 struct DisplacementMap {
   DisplacementMap(std::shared_ptr<const Texture> height_texture, float height_scale, int levels,
                   SubdivisionScheme rules = SubdivisionScheme::kLoop,
