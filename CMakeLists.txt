@@ -81,7 +81,7 @@ set_target_properties(mapray_image_io PROPERTIES PREFIX "lib" OUTPUT_NAME mapray
 add_dependencies(mapray_core mapray_image_io)
 # Executables load only the libraries they call into.
 add_link_options(-Wl,--as-needed)
-# Only renderer/core/subdivision.cpp includes OpenSubdiv.
+# Only renderer/core/subdivision*.cpp and limit_surface.cpp include OpenSubdiv.
 target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
 mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp)

@@ -1,5 +1,6 @@
 #include "renderer/core/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mapray {
@@ -58,6 +59,16 @@ RayDifferential Camera::differential(float x, float y) const {
   diff.ddirection_dx = derive(step_x_);
   diff.ddirection_dy = derive(step_y_);
   return diff;
+}
+
+float Camera::segment_pixels(const glm::vec3& a, const glm::vec3& b) const {
+  const glm::vec3 ab = b - a;
+  const float length2 = glm::dot(ab, ab);
+  const glm::vec3& eye = frame_.position;
+  const float t = length2 > 0.0f ? std::clamp(glm::dot(eye - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
+  // A floor keeps a segment through the eye finite.
+  const float distance = std::max(glm::length(a + t * ab - eye), 1e-3f * std::sqrt(length2));
+  return std::sqrt(length2) / pixel_size_at(distance);
 }
 
 }  // namespace mapray

@@ -59,6 +59,9 @@ class Camera {
   float pixel_size_at(float distance) const {
     return projection_ == Projection::kPerspective ? pixel_ * distance : pixel_;
   }
+  // How many pixels the segment ab spans where it is nearest the eye, in view or not (shadow
+  // and mirror rays see what the camera does not): what refinement measures edges with.
+  float segment_pixels(const glm::vec3& a, const glm::vec3& b) const;
 
  private:
   // The unnormalised direction (perspective) or origin offset (orthographic) for a film point.

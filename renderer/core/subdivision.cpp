@@ -5,80 +5,16 @@
 #include <string>
 
 #include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include "renderer/core/subdivision_topology.h"
 
 namespace mapray {
 
 namespace {
 
 using namespace OpenSubdiv;
-
-// The types PrimvarRefiner interpolates, combined with weights: a position (or tangent), a uv.
-template <typename Vec>
-struct Primvar {
-  Vec p{0.0f};
-  void Clear(void* = nullptr) { p = Vec(0.0f); }
-  void AddWithWeight(const Primvar& source, float weight) { p += weight * source.p; }
-};
 using Point = Primvar<glm::vec3>;
 using Uv = Primvar<glm::vec2>;
-
-void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
-  if (level < 0 || level > kMaxSubdivisionLevel) {
-    throw std::invalid_argument("subdivide_uniform: level must be in 0.." +
-                                std::to_string(kMaxSubdivisionLevel) + ", got " +
-                                std::to_string(level));
-  }
-  size_t listed = 0;
-  for (size_t f = 0; f < cage.face_sizes.size(); ++f) {
-    const int size = cage.face_sizes[f];
-    if (size < 3) {
-      throw std::invalid_argument("subdivide_uniform: face " + std::to_string(f) + " has " +
-                                  std::to_string(size) + " vertices, fewer than three");
-    }
-    if (scheme == SubdivisionScheme::kLoop && size != 3) {
-      throw std::invalid_argument("subdivide_uniform: Loop subdivision takes triangles; face " +
-                                  std::to_string(f) + " has " + std::to_string(size) + " vertices");
-    }
-    listed += size_t(size);
-  }
-  if (listed != cage.face_vertices.size()) {
-    throw std::invalid_argument("subdivide_uniform: the face sizes add up to " +
-                                std::to_string(listed) + " vertex indices, but " +
-                                std::to_string(cage.face_vertices.size()) + " are listed");
-  }
-  for (int v : cage.face_vertices) {
-    if (v < 0 || size_t(v) >= cage.positions.size()) {
-      throw std::invalid_argument("subdivide_uniform: vertex index " + std::to_string(v) +
-                                  " is out of range (" + std::to_string(cage.positions.size()) +
-                                  " vertices)");
-    }
-  }
-  auto check_vertex = [&](int v, const char* what) {
-    if (v < 0 || size_t(v) >= cage.positions.size()) {
-      throw std::invalid_argument(std::string("subdivide_uniform: ") + what + " vertex " +
-                                  std::to_string(v) + " is out of range");
-    }
-  };
-  for (int v : cage.corners) check_vertex(v, "corner");
-  for (const auto& [a, b] : cage.creases) {
-    check_vertex(a, "crease");
-    check_vertex(b, "crease");
-  }
-  if (cage.face_uvs.empty()) return;
-  if (cage.face_uvs.size() != cage.face_vertices.size()) {
-    throw std::invalid_argument("subdivide_uniform: " + std::to_string(cage.face_uvs.size()) +
-                                " uv indices for " + std::to_string(cage.face_vertices.size()) +
-                                " face corners");
-  }
-  for (int t : cage.face_uvs) {
-    if (t < 0 || size_t(t) >= cage.uvs.size()) {
-      throw std::invalid_argument("subdivide_uniform: uv index " + std::to_string(t) +
-                                  " is out of range (" + std::to_string(cage.uvs.size()) + " uvs)");
-    }
-  }
-}
 
 // Every level's values of one primvar, level after level from the cage's: `interpolate(l,
 // source, destination)` fills level l from level l - 1. Returns the last level's first value.
@@ -146,46 +82,17 @@ void refine_uvs(const Far::TopologyRefiner& refiner, const Far::PrimvarRefiner& 
 }  // namespace
 
 SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme scheme, int level) {
-  check_cage(cage, scheme, level);
+  if (level < 0 || level > kMaxSubdivisionLevel) {
+    throw std::invalid_argument("subdivide_uniform: level must be in 0.." +
+                                std::to_string(kMaxSubdivisionLevel) + ", got " +
+                                std::to_string(level));
+  }
+  check_cage(cage, scheme, "subdivide_uniform");
   SubdivisionResult result;
   if (cage.face_sizes.empty()) return result;
   const bool has_uv = !cage.face_uvs.empty();
 
-  Far::TopologyDescriptor descriptor;
-  descriptor.numVertices = static_cast<int>(cage.positions.size());
-  descriptor.numFaces = static_cast<int>(cage.face_sizes.size());
-  descriptor.numVertsPerFace = cage.face_sizes.data();
-  descriptor.vertIndicesPerFace = cage.face_vertices.data();
-  const std::vector<float> corner_sharpness(cage.corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
-  descriptor.numCorners = static_cast<int>(cage.corners.size());
-  descriptor.cornerVertexIndices = cage.corners.data();
-  descriptor.cornerWeights = corner_sharpness.data();
-  std::vector<int> crease_pairs;
-  for (const auto& [a, b] : cage.creases) crease_pairs.insert(crease_pairs.end(), {a, b});
-  const std::vector<float> crease_sharpness(cage.creases.size(), Sdc::Crease::SHARPNESS_INFINITE);
-  descriptor.numCreases = static_cast<int>(cage.creases.size());
-  descriptor.creaseVertexIndexPairs = crease_pairs.data();
-  descriptor.creaseWeights = crease_sharpness.data();
-  Far::TopologyDescriptor::FVarChannel uv_channel;
-  if (has_uv) {
-    uv_channel.numValues = static_cast<int>(cage.uvs.size());
-    uv_channel.valueIndices = cage.face_uvs.data();
-    descriptor.numFVarChannels = 1;
-    descriptor.fvarChannels = &uv_channel;
-  }
-
-  Sdc::Options sdc;
-  sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-  // The vertices' rules for uv too (corners of uv boundaries sharp), so that uv follows the
-  // positions wherever the cage has no uv seam.
-  sdc.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  const Sdc::SchemeType type =
-      scheme == SubdivisionScheme::kLoop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK;
-  std::unique_ptr<Far::TopologyRefiner> refiner(
-      Factory::Create(descriptor, Factory::Options(type, sdc)));
-  if (!refiner) throw std::invalid_argument("subdivide_uniform: OpenSubdiv rejected the cage");
-
+  std::unique_ptr<Far::TopologyRefiner> refiner = cage_refiner(cage, scheme);
   Far::TopologyRefiner::UniformOptions options(level);
   options.fullTopologyInLastLevel = true;
   refiner->RefineUniform(options);

@@ -117,8 +117,10 @@ namespace {
 constexpr const char* kSubPixelSetting = "level = (edges below 0.25 pixels)";
 
 std::string level_setting(const DisplacementDesc& displacement) {
-  return displacement.sub_pixel ? kSubPixelSetting
-                                : "level = " + std::to_string(displacement.level);
+  if (displacement.sub_pixel) return kSubPixelSetting;
+  if (displacement.max_edge_pixels > 0.0f)
+    return "max_edge_pixels = " + format_number(displacement.max_edge_pixels);
+  return "level = " + std::to_string(displacement.level);
 }
 
 // Bump mapping imitates displacement: its reference displaces every object of the material

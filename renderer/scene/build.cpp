@@ -116,13 +116,14 @@ class Builder {
     const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
     const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera, scheme) : desc.level;
     DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
+    if (!desc.sub_pixel) map.max_edge_pixels = desc.max_edge_pixels;
     if (!desc.bump_texture.empty()) {
       map.bump_height = texture(desc.bump_texture);
       map.bump_scale = desc.bump_scale;
     }
     DisplacedMesh result;
     try {
-      result = displace(*cage, map);
+      result = displace(*cage, map, out_.camera.get());
     } catch (const DisplacementError& e) {
       throw SceneError(desc.loc, what + e.what());
     } catch (const std::invalid_argument& e) {

@@ -254,12 +254,24 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
       static_cast<float>(r.number("scale", displacement.scale, Range::closed(-1e6, 1e6)));
   displacement.level =
       static_cast<int>(r.integer("level", displacement.level, 0, kMaxSubdivisionLevel));
+  displacement.max_edge_pixels = static_cast<float>(
+      r.number("max_edge_pixels", displacement.max_edge_pixels, Range::above_up_to(0, 1e6)));
+  if (r.get("level") && r.get("max_edge_pixels")) {
+    r.fail(r.loc_of("max_edge_pixels"),
+           "give 'level' (uniform refinement) or 'max_edge_pixels' (adaptive), not both");
+  }
   displacement.crease_angle = glm::radians(static_cast<float>(
       r.number("crease_angle", glm::degrees(displacement.crease_angle), Range::closed(0, 180))));
   if (r.get("scheme")) {
     displacement.scheme = r.choice(
         "scheme", SubdivisionScheme::kLoop,
         {{"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}});
+    if (displacement.max_edge_pixels > 0.0f &&
+        displacement.scheme == SubdivisionScheme::kCatmullClark) {
+      r.fail(r.loc_of("scheme"),
+             "'max_edge_pixels' refines by Loop subdivision only: drop scheme = "
+             "\"catmull-clark\" or give 'level'");
+    }
   }
   r.finish();
   return displacement;

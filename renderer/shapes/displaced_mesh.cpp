@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "renderer/core/limit_surface.h"
 #include "renderer/core/stopwatch.h"
 
 namespace mapray {
@@ -143,9 +144,9 @@ glm::vec3 triangle_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec
 // The displaced faces' normals, area-weighted, summed per refined vertex (so that the two
 // sides of a uv seam agree) and set on each of its uv values. Returns how many faces turned
 // over against the same face on the limit surface (folded).
-size_t set_smooth_normals(const SubdivisionResult& refined, const std::vector<int>& vertex,
-                          TriangleMesh& mesh) {
-  const std::vector<glm::vec3>& limit = refined.limit_positions;
+size_t set_smooth_normals(const LimitTessellation& surface, TriangleMesh& mesh) {
+  const std::vector<glm::vec3>& limit = surface.positions;
+  const std::vector<int>& vertex = surface.point_of;
   size_t folded = 0;
   std::vector<glm::vec3> summed(limit.size(), glm::vec3(0.0f));
   for (const glm::uvec3& tri : mesh.triangles) {
@@ -160,29 +161,35 @@ size_t set_smooth_normals(const SubdivisionResult& refined, const std::vector<in
   for (size_t t = 0; t < mesh.positions.size(); ++t) {
     const glm::vec3& n = summed[vertex[t]];
     const float length = glm::length(n);
-    mesh.normals[t] = length > 0.0f ? n / length : refined.limit_normals[vertex[t]];
+    mesh.normals[t] = length > 0.0f ? n / length : surface.normals[vertex[t]];
   }
   return folded;
 }
 
-// The offset of each refined vertex: scale times the height, averaged over the vertex's uv
-// values where a uv seam gives it several (a sphere's pole, a cylinder's rims), so that the
-// sides of a seam move together and no crack opens.
-std::vector<float> vertex_heights(const SubdivisionResult& refined, const std::vector<int>& vertex,
-                                  const DisplacementMap& map) {
-  std::vector<float> sum(refined.limit_positions.size(), 0.0f);
+// The displacement at a uv: scale times the height, plus a bump map's (in a reference).
+float height_at(const DisplacementMap& map, glm::vec2 uv) {
+  TextureQuery query;
+  query.uv = uv;
+  float h = map.scale * map.height->eval_scalar(query);
+  if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
+  return h;
+}
+
+// The offset of each point: its height, averaged over the point's uv values where a uv seam
+// gives it several (a sphere's pole, a cylinder's rims), so that the sides of a seam move
+// together and no crack opens.
+std::vector<float> point_heights(const LimitTessellation& surface, const DisplacementMap& map) {
+  std::vector<float> sum(surface.positions.size(), 0.0f);
   std::vector<int> count(sum.size(), 0);
-  for (size_t t = 0; t < refined.limit_uvs.size(); ++t) {
-    TextureQuery query;
-    query.uv = refined.limit_uvs[t];
-    float h = map.scale * map.height->eval_scalar(query);
-    if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
+  for (size_t t = 0; t < surface.uvs.size(); ++t) {
+    const float h = height_at(map, surface.uvs[t]);
     if (!std::isfinite(h)) {
       throw DisplacementError("its height texture is not finite at uv (" +
-                              std::to_string(query.uv.x) + ", " + std::to_string(query.uv.y) + ")");
+                              std::to_string(surface.uvs[t].x) + ", " +
+                              std::to_string(surface.uvs[t].y) + ")");
     }
-    sum[vertex[t]] += h;
-    ++count[vertex[t]];
+    sum[size_t(surface.point_of[t])] += h;
+    ++count[size_t(surface.point_of[t])];
   }
   for (size_t v = 0; v < sum.size(); ++v)
     if (count[v] > 1) sum[v] /= static_cast<float>(count[v]);
@@ -200,6 +207,42 @@ void check_refined_size(const PolygonMesh& cage, const DisplacementMap& map) {
                           std::to_string(kMaxDisplacedTriangles) + ": lower 'level'");
 }
 
+// Uniform refinement in the adaptive tessellation's form: each refined vertex a point, each of
+// its uv values a vertex, fans over the refined faces' uv corners (Loop's faces are
+// triangles, Catmull-Clark's quads).
+LimitTessellation uniform_tessellation(const PolygonMesh& cage, const DisplacementMap& map) {
+  check_refined_size(cage, map);
+  SubdivisionResult refined = subdivide_uniform(cage, map.scheme, map.level);
+  LimitTessellation surface;
+  surface.point_of = vertex_of_uv(refined.mesh);
+  surface.triangles = fan_triangles(refined.mesh.face_sizes, refined.mesh.face_uvs);
+  surface.positions = std::move(refined.limit_positions);
+  surface.normals = std::move(refined.limit_normals);
+  surface.uvs = std::move(refined.limit_uvs);
+  surface.unit_level = map.level;
+  return surface;
+}
+
+LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const DisplacementMap& map,
+                                        const Camera* camera) {
+  if (!camera) throw std::invalid_argument("displace: max_edge_pixels needs a camera");
+  if (map.scheme != SubdivisionScheme::kLoop) {
+    throw DisplacementError(
+        "max_edge_pixels refines triangle cages by Loop subdivision only: drop scheme = "
+        "\"catmull-clark\" or give 'level'");
+  }
+  const LimitSurface surface(cage, map.scheme);
+  AdaptiveRule rule;
+  rule.max_edge_pixels = map.max_edge_pixels;
+  rule.max_triangles = kMaxDisplacedTriangles;
+  try {
+    return tessellate_adaptive(
+        cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
+  } catch (const std::length_error& e) {
+    throw DisplacementError(std::string(e.what()) + ": raise 'max_edge_pixels'");
+  }
+}
+
 }  // namespace
 
 double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level) {
@@ -209,21 +252,11 @@ double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int le
 }
 
 int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme) {
-  const glm::vec3 eye = camera.frame().position;
-  // The nearest an edge may be to the eye: a floor keeps an edge through the eye finite.
-  auto distance_to = [&](const glm::vec3& a, const glm::vec3& b) {
-    const glm::vec3 ab = b - a;
-    const float length2 = glm::dot(ab, ab);
-    const float t = length2 > 0.0f ? std::clamp(glm::dot(eye - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-    return std::max(glm::length(a + t * ab - eye), 1e-3f * std::sqrt(length2));
-  };
   float pixels = 0.0f;  // the longest edge's projection
   for (const glm::uvec3& tri : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec3& a = mesh.positions[tri[k]];
-      const glm::vec3& b = mesh.positions[tri[(k + 1) % 3]];
-      pixels = std::max(pixels, glm::length(b - a) / camera.pixel_size_at(distance_to(a, b)));
-    }
+    for (int k = 0; k < 3; ++k)
+      pixels = std::max(pixels, camera.segment_pixels(mesh.positions[tri[k]],
+                                                      mesh.positions[tri[(k + 1) % 3]]));
   }
   int level = 0;
   while (level < kMaxSubdivisionLevel && pixels >= kSubPixelEdge &&
@@ -259,30 +292,27 @@ PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
   return cage;
 }
 
-DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map) {
+DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map, const Camera* camera) {
   DisplacedMesh out;
   auto start = std::chrono::steady_clock::now();
   const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
   out.cage_faces = cage.face_count();
-  check_refined_size(cage, map);
-  const SubdivisionResult refined = subdivide_uniform(cage, map.scheme, map.level);
+  const LimitTessellation surface = map.max_edge_pixels > 0.0f
+                                        ? adaptive_tessellation(cage, map, camera)
+                                        : uniform_tessellation(cage, map);
   out.refine_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  const PolygonMesh& faces = refined.mesh;
-  const std::vector<int> vertex = vertex_of_uv(faces);
-  const std::vector<float> heights = vertex_heights(refined, vertex, map);
+  const std::vector<float> heights = point_heights(surface, map);
   TriangleMesh& result = out.mesh;
-  result.positions.resize(faces.uvs.size());
-  result.uvs = refined.limit_uvs;
-  for (size_t t = 0; t < faces.uvs.size(); ++t) {
-    const int v = vertex[t];
-    result.positions[t] = refined.limit_positions[v] + heights[v] * refined.limit_normals[v];
+  result.positions.resize(surface.uvs.size());
+  result.uvs = surface.uvs;
+  for (size_t t = 0; t < surface.uvs.size(); ++t) {
+    const size_t p = size_t(surface.point_of[t]);
+    result.positions[t] = surface.positions[p] + heights[p] * surface.normals[p];
   }
-  // One output vertex per uv value: fans over each refined face's uv corners (Loop's faces
-  // are triangles, Catmull-Clark's quads).
-  result.triangles = fan_triangles(faces.face_sizes, faces.face_uvs);
-  out.folded_triangles = set_smooth_normals(refined, vertex, result);
+  result.triangles = surface.triangles;
+  out.folded_triangles = set_smooth_normals(surface, result);
   // A normal map needs a tangent frame: the cage's tangents do not carry over to the refined
   // vertices, so the displaced surface's own are generated from its uv.
   if (!mesh.tangents.empty()) generate_tangents(result);

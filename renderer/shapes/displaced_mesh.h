@@ -29,6 +29,7 @@
 #include "renderer/core/camera.h"
 #include "renderer/core/mesh.h"
 #include "renderer/core/subdivision.h"
+#include "renderer/shapes/adaptive_tessellation.h"
 #include "textures/texture.h"
 
 namespace mapray {
@@ -49,6 +50,9 @@ struct DisplacementMap {
   SubdivisionScheme scheme = SubdivisionScheme::kLoop;
   // Cage edges whose faces meet at more than this (radians) stay sharp creases.
   float crease_angle = kDefaultCreaseAngle;
+  // Above zero: instead of `level`, adaptive refinement until every displaced edge projects
+  // to at most this many pixels (renderer/shapes/adaptive_tessellation.h).
+  float max_edge_pixels = 0.0f;
   // A second height added to the first (a bump map's, in a reference), or null.
   std::shared_ptr<const Texture> bump_height;
   float bump_scale = 0.0f;
@@ -87,8 +91,10 @@ double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int le
 // DisplacementError for a mesh without uv or one that is not a 2-manifold.
 PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle = kDefaultCreaseAngle);
 
-// The displaced surface of the mesh. Throws DisplacementError as welded_cage does, for a
-// height that is not finite and for a level beyond kMaxDisplacedTriangles.
-DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map);
+// The displaced surface of the mesh; `camera` measures edges for map.max_edge_pixels. Throws
+// DisplacementError as welded_cage does, for a height that is not finite, for a refinement
+// beyond kMaxDisplacedTriangles and for max_edge_pixels under Catmull-Clark.
+DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map,
+                       const Camera* camera = nullptr);
 
 }  // namespace mapray

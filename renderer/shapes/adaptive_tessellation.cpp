@@ -1,0 +1,524 @@
+// Adaptive tessellation of a displaced limit surface; see adaptive_tessellation.h.
+#include "renderer/shapes/adaptive_tessellation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+
+namespace mapray {
+
+namespace {
+
+// How many times a rate is raised before it is kept (each step aims at E from the last
+// measurement, so two or three are usual).
+constexpr int kMaxRateSteps = 6;
+
+// A point of the tessellation while it is built.
+struct Sample {
+  glm::vec3 position{0.0f};  // on the limit surface
+  glm::vec3 normal{0.0f};    // the face's that made it
+  glm::vec2 uv{0.0f};        // the same face's
+  int face = 0;
+  bool shared = false;  // on a cage edge or vertex: its normal is the mean over its faces
+  bool seam = false;    // on a uv seam: one vertex per face
+  glm::vec3 normal_sum{0.0f};
+  int vertex = -1;  // its vertex, when it has one for all faces
+};
+
+struct ParamPoint {
+  int point;
+  glm::vec2 param;  // in the face being emitted
+};
+
+struct UnitEdge {
+  int rate = 1;
+  std::vector<int> inner;  // the points between its ends, from the lower point id's end
+};
+
+// A face of the cage refined unit_level times, the domain of one inner rate.
+struct Unit {
+  int face = 0;
+  std::array<int, 3> corner{};          // point ids, counter-clockwise
+  std::array<glm::vec2, 3> param{};     // the corners' face parameters
+  std::array<glm::ivec2, 3> lattice{};  // the corners' lattice coordinates in the face
+  std::array<int, 3> edge{};            // unit edge k runs from corner k to corner k + 1
+  int rate = 1;
+  std::vector<int> inner;  // the inner lattice's points, (rate + 1)^2 slots, -1 if none
+  int& inner_at(int a, int b) { return inner[size_t(a * (rate + 1) + b)]; }
+};
+
+class Tessellator {
+ public:
+  Tessellator(const PolygonMesh& cage, const LimitSurface& surface, const HeightAt& height,
+              const Camera& camera, const AdaptiveRule& rule, int level)
+      : cage_(cage),
+        surface_(surface),
+        height_(height),
+        camera_(camera),
+        rule_(rule),
+        grid_(1 << level),
+        max_rate_(1 << std::max(rule.max_level - level, 0)) {
+    out_.unit_level = level;
+  }
+
+  LimitTessellation run() {
+    find_seams();
+    make_units();
+    for (auto& [ends, index] : edge_index_) edges_[size_t(index)].rate = chord_rate(ends, index);
+    check_count(false);  // before the costly sampling, by the chords alone
+    for (auto& [ends, index] : edge_index_) rate_edge(edges_[size_t(index)], ends);
+    check_count(false);
+    for (Unit& unit : units_) rate_unit(unit);
+    check_count(true);
+    for (Unit& unit : units_) emit(unit);
+    finish_normals();
+    return std::move(out_);
+  }
+
+ private:
+  const PolygonMesh& cage_;
+  const LimitSurface& surface_;
+  const HeightAt& height_;
+  const Camera& camera_;
+  const AdaptiveRule& rule_;
+  const int grid_;      // unit edges per cage edge
+  const int max_rate_;  // segments per unit edge at rule.max_level
+  std::vector<bool> seam_vertex_;
+  std::set<std::pair<int, int>> seam_edges_;  // undirected, lower vertex first
+  std::map<std::tuple<int, int, int>, int> grid_points_;
+  std::vector<Sample> samples_;
+  std::vector<Unit> units_;
+  std::map<std::pair<int, int>, int> edge_index_;  // unit edge (lower, higher point) -> edges_
+  std::vector<UnitEdge> edges_;
+  std::vector<std::pair<int, glm::vec2>> edge_creator_;  // face and lower end's param per edge
+  std::vector<glm::vec2> edge_creator_end_;              // the higher end's param
+  std::vector<std::pair<bool, bool>> edge_on_cage_;      // lies on a cage edge; that edge a seam
+  std::map<std::pair<int, int>, int> face_vertex_;       // (shared point, face) -> vertex
+  LimitTessellation out_;
+
+  int cage_vertex(int face, int k) const { return cage_.face_vertices[size_t(3 * face + k)]; }
+
+  // Cage vertices with several uv values, and cage edges whose two faces give one of its ends
+  // different uv values.
+  void find_seams() {
+    seam_vertex_.assign(cage_.positions.size(), false);
+    if (cage_.face_uvs.empty()) return;
+    std::vector<int> uv_of(cage_.positions.size(), -1);
+    std::map<std::pair<int, int>, std::pair<int, int>> edge_uvs;  // directed edge -> end uvs
+    for (int f = 0; f < int(cage_.face_count()); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const int v = cage_vertex(f, k), w = cage_vertex(f, (k + 1) % 3);
+        const int t = cage_.face_uvs[size_t(3 * f + k)];
+        const int s = cage_.face_uvs[size_t(3 * f + (k + 1) % 3)];
+        if (uv_of[size_t(v)] < 0) uv_of[size_t(v)] = t;
+        if (uv_of[size_t(v)] != t) seam_vertex_[size_t(v)] = true;
+        edge_uvs[{v, w}] = {t, s};
+      }
+    }
+    for (const auto& [edge, uvs] : edge_uvs) {
+      const auto twin = edge_uvs.find({edge.second, edge.first});
+      if (twin == edge_uvs.end()) continue;
+      if (twin->second.first != uvs.second || twin->second.second != uvs.first)
+        seam_edges_.insert(std::minmax(edge.first, edge.second));
+    }
+  }
+
+  glm::vec3 displaced(const LimitPoint& p) const { return p.position + height_(p.uv) * p.normal; }
+  glm::vec3 displaced(const Sample& s) const { return s.position + height_(s.uv) * s.normal; }
+
+  // An edge's end as the edge's face displaces it: on a uv seam, with that face's uv (another
+  // face's would put a step at the end that no rate can shorten).
+  glm::vec3 displaced_end(int point, int face, glm::vec2 param) const {
+    const Sample& s = samples_[size_t(point)];
+    if (!s.seam || s.face == face) return displaced(s);
+    return s.position + height_(surface_.uv(face, param)) * s.normal;
+  }
+
+  int add_sample(int face, glm::vec2 param, bool shared, bool seam) {
+    const LimitPoint p = surface_.evaluate(face, param);
+    Sample s;
+    s.position = p.position;
+    s.normal = p.normal;
+    s.uv = p.uv;
+    s.face = face;
+    s.shared = shared;
+    s.seam = seam;
+    samples_.push_back(s);
+    return int(samples_.size()) - 1;
+  }
+
+  // The point at lattice (i, j) of face f at the unit level: a cage vertex, a point on a cage
+  // edge (the same from both faces), or one inside the face.
+  int grid_point(int f, int i, int j) {
+    const int n = grid_, k = n - i - j;
+    std::tuple<int, int, int> key{-1 - f, i, j};
+    bool shared = true, seam = false;
+    auto on_edge = [&](int a, int b, int s) {
+      if (a > b) std::swap(a, b), s = n - s;
+      key = {a, b, s};
+      seam = seam_edges_.count({a, b}) > 0;
+    };
+    auto on_vertex = [&](int v) {
+      key = {v, -1, 0};
+      seam = seam_vertex_[size_t(v)];
+    };
+    if (i == 0 && j == 0) on_vertex(cage_vertex(f, 0));
+    else if (i == n) on_vertex(cage_vertex(f, 1));
+    else if (j == n) on_vertex(cage_vertex(f, 2));
+    else if (j == 0) on_edge(cage_vertex(f, 0), cage_vertex(f, 1), i);
+    else if (k == 0) on_edge(cage_vertex(f, 1), cage_vertex(f, 2), j);
+    else if (i == 0) on_edge(cage_vertex(f, 2), cage_vertex(f, 0), n - j);
+    else shared = false;
+    const auto found = grid_points_.find(key);
+    if (found != grid_points_.end()) return found->second;
+    const int point = add_sample(f, glm::vec2(i, j) / float(n), shared, seam);
+    grid_points_.emplace(key, point);
+    return point;
+  }
+
+  // The face's side (0: vertex 0 to 1, 1: 1 to 2, 2: 2 to 0) that two of its lattice points
+  // lie on, or -1.
+  int face_side(glm::ivec2 a, glm::ivec2 b) const {
+    if (a.y == 0 && b.y == 0) return 0;
+    if (a.x + a.y == grid_ && b.x + b.y == grid_) return 1;
+    if (a.x == 0 && b.x == 0) return 2;
+    return -1;
+  }
+
+  void add_unit(int f, glm::ivec2 c0, glm::ivec2 c1, glm::ivec2 c2) {
+    Unit unit;
+    unit.face = f;
+    unit.lattice = {c0, c1, c2};
+    for (int k = 0; k < 3; ++k) {
+      unit.corner[size_t(k)] = grid_point(f, unit.lattice[size_t(k)].x, unit.lattice[size_t(k)].y);
+      unit.param[size_t(k)] = glm::vec2(unit.lattice[size_t(k)]) / float(grid_);
+    }
+    for (int k = 0; k < 3; ++k) unit.edge[size_t(k)] = unit_edge(unit, k);
+    units_.push_back(std::move(unit));
+  }
+
+  int unit_edge(const Unit& unit, int k) {
+    const size_t a = size_t(k), b = size_t((k + 1) % 3);
+    const bool forward = unit.corner[a] < unit.corner[b];
+    const std::pair<int, int> ends = std::minmax(unit.corner[a], unit.corner[b]);
+    const auto [found, added] = edge_index_.try_emplace(ends, int(edges_.size()));
+    if (!added) return found->second;
+    edges_.emplace_back();
+    edge_creator_.emplace_back(unit.face, forward ? unit.param[a] : unit.param[b]);
+    edge_creator_end_.push_back(forward ? unit.param[b] : unit.param[a]);
+    const int side = face_side(unit.lattice[a], unit.lattice[b]);
+    std::pair<int, int> cage_edge{-1, -1};
+    if (side >= 0) {
+      cage_edge = {cage_vertex(unit.face, side), cage_vertex(unit.face, (side + 1) % 3)};
+      if (cage_edge.first > cage_edge.second) std::swap(cage_edge.first, cage_edge.second);
+    }
+    edge_on_cage_.emplace_back(side >= 0, seam_edges_.count(cage_edge) > 0);
+    return found->second;
+  }
+
+  void make_units() {
+    const int n = grid_;
+    for (int f = 0; f < int(cage_.face_count()); ++f) {
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i + j < n; ++i) {
+          add_unit(f, {i, j}, {i + 1, j}, {i, j + 1});
+          if (i + j + 2 <= n) add_unit(f, {i + 1, j}, {i + 1, j + 1}, {i, j + 1});
+        }
+      }
+    }
+  }
+
+  // The rate for a measured longest segment, or 0 when `rate` is kept.
+  int raised_rate(int rate, float longest) const {
+    const float e = rule_.max_edge_pixels;
+    if (!(longest > e) || rate >= max_rate_) return 0;
+    const float wanted = std::ceil(float(rate) * std::min(longest / e, float(max_rate_)));
+    return std::min(max_rate_, std::max(rate + 1, int(wanted)));
+  }
+
+  // The first estimate of an edge's rate: its displaced ends' chord in E.
+  int chord_rate(const std::pair<int, int>& ends, int index) const {
+    const auto [face, from] = edge_creator_[size_t(index)];
+    const glm::vec3 a = displaced_end(ends.first, face, from);
+    const glm::vec3 b = displaced_end(ends.second, face, edge_creator_end_[size_t(index)]);
+    const float chord = camera_.segment_pixels(a, b) / rule_.max_edge_pixels;
+    return std::clamp(int(std::ceil(std::min(chord, float(max_rate_)))), 1, max_rate_);
+  }
+
+  // Raises the edge's rate from its chord's until its displaced segments meet E.
+  void rate_edge(UnitEdge& edge, const std::pair<int, int>& ends) {
+    const size_t index = size_t(&edge - edges_.data());
+    const auto [face, from] = edge_creator_[index];
+    const glm::vec2 to = edge_creator_end_[index];
+    const glm::vec3 a = displaced_end(ends.first, face, from);
+    const glm::vec3 b = displaced_end(ends.second, face, to);
+    int rate = edge.rate;
+    std::vector<LimitPoint> points;
+    for (int step = 0;; ++step) {
+      points.clear();
+      float longest = 0.0f;
+      glm::vec3 last = a;
+      for (int s = 1; s <= rate; ++s) {
+        glm::vec3 next = b;
+        if (s < rate) {
+          points.push_back(surface_.evaluate(face, glm::mix(from, to, float(s) / float(rate))));
+          next = displaced(points.back());
+        }
+        longest = std::max(longest, camera_.segment_pixels(last, next));
+        last = next;
+      }
+      const int raised = raised_rate(rate, longest);
+      if (raised == 0 || step == kMaxRateSteps) break;
+      rate = raised;
+    }
+    edge.rate = rate;
+    const auto [shared, seam] = edge_on_cage_[index];
+    for (const LimitPoint& p : points) {
+      Sample s;
+      s.position = p.position;
+      s.normal = p.normal;
+      s.uv = p.uv;
+      s.face = face;
+      s.shared = shared;
+      s.seam = seam;
+      edge.inner.push_back(int(samples_.size()));
+      samples_.push_back(s);
+    }
+  }
+
+  glm::vec2 lattice_param(const Unit& unit, int rate, int a, int b) const {
+    const float n = float(rate);
+    return unit.param[0] + (float(a) / n) * (unit.param[1] - unit.param[0]) +
+           (float(b) / n) * (unit.param[2] - unit.param[0]);
+  }
+
+  int largest_edge_rate(const Unit& unit) const {
+    int rate = 1;
+    for (int e : unit.edge) rate = std::max(rate, edges_[size_t(e)].rate);
+    return rate;
+  }
+
+  bool regular(const Unit& unit) const {
+    for (int e : unit.edge)
+      if (edges_[size_t(e)].rate != unit.rate) return false;
+    return true;
+  }
+
+  // The unit's inner rate and its inner lattice (or its centroid, below rate 3).
+  void rate_unit(Unit& unit) {
+    unit.rate = largest_edge_rate(unit);
+    for (int step = 0;; ++step) {
+      const int n = unit.rate;
+      const size_t first = samples_.size();
+      unit.inner.assign(size_t((n + 1) * (n + 1)), -1);
+      if (n < 3) {
+        if (!regular(unit)) unit.inner_at(0, 0) = add_sample(unit.face, centroid(unit), false, false);
+        return;
+      }
+      std::vector<glm::vec3> moved(unit.inner.size());
+      for (int a = 1; a <= n - 2; ++a) {
+        for (int b = 1; a + b <= n - 1; ++b) {
+          unit.inner_at(a, b) = add_sample(unit.face, lattice_param(unit, n, a, b), false, false);
+          moved[size_t(a * (n + 1) + b)] = displaced(samples_.back());
+        }
+      }
+      const int raised = raised_rate(n, longest_inner_edge(unit, moved));
+      if (raised == 0 || step == kMaxRateSteps) return;
+      samples_.resize(first);  // measured too coarse: sampled again at the raised rate
+      unit.rate = raised;
+    }
+  }
+
+  glm::vec2 centroid(const Unit& unit) const {
+    return (unit.param[0] + unit.param[1] + unit.param[2]) / 3.0f;
+  }
+
+  float longest_inner_edge(Unit& unit, const std::vector<glm::vec3>& moved) const {
+    const int n = unit.rate;
+    auto at = [&](int a, int b) { return moved[size_t(a * (n + 1) + b)]; };
+    float longest = 0.0f;
+    for (int a = 1; a <= n - 2; ++a) {
+      for (int b = 1; a + b <= n - 2; ++b) {
+        longest = std::max({longest, camera_.segment_pixels(at(a, b), at(a + 1, b)),
+                            camera_.segment_pixels(at(a, b), at(a, b + 1)),
+                            camera_.segment_pixels(at(a + 1, b), at(a, b + 1))});
+      }
+    }
+    return longest;
+  }
+
+  static size_t unit_triangles(int n, const std::array<int, 3>& m, bool regular) {
+    if (regular) return size_t(n) * size_t(n);
+    const size_t outer = size_t(m[0] + m[1] + m[2]);
+    if (n < 3) return outer;
+    return size_t(n - 3) * size_t(n - 3) + outer + 3 * size_t(n - 3);
+  }
+
+  // Refuses a tessellation beyond rule.max_triangles: before the inner lattices are sampled
+  // (with inner rates at their edges' largest), and after.
+  void check_count(bool inner_rated) const {
+    double total = 0.0;
+    for (const Unit& unit : units_) {
+      std::array<int, 3> m{};
+      for (int k = 0; k < 3; ++k) m[size_t(k)] = edges_[size_t(unit.edge[size_t(k)])].rate;
+      const int n = inner_rated ? unit.rate : largest_edge_rate(unit);
+      total += double(unit_triangles(n, m, inner_rated ? regular(unit) : true));
+    }
+    if (total <= double(rule_.max_triangles)) return;
+    throw std::length_error("max_edge_pixels " + std::to_string(rule_.max_edge_pixels) +
+                            " would make " + std::to_string(static_cast<long long>(total)) +
+                            " triangles, more than " + std::to_string(rule_.max_triangles));
+  }
+
+  int new_vertex(int point, glm::vec2 uv) {
+    out_.uvs.push_back(uv);
+    out_.point_of.push_back(point);
+    return int(out_.uvs.size()) - 1;
+  }
+
+  // The vertex of a point as face `face` sees it at `param`: a point on a cage edge or vertex
+  // adds that face's normal to its mean, and on a uv seam gets a vertex with the face's uv.
+  int vertex(const ParamPoint& at, int face) {
+    Sample& s = samples_[size_t(at.point)];
+    if (!s.shared) return s.vertex >= 0 ? s.vertex : (s.vertex = new_vertex(at.point, s.uv));
+    const auto [found, first_here] = face_vertex_.try_emplace({at.point, face}, -1);
+    if (!first_here) return found->second;
+    LimitPoint here;
+    here.normal = s.normal;
+    here.uv = s.uv;
+    if (face != s.face) here = surface_.evaluate(face, at.param);
+    s.normal_sum += here.normal;
+    if (s.seam) return found->second = new_vertex(at.point, here.uv);
+    if (s.vertex < 0) s.vertex = new_vertex(at.point, s.uv);
+    return found->second = s.vertex;
+  }
+
+  void triangle(int face, const ParamPoint& a, const ParamPoint& b, const ParamPoint& c) {
+    out_.triangles.emplace_back(vertex(a, face), vertex(b, face), vertex(c, face));
+  }
+
+  // Unit edge k's points from corner k to corner k + 1 (both included).
+  std::vector<ParamPoint> outer_chain(const Unit& unit, int k) const {
+    const size_t a = size_t(k), b = size_t((k + 1) % 3);
+    const UnitEdge& edge = edges_[size_t(unit.edge[a])];
+    const bool forward = unit.corner[a] < unit.corner[b];
+    const int m = edge.rate;
+    std::vector<ParamPoint> chain{{unit.corner[a], unit.param[a]}};
+    for (int s = 1; s < m; ++s) {
+      const int point = edge.inner[size_t(forward ? s - 1 : m - 1 - s)];
+      chain.push_back({point, glm::mix(unit.param[a], unit.param[b], float(s) / float(m))});
+    }
+    chain.push_back({unit.corner[b], unit.param[b]});
+    return chain;
+  }
+
+  // The inner lattice's side along unit edge k, in the edge's direction.
+  std::vector<ParamPoint> inner_side(Unit& unit, int k) {
+    const int n = unit.rate;
+    if (n < 3) return {{unit.inner_at(0, 0), centroid(unit)}};
+    std::vector<ParamPoint> side;
+    for (int s = 1; s <= n - 2; ++s) {
+      const int a = k == 0 ? s : k == 1 ? n - 1 - s : 1;
+      const int b = k == 0 ? 1 : k == 1 ? s : n - 1 - s;
+      side.push_back({unit.inner_at(a, b), lattice_param(unit, n, a, b)});
+    }
+    return side;
+  }
+
+  // Triangles between an edge's points and the inner side along it, advancing along whichever
+  // chain's next point comes first (the inner side's q-th point lies (q + 1.5) / n along).
+  void zip(int face, const std::vector<ParamPoint>& outer, const std::vector<ParamPoint>& inner,
+           int n) {
+    const int m = int(outer.size()) - 1, last = int(inner.size()) - 1;
+    int i = 0, q = 0;
+    while (i < m || q < last) {
+      const bool outer_next =
+          q == last || (i < m && float(i + 1) / float(m) <= (float(q) + 2.5f) / float(n));
+      if (outer_next) {
+        triangle(face, outer[size_t(i)], outer[size_t(i + 1)], inner[size_t(q)]);
+        ++i;
+      } else {
+        triangle(face, outer[size_t(i)], inner[size_t(q + 1)], inner[size_t(q)]);
+        ++q;
+      }
+    }
+  }
+
+  void emit(Unit& unit) {
+    const int n = unit.rate;
+    const std::array<std::vector<ParamPoint>, 3> chains{outer_chain(unit, 0), outer_chain(unit, 1),
+                                                       outer_chain(unit, 2)};
+    const bool whole = regular(unit);
+    auto at = [&](int a, int b) -> ParamPoint {
+      if (whole && b == 0) return chains[0][size_t(a)];
+      if (whole && a + b == n) return chains[1][size_t(b)];
+      if (whole && a == 0) return chains[2][size_t(n - b)];
+      return {unit.inner_at(a, b), lattice_param(unit, n, a, b)};
+    };
+    // The lattice triangles whose corners all have indices of at least `low` (a + b + c = n):
+    // all of them when whole, the inner lattice's otherwise.
+    const int low = whole ? 0 : 1;
+    for (int a = low; a <= n; ++a) {
+      for (int b = low; n - a - b - 1 >= low; ++b) {
+        triangle(unit.face, at(a, b), at(a + 1, b), at(a, b + 1));
+        if (n - a - b - 2 >= low) triangle(unit.face, at(a + 1, b), at(a + 1, b + 1), at(a, b + 1));
+      }
+    }
+    if (whole) return;
+    for (int k = 0; k < 3; ++k) zip(unit.face, chains[size_t(k)], inner_side(unit, k), n);
+  }
+
+  void finish_normals() {
+    out_.positions.reserve(samples_.size());
+    out_.normals.reserve(samples_.size());
+    for (const Sample& s : samples_) {
+      out_.positions.push_back(s.position);
+      const float length = glm::length(s.normal_sum);
+      out_.normals.push_back(s.shared && length > 0.0f ? s.normal_sum / length : s.normal);
+    }
+  }
+};
+
+}  // namespace
+
+int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level) {
+  float pixels = 0.0f;
+  size_t first = 0;
+  for (int size : cage.face_sizes) {
+    for (int k = 0; k < size; ++k) {
+      pixels = std::max(pixels, camera.segment_pixels(
+                                    cage.positions[size_t(cage.face_vertices[first + size_t(k)])],
+                                    cage.positions[size_t(
+                                        cage.face_vertices[first + size_t((k + 1) % size)])]));
+    }
+    first += size_t(size);
+  }
+  int level = 0;
+  while (level < max_level && pixels > kUnitEdgePixels &&
+         double(cage.face_count()) * std::ldexp(1.0, 2 * (level + 1)) <=
+             double(kMaxTessellationUnits)) {
+    ++level;
+    pixels *= 0.5f;
+  }
+  return level;
+}
+
+LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurface& surface,
+                                      const HeightAt& height, const Camera& camera,
+                                      const AdaptiveRule& rule) {
+  for (int size : cage.face_sizes) {
+    if (size != 3) throw std::invalid_argument("tessellate_adaptive: the cage must be triangles");
+  }
+  if (!(rule.max_edge_pixels > 0.0f))
+    throw std::invalid_argument("tessellate_adaptive: max_edge_pixels must be positive");
+  const int level = unit_level(cage, camera, rule.max_level);
+  return Tessellator(cage, surface, height, camera, rule, level).run();
+}
+
+}  // namespace mapray

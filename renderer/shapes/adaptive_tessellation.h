@@ -1,0 +1,69 @@
+// Adaptive tessellation of a displaced subdivision surface (`max_edge_pixels`): each face of
+// a triangle cage is cut into as many triangles as its displaced edges need to project to at
+// most E pixels, so that near, steep or bumpy parts get small triangles and distant, flat ones
+// large; uniform refinement (subdivision.h) splits every face alike.
+//
+// Method: the cage is split uniformly into units (its faces at `unit level`: each unit edge
+// spans at most kUnitEdgePixels pixels), so that rates can change within a large face. Every
+// unit edge gets its own rate m (segments), found by evaluating the limit surface
+// (limit_surface.h) at m - 1 points, displacing them and measuring the segments in the camera
+// (Camera::segment_pixels), raising m until the longest spans at most E. A unit's inner rate n
+// is its edges' largest, raised the same way until its inner lattice meets E. A unit whose
+// edges all have rate n is the regular lattice of rate n (uniform refinement's topology);
+// otherwise its inner lattice (the points at least one step from every edge) is stitched to
+// each edge's m + 1 points by a zip along the strip between them. Points on an edge are
+// computed once and shared by the units on both sides, so no crack or T-junction opens.
+// Faces outside the view are measured by their distance as if in view (what shadow and
+// mirror rays need of them). No edge is split finer than uniform refinement at `max_level`.
+// Known failure modes: a height with detail finer than the first estimate's samples can be
+// missed (the rate is raised only where the samples show it); the zip's crossing edges can
+// reach about 1.5 E where an edge's rate is much coarser than its unit's; at a uv seam the
+// rate is measured with one side's heights.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/camera.h"
+#include "renderer/core/limit_surface.h"
+#include "renderer/core/subdivision.h"
+
+namespace mapray {
+
+// Points on a limit surface and the triangles over them: what displacement moves (uniform
+// refinement gives the same form). A point on a uv seam has one vertex per side.
+struct LimitTessellation {
+  std::vector<glm::vec3> positions;   // per point, on the limit surface
+  std::vector<glm::vec3> normals;     // per point, unit (the mean of the faces' on an edge)
+  std::vector<glm::vec2> uvs;         // per vertex
+  std::vector<int> point_of;          // per vertex: its point
+  std::vector<glm::uvec3> triangles;  // over vertices, counter-clockwise as the cage's faces
+  int unit_level = 0;
+};
+
+inline constexpr float kUnitEdgePixels = 32.0f;
+inline constexpr size_t kMaxTessellationUnits = size_t(1) << 18;
+
+struct AdaptiveRule {
+  float max_edge_pixels = 1.0f;  // E
+  int max_level = kMaxSubdivisionLevel;
+  size_t max_triangles = size_t(1) << 26;
+};
+
+// The displacement (world units, along the normal) at a uv.
+using HeightAt = std::function<float(glm::vec2 uv)>;
+
+// The unit level of a cage: the least at which every edge, split 2^level times, spans at most
+// kUnitEdgePixels, within max_level and kMaxTessellationUnits units.
+int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level);
+
+// Tessellates the triangle cage that `surface` was made of. Throws std::length_error when the
+// result would have more than rule.max_triangles triangles.
+LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurface& surface,
+                                      const HeightAt& height, const Camera& camera,
+                                      const AdaptiveRule& rule);
+
+}  // namespace mapray

@@ -1,0 +1,234 @@
+// Adaptive refinement (`max_edge_pixels`): the limit surface evaluated at a face's parameters,
+// a flat cage kept flat with its uv, edges measured in the camera, and a closed cage left
+// closed where neighbouring units have different rates (no crack, no T-junction, no hole for
+// rays aimed at the joins).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
+
+#include <glm/gtc/constants.hpp>
+
+#include "renderer/core/camera.h"
+#include "renderer/core/embree_scene.h"
+#include "renderer/core/limit_surface.h"
+#include "renderer/scene/primitives.h"
+#include "renderer/shapes/adaptive_tessellation.h"
+#include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/sphere.h"
+#include "textures/constant_texture.h"
+#include "textures/sine_texture.h"
+
+namespace mapray {
+namespace {
+
+// A regular octahedron of radius 1 (closed, every vertex of valence 4: extraordinary under
+// Loop), faces counter-clockwise seen from outside.
+PolygonMesh octahedron() {
+  PolygonMesh cage;
+  cage.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  cage.face_vertices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  cage.face_sizes.assign(8, 3);
+  return cage;
+}
+
+Camera camera_at(const glm::vec3& eye, const glm::vec3& target, int width = 200, int height = 200) {
+  return Camera(Camera::Projection::kPerspective, CameraFrame::look_at(eye, target, {0, 1, 0}),
+                45.0f, width, height);
+}
+
+// The corners of a face's parameter domain are its vertices' limit points, which uniform
+// refinement at level 0 computes by OpenSubdiv's limit masks; the normals point outwards.
+TEST(LimitSurface, FaceParametersRunFromTheFirstVertex) {
+  const PolygonMesh cage = octahedron();
+  const SubdivisionResult limit = subdivide_uniform(cage, SubdivisionScheme::kLoop, 0);
+  const LimitSurface surface(cage, SubdivisionScheme::kLoop);
+  const glm::vec2 corners[3] = {{0, 0}, {1, 0}, {0, 1}};
+  for (int f = 0; f < 8; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const LimitPoint p = surface.evaluate(f, corners[k]);
+      const glm::vec3& expected = limit.limit_positions[size_t(cage.face_vertices[3 * f + k])];
+      EXPECT_NEAR(glm::length(p.position - expected), 0.0f, 1e-5f) << "face " << f << " corner " << k;
+    }
+    const LimitPoint centre = surface.evaluate(f, {1.0f / 3.0f, 1.0f / 3.0f});
+    EXPECT_NEAR(glm::length(centre.normal), 1.0f, 1e-5f);
+    EXPECT_GT(glm::dot(centre.normal, glm::normalize(centre.position)), 0.99f);
+  }
+  EXPECT_THROW(LimitSurface(box_cage({0, 0, 0}, {1, 1, 1}), SubdivisionScheme::kLoop),
+               std::invalid_argument);
+}
+
+// A flat cage's limit is its plane, and uv stays the affine function of position the cage
+// has (u along +x, v along +z on the built-in plane): the face parameters and the uv patches
+// agree on every sample.
+TEST(AdaptiveTessellation, ZeroHeightKeepsThePlaneAndItsUv) {
+  const PolygonMesh cage = welded_cage(make_plane({2.0f, 2.0f}, 1));
+  const LimitSurface surface(cage, SubdivisionScheme::kLoop);
+  const Camera camera = camera_at({0.0f, 0.5f, 2.5f}, {0, 0, 0});
+  AdaptiveRule rule;
+  rule.max_edge_pixels = 4.0f;
+  const LimitTessellation t =
+      tessellate_adaptive(cage, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
+  ASSERT_GT(t.triangles.size(), 100u);
+  for (const glm::vec3& p : t.positions) {
+    EXPECT_NEAR(p.y, 0.0f, 1e-6f);
+    EXPECT_LE(std::abs(p.x), 1.0f + 1e-5f);
+    EXPECT_LE(std::abs(p.z), 1.0f + 1e-5f);
+  }
+  for (size_t v = 0; v < t.uvs.size(); ++v) {
+    const glm::vec3& p = t.positions[size_t(t.point_of[v])];
+    EXPECT_NEAR(t.uvs[v].x, 0.5f * (p.x + 1.0f), 1e-5f);
+    EXPECT_NEAR(t.uvs[v].y, 0.5f * (p.z + 1.0f), 1e-5f);
+  }
+}
+
+// Seen at a grazing angle, the near part of a plane gets small triangles and the far part
+// large ones: every edge within the rule (the zip's crossing edges may reach about 1.5 E),
+// most within E itself, and far fewer triangles than the uniform level whose edges all
+// meet E.
+TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
+  const PolygonMesh cage = welded_cage(make_plane({8.0f, 8.0f}, 1));
+  const LimitSurface surface(cage, SubdivisionScheme::kLoop);
+  const Camera camera = camera_at({0.0f, 0.5f, 6.0f}, {0.0f, 0.0f, 0.0f}, 320, 240);
+  const auto ridges = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 60.0f, 0.0f},
+                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
+  auto height = [&](glm::vec2 uv) {
+    TextureQuery q;
+    q.uv = uv;
+    return 0.02f * ridges->eval_scalar(q);
+  };
+  AdaptiveRule rule;
+  rule.max_edge_pixels = 2.0f;
+  const LimitTessellation t = tessellate_adaptive(cage, surface, height, camera, rule);
+  auto moved = [&](unsigned v) {
+    const size_t p = size_t(t.point_of[v]);
+    return t.positions[p] + height(t.uvs[v]) * t.normals[p];
+  };
+  size_t edges = 0, within = 0;
+  float longest = 0.0f;
+  for (const glm::uvec3& tri : t.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const float pixels = camera.segment_pixels(moved(tri[k]), moved(tri[(k + 1) % 3]));
+      longest = std::max(longest, pixels);
+      within += pixels <= rule.max_edge_pixels * 1.0001f;
+      ++edges;
+    }
+  }
+  EXPECT_LE(longest, 1.6f * rule.max_edge_pixels);
+  EXPECT_GT(double(within), 0.9 * double(edges));
+  // The uniform level that meets E everywhere is the one whose cage edges, split 2^level
+  // times, all project within E (their nearest points decide).
+  const TriangleMesh plane = make_plane({8.0f, 8.0f}, 1);
+  float pixels = 0.0f;
+  for (const glm::uvec3& tri : plane.triangles)
+    for (int k = 0; k < 3; ++k)
+      pixels = std::max(pixels, camera.segment_pixels(plane.positions[tri[k]],
+                                                      plane.positions[tri[(k + 1) % 3]]));
+  int level = 0;
+  while (pixels * std::ldexp(1.0f, -level) > rule.max_edge_pixels) ++level;
+  const double uniform = refined_triangles(2, SubdivisionScheme::kLoop, level);
+  EXPECT_LT(double(t.triangles.size()), 0.25 * uniform)
+      << t.triangles.size() << " adaptive triangles against " << uniform << " at level " << level;
+}
+
+// Every edge shared by exactly two triangles, positions compared exactly.
+size_t open_edges(const TriangleMesh& mesh) {
+  std::map<std::tuple<float, float, float>, int> id;
+  auto vertex = [&](unsigned v) {
+    const glm::vec3& p = mesh.positions[v];
+    return id.try_emplace({p.x, p.y, p.z}, int(id.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> uses;
+  for (const glm::uvec3& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = vertex(t[k]), b = vertex(t[(k + 1) % 3]);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  size_t open = 0;
+  for (const auto& [edge, count] : uses) open += count != 2;
+  return open;
+}
+
+// A sphere seen from close by, displaced by a height that differs across its uv seams: the
+// side facing the camera is refined far more than the side away from it, and where units of
+// different rates meet the surface stays closed: every edge shared by two triangles, and rays
+// from the centre in every direction of a fine grid hit it.
+TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
+  const SphereShape sphere("ball", glm::mat4(1.0f), 1.0f);
+  const auto height = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 9.0f, 0.4f},
+                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
+  DisplacementMap map{height, 0.05f, 0};
+  map.max_edge_pixels = 4.0f;
+  const Camera camera = camera_at({0.0f, 0.0f, 1.5f}, {0, 0, 0});
+  const DisplacedMesh ball = displace(*sphere.uv_cage(), map, &camera);
+  EXPECT_EQ(open_edges(ball.mesh), 0u);
+  size_t near = 0, far = 0;
+  for (const glm::uvec3& t : ball.mesh.triangles) {
+    const float z = ball.mesh.positions[t.x].z + ball.mesh.positions[t.y].z +
+                    ball.mesh.positions[t.z].z;
+    (z > 0.0f ? near : far) += 1;
+  }
+  EXPECT_GT(near, 3 * far) << near << " triangles facing the camera, " << far << " away";
+
+  EmbreeDevice device(1);
+  EmbreeScene scene(device);
+  // Robust traversal: a ray through a shared vertex or edge must not slip between the
+  // triangles' own tests, so a miss is a hole in the mesh.
+  rtcSetSceneFlags(scene.handle(), rtcGetSceneFlags(scene.handle()) | RTC_SCENE_FLAG_ROBUST);
+  scene.add_triangles(ball.mesh);
+  scene.commit();
+  // Directions 0.35 degrees apart, finer than the triangles facing the camera (about half a
+  // degree seen from the centre).
+  size_t missed = 0;
+  const int columns = 1024, rows = 512;
+  for (int i = 0; i < columns; ++i) {
+    for (int j = 0; j < rows; ++j) {
+      const float phi = 2.0f * glm::pi<float>() * (float(i) + 0.5f) / float(columns);
+      const float theta = glm::pi<float>() * (float(j) + 0.5f) / float(rows);
+      const glm::vec3 direction(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                std::sin(theta) * std::sin(phi));
+      HitRecord hit;
+      missed += !scene.intersect(Ray{glm::vec3(0.0f), direction}, hit);
+    }
+  }
+  EXPECT_EQ(missed, 0u) << "of " << columns * rows << " rays";
+}
+
+// No edge is split finer than uniform refinement at the rule's deepest level: asked for far
+// too small an E, every unit is whole at that level's rate, with uniform refinement's count.
+TEST(AdaptiveTessellation, NoFinerThanTheDeepestLevel) {
+  const PolygonMesh cage = welded_cage(make_plane({2.0f, 2.0f}, 1));
+  const LimitSurface surface(cage, SubdivisionScheme::kLoop);
+  AdaptiveRule rule;
+  rule.max_edge_pixels = 1e-3f;
+  rule.max_level = 5;
+  const LimitTessellation t = tessellate_adaptive(
+      cage, surface, [](glm::vec2) { return 0.0f; }, camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0}),
+      rule);
+  EXPECT_EQ(double(t.triangles.size()), refined_triangles(2, SubdivisionScheme::kLoop, 5));
+  EXPECT_EQ(t.positions.size(), size_t(33 * 33));  // the level's lattice, each point once
+}
+
+TEST(AdaptiveTessellation, RefusesWhatItCannotRefine) {
+  const TriangleMesh plane = make_plane({2.0f, 2.0f}, 64);  // 8192 triangles
+  const Camera camera = camera_at({0.0f, 0.2f, 1.2f}, {0, 0, 0});
+  DisplacementMap tiny{std::make_shared<ConstantTexture>(glm::vec3(0.0f)), 1.0f, 0};
+  tiny.max_edge_pixels = 1e-3f;  // level 10 everywhere: 8.6 G triangles
+  try {
+    displace(plane, tiny, &camera);
+    FAIL() << "a refinement beyond the triangle limit was accepted";
+  } catch (const DisplacementError& e) {
+    EXPECT_NE(std::string(e.what()).find("raise 'max_edge_pixels'"), std::string::npos) << e.what();
+  }
+  DisplacementMap quads{std::make_shared<ConstantTexture>(glm::vec3(0.0f)), 1.0f, 0,
+                        SubdivisionScheme::kCatmullClark};
+  quads.max_edge_pixels = 2.0f;
+  EXPECT_THROW(displace(make_plane({2.0f, 2.0f}, 1), quads, &camera), DisplacementError);
+}
+
+}  // namespace
+}  // namespace mapray
