@@ -21,13 +21,21 @@ namespace mapray {
 namespace {
 
 // A displaced object: its refined cage (a reference's at the sub-pixel cap), twice over, since
-// OpenSubdiv's refiner holds about as much again while it works.
-uint64_t displaced_bytes(const ObjectDesc& object) {
+// OpenSubdiv's refiner holds about as much again while it works. Adaptive refinement is
+// bounded by its deepest level and, roughly, by four times the image's pixels over the
+// triangle area E allows (the parts out of view are refined too).
+uint64_t displaced_bytes(const ObjectDesc& object, const SceneDesc& scene) {
   const DisplacementDesc& d = object.displacement;
   const SubdivisionScheme scheme = d.scheme.value_or(SubdivisionScheme::kLoop);
+  const bool adaptive = d.sub_pixel || d.max_edge_pixels > 0.0f;
   double triangles = refined_triangles(object.shape->estimated_cage_triangles(), scheme,
-                                       d.sub_pixel ? kMaxSubdivisionLevel : d.level);
+                                       adaptive ? kMaxSubdivisionLevel : d.level);
   if (d.sub_pixel) triangles = std::min(triangles, double(kMaxSubPixelTriangles) * 1.5);
+  if (!d.sub_pixel && d.max_edge_pixels > 0.0f) {
+    const double e = d.max_edge_pixels, pixels = double(scene.render.width) * scene.render.height;
+    triangles = std::min(triangles, std::max(double(object.shape->estimated_cage_triangles()),
+                                             4.0 * pixels / (0.433 * e * e)));
+  }
   return static_cast<uint64_t>(
       std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
 }
@@ -116,7 +124,7 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   }
   for (const auto& [name, object] : scene.objects) {
     uint64_t bytes = object.shape->estimated_bytes();
-    if (!object.displacement.texture.empty()) bytes = displaced_bytes(object);
+    if (!object.displacement.texture.empty()) bytes = displaced_bytes(object, scene);
     if (bytes > 0) estimate.items.push_back({"object '" + name + "'", bytes});
   }
   std::stable_sort(estimate.items.begin(), estimate.items.end(),

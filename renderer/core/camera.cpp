@@ -61,6 +61,32 @@ RayDifferential Camera::differential(float x, float y) const {
   return diff;
 }
 
+bool Camera::may_see_segment(const glm::vec3& a, const glm::vec3& b, float margin_pixels) const {
+  const float half_w = (0.5f * float(width_) + margin_pixels) * pixel_;
+  const float half_h = (0.5f * float(height_) + margin_pixels) * pixel_;
+  auto outside = [&](const glm::vec3& p) {  // a bit per side: behind, -x, +x, -y, +y
+    const glm::vec3 d = p - frame_.position;
+    const float z = glm::dot(d, frame_.forward);
+    const float scale = projection_ == Projection::kPerspective ? z : 1.0f;
+    const float x = glm::dot(d, frame_.right), y = glm::dot(d, frame_.up);
+    return (z <= 0.0f ? 1 : 0) | (x < -half_w * scale ? 2 : 0) | (x > half_w * scale ? 4 : 0) |
+           (y < -half_h * scale ? 8 : 0) | (y > half_h * scale ? 16 : 0);
+  };
+  return (outside(a) & outside(b)) == 0;
+}
+
+float Camera::projected_pixels(const glm::vec3& a, const glm::vec3& b) const {
+  const glm::vec3 da = a - frame_.position, db = b - frame_.position;
+  const float za = glm::dot(da, frame_.forward), zb = glm::dot(db, frame_.forward);
+  const bool perspective = projection_ == Projection::kPerspective;
+  if (perspective && !(std::min(za, zb) > 0.0f)) return segment_pixels(a, b);
+  auto film = [&](const glm::vec3& d, float z) {
+    const glm::vec2 f(glm::dot(d, frame_.right), glm::dot(d, frame_.up));
+    return perspective ? f / z : f;
+  };
+  return glm::length(film(da, za) - film(db, zb)) / pixel_;
+}
+
 float Camera::segment_pixels(const glm::vec3& a, const glm::vec3& b) const {
   const glm::vec3 ab = b - a;
   const float length2 = glm::dot(ab, ab);

@@ -54,6 +54,8 @@ class Camera {
 
   const CameraFrame& frame() const { return frame_; }
   Projection projection() const { return projection_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
   // The width of a pixel at `distance` from the eye on the view axis (world units; the same
   // at every distance for an orthographic camera).
   float pixel_size_at(float distance) const {
@@ -62,6 +64,13 @@ class Camera {
   // How many pixels the segment ab spans where it is nearest the eye, in view or not (shadow
   // and mirror rays see what the camera does not): what refinement measures edges with.
   float segment_pixels(const glm::vec3& a, const glm::vec3& b) const;
+  // How many pixels the segment ab spans on the film: its ends projected (a segment seen end
+  // on spans almost none). segment_pixels when an end is behind the eye.
+  float projected_pixels(const glm::vec3& a, const glm::vec3& b) const;
+  // False when the segment lies wholly beyond one side of the view (behind the eye, or past an
+  // edge of the film widened by margin_pixels on every side): a conservative test, it may
+  // say true for a segment that passes outside a corner.
+  bool may_see_segment(const glm::vec3& a, const glm::vec3& b, float margin_pixels) const;
 
  private:
   // The unnormalised direction (perspective) or origin offset (orthographic) for a film point.

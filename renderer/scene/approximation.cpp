@@ -114,7 +114,7 @@ std::string bump_name(const std::string& material) {
 
 namespace {
 
-constexpr const char* kSubPixelSetting = "level = (edges below 0.25 pixels)";
+constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the reference)";
 
 std::string level_setting(const DisplacementDesc& displacement) {
   if (displacement.sub_pixel) return kSubPixelSetting;

@@ -114,9 +114,17 @@ class Builder {
                                      " has no surface with uv to displace");
     }
     const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
-    const int level = desc.sub_pixel ? sub_pixel_level(*cage, *out_.camera, scheme) : desc.level;
+    // The reference: edges below a quarter pixel, adaptively where the scheme allows.
+    const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
+    const int level = desc.sub_pixel && !adaptive_reference
+                          ? sub_pixel_level(*cage, *out_.camera, scheme)
+                          : desc.level;
     DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
-    if (!desc.sub_pixel) map.max_edge_pixels = desc.max_edge_pixels;
+    map.max_edge_pixels = adaptive_reference ? kSubPixelEdge : desc.max_edge_pixels;
+    if (adaptive_reference) {
+      map.max_triangles = kMaxSubPixelTriangles;
+      map.coarsen_to_fit = true;
+    }
     if (!desc.bump_texture.empty()) {
       map.bump_height = texture(desc.bump_texture);
       map.bump_scale = desc.bump_scale;
@@ -136,6 +144,14 @@ class Builder {
                                      format_number(kMaxCoordinate) + ": lower 'scale'");
     }
     Figures& figures = out_.figures[displacement_name(object.name)];
+    if (adaptive_reference && result.max_edge_pixels > kSubPixelEdge) {
+      const std::string warning =
+          "the reference is refined to edges of at most " +
+          format_number(result.max_edge_pixels) + " pixels, not " + format_number(kSubPixelEdge) +
+          ": finer would pass " + std::to_string(kMaxSubPixelTriangles) + " triangles";
+      report_warning(what + warning);
+      figures.warnings.push_back(warning);
+    }
     if (result.folded_triangles > 0) {
       const std::string warning =
           std::to_string(result.folded_triangles) + " of " +

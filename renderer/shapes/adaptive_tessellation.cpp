@@ -19,6 +19,10 @@ namespace {
 // measurement, so two or three are usual).
 constexpr int kMaxRateSteps = 6;
 
+// A segment is in view unless it lies beyond one side of the film widened by this share of
+// its width.
+constexpr float kViewMargin = 0.125f;
+
 // A point of the tessellation while it is built.
 struct Sample {
   glm::vec3 position{0.0f};  // on the limit surface
@@ -63,7 +67,8 @@ class Tessellator {
         camera_(camera),
         rule_(rule),
         grid_(1 << level),
-        max_rate_(1 << std::max(rule.max_level - level, 0)) {
+        max_rate_(1 << std::max(rule.max_level - level, 0)),
+        view_margin_(kViewMargin * float(camera.width())) {
     out_.unit_level = level;
   }
 
@@ -89,6 +94,7 @@ class Tessellator {
   const AdaptiveRule& rule_;
   const int grid_;      // unit edges per cage edge
   const int max_rate_;  // segments per unit edge at rule.max_level
+  const float view_margin_;  // pixels
   std::vector<bool> seam_vertex_;
   std::set<std::pair<int, int>> seam_edges_;  // undirected, lower vertex first
   std::map<std::tuple<int, int, int>, int> grid_points_;
@@ -127,6 +133,13 @@ class Tessellator {
       if (twin->second.first != uvs.second || twin->second.second != uvs.first)
         seam_edges_.insert(std::minmax(edge.first, edge.second));
     }
+  }
+
+  // A displaced segment's length as the rule counts it: projected on the film in view, else
+  // at its distance and divided by kOutOfViewCoarsening.
+  float measure(const glm::vec3& a, const glm::vec3& b) const {
+    if (camera_.may_see_segment(a, b, view_margin_)) return camera_.projected_pixels(a, b);
+    return camera_.segment_pixels(a, b) / kOutOfViewCoarsening;
   }
 
   glm::vec3 displaced(const LimitPoint& p) const { return p.position + height_(p.uv) * p.normal; }
@@ -247,7 +260,7 @@ class Tessellator {
     const auto [face, from] = edge_creator_[size_t(index)];
     const glm::vec3 a = displaced_end(ends.first, face, from);
     const glm::vec3 b = displaced_end(ends.second, face, edge_creator_end_[size_t(index)]);
-    const float chord = camera_.segment_pixels(a, b) / rule_.max_edge_pixels;
+    const float chord = measure(a, b) / rule_.max_edge_pixels;
     return std::clamp(int(std::ceil(std::min(chord, float(max_rate_)))), 1, max_rate_);
   }
 
@@ -270,7 +283,7 @@ class Tessellator {
           points.push_back(surface_.evaluate(face, glm::mix(from, to, float(s) / float(rate))));
           next = displaced(points.back());
         }
-        longest = std::max(longest, camera_.segment_pixels(last, next));
+        longest = std::max(longest, measure(last, next));
         last = next;
       }
       const int raised = raised_rate(rate, longest);
@@ -345,9 +358,8 @@ class Tessellator {
     float longest = 0.0f;
     for (int a = 1; a <= n - 2; ++a) {
       for (int b = 1; a + b <= n - 2; ++b) {
-        longest = std::max({longest, camera_.segment_pixels(at(a, b), at(a + 1, b)),
-                            camera_.segment_pixels(at(a, b), at(a, b + 1)),
-                            camera_.segment_pixels(at(a + 1, b), at(a, b + 1))});
+        longest = std::max({longest, measure(at(a, b), at(a + 1, b)),
+                            measure(at(a, b), at(a, b + 1)), measure(at(a + 1, b), at(a, b + 1))});
       }
     }
     return longest;

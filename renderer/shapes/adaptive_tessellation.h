@@ -6,15 +6,21 @@
 // Method: the cage is split uniformly into units (its faces at `unit level`: each unit edge
 // spans at most kUnitEdgePixels pixels), so that rates can change within a large face. Every
 // unit edge gets its own rate m (segments), found by evaluating the limit surface
-// (limit_surface.h) at m - 1 points, displacing them and measuring the segments in the camera
-// (Camera::segment_pixels), raising m until the longest spans at most E. A unit's inner rate n
+// (limit_surface.h) at m - 1 points, displacing them and measuring the segments on the film
+// (Camera::projected_pixels: a segment seen at a grazing angle is short), raising m until the
+// longest spans at most E. A unit's inner rate n
 // is its edges' largest, raised the same way until its inner lattice meets E. A unit whose
 // edges all have rate n is the regular lattice of rate n (uniform refinement's topology);
 // otherwise its inner lattice (the points at least one step from every edge) is stitched to
 // each edge's m + 1 points by a zip along the strip between them. Points on an edge are
 // computed once and shared by the units on both sides, so no crack or T-junction opens.
-// Faces outside the view are measured by their distance as if in view (what shadow and
-// mirror rays need of them). No edge is split finer than uniform refinement at `max_level`.
+// Out of view (a segment wholly beyond one side of the film widened by an eighth of its
+// width, or behind the eye), segments may span kOutOfViewCoarsening times E, measured at their
+// distance as if seen face on (Camera::segment_pixels): what shadow and mirror rays need of
+// nearby geometry the camera does not see, at less precision (a sharp shadow or mirror image
+// of it is rendered with coarser triangles, and seen from the light a surface the camera sees
+// at a grazing angle may need more than the film does).
+// No edge is split finer than uniform refinement at `max_level`.
 // Known failure modes: a height with detail finer than the first estimate's samples can be
 // missed (the rate is raised only where the samples show it); the zip's crossing edges can
 // reach about 1.5 E where an edge's rate is much coarser than its unit's; at a uv seam the
@@ -45,6 +51,7 @@ struct LimitTessellation {
 };
 
 inline constexpr float kUnitEdgePixels = 32.0f;
+inline constexpr float kOutOfViewCoarsening = 8.0f;
 inline constexpr size_t kMaxTessellationUnits = size_t(1) << 18;
 
 struct AdaptiveRule {

@@ -223,8 +223,9 @@ LimitTessellation uniform_tessellation(const PolygonMesh& cage, const Displaceme
   return surface;
 }
 
+// Adaptive refinement to map.max_edge_pixels, or coarser to fit (`met` says how coarse).
 LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const DisplacementMap& map,
-                                        const Camera* camera) {
+                                        const Camera* camera, float& met) {
   if (!camera) throw std::invalid_argument("displace: max_edge_pixels needs a camera");
   if (map.scheme != SubdivisionScheme::kLoop) {
     throw DisplacementError(
@@ -234,12 +235,19 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
   const LimitSurface surface(cage, map.scheme);
   AdaptiveRule rule;
   rule.max_edge_pixels = map.max_edge_pixels;
-  rule.max_triangles = kMaxDisplacedTriangles;
-  try {
-    return tessellate_adaptive(
-        cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
-  } catch (const std::length_error& e) {
-    throw DisplacementError(std::string(e.what()) + ": raise 'max_edge_pixels'");
+  rule.max_triangles = map.max_triangles;
+  for (;;) {
+    try {
+      LimitTessellation tessellation = tessellate_adaptive(
+          cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
+      met = rule.max_edge_pixels;
+      return tessellation;
+    } catch (const std::length_error& e) {
+      // Coarser by 2 has about a quarter of the triangles; 2^20 pixels is coarser than any cage.
+      if (!map.coarsen_to_fit || rule.max_edge_pixels > 1e6f)
+        throw DisplacementError(std::string(e.what()) + ": raise 'max_edge_pixels'");
+      rule.max_edge_pixels *= 2.0f;
+    }
   }
 }
 
@@ -298,7 +306,8 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map, con
   const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
   out.cage_faces = cage.face_count();
   const LimitTessellation surface = map.max_edge_pixels > 0.0f
-                                        ? adaptive_tessellation(cage, map, camera)
+                                        ? adaptive_tessellation(cage, map, camera,
+                                                                out.max_edge_pixels)
                                         : uniform_tessellation(cage, map);
   out.refine_s = seconds_since(start);
 

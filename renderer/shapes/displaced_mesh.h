@@ -34,6 +34,9 @@
 
 namespace mapray {
 
+// The most triangles a displaced object may have (displace() refuses more).
+inline constexpr size_t kMaxDisplacedTriangles = size_t(1) << 26;
+
 struct DisplacementMap {
   DisplacementMap(std::shared_ptr<const Texture> height_texture, float height_scale, int levels,
                   SubdivisionScheme rules = SubdivisionScheme::kLoop,
@@ -53,6 +56,10 @@ struct DisplacementMap {
   // Above zero: instead of `level`, adaptive refinement until every displaced edge projects
   // to at most this many pixels (renderer/shapes/adaptive_tessellation.h).
   float max_edge_pixels = 0.0f;
+  // Adaptive refinement stops here (the triangles), or, with coarsen_to_fit, doubles
+  // max_edge_pixels until it fits (a reference's cap).
+  size_t max_triangles = kMaxDisplacedTriangles;
+  bool coarsen_to_fit = false;
   // A second height added to the first (a bump map's, in a reference), or null.
   std::shared_ptr<const Texture> bump_height;
   float bump_scale = 0.0f;
@@ -64,6 +71,7 @@ struct DisplacedMesh {
   size_t folded_triangles = 0;  // whose displaced normal turned against the limit surface's
   double refine_s = 0.0;        // OpenSubdiv: topology, refinement, limit evaluation
   double displace_s = 0.0;      // heights, moved vertices, normals
+  float max_edge_pixels = 0.0f;  // adaptive: the E it met (above the map's if coarsened)
 };
 
 // What is wrong with a cage or its heights, as a sentence without the object's name.
@@ -72,17 +80,17 @@ class DisplacementError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The reference's refinement: a uniform level at which every cage edge, split 2^level times,
-// projects to less than kSubPixelEdge pixels wherever it lies (at its nearest to the eye,
-// in front of the camera or not, since shadow and mirror rays see it too), capped so that the
-// refined mesh stays under kMaxSubPixelTriangles triangles and at kMaxSubdivisionLevel.
-// Edges the displacement stretches (steep heights) may still span more than that.
+// The reference's refinement: under Loop, adaptive with every displaced edge within
+// kSubPixelEdge pixels (coarser by powers of 2 if that would pass kMaxSubPixelTriangles, with
+// a warning). Under Catmull-Clark, sub_pixel_level: a uniform level at which every cage edge,
+// split 2^level times, projects to less than kSubPixelEdge pixels wherever it lies (at its
+// nearest to the eye, in front of the camera or not, since shadow and mirror rays see it
+// too), capped at kMaxSubPixelTriangles triangles and kMaxSubdivisionLevel; edges the
+// displacement stretches (steep heights) may still span more than that.
 inline constexpr float kSubPixelEdge = 0.25f;
 inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
 int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme);
 
-// The most triangles a displaced object may have (displace() refuses a level beyond it).
-inline constexpr size_t kMaxDisplacedTriangles = size_t(1) << 26;
 // How many triangles `level` makes of a triangle cage.
 double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level);
 

@@ -12,6 +12,7 @@
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "textures/sine_texture.h"
 
 namespace mapray {
 namespace {
@@ -87,14 +88,19 @@ TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
   EXPECT_EQ(displacement.scale, 0.05f);
   EXPECT_TRUE(displacement.sub_pixel);
 
-  // Built, the plane is refined to the level at which its edges project below a quarter
-  // pixel in this camera (level 7 here), not to the scene's own.
+  // Built, the plane is refined adaptively until its displaced edges project within a
+  // quarter pixel in this camera, not to the scene's own level: finer than the level-6 the
+  // scene asks for, and without a warning that the triangle cap coarsened it.
   const auto built = build_scene(reference, 1);
-  const int level =
-      sub_pixel_level(make_plane({2.0f, 2.0f}, 1), *built->camera, SubdivisionScheme::kLoop);
-  EXPECT_GE(level, 6);
-  EXPECT_EQ(built->figures.at(displacement_name("p")).extra_primitives,
-            (size_t(2) << (2 * level)) - 2);
+  const Figures& figures = built->figures.at(displacement_name("p"));
+  DisplacementMap map{std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 25.1327412f, 0.0f},
+                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint),
+                      0.05f, 0};
+  map.max_edge_pixels = kSubPixelEdge;
+  const DisplacedMesh expected = displace(make_plane({2.0f, 2.0f}, 1), map, built->camera.get());
+  EXPECT_EQ(figures.extra_primitives, expected.mesh.triangles.size() - 2);
+  EXPECT_GT(figures.extra_primitives, refined_triangles(2, SubdivisionScheme::kLoop, 6));
+  EXPECT_TRUE(figures.warnings.empty());
 
   const SceneDesc displaced = load_scene_from_string(sine_plane("displaced"), "d.toml");
   EXPECT_FALSE(displaced.objects.at("p").displacement.sub_pixel);

@@ -241,6 +241,19 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\ndisplacement = { texture = \"h\", scheme = \"butterfly\" }\n",
        7, 42, "'scheme' must be one of \"loop\", \"catmull-clark\", got \"butterfly\""},
+      {"displacement_level_and_max_edge_pixels",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", level = 3, max_edge_pixels = 2 }\n",
+       7, 62, "give 'level' (uniform refinement) or 'max_edge_pixels' (adaptive), not both"},
+      {"displacement_max_edge_pixels_zero",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", max_edge_pixels = 0 }\n",
+       7, 51, "'max_edge_pixels' must be"},
+      {"displacement_adaptive_catmull_clark",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\n"
+       "displacement = { texture = \"h\", max_edge_pixels = 2, scheme = \"catmull-clark\" }\n",
+       7, 63, "'max_edge_pixels' refines by Loop subdivision only"},
       {"sine_as_albedo",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[materials.m]\ntype = \"diffuse\"\n"
        "albedo = \"h\"\n",
