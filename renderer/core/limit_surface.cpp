@@ -61,7 +61,8 @@ struct LimitSurface::Patches {
     if (face < 0 || size_t(face) >= faces.size())
       throw std::out_of_range("LimitSurface: face " + std::to_string(face) + " out of range");
     const Far::PatchTable::PatchHandle* handle = map->FindPatch(face, param.x, param.y);
-    if (!handle) throw std::logic_error("LimitSurface: no patch under face " + std::to_string(face));
+    if (!handle)
+      throw std::logic_error("LimitSurface: no patch under face " + std::to_string(face));
     return *handle;
   }
 

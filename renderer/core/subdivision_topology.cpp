@@ -27,21 +27,20 @@ void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, const char* c
     listed += size_t(size);
   }
   if (listed != cage.face_vertices.size()) {
-    throw std::invalid_argument(who + "the face sizes add up to " +
-                                std::to_string(listed) + " vertex indices, but " +
+    throw std::invalid_argument(who + "the face sizes add up to " + std::to_string(listed) +
+                                " vertex indices, but " +
                                 std::to_string(cage.face_vertices.size()) + " are listed");
   }
   for (int v : cage.face_vertices) {
     if (v < 0 || size_t(v) >= cage.positions.size()) {
-      throw std::invalid_argument(who + "vertex index " + std::to_string(v) +
-                                  " is out of range (" + std::to_string(cage.positions.size()) +
-                                  " vertices)");
+      throw std::invalid_argument(who + "vertex index " + std::to_string(v) + " is out of range (" +
+                                  std::to_string(cage.positions.size()) + " vertices)");
     }
   }
   auto check_vertex = [&](int v, const char* what) {
     if (v < 0 || size_t(v) >= cage.positions.size()) {
-      throw std::invalid_argument(std::string(who + "") + what + " vertex " +
-                                  std::to_string(v) + " is out of range");
+      throw std::invalid_argument(std::string(who + "") + what + " vertex " + std::to_string(v) +
+                                  " is out of range");
     }
   };
   for (int v : cage.corners) check_vertex(v, "corner");
@@ -57,14 +56,14 @@ void check_cage(const PolygonMesh& cage, SubdivisionScheme scheme, const char* c
   }
   for (int t : cage.face_uvs) {
     if (t < 0 || size_t(t) >= cage.uvs.size()) {
-      throw std::invalid_argument(who + "uv index " + std::to_string(t) +
-                                  " is out of range (" + std::to_string(cage.uvs.size()) + " uvs)");
+      throw std::invalid_argument(who + "uv index " + std::to_string(t) + " is out of range (" +
+                                  std::to_string(cage.uvs.size()) + " uvs)");
     }
   }
 }
 
 std::unique_ptr<Far::TopologyRefiner> cage_refiner(const PolygonMesh& cage,
-                                                  SubdivisionScheme scheme) {
+                                                   SubdivisionScheme scheme) {
   Far::TopologyDescriptor descriptor;
   descriptor.numVertices = static_cast<int>(cage.positions.size());
   descriptor.numFaces = static_cast<int>(cage.face_sizes.size());

@@ -6,8 +6,8 @@
 
 #include <memory>
 
-#include <glm/glm.hpp>
 #include <opensubdiv/far/topologyRefiner.h>
+#include <glm/glm.hpp>
 
 #include "renderer/core/subdivision.h"
 

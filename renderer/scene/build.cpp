@@ -145,10 +145,10 @@ class Builder {
     }
     Figures& figures = out_.figures[displacement_name(object.name)];
     if (adaptive_reference && result.max_edge_pixels > kSubPixelEdge) {
-      const std::string warning =
-          "the reference is refined to edges of at most " +
-          format_number(result.max_edge_pixels) + " pixels, not " + format_number(kSubPixelEdge) +
-          ": finer would pass " + std::to_string(kMaxSubPixelTriangles) + " triangles";
+      const std::string warning = "the reference is refined to edges of at most " +
+                                  format_number(result.max_edge_pixels) + " pixels, not " +
+                                  format_number(kSubPixelEdge) + ": finer would pass " +
+                                  std::to_string(kMaxSubPixelTriangles) + " triangles";
       report_warning(what + warning);
       figures.warnings.push_back(warning);
     }

@@ -92,8 +92,8 @@ class Tessellator {
   const HeightAt& height_;
   const Camera& camera_;
   const AdaptiveRule& rule_;
-  const int grid_;      // unit edges per cage edge
-  const int max_rate_;  // segments per unit edge at rule.max_level
+  const int grid_;           // unit edges per cage edge
+  const int max_rate_;       // segments per unit edge at rule.max_level
   const float view_margin_;  // pixels
   std::vector<bool> seam_vertex_;
   std::set<std::pair<int, int>> seam_edges_;  // undirected, lower vertex first
@@ -181,13 +181,20 @@ class Tessellator {
       key = {v, -1, 0};
       seam = seam_vertex_[size_t(v)];
     };
-    if (i == 0 && j == 0) on_vertex(cage_vertex(f, 0));
-    else if (i == n) on_vertex(cage_vertex(f, 1));
-    else if (j == n) on_vertex(cage_vertex(f, 2));
-    else if (j == 0) on_edge(cage_vertex(f, 0), cage_vertex(f, 1), i);
-    else if (k == 0) on_edge(cage_vertex(f, 1), cage_vertex(f, 2), j);
-    else if (i == 0) on_edge(cage_vertex(f, 2), cage_vertex(f, 0), n - j);
-    else shared = false;
+    if (i == 0 && j == 0)
+      on_vertex(cage_vertex(f, 0));
+    else if (i == n)
+      on_vertex(cage_vertex(f, 1));
+    else if (j == n)
+      on_vertex(cage_vertex(f, 2));
+    else if (j == 0)
+      on_edge(cage_vertex(f, 0), cage_vertex(f, 1), i);
+    else if (k == 0)
+      on_edge(cage_vertex(f, 1), cage_vertex(f, 2), j);
+    else if (i == 0)
+      on_edge(cage_vertex(f, 2), cage_vertex(f, 0), n - j);
+    else
+      shared = false;
     const auto found = grid_points_.find(key);
     if (found != grid_points_.end()) return found->second;
     const int point = add_sample(f, glm::vec2(i, j) / float(n), shared, seam);
@@ -331,7 +338,8 @@ class Tessellator {
       const size_t first = samples_.size();
       unit.inner.assign(size_t((n + 1) * (n + 1)), -1);
       if (n < 3) {
-        if (!regular(unit)) unit.inner_at(0, 0) = add_sample(unit.face, centroid(unit), false, false);
+        if (!regular(unit))
+          unit.inner_at(0, 0) = add_sample(unit.face, centroid(unit), false, false);
         return;
       }
       std::vector<glm::vec3> moved(unit.inner.size());
@@ -465,7 +473,7 @@ class Tessellator {
   void emit(Unit& unit) {
     const int n = unit.rate;
     const std::array<std::vector<ParamPoint>, 3> chains{outer_chain(unit, 0), outer_chain(unit, 1),
-                                                       outer_chain(unit, 2)};
+                                                        outer_chain(unit, 2)};
     const bool whole = regular(unit);
     auto at = [&](int a, int b) -> ParamPoint {
       if (whole && b == 0) return chains[0][size_t(a)];
@@ -504,10 +512,10 @@ int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level) {
   size_t first = 0;
   for (int size : cage.face_sizes) {
     for (int k = 0; k < size; ++k) {
-      pixels = std::max(pixels, camera.segment_pixels(
-                                    cage.positions[size_t(cage.face_vertices[first + size_t(k)])],
-                                    cage.positions[size_t(
-                                        cage.face_vertices[first + size_t((k + 1) % size)])]));
+      pixels = std::max(
+          pixels, camera.segment_pixels(
+                      cage.positions[size_t(cage.face_vertices[first + size_t(k)])],
+                      cage.positions[size_t(cage.face_vertices[first + size_t((k + 1) % size)])]));
     }
     first += size_t(size);
   }

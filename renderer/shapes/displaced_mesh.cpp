@@ -263,8 +263,8 @@ int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionS
   float pixels = 0.0f;  // the longest edge's projection
   for (const glm::uvec3& tri : mesh.triangles) {
     for (int k = 0; k < 3; ++k)
-      pixels = std::max(pixels, camera.segment_pixels(mesh.positions[tri[k]],
-                                                      mesh.positions[tri[(k + 1) % 3]]));
+      pixels = std::max(
+          pixels, camera.segment_pixels(mesh.positions[tri[k]], mesh.positions[tri[(k + 1) % 3]]));
   }
   int level = 0;
   while (level < kMaxSubdivisionLevel && pixels >= kSubPixelEdge &&
@@ -305,10 +305,9 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map, con
   auto start = std::chrono::steady_clock::now();
   const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
   out.cage_faces = cage.face_count();
-  const LimitTessellation surface = map.max_edge_pixels > 0.0f
-                                        ? adaptive_tessellation(cage, map, camera,
-                                                                out.max_edge_pixels)
-                                        : uniform_tessellation(cage, map);
+  const LimitTessellation surface =
+      map.max_edge_pixels > 0.0f ? adaptive_tessellation(cage, map, camera, out.max_edge_pixels)
+                                 : uniform_tessellation(cage, map);
   out.refine_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();

@@ -51,7 +51,8 @@ TEST(LimitSurface, FaceParametersRunFromTheFirstVertex) {
     for (int k = 0; k < 3; ++k) {
       const LimitPoint p = surface.evaluate(f, corners[k]);
       const glm::vec3& expected = limit.limit_positions[size_t(cage.face_vertices[3 * f + k])];
-      EXPECT_NEAR(glm::length(p.position - expected), 0.0f, 1e-5f) << "face " << f << " corner " << k;
+      EXPECT_NEAR(glm::length(p.position - expected), 0.0f, 1e-5f)
+          << "face " << f << " corner " << k;
     }
     const LimitPoint centre = surface.evaluate(f, {1.0f / 3.0f, 1.0f / 3.0f});
     EXPECT_NEAR(glm::length(centre.normal), 1.0f, 1e-5f);
@@ -70,8 +71,8 @@ TEST(AdaptiveTessellation, ZeroHeightKeepsThePlaneAndItsUv) {
   const Camera camera = camera_at({0.0f, 0.5f, 2.5f}, {0, 0, 0});
   AdaptiveRule rule;
   rule.max_edge_pixels = 4.0f;
-  const LimitTessellation t =
-      tessellate_adaptive(cage, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
+  const LimitTessellation t = tessellate_adaptive(
+      cage, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
   ASSERT_GT(t.triangles.size(), 100u);
   for (const glm::vec3& p : t.positions) {
     EXPECT_NEAR(p.y, 0.0f, 1e-6f);
@@ -149,8 +150,8 @@ TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
   for (int level = 4; level <= kMaxSubdivisionLevel; ++level) {
     map.level = level;
     const DisplacedMesh uniform = displace(make_plane({8.0f, 8.0f}, 1), map);
-    const EdgeStats stats = measure(uniform.mesh.triangles,
-                                    [&](unsigned v) { return uniform.mesh.positions[v]; });
+    const EdgeStats stats =
+        measure(uniform.mesh.triangles, [&](unsigned v) { return uniform.mesh.positions[v]; });
     if (double(stats.within) < within * double(stats.in_view) ||
         double(stats.beyond_stitch) > beyond * double(stats.in_view))
       continue;
@@ -197,8 +198,8 @@ TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
   EXPECT_EQ(open_edges(ball.mesh), 0u);
   size_t near = 0, far = 0;
   for (const glm::uvec3& t : ball.mesh.triangles) {
-    const float z = ball.mesh.positions[t.x].z + ball.mesh.positions[t.y].z +
-                    ball.mesh.positions[t.z].z;
+    const float z =
+        ball.mesh.positions[t.x].z + ball.mesh.positions[t.y].z + ball.mesh.positions[t.z].z;
     (z > 0.0f ? near : far) += 1;
   }
   // Measured 1.37 times as many (every cage face gets at least one unit's worth).
