@@ -118,8 +118,12 @@ constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the referen
 
 std::string level_setting(const DisplacementDesc& displacement) {
   if (displacement.sub_pixel) return kSubPixelSetting;
-  if (displacement.max_edge_pixels > 0.0f)
-    return "max_edge_pixels = " + format_number(displacement.max_edge_pixels);
+  if (displacement.max_edge_pixels > 0.0f) {
+    return "max_edge_pixels = " + format_number(displacement.max_edge_pixels) +
+           (displacement.flat_stretch > 1.0f
+                ? ", flat_stretch = " + format_number(displacement.flat_stretch)
+                : "");
+  }
   return "level = " + std::to_string(displacement.level);
 }
 

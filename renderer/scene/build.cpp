@@ -121,6 +121,7 @@ class Builder {
                           : desc.level;
     DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
     map.max_edge_pixels = adaptive_reference ? kSubPixelEdge : desc.max_edge_pixels;
+    map.flat_stretch = adaptive_reference ? 1.0f : desc.flat_stretch;
     if (adaptive_reference) {
       map.max_triangles = kMaxSubPixelTriangles;
       map.coarsen_to_fit = true;

@@ -147,6 +147,7 @@ struct DisplacementDesc {
   // Above zero: adaptive refinement instead of `level`, every displaced edge at most this many
   // pixels long in the camera.
   float max_edge_pixels = 0.0f;
+  float flat_stretch = 1.0f;  // with max_edge_pixels: AdaptiveRule::flat_stretch
   std::optional<SubdivisionScheme> scheme;   // default: Loop for triangle meshes
   float crease_angle = kDefaultCreaseAngle;  // radians (the scene writes degrees)
   // A bump map's height added to this one: to_reference's, for an object with both (the

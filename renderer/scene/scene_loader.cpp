@@ -256,6 +256,11 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
       static_cast<int>(r.integer("level", displacement.level, 0, kMaxSubdivisionLevel));
   displacement.max_edge_pixels = static_cast<float>(
       r.number("max_edge_pixels", displacement.max_edge_pixels, Range::above_up_to(0, 1e6)));
+  displacement.flat_stretch = static_cast<float>(
+      r.number("flat_stretch", displacement.flat_stretch, Range::closed(1, 64)));
+  if (r.get("flat_stretch") && !r.get("max_edge_pixels")) {
+    r.fail(r.loc_of("flat_stretch"), "'flat_stretch' applies to 'max_edge_pixels' only");
+  }
   if (r.get("level") && r.get("max_edge_pixels")) {
     r.fail(r.loc_of("max_edge_pixels"),
            "give 'level' (uniform refinement) or 'max_edge_pixels' (adaptive), not both");

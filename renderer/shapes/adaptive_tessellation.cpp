@@ -255,11 +255,24 @@ class Tessellator {
   }
 
   // The rate for a measured longest segment, or 0 when `rate` is kept.
-  int raised_rate(int rate, float longest) const {
-    const float e = rule_.max_edge_pixels;
-    if (!(longest > e) || rate >= max_rate_) return 0;
-    const float wanted = std::ceil(float(rate) * std::min(longest / e, float(max_rate_)));
+  // The rate that many times finer (`factor` from a measurement), or 0 when `rate` is kept.
+  int raised_rate(int rate, float factor) const {
+    if (!(factor > 1.0f) || rate >= max_rate_) return 0;
+    const float wanted = std::ceil(float(rate) * std::min(factor, float(max_rate_)));
     return std::min(max_rate_, std::max(rate + 1, int(wanted)));
+  }
+
+  // How many times finer a segment from a to b must be split: by its length over E, unless
+  // it is at most flat_stretch E long and the surface at its middle (`middle`, displaced)
+  // stays within kFlatDeviation E of it, when it is kept; the deviation falls with the square
+  // of the length.
+  float split_factor(const glm::vec3& a, const glm::vec3& b, const glm::vec3& middle) const {
+    const float e = rule_.max_edge_pixels;
+    const float length = measure(a, b) / e;
+    if (length <= 1.0f) return length;
+    const float deviation = measure(middle, 0.5f * (a + b)) / (kFlatDeviation * e);
+    if (deviation <= 1.0f && length <= rule_.flat_stretch) return 1.0f;
+    return std::min(length, std::max(length / rule_.flat_stretch, std::sqrt(deviation)));
   }
 
   // The first estimate of an edge's rate: its displaced ends' chord in E.
@@ -267,7 +280,7 @@ class Tessellator {
     const auto [face, from] = edge_creator_[size_t(index)];
     const glm::vec3 a = displaced_end(ends.first, face, from);
     const glm::vec3 b = displaced_end(ends.second, face, edge_creator_end_[size_t(index)]);
-    const float chord = measure(a, b) / rule_.max_edge_pixels;
+    const float chord = measure(a, b) / (rule_.flat_stretch * rule_.max_edge_pixels);
     return std::clamp(int(std::ceil(std::min(chord, float(max_rate_)))), 1, max_rate_);
   }
 
@@ -282,7 +295,7 @@ class Tessellator {
     std::vector<LimitPoint> points;
     for (int step = 0;; ++step) {
       points.clear();
-      float longest = 0.0f;
+      float factor = 0.0f;
       glm::vec3 last = a;
       for (int s = 1; s <= rate; ++s) {
         glm::vec3 next = b;
@@ -290,10 +303,14 @@ class Tessellator {
           points.push_back(surface_.evaluate(face, glm::mix(from, to, float(s) / float(rate))));
           next = displaced(points.back());
         }
-        longest = std::max(longest, measure(last, next));
+        const glm::vec2 middle = glm::mix(from, to, (float(s) - 0.5f) / float(rate));
+        const glm::vec3 halfway = rule_.flat_stretch > 1.0f
+                                      ? displaced(surface_.evaluate(face, middle))
+                                      : 0.5f * (last + next);  // unused: every edge within E
+        factor = std::max(factor, split_factor(last, next, halfway));
         last = next;
       }
-      const int raised = raised_rate(rate, longest);
+      const int raised = raised_rate(rate, factor);
       if (raised == 0 || step == kMaxRateSteps) break;
       rate = raised;
     }
@@ -349,7 +366,8 @@ class Tessellator {
           moved[size_t(a * (n + 1) + b)] = displaced(samples_.back());
         }
       }
-      const int raised = raised_rate(n, longest_inner_edge(unit, moved));
+      const int raised = raised_rate(
+          n, longest_inner_edge(unit, moved) / (rule_.flat_stretch * rule_.max_edge_pixels));
       if (raised == 0 || step == kMaxRateSteps) return;
       samples_.resize(first);  // measured too coarse: sampled again at the raised rate
       unit.rate = raised;
@@ -537,6 +555,8 @@ LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurfac
   }
   if (!(rule.max_edge_pixels > 0.0f))
     throw std::invalid_argument("tessellate_adaptive: max_edge_pixels must be positive");
+  if (!(rule.flat_stretch >= 1.0f))
+    throw std::invalid_argument("tessellate_adaptive: flat_stretch must be at least 1");
   const int level = unit_level(cage, camera, rule.max_level);
   return Tessellator(cage, surface, height, camera, rule, level).run();
 }

@@ -1,15 +1,19 @@
 // Adaptive tessellation of a displaced subdivision surface (`max_edge_pixels`): each face of
 // a triangle cage is cut into as many triangles as its displaced edges need to project to at
-// most E pixels, so that near, steep or bumpy parts get small triangles and distant, flat ones
-// large; uniform refinement (subdivision.h) splits every face alike.
+// most E pixels, so that near, steep or bumpy parts get small triangles and distant ones
+// large; uniform refinement (subdivision.h) splits every face alike. Where the surface is flat
+// against an edge (it stays within kFlatDeviation E of the edge's middle), the edge may be up
+// to flat_stretch E long: what a sine's samples per period decide, more than pixels do.
 //
 // Method: the cage is split uniformly into units (its faces at `unit level`: each unit edge
 // spans at most kUnitEdgePixels pixels), so that rates can change within a large face. Every
 // unit edge gets its own rate m (segments), found by evaluating the limit surface
 // (limit_surface.h) at m - 1 points, displacing them and measuring the segments on the film
 // (Camera::projected_pixels: a segment seen at a grazing angle is short), raising m until the
-// longest spans at most E. A unit's inner rate n
-// is its edges' largest, raised the same way until its inner lattice meets E. A unit whose
+// longest spans at most E (or flat_stretch E, where the surface at its middle is that flat; the
+// first estimate is the chord over flat_stretch E). A unit's inner rate n
+// is its edges' largest, raised until its inner lattice's edges are within flat_stretch E
+// (the edges' rates carry the flatness test). A unit whose
 // edges all have rate n is the regular lattice of rate n (uniform refinement's topology);
 // otherwise its inner lattice (the points at least one step from every edge) is stitched to
 // each edge's m + 1 points by a zip along the strip between them. Points on an edge are
@@ -23,7 +27,7 @@
 // No edge is split finer than uniform refinement at `max_level`.
 // Known failure modes: a height with detail finer than the first estimate's samples can be
 // missed (the rate is raised only where the samples show it); the zip's crossing edges can
-// reach about 1.5 E where an edge's rate is much coarser than its unit's; at a uv seam the
+// reach about 1.5 E (up to twice, measured) where an edge's rate is much coarser than its unit's; at a uv seam the
 // rate is measured with one side's heights.
 #pragma once
 
@@ -54,8 +58,15 @@ inline constexpr float kUnitEdgePixels = 32.0f;
 inline constexpr float kOutOfViewCoarsening = 8.0f;
 inline constexpr size_t kMaxTessellationUnits = size_t(1) << 18;
 
+// Where the displaced surface stays within this share of E of a segment (at its middle, on
+// the film), the segment may be longer than E (up to AdaptiveRule::flat_stretch times).
+inline constexpr float kFlatDeviation = 0.1f;
+
 struct AdaptiveRule {
   float max_edge_pixels = 1.0f;  // E
+  // Flat parts: segments up to this many times E where the surface stays within
+  // kFlatDeviation E of them. 1: every segment within E (a reference's rule).
+  float flat_stretch = 1.0f;
   int max_level = kMaxSubdivisionLevel;
   size_t max_triangles = size_t(1) << 26;
 };

@@ -235,6 +235,7 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
   const LimitSurface surface(cage, map.scheme);
   AdaptiveRule rule;
   rule.max_edge_pixels = map.max_edge_pixels;
+  rule.flat_stretch = map.flat_stretch;
   rule.max_triangles = map.max_triangles;
   for (;;) {
     try {

@@ -56,6 +56,7 @@ struct DisplacementMap {
   // Above zero: instead of `level`, adaptive refinement until every displaced edge projects
   // to at most this many pixels (renderer/shapes/adaptive_tessellation.h).
   float max_edge_pixels = 0.0f;
+  float flat_stretch = 1.0f;  // AdaptiveRule::flat_stretch
   // Adaptive refinement stops here (the triangles), or, with coarsen_to_fit, doubles
   // max_edge_pixels until it fits (a reference's cap).
   size_t max_triangles = kMaxDisplacedTriangles;

@@ -249,6 +249,10 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\ndisplacement = { texture = \"h\", max_edge_pixels = 0 }\n",
        7, 51, "'max_edge_pixels' must be"},
+      {"displacement_flat_stretch_without_adaptive",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", level = 3, flat_stretch = 4 }\n",
+       7, 59, "'flat_stretch' applies to 'max_edge_pixels' only"},
       {"displacement_adaptive_catmull_clark",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\n"

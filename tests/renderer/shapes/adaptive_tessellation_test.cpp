@@ -104,10 +104,6 @@ TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
   AdaptiveRule rule;
   rule.max_edge_pixels = 2.0f;
   const LimitTessellation t = tessellate_adaptive(cage, surface, height, camera, rule);
-  auto moved = [&](unsigned v) {
-    const size_t p = size_t(t.point_of[v]);
-    return t.positions[p] + height(t.uvs[v]) * t.normals[p];
-  };
   // The edges of a tessellation as the rule measures them: in view (its margin, an eighth of
   // the width), projected on the film; out of view, at their distance.
   struct EdgeStats {
@@ -227,6 +223,34 @@ TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
     }
   }
   EXPECT_EQ(missed, 0u) << "of " << columns * rows << " rays";
+}
+
+// Where the surface is flat against its edges (a plane without height), flat_stretch lets
+// them grow to that many times E: about its square fewer triangles, every edge in view still
+// within the stitches' bound (twice flat_stretch E).
+TEST(AdaptiveTessellation, FlatPartsGetLongerEdges) {
+  const PolygonMesh cage = welded_cage(make_plane({2.0f, 2.0f}, 1));
+  const LimitSurface surface(cage, SubdivisionScheme::kLoop);
+  const Camera camera = camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0});
+  AdaptiveRule strict;
+  strict.max_edge_pixels = 1.0f;
+  AdaptiveRule relaxed = strict;
+  relaxed.flat_stretch = 8.0f;
+  auto flat = [](glm::vec2) { return 0.0f; };
+  const LimitTessellation fine = tessellate_adaptive(cage, surface, flat, camera, strict);
+  const LimitTessellation coarse = tessellate_adaptive(cage, surface, flat, camera, relaxed);
+  EXPECT_LT(16 * coarse.triangles.size(), fine.triangles.size())
+      << coarse.triangles.size() << " against " << fine.triangles.size();
+  float longest = 0.0f;
+  for (const glm::uvec3& tri : coarse.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3& a = coarse.positions[size_t(coarse.point_of[tri[k]])];
+      const glm::vec3& b = coarse.positions[size_t(coarse.point_of[tri[(k + 1) % 3]])];
+      if (camera.may_see_segment(a, b, 25.0f)) longest = std::max(longest, camera.projected_pixels(a, b));
+    }
+  }
+  EXPECT_LE(longest, 2.0f * relaxed.flat_stretch * relaxed.max_edge_pixels);  // measured 1.72
+  EXPECT_GT(longest, 2.0f * relaxed.max_edge_pixels);
 }
 
 // No edge is split finer than uniform refinement at the rule's deepest level: asked for far
