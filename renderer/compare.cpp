@@ -45,6 +45,18 @@ std::vector<ErrorRegion> write_worst_crops(const Image& approx, const Image& ref
   return worst;
 }
 
+// The error image with the silhouette mask as a second channel.
+Image error_with_mask(const Image& error, const Image& silhouette) {
+  Image out(error.width(), error.height(), {"error", "silhouette"});
+  for (int y = 0; y < error.height(); ++y) {
+    for (int x = 0; x < error.width(); ++x) {
+      out.at(x, y, 0) = error.at(x, y, 0);
+      out.at(x, y, 1) = silhouette.at(x, y, 0);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Comparison compare_renders(const RenderResult& approx, const RenderResult& reference,
@@ -60,6 +72,7 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
   try {
     const Image a = measured(approx.film), r = measured(reference.film);
     comparison.image = compare_images(a, r);
+    comparison.silhouette = split_error(a, r, silhouette_mask(a, r));
     for (const std::string& light : reference.light_names) {
       comparison.lights[light] = compare_visibility(a, r, light);
     }
@@ -103,6 +116,10 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   write_image(display_rgb(reference.film), out("reference.png"));
   const Image error = error_image(approx.film, reference.film);
   result.error_scale = write_heatmap(error, out("error.png"));
+  // The same heatmap with the silhouette pixels marked, and both as channels of one EXR.
+  const Image silhouette = silhouette_mask(approx.film, reference.film);
+  write_heatmap(error, out("error_silhouette.png"), &silhouette);
+  write_image(error_with_mask(error, silhouette), out("error.exr"));
   const std::vector<ErrorRegion> worst =
       write_worst_crops(approx.film, reference.film, error, result.error_scale, options.out_dir);
   // The approximation's mip levels in false colour (0 where nothing is mip-mapped).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/metrics.h"
+#include "renderer/silhouette_split.h"
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
@@ -27,6 +28,7 @@ struct CompareOptions {
 // The metrics of one approximate film against its reference.
 struct Comparison {
   ImageMetrics image;
+  SilhouetteSplit silhouette;  // the error on and off the pixels whose surfaces differ
   std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
 };
 

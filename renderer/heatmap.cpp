@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string_view>
 
 namespace mapray {
@@ -108,6 +109,13 @@ std::string format_scale(float scale) {
   return buffer;
 }
 
+// A marked pixel's colour: dark blue at 0 to cyan at 1, apart from the heat colours.
+std::array<unsigned char, 3> marked_color(float t) {
+  t = std::isfinite(t) ? std::clamp(t, 0.0f, 1.0f) : 1.0f;
+  return {0, static_cast<unsigned char>(40.0f + 215.0f * t),
+          static_cast<unsigned char>(110.0f + 145.0f * t)};
+}
+
 }  // namespace
 
 std::array<unsigned char, 3> heat_color(float t) {
@@ -125,7 +133,7 @@ std::array<unsigned char, 3> heat_color(float t) {
   return color;
 }
 
-Heatmap make_heatmap(const Image& error) {
+Heatmap make_heatmap(const Image& error, const Image* mask) {
   const int w = error.width(), h = error.height();
   float max_error = 0.0f;
   for (int y = 0; y < h; ++y) {
@@ -152,7 +160,11 @@ Heatmap make_heatmap(const Image& error) {
   const std::array<unsigned char, 3> white{255, 255, 255}, ink{20, 20, 20};
   Canvas canvas(heatmap.width, heatmap.height, white);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) canvas.set(x, y, heat_color(error.at(x, y, 0) / heatmap.scale));
+    for (int x = 0; x < w; ++x) {
+      const float t = error.at(x, y, 0) / heatmap.scale;
+      const bool marked = mask && mask->at(x, y, 0) > 0.5f;
+      canvas.set(x, y, marked ? marked_color(t) : heat_color(t));
+    }
   }
 
   // The bar runs from 0 at the bottom row to the scale at the top row.
@@ -169,8 +181,10 @@ Heatmap make_heatmap(const Image& error) {
   return heatmap;
 }
 
-float write_heatmap(const Image& error, const std::string& path) {
-  const Heatmap heatmap = make_heatmap(error);
+float write_heatmap(const Image& error, const std::string& path, const Image* mask) {
+  if (mask && (mask->width() != error.width() || mask->height() != error.height()))
+    throw std::invalid_argument("write_heatmap: the mask's size differs from the error's");
+  const Heatmap heatmap = make_heatmap(error, mask);
   write_png_rgb8(path, heatmap.width, heatmap.height, heatmap.rgb);
   return heatmap.scale;
 }

@@ -99,6 +99,17 @@ void write_images(std::ostringstream& h, const ReportInputs& in) {
     << "</td></tr>\n<tr><th class=\"l\">PSNR (dB, peak 1)</th><td>"
     << format_number(m.psnr_db, "%.3f") << "</td></tr>\n<tr><th class=\"l\">SSIM (tone-mapped "
     << "luma)</th><td>" << format_number(m.ssim, "%.5f") << "</td></tr>\n</table>\n";
+  const SilhouetteSplit& s = in.comparison.silhouette;
+  h << "<h2>Silhouette and interior</h2>\n<p>Silhouette pixels: the two renders' primary hits "
+    << "lie on different surfaces there (blue to cyan in the heatmap, same scale).</p>\n"
+    << "<figure><img src=\"error_silhouette.png\" alt=\"error heatmap, silhouette marked\">"
+    << "</figure>\n<table>\n<tr><th class=\"l\"></th><th>pixels</th><th>RMSE</th>"
+    << "<th>share of squared error</th></tr>\n<tr><th class=\"l\">silhouette</th><td>"
+    << s.silhouette_pixels << "</td><td>" << format_number(s.silhouette_rmse) << "</td><td>"
+    << format_number(s.silhouette_share, "%.3f") << "</td></tr>\n<tr><th class=\"l\">"
+    << "interior</th><td>" << (s.pixels - s.silhouette_pixels) << "</td><td>"
+    << format_number(s.interior_rmse) << "</td><td>" << format_number(1.0 - s.silhouette_share, "%.3f")
+    << "</td></tr>\n</table>\n";
 }
 
 // The worst squares of the error image, zoomed, each beside its heatmap (same scale).

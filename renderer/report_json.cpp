@@ -53,6 +53,13 @@ nlohmann::json make_report_json(const ReportInputs& in) {
   report["metrics"] = {{"rmse", finite_or_null(m.rmse)},
                        {"psnr_db", finite_or_null(m.psnr_db)},
                        {"ssim", finite_or_null(m.ssim)}};
+  // Pixels whose primary hits lie on different surfaces (silhouette_split.h), and the rest.
+  const SilhouetteSplit& s = in.comparison.silhouette;
+  report["silhouette"] = {{"pixels", s.silhouette_pixels},
+                          {"fraction", s.pixels > 0 ? double(s.silhouette_pixels) / s.pixels : 0.0},
+                          {"rmse", finite_or_null(s.silhouette_rmse)},
+                          {"interior_rmse", finite_or_null(s.interior_rmse)},
+                          {"share_of_squared_error", finite_or_null(s.silhouette_share)}};
 
   // Each approximation as written, its reference, and its figures (figures.h) in the
   // approximate render; a shadow technique's lookups are its queries alone against exact rays

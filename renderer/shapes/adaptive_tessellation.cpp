@@ -19,6 +19,13 @@ namespace {
 // measurement, so two or three are usual).
 constexpr int kMaxRateSteps = 6;
 
+// No segment is split once the undisplaced surface under it spans less than this share of E:
+// where the height steps (a brick's edge), the displaced segment stays long however fine the
+// split, and a unit's rate is one for all of it, so following the step would refine whole
+// units far below the pixels (measured: 13 to 19 M triangles for the brick pair's reference at
+// a quarter of E).
+constexpr float kFinestSpacing = 1.0f;
+
 // A segment is in view unless it lies beyond one side of the film widened by this share of
 // its width.
 constexpr float kViewMargin = 0.125f;
@@ -296,19 +303,23 @@ class Tessellator {
     for (int step = 0;; ++step) {
       points.clear();
       float factor = 0.0f;
-      glm::vec3 last = a;
+      glm::vec3 last = a, last_limit = samples_[size_t(ends.first)].position;
       for (int s = 1; s <= rate; ++s) {
-        glm::vec3 next = b;
+        glm::vec3 next = b, next_limit = samples_[size_t(ends.second)].position;
         if (s < rate) {
           points.push_back(surface_.evaluate(face, glm::mix(from, to, float(s) / float(rate))));
           next = displaced(points.back());
+          next_limit = points.back().position;
         }
         const glm::vec2 middle = glm::mix(from, to, (float(s) - 0.5f) / float(rate));
         const glm::vec3 halfway = rule_.flat_stretch > 1.0f
                                       ? displaced(surface_.evaluate(face, middle))
                                       : 0.5f * (last + next);  // unused: every edge within E
-        factor = std::max(factor, split_factor(last, next, halfway));
+        const float spacing = measure(last_limit, next_limit);
+        factor = std::max(factor, std::min(split_factor(last, next, halfway),
+                                           spacing / (kFinestSpacing * rule_.max_edge_pixels)));
         last = next;
+        last_limit = next_limit;
       }
       const int raised = raised_rate(rate, factor);
       if (raised == 0 || step == kMaxRateSteps) break;
@@ -366,8 +377,7 @@ class Tessellator {
           moved[size_t(a * (n + 1) + b)] = displaced(samples_.back());
         }
       }
-      const int raised = raised_rate(
-          n, longest_inner_edge(unit, moved) / (rule_.flat_stretch * rule_.max_edge_pixels));
+      const int raised = raised_rate(n, inner_split_factor(unit, moved));
       if (raised == 0 || step == kMaxRateSteps) return;
       samples_.resize(first);  // measured too coarse: sampled again at the raised rate
       unit.rate = raised;
@@ -378,17 +388,26 @@ class Tessellator {
     return (unit.param[0] + unit.param[1] + unit.param[2]) / 3.0f;
   }
 
-  float longest_inner_edge(Unit& unit, const std::vector<glm::vec3>& moved) const {
+  // How many times finer the inner lattice must be: its longest displaced edge over
+  // flat_stretch E, each edge no finer than kFinestSpacing allows.
+  float inner_split_factor(const Unit& unit, const std::vector<glm::vec3>& moved) const {
     const int n = unit.rate;
-    auto at = [&](int a, int b) { return moved[size_t(a * (n + 1) + b)]; };
-    float longest = 0.0f;
+    const float e = rule_.flat_stretch * rule_.max_edge_pixels;
+    auto edge = [&](int a0, int b0, int a1, int b1) {
+      const size_t i = size_t(a0 * (n + 1) + b0), j = size_t(a1 * (n + 1) + b1);
+      const float displaced_length = measure(moved[i], moved[j]) / e;
+      const float spacing = measure(samples_[size_t(unit.inner[i])].position,
+                                    samples_[size_t(unit.inner[j])].position);
+      return std::min(displaced_length, spacing / (kFinestSpacing * rule_.max_edge_pixels));
+    };
+    float factor = 0.0f;
     for (int a = 1; a <= n - 2; ++a) {
       for (int b = 1; a + b <= n - 2; ++b) {
-        longest = std::max({longest, measure(at(a, b), at(a + 1, b)),
-                            measure(at(a, b), at(a, b + 1)), measure(at(a + 1, b), at(a, b + 1))});
+        factor = std::max({factor, edge(a, b, a + 1, b), edge(a, b, a, b + 1),
+                           edge(a + 1, b, a, b + 1)});
       }
     }
-    return longest;
+    return factor;
   }
 
   static size_t unit_triangles(int n, const std::array<int, 3>& m, bool regular) {

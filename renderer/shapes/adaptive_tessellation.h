@@ -25,6 +25,10 @@
 // of it is rendered with coarser triangles, and seen from the light a surface the camera sees
 // at a grazing angle may need more than the film does).
 // No edge is split finer than uniform refinement at `max_level`.
+// Where the height steps or is steep, a displaced segment stays long however finely it is
+// split: no segment is split once the undisplaced surface under it spans E or less, so edges
+// the displacement stretches stay longer than E. A long, thin cage face (a fan's spoke) is
+// refined to its long edges' rate in every direction.
 // Known failure modes: a height with detail finer than the first estimate's samples can be
 // missed (the rate is raised only where the samples show it); the zip's crossing edges can
 // reach about 1.5 E (up to twice, measured) where an edge's rate is much coarser than its unit's; at a uv seam the
