@@ -45,6 +45,15 @@ std::vector<ErrorRegion> write_worst_crops(const Image& approx, const Image& ref
   return worst;
 }
 
+ErrorSources split_sources(const RenderResult& approx, const RenderResult& reference,
+                           const RenderResult& unshadowed, const std::optional<PixelRegion>& region) {
+  auto measured = [&](const Image& film) {
+    return region ? film.crop(region->x0, region->y0, region->x1, region->y1) : film;
+  };
+  const Image a = measured(approx.film), r = measured(reference.film);
+  return error_sources(a, r, measured(unshadowed.film), silhouette_mask(a, r));
+}
+
 // The error image with the silhouette mask as a second channel.
 Image error_with_mask(const Image& error, const Image& silhouette) {
   Image out(error.width(), error.height(), {"error", "silhouette"});
@@ -88,7 +97,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   const SceneDesc scene = load_scene(scene_path, overrides);
   const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
   // The approximation's film, the reference's and their error images are held together.
-  check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
+  check_memory_budget(scene, options.render.max_memory_bytes,
+                      kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
 
   // Create the folder before the (long) renders so a bad path fails at once.
   create_output_folder(options.out_dir);
@@ -105,6 +115,11 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
 
   CompareResult result;
   result.comparison = compare_renders(approx, reference, options.region);
+  if (options.error_sources) {
+    render.progress_label = "reference, undisplaced shadows";
+    const RenderResult unshadowed = render_scene(with_undisplaced_shadows(reference_scene), render);
+    result.comparison.sources = split_sources(approx, reference, unshadowed, options.region);
+  }
   result.approx_s = approx.render_s;
   result.reference_s = reference.render_s;
   result.approx_build_s = approx.build_s;

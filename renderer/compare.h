@@ -22,6 +22,9 @@ struct CompareOptions {
   // Swap only this approximation (an approximation.h name) for its reference; everything
   // else, samples per pixel included, stays as written.
   std::optional<std::string> only;
+  // Also render the reference with its displaced objects' shadows cast by their undisplaced
+  // surfaces (with_undisplaced_shadows) and report the error's sources (ErrorSources).
+  bool error_sources = false;
   RenderOptions render;
 };
 
@@ -29,6 +32,7 @@ struct CompareOptions {
 struct Comparison {
   ImageMetrics image;
   SilhouetteSplit silhouette;  // the error on and off the pixels whose surfaces differ
+  std::optional<ErrorSources> sources;  // with CompareOptions::error_sources
   std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
 };
 

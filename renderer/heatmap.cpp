@@ -134,6 +134,8 @@ std::array<unsigned char, 3> heat_color(float t) {
 }
 
 Heatmap make_heatmap(const Image& error, const Image* mask) {
+  if (mask && (mask->width() != error.width() || mask->height() != error.height()))
+    throw std::invalid_argument("make_heatmap: the mask's size differs from the error's");
   const int w = error.width(), h = error.height();
   float max_error = 0.0f;
   for (int y = 0; y < h; ++y) {
@@ -182,8 +184,6 @@ Heatmap make_heatmap(const Image& error, const Image* mask) {
 }
 
 float write_heatmap(const Image& error, const std::string& path, const Image* mask) {
-  if (mask && (mask->width() != error.width() || mask->height() != error.height()))
-    throw std::invalid_argument("write_heatmap: the mask's size differs from the error's");
   const Heatmap heatmap = make_heatmap(error, mask);
   write_png_rgb8(path, heatmap.width, heatmap.height, heatmap.rgb);
   return heatmap.scale;

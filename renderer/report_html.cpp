@@ -108,8 +108,15 @@ void write_images(std::ostringstream& h, const ReportInputs& in) {
     << s.silhouette_pixels << "</td><td>" << format_number(s.silhouette_rmse) << "</td><td>"
     << format_number(s.silhouette_share, "%.3f") << "</td></tr>\n<tr><th class=\"l\">"
     << "interior</th><td>" << (s.pixels - s.silhouette_pixels) << "</td><td>"
-    << format_number(s.interior_rmse) << "</td><td>" << format_number(1.0 - s.silhouette_share, "%.3f")
+    << format_number(s.interior_rmse) << "</td><td>" << format_number(s.silhouette_share > 0.0 || s.interior_rmse > 0.0 ? 1.0 - s.silhouette_share : 0.0, "%.3f")
     << "</td></tr>\n</table>\n";
+  if (const std::optional<ErrorSources>& e = in.comparison.sources) {
+    h << "<p>Shares of the squared error (measured apart, so they need not add up to 1): "
+      << "silhouettes " << format_number(e->silhouette, "%.3f") << ", the displaced surface's "
+      << "shadows on itself " << format_number(e->self_shadowing, "%.3f")
+      << ", self-occlusion and shading " << format_number(e->self_occlusion_and_shading, "%.3f")
+      << ".</p>\n";
+  }
 }
 
 // The worst squares of the error image, zoomed, each beside its heatmap (same scale).

@@ -60,6 +60,12 @@ nlohmann::json make_report_json(const ReportInputs& in) {
                           {"rmse", finite_or_null(s.silhouette_rmse)},
                           {"interior_rmse", finite_or_null(s.interior_rmse)},
                           {"share_of_squared_error", finite_or_null(s.silhouette_share)}};
+  if (const std::optional<ErrorSources>& e = in.comparison.sources) {
+    report["error_sources"] = {
+        {"silhouette", finite_or_null(e->silhouette)},
+        {"self_shadowing", finite_or_null(e->self_shadowing)},
+        {"self_occlusion_and_shading", finite_or_null(e->self_occlusion_and_shading)}};
+  }
 
   // Each approximation as written, its reference, and its figures (figures.h) in the
   // approximate render; a shadow technique's lookups are its queries alone against exact rays

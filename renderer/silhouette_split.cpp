@@ -22,6 +22,29 @@ void require_same_size(const Image& a, const Image& b) {
     throw std::invalid_argument("films of different or empty sizes");
 }
 
+std::array<int, 3> rgb_of(const Image& image, const char* which) {
+  std::array<int, 3> channels{};
+  for (size_t c = 0; c < 3; ++c)
+    channels[c] = require_channel(image, std::string(1, "RGB"[c]), which);
+  return channels;
+}
+
+// The summed squared R, G, B difference of a and b over the pixels where the mask is `on`.
+double squared_error(const Image& a, const Image& b, const Image& mask, bool on) {
+  const std::array<int, 3> ca = rgb_of(a, "first"), cb = rgb_of(b, "second");
+  double sum = 0.0;
+  for (int y = 0; y < b.height(); ++y) {
+    for (int x = 0; x < b.width(); ++x) {
+      if ((mask.at(x, y, 0) > 0.5f) != on) continue;
+      for (size_t c = 0; c < 3; ++c) {
+        const double d = double(a.at(x, y, ca[c])) - double(b.at(x, y, cb[c]));
+        sum += d * d;
+      }
+    }
+  }
+  return sum;
+}
+
 }  // namespace
 
 Image silhouette_mask(const Image& approx, const Image& reference) {
@@ -40,23 +63,35 @@ Image silhouette_mask(const Image& approx, const Image& reference) {
   return mask;
 }
 
+ErrorSources error_sources(const Image& approx, const Image& reference,
+                           const Image& reference_undisplaced_shadows, const Image& mask) {
+  require_same_size(approx, reference);
+  require_same_size(approx, reference_undisplaced_shadows);
+  require_same_size(approx, mask);
+  const double total =
+      squared_error(approx, reference, mask, true) + squared_error(approx, reference, mask, false);
+  ErrorSources sources;
+  if (!(total > 0.0)) return sources;
+  sources.silhouette = squared_error(approx, reference, mask, true) / total;
+  sources.self_shadowing =
+      squared_error(reference, reference_undisplaced_shadows, mask, false) / total;
+  sources.self_occlusion_and_shading =
+      squared_error(approx, reference_undisplaced_shadows, mask, false) / total;
+  return sources;
+}
+
 SilhouetteSplit split_error(const Image& approx, const Image& reference, const Image& mask) {
   require_same_size(approx, reference);
   require_same_size(approx, mask);
-  std::array<int, 3> ca{}, cr{};
-  for (int c = 0; c < 3; ++c) {
-    const std::string name(1, "RGB"[c]);
-    ca[size_t(c)] = require_channel(approx, name, "approx");
-    cr[size_t(c)] = require_channel(reference, name, "reference");
-  }
+  const std::array<int, 3> ca = rgb_of(approx, "approx"), cr = rgb_of(reference, "reference");
   double squared[2] = {0.0, 0.0};  // interior, silhouette
   long long count[2] = {0, 0};
   for (int y = 0; y < reference.height(); ++y) {
     for (int x = 0; x < reference.width(); ++x) {
       const int part = mask.at(x, y, 0) > 0.5f ? 1 : 0;
       for (int c = 0; c < 3; ++c) {
-        const double d = double(approx.at(x, y, ca[size_t(c)])) -
-                         double(reference.at(x, y, cr[size_t(c)]));
+        const double d =
+            double(approx.at(x, y, ca[size_t(c)])) - double(reference.at(x, y, cr[size_t(c)]));
         squared[part] += d * d;
       }
       ++count[part];

@@ -27,6 +27,23 @@ struct SilhouetteSplit {
   double silhouette_share = 0.0;
 };
 
+// Bump mapping's error by what it leaves out, each a share of the summed squared error of the
+// approximation against the reference: its silhouettes (SilhouetteSplit::silhouette_share);
+// on the interior pixels, the displaced surface's shadows on itself (the reference against
+// itself with shadows from the undisplaced surface, with_undisplaced_shadows in
+// approximation.h); and the rest there, the approximation against that second reference
+// (self-occlusion and shading). The three need not add up to 1: the parts are measured
+// separately, not split from one sum.
+struct ErrorSources {
+  double silhouette = 0.0;
+  double self_shadowing = 0.0;
+  double self_occlusion_and_shading = 0.0;
+};
+
+// Throws std::invalid_argument as split_error does.
+ErrorSources error_sources(const Image& approx, const Image& reference,
+                           const Image& reference_undisplaced_shadows, const Image& mask);
+
 // One channel, "silhouette": 1 on silhouette pixels, else 0. Throws std::invalid_argument
 // when the sizes differ or a film lacks `depth`.
 Image silhouette_mask(const Image& approx, const Image& reference);

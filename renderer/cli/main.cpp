@@ -155,6 +155,7 @@ struct Arguments {
   int repeats = 5;
   int sweep_repeats = 1;
   bool thread_scaling = false;
+  bool error_sources = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
 };
 
@@ -189,6 +190,9 @@ Commands add_commands(CLI::App& app, Arguments& a) {
     command->add_option("--only", a.only,
                         "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
   }
+  c.compare->add_flag("--error-sources", a.error_sources,
+                      "Also render the reference with shadows from the undisplaced surfaces and "
+                      "report the error's shares: silhouettes, self-shadowing, the rest");
   c.sweep
       ->add_option("--repeats", a.sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
@@ -223,6 +227,7 @@ int run_compare_command(const Arguments& a) {
   options.reference_spp = a.reference_spp;
   if (!a.region.empty()) options.region = parse_region(a.region);
   options.only = a.only;
+  options.error_sources = a.error_sources;
   options.render = a.common.render_options("compare");
   CompareResult result = run_compare(a.scene_path, a.common.overrides(), options);
   if (!a.common.quiet) {

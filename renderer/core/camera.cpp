@@ -90,6 +90,7 @@ float Camera::projected_pixels(const glm::vec3& a, const glm::vec3& b) const {
 float Camera::segment_pixels(const glm::vec3& a, const glm::vec3& b) const {
   const glm::vec3 ab = b - a;
   const float length2 = glm::dot(ab, ab);
+  if (!(length2 > 0.0f)) return 0.0f;
   const glm::vec3& eye = frame_.position;
   const float t = length2 > 0.0f ? std::clamp(glm::dot(eye - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
   // A floor keeps a segment through the eye finite.

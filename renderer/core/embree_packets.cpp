@@ -20,7 +20,7 @@ void init_coherent(RTCIntersectContext& context) {
 
 // Lane i of a packet from a ray.
 template <typename Packet>
-void load_lane(Packet& packet, int i, const Ray& ray) {
+void load_lane(Packet& packet, int i, const Ray& ray, uint32_t mask) {
   packet.org_x[i] = ray.origin.x;
   packet.org_y[i] = ray.origin.y;
   packet.org_z[i] = ray.origin.z;
@@ -30,7 +30,7 @@ void load_lane(Packet& packet, int i, const Ray& ray) {
   packet.tnear[i] = ray.tmin;
   packet.tfar[i] = ray.tmax;
   packet.time[i] = 0.0f;
-  packet.mask[i] = 0xFFFFFFFFu;
+  packet.mask[i] = mask;
   packet.id[i] = 0;
   packet.flags[i] = 0;
 }
@@ -51,7 +51,7 @@ void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord
       valid[i] = i < n ? -1 : 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-      if (i < n) load_lane(packet.ray, i, rays[first + i]);
+      if (i < n) load_lane(packet.ray, i, rays[first + i], camera_ray_mask_);
     }
     RTCIntersectContext context;
     init_coherent(context);
@@ -85,7 +85,7 @@ void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> o
       // An empty interval holds no occluder (as occluded() answers): its lane stays invalid.
       const bool live = i < n && rays[first + i].tmax > rays[first + i].tmin;
       valid[i] = live ? -1 : 0;
-      if (live) load_lane(packet, i, rays[first + i]);
+      if (live) load_lane(packet, i, rays[first + i], shadow_ray_mask_);
     }
     RTCIntersectContext context;
     init_coherent(context);

@@ -284,6 +284,7 @@ bool EmbreeScene::intersect(const Ray& ray, HitRecord& hit) const {
   rtcInitIntersectContext(&context);
   RTCRayHit rayhit;
   rayhit.ray = to_rtc(ray);
+  rayhit.ray.mask = camera_ray_mask_;
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rayhit);
@@ -292,11 +293,21 @@ bool EmbreeScene::intersect(const Ray& ray, HitRecord& hit) const {
   return true;
 }
 
+void EmbreeScene::set_visibility(unsigned geometry_id, Visibility visibility) {
+  if (visibility == Visibility::kAll) return;
+  const uint32_t bit = visibility == Visibility::kCameraOnly ? kCameraBit : kShadowBit;
+  RTCGeometry geometry = rtcGetGeometry(scene_, geometry_id);
+  rtcSetGeometryMask(geometry, bit);
+  rtcCommitGeometry(geometry);
+  (visibility == Visibility::kCameraOnly ? shadow_ray_mask_ : camera_ray_mask_) &= ~bit;
+}
+
 bool EmbreeScene::occluded(const Ray& ray) const {
   if (!(ray.tmax > ray.tmin)) return false;  // an empty interval holds no occluder
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r = to_rtc(ray);
+  r.mask = shadow_ray_mask_;
   rtcOccluded1(scene_, &context, &r);
   return r.tfar == -kInfinity;  // Embree sets tfar to -inf on a hit
 }

@@ -102,6 +102,12 @@ class EmbreeScene {
   static constexpr int kPacketSize = 16;
   void intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const;
   void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> occluded) const;
+
+  // Which rays see a geometry: all (the default), only camera and mirror rays (intersect),
+  // or only shadow rays (occluded): a reference whose shadows come from another surface than
+  // the one seen (a displaced object's undisplaced one). Before commit.
+  enum class Visibility { kAll, kCameraOnly, kShadowOnly };
+  void set_visibility(unsigned geometry_id, Visibility visibility);
   // Every surface crossing in (tmin, tmax), sorted by t (an intersection filter keeps the
   // traversal going). For shadow volumes' crossing counts and similar queries.
   void all_hits(const Ray& ray, std::vector<HitRecord>& hits) const;
@@ -123,6 +129,11 @@ class EmbreeScene {
   uint64_t memory_bytes_ = 0;
   double build_s_ = 0.0;
   glm::vec3 lower_{0.0f}, upper_{0.0f};
+  // Embree ray masks: every geometry has all bits but camera-only (kCameraBit) and
+  // shadow-only (kShadowBit) ones, and each kind of ray leaves out the other's bit.
+  static constexpr uint32_t kCameraBit = 2, kShadowBit = 4;
+  uint32_t camera_ray_mask_ = 0xFFFFFFFFu;
+  uint32_t shadow_ray_mask_ = 0xFFFFFFFFu;
 };
 
 }  // namespace mapray

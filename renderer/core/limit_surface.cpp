@@ -1,6 +1,7 @@
 // The limit surface through OpenSubdiv's patch table; see limit_surface.h.
 #include "renderer/core/limit_surface.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -179,6 +179,14 @@ std::vector<Approximation> approximations(const SceneDesc& scene) {
   return out;
 }
 
+SceneDesc with_undisplaced_shadows(const SceneDesc& reference) {
+  SceneDesc out = reference;
+  for (auto& [name, object] : out.objects) {
+    if (!object.displacement.texture.empty()) object.undisplaced_shadows = true;
+  }
+  return out;
+}
+
 SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp,
                        const std::optional<std::string>& only) {
   SceneDesc reference = scene;

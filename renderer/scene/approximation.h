@@ -48,4 +48,9 @@ std::string bump_name(const std::string& material);
 SceneDesc to_reference(const SceneDesc& scene, std::optional<int> reference_spp = std::nullopt,
                        const std::optional<std::string>& only = std::nullopt);
 
+// The reference with every displaced object's shadows cast by its undisplaced surface (the
+// same refinement without the heights) while the camera sees the displaced one: what a bump
+// map misses because the displaced surface shadows itself can be told apart.
+SceneDesc with_undisplaced_shadows(const SceneDesc& reference);
+
 }  // namespace mapray

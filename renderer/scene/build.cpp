@@ -73,12 +73,13 @@ class Builder {
     return texture;
   }
 
-  void add_shape(std::shared_ptr<const Shape> shape, int material) {
+  unsigned add_shape(std::shared_ptr<const Shape> shape, int material) {
     const unsigned id = shape->add_to(*out_.scene);
     if (out_.shapes.size() <= id) out_.shapes.resize(id + 1);
     out_.shapes[id] = std::move(shape);
     if (out_.geometry_material.size() <= id) out_.geometry_material.resize(id + 1);
     out_.geometry_material[id] = material;
+    return id;
   }
 
   // Receives one object's shapes: each with the object's material, or its file's own.
@@ -86,25 +87,38 @@ class Builder {
    public:
     ObjectSink(Builder& builder, const ObjectDesc& object) : builder_(builder), object_(object) {}
     void add(std::shared_ptr<const Shape> shape) override {
-      builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
-                                builder_.material_index(object_.material));
+      place(std::move(shape), builder_.material_index(object_.material));
     }
     void add_with_file_material(std::shared_ptr<const Shape> shape,
                                 const FileMaterial& material) override {
-      builder_.add_object_shape(object_, builder_.displaced(object_, std::move(shape)),
-                                builder_.file_material(object_, material));
+      place(std::move(shape), builder_.file_material(object_, material));
     }
 
    private:
+    void place(std::shared_ptr<const Shape> shape, int material) {
+      DisplacedShapes shapes = builder_.displaced(object_, std::move(shape));
+      const unsigned id = builder_.add_object_shape(object_, std::move(shapes.seen), material);
+      if (!shapes.shadow_caster) return;
+      // The camera sees the displaced surface, shadow rays the undisplaced one.
+      builder_.out_.scene->set_visibility(id, EmbreeScene::Visibility::kCameraOnly);
+      const unsigned caster = builder_.add_shape(std::move(shapes.shadow_caster), material);
+      builder_.out_.scene->set_visibility(caster, EmbreeScene::Visibility::kShadowOnly);
+    }
+
     Builder& builder_;
     const ObjectDesc& object_;
   };
 
-  // The shape as its object's displacement map moves it (the shape itself without one).
-  std::shared_ptr<const Shape> displaced(const ObjectDesc& object,
-                                         std::shared_ptr<const Shape> shape) {
+  struct DisplacedShapes {
+    std::shared_ptr<const Shape> seen;
+    std::shared_ptr<const Shape> shadow_caster;  // with ObjectDesc::undisplaced_shadows
+  };
+
+  // The shape as its object's displacement map moves it (the shape itself without one), and
+  // its undisplaced surface where that casts the shadows.
+  DisplacedShapes displaced(const ObjectDesc& object, std::shared_ptr<const Shape> shape) {
     const DisplacementDesc& desc = object.displacement;
-    if (desc.texture.empty()) return shape;
+    if (desc.texture.empty()) return {std::move(shape), nullptr};
     // A bump map's reference displaces its objects: say so, since the scene has no such key.
     const std::string what = "object '" + object.name + "': " +
                              (desc.from_bump ? "the reference of its material's bump map: " : "");
@@ -130,6 +144,7 @@ class Builder {
       map.bump_height = texture(desc.bump_texture);
       map.bump_scale = desc.bump_scale;
     }
+    map.keep_undisplaced = object.undisplaced_shadows;
     DisplacedMesh result;
     try {
       result = displace(*cage, map, out_.camera.get());
@@ -166,16 +181,23 @@ class Builder {
     figures.memory_bytes += result.mesh.memory_bytes();
     const size_t triangles = result.mesh.triangles.size();
     figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
-    return std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
-                                             std::move(result.mesh));
+    DisplacedShapes out{std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
+                                                          std::move(result.mesh)),
+                        nullptr};
+    if (object.undisplaced_shadows) {
+      figures.memory_bytes += result.undisplaced.memory_bytes();
+      out.shadow_caster = std::make_shared<const MeshShape>(
+          object.name, shape->world_from_object(), std::move(result.undisplaced));
+    }
+    return out;
   }
 
-  void add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
-                        int material) {
+  unsigned add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
+                            int material) {
     // Shapes that hold vertex arrays (meshes) are listed with them.
     if (!shape->tessellated())
       out_.structures["mesh." + object.name].memory_bytes += shape->memory_bytes();
-    add_shape(std::move(shape), material);
+    return add_shape(std::move(shape), material);
   }
 
   // A file's own material (a glTF base colour and normal map), its textures counted once

@@ -169,6 +169,9 @@ struct ObjectDesc {
   FileLoc material_loc;
   TransformDesc transform;
   DisplacementDesc displacement;
+  // True (a displaced object): shadows come from its undisplaced surface, while rays from the
+  // camera see the displaced one; set by with_undisplaced_shadows, never by the scene file.
+  bool undisplaced_shadows = false;
   FileLoc loc;
 
   // The shape's keys as their type (the caller knows it; std::bad_cast otherwise).

@@ -261,7 +261,6 @@ class Tessellator {
     }
   }
 
-  // The rate for a measured longest segment, or 0 when `rate` is kept.
   // The rate that many times finer (`factor` from a measurement), or 0 when `rate` is kept.
   int raised_rate(int rate, float factor) const {
     if (!(factor > 1.0f) || rate >= max_rate_) return 0;
@@ -277,7 +276,11 @@ class Tessellator {
     const float e = rule_.max_edge_pixels;
     const float length = measure(a, b) / e;
     if (length <= 1.0f) return length;
-    const float deviation = measure(middle, 0.5f * (a + b)) / (kFlatDeviation * e);
+    // Measured face on at its distance: a bump towards the camera counts in full.
+    const glm::vec3 chord_middle = 0.5f * (a + b);
+    float deviation = camera_.segment_pixels(middle, chord_middle);
+    if (!camera_.may_see_segment(a, b, view_margin_)) deviation /= kOutOfViewCoarsening;
+    deviation /= kFlatDeviation * e;
     if (deviation <= 1.0f && length <= rule_.flat_stretch) return 1.0f;
     return std::min(length, std::max(length / rule_.flat_stretch, std::sqrt(deviation)));
   }
@@ -288,6 +291,7 @@ class Tessellator {
     const glm::vec3 a = displaced_end(ends.first, face, from);
     const glm::vec3 b = displaced_end(ends.second, face, edge_creator_end_[size_t(index)]);
     const float chord = measure(a, b) / (rule_.flat_stretch * rule_.max_edge_pixels);
+    if (!(chord > 1.0f)) return 1;  // NaN too: a height that is not finite is refused later
     return std::clamp(int(std::ceil(std::min(chord, float(max_rate_)))), 1, max_rate_);
   }
 
@@ -403,8 +407,8 @@ class Tessellator {
     float factor = 0.0f;
     for (int a = 1; a <= n - 2; ++a) {
       for (int b = 1; a + b <= n - 2; ++b) {
-        factor = std::max({factor, edge(a, b, a + 1, b), edge(a, b, a, b + 1),
-                           edge(a + 1, b, a, b + 1)});
+        factor = std::max(
+            {factor, edge(a, b, a + 1, b), edge(a, b, a, b + 1), edge(a + 1, b, a, b + 1)});
       }
     }
     return factor;

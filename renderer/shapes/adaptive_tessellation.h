@@ -1,38 +1,45 @@
 // Adaptive tessellation of a displaced subdivision surface (`max_edge_pixels`): each face of
 // a triangle cage is cut into as many triangles as its displaced edges need to project to at
 // most E pixels, so that near, steep or bumpy parts get small triangles and distant ones
-// large; uniform refinement (subdivision.h) splits every face alike. Where the surface is flat
-// against an edge (it stays within kFlatDeviation E of the edge's middle), the edge may be up
-// to flat_stretch E long: what a sine's samples per period decide, more than pixels do.
+// large; uniform refinement (subdivision.h) splits every face alike.
 //
-// Method: the cage is split uniformly into units (its faces at `unit level`: each unit edge
-// spans at most kUnitEdgePixels pixels), so that rates can change within a large face. Every
-// unit edge gets its own rate m (segments), found by evaluating the limit surface
-// (limit_surface.h) at m - 1 points, displacing them and measuring the segments on the film
-// (Camera::projected_pixels: a segment seen at a grazing angle is short), raising m until the
-// longest spans at most E (or flat_stretch E, where the surface at its middle is that flat; the
-// first estimate is the chord over flat_stretch E). A unit's inner rate n
-// is its edges' largest, raised until its inner lattice's edges are within flat_stretch E
-// (the edges' rates carry the flatness test). A unit whose
-// edges all have rate n is the regular lattice of rate n (uniform refinement's topology);
-// otherwise its inner lattice (the points at least one step from every edge) is stitched to
-// each edge's m + 1 points by a zip along the strip between them. Points on an edge are
-// computed once and shared by the units on both sides, so no crack or T-junction opens.
-// Out of view (a segment wholly beyond one side of the film widened by an eighth of its
-// width, or behind the eye), segments may span kOutOfViewCoarsening times E, measured at their
-// distance as if seen face on (Camera::segment_pixels): what shadow and mirror rays need of
-// nearby geometry the camera does not see, at less precision (a sharp shadow or mirror image
-// of it is rendered with coarser triangles, and seen from the light a surface the camera sees
-// at a grazing angle may need more than the film does).
-// No edge is split finer than uniform refinement at `max_level`.
-// Where the height steps or is steep, a displaced segment stays long however finely it is
-// split: no segment is split once the undisplaced surface under it spans E or less, so edges
-// the displacement stretches stay longer than E. A long, thin cage face (a fan's spoke) is
-// refined to its long edges' rate in every direction.
-// Known failure modes: a height with detail finer than the first estimate's samples can be
-// missed (the rate is raised only where the samples show it); the zip's crossing edges can
-// reach about 1.5 E (up to twice, measured) where an edge's rate is much coarser than its unit's; at a uv seam the
-// rate is measured with one side's heights.
+// Method:
+// - Units: the cage split uniformly at `unit level` (each unit edge at most kUnitEdgePixels
+//   pixels), so that rates can change within a large face.
+// - Edge rates: every unit edge gets its own rate m (segments). The limit surface
+//   (limit_surface.h) is evaluated at m - 1 points, displaced, and the segments measured on
+//   the film (Camera::projected_pixels: a segment seen at a grazing angle is short); m is
+//   raised until the longest spans at most E. The first estimate is the chord.
+// - Flat parts (AdaptiveRule::flat_stretch above 1): a segment may be up to flat_stretch E
+//   long where the surface at its middle stays within kFlatDeviation E of it (measured face
+//   on, so a bump towards the camera counts): samples per feature decide the error there more
+//   than pixels do.
+// - Inner rates: a unit's rate n is its edges' largest, raised until its inner lattice's
+//   edges are within flat_stretch E. A unit whose edges all have rate n is the regular
+//   lattice (uniform refinement's topology); otherwise its inner lattice (the points at least
+//   one step from every edge) is stitched to each edge's m + 1 points by a zip along the
+//   strip between them.
+// - No cracks: points on an edge are computed once and shared by the units on both sides.
+// - Out of view (a segment wholly beyond one side of the film widened by an eighth of its
+//   width, or behind the eye): segments may span kOutOfViewCoarsening times E, measured at
+//   their distance as if seen face on (Camera::segment_pixels). That is what shadow and
+//   mirror rays need of nearby geometry the camera does not see, at less precision.
+// - Limits: no edge finer than uniform refinement at `max_level`, and no segment split once
+//   the undisplaced surface under it spans E or less (a step in the height keeps a segment
+//   long however finely it is split).
+//
+// Known failure modes:
+// - Detail finer than the first estimate's samples can be missed (rates rise only where the
+//   samples show it), and a unit of rate 3 or less has no inner lattice to measure.
+// - The zip's crossing edges can reach about 1.5 E (up to twice, measured) where an edge's
+//   rate is much coarser than its unit's; the edges a step or a steep slope stretches stay
+//   longer than E.
+// - A long, thin cage face (a fan's spoke) is refined to its long edges' rate in every
+//   direction.
+// - At a uv seam the rate is measured with one side's heights, and a seam point gets one
+//   vertex per face around it.
+// - A shadow or mirror image of a part out of view is rendered with coarser triangles, and a
+//   surface the camera sees at a grazing angle may need more than the film does for the light.
 #pragma once
 
 #include <cstddef>
@@ -83,7 +90,8 @@ using HeightAt = std::function<float(glm::vec2 uv)>;
 int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level);
 
 // Tessellates the triangle cage that `surface` was made of. Throws std::length_error when the
-// result would have more than rule.max_triangles triangles.
+// result would have more than rule.max_triangles triangles, std::invalid_argument for a cage
+// that is not all triangles or a rule out of range.
 LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurface& surface,
                                       const HeightAt& height, const Camera& camera,
                                       const AdaptiveRule& rule);

@@ -248,6 +248,8 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
       if (!map.coarsen_to_fit || rule.max_edge_pixels > 1e6f)
         throw DisplacementError(std::string(e.what()) + ": raise 'max_edge_pixels'");
       rule.max_edge_pixels *= 2.0f;
+    } catch (const std::logic_error& e) {  // a face or patch OpenSubdiv did not make
+      throw DisplacementError(std::string("the limit surface could not be evaluated: ") + e.what());
     }
   }
 }
@@ -325,6 +327,15 @@ DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map, con
   // A normal map needs a tangent frame: the cage's tangents do not carry over to the refined
   // vertices, so the displaced surface's own are generated from its uv.
   if (!mesh.tangents.empty()) generate_tangents(result);
+  if (map.keep_undisplaced) {
+    out.undisplaced.triangles = result.triangles;
+    out.undisplaced.uvs = result.uvs;
+    for (size_t t = 0; t < surface.uvs.size(); ++t) {
+      const size_t p = size_t(surface.point_of[t]);
+      out.undisplaced.positions.push_back(surface.positions[p]);
+      out.undisplaced.normals.push_back(surface.normals[p]);
+    }
+  }
   out.displace_s = seconds_since(start);
   return out;
 }

@@ -61,6 +61,7 @@ struct DisplacementMap {
   // max_edge_pixels until it fits (a reference's cap).
   size_t max_triangles = kMaxDisplacedTriangles;
   bool coarsen_to_fit = false;
+  bool keep_undisplaced = false;  // also return the refined surface without the heights
   // A second height added to the first (a bump map's, in a reference), or null.
   std::shared_ptr<const Texture> bump_height;
   float bump_scale = 0.0f;
@@ -68,6 +69,7 @@ struct DisplacementMap {
 
 struct DisplacedMesh {
   TriangleMesh mesh;
+  TriangleMesh undisplaced;  // with DisplacementMap::keep_undisplaced: the same at zero height
   size_t cage_faces = 0;
   size_t folded_triangles = 0;  // whose displaced normal turned against the limit surface's
   double refine_s = 0.0;        // OpenSubdiv: topology, refinement, limit evaluation
@@ -81,9 +83,10 @@ class DisplacementError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The reference's refinement: under Loop, adaptive with every displaced edge within
-// kSubPixelEdge pixels (coarser by powers of 2 if that would pass kMaxSubPixelTriangles, with
-// a warning). Under Catmull-Clark, sub_pixel_level: a uniform level at which every cage edge,
+// The reference's refinement: under Loop, adaptive with every displaced edge in view within
+// kSubPixelEdge pixels (adaptive_tessellation.h: out of view 8 times that, and edges a step
+// or a steep slope stretches longer; coarser by powers of 2 if it would pass
+// kMaxSubPixelTriangles, with a warning). Under Catmull-Clark, sub_pixel_level: a uniform level at which every cage edge,
 // split 2^level times, projects to less than kSubPixelEdge pixels wherever it lies (at its
 // nearest to the eye, in front of the camera or not, since shadow and mirror rays see it
 // too), capped at kMaxSubPixelTriangles triangles and kMaxSubdivisionLevel; edges the

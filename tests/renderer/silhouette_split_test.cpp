@@ -50,6 +50,24 @@ TEST(SilhouetteSplit, OutlinePixelsAreSilhouetteAndTheirErrorIsSplit) {
   EXPECT_NEAR(split.silhouette_share, 0.16 / 0.17, 1e-6);
 }
 
+// The error's sources: a reference whose interior is 0.1 darker than its own render without
+// self-shadowing, an approximation equal to that second render there, and one silhouette
+// pixel wrong by 0.2: the shares of silhouettes, self-shadowing and the rest follow.
+TEST(SilhouetteSplit, ErrorSourcesAreSharesOfTheSquaredError) {
+  Image approx = film(2, 1, 6.0f, 0.5f), reference = film(2, 1, 6.0f, 0.4f);
+  const Image unshadowed = film(2, 1, 6.0f, 0.5f);
+  approx.at(0, 0, 3) = 0.0f;  // pixel 0: the approximation sees the background
+  for (int c = 0; c < 3; ++c) approx.at(0, 0, c) = 0.2f;
+  const Image mask = silhouette_mask(approx, reference);
+  ASSERT_EQ(mask.at(0, 0, 0), 1.0f);
+  ASSERT_EQ(mask.at(1, 0, 0), 0.0f);
+  const ErrorSources e = error_sources(approx, reference, unshadowed, mask);
+  const double silhouette = 3 * 0.04, interior = 3 * 0.01;  // squared errors
+  EXPECT_NEAR(e.silhouette, silhouette / (silhouette + interior), 1e-6);
+  EXPECT_NEAR(e.self_shadowing, interior / (silhouette + interior), 1e-6);
+  EXPECT_NEAR(e.self_occlusion_and_shading, 0.0, 1e-12);
+}
+
 TEST(SilhouetteSplit, IdenticalFilmsHaveNoSilhouetteNorShare) {
   const Image a = film(3, 3, 4.0f, 0.2f);
   const SilhouetteSplit split = split_error(a, a, silhouette_mask(a, a));

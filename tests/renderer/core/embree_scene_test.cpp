@@ -44,6 +44,35 @@ TEST(EmbreeScene, ClosestHitAndOcclusion) {
   EXPECT_NEAR(scene.bounds_upper().y, 1.5f, 1e-6f);
 }
 
+// Camera-only and shadow-only geometry: intersect sees the one, occluded the other, single
+// and batched; geometry of neither kind is seen by both.
+TEST(EmbreeScene, GeometrySeenByCameraRaysOrShadowRaysOnly) {
+  EmbreeDevice device(1);
+  EmbreeScene scene(device);
+  TriangleMesh seen = make_plane({2.0f, 2.0f}, 1), caster = seen, both = seen;
+  for (glm::vec3& p : caster.positions) p.y = 1.0f;
+  for (glm::vec3& p : both.positions) p.y = 2.0f;
+  const unsigned a = scene.add_triangles(seen), b = scene.add_triangles(caster);
+  scene.add_triangles(both);
+  scene.set_visibility(a, EmbreeScene::Visibility::kCameraOnly);
+  scene.set_visibility(b, EmbreeScene::Visibility::kShadowOnly);
+  scene.commit();
+  HitRecord hit;
+  ASSERT_TRUE(scene.intersect(ray_from({0, 3, 0}, {0, -1, 0}), hit));
+  EXPECT_NEAR(hit.t, 1.0f, 1e-6f);  // the plane both see
+  ASSERT_TRUE(scene.intersect(ray_from({0, 1.5f, 0}, {0, -1, 0}), hit));
+  EXPECT_EQ(hit.geom_id, a);  // through the shadow-only plane
+  EXPECT_FALSE(scene.occluded(ray_from({0, -0.5f, 0}, {0, 1, 0}, 0.75f)));  // camera-only
+  EXPECT_TRUE(scene.occluded(ray_from({0, 0.5f, 0}, {0, 1, 0}, 0.75f)));    // shadow-only
+  const std::vector<Ray> rays(20, ray_from({0, -0.5f, 0}, {0, 1, 0}, 0.75f));
+  std::vector<uint8_t> occluded(20, 2);
+  scene.occluded_batch(rays, occluded);
+  for (uint8_t o : occluded) EXPECT_EQ(o, 0);
+  std::vector<HitRecord> hits(20);
+  scene.intersect_batch(std::vector<Ray>(20, ray_from({0, 1.5f, 0}, {0, -1, 0})), hits);
+  for (const HitRecord& h : hits) EXPECT_EQ(h.geom_id, a);
+}
+
 // Batches (16-wide packets, a partial last one, empty intervals) answer as single rays do.
 TEST(EmbreeScene, BatchesAnswerAsSingleRays) {
   EmbreeDevice device(1);
