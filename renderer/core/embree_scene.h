@@ -89,6 +89,10 @@ class EmbreeScene {
   // bytes past the last vertex (Embree's 16-byte loads): no second copy of a big mesh.
   unsigned add_shared_triangles(const TriangleMesh& mesh);
   unsigned add_sphere(const glm::vec3& center, float radius);
+  // A geometry the caller made on device() and set up: committed, attached and released
+  // (the scene keeps it; rtcGetGeometry(handle(), id) finds it again).
+  unsigned add_geometry(RTCGeometry geometry) { return attach(geometry); }
+  RTCDevice device() const { return device_.handle(); }
   // The surface must outlive the scene.
   unsigned add_analytic(const AnalyticSurface& surface);
   // Builds the BVH. Queries are valid only after commit.

@@ -116,8 +116,8 @@ namespace {
 
 constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the reference)";
 
-std::string level_setting(const DisplacementDesc& displacement) {
-  if (displacement.sub_pixel) return kSubPixelSetting;
+// How finely a displacement is refined, as its keys read.
+std::string refinement_setting(const DisplacementDesc& displacement) {
   if (displacement.max_edge_pixels > 0.0f) {
     return "max_edge_pixels = " + format_number(displacement.max_edge_pixels) +
            (displacement.flat_stretch > 1.0f
@@ -125,6 +125,12 @@ std::string level_setting(const DisplacementDesc& displacement) {
                 : "");
   }
   return "level = " + std::to_string(displacement.level);
+}
+
+std::string level_setting(const DisplacementDesc& displacement) {
+  if (displacement.sub_pixel) return kSubPixelSetting;
+  const bool embree = displacement.method == DisplacementMethod::kEmbreeSubdiv;
+  return (embree ? "method = \"embree_subdiv\", " : "") + refinement_setting(displacement);
 }
 
 // Bump mapping imitates displacement: its reference displaces every object of the material

@@ -13,6 +13,7 @@
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/embree_subdivision.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
 
@@ -127,6 +128,8 @@ class Builder {
       throw SceneError(desc.loc, what + "a " + std::string(object.type->name) +
                                      " has no surface with uv to displace");
     }
+    if (desc.method == DisplacementMethod::kEmbreeSubdiv && !desc.sub_pixel)
+      return {embree_subdivided(object, *shape, *cage, what), nullptr};
     const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
     // The reference: edges below a quarter pixel, adaptively where the scheme allows.
     const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
@@ -190,6 +193,50 @@ class Builder {
           object.name, shape->world_from_object(), std::move(result.undisplaced));
     }
     return out;
+  }
+
+  // The peer of OpenSubdiv refinement: Embree's own subdivision surface over the same cage.
+  std::shared_ptr<const Shape> embree_subdivided(const ObjectDesc& object, const Shape& shape,
+                                                 const TriangleMesh& cage,
+                                                 const std::string& what) {
+    const DisplacementDesc& desc = object.displacement;
+    auto start = std::chrono::steady_clock::now();
+    PolygonMesh welded;
+    try {
+      welded = welded_cage(cage, desc.crease_angle);
+    } catch (const DisplacementError& e) {
+      throw SceneError(desc.loc, what + e.what());
+    }
+    std::vector<float> levels =
+        desc.max_edge_pixels > 0.0f
+            ? screen_edge_levels(welded, *out_.camera, desc.max_edge_pixels)
+            : uniform_edge_levels(welded, desc.level);
+    // Embree makes three quads of a triangle face, each split by half its edges' levels.
+    double triangles = 0.0;
+    for (size_t f = 0; f < welded.face_count(); ++f) {
+      const double mean = (levels[3 * f] + levels[3 * f + 1] + levels[3 * f + 2]) / 3.0;
+      triangles += 1.5 * mean * mean;
+    }
+    if (triangles > double(kMaxDisplacedTriangles)) {
+      throw SceneError(desc.loc, what + "Embree would make about " +
+                                     std::to_string(static_cast<uint64_t>(triangles)) +
+                                     " triangles, more than " +
+                                     std::to_string(kMaxDisplacedTriangles) +
+                                     ": lower 'level' or raise 'max_edge_pixels'");
+    }
+    EmbreeDisplacement displacement{texture(desc.texture), desc.scale, nullptr, 0.0f};
+    if (!desc.bump_texture.empty()) {
+      displacement.bump_height = texture(desc.bump_texture);
+      displacement.bump_scale = desc.bump_scale;
+    }
+    auto result = std::make_shared<const EmbreeSubdivisionShape>(
+        object.name, shape.world_from_object(), std::move(welded), std::move(levels),
+        std::move(displacement));
+    Figures& figures = out_.figures[displacement_name(object.name)];
+    figures.build_s += seconds_since(start);  // Embree tessellates within the BVH build
+    figures.memory_bytes += result->memory_bytes();
+    figures.extra_primitives += static_cast<size_t>(triangles);
+    return result;
   }
 
   unsigned add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,

@@ -139,6 +139,10 @@ struct LightDesc {
   FileLoc loc;
 };
 
+// Who refines and displaces: OpenSubdiv here (displaced_mesh.h), or Embree's own subdivision
+// surfaces (embree_subdivision.h).
+enum class DisplacementMethod { kOpenSubdiv, kEmbreeSubdiv };
+
 // An object's displacement map (renderer/shapes/displaced_mesh.h); texture empty for none.
 struct DisplacementDesc {
   std::string texture;
@@ -148,6 +152,7 @@ struct DisplacementDesc {
   // pixels long in the camera.
   float max_edge_pixels = 0.0f;
   float flat_stretch = 1.0f;  // with max_edge_pixels: AdaptiveRule::flat_stretch
+  DisplacementMethod method = DisplacementMethod::kOpenSubdiv;
   std::optional<SubdivisionScheme> scheme;   // default: Loop for triangle meshes
   float crease_angle = kDefaultCreaseAngle;  // radians (the scene writes degrees)
   // A bump map's height added to this one: to_reference's, for an object with both (the

@@ -32,6 +32,35 @@
 namespace mapray {
 namespace {
 
+const NamedValues<SubdivisionScheme> kSchemes = {{"loop", SubdivisionScheme::kLoop},
+                                                 {"catmull-clark", SubdivisionScheme::kCatmullClark}};
+
+// Who refines a displacement map and by which rules, refusing what they cannot do: Embree
+// subdivides by Catmull-Clark only, OpenSubdiv's adaptive refinement by Loop only.
+void read_displacement_method(TableReader& r, DisplacementDesc& displacement) {
+  displacement.method = r.choice("method", DisplacementMethod::kOpenSubdiv,
+                                 {{"opensubdiv", DisplacementMethod::kOpenSubdiv},
+                                  {"embree_subdiv", DisplacementMethod::kEmbreeSubdiv}});
+  const bool embree = displacement.method == DisplacementMethod::kEmbreeSubdiv;
+  if (embree && r.get("flat_stretch"))
+    r.fail(r.loc_of("flat_stretch"), "'flat_stretch' applies to method = \"opensubdiv\" only");
+  if (!r.get("scheme")) {
+    if (embree) displacement.scheme = SubdivisionScheme::kCatmullClark;
+    return;
+  }
+  displacement.scheme = r.choice("scheme", SubdivisionScheme::kLoop, kSchemes);
+  if (embree && displacement.scheme == SubdivisionScheme::kLoop) {
+    r.fail(r.loc_of("scheme"),
+           "method = \"embree_subdiv\" subdivides by Catmull-Clark only: drop scheme = \"loop\"");
+  }
+  if (!embree && displacement.max_edge_pixels > 0.0f &&
+      displacement.scheme == SubdivisionScheme::kCatmullClark) {
+    r.fail(r.loc_of("scheme"),
+           "'max_edge_pixels' refines by Loop subdivision only: drop scheme = "
+           "\"catmull-clark\" or give 'level'");
+  }
+}
+
 namespace fs = std::filesystem;
 
 constexpr int64_t kFormatVersion = 1;
@@ -267,17 +296,7 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
   }
   displacement.crease_angle = glm::radians(static_cast<float>(
       r.number("crease_angle", glm::degrees(displacement.crease_angle), Range::closed(0, 180))));
-  if (r.get("scheme")) {
-    displacement.scheme = r.choice(
-        "scheme", SubdivisionScheme::kLoop,
-        {{"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}});
-    if (displacement.max_edge_pixels > 0.0f &&
-        displacement.scheme == SubdivisionScheme::kCatmullClark) {
-      r.fail(r.loc_of("scheme"),
-             "'max_edge_pixels' refines by Loop subdivision only: drop scheme = "
-             "\"catmull-clark\" or give 'level'");
-    }
-  }
+  read_displacement_method(r, displacement);
   r.finish();
   return displacement;
 }

@@ -26,10 +26,6 @@ constexpr int kMaxRateSteps = 6;
 // a quarter of E).
 constexpr float kFinestSpacing = 1.0f;
 
-// A segment is in view unless it lies beyond one side of the film widened by this share of
-// its width.
-constexpr float kViewMargin = 0.125f;
-
 // A point of the tessellation while it is built.
 struct Sample {
   glm::vec3 position{0.0f};  // on the limit surface
@@ -75,7 +71,7 @@ class Tessellator {
         rule_(rule),
         grid_(1 << level),
         max_rate_(1 << std::max(rule.max_level - level, 0)),
-        view_margin_(kViewMargin * float(camera.width())) {
+        view_margin_(kOutOfViewMargin * float(camera.width())) {
     out_.unit_level = level;
   }
 

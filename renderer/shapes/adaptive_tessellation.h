@@ -67,6 +67,9 @@ struct LimitTessellation {
 
 inline constexpr float kUnitEdgePixels = 32.0f;
 inline constexpr float kOutOfViewCoarsening = 8.0f;
+// A segment is in view unless it lies beyond one side of the film widened by this share of
+// its width.
+inline constexpr float kOutOfViewMargin = 0.125f;
 inline constexpr size_t kMaxTessellationUnits = size_t(1) << 18;
 
 // Where the displaced surface stays within this share of E of a segment (at its middle, on

@@ -12,6 +12,7 @@
 #include "renderer/scene/primitives.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/embree_subdivision.h"
 #include "textures/sine_texture.h"
 
 namespace mapray {
@@ -37,7 +38,10 @@ material = "m"
 size = [2, 2]
 )" +
          (surface == "displaced" ? "displacement = { texture = \"h\", scale = 0.05, level = 6 }\n"
-                                 : "");
+          : surface == "embree"
+              ? "displacement = { texture = \"h\", scale = 0.05, level = 6, method = "
+                "\"embree_subdiv\" }\n"
+              : "");
 }
 
 // The highest and lowest points vertical rays find over the plane.
@@ -72,6 +76,21 @@ TEST(DisplacementScene, DisplacementMovesTheSurfaceBumpMappingDoesNot) {
   const Figures& figures = displaced->figures.at(displacement_name("p"));
   EXPECT_EQ(figures.extra_primitives, (size_t(2) << 12) - 2);  // 2 * 4^6 triangles from 2
   EXPECT_GT(figures.memory_bytes, 0u);
+}
+
+// The Embree peer builds Embree's own displaced subdivision surface over the same plane: rays
+// find it moved by the same height (a Catmull-Clark limit, its crests within 1% of the
+// amplitude at level 6), and its reference is OpenSubdiv's, refined below the pixels.
+TEST(DisplacementScene, EmbreePeerDisplacesTheSamePlane) {
+  const SceneDesc scene = load_scene_from_string(sine_plane("embree"), "e.toml");
+  const auto built = build_scene(scene, 1);
+  ASSERT_EQ(built->shapes.size(), 1u);
+  EXPECT_NE(dynamic_cast<const EmbreeSubdivisionShape*>(built->shapes[0].get()), nullptr);
+  const auto [high, low] = height_range(*built);
+  EXPECT_NEAR(high, 0.05f, 0.05f * 0.01f);
+  EXPECT_NEAR(low, -0.05f, 0.05f * 0.01f);
+  const auto reference = build_scene(to_reference(scene), 1);
+  EXPECT_EQ(dynamic_cast<const EmbreeSubdivisionShape*>(reference->shapes[0].get()), nullptr);
 }
 
 // compare's reference of a bump map is the displaced surface it imitates, refined below the

@@ -253,6 +253,15 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\ndisplacement = { texture = \"h\", level = 3, flat_stretch = 4 }\n",
        7, 59, "'flat_stretch' applies to 'max_edge_pixels' only"},
+      {"displacement_embree_loop",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\n"
+       "displacement = { texture = \"h\", method = \"embree_subdiv\", scheme = \"loop\" }\n",
+       7, 68, "subdivides by Catmull-Clark only"},
+      {"displacement_bad_method",
+       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
+       "material = \"steel\"\ndisplacement = { texture = \"h\", method = \"osd\" }\n",
+       7, 42, "'method' must be one of \"opensubdiv\", \"embree_subdiv\", got \"osd\""},
       {"displacement_adaptive_catmull_clark",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\n"

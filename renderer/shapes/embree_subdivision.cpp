@@ -1,0 +1,195 @@
+// Embree's displaced subdivision surfaces; see embree_subdivision.h.
+#include "renderer/shapes/embree_subdivision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "renderer/core/errors.h"
+#include "renderer/shapes/adaptive_tessellation.h"
+
+namespace mapray {
+
+namespace {
+
+// An Embree-owned buffer of `count` items of `components` T each (Embree pads it as its SIMD
+// loads require).
+template <typename T>
+T* new_buffer(RTCGeometry geometry, RTCBufferType type, unsigned slot, RTCFormat format,
+              size_t count, size_t components = 1) {
+  void* buffer =
+      rtcSetNewGeometryBuffer(geometry, type, slot, format, sizeof(T) * components, count);
+  if (!buffer) {
+    throw RuntimeFailure("Embree refused a subdivision surface buffer (type " +
+                         std::to_string(int(type)) + ", slot " + std::to_string(slot) + ")");
+  }
+  return static_cast<T*>(buffer);
+}
+
+glm::vec3 unit_or(const glm::vec3& v, const glm::vec3& fallback) {
+  const float length = glm::length(v);
+  return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+}
+
+glm::vec2 texture_uv(RTCGeometry geometry, unsigned face, float u, float v) {
+  glm::vec2 uv(0.0f);
+  rtcInterpolate0(geometry, face, u, v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0, &uv.x, 2);
+  return uv;
+}
+
+// Embree's callback while it tessellates: each point moved along its limit normal.
+void displace_points(const RTCDisplacementFunctionNArguments* args) {
+  const auto* shape = static_cast<const EmbreeSubdivisionShape*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    const glm::vec2 uv = texture_uv(args->geometry, args->primID, args->u[i], args->v[i]);
+    const glm::vec3 n =
+        unit_or(glm::vec3(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]), glm::vec3(0.0f));
+    float h = shape->height_at(uv);
+    if (!std::isfinite(h)) h = 0.0f;  // the callback cannot report an error: no displacement
+    args->P_x[i] += h * n.x;
+    args->P_y[i] += h * n.y;
+    args->P_z[i] += h * n.z;
+  }
+}
+
+}  // namespace
+
+EmbreeSubdivisionShape::EmbreeSubdivisionShape(std::string object,
+                                               const glm::mat4& world_from_object, PolygonMesh cage,
+                                               std::vector<float> levels,
+                                               EmbreeDisplacement displacement)
+    : Shape(std::move(object), world_from_object),
+      cage_(std::move(cage)),
+      levels_(std::move(levels)),
+      displacement_(std::move(displacement)),
+      cage_triangles_(std::make_shared<const TriangleMesh>(triangulate(cage_))) {}
+
+float EmbreeSubdivisionShape::height_at(glm::vec2 uv) const {
+  TextureQuery query;
+  query.uv = uv;
+  float h = displacement_.scale * displacement_.height->eval_scalar(query);
+  if (displacement_.bump_height)
+    h += displacement_.bump_scale * displacement_.bump_height->eval_scalar(query);
+  return h;
+}
+
+unsigned EmbreeSubdivisionShape::add_to(EmbreeScene& scene) const {
+  RTCGeometry geometry = rtcNewGeometry(scene.device(), RTC_GEOMETRY_TYPE_SUBDIVISION);
+  const size_t faces = cage_.face_count(), corners = cage_.face_vertices.size();
+  auto* sizes = new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, faces);
+  std::copy(cage_.face_sizes.begin(), cage_.face_sizes.end(), sizes);
+  auto* indices =
+      new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, corners);
+  std::copy(cage_.face_vertices.begin(), cage_.face_vertices.end(), indices);
+  // Four floats a vertex, the fourth zero: Embree's subdivision kernels load and check all four.
+  auto* vertices = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                         cage_.positions.size());
+  for (size_t v = 0; v < cage_.positions.size(); ++v)
+    vertices[v] = glm::vec4(cage_.positions[v], 0.0f);
+  auto* levels = new_buffer<float>(geometry, RTC_BUFFER_TYPE_LEVEL, 0, RTC_FORMAT_FLOAT, corners);
+  std::copy(levels_.begin(), levels_.end(), levels);
+  const float sharp = std::numeric_limits<float>::infinity();
+  if (!cage_.creases.empty()) {
+    auto* pairs = new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_EDGE_CREASE_INDEX, 0,
+                                       RTC_FORMAT_UINT2, cage_.creases.size(), 2);
+    for (size_t c = 0; c < cage_.creases.size(); ++c) {
+      pairs[2 * c] = unsigned(cage_.creases[c].first);
+      pairs[2 * c + 1] = unsigned(cage_.creases[c].second);
+    }
+    std::fill_n(new_buffer<float>(geometry, RTC_BUFFER_TYPE_EDGE_CREASE_WEIGHT, 0, RTC_FORMAT_FLOAT,
+                                  cage_.creases.size()),
+                cage_.creases.size(), sharp);
+  }
+  if (!cage_.corners.empty()) {
+    auto* vertex = new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_VERTEX_CREASE_INDEX, 0,
+                                        RTC_FORMAT_UINT, cage_.corners.size());
+    std::copy(cage_.corners.begin(), cage_.corners.end(), vertex);
+    std::fill_n(new_buffer<float>(geometry, RTC_BUFFER_TYPE_VERTEX_CREASE_WEIGHT, 0,
+                                  RTC_FORMAT_FLOAT, cage_.corners.size()),
+                cage_.corners.size(), sharp);
+  }
+  rtcSetGeometrySubdivisionMode(geometry, 0, RTC_SUBDIVISION_MODE_PIN_CORNERS);
+  // uv: its own topology (uv seams are boundaries there), as the vertex attribute in slot 0.
+  rtcSetGeometryTopologyCount(geometry, 2);
+  rtcSetGeometryVertexAttributeCount(geometry, 1);
+  auto* uv_indices =
+      new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_INDEX, 1, RTC_FORMAT_UINT, corners);
+  std::copy(cage_.face_uvs.begin(), cage_.face_uvs.end(), uv_indices);
+  rtcSetGeometrySubdivisionMode(geometry, 1, RTC_SUBDIVISION_MODE_PIN_CORNERS);
+  rtcSetGeometryVertexAttributeTopology(geometry, 0, 1);
+  auto* uvs = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0,
+                                    RTC_FORMAT_FLOAT2, cage_.uvs.size());  // padded, as above
+  for (size_t t = 0; t < cage_.uvs.size(); ++t) uvs[t] = glm::vec4(cage_.uvs[t], 0.0f, 0.0f);
+  rtcSetGeometryUserData(geometry, const_cast<EmbreeSubdivisionShape*>(this));
+  rtcSetGeometryDisplacementFunction(geometry, &displace_points);
+  if (rtcGetDeviceError(scene.device()) != RTC_ERROR_NONE)
+    throw RuntimeFailure("Embree refused the subdivision surface of object '" + object() + "'");
+  const unsigned id = scene.add_geometry(geometry);
+  geometry_ = rtcGetGeometry(scene.handle(), id);
+  return id;
+}
+
+void EmbreeSubdivisionShape::fill(std::span<const TracedRay> rays, HitFields fields,
+                                  std::span<SurfaceHit> hits) const {
+  for (size_t i = 0; i < rays.size(); ++i) fill_one(rays[i], fields, hits[i]);
+}
+
+void EmbreeSubdivisionShape::fill_one(const TracedRay& traced, HitFields fields,
+                                      SurfaceHit& hit) const {
+  const Ray& ray = traced.ray;
+  const HitRecord& record = traced.record;
+  hit.shape = this;
+  hit.t = record.t;
+  hit.position = ray.origin + record.t * ray.direction;
+  // Embree's normal of the tessellated triangle (flat across it), facing the ray.
+  const glm::vec3 ng = unit_or(record.geometric_normal, -ray.direction);
+  const float side = glm::dot(ng, ray.direction) > 0.0f ? -1.0f : 1.0f;
+  hit.geometric_normal = hit.shading_normal = side * ng;
+  if (traced.diff.valid || traced.cone.valid) hit.dp = hit_footprint(traced, record.t, ng);
+  const unsigned face = record.prim_id;
+  if (fields & kHitUv) hit.uv = texture_uv(geometry_, face, record.u, record.v);
+  if (fields & kHitTangents) {
+    // The undisplaced limit surface's frame: its normal says which side is outside.
+    glm::vec3 p, n;
+    float dpdu[3], dpdv[3];
+    rtcInterpolate1(geometry_, face, record.u, record.v, RTC_BUFFER_TYPE_VERTEX, 0, &p.x, dpdu,
+                    dpdv, 3);
+    hit.dpdu = glm::vec3(dpdu[0], dpdu[1], dpdu[2]);
+    hit.dpdv = glm::vec3(dpdv[0], dpdv[1], dpdv[2]);
+    n = glm::cross(hit.dpdu, hit.dpdv);
+    hit.front_face = glm::dot(n, ray.direction) < 0.0f;
+  }
+  fill_object_point(fields, hit);
+}
+
+size_t EmbreeSubdivisionShape::memory_bytes() const {
+  return cage_.memory_bytes() + levels_.size() * sizeof(float) + cage_triangles_->memory_bytes();
+}
+
+std::vector<float> uniform_edge_levels(const PolygonMesh& cage, int level) {
+  return std::vector<float>(cage.face_vertices.size(), std::ldexp(1.0f, level));
+}
+
+std::vector<float> screen_edge_levels(const PolygonMesh& cage, const Camera& camera,
+                                      float max_edge_pixels) {
+  std::vector<float> levels;
+  levels.reserve(cage.face_vertices.size());
+  const float margin = kOutOfViewMargin * float(camera.width());
+  size_t first = 0;
+  for (int size : cage.face_sizes) {
+    for (int k = 0; k < size; ++k) {
+      const glm::vec3& a = cage.positions[size_t(cage.face_vertices[first + size_t(k)])];
+      const glm::vec3& b =
+          cage.positions[size_t(cage.face_vertices[first + size_t((k + 1) % size)])];
+      const float pixels = camera.may_see_segment(a, b, margin)
+                               ? camera.projected_pixels(a, b)
+                               : camera.segment_pixels(a, b) / kOutOfViewCoarsening;
+      levels.push_back(std::clamp(std::ceil(pixels / max_edge_pixels), 1.0f, 4096.0f));
+    }
+    first += size_t(size);
+  }
+  return levels;
+}
+
+}  // namespace mapray
