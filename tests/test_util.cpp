@@ -2,10 +2,14 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include <unistd.h>
 
@@ -37,6 +41,24 @@ int run_command(const std::string& command) {
 
 std::filesystem::path source_dir() {
   return MAPRAY_SOURCE_DIR;
+}
+
+size_t open_edges(const TriangleMesh& mesh) {
+  std::map<std::tuple<float, float, float>, int> id;
+  auto vertex = [&](unsigned v) {
+    const glm::vec3& p = mesh.positions[v];
+    return id.try_emplace({p.x, p.y, p.z}, int(id.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> uses;
+  for (const glm::uvec3& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = vertex(t[k]), b = vertex(t[(k + 1) % 3]);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  size_t open = 0;
+  for (const auto& [edge, count] : uses) open += count != 2;
+  return open;
 }
 
 }  // namespace mapray::test

@@ -1,8 +1,11 @@
 // Small helpers shared by the test suites.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
+
+#include "renderer/core/mesh.h"
 
 namespace mapray::test {
 
@@ -17,5 +20,9 @@ int run_command(const std::string& command);
 
 // The repository root (tests find scenes/ and tools/ through it).
 std::filesystem::path source_dir();
+
+// How many edges of the mesh, its vertices compared by position (exactly), are not shared by
+// exactly two triangles: 0 for a closed surface without cracks or T-junctions.
+size_t open_edges(const TriangleMesh& mesh);
 
 }  // namespace mapray::test

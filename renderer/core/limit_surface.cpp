@@ -25,19 +25,6 @@ using Uv = Primvar<glm::vec2>;
 // Gregory triangles 18, bicubic B-splines 16).
 constexpr int kMaxPatchPoints = 20;
 
-// Every refined level's values of a primvar and then the patch table's local points, as the
-// patches index them: `interpolate(l, from, to)` fills level l from level l - 1.
-template <typename Value, typename Count, typename Interpolate>
-void fill_levels(std::vector<Value>& values, int levels, Count&& count_at,
-                 Interpolate&& interpolate) {
-  Value* source = values.data();
-  for (int l = 1; l <= levels; ++l) {
-    Value* destination = source + count_at(l - 1);
-    interpolate(l, source, destination);
-    source = destination;
-  }
-}
-
 void check_faces_whole(const PolygonMesh& cage, SubdivisionScheme scheme) {
   if (scheme == SubdivisionScheme::kLoop) return;  // check_cage: all triangles
   for (size_t f = 0; f < cage.face_sizes.size(); ++f) {
@@ -110,7 +97,7 @@ LimitSurface::LimitSurface(const PolygonMesh& cage, SubdivisionScheme scheme)
   const size_t vertices = size_t(refiner.GetNumVerticesTotal());
   p.points.resize(vertices + size_t(p.table->GetNumLocalPoints()));
   for (size_t v = 0; v < cage.positions.size(); ++v) p.points[v].p = cage.positions[v];
-  fill_levels(
+  refine_levels(
       p.points, refiner.GetMaxLevel(), [&](int l) { return refiner.GetLevel(l).GetNumVertices(); },
       [&](int l, Point* from, Point* to) { primvars.Interpolate(l, from, to); });
   p.table->ComputeLocalPointValues(p.points.data(), p.points.data() + vertices);
@@ -118,7 +105,7 @@ LimitSurface::LimitSurface(const PolygonMesh& cage, SubdivisionScheme scheme)
   const size_t values = size_t(refiner.GetNumFVarValuesTotal());
   p.uvs.resize(values + size_t(p.table->GetNumLocalPointsFaceVarying()));
   for (size_t t = 0; t < cage.uvs.size(); ++t) p.uvs[t].p = cage.uvs[t];
-  fill_levels(
+  refine_levels(
       p.uvs, refiner.GetMaxLevel(), [&](int l) { return refiner.GetLevel(l).GetNumFVarValues(); },
       [&](int l, Uv* from, Uv* to) { primvars.InterpolateFaceVarying(l, from, to); });
   p.table->ComputeLocalPointValuesFaceVarying(p.uvs.data(), p.uvs.data() + values);

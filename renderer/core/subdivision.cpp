@@ -16,20 +16,6 @@ using namespace OpenSubdiv;
 using Point = Primvar<glm::vec3>;
 using Uv = Primvar<glm::vec2>;
 
-// Every level's values of one primvar, level after level from the cage's: `interpolate(l,
-// source, destination)` fills level l from level l - 1. Returns the last level's first value.
-template <typename Value, typename Count, typename Interpolate>
-Value* refine_levels(std::vector<Value>& values, int level, Count&& count_at,
-                     Interpolate&& interpolate) {
-  Value* source = values.data();
-  for (int l = 1; l <= level; ++l) {
-    Value* destination = source + count_at(l - 1);
-    interpolate(l, source, destination);
-    source = destination;
-  }
-  return source;
-}
-
 // Unit normals from the limit tangents, turned to the side the refined faces wind around.
 // On a crease or at a corner the tangents are one side's only (OpenSubdiv's masks there
 // follow one span of faces), so the normal is the mean of all the faces around the vertex.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <opensubdiv/far/topologyRefiner.h>
 #include <glm/glm.hpp>
@@ -20,6 +21,20 @@ struct Primvar {
   void Clear(void* = nullptr) { p = Vec(0.0f); }
   void AddWithWeight(const Primvar& source, float weight) { p += weight * source.p; }
 };
+
+// Every level's values of one primvar, level after level from the cage's: `interpolate(l,
+// source, destination)` fills level l from level l - 1. Returns the last level's first value.
+template <typename Value, typename Count, typename Interpolate>
+Value* refine_levels(std::vector<Value>& values, int level, Count&& count_at,
+                     Interpolate&& interpolate) {
+  Value* source = values.data();
+  for (int l = 1; l <= level; ++l) {
+    Value* destination = source + count_at(l - 1);
+    interpolate(l, source, destination);
+    source = destination;
+  }
+  return source;
+}
 
 // Throws std::invalid_argument (the message starting with `caller`) for a face of fewer than
 // three vertices, vertex or uv indices out of range, or a face that is not a triangle under

@@ -156,8 +156,7 @@ class Tessellator {
     return s.position + height_(surface_.uv(face, param)) * s.normal;
   }
 
-  int add_sample(int face, glm::vec2 param, bool shared, bool seam) {
-    const LimitPoint p = surface_.evaluate(face, param);
+  int add_sample(const LimitPoint& p, int face, bool shared, bool seam) {
     Sample s;
     s.position = p.position;
     s.normal = p.normal;
@@ -167,6 +166,9 @@ class Tessellator {
     s.seam = seam;
     samples_.push_back(s);
     return int(samples_.size()) - 1;
+  }
+  int add_sample(int face, glm::vec2 param, bool shared, bool seam) {
+    return add_sample(surface_.evaluate(face, param), face, shared, seam);
   }
 
   // The point at lattice (i, j) of face f at the unit level: a cage vertex, a point on a cage
@@ -327,17 +329,7 @@ class Tessellator {
     }
     edge.rate = rate;
     const auto [shared, seam] = edge_on_cage_[index];
-    for (const LimitPoint& p : points) {
-      Sample s;
-      s.position = p.position;
-      s.normal = p.normal;
-      s.uv = p.uv;
-      s.face = face;
-      s.shared = shared;
-      s.seam = seam;
-      edge.inner.push_back(int(samples_.size()));
-      samples_.push_back(s);
-    }
+    for (const LimitPoint& p : points) edge.inner.push_back(add_sample(p, face, shared, seam));
   }
 
   glm::vec2 lattice_param(const Unit& unit, int rate, int a, int b) const {

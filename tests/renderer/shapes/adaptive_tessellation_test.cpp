@@ -19,6 +19,7 @@
 #include "renderer/shapes/adaptive_tessellation.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/sphere.h"
+#include "tests/test_util.h"
 #include "textures/constant_texture.h"
 #include "textures/sine_texture.h"
 
@@ -160,25 +161,6 @@ TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
   ADD_FAILURE() << "no uniform level meets the rule as well as adaptive refinement";
 }
 
-// Every edge shared by exactly two triangles, positions compared exactly.
-size_t open_edges(const TriangleMesh& mesh) {
-  std::map<std::tuple<float, float, float>, int> id;
-  auto vertex = [&](unsigned v) {
-    const glm::vec3& p = mesh.positions[v];
-    return id.try_emplace({p.x, p.y, p.z}, int(id.size())).first->second;
-  };
-  std::map<std::pair<int, int>, int> uses;
-  for (const glm::uvec3& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = vertex(t[k]), b = vertex(t[(k + 1) % 3]);
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  }
-  size_t open = 0;
-  for (const auto& [edge, count] : uses) open += count != 2;
-  return open;
-}
-
 // A sphere seen from close by, displaced by a height that differs across its uv seams: the
 // side facing the camera is refined more than the side away from it, and where units of
 // different rates meet the surface stays closed: every edge shared by two triangles, and rays
@@ -191,7 +173,7 @@ TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
   map.max_edge_pixels = 4.0f;
   const Camera camera = camera_at({0.0f, 0.0f, 1.5f}, {0, 0, 0});
   const DisplacedMesh ball = displace(*sphere.uv_cage(), map, &camera);
-  EXPECT_EQ(open_edges(ball.mesh), 0u);
+  EXPECT_EQ(test::open_edges(ball.mesh), 0u);
   size_t near = 0, far = 0;
   for (const glm::uvec3& t : ball.mesh.triangles) {
     const float z =
@@ -246,7 +228,8 @@ TEST(AdaptiveTessellation, FlatPartsGetLongerEdges) {
     for (int k = 0; k < 3; ++k) {
       const glm::vec3& a = coarse.positions[size_t(coarse.point_of[tri[k]])];
       const glm::vec3& b = coarse.positions[size_t(coarse.point_of[tri[(k + 1) % 3]])];
-      if (camera.may_see_segment(a, b, 25.0f)) longest = std::max(longest, camera.projected_pixels(a, b));
+      if (camera.may_see_segment(a, b, 25.0f))
+        longest = std::max(longest, camera.projected_pixels(a, b));
     }
   }
   EXPECT_LE(longest, 2.0f * relaxed.flat_stretch * relaxed.max_edge_pixels);  // measured 1.72

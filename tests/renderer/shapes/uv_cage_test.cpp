@@ -14,6 +14,7 @@
 #include "renderer/shapes/sphere.h"
 #include "textures/constant_texture.h"
 #include "textures/sine_texture.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -75,23 +76,7 @@ TEST(UvCage, SphereCageIsClosedWithTheHitsUv) {
 }
 
 // Every edge of the displaced mesh, its positions compared exactly, shared by two triangles.
-void expect_watertight(const TriangleMesh& mesh) {
-  std::map<std::tuple<float, float, float>, int> id;
-  auto vertex = [&](unsigned v) {
-    const glm::vec3& p = mesh.positions[v];
-    return id.try_emplace({p.x, p.y, p.z}, int(id.size())).first->second;
-  };
-  std::map<std::pair<int, int>, int> uses;
-  for (const glm::uvec3& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = vertex(t[k]), b = vertex(t[(k + 1) % 3]);
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  }
-  size_t open = 0;
-  for (const auto& [edge, count] : uses) open += count != 2;
-  EXPECT_EQ(open, 0u);
-}
+void expect_watertight(const TriangleMesh& mesh) { EXPECT_EQ(test::open_edges(mesh), 0u); }
 
 // A height that differs across the cages' own uv seams (the sphere's poles, where each pole
 // triangle has its own u, and the cylinder's rims, where cap and side meet) moves each seam
