@@ -54,7 +54,7 @@ Approximation texture_filter(const std::string& name, const TextureDesc& texture
           [name, field, reference](SceneDesc& s) { s.textures.at(name).*field = reference; }};
 }
 
-// A texture's filter: level 0 (images), the exact board (checkerboards) or the exact sine,
+// A texture's filter: level 0 (images), the exact board (checkerboards) or the exact height,
 // supersampled by the reference's pixel samples. Constants are exact.
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
   const std::set<std::string> used = used_textures(scene);
@@ -70,6 +70,10 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
     } else if (texture.type == TextureType::kSine) {
       out.push_back(texture_filter(name, texture, in_use, &TextureDesc::sine_filter,
                                    SineTexture::filter_names(), SineTexture::kReferenceFilter));
+    } else if (texture.type == TextureType::kBumpGrid) {
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::grid_filter,
+                                   BumpGridTexture::filter_names(),
+                                   BumpGridTexture::kReferenceFilter));
     }
   }
 }

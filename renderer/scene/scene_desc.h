@@ -17,6 +17,7 @@
 #include "textures/bump.h"
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
+#include "textures/bump_grid_texture.h"
 #include "textures/sine_texture.h"
 #include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
@@ -61,7 +62,7 @@ struct CameraDesc {
   FileLoc loc;
 };
 
-enum class TextureType { kImage, kCheckerboard, kConstant, kSine };
+enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid };
 
 struct TextureDesc {
   std::string name;
@@ -84,6 +85,9 @@ struct TextureDesc {
   // sine (a height field)
   SineTexture::Wave wave;
   SineTexture::Filter sine_filter = SineTexture::Filter::kBox;
+  // bump_grid (a height field)
+  BumpGridTexture::Grid grid;
+  BumpGridTexture::Filter grid_filter = BumpGridTexture::Filter::kBox;
   // all: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;

@@ -147,11 +147,13 @@ SceneDesc SceneReader::read() {
     material.name = name;
     // A height field goes negative: it is no colour.
     const std::string& albedo = material.albedo.texture;
-    if (!albedo.empty() && scene_.textures.at(albedo).type == TextureType::kSine) {
-      throw SceneError(material.albedo.loc, "texture '" + albedo +
-                                                "' is a sine height field (values in [-amplitude, "
-                                                "amplitude]), not a colour for 'albedo'; use it "
-                                                "as a bump or displacement height");
+    const TextureType type = albedo.empty() ? TextureType::kConstant : scene_.textures.at(albedo).type;
+    if (type == TextureType::kSine || type == TextureType::kBumpGrid) {
+      throw SceneError(material.albedo.loc,
+                       "texture '" + albedo + "' is a " +
+                           (type == TextureType::kSine ? "sine" : "bump grid") +
+                           " height field (values in amplitude's units), not a colour for "
+                           "'albedo'; use it as a bump or displacement height");
     }
     scene_.materials.emplace(name, std::move(material));
   });

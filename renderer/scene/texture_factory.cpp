@@ -4,6 +4,7 @@
 #include "textures/checkerboard.h"
 #include "textures/constant_texture.h"
 #include "textures/image_texture.h"
+#include "textures/bump_grid_texture.h"
 #include "textures/sine_texture.h"
 
 namespace mapray {
@@ -35,6 +36,8 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
                                                    desc.checker_filter);
     case TextureType::kConstant:
       return std::make_shared<ConstantTexture>(desc.value);
+    case TextureType::kBumpGrid:
+      return std::make_shared<BumpGridTexture>(desc.grid, desc.uv_scale, desc.grid_filter);
     case TextureType::kSine:
       return std::make_shared<SineTexture>(desc.wave, desc.uv_scale, desc.sine_filter);
   }

@@ -11,7 +11,8 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       r.required_choice<TextureType>("type", {{"image", TextureType::kImage},
                                               {"checkerboard", TextureType::kCheckerboard},
                                               {"constant", TextureType::kConstant},
-                                              {"sine", TextureType::kSine}});
+                                              {"sine", TextureType::kSine},
+                                              {"bump_grid", TextureType::kBumpGrid}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -48,6 +49,15 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       texture.wave.phase =
           static_cast<float>(r.number("phase", texture.wave.phase, Range::closed(-1e6, 1e6)));
       texture.wave.axis = r.choice("axis", texture.wave.axis, SineTexture::axis_names());
+      break;
+    case TextureType::kBumpGrid:
+      texture.grid_filter =
+          r.choice("filter", texture.grid_filter, BumpGridTexture::filter_names());
+      texture.grid.amplitude = static_cast<float>(
+          r.number("amplitude", texture.grid.amplitude, Range::closed(-1e6, 1e6)));
+      texture.grid.cells = r.vec2("cells", texture.grid.cells, Range::above_up_to(0, 1e6));
+      texture.grid.radius =
+          static_cast<float>(r.number("radius", texture.grid.radius, Range::above_up_to(0, 0.5)));
       break;
   }
   texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
