@@ -1,6 +1,7 @@
 #include "renderer/scene/build.h"
 
 #include <chrono>
+#include <cmath>
 #include <set>
 
 #include "renderer/core/stopwatch.h"
@@ -165,7 +166,7 @@ class Builder {
     Figures& figures = out_.figures[displacement_name(object.name)];
     if (adaptive_reference && result.max_edge_pixels > kSubPixelEdge) {
       const std::string warning = "the reference is refined to edges of at most " +
-                                  format_number(result.max_edge_pixels) + " pixels, not " +
+                                  format_number(std::round(double(result.max_edge_pixels) * 1000.0) / 1000.0) + " pixels, not " +
                                   format_number(kSubPixelEdge) + ": finer would pass " +
                                   std::to_string(kMaxSubPixelTriangles) + " triangles";
       report_warning(what + warning);

@@ -44,6 +44,12 @@ struct ParamPoint {
 };
 
 struct UnitEdge {
+  std::pair<int, int> ends;  // point ids, the lower first
+  int face = 0;              // the face that made it, whose parameters `from` and `to` are
+  glm::vec2 from{0.0f};      // at ends.first
+  glm::vec2 to{0.0f};        // at ends.second
+  bool on_cage = false;      // lies on a cage edge (its points shared by two faces)
+  bool seam = false;         // ... on a uv seam
   int rate = 1;
   std::vector<int> inner;  // the points between its ends, from the lower point id's end
 };
@@ -78,9 +84,9 @@ class Tessellator {
   LimitTessellation run() {
     find_seams();
     make_units();
-    for (auto& [ends, index] : edge_index_) edges_[size_t(index)].rate = chord_rate(ends, index);
+    for (UnitEdge& edge : edges_) edge.rate = chord_rate(edge);
     check_count(false);  // before the costly sampling, by the chords alone
-    for (auto& [ends, index] : edge_index_) rate_edge(edges_[size_t(index)], ends);
+    for (UnitEdge& edge : edges_) rate_edge(edge);
     check_count(false);
     for (Unit& unit : units_) rate_unit(unit);
     check_count(true);
@@ -105,10 +111,7 @@ class Tessellator {
   std::vector<Unit> units_;
   std::map<std::pair<int, int>, int> edge_index_;  // unit edge (lower, higher point) -> edges_
   std::vector<UnitEdge> edges_;
-  std::vector<std::pair<int, glm::vec2>> edge_creator_;  // face and lower end's param per edge
-  std::vector<glm::vec2> edge_creator_end_;              // the higher end's param
-  std::vector<std::pair<bool, bool>> edge_on_cage_;      // lies on a cage edge; that edge a seam
-  std::map<std::pair<int, int>, int> face_vertex_;       // (shared point, face) -> vertex
+  std::map<std::pair<int, int>, int> face_vertex_;  // (shared point, face) -> vertex
   LimitTessellation out_;
 
   int cage_vertex(int face, int k) const { return cage_.face_vertices[size_t(3 * face + k)]; }
@@ -234,16 +237,19 @@ class Tessellator {
     const std::pair<int, int> ends = std::minmax(unit.corner[a], unit.corner[b]);
     const auto [found, added] = edge_index_.try_emplace(ends, int(edges_.size()));
     if (!added) return found->second;
-    edges_.emplace_back();
-    edge_creator_.emplace_back(unit.face, forward ? unit.param[a] : unit.param[b]);
-    edge_creator_end_.push_back(forward ? unit.param[b] : unit.param[a]);
+    UnitEdge& edge = edges_.emplace_back();
+    edge.ends = ends;
+    edge.face = unit.face;
+    edge.from = forward ? unit.param[a] : unit.param[b];
+    edge.to = forward ? unit.param[b] : unit.param[a];
     const int side = face_side(unit.lattice[a], unit.lattice[b]);
-    std::pair<int, int> cage_edge{-1, -1};
     if (side >= 0) {
-      cage_edge = {cage_vertex(unit.face, side), cage_vertex(unit.face, (side + 1) % 3)};
+      std::pair<int, int> cage_edge{cage_vertex(unit.face, side),
+                                    cage_vertex(unit.face, (side + 1) % 3)};
       if (cage_edge.first > cage_edge.second) std::swap(cage_edge.first, cage_edge.second);
+      edge.on_cage = true;
+      edge.seam = seam_edges_.count(cage_edge) > 0;
     }
-    edge_on_cage_.emplace_back(side >= 0, seam_edges_.count(cage_edge) > 0);
     return found->second;
   }
 
@@ -284,52 +290,54 @@ class Tessellator {
   }
 
   // The first estimate of an edge's rate: its displaced ends' chord in E.
-  int chord_rate(const std::pair<int, int>& ends, int index) const {
-    const auto [face, from] = edge_creator_[size_t(index)];
-    const glm::vec3 a = displaced_end(ends.first, face, from);
-    const glm::vec3 b = displaced_end(ends.second, face, edge_creator_end_[size_t(index)]);
+  int chord_rate(const UnitEdge& edge) const {
+    const glm::vec3 a = displaced_end(edge.ends.first, edge.face, edge.from);
+    const glm::vec3 b = displaced_end(edge.ends.second, edge.face, edge.to);
     const float chord = measure(a, b) / (rule_.flat_stretch * rule_.max_edge_pixels);
     if (!(chord > 1.0f)) return 1;  // NaN too: a height that is not finite is refused later
     return std::clamp(int(std::ceil(std::min(chord, float(max_rate_)))), 1, max_rate_);
   }
 
-  // Raises the edge's rate from its chord's until its displaced segments meet E.
-  void rate_edge(UnitEdge& edge, const std::pair<int, int>& ends) {
-    const size_t index = size_t(&edge - edges_.data());
-    const auto [face, from] = edge_creator_[index];
-    const glm::vec2 to = edge_creator_end_[index];
-    const glm::vec3 a = displaced_end(ends.first, face, from);
-    const glm::vec3 b = displaced_end(ends.second, face, to);
-    int rate = edge.rate;
+  // The edge's points at `rate` (the rate - 1 between its ends, into `points`), and how many
+  // times finer it must be split for its segments to meet the rule.
+  float sample_edge(const UnitEdge& edge, int rate, std::vector<LimitPoint>& points) const {
+    points.clear();
+    const glm::vec3 b = displaced_end(edge.ends.second, edge.face, edge.to);
+    glm::vec3 last = displaced_end(edge.ends.first, edge.face, edge.from);
+    glm::vec3 last_limit = samples_[size_t(edge.ends.first)].position;
+    float factor = 0.0f;
+    for (int s = 1; s <= rate; ++s) {
+      glm::vec3 next = b, next_limit = samples_[size_t(edge.ends.second)].position;
+      if (s < rate) {
+        points.push_back(
+            surface_.evaluate(edge.face, glm::mix(edge.from, edge.to, float(s) / float(rate))));
+        next = displaced(points.back());
+        next_limit = points.back().position;
+      }
+      const glm::vec2 middle = glm::mix(edge.from, edge.to, (float(s) - 0.5f) / float(rate));
+      const glm::vec3 halfway = rule_.flat_stretch > 1.0f
+                                    ? displaced(surface_.evaluate(edge.face, middle))
+                                    : 0.5f * (last + next);  // unused: every edge within E
+      const float spacing = measure(last_limit, next_limit);
+      factor = std::max(factor, std::min(split_factor(last, next, halfway),
+                                         spacing / (kFinestSpacing * rule_.max_edge_pixels)));
+      last = next;
+      last_limit = next_limit;
+    }
+    return factor;
+  }
+
+  // Raises the edge's rate from its chord's until its displaced segments meet the rule, and
+  // keeps the last sampling's points.
+  void rate_edge(UnitEdge& edge) {
     std::vector<LimitPoint> points;
     for (int step = 0;; ++step) {
-      points.clear();
-      float factor = 0.0f;
-      glm::vec3 last = a, last_limit = samples_[size_t(ends.first)].position;
-      for (int s = 1; s <= rate; ++s) {
-        glm::vec3 next = b, next_limit = samples_[size_t(ends.second)].position;
-        if (s < rate) {
-          points.push_back(surface_.evaluate(face, glm::mix(from, to, float(s) / float(rate))));
-          next = displaced(points.back());
-          next_limit = points.back().position;
-        }
-        const glm::vec2 middle = glm::mix(from, to, (float(s) - 0.5f) / float(rate));
-        const glm::vec3 halfway = rule_.flat_stretch > 1.0f
-                                      ? displaced(surface_.evaluate(face, middle))
-                                      : 0.5f * (last + next);  // unused: every edge within E
-        const float spacing = measure(last_limit, next_limit);
-        factor = std::max(factor, std::min(split_factor(last, next, halfway),
-                                           spacing / (kFinestSpacing * rule_.max_edge_pixels)));
-        last = next;
-        last_limit = next_limit;
-      }
-      const int raised = raised_rate(rate, factor);
+      const int raised = raised_rate(edge.rate, sample_edge(edge, edge.rate, points));
       if (raised == 0 || step == kMaxRateSteps) break;
-      rate = raised;
+      edge.rate = raised;
     }
-    edge.rate = rate;
-    const auto [shared, seam] = edge_on_cage_[index];
-    for (const LimitPoint& p : points) edge.inner.push_back(add_sample(p, face, shared, seam));
+    for (const LimitPoint& p : points)
+      edge.inner.push_back(add_sample(p, edge.face, edge.on_cage, edge.seam));
   }
 
   glm::vec2 lattice_param(const Unit& unit, int rate, int a, int b) const {
@@ -357,10 +365,20 @@ class Tessellator {
       const int n = unit.rate;
       const size_t first = samples_.size();
       unit.inner.assign(size_t((n + 1) * (n + 1)), -1);
-      if (n < 3) {
-        if (!regular(unit))
-          unit.inner_at(0, 0) = add_sample(unit.face, centroid(unit), false, false);
-        return;
+      if (n < 3) {  // no inner lattice: the centroid alone (a fan) or nothing (whole)
+        const int middle = add_sample(unit.face, centroid(unit), false, false);
+        const int raised =
+            rule_.flat_stretch > 1.0f ? raised_rate(n, centroid_split_factor(unit, middle)) : 0;
+        if (raised == 0 || step == kMaxRateSteps) {
+          if (regular(unit))
+            samples_.resize(first);  // unused
+          else
+            unit.inner_at(0, 0) = middle;
+          return;
+        }
+        samples_.resize(first);
+        unit.rate = std::max(raised, 3);
+        continue;
       }
       std::vector<glm::vec3> moved(unit.inner.size());
       for (int a = 1; a <= n - 2; ++a) {
@@ -378,6 +396,19 @@ class Tessellator {
 
   glm::vec2 centroid(const Unit& unit) const {
     return (unit.param[0] + unit.param[1] + unit.param[2]) / 3.0f;
+  }
+
+  // With flat parts allowed, a unit of rate 2 or less is kept only if the surface at its
+  // centroid (sample `middle`) stays within kFlatDeviation E of its corners' plane there: the
+  // edges' flatness does not see a bump inside.
+  float centroid_split_factor(const Unit& unit, int middle) const {
+    glm::vec3 corners(0.0f);
+    for (size_t k = 0; k < 3; ++k)
+      corners += displaced_end(unit.corner[k], unit.face, unit.param[k]) / 3.0f;
+    const glm::vec3 at = displaced(samples_[size_t(middle)]);
+    float deviation = camera_.segment_pixels(at, corners);
+    if (!camera_.may_see_segment(at, corners, view_margin_)) deviation /= kOutOfViewCoarsening;
+    return std::sqrt(deviation / (kFlatDeviation * rule_.max_edge_pixels));
   }
 
   // How many times finer the inner lattice must be: its longest displaced edge over
@@ -420,9 +451,10 @@ class Tessellator {
       total += double(unit_triangles(n, m, inner_rated ? regular(unit) : true));
     }
     if (total <= double(rule_.max_triangles)) return;
-    throw std::length_error("max_edge_pixels " + std::to_string(rule_.max_edge_pixels) +
-                            " would make " + std::to_string(static_cast<long long>(total)) +
-                            " triangles, more than " + std::to_string(rule_.max_triangles));
+    throw TooManyTriangles("max_edge_pixels " + std::to_string(rule_.max_edge_pixels) +
+                               " would make " + std::to_string(static_cast<long long>(total)) +
+                               " triangles, more than " + std::to_string(rule_.max_triangles),
+                           total);
   }
 
   int new_vertex(int point, glm::vec2 uv) {

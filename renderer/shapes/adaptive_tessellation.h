@@ -44,6 +44,8 @@
 
 #include <cstddef>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -92,7 +94,16 @@ using HeightAt = std::function<float(glm::vec2 uv)>;
 // kUnitEdgePixels, within max_level and kMaxTessellationUnits units.
 int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level);
 
-// Tessellates the triangle cage that `surface` was made of. Throws std::length_error when the
+// What tessellate_adaptive throws for a result beyond rule.max_triangles: how many it counted
+// (at least; the count stops at the first check that fails).
+class TooManyTriangles : public std::length_error {
+ public:
+  TooManyTriangles(const std::string& what, double count)
+      : std::length_error(what), triangles(count) {}
+  double triangles;
+};
+
+// Tessellates the triangle cage that `surface` was made of. Throws TooManyTriangles when the
 // result would have more than rule.max_triangles triangles, std::invalid_argument for a cage
 // that is not all triangles or a rule out of range.
 LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurface& surface,

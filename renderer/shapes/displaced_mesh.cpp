@@ -243,11 +243,13 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
           cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
       met = rule.max_edge_pixels;
       return tessellation;
-    } catch (const std::length_error& e) {
-      // Coarser by 2 has about a quarter of the triangles; 2^20 pixels is coarser than any cage.
+    } catch (const TooManyTriangles& e) {
+      // Triangles fall with the square of E: the next try aims just under the cap, at least a
+      // quarter coarser. 1e6 pixels is coarser than any cage.
       if (!map.coarsen_to_fit || rule.max_edge_pixels > 1e6f)
         throw DisplacementError(std::string(e.what()) + ": raise 'max_edge_pixels'");
-      rule.max_edge_pixels *= 2.0f;
+      const double ratio = e.triangles / double(rule.max_triangles);
+      rule.max_edge_pixels *= std::max(1.25f, float(std::sqrt(ratio) * 1.05));
     } catch (const std::logic_error& e) {  // a face or patch OpenSubdiv did not make
       throw DisplacementError(std::string("the limit surface could not be evaluated: ") + e.what());
     }

@@ -57,7 +57,7 @@ struct DisplacementMap {
   // to at most this many pixels (renderer/shapes/adaptive_tessellation.h).
   float max_edge_pixels = 0.0f;
   float flat_stretch = 1.0f;  // AdaptiveRule::flat_stretch
-  // Adaptive refinement stops here (the triangles), or, with coarsen_to_fit, doubles
+  // Adaptive refinement stops here (the triangles), or, with coarsen_to_fit, raises
   // max_edge_pixels until it fits (a reference's cap).
   size_t max_triangles = kMaxDisplacedTriangles;
   bool coarsen_to_fit = false;
@@ -85,8 +85,9 @@ class DisplacementError : public std::runtime_error {
 
 // The reference's refinement: under Loop, adaptive with every displaced edge in view within
 // kSubPixelEdge pixels (adaptive_tessellation.h: out of view 8 times that, and edges a step
-// or a steep slope stretches longer; coarser by powers of 2 if it would pass
-// kMaxSubPixelTriangles, with a warning). Under Catmull-Clark, sub_pixel_level: a uniform level at which every cage edge,
+// or a steep slope stretches longer; coarser, with a warning, where it would pass
+// kMaxSubPixelTriangles). Under Catmull-Clark, sub_pixel_level: a uniform level at which
+// every cage edge,
 // split 2^level times, projects to less than kSubPixelEdge pixels wherever it lies (at its
 // nearest to the eye, in front of the camera or not, since shadow and mirror rays see it
 // too), capped at kMaxSubPixelTriangles triangles and kMaxSubdivisionLevel; edges the
