@@ -61,14 +61,4 @@ float BumpGridTexture::height(const TextureQuery& query) const {
   return sum / float(kSamplesPerSide * kSamplesPerSide);
 }
 
-void BumpGridTexture::eval_float(std::span<const TextureQuery> queries,
-                                 std::span<float> out) const {
-  for (size_t i = 0; i < queries.size(); ++i) out[i] = height(queries[i]);
-}
-
-void BumpGridTexture::eval_rgb(std::span<const TextureQuery> queries,
-                               std::span<glm::vec3> out) const {
-  for (size_t i = 0; i < queries.size(); ++i) out[i] = glm::vec3(height(queries[i]));
-}
-
 }  // namespace mapray

@@ -13,11 +13,11 @@
 #pragma once
 
 #include "renderer/core/named_values.h"
-#include "textures/texture.h"
+#include "textures/height_field.h"
 
 namespace mapray {
 
-class BumpGridTexture : public Texture {
+class BumpGridTexture : public HeightField {
  public:
   enum class Filter { kPoint, kBox };
   static constexpr Filter kReferenceFilter = Filter::kPoint;
@@ -31,13 +31,9 @@ class BumpGridTexture : public Texture {
   };
   BumpGridTexture(const Grid& grid, glm::vec2 uv_scale, Filter filter);
 
-  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
-  void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;
   bool uses_footprint() const override { return filter_ == Filter::kBox; }
-  size_t memory_bytes() const override { return 0; }
 
-  // One query, with the texture's filter.
-  float height(const TextureQuery& query) const;
+  float height(const TextureQuery& query) const override;
   // The exact height at uv.
   float point(glm::vec2 uv) const;
   // The mean height over a cell.

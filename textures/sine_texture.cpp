@@ -45,12 +45,4 @@ float SineTexture::height(const TextureQuery& query) const {
   return box_filtered(centre, wave_.axis == Axis::kU ? extent.x : extent.y);
 }
 
-void SineTexture::eval_float(std::span<const TextureQuery> queries, std::span<float> out) const {
-  for (size_t i = 0; i < queries.size(); ++i) out[i] = height(queries[i]);
-}
-
-void SineTexture::eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const {
-  for (size_t i = 0; i < queries.size(); ++i) out[i] = glm::vec3(height(queries[i]));
-}
-
 }  // namespace mapray
