@@ -131,24 +131,7 @@ class Builder {
     }
     if (desc.method == DisplacementMethod::kEmbreeSubdiv && !desc.sub_pixel)
       return {embree_subdivided(object, *shape, *cage, what), nullptr};
-    const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
-    // The reference: edges below a quarter pixel, adaptively where the scheme allows.
-    const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
-    const int level = desc.sub_pixel && !adaptive_reference
-                          ? sub_pixel_level(*cage, *out_.camera, scheme)
-                          : desc.level;
-    DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
-    map.max_edge_pixels = adaptive_reference ? kSubPixelEdge : desc.max_edge_pixels;
-    map.flat_stretch = adaptive_reference ? 1.0f : desc.flat_stretch;
-    if (adaptive_reference) {
-      map.max_triangles = kMaxSubPixelTriangles;
-      map.coarsen_to_fit = true;
-    }
-    if (!desc.bump_texture.empty()) {
-      map.bump_height = texture(desc.bump_texture);
-      map.bump_scale = desc.bump_scale;
-    }
-    map.keep_undisplaced = object.undisplaced_shadows;
+    const DisplacementMap map = displacement_map(object, *cage);
     DisplacedMesh result;
     try {
       result = displace(*cage, map, out_.camera.get());
@@ -163,37 +146,68 @@ class Builder {
                                      ", beyond the coordinate limit " +
                                      format_number(kMaxCoordinate) + ": lower 'scale'");
     }
-    Figures& figures = out_.figures[displacement_name(object.name)];
-    if (adaptive_reference && result.max_edge_pixels > kSubPixelEdge) {
-      const std::string warning = "the reference is refined to edges of at most " +
-                                  format_number(std::round(double(result.max_edge_pixels) * 1000.0) / 1000.0) + " pixels, not " +
-                                  format_number(kSubPixelEdge) + ": finer would pass " +
-                                  std::to_string(kMaxSubPixelTriangles) + " triangles";
-      report_warning(what + warning);
-      figures.warnings.push_back(warning);
-    }
-    if (result.folded_triangles > 0) {
-      const std::string warning =
-          std::to_string(result.folded_triangles) + " of " +
-          std::to_string(result.mesh.triangles.size()) +
-          " displaced triangles fold over (the surface intersects itself): the height is large "
-          "against the surface's curvature or detail";
-      report_warning(what + warning);
-      figures.warnings.push_back(warning);
-    }
-    figures.build_s += result.refine_s + result.displace_s;
-    figures.memory_bytes += result.mesh.memory_bytes();
-    const size_t triangles = result.mesh.triangles.size();
-    figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
+    record_displaced(object, map, result, what);
     DisplacedShapes out{std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
                                                           std::move(result.mesh)),
                         nullptr};
     if (object.undisplaced_shadows) {
-      figures.memory_bytes += result.undisplaced.memory_bytes();
       out.shadow_caster = std::make_shared<const MeshShape>(
           object.name, shape->world_from_object(), std::move(result.undisplaced));
     }
     return out;
+  }
+
+  // The displacement an object's keys ask for; its reference's (sub_pixel): edges below a
+  // quarter pixel, adaptively where the scheme allows, coarsened to fit the triangle cap.
+  DisplacementMap displacement_map(const ObjectDesc& object, const TriangleMesh& cage) {
+    const DisplacementDesc& desc = object.displacement;
+    const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
+    const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
+    const int level = desc.sub_pixel && !adaptive_reference
+                          ? sub_pixel_level(cage, *out_.camera, scheme)
+                          : desc.level;
+    DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
+    map.max_edge_pixels = adaptive_reference ? kSubPixelEdge : desc.max_edge_pixels;
+    map.flat_stretch = adaptive_reference ? 1.0f : desc.flat_stretch;
+    if (adaptive_reference) {
+      map.max_triangles = kMaxSubPixelTriangles;
+      map.coarsen_to_fit = true;
+    }
+    if (!desc.bump_texture.empty()) {
+      map.bump_height = texture(desc.bump_texture);
+      map.bump_scale = desc.bump_scale;
+    }
+    map.keep_undisplaced = object.undisplaced_shadows;
+    return map;
+  }
+
+  // A displaced object's figures and warnings: a reference coarsened by its cap, folds.
+  void record_displaced(const ObjectDesc& object, const DisplacementMap& map,
+                        const DisplacedMesh& result, const std::string& what) {
+    Figures& figures = out_.figures[displacement_name(object.name)];
+    std::vector<std::string> warnings;
+    if (map.coarsen_to_fit && result.max_edge_pixels > map.max_edge_pixels) {
+      const double met = std::round(double(result.max_edge_pixels) * 1000.0) / 1000.0;
+      warnings.push_back("the reference is refined to edges of at most " + format_number(met) +
+                         " pixels, not " + format_number(map.max_edge_pixels) +
+                         ": finer would pass " + std::to_string(map.max_triangles) +
+                         " triangles");
+    }
+    if (result.folded_triangles > 0) {
+      warnings.push_back(
+          std::to_string(result.folded_triangles) + " of " +
+          std::to_string(result.mesh.triangles.size()) +
+          " displaced triangles fold over (the surface intersects itself): the height is large "
+          "against the surface's curvature or detail");
+    }
+    for (const std::string& warning : warnings) {
+      report_warning(what + warning);
+      figures.warnings.push_back(warning);
+    }
+    figures.build_s += result.refine_s + result.displace_s;
+    figures.memory_bytes += result.mesh.memory_bytes() + result.undisplaced.memory_bytes();
+    const size_t triangles = result.mesh.triangles.size();
+    figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
   }
 
   // The peer of OpenSubdiv refinement: Embree's own subdivision surface over the same cage.
