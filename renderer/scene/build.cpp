@@ -15,6 +15,7 @@
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
+#include "renderer/shapes/gltf_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
 
@@ -161,7 +162,7 @@ class Builder {
   // quarter pixel, adaptively where the scheme allows, coarsened to fit the triangle cap.
   DisplacementMap displacement_map(const ObjectDesc& object, const TriangleMesh& cage) {
     const DisplacementDesc& desc = object.displacement;
-    const SubdivisionScheme scheme = desc.scheme.value_or(SubdivisionScheme::kLoop);
+    const SubdivisionScheme scheme = desc.scheme.value_or(default_scheme(object, cage));
     const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
     const int level = desc.sub_pixel && !adaptive_reference
                           ? sub_pixel_level(cage, *out_.camera, scheme)
@@ -178,7 +179,23 @@ class Builder {
       map.bump_scale = desc.bump_scale;
     }
     map.keep_undisplaced = object.undisplaced_shadows;
+    map.pair_quads = pairs_quads(object) && scheme == SubdivisionScheme::kCatmullClark;
     return map;
+  }
+
+  // A glTF mesh's triangles pair up into the quads it was exported from; the built-in shapes'
+  // cages stay triangles.
+  static bool pairs_quads(const ObjectDesc& object) {
+    return dynamic_cast<const GltfMeshDesc*>(object.shape.get()) != nullptr;
+  }
+
+  // Catmull-Clark for a cage with quads (a glTF mesh whose triangles pair up), else Loop
+  // (and for adaptive refinement, which takes triangles).
+  static SubdivisionScheme default_scheme(const ObjectDesc& object, const TriangleMesh& cage) {
+    const DisplacementDesc& desc = object.displacement;
+    if (desc.max_edge_pixels > 0.0f && !desc.sub_pixel) return SubdivisionScheme::kLoop;
+    return pairs_quads(object) && pairs_into_quads(cage) ? SubdivisionScheme::kCatmullClark
+                                                         : SubdivisionScheme::kLoop;
   }
 
   // A displaced object's figures and warnings: a reference coarsened by its cap, folds.
@@ -218,7 +235,7 @@ class Builder {
     auto start = std::chrono::steady_clock::now();
     PolygonMesh welded;
     try {
-      welded = welded_cage(cage, desc.crease_angle);
+      welded = welded_cage(cage, desc.crease_angle, pairs_quads(object));
     } catch (const DisplacementError& e) {
       throw SceneError(desc.loc, what + e.what());
     }
@@ -226,11 +243,15 @@ class Builder {
         desc.max_edge_pixels > 0.0f
             ? screen_edge_levels(welded, *out_.camera, desc.max_edge_pixels)
             : uniform_edge_levels(welded, desc.level);
-    // Embree makes three quads of a triangle face, each split by half its edges' levels.
+    // Embree splits a quad by its edges' levels, and makes n quads of another face first,
+    // each split by half its edges' levels: about 2 level^2 and n/2 level^2 triangles.
     double triangles = 0.0;
-    for (size_t f = 0; f < welded.face_count(); ++f) {
-      const double mean = (levels[3 * f] + levels[3 * f + 1] + levels[3 * f + 2]) / 3.0;
-      triangles += 1.5 * mean * mean;
+    size_t first = 0;
+    for (int size : welded.face_sizes) {
+      double mean = 0.0;
+      for (int k = 0; k < size; ++k) mean += levels[first + size_t(k)] / size;
+      triangles += (size == 4 ? 2.0 : 0.5 * size) * mean * mean;
+      first += size_t(size);
     }
     if (triangles > double(kMaxDisplacedTriangles)) {
       throw SceneError(desc.loc, what + "Embree would make about " +

@@ -157,7 +157,8 @@ struct DisplacementDesc {
   float max_edge_pixels = 0.0f;
   float flat_stretch = 1.0f;  // with max_edge_pixels: AdaptiveRule::flat_stretch
   DisplacementMethod method = DisplacementMethod::kOpenSubdiv;
-  std::optional<SubdivisionScheme> scheme;   // default: Loop for triangle meshes
+  // Default: Catmull-Clark for a glTF mesh whose triangles pair up into quads, else Loop.
+  std::optional<SubdivisionScheme> scheme;
   float crease_angle = kDefaultCreaseAngle;  // radians (the scene writes degrees)
   // A bump map's height added to this one: to_reference's, for an object with both (the
   // bump's reference is the displacement it imitates).

@@ -3,10 +3,13 @@
 #include "renderer/shapes/displaced_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <span>
 #include <tuple>
 #include <utility>
 
@@ -199,7 +202,8 @@ std::vector<float> point_heights(const LimitTessellation& surface, const Displac
 // Refuses a level whose mesh would not fit: Loop splits each triangle in four per level,
 // Catmull-Clark makes three quads (six triangles) of it first.
 void check_refined_size(const PolygonMesh& cage, const DisplacementMap& map) {
-  const double triangles = refined_triangles(cage.face_count(), map.scheme, map.level);
+  double triangles = 0.0;
+  for (int size : cage.face_sizes) triangles += refined_face_triangles(size, map.scheme, map.level);
   if (triangles <= double(kMaxDisplacedTriangles)) return;
   throw DisplacementError("level " + std::to_string(map.level) + " would make " +
                           std::to_string(static_cast<uint64_t>(triangles)) + " triangles of its " +
@@ -258,6 +262,14 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
 
 }  // namespace
 
+double refined_face_triangles(int face_size, SubdivisionScheme scheme, int level) {
+  const double per_level = std::ldexp(1.0, 2 * level);  // 4^level
+  if (level == 0) return double(face_size - 2);           // its fan
+  if (scheme == SubdivisionScheme::kLoop) return per_level;
+  // Catmull-Clark: a quad makes 4^level quads; another face one quad a side first.
+  return face_size == 4 ? 2.0 * per_level : 0.5 * double(face_size) * per_level;
+}
+
 double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level) {
   const double per_level = std::ldexp(1.0, 2 * level);  // 4^level
   if (scheme == SubdivisionScheme::kLoop || level == 0) return double(cage_triangles) * per_level;
@@ -281,23 +293,64 @@ int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionS
   return level;
 }
 
-PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
+namespace {
+
+// The quad two triangles in a row make when the second runs back along one of the first's
+// edges (their shared diagonal), corners counter-clockwise as theirs; none otherwise.
+std::optional<std::array<unsigned, 4>> paired_quad(const glm::uvec3& first,
+                                                   const glm::uvec3& second) {
+  for (int k = 0; k < 3; ++k) {
+    const unsigned a = first[k], b = first[(k + 1) % 3], c = first[(k + 2) % 3];
+    for (int j = 0; j < 3; ++j) {
+      // The second runs from b to a (the shared diagonal, reversed) and on to its own corner.
+      if (second[j] != b || second[(j + 1) % 3] != a) continue;
+      const unsigned d = second[(j + 2) % 3];
+      if (d == a || d == b || d == c) return std::nullopt;
+      return std::array<unsigned, 4>{b, c, a, d};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool pairs_into_quads(const TriangleMesh& mesh) {
+  for (size_t t = 0; t + 1 < mesh.triangles.size(); t += 2)
+    if (paired_quad(mesh.triangles[t], mesh.triangles[t + 1])) return true;
+  return false;
+}
+
+PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle, bool pair_quads) {
   if (mesh.uvs.size() != mesh.positions.size() || mesh.positions.empty()) {
     throw DisplacementError("displacement needs texture coordinates and its mesh has none");
   }
   PolygonMesh cage;
   const std::vector<int> vertex_of = weld_positions(mesh.positions, cage.positions);
   cage.uvs = mesh.uvs;
-  for (const glm::uvec3& triangle : mesh.triangles) {
-    // A triangle with two corners at one point has no area and no edges of its own: left out
-    // (real files have them).
-    const int a = vertex_of[triangle.x], b = vertex_of[triangle.y], c = vertex_of[triangle.z];
-    if (a == b || b == c || c == a) continue;
-    cage.face_sizes.push_back(3);
-    for (int k = 0; k < 3; ++k) {
-      cage.face_vertices.push_back(vertex_of[triangle[k]]);
-      cage.face_uvs.push_back(static_cast<int>(triangle[k]));
+  // A face of corners that weld to distinct vertices (one with two corners at one point has
+  // no area and no edges of its own: left out; real files have them).
+  auto add_face = [&](std::span<const unsigned> corners) {
+    for (size_t i = 0; i < corners.size(); ++i)
+      for (size_t j = i + 1; j < corners.size(); ++j)
+        if (vertex_of[corners[i]] == vertex_of[corners[j]]) return false;
+    cage.face_sizes.push_back(static_cast<int>(corners.size()));
+    for (unsigned corner : corners) {
+      cage.face_vertices.push_back(vertex_of[corner]);
+      cage.face_uvs.push_back(static_cast<int>(corner));
     }
+    return true;
+  };
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (pair_quads && t + 1 < mesh.triangles.size()) {
+      const auto quad = paired_quad(mesh.triangles[t], mesh.triangles[t + 1]);
+      if (quad && add_face(*quad)) {
+        ++t;
+        continue;
+      }
+    }
+    const glm::uvec3& triangle = mesh.triangles[t];
+    const std::array<unsigned, 3> corners{triangle.x, triangle.y, triangle.z};
+    add_face(corners);
   }
   const DirectedEdges edges = manifold_edges(cage);
   cage.corners = turning_boundary_vertices(cage, edges);
@@ -308,7 +361,7 @@ PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle) {
 DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map, const Camera* camera) {
   DisplacedMesh out;
   auto start = std::chrono::steady_clock::now();
-  const PolygonMesh cage = welded_cage(mesh, map.crease_angle);
+  const PolygonMesh cage = welded_cage(mesh, map.crease_angle, map.pair_quads);
   out.cage_faces = cage.face_count();
   const LimitTessellation surface =
       map.max_edge_pixels > 0.0f ? adaptive_tessellation(cage, map, camera, out.max_edge_pixels)

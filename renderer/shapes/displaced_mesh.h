@@ -62,6 +62,7 @@ struct DisplacementMap {
   size_t max_triangles = kMaxDisplacedTriangles;
   bool coarsen_to_fit = false;
   bool keep_undisplaced = false;  // also return the refined surface without the heights
+  bool pair_quads = false;        // welded_cage's: quads where the mesh's indices pair up
   // A second height added to the first (a bump map's, in a reference), or null.
   std::shared_ptr<const Texture> bump_height;
   float bump_scale = 0.0f;
@@ -96,13 +97,19 @@ inline constexpr float kSubPixelEdge = 0.25f;
 inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
 int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme);
 
-// How many triangles `level` makes of a triangle cage.
+// How many triangles `level` makes of a triangle cage, and of one face of `face_size` corners.
 double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level);
+double refined_face_triangles(int face_size, SubdivisionScheme scheme, int level);
 
 // The mesh (world space, with uvs) welded into a polygon cage with face-varying uv, its
-// turning boundary vertices corners and its edges sharper than crease_angle creases. Throws
+// turning boundary vertices corners and its edges sharper than crease_angle creases. With
+// pair_quads, two triangles in a row whose indices pair up ((a, b, c) then (b, a, d): a quad
+// split along its diagonal, as exporters write quads) become one quad. Throws
 // DisplacementError for a mesh without uv or one that is not a 2-manifold.
-PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle = kDefaultCreaseAngle);
+PolygonMesh welded_cage(const TriangleMesh& mesh, float crease_angle = kDefaultCreaseAngle,
+                        bool pair_quads = false);
+// Whether any two triangles in a row of the mesh pair up into a quad (welded_cage).
+bool pairs_into_quads(const TriangleMesh& mesh);
 
 // The displaced surface of the mesh; `camera` measures edges for map.max_edge_pixels. Throws
 // DisplacementError as welded_cage does, for a height that is not finite, for a refinement

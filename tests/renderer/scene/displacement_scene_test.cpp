@@ -14,6 +14,7 @@
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
 #include "textures/sine_texture.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -91,6 +92,25 @@ TEST(DisplacementScene, EmbreePeerDisplacesTheSamePlane) {
   EXPECT_NEAR(low, -0.05f, 0.05f * 0.01f);
   const auto reference = build_scene(to_reference(scene), 1);
   EXPECT_EQ(dynamic_cast<const EmbreeSubdivisionShape*>(reference->shapes[0].get()), nullptr);
+}
+
+// A glTF cube written as quads split along their diagonals (tools/make_assets.py) is refined
+// as six quads by Catmull-Clark by default (2 * 4^level triangles each); with scheme = "loop"
+// as its twelve triangles.
+TEST(DisplacementScene, GltfQuadsAreCatmullClarkCagesByDefault) {
+  const std::string file = (test::source_dir() / "scenes/assets/textured_cube.gltf").string();
+  auto scene = [&](const std::string& scheme) {
+    return std::string("format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
+                       "position = [0, 1, 4]\n[textures.h]\ntype = \"constant\"\n"
+                       "[objects.cube]\ntype = \"mesh\"\nfile = \"") +
+           file + "\"\ndisplacement = { texture = \"h\", scale = 0.01, level = 2" + scheme +
+           " }\n";
+  };
+  const auto quads = build_scene(load_scene_from_string(scene(""), "q.toml"), 1);
+  EXPECT_EQ(quads->figures.at(displacement_name("cube")).extra_primitives, 6u * 2u * 16u - 6u);
+  const auto loop =
+      build_scene(load_scene_from_string(scene(", scheme = \"loop\""), "l.toml"), 1);
+  EXPECT_EQ(loop->figures.at(displacement_name("cube")).extra_primitives, 12u * 16u - 12u);
 }
 
 // compare's reference of a bump map is the displaced surface it imitates, refined below the
