@@ -68,11 +68,11 @@ ErrorSources error_sources(const Image& approx, const Image& reference,
   require_same_size(approx, reference);
   require_same_size(approx, reference_undisplaced_shadows);
   require_same_size(approx, mask);
-  const double total =
-      squared_error(approx, reference, mask, true) + squared_error(approx, reference, mask, false);
+  const double silhouette = squared_error(approx, reference, mask, true);
+  const double total = silhouette + squared_error(approx, reference, mask, false);
   ErrorSources sources;
   if (!(total > 0.0)) return sources;
-  sources.silhouette = squared_error(approx, reference, mask, true) / total;
+  sources.silhouette = silhouette / total;
   sources.self_shadowing =
       squared_error(reference, reference_undisplaced_shadows, mask, false) / total;
   sources.self_occlusion_and_shading =

@@ -152,8 +152,8 @@ class Builder {
                                                           std::move(result.mesh)),
                         nullptr};
     if (object.undisplaced_shadows) {
-      out.shadow_caster = std::make_shared<const MeshShape>(
-          object.name, shape->world_from_object(), std::move(result.undisplaced));
+      out.shadow_caster = std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
+                                                            std::move(result.undisplaced));
     }
     return out;
   }
@@ -207,8 +207,7 @@ class Builder {
       const double met = std::round(double(result.max_edge_pixels) * 1000.0) / 1000.0;
       warnings.push_back("the reference is refined to edges of at most " + format_number(met) +
                          " pixels, not " + format_number(map.max_edge_pixels) +
-                         ": finer would pass " + std::to_string(map.max_triangles) +
-                         " triangles");
+                         ": finer would pass " + std::to_string(map.max_triangles) + " triangles");
     }
     if (result.folded_triangles > 0) {
       warnings.push_back(
@@ -239,10 +238,9 @@ class Builder {
     } catch (const DisplacementError& e) {
       throw SceneError(desc.loc, what + e.what());
     }
-    std::vector<float> levels =
-        desc.max_edge_pixels > 0.0f
-            ? screen_edge_levels(welded, *out_.camera, desc.max_edge_pixels)
-            : uniform_edge_levels(welded, desc.level);
+    std::vector<float> levels = desc.max_edge_pixels > 0.0f
+                                    ? screen_edge_levels(welded, *out_.camera, desc.max_edge_pixels)
+                                    : uniform_edge_levels(welded, desc.level);
     // Embree splits a quad by its edges' levels, and makes n quads of another face first,
     // each split by half its edges' levels: about 2 level^2 and n/2 level^2 triangles.
     double triangles = 0.0;

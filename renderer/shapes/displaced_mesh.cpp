@@ -264,7 +264,7 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
 
 double refined_face_triangles(int face_size, SubdivisionScheme scheme, int level) {
   const double per_level = std::ldexp(1.0, 2 * level);  // 4^level
-  if (level == 0) return double(face_size - 2);           // its fan
+  if (level == 0) return double(face_size - 2);         // its fan
   if (scheme == SubdivisionScheme::kLoop) return per_level;
   // Catmull-Clark: a quad makes 4^level quads; another face one quad a side first.
   return face_size == 4 ? 2.0 * per_level : 0.5 * double(face_size) * per_level;

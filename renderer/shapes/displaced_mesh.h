@@ -72,9 +72,9 @@ struct DisplacedMesh {
   TriangleMesh mesh;
   TriangleMesh undisplaced;  // with DisplacementMap::keep_undisplaced: the same at zero height
   size_t cage_faces = 0;
-  size_t folded_triangles = 0;  // whose displaced normal turned against the limit surface's
-  double refine_s = 0.0;        // OpenSubdiv: topology, refinement, limit evaluation
-  double displace_s = 0.0;      // heights, moved vertices, normals
+  size_t folded_triangles = 0;   // whose displaced normal turned against the limit surface's
+  double refine_s = 0.0;         // OpenSubdiv: topology, refinement, limit evaluation
+  double displace_s = 0.0;       // heights, moved vertices, normals
   float max_edge_pixels = 0.0f;  // adaptive: the E it met (above the map's if coarsened)
 };
 

@@ -13,8 +13,8 @@
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
-#include "textures/sine_texture.h"
 #include "tests/test_util.h"
+#include "textures/sine_texture.h"
 
 namespace mapray {
 namespace {
@@ -100,16 +100,15 @@ TEST(DisplacementScene, EmbreePeerDisplacesTheSamePlane) {
 TEST(DisplacementScene, GltfQuadsAreCatmullClarkCagesByDefault) {
   const std::string file = (test::source_dir() / "scenes/assets/textured_cube.gltf").string();
   auto scene = [&](const std::string& scheme) {
-    return std::string("format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
-                       "position = [0, 1, 4]\n[textures.h]\ntype = \"constant\"\n"
-                       "[objects.cube]\ntype = \"mesh\"\nfile = \"") +
-           file + "\"\ndisplacement = { texture = \"h\", scale = 0.01, level = 2" + scheme +
-           " }\n";
+    return std::string(
+               "format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
+               "position = [0, 1, 4]\n[textures.h]\ntype = \"constant\"\n"
+               "[objects.cube]\ntype = \"mesh\"\nfile = \"") +
+           file + "\"\ndisplacement = { texture = \"h\", scale = 0.01, level = 2" + scheme + " }\n";
   };
   const auto quads = build_scene(load_scene_from_string(scene(""), "q.toml"), 1);
   EXPECT_EQ(quads->figures.at(displacement_name("cube")).extra_primitives, 6u * 2u * 16u - 6u);
-  const auto loop =
-      build_scene(load_scene_from_string(scene(", scheme = \"loop\""), "l.toml"), 1);
+  const auto loop = build_scene(load_scene_from_string(scene(", scheme = \"loop\""), "l.toml"), 1);
   EXPECT_EQ(loop->figures.at(displacement_name("cube")).extra_primitives, 12u * 16u - 12u);
 }
 
