@@ -1,5 +1,6 @@
 #include "renderer/core/subdivision.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -115,6 +116,54 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
   result.limit_normals = limit_normals(last, mesh, du, dv, result.limit_positions);
   if (has_uv) refine_uvs(*refiner, primvars, cage.uvs, level, result);
   return result;
+}
+
+PolygonMesh catmull_clark_quads(const PolygonMesh& cage) {
+  check_cage(cage, SubdivisionScheme::kCatmullClark, "catmull_clark_quads");
+  if (std::all_of(cage.face_sizes.begin(), cage.face_sizes.end(), [](int n) { return n == 4; }))
+    return cage;
+  std::unique_ptr<Far::TopologyRefiner> refiner =
+      cage_refiner(cage, SubdivisionScheme::kCatmullClark);
+  Far::TopologyRefiner::UniformOptions options(1);
+  options.fullTopologyInLastLevel = true;
+  refiner->RefineUniform(options);
+  const Far::PrimvarRefiner primvars(*refiner);
+  const Far::TopologyLevel& level = refiner->GetLevel(1);
+
+  PolygonMesh quads;
+  std::vector<Point> points(size_t(refiner->GetNumVerticesTotal()));
+  for (size_t v = 0; v < cage.positions.size(); ++v) points[v].p = cage.positions[v];
+  Point* refined = points.data() + cage.positions.size();
+  primvars.Interpolate(1, points.data(), refined);
+  for (size_t v = cage.positions.size(); v < points.size(); ++v)
+    quads.positions.push_back(points[v].p);
+  const bool has_uv = !cage.face_uvs.empty();
+  for (int f = 0; f < level.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray face = level.GetFaceVertices(f);
+    quads.face_sizes.push_back(face.size());
+    for (int i = 0; i < face.size(); ++i) quads.face_vertices.push_back(face[i]);
+    if (!has_uv) continue;
+    const Far::ConstIndexArray values = level.GetFaceFVarValues(f);
+    for (int i = 0; i < values.size(); ++i) quads.face_uvs.push_back(values[i]);
+  }
+  if (has_uv) {
+    std::vector<Uv> uvs(size_t(refiner->GetNumFVarValuesTotal()));
+    for (size_t t = 0; t < cage.uvs.size(); ++t) uvs[t].p = cage.uvs[t];
+    Uv* refined_uvs = uvs.data() + cage.uvs.size();
+    primvars.InterpolateFaceVarying(1, uvs.data(), refined_uvs);
+    for (size_t t = cage.uvs.size(); t < uvs.size(); ++t) quads.uvs.push_back(uvs[t].p);
+  }
+  // An infinitely sharp edge's halves stay sharp, a corner stays a corner (the boundary's own
+  // sharpness follows from the refined faces as it did from the cage's).
+  for (int v = 0; v < level.GetNumVertices(); ++v)
+    if (level.GetVertexSharpness(v) >= Sdc::Crease::SHARPNESS_INFINITE) quads.corners.push_back(v);
+  for (int e = 0; e < level.GetNumEdges(); ++e) {
+    if (level.IsEdgeBoundary(e) || level.GetEdgeSharpness(e) < Sdc::Crease::SHARPNESS_INFINITE)
+      continue;
+    const Far::ConstIndexArray ends = level.GetEdgeVertices(e);
+    quads.creases.emplace_back(ends[0], ends[1]);
+  }
+  return quads;
 }
 
 std::vector<glm::uvec3> fan_triangles(const std::vector<int>& face_sizes,

@@ -79,6 +79,13 @@ struct SubdivisionResult {
 // Loop.
 SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme scheme, int level);
 
+// A Catmull-Clark cage of quads alone with the same limit surface: the cage itself when it is
+// all quads, else the cage refined once (each face of n corners n quads), its creases and
+// corners carried down and uv refined as subdivide_uniform does. What the limit surface
+// evaluator (limit_surface.h) takes under Catmull-Clark. Throws std::invalid_argument as
+// subdivide_uniform does.
+PolygonMesh catmull_clark_quads(const PolygonMesh& cage);
+
 // The mesh's faces split into triangles (fans from each face's first vertex), as Embree takes
 // them; no normals or uvs.
 TriangleMesh triangulate(const PolygonMesh& mesh);

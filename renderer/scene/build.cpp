@@ -158,19 +158,15 @@ class Builder {
     return out;
   }
 
-  // The displacement an object's keys ask for; its reference's (sub_pixel): edges below a
-  // quarter pixel, adaptively where the scheme allows, coarsened to fit the triangle cap.
+  // The displacement an object's keys ask for; its reference's (sub_pixel): adaptive, edges
+  // below a quarter pixel, coarsened to fit the triangle cap.
   DisplacementMap displacement_map(const ObjectDesc& object, const TriangleMesh& cage) {
     const DisplacementDesc& desc = object.displacement;
     const SubdivisionScheme scheme = desc.scheme.value_or(default_scheme(object, cage));
-    const bool adaptive_reference = desc.sub_pixel && scheme == SubdivisionScheme::kLoop;
-    const int level = desc.sub_pixel && !adaptive_reference
-                          ? sub_pixel_level(cage, *out_.camera, scheme)
-                          : desc.level;
-    DisplacementMap map{texture(desc.texture), desc.scale, level, scheme, desc.crease_angle};
-    map.max_edge_pixels = adaptive_reference ? kSubPixelEdge : desc.max_edge_pixels;
-    map.flat_stretch = adaptive_reference ? 1.0f : desc.flat_stretch;
-    if (adaptive_reference) {
+    DisplacementMap map{texture(desc.texture), desc.scale, desc.level, scheme, desc.crease_angle};
+    map.max_edge_pixels = desc.sub_pixel ? kSubPixelEdge : desc.max_edge_pixels;
+    map.flat_stretch = desc.sub_pixel ? 1.0f : desc.flat_stretch;
+    if (desc.sub_pixel) {
       map.max_triangles = kMaxSubPixelTriangles;
       map.coarsen_to_fit = true;
     }
@@ -189,11 +185,8 @@ class Builder {
     return dynamic_cast<const GltfMeshDesc*>(object.shape.get()) != nullptr;
   }
 
-  // Catmull-Clark for a cage with quads (a glTF mesh whose triangles pair up), else Loop
-  // (and for adaptive refinement, which takes triangles).
+  // Catmull-Clark for a cage with quads (a glTF mesh whose triangles pair up), else Loop.
   static SubdivisionScheme default_scheme(const ObjectDesc& object, const TriangleMesh& cage) {
-    const DisplacementDesc& desc = object.displacement;
-    if (desc.max_edge_pixels > 0.0f && !desc.sub_pixel) return SubdivisionScheme::kLoop;
     return pairs_quads(object) && pairs_into_quads(cage) ? SubdivisionScheme::kCatmullClark
                                                          : SubdivisionScheme::kLoop;
   }

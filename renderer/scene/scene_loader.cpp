@@ -32,8 +32,8 @@
 namespace mapray {
 namespace {
 
-const NamedValues<SubdivisionScheme> kSchemes = {{"loop", SubdivisionScheme::kLoop},
-                                                 {"catmull-clark", SubdivisionScheme::kCatmullClark}};
+const NamedValues<SubdivisionScheme> kSchemes = {
+    {"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}};
 
 // Who refines a displacement map and by which rules, refusing what they cannot do: Embree
 // subdivides by Catmull-Clark only, OpenSubdiv's adaptive refinement by Loop only.
@@ -52,12 +52,6 @@ void read_displacement_method(TableReader& r, DisplacementDesc& displacement) {
   if (embree && displacement.scheme == SubdivisionScheme::kLoop) {
     r.fail(r.loc_of("scheme"),
            "method = \"embree_subdiv\" subdivides by Catmull-Clark only: drop scheme = \"loop\"");
-  }
-  if (!embree && displacement.max_edge_pixels > 0.0f &&
-      displacement.scheme == SubdivisionScheme::kCatmullClark) {
-    r.fail(r.loc_of("scheme"),
-           "'max_edge_pixels' refines by Loop subdivision only: drop scheme = "
-           "\"catmull-clark\" or give 'level'");
   }
 }
 
@@ -147,7 +141,8 @@ SceneDesc SceneReader::read() {
     material.name = name;
     // A height field goes negative: it is no colour.
     const std::string& albedo = material.albedo.texture;
-    const TextureType type = albedo.empty() ? TextureType::kConstant : scene_.textures.at(albedo).type;
+    const TextureType type =
+        albedo.empty() ? TextureType::kConstant : scene_.textures.at(albedo).type;
     if (type == TextureType::kSine || type == TextureType::kBumpGrid) {
       throw SceneError(material.albedo.loc,
                        "texture '" + albedo + "' is a " +
@@ -287,8 +282,8 @@ DisplacementDesc SceneReader::read_displacement(TableReader& r) const {
       static_cast<int>(r.integer("level", displacement.level, 0, kMaxSubdivisionLevel));
   displacement.max_edge_pixels = static_cast<float>(
       r.number("max_edge_pixels", displacement.max_edge_pixels, Range::above_up_to(0, 1e6)));
-  displacement.flat_stretch = static_cast<float>(
-      r.number("flat_stretch", displacement.flat_stretch, Range::closed(1, 64)));
+  displacement.flat_stretch =
+      static_cast<float>(r.number("flat_stretch", displacement.flat_stretch, Range::closed(1, 64)));
   if (r.get("flat_stretch") && !r.get("max_edge_pixels")) {
     r.fail(r.loc_of("flat_stretch"), "'flat_stretch' applies to 'max_edge_pixels' only");
   }

@@ -79,6 +79,11 @@ class Tessellator {
         max_rate_(1 << std::max(rule.max_level - level, 0)),
         view_margin_(kOutOfViewMargin * float(camera.width())) {
     out_.unit_level = level;
+    size_t first = 0;
+    for (int size : cage.face_sizes) {
+      face_first_.push_back(first);
+      first += size_t(size);
+    }
   }
 
   LimitTessellation run() {
@@ -101,9 +106,10 @@ class Tessellator {
   const HeightAt& height_;
   const Camera& camera_;
   const AdaptiveRule& rule_;
-  const int grid_;           // unit edges per cage edge
-  const int max_rate_;       // segments per unit edge at rule.max_level
-  const float view_margin_;  // pixels
+  const int grid_;                  // unit edges per cage edge
+  const int max_rate_;              // segments per unit edge at rule.max_level
+  const float view_margin_;         // pixels
+  std::vector<size_t> face_first_;  // each face's first corner in the cage's lists
   std::vector<bool> seam_vertex_;
   std::set<std::pair<int, int>> seam_edges_;  // undirected, lower vertex first
   std::map<std::tuple<int, int, int>, int> grid_points_;
@@ -114,7 +120,13 @@ class Tessellator {
   std::map<std::pair<int, int>, int> face_vertex_;  // (shared point, face) -> vertex
   LimitTessellation out_;
 
-  int cage_vertex(int face, int k) const { return cage_.face_vertices[size_t(3 * face + k)]; }
+  int face_size(int face) const { return cage_.face_sizes[size_t(face)]; }
+  int cage_vertex(int face, int k) const {
+    return cage_.face_vertices[face_first_[size_t(face)] + size_t(k)];
+  }
+  int cage_uv(int face, int k) const {
+    return cage_.face_uvs[face_first_[size_t(face)] + size_t(k)];
+  }
 
   // Cage vertices with several uv values, and cage edges whose two faces give one of its ends
   // different uv values.
@@ -124,10 +136,10 @@ class Tessellator {
     std::vector<int> uv_of(cage_.positions.size(), -1);
     std::map<std::pair<int, int>, std::pair<int, int>> edge_uvs;  // directed edge -> end uvs
     for (int f = 0; f < int(cage_.face_count()); ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const int v = cage_vertex(f, k), w = cage_vertex(f, (k + 1) % 3);
-        const int t = cage_.face_uvs[size_t(3 * f + k)];
-        const int s = cage_.face_uvs[size_t(3 * f + (k + 1) % 3)];
+      const int size = face_size(f);
+      for (int k = 0; k < size; ++k) {
+        const int v = cage_vertex(f, k), w = cage_vertex(f, (k + 1) % size);
+        const int t = cage_uv(f, k), s = cage_uv(f, (k + 1) % size);
         if (uv_of[size_t(v)] < 0) uv_of[size_t(v)] = t;
         if (uv_of[size_t(v)] != t) seam_vertex_[size_t(v)] = true;
         edge_uvs[{v, w}] = {t, s};
@@ -174,10 +186,31 @@ class Tessellator {
     return add_sample(surface_.evaluate(face, param), face, shared, seam);
   }
 
-  // The point at lattice (i, j) of face f at the unit level: a cage vertex, a point on a cage
-  // edge (the same from both faces), or one inside the face.
+  // Where lattice point (i, j) of face f lies: on its corner `corner`, or on its side `side`
+  // (from its vertex k to k + 1) `along` steps from the side's start; -1 for neither.
+  struct FaceSpot {
+    int corner = -1, side = -1, along = 0;
+  };
+  FaceSpot locate(int f, int i, int j) const {
+    const int n = grid_;
+    if (face_size(f) == 3) {  // corners (0, 0), (n, 0), (0, n)
+      if (j == 0) return {i == 0 ? 0 : i == n ? 1 : -1, 0, i};
+      if (i + j == n) return {j == n ? 2 : -1, 1, j};
+      if (i == 0) return {-1, 2, n - j};
+      return {};
+    }
+    // A quad's corners (0, 0), (n, 0), (n, n), (0, n).
+    if (j == 0) return {i == 0 ? 0 : i == n ? 1 : -1, 0, i};
+    if (i == n) return {j == n ? 2 : -1, 1, j};
+    if (j == n) return {i == 0 ? 3 : -1, 2, n - i};
+    if (i == 0) return {-1, 3, n - j};
+    return {};
+  }
+
+  // The point at lattice (i, j) of face f at the unit level (its parameters times grid_): a
+  // cage vertex, a point on a cage edge (the same from both faces), or one inside the face.
   int grid_point(int f, int i, int j) {
-    const int n = grid_, k = n - i - j;
+    const int n = grid_;
     std::tuple<int, int, int> key{-1 - f, i, j};
     bool shared = true, seam = false;
     auto on_edge = [&](int a, int b, int s) {
@@ -189,18 +222,11 @@ class Tessellator {
       key = {v, -1, 0};
       seam = seam_vertex_[size_t(v)];
     };
-    if (i == 0 && j == 0)
-      on_vertex(cage_vertex(f, 0));
-    else if (i == n)
-      on_vertex(cage_vertex(f, 1));
-    else if (j == n)
-      on_vertex(cage_vertex(f, 2));
-    else if (j == 0)
-      on_edge(cage_vertex(f, 0), cage_vertex(f, 1), i);
-    else if (k == 0)
-      on_edge(cage_vertex(f, 1), cage_vertex(f, 2), j);
-    else if (i == 0)
-      on_edge(cage_vertex(f, 2), cage_vertex(f, 0), n - j);
+    const auto [corner, side, along] = locate(f, i, j);
+    if (corner >= 0)
+      on_vertex(cage_vertex(f, corner));
+    else if (side >= 0)
+      on_edge(cage_vertex(f, side), cage_vertex(f, (side + 1) % face_size(f)), along);
     else
       shared = false;
     const auto found = grid_points_.find(key);
@@ -210,12 +236,19 @@ class Tessellator {
     return point;
   }
 
-  // The face's side (0: vertex 0 to 1, 1: 1 to 2, 2: 2 to 0) that two of its lattice points
-  // lie on, or -1.
-  int face_side(glm::ivec2 a, glm::ivec2 b) const {
+  // The side of face f (k: from its vertex k to k + 1) that two of its lattice points lie on,
+  // or -1.
+  int face_side(int f, glm::ivec2 a, glm::ivec2 b) const {
+    const int n = grid_;
     if (a.y == 0 && b.y == 0) return 0;
-    if (a.x + a.y == grid_ && b.x + b.y == grid_) return 1;
-    if (a.x == 0 && b.x == 0) return 2;
+    if (face_size(f) == 3) {
+      if (a.x + a.y == n && b.x + b.y == n) return 1;
+      if (a.x == 0 && b.x == 0) return 2;
+      return -1;
+    }
+    if (a.x == n && b.x == n) return 1;
+    if (a.y == n && b.y == n) return 2;
+    if (a.x == 0 && b.x == 0) return 3;
     return -1;
   }
 
@@ -242,10 +275,10 @@ class Tessellator {
     edge.face = unit.face;
     edge.from = forward ? unit.param[a] : unit.param[b];
     edge.to = forward ? unit.param[b] : unit.param[a];
-    const int side = face_side(unit.lattice[a], unit.lattice[b]);
+    const int side = face_side(unit.face, unit.lattice[a], unit.lattice[b]);
     if (side >= 0) {
       std::pair<int, int> cage_edge{cage_vertex(unit.face, side),
-                                    cage_vertex(unit.face, (side + 1) % 3)};
+                                    cage_vertex(unit.face, (side + 1) % face_size(unit.face))};
       if (cage_edge.first > cage_edge.second) std::swap(cage_edge.first, cage_edge.second);
       edge.on_cage = true;
       edge.seam = seam_edges_.count(cage_edge) > 0;
@@ -253,9 +286,20 @@ class Tessellator {
     return found->second;
   }
 
+  // A triangle's lattice cut into triangles; a quad's into cells, each cut along the diagonal
+  // from its (i, j) corner.
   void make_units() {
     const int n = grid_;
     for (int f = 0; f < int(cage_.face_count()); ++f) {
+      if (face_size(f) == 4) {
+        for (int j = 0; j < n; ++j) {
+          for (int i = 0; i < n; ++i) {
+            add_unit(f, {i, j}, {i + 1, j}, {i + 1, j + 1});
+            add_unit(f, {i, j}, {i + 1, j + 1}, {i, j + 1});
+          }
+        }
+        continue;
+      }
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i + j < n; ++i) {
           add_unit(f, {i, j}, {i + 1, j}, {i, j + 1});
@@ -571,7 +615,9 @@ class Tessellator {
 int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level) {
   float pixels = 0.0f;
   size_t first = 0;
+  double units = 0.0;  // at level 0: a triangle is one unit, a quad two
   for (int size : cage.face_sizes) {
+    units += size == 4 ? 2.0 : 1.0;
     for (int k = 0; k < size; ++k) {
       pixels = std::max(
           pixels, camera.segment_pixels(
@@ -582,8 +628,7 @@ int unit_level(const PolygonMesh& cage, const Camera& camera, int max_level) {
   }
   int level = 0;
   while (level < max_level && pixels > kUnitEdgePixels &&
-         double(cage.face_count()) * std::ldexp(1.0, 2 * (level + 1)) <=
-             double(kMaxTessellationUnits)) {
+         units * std::ldexp(1.0, 2 * (level + 1)) <= double(kMaxTessellationUnits)) {
     ++level;
     pixels *= 0.5f;
   }
@@ -594,7 +639,8 @@ LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurfac
                                       const HeightAt& height, const Camera& camera,
                                       const AdaptiveRule& rule) {
   for (int size : cage.face_sizes) {
-    if (size != 3) throw std::invalid_argument("tessellate_adaptive: the cage must be triangles");
+    if (size != 3 && size != 4)
+      throw std::invalid_argument("tessellate_adaptive: the cage must be triangles and quads");
   }
   if (!(rule.max_edge_pixels > 0.0f))
     throw std::invalid_argument("tessellate_adaptive: max_edge_pixels must be positive");

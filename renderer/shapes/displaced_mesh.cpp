@@ -231,12 +231,12 @@ LimitTessellation uniform_tessellation(const PolygonMesh& cage, const Displaceme
 LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const DisplacementMap& map,
                                         const Camera* camera, float& met) {
   if (!camera) throw std::invalid_argument("displace: max_edge_pixels needs a camera");
-  if (map.scheme != SubdivisionScheme::kLoop) {
-    throw DisplacementError(
-        "max_edge_pixels refines triangle cages by Loop subdivision only: drop scheme = "
-        "\"catmull-clark\" or give 'level'");
-  }
-  const LimitSurface surface(cage, map.scheme);
+  // Catmull-Clark's limit surface is evaluated on quads: a cage with other faces is refined
+  // once first (the same surface).
+  const PolygonMesh quads =
+      map.scheme == SubdivisionScheme::kCatmullClark ? catmull_clark_quads(cage) : PolygonMesh{};
+  const PolygonMesh& units_cage = map.scheme == SubdivisionScheme::kCatmullClark ? quads : cage;
+  const LimitSurface surface(units_cage, map.scheme);
   AdaptiveRule rule;
   rule.max_edge_pixels = map.max_edge_pixels;
   rule.flat_stretch = map.flat_stretch;
@@ -244,7 +244,7 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
   for (;;) {
     try {
       LimitTessellation tessellation = tessellate_adaptive(
-          cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
+          units_cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
       met = rule.max_edge_pixels;
       return tessellation;
     } catch (const TooManyTriangles& e) {
@@ -274,23 +274,6 @@ double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int le
   const double per_level = std::ldexp(1.0, 2 * level);  // 4^level
   if (scheme == SubdivisionScheme::kLoop || level == 0) return double(cage_triangles) * per_level;
   return double(cage_triangles) * 1.5 * per_level;  // 6 * 4^(level - 1)
-}
-
-int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme) {
-  float pixels = 0.0f;  // the longest edge's projection
-  for (const glm::uvec3& tri : mesh.triangles) {
-    for (int k = 0; k < 3; ++k)
-      pixels = std::max(
-          pixels, camera.segment_pixels(mesh.positions[tri[k]], mesh.positions[tri[(k + 1) % 3]]));
-  }
-  int level = 0;
-  while (level < kMaxSubdivisionLevel && pixels >= kSubPixelEdge &&
-         refined_triangles(mesh.triangles.size(), scheme, level + 1) <=
-             double(kMaxSubPixelTriangles)) {
-    ++level;
-    pixels *= 0.5f;
-  }
-  return level;
 }
 
 namespace {

@@ -84,18 +84,12 @@ class DisplacementError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The reference's refinement: under Loop, adaptive with every displaced edge in view within
-// kSubPixelEdge pixels (adaptive_tessellation.h: out of view 8 times that, and edges a step
-// or a steep slope stretches longer; coarser, with a warning, where it would pass
-// kMaxSubPixelTriangles). Under Catmull-Clark, sub_pixel_level: a uniform level at which
-// every cage edge,
-// split 2^level times, projects to less than kSubPixelEdge pixels wherever it lies (at its
-// nearest to the eye, in front of the camera or not, since shadow and mirror rays see it
-// too), capped at kMaxSubPixelTriangles triangles and kMaxSubdivisionLevel; edges the
-// displacement stretches (steep heights) may still span more than that.
+// The reference's refinement: adaptive with every displaced edge in view within
+// kSubPixelEdge pixels (adaptive_tessellation.h: out of view 8 times that, and edges a step or
+// a steep slope stretches longer; coarser, with a warning, where it would pass
+// kMaxSubPixelTriangles).
 inline constexpr float kSubPixelEdge = 0.25f;
 inline constexpr size_t kMaxSubPixelTriangles = size_t(1) << 23;
-int sub_pixel_level(const TriangleMesh& mesh, const Camera& camera, SubdivisionScheme scheme);
 
 // How many triangles `level` makes of a triangle cage, and of one face of `face_size` corners.
 double refined_triangles(size_t cage_triangles, SubdivisionScheme scheme, int level);
@@ -113,7 +107,7 @@ bool pairs_into_quads(const TriangleMesh& mesh);
 
 // The displaced surface of the mesh; `camera` measures edges for map.max_edge_pixels. Throws
 // DisplacementError as welded_cage does, for a height that is not finite, for a refinement
-// beyond kMaxDisplacedTriangles and for max_edge_pixels under Catmull-Clark.
+// beyond kMaxDisplacedTriangles.
 DisplacedMesh displace(const TriangleMesh& mesh, const DisplacementMap& map,
                        const Camera* camera = nullptr);
 

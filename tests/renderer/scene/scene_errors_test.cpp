@@ -262,11 +262,6 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
        "material = \"steel\"\ndisplacement = { texture = \"h\", method = \"osd\" }\n",
        7, 42, "'method' must be one of \"opensubdiv\", \"embree_subdiv\", got \"osd\""},
-      {"displacement_adaptive_catmull_clark",
-       "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
-       "material = \"steel\"\n"
-       "displacement = { texture = \"h\", max_edge_pixels = 2, scheme = \"catmull-clark\" }\n",
-       7, 63, "'max_edge_pixels' refines by Loop subdivision only"},
       {"sine_as_albedo",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[materials.m]\ntype = \"diffuse\"\n"
        "albedo = \"h\"\n",

@@ -161,37 +161,15 @@ TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
   ADD_FAILURE() << "no uniform level meets the rule as well as adaptive refinement";
 }
 
-// A sphere seen from close by, displaced by a height that differs across its uv seams: the
-// side facing the camera is refined more than the side away from it, and where units of
-// different rates meet the surface stays closed: every edge shared by two triangles, and rays
-// from the centre in every direction of a fine grid hit it.
-TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
-  const SphereShape sphere("ball", glm::mat4(1.0f), 1.0f);
-  const auto height = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 9.0f, 0.4f},
-                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
-  DisplacementMap map{height, 0.05f, 0};
-  map.max_edge_pixels = 4.0f;
-  const Camera camera = camera_at({0.0f, 0.0f, 1.5f}, {0, 0, 0});
-  const DisplacedMesh ball = displace(*sphere.uv_cage(), map, &camera);
-  EXPECT_EQ(test::open_edges(ball.mesh), 0u);
-  size_t near = 0, far = 0;
-  for (const glm::uvec3& t : ball.mesh.triangles) {
-    const float z =
-        ball.mesh.positions[t.x].z + ball.mesh.positions[t.y].z + ball.mesh.positions[t.z].z;
-    (z > 0.0f ? near : far) += 1;
-  }
-  // Measured 1.37 times as many (every cage face gets at least one unit's worth).
-  EXPECT_GT(double(near), 1.3 * double(far)) << near << " facing the camera, " << far << " away";
-
+// Of rays from the centre in every direction of a fine grid (0.35 degrees apart), how many
+// miss the mesh: holes, since traversal is robust (a ray through a shared vertex or edge does
+// not slip between the triangles' own tests).
+size_t rays_missing(const TriangleMesh& mesh) {
   EmbreeDevice device(1);
   EmbreeScene scene(device);
-  // Robust traversal: a ray through a shared vertex or edge must not slip between the
-  // triangles' own tests, so a miss is a hole in the mesh.
   rtcSetSceneFlags(scene.handle(), rtcGetSceneFlags(scene.handle()) | RTC_SCENE_FLAG_ROBUST);
-  scene.add_triangles(ball.mesh);
+  scene.add_triangles(mesh);
   scene.commit();
-  // Directions 0.35 degrees apart, finer than the triangles facing the camera (about half a
-  // degree seen from the centre).
   size_t missed = 0;
   const int columns = 1024, rows = 512;
   for (int i = 0; i < columns; ++i) {
@@ -204,7 +182,37 @@ TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
       missed += !scene.intersect(Ray{glm::vec3(0.0f), direction}, hit);
     }
   }
-  EXPECT_EQ(missed, 0u) << "of " << columns * rows << " rays";
+  return missed;
+}
+
+// A sphere seen from close by, displaced by a height that differs across its uv seams: the
+// side facing the camera is refined more than the side away from it, and where units of
+// different rates meet the surface stays closed: every edge shared by two triangles, and rays
+// from the centre in every direction of a fine grid hit it.
+TEST(AdaptiveTessellation, ClosedCageStaysClosedWhereRatesDiffer) {
+  const SphereShape sphere("ball", glm::mat4(1.0f), 1.0f);
+  const auto height = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 9.0f, 0.4f},
+                                                    glm::vec2(1.0f), SineTexture::Filter::kPoint);
+  const Camera camera = camera_at({0.0f, 0.0f, 1.5f}, {0, 0, 0});
+  // Under Catmull-Clark the triangle cage is refined into quads first.
+  for (SubdivisionScheme scheme : {SubdivisionScheme::kLoop, SubdivisionScheme::kCatmullClark}) {
+    SCOPED_TRACE(scheme == SubdivisionScheme::kLoop ? "Loop" : "Catmull-Clark");
+    DisplacementMap map{height, 0.05f, 0, scheme};
+    map.max_edge_pixels = 4.0f;
+    const DisplacedMesh ball = displace(*sphere.uv_cage(), map, &camera);
+    EXPECT_EQ(test::open_edges(ball.mesh), 0u);
+    size_t near = 0, far = 0;
+    for (const glm::uvec3& t : ball.mesh.triangles) {
+      const float z =
+          ball.mesh.positions[t.x].z + ball.mesh.positions[t.y].z + ball.mesh.positions[t.z].z;
+      (z > 0.0f ? near : far) += 1;
+    }
+    // Measured 1.36 times as many under Loop, 1.18 under Catmull-Clark (every cage face gets at
+    // least one unit's worth, and the quads made of the triangles are half again as many units).
+    const double more = scheme == SubdivisionScheme::kLoop ? 1.3 : 1.15;
+    EXPECT_GT(double(near), more * double(far)) << near << " facing the camera, " << far << " away";
+    EXPECT_EQ(rays_missing(ball.mesh), 0u);  // the grid is finer than the near triangles
+  }
 }
 
 // Where the surface is flat against its edges (a plane without height), flat_stretch lets
@@ -251,6 +259,77 @@ TEST(AdaptiveTessellation, NoFinerThanTheDeepestLevel) {
   EXPECT_EQ(t.positions.size(), size_t(33 * 33));  // the level's lattice, each point once
 }
 
+// The box's six quads with one split into two triangles, and the top face's outline creased:
+// a mixed Catmull-Clark cage. (A crease that ends at a vertex, a dart, would make uniform
+// refinement's limit masks miss the limit there by up to 1% of the box at level 2: its
+// refined vertices converge to the patches' limit instead.)
+PolygonMesh mixed_box() {
+  PolygonMesh cage = box_cage({-1, -1, -1}, {1, 1, 1});
+  cage.face_sizes = {4, 4, 4, 4, 4, 3, 3};
+  cage.face_vertices.resize(20);  // the last quad, 4 5 7 6, as 4 5 7 and 4 7 6
+  cage.face_vertices.insert(cage.face_vertices.end(), {4, 5, 7, 4, 7, 6});
+  cage.creases = {{2, 6}, {6, 7}, {7, 3}, {3, 2}};  // the +y face's
+  for (int v = 0; v < 8; ++v) cage.uvs.emplace_back(float(v & 1), float((v >> 1) & 1));
+  cage.face_uvs = cage.face_vertices;
+  return cage;
+}
+
+// The points of one set missing from another (none within `tolerance`).
+size_t missing_points(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& in,
+                      float tolerance) {
+  size_t missing = 0;
+  for (const glm::vec3& p : points) {
+    missing += std::none_of(in.begin(), in.end(),
+                            [&](const glm::vec3& q) { return glm::length(p - q) <= tolerance; });
+  }
+  return missing;
+}
+
+// A mixed cage refined once into quads has the cage's limit surface: refined uniformly one
+// level less, it gives the cage's limit points, uv and all, creases included.
+TEST(CatmullClarkQuads, KeepTheCagesLimitSurface) {
+  const PolygonMesh cage = mixed_box();
+  const PolygonMesh quads = catmull_clark_quads(cage);
+  EXPECT_EQ(quads.face_count(), 5u * 4u + 2u * 3u);
+  for (int size : quads.face_sizes) EXPECT_EQ(size, 4);
+  EXPECT_EQ(quads.creases.size(), 4u * 2u);
+  const SubdivisionResult expected = subdivide_uniform(cage, SubdivisionScheme::kCatmullClark, 3);
+  const SubdivisionResult got = subdivide_uniform(quads, SubdivisionScheme::kCatmullClark, 2);
+  ASSERT_EQ(got.limit_positions.size(), expected.limit_positions.size());
+  EXPECT_EQ(missing_points(got.limit_positions, expected.limit_positions, 1e-5f), 0u);
+  auto uv_points = [](const std::vector<glm::vec2>& uvs) {
+    std::vector<glm::vec3> out;
+    for (const glm::vec2& uv : uvs) out.emplace_back(uv, 0.0f);
+    return out;
+  };
+  EXPECT_EQ(missing_points(uv_points(got.limit_uvs), uv_points(expected.limit_uvs), 1e-5f), 0u);
+  const PolygonMesh box = box_cage({0, 0, 0}, {1, 1, 1});
+  EXPECT_EQ(catmull_clark_quads(box).face_vertices, box.face_vertices);  // all quads: itself
+}
+
+// Adaptive refinement under Catmull-Clark: a zero height leaves the limit surface (the unit
+// lattice's corners are the limit points of uniform refinement at the unit level, one more
+// for a cage refined into quads first), and a closed mixed cage stays closed.
+TEST(AdaptiveTessellation, CatmullClarkKeepsTheLimitSurfaceAndStaysClosed) {
+  const PolygonMesh cage = mixed_box();
+  const PolygonMesh quads = catmull_clark_quads(cage);
+  const LimitSurface surface(quads, SubdivisionScheme::kCatmullClark);
+  const Camera camera = camera_at({0.5f, 1.0f, 4.0f}, {0, 0, 0});
+  AdaptiveRule rule;
+  rule.max_edge_pixels = 3.0f;
+  const LimitTessellation t = tessellate_adaptive(
+      quads, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
+  const SubdivisionResult lattice =
+      subdivide_uniform(cage, SubdivisionScheme::kCatmullClark, t.unit_level + 1);
+  EXPECT_EQ(missing_points(lattice.limit_positions, t.positions, 1e-5f), 0u);
+  EXPECT_GT(t.positions.size(), 4 * lattice.limit_positions.size());  // finer than the units
+
+  TriangleMesh mesh;
+  for (int point : t.point_of) mesh.positions.push_back(t.positions[size_t(point)]);
+  mesh.triangles = t.triangles;
+  EXPECT_EQ(test::open_edges(mesh), 0u);
+}
+
 TEST(AdaptiveTessellation, RefusesWhatItCannotRefine) {
   const TriangleMesh plane = make_plane({2.0f, 2.0f}, 64);  // 8192 triangles
   const Camera camera = camera_at({0.0f, 0.2f, 1.2f}, {0, 0, 0});
@@ -262,10 +341,6 @@ TEST(AdaptiveTessellation, RefusesWhatItCannotRefine) {
   } catch (const DisplacementError& e) {
     EXPECT_NE(std::string(e.what()).find("raise 'max_edge_pixels'"), std::string::npos) << e.what();
   }
-  DisplacementMap quads{std::make_shared<ConstantTexture>(glm::vec3(0.0f)), 1.0f, 0,
-                        SubdivisionScheme::kCatmullClark};
-  quads.max_edge_pixels = 2.0f;
-  EXPECT_THROW(displace(make_plane({2.0f, 2.0f}, 1), quads, &camera), DisplacementError);
 }
 
 }  // namespace

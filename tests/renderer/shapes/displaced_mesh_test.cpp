@@ -180,18 +180,5 @@ TEST(DisplacedMesh, FoldsAreCounted) {
   }
 }
 
-// The sub-pixel level: the longest edge of a plane of side 2 seen from 4 units above its
-// centre is its diagonal (2 sqrt 2 long, passing 4 units from the eye), which 2^level must
-// bring below a quarter pixel, and one level less must not.
-TEST(DisplacedMesh, SubPixelLevelBringsEdgesBelowAQuarterPixel) {
-  const Camera camera(Camera::Projection::kPerspective,
-                      CameraFrame::look_at({0, 4, 0}, {0, 0, 0}, {0, 0, -1}), 45.0f, 100, 100);
-  const TriangleMesh plane = make_plane({2.0f, 2.0f}, 1);
-  const int level = sub_pixel_level(plane, camera, SubdivisionScheme::kLoop);
-  const float diagonal = std::sqrt(8.0f) / camera.pixel_size_at(4.0f);  // in pixels
-  EXPECT_LT(diagonal * std::ldexp(1.0f, -level), kSubPixelEdge);
-  EXPECT_GE(diagonal * std::ldexp(1.0f, -(level - 1)), kSubPixelEdge);
-}
-
 }  // namespace
 }  // namespace mapray
