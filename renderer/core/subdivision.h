@@ -64,7 +64,10 @@ inline constexpr int kMaxSubdivisionLevel = 10;
 
 struct SubdivisionResult {
   PolygonMesh mesh;                        // the cage refined `level` times (uv too, if any)
-  std::vector<glm::vec3> limit_positions;  // each vertex of `mesh` moved onto the limit surface
+  // Each vertex of `mesh` moved onto the limit surface by OpenSubdiv's limit masks, which
+  // next to a dart (a crease that ends at a vertex) miss it by 1-2% of the refined faces' size
+  // (measured on a box; the refined vertices converge to limit_surface.h's limit there).
+  std::vector<glm::vec3> limit_positions;
   // The limit surface's unit normal there (from its two limit tangents; on a crease or at a
   // corner the mean of the faces around it), on the side the faces wind counter-clockwise
   // around; zero where it vanishes.

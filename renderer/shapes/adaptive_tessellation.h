@@ -1,11 +1,13 @@
 // Adaptive tessellation of a displaced subdivision surface (`max_edge_pixels`): each face of
-// a triangle cage is cut into as many triangles as its displaced edges need to project to at
-// most E pixels, so that near, steep or bumpy parts get small triangles and distant ones
-// large; uniform refinement (subdivision.h) splits every face alike.
+// a cage of triangles (Loop) or quads (Catmull-Clark, subdivision.h's catmull_clark_quads) is
+// cut into as many triangles as its displaced edges need to project to at most E pixels, so
+// that near, steep or bumpy parts get small triangles and distant ones large; uniform
+// refinement (subdivision.h) splits every face alike.
 //
 // Method:
 // - Units: the cage split uniformly at `unit level` (each unit edge at most kUnitEdgePixels
-//   pixels), so that rates can change within a large face.
+//   pixels), so that rates can change within a large face: a triangle's lattice into
+//   triangles, a quad's into cells of two triangles each (cut along one diagonal).
 // - Edge rates: every unit edge gets its own rate m (segments). The limit surface
 //   (limit_surface.h) is evaluated at m - 1 points, displaced, and the segments measured on
 //   the film (Camera::projected_pixels: a segment seen at a grazing angle is short); m is
@@ -103,9 +105,9 @@ class TooManyTriangles : public std::length_error {
   double triangles;
 };
 
-// Tessellates the triangle cage that `surface` was made of. Throws TooManyTriangles when the
-// result would have more than rule.max_triangles triangles, std::invalid_argument for a cage
-// that is not all triangles or a rule out of range.
+// Tessellates the cage that `surface` was made of. Throws TooManyTriangles when the result
+// would have more than rule.max_triangles triangles, std::invalid_argument for a face that is
+// neither a triangle nor a quad or a rule out of range.
 LimitTessellation tessellate_adaptive(const PolygonMesh& cage, const LimitSurface& surface,
                                       const HeightAt& height, const Camera& camera,
                                       const AdaptiveRule& rule);
