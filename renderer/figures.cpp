@@ -22,6 +22,14 @@ std::vector<std::pair<std::string, double>> lookup_values(const LightQueryStats&
           {"visibility_rmse", q.visibility_rmse}};
 }
 
+std::vector<std::pair<std::string, double>> refinement_values(const RefinementFigures& r) {
+  return {{"triangles", double(r.triangles)},
+          {"refine_s", r.refine_s},
+          {"displace_s", r.displace_s},
+          {"vertex_bytes", double(r.vertex_bytes)},
+          {"bvh_bytes", double(r.bvh_bytes)}};
+}
+
 }  // namespace
 
 nlohmann::json figures_json(const Figures& f) {
@@ -36,18 +44,31 @@ nlohmann::json figures_json(const Figures& f) {
     lookups["queries"] = f.lookups->queries;  // an exact count, not a double
     json["lookups"] = lookups;
   }
+  if (f.refinement) {
+    const RefinementFigures& r = *f.refinement;
+    json["refinement"] = {{"triangles", r.triangles},
+                          {"refine_s", r.refine_s},
+                          {"displace_s", r.displace_s},
+                          {"vertex_bytes", r.vertex_bytes},
+                          {"bvh_bytes", r.bvh_bytes}};
+  }
   return json;
 }
 
-std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, bool with_lookups) {
+std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, FigureGroups groups) {
   std::vector<std::pair<std::string, double>> columns = {
       {"build_s", f.build_s},
       {"memory_bytes", static_cast<double>(f.memory_bytes)},
       {"extra_primitives", static_cast<double>(f.extra_primitives)},
       {"light_view_rays", static_cast<double>(f.light_view_rays)}};
-  if (!with_lookups) return columns;
-  for (auto& [name, value] : lookup_values(f.lookups.value_or(LightQueryStats{})))
-    columns.emplace_back("lookups." + name, value);
+  if (groups.lookups) {
+    for (auto& [name, value] : lookup_values(f.lookups.value_or(LightQueryStats{})))
+      columns.emplace_back("lookups." + name, value);
+  }
+  if (groups.refinement) {
+    for (auto& [name, value] : refinement_values(f.refinement.value_or(RefinementFigures{})))
+      columns.emplace_back("refinement." + name, value);
+  }
   return columns;
 }
 

@@ -15,6 +15,18 @@
 
 namespace mapray {
 
+// A displaced object's refinement: what its triangles cost.
+struct RefinementFigures {
+  uint64_t triangles = 0;
+  double refine_s = 0.0;      // topology, refinement or tessellation, limit evaluation
+  double displace_s = 0.0;    // heights, moved vertices, normals
+  uint64_t vertex_bytes = 0;  // its mesh's arrays (the Embree peer: its cage's)
+  // Its share of the Embree scene's bytes, by its share of the scene's primitives: Embree
+  // reports one figure for the whole scene (the BVH and the buffers it copied), and a
+  // displaced object's buffers are shared, not copied.
+  uint64_t bvh_bytes = 0;
+};
+
 struct Figures {
   // What the build made for it.
   double build_s = 0.0;
@@ -25,19 +37,27 @@ struct Figures {
   // Its queries alone against the reference's at the same points (light_queries.h), when the
   // approximation answers queries that can be timed on their own (shadow techniques).
   std::optional<LightQueryStats> lookups;
+  std::optional<RefinementFigures> refinement;  // a displaced object's
+};
+
+// The optional groups of figures an approximation has, which a sweep's columns include (zero
+// where a configuration did not measure them), so that the columns do not depend on it.
+struct FigureGroups {
+  bool lookups = false;
+  bool refinement = false;
 };
 
 // {"build_s", "memory_bytes", "extra_primitives", "light_view_rays", "warnings", "lookups": {
 // "queries", "technique_s", "ray_s", "technique_ns_per_query", "ray_ns_per_query",
 // "technique_to_ray_speedup", "technique_queries_per_s", "ray_queries_per_s",
 // "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
-// "visibility_rmse"}}; "lookups" only when measured.
+// "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
+// "bvh_bytes"}}; "lookups" and "refinement" only when measured.
 nlohmann::json figures_json(const Figures& figures);
 
-// The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...); the
-// lookup columns (zero when not measured) only when `with_lookups`, so that a sweep's columns
-// do not depend on what each configuration measured.
+// The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...), with
+// the optional groups `groups` names.
 std::vector<std::pair<std::string, double>> figure_columns(const Figures& figures,
-                                                           bool with_lookups);
+                                                           FigureGroups groups);
 
 }  // namespace mapray

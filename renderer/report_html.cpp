@@ -149,6 +149,14 @@ void write_figure_rows(std::ostringstream& h, const Figures& f) {
   if (f.extra_primitives) row("extra primitives", std::to_string(f.extra_primitives));
   if (f.light_view_rays) row("rays from the light at build", std::to_string(f.light_view_rays));
   for (const std::string& w : f.warnings) row("warning", w);
+  if (f.refinement) {
+    const RefinementFigures& r = *f.refinement;
+    row("triangles", std::to_string(r.triangles));
+    row("refine / displace (s)",
+        format_number(r.refine_s, "%.3f") + " / " + format_number(r.displace_s, "%.3f"));
+    row("vertex arrays / share of the BVH",
+        format_bytes(r.vertex_bytes, 2) + " / " + format_bytes(r.bvh_bytes, 2));
+  }
   if (!f.lookups) return;
   const LightQueryStats& q = *f.lookups;
   row("lookups (primary hits)", std::to_string(q.queries));

@@ -201,7 +201,7 @@ void write_csv_header(std::ostream& csv, const Columns& columns) {
   // A shadow technique's lookups are its queries alone, against exact rays at the same points
   // (light_queries.h): free of the pixel-sampling noise in the image-based figures above.
   for (const Approximation& a : columns.measured) {
-    for (const auto& [column, value] : figure_columns(Figures{}, a.has_lookups))
+    for (const auto& [column, value] : figure_columns(Figures{}, a.figure_groups()))
       csv << "," << csv_field(a.name + "." + column);
   }
   csv << "\n";
@@ -225,7 +225,7 @@ void write_csv_row(std::ostream& csv, const Columns& columns, const std::vector<
   for (const Approximation& a : columns.measured) {
     const auto found = approx.figures.find(a.name);
     const Figures figures = found == approx.figures.end() ? Figures{} : found->second;
-    for (const auto& [column, value] : figure_columns(figures, a.has_lookups))
+    for (const auto& [column, value] : figure_columns(figures, a.figure_groups()))
       csv << "," << format_number(value, "%.9g");
   }
   csv << "\n";

@@ -54,12 +54,13 @@ EmbreeScene::~EmbreeScene() {
   rtcReleaseScene(scene_);
 }
 
-unsigned EmbreeScene::attach(RTCGeometry geometry) {
+unsigned EmbreeScene::attach(RTCGeometry geometry, uint64_t primitives) {
   rtcCommitGeometry(geometry);
   unsigned id = rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   device_.check("attaching geometry");
   ++geometry_count_;
+  primitive_count_ += primitives;
   return id;
 }
 
@@ -77,7 +78,7 @@ unsigned EmbreeScene::add_triangles(const TriangleMesh& mesh) {
     std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
   if (!mesh.triangles.empty())
     std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
-  return attach(geometry);
+  return attach(geometry, mesh.triangles.size());
 }
 
 RTCGeometry shared_triangle_geometry(RTCDevice device, const TriangleMesh& mesh) {
@@ -93,7 +94,7 @@ unsigned EmbreeScene::add_shared_triangles(const TriangleMesh& mesh) {
   if (mesh.positions.empty() || mesh.triangles.empty()) return add_triangles(mesh);
   RTCGeometry geometry = shared_triangle_geometry(device_.handle(), mesh);
   device_.check("sharing a triangle mesh");
-  return attach(geometry);
+  return attach(geometry, mesh.triangles.size());
 }
 
 unsigned EmbreeScene::add_sphere(const glm::vec3& center, float radius) {
@@ -105,7 +106,7 @@ unsigned EmbreeScene::add_sphere(const glm::vec3& center, float radius) {
   point[1] = center.y;
   point[2] = center.z;
   point[3] = radius;
-  return attach(geometry);
+  return attach(geometry, 1);
 }
 
 namespace {
@@ -217,7 +218,7 @@ unsigned EmbreeScene::add_analytic(const AnalyticSurface& surface) {
   rtcSetGeometryIntersectFunction(geometry, &analytic_intersect);
   rtcSetGeometryOccludedFunction(geometry, &analytic_occluded);
   device_.check("creating an analytic surface");
-  return attach(geometry);
+  return attach(geometry, 1);
 }
 
 void EmbreeScene::commit() {

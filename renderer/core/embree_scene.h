@@ -90,8 +90,11 @@ class EmbreeScene {
   unsigned add_shared_triangles(const TriangleMesh& mesh);
   unsigned add_sphere(const glm::vec3& center, float radius);
   // A geometry the caller made on device() and set up: committed, attached and released
-  // (the scene keeps it; rtcGetGeometry(handle(), id) finds it again).
-  unsigned add_geometry(RTCGeometry geometry) { return attach(geometry); }
+  // (the scene keeps it; rtcGetGeometry(handle(), id) finds it again). `primitives`: about
+  // how many it makes (primitive_count()).
+  unsigned add_geometry(RTCGeometry geometry, uint64_t primitives) {
+    return attach(geometry, primitives);
+  }
   RTCDevice device() const { return device_.handle(); }
   // The surface must outlive the scene.
   unsigned add_analytic(const AnalyticSurface& surface);
@@ -122,13 +125,17 @@ class EmbreeScene {
   glm::vec3 bounds_lower() const { return lower_; }
   glm::vec3 bounds_upper() const { return upper_; }
   unsigned geometry_count() const { return geometry_count_; }
+  // The primitives of every geometry: triangles, spheres, analytic surfaces (one each), and
+  // what add_geometry was told.
+  uint64_t primitive_count() const { return primitive_count_; }
 
  private:
-  unsigned attach(RTCGeometry geometry);
+  unsigned attach(RTCGeometry geometry, uint64_t primitives);
 
   EmbreeDevice& device_;
   RTCScene scene_ = nullptr;
   unsigned geometry_count_ = 0;
+  uint64_t primitive_count_ = 0;
   int64_t bytes_before_ = 0;
   uint64_t memory_bytes_ = 0;
   double build_s_ = 0.0;

@@ -174,6 +174,7 @@ void declare_displacements(const SceneDesc& scene, std::vector<Approximation>& o
     out.push_back({displacement_name(name), level_setting(object.displacement), kSubPixelSetting,
                    object.displacement.sub_pixel, true, false,
                    [name](SceneDesc& s) { s.objects.at(name).displacement.sub_pixel = true; }});
+    out.back().has_refinement = true;
   }
 }
 

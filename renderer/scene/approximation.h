@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/figures.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -27,6 +28,10 @@ struct Approximation {
   bool has_lookups = false;
   // Rewrites this setting of `scene` into the reference's; nothing else changes.
   std::function<void(SceneDesc&)> swap_for_reference;
+  // Whether it refines geometry (Figures::refinement: a displacement's).
+  bool has_refinement = false;
+
+  FigureGroups figure_groups() const { return {has_lookups, has_refinement}; }
 };
 
 // In a stable order: lights, then textures, then objects, each by name.

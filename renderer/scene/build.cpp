@@ -217,6 +217,12 @@ class Builder {
     figures.memory_bytes += result.mesh.memory_bytes() + result.undisplaced.memory_bytes();
     const size_t triangles = result.mesh.triangles.size();
     figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
+    RefinementFigures& refinement = figures.refinement ? *figures.refinement
+                                                       : figures.refinement.emplace();
+    refinement.triangles += triangles;
+    refinement.refine_s += result.refine_s;
+    refinement.displace_s += result.displace_s;
+    refinement.vertex_bytes += result.mesh.memory_bytes() + result.undisplaced.memory_bytes();
   }
 
   // The peer of OpenSubdiv refinement: Embree's own subdivision surface over the same cage.
@@ -234,16 +240,7 @@ class Builder {
     std::vector<float> levels = desc.max_edge_pixels > 0.0f
                                     ? screen_edge_levels(welded, *out_.camera, desc.max_edge_pixels)
                                     : uniform_edge_levels(welded, desc.level);
-    // Embree splits a quad by its edges' levels, and makes n quads of another face first,
-    // each split by half its edges' levels: about 2 level^2 and n/2 level^2 triangles.
-    double triangles = 0.0;
-    size_t first = 0;
-    for (int size : welded.face_sizes) {
-      double mean = 0.0;
-      for (int k = 0; k < size; ++k) mean += levels[first + size_t(k)] / size;
-      triangles += (size == 4 ? 2.0 : 0.5 * size) * mean * mean;
-      first += size_t(size);
-    }
+    const double triangles = estimated_triangles(welded, levels);
     if (triangles > double(kMaxDisplacedTriangles)) {
       throw SceneError(desc.loc, what + "Embree would make about " +
                                      std::to_string(static_cast<uint64_t>(triangles)) +
@@ -263,6 +260,10 @@ class Builder {
     figures.build_s += seconds_since(start);  // Embree tessellates within the BVH build
     figures.memory_bytes += result->memory_bytes();
     figures.extra_primitives += static_cast<size_t>(triangles);
+    RefinementFigures& refinement = figures.refinement ? *figures.refinement
+                                                       : figures.refinement.emplace();
+    refinement.triangles += static_cast<uint64_t>(triangles);
+    refinement.vertex_bytes += result->memory_bytes();
     return result;
   }
 
@@ -304,6 +305,19 @@ class Builder {
   std::set<const Texture*> counted_textures_;
 };
 
+// Each displaced object's share of the scene's Embree bytes, by its share of the primitives
+// (RefinementFigures::bvh_bytes).
+void share_bvh_bytes(BuiltScene& built) {
+  const double primitives = double(built.scene->primitive_count());
+  if (!(primitives > 0.0)) return;
+  for (auto& [name, figures] : built.figures) {
+    if (!figures.refinement) continue;
+    RefinementFigures& r = *figures.refinement;
+    const double share = std::min(1.0, double(r.triangles) / primitives);
+    r.bvh_bytes = static_cast<uint64_t>(share * double(built.scene->memory_bytes()));
+  }
+}
+
 }  // namespace
 
 Camera make_camera(const CameraDesc& desc, int width, int height) {
@@ -330,6 +344,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   auto shadows_start = std::chrono::steady_clock::now();
   out->structures["bvh"].memory_bytes = out->scene->memory_bytes();
   out->structures["bvh"].build_s = out->scene->build_s();
+  share_bvh_bytes(*out);
 
   for (const auto& [name, light_desc] : desc.lights) {
     std::unique_ptr<Light> light = make_light(light_desc);

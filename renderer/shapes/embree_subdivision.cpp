@@ -125,7 +125,8 @@ unsigned EmbreeSubdivisionShape::add_to(EmbreeScene& scene) const {
   rtcSetGeometryDisplacementFunction(geometry, &displace_points);
   if (rtcGetDeviceError(scene.device()) != RTC_ERROR_NONE)
     throw RuntimeFailure("Embree refused the subdivision surface of object '" + object() + "'");
-  const unsigned id = scene.add_geometry(geometry);
+  const unsigned id =
+      scene.add_geometry(geometry, static_cast<uint64_t>(estimated_triangles(cage_, levels_)));
   geometry_ = rtcGetGeometry(scene.handle(), id);
   return id;
 }
@@ -190,6 +191,18 @@ std::vector<float> screen_edge_levels(const PolygonMesh& cage, const Camera& cam
     first += size_t(size);
   }
   return levels;
+}
+
+double estimated_triangles(const PolygonMesh& cage, const std::vector<float>& levels) {
+  double triangles = 0.0;
+  size_t first = 0;
+  for (int size : cage.face_sizes) {
+    double mean = 0.0;
+    for (int k = 0; k < size; ++k) mean += levels[first + size_t(k)] / size;
+    triangles += (size == 4 ? 2.0 : 0.5 * size) * mean * mean;
+    first += size_t(size);
+  }
+  return triangles;
 }
 
 }  // namespace mapray

@@ -72,5 +72,9 @@ std::vector<float> uniform_edge_levels(const PolygonMesh& cage, int level);
 // on the film in view and 8 times coarser out of view), within Embree's 1..4096.
 std::vector<float> screen_edge_levels(const PolygonMesh& cage, const Camera& camera,
                                       float max_edge_pixels);
+// About how many triangles Embree tessellates the cage into at those levels: a quad is split
+// by its edges' levels (about 2 level^2 triangles), another face of n corners into n quads
+// first, each split by half its edges' levels (n/2 level^2).
+double estimated_triangles(const PolygonMesh& cage, const std::vector<float>& levels);
 
 }  // namespace mapray

@@ -3,6 +3,7 @@
 // nonzero error, and report.json / sweep.csv carry the numbers that were computed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -170,6 +171,42 @@ TEST(Sweep, OnlyTheConfigurationEqualToTheReferenceHasZeroError) {
   EXPECT_EQ(rmse_by_spp["2"], 0.0);
   EXPECT_GT(rmse_by_spp["1"], 0.0);
   EXPECT_TRUE(std::filesystem::exists(result.plot_path));
+}
+
+// A displacement's refinement figures are sweep columns of their own: the triangles each
+// level made (2 * 4^level of the plane's 2).
+TEST(Sweep, DisplacementColumnsCarryTheRefinement) {
+  auto dir = test::temp_dir("sweep-displacement");
+  auto scene = test::write_file(dir / "d.toml", R"(format = 1
+[render]
+resolution = [24, 16]
+[camera]
+position = [0, 2, 3]
+[textures.h]
+type = "sine"
+[materials.m]
+type = "diffuse"
+[objects.p]
+type = "plane"
+material = "m"
+displacement = { texture = "h", scale = 0.01, level = 1 }
+)");
+  SweepOptions options;
+  options.out_dir = (dir / "out").string();
+  options.render = quiet();
+  const SweepResult result = run_sweep(scene.string(), {},
+                                       {parse_vary("objects.p.displacement.level=1,3")}, options);
+  std::ifstream csv(result.csv_path);
+  std::string header, row;
+  std::getline(csv, header);
+  const std::vector<std::string> columns = split_csv(header);
+  const auto column = std::find(columns.begin(), columns.end(),
+                                "objects.p.displacement.refinement.triangles");
+  ASSERT_NE(column, columns.end()) << header;
+  std::vector<double> triangles;
+  while (std::getline(csv, row))
+    triangles.push_back(std::stod(split_csv(row).at(size_t(column - columns.begin()))));
+  EXPECT_EQ(triangles, (std::vector<double>{2.0 * 4.0, 2.0 * 64.0}));
 }
 
 // Per light, report.json carries the technique's own figures: build time, memory, generated

@@ -77,6 +77,16 @@ TEST(DisplacementScene, DisplacementMovesTheSurfaceBumpMappingDoesNot) {
   const Figures& figures = displaced->figures.at(displacement_name("p"));
   EXPECT_EQ(figures.extra_primitives, (size_t(2) << 12) - 2);  // 2 * 4^6 triangles from 2
   EXPECT_GT(figures.memory_bytes, 0u);
+  ASSERT_TRUE(figures.refinement);
+  const RefinementFigures& refinement = *figures.refinement;
+  EXPECT_EQ(refinement.triangles, size_t(2) << 12);
+  EXPECT_GT(refinement.refine_s, 0.0);
+  EXPECT_GT(refinement.displace_s, 0.0);
+  EXPECT_LE(refinement.refine_s + refinement.displace_s, figures.build_s);
+  EXPECT_EQ(refinement.vertex_bytes, figures.memory_bytes);
+  // The plane is all of the scene's primitives: its share is all of Embree's bytes.
+  EXPECT_EQ(refinement.bvh_bytes, displaced->scene->memory_bytes());
+  EXPECT_GT(refinement.bvh_bytes, 0u);
 }
 
 // The Embree peer builds Embree's own displaced subdivision surface over the same plane: rays
@@ -92,6 +102,11 @@ TEST(DisplacementScene, EmbreePeerDisplacesTheSamePlane) {
   EXPECT_NEAR(low, -0.05f, 0.05f * 0.01f);
   const auto reference = build_scene(to_reference(scene), 1);
   EXPECT_EQ(dynamic_cast<const EmbreeSubdivisionShape*>(reference->shapes[0].get()), nullptr);
+  // Its triangles are an estimate (each of the plane's 2 triangles 3/2 level^2, at level 2^6),
+  // and they are all of the scene's primitives.
+  const RefinementFigures& refinement = *built->figures.at(displacement_name("p")).refinement;
+  EXPECT_EQ(refinement.triangles, 2u * 3u * 64u * 64u / 2u);
+  EXPECT_EQ(refinement.bvh_bytes, built->scene->memory_bytes());
 }
 
 // A glTF cube written as quads split along their diagonals (tools/make_assets.py) is refined
