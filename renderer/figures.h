@@ -20,10 +20,10 @@ struct RefinementFigures {
   uint64_t triangles = 0;
   double refine_s = 0.0;      // topology, refinement or tessellation, limit evaluation
   double displace_s = 0.0;    // heights, moved vertices, normals
-  uint64_t vertex_bytes = 0;  // its mesh's arrays (the Embree peer: its cage's)
-  // Its share of the Embree scene's bytes, by its share of the scene's primitives: Embree
-  // reports one figure for the whole scene (the BVH and the buffers it copied), and a
-  // displaced object's buffers are shared, not copied.
+  uint64_t vertex_bytes = 0;  // its displaced mesh's arrays (the Embree peer: its cage's)
+  // Its share of the Embree scene's bytes, by its triangles' share of the scene's primitives:
+  // Embree reports one figure for the whole scene (the BVH and the buffers it copied; a
+  // displaced mesh's buffers are shared, not copied, the Embree peer's small cage is copied).
   uint64_t bvh_bytes = 0;
 };
 

@@ -30,7 +30,7 @@ uint64_t displaced_bytes(const ObjectDesc& object, const SceneDesc& scene) {
   const bool adaptive = d.sub_pixel || d.max_edge_pixels > 0.0f;
   double triangles = refined_triangles(object.shape->estimated_cage_triangles(), scheme,
                                        adaptive ? kMaxSubdivisionLevel : d.level);
-  if (d.sub_pixel) triangles = std::min(triangles, double(kMaxSubPixelTriangles) * 1.5);
+  if (d.sub_pixel) triangles = std::min(triangles, double(kMaxSubPixelTriangles));
   if (!d.sub_pixel && d.max_edge_pixels > 0.0f) {
     const double e = d.max_edge_pixels, pixels = double(scene.render.width) * scene.render.height;
     triangles = std::min(triangles, std::max(double(object.shape->estimated_cage_triangles()),

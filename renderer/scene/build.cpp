@@ -222,7 +222,7 @@ class Builder {
     refinement.triangles += triangles;
     refinement.refine_s += result.refine_s;
     refinement.displace_s += result.displace_s;
-    refinement.vertex_bytes += result.mesh.memory_bytes() + result.undisplaced.memory_bytes();
+    refinement.vertex_bytes += result.mesh.memory_bytes();
   }
 
   // The peer of OpenSubdiv refinement: Embree's own subdivision surface over the same cage.

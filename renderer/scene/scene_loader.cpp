@@ -36,7 +36,7 @@ const NamedValues<SubdivisionScheme> kSchemes = {
     {"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}};
 
 // Who refines a displacement map and by which rules, refusing what they cannot do: Embree
-// subdivides by Catmull-Clark only, OpenSubdiv's adaptive refinement by Loop only.
+// subdivides by Catmull-Clark only.
 void read_displacement_method(TableReader& r, DisplacementDesc& displacement) {
   displacement.method = r.choice("method", DisplacementMethod::kOpenSubdiv,
                                  {{"opensubdiv", DisplacementMethod::kOpenSubdiv},

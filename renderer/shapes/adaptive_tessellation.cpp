@@ -50,6 +50,7 @@ struct UnitEdge {
   glm::vec2 to{0.0f};        // at ends.second
   bool on_cage = false;      // lies on a cage edge (its points shared by two faces)
   bool seam = false;         // ... on a uv seam
+  bool diagonal = false;     // cuts a quad's cell in two: takes the cell's sides' rate
   int rate = 1;
   std::vector<int> inner;  // the points between its ends, from the lower point id's end
 };
@@ -61,6 +62,7 @@ struct Unit {
   std::array<glm::vec2, 3> param{};     // the corners' face parameters
   std::array<glm::ivec2, 3> lattice{};  // the corners' lattice coordinates in the face
   std::array<int, 3> edge{};            // unit edge k runs from corner k to corner k + 1
+  int diagonal = -1;                    // which edge cuts a quad's cell, if one does
   int rate = 1;
   std::vector<int> inner;  // the inner lattice's points, (rate + 1)^2 slots, -1 if none
   int& inner_at(int a, int b) { return inner[size_t(a * (rate + 1) + b)]; }
@@ -91,7 +93,9 @@ class Tessellator {
     make_units();
     for (UnitEdge& edge : edges_) edge.rate = chord_rate(edge);
     check_count(false);  // before the costly sampling, by the chords alone
-    for (UnitEdge& edge : edges_) rate_edge(edge);
+    for (UnitEdge& edge : edges_)
+      if (!edge.diagonal) rate_edge(edge);
+    rate_diagonals();
     check_count(false);
     for (Unit& unit : units_) rate_unit(unit);
     check_count(true);
@@ -252,15 +256,17 @@ class Tessellator {
     return -1;
   }
 
-  void add_unit(int f, glm::ivec2 c0, glm::ivec2 c1, glm::ivec2 c2) {
+  void add_unit(int f, glm::ivec2 c0, glm::ivec2 c1, glm::ivec2 c2, int diagonal = -1) {
     Unit unit;
     unit.face = f;
     unit.lattice = {c0, c1, c2};
+    unit.diagonal = diagonal;
     for (int k = 0; k < 3; ++k) {
       unit.corner[size_t(k)] = grid_point(f, unit.lattice[size_t(k)].x, unit.lattice[size_t(k)].y);
       unit.param[size_t(k)] = glm::vec2(unit.lattice[size_t(k)]) / float(grid_);
     }
     for (int k = 0; k < 3; ++k) unit.edge[size_t(k)] = unit_edge(unit, k);
+    if (diagonal >= 0) edges_[size_t(unit.edge[size_t(diagonal)])].diagonal = true;
     units_.push_back(std::move(unit));
   }
 
@@ -287,15 +293,15 @@ class Tessellator {
   }
 
   // A triangle's lattice cut into triangles; a quad's into cells, each cut along the diagonal
-  // from its (i, j) corner.
+  // from its (i, j) corner (unit edge 2 of the first triangle, 0 of the second).
   void make_units() {
     const int n = grid_;
     for (int f = 0; f < int(cage_.face_count()); ++f) {
       if (face_size(f) == 4) {
         for (int j = 0; j < n; ++j) {
           for (int i = 0; i < n; ++i) {
-            add_unit(f, {i, j}, {i + 1, j}, {i + 1, j + 1});
-            add_unit(f, {i, j}, {i + 1, j + 1}, {i, j + 1});
+            add_unit(f, {i, j}, {i + 1, j}, {i + 1, j + 1}, 2);
+            add_unit(f, {i, j}, {i + 1, j + 1}, {i, j + 1}, 0);
           }
         }
         continue;
@@ -380,8 +386,33 @@ class Tessellator {
       if (raised == 0 || step == kMaxRateSteps) break;
       edge.rate = raised;
     }
+    keep_points(edge, points);
+  }
+
+  void keep_points(UnitEdge& edge, const std::vector<LimitPoint>& points) {
     for (const LimitPoint& p : points)
       edge.inner.push_back(add_sample(p, edge.face, edge.on_cage, edge.seam));
+  }
+
+  // A quad cell's diagonal takes the largest rate of the cell's four sides: the quad's edges
+  // are held to the rule, not its triangulation's (the diagonal is about 1.4 times as long,
+  // as in uniform refinement's triangulated quads), so that a cell whose sides agree is whole.
+  void rate_diagonals() {
+    for (UnitEdge& edge : edges_)
+      if (edge.diagonal) edge.rate = 1;
+    for (const Unit& unit : units_) {
+      if (unit.diagonal < 0) continue;
+      UnitEdge& diagonal = edges_[size_t(unit.edge[size_t(unit.diagonal)])];
+      for (int k = 0; k < 3; ++k)
+        if (k != unit.diagonal)
+          diagonal.rate = std::max(diagonal.rate, edges_[size_t(unit.edge[size_t(k)])].rate);
+    }
+    std::vector<LimitPoint> points;
+    for (UnitEdge& edge : edges_) {
+      if (!edge.diagonal) continue;
+      sample_edge(edge, edge.rate, points);
+      keep_points(edge, points);
+    }
   }
 
   glm::vec2 lattice_param(const Unit& unit, int rate, int a, int b) const {
@@ -467,11 +498,15 @@ class Tessellator {
                                     samples_[size_t(unit.inner[j])].position);
       return std::min(displaced_length, spacing / (kFinestSpacing * rule_.max_edge_pixels));
     };
+    // Lattice edges along unit edge 0 (a), along edge 2 (b) and along edge 1; those along a
+    // quad cell's diagonal are not held to the rule (rate_diagonals).
+    const bool along[3] = {unit.diagonal != 0, unit.diagonal != 1, unit.diagonal != 2};
     float factor = 0.0f;
     for (int a = 1; a <= n - 2; ++a) {
       for (int b = 1; a + b <= n - 2; ++b) {
-        factor = std::max(
-            {factor, edge(a, b, a + 1, b), edge(a, b, a, b + 1), edge(a + 1, b, a, b + 1)});
+        if (along[0]) factor = std::max(factor, edge(a, b, a + 1, b));
+        if (along[2]) factor = std::max(factor, edge(a, b, a, b + 1));
+        if (along[1]) factor = std::max(factor, edge(a + 1, b, a, b + 1));
       }
     }
     return factor;

@@ -16,6 +16,9 @@
 //   long where the surface at its middle stays within kFlatDeviation E of it (measured face
 //   on, so a bump towards the camera counts): samples per feature decide the error there more
 //   than pixels do.
+// - Quad cells: the diagonal that cuts a cell in two takes the largest rate of the cell's
+//   sides and is not measured (the quad's edges are held to E, not its triangulation's, whose
+//   diagonals are about 1.4 times as long, as in uniform refinement's triangulated quads).
 // - Inner rates: a unit's rate n is its edges' largest, raised until its inner lattice's
 //   edges are within flat_stretch E. A unit whose edges all have rate n is the regular
 //   lattice (uniform refinement's topology); otherwise its inner lattice (the points at least

@@ -232,12 +232,13 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
                                         const Camera* camera, float& met) {
   if (!camera) throw std::invalid_argument("displace: max_edge_pixels needs a camera");
   // Catmull-Clark's limit surface is evaluated on quads: a cage with other faces is refined
-  // once first (the same surface).
-  const PolygonMesh quads =
-      map.scheme == SubdivisionScheme::kCatmullClark ? catmull_clark_quads(cage) : PolygonMesh{};
-  const PolygonMesh& units_cage = map.scheme == SubdivisionScheme::kCatmullClark ? quads : cage;
+  // once first (the same surface, one level deeper).
+  const bool catmull_clark = map.scheme == SubdivisionScheme::kCatmullClark;
+  const PolygonMesh quads = catmull_clark ? catmull_clark_quads(cage) : PolygonMesh{};
+  const PolygonMesh& units_cage = catmull_clark ? quads : cage;
   const LimitSurface surface(units_cage, map.scheme);
   AdaptiveRule rule;
+  if (catmull_clark && quads.face_count() != cage.face_count()) --rule.max_level;
   rule.max_edge_pixels = map.max_edge_pixels;
   rule.flat_stretch = map.flat_stretch;
   rule.max_triangles = map.max_triangles;

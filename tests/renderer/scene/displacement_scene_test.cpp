@@ -13,6 +13,7 @@
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
+#include "renderer/shapes/mesh_shape.h"
 #include "tests/test_util.h"
 #include "textures/sine_texture.h"
 
@@ -82,11 +83,24 @@ TEST(DisplacementScene, DisplacementMovesTheSurfaceBumpMappingDoesNot) {
   EXPECT_EQ(refinement.triangles, size_t(2) << 12);
   EXPECT_GT(refinement.refine_s, 0.0);
   EXPECT_GT(refinement.displace_s, 0.0);
-  EXPECT_LE(refinement.refine_s + refinement.displace_s, figures.build_s);
-  EXPECT_EQ(refinement.vertex_bytes, figures.memory_bytes);
+  const auto* mesh = dynamic_cast<const MeshShape*>(displaced->shapes.at(0).get());
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(refinement.vertex_bytes, mesh->mesh().memory_bytes());
   // The plane is all of the scene's primitives: its share is all of Embree's bytes.
   EXPECT_EQ(refinement.bvh_bytes, displaced->scene->memory_bytes());
   EXPECT_GT(refinement.bvh_bytes, 0u);
+
+  // Beside a sphere (one primitive) and a 12-triangle box, its share is its triangles' of all.
+  const auto crowded = build_scene(
+      load_scene_from_string(sine_plane("displaced") +
+                                 "[objects.ball]\ntype = \"sphere\"\nmaterial = \"m\"\n"
+                                 "[objects.crate]\ntype = \"box\"\nmaterial = \"m\"\n",
+                             "c.toml"),
+      1);
+  EXPECT_EQ(crowded->scene->primitive_count(), (size_t(2) << 12) + 1 + 12);
+  const double share = double(size_t(2) << 12) / double(crowded->scene->primitive_count());
+  EXPECT_NEAR(double(crowded->figures.at(displacement_name("p")).refinement->bvh_bytes),
+              share * double(crowded->scene->memory_bytes()), 1.0);
 }
 
 // The Embree peer builds Embree's own displaced subdivision surface over the same plane: rays

@@ -305,6 +305,21 @@ TEST(CatmullClarkQuads, KeepTheCagesLimitSurface) {
   EXPECT_EQ(missing_points(uv_points(got.limit_uvs), uv_points(expected.limit_uvs), 1e-5f), 0u);
   const PolygonMesh box = box_cage({0, 0, 0}, {1, 1, 1});
   EXPECT_EQ(catmull_clark_quads(box).face_vertices, box.face_vertices);  // all quads: itself
+
+  // An open cage keeps its corners: the two-triangle plane's diagonal ends, which two faces
+  // share, are corners only because the cage says so (the other two by the boundary's rule),
+  // and all four stay on the limit surface.
+  const PolygonMesh plane = welded_cage(make_plane({2.0f, 2.0f}, 1));
+  ASSERT_EQ(plane.corners.size(), 4u);
+  const PolygonMesh plane_quads = catmull_clark_quads(plane);
+  EXPECT_GE(plane_quads.corners.size(), 2u);
+  const SubdivisionResult plane_expected =
+      subdivide_uniform(plane, SubdivisionScheme::kCatmullClark, 3);
+  const SubdivisionResult plane_got =
+      subdivide_uniform(plane_quads, SubdivisionScheme::kCatmullClark, 2);
+  EXPECT_EQ(missing_points(plane_got.limit_positions, plane_expected.limit_positions, 1e-5f), 0u);
+  const std::vector<glm::vec3> square = {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}};
+  EXPECT_EQ(missing_points(square, plane_got.limit_positions, 1e-5f), 0u);
 }
 
 // Adaptive refinement under Catmull-Clark: a zero height leaves the limit surface (the unit
