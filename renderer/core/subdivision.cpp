@@ -47,6 +47,20 @@ std::vector<glm::vec3> limit_normals(const Far::TopologyLevel& level, const Poly
   return normals;
 }
 
+// A refined level's faces into `mesh`: their sizes, vertices and (with_uv) uv indices.
+void copy_faces(const Far::TopologyLevel& level, bool with_uv, PolygonMesh& mesh) {
+  mesh.face_sizes.reserve(size_t(level.GetNumFaces()));
+  mesh.face_vertices.reserve(size_t(level.GetNumFaceVertices()));
+  for (int f = 0; f < level.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray face = level.GetFaceVertices(f);
+    mesh.face_sizes.push_back(face.size());
+    for (int i = 0; i < face.size(); ++i) mesh.face_vertices.push_back(face[i]);
+    if (!with_uv) continue;
+    const Far::ConstIndexArray values = level.GetFaceFVarValues(f);
+    for (int i = 0; i < values.size(); ++i) mesh.face_uvs.push_back(values[i]);
+  }
+}
+
 // The cage's face-varying uv carried down to the last level and onto the limit.
 void refine_uvs(const Far::TopologyRefiner& refiner, const Far::PrimvarRefiner& primvars,
                 const std::vector<glm::vec2>& cage_uvs, int level, SubdivisionResult& result) {
@@ -103,16 +117,7 @@ SubdivisionResult subdivide_uniform(const PolygonMesh& cage, SubdivisionScheme s
     mesh.positions[v] = refined[v].p;
     result.limit_positions[v] = limit[v].p;
   }
-  mesh.face_sizes.reserve(size_t(last.GetNumFaces()));
-  mesh.face_vertices.reserve(size_t(last.GetNumFaceVertices()));
-  for (int f = 0; f < last.GetNumFaces(); ++f) {
-    const Far::ConstIndexArray face = last.GetFaceVertices(f);
-    mesh.face_sizes.push_back(face.size());
-    for (int i = 0; i < face.size(); ++i) mesh.face_vertices.push_back(face[i]);
-    if (!has_uv) continue;
-    const Far::ConstIndexArray values = last.GetFaceFVarValues(f);
-    for (int i = 0; i < values.size(); ++i) mesh.face_uvs.push_back(values[i]);
-  }
+  copy_faces(last, has_uv, mesh);
   result.limit_normals = limit_normals(last, mesh, du, dv, result.limit_positions);
   if (has_uv) refine_uvs(*refiner, primvars, cage.uvs, level, result);
   return result;
@@ -138,14 +143,7 @@ PolygonMesh catmull_clark_quads(const PolygonMesh& cage) {
   for (size_t v = cage.positions.size(); v < points.size(); ++v)
     quads.positions.push_back(points[v].p);
   const bool has_uv = !cage.face_uvs.empty();
-  for (int f = 0; f < level.GetNumFaces(); ++f) {
-    const Far::ConstIndexArray face = level.GetFaceVertices(f);
-    quads.face_sizes.push_back(face.size());
-    for (int i = 0; i < face.size(); ++i) quads.face_vertices.push_back(face[i]);
-    if (!has_uv) continue;
-    const Far::ConstIndexArray values = level.GetFaceFVarValues(f);
-    for (int i = 0; i < values.size(); ++i) quads.face_uvs.push_back(values[i]);
-  }
+  copy_faces(level, has_uv, quads);
   if (has_uv) {
     std::vector<Uv> uvs(size_t(refiner->GetNumFVarValuesTotal()));
     for (size_t t = 0; t < cage.uvs.size(); ++t) uvs[t].p = cage.uvs[t];

@@ -217,8 +217,8 @@ class Builder {
     figures.memory_bytes += result.mesh.memory_bytes() + result.undisplaced.memory_bytes();
     const size_t triangles = result.mesh.triangles.size();
     figures.extra_primitives += triangles > result.cage_faces ? triangles - result.cage_faces : 0;
-    RefinementFigures& refinement = figures.refinement ? *figures.refinement
-                                                       : figures.refinement.emplace();
+    RefinementFigures& refinement =
+        figures.refinement ? *figures.refinement : figures.refinement.emplace();
     refinement.triangles += triangles;
     refinement.refine_s += result.refine_s;
     refinement.displace_s += result.displace_s;
@@ -260,8 +260,8 @@ class Builder {
     figures.build_s += seconds_since(start);  // Embree tessellates within the BVH build
     figures.memory_bytes += result->memory_bytes();
     figures.extra_primitives += static_cast<size_t>(triangles);
-    RefinementFigures& refinement = figures.refinement ? *figures.refinement
-                                                       : figures.refinement.emplace();
+    RefinementFigures& refinement =
+        figures.refinement ? *figures.refinement : figures.refinement.emplace();
     refinement.triangles += static_cast<uint64_t>(triangles);
     refinement.vertex_bytes += result->memory_bytes();
     return result;

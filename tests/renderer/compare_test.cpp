@@ -194,14 +194,14 @@ displacement = { texture = "h", scale = 0.01, level = 1 }
   SweepOptions options;
   options.out_dir = (dir / "out").string();
   options.render = quiet();
-  const SweepResult result = run_sweep(scene.string(), {},
-                                       {parse_vary("objects.p.displacement.level=1,3")}, options);
+  const SweepResult result =
+      run_sweep(scene.string(), {}, {parse_vary("objects.p.displacement.level=1,3")}, options);
   std::ifstream csv(result.csv_path);
   std::string header, row;
   std::getline(csv, header);
   const std::vector<std::string> columns = split_csv(header);
-  const auto column = std::find(columns.begin(), columns.end(),
-                                "objects.p.displacement.refinement.triangles");
+  const auto column =
+      std::find(columns.begin(), columns.end(), "objects.p.displacement.refinement.triangles");
   ASSERT_NE(column, columns.end()) << header;
   std::vector<double> triangles;
   while (std::getline(csv, row))

@@ -91,12 +91,12 @@ TEST(DisplacementScene, DisplacementMovesTheSurfaceBumpMappingDoesNot) {
   EXPECT_GT(refinement.bvh_bytes, 0u);
 
   // Beside a sphere (one primitive) and a 12-triangle box, its share is its triangles' of all.
-  const auto crowded = build_scene(
-      load_scene_from_string(sine_plane("displaced") +
-                                 "[objects.ball]\ntype = \"sphere\"\nmaterial = \"m\"\n"
-                                 "[objects.crate]\ntype = \"box\"\nmaterial = \"m\"\n",
-                             "c.toml"),
-      1);
+  const auto crowded =
+      build_scene(load_scene_from_string(sine_plane("displaced") +
+                                             "[objects.ball]\ntype = \"sphere\"\nmaterial = \"m\"\n"
+                                             "[objects.crate]\ntype = \"box\"\nmaterial = \"m\"\n",
+                                         "c.toml"),
+                  1);
   EXPECT_EQ(crowded->scene->primitive_count(), (size_t(2) << 12) + 1 + 12);
   const double share = double(size_t(2) << 12) / double(crowded->scene->primitive_count());
   EXPECT_NEAR(double(crowded->figures.at(displacement_name("p")).refinement->bvh_bytes),
