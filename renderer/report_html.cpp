@@ -108,7 +108,10 @@ void write_images(std::ostringstream& h, const ReportInputs& in) {
     << s.silhouette_pixels << "</td><td>" << format_number(s.silhouette_rmse) << "</td><td>"
     << format_number(s.silhouette_share, "%.3f") << "</td></tr>\n<tr><th class=\"l\">"
     << "interior</th><td>" << (s.pixels - s.silhouette_pixels) << "</td><td>"
-    << format_number(s.interior_rmse) << "</td><td>" << format_number(s.silhouette_share > 0.0 || s.interior_rmse > 0.0 ? 1.0 - s.silhouette_share : 0.0, "%.3f")
+    << format_number(s.interior_rmse) << "</td><td>"
+    << format_number(
+           s.silhouette_share > 0.0 || s.interior_rmse > 0.0 ? 1.0 - s.silhouette_share : 0.0,
+           "%.3f")
     << "</td></tr>\n</table>\n";
   if (const std::optional<ErrorSources>& e = in.comparison.sources) {
     h << "<p>Shares of the squared error (measured apart, so they need not add up to 1): "

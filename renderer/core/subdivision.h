@@ -63,7 +63,7 @@ inline constexpr float kDefaultCreaseAngle = 0.5235988f;  // 30 degrees
 inline constexpr int kMaxSubdivisionLevel = 10;
 
 struct SubdivisionResult {
-  PolygonMesh mesh;                        // the cage refined `level` times (uv too, if any)
+  PolygonMesh mesh;  // the cage refined `level` times (uv too, if any)
   // Each vertex of `mesh` moved onto the limit surface by OpenSubdiv's limit masks, which
   // next to a dart (a crease that ends at a vertex) miss it by 1-2% of the refined faces' size
   // (measured on a box; the refined vertices converge to limit_surface.h's limit there).
