@@ -25,6 +25,7 @@ TextureQuery texture_query(const SurfaceHit& hit, HitFields fields, glm::vec2 to
     query.p_object = hit.object_point;
     query.dp_object_dx = object_from_world * hit.dp.dp_dx;
     query.dp_object_dy = object_from_world * hit.dp.dp_dy;
+    query.object_from_world = &hit.shape->object_from_world();
   }
   return query;
 }

@@ -14,10 +14,15 @@ const NamedValues<BumpTerminator>& bump_terminator_names() {
 
 namespace {
 
-// The height at uv + offset, over the query's footprint.
-float height_at(const Texture& height, const TextureQuery& query, glm::vec2 offset) {
+// The height at uv + offset, over the query's footprint: the points move with uv along the
+// surface's tangents, for heights that read them (solid textures).
+float height_at(const Texture& height, const SurfaceHit& hit, const TextureQuery& query,
+                glm::vec2 offset) {
   TextureQuery moved = query;
   moved.uv += offset;
+  const glm::vec3 along = offset.x * hit.dpdu + offset.y * hit.dpdv;
+  moved.p += along;
+  if (query.object_from_world) moved.p_object += glm::mat3(*query.object_from_world) * along;
   return height.eval_scalar(moved);
 }
 
@@ -34,9 +39,9 @@ glm::vec3 bumped_normal(const BumpMap& bump, const SurfaceHit& hit, const Textur
   const float sigma = glm::dot(area, n) < 0.0f ? -1.0f : 1.0f;
   const glm::vec2 step = bump.height->difference_step(query);
   const Texture& h = *bump.height;
-  const float h_u = (height_at(h, query, {step.x, 0.0f}) - height_at(h, query, {-step.x, 0.0f})) /
+  const float h_u = (height_at(h, hit, query, {step.x, 0.0f}) - height_at(h, hit, query, {-step.x, 0.0f})) /
                     (2.0f * step.x);
-  const float h_v = (height_at(h, query, {0.0f, step.y}) - height_at(h, query, {0.0f, -step.y})) /
+  const float h_v = (height_at(h, hit, query, {0.0f, step.y}) - height_at(h, hit, query, {0.0f, -step.y})) /
                     (2.0f * step.y);
   const glm::vec3 tilt = (sigma * bump.scale / area_length) *
                          (h_u * glm::cross(n, hit.dpdv) - h_v * glm::cross(n, hit.dpdu));

@@ -26,6 +26,9 @@ struct TextureQuery {
   // (kHitObjectPoint), else zero.
   glm::vec3 p_object{0.0f};
   glm::vec3 dp_object_dx{0.0f}, dp_object_dy{0.0f};
+  // With p_object: the hit object's transform, to move a lookup along the surface (bump
+  // mapping's differences, textures/bump.h). Null otherwise.
+  const glm::mat4* object_from_world = nullptr;
   // From the sample to the centre of its footprint, in steps of (duv_dx, duv_dy). A filter
   // that integrates over the footprint centres on it; a point lookup stays at the sample, so
   // jittered samples still average point lookups correctly.
@@ -35,6 +38,16 @@ struct TextureQuery {
     return uv + to_footprint_centre.x * duv_dx + to_footprint_centre.y * duv_dy;
   }
 };
+
+// A point lookup (no footprint) at uv and the world point p, p_object in its object's space:
+// what a displacement reads its heights with.
+inline TextureQuery point_query(glm::vec2 uv, const glm::vec3& p, const glm::vec3& p_object) {
+  TextureQuery query;
+  query.uv = uv;
+  query.p = p;
+  query.p_object = p_object;
+  return query;
+}
 
 class Texture {
  public:
@@ -62,6 +75,9 @@ class Texture {
   static constexpr float kFinestDifferenceStep = 1e-4f;
   // Whether eval reads the footprint; when no texture does, the integrator skips computing it.
   virtual bool uses_footprint() const { return false; }
+  // Whether eval reads the object-space point (p_object and its footprint): solid textures
+  // that follow their object.
+  virtual bool uses_object_point() const { return false; }
   // The continuous mip level the lookup used (0 for unfiltered lookups), for the LOD AOV.
   virtual float level(const TextureQuery&) const { return 0.0f; }
   // Bytes held (pixels, pyramids), for the memory report.

@@ -12,6 +12,8 @@ DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const 
 HitFields DiffuseMaterial::hit_fields() const {
   HitFields fields = texture_ ? kHitUv : 0u;
   if (bump_.height || normal_map_.texture) fields |= kHitUv | kHitTangents;
+  for (const Texture* t : {texture_.get(), bump_.height.get(), normal_map_.texture.get()})
+    if (t && t->uses_object_point()) fields |= kHitObjectPoint;
   return fields;
 }
 

@@ -74,6 +74,10 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
       out.push_back(texture_filter(name, texture, in_use, &TextureDesc::grid_filter,
                                    BumpGridTexture::filter_names(),
                                    BumpGridTexture::kReferenceFilter));
+    } else if (texture.type == TextureType::kSolid) {
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::solid_filter,
+                                   ProceduralSolidTexture::filter_names(),
+                                   ProceduralSolidTexture::kReferenceFilter));
     }
   }
 }

@@ -132,7 +132,8 @@ class Builder {
     }
     if (desc.method == DisplacementMethod::kEmbreeSubdiv && !desc.sub_pixel)
       return {embree_subdivided(object, *shape, *cage, what), nullptr};
-    const DisplacementMap map = displacement_map(object, *cage);
+    DisplacementMap map = displacement_map(object, *cage);
+    map.object_from_world = shape->object_from_world();
     DisplacedMesh result;
     try {
       result = displace(*cage, map, out_.camera.get());

@@ -19,6 +19,7 @@
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
 #include "textures/sine_texture.h"
+#include "textures/solid/procedural_solid.h"
 #include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
 
@@ -62,7 +63,8 @@ struct CameraDesc {
   FileLoc loc;
 };
 
-enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid };
+// kSolid: a procedural solid texture, its pattern (fbm, turbulence, marble, wood) in `solid`.
+enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSolid };
 
 struct TextureDesc {
   std::string name;
@@ -88,7 +90,10 @@ struct TextureDesc {
   // bump_grid (a height field)
   BumpGridTexture::Grid grid;
   BumpGridTexture::Filter grid_filter = BumpGridTexture::Filter::kBox;
-  // all: uv scale (tiling)
+  // solid (procedural, in 3D: no uv)
+  ProceduralSolidTexture::Params solid;
+  ProceduralSolidTexture::Filter solid_filter = ProceduralSolidTexture::Filter::kClamp;
+  // all but solid: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;
 };

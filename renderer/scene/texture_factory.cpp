@@ -40,6 +40,8 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
       return std::make_shared<BumpGridTexture>(desc.grid, desc.uv_scale, desc.grid_filter);
     case TextureType::kSine:
       return std::make_shared<SineTexture>(desc.wave, desc.uv_scale, desc.sine_filter);
+    case TextureType::kSolid:
+      return std::make_shared<ProceduralSolidTexture>(desc.solid, desc.solid_filter);
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");
 }

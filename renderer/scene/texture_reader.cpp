@@ -4,6 +4,54 @@
 
 namespace mapray {
 
+namespace {
+
+using Solid = ProceduralSolidTexture;
+
+// The texture's own placement: `transform = { translate, rotate, scale }` as an object's,
+// read as the inverse (space to texture).
+glm::mat4 texture_from_space(TableReader& r) {
+  std::optional<TableReader> table = r.table("transform");
+  if (!table) return glm::mat4(1.0f);
+  TransformDesc transform;
+  transform.translate = table->vec3("translate", transform.translate, Range::closed(-1e7, 1e7));
+  transform.rotate_deg = table->vec3("rotate", transform.rotate_deg, Range::any());
+  transform.scale = table->scalar_or_vec3("scale", transform.scale, Range::magnitude(1e-6, 1e7));
+  table->finish();
+  return glm::inverse(transform.world_from_object());
+}
+
+// A procedural solid texture's keys (procedural_solid.h); `type` names its pattern.
+void read_solid(TableReader& r, TextureDesc& texture) {
+  Solid::Params& s = texture.solid;
+  s.pattern = r.required_choice("type", Solid::pattern_names());
+  s.space = r.choice("space", s.space, Solid::space_names());
+  s.texture_from_space = texture_from_space(r);
+  s.seed = static_cast<uint32_t>(r.integer("seed", s.seed, 0, 0xFFFFFFFFll));
+  s.octaves.count = static_cast<int>(r.integer("octaves", s.octaves.count, 1, 16));
+  s.octaves.lacunarity =
+      static_cast<float>(r.number("lacunarity", s.octaves.lacunarity, Range::closed(1.1, 8)));
+  s.octaves.gain = static_cast<float>(r.number("gain", s.octaves.gain, Range::closed(0, 1)));
+  const bool marble = s.pattern == Solid::Pattern::kMarble;
+  const bool wood = s.pattern == Solid::Pattern::kWood;
+  auto only_for = [&](const char* key, bool applies) {
+    if (applies || !r.get(key)) return;
+    r.fail(r.loc_of(key), "'" + std::string(key) + "' does not apply to a " +
+                              std::string(name_of(Solid::pattern_names(), s.pattern)) + " texture");
+  };
+  only_for("bands", marble);
+  only_for("rings", wood);
+  only_for("distortion", marble || wood);
+  s.bands = static_cast<float>(r.number("bands", s.bands, Range::above_up_to(0, 1e6)));
+  s.rings = static_cast<float>(r.number("rings", s.rings, Range::above_up_to(0, 1e6)));
+  s.distortion = static_cast<float>(r.number("distortion", s.distortion, Range::closed(0, 1e3)));
+  // Textures supply albedo, so the ramp obeys albedo's range.
+  s.colors = r.vec3_list("colors", 1, 64, Range::closed(0, 1));
+  texture.solid_filter = r.choice("filter", texture.solid_filter, Solid::filter_names());
+}
+
+}  // namespace
+
 TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
   TextureDesc texture;
   texture.loc = r.loc();
@@ -12,7 +60,11 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
                                               {"checkerboard", TextureType::kCheckerboard},
                                               {"constant", TextureType::kConstant},
                                               {"sine", TextureType::kSine},
-                                              {"bump_grid", TextureType::kBumpGrid}});
+                                              {"bump_grid", TextureType::kBumpGrid},
+                                              {"fbm", TextureType::kSolid},
+                                              {"turbulence", TextureType::kSolid},
+                                              {"marble", TextureType::kSolid},
+                                              {"wood", TextureType::kSolid}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -59,8 +111,12 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       texture.grid.radius =
           static_cast<float>(r.number("radius", texture.grid.radius, Range::above_up_to(0, 0.5)));
       break;
+    case TextureType::kSolid:
+      read_solid(r, texture);
+      break;
   }
-  texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
+  if (texture.type != TextureType::kSolid)
+    texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
   r.finish();
   return texture;
 }

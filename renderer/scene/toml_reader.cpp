@@ -268,6 +268,31 @@ glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback, Range rang
   return out;
 }
 
+std::vector<glm::vec3> TableReader::vec3_list(std::string_view key, size_t min_count,
+                                              size_t max_count, Range range) {
+  const toml::node* node = get(key);
+  if (!node) return {};
+  const toml::array* list = node->as_array();
+  if (!list) fail(*node, "expected an array of [x, y, z] arrays for " + quote(key) + ", got " +
+                             type_name(*node));
+  if (list->size() < min_count || list->size() > max_count) {
+    fail(*node, quote(key) + " must have " + std::to_string(min_count) + " to " +
+                    std::to_string(max_count) + " entries, got " + std::to_string(list->size()));
+  }
+  std::vector<glm::vec3> out;
+  for (size_t i = 0; i < list->size(); ++i) {
+    const std::string entry = std::string(key) + "[" + std::to_string(i) + "]";
+    const toml::array& array = as_array((*list)[i], entry, 3, "numbers");
+    glm::vec3 v;
+    for (int k = 0; k < 3; ++k) {
+      const std::string what = quote(entry + "[" + std::to_string(k) + "]");
+      v[k] = static_cast<float>(as_number(array[static_cast<size_t>(k)], what, range));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 glm::vec3 TableReader::scalar_or_vec3(std::string_view key, glm::vec3 fallback, Range range) {
   const toml::node* node = get(key);
   if (!node) return fallback;

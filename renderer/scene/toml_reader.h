@@ -103,6 +103,9 @@ class TableReader {
   double number(std::string_view key, double fallback, Range range);
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback, Range range);
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback, Range range);
+  // An array of min_count..max_count 3-arrays (a colour ramp); empty when absent.
+  std::vector<glm::vec3> vec3_list(std::string_view key, size_t min_count, size_t max_count,
+                                   Range range);
   // A scalar (all three components equal: grey, uniform) or a 3-array.
   glm::vec3 scalar_or_vec3(std::string_view key, glm::vec3 fallback, Range range);
   std::string string(std::string_view key, std::string fallback);

@@ -164,15 +164,19 @@ class Tessellator {
     return camera_.segment_pixels(a, b) / kOutOfViewCoarsening;
   }
 
-  glm::vec3 displaced(const LimitPoint& p) const { return p.position + height_(p.uv) * p.normal; }
-  glm::vec3 displaced(const Sample& s) const { return s.position + height_(s.uv) * s.normal; }
+  glm::vec3 displaced(const LimitPoint& p) const {
+    return p.position + height_(p.uv, p.position) * p.normal;
+  }
+  glm::vec3 displaced(const Sample& s) const {
+    return s.position + height_(s.uv, s.position) * s.normal;
+  }
 
   // An edge's end as the edge's face displaces it: on a uv seam, with that face's uv (another
   // face's would put a step at the end that no rate can shorten).
   glm::vec3 displaced_end(int point, int face, glm::vec2 param) const {
     const Sample& s = samples_[size_t(point)];
     if (!s.seam || s.face == face) return displaced(s);
-    return s.position + height_(surface_.uv(face, param)) * s.normal;
+    return s.position + height_(surface_.uv(face, param), s.position) * s.normal;
   }
 
   int add_sample(const LimitPoint& p, int face, bool shared, bool seam) {

@@ -92,8 +92,8 @@ struct AdaptiveRule {
   size_t max_triangles = size_t(1) << 26;
 };
 
-// The displacement (world units, along the normal) at a uv.
-using HeightAt = std::function<float(glm::vec2 uv)>;
+// The displacement (world units, along the normal) at a uv and the limit surface's point there.
+using HeightAt = std::function<float(glm::vec2 uv, const glm::vec3& position)>;
 
 // The unit level of a cage: the least at which every edge, split 2^level times, spans at most
 // kUnitEdgePixels, within max_level and kMaxTessellationUnits units.

@@ -170,9 +170,9 @@ size_t set_smooth_normals(const LimitTessellation& surface, TriangleMesh& mesh) 
 }
 
 // The displacement at a uv: scale times the height, plus a bump map's (in a reference).
-float height_at(const DisplacementMap& map, glm::vec2 uv) {
-  TextureQuery query;
-  query.uv = uv;
+float height_at(const DisplacementMap& map, glm::vec2 uv, const glm::vec3& position) {
+  const TextureQuery query = point_query(
+      uv, position, glm::vec3(map.object_from_world * glm::vec4(position, 1.0f)));
   float h = map.scale * map.height->eval_scalar(query);
   if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
   return h;
@@ -185,14 +185,15 @@ std::vector<float> point_heights(const LimitTessellation& surface, const Displac
   std::vector<float> sum(surface.positions.size(), 0.0f);
   std::vector<int> count(sum.size(), 0);
   for (size_t t = 0; t < surface.uvs.size(); ++t) {
-    const float h = height_at(map, surface.uvs[t]);
+    const size_t point = size_t(surface.point_of[t]);
+    const float h = height_at(map, surface.uvs[t], surface.positions[point]);
     if (!std::isfinite(h)) {
       throw DisplacementError("its height texture is not finite at uv (" +
                               std::to_string(surface.uvs[t].x) + ", " +
                               std::to_string(surface.uvs[t].y) + ")");
     }
-    sum[size_t(surface.point_of[t])] += h;
-    ++count[size_t(surface.point_of[t])];
+    sum[point] += h;
+    ++count[point];
   }
   for (size_t v = 0; v < sum.size(); ++v)
     if (count[v] > 1) sum[v] /= static_cast<float>(count[v]);
@@ -245,7 +246,9 @@ LimitTessellation adaptive_tessellation(const PolygonMesh& cage, const Displacem
   for (;;) {
     try {
       LimitTessellation tessellation = tessellate_adaptive(
-          units_cage, surface, [&](glm::vec2 uv) { return height_at(map, uv); }, *camera, rule);
+          units_cage, surface,
+          [&](glm::vec2 uv, const glm::vec3& position) { return height_at(map, uv, position); },
+          *camera, rule);
       met = rule.max_edge_pixels;
       return tessellation;
     } catch (const TooManyTriangles& e) {

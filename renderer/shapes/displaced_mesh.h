@@ -66,6 +66,9 @@ struct DisplacementMap {
   // A second height added to the first (a bump map's, in a reference), or null.
   std::shared_ptr<const Texture> bump_height;
   float bump_scale = 0.0f;
+  // The mesh's world space to its object's, for heights read at object-space points (solid
+  // textures).
+  glm::mat4 object_from_world{1.0f};
 };
 
 struct DisplacedMesh {

@@ -45,7 +45,7 @@ void displace_points(const RTCDisplacementFunctionNArguments* args) {
     const glm::vec2 uv = texture_uv(args->geometry, args->primID, args->u[i], args->v[i]);
     const glm::vec3 n =
         unit_or(glm::vec3(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]), glm::vec3(0.0f));
-    float h = shape->height_at(uv);
+    float h = shape->height_at(uv, glm::vec3(args->P_x[i], args->P_y[i], args->P_z[i]));
     if (!std::isfinite(h)) h = 0.0f;  // the callback cannot report an error: no displacement
     args->P_x[i] += h * n.x;
     args->P_y[i] += h * n.y;
@@ -65,9 +65,9 @@ EmbreeSubdivisionShape::EmbreeSubdivisionShape(std::string object,
       displacement_(std::move(displacement)),
       cage_triangles_(std::make_shared<const TriangleMesh>(triangulate(cage_))) {}
 
-float EmbreeSubdivisionShape::height_at(glm::vec2 uv) const {
-  TextureQuery query;
-  query.uv = uv;
+float EmbreeSubdivisionShape::height_at(glm::vec2 uv, const glm::vec3& position) const {
+  const TextureQuery query = point_query(
+      uv, position, glm::vec3(object_from_world() * glm::vec4(position, 1.0f)));
   float h = displacement_.scale * displacement_.height->eval_scalar(query);
   if (displacement_.bump_height)
     h += displacement_.bump_scale * displacement_.bump_height->eval_scalar(query);

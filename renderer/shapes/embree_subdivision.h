@@ -53,8 +53,8 @@ class EmbreeSubdivisionShape final : public Shape {
   bool tessellated() const override { return true; }
   size_t memory_bytes() const override;
 
-  // The displacement at a texture uv (world units).
-  float height_at(glm::vec2 uv) const;
+  // The displacement (world units) at a texture uv and the limit surface's world point there.
+  float height_at(glm::vec2 uv, const glm::vec3& position) const;
 
  private:
   void fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const;

@@ -73,7 +73,7 @@ TEST(AdaptiveTessellation, ZeroHeightKeepsThePlaneAndItsUv) {
   AdaptiveRule rule;
   rule.max_edge_pixels = 4.0f;
   const LimitTessellation t = tessellate_adaptive(
-      cage, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
+      cage, surface, [](glm::vec2, const glm::vec3&) { return 0.0f; }, camera, rule);
   ASSERT_GT(t.triangles.size(), 100u);
   for (const glm::vec3& p : t.positions) {
     EXPECT_NEAR(p.y, 0.0f, 1e-6f);
@@ -97,7 +97,7 @@ TEST(AdaptiveTessellation, EdgesMeetTheRuleWithFewerTrianglesThanUniform) {
   const Camera camera = camera_at({0.0f, 0.5f, 6.0f}, {0.0f, 0.0f, 0.0f}, 320, 240);
   const auto ridges = std::make_shared<SineTexture>(SineTexture::Wave{1.0f, 60.0f, 0.0f},
                                                     glm::vec2(1.0f), SineTexture::Filter::kPoint);
-  auto height = [&](glm::vec2 uv) {
+  auto height = [&](glm::vec2 uv, const glm::vec3& = {}) {
     TextureQuery q;
     q.uv = uv;
     return 0.02f * ridges->eval_scalar(q);
@@ -226,7 +226,7 @@ TEST(AdaptiveTessellation, FlatPartsGetLongerEdges) {
   strict.max_edge_pixels = 1.0f;
   AdaptiveRule relaxed = strict;
   relaxed.flat_stretch = 8.0f;
-  auto flat = [](glm::vec2) { return 0.0f; };
+  auto flat = [](glm::vec2, const glm::vec3&) { return 0.0f; };
   const LimitTessellation fine = tessellate_adaptive(cage, surface, flat, camera, strict);
   const LimitTessellation coarse = tessellate_adaptive(cage, surface, flat, camera, relaxed);
   EXPECT_LT(16 * coarse.triangles.size(), fine.triangles.size())
@@ -253,7 +253,7 @@ TEST(AdaptiveTessellation, NoFinerThanTheDeepestLevel) {
   rule.max_edge_pixels = 1e-3f;
   rule.max_level = 5;
   const LimitTessellation t = tessellate_adaptive(
-      cage, surface, [](glm::vec2) { return 0.0f; }, camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0}),
+      cage, surface, [](glm::vec2, const glm::vec3&) { return 0.0f; }, camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0}),
       rule);
   EXPECT_EQ(double(t.triangles.size()), refined_triangles(2, SubdivisionScheme::kLoop, 5));
   EXPECT_EQ(t.positions.size(), size_t(33 * 33));  // the level's lattice, each point once
@@ -333,7 +333,7 @@ TEST(AdaptiveTessellation, CatmullClarkKeepsTheLimitSurfaceAndStaysClosed) {
   AdaptiveRule rule;
   rule.max_edge_pixels = 3.0f;
   const LimitTessellation t = tessellate_adaptive(
-      quads, surface, [](glm::vec2) { return 0.0f; }, camera, rule);
+      quads, surface, [](glm::vec2, const glm::vec3&) { return 0.0f; }, camera, rule);
   const SubdivisionResult lattice =
       subdivide_uniform(cage, SubdivisionScheme::kCatmullClark, t.unit_level + 1);
   EXPECT_EQ(missing_points(lattice.limit_positions, t.positions, 1e-5f), 0u);

@@ -1,0 +1,128 @@
+// Procedural solid textures: object-space lookups follow their object (the same marble on a
+// sphere turned with its camera and light renders the same image; world-space marble does
+// not), the footprint fades stripes and octaves to their mean, and the ramp colours values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "renderer/metrics.h"
+#include "renderer/render.h"
+#include "renderer/scene/scene_loader.h"
+#include "textures/solid/procedural_solid.h"
+
+namespace mapray {
+namespace {
+
+using Solid = ProceduralSolidTexture;
+
+// A marble sphere, its camera and its light all turned by `degrees` about y.
+std::string turned_marble(float degrees, const std::string& space) {
+  const float a = glm::radians(degrees);
+  auto turned = [&](float x, float y, float z) {
+    return "[" + std::to_string(x * std::cos(a) + z * std::sin(a)) + ", " + std::to_string(y) +
+           ", " + std::to_string(-x * std::sin(a) + z * std::cos(a)) + "]";
+  };
+  return R"(format = 1
+[render]
+resolution = [64, 64]
+spp = 4
+[camera]
+position = )" + turned(0.0f, 0.5f, 3.0f) +
+         R"(
+look_at = [0, 0, 0]
+fov = 40
+[textures.marble]
+type = "marble"
+space = ")" + space +
+         R"("
+bands = 3
+transform = { scale = 0.5 }
+colors = [[0.9, 0.9, 0.85], [0.3, 0.3, 0.35]]
+[materials.stone]
+type = "diffuse"
+albedo = "marble"
+[lights.key]
+type = "point"
+position = )" + turned(2.0f, 3.0f, 2.0f) +
+         R"(
+intensity = 20
+[objects.ball]
+type = "sphere"
+material = "stone"
+transform = { rotate = [0, )" +
+         std::to_string(degrees) + R"(, 0] }
+)";
+}
+
+RenderOptions quiet() {
+  RenderOptions options;
+  options.progress = false;
+  return options;
+}
+
+double turned_rmse(const std::string& space) {
+  const RenderResult before =
+      render_scene(load_scene_from_string(turned_marble(0.0f, space), "a.toml"), quiet());
+  const RenderResult after =
+      render_scene(load_scene_from_string(turned_marble(70.0f, space), "b.toml"), quiet());
+  return compare_images(after.film, before.film).rmse;
+}
+
+// Measured: RMSE 3e-7 in object space (float rounding of the turned rays and points), 0.059
+// in world space (the stripes stay where the world has them while the sphere turns).
+TEST(ProceduralSolid, ObjectSpaceTextureTurnsWithItsObject) {
+  const double object = turned_rmse("object"), world = turned_rmse("world");
+  EXPECT_LT(object, 1e-4);
+  EXPECT_GT(world, 10.0 * object + 1e-2);
+}
+
+TEST(ProceduralSolid, FootprintFadesToTheMean) {
+  Solid::Params params;
+  params.pattern = Solid::Pattern::kMarble;
+  params.bands = 4.0f;
+  const Solid clamp(params, Solid::Filter::kClamp), point(params, Solid::Filter::kPoint);
+  TextureQuery query;
+  query.p_object = {0.3f, 0.2f, 0.1f};
+  query.dp_object_dx = {0.5f, 0.0f, 0.0f};  // wider than a stripe (0.25)
+  EXPECT_FLOAT_EQ(clamp.eval_scalar(query), 0.5f);
+  const float exact = point.eval_scalar(query);
+  EXPECT_FLOAT_EQ(exact, point.value_at(query.p_object, 0.0f));
+  query.dp_object_dx = glm::vec3(0.0f);  // no footprint: the exact value
+  EXPECT_FLOAT_EQ(clamp.eval_scalar(query), exact);
+  EXPECT_TRUE(clamp.uses_footprint());
+  EXPECT_FALSE(point.uses_footprint());
+  EXPECT_TRUE(point.uses_object_point());
+
+  // The texture's own transform: scaled up 2x, the pattern at p is the unscaled one's at p/2.
+  Solid::Params scaled = params;
+  scaled.texture_from_space = glm::mat4(glm::mat3(0.5f));
+  const Solid big(scaled, Solid::Filter::kPoint);
+  EXPECT_FLOAT_EQ(big.eval_scalar(query), point.value_at(0.5f * query.p_object, 0.0f));
+}
+
+TEST(ProceduralSolid, RampColoursTheValue) {
+  Solid::Params params;
+  params.colors = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const Solid ramp(params, Solid::Filter::kPoint);
+  EXPECT_EQ(ramp.color(0.0f), glm::vec3(1, 0, 0));
+  EXPECT_EQ(ramp.color(0.5f), glm::vec3(0, 1, 0));
+  EXPECT_EQ(ramp.color(1.0f), glm::vec3(0, 0, 1));
+  EXPECT_EQ(ramp.color(0.25f), glm::vec3(0.5f, 0.5f, 0.0f));
+  EXPECT_EQ(Solid(Solid::Params{}, Solid::Filter::kPoint).color(0.3f), glm::vec3(0.3f));
+  // Every pattern stays in [0, 1].
+  for (Solid::Pattern pattern : {Solid::Pattern::kFbm, Solid::Pattern::kTurbulence,
+                                 Solid::Pattern::kMarble, Solid::Pattern::kWood}) {
+    Solid::Params p;
+    p.pattern = pattern;
+    const Solid solid(p, Solid::Filter::kPoint);
+    for (int i = 0; i < 1000; ++i) {
+      const float v = solid.value_at(glm::vec3(0.37f * i, 0.11f * i, -0.23f * i), 0.0f);
+      EXPECT_GE(v, 0.0f);
+      EXPECT_LE(v, 1.0f);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mapray
