@@ -42,9 +42,12 @@ struct Octaves {
   float gain = 0.5f;        // amplitude ratio between octaves
 };
 
-// An octave is faded out between these products of footprint width and frequency.
-inline constexpr float kOctaveFadeStart = 0.25f;
-inline constexpr float kOctaveFadeEnd = 0.5f;
+// An octave is faded out between these products of footprint width and frequency (its period
+// from two footprint widths to two thirds of one). Measured on scenes/solid/noise-plane.toml
+// at 1 spp against 64 point samples, RMSE: 0.068 fading over 0.25-0.5, 0.061 over 0.5-1,
+// 0.060 over 0.5-1.5, 0.062 over 0.75-1.5, 0.064 over 1-2; every octave (point) 0.084.
+inline constexpr float kOctaveFadeStart = 0.5f;
+inline constexpr float kOctaveFadeEnd = 1.5f;
 // The mean of |noise| over space (measured: perlin_noise_test.cpp checks it), what a faded
 // octave of turbulence contributes.
 inline constexpr float kMeanAbsNoise = 0.222f;

@@ -95,14 +95,14 @@ TEST(PerlinNoise, OctavesFadeUnderTheFootprint) {
   for (int i = 0; i < 4; ++i, amplitude *= 0.5f, frequency *= 2.0f)
     expected += amplitude * noise(frequency * p);
   EXPECT_FLOAT_EQ(fbm(noise, p, octaves, 0.0f), expected);
-  EXPECT_EQ(fbm(noise, p, octaves, 1.0f), 0.0f);
-  EXPECT_FLOAT_EQ(turbulence(noise, p, octaves, 1.0f), kMeanAbsNoise * octave_amplitude(octaves));
+  EXPECT_EQ(fbm(noise, p, octaves, 2.0f), 0.0f);
+  EXPECT_FLOAT_EQ(turbulence(noise, p, octaves, 2.0f), kMeanAbsNoise * octave_amplitude(octaves));
   EXPECT_FLOAT_EQ(octave_amplitude(octaves), 1.875f);
   // Between: the finest octaves fade first.
-  EXPECT_EQ(octave_weight(8.0f, 0.02f), 1.0f);
-  EXPECT_EQ(octave_weight(8.0f, 0.07f), 0.0f);
-  EXPECT_GT(octave_weight(8.0f, 0.045f), 0.0f);
-  EXPECT_LT(octave_weight(8.0f, 0.045f), 1.0f);
+  EXPECT_EQ(octave_weight(8.0f, 0.05f), 1.0f);
+  EXPECT_EQ(octave_weight(8.0f, 0.2f), 0.0f);
+  EXPECT_GT(octave_weight(8.0f, 0.12f), 0.0f);
+  EXPECT_LT(octave_weight(8.0f, 0.12f), 1.0f);
   EXPECT_EQ(noise(glm::vec3(NAN, 0.0f, 0.0f)), 0.0f);
 }
 

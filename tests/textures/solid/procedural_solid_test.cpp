@@ -84,7 +84,7 @@ TEST(ProceduralSolid, FootprintFadesToTheMean) {
   const Solid clamp(params, Solid::Filter::kClamp), point(params, Solid::Filter::kPoint);
   TextureQuery query;
   query.p_object = {0.3f, 0.2f, 0.1f};
-  query.dp_object_dx = {0.5f, 0.0f, 0.0f};  // wider than a stripe (0.25)
+  query.dp_object_dx = {0.5f, 0.0f, 0.0f};  // twice a stripe's period (0.25)
   EXPECT_FLOAT_EQ(clamp.eval_scalar(query), 0.5f);
   const float exact = point.eval_scalar(query);
   EXPECT_FLOAT_EQ(exact, point.value_at(query.p_object, 0.0f));
