@@ -18,7 +18,9 @@ uint64_t split_mix(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+float fade(float t) {
+  return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
+}
 
 // The dot product of corner gradient `hash` with the offset (x, y, z) from that corner: the
 // 12 edge midpoints of the cube, (1, 1, 0) and its kin, selected by the low four bits.
@@ -29,13 +31,15 @@ float gradient_dot(int hash, float x, float y, float z) {
   return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
 }
 
-float lerp(float t, float a, float b) { return a + t * (b - a); }
+float lerp(float t, float a, float b) {
+  return a + t * (b - a);
+}
 
 // The octave sum with `shape` applied to each octave's noise; a faded octave contributes
 // `mean` in its place.
 template <typename Shape>
-float octave_sum(const PerlinNoise& noise, const glm::vec3& p, const Octaves& octaves,
-                 float width, float mean, Shape&& shape) {
+float octave_sum(const PerlinNoise& noise, const glm::vec3& p, const Octaves& octaves, float width,
+                 float mean, Shape&& shape) {
   float sum = 0.0f, frequency = 1.0f, amplitude = 1.0f;
   for (int i = 0; i < octaves.count; ++i) {
     const float weight = octave_weight(frequency, width);
@@ -81,10 +85,10 @@ float PerlinNoise::operator()(const glm::vec3& p) const {
     return gradient_dot(hash(x + dx, y + dy, z + dz), f.x - float(dx), f.y - float(dy),
                         f.z - float(dz));
   };
-  const float near = lerp(v, lerp(u, corner(0, 0, 0), corner(1, 0, 0)),
-                          lerp(u, corner(0, 1, 0), corner(1, 1, 0)));
-  const float far = lerp(v, lerp(u, corner(0, 0, 1), corner(1, 0, 1)),
-                         lerp(u, corner(0, 1, 1), corner(1, 1, 1)));
+  const float near =
+      lerp(v, lerp(u, corner(0, 0, 0), corner(1, 0, 0)), lerp(u, corner(0, 1, 0), corner(1, 1, 0)));
+  const float far =
+      lerp(v, lerp(u, corner(0, 0, 1), corner(1, 0, 1)), lerp(u, corner(0, 1, 1), corner(1, 1, 1)));
   return lerp(w, near, far);
 }
 

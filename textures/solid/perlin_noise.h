@@ -59,8 +59,7 @@ float octave_weight(float frequency, float width);
 // sum_i gain^i noise(lacunarity^i p), octaves faded under the footprint `width`.
 float fbm(const PerlinNoise& noise, const glm::vec3& p, const Octaves& octaves, float width);
 // sum_i gain^i |noise(lacunarity^i p)|, the same.
-float turbulence(const PerlinNoise& noise, const glm::vec3& p, const Octaves& octaves,
-                 float width);
+float turbulence(const PerlinNoise& noise, const glm::vec3& p, const Octaves& octaves, float width);
 // The largest value fbm and turbulence can reach in magnitude: sum_i gain^i.
 float octave_amplitude(const Octaves& octaves);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/approximation.h"
@@ -139,6 +140,43 @@ TEST(DisplacementScene, GltfQuadsAreCatmullClarkCagesByDefault) {
   EXPECT_EQ(quads->figures.at(displacement_name("cube")).extra_primitives, 6u * 2u * 16u - 6u);
   const auto loop = build_scene(load_scene_from_string(scene(", scheme = \"loop\""), "l.toml"), 1);
   EXPECT_EQ(loop->figures.at(displacement_name("cube")).extra_primitives, 12u * 16u - 12u);
+}
+
+// A solid texture displaces at the limit surface's points: in object space the plane moved
+// sideways keeps its relief (the same heights at the same object points), in world space it
+// moves through a fixed relief.
+TEST(DisplacementScene, SolidHeightsAreReadAtTheSurfacePoints) {
+  auto heights = [](const std::string& space, float shift) {
+    const std::string scene = "format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
+                              "position = [0, 3, 3]\n[textures.h]\ntype = \"fbm\"\nspace = \"" +
+                              space +
+                              "\"\ntransform = { scale = 0.3 }\n[materials.m]\n"
+                              "type = \"diffuse\"\n[objects.p]\ntype = \"plane\"\n"
+                              "material = \"m\"\nsize = [2, 2]\ntransform = { translate = [" +
+                              std::to_string(shift) +
+                              ", 0, 0] }\ndisplacement = { texture = \"h\", scale = 0.1, "
+                              "level = 4 }\n";
+    const auto built = build_scene(load_scene_from_string(scene, "s.toml"), 1);
+    const auto& mesh = dynamic_cast<const MeshShape&>(*built->shapes.at(0)).mesh();
+    std::vector<float> y;
+    for (const glm::vec3& p : mesh.positions) y.push_back(p.y);
+    std::sort(y.begin(), y.end());
+    return y;
+  };
+  const std::vector<float> here = heights("object", 0.0f), moved = heights("object", 0.37f);
+  ASSERT_EQ(here.size(), moved.size());
+  float largest = 0.0f, difference = 0.0f;
+  for (size_t i = 0; i < here.size(); ++i) {
+    largest = std::max(largest, std::abs(here[i] - 0.05f));  // the relief about fbm's 0.5
+    difference = std::max(difference, std::abs(here[i] - moved[i]));
+  }
+  EXPECT_GT(largest, 0.01f);  // there is a relief
+  EXPECT_LT(difference, 1e-5f);
+  const std::vector<float> world = heights("world", 0.0f), world_moved = heights("world", 0.37f);
+  float world_difference = 0.0f;
+  for (size_t i = 0; i < world.size(); ++i)
+    world_difference = std::max(world_difference, std::abs(world[i] - world_moved[i]));
+  EXPECT_GT(world_difference, 0.005f);
 }
 
 // compare's reference of a bump map is the displaced surface it imitates, refined below the

@@ -75,8 +75,7 @@ TEST(PerlinNoise, OneNoisePerSeedOnAnyThread) {
   std::vector<float> serial(points.size()), threaded(points.size()), other(points.size());
   evaluate(5, serial, 0, 1);
   std::vector<std::thread> threads;
-  for (size_t t = 0; t < 4; ++t)
-    threads.emplace_back([&, t] { evaluate(5, threaded, t, 4); });
+  for (size_t t = 0; t < 4; ++t) threads.emplace_back([&, t] { evaluate(5, threaded, t, 4); });
   for (std::thread& thread : threads) thread.join();
   EXPECT_EQ(std::memcmp(serial.data(), threaded.data(), serial.size() * sizeof(float)), 0);
   evaluate(6, other, 0, 1);

@@ -28,13 +28,15 @@ std::string turned_marble(float degrees, const std::string& space) {
 resolution = [64, 64]
 spp = 4
 [camera]
-position = )" + turned(0.0f, 0.5f, 3.0f) +
+position = )" +
+         turned(0.0f, 0.5f, 3.0f) +
          R"(
 look_at = [0, 0, 0]
 fov = 40
 [textures.marble]
 type = "marble"
-space = ")" + space +
+space = ")" +
+         space +
          R"("
 bands = 3
 transform = { scale = 0.5 }
@@ -44,7 +46,8 @@ type = "diffuse"
 albedo = "marble"
 [lights.key]
 type = "point"
-position = )" + turned(2.0f, 3.0f, 2.0f) +
+position = )" +
+         turned(2.0f, 3.0f, 2.0f) +
          R"(
 intensity = 20
 [objects.ball]
