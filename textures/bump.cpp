@@ -39,10 +39,12 @@ glm::vec3 bumped_normal(const BumpMap& bump, const SurfaceHit& hit, const Textur
   const float sigma = glm::dot(area, n) < 0.0f ? -1.0f : 1.0f;
   const glm::vec2 step = bump.height->difference_step(query);
   const Texture& h = *bump.height;
-  const float h_u = (height_at(h, hit, query, {step.x, 0.0f}) - height_at(h, hit, query, {-step.x, 0.0f})) /
-                    (2.0f * step.x);
-  const float h_v = (height_at(h, hit, query, {0.0f, step.y}) - height_at(h, hit, query, {0.0f, -step.y})) /
-                    (2.0f * step.y);
+  const float h_u =
+      (height_at(h, hit, query, {step.x, 0.0f}) - height_at(h, hit, query, {-step.x, 0.0f})) /
+      (2.0f * step.x);
+  const float h_v =
+      (height_at(h, hit, query, {0.0f, step.y}) - height_at(h, hit, query, {0.0f, -step.y})) /
+      (2.0f * step.y);
   const glm::vec3 tilt = (sigma * bump.scale / area_length) *
                          (h_u * glm::cross(n, hit.dpdv) - h_v * glm::cross(n, hit.dpdu));
   const glm::vec3 bumped = n + tilt;

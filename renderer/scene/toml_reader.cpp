@@ -273,8 +273,9 @@ std::vector<glm::vec3> TableReader::vec3_list(std::string_view key, size_t min_c
   const toml::node* node = get(key);
   if (!node) return {};
   const toml::array* list = node->as_array();
-  if (!list) fail(*node, "expected an array of [x, y, z] arrays for " + quote(key) + ", got " +
-                             type_name(*node));
+  if (!list)
+    fail(*node,
+         "expected an array of [x, y, z] arrays for " + quote(key) + ", got " + type_name(*node));
   if (list->size() < min_count || list->size() > max_count) {
     fail(*node, quote(key) + " must have " + std::to_string(min_count) + " to " +
                     std::to_string(max_count) + " entries, got " + std::to_string(list->size()));

@@ -171,8 +171,8 @@ size_t set_smooth_normals(const LimitTessellation& surface, TriangleMesh& mesh) 
 
 // The displacement at a uv: scale times the height, plus a bump map's (in a reference).
 float height_at(const DisplacementMap& map, glm::vec2 uv, const glm::vec3& position) {
-  const TextureQuery query = point_query(
-      uv, position, glm::vec3(map.object_from_world * glm::vec4(position, 1.0f)));
+  const TextureQuery query =
+      point_query(uv, position, glm::vec3(map.object_from_world * glm::vec4(position, 1.0f)));
   float h = map.scale * map.height->eval_scalar(query);
   if (map.bump_height) h += map.bump_scale * map.bump_height->eval_scalar(query);
   return h;

@@ -66,8 +66,8 @@ EmbreeSubdivisionShape::EmbreeSubdivisionShape(std::string object,
       cage_triangles_(std::make_shared<const TriangleMesh>(triangulate(cage_))) {}
 
 float EmbreeSubdivisionShape::height_at(glm::vec2 uv, const glm::vec3& position) const {
-  const TextureQuery query = point_query(
-      uv, position, glm::vec3(object_from_world() * glm::vec4(position, 1.0f)));
+  const TextureQuery query =
+      point_query(uv, position, glm::vec3(object_from_world() * glm::vec4(position, 1.0f)));
   float h = displacement_.scale * displacement_.height->eval_scalar(query);
   if (displacement_.bump_height)
     h += displacement_.bump_scale * displacement_.bump_height->eval_scalar(query);

@@ -147,15 +147,16 @@ TEST(DisplacementScene, GltfQuadsAreCatmullClarkCagesByDefault) {
 // moves through a fixed relief.
 TEST(DisplacementScene, SolidHeightsAreReadAtTheSurfacePoints) {
   auto heights = [](const std::string& space, float shift) {
-    const std::string scene = "format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
-                              "position = [0, 3, 3]\n[textures.h]\ntype = \"fbm\"\nspace = \"" +
-                              space +
-                              "\"\ntransform = { scale = 0.3 }\n[materials.m]\n"
-                              "type = \"diffuse\"\n[objects.p]\ntype = \"plane\"\n"
-                              "material = \"m\"\nsize = [2, 2]\ntransform = { translate = [" +
-                              std::to_string(shift) +
-                              ", 0, 0] }\ndisplacement = { texture = \"h\", scale = 0.1, "
-                              "level = 4 }\n";
+    const std::string scene =
+        "format = 1\n[render]\nresolution = [16, 16]\n[camera]\n"
+        "position = [0, 3, 3]\n[textures.h]\ntype = \"fbm\"\nspace = \"" +
+        space +
+        "\"\ntransform = { scale = 0.3 }\n[materials.m]\n"
+        "type = \"diffuse\"\n[objects.p]\ntype = \"plane\"\n"
+        "material = \"m\"\nsize = [2, 2]\ntransform = { translate = [" +
+        std::to_string(shift) +
+        ", 0, 0] }\ndisplacement = { texture = \"h\", scale = 0.1, "
+        "level = 4 }\n";
     const auto built = build_scene(load_scene_from_string(scene, "s.toml"), 1);
     const auto& mesh = dynamic_cast<const MeshShape&>(*built->shapes.at(0)).mesh();
     std::vector<float> y;

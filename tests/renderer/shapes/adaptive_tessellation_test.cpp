@@ -253,8 +253,8 @@ TEST(AdaptiveTessellation, NoFinerThanTheDeepestLevel) {
   rule.max_edge_pixels = 1e-3f;
   rule.max_level = 5;
   const LimitTessellation t = tessellate_adaptive(
-      cage, surface, [](glm::vec2, const glm::vec3&) { return 0.0f; }, camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0}),
-      rule);
+      cage, surface, [](glm::vec2, const glm::vec3&) { return 0.0f; },
+      camera_at({0.0f, 1.0f, 2.0f}, {0, 0, 0}), rule);
   EXPECT_EQ(double(t.triangles.size()), refined_triangles(2, SubdivisionScheme::kLoop, 5));
   EXPECT_EQ(t.positions.size(), size_t(33 * 33));  // the level's lattice, each point once
 }
