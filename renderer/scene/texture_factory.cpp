@@ -1,10 +1,10 @@
 #include "renderer/scene/texture_factory.h"
 
 #include "renderer/core/errors.h"
+#include "textures/bump_grid_texture.h"
 #include "textures/checkerboard.h"
 #include "textures/constant_texture.h"
 #include "textures/image_texture.h"
-#include "textures/bump_grid_texture.h"
 #include "textures/sine_texture.h"
 
 namespace mapray {
