@@ -30,6 +30,15 @@ std::vector<std::pair<std::string, double>> refinement_values(const RefinementFi
           {"bvh_bytes", double(r.bvh_bytes)}};
 }
 
+std::vector<std::pair<std::string, double>> grid_values(const GridFigures& g) {
+  return {{"active_voxels", double(g.active_voxels)},
+          {"leaf_nodes", double(g.leaf_nodes)},
+          {"dense_bytes", double(g.dense_bytes)},
+          {"lookups_per_s", g.lookups_per_s},
+          {"exact_per_s", g.exact_per_s},
+          {"outside_fraction", g.outside_fraction}};
+}
+
 }  // namespace
 
 nlohmann::json figures_json(const Figures& f) {
@@ -52,6 +61,14 @@ nlohmann::json figures_json(const Figures& f) {
                           {"vertex_bytes", r.vertex_bytes},
                           {"bvh_bytes", r.bvh_bytes}};
   }
+  if (f.grid) {
+    nlohmann::json grid = nlohmann::json::object();
+    for (const auto& [name, value] : grid_values(*f.grid)) grid[name] = value;
+    grid["active_voxels"] = f.grid->active_voxels;  // exact counts, not doubles
+    grid["leaf_nodes"] = f.grid->leaf_nodes;
+    grid["dense_bytes"] = f.grid->dense_bytes;
+    json["grid"] = grid;
+  }
   return json;
 }
 
@@ -68,6 +85,10 @@ std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, Fig
   if (groups.refinement) {
     for (auto& [name, value] : refinement_values(f.refinement.value_or(RefinementFigures{})))
       columns.emplace_back("refinement." + name, value);
+  }
+  if (groups.grid) {
+    for (auto& [name, value] : grid_values(f.grid.value_or(GridFigures{})))
+      columns.emplace_back("grid." + name, value);
   }
   return columns;
 }

@@ -27,6 +27,18 @@ struct RefinementFigures {
   uint64_t bvh_bytes = 0;
 };
 
+// A baked solid texture's grid (textures/solid/baked_solid.h).
+struct GridFigures {
+  uint64_t active_voxels = 0;
+  uint64_t leaf_nodes = 0;
+  uint64_t dense_bytes = 0;  // a dense grid over the band's bounding box (VdbGrid::dense_bytes)
+  // Lookups per second on one thread at the band's surface points: the grid's, and the exact
+  // function's at the same points.
+  double lookups_per_s = 0.0;
+  double exact_per_s = 0.0;
+  double outside_fraction = 0.0;  // of the frame's lookups, outside the stored voxels
+};
+
 struct Figures {
   // What the build made for it.
   double build_s = 0.0;
@@ -38,6 +50,7 @@ struct Figures {
   // approximation answers queries that can be timed on their own (shadow techniques).
   std::optional<LightQueryStats> lookups;
   std::optional<RefinementFigures> refinement;  // a displaced object's
+  std::optional<GridFigures> grid;              // a baked solid texture's
 };
 
 // The optional groups of figures an approximation has, which a sweep's columns include (zero
@@ -45,6 +58,7 @@ struct Figures {
 struct FigureGroups {
   bool lookups = false;
   bool refinement = false;
+  bool grid = false;
 };
 
 // {"build_s", "memory_bytes", "extra_primitives", "light_view_rays", "warnings", "lookups": {
@@ -52,7 +66,8 @@ struct FigureGroups {
 // "technique_to_ray_speedup", "technique_queries_per_s", "ray_queries_per_s",
 // "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
 // "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
-// "bvh_bytes"}}; "lookups" and "refinement" only when measured.
+// "bvh_bytes"}, "grid": {"active_voxels", "leaf_nodes", "dense_bytes", "lookups_per_s",
+// "exact_per_s", "outside_fraction"}}; "lookups", "refinement" and "grid" only when measured.
 nlohmann::json figures_json(const Figures& figures);
 
 // The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...), with

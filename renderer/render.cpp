@@ -101,6 +101,8 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.reflection_rays = frame.counts.reflection;
   result.structures = scene->structures;
   result.figures = scene->figures;
+  for (const auto& [name, baked] : scene->baked_textures)
+    result.figures[texture_name(name)].grid->outside_fraction = baked->outside_fraction();
   for (const auto& light : scene->lights) result.light_names.push_back(light->name());
   if (options.light_queries) {
     for (const LightQueryStats& q : light_query_stats(*scene, resolve_threads(options.threads), 1))

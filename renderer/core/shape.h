@@ -51,6 +51,9 @@ class Shape {
   // mesh itself, or a tessellation of a curved surface (tessellated() is then true).
   virtual std::shared_ptr<const TriangleMesh> triangles() const = 0;
   virtual bool tessellated() const = 0;
+  // How far triangles() may lie from the surface rays hit (world units): 0 for a mesh, a
+  // tessellation's own bound, infinite where there is none (a surface made inside Embree).
+  virtual float tessellation_error() const { return 0.0f; }
   // The surface as world-space triangles with the shape's own uv, as a displacement map's
   // control cage (renderer/shapes/displaced_mesh.h): a mesh itself, a lat-long or tube
   // tessellation of an analytic surface; null when the shape has none.

@@ -54,6 +54,27 @@ Approximation texture_filter(const std::string& name, const TextureDesc& texture
           [name, field, reference](SceneDesc& s) { s.textures.at(name).*field = reference; }};
 }
 
+// A solid texture's filter, or its bake: the reference is the exact function, every octave
+// at every lookup.
+Approximation solid_texture(const std::string& name, const TextureDesc& texture, bool in_use) {
+  using Solid = ProceduralSolidTexture;
+  Approximation a = texture_filter(name, texture, in_use, &TextureDesc::solid_filter,
+                                   Solid::filter_names(), Solid::kReferenceFilter);
+  a.has_grid = true;
+  if (!texture.bake) return a;
+  a.setting = "bake = { voxel_size = " + format_number(texture.bake->voxel_size) +
+              ", sampling = \"" +
+              std::string(name_of(BakedSolidTexture::sampling_names(), texture.bake->sampling)) +
+              "\" }";
+  a.is_reference = false;
+  a.swap_for_reference = [name](SceneDesc& s) {
+    TextureDesc& t = s.textures.at(name);
+    t.bake.reset();
+    t.solid_filter = Solid::kReferenceFilter;
+  };
+  return a;
+}
+
 // A texture's filter: level 0 (images), the exact board (checkerboards) or the exact height,
 // supersampled by the reference's pixel samples. Constants are exact.
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
@@ -75,9 +96,7 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
                                    BumpGridTexture::filter_names(),
                                    BumpGridTexture::kReferenceFilter));
     } else if (texture.type == TextureType::kSolid) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::solid_filter,
-                                   ProceduralSolidTexture::filter_names(),
-                                   ProceduralSolidTexture::kReferenceFilter));
+      out.push_back(solid_texture(name, texture, in_use));
     }
   }
 }

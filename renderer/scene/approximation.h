@@ -30,8 +30,10 @@ struct Approximation {
   std::function<void(SceneDesc&)> swap_for_reference;
   // Whether it refines geometry (Figures::refinement: a displacement's).
   bool has_refinement = false;
+  // Whether it may store a grid (Figures::grid: a solid texture's bake).
+  bool has_grid = false;
 
-  FigureGroups figure_groups() const { return {has_lookups, has_refinement}; }
+  FigureGroups figure_groups() const { return {has_lookups, has_refinement, has_grid}; }
 };
 
 // In a stable order: lights, then textures, then objects, each by name.

@@ -1,5 +1,6 @@
 #include "renderer/scene/build.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -23,12 +24,44 @@ namespace mapray {
 
 namespace {
 
+// The longest a unit vector can become under the matrix's linear part (its largest column,
+// a bound for the rotations and scales of transforms).
+float largest_scale(const glm::mat4& m) {
+  return std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
+                   glm::length(glm::vec3(m[2]))});
+}
+
+// A baked grid's figures: its size, and its lookups against the exact function's, timed on
+// one thread at (up to 100 000 of) the surface points the band was made from.
+GridFigures grid_figures(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points) {
+  GridFigures figures;
+  const VdbGrid& grid = *texture.grid();
+  figures.active_voxels = grid.active_voxel_count();
+  figures.leaf_nodes = grid.leaf_count();
+  figures.dense_bytes = grid.dense_bytes();
+  const size_t step = std::max<size_t>(1, points.size() / 100000);
+  auto rate = [&](auto&& lookup) {
+    const auto start = std::chrono::steady_clock::now();
+    float sum = 0.0f;
+    size_t n = 0;
+    for (size_t i = 0; i < points.size(); i += step, ++n) sum += lookup(points[i]);
+    const double s = seconds_since(start);
+    volatile float keep = sum;  // the loop is not optimised away
+    (void)keep;
+    return s > 0.0 ? double(n) / s : 0.0;
+  };
+  figures.lookups_per_s = rate([&](const glm::vec3& p) { return texture.sample(p); });
+  figures.exact_per_s = rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); });
+  return figures;
+}
+
 class Builder {
  public:
   Builder(const SceneDesc& desc, BuiltScene& out) : desc_(desc), out_(out) {}
 
   void build_objects() {
     for (const auto& [name, object] : desc_.objects) build_object(object);
+    for (auto& [name, texture] : baked_) bake(name, *texture);
   }
 
  private:
@@ -65,7 +98,7 @@ class Builder {
     auto found = textures_.find(name);
     if (found != textures_.end()) return found->second;
     auto start = std::chrono::steady_clock::now();
-    std::shared_ptr<const Texture> texture = make_texture(desc_.textures.at(name));
+    std::shared_ptr<Texture> texture = make_texture(desc_.textures.at(name));
     StructureStats& stats = out_.structures["texture." + name];
     stats.memory_bytes = texture->memory_bytes();
     stats.build_s = seconds_since(start);
@@ -73,7 +106,76 @@ class Builder {
     figures.memory_bytes = stats.memory_bytes;
     figures.build_s = stats.build_s;
     textures_[name] = texture;
+    if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) {
+      baked_[name] = baked;
+      out_.baked_textures[name] = baked;
+    }
     return texture;
+  }
+
+  // The shapes whose scene material reads a baked texture: the surfaces its band must cover.
+  void note_baked_users(const ObjectDesc& object, const std::shared_ptr<const Shape>& shape) {
+    const MaterialDesc& material = desc_.materials.at(object.material);
+    for (const std::string& name : {material.albedo.texture, material.bump.texture})
+      if (baked_.count(name)) baked_users_[name].push_back(shape);
+  }
+
+  void bake(const std::string& name, BakedSolidTexture& texture) {
+    const auto start = std::chrono::steady_clock::now();
+    const SolidBakeDesc& desc = *desc_.textures.at(name).bake;
+    const BakeSurfaces surfaces = bake_surfaces(name, texture, desc);
+    std::vector<glm::vec3> points;
+    for (const auto& [shape, to_texture] : surfaces.placed)
+      sample_triangles(*shape->triangles(), to_texture, 0.5f * texture.voxel_size(), points);
+    texture.bake(points, surfaces.margin);
+    Figures& figures = out_.figures[texture_name(name)];
+    figures.build_s += seconds_since(start);
+    figures.memory_bytes = texture.memory_bytes();
+    out_.structures["texture." + name].memory_bytes = texture.memory_bytes();
+    figures.grid = grid_figures(texture, points);
+  }
+
+  struct BakeSurfaces {
+    std::vector<std::pair<const Shape*, glm::mat4>> placed;  // each shape, to texture space
+    float margin = 0.0f;  // how far the true surfaces may stray from the triangles
+  };
+
+  // The surfaces a baked texture is read on, refusing what the bake cannot see and a band
+  // past kMaxBakeBytes (estimated before anything is allocated).
+  BakeSurfaces bake_surfaces(const std::string& name, const BakedSolidTexture& texture,
+                             const SolidBakeDesc& desc) {
+    BakeSurfaces out;
+    double area = 0.0;
+    for (const std::shared_ptr<const Shape>& shape : baked_users_[name]) {
+      if (!std::isfinite(shape->tessellation_error())) {
+        throw SceneError(desc.loc, "texture '" + name + "' cannot be baked for object '" +
+                                       shape->object() +
+                                       "': its surface is made inside Embree (method = "
+                                       "\"embree_subdiv\"); drop 'bake' or use method = "
+                                       "\"opensubdiv\"");
+      }
+      const glm::mat4 to_texture =
+          texture.exact().texture_from_space() *
+          (texture.uses_object_point() ? shape->object_from_world() : glm::mat4(1.0f));
+      out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
+      area += triangle_area(*shape->triangles(), to_texture);
+      out.placed.emplace_back(shape.get(), to_texture);
+    }
+    // The band: its area times its thickness in voxels, 4 bytes a voxel, half again for the
+    // leaves it fills partly; and the surface samples, S/2 apart, 12 bytes each.
+    const double s = texture.voxel_size();
+    const double voxels = area / (s * s) * (2.0 * texture.dilation(out.margin) + 1.0);
+    const double bytes = voxels * 4.0 * 1.5 + area / (0.25 * s * s) * 2.0 * 12.0;
+    if (bytes > double(kMaxBakeBytes)) {
+      const double gib = double(uint64_t(1) << 30);
+      throw SceneError(desc.loc, "texture '" + name + "': a bake at voxel_size " +
+                                     format_number(s) + " would hold about " +
+                                     format_number(std::round(bytes / gib * 10.0) / 10.0) +
+                                     " GiB for its surfaces' area " + format_number(area) +
+                                     ", more than " + format_number(double(kMaxBakeBytes) / gib) +
+                                     " GiB: raise 'voxel_size'");
+    }
+    return out;
   }
 
   unsigned add_shape(std::shared_ptr<const Shape> shape, int material) {
@@ -90,7 +192,9 @@ class Builder {
    public:
     ObjectSink(Builder& builder, const ObjectDesc& object) : builder_(builder), object_(object) {}
     void add(std::shared_ptr<const Shape> shape) override {
-      place(std::move(shape), builder_.material_index(object_.material));
+      const std::shared_ptr<const Shape> seen =
+          place(std::move(shape), builder_.material_index(object_.material));
+      builder_.note_baked_users(object_, seen);
     }
     void add_with_file_material(std::shared_ptr<const Shape> shape,
                                 const FileMaterial& material) override {
@@ -98,14 +202,17 @@ class Builder {
     }
 
    private:
-    void place(std::shared_ptr<const Shape> shape, int material) {
+    // The shape as placed (displaced, if its object is).
+    std::shared_ptr<const Shape> place(std::shared_ptr<const Shape> shape, int material) {
       DisplacedShapes shapes = builder_.displaced(object_, std::move(shape));
+      const std::shared_ptr<const Shape> seen = shapes.seen;
       const unsigned id = builder_.add_object_shape(object_, std::move(shapes.seen), material);
-      if (!shapes.shadow_caster) return;
+      if (!shapes.shadow_caster) return seen;
       // The camera sees the displaced surface, shadow rays the undisplaced one.
       builder_.out_.scene->set_visibility(id, EmbreeScene::Visibility::kCameraOnly);
       const unsigned caster = builder_.add_shape(std::move(shapes.shadow_caster), material);
       builder_.out_.scene->set_visibility(caster, EmbreeScene::Visibility::kShadowOnly);
+      return seen;
     }
 
     Builder& builder_;
@@ -304,6 +411,8 @@ class Builder {
   std::map<std::string, int> material_indices_;
   std::map<std::string, std::shared_ptr<const Texture>> textures_;
   std::set<const Texture*> counted_textures_;
+  std::map<std::string, std::shared_ptr<BakedSolidTexture>> baked_;
+  std::map<std::string, std::vector<std::shared_ptr<const Shape>>> baked_users_;
 };
 
 // Each displaced object's share of the scene's Embree bytes, by its share of the primitives

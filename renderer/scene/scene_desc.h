@@ -19,6 +19,7 @@
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
 #include "textures/sine_texture.h"
+#include "textures/solid/baked_solid.h"
 #include "textures/solid/procedural_solid.h"
 #include "textures/texture_filter.h"
 #include "textures/wrap_mode.h"
@@ -66,6 +67,13 @@ struct CameraDesc {
 // kSolid: a procedural solid texture, its pattern (fbm, turbulence, marble, wood) in `solid`.
 enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSolid };
 
+// A solid texture stored in a narrow-band grid (textures/solid/baked_solid.h).
+struct SolidBakeDesc {
+  float voxel_size = 0.01f;  // in the texture's own units
+  BakedSolidTexture::Sampling sampling = BakedSolidTexture::Sampling::kTrilinear;
+  FileLoc loc;
+};
+
 struct TextureDesc {
   std::string name;
   TextureType type = TextureType::kConstant;
@@ -93,6 +101,7 @@ struct TextureDesc {
   // solid (procedural, in 3D: no uv)
   ProceduralSolidTexture::Params solid;
   ProceduralSolidTexture::Filter solid_filter = ProceduralSolidTexture::Filter::kClamp;
+  std::optional<SolidBakeDesc> bake;  // none: evaluated at every lookup
   // all but solid: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;

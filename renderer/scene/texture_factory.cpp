@@ -41,6 +41,12 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
     case TextureType::kSine:
       return std::make_shared<SineTexture>(desc.wave, desc.uv_scale, desc.sine_filter);
     case TextureType::kSolid:
+      if (desc.bake) {  // the grid is baked from the exact function once the surfaces exist
+        auto exact = std::make_shared<const ProceduralSolidTexture>(
+            desc.solid, ProceduralSolidTexture::kReferenceFilter);
+        return std::make_shared<BakedSolidTexture>(std::move(exact), desc.bake->voxel_size,
+                                                   desc.bake->sampling);
+      }
       return std::make_shared<ProceduralSolidTexture>(desc.solid, desc.solid_filter);
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");

@@ -48,6 +48,19 @@ void read_solid(TableReader& r, TextureDesc& texture) {
   // Textures supply albedo, so the ramp obeys albedo's range.
   s.colors = r.vec3_list("colors", 1, 64, Range::closed(0, 1));
   texture.solid_filter = r.choice("filter", texture.solid_filter, Solid::filter_names());
+  if (std::optional<TableReader> bake = r.table("bake")) {
+    SolidBakeDesc& b = texture.bake.emplace();
+    b.loc = bake->loc();
+    b.voxel_size = static_cast<float>(
+        bake->as_number(bake->require("voxel_size", "a number > 0, in the texture's units"),
+                        "'voxel_size'", Range::above_up_to(0, 1e6)));
+    b.sampling = bake->choice("sampling", b.sampling, BakedSolidTexture::sampling_names());
+    bake->finish();
+    if (r.get("filter")) {
+      r.fail(r.loc_of("filter"), "a baked texture has no 'filter': its grid is the filter "
+                                 "(drop 'filter', or 'bake' to filter each lookup)");
+    }
+  }
 }
 
 }  // namespace

@@ -231,6 +231,12 @@ std::shared_ptr<const TriangleMesh> CylinderShape::uv_cage() const {
   return mesh;
 }
 
+// triangles() puts its vertices at R s and its chords' midpoints at R s cos(pi / N).
+float CylinderShape::tessellation_error() const {
+  const float c = std::cos(glm::pi<float>() / kSegments);
+  return radius_ * (1.0f - c) / (1.0f + c);
+}
+
 std::shared_ptr<const TriangleMesh> CylinderShape::triangles() const {
   auto mesh = std::make_shared<TriangleMesh>();
   // Vertices at R s and chord midpoints at R s cos(pi / N): s = 2 / (1 + cos) centres the error.

@@ -43,6 +43,7 @@ class CylinderShape final : public Shape, private AnalyticSurface {
             std::span<SurfaceHit> hits) const override;
   std::shared_ptr<const TriangleMesh> triangles() const override;
   bool tessellated() const override { return true; }
+  float tessellation_error() const override;
   // 64 quads around by rows of about their width, and fans over the caps, with the hits' uv
   // (vertices on the surface).
   std::shared_ptr<const TriangleMesh> uv_cage() const override;

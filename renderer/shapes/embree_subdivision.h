@@ -22,6 +22,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,8 @@ class EmbreeSubdivisionShape final : public Shape {
             std::span<SurfaceHit> hits) const override;
   std::shared_ptr<const TriangleMesh> triangles() const override { return cage_triangles_; }
   bool tessellated() const override { return true; }
+  // triangles() is the cage, and the displaced surface is made inside Embree: no bound.
+  float tessellation_error() const override { return INFINITY; }
   size_t memory_bytes() const override;
 
   // The displacement (world units) at a texture uv and the limit surface's world point there.

@@ -154,6 +154,10 @@ std::shared_ptr<const TriangleMesh> SphereShape::triangles() const {
   return std::make_shared<const TriangleMesh>(shadow_sphere(center_, radius_));
 }
 
+float SphereShape::tessellation_error() const {
+  return shadow_unit_sphere().tolerance * radius_;
+}
+
 bool SphereShape::faces_away(const glm::vec3& p, const glm::vec3& d) const {
   return glm::dot(p - center_, d) < 0.0f;
 }

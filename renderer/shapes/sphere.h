@@ -39,6 +39,7 @@ class SphereShape final : public Shape {
   // shadow_sphere() (mesh.h): within shadow_unit_sphere().tolerance * radius of the surface.
   std::shared_ptr<const TriangleMesh> triangles() const override;
   bool tessellated() const override { return true; }
+  float tessellation_error() const override;
   // 64 x 32 quads in longitude and latitude, with the hits' uv (vertices on the surface).
   std::shared_ptr<const TriangleMesh> uv_cage() const override;
   bool knows_self_shadowing() const override { return true; }

@@ -76,15 +76,22 @@ glm::vec3 ProceduralSolidTexture::color(float value) const {
   return glm::mix(ramp[i], ramp[i + 1], at - float(i));
 }
 
-float ProceduralSolidTexture::value(const TextureQuery& query) const {
+glm::vec3 ProceduralSolidTexture::texture_point(const TextureQuery& query) const {
+  const glm::vec3& point = params_.space == Space::kObject ? query.p_object : query.p;
+  return glm::vec3(params_.texture_from_space * glm::vec4(point, 1.0f));
+}
+
+float ProceduralSolidTexture::footprint_width(const TextureQuery& query) const {
   const bool object = params_.space == Space::kObject;
-  const glm::vec3& point = object ? query.p_object : query.p;
-  const glm::vec3 p = glm::vec3(params_.texture_from_space * glm::vec4(point, 1.0f));
-  if (filter_ == Filter::kPoint) return value_at(p, 0.0f);
   const glm::mat3 linear(params_.texture_from_space);
   const glm::vec3 dx = linear * (object ? query.dp_object_dx : query.dp_dx);
   const glm::vec3 dy = linear * (object ? query.dp_object_dy : query.dp_dy);
-  return value_at(p, std::max(glm::length(dx), glm::length(dy)));
+  return std::max(glm::length(dx), glm::length(dy));
+}
+
+float ProceduralSolidTexture::value(const TextureQuery& query) const {
+  const glm::vec3 p = texture_point(query);
+  return value_at(p, filter_ == Filter::kPoint ? 0.0f : footprint_width(query));
 }
 
 void ProceduralSolidTexture::eval_float(std::span<const TextureQuery> queries,

@@ -66,6 +66,12 @@ class ProceduralSolidTexture : public Texture {
   float value_at(const glm::vec3& p, float width) const;
   // The ramp's colour for a value.
   glm::vec3 color(float value) const;
+  // The query's point in texture space (its object's or the world's, mapped), and the
+  // footprint's width there.
+  glm::vec3 texture_point(const TextureQuery& query) const;
+  float footprint_width(const TextureQuery& query) const;
+  // The space the texture reads points in, mapped to texture space.
+  const glm::mat4& texture_from_space() const { return params_.texture_from_space; }
 
  private:
   float value(const TextureQuery& query) const;

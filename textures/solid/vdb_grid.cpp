@@ -7,6 +7,8 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/Morphology.h>
+#include <openvdb/tree/LeafManager.h>
 
 namespace mapray {
 
@@ -20,17 +22,34 @@ VdbGrid::VdbGrid(VdbGrid&&) noexcept = default;
 VdbGrid& VdbGrid::operator=(VdbGrid&&) noexcept = default;
 VdbGrid::~VdbGrid() = default;
 
-VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
-                            const std::function<float(const glm::vec3&)>& field, float background) {
+std::unique_ptr<VdbGrid::Impl> VdbGrid::empty(float voxel_size, float background) {
   if (!(voxel_size > 0.0f) || !std::isfinite(voxel_size)) {
     throw std::invalid_argument("VdbGrid: the voxel size must be positive and finite, got " +
                                 std::to_string(voxel_size));
   }
   openvdb::initialize();  // registers the grid types; cheap and idempotent
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<VdbGrid::Impl>();
   impl->voxel_size = voxel_size;
   impl->grid = openvdb::FloatGrid::create(background);
   impl->grid->setTransform(openvdb::math::Transform::createLinearTransform(voxel_size));
+  return impl;
+}
+
+namespace {
+
+openvdb::Coord holding_voxel(const openvdb::FloatGrid& grid, const glm::vec3& p) {
+  return openvdb::Coord::round(grid.transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z)));
+}
+
+}  // namespace
+
+int VdbGrid::sampling_reach(Sampling sampling) {
+  return sampling == Sampling::kPoint ? 0 : 1;  // trilinear: floor..floor + 1; quadratic: +-1
+}
+
+VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
+                            const std::function<float(const glm::vec3&)>& field, float background) {
+  auto impl = empty(voxel_size, background);
   openvdb::FloatGrid::Accessor accessor = impl->grid->getAccessor();
   for (int k = box.lower.z; k <= box.upper.z; ++k) {
     for (int j = box.lower.y; j <= box.upper.y; ++j) {
@@ -41,6 +60,53 @@ VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
     }
   }
   return VdbGrid(std::move(impl));
+}
+
+VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
+                             int dilation, const std::function<float(const glm::vec3&)>& field,
+                             float background) {
+  auto impl = empty(voxel_size, background);
+  openvdb::FloatGrid& grid = *impl->grid;
+  {
+    openvdb::FloatGrid::Accessor accessor = grid.getAccessor();
+    for (const glm::vec3& p : points) accessor.setValueOn(holding_voxel(grid, p), background);
+  }
+  if (dilation > 0) {
+    openvdb::tools::dilateActiveValues(grid.tree(), dilation,
+                                       openvdb::tools::NN_FACE_EDGE_VERTEX,
+                                       openvdb::tools::EXPAND_TILES);
+  }
+  const openvdb::math::Transform& transform = grid.transform();
+  openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
+  leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    for (auto voxel = leaf.beginValueOn(); voxel; ++voxel) {
+      const openvdb::Vec3d centre = transform.indexToWorld(voxel.getCoord());
+      voxel.setValue(field(glm::vec3(float(centre.x()), float(centre.y()), float(centre.z()))));
+    }
+  });
+  return VdbGrid(std::move(impl));
+}
+
+float VdbGrid::sample(const glm::vec3& p, Sampling sampling) const {
+  const openvdb::Vec3d index = impl_->grid->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  const openvdb::FloatTree& tree = impl_->grid->tree();
+  float value = 0.0f;
+  switch (sampling) {
+    case Sampling::kPoint:
+      openvdb::tools::PointSampler::sample(tree, index, value);
+      break;
+    case Sampling::kTrilinear:
+      openvdb::tools::BoxSampler::sample(tree, index, value);
+      break;
+    case Sampling::kQuadratic:
+      openvdb::tools::QuadraticSampler::sample(tree, index, value);
+      break;
+  }
+  return value;
+}
+
+bool VdbGrid::holds(const glm::vec3& p) const {
+  return impl_->grid->tree().isValueOn(holding_voxel(*impl_->grid, p));
 }
 
 float VdbGrid::sample(const glm::vec3& p) const {
@@ -63,6 +129,21 @@ float VdbGrid::background() const {
 }
 uint64_t VdbGrid::active_voxel_count() const {
   return impl_->grid->activeVoxelCount();
+}
+uint64_t VdbGrid::leaf_count() const {
+  return impl_->grid->tree().leafCount();
+}
+uint64_t VdbGrid::dense_bytes() const {
+  const openvdb::CoordBBox box = impl_->grid->evalActiveVoxelBoundingBox();
+  if (box.empty()) return 0;
+  using Leaf = openvdb::FloatTree::LeafNodeType;
+  uint64_t leaves = 1;
+  for (int axis = 0; axis < 3; ++axis)
+    leaves *= uint64_t((box.dim()[axis] + int(Leaf::DIM) - 1) / int(Leaf::DIM));
+  // This grid's tree above its leaves, and every leaf of the box.
+  const uint64_t leaf_bytes = Leaf().memUsage();
+  const uint64_t tree_bytes = memory_bytes() - impl_->grid->tree().leafCount() * leaf_bytes;
+  return tree_bytes + leaves * leaf_bytes;
 }
 uint64_t VdbGrid::memory_bytes() const {
   return impl_->grid->memUsage();

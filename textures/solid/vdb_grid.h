@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -35,6 +36,14 @@ struct VoxelBox {
 
 class VdbGrid {
  public:
+  // How a lookup reads the voxels around a point: the nearest voxel's value (OpenVDB's
+  // PointSampler), the trilinear blend of the 8 around it (BoxSampler), or the quadratic
+  // B-spline through the 27 around the nearest (QuadraticSampler).
+  enum class Sampling { kPoint, kTrilinear, kQuadratic };
+  // Voxels a lookup of each kind may read, from the voxel holding the point: at most this
+  // many away on each axis.
+  static int sampling_reach(Sampling sampling);
+
   // Fills every voxel of `box` with `field(centre)`, the centre in world units. Every filled
   // voxel is stored and active, even where its value equals the background; every other point
   // holds `background`. Throws std::invalid_argument for a voxel size that is not positive and
@@ -43,6 +52,13 @@ class VdbGrid {
                             const std::function<float(const glm::vec3&)>& field,
                             float background = 0.0f);
 
+  // A narrow band: the voxels holding `points` and every voxel within `dilation` of them on
+  // each axis, filled with `field(centre)` in parallel (the field must be safe to call from
+  // many threads). Throws std::invalid_argument as from_field does.
+  static VdbGrid narrow_band(const std::vector<glm::vec3>& points, float voxel_size, int dilation,
+                             const std::function<float(const glm::vec3&)>& field,
+                             float background = 0.0f);
+
   VdbGrid(VdbGrid&&) noexcept;
   VdbGrid& operator=(VdbGrid&&) noexcept;
   ~VdbGrid();
@@ -50,17 +66,26 @@ class VdbGrid {
   // The trilinear interpolation of the voxel values around the world point `p`. Safe to call
   // from many threads at once.
   float sample(const glm::vec3& p) const;
+  float sample(const glm::vec3& p, Sampling sampling) const;
+  // Whether the voxel holding p is stored (lookups elsewhere read the background).
+  bool holds(const glm::vec3& p) const;
   // The value stored at voxel (i, j, k), or the background.
   float voxel(const glm::ivec3& ijk) const;
 
   float voxel_size() const;
   float background() const;
   uint64_t active_voxel_count() const;
+  uint64_t leaf_count() const;
+  // The bytes a dense grid over the same bounding box would hold: every leaf of the box,
+  // and this grid's tree above its leaves (a dense tree's may be larger).
+  uint64_t dense_bytes() const;
   // Bytes held by the grid's tree (OpenVDB's own count: nodes, tiles and voxel buffers).
   uint64_t memory_bytes() const;
 
  private:
   struct Impl;
+  // A grid with no voxels; throws for a voxel size that is not positive and finite.
+  static std::unique_ptr<Impl> empty(float voxel_size, float background);
   explicit VdbGrid(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

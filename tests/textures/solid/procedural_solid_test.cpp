@@ -80,6 +80,23 @@ TEST(ProceduralSolid, ObjectSpaceTextureTurnsWithItsObject) {
   EXPECT_GT(world, 10.0 * object + 1e-2);
 }
 
+// Baked around the sphere, the marble reads its grid everywhere the frame looks (no lookup
+// outside the band), and close to the exact function on the same samples.
+TEST(ProceduralSolid, BakedTextureCoversTheSurfacesThatUseIt) {
+  std::string baked = turned_marble(30.0f, "object");
+  baked.replace(baked.find("colors ="), 0, "bake = { voxel_size = 0.02 }\n");
+  const RenderResult grid = render_scene(load_scene_from_string(baked, "b.toml"), quiet());
+  const RenderResult exact =
+      render_scene(load_scene_from_string(turned_marble(30.0f, "object"), "e.toml"), quiet());
+  const Figures& figures = grid.figures.at("textures.marble");
+  ASSERT_TRUE(figures.grid);
+  EXPECT_EQ(figures.grid->outside_fraction, 0.0);
+  EXPECT_GT(figures.grid->active_voxels, 1000u);
+  EXPECT_GT(figures.memory_bytes, 0u);
+  EXPECT_GT(figures.grid->lookups_per_s, 0.0);
+  EXPECT_GT(compare_images(grid.film, exact.film).psnr_db, 35.0);
+}
+
 TEST(ProceduralSolid, FootprintFadesToTheMean) {
   Solid::Params params;
   params.pattern = Solid::Pattern::kMarble;

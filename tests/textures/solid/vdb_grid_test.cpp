@@ -1,9 +1,11 @@
 // VdbGrid: a baked field sampled back, its sparsity and its memory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "textures/solid/vdb_grid.h"
 
@@ -77,6 +79,77 @@ TEST(VdbGrid, AnEmptyBoxHoldsOnlyTheBackground) {
   const VdbGrid grid = VdbGrid::from_field(VoxelBox{}, kVoxel, linear, 7.0f);
   EXPECT_EQ(grid.active_voxel_count(), 0u);
   EXPECT_EQ(grid.sample({0.3f, 0.0f, 0.0f}), 7.0f);
+}
+
+// Points on the unit sphere, about `spacing` apart in latitude and longitude.
+std::vector<glm::vec3> sphere_points(float spacing) {
+  std::vector<glm::vec3> points;
+  const int rows = int(std::ceil(3.1416f / spacing));
+  for (int j = 0; j <= rows; ++j) {
+    const float theta = 3.14159265f * float(j) / float(rows);
+    const int around = std::max(1, int(std::ceil(6.2832f * std::sin(theta) / spacing)));
+    for (int i = 0; i < around; ++i) {
+      const float phi = 6.28318531f * float(i) / float(around);
+      points.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta),
+                          std::sin(theta) * std::sin(phi));
+    }
+  }
+  return points;
+}
+
+float smooth(const glm::vec3& p) {
+  return std::sin(3.0f * p.x) * std::cos(2.0f * p.y) + 0.5f * std::sin(4.0f * p.z);
+}
+
+// The band around points half a voxel apart holds, for every point of the surface between
+// them, the 8 voxels a trilinear lookup reads, each with the field at its centre; it holds
+// far fewer voxels than the box around the sphere.
+TEST(VdbGrid, NarrowBandHoldsWhatLookupsOnTheSurfaceRead) {
+  const float s = 0.02f;
+  const int dilation = VdbGrid::sampling_reach(VdbGrid::Sampling::kTrilinear) + 1;
+  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s, dilation, smooth, 9.0f);
+  size_t missing = 0;
+  for (const glm::vec3& p : sphere_points(0.013f)) {  // other points, finer
+    const glm::vec3 lower = glm::floor(p / s);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::ivec3 ijk = glm::ivec3(lower) + glm::ivec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+      missing += !band.holds(glm::vec3(ijk) * s);
+    }
+  }
+  EXPECT_EQ(missing, 0u);
+  EXPECT_EQ(band.voxel({50, 0, 0}), smooth(glm::vec3(50, 0, 0) * s));  // on the surface: stored
+  EXPECT_EQ(band.voxel({0, 0, 0}), 9.0f);  // the centre: background
+  const uint64_t box = 101ull * 101ull * 101ull;  // voxels -50..50 on each axis
+  EXPECT_LT(band.active_voxel_count(), box / 4);  // a shell a few voxels thick
+  EXPECT_LT(band.memory_bytes(), band.dense_bytes());
+  EXPECT_GT(band.leaf_count(), 0u);
+}
+
+// Trilinear interpolation of a smooth field errs as the square of the voxel size: the slope
+// of log error against log size over four sizes is about 2.
+TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
+  const std::vector<glm::vec3> probes = sphere_points(0.021f);
+  std::vector<double> log_size, log_error;
+  for (float s : {0.2f, 0.1f, 0.05f, 0.025f}) {
+    const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s, 2, smooth);
+    double squared = 0.0;
+    for (const glm::vec3& p : probes) {
+      const double e = band.sample(p, VdbGrid::Sampling::kTrilinear) - smooth(p);
+      squared += e * e;
+    }
+    log_size.push_back(std::log(double(s)));
+    log_error.push_back(0.5 * std::log(squared / double(probes.size())));
+  }
+  const double mean_x = (log_size[0] + log_size[1] + log_size[2] + log_size[3]) / 4.0;
+  const double mean_y = (log_error[0] + log_error[1] + log_error[2] + log_error[3]) / 4.0;
+  double sxy = 0.0, sxx = 0.0;
+  for (size_t i = 0; i < 4; ++i) {
+    sxy += (log_size[i] - mean_x) * (log_error[i] - mean_y);
+    sxx += (log_size[i] - mean_x) * (log_size[i] - mean_x);
+  }
+  const double slope = sxy / sxx;
+  EXPECT_GT(slope, 1.8);
+  EXPECT_LT(slope, 2.2);
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+// A procedural solid texture baked into a narrow-band grid; see baked_solid.h.
+#include "textures/solid/baked_solid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace mapray {
+
+const NamedValues<BakedSolidTexture::Sampling>& BakedSolidTexture::sampling_names() {
+  static const NamedValues<Sampling> names = {{"trilinear", Sampling::kTrilinear},
+                                              {"point", Sampling::kPoint},
+                                              {"quadratic", Sampling::kQuadratic}};
+  return names;
+}
+
+BakedSolidTexture::BakedSolidTexture(std::shared_ptr<const ProceduralSolidTexture> exact,
+                                     float voxel_size, Sampling sampling)
+    : exact_(std::move(exact)), voxel_size_(voxel_size), sampling_(sampling) {}
+
+int BakedSolidTexture::dilation(float margin) const {
+  // Samples S/2 apart: a surface point's voxel is at most one from a sample's.
+  return VdbGrid::sampling_reach(sampling_) + 1 + int(std::ceil(std::max(margin, 0.0f) / voxel_size_));
+}
+
+void BakedSolidTexture::bake(const std::vector<glm::vec3>& points, float margin) {
+  const ProceduralSolidTexture& exact = *exact_;
+  grid_ = VdbGrid::narrow_band(
+      points, voxel_size_, dilation(margin),
+      [&exact](const glm::vec3& p) { return exact.value_at(p, 0.0f); }, kBackground);
+  lookups_ = 0;
+  outside_ = 0;
+}
+
+float BakedSolidTexture::sample(const glm::vec3& p) const {
+  return grid_ ? grid_->sample(p, sampling_) : exact_->value_at(p, 0.0f);
+}
+
+float BakedSolidTexture::value(const TextureQuery& query) const {
+  const glm::vec3 p = exact_->texture_point(query);
+  if (!grid_) return exact_->value_at(p, 0.0f);
+  if (!grid_->holds(p)) outside_.fetch_add(1, std::memory_order_relaxed);
+  return std::clamp(grid_->sample(p, sampling_), 0.0f, 1.0f);  // quadratic overshoots
+}
+
+void BakedSolidTexture::eval_float(std::span<const TextureQuery> queries,
+                                   std::span<float> out) const {
+  if (grid_) lookups_.fetch_add(queries.size(), std::memory_order_relaxed);
+  for (size_t i = 0; i < queries.size(); ++i) out[i] = value(queries[i]);
+}
+
+void BakedSolidTexture::eval_rgb(std::span<const TextureQuery> queries,
+                                 std::span<glm::vec3> out) const {
+  if (grid_) lookups_.fetch_add(queries.size(), std::memory_order_relaxed);
+  for (size_t i = 0; i < queries.size(); ++i) out[i] = exact_->color(value(queries[i]));
+}
+
+double BakedSolidTexture::outside_fraction() const {
+  const uint64_t n = lookups_.load();
+  return n ? double(outside_.load()) / double(n) : 0.0;
+}
+
+void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing,
+                      std::vector<glm::vec3>& out) {
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 a(to_texture * glm::vec4(mesh.positions[t.x], 1.0f));
+    const glm::vec3 b(to_texture * glm::vec4(mesh.positions[t.y], 1.0f));
+    const glm::vec3 c(to_texture * glm::vec4(mesh.positions[t.z], 1.0f));
+    const float longest =
+        std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    const int n = std::max(1, int(std::ceil(longest / spacing)));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const float u = float(i) / float(n), v = float(j) / float(n);
+        out.push_back(a + u * (b - a) + v * (c - a));
+      }
+    }
+  }
+}
+
+double triangle_area(const TriangleMesh& mesh, const glm::mat4& to_texture) {
+  double area = 0.0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 a(to_texture * glm::vec4(mesh.positions[t.x], 1.0f));
+    const glm::vec3 b(to_texture * glm::vec4(mesh.positions[t.y], 1.0f));
+    const glm::vec3 c(to_texture * glm::vec4(mesh.positions[t.z], 1.0f));
+    area += 0.5 * double(glm::length(glm::cross(b - a, c - a)));
+  }
+  return area;
+}
+
+}  // namespace mapray

@@ -1,0 +1,82 @@
+// A procedural solid texture baked into a sparse OpenVDB grid (`bake = { voxel_size = S }`):
+// the lecture's 3D bitmap, made from the function it stands for, stored only where the
+// surfaces that use it can look it up.
+//
+// Method: the surfaces' triangles (in the texture's own space) are sampled at S/2, the voxels
+// holding the samples stored, and the band dilated (OpenVDB's dilateActiveValues, 26
+// neighbours) by what a lookup reads around its voxel (VdbGrid::sampling_reach), one voxel for
+// the sampling's spacing and as many as the triangles may stray from the true surface (a
+// sphere's tessellation). Each stored voxel holds the exact function at its centre. Lookups
+// read the grid (`sampling`: point, trilinear or quadratic) at the hit's texture-space point.
+// Before the bake (a displacement's heights, read while the surfaces are made) lookups read
+// the exact function.
+// Outside the band (a surface the bake did not see): the grid's background, 0.5, the middle of
+// every pattern's range; such lookups are counted (outside_fraction).
+// Known failure modes: detail finer than two voxels is lost (a bake is a low-pass filter
+// without the footprint: a fine grid still aliases far away), and a quadratic lookup
+// overshoots next to sharp detail.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "renderer/core/mesh.h"
+#include "renderer/core/named_values.h"
+#include "textures/solid/procedural_solid.h"
+#include "textures/solid/vdb_grid.h"
+#include "textures/texture.h"
+
+namespace mapray {
+
+// The most a bake may hold (its estimate is checked before anything is allocated).
+inline constexpr uint64_t kMaxBakeBytes = uint64_t(4) << 30;
+
+class BakedSolidTexture : public Texture {
+ public:
+  using Sampling = VdbGrid::Sampling;
+  static const NamedValues<Sampling>& sampling_names();  // the default (trilinear) first
+  static constexpr float kBackground = 0.5f;
+
+  BakedSolidTexture(std::shared_ptr<const ProceduralSolidTexture> exact, float voxel_size,
+                    Sampling sampling);
+
+  // Stores the grid around `points` (texture space), the true surface within `margin` of
+  // them.
+  void bake(const std::vector<glm::vec3>& points, float margin);
+  // How many voxels bake() dilates `points` by for a margin.
+  int dilation(float margin) const;
+
+  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
+  void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;
+  bool uses_object_point() const override { return exact_->uses_object_point(); }
+  size_t memory_bytes() const override { return grid_ ? grid_->memory_bytes() : 0; }
+
+  const ProceduralSolidTexture& exact() const { return *exact_; }
+  const VdbGrid* grid() const { return grid_ ? &*grid_ : nullptr; }
+  Sampling sampling() const { return sampling_; }
+  float voxel_size() const { return voxel_size_; }
+  // The value a lookup at texture-space point p reads.
+  float sample(const glm::vec3& p) const;
+  // The share of lookups since the bake whose voxel the grid does not store.
+  double outside_fraction() const;
+
+ private:
+  float value(const TextureQuery& query) const;
+
+  std::shared_ptr<const ProceduralSolidTexture> exact_;
+  float voxel_size_;
+  Sampling sampling_;
+  std::optional<VdbGrid> grid_;
+  mutable std::atomic<uint64_t> lookups_{0}, outside_{0};
+};
+
+// Points on the mesh's triangles at most `spacing` apart (each triangle's barycentric lattice,
+// corners included), mapped by `to_texture`, appended to `out`.
+void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing,
+                      std::vector<glm::vec3>& out);
+// The triangles' total area after `to_texture` (what a bake's band covers).
+double triangle_area(const TriangleMesh& mesh, const glm::mat4& to_texture);
+
+}  // namespace mapray
