@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
@@ -101,8 +102,17 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.reflection_rays = frame.counts.reflection;
   result.structures = scene->structures;
   result.figures = scene->figures;
-  for (const auto& [name, baked] : scene->baked_textures)
-    result.figures[texture_name(name)].grid->outside_fraction = baked->outside_fraction();
+  for (const auto& [name, texture] : scene->grid_textures) {
+    const double outside = texture->outside_fraction();
+    Figures& figures = result.figures[texture_name(name)];
+    if (!figures.grid) figures.grid.emplace();
+    figures.grid->outside_fraction = outside;
+    if (outside > 0.0) {
+      report_warning("texture '" + name + "': " + format_number(100.0 * outside, "%.3g") +
+                     "% of its lookups fell outside its grid's stored voxels and read its "
+                     "background");
+    }
+  }
   for (const auto& light : scene->lights) result.light_names.push_back(light->name());
   if (options.light_queries) {
     for (const LightQueryStats& q : light_query_stats(*scene, resolve_threads(options.threads), 1))

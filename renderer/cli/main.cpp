@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "renderer/core/image_file_module.h"
+#include "renderer/bake.h"
 #include "renderer/bench.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
@@ -160,7 +161,7 @@ struct Arguments {
 };
 
 struct Commands {
-  CLI::App *render, *compare, *sweep, *bench, *homework;
+  CLI::App *render, *compare, *sweep, *bench, *homework, *bake;
 };
 
 Commands add_commands(CLI::App& app, Arguments& a) {
@@ -209,6 +210,11 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.bench->add_option("--repeats", a.repeats, "Median of N timings")->check(CLI::Range(1, 100));
   c.bench->add_flag("--thread-scaling", a.thread_scaling, "Also time 1..N threads");
   a.common.add_to(*c.bench);
+
+  c.bake = app.add_subcommand("bake", "Write every baked solid texture's grid as a .vdb file");
+  c.bake->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
+  c.bake->add_option("-o,--output", a.output, "Output folder (NAME.vdb per texture)")->required();
+  a.common.add_to(*c.bake);
 
   CLI::App* report = app.add_subcommand("report", "Measured reports over sets of scenes");
   report->require_subcommand(1);
@@ -269,6 +275,13 @@ int run_homework_command(const Arguments& a) {
   return 0;
 }
 
+int run_bake_command(const Arguments& a) {
+  const BakeResult result =
+      run_bake(a.scene_path, a.common.overrides(), a.output, a.common.render_options("bake"));
+  if (!a.common.quiet) std::printf("%s", result.summary.c_str());
+  return 0;
+}
+
 int run_bench_command(const Arguments& a) {
   BenchOptions options;
   options.out_dir = a.output;
@@ -285,12 +298,13 @@ int run_command(const Commands& c, const Arguments& a) {
   try {
     // Every command but bench writes images: a missing image-file module is found before the
     // work, not after it.
-    if (!*c.bench) image_file::module();
+    if (!*c.bench && !*c.bake) image_file::module();
     if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
     if (*c.compare) return run_compare_command(a);
     if (*c.sweep) return run_sweep_command(a);
     if (*c.homework) return run_homework_command(a);
     if (*c.bench) return run_bench_command(a);
+    if (*c.bake) return run_bake_command(a);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -64,7 +64,7 @@ Approximation solid_texture(const std::string& name, const TextureDesc& texture,
   if (!texture.bake) return a;
   a.setting = "bake = { voxel_size = " + format_number(texture.bake->voxel_size) +
               ", sampling = \"" +
-              std::string(name_of(BakedSolidTexture::sampling_names(), texture.bake->sampling)) +
+              std::string(name_of(grid_sampling_names(), texture.bake->sampling)) +
               "\" }";
   a.is_reference = false;
   a.swap_for_reference = [name](SceneDesc& s) {
@@ -97,6 +97,12 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
                                    BumpGridTexture::kReferenceFilter));
     } else if (texture.type == TextureType::kSolid) {
       out.push_back(solid_texture(name, texture, in_use));
+    } else if (texture.type == TextureType::kVdb) {  // data, its own reference: its figures
+      const std::string setting = "grid = \"" + texture.vdb_grid + "\"";
+      Approximation a{texture_name(name), setting, setting, true, in_use, false,
+                      [](SceneDesc&) {}};
+      a.has_grid = true;
+      out.push_back(a);
     }
   }
 }

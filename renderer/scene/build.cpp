@@ -31,14 +31,19 @@ float largest_scale(const glm::mat4& m) {
                    glm::length(glm::vec3(m[2]))});
 }
 
-// A baked grid's figures: its size, and its lookups against the exact function's, timed on
-// one thread at (up to 100 000 of) the surface points the band was made from.
-GridFigures grid_figures(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points) {
+// A grid's size.
+GridFigures grid_figures(const VdbGrid& grid) {
   GridFigures figures;
-  const VdbGrid& grid = *texture.grid();
   figures.active_voxels = grid.active_voxel_count();
   figures.leaf_nodes = grid.leaf_count();
   figures.dense_bytes = grid.dense_bytes();
+  return figures;
+}
+
+// A baked grid's lookups against the exact function's, timed on one thread at (up to
+// 100 000 of) the surface points the band was made from.
+void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points,
+                  GridFigures& figures) {
   const size_t step = std::max<size_t>(1, points.size() / 100000);
   auto rate = [&](auto&& lookup) {
     const auto start = std::chrono::steady_clock::now();
@@ -52,7 +57,6 @@ GridFigures grid_figures(const BakedSolidTexture& texture, const std::vector<glm
   };
   figures.lookups_per_s = rate([&](const glm::vec3& p) { return texture.sample(p); });
   figures.exact_per_s = rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); });
-  return figures;
 }
 
 class Builder {
@@ -106,10 +110,11 @@ class Builder {
     figures.memory_bytes = stats.memory_bytes;
     figures.build_s = stats.build_s;
     textures_[name] = texture;
-    if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) {
-      baked_[name] = baked;
-      out_.baked_textures[name] = baked;
+    if (auto grid = std::dynamic_pointer_cast<GridTexture>(texture)) {
+      out_.grid_textures[name] = grid;
+      if (grid->grid()) figures.grid = grid_figures(*grid->grid());  // a file's
     }
+    if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) baked_[name] = baked;
     return texture;
   }
 
@@ -132,7 +137,8 @@ class Builder {
     figures.build_s += seconds_since(start);
     figures.memory_bytes = texture.memory_bytes();
     out_.structures["texture." + name].memory_bytes = texture.memory_bytes();
-    figures.grid = grid_figures(texture, points);
+    figures.grid = grid_figures(*texture.grid());
+    time_lookups(texture, points, *figures.grid);
   }
 
   struct BakeSurfaces {
@@ -155,7 +161,7 @@ class Builder {
                                        "\"opensubdiv\"");
       }
       const glm::mat4 to_texture =
-          texture.exact().texture_from_space() *
+          texture.exact().placement().texture_from_space *
           (texture.uses_object_point() ? shape->object_from_world() : glm::mat4(1.0f));
       out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
       area += triangle_area(*shape->triangles(), to_texture);

@@ -32,8 +32,9 @@ struct BuiltScene {
   RenderDesc render;
   std::map<std::string, StructureStats> structures;
   std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)
-  // Baked solid textures by name, whose lookups outside their grid the frame counts.
-  std::map<std::string, std::shared_ptr<const BakedSolidTexture>> baked_textures;
+  // Textures read from grids (baked or from files) by name, whose lookups outside their
+  // grid the frame counts.
+  std::map<std::string, std::shared_ptr<const GridTexture>> grid_textures;
   double build_s = 0.0;
   // Where build_s went: the Embree device, the shapes (meshes made, placed and handed to
   // Embree), Embree's BVH build (rtcCommitScene), and every light's shadow technique.

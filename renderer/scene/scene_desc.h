@@ -65,7 +65,8 @@ struct CameraDesc {
 };
 
 // kSolid: a procedural solid texture, its pattern (fbm, turbulence, marble, wood) in `solid`.
-enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSolid };
+// kVdb: a float grid read from a .vdb file (textures/solid/vdb_texture.h).
+enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSolid, kVdb };
 
 // A solid texture stored in a narrow-band grid (textures/solid/baked_solid.h).
 struct SolidBakeDesc {
@@ -102,6 +103,10 @@ struct TextureDesc {
   ProceduralSolidTexture::Params solid;
   ProceduralSolidTexture::Filter solid_filter = ProceduralSolidTexture::Filter::kClamp;
   std::optional<SolidBakeDesc> bake;  // none: evaluated at every lookup
+  // vdb (with `file`, and solid.placement and solid.colors)
+  std::string vdb_grid;
+  FileLoc vdb_grid_loc;
+  VdbGrid::Sampling vdb_sampling = VdbGrid::Sampling::kTrilinear;
   // all but solid: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;

@@ -6,6 +6,7 @@
 #include "textures/constant_texture.h"
 #include "textures/image_texture.h"
 #include "textures/sine_texture.h"
+#include "textures/solid/vdb_texture.h"
 
 namespace mapray {
 
@@ -48,6 +49,15 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
                                                    desc.bake->sampling);
       }
       return std::make_shared<ProceduralSolidTexture>(desc.solid, desc.solid_filter);
+    case TextureType::kVdb:
+      try {
+        return std::make_shared<VdbTexture>(VdbGrid::read(desc.file, desc.vdb_grid),
+                                            desc.solid.placement, desc.vdb_sampling,
+                                            desc.solid.colors);
+      } catch (const VdbFileError& e) {
+        throw SceneError(e.about_grid ? desc.vdb_grid_loc : desc.file_loc,
+                         std::string("texture '") + desc.name + "': " + e.what());
+      }
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");
 }

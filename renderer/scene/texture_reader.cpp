@@ -21,12 +21,19 @@ glm::mat4 texture_from_space(TableReader& r) {
   return glm::inverse(transform.world_from_object());
 }
 
+// Where a solid texture reads its points: `space` and its own `transform`.
+SolidPlacement read_placement(TableReader& r) {
+  SolidPlacement placement;
+  placement.space = r.choice("space", placement.space, solid_space_names());
+  placement.texture_from_space = texture_from_space(r);
+  return placement;
+}
+
 // A procedural solid texture's keys (procedural_solid.h); `type` names its pattern.
 void read_solid(TableReader& r, TextureDesc& texture) {
   Solid::Params& s = texture.solid;
   s.pattern = r.required_choice("type", Solid::pattern_names());
-  s.space = r.choice("space", s.space, Solid::space_names());
-  s.texture_from_space = texture_from_space(r);
+  s.placement = read_placement(r);
   s.seed = static_cast<uint32_t>(r.integer("seed", s.seed, 0, 0xFFFFFFFFll));
   s.octaves.count = static_cast<int>(r.integer("octaves", s.octaves.count, 1, 16));
   s.octaves.lacunarity =
@@ -54,7 +61,7 @@ void read_solid(TableReader& r, TextureDesc& texture) {
     b.voxel_size = static_cast<float>(
         bake->as_number(bake->require("voxel_size", "a number > 0, in the texture's units"),
                         "'voxel_size'", Range::above_up_to(0, 1e6)));
-    b.sampling = bake->choice("sampling", b.sampling, BakedSolidTexture::sampling_names());
+    b.sampling = bake->choice("sampling", b.sampling, grid_sampling_names());
     bake->finish();
     if (r.get("filter")) {
       r.fail(r.loc_of("filter"), "a baked texture has no 'filter': its grid is the filter "
@@ -77,7 +84,8 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
                                               {"fbm", TextureType::kSolid},
                                               {"turbulence", TextureType::kSolid},
                                               {"marble", TextureType::kSolid},
-                                              {"wood", TextureType::kSolid}});
+                                              {"wood", TextureType::kSolid},
+                                              {"vdb", TextureType::kVdb}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -127,8 +135,16 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
     case TextureType::kSolid:
       read_solid(r, texture);
       break;
+    case TextureType::kVdb:
+      texture.file = read_asset_file(r, "file", "VDB file", scene_dir, texture.file_loc);
+      texture.vdb_grid = r.required_string("grid");
+      texture.vdb_grid_loc = r.loc_of("grid");
+      texture.vdb_sampling = r.choice("sampling", texture.vdb_sampling, grid_sampling_names());
+      texture.solid.placement = read_placement(r);
+      texture.solid.colors = r.vec3_list("colors", 1, 64, Range::closed(0, 1));
+      break;
   }
-  if (texture.type != TextureType::kSolid)
+  if (texture.type != TextureType::kSolid && texture.type != TextureType::kVdb)
     texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
   r.finish();
   return texture;

@@ -7,13 +7,6 @@
 
 namespace mapray {
 
-const NamedValues<BakedSolidTexture::Sampling>& BakedSolidTexture::sampling_names() {
-  static const NamedValues<Sampling> names = {{"trilinear", Sampling::kTrilinear},
-                                              {"point", Sampling::kPoint},
-                                              {"quadratic", Sampling::kQuadratic}};
-  return names;
-}
-
 BakedSolidTexture::BakedSolidTexture(std::shared_ptr<const ProceduralSolidTexture> exact,
                                      float voxel_size, Sampling sampling)
     : exact_(std::move(exact)), voxel_size_(voxel_size), sampling_(sampling) {}
@@ -28,8 +21,7 @@ void BakedSolidTexture::bake(const std::vector<glm::vec3>& points, float margin)
   grid_ = VdbGrid::narrow_band(
       points, voxel_size_, dilation(margin),
       [&exact](const glm::vec3& p) { return exact.value_at(p, 0.0f); }, kBackground);
-  lookups_ = 0;
-  outside_ = 0;
+  reset_counts();
 }
 
 float BakedSolidTexture::sample(const glm::vec3& p) const {
@@ -37,27 +29,22 @@ float BakedSolidTexture::sample(const glm::vec3& p) const {
 }
 
 float BakedSolidTexture::value(const TextureQuery& query) const {
-  const glm::vec3 p = exact_->texture_point(query);
+  const glm::vec3 p = exact_->placement().point(query);
   if (!grid_) return exact_->value_at(p, 0.0f);
-  if (!grid_->holds(p)) outside_.fetch_add(1, std::memory_order_relaxed);
+  if (!grid_->holds(p)) count_outside();
   return std::clamp(grid_->sample(p, sampling_), 0.0f, 1.0f);  // quadratic overshoots
 }
 
 void BakedSolidTexture::eval_float(std::span<const TextureQuery> queries,
                                    std::span<float> out) const {
-  if (grid_) lookups_.fetch_add(queries.size(), std::memory_order_relaxed);
+  if (grid_) count_lookups(queries.size());
   for (size_t i = 0; i < queries.size(); ++i) out[i] = value(queries[i]);
 }
 
 void BakedSolidTexture::eval_rgb(std::span<const TextureQuery> queries,
                                  std::span<glm::vec3> out) const {
-  if (grid_) lookups_.fetch_add(queries.size(), std::memory_order_relaxed);
+  if (grid_) count_lookups(queries.size());
   for (size_t i = 0; i < queries.size(); ++i) out[i] = exact_->color(value(queries[i]));
-}
-
-double BakedSolidTexture::outside_fraction() const {
-  const uint64_t n = lookups_.load();
-  return n ? double(outside_.load()) / double(n) : 0.0;
 }
 
 void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing,

@@ -17,26 +17,24 @@
 // overshoots next to sharp detail.
 #pragma once
 
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "renderer/core/mesh.h"
 #include "renderer/core/named_values.h"
+#include "textures/solid/grid_texture.h"
 #include "textures/solid/procedural_solid.h"
 #include "textures/solid/vdb_grid.h"
-#include "textures/texture.h"
 
 namespace mapray {
 
 // The most a bake may hold (its estimate is checked before anything is allocated).
 inline constexpr uint64_t kMaxBakeBytes = uint64_t(4) << 30;
 
-class BakedSolidTexture : public Texture {
+class BakedSolidTexture : public GridTexture {
  public:
   using Sampling = VdbGrid::Sampling;
-  static const NamedValues<Sampling>& sampling_names();  // the default (trilinear) first
   static constexpr float kBackground = 0.5f;
 
   BakedSolidTexture(std::shared_ptr<const ProceduralSolidTexture> exact, float voxel_size,
@@ -54,13 +52,11 @@ class BakedSolidTexture : public Texture {
   size_t memory_bytes() const override { return grid_ ? grid_->memory_bytes() : 0; }
 
   const ProceduralSolidTexture& exact() const { return *exact_; }
-  const VdbGrid* grid() const { return grid_ ? &*grid_ : nullptr; }
+  const VdbGrid* grid() const override { return grid_ ? &*grid_ : nullptr; }
   Sampling sampling() const { return sampling_; }
   float voxel_size() const { return voxel_size_; }
   // The value a lookup at texture-space point p reads.
   float sample(const glm::vec3& p) const;
-  // The share of lookups since the bake whose voxel the grid does not store.
-  double outside_fraction() const;
 
  private:
   float value(const TextureQuery& query) const;
@@ -69,7 +65,6 @@ class BakedSolidTexture : public Texture {
   float voxel_size_;
   Sampling sampling_;
   std::optional<VdbGrid> grid_;
-  mutable std::atomic<uint64_t> lookups_{0}, outside_{0};
 };
 
 // Points on the mesh's triangles at most `spacing` apart (each triangle's barycentric lattice,

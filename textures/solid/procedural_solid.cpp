@@ -29,11 +29,6 @@ const NamedValues<ProceduralSolidTexture::Pattern>& ProceduralSolidTexture::patt
   return names;
 }
 
-const NamedValues<ProceduralSolidTexture::Space>& ProceduralSolidTexture::space_names() {
-  static const NamedValues<Space> names = {{"object", Space::kObject}, {"world", Space::kWorld}};
-  return names;
-}
-
 const NamedValues<ProceduralSolidTexture::Filter>& ProceduralSolidTexture::filter_names() {
   static const NamedValues<Filter> names = {{"clamp", Filter::kClamp}, {"point", Filter::kPoint}};
   return names;
@@ -68,30 +63,12 @@ float ProceduralSolidTexture::value_at(const glm::vec3& p, float width) const {
 }
 
 glm::vec3 ProceduralSolidTexture::color(float value) const {
-  const std::vector<glm::vec3>& ramp = params_.colors;
-  if (ramp.empty()) return glm::vec3(value);
-  if (ramp.size() == 1) return ramp.front();
-  const float at = std::clamp(value, 0.0f, 1.0f) * float(ramp.size() - 1);
-  const size_t i = std::min(size_t(at), ramp.size() - 2);
-  return glm::mix(ramp[i], ramp[i + 1], at - float(i));
-}
-
-glm::vec3 ProceduralSolidTexture::texture_point(const TextureQuery& query) const {
-  const glm::vec3& point = params_.space == Space::kObject ? query.p_object : query.p;
-  return glm::vec3(params_.texture_from_space * glm::vec4(point, 1.0f));
-}
-
-float ProceduralSolidTexture::footprint_width(const TextureQuery& query) const {
-  const bool object = params_.space == Space::kObject;
-  const glm::mat3 linear(params_.texture_from_space);
-  const glm::vec3 dx = linear * (object ? query.dp_object_dx : query.dp_dx);
-  const glm::vec3 dy = linear * (object ? query.dp_object_dy : query.dp_dy);
-  return std::max(glm::length(dx), glm::length(dy));
+  return ramp_color(params_.colors, value);
 }
 
 float ProceduralSolidTexture::value(const TextureQuery& query) const {
-  const glm::vec3 p = texture_point(query);
-  return value_at(p, filter_ == Filter::kPoint ? 0.0f : footprint_width(query));
+  const SolidPlacement& at = params_.placement;
+  return value_at(at.point(query), filter_ == Filter::kPoint ? 0.0f : at.footprint_width(query));
 }
 
 void ProceduralSolidTexture::eval_float(std::span<const TextureQuery> queries,

@@ -27,6 +27,7 @@
 
 #include "renderer/core/named_values.h"
 #include "textures/solid/perlin_noise.h"
+#include "textures/solid/solid_placement.h"
 #include "textures/texture.h"
 
 namespace mapray {
@@ -34,18 +35,15 @@ namespace mapray {
 class ProceduralSolidTexture : public Texture {
  public:
   enum class Pattern { kFbm, kTurbulence, kMarble, kWood };
-  enum class Space { kObject, kWorld };
   enum class Filter { kClamp, kPoint };
   static constexpr Filter kReferenceFilter = Filter::kPoint;
   // Scene names, the defaults first.
   static const NamedValues<Pattern>& pattern_names();
-  static const NamedValues<Space>& space_names();
   static const NamedValues<Filter>& filter_names();
 
   struct Params {
     Pattern pattern = Pattern::kFbm;
-    Space space = Space::kObject;
-    glm::mat4 texture_from_space{1.0f};  // the inverse of the texture's own transform
+    SolidPlacement placement;
     uint32_t seed = 0;
     Octaves octaves;
     float bands = 4.0f;       // marble: stripes per unit along x
@@ -58,7 +56,9 @@ class ProceduralSolidTexture : public Texture {
   void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
   void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;
   bool uses_footprint() const override { return filter_ == Filter::kClamp; }
-  bool uses_object_point() const override { return params_.space == Space::kObject; }
+  bool uses_object_point() const override {
+    return params_.placement.space == SolidSpace::kObject;
+  }
   size_t memory_bytes() const override { return 0; }
 
   // The value in [0, 1] at a point of texture space under a footprint of width `width` there
@@ -66,12 +66,7 @@ class ProceduralSolidTexture : public Texture {
   float value_at(const glm::vec3& p, float width) const;
   // The ramp's colour for a value.
   glm::vec3 color(float value) const;
-  // The query's point in texture space (its object's or the world's, mapped), and the
-  // footprint's width there.
-  glm::vec3 texture_point(const TextureQuery& query) const;
-  float footprint_width(const TextureQuery& query) const;
-  // The space the texture reads points in, mapped to texture space.
-  const glm::mat4& texture_from_space() const { return params_.texture_from_space; }
+  const SolidPlacement& placement() const { return params_.placement; }
 
  private:
   float value(const TextureQuery& query) const;

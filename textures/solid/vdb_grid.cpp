@@ -2,6 +2,8 @@
 #include "textures/solid/vdb_grid.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -103,6 +105,65 @@ float VdbGrid::sample(const glm::vec3& p, Sampling sampling) const {
       break;
   }
   return value;
+}
+
+VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
+  openvdb::initialize();
+  openvdb::GridBase::Ptr base;
+  std::vector<std::string> names;
+  try {
+    openvdb::io::File file(path);
+    file.open();
+    for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
+    if (file.hasGrid(name)) base = file.readGrid(name);
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
+  }
+  if (!base) {
+    std::string listed;
+    for (const std::string& n : names) listed += (listed.empty() ? "'" : ", '") + n + "'";
+    throw VdbFileError("'" + path + "' has no grid named '" + name + "' (its grids: " +
+                       (listed.empty() ? "none" : listed) + ")",
+                       true);
+  }
+  openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+  if (!grid) {
+    throw VdbFileError("grid '" + name + "' of '" + path + "' holds " + base->valueType() +
+                       " values; a float grid is needed",
+                       true);
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->grid = grid;
+  impl->voxel_size = float(grid->voxelSize()[0]);
+  return VdbGrid(std::move(impl));
+}
+
+void VdbGrid::write(const std::string& path, const std::string& name,
+                    const std::vector<std::pair<std::string, std::string>>& metadata) const {
+  openvdb::FloatGrid::Ptr grid = impl_->grid->deepCopy();
+  grid->setName(name);
+  for (const auto& [key, value] : metadata) grid->insertMeta(key, openvdb::StringMetadata(value));
+  const std::string temporary = path + ".partial";
+  try {
+    openvdb::io::File file(temporary);
+    file.write({grid});
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    std::remove(temporary.c_str());
+    throw VdbFileError("cannot write '" + path + "': " + e.what(), false);
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::remove(temporary.c_str());
+    throw VdbFileError("cannot write '" + path + "': " + error.message(), false);
+  }
+}
+
+std::string VdbGrid::metadata(const std::string& key) const {
+  const auto value = impl_->grid->getMetadata<openvdb::StringMetadata>(key);
+  return value ? value->value() : std::string();
 }
 
 bool VdbGrid::holds(const glm::vec3& p) const {

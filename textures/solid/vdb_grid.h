@@ -15,6 +15,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,6 +35,14 @@ struct VoxelBox {
     const glm::i64vec3 size = glm::i64vec3(upper) - glm::i64vec3(lower) + int64_t(1);
     return uint64_t(size.x * size.y * size.z);
   }
+};
+
+// A .vdb file that cannot be read or written as asked, as a sentence naming the file.
+class VdbFileError : public std::runtime_error {
+ public:
+  VdbFileError(const std::string& what, bool about_grid)
+      : std::runtime_error(what), about_grid(about_grid) {}
+  bool about_grid;  // the file reads, but not the grid asked for
 };
 
 class VdbGrid {
@@ -58,6 +69,17 @@ class VdbGrid {
   static VdbGrid narrow_band(const std::vector<glm::vec3>& points, float voxel_size, int dilation,
                              const std::function<float(const glm::vec3&)>& field,
                              float background = 0.0f);
+
+  // The float grid `name` of a .vdb file, with the file's own transform (voxel size and
+  // placement). Throws VdbFileError for a file that cannot be read, one without that grid
+  // (naming the grids it has) and a grid of another type (naming it).
+  static VdbGrid read(const std::string& path, const std::string& name);
+  // Writes the grid as `name`, with string metadata, to a temporary file renamed to `path`
+  // (no partial file). Throws VdbFileError.
+  void write(const std::string& path, const std::string& name,
+             const std::vector<std::pair<std::string, std::string>>& metadata) const;
+  // The string metadata at `key`, or "".
+  std::string metadata(const std::string& key) const;
 
   VdbGrid(VdbGrid&&) noexcept;
   VdbGrid& operator=(VdbGrid&&) noexcept;

@@ -116,7 +116,7 @@ TEST(ProceduralSolid, FootprintFadesToTheMean) {
 
   // The texture's own transform: scaled up 2x, the pattern at p is the unscaled one's at p/2.
   Solid::Params scaled = params;
-  scaled.texture_from_space = glm::mat4(glm::mat3(0.5f));
+  scaled.placement.texture_from_space = glm::mat4(glm::mat3(0.5f));
   const Solid big(scaled, Solid::Filter::kPoint);
   EXPECT_FLOAT_EQ(big.eval_scalar(query), point.value_at(0.5f * query.p_object, 0.0f));
 }

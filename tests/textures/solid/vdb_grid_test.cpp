@@ -5,8 +5,10 @@
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "tests/test_util.h"
 #include "textures/solid/vdb_grid.h"
 
 namespace mapray {
@@ -150,6 +152,53 @@ TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
   const double slope = sxy / sxx;
   EXPECT_GT(slope, 1.8);
   EXPECT_LT(slope, 2.2);
+}
+
+// Written and read back, a grid samples to the same bits with every sampler, and keeps its
+// metadata.
+TEST(VdbGrid, FileRoundTripIsExact) {
+  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.02f), 0.04f, 2, smooth, 0.5f);
+  const std::string path = (test::temp_dir("vdb-round-trip") / "band.vdb").string();
+  band.write(path, "band", {{"mapray.texture", "band"}});
+  const VdbGrid read = VdbGrid::read(path, "band");
+  EXPECT_EQ(read.active_voxel_count(), band.active_voxel_count());
+  EXPECT_EQ(read.metadata("mapray.texture"), "band");
+  EXPECT_FLOAT_EQ(read.voxel_size(), 0.04f);
+  for (const glm::vec3& p : sphere_points(0.05f)) {
+    for (auto sampling : {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kTrilinear,
+                          VdbGrid::Sampling::kQuadratic})
+      ASSERT_EQ(read.sample(p, sampling), band.sample(p, sampling));
+  }
+}
+
+// assets/smoke_ball.vdb, written by pyopenvdb (tools/make_vdb_asset.py): its float grid reads
+// back as the script computed it; its vector grid, a missing grid and a missing file are
+// refused with what is wrong.
+TEST(VdbGrid, ReadsAFileAnotherToolWrote) {
+  const std::string path = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
+  const VdbGrid density = VdbGrid::read(path, "density");
+  EXPECT_FLOAT_EQ(density.voxel_size(), 1.0f / 16.0f);
+  auto expected = [](int i, int j, int k) {
+    const double x = i / 16.0, y = j / 16.0, z = k / 16.0;
+    return float(0.5 + 0.5 * std::sin(4.0 * x) * std::cos(3.0 * y) * std::sin(5.0 * z));
+  };
+  EXPECT_NEAR(density.voxel({8, 4, 2}), expected(8, 4, 2), 1e-6f);
+  EXPECT_NEAR(density.voxel({-3, 7, -9}), expected(-3, 7, -9), 1e-6f);
+  EXPECT_EQ(density.voxel({20, 20, 20}), 0.0f);  // outside the ball: the background
+  auto message = [&](const std::string& file, const std::string& grid, bool about_grid) {
+    try {
+      VdbGrid::read(file, grid);
+    } catch (const VdbFileError& e) {
+      EXPECT_EQ(e.about_grid, about_grid) << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "read " << grid << " of " << file;
+    return std::string();
+  };
+  EXPECT_NE(message(path, "velocity", true).find("holds vec3s values"), std::string::npos);
+  EXPECT_NE(message(path, "smoke", true).find("(its grids: 'density', 'velocity')"),
+            std::string::npos);
+  EXPECT_NE(message(path + ".missing", "density", false).find("cannot read"), std::string::npos);
 }
 
 }  // namespace

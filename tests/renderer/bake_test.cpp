@@ -1,0 +1,70 @@
+// `mapray bake`: every baked texture written as a .vdb that reads back as the grid the render
+// built, with its metadata; a scene that bakes nothing is refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "renderer/bake.h"
+#include "renderer/core/errors.h"
+#include "renderer/scene/build.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+constexpr char kBakedBall[] = R"(format = 1
+[render]
+resolution = [16, 16]
+[camera]
+position = [0, 0, 3]
+[textures.stone]
+type = "marble"
+bake = { voxel_size = 0.05 }
+[materials.m]
+type = "diffuse"
+albedo = "stone"
+[objects.ball]
+type = "sphere"
+material = "m"
+)";
+
+RenderOptions quiet() {
+  RenderOptions options;
+  options.progress = false;
+  return options;
+}
+
+TEST(Bake, WritesEachBakedTextureAsAVdbFile) {
+  const auto dir = test::temp_dir("bake");
+  const auto scene = test::write_file(dir / "ball.toml", kBakedBall);
+  const BakeResult result = run_bake(scene.string(), {}, (dir / "out").string(), quiet());
+  ASSERT_EQ(result.files.size(), 1u);
+  EXPECT_EQ(result.files[0], (dir / "out" / "stone.vdb").string());
+  const VdbGrid read = VdbGrid::read(result.files[0], "stone");
+  EXPECT_EQ(read.metadata("mapray.texture"), "stone");
+  EXPECT_EQ(read.metadata("mapray.voxel_size"), "0.05");
+  EXPECT_EQ(read.metadata("mapray.scene"), scene.string());
+
+  const auto built = build_scene(load_scene(scene.string()), 1);
+  const VdbGrid& grid = *built->grid_textures.at("stone")->grid();
+  EXPECT_EQ(read.active_voxel_count(), grid.active_voxel_count());
+  for (float t = 0.0f; t < 6.0f; t += 0.1f) {
+    const glm::vec3 p(std::cos(t), std::sin(2.0f * t) * 0.5f, std::sin(t));
+    ASSERT_EQ(read.sample(p, VdbGrid::Sampling::kTrilinear),
+              grid.sample(p, VdbGrid::Sampling::kTrilinear));
+  }
+}
+
+TEST(Bake, RefusesASceneThatBakesNothing) {
+  const auto dir = test::temp_dir("bake-nothing");
+  std::string plain = kBakedBall;
+  plain.replace(plain.find("bake = { voxel_size = 0.05 }\n"), 29, "");
+  const auto scene = test::write_file(dir / "plain.toml", plain);
+  EXPECT_THROW(run_bake(scene.string(), {}, (dir / "out").string(), quiet()), UsageError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace mapray

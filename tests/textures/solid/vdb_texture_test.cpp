@@ -1,0 +1,73 @@
+// `type = "vdb"`: a file's float grid as a texture, read in its object's space and counted
+// where it reads the background; a missing grid, a grid of another type and a missing file
+// are scene errors at the key that names them.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "renderer/core/errors.h"
+#include "renderer/render.h"
+#include "renderer/scene/build.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+std::string ball_scene(const std::string& file, const std::string& grid, float radius) {
+  return "format = 1\n[render]\nresolution = [24, 24]\n[camera]\nposition = [0, 0, 3]\n"
+         "[textures.d]\ntype = \"vdb\"\nfile = \"" +
+         file + "\"\ngrid = \"" + grid +
+         "\"\n[materials.m]\ntype = \"diffuse\"\nalbedo = \"d\"\n[objects.ball]\n"
+         "type = \"sphere\"\nmaterial = \"m\"\nradius = " +
+         std::to_string(radius) + "\n";
+}
+
+const std::string kAsset = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
+
+RenderOptions quiet() {
+  RenderOptions options;
+  options.progress = false;
+  return options;
+}
+
+// Inside the stored ball nothing reads the background; a sphere larger than it does, and
+// the figures say how often.
+TEST(VdbTexture, CountsLookupsOutsideTheGrid) {
+  const RenderResult inside =
+      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 0.9f), "a.toml"), quiet());
+  const Figures& figures = inside.figures.at("textures.d");
+  ASSERT_TRUE(figures.grid);
+  EXPECT_EQ(figures.grid->outside_fraction, 0.0);
+  EXPECT_EQ(figures.grid->active_voxels, 17077u);
+  const RenderResult outside =
+      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 1.3f), "b.toml"), quiet());
+  EXPECT_EQ(outside.figures.at("textures.d").grid->outside_fraction, 1.0);
+}
+
+// The error's position: line and column of the key that names what is wrong.
+FileLoc error_at(const std::string& scene) {
+  try {
+    build_scene(load_scene_from_string(scene, "s.toml"), 1);
+  } catch (const SceneError& e) {
+    return e.loc();
+  }
+  ADD_FAILURE() << "accepted: " << scene;
+  return {};
+}
+
+TEST(VdbTexture, RefusesWhatItCannotRead) {
+  EXPECT_EQ(error_at(ball_scene(kAsset, "velocity", 0.9f)).line, 9);  // grid = ...
+  EXPECT_EQ(error_at(ball_scene(kAsset, "smoke", 0.9f)).line, 9);
+  try {
+    build_scene(load_scene_from_string(ball_scene(kAsset, "smoke", 0.9f), "s.toml"), 1);
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'velocity')"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(error_at(ball_scene(kAsset + ".missing", "density", 0.9f)).line, 8);  // file = ...
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,41 @@
+// A 3D bitmap read from a .vdb file (`type = "vdb"`): the float grid a tool wrote, sampled at
+// the hit's object-space (or world) point, mapped by the texture's own transform and then by
+// the grid's (its voxel size and placement, as the file gives them).
+//
+// Method: OpenVDB's samplers (point, trilinear, quadratic; vdb_grid.h). The value is a height,
+// or through a colour ramp (solid_placement.h) an albedo, clamped to [0, 1] there.
+// Outside the grid's stored voxels a lookup reads the grid's background; such lookups are
+// counted, and a render warns with their share.
+// Known failure modes: a grid stores its values at voxel centres, so detail finer than two
+// voxels is gone, and no footprint filter applies (a fine grid seen from afar aliases).
+#pragma once
+
+#include <vector>
+
+#include "textures/solid/grid_texture.h"
+#include "textures/solid/solid_placement.h"
+#include "textures/solid/vdb_grid.h"
+
+namespace mapray {
+
+class VdbTexture : public GridTexture {
+ public:
+  VdbTexture(VdbGrid grid, SolidPlacement placement, VdbGrid::Sampling sampling,
+             std::vector<glm::vec3> colors);
+
+  void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
+  void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;
+  bool uses_object_point() const override { return placement_.space == SolidSpace::kObject; }
+  size_t memory_bytes() const override { return grid_.memory_bytes(); }
+  const VdbGrid* grid() const override { return &grid_; }
+
+ private:
+  float value(const TextureQuery& query) const;
+
+  VdbGrid grid_;
+  SolidPlacement placement_;
+  VdbGrid::Sampling sampling_;
+  std::vector<glm::vec3> colors_;
+};
+
+}  // namespace mapray
