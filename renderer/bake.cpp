@@ -18,8 +18,9 @@ BakeResult run_bake(const std::string& scene_path, const std::vector<Override>& 
   for (const auto& [name, texture] : scene.textures)
     if (texture.bake) baked.push_back(name);
   if (baked.empty()) {
-    throw UsageError(scene_path +
-                     ": the scene bakes no texture (give a solid texture bake = { voxel_size = S })");
+    throw UsageError(
+        scene_path +
+        ": the scene bakes no texture (give a solid texture bake = { voxel_size = S })");
   }
   check_memory_budget(scene, options.max_memory_bytes);
   const std::unique_ptr<BuiltScene> built = build_scene(scene, resolve_threads(options.threads));

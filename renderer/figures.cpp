@@ -31,7 +31,8 @@ std::vector<std::pair<std::string, double>> refinement_values(const RefinementFi
 }
 
 std::vector<std::pair<std::string, double>> grid_values(const GridFigures& g) {
-  return {{"active_voxels", double(g.active_voxels)},
+  return {{"voxel_size", g.voxel_size},
+          {"active_voxels", double(g.active_voxels)},
           {"leaf_nodes", double(g.leaf_nodes)},
           {"dense_bytes", double(g.dense_bytes)},
           {"lookups_per_s", g.lookups_per_s},

@@ -29,6 +29,7 @@ struct RefinementFigures {
 
 // A baked solid texture's grid (textures/solid/baked_solid.h).
 struct GridFigures {
+  double voxel_size = 0.0;  // the grid's (a bake's "auto" resolved)
   uint64_t active_voxels = 0;
   uint64_t leaf_nodes = 0;
   uint64_t dense_bytes = 0;  // a dense grid over the band's bounding box (VdbGrid::dense_bytes)
@@ -66,7 +67,7 @@ struct FigureGroups {
 // "technique_to_ray_speedup", "technique_queries_per_s", "ray_queries_per_s",
 // "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
 // "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
-// "bvh_bytes"}, "grid": {"active_voxels", "leaf_nodes", "dense_bytes", "lookups_per_s",
+// "bvh_bytes"}, "grid": {"voxel_size", "active_voxels", "leaf_nodes", "dense_bytes", "lookups_per_s",
 // "exact_per_s", "outside_fraction"}}; "lookups", "refinement" and "grid" only when measured.
 nlohmann::json figures_json(const Figures& figures);
 

@@ -62,7 +62,8 @@ Approximation solid_texture(const std::string& name, const TextureDesc& texture,
                                    Solid::filter_names(), Solid::kReferenceFilter);
   a.has_grid = true;
   if (!texture.bake) return a;
-  a.setting = "bake = { voxel_size = " + format_number(texture.bake->voxel_size) +
+  const float voxel = texture.bake->voxel_size;
+  a.setting = "bake = { voxel_size = " + (voxel > 0.0f ? format_number(voxel) : "\"auto\"") +
               ", sampling = \"" +
               std::string(name_of(grid_sampling_names(), texture.bake->sampling)) +
               "\" }";

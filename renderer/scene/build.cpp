@@ -11,6 +11,7 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
+#include "renderer/scene/texture_bake.h"
 #include "renderer/scene/texture_factory.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
@@ -23,41 +24,6 @@
 namespace mapray {
 
 namespace {
-
-// The longest a unit vector can become under the matrix's linear part (its largest column,
-// a bound for the rotations and scales of transforms).
-float largest_scale(const glm::mat4& m) {
-  return std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
-                   glm::length(glm::vec3(m[2]))});
-}
-
-// A grid's size.
-GridFigures grid_figures(const VdbGrid& grid) {
-  GridFigures figures;
-  figures.active_voxels = grid.active_voxel_count();
-  figures.leaf_nodes = grid.leaf_count();
-  figures.dense_bytes = grid.dense_bytes();
-  return figures;
-}
-
-// A baked grid's lookups against the exact function's, timed on one thread at (up to
-// 100 000 of) the surface points the band was made from.
-void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points,
-                  GridFigures& figures) {
-  const size_t step = std::max<size_t>(1, points.size() / 100000);
-  auto rate = [&](auto&& lookup) {
-    const auto start = std::chrono::steady_clock::now();
-    float sum = 0.0f;
-    size_t n = 0;
-    for (size_t i = 0; i < points.size(); i += step, ++n) sum += lookup(points[i]);
-    const double s = seconds_since(start);
-    volatile float keep = sum;  // the loop is not optimised away
-    (void)keep;
-    return s > 0.0 ? double(n) / s : 0.0;
-  };
-  figures.lookups_per_s = rate([&](const glm::vec3& p) { return texture.sample(p); });
-  figures.exact_per_s = rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); });
-}
 
 class Builder {
  public:
@@ -112,7 +78,7 @@ class Builder {
     textures_[name] = texture;
     if (auto grid = std::dynamic_pointer_cast<GridTexture>(texture)) {
       out_.grid_textures[name] = grid;
-      if (grid->grid()) figures.grid = grid_figures(*grid->grid());  // a file's
+      if (grid->grid()) figures.grid = grid_figures(*grid->grid());  // a file's (texture_bake.h)
     }
     if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) baked_[name] = baked;
     return texture;
@@ -127,61 +93,15 @@ class Builder {
 
   void bake(const std::string& name, BakedSolidTexture& texture) {
     const auto start = std::chrono::steady_clock::now();
-    const SolidBakeDesc& desc = *desc_.textures.at(name).bake;
-    const BakeSurfaces surfaces = bake_surfaces(name, texture, desc);
-    std::vector<glm::vec3> points;
-    for (const auto& [shape, to_texture] : surfaces.placed)
-      sample_triangles(*shape->triangles(), to_texture, 0.5f * texture.voxel_size(), points);
-    texture.bake(points, surfaces.margin);
+    std::vector<const Shape*> users;
+    for (const auto& shape : baked_users_[name]) users.push_back(shape.get());
+    const GridFigures grid =
+        bake_texture(name, *desc_.textures.at(name).bake, users, *out_.camera, texture);
     Figures& figures = out_.figures[texture_name(name)];
     figures.build_s += seconds_since(start);
     figures.memory_bytes = texture.memory_bytes();
+    figures.grid = grid;
     out_.structures["texture." + name].memory_bytes = texture.memory_bytes();
-    figures.grid = grid_figures(*texture.grid());
-    time_lookups(texture, points, *figures.grid);
-  }
-
-  struct BakeSurfaces {
-    std::vector<std::pair<const Shape*, glm::mat4>> placed;  // each shape, to texture space
-    float margin = 0.0f;  // how far the true surfaces may stray from the triangles
-  };
-
-  // The surfaces a baked texture is read on, refusing what the bake cannot see and a band
-  // past kMaxBakeBytes (estimated before anything is allocated).
-  BakeSurfaces bake_surfaces(const std::string& name, const BakedSolidTexture& texture,
-                             const SolidBakeDesc& desc) {
-    BakeSurfaces out;
-    double area = 0.0;
-    for (const std::shared_ptr<const Shape>& shape : baked_users_[name]) {
-      if (!std::isfinite(shape->tessellation_error())) {
-        throw SceneError(desc.loc, "texture '" + name + "' cannot be baked for object '" +
-                                       shape->object() +
-                                       "': its surface is made inside Embree (method = "
-                                       "\"embree_subdiv\"); drop 'bake' or use method = "
-                                       "\"opensubdiv\"");
-      }
-      const glm::mat4 to_texture =
-          texture.exact().placement().texture_from_space *
-          (texture.uses_object_point() ? shape->object_from_world() : glm::mat4(1.0f));
-      out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
-      area += triangle_area(*shape->triangles(), to_texture);
-      out.placed.emplace_back(shape.get(), to_texture);
-    }
-    // The band: its area times its thickness in voxels, 4 bytes a voxel, half again for the
-    // leaves it fills partly; and the surface samples, S/2 apart, 12 bytes each.
-    const double s = texture.voxel_size();
-    const double voxels = area / (s * s) * (2.0 * texture.dilation(out.margin) + 1.0);
-    const double bytes = voxels * 4.0 * 1.5 + area / (0.25 * s * s) * 2.0 * 12.0;
-    if (bytes > double(kMaxBakeBytes)) {
-      const double gib = double(uint64_t(1) << 30);
-      throw SceneError(desc.loc, "texture '" + name + "': a bake at voxel_size " +
-                                     format_number(s) + " would hold about " +
-                                     format_number(std::round(bytes / gib * 10.0) / 10.0) +
-                                     " GiB for its surfaces' area " + format_number(area) +
-                                     ", more than " + format_number(double(kMaxBakeBytes) / gib) +
-                                     " GiB: raise 'voxel_size'");
-    }
-    return out;
   }
 
   unsigned add_shape(std::shared_ptr<const Shape> shape, int material) {

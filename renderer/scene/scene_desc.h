@@ -70,7 +70,7 @@ enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSo
 
 // A solid texture stored in a narrow-band grid (textures/solid/baked_solid.h).
 struct SolidBakeDesc {
-  float voxel_size = 0.01f;  // in the texture's own units
+  float voxel_size = 0.0f;  // in the texture's own units; 0: "auto", from the camera
   BakedSolidTexture::Sampling sampling = BakedSolidTexture::Sampling::kTrilinear;
   FileLoc loc;
 };

@@ -58,9 +58,12 @@ void read_solid(TableReader& r, TextureDesc& texture) {
   if (std::optional<TableReader> bake = r.table("bake")) {
     SolidBakeDesc& b = texture.bake.emplace();
     b.loc = bake->loc();
-    b.voxel_size = static_cast<float>(
-        bake->as_number(bake->require("voxel_size", "a number > 0, in the texture's units"),
-                        "'voxel_size'", Range::above_up_to(0, 1e6)));
+    const toml::node& size =
+        bake->require("voxel_size", "a number > 0 in the texture's units, or \"auto\"");
+    if (!size.is_string() || *size.value<std::string>() != "auto") {
+      b.voxel_size = static_cast<float>(
+          bake->as_number(size, "'voxel_size'", Range::above_up_to(0, 1e6)));
+    }
     b.sampling = bake->choice("sampling", b.sampling, grid_sampling_names());
     bake->finish();
     if (r.get("filter")) {

@@ -13,7 +13,8 @@ BakedSolidTexture::BakedSolidTexture(std::shared_ptr<const ProceduralSolidTextur
 
 int BakedSolidTexture::dilation(float margin) const {
   // Samples S/2 apart: a surface point's voxel is at most one from a sample's.
-  return VdbGrid::sampling_reach(sampling_) + 1 + int(std::ceil(std::max(margin, 0.0f) / voxel_size_));
+  return VdbGrid::sampling_reach(sampling_) + 1 +
+         int(std::ceil(std::max(margin, 0.0f) / voxel_size_));
 }
 
 void BakedSolidTexture::bake(const std::vector<glm::vec3>& points, float margin) {
@@ -53,8 +54,7 @@ void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, flo
     const glm::vec3 a(to_texture * glm::vec4(mesh.positions[t.x], 1.0f));
     const glm::vec3 b(to_texture * glm::vec4(mesh.positions[t.y], 1.0f));
     const glm::vec3 c(to_texture * glm::vec4(mesh.positions[t.z], 1.0f));
-    const float longest =
-        std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    const float longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
     const int n = std::max(1, int(std::ceil(longest / spacing)));
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {

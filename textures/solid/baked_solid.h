@@ -37,8 +37,10 @@ class BakedSolidTexture : public GridTexture {
   using Sampling = VdbGrid::Sampling;
   static constexpr float kBackground = 0.5f;
 
+  // voxel_size 0: set_voxel_size before the bake.
   BakedSolidTexture(std::shared_ptr<const ProceduralSolidTexture> exact, float voxel_size,
                     Sampling sampling);
+  void set_voxel_size(float voxel_size) { voxel_size_ = voxel_size; }
 
   // Stores the grid around `points` (texture space), the true surface within `margin` of
   // them.

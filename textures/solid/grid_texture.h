@@ -14,9 +14,10 @@ namespace mapray {
 
 // The scene names of VdbGrid's samplings, the default (trilinear) first.
 inline const NamedValues<VdbGrid::Sampling>& grid_sampling_names() {
-  static const NamedValues<VdbGrid::Sampling> names = {{"trilinear", VdbGrid::Sampling::kTrilinear},
-                                                       {"point", VdbGrid::Sampling::kPoint},
-                                                       {"quadratic", VdbGrid::Sampling::kQuadratic}};
+  static const NamedValues<VdbGrid::Sampling> names = {
+      {"trilinear", VdbGrid::Sampling::kTrilinear},
+      {"point", VdbGrid::Sampling::kPoint},
+      {"quadratic", VdbGrid::Sampling::kQuadratic}};
   return names;
 }
 

@@ -56,9 +56,7 @@ class ProceduralSolidTexture : public Texture {
   void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
   void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;
   bool uses_footprint() const override { return filter_ == Filter::kClamp; }
-  bool uses_object_point() const override {
-    return params_.placement.space == SolidSpace::kObject;
-  }
+  bool uses_object_point() const override { return params_.placement.space == SolidSpace::kObject; }
   size_t memory_bytes() const override { return 0; }
 
   // The value in [0, 1] at a point of texture space under a footprint of width `width` there

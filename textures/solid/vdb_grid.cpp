@@ -64,8 +64,8 @@ VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
   return VdbGrid(std::move(impl));
 }
 
-VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
-                             int dilation, const std::function<float(const glm::vec3&)>& field,
+VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size, int dilation,
+                             const std::function<float(const glm::vec3&)>& field,
                              float background) {
   auto impl = empty(voxel_size, background);
   openvdb::FloatGrid& grid = *impl->grid;
@@ -74,13 +74,12 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
     for (const glm::vec3& p : points) accessor.setValueOn(holding_voxel(grid, p), background);
   }
   if (dilation > 0) {
-    openvdb::tools::dilateActiveValues(grid.tree(), dilation,
-                                       openvdb::tools::NN_FACE_EDGE_VERTEX,
+    openvdb::tools::dilateActiveValues(grid.tree(), dilation, openvdb::tools::NN_FACE_EDGE_VERTEX,
                                        openvdb::tools::EXPAND_TILES);
   }
   const openvdb::math::Transform& transform = grid.transform();
   openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
-  leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+  leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
     for (auto voxel = leaf.beginValueOn(); voxel; ++voxel) {
       const openvdb::Vec3d centre = transform.indexToWorld(voxel.getCoord());
       voxel.setValue(field(glm::vec3(float(centre.x()), float(centre.y()), float(centre.z()))));
@@ -123,14 +122,14 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   if (!base) {
     std::string listed;
     for (const std::string& n : names) listed += (listed.empty() ? "'" : ", '") + n + "'";
-    throw VdbFileError("'" + path + "' has no grid named '" + name + "' (its grids: " +
-                       (listed.empty() ? "none" : listed) + ")",
+    throw VdbFileError("'" + path + "' has no grid named '" + name +
+                           "' (its grids: " + (listed.empty() ? "none" : listed) + ")",
                        true);
   }
   openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   if (!grid) {
     throw VdbFileError("grid '" + name + "' of '" + path + "' holds " + base->valueType() +
-                       " values; a float grid is needed",
+                           " values; a float grid is needed",
                        true);
   }
   auto impl = std::make_unique<Impl>();

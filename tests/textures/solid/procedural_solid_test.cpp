@@ -6,8 +6,10 @@
 #include <cmath>
 #include <string>
 
+#include "renderer/core/errors.h"
 #include "renderer/metrics.h"
 #include "renderer/render.h"
+#include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "textures/solid/procedural_solid.h"
 
@@ -95,6 +97,31 @@ TEST(ProceduralSolid, BakedTextureCoversTheSurfacesThatUseIt) {
   EXPECT_GT(figures.memory_bytes, 0u);
   EXPECT_GT(figures.grid->lookups_per_s, 0.0);
   EXPECT_GT(compare_images(grid.film, exact.film).psnr_db, 35.0);
+}
+
+// voxel_size = "auto" is the pixel footprint where the camera sees the surface finest: twice
+// the resolution, half the voxel. An explicit voxel size too fine for the memory cap is refused
+// before anything is allocated.
+TEST(ProceduralSolid, AutoVoxelSizeFollowsThePixelsAndTheCapIsKept) {
+  auto voxel = [](const std::string& resolution) {
+    std::string scene = turned_marble(0.0f, "object");
+    scene.replace(scene.find("colors ="), 0, "bake = { voxel_size = \"auto\" }\n");
+    scene.replace(scene.find("resolution = [64, 64]"), 21, "resolution = " + resolution);
+    const auto built = build_scene(load_scene_from_string(scene, "a.toml"), 1);
+    return built->figures.at("textures.marble").grid->voxel_size;
+  };
+  const double coarse = voxel("[64, 64]"), fine = voxel("[128, 128]");
+  EXPECT_GT(coarse, 0.0);
+  EXPECT_NEAR(fine / coarse, 0.5, 0.03);
+  std::string tiny = turned_marble(0.0f, "object");
+  tiny.replace(tiny.find("colors ="), 0, "bake = { voxel_size = 1e-5 }\n");
+  try {
+    build_scene(load_scene_from_string(tiny, "t.toml"), 1);
+    ADD_FAILURE() << "a 1e-5 bake of a sphere was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raise 'voxel_size'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ProceduralSolid, FootprintFadesToTheMean) {

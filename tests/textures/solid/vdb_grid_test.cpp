@@ -114,13 +114,14 @@ TEST(VdbGrid, NarrowBandHoldsWhatLookupsOnTheSurfaceRead) {
   for (const glm::vec3& p : sphere_points(0.013f)) {  // other points, finer
     const glm::vec3 lower = glm::floor(p / s);
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::ivec3 ijk = glm::ivec3(lower) + glm::ivec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+      const glm::ivec3 ijk =
+          glm::ivec3(lower) + glm::ivec3(corner & 1, (corner >> 1) & 1, corner >> 2);
       missing += !band.holds(glm::vec3(ijk) * s);
     }
   }
   EXPECT_EQ(missing, 0u);
   EXPECT_EQ(band.voxel({50, 0, 0}), smooth(glm::vec3(50, 0, 0) * s));  // on the surface: stored
-  EXPECT_EQ(band.voxel({0, 0, 0}), 9.0f);  // the centre: background
+  EXPECT_EQ(band.voxel({0, 0, 0}), 9.0f);                              // the centre: background
   const uint64_t box = 101ull * 101ull * 101ull;  // voxels -50..50 on each axis
   EXPECT_LT(band.active_voxel_count(), box / 4);  // a shell a few voxels thick
   EXPECT_LT(band.memory_bytes(), band.dense_bytes());
@@ -165,8 +166,8 @@ TEST(VdbGrid, FileRoundTripIsExact) {
   EXPECT_EQ(read.metadata("mapray.texture"), "band");
   EXPECT_FLOAT_EQ(read.voxel_size(), 0.04f);
   for (const glm::vec3& p : sphere_points(0.05f)) {
-    for (auto sampling : {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kTrilinear,
-                          VdbGrid::Sampling::kQuadratic})
+    for (auto sampling :
+         {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kTrilinear, VdbGrid::Sampling::kQuadratic})
       ASSERT_EQ(read.sample(p, sampling), band.sample(p, sampling));
   }
 }

@@ -62,8 +62,7 @@ TEST(VdbTexture, RefusesWhatItCannotRead) {
   try {
     build_scene(load_scene_from_string(ball_scene(kAsset, "smoke", 0.9f), "s.toml"), 1);
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'velocity')"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'velocity')"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(error_at(ball_scene(kAsset + ".missing", "density", 0.9f)).line, 8);  // file = ...

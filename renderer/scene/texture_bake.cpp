@@ -1,0 +1,155 @@
+#include "renderer/scene/texture_bake.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/stopwatch.h"
+#include "renderer/core/warnings.h"
+#include "renderer/scene/toml_reader.h"
+
+namespace mapray {
+
+namespace {
+
+// The longest a unit vector can become under the matrix's linear part (its largest column,
+// a bound for the rotations and scales of transforms).
+float largest_scale(const glm::mat4& m) {
+  return std::max(
+      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+}
+
+struct BakeSurfaces {
+  std::vector<std::pair<const Shape*, glm::mat4>> placed;  // each shape, to texture space
+  float margin = 0.0f;  // how far the true surfaces may stray from the triangles
+  double area = 0.0;    // the triangles', in texture space
+};
+
+BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
+                           const std::vector<const Shape*>& users,
+                           const BakedSolidTexture& texture) {
+  BakeSurfaces out;
+  for (const Shape* shape : users) {
+    if (!std::isfinite(shape->tessellation_error())) {
+      throw SceneError(desc.loc, "texture '" + name + "' cannot be baked for object '" +
+                                     shape->object() +
+                                     "': its surface is made inside Embree (method = "
+                                     "\"embree_subdiv\"); drop 'bake' or use method = "
+                                     "\"opensubdiv\"");
+    }
+    const glm::mat4 to_texture =
+        texture.exact().placement().texture_from_space *
+        (texture.uses_object_point() ? shape->object_from_world() : glm::mat4(1.0f));
+    out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
+    out.area += triangle_area(*shape->triangles(), to_texture);
+    out.placed.emplace_back(shape, to_texture);
+  }
+  return out;
+}
+
+// The band's bytes at voxel size s: its area times its thickness in voxels, 4 bytes a voxel,
+// half again for the leaves it fills partly; and the surface samples, s/2 apart, 12 bytes each.
+double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& texture, double s) {
+  const double thickness = 2.0 * texture.dilation(surfaces.margin) + 1.0;
+  return surfaces.area / (s * s) * thickness * 4.0 * 1.5 + surfaces.area / (0.25 * s * s) * 24.0;
+}
+
+// One voxel per pixel where the camera sees the surfaces finest (0 when it sees none).
+float finest_footprint(const BakeSurfaces& surfaces, const Camera& camera) {
+  float finest = INFINITY;
+  const CameraFrame& eye = camera.frame();
+  for (const auto& [shape, to_texture] : surfaces.placed) {
+    const std::shared_ptr<const TriangleMesh> triangles = shape->triangles();  // may be made now
+    const TriangleMesh& mesh = *triangles;
+    float longest = 0.0f;
+    for (const glm::uvec3& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        longest =
+            std::max(longest, glm::distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]));
+    std::vector<glm::vec3> points;
+    sample_triangles(mesh, glm::mat4(1.0f), std::max(longest / 32.0f, 1e-6f), points);
+    const float scale = largest_scale(to_texture);
+    for (const glm::vec3& p : points) {
+      const float depth = glm::dot(p - eye.position, eye.forward);
+      if (depth <= 0.0f || !camera.may_see_segment(p, p, 0.0f)) continue;
+      finest = std::min(finest, camera.pixel_size_at(depth) * scale);
+    }
+  }
+  return std::isfinite(finest) ? finest : 0.0f;
+}
+
+// A baked grid's lookups against the exact function's, timed on one thread at (up to
+// 100 000 of) the surface points the band was made from.
+void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points,
+                  GridFigures& figures) {
+  const size_t step = std::max<size_t>(1, points.size() / 100000);
+  auto rate = [&](auto&& lookup) {
+    const auto start = std::chrono::steady_clock::now();
+    float sum = 0.0f;
+    size_t n = 0;
+    for (size_t i = 0; i < points.size(); i += step, ++n) sum += lookup(points[i]);
+    const double s = seconds_since(start);
+    volatile float keep = sum;  // the loop is not optimised away
+    (void)keep;
+    return s > 0.0 ? double(n) / s : 0.0;
+  };
+  figures.lookups_per_s = rate([&](const glm::vec3& p) { return texture.sample(p); });
+  figures.exact_per_s = rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); });
+}
+
+}  // namespace
+
+GridFigures grid_figures(const VdbGrid& grid) {
+  GridFigures figures;
+  figures.voxel_size = grid.voxel_size();
+  figures.active_voxels = grid.active_voxel_count();
+  figures.leaf_nodes = grid.leaf_count();
+  figures.dense_bytes = grid.dense_bytes();
+  return figures;
+}
+
+GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
+                         const std::vector<const Shape*>& users, const Camera& camera,
+                         BakedSolidTexture& texture) {
+  const BakeSurfaces surfaces = bake_surfaces(name, desc, users, texture);
+  const double gib = double(uint64_t(1) << 30), cap = double(kMaxBakeBytes);
+  double s = desc.voxel_size;
+  if (s == 0.0 && !surfaces.placed.empty()) {  // "auto"
+    s = finest_footprint(surfaces, camera);
+    if (s == 0.0) {
+      throw SceneError(desc.loc, "texture '" + name +
+                                     "': voxel_size \"auto\" found no surface of it in view; "
+                                     "give a voxel size");
+    }
+    const double bytes = estimated_bytes(surfaces, texture, s);
+    if (bytes > cap) {
+      const double fit = s * std::sqrt(bytes / cap) * 1.05;
+      report_warning("texture '" + name + "': voxel_size \"auto\" would be " + format_number(s) +
+                     " (" + format_number(std::round(bytes / gib * 10.0) / 10.0) +
+                     " GiB); coarsened to " + format_number(fit) + " to fit " +
+                     format_number(cap / gib) + " GiB");
+      s = fit;
+    }
+  }
+  if (s == 0.0) s = 1.0;  // "auto" with no surface to bake: an empty grid
+  texture.set_voxel_size(float(s));
+  const double bytes = estimated_bytes(surfaces, texture, s);
+  if (bytes > cap * 1.1) {
+    throw SceneError(
+        desc.loc, "texture '" + name + "': a bake at voxel_size " + format_number(s) +
+                      " would hold about " + format_number(std::round(bytes / gib * 10.0) / 10.0) +
+                      " GiB for its surfaces' area " + format_number(surfaces.area) +
+                      ", more than " + format_number(cap / gib) + " GiB: raise 'voxel_size'");
+  }
+  std::vector<glm::vec3> points;
+  for (const auto& [shape, to_texture] : surfaces.placed)
+    sample_triangles(*shape->triangles(), to_texture, 0.5f * float(s), points);
+  texture.bake(points, surfaces.margin);
+  GridFigures figures = grid_figures(*texture.grid());
+  time_lookups(texture, points, figures);
+  return figures;
+}
+
+}  // namespace mapray
