@@ -67,8 +67,9 @@ struct FigureGroups {
 // "technique_to_ray_speedup", "technique_queries_per_s", "ray_queries_per_s",
 // "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
 // "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
-// "bvh_bytes"}, "grid": {"voxel_size", "active_voxels", "leaf_nodes", "dense_bytes", "lookups_per_s",
-// "exact_per_s", "outside_fraction"}}; "lookups", "refinement" and "grid" only when measured.
+// "bvh_bytes"}, "grid": {"voxel_size", "active_voxels", "leaf_nodes", "dense_bytes",
+// "lookups_per_s", "exact_per_s", "outside_fraction"}}; "lookups", "refinement" and "grid" only
+// when measured.
 nlohmann::json figures_json(const Figures& figures);
 
 // The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...), with

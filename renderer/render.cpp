@@ -41,8 +41,7 @@ int resolve_threads(int requested) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,
-                         RayLog* log) {
+FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, RayLog* log) {
   // An arena, not a global limit: a reference and an approximation may render side by side.
   tbb::task_arena arena(resolve_threads(options.threads));
   Integrator integrator(scene);

@@ -162,12 +162,12 @@ void write_figure_rows(std::ostringstream& h, const Figures& f) {
   }
   if (f.grid) {
     const GridFigures& g = *f.grid;
-    row("grid: active voxels / leaves", std::to_string(g.active_voxels) + " / " +
-                                            std::to_string(g.leaf_nodes));
-    row("grid: bytes / a dense grid's", format_bytes(f.memory_bytes, 2) + " / " +
-                                            format_bytes(g.dense_bytes, 2));
-    row("lookups per second: grid / exact", format_number(g.lookups_per_s, "%.3g") + " / " +
-                                                format_number(g.exact_per_s, "%.3g"));
+    row("grid: active voxels / leaves",
+        std::to_string(g.active_voxels) + " / " + std::to_string(g.leaf_nodes));
+    row("grid: bytes / a dense grid's",
+        format_bytes(f.memory_bytes, 2) + " / " + format_bytes(g.dense_bytes, 2));
+    row("lookups per second: grid / exact",
+        format_number(g.lookups_per_s, "%.3g") + " / " + format_number(g.exact_per_s, "%.3g"));
     row("lookups outside the grid", percent(g.outside_fraction));
   }
   if (!f.lookups) return;

@@ -10,12 +10,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "renderer/core/image_file_module.h"
 #include "renderer/bake.h"
 #include "renderer/bench.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
+#include "renderer/core/image_file_module.h"
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
 #include "renderer/core/warnings.h"

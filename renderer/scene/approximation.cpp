@@ -65,8 +65,7 @@ Approximation solid_texture(const std::string& name, const TextureDesc& texture,
   const float voxel = texture.bake->voxel_size;
   a.setting = "bake = { voxel_size = " + (voxel > 0.0f ? format_number(voxel) : "\"auto\"") +
               ", sampling = \"" +
-              std::string(name_of(grid_sampling_names(), texture.bake->sampling)) +
-              "\" }";
+              std::string(name_of(grid_sampling_names(), texture.bake->sampling)) + "\" }";
   a.is_reference = false;
   a.swap_for_reference = [name](SceneDesc& s) {
     TextureDesc& t = s.textures.at(name);
@@ -100,8 +99,7 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
       out.push_back(solid_texture(name, texture, in_use));
     } else if (texture.type == TextureType::kVdb) {  // data, its own reference: its figures
       const std::string setting = "grid = \"" + texture.vdb_grid + "\"";
-      Approximation a{texture_name(name), setting, setting, true, in_use, false,
-                      [](SceneDesc&) {}};
+      Approximation a{texture_name(name), setting, setting, true, in_use, false, [](SceneDesc&) {}};
       a.has_grid = true;
       out.push_back(a);
     }

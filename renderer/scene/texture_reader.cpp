@@ -61,14 +61,15 @@ void read_solid(TableReader& r, TextureDesc& texture) {
     const toml::node& size =
         bake->require("voxel_size", "a number > 0 in the texture's units, or \"auto\"");
     if (!size.is_string() || *size.value<std::string>() != "auto") {
-      b.voxel_size = static_cast<float>(
-          bake->as_number(size, "'voxel_size'", Range::above_up_to(0, 1e6)));
+      b.voxel_size =
+          static_cast<float>(bake->as_number(size, "'voxel_size'", Range::above_up_to(0, 1e6)));
     }
     b.sampling = bake->choice("sampling", b.sampling, grid_sampling_names());
     bake->finish();
     if (r.get("filter")) {
-      r.fail(r.loc_of("filter"), "a baked texture has no 'filter': its grid is the filter "
-                                 "(drop 'filter', or 'bake' to filter each lookup)");
+      r.fail(r.loc_of("filter"),
+             "a baked texture has no 'filter': its grid is the filter "
+             "(drop 'filter', or 'bake' to filter each lookup)");
     }
   }
 }

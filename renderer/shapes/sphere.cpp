@@ -50,7 +50,8 @@ void SphereDesc::build(const ObjectDesc& object, ShapeSink& sink) const {
   if (tessellation > 0) {
     const glm::mat4 world_from_object = object.transform.world_from_object();
     sink.add(std::make_shared<const MeshShape>(
-        object.name, world_from_object, tessellated_sphere(tessellation, radius, world_from_object)));
+        object.name, world_from_object,
+        tessellated_sphere(tessellation, radius, world_from_object)));
     return;
   }
   // The scale is uniform (the loader checks), so the sphere stays a sphere.

@@ -259,7 +259,8 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[textures.n]\ntype = \"fbm\"\nfilter = \"point\"\nbake = { voxel_size = 1 }\n",
        4, 10, "a baked texture has no 'filter'"},
       {"bake_bad_sampling",
-       "format = 1\n[textures.n]\ntype = \"fbm\"\nbake = { voxel_size = 1, sampling = \"cubic\" }\n",
+       "format = 1\n[textures.n]\ntype = \"fbm\"\nbake = { voxel_size = 1, sampling = \"cubic\" "
+       "}\n",
        4, 37, "'sampling' must be one of \"trilinear\", \"point\", \"quadratic\""},
       {"displacement_level_too_deep",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[objects.p]\ntype = \"plane\"\n"
