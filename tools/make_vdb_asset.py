@@ -7,8 +7,8 @@ of the build or the tests, which read the committed file):
 
 The file holds two grids over a ball of radius 1 (voxel size 1/16, 40 voxels a side):
   density   float: 0.5 + 0.5 sin(4x) cos(3y) sin(5z) inside the ball, background 0 outside
-  velocity  vec3s: (-y, x, 0), the ball turning about its z axis (a grid of the wrong type for
-            a texture, for the error test)
+  velocity  vec3s: (-y, x, 0), the ball turning about its z axis (an RGB texture)
+  mask      bool: on inside the ball (a grid of a type no texture reads, for the error test)
 """
 
 import math
@@ -30,10 +30,12 @@ def main():
     path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "scenes", "assets", "smoke_ball.vdb")
     scalar = vdb.FloatGrid(background=0.0)
     vector = vdb.Vec3SGrid()
-    for grid, name in ((scalar, "density"), (vector, "velocity")):
+    mask = vdb.BoolGrid()
+    for grid, name in ((scalar, "density"), (vector, "velocity"), (mask, "mask")):
         grid.transform = vdb.createLinearTransform(voxelSize=VOXEL)
         grid.name = name
     scalar_access, vector_access = scalar.getAccessor(), vector.getAccessor()
+    mask_access = mask.getAccessor()
     for i in range(-REACH, REACH + 1):
         for j in range(-REACH, REACH + 1):
             for k in range(-REACH, REACH + 1):
@@ -42,8 +44,9 @@ def main():
                     continue
                 scalar_access.setValueOn((i, j, k), density(x, y, z))
                 vector_access.setValueOn((i, j, k), (-y, x, 0.0))
+                mask_access.setValueOn((i, j, k), True)
     scalar["written_by"] = "tools/make_vdb_asset.py (pyopenvdb)"
-    vdb.write(path, grids=[scalar, vector])
+    vdb.write(path, grids=[scalar, vector, mask])
     print(f"wrote {path}: {scalar.activeVoxelCount()} voxels per grid")
 
 

@@ -15,8 +15,13 @@
 namespace mapray {
 
 struct VdbGrid::Impl {
-  openvdb::FloatGrid::Ptr grid;
+  openvdb::FloatGrid::Ptr grid;    // a float grid, or
+  openvdb::Vec3SGrid::Ptr vector;  // a vector grid (read from a file)
   float voxel_size = 1.0f;
+
+  const openvdb::GridBase& base() const {
+    return grid ? static_cast<const openvdb::GridBase&>(*grid) : *vector;
+  }
 };
 
 VdbGrid::VdbGrid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -39,7 +44,29 @@ std::unique_ptr<VdbGrid::Impl> VdbGrid::empty(float voxel_size, float background
 
 namespace {
 
-openvdb::Coord holding_voxel(const openvdb::FloatGrid& grid, const glm::vec3& p) {
+// Sampling the tree directly (no accessor cache) keeps lookups const and thread-safe.
+template <typename Tree, typename Value>
+Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampling sampling) {
+  Value value{};
+  switch (sampling) {
+    case VdbGrid::Sampling::kPoint:
+      openvdb::tools::PointSampler::sample(tree, index, value);
+      break;
+    case VdbGrid::Sampling::kTrilinear:
+      openvdb::tools::BoxSampler::sample(tree, index, value);
+      break;
+    case VdbGrid::Sampling::kQuadratic:
+      openvdb::tools::QuadraticSampler::sample(tree, index, value);
+      break;
+  }
+  return value;
+}
+
+float luminance(const openvdb::Vec3s& v) {
+  return 0.2126f * v.x() + 0.7152f * v.y() + 0.0722f * v.z();
+}
+
+openvdb::Coord holding_voxel(const openvdb::GridBase& grid, const glm::vec3& p) {
   return openvdb::Coord::round(grid.transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z)));
 }
 
@@ -89,21 +116,27 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
 }
 
 float VdbGrid::sample(const glm::vec3& p, Sampling sampling) const {
-  const openvdb::Vec3d index = impl_->grid->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
-  const openvdb::FloatTree& tree = impl_->grid->tree();
-  float value = 0.0f;
-  switch (sampling) {
-    case Sampling::kPoint:
-      openvdb::tools::PointSampler::sample(tree, index, value);
-      break;
-    case Sampling::kTrilinear:
-      openvdb::tools::BoxSampler::sample(tree, index, value);
-      break;
-    case Sampling::kQuadratic:
-      openvdb::tools::QuadraticSampler::sample(tree, index, value);
-      break;
+  const openvdb::Vec3d index =
+      impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  if (impl_->vector) {
+    return luminance(
+        sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(impl_->vector->tree(), index, sampling));
   }
-  return value;
+  return sample_tree<openvdb::FloatTree, float>(impl_->grid->tree(), index, sampling);
+}
+
+glm::vec3 VdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling) const {
+  const openvdb::Vec3d index =
+      impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  if (!impl_->vector)
+    return glm::vec3(sample_tree<openvdb::FloatTree, float>(impl_->grid->tree(), index, sampling));
+  const openvdb::Vec3s v =
+      sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(impl_->vector->tree(), index, sampling);
+  return {v.x(), v.y(), v.z()};
+}
+
+bool VdbGrid::is_vector() const {
+  return impl_->vector != nullptr;
 }
 
 VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
@@ -126,21 +159,21 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
                            "' (its grids: " + (listed.empty() ? "none" : listed) + ")",
                        true);
   }
-  openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
-  if (!grid) {
+  auto impl = std::make_unique<Impl>();
+  impl->grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+  impl->vector = openvdb::gridPtrCast<openvdb::Vec3SGrid>(base);
+  if (!impl->grid && !impl->vector) {
     throw VdbFileError("grid '" + name + "' of '" + path + "' holds " + base->valueType() +
-                           " values; a float grid is needed",
+                           " values; a float or vec3s grid is needed",
                        true);
   }
-  auto impl = std::make_unique<Impl>();
-  impl->grid = grid;
-  impl->voxel_size = float(grid->voxelSize()[0]);
+  impl->voxel_size = float(base->voxelSize()[0]);
   return VdbGrid(std::move(impl));
 }
 
 void VdbGrid::write(const std::string& path, const std::string& name,
                     const std::vector<std::pair<std::string, std::string>>& metadata) const {
-  openvdb::FloatGrid::Ptr grid = impl_->grid->deepCopy();
+  openvdb::GridBase::Ptr grid = impl_->base().deepCopyGrid();
   grid->setName(name);
   for (const auto& [key, value] : metadata) grid->insertMeta(key, openvdb::StringMetadata(value));
   const std::string temporary = path + ".partial";
@@ -161,52 +194,52 @@ void VdbGrid::write(const std::string& path, const std::string& name,
 }
 
 std::string VdbGrid::metadata(const std::string& key) const {
-  const auto value = impl_->grid->getMetadata<openvdb::StringMetadata>(key);
+  const auto value = impl_->base().getMetadata<openvdb::StringMetadata>(key);
   return value ? value->value() : std::string();
 }
 
 bool VdbGrid::holds(const glm::vec3& p) const {
-  return impl_->grid->tree().isValueOn(holding_voxel(*impl_->grid, p));
+  const openvdb::Coord ijk = holding_voxel(impl_->base(), p);
+  return impl_->vector ? impl_->vector->tree().isValueOn(ijk) : impl_->grid->tree().isValueOn(ijk);
 }
 
 float VdbGrid::sample(const glm::vec3& p) const {
-  // Sampling the tree directly (no accessor cache) keeps this const and thread-safe.
-  const openvdb::Vec3d index = impl_->grid->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
-  float value = 0.0f;
-  openvdb::tools::BoxSampler::sample(impl_->grid->tree(), index, value);
-  return value;
+  return sample(p, Sampling::kTrilinear);
 }
 
 float VdbGrid::voxel(const glm::ivec3& ijk) const {
-  return impl_->grid->tree().getValue(openvdb::Coord(ijk.x, ijk.y, ijk.z));
+  const openvdb::Coord at(ijk.x, ijk.y, ijk.z);
+  return impl_->vector ? luminance(impl_->vector->tree().getValue(at))
+                       : impl_->grid->tree().getValue(at);
 }
 
 float VdbGrid::voxel_size() const {
   return impl_->voxel_size;
 }
 float VdbGrid::background() const {
-  return impl_->grid->background();
+  return impl_->vector ? luminance(impl_->vector->background()) : impl_->grid->background();
 }
 uint64_t VdbGrid::active_voxel_count() const {
-  return impl_->grid->activeVoxelCount();
+  return impl_->base().activeVoxelCount();
 }
 uint64_t VdbGrid::leaf_count() const {
-  return impl_->grid->tree().leafCount();
+  return impl_->base().baseTree().leafCount();
 }
 uint64_t VdbGrid::dense_bytes() const {
-  const openvdb::CoordBBox box = impl_->grid->evalActiveVoxelBoundingBox();
+  const openvdb::CoordBBox box = impl_->base().evalActiveVoxelBoundingBox();
   if (box.empty()) return 0;
   using Leaf = openvdb::FloatTree::LeafNodeType;
   uint64_t leaves = 1;
   for (int axis = 0; axis < 3; ++axis)
     leaves *= uint64_t((box.dim()[axis] + int(Leaf::DIM) - 1) / int(Leaf::DIM));
   // This grid's tree above its leaves, and every leaf of the box.
-  const uint64_t leaf_bytes = Leaf().memUsage();
-  const uint64_t tree_bytes = memory_bytes() - impl_->grid->tree().leafCount() * leaf_bytes;
+  const uint64_t leaf_bytes =
+      impl_->vector ? openvdb::Vec3STree::LeafNodeType().memUsage() : Leaf().memUsage();
+  const uint64_t tree_bytes = memory_bytes() - leaf_count() * leaf_bytes;
   return tree_bytes + leaves * leaf_bytes;
 }
 uint64_t VdbGrid::memory_bytes() const {
-  return impl_->grid->memUsage();
+  return impl_->base().memUsage();
 }
 
 }  // namespace mapray

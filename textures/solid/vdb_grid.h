@@ -70,8 +70,8 @@ class VdbGrid {
                              const std::function<float(const glm::vec3&)>& field,
                              float background = 0.0f);
 
-  // The float grid `name` of a .vdb file, with the file's own transform (voxel size and
-  // placement). Throws VdbFileError for a file that cannot be read, one without that grid
+  // The float or vec3s grid `name` of a .vdb file, with the file's own transform (voxel size
+  // and placement). Throws VdbFileError for a file that cannot be read, one without that grid
   // (naming the grids it has) and a grid of another type (naming it).
   static VdbGrid read(const std::string& path, const std::string& name);
   // Writes the grid as `name`, with string metadata, to a temporary file renamed to `path`
@@ -88,7 +88,12 @@ class VdbGrid {
   // The trilinear interpolation of the voxel values around the world point `p`. Safe to call
   // from many threads at once.
   float sample(const glm::vec3& p) const;
+  // A vector grid's luminance (Rec. 709).
   float sample(const glm::vec3& p, Sampling sampling) const;
+  // A vector grid's value (x, y, z as r, g, b), a float grid's as grey.
+  glm::vec3 sample_rgb(const glm::vec3& p, Sampling sampling) const;
+  // Whether it is a vector grid (read from a file; bakes are float).
+  bool is_vector() const;
   // Whether the voxel holding p is stored (lookups elsewhere read the background).
   bool holds(const glm::vec3& p) const;
   // The value stored at voxel (i, j, k), or the background.

@@ -15,7 +15,14 @@ VdbTexture::VdbTexture(VdbGrid grid, SolidPlacement placement, VdbGrid::Sampling
 float VdbTexture::value(const TextureQuery& query) const {
   const glm::vec3 p = placement_.point(query);
   if (!grid_.holds(p)) count_outside();
-  return grid_.sample(p, sampling_);
+  return grid_.sample(p, sampling_);  // a vector grid's luminance
+}
+
+glm::vec3 VdbTexture::color(const TextureQuery& query) const {
+  if (!grid_.is_vector()) return ramp_color(colors_, value(query));
+  const glm::vec3 p = placement_.point(query);
+  if (!grid_.holds(p)) count_outside();
+  return glm::clamp(grid_.sample_rgb(p, sampling_), glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
 void VdbTexture::eval_float(std::span<const TextureQuery> queries, std::span<float> out) const {
@@ -25,7 +32,7 @@ void VdbTexture::eval_float(std::span<const TextureQuery> queries, std::span<flo
 
 void VdbTexture::eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const {
   count_lookups(queries.size());
-  for (size_t i = 0; i < queries.size(); ++i) out[i] = ramp_color(colors_, value(queries[i]));
+  for (size_t i = 0; i < queries.size(); ++i) out[i] = color(queries[i]);
 }
 
 }  // namespace mapray

@@ -1,9 +1,11 @@
-// A 3D bitmap read from a .vdb file (`type = "vdb"`): the float grid a tool wrote, sampled at
+// A 3D bitmap read from a .vdb file (`type = "vdb"`): the float or vector grid a tool wrote,
+// sampled at
 // the hit's object-space (or world) point, mapped by the texture's own transform and then by
 // the grid's (its voxel size and placement, as the file gives them).
 //
-// Method: OpenVDB's samplers (point, trilinear, quadratic; vdb_grid.h). The value is a height,
-// or through a colour ramp (solid_placement.h) an albedo, clamped to [0, 1] there.
+// Method: OpenVDB's samplers (point, trilinear, quadratic; vdb_grid.h). A float grid's value is
+// a height, or through a colour ramp (solid_placement.h) an albedo; a vector grid's (x, y, z)
+// is an RGB albedo, and its luminance a height. Colours are clamped to [0, 1].
 // Outside the grid's stored voxels a lookup reads the grid's background; such lookups are
 // counted, and a render warns with their share.
 // Known failure modes: a grid stores its values at voxel centres, so detail finer than two
@@ -31,6 +33,7 @@ class VdbTexture : public GridTexture {
 
  private:
   float value(const TextureQuery& query) const;
+  glm::vec3 color(const TextureQuery& query) const;
 
   VdbGrid grid_;
   SolidPlacement placement_;

@@ -173,8 +173,8 @@ TEST(VdbGrid, FileRoundTripIsExact) {
 }
 
 // assets/smoke_ball.vdb, written by pyopenvdb (tools/make_vdb_asset.py): its float grid reads
-// back as the script computed it; its vector grid, a missing grid and a missing file are
-// refused with what is wrong.
+// back as the script computed it and its vector grid as RGB; a grid of another type, a missing
+// grid and a missing file are refused with what is wrong.
 TEST(VdbGrid, ReadsAFileAnotherToolWrote) {
   const std::string path = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
   const VdbGrid density = VdbGrid::read(path, "density");
@@ -196,8 +196,14 @@ TEST(VdbGrid, ReadsAFileAnotherToolWrote) {
     ADD_FAILURE() << "read " << grid << " of " << file;
     return std::string();
   };
-  EXPECT_NE(message(path, "velocity", true).find("holds vec3s values"), std::string::npos);
-  EXPECT_NE(message(path, "smoke", true).find("(its grids: 'density', 'velocity')"),
+  const VdbGrid velocity = VdbGrid::read(path, "velocity");  // (-y, x, 0), as RGB
+  EXPECT_TRUE(velocity.is_vector());
+  const glm::vec3 rgb = velocity.sample_rgb(glm::vec3(8, 4, 2) / 16.0f, VdbGrid::Sampling::kPoint);
+  EXPECT_NEAR(rgb.x, -4.0f / 16.0f, 1e-6f);
+  EXPECT_NEAR(rgb.y, 8.0f / 16.0f, 1e-6f);
+  EXPECT_EQ(rgb.z, 0.0f);
+  EXPECT_NE(message(path, "mask", true).find("holds bool values"), std::string::npos);
+  EXPECT_NE(message(path, "smoke", true).find("(its grids: 'density', 'mask', 'velocity')"),
             std::string::npos);
   EXPECT_NE(message(path + ".missing", "density", false).find("cannot read"), std::string::npos);
 }

@@ -57,12 +57,13 @@ FileLoc error_at(const std::string& scene) {
 }
 
 TEST(VdbTexture, RefusesWhatItCannotRead) {
-  EXPECT_EQ(error_at(ball_scene(kAsset, "velocity", 0.9f)).line, 9);  // grid = ...
+  EXPECT_EQ(error_at(ball_scene(kAsset, "mask", 0.9f)).line, 9);  // grid = ...
   EXPECT_EQ(error_at(ball_scene(kAsset, "smoke", 0.9f)).line, 9);
   try {
     build_scene(load_scene_from_string(ball_scene(kAsset, "smoke", 0.9f), "s.toml"), 1);
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'velocity')"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'mask', 'velocity')"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(error_at(ball_scene(kAsset + ".missing", "density", 0.9f)).line, 8);  // file = ...
