@@ -81,7 +81,8 @@ float finest_footprint(const BakeSurfaces& surfaces, const Camera& camera) {
 }
 
 // A baked grid's lookups against the exact function's, timed on one thread at (up to
-// 100 000 of) the surface points the band was made from.
+// 100 000 of) the surface points the band was made from: the best of 5 runs each, the two
+// alternating (noise only slows a run down).
 void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>& points,
                   GridFigures& figures) {
   const size_t step = std::max<size_t>(1, points.size() / 100000);
@@ -95,8 +96,13 @@ void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>
     (void)keep;
     return s > 0.0 ? double(n) / s : 0.0;
   };
-  figures.lookups_per_s = rate([&](const glm::vec3& p) { return texture.sample(p); });
-  figures.exact_per_s = rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); });
+  for (int run = 0; run < 5; ++run) {
+    figures.lookups_per_s = std::max(
+        figures.lookups_per_s, rate([&](const glm::vec3& p) { return texture.sample(p); }));
+    figures.exact_per_s =
+        std::max(figures.exact_per_s,
+                 rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); }));
+  }
 }
 
 }  // namespace
