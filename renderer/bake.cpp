@@ -29,7 +29,8 @@ BakeResult run_bake(const std::string& scene_path, const std::vector<Override>& 
   BakeResult result;
   for (const std::string& name : baked) {
     const auto found = built->grid_textures.find(name);
-    if (found == built->grid_textures.end() || !found->second->grid()) {
+    if (found == built->grid_textures.end() || !found->second->grid() ||
+        found->second->grid()->active_voxel_count() == 0) {
       result.summary += name + ": not baked (no object's material uses it)\n";
       continue;
     }
@@ -39,7 +40,7 @@ BakeResult run_bake(const std::string& scene_path, const std::vector<Override>& 
     grid.write(path, name,
                {{"mapray.scene", scene_path},
                 {"mapray.texture", name},
-                {"mapray.voxel_size", format_number(bake.voxel_size)},
+                {"mapray.voxel_size", format_number(grid.voxel_size())},
                 {"mapray.sampling", std::string(name_of(grid_sampling_names(), bake.sampling))}});
     result.files.push_back(path);
     result.summary += path + ": " + std::to_string(grid.active_voxel_count()) + " voxels, " +

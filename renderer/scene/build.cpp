@@ -84,6 +84,15 @@ class Builder {
     return texture;
   }
 
+  // A displacement's height: a baked texture's exact function (the surface must exist before
+  // the band around it, and Embree's displacement runs after the bake), else the texture.
+  std::shared_ptr<const Texture> height_texture(const std::string& name) {
+    std::shared_ptr<const Texture> made = texture(name);
+    if (auto baked = std::dynamic_pointer_cast<const BakedSolidTexture>(made))
+      return baked->exact_texture();
+    return made;
+  }
+
   // The shapes whose scene material reads a baked texture: the surfaces its band must cover.
   void note_baked_users(const ObjectDesc& object, const std::shared_ptr<const Shape>& shape) {
     const MaterialDesc& material = desc_.materials.at(object.material);
@@ -197,7 +206,7 @@ class Builder {
   DisplacementMap displacement_map(const ObjectDesc& object, const TriangleMesh& cage) {
     const DisplacementDesc& desc = object.displacement;
     const SubdivisionScheme scheme = desc.scheme.value_or(default_scheme(object, cage));
-    DisplacementMap map{texture(desc.texture), desc.scale, desc.level, scheme, desc.crease_angle};
+    DisplacementMap map{height_texture(desc.texture), desc.scale, desc.level, scheme, desc.crease_angle};
     map.max_edge_pixels = desc.sub_pixel ? kSubPixelEdge : desc.max_edge_pixels;
     map.flat_stretch = desc.sub_pixel ? 1.0f : desc.flat_stretch;
     if (desc.sub_pixel) {
@@ -205,7 +214,7 @@ class Builder {
       map.coarsen_to_fit = true;
     }
     if (!desc.bump_texture.empty()) {
-      map.bump_height = texture(desc.bump_texture);
+      map.bump_height = height_texture(desc.bump_texture);
       map.bump_scale = desc.bump_scale;
     }
     map.keep_undisplaced = object.undisplaced_shadows;
@@ -282,9 +291,9 @@ class Builder {
                                      std::to_string(kMaxDisplacedTriangles) +
                                      ": lower 'level' or raise 'max_edge_pixels'");
     }
-    EmbreeDisplacement displacement{texture(desc.texture), desc.scale, nullptr, 0.0f};
+    EmbreeDisplacement displacement{height_texture(desc.texture), desc.scale, nullptr, 0.0f};
     if (!desc.bump_texture.empty()) {
-      displacement.bump_height = texture(desc.bump_texture);
+      displacement.bump_height = height_texture(desc.bump_texture);
       displacement.bump_scale = desc.bump_scale;
     }
     auto result = std::make_shared<const EmbreeSubdivisionShape>(

@@ -14,11 +14,18 @@ namespace mapray {
 
 namespace {
 
-// The longest a unit vector can become under the matrix's linear part (its largest column,
-// a bound for the rotations and scales of transforms).
+// At least the longest a unit vector can become under the matrix's linear part: its
+// Frobenius norm, a bound of the spectral norm.
 float largest_scale(const glm::mat4& m) {
-  return std::max(
-      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+  const glm::mat3 l(m);
+  return std::sqrt(glm::dot(l[0], l[0]) + glm::dot(l[1], l[1]) + glm::dot(l[2], l[2]));
+}
+
+// The shortest its columns get: for a rotation and a scale, how much a unit vector shrinks at
+// most (what a footprint's finest extent in texture units needs).
+float smallest_scale(const glm::mat4& m) {
+  return std::min({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
+                   glm::length(glm::vec3(m[2]))});
 }
 
 struct BakeSurfaces {
@@ -49,11 +56,16 @@ BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
   return out;
 }
 
-// The band's bytes at voxel size s: its area times its thickness in voxels, 4 bytes a voxel,
-// half again for the leaves it fills partly; and the surface samples, s/2 apart, 12 bytes each.
-double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& texture, double s) {
+// The band's bytes at the texture's voxel size s: its area times its thickness in voxels, 4
+// bytes a voxel, half again for the leaves it fills partly; and the surface samples, s/2
+// apart as sample_triangles counts them, 12 bytes each, twice over while their vector grows.
+double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& texture) {
+  const double s = texture.voxel_size();
   const double thickness = 2.0 * texture.dilation(surfaces.margin) + 1.0;
-  return surfaces.area / (s * s) * thickness * 4.0 * 1.5 + surfaces.area / (0.25 * s * s) * 24.0;
+  double samples = 0.0;
+  for (const auto& [shape, to_texture] : surfaces.placed)
+    samples += triangle_sample_count(*shape->triangles(), to_texture, 0.5f * float(s));
+  return surfaces.area / (s * s) * thickness * 4.0 * 1.5 + samples * 24.0;
 }
 
 // One voxel per pixel where the camera sees the surfaces finest (0 when it sees none).
@@ -70,7 +82,7 @@ float finest_footprint(const BakeSurfaces& surfaces, const Camera& camera) {
             std::max(longest, glm::distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]));
     std::vector<glm::vec3> points;
     sample_triangles(mesh, glm::mat4(1.0f), std::max(longest / 32.0f, 1e-6f), points);
-    const float scale = largest_scale(to_texture);
+    const float scale = smallest_scale(to_texture);
     for (const glm::vec3& p : points) {
       const float depth = glm::dot(p - eye.position, eye.forward);
       if (depth <= 0.0f || !camera.may_see_segment(p, p, 0.0f)) continue;
@@ -98,7 +110,9 @@ void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>
   };
   for (int run = 0; run < 5; ++run) {
     figures.lookups_per_s = std::max(
-        figures.lookups_per_s, rate([&](const glm::vec3& p) { return texture.sample(p); }));
+        figures.lookups_per_s, rate([&](const glm::vec3& p) {  // as a lookup reads it
+          return texture.grid()->holds(p) ? texture.sample(p) : -texture.sample(p);
+        }));
     figures.exact_per_s =
         std::max(figures.exact_per_s,
                  rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); }));
@@ -129,7 +143,8 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
                                      "': voxel_size \"auto\" found no surface of it in view; "
                                      "give a voxel size");
     }
-    const double bytes = estimated_bytes(surfaces, texture, s);
+    texture.set_voxel_size(float(s));
+    const double bytes = estimated_bytes(surfaces, texture);
     if (bytes > cap) {
       const double fit = s * std::sqrt(bytes / cap) * 1.05;
       report_warning("texture '" + name + "': voxel_size \"auto\" would be " + format_number(s) +
@@ -141,7 +156,7 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
   }
   if (s == 0.0) s = 1.0;  // "auto" with no surface to bake: an empty grid
   texture.set_voxel_size(float(s));
-  const double bytes = estimated_bytes(surfaces, texture, s);
+  const double bytes = estimated_bytes(surfaces, texture);
   if (bytes > cap * 1.1) {
     throw SceneError(
         desc.loc, "texture '" + name + "': a bake at voxel_size " + format_number(s) +

@@ -32,6 +32,7 @@ float BakedSolidTexture::sample(const glm::vec3& p) const {
 float BakedSolidTexture::value(const TextureQuery& query) const {
   const glm::vec3 p = exact_->placement().point(query);
   if (!grid_) return exact_->value_at(p, 0.0f);
+  if (!std::isfinite(p.x + p.y + p.z)) return kBackground;
   if (!grid_->holds(p)) count_outside();
   return std::clamp(grid_->sample(p, sampling_), 0.0f, 1.0f);  // quadratic overshoots
 }
@@ -63,6 +64,20 @@ void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, flo
       }
     }
   }
+}
+
+double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture,
+                             float spacing) {
+  double count = 0.0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 a(to_texture * glm::vec4(mesh.positions[t.x], 1.0f));
+    const glm::vec3 b(to_texture * glm::vec4(mesh.positions[t.y], 1.0f));
+    const glm::vec3 c(to_texture * glm::vec4(mesh.positions[t.z], 1.0f));
+    const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    const double n = std::max(1.0, std::ceil(longest / double(spacing)));
+    count += (n + 1.0) * (n + 2.0) / 2.0;
+  }
+  return count;
 }
 
 double triangle_area(const TriangleMesh& mesh, const glm::mat4& to_texture) {

@@ -8,8 +8,8 @@
 // the sampling's spacing and as many as the triangles may stray from the true surface (a
 // sphere's tessellation). Each stored voxel holds the exact function at its centre. Lookups
 // read the grid (`sampling`: point, trilinear or quadratic) at the hit's texture-space point.
-// Before the bake (a displacement's heights, read while the surfaces are made) lookups read
-// the exact function.
+// Before the bake lookups read the exact function; a displacement is given the exact function
+// itself (renderer/scene/build.cpp: the surface must exist before the band around it).
 // Outside the band (a surface the bake did not see): the grid's background, 0.5, the middle of
 // every pattern's range; such lookups are counted (outside_fraction).
 // Known failure modes: detail finer than two voxels is lost (a bake is a low-pass filter
@@ -54,6 +54,7 @@ class BakedSolidTexture : public GridTexture {
   size_t memory_bytes() const override { return grid_ ? grid_->memory_bytes() : 0; }
 
   const ProceduralSolidTexture& exact() const { return *exact_; }
+  const std::shared_ptr<const ProceduralSolidTexture>& exact_texture() const { return exact_; }
   const VdbGrid* grid() const override { return grid_ ? &*grid_ : nullptr; }
   Sampling sampling() const { return sampling_; }
   float voxel_size() const { return voxel_size_; }
@@ -73,6 +74,10 @@ class BakedSolidTexture : public GridTexture {
 // corners included), mapped by `to_texture`, appended to `out`.
 void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing,
                       std::vector<glm::vec3>& out);
+// How many points sample_triangles makes (counted without making them: a long triangle
+// makes many, whatever its area).
+double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture,
+                             float spacing);
 // The triangles' total area after `to_texture` (what a bake's band covers).
 double triangle_area(const TriangleMesh& mesh, const glm::mat4& to_texture);
 

@@ -73,7 +73,9 @@ openvdb::Coord holding_voxel(const openvdb::GridBase& grid, const glm::vec3& p) 
 }  // namespace
 
 int VdbGrid::sampling_reach(Sampling sampling) {
-  return sampling == Sampling::kPoint ? 0 : 1;  // trilinear: floor..floor + 1; quadratic: +-1
+  // From the voxel holding p (round): trilinear reads floor..floor + 1, quadratic
+  // floor - 1..floor + 1, which is round - 2 when p's fraction is at least a half.
+  return sampling == Sampling::kPoint ? 0 : sampling == Sampling::kTrilinear ? 1 : 2;
 }
 
 VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
@@ -145,7 +147,7 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   std::vector<std::string> names;
   try {
     openvdb::io::File file(path);
-    file.open();
+    file.open(false);  // every leaf now: delayed loading would hide the grid's bytes
     for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
     if (file.hasGrid(name)) base = file.readGrid(name);
     file.close();

@@ -1,6 +1,7 @@
 // A float grid from a .vdb file as a texture; see vdb_texture.h.
 #include "textures/solid/vdb_texture.h"
 
+#include <cmath>
 #include <utility>
 
 namespace mapray {
@@ -14,6 +15,7 @@ VdbTexture::VdbTexture(VdbGrid grid, SolidPlacement placement, VdbGrid::Sampling
 
 float VdbTexture::value(const TextureQuery& query) const {
   const glm::vec3 p = placement_.point(query);
+  if (!std::isfinite(p.x + p.y + p.z)) return grid_.background();
   if (!grid_.holds(p)) count_outside();
   return grid_.sample(p, sampling_);  // a vector grid's luminance
 }
@@ -21,6 +23,7 @@ float VdbTexture::value(const TextureQuery& query) const {
 glm::vec3 VdbTexture::color(const TextureQuery& query) const {
   if (!grid_.is_vector()) return ramp_color(colors_, value(query));
   const glm::vec3 p = placement_.point(query);
+  if (!std::isfinite(p.x + p.y + p.z)) return glm::vec3(0.0f);
   if (!grid_.holds(p)) count_outside();
   return glm::clamp(grid_.sample_rgb(p, sampling_), glm::vec3(0.0f), glm::vec3(1.0f));
 }

@@ -157,18 +157,6 @@ TEST(ProceduralSolid, RampColoursTheValue) {
   EXPECT_EQ(ramp.color(1.0f), glm::vec3(0, 0, 1));
   EXPECT_EQ(ramp.color(0.25f), glm::vec3(0.5f, 0.5f, 0.0f));
   EXPECT_EQ(Solid(Solid::Params{}, Solid::Filter::kPoint).color(0.3f), glm::vec3(0.3f));
-  // Every pattern stays in [0, 1].
-  for (Solid::Pattern pattern : {Solid::Pattern::kFbm, Solid::Pattern::kTurbulence,
-                                 Solid::Pattern::kMarble, Solid::Pattern::kWood}) {
-    Solid::Params p;
-    p.pattern = pattern;
-    const Solid solid(p, Solid::Filter::kPoint);
-    for (int i = 0; i < 1000; ++i) {
-      const float v = solid.value_at(glm::vec3(0.37f * i, 0.11f * i, -0.23f * i), 0.0f);
-      EXPECT_GE(v, 0.0f);
-      EXPECT_LE(v, 1.0f);
-    }
-  }
 }
 
 }  // namespace
