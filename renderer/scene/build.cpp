@@ -206,7 +206,8 @@ class Builder {
   DisplacementMap displacement_map(const ObjectDesc& object, const TriangleMesh& cage) {
     const DisplacementDesc& desc = object.displacement;
     const SubdivisionScheme scheme = desc.scheme.value_or(default_scheme(object, cage));
-    DisplacementMap map{height_texture(desc.texture), desc.scale, desc.level, scheme, desc.crease_angle};
+    DisplacementMap map{height_texture(desc.texture), desc.scale, desc.level, scheme,
+                        desc.crease_angle};
     map.max_edge_pixels = desc.sub_pixel ? kSubPixelEdge : desc.max_edge_pixels;
     map.flat_stretch = desc.sub_pixel ? 1.0f : desc.flat_stretch;
     if (desc.sub_pixel) {

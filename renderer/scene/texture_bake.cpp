@@ -24,8 +24,8 @@ float largest_scale(const glm::mat4& m) {
 // The shortest its columns get: for a rotation and a scale, how much a unit vector shrinks at
 // most (what a footprint's finest extent in texture units needs).
 float smallest_scale(const glm::mat4& m) {
-  return std::min({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
-                   glm::length(glm::vec3(m[2]))});
+  return std::min(
+      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
 }
 
 struct BakeSurfaces {
@@ -109,10 +109,10 @@ void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>
     return s > 0.0 ? double(n) / s : 0.0;
   };
   for (int run = 0; run < 5; ++run) {
-    figures.lookups_per_s = std::max(
-        figures.lookups_per_s, rate([&](const glm::vec3& p) {  // as a lookup reads it
-          return texture.grid()->holds(p) ? texture.sample(p) : -texture.sample(p);
-        }));
+    figures.lookups_per_s =
+        std::max(figures.lookups_per_s, rate([&](const glm::vec3& p) {  // as a lookup reads it
+                   return texture.grid()->holds(p) ? texture.sample(p) : -texture.sample(p);
+                 }));
     figures.exact_per_s =
         std::max(figures.exact_per_s,
                  rate([&](const glm::vec3& p) { return texture.exact().value_at(p, 0.0f); }));

@@ -66,8 +66,7 @@ void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, flo
   }
 }
 
-double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture,
-                             float spacing) {
+double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing) {
   double count = 0.0;
   for (const glm::uvec3& t : mesh.triangles) {
     const glm::vec3 a(to_texture * glm::vec4(mesh.positions[t.x], 1.0f));

@@ -76,8 +76,7 @@ void sample_triangles(const TriangleMesh& mesh, const glm::mat4& to_texture, flo
                       std::vector<glm::vec3>& out);
 // How many points sample_triangles makes (counted without making them: a long triangle
 // makes many, whatever its area).
-double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture,
-                             float spacing);
+double triangle_sample_count(const TriangleMesh& mesh, const glm::mat4& to_texture, float spacing);
 // The triangles' total area after `to_texture` (what a bake's band covers).
 double triangle_area(const TriangleMesh& mesh, const glm::mat4& to_texture);
 
