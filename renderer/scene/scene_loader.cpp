@@ -62,10 +62,6 @@ constexpr int64_t kFormatVersion = 1;
 // Scene files are a few kilobytes; meshes and images are separate files.
 constexpr size_t kMaxSceneBytes = size_t(64) << 20;
 
-// Smallest magnitude of a transform's scale factor: below it a unit-sized object spans only a
-// few float steps at ordinary coordinates, a degenerate shape in all but name.
-constexpr double kMinScale = 1e-6;
-
 bool is_valid_name(std::string_view name) {
   if (name.empty()) return false;
   for (const char c : name) {
@@ -256,11 +252,7 @@ TransformDesc SceneReader::read_transform(TableReader& object, const ShapeType* 
   std::optional<TableReader> table = object.table("transform");
   if (!table) return transform;
   TableReader& t = *table;
-  transform.loc = t.loc();
-  transform.translate = t.vec3("translate", transform.translate, coordinate_range());
-  transform.rotate_deg = t.vec3("rotate", transform.rotate_deg, Range::any());
-  transform.scale =
-      t.scalar_or_vec3("scale", transform.scale, Range::magnitude(kMinScale, kMaxCoordinate));
+  transform = read_transform_keys(t);
   const glm::vec3 s = transform.scale;
   if (type->uniform_scale && !(s.x == s.y && s.y == s.z)) {
     t.fail(t.loc_of("scale"), "a " + std::string(type->name) +

@@ -29,7 +29,8 @@ float smallest_scale(const glm::mat4& m) {
 }
 
 struct BakeSurfaces {
-  std::vector<std::pair<const Shape*, glm::mat4>> placed;  // each shape, to texture space
+  // Each surface's triangles (a tessellation made once) and its map to texture space.
+  std::vector<std::pair<std::shared_ptr<const TriangleMesh>, glm::mat4>> placed;
   float margin = 0.0f;  // how far the true surfaces may stray from the triangles
   double area = 0.0;    // the triangles', in texture space
 };
@@ -50,8 +51,9 @@ BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
         texture.exact().placement().texture_from_space *
         (texture.uses_object_point() ? shape->object_from_world() : glm::mat4(1.0f));
     out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
-    out.area += triangle_area(*shape->triangles(), to_texture);
-    out.placed.emplace_back(shape, to_texture);
+    std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
+    out.area += triangle_area(*mesh, to_texture);
+    out.placed.emplace_back(std::move(mesh), to_texture);
   }
   return out;
 }
@@ -63,8 +65,8 @@ double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& te
   const double s = texture.voxel_size();
   const double thickness = 2.0 * texture.dilation(surfaces.margin) + 1.0;
   double samples = 0.0;
-  for (const auto& [shape, to_texture] : surfaces.placed)
-    samples += triangle_sample_count(*shape->triangles(), to_texture, 0.5f * float(s));
+  for (const auto& [mesh, to_texture] : surfaces.placed)
+    samples += triangle_sample_count(*mesh, to_texture, 0.5f * float(s));
   return surfaces.area / (s * s) * thickness * 4.0 * 1.5 + samples * 24.0;
 }
 
@@ -72,8 +74,7 @@ double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& te
 float finest_footprint(const BakeSurfaces& surfaces, const Camera& camera) {
   float finest = INFINITY;
   const CameraFrame& eye = camera.frame();
-  for (const auto& [shape, to_texture] : surfaces.placed) {
-    const std::shared_ptr<const TriangleMesh> triangles = shape->triangles();  // may be made now
+  for (const auto& [triangles, to_texture] : surfaces.placed) {
     const TriangleMesh& mesh = *triangles;
     float longest = 0.0f;
     for (const glm::uvec3& t : mesh.triangles)
@@ -165,8 +166,8 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
                       ", more than " + format_number(cap / gib) + " GiB: raise 'voxel_size'");
   }
   std::vector<glm::vec3> points;
-  for (const auto& [shape, to_texture] : surfaces.placed)
-    sample_triangles(*shape->triangles(), to_texture, 0.5f * float(s), points);
+  for (const auto& [mesh, to_texture] : surfaces.placed)
+    sample_triangles(*mesh, to_texture, 0.5f * float(s), points);
   texture.bake(points, surfaces.margin);
   GridFigures figures = grid_figures(*texture.grid());
   time_lookups(texture, points, figures);

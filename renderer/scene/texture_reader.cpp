@@ -13,10 +13,7 @@ using Solid = ProceduralSolidTexture;
 glm::mat4 texture_from_space(TableReader& r) {
   std::optional<TableReader> table = r.table("transform");
   if (!table) return glm::mat4(1.0f);
-  TransformDesc transform;
-  transform.translate = table->vec3("translate", transform.translate, Range::closed(-1e7, 1e7));
-  transform.rotate_deg = table->vec3("rotate", transform.rotate_deg, Range::any());
-  transform.scale = table->scalar_or_vec3("scale", transform.scale, Range::magnitude(1e-6, 1e7));
+  const TransformDesc transform = read_transform_keys(*table);
   table->finish();
   return glm::inverse(transform.world_from_object());
 }

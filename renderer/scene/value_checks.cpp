@@ -15,6 +15,24 @@ namespace fs = std::filesystem;
 Range coordinate_range() {
   return Range::closed(-kMaxCoordinate, kMaxCoordinate);
 }
+namespace {
+
+// Smallest magnitude of a transform's scale factor: below it a unit-sized object spans only a
+// few float steps at ordinary coordinates, a degenerate shape in all but name.
+constexpr double kMinScale = 1e-6;
+
+}  // namespace
+
+TransformDesc read_transform_keys(TableReader& t) {
+  TransformDesc transform;
+  transform.loc = t.loc();
+  transform.translate = t.vec3("translate", transform.translate, coordinate_range());
+  transform.rotate_deg = t.vec3("rotate", transform.rotate_deg, Range::any());
+  transform.scale =
+      t.scalar_or_vec3("scale", transform.scale, Range::magnitude(kMinScale, kMaxCoordinate));
+  return transform;
+}
+
 Range length_range() {
   return Range::above_up_to(0, kMaxCoordinate);
 }

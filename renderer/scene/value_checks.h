@@ -18,6 +18,10 @@ namespace mapray {
 Range coordinate_range();
 Range length_range();
 
+// The keys of a `transform = { translate, rotate, scale }` table (an object's, a solid
+// texture's), checked; the caller finishes the table.
+TransformDesc read_transform_keys(TableReader& t);
+
 // `v` normalised as the renderer does it (in float), or nullopt when that is not a finite unit
 // vector: `v` is zero, or its squared length overflows or underflows.
 std::optional<glm::vec3> normalized(const glm::vec3& v);

@@ -13,19 +13,23 @@ VdbTexture::VdbTexture(VdbGrid grid, SolidPlacement placement, VdbGrid::Sampling
       sampling_(sampling),
       colors_(std::move(colors)) {}
 
-float VdbTexture::value(const TextureQuery& query) const {
+std::optional<glm::vec3> VdbTexture::lookup_point(const TextureQuery& query) const {
   const glm::vec3 p = placement_.point(query);
-  if (!std::isfinite(p.x + p.y + p.z)) return grid_.background();
+  if (!std::isfinite(p.x + p.y + p.z)) return std::nullopt;
   if (!grid_.holds(p)) count_outside();
-  return grid_.sample(p, sampling_);  // a vector grid's luminance
+  return p;
+}
+
+float VdbTexture::value(const TextureQuery& query) const {
+  const std::optional<glm::vec3> p = lookup_point(query);
+  return p ? grid_.sample(*p, sampling_) : grid_.background();  // a vector grid's luminance
 }
 
 glm::vec3 VdbTexture::color(const TextureQuery& query) const {
   if (!grid_.is_vector()) return ramp_color(colors_, value(query));
-  const glm::vec3 p = placement_.point(query);
-  if (!std::isfinite(p.x + p.y + p.z)) return glm::vec3(0.0f);
-  if (!grid_.holds(p)) count_outside();
-  return glm::clamp(grid_.sample_rgb(p, sampling_), glm::vec3(0.0f), glm::vec3(1.0f));
+  const std::optional<glm::vec3> p = lookup_point(query);
+  if (!p) return glm::vec3(0.0f);
+  return glm::clamp(grid_.sample_rgb(*p, sampling_), glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
 void VdbTexture::eval_float(std::span<const TextureQuery> queries, std::span<float> out) const {

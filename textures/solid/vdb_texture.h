@@ -12,6 +12,7 @@
 // voxels is gone, and no footprint filter applies (a fine grid seen from afar aliases).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "textures/solid/grid_texture.h"
@@ -32,6 +33,9 @@ class VdbTexture : public GridTexture {
   const VdbGrid* grid() const override { return &grid_; }
 
  private:
+  // The query's point in the grid's space, counted if the grid does not store its voxel;
+  // none for a point that is not finite.
+  std::optional<glm::vec3> lookup_point(const TextureQuery& query) const;
   float value(const TextureQuery& query) const;
   glm::vec3 color(const TextureQuery& query) const;
 
