@@ -58,16 +58,18 @@ BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
   return out;
 }
 
-// The band's bytes at the texture's voxel size s: its area times its thickness in voxels, 4
-// bytes a voxel, half again for the leaves it fills partly; and the surface samples, s/2
-// apart as sample_triangles counts them, 12 bytes each, twice over while their vector grows.
+// The band's bytes at the texture's voxel size s: its area times its thickness in voxels (the
+// tolerance on both sides and the voxels a lookup reads), 4 bytes a voxel, twice over for the
+// leaves it fills partly; and the surface samples as sample_triangles counts them, 12 bytes
+// each, twice over while their vector grows.
 double estimated_bytes(const BakeSurfaces& surfaces, const BakedSolidTexture& texture) {
   const double s = texture.voxel_size();
-  const double thickness = 2.0 * texture.dilation(surfaces.margin) + 1.0;
+  const double thickness =
+      2.0 * texture.tolerance(surfaces.margin) / s + VdbGrid::stencil_width(texture.sampling());
   double samples = 0.0;
   for (const auto& [mesh, to_texture] : surfaces.placed)
-    samples += triangle_sample_count(*mesh, to_texture, 0.5f * float(s));
-  return surfaces.area / (s * s) * thickness * 4.0 * 1.5 + samples * 24.0;
+    samples += triangle_sample_count(*mesh, to_texture, texture.sample_spacing());
+  return surfaces.area / (s * s) * thickness * 4.0 * 2.0 + samples * 24.0;
 }
 
 // One voxel per pixel where the camera sees the surfaces finest (0 when it sees none).
@@ -112,7 +114,9 @@ void time_lookups(const BakedSolidTexture& texture, const std::vector<glm::vec3>
   for (int run = 0; run < 5; ++run) {
     figures.lookups_per_s =
         std::max(figures.lookups_per_s, rate([&](const glm::vec3& p) {  // as a lookup reads it
-                   return texture.grid()->holds(p) ? texture.sample(p) : -texture.sample(p);
+                   bool inside = false;
+                   const float value = texture.grid()->sample(p, texture.sampling(), &inside);
+                   return inside ? value : -value;
                  }));
     figures.exact_per_s =
         std::max(figures.exact_per_s,
@@ -167,7 +171,7 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
   }
   std::vector<glm::vec3> points;
   for (const auto& [mesh, to_texture] : surfaces.placed)
-    sample_triangles(*mesh, to_texture, 0.5f * float(s), points);
+    sample_triangles(*mesh, to_texture, texture.sample_spacing(), points);
   texture.bake(points, surfaces.margin);
   GridFigures figures = grid_figures(*texture.grid());
   time_lookups(texture, points, figures);

@@ -11,16 +11,21 @@ BakedSolidTexture::BakedSolidTexture(std::shared_ptr<const ProceduralSolidTextur
                                      float voxel_size, Sampling sampling)
     : exact_(std::move(exact)), voxel_size_(voxel_size), sampling_(sampling) {}
 
-int BakedSolidTexture::dilation(float margin) const {
-  // Samples S/2 apart: a surface point's voxel is at most one from a sample's.
-  return VdbGrid::sampling_reach(sampling_) + 1 +
-         int(std::ceil(std::max(margin, 0.0f) / voxel_size_));
+float BakedSolidTexture::sample_spacing() const {
+  return 0.5f * voxel_size_;
+}
+
+float BakedSolidTexture::tolerance(float margin) const {
+  // Every point of a triangle whose sides are at most d lies within d / sqrt(3) of a corner
+  // (the equilateral triangle's circumradius), and the surface within `margin` of the
+  // triangles; 1% more for rounding.
+  return 1.01f * (sample_spacing() / std::sqrt(3.0f) + std::max(margin, 0.0f));
 }
 
 void BakedSolidTexture::bake(const std::vector<glm::vec3>& points, float margin) {
   const ProceduralSolidTexture& exact = *exact_;
   grid_ = VdbGrid::narrow_band(
-      points, voxel_size_, dilation(margin),
+      points, voxel_size_, sampling_, tolerance(margin),
       [&exact](const glm::vec3& p) { return exact.value_at(p, 0.0f); }, kBackground);
   reset_counts();
 }
@@ -33,8 +38,10 @@ float BakedSolidTexture::value(const TextureQuery& query) const {
   const glm::vec3 p = exact_->placement().point(query);
   if (!grid_) return exact_->value_at(p, 0.0f);
   if (!std::isfinite(p.x + p.y + p.z)) return kBackground;
-  if (!grid_->holds(p)) count_outside();
-  return std::clamp(grid_->sample(p, sampling_), 0.0f, 1.0f);  // quadratic overshoots
+  bool inside = false;
+  const float value = grid_->sample(p, sampling_, &inside);
+  if (!inside) count_outside();
+  return std::clamp(value, 0.0f, 1.0f);  // quadratic overshoots
 }
 
 void BakedSolidTexture::eval_float(std::span<const TextureQuery> queries,

@@ -2,16 +2,17 @@
 // the lecture's 3D bitmap, made from the function it stands for, stored only where the
 // surfaces that use it can look it up.
 //
-// Method: the surfaces' triangles (in the texture's own space) are sampled at S/2, the voxels
-// holding the samples stored, and the band dilated (OpenVDB's dilateActiveValues, 26
-// neighbours) by what a lookup reads around its voxel (VdbGrid::sampling_reach), one voxel for
-// the sampling's spacing and as many as the triangles may stray from the true surface (a
-// sphere's tessellation). Each stored voxel holds the exact function at its centre. Lookups
-// read the grid (`sampling`: point, trilinear or quadratic) at the hit's texture-space point.
+// Method: the surfaces' triangles (in the texture's own space) are sampled at S/2, and the band
+// stores every voxel that a lookup (`sampling`) reads anywhere within a tolerance of a sample:
+// how far a point of a triangle may lie from its nearest sample, plus how far the triangles may
+// stray from the true surface (a sphere's tessellation). No other voxel is made. Each stored
+// voxel holds the exact function at its centre; lookups read the grid at the hit's
+// texture-space point.
 // Before the bake lookups read the exact function; a displacement is given the exact function
 // itself (renderer/scene/build.cpp: the surface must exist before the band around it).
 // Outside the band (a surface the bake did not see): the grid's background, 0.5, the middle of
-// every pattern's range; such lookups are counted (outside_fraction).
+// every pattern's range; lookups that read any voxel not stored are counted
+// (outside_fraction).
 // Known failure modes: detail finer than two voxels is lost (a bake is a low-pass filter
 // without the footprint: a fine grid still aliases far away), and a quadratic lookup
 // overshoots next to sharp detail.
@@ -42,11 +43,13 @@ class BakedSolidTexture : public GridTexture {
                     Sampling sampling);
   void set_voxel_size(float voxel_size) { voxel_size_ = voxel_size; }
 
-  // Stores the grid around `points` (texture space), the true surface within `margin` of
-  // them.
+  // Stores the grid around `points` (texture space): samples of triangles at most
+  // sample_spacing() apart, the true surface within `margin` of the triangles.
   void bake(const std::vector<glm::vec3>& points, float margin);
-  // How many voxels bake() dilates `points` by for a margin.
-  int dilation(float margin) const;
+  float sample_spacing() const;
+  // How far from a sample a surface point may lie (texture units): the band covers every
+  // lookup within it.
+  float tolerance(float margin) const;
 
   void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
   void eval_float(std::span<const TextureQuery> queries, std::span<float> out) const override;

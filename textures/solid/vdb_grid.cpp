@@ -1,6 +1,7 @@
 // The only translation unit that includes OpenVDB (see vdb_grid.h).
 #include "textures/solid/vdb_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,6 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Interpolation.h>
-#include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
 
 namespace mapray {
@@ -44,38 +44,57 @@ std::unique_ptr<VdbGrid::Impl> VdbGrid::empty(float voxel_size, float background
 
 namespace {
 
-// Sampling the tree directly (no accessor cache) keeps lookups const and thread-safe.
+// The voxels a lookup of each kind reads around index point x on one axis: the nearest
+// (PointSampler rounds), floor..floor + 1 (BoxSampler) or floor - 1..floor + 1
+// (QuadraticSampler).
+int stencil_low(double x, VdbGrid::Sampling sampling) {
+  if (sampling == VdbGrid::Sampling::kPoint) return int(std::floor(x + 0.5));
+  return int(std::floor(x)) - (sampling == VdbGrid::Sampling::kQuadratic ? 1 : 0);
+}
+int stencil_high(double x, VdbGrid::Sampling sampling) {
+  if (sampling == VdbGrid::Sampling::kPoint) return int(std::floor(x + 0.5));
+  return int(std::floor(x)) + 1;
+}
+
+// OpenVDB's samplers' arithmetic on the voxels they read, each read with probeValue so that
+// one pass also tells whether all of them are active (the samplers report whether any is).
+// Reading the tree directly (no accessor cache) keeps lookups const and thread-safe.
 template <typename Tree, typename Value>
-Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampling sampling) {
-  Value value{};
-  switch (sampling) {
-    case VdbGrid::Sampling::kPoint:
-      openvdb::tools::PointSampler::sample(tree, index, value);
-      break;
-    case VdbGrid::Sampling::kTrilinear:
-      openvdb::tools::BoxSampler::sample(tree, index, value);
-      break;
-    case VdbGrid::Sampling::kQuadratic:
-      openvdb::tools::QuadraticSampler::sample(tree, index, value);
-      break;
+Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampling sampling,
+                  bool& inside) {
+  using openvdb::Coord;
+  if (sampling == VdbGrid::Sampling::kPoint) {
+    Value value{};
+    inside = tree.probeValue(Coord::round(index), value);
+    return value;
   }
-  return value;
+  const Coord low = Coord::floor(index);
+  const openvdb::Vec3d uvw = index - low.asVec3d();
+  inside = true;
+  if (sampling == VdbGrid::Sampling::kTrilinear) {
+    Value data[2][2][2];
+    for (int dx = 0; dx < 2; ++dx)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dz = 0; dz < 2; ++dz)
+          inside &= tree.probeValue(low.offsetBy(dx, dy, dz), data[dx][dy][dz]);
+    return openvdb::tools::BoxSampler::trilinearInterpolation(data, uvw);
+  }
+  Value data[3][3][3];
+  for (int dx = 0; dx < 3; ++dx)
+    for (int dy = 0; dy < 3; ++dy)
+      for (int dz = 0; dz < 3; ++dz)
+        inside &= tree.probeValue(low.offsetBy(dx - 1, dy - 1, dz - 1), data[dx][dy][dz]);
+  return openvdb::tools::QuadraticSampler::triquadraticInterpolation(data, uvw);
 }
 
 float luminance(const openvdb::Vec3s& v) {
   return 0.2126f * v.x() + 0.7152f * v.y() + 0.0722f * v.z();
 }
 
-openvdb::Coord holding_voxel(const openvdb::GridBase& grid, const glm::vec3& p) {
-  return openvdb::Coord::round(grid.transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z)));
-}
-
 }  // namespace
 
-int VdbGrid::sampling_reach(Sampling sampling) {
-  // From the voxel holding p (round): trilinear reads floor..floor + 1, quadratic
-  // floor - 1..floor + 1, which is round - 2 when p's fraction is at least a half.
-  return sampling == Sampling::kPoint ? 0 : sampling == Sampling::kTrilinear ? 1 : 2;
+int VdbGrid::stencil_width(Sampling sampling) {
+  return sampling == Sampling::kPoint ? 1 : sampling == Sampling::kTrilinear ? 2 : 3;
 }
 
 VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
@@ -93,20 +112,29 @@ VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
   return VdbGrid(std::move(impl));
 }
 
-VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size, int dilation,
+VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
+                             Sampling sampling, float tolerance,
                              const std::function<float(const glm::vec3&)>& field,
                              float background) {
   auto impl = empty(voxel_size, background);
   openvdb::FloatGrid& grid = *impl->grid;
+  const openvdb::math::Transform& transform = grid.transform();
+  const double reach = std::max(0.0, double(tolerance)) / voxel_size;
   {
     openvdb::FloatGrid::Accessor accessor = grid.getAccessor();
-    for (const glm::vec3& p : points) accessor.setValueOn(holding_voxel(grid, p), background);
+    for (const glm::vec3& p : points) {
+      const openvdb::Vec3d x = transform.worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+      int low[3], high[3];
+      for (int axis = 0; axis < 3; ++axis) {
+        low[axis] = stencil_low(x[axis] - reach, sampling);
+        high[axis] = stencil_high(x[axis] + reach, sampling);
+      }
+      for (int i = low[0]; i <= high[0]; ++i)
+        for (int j = low[1]; j <= high[1]; ++j)
+          for (int k = low[2]; k <= high[2]; ++k)
+            accessor.setValueOn(openvdb::Coord(i, j, k), background);
+    }
   }
-  if (dilation > 0) {
-    openvdb::tools::dilateActiveValues(grid.tree(), dilation, openvdb::tools::NN_FACE_EDGE_VERTEX,
-                                       openvdb::tools::EXPAND_TILES);
-  }
-  const openvdb::math::Transform& transform = grid.transform();
   openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
   leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
     for (auto voxel = leaf.beginValueOn(); voxel; ++voxel) {
@@ -117,23 +145,26 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
   return VdbGrid(std::move(impl));
 }
 
-float VdbGrid::sample(const glm::vec3& p, Sampling sampling) const {
+float VdbGrid::sample(const glm::vec3& p, Sampling sampling, bool* inside) const {
   const openvdb::Vec3d index =
       impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
-  if (impl_->vector) {
-    return luminance(
-        sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(impl_->vector->tree(), index, sampling));
-  }
-  return sample_tree<openvdb::FloatTree, float>(impl_->grid->tree(), index, sampling);
+  bool all_active = false;
+  const float value = impl_->vector ? luminance(sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
+                                          impl_->vector->tree(), index, sampling, all_active))
+                                    : sample_tree<openvdb::FloatTree, float>(
+                                          impl_->grid->tree(), index, sampling, all_active);
+  if (inside) *inside = all_active;
+  return value;
 }
 
-glm::vec3 VdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling) const {
+glm::vec3 VdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling, bool* inside) const {
+  if (!impl_->vector) return glm::vec3(sample(p, sampling, inside));
   const openvdb::Vec3d index =
-      impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
-  if (!impl_->vector)
-    return glm::vec3(sample_tree<openvdb::FloatTree, float>(impl_->grid->tree(), index, sampling));
-  const openvdb::Vec3s v =
-      sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(impl_->vector->tree(), index, sampling);
+      impl_->vector->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  bool all_active = false;
+  const openvdb::Vec3s v = sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
+      impl_->vector->tree(), index, sampling, all_active);
+  if (inside) *inside = all_active;
   return {v.x(), v.y(), v.z()};
 }
 
@@ -200,13 +231,8 @@ std::string VdbGrid::metadata(const std::string& key) const {
   return value ? value->value() : std::string();
 }
 
-bool VdbGrid::holds(const glm::vec3& p) const {
-  const openvdb::Coord ijk = holding_voxel(impl_->base(), p);
-  return impl_->vector ? impl_->vector->tree().isValueOn(ijk) : impl_->grid->tree().isValueOn(ijk);
-}
-
 float VdbGrid::sample(const glm::vec3& p) const {
-  return sample(p, Sampling::kTrilinear);
+  return sample(p, Sampling::kTrilinear, nullptr);
 }
 
 float VdbGrid::voxel(const glm::ivec3& ijk) const {

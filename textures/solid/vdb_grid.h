@@ -51,9 +51,8 @@ class VdbGrid {
   // PointSampler), the trilinear blend of the 8 around it (BoxSampler), or the quadratic
   // B-spline through the 27 around the nearest (QuadraticSampler).
   enum class Sampling { kPoint, kTrilinear, kQuadratic };
-  // Voxels a lookup of each kind may read, from the voxel holding the point: at most this
-  // many away on each axis.
-  static int sampling_reach(Sampling sampling);
+  // How many voxels a lookup of each kind reads along each axis: 1, 2 or 3.
+  static int stencil_width(Sampling sampling);
 
   // Fills every voxel of `box` with `field(centre)`, the centre in world units. Every filled
   // voxel is stored and active, even where its value equals the background; every other point
@@ -63,10 +62,12 @@ class VdbGrid {
                             const std::function<float(const glm::vec3&)>& field,
                             float background = 0.0f);
 
-  // A narrow band: the voxels holding `points` and every voxel within `dilation` of them on
-  // each axis, filled with `field(centre)` in parallel (the field must be safe to call from
-  // many threads). Throws std::invalid_argument as from_field does.
-  static VdbGrid narrow_band(const std::vector<glm::vec3>& points, float voxel_size, int dilation,
+  // A narrow band: every voxel that a lookup of `sampling` reads at any point within
+  // `tolerance` (per axis, in world units) of one of `points`, filled with `field(centre)` in
+  // parallel (the field must be safe to call from many threads). No other voxel is stored.
+  // Throws std::invalid_argument as from_field does.
+  static VdbGrid narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
+                             Sampling sampling, float tolerance,
                              const std::function<float(const glm::vec3&)>& field,
                              float background = 0.0f);
 
@@ -88,14 +89,14 @@ class VdbGrid {
   // The trilinear interpolation of the voxel values around the world point `p`. Safe to call
   // from many threads at once.
   float sample(const glm::vec3& p) const;
-  // A vector grid's luminance (Rec. 709).
-  float sample(const glm::vec3& p, Sampling sampling) const;
+  // The lookup of `sampling` at p (a vector grid's luminance, Rec. 709). With `inside`, also
+  // whether every voxel it read is active (a lookup that reads any other blends in the
+  // background).
+  float sample(const glm::vec3& p, Sampling sampling, bool* inside = nullptr) const;
   // A vector grid's value (x, y, z as r, g, b), a float grid's as grey.
-  glm::vec3 sample_rgb(const glm::vec3& p, Sampling sampling) const;
+  glm::vec3 sample_rgb(const glm::vec3& p, Sampling sampling, bool* inside = nullptr) const;
   // Whether it is a vector grid (read from a file; bakes are float).
   bool is_vector() const;
-  // Whether the voxel holding p is stored (lookups elsewhere read the background).
-  bool holds(const glm::vec3& p) const;
   // The value stored at voxel (i, j, k), or the background.
   float voxel(const glm::ivec3& ijk) const;
 

@@ -16,20 +16,26 @@ VdbTexture::VdbTexture(VdbGrid grid, SolidPlacement placement, VdbGrid::Sampling
 std::optional<glm::vec3> VdbTexture::lookup_point(const TextureQuery& query) const {
   const glm::vec3 p = placement_.point(query);
   if (!std::isfinite(p.x + p.y + p.z)) return std::nullopt;
-  if (!grid_.holds(p)) count_outside();
   return p;
 }
 
 float VdbTexture::value(const TextureQuery& query) const {
   const std::optional<glm::vec3> p = lookup_point(query);
-  return p ? grid_.sample(*p, sampling_) : grid_.background();  // a vector grid's luminance
+  if (!p) return grid_.background();
+  bool inside = false;
+  const float v = grid_.sample(*p, sampling_, &inside);  // a vector grid's luminance
+  if (!inside) count_outside();
+  return v;
 }
 
 glm::vec3 VdbTexture::color(const TextureQuery& query) const {
   if (!grid_.is_vector()) return ramp_color(colors_, value(query));
   const std::optional<glm::vec3> p = lookup_point(query);
   if (!p) return glm::vec3(0.0f);
-  return glm::clamp(grid_.sample_rgb(*p, sampling_), glm::vec3(0.0f), glm::vec3(1.0f));
+  bool inside = false;
+  const glm::vec3 rgb = grid_.sample_rgb(*p, sampling_, &inside);
+  if (!inside) count_outside();
+  return glm::clamp(rgb, glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
 void VdbTexture::eval_float(std::span<const TextureQuery> queries, std::span<float> out) const {

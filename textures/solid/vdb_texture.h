@@ -6,8 +6,8 @@
 // Method: OpenVDB's samplers (point, trilinear, quadratic; vdb_grid.h). A float grid's value is
 // a height, or through a colour ramp (solid_placement.h) an albedo; a vector grid's (x, y, z)
 // is an RGB albedo, and its luminance a height. Colours are clamped to [0, 1].
-// Outside the grid's stored voxels a lookup reads the grid's background; such lookups are
-// counted, and a render warns with their share.
+// Outside the grid's stored voxels a lookup reads the grid's background; lookups that read
+// any voxel not stored are counted, and a render warns with their share.
 // Known failure modes: a grid stores its values at voxel centres, so detail finer than two
 // voxels is gone, and no footprint filter applies (a fine grid seen from afar aliases).
 #pragma once

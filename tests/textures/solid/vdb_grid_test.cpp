@@ -104,26 +104,39 @@ float smooth(const glm::vec3& p) {
 }
 
 // The band around points half a voxel apart holds, for every point of the surface between
-// them, the 8 voxels a trilinear lookup reads, each with the field at its centre; it holds
-// far fewer voxels than the box around the sphere.
+// them, every voxel a lookup of its kind reads, each with the field at its centre; it holds
+// far fewer voxels than the box around the sphere, and a lookup off the surface reads voxels it
+// does not hold.
 TEST(VdbGrid, NarrowBandHoldsWhatLookupsOnTheSurfaceRead) {
   const float s = 0.02f;
-  const int dilation = VdbGrid::sampling_reach(VdbGrid::Sampling::kTrilinear) + 1;
-  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s, dilation, smooth, 9.0f);
-  size_t missing = 0;
-  for (const glm::vec3& p : sphere_points(0.013f)) {  // other points, finer
-    const glm::vec3 lower = glm::floor(p / s);
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::ivec3 ijk =
-          glm::ivec3(lower) + glm::ivec3(corner & 1, (corner >> 1) & 1, corner >> 2);
-      missing += !band.holds(glm::vec3(ijk) * s);
+  const std::vector<glm::vec3> probes = sphere_points(0.013f);  // other points, finer
+  const uint64_t box = 101ull * 101ull * 101ull;                // voxels -50..50 on each axis
+  for (auto sampling :
+       {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kTrilinear, VdbGrid::Sampling::kQuadratic}) {
+    // A point of the unit sphere lies within one lattice spacing of a lattice point.
+    const VdbGrid band =
+        VdbGrid::narrow_band(sphere_points(0.5f * s), s, sampling, 0.5f * s, smooth, 9.0f);
+    size_t missing = 0;
+    for (const glm::vec3& p : probes) {
+      bool inside = false;
+      band.sample(p, sampling, &inside);
+      missing += !inside;
     }
+    EXPECT_EQ(missing, 0u) << int(sampling);
+    bool inside = true;
+    band.sample(glm::vec3(0.9f, 0.0f, 0.0f), sampling, &inside);  // 5 voxels inside the sphere
+    EXPECT_FALSE(inside) << int(sampling);
+    // A shell as thick as the tolerance on both sides and the lookup's stencil, 2 to 4
+    // voxels along the normal: 4 pi 50^2 voxels of surface times that, times 1.5 for the
+    // voxels a surface crosses obliquely (the mean of |n.x| + |n.y| + |n.z| over a sphere).
+    const double shell = 4.0 * 3.14159265 * 2500.0 * 1.5 * (1.0 + VdbGrid::stencil_width(sampling));
+    EXPECT_LT(double(band.active_voxel_count()), shell) << int(sampling);
+    EXPECT_LT(band.active_voxel_count(), box / 5);
   }
-  EXPECT_EQ(missing, 0u);
+  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s,
+                                            VdbGrid::Sampling::kTrilinear, 0.5f * s, smooth, 9.0f);
   EXPECT_EQ(band.voxel({50, 0, 0}), smooth(glm::vec3(50, 0, 0) * s));  // on the surface: stored
   EXPECT_EQ(band.voxel({0, 0, 0}), 9.0f);                              // the centre: background
-  const uint64_t box = 101ull * 101ull * 101ull;  // voxels -50..50 on each axis
-  EXPECT_LT(band.active_voxel_count(), box / 4);  // a shell a few voxels thick
   EXPECT_LT(band.memory_bytes(), band.dense_bytes());
   EXPECT_GT(band.leaf_count(), 0u);
 }
@@ -134,7 +147,8 @@ TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
   const std::vector<glm::vec3> probes = sphere_points(0.021f);
   std::vector<double> log_size, log_error;
   for (float s : {0.2f, 0.1f, 0.05f, 0.025f}) {
-    const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s, 2, smooth);
+    const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s,
+                                              VdbGrid::Sampling::kTrilinear, 0.5f * s, smooth);
     double squared = 0.0;
     for (const glm::vec3& p : probes) {
       const double e = band.sample(p, VdbGrid::Sampling::kTrilinear) - smooth(p);
@@ -158,7 +172,8 @@ TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
 // Written and read back, a grid samples to the same bits with every sampler, and keeps its
 // metadata.
 TEST(VdbGrid, FileRoundTripIsExact) {
-  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.02f), 0.04f, 2, smooth, 0.5f);
+  const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.02f), 0.04f,
+                                            VdbGrid::Sampling::kQuadratic, 0.02f, smooth, 0.5f);
   const std::string path = (test::temp_dir("vdb-round-trip") / "band.vdb").string();
   band.write(path, "band", {{"mapray.texture", "band"}});
   const VdbGrid read = VdbGrid::read(path, "band");

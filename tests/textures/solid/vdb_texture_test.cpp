@@ -31,11 +31,12 @@ RenderOptions quiet() {
   return options;
 }
 
-// Inside the stored ball nothing reads the background; a sphere larger than it does, and
-// the figures say how often.
+// Inside the stored ball (radius 1, less the diagonal of a trilinear lookup's eight voxels,
+// sqrt(3) / 16) no lookup reads a voxel that is not stored; a sphere larger than the ball
+// does, and the figures say how often.
 TEST(VdbTexture, CountsLookupsOutsideTheGrid) {
   const RenderResult inside =
-      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 0.9f), "a.toml"), quiet());
+      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 0.85f), "a.toml"), quiet());
   const Figures& figures = inside.figures.at("textures.d");
   ASSERT_TRUE(figures.grid);
   EXPECT_EQ(figures.grid->outside_fraction, 0.0);
