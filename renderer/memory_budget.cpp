@@ -15,6 +15,7 @@
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
+#include "textures/solid/vdb_grid.h"
 
 namespace mapray {
 
@@ -50,15 +51,17 @@ uint64_t film_bytes(const SceneDesc& scene) {
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
-// The image textures the scene's objects use (only those are loaded).
-std::set<std::string> used_image_textures(const SceneDesc& scene) {
+// The textures read from files (images and .vdb grids) that the scene's objects use (only
+// those are loaded).
+std::set<std::string> used_file_textures(const SceneDesc& scene) {
   std::set<std::string> used;
   for (const auto& [name, object] : scene.objects) {
     const auto material = scene.materials.find(object.material);
     if (material == scene.materials.end()) continue;
     const std::string& texture = material->second.albedo.texture;
     const auto found = scene.textures.find(texture);
-    if (found != scene.textures.end() && found->second.type == TextureType::kImage) {
+    if (found != scene.textures.end() && (found->second.type == TextureType::kImage ||
+                                          found->second.type == TextureType::kVdb)) {
       used.insert(texture);
     }
   }
@@ -66,6 +69,14 @@ std::set<std::string> used_image_textures(const SceneDesc& scene) {
 }
 
 uint64_t texture_bytes(const TextureDesc& texture) {
+  if (texture.type == TextureType::kVdb) {
+    try {
+      return VdbGrid::file_grid_bytes(texture.file, texture.vdb_grid);
+    } catch (const VdbFileError& e) {
+      throw SceneError(e.about_grid ? texture.vdb_grid_loc : texture.file_loc,
+                       std::string("texture '") + texture.name + "': " + e.what());
+    }
+  }
   try {
     const ImageHeader header = read_image_header(texture.file);
     const double bytes = double(header.width) * double(header.height) * double(header.channels) *
@@ -119,7 +130,7 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
       estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
     }
   }
-  for (const std::string& name : used_image_textures(scene)) {
+  for (const std::string& name : used_file_textures(scene)) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
   }
   for (const auto& [name, object] : scene.objects) {

@@ -26,9 +26,11 @@ struct MemoryEstimate {
 
 // The film (times `films`: compare and sweep hold an approximation's film, its reference's and
 // their error images at once), every shadow technique that stores a map, every image texture
-// the scene's objects use (sized from the file's header, with its mip pyramid) and every mesh
-// (from its triangle count, or its file's size). Throws SceneError for a texture whose header
-// cannot be read.
+// the scene's objects use (sized from the file's header, with its mip pyramid), every .vdb grid
+// they use (from the file's metadata) and every mesh (from its triangle count, or its file's
+// size). Throws SceneError for a texture whose header cannot be read. Baked solid textures are
+// not counted here: their bands are sized once the surfaces exist, and refused past
+// kMaxBakeBytes (textures/solid/baked_solid.h).
 MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films = 1);
 
 // An approximation's film, its reference's and the error images between them.

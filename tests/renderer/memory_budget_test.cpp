@@ -6,6 +6,8 @@
 #include "renderer/memory_budget.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "tests/test_util.h"
+#include "textures/solid/vdb_grid.h"
 
 namespace mapray {
 namespace {
@@ -60,6 +62,29 @@ TEST(MemoryBudget, RefusesAboveTheBudgetAtTheRenderTable) {
   } catch (const SceneError& e) {
     EXPECT_EQ(e.loc().line, 2);
     EXPECT_NE(e.message().find("more than the memory budget of"), std::string::npos);
+  }
+}
+
+// A .vdb texture an object uses counts the bytes its grid will hold, from the file's metadata;
+// a grid the file lacks is an error at the `grid` key.
+TEST(MemoryBudget, CountsVdbGrids) {
+  const std::string asset = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
+  auto scene = [&](const std::string& grid) {
+    return std::string(kScene) + "[textures.smoke]\ntype = \"vdb\"\nfile = \"" + asset +
+           "\"\ngrid = \"" + grid +
+           "\"\n[materials.cloud]\ntype = \"diffuse\"\nalbedo = \"smoke\"\n"
+           "[objects.ball]\ntype = \"sphere\"\nmaterial = \"cloud\"\n";
+  };
+  const MemoryEstimate estimate =
+      estimate_render_memory(load_scene_from_string(scene("density"), "s.toml"));
+  EXPECT_EQ(item_bytes(estimate, "texture 'smoke'"),
+            VdbGrid::read(asset, "density").memory_bytes());
+  try {
+    estimate_render_memory(load_scene_from_string(scene("smoke"), "s.toml"));
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.loc().line, 20);  // grid = "smoke"
+    EXPECT_NE(e.message().find("has no grid named 'smoke'"), std::string::npos);
   }
 }
 

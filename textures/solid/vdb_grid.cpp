@@ -172,25 +172,32 @@ bool VdbGrid::is_vector() const {
   return impl_->vector != nullptr;
 }
 
+namespace {
+
+// The error for a file without grid `name`, listing the grids it has.
+VdbFileError no_such_grid(const std::string& path, const std::string& name,
+                          openvdb::io::File& file) {
+  std::string listed;
+  for (auto it = file.beginName(); it != file.endName(); ++it)
+    listed += (listed.empty() ? "'" : ", '") + it.gridName() + "'";
+  return VdbFileError("'" + path + "' has no grid named '" + name +
+                          "' (its grids: " + (listed.empty() ? "none" : listed) + ")",
+                      true);
+}
+
+}  // namespace
+
 VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   openvdb::initialize();
   openvdb::GridBase::Ptr base;
-  std::vector<std::string> names;
   try {
     openvdb::io::File file(path);
     file.open(false);  // every leaf now: delayed loading would hide the grid's bytes
-    for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
-    if (file.hasGrid(name)) base = file.readGrid(name);
+    if (!file.hasGrid(name)) throw no_such_grid(path, name, file);
+    base = file.readGrid(name);
     file.close();
   } catch (const openvdb::Exception& e) {
     throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
-  }
-  if (!base) {
-    std::string listed;
-    for (const std::string& n : names) listed += (listed.empty() ? "'" : ", '") + n + "'";
-    throw VdbFileError("'" + path + "' has no grid named '" + name +
-                           "' (its grids: " + (listed.empty() ? "none" : listed) + ")",
-                       true);
   }
   auto impl = std::make_unique<Impl>();
   impl->grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
@@ -202,6 +209,26 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   }
   impl->voxel_size = float(base->voxelSize()[0]);
   return VdbGrid(std::move(impl));
+}
+
+uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& name) {
+  openvdb::initialize();
+  try {
+    openvdb::io::File file(path);
+    file.open(false);
+    if (!file.hasGrid(name)) throw no_such_grid(path, name, file);
+    const openvdb::GridBase::Ptr meta = file.readGridMetadata(name);
+    file.close();
+    // OpenVDB records the grid's memUsage() when it writes it; a file that lacks it is
+    // counted at four times its size (a generous allowance for its compression).
+    if (const auto bytes = meta->getMetadata<openvdb::Int64Metadata>(openvdb::GridBase::META_FILE_MEM_BYTES))
+      return uint64_t(std::max<int64_t>(bytes->value(), 0));
+    return 4 * uint64_t(std::filesystem::file_size(path));
+  } catch (const openvdb::Exception& e) {
+    throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw VdbFileError("cannot read '" + path + "': " + e.code().message(), false);
+  }
 }
 
 void VdbGrid::write(const std::string& path, const std::string& name,

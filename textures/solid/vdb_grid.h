@@ -75,6 +75,9 @@ class VdbGrid {
   // and placement). Throws VdbFileError for a file that cannot be read, one without that grid
   // (naming the grids it has) and a grid of another type (naming it).
   static VdbGrid read(const std::string& path, const std::string& name);
+  // The bytes read() would hold for that grid, from the file's metadata (the grid is not
+  // loaded). Throws VdbFileError as read() does.
+  static uint64_t file_grid_bytes(const std::string& path, const std::string& name);
   // Writes the grid as `name`, with string metadata, to a temporary file renamed to `path`
   // (no partial file). Throws VdbFileError.
   void write(const std::string& path, const std::string& name,

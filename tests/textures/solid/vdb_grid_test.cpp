@@ -223,5 +223,17 @@ TEST(VdbGrid, ReadsAFileAnotherToolWrote) {
   EXPECT_NE(message(path + ".missing", "density", false).find("cannot read"), std::string::npos);
 }
 
+// A file's grid is sized from its metadata before it is read (the render's memory estimate):
+// the bytes it holds once read, and the same errors as reading it.
+TEST(VdbGrid, SizesAFilesGridWithoutReadingIt) {
+  const std::string path = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
+  EXPECT_EQ(VdbGrid::file_grid_bytes(path, "density"),
+            VdbGrid::read(path, "density").memory_bytes());
+  EXPECT_EQ(VdbGrid::file_grid_bytes(path, "velocity"),
+            VdbGrid::read(path, "velocity").memory_bytes());
+  EXPECT_THROW(VdbGrid::file_grid_bytes(path, "smoke"), VdbFileError);
+  EXPECT_THROW(VdbGrid::file_grid_bytes(path + ".missing", "density"), VdbFileError);
+}
+
 }  // namespace
 }  // namespace mapray
