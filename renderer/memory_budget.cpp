@@ -60,8 +60,8 @@ std::set<std::string> used_file_textures(const SceneDesc& scene) {
     if (material == scene.materials.end()) continue;
     const std::string& texture = material->second.albedo.texture;
     const auto found = scene.textures.find(texture);
-    if (found != scene.textures.end() && (found->second.type == TextureType::kImage ||
-                                          found->second.type == TextureType::kVdb)) {
+    if (found != scene.textures.end() &&
+        (found->second.type == TextureType::kImage || found->second.type == TextureType::kVdb)) {
       used.insert(texture);
     }
   }

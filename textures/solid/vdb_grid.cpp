@@ -221,7 +221,8 @@ uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& na
     file.close();
     // OpenVDB records the grid's memUsage() when it writes it; a file that lacks it is
     // counted at four times its size (a generous allowance for its compression).
-    if (const auto bytes = meta->getMetadata<openvdb::Int64Metadata>(openvdb::GridBase::META_FILE_MEM_BYTES))
+    if (const auto bytes =
+            meta->getMetadata<openvdb::Int64Metadata>(openvdb::GridBase::META_FILE_MEM_BYTES))
       return uint64_t(std::max<int64_t>(bytes->value(), 0));
     return 4 * uint64_t(std::filesystem::file_size(path));
   } catch (const openvdb::Exception& e) {
