@@ -31,8 +31,9 @@ float smallest_scale(const glm::mat4& m) {
 struct BakeSurfaces {
   // Each surface's triangles (a tessellation made once) and its map to texture space.
   std::vector<std::pair<std::shared_ptr<const TriangleMesh>, glm::mat4>> placed;
-  float margin = 0.0f;  // how far the true surfaces may stray from the triangles
-  double area = 0.0;    // the triangles', in texture space
+  float margin = 0.0f;    // how far the true surfaces may stray from the triangles
+  double area = 0.0;      // the triangles', in texture space
+  float farthest = 0.0f;  // the largest coordinate of their corners, in texture space
 };
 
 BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
@@ -53,6 +54,10 @@ BakeSurfaces bake_surfaces(const std::string& name, const SolidBakeDesc& desc,
     out.margin = std::max(out.margin, shape->tessellation_error() * largest_scale(to_texture));
     std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
     out.area += triangle_area(*mesh, to_texture);
+    for (const glm::vec3& v : mesh->positions) {
+      const glm::vec3 p(to_texture * glm::vec4(v, 1.0f));
+      out.farthest = std::max({out.farthest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    }
     out.placed.emplace_back(std::move(mesh), to_texture);
   }
   return out;
@@ -161,6 +166,13 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
   }
   if (s == 0.0) s = 1.0;  // "auto" with no surface to bake: an empty grid
   texture.set_voxel_size(float(s));
+  if (!(surfaces.farthest / s < 0.5 * double(VdbGrid::kMaxIndex))) {
+    throw SceneError(
+        desc.loc, "texture '" + name + "': its surfaces reach " + format_number(surfaces.farthest) +
+                      " texture units from its origin, more voxels of " + format_number(s) +
+                      " than a grid can address (2^30 on each "
+                      "axis); raise 'voxel_size' or move the texture's origin");
+  }
   const double bytes = estimated_bytes(surfaces, texture);
   if (bytes > cap * 1.1) {
     throw SceneError(

@@ -87,6 +87,13 @@ Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampli
   return openvdb::tools::QuadraticSampler::triquadraticInterpolation(data, uvw);
 }
 
+// Whether a lookup's voxels (up to two beyond the index point) have int32 coordinates; NaN is
+// not addressable.
+bool addressable(const openvdb::Vec3d& index) {
+  const double limit = double(VdbGrid::kMaxIndex);
+  return std::abs(index.x()) < limit && std::abs(index.y()) < limit && std::abs(index.z()) < limit;
+}
+
 float luminance(const openvdb::Vec3s& v) {
   return 0.2126f * v.x() + 0.7152f * v.y() + 0.0722f * v.z();
 }
@@ -124,6 +131,9 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
     openvdb::FloatGrid::Accessor accessor = grid.getAccessor();
     for (const glm::vec3& p : points) {
       const openvdb::Vec3d x = transform.worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+      if (!addressable(x)) {
+        throw std::invalid_argument("VdbGrid: a point lies more than 2^30 voxels from the origin");
+      }
       int low[3], high[3];
       for (int axis = 0; axis < 3; ++axis) {
         low[axis] = stencil_low(x[axis] - reach, sampling);
@@ -148,6 +158,10 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
 float VdbGrid::sample(const glm::vec3& p, Sampling sampling, bool* inside) const {
   const openvdb::Vec3d index =
       impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  if (!addressable(index)) {
+    if (inside) *inside = false;
+    return background();
+  }
   bool all_active = false;
   const float value = impl_->vector ? luminance(sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
                                           impl_->vector->tree(), index, sampling, all_active))
@@ -161,6 +175,11 @@ glm::vec3 VdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling, bool* insid
   if (!impl_->vector) return glm::vec3(sample(p, sampling, inside));
   const openvdb::Vec3d index =
       impl_->vector->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+  if (!addressable(index)) {
+    if (inside) *inside = false;
+    const openvdb::Vec3s b = impl_->vector->background();
+    return {b.x(), b.y(), b.z()};
+  }
   bool all_active = false;
   const openvdb::Vec3s v = sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
       impl_->vector->tree(), index, sampling, all_active);

@@ -51,6 +51,9 @@ class VdbGrid {
   // PointSampler), the trilinear blend of the 8 around it (BoxSampler), or the quadratic
   // B-spline through the 27 around the nearest (QuadraticSampler).
   enum class Sampling { kPoint, kTrilinear, kQuadratic };
+  // Voxel coordinates are int32: lookups at index points this far from the origin read the
+  // background, and bands are not made there.
+  static constexpr int kMaxIndex = 1 << 30;
   // How many voxels a lookup of each kind reads along each axis: 1, 2 or 3.
   static int stencil_width(Sampling sampling);
 
@@ -65,7 +68,8 @@ class VdbGrid {
   // A narrow band: every voxel that a lookup of `sampling` reads at any point within
   // `tolerance` (per axis, in world units) of one of `points`, filled with `field(centre)` in
   // parallel (the field must be safe to call from many threads). No other voxel is stored.
-  // Throws std::invalid_argument as from_field does.
+  // Throws std::invalid_argument as from_field does, and for a point kMaxIndex voxels or more
+  // from the origin.
   static VdbGrid narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
                              Sampling sampling, float tolerance,
                              const std::function<float(const glm::vec3&)>& field,

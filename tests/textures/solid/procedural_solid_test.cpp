@@ -122,6 +122,18 @@ TEST(ProceduralSolid, AutoVoxelSizeFollowsThePixelsAndTheCapIsKept) {
     EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("raise 'voxel_size'"), std::string::npos) << e.what();
   }
+  // Far from the texture's origin, voxel indices would pass int32: refused before the samples
+  // are made.
+  std::string far = turned_marble(0.0f, "object");
+  far.replace(far.find("colors ="), 0, "bake = { voxel_size = 1e-3 }\n");
+  far.replace(far.find("transform = { scale = 0.5 }"), 27,
+              "transform = { translate = [1e6, 0, 0] }");
+  try {
+    build_scene(load_scene_from_string(far, "f.toml"), 1);
+    ADD_FAILURE() << "a bake 1e9 voxels from the origin was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("than a grid can address"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ProceduralSolid, FootprintFadesToTheMean) {

@@ -58,6 +58,14 @@ TEST(VdbGrid, SamplesBlendWithTheBackgroundOutsideTheBox) {
   EXPECT_EQ(grid.sample({5.0f, 0.0f, 0.0f}), 0.0f);  // beyond the box
   // Half way between the last voxel centre (x = 2) and the next (2.25, background): 1/2.
   EXPECT_FLOAT_EQ(grid.sample({2.125f, 0.0f, 0.0f}), 0.5f);
+  // Beyond the voxel indices an int32 holds, and at NaN: the background, outside.
+  for (const glm::vec3 p : {glm::vec3(1e12f, 0.0f, 0.0f), glm::vec3(0.0f, NAN, 0.0f)}) {
+    for (auto sampling : {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kQuadratic}) {
+      bool inside = true;
+      EXPECT_EQ(grid.sample(p, sampling, &inside), 0.0f);
+      EXPECT_FALSE(inside);
+    }
+  }
 }
 
 TEST(VdbGrid, MemoryGrowsWithTheFilledVoxels) {
