@@ -5,6 +5,7 @@
 
 #include "renderer/integrator.h"
 #include "renderer/path_wave.h"
+#include "textures/environment/environment_map.h"
 
 namespace mapray {
 
@@ -250,6 +251,19 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
       });
 }
 
+namespace {
+
+// The angle a reflected ray's footprint spans: its cone's spread, or the largest change of its
+// direction per pixel step; 0 when it has neither.
+float footprint_angle(const TracedRay& traced) {
+  if (traced.diff.valid) {
+    return std::max(glm::length(traced.diff.ddirection_dx), glm::length(traced.diff.ddirection_dy));
+  }
+  return traced.cone.valid ? std::abs(traced.cone.spread) : 0.0f;
+}
+
+}  // namespace
+
 void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
   for (const uint32_t i : wave.active) {
     PathWave::Path& path = wave.paths[i];
@@ -261,6 +275,12 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
     if (path.throughput == glm::vec3(0.0f)) continue;
     TracedRay& traced = wave.traced[i];
     reflect_ray(wave.hits[i], traced.ray, traced.diff, traced.cone);
+    if (shading.environment) {  // looked up instead of traced: the path ends here
+      path.radiance =
+          path.radiance + path.throughput * shading.environment->lookup(traced.ray.direction,
+                                                                        footprint_angle(traced));
+      continue;
+    }
     path.tracing = true;
   }
 }

@@ -16,6 +16,8 @@
 
 namespace mapray {
 
+class EnvironmentMap;
+
 // What the integrator does next at a hit.
 enum class Scattering {
   kDiffuse,  // Lambertian: direct light from every light, weighted by albedo / pi; the path ends
@@ -26,6 +28,8 @@ struct Shading {
   Scattering scattering = Scattering::kDiffuse;
   glm::vec3 albedo{0.0f};       // kDiffuse
   glm::vec3 reflectance{0.0f};  // kMirror
+  // kMirror: the map the reflection is looked up in instead of traced, if any.
+  const EnvironmentMap* environment = nullptr;
   // The mip level of the albedo lookup, when the material has a texture and levels were asked.
   bool textured = false;
   float level = 0.0f;

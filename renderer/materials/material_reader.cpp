@@ -15,9 +15,26 @@ void read_bump(TableReader& r, const std::vector<std::string>& texture_names, Bu
   r.finish();
 }
 
+void read_reflection(TableReader& r, const std::vector<std::string>& envmap_names,
+                     MaterialDesc& material) {
+  material.reflection_loc = r.loc();
+  material.reflection = r.required_choice<ReflectionMethod>(
+      "method", {{"ray", ReflectionMethod::kRay}, {"envmap", ReflectionMethod::kEnvmap}});
+  if (material.reflection == ReflectionMethod::kEnvmap) {
+    material.envmap = r.required_string("map");
+    check_reference(r, "map", material.envmap, envmap_names, "environment map");
+  } else if (r.get("map")) {
+    // A traced reflection keeps the map named (a sweep or the reference switches methods).
+    material.envmap = r.string("map", "");
+    check_reference(r, "map", material.envmap, envmap_names, "environment map");
+  }
+  r.finish();
+}
+
 }  // namespace
 
-MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names) {
+MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names,
+                           const std::vector<std::string>& envmap_names) {
   MaterialDesc material;
   material.loc = r.loc();
   material.type = r.required_choice<MaterialType>(
@@ -41,6 +58,8 @@ MaterialDesc read_material(TableReader& r, const std::vector<std::string>& textu
     }
     case MaterialType::kMirror:
       material.reflectance = r.vec3("reflectance", material.reflectance, Range::closed(0, 1));
+      if (std::optional<TableReader> reflection = r.table("reflection"))
+        read_reflection(*reflection, envmap_names, material);
       break;
   }
   r.finish();

@@ -9,7 +9,9 @@
 
 namespace mapray {
 
-// An albedo that names a texture must name one of texture_names. Throws SceneError.
-MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names);
+// An albedo that names a texture must name one of texture_names, a mirror's environment map
+// one of envmap_names. Throws SceneError.
+MaterialDesc read_material(TableReader& r, const std::vector<std::string>& texture_names,
+                           const std::vector<std::string>& envmap_names);
 
 }  // namespace mapray

@@ -1,27 +1,39 @@
-// A perfect mirror: reflectance (linear RGB in [0, 1]) along the mirrored direction.
+// A perfect mirror: reflectance (linear RGB in [0, 1]) along the mirrored direction, traced,
+// or looked up in an environment map (textures/environment/environment_map.h) instead.
 #pragma once
 
+#include <memory>
+#include <utility>
+
 #include "renderer/materials/material.h"
+#include "textures/environment/environment_map.h"
 
 namespace mapray {
 
 class MirrorMaterial final : public Material {
  public:
   explicit MirrorMaterial(const glm::vec3& reflectance) : reflectance_(reflectance) {}
+  // Reflections read `map` instead of being traced (set before the frame).
+  void set_environment(std::shared_ptr<const EnvironmentMap> map) { map_ = std::move(map); }
 
   HitFields hit_fields() const override { return 0u; }
-  bool uses_footprint() const override { return false; }
+  // A trilinear map reads the reflected ray's footprint.
+  bool uses_footprint() const override {
+    return map_ && map_->filter() == EnvironmentMap::Filter::kTrilinear;
+  }
   bool lit_by_lights() const override { return false; }
   void shade(std::span<SurfaceHit> hits, std::span<const TextureQuery>, bool,
              std::span<Shading> shading) const override {
     for (size_t i = 0; i < hits.size(); ++i) {
       shading[i].scattering = Scattering::kMirror;
       shading[i].reflectance = reflectance_;
+      shading[i].environment = map_.get();
     }
   }
 
  private:
   glm::vec3 reflectance_;
+  std::shared_ptr<const EnvironmentMap> map_;
 };
 
 }  // namespace mapray

@@ -208,10 +208,43 @@ void declare_displacements(const SceneDesc& scene, std::vector<Approximation>& o
 
 }  // namespace
 
+std::string envmap_name(const std::string& envmap) {
+  return "envmaps." + envmap;
+}
+
+namespace {
+
+// An environment map stands for the reflections its mirrors would trace: the reference traces
+// them (method = "ray" on every material that reads it).
+void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, map] : scene.envmaps) {
+    bool in_use = false;
+    for (const auto& [object_name, object] : scene.objects) {
+      const auto material = scene.materials.find(object.material);
+      in_use |= material != scene.materials.end() &&
+                material->second.reflection == ReflectionMethod::kEnvmap &&
+                material->second.envmap == name;
+    }
+    const std::string source =
+        map.file.empty() ? "resolution = " + std::to_string(map.resolution) : "file";
+    out.push_back({envmap_name(name),
+                   setting("layout", environment_layout_names(), map.layout) + ", " + source +
+                       ", " + setting("filter", EnvironmentMap::filter_names(), map.filter),
+                   "traced reflections (method = \"ray\")", !in_use, in_use, false,
+                   [name](SceneDesc& s) {
+                     for (auto& [material_name, material] : s.materials)
+                       if (material.envmap == name) material.reflection = ReflectionMethod::kRay;
+                   }});
+  }
+}
+
+}  // namespace
+
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;
   declare_shadows(scene, out);
   declare_textures(scene, out);
+  declare_envmaps(scene, out);
   declare_bumps(scene, out);
   declare_mesh_textures(scene, out);
   declare_displacements(scene, out);

@@ -36,7 +36,8 @@ struct Approximation {
   FigureGroups figure_groups() const { return {has_lookups, has_refinement, has_grid}; }
 };
 
-// In a stable order: lights, then textures, then objects, each by name.
+// In a stable order: lights, textures, environment maps, materials' bumps, then objects, each
+// by name.
 std::vector<Approximation> approximations(const SceneDesc& scene);
 
 // The names approximations() uses, for the builder's Figures.
@@ -45,6 +46,7 @@ std::string texture_name(const std::string& texture);
 std::string object_textures_name(const std::string& object);
 std::string displacement_name(const std::string& object);
 std::string bump_name(const std::string& material);
+std::string envmap_name(const std::string& envmap);
 
 // The scene with every approximation in use swapped for its reference, or with `only` that
 // one (UsageError naming the choices when no approximation has that name). Samples per pixel:

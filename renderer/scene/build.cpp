@@ -11,6 +11,7 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
+#include "renderer/scene/environment_capture.h"
 #include "renderer/scene/texture_bake.h"
 #include "renderer/scene/texture_factory.h"
 #include "renderer/scene/toml_reader.h"
@@ -27,11 +28,13 @@ namespace {
 
 class Builder {
  public:
-  Builder(const SceneDesc& desc, BuiltScene& out) : desc_(desc), out_(out) {}
+  Builder(const SceneDesc& desc, BuiltScene& out, int threads)
+      : desc_(desc), out_(out), threads_(threads) {}
 
   void build_objects() {
     for (const auto& [name, object] : desc_.objects) build_object(object);
     for (auto& [name, texture] : baked_) bake(name, *texture);
+    for (auto& [name, mirrors] : envmap_mirrors_) build_envmap(name, mirrors);
   }
 
  private:
@@ -49,9 +52,14 @@ class Builder {
                        : std::make_shared<DiffuseMaterial>(
                              glm::vec3(1.0f), texture(desc.albedo.texture), bump(desc));
         break;
-      case MaterialType::kMirror:
-        material = std::make_shared<MirrorMaterial>(desc.reflectance);
+      case MaterialType::kMirror: {
+        auto mirror = std::make_shared<MirrorMaterial>(desc.reflectance);
+        // Its map is made once the objects exist (a capture renders them).
+        if (desc.reflection == ReflectionMethod::kEnvmap)
+          envmap_mirrors_[desc.envmap].push_back(mirror);
+        material = std::move(mirror);
         break;
+      }
     }
     out_.materials.push_back(std::move(material));
     int index = static_cast<int>(out_.materials.size()) - 1;
@@ -113,6 +121,34 @@ class Builder {
     out_.structures["texture." + name].memory_bytes = texture.memory_bytes();
   }
 
+  // The shapes whose mirrors read an environment map: a capture's default centre.
+  void note_envmap_users(const ObjectDesc& object, const std::shared_ptr<const Shape>& shape) {
+    const MaterialDesc& material = desc_.materials.at(object.material);
+    if (material.type == MaterialType::kMirror && material.reflection == ReflectionMethod::kEnvmap)
+      envmap_users_[material.envmap].push_back(shape);
+  }
+
+  void build_envmap(const std::string& name,
+                    const std::vector<std::shared_ptr<MirrorMaterial>>& mirrors) {
+    const auto start = std::chrono::steady_clock::now();
+    glm::vec3 lower(INFINITY), upper(-INFINITY);
+    for (const auto& shape : envmap_users_[name]) {
+      const std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
+      for (const glm::vec3& p : mesh->positions) {
+        lower = glm::min(lower, p);
+        upper = glm::max(upper, p);
+      }
+    }
+    const glm::vec3 centre = lower.x <= upper.x ? 0.5f * (lower + upper) : glm::vec3(0.0f);
+    std::shared_ptr<const EnvironmentMap> map =
+        make_environment_map(desc_, desc_.envmaps.at(name), centre, threads_);
+    for (const auto& mirror : mirrors) mirror->set_environment(map);
+    Figures& figures = out_.figures[envmap_name(name)];
+    figures.build_s = seconds_since(start);
+    figures.memory_bytes = map->memory_bytes();
+    out_.structures["envmap." + name] = {map->memory_bytes(), figures.build_s};
+  }
+
   unsigned add_shape(std::shared_ptr<const Shape> shape, int material) {
     const unsigned id = shape->add_to(*out_.scene);
     if (out_.shapes.size() <= id) out_.shapes.resize(id + 1);
@@ -130,6 +166,7 @@ class Builder {
       const std::shared_ptr<const Shape> seen =
           place(std::move(shape), builder_.material_index(object_.material));
       builder_.note_baked_users(object_, seen);
+      builder_.note_envmap_users(object_, seen);
     }
     void add_with_file_material(std::shared_ptr<const Shape> shape,
                                 const FileMaterial& material) override {
@@ -349,6 +386,9 @@ class Builder {
   std::set<const Texture*> counted_textures_;
   std::map<std::string, std::shared_ptr<BakedSolidTexture>> baked_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> baked_users_;
+  int threads_;
+  std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
+  std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
 };
 
 // Each displaced object's share of the scene's Embree bytes, by its share of the primitives
@@ -383,7 +423,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   auto shapes_start = std::chrono::steady_clock::now();
   out->camera =
       std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
-  Builder(desc, *out).build_objects();
+  Builder(desc, *out, threads).build_objects();
   out->build_times.shapes_s = seconds_since(shapes_start);
   out->scene->commit();
   out->build_times.bvh_s = out->scene->build_s();

@@ -18,6 +18,7 @@
 #include "textures/bump_grid_texture.h"
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
+#include "textures/environment/environment_map.h"
 #include "textures/sine_texture.h"
 #include "textures/solid/baked_solid.h"
 #include "textures/solid/procedural_solid.h"
@@ -129,12 +130,32 @@ struct BumpDesc {
   FileLoc loc;
 };
 
+// How a mirror finds what it reflects: a traced ray (the reference) or an environment map.
+enum class ReflectionMethod { kRay, kEnvmap };
+
 struct MaterialDesc {
   std::string name;
   MaterialType type = MaterialType::kDiffuse;
-  ColorParam albedo;            // diffuse
-  BumpDesc bump;                // diffuse
-  glm::vec3 reflectance{1.0f};  // mirror
+  ColorParam albedo;                                     // diffuse
+  BumpDesc bump;                                         // diffuse
+  glm::vec3 reflectance{1.0f};                           // mirror
+  ReflectionMethod reflection = ReflectionMethod::kRay;  // mirror
+  std::string envmap;                                    // mirror, kEnvmap: [envmaps.NAME]
+  FileLoc reflection_loc;
+  FileLoc loc;
+};
+
+// An environment map (textures/environment/environment_map.h): read from an image file, or
+// captured from the scene before the frame (renderer/scene/environment_capture.h).
+struct EnvmapDesc {
+  std::string name;
+  EnvironmentLayout layout = EnvironmentLayout::kCube;
+  int resolution = 256;  // a cube face's side, a lat-long's height, a sphere's diameter
+  std::string file;      // empty: captured
+  FileLoc file_loc;
+  std::optional<glm::vec3> position;  // the capture point; default: its mirrors' centre
+  int samples = 4;                    // the capture's samples per texel
+  EnvironmentMap::Filter filter = EnvironmentMap::Filter::kTrilinear;
   FileLoc loc;
 };
 
@@ -217,6 +238,7 @@ struct SceneDesc {
   CameraDesc camera;
   std::map<std::string, TextureDesc> textures;
   std::map<std::string, MaterialDesc> materials;
+  std::map<std::string, EnvmapDesc> envmaps;
   std::map<std::string, LightDesc> lights;
   std::map<std::string, ObjectDesc> objects;
 };

@@ -24,6 +24,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/lights/light_reader.h"
 #include "renderer/materials/material_reader.h"
+#include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/texture_reader.h"
 #include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
@@ -120,7 +121,8 @@ SceneDesc SceneReader::read() {
                           "; this mapray reads format = " + std::to_string(kFormatVersion));
   }
   // Know every section before reading any, so a misspelt section is the first error.
-  for (const char* section : {"render", "camera", "textures", "materials", "lights", "objects"}) {
+  for (const char* section :
+       {"render", "camera", "textures", "envmaps", "materials", "lights", "objects"}) {
     root.get(section);
   }
   root.finish();
@@ -132,8 +134,15 @@ SceneDesc SceneReader::read() {
     texture.name = name;
     scene_.textures.emplace(name, std::move(texture));
   });
+  for_each_entry(root, "envmaps", "environment map",
+                 [&](const std::string& name, TableReader& table) {
+                   EnvmapDesc map = read_envmap(table, scene_.dir);
+                   map.name = name;
+                   scene_.envmaps.emplace(name, std::move(map));
+                 });
   for_each_entry(root, "materials", "material", [&](const std::string& name, TableReader& table) {
-    MaterialDesc material = read_material(table, names_of(scene_.textures));
+    MaterialDesc material =
+        read_material(table, names_of(scene_.textures), names_of(scene_.envmaps));
     material.name = name;
     // A height field goes negative: it is no colour.
     const std::string& albedo = material.albedo.texture;

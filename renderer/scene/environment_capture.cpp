@@ -1,0 +1,146 @@
+// Environment maps read or captured; see environment_capture.h.
+#include "renderer/scene/environment_capture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/core/errors.h"
+#include "renderer/render.h"
+
+namespace mapray {
+
+namespace {
+
+Image rgb_image(int width, int height) {
+  return Image(width, height, {"R", "G", "B"});
+}
+
+// Every face of `layout` at `resolution`, read from the captured cube along each texel
+// centre's direction.
+std::vector<Image> resample_cube(const std::vector<Image>& cube_faces, int cube_resolution,
+                                 EnvironmentLayout layout, int resolution) {
+  const EnvironmentMap cube(EnvironmentLayout::kCube, cube_resolution, cube_faces,
+                            EnvironmentMap::Filter::kBilinear);
+  const glm::ivec2 size = face_size(layout, resolution);
+  std::vector<Image> faces;
+  for (int f = 0; f < face_count(layout); ++f) {
+    Image face = rgb_image(size.x, size.y);
+    for (int y = 0; y < size.y; ++y) {
+      for (int x = 0; x < size.x; ++x) {
+        const glm::vec2 uv((float(x) + 0.5f) / float(size.x), (float(y) + 0.5f) / float(size.y));
+        const glm::vec3 c = cube.lookup(to_direction(layout, {f, uv}), 0.0f);
+        for (int k = 0; k < 3; ++k) face.at(x, y, k) = c[k];
+      }
+    }
+    faces.push_back(std::move(face));
+  }
+  return faces;
+}
+
+// An image file's faces: the whole image (lat-long 2:1, sphere square) or a horizontal cross
+// (4N x 3N) cut into the six cube faces. PNG and other integer files are sRGB.
+std::vector<Image> read_faces(const EnvmapDesc& desc, int& resolution) {
+  bool float_samples = false;
+  Image image;
+  try {
+    image = read_image(desc.file, &float_samples);
+  } catch (const IoError& e) {
+    throw SceneError(desc.file_loc,
+                     "cannot read environment map '" + desc.file + "': " + e.message());
+  }
+  const int w = image.width(), h = image.height();
+  Image linear = rgb_image(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int k = 0; k < 3; ++k) {
+        const float v = image.at(x, y, std::min(k, image.channels() - 1));
+        linear.at(x, y, k) = float_samples ? v : srgb_to_linear(v);
+      }
+    }
+  }
+  auto wrong = [&](const std::string& expected) {
+    return SceneError(desc.file_loc,
+                      "environment map '" + desc.file + "' is " + std::to_string(w) + "x" +
+                          std::to_string(h) + "; a " +
+                          std::string(name_of(environment_layout_names(), desc.layout)) +
+                          " map must be " + expected);
+  };
+  switch (desc.layout) {
+    case EnvironmentLayout::kLatLong:
+      if (w != 2 * h) throw wrong("twice as wide as it is high");
+      resolution = h;
+      return {linear};
+    case EnvironmentLayout::kSphere:
+      if (w != h) throw wrong("square");
+      resolution = h;
+      return {linear};
+    case EnvironmentLayout::kCube: {
+      if (w % 4 != 0 || w / 4 * 3 != h) throw wrong("a horizontal cross, 4N wide and 3N high");
+      resolution = w / 4;
+      // Where each face sits in the cross, in cube_faces() order.
+      static constexpr int kCell[6][2] = {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}};
+      std::vector<Image> faces;
+      for (const auto& cell : kCell) {
+        const int x0 = cell[0] * resolution, y0 = cell[1] * resolution;
+        faces.push_back(linear.crop(x0, y0, x0 + resolution, y0 + resolution));
+      }
+      return faces;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name) {
+  std::vector<std::string> users;
+  for (const auto& [object_name, object] : scene.objects) {
+    const auto material = scene.materials.find(object.material);
+    if (material != scene.materials.end() &&
+        material->second.reflection == ReflectionMethod::kEnvmap && material->second.envmap == name)
+      users.push_back(object_name);
+  }
+  return users;
+}
+
+std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::string>& hidden,
+                                const glm::vec3& position, int resolution, int samples,
+                                int threads) {
+  SceneDesc view = scene;
+  for (const std::string& name : hidden) view.objects.erase(name);
+  for (auto& [name, material] : view.materials) material.reflection = ReflectionMethod::kRay;
+  view.envmaps.clear();
+  view.render.width = view.render.height = resolution;
+  view.render.spp = samples;
+  RenderOptions options;
+  options.threads = threads;
+  std::vector<Image> faces;
+  for (const CubeFace& face : cube_faces()) {
+    view.camera = CameraDesc{};
+    view.camera.type = CameraType::kPerspective;
+    view.camera.position = position;
+    view.camera.look_at = position + face.forward;
+    view.camera.up = -face.down;
+    view.camera.fov_deg = 90.0f;
+    faces.push_back(render_scene(view, options).film.select({"R", "G", "B"}));
+  }
+  return faces;
+}
+
+std::shared_ptr<const EnvironmentMap> make_environment_map(const SceneDesc& scene,
+                                                           const EnvmapDesc& desc,
+                                                           const glm::vec3& centre, int threads) {
+  if (!desc.file.empty()) {
+    int resolution = 0;
+    std::vector<Image> faces = read_faces(desc, resolution);
+    return std::make_shared<EnvironmentMap>(desc.layout, resolution, faces, desc.filter);
+  }
+  std::vector<Image> cube =
+      capture_cube(scene, envmap_users(scene, desc.name), desc.position.value_or(centre),
+                   desc.resolution, desc.samples, threads);
+  if (desc.layout != EnvironmentLayout::kCube)
+    cube = resample_cube(cube, desc.resolution, desc.layout, desc.resolution);
+  return std::make_shared<EnvironmentMap>(desc.layout, desc.resolution, cube, desc.filter);
+}
+
+}  // namespace mapray
