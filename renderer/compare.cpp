@@ -46,7 +46,8 @@ std::vector<ErrorRegion> write_worst_crops(const Image& approx, const Image& ref
 }
 
 ErrorSources split_sources(const RenderResult& approx, const RenderResult& reference,
-                           const RenderResult& unshadowed, const std::optional<PixelRegion>& region) {
+                           const RenderResult& unshadowed,
+                           const std::optional<PixelRegion>& region) {
   auto measured = [&](const Image& film) {
     return region ? film.crop(region->x0, region->y0, region->x1, region->y1) : film;
   };
@@ -82,6 +83,7 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
     const Image a = measured(approx.film), r = measured(reference.film);
     comparison.image = compare_images(a, r);
     comparison.silhouette = split_error(a, r, silhouette_mask(a, r));
+    comparison.mirrors = mirror_error(a, r);
     for (const std::string& light : reference.light_names) {
       comparison.lights[light] = compare_visibility(a, r, light);
     }

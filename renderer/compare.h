@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "renderer/metrics.h"
-#include "renderer/silhouette_split.h"
+#include "renderer/mirror_pixels.h"
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/silhouette_split.h"
 
 namespace mapray {
 
@@ -31,9 +32,10 @@ struct CompareOptions {
 // The metrics of one approximate film against its reference.
 struct Comparison {
   ImageMetrics image;
-  SilhouetteSplit silhouette;  // the error on and off the pixels whose surfaces differ
+  SilhouetteSplit silhouette;           // the error on and off the pixels whose surfaces differ
   std::optional<ErrorSources> sources;  // with CompareOptions::error_sources
   std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
+  MaskedError mirrors;  // on the reference's mirror pixels (mirror_pixels.h)
 };
 
 // Both results must come from the same scene at the same resolution. Throws RuntimeFailure

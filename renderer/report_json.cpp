@@ -53,6 +53,11 @@ nlohmann::json make_report_json(const ReportInputs& in) {
   report["metrics"] = {{"rmse", finite_or_null(m.rmse)},
                        {"psnr_db", finite_or_null(m.psnr_db)},
                        {"ssim", finite_or_null(m.ssim)}};
+  // The error on the mirror pixels alone (mirror_pixels.h): what an environment map changes.
+  const MaskedError& mirrors = in.comparison.mirrors;
+  report["mirrors"] = {{"pixels", mirrors.pixels},
+                       {"rmse", finite_or_null(mirrors.rmse)},
+                       {"psnr_db", finite_or_null(mirrors.psnr_db)}};
   // Pixels whose primary hits lie on different surfaces (silhouette_split.h), and the rest.
   const SilhouetteSplit& s = in.comparison.silhouette;
   report["silhouette"] = {{"pixels", s.silhouette_pixels},

@@ -188,11 +188,13 @@ struct Columns {
   const std::vector<Vary>& varies;
   const std::vector<std::string>& lights;      // the reference's
   const std::vector<Approximation>& measured;  // the base scene's
+  bool mirrors;  // the error on mirror pixels (a scene with environment maps)
 };
 
 void write_csv_header(std::ostream& csv, const Columns& columns) {
   for (const Vary& vary : columns.varies) csv << csv_field(vary.path) << ",";
   csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
+  if (columns.mirrors) csv << ",mirror_pixels,mirror_rmse,mirror_psnr_db";
   for (const std::string& light : columns.lights) {
     csv << "," << csv_field(light + ".mismatch_fraction") << ","
         << csv_field(light + ".false_shadow_fraction") << ","
@@ -216,6 +218,10 @@ void write_csv_row(std::ostream& csv, const Columns& columns, const std::vector<
       << format_number(comparison.image.rmse, "%.9g") << ","
       << format_number(comparison.image.psnr_db, "%.6f") << ","
       << format_number(comparison.image.ssim, "%.9g");
+  if (columns.mirrors) {
+    csv << "," << comparison.mirrors.pixels << "," << format_number(comparison.mirrors.rmse, "%.9g")
+        << "," << format_number(comparison.mirrors.psnr_db, "%.6f");
+  }
   for (const std::string& light : columns.lights) {
     const VisibilityMetrics& v = comparison.lights.at(light);
     csv << "," << format_number(v.mismatch_fraction, "%.9g") << ","
@@ -350,7 +356,7 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
                  << format_number(reference.render_s, "%.3f") << " s render\n";
   }
 
-  const Columns columns{varies, reference.light_names, measured};
+  const Columns columns{varies, reference.light_names, measured, !base.envmaps.empty()};
   std::ostringstream csv;
   write_csv_header(csv, columns);
   render.light_queries = true;

@@ -118,7 +118,8 @@ float texel_solid_angle(EnvironmentLayout layout, const MapPoint& point, int res
       return (kPi / n) * (kPi / n) * std::max(std::sin(point.uv.y * kPi), 0.5f / n);
     case EnvironmentLayout::kCube: {  // (2 / N)^2 on the face plane, seen at distance and slant
       const glm::vec2 ab = 2.0f * point.uv - 1.0f;
-      return (2.0f / n) * (2.0f / n) / std::pow(1.0f + glm::dot(ab, ab), 1.5f);
+      const float slant = 1.0f + glm::dot(ab, ab);
+      return (2.0f / n) * (2.0f / n) / (slant * std::sqrt(slant));
     }
     case EnvironmentLayout::kSphere:
       return 4.0f * (2.0f / n) * (2.0f / n);

@@ -1,0 +1,28 @@
+// The error on a frame's mirror pixels alone: an environment map changes only what mirrors
+// show, so the error over the whole frame dilutes it by the pixels that are not mirrors.
+//
+// Method: a pixel is a mirror pixel when, in the reference film, at least one camera sample
+// hit a surface (its `depth` channel is positive) and none was shaded by direct light (its
+// `coverage` channel is 0): every sample that hit, hit a mirror. Mixed pixels along a
+// mirror's outline are not counted.
+#pragma once
+
+#include "renderer/core/image.h"
+
+namespace mapray {
+
+struct MaskedError {
+  long long pixels = 0;
+  double rmse = 0.0;     // over the pixels' R, G, B; 0 when there are none
+  double psnr_db = 0.0;  // 10 log10(1 / MSE), peak 1; +infinity when they agree
+};
+
+// One channel, "mirror": 1 on the reference's mirror pixels, else 0. Throws
+// std::invalid_argument when the film lacks `depth` or `coverage`.
+Image mirror_mask(const Image& reference);
+
+// approx against reference on the reference's mirror pixels. Throws std::invalid_argument
+// when the sizes differ or a channel is missing.
+MaskedError mirror_error(const Image& approx, const Image& reference);
+
+}  // namespace mapray

@@ -1,0 +1,110 @@
+// Environment maps captured from the scene and read from files: a capture at a mirror's
+// centre reproduces its traced reflection there, parallax grows with the mirror's size, and
+// bad maps are scene errors at the key that names them.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "renderer/core/errors.h"
+#include "renderer/mirror_pixels.h"
+#include "renderer/render.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/environment_capture.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+const std::string kRoom = (test::source_dir() / "scenes/envmap/mirror-room.toml").string();
+
+// The mirror-room ball at `radius`, seen from three radii away, at 120x90: the env-mapped
+// frame's error on its mirror pixels against the traced reflection at 16 samples a pixel.
+double mirror_rmse(float radius) {
+  const std::string r = std::to_string(radius), d = std::to_string(3.0f * radius);
+  const SceneDesc scene = load_scene(kRoom, {{"render.resolution", "[120, 90]"},
+                                             {"objects.ball.radius", r},
+                                             {"camera.position", "[0.0, 1.1, " + d + "]"},
+                                             {"camera.look_at", "[0.0, 1.1, 0.0]"}});
+  RenderOptions options;
+  const RenderResult approx = render_scene(scene, options);
+  const RenderResult traced = render_scene(to_reference(scene, 16, "envmaps.room"), options);
+  const MaskedError error = mirror_error(approx.film, traced.film);
+  EXPECT_GT(error.pixels, 120 * 90 / 4);  // the ball fills much of the frame
+  return error.rmse;
+}
+
+// At the capture point the map is the reflection: a ball of radius 0.05 in a room 8 wide
+// errs only by filtering and sampling (0.011 at 400x300); at radius 0.5 its reflections
+// leave the capture point by half a metre and parallax more than doubles the error.
+TEST(EnvironmentCapture, ReproducesTheTracedReflectionAtItsPoint) {
+  const double small = mirror_rmse(0.05f), large = mirror_rmse(0.5f);
+  EXPECT_LT(small, 0.02);
+  EXPECT_GT(large, 2.0 * small);
+}
+
+// The capture leaves out the objects whose mirrors read the map, and only those.
+TEST(EnvironmentCapture, HidesTheMirrorsThatReadIt) {
+  SceneDesc scene = load_scene(kRoom);
+  EXPECT_EQ(envmap_users(scene, "room"), std::vector<std::string>{"ball"});
+  scene.materials.at("chrome").reflection = ReflectionMethod::kRay;
+  EXPECT_TRUE(envmap_users(scene, "room").empty());
+  // Seen from in front of the ball, the back face (+z looks back at the camera; the ball
+  // lies towards -z) shows the ball only when it is not hidden.
+  scene = load_scene(kRoom);
+  const glm::vec3 eye(0.0f, 1.1f, 2.0f);
+  const std::vector<Image> hidden = capture_cube(scene, {"ball"}, eye, 8, 1, 1);
+  const std::vector<Image> shown = capture_cube(scene, {}, eye, 8, 1, 1);
+  const int front = 2;  // -z, towards the ball
+  double difference = 0.0;
+  for (int k = 0; k < 3; ++k)
+    difference += std::abs(hidden[front].at(4, 4, k) - shown[front].at(4, 4, k));
+  EXPECT_GT(difference, 0.01);
+  EXPECT_EQ(hidden[4].data(), shown[4].data());  // +z, away from it: the same
+}
+
+FileLoc error_at(const std::string& text, const std::string& expected) {
+  try {
+    render_scene(
+        load_scene_from_string(text, (test::source_dir() / "scenes/envmap/t.toml").string()),
+        RenderOptions{});
+  } catch (const SceneError& e) {
+    EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
+    return e.loc();
+  }
+  ADD_FAILURE() << "accepted: " << text;
+  return {};
+}
+
+TEST(EnvironmentCapture, RefusesBadMaps) {
+  const std::string dir = test::temp_dir("envmap-files").string();
+  write_png_rgb8(dir + "/square.png", 8, 8, std::vector<unsigned char>(8 * 8 * 3, 128));
+  auto scene = [&](const std::string& map, const std::string& reflection) {
+    return "format = 1\n[render]\nresolution = [8, 8]\n[envmaps.sky]\n" + map +
+           "\n[materials.chrome]\ntype = \"mirror\"\nreflection = " + reflection +
+           "\n[objects.ball]\ntype = \"sphere\"\nmaterial = \"chrome\"\n";
+  };
+  const std::string envmap = "{ method = \"envmap\", map = \"sky\" }";
+  // A lat-long map must be 2:1 (line 6: file = ...).
+  EXPECT_EQ(error_at(scene("layout = \"latlong\"\nfile = \"" + dir + "/square.png\"", envmap),
+                     "must be twice as wide as it is high")
+                .line,
+            6);
+  EXPECT_EQ(error_at(scene("layout = \"cube\"\nfile = \"" + dir + "/square.png\"", envmap),
+                     "a horizontal cross")
+                .line,
+            6);
+  EXPECT_EQ(error_at(scene("layout = \"cube\"\nresolution = 0", envmap), "'resolution'").line, 6);
+  EXPECT_EQ(error_at(scene("layout = \"dome\"", envmap), "one of").line, 5);
+  EXPECT_EQ(error_at(scene("layout = \"cube\"", "{ method = \"envmap\", map = \"skye\" }"),
+                     "did you mean 'sky'")
+                .line,
+            8);
+  EXPECT_EQ(error_at(scene("layout = \"cube\"", "{ method = \"envmap\" }"), "'map'").line, 8);
+  EXPECT_EQ(
+      error_at(scene("layout = \"cube\"\nfile = \"missing.exr\"", envmap), "missing.exr").line, 6);
+}
+
+}  // namespace
+}  // namespace mapray
