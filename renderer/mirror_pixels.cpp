@@ -46,7 +46,10 @@ MaskedError mirror_error(const Image& approx, const Image& reference) {
       }
     }
   }
-  if (error.pixels == 0) return error;
+  if (error.pixels == 0) {
+    error.psnr_db = std::numeric_limits<double>::quiet_NaN();
+    return error;
+  }
   const double mse = squared / (3.0 * double(error.pixels));
   error.rmse = std::sqrt(mse);
   error.psnr_db =

@@ -14,7 +14,8 @@ namespace mapray {
 struct MaskedError {
   long long pixels = 0;
   double rmse = 0.0;     // over the pixels' R, G, B; 0 when there are none
-  double psnr_db = 0.0;  // 10 log10(1 / MSE), peak 1; +infinity when they agree
+  // 10 log10(1 / MSE), peak 1; +infinity when they agree, NaN when there are no pixels.
+  double psnr_db = 0.0;
 };
 
 // One channel, "mirror": 1 on the reference's mirror pixels, else 0. Throws
