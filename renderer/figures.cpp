@@ -40,6 +40,10 @@ std::vector<std::pair<std::string, double>> grid_values(const GridFigures& g) {
           {"outside_fraction", g.outside_fraction}};
 }
 
+std::vector<std::pair<std::string, double>> projector_values(const ProjectorFigures& p) {
+  return {{"lit_points", double(p.lit_points)}, {"behind_fraction", p.behind_fraction}};
+}
+
 }  // namespace
 
 nlohmann::json figures_json(const Figures& f) {
@@ -70,6 +74,10 @@ nlohmann::json figures_json(const Figures& f) {
     grid["dense_bytes"] = f.grid->dense_bytes;
     json["grid"] = grid;
   }
+  if (f.projector) {
+    json["projector"] = {{"lit_points", f.projector->lit_points},
+                         {"behind_fraction", f.projector->behind_fraction}};
+  }
   return json;
 }
 
@@ -90,6 +98,10 @@ std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, Fig
   if (groups.grid) {
     for (auto& [name, value] : grid_values(f.grid.value_or(GridFigures{})))
       columns.emplace_back("grid." + name, value);
+  }
+  if (groups.projector) {
+    for (auto& [name, value] : projector_values(f.projector.value_or(ProjectorFigures{})))
+      columns.emplace_back("projector." + name, value);
   }
   return columns;
 }

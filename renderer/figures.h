@@ -40,6 +40,13 @@ struct GridFigures {
   double outside_fraction = 0.0;  // of the frame's lookups, outside the stored voxels
 };
 
+// A projector light's frame (renderer/lights/projector_light.h): the points it lit, and the
+// share of them behind it (back projection, only without a depth test).
+struct ProjectorFigures {
+  uint64_t lit_points = 0;
+  double behind_fraction = 0.0;
+};
+
 struct Figures {
   // What the build made for it.
   double build_s = 0.0;
@@ -52,6 +59,7 @@ struct Figures {
   std::optional<LightQueryStats> lookups;
   std::optional<RefinementFigures> refinement;  // a displaced object's
   std::optional<GridFigures> grid;              // a baked solid texture's
+  std::optional<ProjectorFigures> projector;    // a projector light's shadow method
 };
 
 // The optional groups of figures an approximation has, which a sweep's columns include (zero
@@ -60,6 +68,7 @@ struct FigureGroups {
   bool lookups = false;
   bool refinement = false;
   bool grid = false;
+  bool projector = false;
 };
 
 // {"build_s", "memory_bytes", "extra_primitives", "light_view_rays", "warnings", "lookups": {
@@ -68,8 +77,8 @@ struct FigureGroups {
 // "traced_fraction", "mismatch_fraction", "false_shadow_fraction", "false_lit_fraction",
 // "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
 // "bvh_bytes"}, "grid": {"voxel_size", "active_voxels", "leaf_nodes", "dense_bytes",
-// "lookups_per_s", "exact_per_s", "outside_fraction"}}; "lookups", "refinement" and "grid" only
-// when measured.
+// "lookups_per_s", "exact_per_s", "outside_fraction"}, "projector": {"lit_points",
+// "behind_fraction"}}; "lookups", "refinement", "grid" and "projector" only when measured.
 nlohmann::json figures_json(const Figures& figures);
 
 // The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...), with

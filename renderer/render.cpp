@@ -16,6 +16,7 @@
 #include "renderer/core/warnings.h"
 #include "renderer/frame.h"
 #include "renderer/light_queries.h"
+#include "renderer/lights/projector_light.h"
 #include "renderer/memory_budget.h"
 #include "renderer/progress.h"
 #include "renderer/scene/approximation.h"
@@ -112,7 +113,22 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
                      "background");
     }
   }
-  for (const auto& light : scene->lights) result.light_names.push_back(light->name());
+  for (const auto& light : scene->lights) {
+    result.light_names.push_back(light->name());
+    const auto* projector = dynamic_cast<const ProjectorLight*>(light.get());
+    if (!projector) continue;
+    ProjectorFigures& figures =
+        result.figures[light_shadow_name(light->name())].projector.emplace();
+    figures.lit_points = projector->lit_points();
+    figures.behind_fraction =
+        figures.lit_points > 0 ? double(projector->behind_points()) / figures.lit_points : 0.0;
+    if (projector->behind_points() > 0) {
+      report_warning("projector '" + light->name() +
+                     "': " + format_number(100.0 * figures.behind_fraction, "%.3g") +
+                     "% of the points it lit lie behind it (back projection: method \"none\" "
+                     "has no depth test)");
+    }
+  }
   if (options.light_queries) {
     for (const LightQueryStats& q : light_query_stats(*scene, resolve_threads(options.threads), 1))
       result.figures[light_shadow_name(q.light)].lookups = q;

@@ -1,6 +1,7 @@
 #include "shadows/shadow_factory.h"
 
 #include "shadows/hybrid_shadow.h"
+#include "shadows/no_shadow.h"
 #include "shadows/planar_shadow.h"
 #include "shadows/projective_shadow.h"
 #include "shadows/ray_shadow.h"
@@ -23,6 +24,8 @@ std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& set
       return std::make_unique<PlanarShadow>(settings);
     case ShadowMethod::kProjective:
       return std::make_unique<ProjectiveShadow>(settings);
+    case ShadowMethod::kNone:
+      return std::make_unique<NoShadow>();
   }
   return nullptr;
 }
@@ -38,6 +41,7 @@ uint64_t estimated_shadow_bytes(const ShadowSettings& settings, bool omnidirecti
     case ShadowMethod::kRay:
     case ShadowMethod::kVolume:
     case ShadowMethod::kPlanar:
+    case ShadowMethod::kNone:
       return 0;
   }
   return 0;

@@ -6,7 +6,8 @@ const NamedValues<ShadowMethod>& shadow_method_names() {
   static const NamedValues<ShadowMethod> names = {
       {"ray", ShadowMethod::kRay},       {"map", ShadowMethod::kMap},
       {"hybrid", ShadowMethod::kHybrid}, {"volume", ShadowMethod::kVolume},
-      {"planar", ShadowMethod::kPlanar}, {"projective", ShadowMethod::kProjective}};
+      {"planar", ShadowMethod::kPlanar}, {"projective", ShadowMethod::kProjective},
+      {"none", ShadowMethod::kNone}};
   return names;
 }
 

@@ -8,7 +8,7 @@
 
 namespace mapray {
 
-enum class ShadowMethod { kRay, kMap, kHybrid, kVolume, kPlanar, kProjective };
+enum class ShadowMethod { kRay, kMap, kHybrid, kVolume, kPlanar, kProjective, kNone };
 // Exact shadow rays: what compare swaps every other method for.
 inline constexpr ShadowMethod kReferenceShadowMethod = ShadowMethod::kRay;
 // "none" (one texel) | "pcf" (percentage-closer, pcf_size^2) | "pcss" (rect lights: PCF over

@@ -46,8 +46,7 @@ inline glm::vec3 light_weight(const glm::vec3& power, float numerator, float den
   constexpr float kMax = std::numeric_limits<float>::max();
   const float scale = numerator / denominator;
   if (std::isfinite(scale)) return glm::min(power * scale, glm::vec3(kMax));
-  return {power.x > 0.0f ? kMax : 0.0f, power.y > 0.0f ? kMax : 0.0f,
-          power.z > 0.0f ? kMax : 0.0f};
+  return {power.x > 0.0f ? kMax : 0.0f, power.y > 0.0f ? kMax : 0.0f, power.z > 0.0f ? kMax : 0.0f};
 }
 
 class Light {

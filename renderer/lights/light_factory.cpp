@@ -1,11 +1,45 @@
 #include "renderer/lights/light_factory.h"
 
+#include <algorithm>
+
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
+
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/lights/projector_light.h"
 #include "renderer/lights/rect_light.h"
 #include "renderer/lights/spot_light.h"
 
 namespace mapray {
+
+namespace {
+
+// A projector's image as linear RGB (integer files are sRGB).
+std::shared_ptr<const MipPyramid> read_slide(const LightDesc& d) {
+  bool float_samples = false;
+  Image image;
+  try {
+    image = read_image(d.image, &float_samples);
+  } catch (const IoError& e) {
+    throw SceneError(d.image_loc,
+                     "light '" + d.name + "': cannot read image '" + d.image + "': " + e.message());
+  }
+  if (!float_samples) {
+    const int colour_channels = std::min(image.channels(), 3);
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        for (int c = 0; c < colour_channels; ++c)
+          image.at(x, y, c) = srgb_to_linear(image.at(x, y, c));
+  }
+  try {
+    return std::make_shared<MipPyramid>(image, MipPyramid::Levels::kBaseOnly);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(d.image_loc, "light '" + d.name + "': image '" + d.image + "': " + e.what());
+  }
+}
+
+}  // namespace
 
 std::unique_ptr<Light> make_light(const LightDesc& d) {
   switch (d.type) {
@@ -19,6 +53,11 @@ std::unique_ptr<Light> make_light(const LightDesc& d) {
     case LightType::kRect:
       return std::make_unique<RectLight>(d.name, d.position, d.look_at, d.size, d.radiance,
                                          d.samples);
+    case LightType::kProjector:
+      // Without a depth test the bare texture matrix also projects behind the projector.
+      return std::make_unique<ProjectorLight>(d.name, d.position, d.look_at, d.up, d.fov_deg,
+                                              read_slide(d), d.intensity,
+                                              d.shadow.method == ShadowMethod::kNone);
   }
   throw SceneError(d.loc, "light '" + d.name + "': unknown light type");
 }

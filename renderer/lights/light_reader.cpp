@@ -81,13 +81,15 @@ ShadowDesc read_shadow(TableReader& light, LightType light_type,
 
 }  // namespace
 
-LightDesc read_light(TableReader& r, const std::vector<std::string>& object_names) {
+LightDesc read_light(TableReader& r, const std::vector<std::string>& object_names,
+                     const std::string& scene_dir) {
   LightDesc light;
   light.loc = r.loc();
   light.type = r.required_choice<LightType>("type", {{"point", LightType::kPoint},
                                                      {"spot", LightType::kSpot},
                                                      {"directional", LightType::kDirectional},
-                                                     {"rect", LightType::kRect}});
+                                                     {"rect", LightType::kRect},
+                                                     {"projector", LightType::kProjector}});
   const Range power = Range::at_least(0);
   switch (light.type) {
     case LightType::kPoint:
@@ -121,6 +123,20 @@ LightDesc read_light(TableReader& r, const std::vector<std::string>& object_name
       light.radiance = r.scalar_or_vec3("radiance", light.radiance, power);
       light.samples = static_cast<int>(r.integer("samples", light.samples, 1, kMaxLightSamples));
       require_look_direction(r, light.position, light.look_at);
+      break;
+    case LightType::kProjector:
+      light.position = r.vec3("position", light.position, coordinate_range());
+      light.look_at = r.vec3("look_at", light.look_at, coordinate_range());
+      light.up = r.vec3("up", light.up, Range::any());
+      light.fov_deg = static_cast<float>(r.number("fov", light.fov_deg, Range::open(0, 180)));
+      light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
+      light.image = read_asset_file(r, "image", "projector image", scene_dir, light.image_loc);
+      {
+        const glm::vec3 axis = require_look_direction(r, light.position, light.look_at);
+        if (glm::length(glm::cross(axis, light.up)) < 1e-6f * glm::length(light.up) ||
+            !(glm::length(light.up) > 0.0f))
+          r.fail(r.loc_of("up"), "'up' must not be zero or parallel to the projector's axis");
+      }
       break;
   }
   light.shadow = read_shadow(r, light.type, object_names);

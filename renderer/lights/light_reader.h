@@ -11,6 +11,7 @@ namespace mapray {
 
 // Shadow settings that name objects (occluders, receivers) must name some of object_names.
 // Throws SceneError.
-LightDesc read_light(TableReader& r, const std::vector<std::string>& object_names);
+LightDesc read_light(TableReader& r, const std::vector<std::string>& object_names,
+                     const std::string& scene_dir);
 
 }  // namespace mapray

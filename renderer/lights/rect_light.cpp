@@ -35,8 +35,7 @@ LightAnswer RectLight::sample_one_point(const LightQuery& query) const {
   a.sample.wi = wi;
   a.sample.distance = dist;
   // Area sampling: pdf = 1/A per point, converted to solid angle by cos_light / r^2.
-  a.weight =
-      light_weight(radiance_, cos_light * area_, dist2 * static_cast<float>(sample_count()));
+  a.weight = light_weight(radiance_, cos_light * area_, dist2 * static_cast<float>(sample_count()));
   a.reached = true;
   return a;
 }

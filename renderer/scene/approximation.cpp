@@ -24,6 +24,7 @@ void declare_shadows(const SceneDesc& scene, std::vector<Approximation>& out) {
                    method == kReferenceShadowMethod, true, true, [name](SceneDesc& s) {
                      s.lights.at(name).shadow.method = kReferenceShadowMethod;
                    }});
+    out.back().has_projector = light.type == LightType::kProjector;
   }
 }
 

@@ -32,8 +32,12 @@ struct Approximation {
   bool has_refinement = false;
   // Whether it may store a grid (Figures::grid: a solid texture's bake).
   bool has_grid = false;
+  // Whether it is a projector's shadow method (Figures::projector).
+  bool has_projector = false;
 
-  FigureGroups figure_groups() const { return {has_lookups, has_refinement, has_grid}; }
+  FigureGroups figure_groups() const {
+    return {has_lookups, has_refinement, has_grid, has_projector};
+  }
 };
 
 // In a stable order: lights, textures, environment maps, materials' bumps, then objects, each

@@ -159,7 +159,7 @@ struct EnvmapDesc {
   FileLoc loc;
 };
 
-enum class LightType { kPoint, kSpot, kDirectional, kRect };
+enum class LightType { kPoint, kSpot, kDirectional, kRect, kProjector };
 
 // The technique's settings (shadows/shadow_settings.h) and where the scene wrote them.
 struct ShadowDesc : ShadowSettings {
@@ -169,10 +169,14 @@ struct ShadowDesc : ShadowSettings {
 struct LightDesc {
   std::string name;
   LightType type = LightType::kPoint;
-  glm::vec3 position{0.0f, 5.0f, 0.0f};    // point, spot, rect (centre)
-  glm::vec3 look_at{0.0f};                 // spot axis, rect facing
+  glm::vec3 position{0.0f, 5.0f, 0.0f};  // point, spot, rect (centre)
+  glm::vec3 look_at{0.0f};               // spot, projector axis, rect facing
+  glm::vec3 up{0.0f, 1.0f, 0.0f};        // projector: the image's up
+  float fov_deg = 30.0f;                 // projector: vertical field of view
+  std::string image;                     // projector: the slide, resolved
+  FileLoc image_loc;
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
-  glm::vec3 intensity{10.0f};              // point, spot: W/sr
+  glm::vec3 intensity{10.0f};              // point, spot: W/sr; projector: at white
   glm::vec3 irradiance{1.0f};              // directional: W/m^2 on a surface facing the light
   glm::vec3 radiance{1.0f};                // rect: W/(m^2 sr), emitted from one side
   float inner_angle_deg = 20.0f;           // spot: full intensity inside (half-angle)

@@ -161,7 +161,7 @@ SceneDesc SceneReader::read() {
     for (auto&& [key, value] : *objects->as_table()) object_names_.emplace_back(key.str());
   }
   for_each_entry(root, "lights", "light", [&](const std::string& name, TableReader& table) {
-    LightDesc light = read_light(table, object_names_);
+    LightDesc light = read_light(table, object_names_, scene_.dir);
     light.name = name;
     scene_.lights.emplace(name, std::move(light));
   });

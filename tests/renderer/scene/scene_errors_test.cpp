@@ -60,12 +60,13 @@ const std::vector<BadScene>& bad_scenes() {
       {"float_for_int", "format = 1\n[render]\nspp = 4.0\n", 3, 7,
        "expected an integer for 'spp', got float"},
       {"unknown_light_type", "format = 1\n[lights.key]\ntype = \"spto\"\n", 3, 8,
-       "'type' must be one of \"point\", \"spot\", \"directional\", \"rect\", got \"spto\"; "
+       "'type' must be one of \"point\", \"spot\", \"directional\", \"rect\", \"projector\", "
+       "got \"spto\"; "
        "did you mean \"spot\"?"},
       {"unknown_shadow_method",
        "format = 1\n[lights.key]\ntype = \"point\"\nshadow = { method = \"rya\" }\n", 4, 21,
        "'method' must be one of \"ray\", \"map\", \"hybrid\", \"volume\", \"planar\", "
-       "\"projective\", "
+       "\"projective\", \"none\", "
        "got \"rya\"; did you mean \"ray\"?"},
       {"planar_unknown_receiver",
        "format = 1\n[lights.key]\ntype = \"point\"\n"

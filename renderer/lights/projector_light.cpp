@@ -1,0 +1,77 @@
+#include "renderer/lights/projector_light.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/lights/point_light.h"
+
+namespace mapray {
+
+ProjectorLight::ProjectorLight(std::string name, const glm::vec3& position,
+                               const glm::vec3& look_at, const glm::vec3& up, float fov_deg,
+                               std::shared_ptr<const MipPyramid> image, const glm::vec3& intensity,
+                               bool back_projection)
+    : Light(std::move(name), 1),
+      position_(position),
+      intensity_(intensity),
+      image_(std::move(image)),
+      back_projection_(back_projection) {
+  forward_ = glm::normalize(look_at - position);
+  right_ = glm::normalize(glm::cross(forward_, up));
+  up_ = glm::cross(right_, forward_);
+  tan_y_ = std::tan(glm::radians(fov_deg) * 0.5f);
+  tan_x_ = tan_y_ * float(image_->width(0)) / float(image_->height(0));
+}
+
+bool ProjectorLight::project(const glm::vec3& p, glm::vec2& st, float& q) const {
+  const glm::vec3 v = p - position_;
+  q = glm::dot(v, forward_);
+  if (!(q > 0.0f) && !(back_projection_ && q < 0.0f)) return false;
+  const float u = glm::dot(v, right_) / tan_x_, w = glm::dot(v, up_) / tan_y_;
+  st = glm::vec2(0.5f + 0.5f * u / q, 0.5f - 0.5f * w / q);
+  return st.x >= 0.0f && st.x <= 1.0f && st.y >= 0.0f && st.y <= 1.0f;
+}
+
+glm::vec3 ProjectorLight::colour(glm::vec2 st) const {
+  const int w = image_->width(0), h = image_->height(0);
+  const float x = st.x * float(w) - 0.5f, y = st.y * float(h) - 0.5f;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const float fx = x - float(x0), fy = y - float(y0);
+  auto at = [&](int i, int j) {
+    return image_->texel(0, std::clamp(i, 0, w - 1), std::clamp(j, 0, h - 1));
+  };
+  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx),
+                  glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+}
+
+void ProjectorLight::sample(std::span<const LightQuery> queries,
+                            std::span<LightAnswer> answers) const {
+  uint64_t lit = 0, behind = 0;
+  for (size_t i = 0; i < queries.size(); ++i) {
+    LightAnswer& a = answers[i];
+    glm::vec2 st;
+    float q = 0.0f, dist2 = 0.0f;
+    a.reached =
+        project(queries[i].p, st, q) && sample_towards(position_, queries[i].p, a.sample, dist2);
+    if (!a.reached) continue;
+    const glm::vec3 power = intensity_ * colour(st);
+    a.reached = power != glm::vec3(0.0f);
+    if (!a.reached) continue;
+    a.weight = light_weight(power, 1.0f, dist2);
+    ++lit;
+    behind += q < 0.0f;
+  }
+  lit_.fetch_add(lit, std::memory_order_relaxed);
+  behind_.fetch_add(behind, std::memory_order_relaxed);
+}
+
+ShadowLight ProjectorLight::shadow_light() const {
+  ShadowLight light;
+  light.position = position_;
+  light.direction = forward_;
+  // The cone around the image's corners (a map of the cone covers the whole frustum).
+  light.cone_half_angle_rad = std::atan(std::sqrt(tan_x_ * tan_x_ + tan_y_ * tan_y_));
+  return light;
+}
+
+}  // namespace mapray

@@ -1,0 +1,59 @@
+// A slide projector (`type = "projector"`): a point light whose intensity in each direction is
+// an image's colour there (the lecture: "generalise texture coordinates to a 4D homogeneous
+// vector (u, v, r, q); a texture matrix computes the full 4x4 transform; the texture is
+// projected independently of the viewing projection; applications: slide projector").
+//
+// Method: the texture matrix takes a world point p to homogeneous (u, v, r, q) =
+//   T * P * light_from_world * (p, 1),
+// light_from_world the projector's frame (x right, y up, z along its axis), P the perspective
+// that keeps x, y and puts the depth along the axis in q (u = x / tan(fov_x / 2),
+// v = y / tan(fov_y / 2), q = z), and T the bias to image coordinates
+// (s, t) = (1/2 + u / 2q, 1/2 - v / 2q), row 0 at the top. The intensity towards p is
+// `intensity` times the image's linear colour at (s, t) (bilinear, level 0), and 0 outside the
+// image; the irradiance is that over the distance squared, as for a point light.
+// Points with q <= 0 lie behind the projector and are not lit, unless its shadow method is
+// "none": the bare texture matrix then divides by the negative q too and projects the image,
+// turned half a turn, behind the projector (the lecture's back projection), and those points
+// are counted (ProjectorFigures).
+// Known failure modes: the image is looked up without a footprint (a fine slide aliases on a
+// far or grazing wall), and without a depth test it lights every surface along its rays.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "renderer/lights/light.h"
+#include "textures/mip_pyramid.h"
+
+namespace mapray {
+
+class ProjectorLight final : public Light {
+ public:
+  // fov_deg: the vertical field of view; the horizontal follows the image's aspect.
+  // back_projection: light the points behind it too (no depth test).
+  ProjectorLight(std::string name, const glm::vec3& position, const glm::vec3& look_at,
+                 const glm::vec3& up, float fov_deg, std::shared_ptr<const MipPyramid> image,
+                 const glm::vec3& intensity, bool back_projection);
+
+  void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
+  ShadowLight shadow_light() const override;
+
+  // The image coordinates (s, t) of world point p and its q; false outside the image (or
+  // behind the projector without back projection).
+  bool project(const glm::vec3& p, glm::vec2& st, float& q) const;
+  // Points sample() lit, and those of them behind the projector, so far.
+  uint64_t lit_points() const { return lit_.load(std::memory_order_relaxed); }
+  uint64_t behind_points() const { return behind_.load(std::memory_order_relaxed); }
+
+ private:
+  glm::vec3 colour(glm::vec2 st) const;
+
+  glm::vec3 position_, right_, up_, forward_, intensity_;
+  float tan_x_, tan_y_;
+  std::shared_ptr<const MipPyramid> image_;
+  bool back_projection_;
+  mutable std::atomic<uint64_t> lit_{0}, behind_{0};
+};
+
+}  // namespace mapray

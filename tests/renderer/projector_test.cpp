@@ -1,0 +1,136 @@
+// The slide projector: its texture matrix's orientation, the closed form of a wall facing it,
+// no light behind it unless it has no depth test (then back projection, counted), and its
+// scene errors.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/core/errors.h"
+#include "renderer/lights/projector_light.h"
+#include "renderer/render.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+// 4 x 2 texels, linear: red on the left half, green on the right, the top row brighter.
+std::shared_ptr<const MipPyramid> two_colour_slide() {
+  std::vector<glm::vec3> texels;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x)
+      texels.push_back((x < 2 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)) * (y == 0 ? 1.0f : 0.5f));
+  return std::make_shared<MipPyramid>(texels, 4, 2, MipPyramid::Levels::kBaseOnly);
+}
+
+// Along -z from the origin, 40 degrees high and 2:1, so 2 tan(20) x tan(20) at unit distance.
+ProjectorLight projector(bool back_projection) {
+  return ProjectorLight("slide", glm::vec3(0.0f), {0, 0, -1}, {0, 1, 0}, 40.0f, two_colour_slide(),
+                        glm::vec3(10.0f), back_projection);
+}
+
+TEST(ProjectorLight, MapsWorldPointsOntoItsImage) {
+  const ProjectorLight light = projector(false);
+  glm::vec2 st;
+  float q = 0.0f;
+  ASSERT_TRUE(light.project({0, 0, -2}, st, q));
+  EXPECT_NEAR(st.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(st.y, 0.5f, 1e-6f);
+  EXPECT_FLOAT_EQ(q, 2.0f);
+  const float half_height = 2.0f * std::tan(glm::radians(20.0f));  // at distance 2
+  ASSERT_TRUE(light.project({0.5f * 2.0f * half_height, 0.5f * half_height, -2}, st, q));
+  EXPECT_NEAR(st.x, 0.75f, 1e-5f);                                   // right: the image's right
+  EXPECT_NEAR(st.y, 0.25f, 1e-5f);                                   // up: towards row 0
+  EXPECT_FALSE(light.project({0, 1.01f * half_height, -2}, st, q));  // above the image
+  // The intensity is the image's colour there times `intensity`, over the distance squared.
+  const LightAnswer right =
+      light.sample_one({0.5f * 2.0f * half_height, 0.5f * half_height, -2}, 0, glm::vec2(0.5f));
+  ASSERT_TRUE(right.reached);
+  const float dist2 = 4.0f + std::pow(half_height, 2.0f) * 1.25f;
+  EXPECT_NEAR(right.weight.g, 10.0f / dist2, 1e-4f);  // the top right texel is green, 1
+  EXPECT_EQ(right.weight.r, 0.0f);
+}
+
+// Behind the projector (q < 0) nothing is lit; without a depth test the bare texture matrix
+// projects the image there too, turned half a turn, and the light counts those points.
+TEST(ProjectorLight, LightsBehindItselfOnlyWithoutADepthTest) {
+  const glm::vec3 behind(0.2f, 0.1f, 2.0f);  // up and right of the axis, behind
+  EXPECT_FALSE(projector(false).sample_one(behind, 0, glm::vec2(0.5f)).reached);
+  const ProjectorLight naive = projector(true);
+  glm::vec2 st;
+  float q = 0.0f;
+  ASSERT_TRUE(naive.project(behind, st, q));
+  EXPECT_LT(q, 0.0f);
+  EXPECT_LT(st.x, 0.5f);  // right of the axis lands on the image's left: turned
+  EXPECT_GT(st.y, 0.5f);
+  EXPECT_TRUE(naive.sample_one(behind, 0, glm::vec2(0.5f)).reached);
+  naive.sample_one({0, 0, -2}, 0, glm::vec2(0.5f));
+  EXPECT_EQ(naive.lit_points(), 2u);
+  EXPECT_EQ(naive.behind_points(), 1u);
+}
+
+std::string wall_scene(const std::string& image, const std::string& method) {
+  return "format = 1\n[render]\nresolution = [9, 9]\nspp = 1\n[camera]\nposition = [0, 0, 0.5]\n"
+         "look_at = [0, 0, -3]\nfov = 10\n[materials.white]\ntype = \"diffuse\"\n"
+         "albedo = [0.5, 0.5, 0.5]\n[lights.slide]\ntype = \"projector\"\nposition = [0, 0, 2]\n"
+         "look_at = [0, 0, -3]\nfov = 30\nimage = \"" +
+         image + "\"\nintensity = 20\nshadow = { method = \"" + method +
+         "\" }\n[objects.wall]\ntype = \"plane\"\nmaterial = \"white\"\nsize = [20, 20]\n"
+         "transform = { translate = [0, 0, -3], rotate = [90, 0, 0] }\n"
+         "[objects.back]\ntype = \"plane\"\nmaterial = \"white\"\nsize = [20, 20]\n"
+         "transform = { translate = [0, 0, 6], rotate = [-90, 0, 0] }\n";
+}
+
+// A white slide on a wall 5 m away facing it: L = albedo / pi * I / d^2 at the image's
+// centre, which the camera sees head on. Turned to the wall 4 m behind the projector, the
+// camera sees it dark with a depth test, and without one lit by the same law (back
+// projection), every point the frame lit lying behind the projector.
+TEST(ProjectorLight, LightsAWallFacingItByTheClosedForm) {
+  const std::string dir = test::temp_dir("projector").string();
+  write_png_rgb8(dir + "/white.png", 8, 8, std::vector<unsigned char>(8 * 8 * 3, 255));
+  const std::string image = dir + "/white.png";
+  auto render = [&](const std::string& method, bool behind) {
+    std::string text = wall_scene(image, method);
+    if (behind) {
+      text.replace(text.find("position = [0, 0, 0.5]"), 22, "position = [0, 0, 3.0]");
+      text.replace(text.find("look_at = [0, 0, -3]"), 20, "look_at = [0, 0, 6.0]");
+    }
+    return render_scene(load_scene_from_string(text, "w.toml"), RenderOptions{});
+  };
+  const RenderResult ray = render("ray", false), none = render("none", false);
+  const float front = 0.5f / 3.14159265f * 20.0f / 25.0f;
+  EXPECT_NEAR(ray.film.at(4, 4, 0), front, 1e-3f * front);
+  EXPECT_NEAR(none.film.at(4, 4, 0), front, 1e-3f * front);
+  EXPECT_EQ(ray.figures.at(light_shadow_name("slide")).projector->behind_fraction, 0.0);
+  const RenderResult ray_behind = render("ray", true), none_behind = render("none", true);
+  EXPECT_EQ(ray_behind.film.at(4, 4, 0), 0.0f);
+  const float back = 0.5f / 3.14159265f * 20.0f / 16.0f;
+  EXPECT_NEAR(none_behind.film.at(4, 4, 0), back, 1e-3f * back);
+  const ProjectorFigures& figures = *none_behind.figures.at(light_shadow_name("slide")).projector;
+  EXPECT_GT(figures.lit_points, 0u);
+  EXPECT_EQ(figures.behind_fraction, 1.0);
+}
+
+FileLoc error_at(const std::string& text) {
+  try {
+    render_scene(load_scene_from_string(text, "p.toml"), RenderOptions{});
+  } catch (const SceneError& e) {
+    return e.loc();
+  }
+  ADD_FAILURE() << "accepted: " << text;
+  return {};
+}
+
+TEST(ProjectorLight, RefusesBadSettings) {
+  EXPECT_EQ(error_at(wall_scene("missing.png", "ray")).line, 17);  // image = ...
+  std::string parallel =
+      wall_scene((test::source_dir() / "scenes/assets/marble_256.png").string(), "ray");
+  parallel.replace(parallel.find("fov = 30"), 8, "up = [0, 0, 1]");
+  EXPECT_EQ(error_at(parallel).line, 16);
+}
+
+}  // namespace
+}  // namespace mapray
