@@ -51,21 +51,51 @@ uint64_t film_bytes(const SceneDesc& scene) {
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
-// The textures read from files (images and .vdb grids) that the scene's objects use (only
-// those are loaded).
+// The textures read from files (images and .vdb grids) that the scene's objects use as an
+// albedo, a bump or a displacement height (only those are loaded).
 std::set<std::string> used_file_textures(const SceneDesc& scene) {
   std::set<std::string> used;
-  for (const auto& [name, object] : scene.objects) {
-    const auto material = scene.materials.find(object.material);
-    if (material == scene.materials.end()) continue;
-    const std::string& texture = material->second.albedo.texture;
+  auto note = [&](const std::string& texture) {
     const auto found = scene.textures.find(texture);
     if (found != scene.textures.end() &&
-        (found->second.type == TextureType::kImage || found->second.type == TextureType::kVdb)) {
+        (found->second.type == TextureType::kImage || found->second.type == TextureType::kVdb))
       used.insert(texture);
-    }
+  };
+  for (const auto& [name, object] : scene.objects) {
+    note(object.displacement.texture);
+    const auto material = scene.materials.find(object.material);
+    if (material == scene.materials.end()) continue;
+    note(material->second.albedo.texture);
+    note(material->second.bump.texture);
   }
   return used;
+}
+
+// An environment map its mirrors read: every face's mip pyramid (12 bytes a texel), and for a
+// capture the six faces' film, which render one after another. A file's size is its header's.
+uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
+  double texels = 0.0;
+  if (!map.file.empty()) {
+    try {
+      const ImageHeader header = read_image_header(map.file);
+      texels = double(header.width) * double(header.height);
+    } catch (const IoError& e) {
+      throw SceneError(map.file_loc,
+                       "cannot read environment map '" + map.file + "': " + e.message());
+    }
+  } else {
+    const glm::ivec2 face = face_size(map.layout, map.resolution);
+    texels = double(face.x) * double(face.y) * face_count(map.layout);
+    const double cube = 6.0 * double(map.resolution) * double(map.resolution);
+    const double film = double(map.resolution) * double(map.resolution) *
+                        double(film_channel_count(lights)) * sizeof(float);
+    // A lat-long or sphere map is resampled from a captured cube held beside it.
+    texels += map.layout == EnvironmentLayout::kCube ? 0.0 : cube;
+    texels += film / (3.0 * sizeof(float));
+  }
+  const double pyramid = map.filter == EnvironmentMap::Filter::kTrilinear ? kPyramidFactor : 1.0;
+  const double bytes = texels * 3.0 * sizeof(float) * pyramid;
+  return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
 }
 
 uint64_t texture_bytes(const TextureDesc& texture) {
@@ -132,6 +162,11 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   }
   for (const std::string& name : used_file_textures(scene)) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
+  }
+  for (const auto& [name, map] : scene.envmaps) {
+    // Only a map some mirror of an object reads is made.
+    if (!envmap_users(scene, name).empty())
+      estimate.items.push_back({"envmap '" + name + "'", envmap_bytes(map, scene.lights.size())});
   }
   for (const auto& [name, object] : scene.objects) {
     uint64_t bytes = object.shape->estimated_bytes();

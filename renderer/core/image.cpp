@@ -229,4 +229,26 @@ Image read_image(const std::string& path, bool* float_samples) {
   return image;
 }
 
+Image read_linear_rgb(const std::string& path) {
+  bool float_samples = false;
+  const Image file = read_image(path, &float_samples);
+  const int named[3] = {file.channel_index("R"), file.channel_index("G"), file.channel_index("B")};
+  const bool rgb = named[0] >= 0 && named[1] >= 0 && named[2] >= 0;
+  Image out(file.width(), file.height(), {"R", "G", "B"});
+  for (int y = 0; y < file.height(); ++y) {
+    for (int x = 0; x < file.width(); ++x) {
+      for (int k = 0; k < 3; ++k) {
+        float v = file.at(x, y, rgb ? named[k] : 0);
+        if (!float_samples) v = srgb_to_linear(v);
+        if (!std::isfinite(v) || v < 0.0f) {
+          throw IoError(path, "texel (" + std::to_string(x) + ", " + std::to_string(y) + ") is " +
+                                  std::to_string(v) + "; radiance must be finite and not negative");
+        }
+        out.at(x, y, k) = v;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace mapray

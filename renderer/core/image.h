@@ -69,6 +69,12 @@ struct ImageHeader {
 };
 ImageHeader read_image_header(const std::string& path);
 
+// A file's colour as linear RGB radiance (an environment map's, a projector's slide): the
+// channels named R, G, B when it has them, else its first channel as grey; integer files
+// decoded from sRGB, float files kept. Throws IoError naming the path for a file that cannot
+// be read, and naming the texel for a value that is negative or not finite.
+Image read_linear_rgb(const std::string& path);
+
 // True when the extension is one write_image understands.
 bool is_supported_output(const std::string& path);
 

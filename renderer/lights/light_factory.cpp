@@ -1,10 +1,7 @@
 #include "renderer/lights/light_factory.h"
 
-#include <algorithm>
-
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
-
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/point_light.h"
 #include "renderer/lights/projector_light.h"
@@ -15,22 +12,14 @@ namespace mapray {
 
 namespace {
 
-// A projector's image as linear RGB (integer files are sRGB).
+// A projector's image as linear RGB (read_linear_rgb).
 std::shared_ptr<const MipPyramid> read_slide(const LightDesc& d) {
-  bool float_samples = false;
   Image image;
   try {
-    image = read_image(d.image, &float_samples);
+    image = read_linear_rgb(d.image);
   } catch (const IoError& e) {
     throw SceneError(d.image_loc,
                      "light '" + d.name + "': cannot read image '" + d.image + "': " + e.message());
-  }
-  if (!float_samples) {
-    const int colour_channels = std::min(image.channels(), 3);
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x)
-        for (int c = 0; c < colour_channels; ++c)
-          image.at(x, y, c) = srgb_to_linear(image.at(x, y, c));
   }
   try {
     return std::make_shared<MipPyramid>(image, MipPyramid::Levels::kBaseOnly);

@@ -219,13 +219,7 @@ namespace {
 // them (method = "ray" on every material that reads it).
 void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, map] : scene.envmaps) {
-    bool in_use = false;
-    for (const auto& [object_name, object] : scene.objects) {
-      const auto material = scene.materials.find(object.material);
-      in_use |= material != scene.materials.end() &&
-                material->second.reflection == ReflectionMethod::kEnvmap &&
-                material->second.envmap == name;
-    }
+    const bool in_use = !envmap_users(scene, name).empty();
     const std::string source =
         map.file.empty() ? "resolution = " + std::to_string(map.resolution) : "file";
     out.push_back({envmap_name(name),

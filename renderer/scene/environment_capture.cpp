@@ -5,7 +5,8 @@
 #include <cmath>
 
 #include "renderer/core/errors.h"
-#include "renderer/render.h"
+#include "renderer/frame.h"
+#include "renderer/scene/build.h"
 
 namespace mapray {
 
@@ -37,27 +38,17 @@ std::vector<Image> resample_cube(const std::vector<Image>& cube_faces, int cube_
   return faces;
 }
 
-// An image file's faces: the whole image (lat-long 2:1, sphere square) or a horizontal cross
-// (4N x 3N) cut into the six cube faces. PNG and other integer files are sRGB.
+// An image file's faces (read_linear_rgb): the whole image (lat-long 2:1, sphere square) or a
+// horizontal cross (4N x 3N) cut into the six cube faces.
 std::vector<Image> read_faces(const EnvmapDesc& desc, int& resolution) {
-  bool float_samples = false;
-  Image image;
+  Image linear;
   try {
-    image = read_image(desc.file, &float_samples);
+    linear = read_linear_rgb(desc.file);
   } catch (const IoError& e) {
     throw SceneError(desc.file_loc,
                      "cannot read environment map '" + desc.file + "': " + e.message());
   }
-  const int w = image.width(), h = image.height();
-  Image linear = rgb_image(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      for (int k = 0; k < 3; ++k) {
-        const float v = image.at(x, y, std::min(k, image.channels() - 1));
-        linear.at(x, y, k) = float_samples ? v : srgb_to_linear(v);
-      }
-    }
-  }
+  const int w = linear.width(), h = linear.height();
   auto wrong = [&](const std::string& expected) {
     return SceneError(desc.file_loc,
                       "environment map '" + desc.file + "' is " + std::to_string(w) + "x" +
@@ -92,17 +83,6 @@ std::vector<Image> read_faces(const EnvmapDesc& desc, int& resolution) {
 
 }  // namespace
 
-std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name) {
-  std::vector<std::string> users;
-  for (const auto& [object_name, object] : scene.objects) {
-    const auto material = scene.materials.find(object.material);
-    if (material != scene.materials.end() &&
-        material->second.reflection == ReflectionMethod::kEnvmap && material->second.envmap == name)
-      users.push_back(object_name);
-  }
-  return users;
-}
-
 std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::string>& hidden,
                                 const glm::vec3& position, int resolution, int samples,
                                 int threads) {
@@ -110,19 +90,23 @@ std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::s
   for (const std::string& name : hidden) view.objects.erase(name);
   for (auto& [name, material] : view.materials) material.reflection = ReflectionMethod::kRay;
   view.envmaps.clear();
-  view.render.width = view.render.height = resolution;
-  view.render.spp = samples;
+  // Built once, with the frame's camera and resolution: what depends on them (a bake's "auto"
+  // voxel size, adaptive refinement) is what the frame has. Then each face is rendered from
+  // the built scene through its own camera.
+  const std::unique_ptr<BuiltScene> built = build_scene(view, threads);
+  built->render.width = built->render.height = resolution;
+  built->render.spp = samples;
   RenderOptions options;
   options.threads = threads;
   std::vector<Image> faces;
   for (const CubeFace& face : cube_faces()) {
-    view.camera = CameraDesc{};
-    view.camera.type = CameraType::kPerspective;
-    view.camera.position = position;
-    view.camera.look_at = position + face.forward;
-    view.camera.up = -face.down;
-    view.camera.fov_deg = 90.0f;
-    faces.push_back(render_scene(view, options).film.select({"R", "G", "B"}));
+    CameraDesc camera;
+    camera.position = position;
+    camera.look_at = position + face.forward;
+    camera.up = -face.down;
+    camera.fov_deg = 90.0f;
+    built->camera = std::make_unique<Camera>(make_camera(camera, resolution, resolution));
+    faces.push_back(render_frame(*built, options).film.select({"R", "G", "B"}));
   }
   return faces;
 }

@@ -6,9 +6,12 @@
 // perspective camera along the face's forward axis, its pixels on the face's texels), of the
 // scene without the objects whose mirrors read the map, shaded as the frame is (its lights,
 // their shadow techniques, other mirrors traced: a mirror reading a map in the frame traces
-// in the capture, so captures do not nest), `samples` samples a texel. A lat-long or sphere
-// map is then resampled from a captured cube of `resolution` texels a face, which is finer
-// than either map's texels everywhere (bilinear, level 0): one filter more than a cube map's.
+// in the capture, so captures do not nest), `samples` samples a texel. The scene is built once
+// for the six, with the frame's camera (what a build decides from the camera, such as a bake's
+// "auto" voxel size, is the frame's). A lat-long or sphere map is then resampled from a
+// captured cube of `resolution` texels a face (bilinear, level 0): one filter more than a cube
+// map's, and coarser than the lat-long's texels near its poles and the sphere map's
+// tangentially near its rim, where those layouts squeeze their texels.
 // The capture point is `position`, or the centre of the bounds of the objects that read it.
 // Known failure modes: the map holds what the point sees, so it is right only there
 // (parallax), and a capture costs six renders of the scene before the frame.
@@ -22,9 +25,6 @@
 #include "textures/environment/environment_map.h"
 
 namespace mapray {
-
-// The names of the objects whose materials read map `name` (kEnvmap).
-std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name);
 
 // The map, read or captured (around `centre` when the description gives no position).
 // Throws SceneError for a file that cannot be read or has the wrong shape for its layout.

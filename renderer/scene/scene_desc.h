@@ -262,4 +262,7 @@ inline constexpr int kDefaultReferenceSpp = 256;
 // assert and abort the whole process, which no exception can report.
 inline constexpr double kMaxCoordinate = 1e7;
 
+// The names of the objects whose materials read environment map `name` (method "envmap").
+std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name);
+
 }  // namespace mapray

@@ -122,6 +122,10 @@ void make_small(SceneDesc& scene) {
     light.shadow.resolution = std::min(light.shadow.resolution, 64);
     light.samples = std::min(light.samples, 4);
   }
+  for (auto& [name, map] : scene.envmaps) {
+    map.resolution = std::min(map.resolution, 16);
+    map.samples = std::min(map.samples, 2);
+  }
 }
 
 // The first pixel value that is not finite, or a negative colour; empty when there is none.

@@ -88,6 +88,17 @@ TEST(MemoryBudget, CountsVdbGrids) {
   }
 }
 
+// A captured environment map counts its faces' pyramids and the capture's film; a map no
+// mirror reads counts nothing.
+TEST(MemoryBudget, CountsEnvironmentMapsTheMirrorsRead) {
+  const std::string room = (test::source_dir() / "scenes/envmap/mirror-room.toml").string();
+  const uint64_t faces = 6ull * 256 * 256 * 12;  // resolution 256, RGB floats
+  EXPECT_GT(item_bytes(estimate_render_memory(load_scene(room)), "envmap 'room'"), faces);
+  const SceneDesc traced =
+      load_scene(room, {{"materials.chrome.reflection", "{ method = \"ray\", map = \"room\" }"}});
+  EXPECT_EQ(item_bytes(estimate_render_memory(traced), "envmap 'room'"), 0u);
+}
+
 TEST(MemoryBudget, ParsesSizes) {
   EXPECT_EQ(parse_byte_size("512", "--max-memory"), 512u);
   EXPECT_EQ(parse_byte_size("2K", "--max-memory"), 2048u);

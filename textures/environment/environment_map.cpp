@@ -73,6 +73,7 @@ glm::vec3 EnvironmentMap::bilinear(int level, const MapPoint& point) const {
 }
 
 glm::vec3 EnvironmentMap::lookup(const glm::vec3& d, float angle) const {
+  if (!std::isfinite(d.x + d.y + d.z)) return glm::vec3(0.0f);  // a degenerate reflection
   const MapPoint point = to_map(layout_, d);
   const int last = faces_[size_t(point.face)].levels() - 1;
   if (filter_ == Filter::kBilinear || last == 0 || !(angle > 0.0f)) return bilinear(0, point);

@@ -38,7 +38,8 @@ class EnvironmentMap {
   EnvironmentMap(EnvironmentLayout layout, int resolution, const std::vector<Image>& faces,
                  Filter filter);
 
-  // The radiance arriving from unit direction d, filtered over `angle` radians (0: level 0).
+  // The radiance arriving from unit direction d, filtered over `angle` radians (0: level 0);
+  // black for a direction that is not finite.
   glm::vec3 lookup(const glm::vec3& d, float angle) const;
   // The texel value at a level, face and integer position, with positions off the face read
   // where their direction lies (what lookups tap).

@@ -238,6 +238,11 @@ uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& na
     if (!file.hasGrid(name)) throw no_such_grid(path, name, file);
     const openvdb::GridBase::Ptr meta = file.readGridMetadata(name);
     file.close();
+    if (!meta->isType<openvdb::FloatGrid>() && !meta->isType<openvdb::Vec3SGrid>()) {
+      throw VdbFileError("grid '" + name + "' of '" + path + "' holds " + meta->valueType() +
+                             " values; a float or vec3s grid is needed",
+                         true);
+    }
     // OpenVDB records the grid's memUsage() when it writes it; a file that lacks it is
     // counted at four times its size (a generous allowance for its compression).
     if (const auto bytes =

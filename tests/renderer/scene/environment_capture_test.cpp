@@ -64,6 +64,34 @@ TEST(EnvironmentCapture, HidesTheMirrorsThatReadIt) {
   EXPECT_EQ(hidden[4].data(), shown[4].data());  // +z, away from it: the same
 }
 
+// A horizontal cross read from a file: each face where environment_layout.h puts it, so each
+// axis direction reads its face's colour.
+TEST(EnvironmentCapture, ReadsAHorizontalCross) {
+  const int n = 4;
+  // Cells of the cross in cube_faces() order (+y, -x, -z, +x, +z, -y), one colour each.
+  const int cells[6][2] = {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}};
+  const unsigned char colours[6][3] = {{255, 0, 0},   {0, 255, 0},   {0, 0, 255},
+                                       {255, 255, 0}, {0, 255, 255}, {255, 0, 255}};
+  std::vector<unsigned char> rgb(size_t(4 * n) * size_t(3 * n) * 3, 0);
+  for (int f = 0; f < 6; ++f)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (int k = 0; k < 3; ++k)
+          rgb[(size_t(cells[f][1] * n + y) * size_t(4 * n) + size_t(cells[f][0] * n + x)) * 3 +
+              size_t(k)] = colours[f][k];
+  const std::string path = (test::temp_dir("envmap-cross") / "cross.png").string();
+  write_png_rgb8(path, 4 * n, 3 * n, rgb);
+  EnvmapDesc desc;
+  desc.layout = EnvironmentLayout::kCube;
+  desc.file = path;
+  const auto map = make_environment_map(SceneDesc{}, desc, glm::vec3(0.0f), 1);
+  EXPECT_EQ(map->resolution(), n);
+  for (int f = 0; f < 6; ++f) {
+    const glm::vec3 c = map->lookup(cube_faces()[size_t(f)].forward, 0.0f);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], colours[f][k] / 255.0f, 1e-6f) << f << " " << k;
+  }
+}
+
 FileLoc error_at(const std::string& text, const std::string& expected) {
   try {
     render_scene(
