@@ -40,8 +40,9 @@ struct GridFigures {
   double outside_fraction = 0.0;  // of the frame's lookups, outside the stored voxels
 };
 
-// A projector light's frame (renderer/lights/projector_light.h): the points it lit, and the
-// share of them behind it (back projection, only without a depth test).
+// A projector light's frame (renderer/lights/projector_light.h): the shading points it reached
+// (before its shadow method's test), and the share of them behind it (back projection, only
+// without a depth test).
 struct ProjectorFigures {
   uint64_t lit_points = 0;
   double behind_fraction = 0.0;
