@@ -74,7 +74,7 @@ std::set<std::string> used_file_textures(const SceneDesc& scene) {
 // An environment map its mirrors read: every face's mip pyramid (12 bytes a texel), and for a
 // capture the six faces' film, which render one after another. A file's size is its header's.
 uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
-  double texels = 0.0;
+  double texels = 0.0, film_bytes = 0.0;
   if (!map.file.empty()) {
     try {
       const ImageHeader header = read_image_header(map.file);
@@ -86,15 +86,13 @@ uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
   } else {
     const glm::ivec2 face = face_size(map.layout, map.resolution);
     texels = double(face.x) * double(face.y) * face_count(map.layout);
-    const double cube = 6.0 * double(map.resolution) * double(map.resolution);
-    const double film = double(map.resolution) * double(map.resolution) *
-                        double(film_channel_count(lights)) * sizeof(float);
+    const double side = double(map.resolution) * double(map.resolution);
     // A lat-long or sphere map is resampled from a captured cube held beside it.
-    texels += map.layout == EnvironmentLayout::kCube ? 0.0 : cube;
-    texels += film / (3.0 * sizeof(float));
+    if (map.layout != EnvironmentLayout::kCube) texels += 6.0 * side;
+    film_bytes = side * double(film_channel_count(lights)) * sizeof(float);
   }
   const double pyramid = map.filter == EnvironmentMap::Filter::kTrilinear ? kPyramidFactor : 1.0;
-  const double bytes = texels * 3.0 * sizeof(float) * pyramid;
+  const double bytes = texels * 3.0 * sizeof(float) * pyramid + film_bytes;
   return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
 }
 
@@ -158,6 +156,17 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
     const bool omnidirectional = light.type == LightType::kPoint;
     if (const uint64_t bytes = estimated_shadow_bytes(light.shadow, omnidirectional)) {
       estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
+    }
+    if (light.type == LightType::kProjector) {  // its slide, level 0 (12 bytes a texel)
+      try {
+        const ImageHeader header = read_image_header(light.image);
+        const double bytes = double(header.width) * double(header.height) * 12.0;
+        estimate.items.push_back({"image of light '" + name + "'",
+                                  bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated)});
+      } catch (const IoError& e) {
+        throw SceneError(light.image_loc, "light '" + name + "': cannot read image '" +
+                                              light.image + "': " + e.message());
+      }
     }
   }
   for (const std::string& name : used_file_textures(scene)) {

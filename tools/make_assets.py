@@ -7,6 +7,8 @@ Writes
   marble_256.png       256x256 photo-like marble (fBm-warped veins), tiles seamlessly
   bricks_512.png       512x512 fine running-bond bricks (32x16 px), tiles seamlessly; its high
                        frequencies make minification aliasing easy to see
+  spot_falloff_256.png a spot light's falloff (inner 20, outer 30 degrees) as a projector's
+                       slide over a 60-degree field of view
   textured_cube.gltf   a cube with normals, UVs and a base-colour texture, buffer and image
                        embedded as base64 data URIs
   textured_cube.glb    the same model as binary glTF (image stored in a buffer view)
@@ -126,6 +128,11 @@ def to_byte(v):
     return max(0, min(255, int(round(v * 255.0))))
 
 
+def srgb_encode(v):
+    """IEC 61966-2-1: linear 0..1 to the sRGB value a PNG stores (mapray decodes it back)."""
+    return 12.92 * v if v <= 0.0031308 else 1.055 * v ** (1.0 / 2.4) - 0.055
+
+
 def mix(a, b, t):
     return tuple(a[i] + (b[i] - a[i]) * t for i in range(3))
 
@@ -187,6 +194,23 @@ def fine_checker(size=512, square=8):
         for x in range(size):
             v = light if ((x // square) + (y // square)) % 2 == 0 else dark
             out += bytes((to_byte(v),) * 3)
+    return out
+
+
+def spot_falloff(size=256, inner_deg=20.0, outer_deg=30.0):
+    """A spot light's falloff as a projector slide over a 60-degree square field of view:
+    pbrt-v4's smoothstep in cos(angle off the axis) from the outer half-angle (0) to the inner
+    (1), the angle of each texel centre's ray (sRGB-encoded, so it decodes to that value)."""
+    out = bytearray()
+    half = math.tan(math.radians(outer_deg))  # the image's half-width at unit distance
+    cos_inner, cos_outer = math.cos(math.radians(inner_deg)), math.cos(math.radians(outer_deg))
+    for y in range(size):
+        for x in range(size):
+            u = (2.0 * (x + 0.5) / size - 1.0) * half
+            v = (2.0 * (y + 0.5) / size - 1.0) * half
+            cos_angle = 1.0 / math.sqrt(1.0 + u * u + v * v)
+            t = min(max((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0), 1.0)
+            out += bytes((to_byte(srgb_encode(t * t * (3.0 - 2.0 * t))),) * 3)
     return out
 
 
@@ -445,6 +469,7 @@ def main():
     write("marble_256.png", png_bytes(256, 256, marble(256)))
     write("bricks_512.png", png_bytes(512, 512, bricks(512)))
     write("checker_fine_512.png", png_bytes(512, 512, fine_checker(512)))
+    write("spot_falloff_256.png", png_bytes(256, 256, spot_falloff(256)))
     crate_png = png_bytes(128, 128, crate(128))
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))

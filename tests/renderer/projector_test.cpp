@@ -114,6 +114,34 @@ TEST(ProjectorLight, LightsAWallFacingItByTheClosedForm) {
   EXPECT_EQ(figures.behind_fraction, 1.0);
 }
 
+// A spot light simulated as a projector whose slide is its falloff (tools/make_assets.py): on
+// every pixel within the slide's 8-bit quantisation of the analytic spot. Near the top of the
+// range one sRGB step (1/255) is 0.9% of the linear value (d linear / d sRGB = 2.4 / 1.055 at
+// 1), and a rounded value is within half a step, so no pixel errs by more than 1.5% of the
+// brightest, plus float rounding.
+TEST(ProjectorLight, SimulatesASpotLightWithItsFalloffAsTheSlide) {
+  const std::string scene =
+      (test::source_dir() / "scenes/projector/spot-as-projector.toml").string();
+  const RenderResult spot =
+      render_scene(load_scene(scene, {{"render.resolution", "[100, 75]"}}), RenderOptions{});
+  const RenderResult projector =
+      render_scene(load_scene(scene, {{"render.resolution", "[100, 75]"},
+                                      {"lights.key",
+                                       "{ type = \"projector\", position = [0.0, 3.0, 1.0], "
+                                       "look_at = [0.0, 0.0, -0.5], fov = 60, image = "
+                                       "\"../assets/spot_falloff_256.png\", intensity = 40 }"}}),
+                   RenderOptions{});
+  float brightest = 0.0f, worst = 0.0f;
+  for (int y = 0; y < 75; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      brightest = std::max(brightest, spot.film.at(x, y, 0));
+      worst = std::max(worst, std::abs(projector.film.at(x, y, 0) - spot.film.at(x, y, 0)));
+    }
+  }
+  EXPECT_GT(brightest, 0.1f);
+  EXPECT_LT(worst, 0.015f * brightest + 1e-4f);
+}
+
 FileLoc error_at(const std::string& text) {
   try {
     render_scene(load_scene_from_string(text, "p.toml"), RenderOptions{});
