@@ -17,6 +17,9 @@ Integrator::Integrator(const BuiltScene& scene)
   }
   for (const auto& light : scene.lights)
     if (light->visible()) visible_lights_.push_back(light.get());
+  // A trilinear background reads the footprints of the rays that leave the scene.
+  if (scene.environment && scene.environment->filter() == EnvironmentMap::Filter::kTrilinear)
+    needs_footprint_ = true;
 }
 
 bool Integrator::nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const {

@@ -159,6 +159,19 @@ void Integrator::trace_active(PathWave& wave, RayLog* log) const {
   }
 }
 
+namespace {
+
+// The angle a ray's footprint spans: its cone's spread, or the largest change of its
+// direction per pixel step; 0 when it has neither.
+float footprint_angle(const TracedRay& traced) {
+  if (traced.diff.valid) {
+    return std::max(glm::length(traced.diff.ddirection_dx), glm::length(traced.diff.ddirection_dy));
+  }
+  return traced.cone.valid ? std::abs(traced.cone.spread) : 0.0f;
+}
+
+}  // namespace
+
 void Integrator::end_missed_paths(PathWave& wave) const {
   for (const uint32_t i : wave.active) {
     PathWave::Path& path = wave.paths[i];
@@ -167,8 +180,12 @@ void Integrator::end_missed_paths(PathWave& wave) const {
     const float t = wave.found[i] ? traced.record.t : kInfinity;
     if (!visible_lights_.empty() && nearest_emission(traced.ray, t, emitted)) {
       path.radiance = path.radiance + path.throughput * emitted;
-    } else if (!wave.found[i]) {
-      path.radiance = path.radiance + path.throughput * scene_.render.background;
+    } else if (!wave.found[i]) {  // out of the scene: its surroundings
+      const glm::vec3 surroundings =
+          scene_.environment
+              ? scene_.environment->lookup(traced.ray.direction, footprint_angle(traced))
+              : scene_.render.background;
+      path.radiance = path.radiance + path.throughput * surroundings;
     } else {
       continue;
     }
@@ -250,19 +267,6 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
         }
       });
 }
-
-namespace {
-
-// The angle a reflected ray's footprint spans: its cone's spread, or the largest change of its
-// direction per pixel step; 0 when it has neither.
-float footprint_angle(const TracedRay& traced) {
-  if (traced.diff.valid) {
-    return std::max(glm::length(traced.diff.ddirection_dx), glm::length(traced.diff.ddirection_dy));
-  }
-  return traced.cone.valid ? std::abs(traced.cone.spread) : 0.0f;
-}
-
-}  // namespace
 
 void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
   for (const uint32_t i : wave.active) {

@@ -173,8 +173,8 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
   }
   for (const auto& [name, map] : scene.envmaps) {
-    // Only a map some mirror of an object reads is made.
-    if (!envmap_users(scene, name).empty())
+    // Only a map some mirror of an object reads, or the background, is made.
+    if (!envmap_users(scene, name).empty() || scene.environment.map == name)
       estimate.items.push_back({"envmap '" + name + "'", envmap_bytes(map, scene.lights.size())});
   }
   for (const auto& [name, object] : scene.objects) {

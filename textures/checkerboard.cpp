@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace mapray {
 
@@ -55,9 +54,8 @@ glm::vec3 CheckerboardTexture::filtered(const TextureQuery& query) const {
 
 glm::vec3 CheckerboardTexture::box_filtered(glm::vec2 uv, glm::vec2 width) const {
   const glm::vec2 s = uv * uv_scale_;
-  if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
-    return glm::vec3(std::numeric_limits<float>::quiet_NaN());
-  }
+  // A scaled uv past float's range has no square: it reads the board's mean.
+  if (!std::isfinite(s.x) || !std::isfinite(s.y)) return 0.5f * (color_a_ + color_b_);
   const glm::vec2 w = width * glm::abs(uv_scale_);
   const double product =
       square_wave_mean(double(s.x), double(w.x)) * square_wave_mean(double(s.y), double(w.y));
@@ -69,9 +67,7 @@ glm::vec3 CheckerboardTexture::box_filtered(glm::vec2 uv, glm::vec2 width) const
 
 glm::vec3 CheckerboardTexture::lookup(glm::vec2 uv) const {
   const glm::vec2 s = uv * uv_scale_;
-  if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
-    return glm::vec3(std::numeric_limits<float>::quiet_NaN());
-  }
+  if (!std::isfinite(s.x) || !std::isfinite(s.y)) return 0.5f * (color_a_ + color_b_);
   return (floor_parity(s.x) ^ floor_parity(s.y)) == 0 ? color_a_ : color_b_;
 }
 

@@ -8,6 +8,7 @@
 // (a triangle wave), so the filtered value is exact for that box (pbrt-v3 8.3's checkerboard
 // antialiasing works the same way).
 // Known failure modes: point sampling aliases into moire where a pixel covers many squares.
+// A uv scaled past float's range (a uv_scale near its maximum) reads the board's mean.
 // The box filter bounds a slanted (anisotropic) footprint by an axis-aligned box, so it
 // overblurs footprints that are diagonal in uv, and a box, unlike a pixel's reconstruction
 // filter, leaves some aliasing at the Nyquist limit.

@@ -7,6 +7,7 @@ Writes
   marble_256.png       256x256 photo-like marble (fBm-warped veins), tiles seamlessly
   bricks_512.png       512x512 fine running-bond bricks (32x16 px), tiles seamlessly; its high
                        frequencies make minification aliasing easy to see
+  sky_latlong_512.png  512x256 lat-long sky over a ground of 15-degree squares, with a sun
   spot_falloff_256.png a spot light's falloff (inner 20, outer 30 degrees) as a projector's
                        slide over a 60-degree field of view
   textured_cube.gltf   a cube with normals, UVs and a base-colour texture, buffer and image
@@ -211,6 +212,32 @@ def spot_falloff(size=256, inner_deg=20.0, outer_deg=30.0):
             cos_angle = 1.0 / math.sqrt(1.0 + u * u + v * v)
             t = min(max((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0), 1.0)
             out += bytes((to_byte(srgb_encode(t * t * (3.0 - 2.0 * t))),) * 3)
+    return out
+
+
+def sky_latlong(width=512):
+    """A lat-long sky (environment_layout.h: the centre column faces -z, row 0 straight up):
+    blue above, paler at the horizon, a warm sun 30 degrees up towards -z +x, and below the
+    horizon a ground of 15-degree squares, so a mirror's reflection has edges to show."""
+    height = width // 2
+    out = bytearray()
+    sun = (math.cos(math.radians(30)) * math.sin(math.radians(40)), math.sin(math.radians(30)),
+           -math.cos(math.radians(30)) * math.cos(math.radians(40)))
+    for y in range(height):
+        theta = (y + 0.5) / height * math.pi
+        for x in range(width):
+            phi = ((x + 0.5) / width - 0.5) * 2.0 * math.pi
+            d = (math.sin(theta) * math.sin(phi), math.cos(theta),
+                 -math.sin(theta) * math.cos(phi))
+            if d[1] >= 0.0:
+                c = mix((0.75, 0.82, 0.9), (0.2, 0.35, 0.7), d[1] ** 0.6)
+                if sum(a * b for a, b in zip(d, sun)) > math.cos(math.radians(4)):
+                    c = (1.0, 0.95, 0.8)
+            else:
+                square = (int(math.degrees(phi + math.pi) // 15) +
+                          int(math.degrees(theta) // 15)) % 2
+                c = (0.45, 0.4, 0.3) if square else (0.2, 0.25, 0.15)
+            out += bytes(to_byte(srgb_encode(v)) for v in c)
     return out
 
 
@@ -470,6 +497,7 @@ def main():
     write("bricks_512.png", png_bytes(512, 512, bricks(512)))
     write("checker_fine_512.png", png_bytes(512, 512, fine_checker(512)))
     write("spot_falloff_256.png", png_bytes(256, 256, spot_falloff(256)))
+    write("sky_latlong_512.png", png_bytes(512, 256, sky_latlong(512)))
     crate_png = png_bytes(128, 128, crate(128))
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))

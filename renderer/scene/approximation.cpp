@@ -216,19 +216,26 @@ std::string envmap_name(const std::string& envmap) {
 namespace {
 
 // An environment map stands for the reflections its mirrors would trace: the reference traces
-// them (method = "ray" on every material that reads it).
+// them (method = "ray" on every material that reads it). As the background (a file's map, the
+// scene's surroundings themselves), its reference is the map at level 0, supersampled.
 void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, map] : scene.envmaps) {
-    const bool in_use = !envmap_users(scene, name).empty();
+    const bool background = scene.environment.map == name;
+    const bool mirrors = !envmap_users(scene, name).empty();
+    const bool in_use = mirrors || background;
+    const bool exact = !mirrors && (!background || map.filter == EnvironmentMap::Filter::kBilinear);
     const std::string source =
         map.file.empty() ? "resolution = " + std::to_string(map.resolution) : "file";
     out.push_back({envmap_name(name),
                    setting("layout", environment_layout_names(), map.layout) + ", " + source +
                        ", " + setting("filter", EnvironmentMap::filter_names(), map.filter),
-                   "traced reflections (method = \"ray\")", !in_use, in_use, false,
-                   [name](SceneDesc& s) {
+                   std::string("traced reflections (method = \"ray\")") +
+                       (background ? "; the background at level 0 (filter = \"bilinear\")" : ""),
+                   exact, in_use, false, [name](SceneDesc& s) {
                      for (auto& [material_name, material] : s.materials)
                        if (material.envmap == name) material.reflection = ReflectionMethod::kRay;
+                     if (s.environment.map == name)
+                       s.envmaps.at(name).filter = EnvironmentMap::Filter::kBilinear;
                    }});
   }
 }

@@ -35,6 +35,8 @@ class Builder {
     for (const auto& [name, object] : desc_.objects) build_object(object);
     for (auto& [name, texture] : baked_) bake(name, *texture);
     for (auto& [name, mirrors] : envmap_mirrors_) build_envmap(name, mirrors);
+    if (!desc_.environment.map.empty())
+      out_.environment = environment_map(desc_.environment.map, glm::vec3(0.0f));
   }
 
  private:
@@ -128,9 +130,22 @@ class Builder {
       envmap_users_[material.envmap].push_back(shape);
   }
 
+  // Map `name`, made once (mirrors and the background may share a file's).
+  std::shared_ptr<const EnvironmentMap> environment_map(const std::string& name,
+                                                        const glm::vec3& centre) {
+    auto& made = envmaps_[name];
+    if (made) return made;
+    const auto start = std::chrono::steady_clock::now();
+    made = make_environment_map(desc_, desc_.envmaps.at(name), centre, threads_);
+    Figures& figures = out_.figures[envmap_name(name)];
+    figures.build_s = seconds_since(start);
+    figures.memory_bytes = made->memory_bytes();
+    out_.structures["envmap." + name] = {made->memory_bytes(), figures.build_s};
+    return made;
+  }
+
   void build_envmap(const std::string& name,
                     const std::vector<std::shared_ptr<MirrorMaterial>>& mirrors) {
-    const auto start = std::chrono::steady_clock::now();
     glm::vec3 lower(INFINITY), upper(-INFINITY);
     for (const auto& shape : envmap_users_[name]) {
       const std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
@@ -140,13 +155,8 @@ class Builder {
       }
     }
     const glm::vec3 centre = lower.x <= upper.x ? 0.5f * (lower + upper) : glm::vec3(0.0f);
-    std::shared_ptr<const EnvironmentMap> map =
-        make_environment_map(desc_, desc_.envmaps.at(name), centre, threads_);
+    const std::shared_ptr<const EnvironmentMap> map = environment_map(name, centre);
     for (const auto& mirror : mirrors) mirror->set_environment(map);
-    Figures& figures = out_.figures[envmap_name(name)];
-    figures.build_s = seconds_since(start);
-    figures.memory_bytes = map->memory_bytes();
-    out_.structures["envmap." + name] = {map->memory_bytes(), figures.build_s};
   }
 
   unsigned add_shape(std::shared_ptr<const Shape> shape, int material) {
@@ -389,6 +399,7 @@ class Builder {
   int threads_;
   std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
+  std::map<std::string, std::shared_ptr<const EnvironmentMap>> envmaps_;
 };
 
 // Each displaced object's share of the scene's Embree bytes, by its share of the primitives

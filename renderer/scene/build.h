@@ -17,6 +17,7 @@
 #include "renderer/materials/material.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
+#include "textures/environment/environment_map.h"
 #include "textures/texture.h"
 
 namespace mapray {
@@ -30,6 +31,9 @@ struct BuiltScene {
   std::vector<std::shared_ptr<const Material>> materials;
   std::vector<std::unique_ptr<Light>> lights;
   RenderDesc render;
+  // What camera and mirror rays see when they leave the scene ([environment]); null: the
+  // background colour.
+  std::shared_ptr<const EnvironmentMap> environment;
   std::map<std::string, StructureStats> structures;
   std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)
   // Textures read from grids (baked or from files) by name, whose lookups outside their

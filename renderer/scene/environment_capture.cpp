@@ -89,7 +89,9 @@ std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::s
   SceneDesc view = scene;
   for (const std::string& name : hidden) view.objects.erase(name);
   for (auto& [name, material] : view.materials) material.reflection = ReflectionMethod::kRay;
-  view.envmaps.clear();
+  // Captures do not nest; a file map the scene's surroundings are made of stays.
+  for (auto it = view.envmaps.begin(); it != view.envmaps.end();)
+    it = it->first == view.environment.map ? std::next(it) : view.envmaps.erase(it);
   // Built once, with the frame's camera and resolution: what depends on them (a bake's "auto"
   // voxel size, adaptive refinement) is what the frame has. Then each face is rendered from
   // the built scene through its own camera.

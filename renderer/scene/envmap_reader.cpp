@@ -21,4 +21,20 @@ EnvmapDesc read_envmap(TableReader& r, const std::string& scene_dir) {
   return map;
 }
 
+EnvironmentDesc read_environment(TableReader& r, const std::map<std::string, EnvmapDesc>& envmaps) {
+  EnvironmentDesc environment;
+  environment.map = r.required_string("map");
+  environment.map_loc = r.loc_of("map");
+  std::vector<std::string> names;
+  for (const auto& [name, map] : envmaps) names.push_back(name);
+  check_reference(r, "map", environment.map, names, "environment map");
+  if (envmaps.at(environment.map).file.empty()) {
+    r.fail(environment.map_loc, "environment map '" + environment.map +
+                                    "' is captured from the scene; the background must be read "
+                                    "from a file (give it 'file')");
+  }
+  r.finish();
+  return environment;
+}
+
 }  // namespace mapray

@@ -235,6 +235,13 @@ struct ObjectDesc {
   }
 };
 
+// What camera and mirror rays see when they leave the scene: an environment map read from a
+// file (`[environment] map = NAME`); without one, render.background.
+struct EnvironmentDesc {
+  std::string map;  // an [envmaps] entry with a file; empty: render.background
+  FileLoc map_loc;
+};
+
 struct SceneDesc {
   std::string path;  // the scene file
   std::string dir;   // its folder; relative asset paths resolve against it
@@ -243,6 +250,7 @@ struct SceneDesc {
   std::map<std::string, TextureDesc> textures;
   std::map<std::string, MaterialDesc> materials;
   std::map<std::string, EnvmapDesc> envmaps;
+  EnvironmentDesc environment;
   std::map<std::string, LightDesc> lights;
   std::map<std::string, ObjectDesc> objects;
 };

@@ -121,8 +121,8 @@ SceneDesc SceneReader::read() {
                           "; this mapray reads format = " + std::to_string(kFormatVersion));
   }
   // Know every section before reading any, so a misspelt section is the first error.
-  for (const char* section :
-       {"render", "camera", "textures", "envmaps", "materials", "lights", "objects"}) {
+  for (const char* section : {"render", "camera", "textures", "envmaps", "environment", "materials",
+                              "lights", "objects"}) {
     root.get(section);
   }
   root.finish();
@@ -140,6 +140,8 @@ SceneDesc SceneReader::read() {
                    map.name = name;
                    scene_.envmaps.emplace(name, std::move(map));
                  });
+  if (std::optional<TableReader> environment = root.table("environment"))
+    scene_.environment = read_environment(*environment, scene_.envmaps);
   for_each_entry(root, "materials", "material", [&](const std::string& name, TableReader& table) {
     MaterialDesc material =
         read_material(table, names_of(scene_.textures), names_of(scene_.envmaps));

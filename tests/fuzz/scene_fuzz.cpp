@@ -122,6 +122,12 @@ void make_small(SceneDesc& scene) {
     light.shadow.resolution = std::min(light.shadow.resolution, 64);
     light.samples = std::min(light.samples, 4);
   }
+  // A bake as fine as its scene asks can take a minute on a large plane: coarsened, it still
+  // runs every step.
+  for (auto& [name, texture] : scene.textures) {
+    if (texture.bake && texture.bake->voxel_size > 0.0f)
+      texture.bake->voxel_size = std::max(texture.bake->voxel_size, 0.1f);
+  }
   for (auto& [name, map] : scene.envmaps) {
     map.resolution = std::min(map.resolution, 16);
     map.samples = std::min(map.samples, 2);

@@ -24,6 +24,16 @@ TEST(Checkerboard, ParityOfFloorSum) {
   EXPECT_EQ(unit.lookup({0.0f, 0.0f}), kA);      // floor: a square owns its lower edges
 }
 
+// A uv scaled past float's range (uv_scale near its maximum, uv past 1) has no square: point
+// and box lookups read the board's mean, never NaN.
+TEST(Checkerboard, OverflowingUvReadsTheMean) {
+  const CheckerboardTexture board(kA, kB, {12.0f, -3.4e38f});
+  const glm::vec3 mean = 0.5f * (kA + kB);
+  EXPECT_EQ(board.lookup({0.5f, 1.5f}), mean);
+  EXPECT_EQ(board.box_filtered({0.5f, 1.5f}, {0.01f, 0.01f}), mean);
+  EXPECT_NE(board.lookup({0.5f, 0.5f}), mean);  // in range: a square's colour
+}
+
 TEST(Checkerboard, SquaresAreOneOverUvScale) {
   const CheckerboardTexture board(kA, kB, {4.0f, 2.0f});
   // Squares are 1/4 wide in u and 1/2 high in v.

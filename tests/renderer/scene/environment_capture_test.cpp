@@ -92,6 +92,32 @@ TEST(EnvironmentCapture, ReadsAHorizontalCross) {
   }
 }
 
+// [environment]: rays that leave the scene read the sky. Straight up it is the zenith's
+// (0.2, 0.35, 0.7) of tools/make_assets.py, within the 8-bit file's rounding. A ball that
+// reflects the same map, with nothing around it to cause parallax, is its traced reflection
+// bit for bit when both read level 0 on the same samples: the traced ray leaves the scene
+// along the same direction and reads the same texels.
+TEST(EnvironmentCapture, TheBackgroundIsTheMapAndAMirrorOfItHasNoParallax) {
+  const std::string sky = (test::source_dir() / "scenes/envmap/sky-ball.toml").string();
+  const RenderResult up = render_scene(load_scene(sky, {{"render.resolution", "[9, 9]"},
+                                                        {"camera.look_at", "[0.0, 10.0, 3.0]"},
+                                                        {"camera.up", "[0, 0, -1]"},
+                                                        {"camera.fov", "5"}}),
+                                       RenderOptions{});
+  EXPECT_NEAR(up.film.at(4, 4, 0), 0.2f, 0.01f);
+  EXPECT_NEAR(up.film.at(4, 4, 1), 0.35f, 0.01f);
+  EXPECT_NEAR(up.film.at(4, 4, 2), 0.7f, 0.01f);
+  const SceneDesc scene =
+      load_scene(sky, {{"render.resolution", "[120, 90]"}, {"envmaps.sky.filter", "\"bilinear\""}});
+  const RenderResult approx = render_scene(scene, RenderOptions{});
+  const RenderResult traced =
+      render_scene(to_reference(scene, std::nullopt, "envmaps.sky"), RenderOptions{});
+  const MaskedError error = mirror_error(approx.film, traced.film);
+  EXPECT_GT(error.pixels, 1000);
+  EXPECT_EQ(error.rmse, 0.0);
+  EXPECT_EQ(approx.film.data(), traced.film.data());
+}
+
 FileLoc error_at(const std::string& text, const std::string& expected) {
   try {
     render_scene(
@@ -132,6 +158,10 @@ TEST(EnvironmentCapture, RefusesBadMaps) {
   EXPECT_EQ(error_at(scene("layout = \"cube\"", "{ method = \"envmap\" }"), "'map'").line, 8);
   EXPECT_EQ(
       error_at(scene("layout = \"cube\"\nfile = \"missing.exr\"", envmap), "missing.exr").line, 6);
+  // The background must be a file's map (line 5: [environment] map = ...).
+  const std::string sky = "format = 1\n[envmaps.sky]\nlayout = \"cube\"\n[environment]\nmap = ";
+  EXPECT_EQ(error_at(sky + "\"sky\"\n", "is captured from the scene").line, 5);
+  EXPECT_EQ(error_at(sky + "\"skie\"\n", "did you mean 'sky'").line, 5);
 }
 
 }  // namespace
