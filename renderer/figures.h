@@ -41,8 +41,8 @@ struct GridFigures {
 };
 
 // A projector light's frame (renderer/lights/projector_light.h): the shading points it reached
-// (before its shadow method's test), and the share of them behind it (back projection, only
-// without a depth test).
+// (before its shadow method's test and the facing test), and the share of them behind it (back
+// projection, only without a depth test).
 struct ProjectorFigures {
   uint64_t lit_points = 0;
   double behind_fraction = 0.0;

@@ -128,14 +128,17 @@ LightDesc read_light(TableReader& r, const std::vector<std::string>& object_name
       light.position = r.vec3("position", light.position, coordinate_range());
       light.look_at = r.vec3("look_at", light.look_at, coordinate_range());
       light.up = r.vec3("up", light.up, Range::any());
-      light.fov_deg = static_cast<float>(r.number("fov", light.fov_deg, Range::open(0, 180)));
+      // Below 179: a float of 180 would turn the tangent of its half negative.
+      light.fov_deg = static_cast<float>(r.number("fov", light.fov_deg, Range::open(0, 179)));
       light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
       light.image = read_asset_file(r, "image", "projector image", scene_dir, light.image_loc);
       {
         const glm::vec3 axis = require_look_direction(r, light.position, light.look_at);
-        if (glm::length(glm::cross(axis, light.up)) < 1e-6f * glm::length(light.up) ||
-            !(glm::length(light.up) > 0.0f))
-          r.fail(r.loc_of("up"), "'up' must not be zero or parallel to the projector's axis");
+        const glm::vec3 up = require_direction(r, "up", light.up);
+        // The image's right is normalize(axis x up): it must be a direction too.
+        if (!(glm::length(glm::cross(axis, up)) > 1e-3f))
+          r.fail(r.loc_of("up"), "'up' must not be parallel to the projector's axis");
+        light.up = up;
       }
       break;
   }

@@ -42,8 +42,8 @@ class ProjectorLight final : public Light {
   // The image coordinates (s, t) of world point p and its q; false outside the image (or
   // behind the projector without back projection).
   bool project(const glm::vec3& p, glm::vec2& st, float& q) const;
-  // Points sample() reached (before the shadow method's test), and those of them behind the
-  // projector, so far.
+  // Points sample() reached (before the shadow method's test and the facing test), and those
+  // of them behind the projector, so far.
   uint64_t lit_points() const { return lit_.load(std::memory_order_relaxed); }
   uint64_t behind_points() const { return behind_.load(std::memory_order_relaxed); }
 

@@ -158,6 +158,10 @@ TEST(ProjectorLight, RefusesBadSettings) {
       wall_scene((test::source_dir() / "scenes/assets/marble_256.png").string(), "ray");
   parallel.replace(parallel.find("fov = 30"), 8, "up = [0, 0, 1]");
   EXPECT_EQ(error_at(parallel).line, 16);
+  std::string wide =
+      wall_scene((test::source_dir() / "scenes/assets/marble_256.png").string(), "ray");
+  wide.replace(wide.find("fov = 30"), 8, "fov = 179.5");
+  EXPECT_EQ(error_at(wide).line, 16);
 }
 
 }  // namespace
