@@ -144,8 +144,9 @@ class Builder {
     return made;
   }
 
-  void build_envmap(const std::string& name,
-                    const std::vector<std::shared_ptr<MirrorMaterial>>& mirrors) {
+  // The centre of the bounds of the shapes whose mirrors read map `name` (a capture's
+  // default point; tessellates them).
+  glm::vec3 users_centre(const std::string& name) {
     glm::vec3 lower(INFINITY), upper(-INFINITY);
     for (const auto& shape : envmap_users_[name]) {
       const std::shared_ptr<const TriangleMesh> mesh = shape->triangles();
@@ -154,8 +155,16 @@ class Builder {
         upper = glm::max(upper, p);
       }
     }
-    const glm::vec3 centre = lower.x <= upper.x ? 0.5f * (lower + upper) : glm::vec3(0.0f);
-    const std::shared_ptr<const EnvironmentMap> map = environment_map(name, centre);
+    return lower.x <= upper.x ? 0.5f * (lower + upper) : glm::vec3(0.0f);
+  }
+
+  void build_envmap(const std::string& name,
+                    const std::vector<std::shared_ptr<MirrorMaterial>>& mirrors) {
+    const EnvmapDesc& desc = desc_.envmaps.at(name);
+    // Only a capture without a position needs its mirrors' centre.
+    const bool needs_centre = desc.file.empty() && !desc.position;
+    const std::shared_ptr<const EnvironmentMap> map =
+        environment_map(name, needs_centre ? users_centre(name) : glm::vec3(0.0f));
     for (const auto& mirror : mirrors) mirror->set_environment(map);
   }
 
