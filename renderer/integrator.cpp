@@ -15,8 +15,10 @@ Integrator::Integrator(const BuiltScene& scene)
     if (material->uses_footprint()) needs_footprint_ = true;
     hit_fields_.push_back(material->hit_fields());
   }
-  for (const auto& light : scene.lights)
+  for (const auto& light : scene.lights) {
     if (light->visible()) visible_lights_.push_back(light.get());
+    if (light->uses_footprint()) needs_footprint_ = true;
+  }
   // A trilinear background reads the footprints of the rays that leave the scene.
   if (scene.environment && scene.environment->filter() == EnvironmentMap::Filter::kTrilinear)
     needs_footprint_ = true;

@@ -48,14 +48,16 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   // Every path draws its samples in sample order from its own stream.
   wave.light_queries.resize(n * count);
   wave.answers.resize(n * count);
+  const bool footprints = light.uses_footprint();
   for (size_t j = 0; j < n; ++j) {
     PathWave::Path& path = wave.paths[wave.lit[j]];
-    const glm::vec3& p = wave.hits[wave.lit[j]].position;
+    const SurfaceHit& hit = wave.hits[wave.lit[j]];
     for (size_t k = 0; k < count; ++k) {
       LightQuery& query = wave.light_queries[j * count + k];  // in place: no copy to stall on
-      query.p = p;
+      query.p = hit.position;
       query.index = static_cast<int>(k);
       query.u = path.rng.next_2d();
+      query.footprint = footprints ? &hit.dp : nullptr;
     }
   }
   light.sample(wave.light_queries, wave.answers);

@@ -157,10 +157,13 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
     if (const uint64_t bytes = estimated_shadow_bytes(light.shadow, omnidirectional)) {
       estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
     }
-    if (light.type == LightType::kProjector) {  // its slide, level 0 (12 bytes a texel)
+    if (light.type == LightType::kProjector) {  // its slide, 12 bytes a texel, mip-mapped or not
       try {
         const ImageHeader header = read_image_header(light.image);
-        const double bytes = double(header.width) * double(header.height) * 12.0;
+        const bool pyramid = light.image_filter == TextureFilter::kTrilinear ||
+                             light.image_filter == TextureFilter::kEwa;
+        const double bytes =
+            double(header.width) * double(header.height) * 12.0 * (pyramid ? kPyramidFactor : 1.0);
         estimate.items.push_back({"image of light '" + name + "'",
                                   bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated)});
       } catch (const IoError& e) {

@@ -23,11 +23,14 @@
 
 namespace mapray {
 
-// Light sample `index` (of sample_count()), jittered by u, as seen from point p.
+// Light sample `index` (of sample_count()), jittered by u, as seen from point p. footprint:
+// the shading point's pixel footprint on its tangent plane, for a light that filters what it
+// projects (uses_footprint()); null when unknown or not asked for.
 struct LightQuery {
   glm::vec3 p{0.0f};
   int index = 0;
   glm::vec2 u{0.5f};
+  const HitDifferential* footprint = nullptr;
 };
 
 // reached is false when the light cannot reach p (outside a spot cone, behind a rect light).
@@ -81,6 +84,11 @@ class Light {
   }
   // Whether emission() can ever answer true (the integrator asks only lights that can).
   virtual bool visible() const { return false; }
+  // Bytes it holds beside its shadow technique (a projector's slide).
+  virtual size_t memory_bytes() const { return 0; }
+  // Whether sample() reads its queries' footprints (a projector filtering its slide): the
+  // integrator then carries footprints with its rays.
+  virtual bool uses_footprint() const { return false; }
 
   ShadowTechnique& shadow() const { return *shadow_; }
   void set_shadow(std::unique_ptr<ShadowTechnique> technique) { shadow_ = std::move(technique); }

@@ -12,8 +12,9 @@ namespace mapray {
 
 namespace {
 
-// A projector's image as linear RGB (read_linear_rgb).
-std::shared_ptr<const MipPyramid> read_slide(const LightDesc& d) {
+// A projector's image as linear RGB (read_linear_rgb), clamped at its edges (nothing is
+// projected outside it), read with its filter.
+std::shared_ptr<const ImageTexture> read_slide(const LightDesc& d) {
   Image image;
   try {
     image = read_linear_rgb(d.image);
@@ -21,8 +22,11 @@ std::shared_ptr<const MipPyramid> read_slide(const LightDesc& d) {
     throw SceneError(d.image_loc,
                      "light '" + d.name + "': cannot read image '" + d.image + "': " + e.message());
   }
+  ImageSampling sampling;
+  sampling.filter = d.image_filter;
+  sampling.wrap = WrapMode::kClamp;
   try {
-    return std::make_shared<MipPyramid>(image, MipPyramid::Levels::kBaseOnly);
+    return std::make_shared<ImageTexture>(image, sampling);
   } catch (const std::invalid_argument& e) {
     throw SceneError(d.image_loc, "light '" + d.name + "': image '" + d.image + "': " + e.what());
   }

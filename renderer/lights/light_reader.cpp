@@ -132,6 +132,7 @@ LightDesc read_light(TableReader& r, const std::vector<std::string>& object_name
       light.fov_deg = static_cast<float>(r.number("fov", light.fov_deg, Range::open(0, 179)));
       light.intensity = r.scalar_or_vec3("intensity", light.intensity, power);
       light.image = read_asset_file(r, "image", "projector image", scene_dir, light.image_loc);
+      light.image_filter = r.choice("filter", light.image_filter, image_filter_names());
       {
         const glm::vec3 axis = require_look_direction(r, light.position, light.look_at);
         const glm::vec3 up = require_direction(r, "up", light.up);

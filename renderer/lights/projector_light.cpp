@@ -9,8 +9,8 @@ namespace mapray {
 
 ProjectorLight::ProjectorLight(std::string name, const glm::vec3& position,
                                const glm::vec3& look_at, const glm::vec3& up, float fov_deg,
-                               std::shared_ptr<const MipPyramid> image, const glm::vec3& intensity,
-                               bool back_projection)
+                               std::shared_ptr<const ImageTexture> image,
+                               const glm::vec3& intensity, bool back_projection)
     : Light(std::move(name), 1),
       position_(position),
       intensity_(intensity),
@@ -20,7 +20,7 @@ ProjectorLight::ProjectorLight(std::string name, const glm::vec3& position,
   right_ = glm::normalize(glm::cross(forward_, up));
   up_ = glm::cross(right_, forward_);
   tan_y_ = std::tan(glm::radians(fov_deg) * 0.5f);
-  tan_x_ = tan_y_ * float(image_->width(0)) / float(image_->height(0));
+  tan_x_ = tan_y_ * float(image_->width()) / float(image_->height());
 }
 
 bool ProjectorLight::project(const glm::vec3& p, glm::vec2& st, float& q) const {
@@ -32,16 +32,25 @@ bool ProjectorLight::project(const glm::vec3& p, glm::vec2& st, float& q) const 
   return st.x >= 0.0f && st.x <= 1.0f && st.y >= 0.0f && st.y <= 1.0f;
 }
 
-glm::vec3 ProjectorLight::colour(glm::vec2 st) const {
-  const int w = image_->width(0), h = image_->height(0);
-  const float x = st.x * float(w) - 0.5f, y = st.y * float(h) - 0.5f;
-  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-  const float fx = x - float(x0), fy = y - float(y0);
-  auto at = [&](int i, int j) {
-    return image_->texel(0, std::clamp(i, 0, w - 1), std::clamp(j, 0, h - 1));
-  };
-  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx),
-                  glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+glm::vec2 ProjectorLight::image_differential(const glm::vec3& p, float q,
+                                             const glm::vec3& dp) const {
+  // From s = 1/2 + x / (2 q tan_x), t = 1/2 - y / (2 q tan_y), x, y, q linear in p.
+  const glm::vec3 v = p - position_;
+  const float x = glm::dot(v, right_), y = glm::dot(v, up_);
+  const float dx = glm::dot(dp, right_), dy = glm::dot(dp, up_), dq = glm::dot(dp, forward_);
+  return glm::vec2((dx * q - x * dq) / (2.0f * q * q * tan_x_),
+                   -(dy * q - y * dq) / (2.0f * q * q * tan_y_));
+}
+
+glm::vec3 ProjectorLight::colour(const glm::vec3& p, glm::vec2 st, float q,
+                                 const HitDifferential* footprint) const {
+  TextureQuery query;
+  query.uv = st;
+  if (footprint) {
+    query.duv_dx = image_differential(p, q, footprint->dp_dx);
+    query.duv_dy = image_differential(p, q, footprint->dp_dy);
+  }
+  return image_->filtered(query);
 }
 
 void ProjectorLight::sample(std::span<const LightQuery> queries,
@@ -54,7 +63,7 @@ void ProjectorLight::sample(std::span<const LightQuery> queries,
     a.reached =
         project(queries[i].p, st, q) && sample_towards(position_, queries[i].p, a.sample, dist2);
     if (!a.reached) continue;
-    const glm::vec3 power = intensity_ * colour(st);
+    const glm::vec3 power = intensity_ * colour(queries[i].p, st, q, queries[i].footprint);
     a.reached = power != glm::vec3(0.0f);
     if (!a.reached) continue;
     a.weight = light_weight(power, 1.0f, dist2);

@@ -9,14 +9,19 @@
 // that keeps x, y and puts the depth along the axis in q (u = x / tan(fov_x / 2),
 // v = y / tan(fov_y / 2), q = z), and T the bias to image coordinates
 // (s, t) = (1/2 + u / 2q, 1/2 - v / 2q), row 0 at the top. The intensity towards p is
-// `intensity` times the image's linear colour at (s, t) (bilinear, level 0), and 0 outside the
-// image; the irradiance is that over the distance squared, as for a point light.
+// `intensity` times the image's linear colour at (s, t), and 0 outside the image; the
+// irradiance is that over the distance squared, as for a point light.
+// The image is an ImageTexture (clamped at its edges) read with its filter: nearest or
+// bilinear at (s, t), or trilinear / EWA over the shading point's footprint as the projector
+// sees it, the Jacobian of (s, t) applied to the footprint's tangent vectors (the lecture: "its
+// image is mip-mapped like any image texture"). Its reference is bilinear, supersampled.
 // Points with q <= 0 lie behind the projector and are not lit, unless its shadow method is
 // "none": the bare texture matrix then divides by the negative q too and projects the image,
 // turned half a turn, behind the projector (the lecture's back projection), and those points
 // are counted (ProjectorFigures).
-// Known failure modes: the image is looked up without a footprint (a fine slide aliases on a
-// far or grazing wall), and without a depth test it lights every surface along its rays.
+// Known failure modes: bilinear and nearest alias a fine slide on a far or grazing wall;
+// trilinear blurs it there (isotropic); without a depth test it lights every surface along its
+// rays.
 #pragma once
 
 #include <atomic>
@@ -24,7 +29,7 @@
 #include <memory>
 
 #include "renderer/lights/light.h"
-#include "textures/mip_pyramid.h"
+#include "textures/image_texture.h"
 
 namespace mapray {
 
@@ -33,26 +38,33 @@ class ProjectorLight final : public Light {
   // fov_deg: the vertical field of view; the horizontal follows the image's aspect.
   // back_projection: light the points behind it too (no depth test).
   ProjectorLight(std::string name, const glm::vec3& position, const glm::vec3& look_at,
-                 const glm::vec3& up, float fov_deg, std::shared_ptr<const MipPyramid> image,
+                 const glm::vec3& up, float fov_deg, std::shared_ptr<const ImageTexture> image,
                  const glm::vec3& intensity, bool back_projection);
 
   void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
   ShadowLight shadow_light() const override;
+  bool uses_footprint() const override { return image_->uses_footprint(); }
+  size_t memory_bytes() const override { return image_->memory_bytes(); }
 
   // The image coordinates (s, t) of world point p and its q; false outside the image (or
   // behind the projector without back projection).
   bool project(const glm::vec3& p, glm::vec2& st, float& q) const;
+  // The change of (s, t) along dp at p (whose q project() gave): the footprint as the
+  // projector sees it.
+  glm::vec2 image_differential(const glm::vec3& p, float q, const glm::vec3& dp) const;
   // Points sample() reached (before the shadow method's test and the facing test), and those
   // of them behind the projector, so far.
   uint64_t lit_points() const { return lit_.load(std::memory_order_relaxed); }
   uint64_t behind_points() const { return behind_.load(std::memory_order_relaxed); }
 
  private:
-  glm::vec3 colour(glm::vec2 st) const;
+  // The image's colour at (s, t) of p, filtered over footprint (when known) as seen from here.
+  glm::vec3 colour(const glm::vec3& p, glm::vec2 st, float q,
+                   const HitDifferential* footprint) const;
 
   glm::vec3 position_, right_, up_, forward_, intensity_;
   float tan_x_, tan_y_;
-  std::shared_ptr<const MipPyramid> image_;
+  std::shared_ptr<const ImageTexture> image_;
   bool back_projection_;
   mutable std::atomic<uint64_t> lit_{0}, behind_{0};
 };

@@ -28,6 +28,18 @@ void declare_shadows(const SceneDesc& scene, std::vector<Approximation>& out) {
   }
 }
 
+// A projector's slide filter: bilinear at level 0 is the reference, supersampled.
+void declare_slides(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, light] : scene.lights) {
+    if (light.type != LightType::kProjector) continue;
+    out.push_back(
+        {light_slide_name(name), setting("filter", image_filter_names(), light.image_filter),
+         setting("filter", image_filter_names(), kReferenceImageFilter),
+         light.image_filter == kReferenceImageFilter, true, false,
+         [name](SceneDesc& s) { s.lights.at(name).image_filter = kReferenceImageFilter; }});
+  }
+}
+
 // The textures objects' materials read.
 std::set<std::string> used_textures(const SceneDesc& scene) {
   std::set<std::string> used;
@@ -129,6 +141,9 @@ void declare_mesh_textures(const SceneDesc& scene, std::vector<Approximation>& o
 
 std::string light_shadow_name(const std::string& light) {
   return "lights." + light + ".shadow";
+}
+std::string light_slide_name(const std::string& light) {
+  return "lights." + light + ".image";
 }
 std::string texture_name(const std::string& texture) {
   return "textures." + texture;
@@ -245,6 +260,7 @@ void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;
   declare_shadows(scene, out);
+  declare_slides(scene, out);
   declare_textures(scene, out);
   declare_envmaps(scene, out);
   declare_bumps(scene, out);

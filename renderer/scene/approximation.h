@@ -40,12 +40,13 @@ struct Approximation {
   }
 };
 
-// In a stable order: lights, textures, environment maps, materials' bumps, then objects, each
-// by name.
+// In a stable order: lights (shadows, then projectors' slides), textures, environment maps,
+// materials' bumps, then objects, each by name.
 std::vector<Approximation> approximations(const SceneDesc& scene);
 
 // The names approximations() uses, for the builder's Figures.
 std::string light_shadow_name(const std::string& light);
+std::string light_slide_name(const std::string& light);
 std::string texture_name(const std::string& texture);
 std::string object_textures_name(const std::string& object);
 std::string displacement_name(const std::string& object);

@@ -453,7 +453,14 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   share_bvh_bytes(*out);
 
   for (const auto& [name, light_desc] : desc.lights) {
+    auto light_start = std::chrono::steady_clock::now();
     std::unique_ptr<Light> light = make_light(light_desc);
+    if (light_desc.type == LightType::kProjector) {  // its slide, read and mip-mapped
+      Figures& slide = out->figures[light_slide_name(name)];
+      slide.build_s = seconds_since(light_start);
+      slide.memory_bytes = light->memory_bytes();
+      out->structures["slide." + name] = {slide.memory_bytes, slide.build_s};
+    }
     auto technique_start = std::chrono::steady_clock::now();
     std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow);
     ShadowBuildContext context{*out->device,

@@ -175,6 +175,7 @@ struct LightDesc {
   float fov_deg = 30.0f;                 // projector: vertical field of view
   std::string image;                     // projector: the slide, resolved
   FileLoc image_loc;
+  TextureFilter image_filter = TextureFilter::kTrilinear;  // projector: how the slide is read
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
   glm::vec3 intensity{10.0f};              // point, spot: W/sr; projector: at white
   glm::vec3 irradiance{1.0f};              // directional: W/m^2 on a surface facing the light

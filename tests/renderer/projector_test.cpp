@@ -9,6 +9,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/lights/projector_light.h"
+#include "renderer/metrics.h"
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
@@ -17,18 +18,30 @@
 namespace mapray {
 namespace {
 
-// 4 x 2 texels, linear: red on the left half, green on the right, the top row brighter.
-std::shared_ptr<const MipPyramid> two_colour_slide() {
-  std::vector<glm::vec3> texels;
-  for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 4; ++x)
-      texels.push_back((x < 2 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)) * (y == 0 ? 1.0f : 0.5f));
-  return std::make_shared<MipPyramid>(texels, 4, 2, MipPyramid::Levels::kBaseOnly);
+// An image of w x h linear texels, colour(x, y) each, read with `filter` and clamped.
+template <typename Colour>
+std::shared_ptr<const ImageTexture> slide(int w, int h, TextureFilter filter, Colour colour) {
+  Image image(w, h, {"R", "G", "B"});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = colour(x, y)[c];
+  ImageSampling sampling;
+  sampling.filter = filter;
+  sampling.wrap = WrapMode::kClamp;
+  return std::make_shared<ImageTexture>(image, sampling);
+}
+
+// 4 x 2 texels: red on the left half, green on the right, the top row brighter.
+std::shared_ptr<const ImageTexture> two_colour_slide() {
+  return slide(4, 2, TextureFilter::kBilinear, [](int x, int y) {
+    return (x < 2 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)) * (y == 0 ? 1.0f : 0.5f);
+  });
 }
 
 // Along -z from the origin, 40 degrees high and 2:1, so 2 tan(20) x tan(20) at unit distance.
-ProjectorLight projector(bool back_projection) {
-  return ProjectorLight("slide", glm::vec3(0.0f), {0, 0, -1}, {0, 1, 0}, 40.0f, two_colour_slide(),
+ProjectorLight projector(bool back_projection,
+                         std::shared_ptr<const ImageTexture> image = two_colour_slide()) {
+  return ProjectorLight("slide", glm::vec3(0.0f), {0, 0, -1}, {0, 1, 0}, 40.0f, std::move(image),
                         glm::vec3(10.0f), back_projection);
 }
 
@@ -70,6 +83,50 @@ TEST(ProjectorLight, LightsBehindItselfOnlyWithoutADepthTest) {
   naive.sample_one({0, 0, -2}, 0, glm::vec2(0.5f));
   EXPECT_EQ(naive.lit_points(), 2u);
   EXPECT_EQ(naive.behind_points(), 1u);
+}
+
+// The footprint's image as the projector sees it is the Jacobian of (s, t) applied to the
+// footprint: a 256 x 128 checker of single texels (mean 1/2) reads black or white through
+// bilinear taps on texel centres, and its mean through trilinear where the footprint spans 16
+// texels; the Jacobian is what the finite difference of project() says.
+TEST(ProjectorLight, FiltersItsImageOverTheFootprintItSees) {
+  auto checker = [](int x, int y) { return glm::vec3(float((x + y) % 2)); };
+  const ProjectorLight bilinear =
+      projector(false, slide(256, 128, TextureFilter::kBilinear, checker));
+  const ProjectorLight trilinear =
+      projector(false, slide(256, 128, TextureFilter::kTrilinear, checker));
+  EXPECT_FALSE(bilinear.uses_footprint());
+  EXPECT_TRUE(trilinear.uses_footprint());
+  // At distance q the image is 2 q tan_x = 4 q tan(20) wide over 256 texels, square ones. The
+  // axis meets the corner of texels 127..128 and rows 63..64: p is the centre of the white
+  // texel (129, 64).
+  const float q = 2.0f, texel = 4.0f * q * std::tan(glm::radians(20.0f)) / 256.0f;
+  const glm::vec3 p(1.5f * texel, -0.5f * texel, -q);
+  const HitDifferential wide{glm::vec3(16.0f * texel, 0, 0), glm::vec3(0, 16.0f * texel, 0)};
+  auto grey = [&](const ProjectorLight& light, const HitDifferential* footprint) {
+    LightQuery query{p, 0, glm::vec2(0.5f), footprint};
+    LightAnswer answer;
+    light.sample({&query, 1}, {&answer, 1});
+    EXPECT_TRUE(answer.reached || footprint == nullptr);
+    return answer.reached ? answer.weight.g * glm::dot(p, p) / 10.0f : 0.0f;
+  };
+  const float point = grey(trilinear, nullptr);
+  EXPECT_NEAR(point, 1.0f, 1e-4f);                   // level 0 at a texel centre
+  EXPECT_NEAR(grey(bilinear, &wide), point, 1e-5f);  // bilinear ignores the footprint
+  EXPECT_NEAR(grey(trilinear, &wide), 0.5f, 1e-3f);
+  // The Jacobian against project()'s finite difference, off the axis, in front and behind.
+  const ProjectorLight naive = projector(true);
+  for (const glm::vec3& at : {glm::vec3(0.3f, -0.2f, -2.0f), glm::vec3(0.2f, 0.1f, 3.0f)}) {
+    const glm::vec3 dp(0.011f, -0.007f, 0.013f);
+    glm::vec2 st, st0, st1;
+    float q, q0, q1;
+    ASSERT_TRUE(naive.project(at, st, q));
+    ASSERT_TRUE(naive.project(at - 0.05f * dp, st0, q0));  // central: second-order exact
+    ASSERT_TRUE(naive.project(at + 0.05f * dp, st1, q1));
+    const glm::vec2 expected = (st1 - st0) / 0.1f, got = naive.image_differential(at, q, dp);
+    EXPECT_NEAR(got.x, expected.x, 1e-3f * glm::length(expected) + 1e-5f);
+    EXPECT_NEAR(got.y, expected.y, 1e-3f * glm::length(expected) + 1e-5f);
+  }
 }
 
 std::string wall_scene(const std::string& image, const std::string& method) {
@@ -140,6 +197,25 @@ TEST(ProjectorLight, SimulatesASpotLightWithItsFalloffAsTheSlide) {
   }
   EXPECT_GT(brightest, 0.1f);
   EXPECT_LT(worst, 0.015f * brightest + 1e-4f);
+}
+
+// scenes/projector/fine-slide.toml at 1 sample a pixel against bilinear at 64: the slide's
+// checker aliases far down the floor when read at (s, t), and reading it over the footprint
+// (trilinear) removes a good part of that error (the rest is the floor's own edge, unfiltered
+// at 1 sample).
+TEST(ProjectorLight, MipMappedSlideAliasesLessThanBilinear) {
+  const std::string scene = (test::source_dir() / "scenes/projector/fine-slide.toml").string();
+  auto render = [&](const std::string& filter, int spp) {
+    return render_scene(load_scene(scene, {{"render.resolution", "[240, 135]"},
+                                           {"render.spp", std::to_string(spp)},
+                                           {"lights.slide.filter", filter}}),
+                        RenderOptions{})
+        .film;
+  };
+  const Image reference = render("\"bilinear\"", 64);
+  const double bilinear = compare_images(render("\"bilinear\"", 1), reference).rmse;
+  const double trilinear = compare_images(render("\"trilinear\"", 1), reference).rmse;
+  EXPECT_LT(trilinear, 0.85 * bilinear) << trilinear << " against " << bilinear;
 }
 
 FileLoc error_at(const std::string& text) {
