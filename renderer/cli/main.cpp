@@ -211,9 +211,14 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.bench->add_flag("--thread-scaling", a.thread_scaling, "Also time 1..N threads");
   a.common.add_to(*c.bench);
 
-  c.bake = app.add_subcommand("bake", "Write every baked solid texture's grid as a .vdb file");
+  c.bake = app.add_subcommand("bake",
+                              "Write every baked solid texture's grid as a .vdb file and every "
+                              "captured environment map as an .exr file");
   c.bake->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
-  c.bake->add_option("-o,--output", a.output, "Output folder (NAME.vdb per texture)")->required();
+  c.bake
+      ->add_option("-o,--output", a.output,
+                   "Output folder (NAME.vdb per texture, NAME.exr per environment map)")
+      ->required();
   a.common.add_to(*c.bake);
 
   CLI::App* report = app.add_subcommand("report", "Measured reports over sets of scenes");
@@ -298,7 +303,7 @@ int run_command(const Commands& c, const Arguments& a) {
   try {
     // Every command but bench writes images: a missing image-file module is found before the
     // work, not after it.
-    if (!*c.bench && !*c.bake) image_file::module();
+    if (!*c.bench) image_file::module();
     if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
     if (*c.compare) return run_compare_command(a);
     if (*c.sweep) return run_sweep_command(a);

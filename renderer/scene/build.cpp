@@ -133,7 +133,7 @@ class Builder {
   // Map `name`, made once (mirrors and the background may share a file's).
   std::shared_ptr<const EnvironmentMap> environment_map(const std::string& name,
                                                         const glm::vec3& centre) {
-    auto& made = envmaps_[name];
+    auto& made = out_.envmaps[name];
     if (made) return made;
     const auto start = std::chrono::steady_clock::now();
     made = make_environment_map(desc_, desc_.envmaps.at(name), centre, threads_);
@@ -408,7 +408,6 @@ class Builder {
   int threads_;
   std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
-  std::map<std::string, std::shared_ptr<const EnvironmentMap>> envmaps_;
 };
 
 // Each displaced object's share of the scene's Embree bytes, by its share of the primitives

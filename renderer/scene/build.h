@@ -34,6 +34,8 @@ struct BuiltScene {
   // What camera and mirror rays see when they leave the scene ([environment]); null: the
   // background colour.
   std::shared_ptr<const EnvironmentMap> environment;
+  // Every environment map made (read or captured), by name.
+  std::map<std::string, std::shared_ptr<const EnvironmentMap>> envmaps;
   std::map<std::string, StructureStats> structures;
   std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)
   // Textures read from grids (baked or from files) by name, whose lookups outside their

@@ -38,6 +38,9 @@ std::vector<Image> resample_cube(const std::vector<Image>& cube_faces, int cube_
   return faces;
 }
 
+// Where each cube face sits in a horizontal cross, in cube_faces() order, in face sizes.
+constexpr int kCrossCell[6][2] = {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}};
+
 // An image file's faces (read_linear_rgb): the whole image (lat-long 2:1, sphere square) or a
 // horizontal cross (4N x 3N) cut into the six cube faces.
 std::vector<Image> read_faces(const EnvmapDesc& desc, int& resolution) {
@@ -68,10 +71,8 @@ std::vector<Image> read_faces(const EnvmapDesc& desc, int& resolution) {
     case EnvironmentLayout::kCube: {
       if (w % 4 != 0 || w / 4 * 3 != h) throw wrong("a horizontal cross, 4N wide and 3N high");
       resolution = w / 4;
-      // Where each face sits in the cross, in cube_faces() order.
-      static constexpr int kCell[6][2] = {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}};
       std::vector<Image> faces;
-      for (const auto& cell : kCell) {
+      for (const auto& cell : kCrossCell) {
         const int x0 = cell[0] * resolution, y0 = cell[1] * resolution;
         faces.push_back(linear.crop(x0, y0, x0 + resolution, y0 + resolution));
       }
@@ -111,6 +112,23 @@ std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::s
     faces.push_back(render_frame(*built, options).film.select({"R", "G", "B"}));
   }
   return faces;
+}
+
+Image environment_file_image(const EnvironmentMap& map) {
+  const int n = map.resolution();
+  const glm::ivec2 face = face_size(map.layout(), n);
+  const bool cross = map.layout() == EnvironmentLayout::kCube;
+  Image image = rgb_image(cross ? 4 * n : face.x, cross ? 3 * n : face.y);  // zeros
+  for (int f = 0; f < face_count(map.layout()); ++f) {
+    const int x0 = cross ? kCrossCell[f][0] * n : 0, y0 = cross ? kCrossCell[f][1] * n : 0;
+    for (int y = 0; y < face.y; ++y) {
+      for (int x = 0; x < face.x; ++x) {
+        const glm::vec3 c = map.tap(0, f, x, y);
+        for (int k = 0; k < 3; ++k) image.at(x0 + x, y0 + y, k) = c[k];
+      }
+    }
+  }
+  return image;
 }
 
 std::shared_ptr<const EnvironmentMap> make_environment_map(const SceneDesc& scene,

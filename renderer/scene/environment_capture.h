@@ -32,6 +32,11 @@ std::shared_ptr<const EnvironmentMap> make_environment_map(const SceneDesc& scen
                                                            const EnvmapDesc& desc,
                                                            const glm::vec3& centre, int threads);
 
+// The map's level 0 as the image file `file = ...` reads back for its layout: the lat-long or
+// sphere image itself, or the cube's faces in a horizontal cross (4N x 3N, the six cells off
+// the cross black).
+Image environment_file_image(const EnvironmentMap& map);
+
 // The six faces of a cube captured at `position`, `resolution` texels a side, linear RGB.
 std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::string>& hidden,
                                 const glm::vec3& position, int resolution, int samples,

@@ -9,14 +9,13 @@ EnvmapDesc read_envmap(TableReader& r, const std::string& scene_dir) {
   map.loc = r.loc();
   map.layout = r.required_choice("layout", environment_layout_names());
   map.filter = r.choice("filter", map.filter, EnvironmentMap::filter_names());
-  if (r.get("file")) {
-    // The image's size is the map's: nothing of a capture applies.
+  // A capture's keys are checked with a file too, and unused then (the image's size is the
+  // map's), so that `--set envmaps.NAME.file=...` turns a captured map into a loaded one.
+  if (r.get("file"))
     map.file = read_asset_file(r, "file", "environment map", scene_dir, map.file_loc);
-  } else {
-    map.resolution = int(r.integer("resolution", map.resolution, 1, 4096));
-    map.samples = int(r.integer("samples", map.samples, 1, 1024));
-    if (r.get("position")) map.position = r.vec3("position", glm::vec3(0.0f), coordinate_range());
-  }
+  map.resolution = int(r.integer("resolution", map.resolution, 1, 4096));
+  map.samples = int(r.integer("samples", map.samples, 1, 1024));
+  if (r.get("position")) map.position = r.vec3("position", glm::vec3(0.0f), coordinate_range());
   r.finish();
   return map;
 }

@@ -1,5 +1,6 @@
 // `mapray bake`: every baked texture written as a .vdb that reads back as the grid the render
-// built, with its metadata; a scene that bakes nothing is refused.
+// built, with its metadata; every captured environment map as an .exr that reads back as the
+// map; a scene that bakes nothing is refused.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,6 +55,34 @@ TEST(Bake, WritesEachBakedTextureAsAVdbFile) {
     const glm::vec3 p(std::cos(t), std::sin(2.0f * t) * 0.5f, std::sin(t));
     ASSERT_EQ(read.sample(p, VdbGrid::Sampling::kTrilinear),
               grid.sample(p, VdbGrid::Sampling::kTrilinear));
+  }
+}
+
+// A captured map of every layout, written and read back as `file`: the same level-0 texels
+// on every face (float EXR), so a file made once stands for the capture.
+TEST(Bake, WritesEachCapturedEnvironmentMapAsAFileThatReadsBack) {
+  const auto dir = test::temp_dir("bake-envmap");
+  const std::string room = (test::source_dir() / "scenes/envmap/mirror-room.toml").string();
+  for (const std::string layout : {"cube", "latlong", "sphere"}) {
+    const std::vector<Override> small = {{"render.resolution", "[8, 6]"},
+                                         {"envmaps.room.layout", "\"" + layout + "\""},
+                                         {"envmaps.room.resolution", "8"},
+                                         {"envmaps.room.samples", "1"}};
+    const BakeResult result = run_bake(room, small, (dir / layout).string(), quiet());
+    ASSERT_EQ(result.files.size(), 1u);
+    EXPECT_EQ(result.files[0], (dir / layout / "room.exr").string());
+    const std::vector<Override> loaded = {{"render.resolution", "[8, 6]"},
+                                          {"envmaps.room.layout", "\"" + layout + "\""},
+                                          {"envmaps.room.file", "\"" + result.files[0] + "\""}};
+    const auto captured = build_scene(load_scene(room, small), 1);
+    const auto read = build_scene(load_scene(room, loaded), 1);
+    const EnvironmentMap& a = *captured->envmaps.at("room");
+    const EnvironmentMap& b = *read->envmaps.at("room");
+    ASSERT_EQ(b.resolution(), a.resolution()) << layout;
+    const glm::ivec2 size = face_size(a.layout(), a.resolution());
+    for (int f = 0; f < face_count(a.layout()); ++f)
+      for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) ASSERT_EQ(b.tap(0, f, x, y), a.tap(0, f, x, y)) << layout;
   }
 }
 
