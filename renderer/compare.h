@@ -35,7 +35,7 @@ struct Comparison {
   SilhouetteSplit silhouette;           // the error on and off the pixels whose surfaces differ
   std::optional<ErrorSources> sources;  // with CompareOptions::error_sources
   std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
-  MaskedError mirrors;  // on the reference's mirror pixels (mirror_pixels.h)
+  MirrorError mirrors;  // on the reference's mirror pixels (mirror_pixels.h)
 };
 
 // Both results must come from the same scene at the same resolution. Throws RuntimeFailure

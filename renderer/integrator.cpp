@@ -41,6 +41,7 @@ std::vector<std::string> Integrator::channel_names() const {
   std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z", "lod"};
   for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
   for (const auto& light : scene_.lights) names.push_back("reach." + light->name());
+  if (scene_.mirror_channel) names.push_back(kMirrorInMirrorChannel);
   return names;
 }
 
@@ -125,6 +126,7 @@ void Integrator::finish_pixel(const glm::dvec3& sum, const PixelTally& tally, fl
       reachable[l] *= inv_shaded / static_cast<float>(scene_.lights[l]->sample_count());
     }
   }
+  if (scene_.mirror_channel) out[channel_count() - 1] *= inv_spp;
 }
 
 }  // namespace mapray

@@ -45,7 +45,10 @@ struct RayCounts {
 // that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
 // (the fraction of light samples that can: outside a spot cone or facing away it is 0).
 // kLod: the mean mip level of the textured albedo lookups at the pixel's camera-ray hits (mirror
-// reflections' lookups are not included).
+// reflections' lookups are not included). Last, in scenes that declare environment maps:
+// mirror_in_mirror, the fraction of the pixel's samples whose camera ray met a mirror whose
+// traced reflection met a mirror again (itself or another: what a map of the surroundings
+// cannot show), 0 where mirrors look their reflections up.
 enum FilmChannel : int {
   kR,
   kG,
@@ -63,8 +66,12 @@ enum FilmChannel : int {
 // are finite, but their products and sums may not be).
 inline constexpr float kMaxRadiance = std::numeric_limits<float>::max();
 
-// The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach.
-inline int film_channel_count(size_t lights) { return kFirstLight + 2 * static_cast<int>(lights); }
+// The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach, then
+// mirror_in_mirror when the scene declares environment maps.
+inline int film_channel_count(size_t lights, bool mirror_channel) {
+  return kFirstLight + 2 * static_cast<int>(lights) + (mirror_channel ? 1 : 0);
+}
+inline constexpr const char* kMirrorInMirrorChannel = "mirror_in_mirror";
 
 // What a shadow technique is told about a hit. Written in place by the renderer (one per lit
 // hit): a copy from the stack would stall on store forwarding.
@@ -96,13 +103,14 @@ class Integrator {
   explicit Integrator(const BuiltScene& scene);
 
   std::vector<std::string> channel_names() const;
-  int channel_count() const { return film_channel_count(scene_.lights.size()); }
+  int channel_count() const {
+    return film_channel_count(scene_.lights.size(), scene_.mirror_channel);
+  }
 
   // Renders every sample of every pixel in rect; pixel(x, y) is where (x, y)'s channels go.
   // log, when given, receives every ray traced, in the batches traced.
   template <typename PixelOut>
-  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts,
-                   RayLog* log) const {
+  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts, RayLog* log) const {
     for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
       for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
         const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
@@ -118,7 +126,8 @@ class Integrator {
   // One pixel (for tests). A wave of one ray is traced with rtcIntersect1, not as a packet, so
   // a pixel may differ from the frame's in the last bits where packets round differently.
   void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
-    render_rect(PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
+    render_rect(
+        PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
   }
 
   // Closest hit with its differential geometry; false on a miss. The footprint comes from diff
@@ -189,7 +198,7 @@ class Integrator {
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
-  std::vector<HitFields> hit_fields_;  // by material: what its shading reads from a hit
+  std::vector<HitFields> hit_fields_;         // by material: what its shading reads from a hit
 };
 
 }  // namespace mapray

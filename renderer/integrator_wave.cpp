@@ -125,6 +125,7 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
       path.throughput = glm::vec3(1.0f);
       path.radiance = glm::vec3(0.0f);
       path.tracing = true;
+      path.mirror_in_mirror = false;
       wave.primary[i].hit = false;
     }
   }
@@ -274,6 +275,8 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
     if (!path.tracing) continue;  // ended by a miss, a light or direct lighting
     const Shading& shading = wave.shading[i];
     path.tracing = false;
+    // Still tracing at depth 1: the camera ray's mirror reflected a mirror.
+    path.mirror_in_mirror |= depth == 1;
     if (depth >= scene_.render.max_depth) continue;
     path.throughput *= shading.reflectance;
     if (path.throughput == glm::vec3(0.0f)) continue;
@@ -306,6 +309,7 @@ void Integrator::add_wave_to_pixels(const PathWave& wave, PixelSums* sums,
     const PathWave::Primary& primary = wave.primary[i];
     if (!primary.hit) continue;
     float* out = pixel.out;
+    if (scene_.mirror_channel) out[channel_count() - 1] += path.mirror_in_mirror ? 1.0f : 0.0f;
     ++pixel.tally.primary_hits;
     out[kDepth] += primary.t;
     out[kNormalX] += primary.normal.x;

@@ -47,7 +47,8 @@ constexpr double kPyramidFactor = 4.0 / 3.0;
 constexpr double kSaturated = 4611686018427387904.0;
 
 uint64_t film_bytes(const SceneDesc& scene) {
-  const uint64_t channels = uint64_t(film_channel_count(scene.lights.size()));
+  const uint64_t channels =
+      uint64_t(film_channel_count(scene.lights.size(), !scene.envmaps.empty()));
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
@@ -89,7 +90,7 @@ uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
     const double side = double(map.resolution) * double(map.resolution);
     // A lat-long or sphere map is resampled from a captured cube held beside it.
     if (map.layout != EnvironmentLayout::kCube) texels += 6.0 * side;
-    film_bytes = side * double(film_channel_count(lights)) * sizeof(float);
+    film_bytes = side * double(film_channel_count(lights, true)) * sizeof(float);
   }
   const double pyramid = map.filter == EnvironmentMap::Filter::kTrilinear ? kPyramidFactor : 1.0;
   const double bytes = texels * 3.0 * sizeof(float) * pyramid + film_bytes;
@@ -146,7 +147,7 @@ std::string MemoryEstimate::describe(size_t max_items) const {
 
 MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   MemoryEstimate estimate;
-  const int channels = film_channel_count(scene.lights.size());
+  const int channels = film_channel_count(scene.lights.size(), !scene.envmaps.empty());
   estimate.items.push_back({"film " + std::to_string(scene.render.width) + "x" +
                                 std::to_string(scene.render.height) + " x " +
                                 std::to_string(channels) + " channels" +

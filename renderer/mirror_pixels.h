@@ -13,7 +13,7 @@ namespace mapray {
 
 struct MaskedError {
   long long pixels = 0;
-  double rmse = 0.0;     // over the pixels' R, G, B; 0 when there are none
+  double rmse = 0.0;  // over the pixels' R, G, B; 0 when there are none
   // 10 log10(1 / MSE), peak 1; +infinity when they agree, NaN when there are no pixels.
   double psnr_db = 0.0;
 };
@@ -22,8 +22,17 @@ struct MaskedError {
 // std::invalid_argument when the film lacks `depth` or `coverage`.
 Image mirror_mask(const Image& reference);
 
+// The mirror pixels' error, and its split by what the reference's reflection shows: a mirror
+// (mirror_in_mirror > 0 on any of the pixel's samples: a mirror reflecting itself or another,
+// which a map of the surroundings cannot hold) or the surroundings alone (what is left:
+// parallax and filtering). Without that channel in the reference every mirror pixel counts as
+// surroundings.
+struct MirrorError {
+  MaskedError all, mirror_in_mirror, surroundings;
+};
+
 // approx against reference on the reference's mirror pixels. Throws std::invalid_argument
 // when the sizes differ or a channel is missing.
-MaskedError mirror_error(const Image& approx, const Image& reference);
+MirrorError mirror_error(const Image& approx, const Image& reference);
 
 }  // namespace mapray

@@ -25,9 +25,10 @@ struct PathWave {
     int sample = 0;
     Rng rng;
     glm::vec3 throughput{1.0f};
-    glm::vec3 radiance{0.0f};   // what the path carries back once done
-    glm::vec2 to_centre{0.0f};  // from the sample to its stratum's centre, in pixels
-    bool tracing = false;       // has a ray to trace at the current depth
+    glm::vec3 radiance{0.0f};       // what the path carries back once done
+    glm::vec2 to_centre{0.0f};      // from the sample to its stratum's centre, in pixels
+    bool tracing = false;           // has a ray to trace at the current depth
+    bool mirror_in_mirror = false;  // its camera ray's mirror reflected a mirror (traced)
   };
   // What a path's camera ray found, for its pixel's AOVs.
   struct Primary {

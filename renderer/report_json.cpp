@@ -54,10 +54,16 @@ nlohmann::json make_report_json(const ReportInputs& in) {
                        {"psnr_db", finite_or_null(m.psnr_db)},
                        {"ssim", finite_or_null(m.ssim)}};
   // The error on the mirror pixels alone (mirror_pixels.h): what an environment map changes.
-  const MaskedError& mirrors = in.comparison.mirrors;
-  report["mirrors"] = {{"pixels", mirrors.pixels},
-                       {"rmse", finite_or_null(mirrors.rmse)},
-                       {"psnr_db", finite_or_null(mirrors.psnr_db)}};
+  // Split by what the traced reflection shows: a mirror, or the surroundings alone.
+  auto masked = [&](const MaskedError& e) {
+    return nlohmann::json{{"pixels", e.pixels},
+                          {"rmse", finite_or_null(e.rmse)},
+                          {"psnr_db", finite_or_null(e.psnr_db)}};
+  };
+  const MirrorError& mirrors = in.comparison.mirrors;
+  report["mirrors"] = masked(mirrors.all);
+  report["mirrors"]["mirror_in_mirror"] = masked(mirrors.mirror_in_mirror);
+  report["mirrors"]["surroundings"] = masked(mirrors.surroundings);
   // Pixels whose primary hits lie on different surfaces (silhouette_split.h), and the rest.
   const SilhouetteSplit& s = in.comparison.silhouette;
   report["silhouette"] = {{"pixels", s.silhouette_pixels},

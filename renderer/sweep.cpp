@@ -194,7 +194,10 @@ struct Columns {
 void write_csv_header(std::ostream& csv, const Columns& columns) {
   for (const Vary& vary : columns.varies) csv << csv_field(vary.path) << ",";
   csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
-  if (columns.mirrors) csv << ",mirror_pixels,mirror_rmse,mirror_psnr_db";
+  if (columns.mirrors) {
+    csv << ",mirror_pixels,mirror_rmse,mirror_psnr_db,mirror_in_mirror_pixels,"
+           "mirror_in_mirror_rmse,mirror_surroundings_rmse";
+  }
   for (const std::string& light : columns.lights) {
     csv << "," << csv_field(light + ".mismatch_fraction") << ","
         << csv_field(light + ".false_shadow_fraction") << ","
@@ -219,8 +222,11 @@ void write_csv_row(std::ostream& csv, const Columns& columns, const std::vector<
       << format_number(comparison.image.psnr_db, "%.6f") << ","
       << format_number(comparison.image.ssim, "%.9g");
   if (columns.mirrors) {
-    csv << "," << comparison.mirrors.pixels << "," << format_number(comparison.mirrors.rmse, "%.9g")
-        << "," << format_number(comparison.mirrors.psnr_db, "%.6f");
+    const MirrorError& m = comparison.mirrors;
+    csv << "," << m.all.pixels << "," << format_number(m.all.rmse, "%.9g") << ","
+        << format_number(m.all.psnr_db, "%.6f") << "," << m.mirror_in_mirror.pixels << ","
+        << format_number(m.mirror_in_mirror.rmse, "%.9g") << ","
+        << format_number(m.surroundings.rmse, "%.9g");
   }
   for (const std::string& light : columns.lights) {
     const VisibilityMetrics& v = comparison.lights.at(light);

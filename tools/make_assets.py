@@ -15,6 +15,8 @@ Writes
   textured_cube.glb    the same model as binary glTF (image stored in a buffer view)
   l_block.gltf         a closed L-shaped prism (positions and indices only): a concave
                        object that shadows itself, for the shadow homework scenes
+  teapot_like.gltf     a teapot-like mirror model (lathed body and lid, spout, handle; smooth
+                       normals), about 1.9 wide and 1 high, resting on y = 0
   normal_tile.gltf     a 2 x 2 square facing +y with a tangent-space normal map of domes
                        (NORMAL and TEXCOORD_0, no TANGENT: the renderer generates them)
 
@@ -482,6 +484,127 @@ def l_block_gltf():
     return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
 
 
+def grid_surface(rings, around, point_normal, closed):
+    """Vertices and triangles of a (rings + 1) x (around + 1) grid of point_normal(i / rings,
+    j / around) -> (point, unit normal); the seam column is duplicated when `closed`, so the
+    grid stays a plain rectangle of quads."""
+    positions, normals, indices = [], [], []
+    for i in range(rings + 1):
+        for j in range(around + 1):
+            p, n = point_normal(i / rings, (j % around if closed else j) / around)
+            positions.append(p)
+            normals.append(n)
+    for i in range(rings):
+        for j in range(around):
+            a, b = i * (around + 1) + j, i * (around + 1) + j + 1
+            c, d = a + around + 1, b + around + 1
+            indices += [a, c, b, b, c, d]
+    return positions, normals, indices
+
+
+def normalised(v):
+    length = math.sqrt(sum(c * c for c in v))
+    return tuple(c / length for c in v) if length > 0 else (0.0, 1.0, 0.0)
+
+
+def teapot_body(t, u):
+    """A lathe of a squat pot with a domed lid and knob: the profile (radius, height) is a
+    Catmull-Rom curve through fixed points, t from the bottom's centre to the knob's top."""
+    profile = [(0.0, 0.0), (0.5, 0.0), (0.72, 0.2), (0.75, 0.4), (0.62, 0.66), (0.45, 0.74),
+               (0.36, 0.8), (0.12, 0.9), (0.1, 0.96), (0.0, 1.0)]
+    k = t * (len(profile) - 1)
+    i = min(int(k), len(profile) - 2)
+    f = k - i
+    p0, p1, p2, p3 = (profile[max(i - 1, 0)], profile[i], profile[i + 1],
+                      profile[min(i + 2, len(profile) - 1)])
+    def curve(c):
+        a, b, cc, d = p0[c], p1[c], p2[c], p3[c]
+        return 0.5 * (2 * b + (-a + cc) * f + (2 * a - 5 * b + 4 * cc - d) * f * f +
+                      (-a + 3 * b - 3 * cc + d) * f * f * f)
+    def slope(c):
+        a, b, cc, d = p0[c], p1[c], p2[c], p3[c]
+        return 0.5 * ((-a + cc) + 2 * (2 * a - 5 * b + 4 * cc - d) * f +
+                      3 * (-a + 3 * b - 3 * cc + d) * f * f)
+    r, y = curve(0), curve(1)
+    dr, dy = slope(0), slope(1)
+    phi = 2 * math.pi * u
+    c, s = math.cos(phi), math.sin(phi)
+    # The outward normal of the profile (dy, -dr) turned about the axis.
+    nr, ny = normalised((dy, -dr)) if (dr or dy) else (0.0, -1.0)
+    return (r * c, y, r * s), normalised((nr * c, ny, nr * s))
+
+
+def tube(path, radius):
+    """A tube around path(t) -> centre in the xy plane, of radius(t): (t, u) -> point, normal."""
+    def point_normal(t, u):
+        centre = path(t)
+        ahead, behind = path(min(t + 1e-3, 1.0)), path(max(t - 1e-3, 0.0))
+        tangent = normalised(tuple(a - b for a, b in zip(ahead, behind)))
+        side = (0.0, 0.0, 1.0)  # the path lies in z = 0
+        across = (tangent[1], -tangent[0], 0.0)
+        phi = 2 * math.pi * u
+        n = tuple(math.cos(phi) * a + math.sin(phi) * b for a, b in zip(across, side))
+        return tuple(c + radius(t) * d for c, d in zip(centre, n)), n
+    return point_normal
+
+
+def teapot_geometry():
+    """A teapot-like model about 1.9 wide and 1 high, resting on y = 0: a lathed body and lid,
+    a spout curving up on +x and a handle arching on -x (open tubes). Smooth analytic normals."""
+    def spout_path(t):  # a quadratic Bezier from inside the body up and out
+        p0, p1, p2 = (0.55, 0.3, 0.0), (1.05, 0.3, 0.0), (1.15, 0.78, 0.0)
+        return tuple((1 - t) ** 2 * a + 2 * (1 - t) * t * b + t * t * c
+                     for a, b, c in zip(p0, p1, p2))
+    def handle_path(t):  # an arc on -x from the shoulder down to the belly
+        angle = math.radians(70.0 - 150.0 * t)
+        return (-0.62 - 0.3 * math.cos(angle), 0.4 + 0.3 * math.sin(angle), 0.0)
+    parts = [grid_surface(48, 64, teapot_body, True),
+             grid_surface(24, 16, tube(spout_path, lambda t: 0.14 - 0.08 * t), True),
+             grid_surface(24, 12, tube(handle_path, lambda t: 0.055), True)]
+    positions, normals, indices = [], [], []
+    for p, n, idx in parts:
+        base = len(positions)
+        positions += p
+        normals += n
+        indices += [base + i for i in idx]
+    return positions, normals, indices
+
+
+def teapot_gltf():
+    positions, normals, indices = teapot_geometry()
+    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
+    nrm_bytes = b"".join(struct.pack("<3f", *n) for n in normals)
+    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
+    buffer = pos_bytes + nrm_bytes + idx_bytes
+    lower = [min(p[i] for p in positions) for i in range(3)]
+    upper = [max(p[i] for p in positions) for i in range(3)]
+    doc = {
+        "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
+        "scene": 0,
+        "scenes": [{"name": "scene", "nodes": [0]}],
+        "nodes": [{"name": "teapot", "mesh": 0}],
+        "meshes": [{"name": "teapot", "primitives": [{
+            "attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "mode": 4}]}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
+             "min": lower, "max": upper},
+            {"bufferView": 1, "componentType": 5126, "count": len(normals), "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": len(pos_bytes), "target": 34962},
+            {"buffer": 0, "byteOffset": len(pos_bytes), "byteLength": len(nrm_bytes),
+             "target": 34962},
+            {"buffer": 0, "byteOffset": len(pos_bytes) + len(nrm_bytes),
+             "byteLength": 2 * len(indices), "target": 34963},
+        ],
+        "buffers": [{"byteLength": len(buffer),
+                     "uri": "data:application/octet-stream;base64," +
+                            base64.b64encode(buffer).decode("ascii")}],
+    }
+    return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "assets")
@@ -502,6 +625,7 @@ def main():
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))
     write("l_block.gltf", l_block_gltf())
+    write("teapot_like.gltf", teapot_gltf())
     write("normal_tile.gltf", normal_tile_gltf(png_bytes(128, 128, dome_normals(128))))
 
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "renderer/core/errors.h"
+#include "renderer/integrator.h"
 #include "renderer/mirror_pixels.h"
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
@@ -30,7 +31,7 @@ double mirror_rmse(float radius) {
   RenderOptions options;
   const RenderResult approx = render_scene(scene, options);
   const RenderResult traced = render_scene(to_reference(scene, 16, "envmaps.room"), options);
-  const MaskedError error = mirror_error(approx.film, traced.film);
+  const MaskedError error = mirror_error(approx.film, traced.film).all;
   EXPECT_GT(error.pixels, 120 * 90 / 4);  // the ball fills much of the frame
   return error.rmse;
 }
@@ -42,6 +43,41 @@ TEST(EnvironmentCapture, ReproducesTheTracedReflectionAtItsPoint) {
   const double small = mirror_rmse(0.05f), large = mirror_rmse(0.5f);
   EXPECT_LT(small, 0.02);
   EXPECT_GT(large, 2.0 * small);
+}
+
+// mirror_in_mirror marks the samples whose traced reflection meets a mirror: never on one
+// convex ball, on the three balls where they reflect each other, and
+// nowhere where mirrors look their reflections up; a scene without maps has no such channel.
+TEST(EnvironmentCapture, MarksTracedReflectionsThatShowAMirror) {
+  auto film = [](const std::string& scene, bool traced) {
+    const SceneDesc desc =
+        load_scene((test::source_dir() / scene).string(), {{"render.resolution", "[80, 60]"}});
+    return render_scene(traced ? to_reference(desc, std::nullopt, "envmaps.room") : desc,
+                        RenderOptions{})
+        .film;
+  };
+  auto marked = [](const Image& image) {
+    const int c = image.channel_index(kMirrorInMirrorChannel);
+    EXPECT_GE(c, 0);
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) count += c >= 0 && image.at(x, y, c) > 0.0f;
+    return count;
+  };
+  EXPECT_EQ(marked(film("scenes/envmap/mirror-room.toml", true)), 0);
+  const Image balls = film("scenes/envmap/mirror-balls.toml", true);
+  const MirrorError split = mirror_error(balls, balls);
+  EXPECT_GT(split.mirror_in_mirror.pixels, 80 * 60 / 50);
+  EXPECT_EQ(split.mirror_in_mirror.pixels + split.surroundings.pixels, split.all.pixels);
+  // Marked pixels that are not mirror pixels are mixed ones on a ball's outline.
+  EXPECT_GE(marked(balls), split.mirror_in_mirror.pixels);
+  EXPECT_EQ(marked(film("scenes/envmap/mirror-balls.toml", false)), 0);
+  const Image plain =
+      render_scene(load_scene((test::source_dir() / "scenes/mip/mirror-sphere.toml").string(),
+                              {{"render.resolution", "[8, 6]"}}),
+                   RenderOptions{})
+          .film;
+  EXPECT_LT(plain.channel_index(kMirrorInMirrorChannel), 0);
 }
 
 // The capture leaves out the objects whose mirrors read the map, and only those.
@@ -112,7 +148,7 @@ TEST(EnvironmentCapture, TheBackgroundIsTheMapAndAMirrorOfItHasNoParallax) {
   const RenderResult approx = render_scene(scene, RenderOptions{});
   const RenderResult traced =
       render_scene(to_reference(scene, std::nullopt, "envmaps.sky"), RenderOptions{});
-  const MaskedError error = mirror_error(approx.film, traced.film);
+  const MaskedError error = mirror_error(approx.film, traced.film).all;
   EXPECT_GT(error.pixels, 1000);
   EXPECT_EQ(error.rmse, 0.0);
   EXPECT_EQ(approx.film.data(), traced.film.data());
