@@ -21,7 +21,9 @@
 # Two EXR files match when every header attribute but `capDate` (the time of writing: what
 # OpenImageIO calls `DateTime`) and every byte of the pixel data are equal. When they differ,
 # the pixels are decoded (for the uncompressed, ZIPS and ZIP compressions mapray writes) to
-# report how many pixels differ and the largest absolute difference, with its channel.
+# report how many pixels differ and the largest absolute difference, with its channel; files
+# whose channel lists differ (an AOV added or removed) are compared on the channels both have,
+# and still count as different.
 #
 # Options (each also set by an environment variable):
 #   --size WxH       render resolution, default 96x72                      (COMPARE_SIZE)
@@ -214,15 +216,19 @@ if a_rel != b_rel or a_rest != b_rest:
     differing = sum(x != y for x, y in zip(a_rest, b_rest)) + abs(len(a_rest) - len(b_rest))
     detail = f"{differing} of {max(len(a_rest), len(b_rest))} pixel-data bytes differ"
     try:
-        a_values = decode(a_attrs, a_data, a_off) if not header else None
+        # Files that differ only in their channel lists (an AOV added) are compared on the
+        # channels both have.
+        decodable = not header or header == ["channels"]
+        a_values = decode(a_attrs, a_data, a_off) if decodable else None
         b_values = decode(b_attrs, b_data, b_off) if a_values is not None else None
     except Exception as error:  # a damaged file: the byte count still says enough
         a_values = b_values = None
         detail += f" (not decoded: {error})"
     if a_values is not None and b_values is not None:
         worst, worst_channel, pixels = 0.0, "", 0
+        shared = [name for name in a_values if name in b_values]
         different = [False] * len(next(iter(a_values.values())))
-        for name in a_values:
+        for name in shared:
             for i, (x, y) in enumerate(zip(a_values[name], b_values[name])):
                 if x != y and not (x != x and y != y):
                     different[i] = True
@@ -231,6 +237,11 @@ if a_rel != b_rel or a_rest != b_rest:
                         worst, worst_channel = d, name
         pixels = sum(different)
         detail = f"{pixels} of {len(different)} pixels, max |diff| {worst:.6g} in {worst_channel}"
+        added = sorted(set(b_values) - set(a_values))
+        removed = sorted(set(a_values) - set(b_values))
+        if added or removed:
+            detail = (f"channels added {added or '[]'}, removed {removed or '[]'}; on the shared "
+                      "channels " + ("identical" if pixels == 0 else detail))
     problems.append(detail)
 if problems:
     print("DIFFERENT (" + "; ".join(problems) + ")")
