@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Where each environment-map layout fails, without parallax: scenes/envmap/sky-ball.toml's
-# ball reflecting a map captured at its centre (the lat-long sky file resampled into the
-# layout: the scene holds nothing else), against its reflection traced into the same sky, on
-# the same samples. The camera is turned so that the ball's centre reflects each layout's weak
+# ball under the lat-long pattern direction_checker_1024.png (edges near every direction, from
+# tools/make_assets.py) instead of its sky, reflecting a map captured at its centre (the
+# pattern resampled into the layout: the scene holds nothing else), against its reflection
+# traced into the same pattern, on the same samples. The camera is turned so that the ball's centre reflects each layout's weak
 # direction: from +z (front) the centre reflects +z, where the sphere map is finest; from -z
 # (back) it reflects -z, the sphere map's singular rim; from +y (top) the lat-long map's pole;
 # from a cube corner (corner) the point where three cube faces and their seams meet.
@@ -27,7 +28,8 @@ rmse() {  # report.json -> the mirror RMSE
 
 point() {  # layout resolution view camera-position
   local layout=$1 resolution=$2 view=$3 position=$4 whole centre
-  local args=(--only envmaps.probe --set "envmaps.probe={ layout = \"$layout\", resolution = $resolution }"
+  local args=(--only envmaps.probe --set 'envmaps.sky.file="../assets/direction_checker_1024.png"'
+    --set "envmaps.probe={ layout = \"$layout\", resolution = $resolution }"
     --set 'materials.chrome.reflection={ method = "envmap", map = "probe" }'
     --set "camera.position=$position" --set 'camera.look_at=[0, 0, 0]')
   [ "$view" = top ] && args+=(--set 'camera.up=[0, 0, -1]')

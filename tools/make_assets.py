@@ -8,6 +8,9 @@ Writes
   bricks_512.png       512x512 fine running-bond bricks (32x16 px), tiles seamlessly; its high
                        frequencies make minification aliasing easy to see
   sky_latlong_512.png  512x256 lat-long sky over a ground of 15-degree squares, with a sun
+  direction_checker_1024.png  1024x512 lat-long two-colour pattern over directions (cells
+                       cut by 24 small circles): edges near every direction, for comparing
+                       environment-map layouts
   spot_falloff_256.png a spot light's falloff (inner 20, outer 30 degrees) as a projector's
                        slide over a 60-degree field of view
   textured_cube.gltf   a cube with normals, UVs and a base-colour texture, buffer and image
@@ -240,6 +243,31 @@ def sky_latlong(width=512):
                           int(math.degrees(theta) // 15)) % 2
                 c = (0.45, 0.4, 0.3) if square else (0.2, 0.25, 0.15)
             out += bytes(to_byte(srgb_encode(v)) for v in c)
+    return out
+
+
+def direction_checker_latlong(width=1024, circles=24):
+    """A lat-long map of a two-colour pattern over directions themselves: the sphere cut by
+    `circles` small circles (planes n . d = c, their normals spread by a golden-angle spiral,
+    offsets between -0.6 and 0.6), each cell coloured by how many circles it lies inside, mod 2.
+    Every direction, poles, cube corners and the sphere map's rim alike, has edges nearby, and
+    no layout's grid lines up with them. Grey levels 0.15 and 0.85."""
+    height = width // 2
+    planes = []
+    for i in range(circles):
+        z = 1.0 - 2.0 * (i + 0.5) / circles
+        r, a = math.sqrt(1.0 - z * z), i * math.pi * (3.0 - math.sqrt(5.0))
+        planes.append(((r * math.cos(a), z, r * math.sin(a)), 0.6 * math.sin(1.7 * i + 0.3)))
+    out = bytearray()
+    for y in range(height):
+        theta = (y + 0.5) / height * math.pi
+        for x in range(width):
+            phi = ((x + 0.5) / width - 0.5) * 2.0 * math.pi
+            d = (math.sin(theta) * math.sin(phi), math.cos(theta),
+                 -math.sin(theta) * math.cos(phi))
+            inside = sum(sum(a * b for a, b in zip(n, d)) > c for n, c in planes)
+            v = 0.85 if inside % 2 else 0.15
+            out += bytes((to_byte(srgb_encode(v)),) * 3)
     return out
 
 
@@ -621,6 +649,7 @@ def main():
     write("checker_fine_512.png", png_bytes(512, 512, fine_checker(512)))
     write("spot_falloff_256.png", png_bytes(256, 256, spot_falloff(256)))
     write("sky_latlong_512.png", png_bytes(512, 256, sky_latlong(512)))
+    write("direction_checker_1024.png", png_bytes(1024, 512, direction_checker_latlong(1024)))
     crate_png = png_bytes(128, 128, crate(128))
     write("textured_cube.gltf", cube_gltf(crate_png, binary=False))
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))
