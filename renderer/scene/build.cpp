@@ -436,6 +436,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<BuiltScene>();
   out->render = desc.render;
+  if (desc.environment.color) out->render.background = *desc.environment.color;
   out->mirror_channel = !desc.envmaps.empty();
   out->device = std::make_unique<EmbreeDevice>(threads);
   out->scene = std::make_unique<EmbreeScene>(*out->device);

@@ -22,6 +22,14 @@ EnvmapDesc read_envmap(TableReader& r, const std::string& scene_dir) {
 
 EnvironmentDesc read_environment(TableReader& r, const std::map<std::string, EnvmapDesc>& envmaps) {
   EnvironmentDesc environment;
+  if (r.get("color")) {
+    if (r.get("map")) r.fail(r.loc_of("color"), "give 'map' or 'color', not both");
+    environment.color = r.vec3("color", glm::vec3(0.0f), Range::at_least(0));
+    r.finish();
+    return environment;
+  }
+  if (!r.get("map"))
+    r.fail(r.loc(), "[environment] needs 'map' (an environment map read from a file) or 'color'");
   environment.map = r.required_string("map");
   environment.map_loc = r.loc_of("map");
   std::vector<std::string> names;

@@ -237,10 +237,12 @@ struct ObjectDesc {
 };
 
 // What camera and mirror rays see when they leave the scene: an environment map read from a
-// file (`[environment] map = NAME`); without one, render.background.
+// file (`[environment] map = NAME`) or a constant radiance (`color`, which stands for
+// render.background); without either, render.background.
 struct EnvironmentDesc {
-  std::string map;  // an [envmaps] entry with a file; empty: render.background
+  std::string map;  // an [envmaps] entry with a file; empty: a constant
   FileLoc map_loc;
+  std::optional<glm::vec3> color;
 };
 
 struct SceneDesc {

@@ -198,6 +198,24 @@ TEST(EnvironmentCapture, RefusesBadMaps) {
   const std::string sky = "format = 1\n[envmaps.sky]\nlayout = \"cube\"\n[environment]\nmap = ";
   EXPECT_EQ(error_at(sky + "\"sky\"\n", "is captured from the scene").line, 5);
   EXPECT_EQ(error_at(sky + "\"skie\"\n", "did you mean 'sky'").line, 5);
+  // A constant or a map, not both, not neither; a colour is a radiance (line 4: [environment]).
+  const std::string constant = "format = 1\n[envmaps.sky]\nlayout = \"cube\"\n[environment]\n";
+  EXPECT_EQ(error_at(constant + "map = \"sky\"\ncolor = [1, 1, 1]\n", "not both").line, 6);
+  EXPECT_EQ(error_at(constant + "samples = 3\n", "needs 'map'").line, 4);
+  EXPECT_EQ(error_at(constant + "color = [1, -1, 1]\n", "'color[1]'").line, 5);
+}
+
+// `[environment] color` is what rays that leave the scene see, in place of render.background:
+// on camera rays that miss and, through a traced mirror, on its reflection.
+TEST(EnvironmentCapture, AConstantEnvironmentIsTheBackground) {
+  const std::string text =
+      "format = 1\n[render]\nresolution = [16, 16]\nbackground = [0.9, 0.9, 0.9]\n"
+      "[camera]\nposition = [0, 0, 3]\nfov = 30\n[environment]\ncolor = [0.25, 0.5, 0.75]\n"
+      "[materials.chrome]\ntype = \"mirror\"\nreflectance = [0.5, 0.5, 0.5]\n"
+      "[objects.ball]\ntype = \"sphere\"\nmaterial = \"chrome\"\nradius = 0.3\n";
+  const Image film = render_scene(load_scene_from_string(text, "c.toml"), RenderOptions{}).film;
+  EXPECT_FLOAT_EQ(film.at(0, 0, 1), 0.5f);          // a corner: the camera ray misses
+  EXPECT_FLOAT_EQ(film.at(8, 8, 2), 0.5f * 0.75f);  // the ball's centre reflects it
 }
 
 }  // namespace
