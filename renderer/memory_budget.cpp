@@ -176,15 +176,26 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   for (const std::string& name : used_file_textures(scene)) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
   }
+  std::vector<MemoryItem> captures;
   for (const auto& [name, map] : scene.envmaps) {
     // Only a map some mirror of an object reads, or the background, is made.
-    if (!envmap_users(scene, name).empty() || scene.environment.map == name)
-      estimate.items.push_back({"envmap '" + name + "'", envmap_bytes(map, scene.lights.size())});
+    if (envmap_users(scene, name).empty() && scene.environment.map != name) continue;
+    MemoryItem item{"envmap '" + name + "'", envmap_bytes(map, scene.lights.size())};
+    (map.file.empty() ? captures : estimate.items).push_back(item);
   }
   for (const auto& [name, object] : scene.objects) {
     uint64_t bytes = object.shape->estimated_bytes();
     if (!object.displacement.texture.empty()) bytes = displaced_bytes(object, scene);
     if (bytes > 0) estimate.items.push_back({"object '" + name + "'", bytes});
+  }
+  if (!captures.empty()) {
+    // A capture builds the scene once more while the frame's build is held (its textures,
+    // shadow maps, file maps and objects again; one capture at a time): counted as all of them,
+    // a little more than it is (it leaves out the mirrors that read the map).
+    uint64_t again = 0;  // items[0] is the frame's film; a capture's own film is its map's
+    for (size_t i = 1; i < estimate.items.size(); ++i) again += estimate.items[i].bytes;
+    estimate.items.push_back({"the scene built again for a capture", again});
+    estimate.items.insert(estimate.items.end(), captures.begin(), captures.end());
   }
   std::stable_sort(estimate.items.begin(), estimate.items.end(),
                    [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });

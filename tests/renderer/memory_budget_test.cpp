@@ -97,6 +97,16 @@ TEST(MemoryBudget, CountsEnvironmentMapsTheMirrorsRead) {
   const SceneDesc traced =
       load_scene(room, {{"materials.chrome.reflection", "{ method = \"ray\", map = \"room\" }"}});
   EXPECT_EQ(item_bytes(estimate_render_memory(traced), "envmap 'room'"), 0u);
+  // A capture builds the scene again beside the frame's build: its textures count twice.
+  const std::string again = "the scene built again for a capture";
+  const MemoryEstimate captured = estimate_render_memory(load_scene(room));
+  EXPECT_GE(item_bytes(captured, again),
+            item_bytes(captured, "texture 'bricks'") + item_bytes(captured, "texture 'marble'"));
+  EXPECT_GT(item_bytes(captured, "texture 'bricks'"), 0u);
+  const SceneDesc loaded =
+      load_scene((test::source_dir() / "scenes/envmap/mirror-room-loaded.toml").string());
+  EXPECT_EQ(item_bytes(estimate_render_memory(loaded), again), 0u);
+  EXPECT_GT(item_bytes(estimate_render_memory(loaded), "envmap 'cube'"), 0u);
 }
 
 TEST(MemoryBudget, ParsesSizes) {
