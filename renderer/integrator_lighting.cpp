@@ -48,19 +48,24 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   // Every path draws its samples in sample order from its own stream.
   wave.light_queries.resize(n * count);
   wave.answers.resize(n * count);
-  const bool footprints = light.uses_footprint();
   for (size_t j = 0; j < n; ++j) {
     PathWave::Path& path = wave.paths[wave.lit[j]];
-    const SurfaceHit& hit = wave.hits[wave.lit[j]];
+    const glm::vec3& p = wave.hits[wave.lit[j]].position;
     for (size_t k = 0; k < count; ++k) {
       LightQuery& query = wave.light_queries[j * count + k];  // in place: no copy to stall on
-      query.p = hit.position;
+      query.p = p;
       query.index = static_cast<int>(k);
       query.u = path.rng.next_2d();
-      query.footprint = footprints ? &hit.dp : nullptr;
     }
   }
-  light.sample(wave.light_queries, wave.answers);
+  if (light.uses_footprint()) {
+    wave.light_footprints.resize(n * count);
+    for (size_t j = 0; j < n; ++j)
+      std::fill_n(wave.light_footprints.begin() + j * count, count, wave.hits[wave.lit[j]].dp);
+    light.sample_with_footprints(wave.light_queries, wave.light_footprints, wave.answers);
+  } else {
+    light.sample(wave.light_queries, wave.answers);
+  }
 
   // The visibility requests: every reaching sample, or a point's first one for a technique
   // that ignores the sample (its answer then stands for all of the point's samples).

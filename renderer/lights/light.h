@@ -23,14 +23,11 @@
 
 namespace mapray {
 
-// Light sample `index` (of sample_count()), jittered by u, as seen from point p. footprint:
-// the shading point's pixel footprint on its tangent plane, for a light that filters what it
-// projects (uses_footprint()); null when unknown or not asked for.
+// Light sample `index` (of sample_count()), jittered by u, as seen from point p.
 struct LightQuery {
   glm::vec3 p{0.0f};
   int index = 0;
   glm::vec2 u{0.5f};
-  const HitDifferential* footprint = nullptr;
 };
 
 // reached is false when the light cannot reach p (outside a spot cone, behind a rect light).
@@ -65,6 +62,14 @@ class Light {
 
   virtual void sample(std::span<const LightQuery> queries,
                       std::span<LightAnswer> answers) const = 0;
+  // sample() with footprints[i], the pixel footprint of queries[i]'s shading point on its
+  // tangent plane, for a light that filters what it projects (uses_footprint()); the others
+  // ignore them. Apart from sample() so that lights that need none carry none.
+  virtual void sample_with_footprints(std::span<const LightQuery> queries,
+                                      std::span<const HitDifferential> /*footprints*/,
+                                      std::span<LightAnswer> answers) const {
+    sample(queries, answers);
+  }
   LightAnswer sample_one(const glm::vec3& p, int index, glm::vec2 u) const {
     LightAnswer answer;
     const LightQuery query{p, index, u};
@@ -86,8 +91,8 @@ class Light {
   virtual bool visible() const { return false; }
   // Bytes it holds beside its shadow technique (a projector's slide).
   virtual size_t memory_bytes() const { return 0; }
-  // Whether sample() reads its queries' footprints (a projector filtering its slide): the
-  // integrator then carries footprints with its rays.
+  // Whether sample_with_footprints() reads the footprints (a projector filtering its slide):
+  // the integrator then carries footprints with its rays and hands them over.
   virtual bool uses_footprint() const { return false; }
 
   ShadowTechnique& shadow() const { return *shadow_; }

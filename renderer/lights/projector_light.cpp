@@ -55,6 +55,18 @@ glm::vec3 ProjectorLight::colour(const glm::vec3& p, glm::vec2 st, float q,
 
 void ProjectorLight::sample(std::span<const LightQuery> queries,
                             std::span<LightAnswer> answers) const {
+  answer(queries, {}, answers);
+}
+
+void ProjectorLight::sample_with_footprints(std::span<const LightQuery> queries,
+                                            std::span<const HitDifferential> footprints,
+                                            std::span<LightAnswer> answers) const {
+  answer(queries, footprints, answers);
+}
+
+void ProjectorLight::answer(std::span<const LightQuery> queries,
+                            std::span<const HitDifferential> footprints,
+                            std::span<LightAnswer> answers) const {
   uint64_t lit = 0, behind = 0;
   for (size_t i = 0; i < queries.size(); ++i) {
     LightAnswer& a = answers[i];
@@ -63,7 +75,8 @@ void ProjectorLight::sample(std::span<const LightQuery> queries,
     a.reached =
         project(queries[i].p, st, q) && sample_towards(position_, queries[i].p, a.sample, dist2);
     if (!a.reached) continue;
-    const glm::vec3 power = intensity_ * colour(queries[i].p, st, q, queries[i].footprint);
+    const HitDifferential* footprint = footprints.empty() ? nullptr : &footprints[i];
+    const glm::vec3 power = intensity_ * colour(queries[i].p, st, q, footprint);
     a.reached = power != glm::vec3(0.0f);
     if (!a.reached) continue;
     a.weight = light_weight(power, 1.0f, dist2);

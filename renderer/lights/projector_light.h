@@ -42,6 +42,9 @@ class ProjectorLight final : public Light {
                  const glm::vec3& intensity, bool back_projection);
 
   void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
+  void sample_with_footprints(std::span<const LightQuery> queries,
+                              std::span<const HitDifferential> footprints,
+                              std::span<LightAnswer> answers) const override;
   ShadowLight shadow_light() const override;
   bool uses_footprint() const override { return image_->uses_footprint(); }
   size_t memory_bytes() const override { return image_->memory_bytes(); }
@@ -61,6 +64,9 @@ class ProjectorLight final : public Light {
   // The image's colour at (s, t) of p, filtered over footprint (when known) as seen from here.
   glm::vec3 colour(const glm::vec3& p, glm::vec2 st, float q,
                    const HitDifferential* footprint) const;
+  // sample() with footprints, or without them when the span is empty.
+  void answer(std::span<const LightQuery> queries, std::span<const HitDifferential> footprints,
+              std::span<LightAnswer> answers) const;
 
   glm::vec3 position_, right_, up_, forward_, intensity_;
   float tan_x_, tan_y_;

@@ -104,9 +104,12 @@ TEST(ProjectorLight, FiltersItsImageOverTheFootprintItSees) {
   const glm::vec3 p(1.5f * texel, -0.5f * texel, -q);
   const HitDifferential wide{glm::vec3(16.0f * texel, 0, 0), glm::vec3(0, 16.0f * texel, 0)};
   auto grey = [&](const ProjectorLight& light, const HitDifferential* footprint) {
-    LightQuery query{p, 0, glm::vec2(0.5f), footprint};
+    const LightQuery query{p, 0, glm::vec2(0.5f)};
     LightAnswer answer;
-    light.sample({&query, 1}, {&answer, 1});
+    if (footprint)
+      light.sample_with_footprints({&query, 1}, {footprint, 1}, {&answer, 1});
+    else
+      light.sample({&query, 1}, {&answer, 1});
     EXPECT_TRUE(answer.reached || footprint == nullptr);
     return answer.reached ? answer.weight.g * glm::dot(p, p) / 10.0f : 0.0f;
   };
