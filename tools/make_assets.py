@@ -483,28 +483,44 @@ def l_block_geometry():
 
 def l_block_gltf():
     positions, indices = l_block_geometry()
-    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
-    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
-    buffer = pos_bytes + idx_bytes
+    return plain_mesh_gltf("l_block", positions, indices)
+
+
+def plain_mesh_gltf(name, positions, indices, normals=None):
+    """A glTF 2.0 file of one untextured triangle mesh named `name` (POSITION, NORMAL when
+    given, 16-bit indices), its buffer embedded as a base64 data URI."""
+    arrays = [b"".join(struct.pack("<3f", *p) for p in positions)]
+    if normals is not None:
+        arrays.append(b"".join(struct.pack("<3f", *n) for n in normals))
+    arrays.append(pad4(b"".join(struct.pack("<H", i) for i in indices)))
     lower = [min(p[i] for p in positions) for i in range(3)]
     upper = [max(p[i] for p in positions) for i in range(3)]
+    attributes = {"POSITION": 0}
+    accessors = [{"bufferView": 0, "componentType": 5126, "count": len(positions),
+                  "type": "VEC3", "min": lower, "max": upper}]
+    if normals is not None:
+        attributes["NORMAL"] = 1
+        accessors.append({"bufferView": 1, "componentType": 5126, "count": len(normals),
+                          "type": "VEC3"})
+    accessors.append({"bufferView": len(accessors), "componentType": 5123,
+                      "count": len(indices), "type": "SCALAR"})
+    views, offset = [], 0
+    for k, data in enumerate(arrays):
+        index_view = k == len(arrays) - 1
+        views.append({"buffer": 0, "byteOffset": offset,
+                      "byteLength": 2 * len(indices) if index_view else len(data),
+                      "target": 34963 if index_view else 34962})
+        offset += len(data)
+    buffer = b"".join(arrays)
     doc = {
         "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
         "scene": 0,
         "scenes": [{"name": "scene", "nodes": [0]}],
-        "nodes": [{"name": "l_block", "mesh": 0}],
-        "meshes": [{"name": "l_block", "primitives": [{
-            "attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
-             "min": lower, "max": upper},
-            {"bufferView": 1, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
-        ],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": len(pos_bytes), "target": 34962},
-            {"buffer": 0, "byteOffset": len(pos_bytes), "byteLength": 2 * len(indices),
-             "target": 34963},
-        ],
+        "nodes": [{"name": name, "mesh": 0}],
+        "meshes": [{"name": name, "primitives": [{
+            "attributes": attributes, "indices": len(accessors) - 1, "mode": 4}]}],
+        "accessors": accessors,
+        "bufferViews": views,
         "buffers": [{"byteLength": len(buffer),
                      "uri": "data:application/octet-stream;base64," +
                             base64.b64encode(buffer).decode("ascii")}],
@@ -600,37 +616,7 @@ def teapot_geometry():
 
 def teapot_gltf():
     positions, normals, indices = teapot_geometry()
-    pos_bytes = b"".join(struct.pack("<3f", *p) for p in positions)
-    nrm_bytes = b"".join(struct.pack("<3f", *n) for n in normals)
-    idx_bytes = pad4(b"".join(struct.pack("<H", i) for i in indices))
-    buffer = pos_bytes + nrm_bytes + idx_bytes
-    lower = [min(p[i] for p in positions) for i in range(3)]
-    upper = [max(p[i] for p in positions) for i in range(3)]
-    doc = {
-        "asset": {"version": "2.0", "generator": "mapray tools/make_assets.py"},
-        "scene": 0,
-        "scenes": [{"name": "scene", "nodes": [0]}],
-        "nodes": [{"name": "teapot", "mesh": 0}],
-        "meshes": [{"name": "teapot", "primitives": [{
-            "attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "mode": 4}]}],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
-             "min": lower, "max": upper},
-            {"bufferView": 1, "componentType": 5126, "count": len(normals), "type": "VEC3"},
-            {"bufferView": 2, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
-        ],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": len(pos_bytes), "target": 34962},
-            {"buffer": 0, "byteOffset": len(pos_bytes), "byteLength": len(nrm_bytes),
-             "target": 34962},
-            {"buffer": 0, "byteOffset": len(pos_bytes) + len(nrm_bytes),
-             "byteLength": 2 * len(indices), "target": 34963},
-        ],
-        "buffers": [{"byteLength": len(buffer),
-                     "uri": "data:application/octet-stream;base64," +
-                            base64.b64encode(buffer).decode("ascii")}],
-    }
-    return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
+    return plain_mesh_gltf("teapot", positions, indices, normals)
 
 
 def main():
