@@ -224,25 +224,33 @@ def sky_latlong(width=512):
     """A lat-long sky (environment_layout.h: the centre column faces -z, row 0 straight up):
     blue above, paler at the horizon, a warm sun 30 degrees up towards -z +x, and below the
     horizon a ground of 15-degree squares, so a mirror's reflection has edges to show."""
-    height = width // 2
-    out = bytearray()
     sun = (math.cos(math.radians(30)) * math.sin(math.radians(40)), math.sin(math.radians(30)),
            -math.cos(math.radians(30)) * math.cos(math.radians(40)))
+    def colour(d, theta, phi):
+        if d[1] >= 0.0:
+            c = mix((0.75, 0.82, 0.9), (0.2, 0.35, 0.7), d[1] ** 0.6)
+            if sum(a * b for a, b in zip(d, sun)) > math.cos(math.radians(4)):
+                c = (1.0, 0.95, 0.8)
+        else:
+            square = (int(math.degrees(phi + math.pi) // 15) +
+                      int(math.degrees(theta) // 15)) % 2
+            c = (0.45, 0.4, 0.3) if square else (0.2, 0.25, 0.15)
+        return c
+    return latlong_image(width, colour)
+
+
+def latlong_image(width, colour):
+    """A width x width/2 lat-long image (environment_layout.h: the centre column faces -z, row 0
+    straight up), 8-bit sRGB, of colour(direction, theta, phi) at each texel centre."""
+    height = width // 2
+    out = bytearray()
     for y in range(height):
         theta = (y + 0.5) / height * math.pi
         for x in range(width):
             phi = ((x + 0.5) / width - 0.5) * 2.0 * math.pi
             d = (math.sin(theta) * math.sin(phi), math.cos(theta),
                  -math.sin(theta) * math.cos(phi))
-            if d[1] >= 0.0:
-                c = mix((0.75, 0.82, 0.9), (0.2, 0.35, 0.7), d[1] ** 0.6)
-                if sum(a * b for a, b in zip(d, sun)) > math.cos(math.radians(4)):
-                    c = (1.0, 0.95, 0.8)
-            else:
-                square = (int(math.degrees(phi + math.pi) // 15) +
-                          int(math.degrees(theta) // 15)) % 2
-                c = (0.45, 0.4, 0.3) if square else (0.2, 0.25, 0.15)
-            out += bytes(to_byte(srgb_encode(v)) for v in c)
+            out += bytes(to_byte(srgb_encode(v)) for v in colour(d, theta, phi))
     return out
 
 
@@ -252,23 +260,15 @@ def direction_checker_latlong(width=1024, circles=24):
     offsets between -0.6 and 0.6), each cell coloured by how many circles it lies inside, mod 2.
     Every direction, poles, cube corners and the sphere map's rim alike, has edges nearby, and
     no layout's grid lines up with them. Grey levels 0.15 and 0.85."""
-    height = width // 2
     planes = []
     for i in range(circles):
         z = 1.0 - 2.0 * (i + 0.5) / circles
         r, a = math.sqrt(1.0 - z * z), i * math.pi * (3.0 - math.sqrt(5.0))
         planes.append(((r * math.cos(a), z, r * math.sin(a)), 0.6 * math.sin(1.7 * i + 0.3)))
-    out = bytearray()
-    for y in range(height):
-        theta = (y + 0.5) / height * math.pi
-        for x in range(width):
-            phi = ((x + 0.5) / width - 0.5) * 2.0 * math.pi
-            d = (math.sin(theta) * math.sin(phi), math.cos(theta),
-                 -math.sin(theta) * math.cos(phi))
-            inside = sum(sum(a * b for a, b in zip(n, d)) > c for n, c in planes)
-            v = 0.85 if inside % 2 else 0.15
-            out += bytes((to_byte(srgb_encode(v)),) * 3)
-    return out
+    def colour(d, theta, phi):
+        inside = sum(sum(a * b for a, b in zip(n, d)) > c for n, c in planes)
+        return (0.85 if inside % 2 else 0.15,) * 3
+    return latlong_image(width, colour)
 
 
 def crate(size=128):
