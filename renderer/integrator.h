@@ -110,7 +110,8 @@ class Integrator {
   // Renders every sample of every pixel in rect; pixel(x, y) is where (x, y)'s channels go.
   // log, when given, receives every ray traced, in the batches traced.
   template <typename PixelOut>
-  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts, RayLog* log) const {
+  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts,
+                   RayLog* log) const {
     for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
       for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
         const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
@@ -126,8 +127,7 @@ class Integrator {
   // One pixel (for tests). A wave of one ray is traced with rtcIntersect1, not as a packet, so
   // a pixel may differ from the frame's in the last bits where packets round differently.
   void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
-    render_rect(
-        PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
+    render_rect(PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
   }
 
   // Closest hit with its differential geometry; false on a miss. The footprint comes from diff
@@ -180,6 +180,9 @@ class Integrator {
   // The centre of a camera cone's footprint at hit, in steps of its two axes; `centre` is the
   // film position of the sample's stratum centre.
   glm::vec2 cone_footprint_centre(const SurfaceHit& hit, glm::vec2 centre) const;
+  // From path i's sample to the centre of its footprint at this depth's hit, in steps of the
+  // footprint's axes (what a filter centres on); `cones` also finds it for a camera cone.
+  glm::vec2 footprint_offset(const PathWave& wave, size_t i, int depth, bool cones) const;
   // The mirror-reflected ray leaving hit, with its differential or cone.
   void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
   // The sums in out become the pixel's means.

@@ -60,8 +60,11 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   }
   if (light.uses_footprint()) {
     wave.light_footprints.resize(n * count);
-    for (size_t j = 0; j < n; ++j)
-      std::fill_n(wave.light_footprints.begin() + j * count, count, wave.hits[wave.lit[j]].dp);
+    for (size_t j = 0; j < n; ++j) {
+      const LightFootprint footprint{wave.hits[wave.lit[j]].dp,
+                                     footprint_offset(wave, wave.lit[j], depth, true)};
+      std::fill_n(wave.light_footprints.begin() + j * count, count, footprint);
+    }
     light.sample_with_footprints(wave.light_queries, wave.light_footprints, wave.answers);
   } else {
     light.sample(wave.light_queries, wave.answers);

@@ -223,6 +223,23 @@ void Integrator::fill_hits(PathWave& wave) const {
       });
 }
 
+glm::vec2 Integrator::footprint_offset(const PathWave& wave, size_t i, int depth,
+                                       bool cones) const {
+  // A differential's steps follow the pixel's axes, so the sample's offset in the stratum
+  // carries over to the footprint; a cone's must be found (camera rays only: after a bounce
+  // the cone is centred on the sample).
+  const TracedRay& traced = wave.traced[i];
+  const PathWave::Path& path = wave.paths[i];
+  glm::vec2 offset(0.0f);
+  if (traced.diff.valid) offset = path.to_centre;
+  if (traced.cone.valid && depth == 0 && cones) {
+    const glm::vec2 centre = glm::vec2(wave.pixels[path.pixel]) +
+                             stratified_sample(path.sample, strata_, glm::vec2(0.5f));
+    offset = cone_footprint_centre(wave.hits[i], centre);
+  }
+  return offset;
+}
+
 void Integrator::shade_hits(PathWave& wave, int depth) const {
   for_each_run(
       wave.paths.size(), [&](size_t i) { return wave.found[i] != 0; },
@@ -234,20 +251,8 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
         std::span<const TextureQuery> queries;
         if (fields) {
           for (size_t i = first; i < end; ++i) {
-            const SurfaceHit& hit = wave.hits[i];
-            const TracedRay& traced = wave.traced[i];
-            const PathWave::Path& path = wave.paths[i];
-            // A differential's steps follow the pixel's axes, so the sample's offset in the
-            // stratum carries over to the footprint; a cone's must be found (camera rays
-            // only: after a bounce the cone is centred on the sample).
-            glm::vec2 offset(0.0f);
-            if (traced.diff.valid) offset = path.to_centre;
-            if (traced.cone.valid && depth == 0 && (fields & kHitUv)) {
-              const glm::vec2 centre = glm::vec2(wave.pixels[path.pixel]) +
-                                       stratified_sample(path.sample, strata_, glm::vec2(0.5f));
-              offset = cone_footprint_centre(hit, centre);
-            }
-            wave.queries[i] = texture_query(hit, fields, offset);
+            const glm::vec2 offset = footprint_offset(wave, i, depth, (fields & kHitUv) != 0);
+            wave.queries[i] = texture_query(wave.hits[i], fields, offset);
           }
           queries = {wave.queries.data() + first, n};
         }

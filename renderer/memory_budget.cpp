@@ -48,7 +48,7 @@ constexpr double kSaturated = 4611686018427387904.0;
 
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels =
-      uint64_t(film_channel_count(scene.lights.size(), !scene.envmaps.empty()));
+      uint64_t(film_channel_count(scene.lights.size(), has_mirror_channel(scene)));
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
@@ -147,7 +147,7 @@ std::string MemoryEstimate::describe(size_t max_items) const {
 
 MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   MemoryEstimate estimate;
-  const int channels = film_channel_count(scene.lights.size(), !scene.envmaps.empty());
+  const int channels = film_channel_count(scene.lights.size(), has_mirror_channel(scene));
   estimate.items.push_back({"film " + std::to_string(scene.render.width) + "x" +
                                 std::to_string(scene.render.height) + " x " +
                                 std::to_string(channels) + " channels" +
@@ -173,8 +173,15 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
       }
     }
   }
+  // What the frame's build holds while a capture builds the scene again: its textures and
+  // objects (captures run before the BVH, the shadow maps and the slides are made).
+  uint64_t held_during_capture = 0;
+  auto held = [&](uint64_t bytes) {
+    held_during_capture = std::min(held_during_capture + bytes, uint64_t(kSaturated));
+  };
   for (const std::string& name : used_file_textures(scene)) {
     estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
+    held(estimate.items.back().bytes);
   }
   std::vector<MemoryItem> captures;
   for (const auto& [name, map] : scene.envmaps) {
@@ -187,14 +194,13 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
     uint64_t bytes = object.shape->estimated_bytes();
     if (!object.displacement.texture.empty()) bytes = displaced_bytes(object, scene);
     if (bytes > 0) estimate.items.push_back({"object '" + name + "'", bytes});
+    held(bytes);
   }
   if (!captures.empty()) {
-    // A capture builds the scene once more while the frame's build is held (its textures,
-    // shadow maps, file maps and objects again; one capture at a time): counted as all of them,
-    // a little more than it is (it leaves out the mirrors that read the map).
-    uint64_t again = 0;  // items[0] is the frame's film; a capture's own film is its map's
-    for (size_t i = 1; i < estimate.items.size(); ++i) again += estimate.items[i].bytes;
-    estimate.items.push_back({"the scene built again for a capture", again});
+    // A capture's own build (one at a time) is about the frame's, which the items count; what
+    // the frame holds meanwhile comes on top of it.
+    estimate.items.push_back(
+        {"the frame's textures and objects, held during a capture", held_during_capture});
     estimate.items.insert(estimate.items.end(), captures.begin(), captures.end());
   }
   std::stable_sort(estimate.items.begin(), estimate.items.end(),

@@ -49,8 +49,8 @@ MaskedError masked_error(const Image& approx, const Image& reference, Inside in)
       }
     }
   }
-  if (error.pixels == 0) {
-    error.psnr_db = std::numeric_limits<double>::quiet_NaN();
+  if (error.pixels == 0) {  // no figure, rather than a perfect one
+    error.rmse = error.psnr_db = std::numeric_limits<double>::quiet_NaN();
     return error;
   }
   const double mse = squared / (3.0 * double(error.pixels));

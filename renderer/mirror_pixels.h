@@ -13,7 +13,7 @@ namespace mapray {
 
 struct MaskedError {
   long long pixels = 0;
-  double rmse = 0.0;  // over the pixels' R, G, B; 0 when there are none
+  double rmse = 0.0;  // over the pixels' R, G, B; NaN when there are none
   // 10 log10(1 / MSE), peak 1; +infinity when they agree, NaN when there are no pixels.
   double psnr_db = 0.0;
 };

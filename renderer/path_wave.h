@@ -55,10 +55,10 @@ struct PathWave {
 
   // Direct light: the paths shaded diffuse at this depth, and their queries.
   std::vector<uint32_t> lit;
-  std::vector<ShadingPoint> points;               // per lit path
-  std::vector<glm::vec3> direct;                  // per lit path
-  std::vector<LightQuery> light_queries;          // per lit path and light sample
-  std::vector<HitDifferential> light_footprints;  // the same, for lights that filter by them
+  std::vector<ShadingPoint> points;              // per lit path
+  std::vector<glm::vec3> direct;                 // per lit path
+  std::vector<LightQuery> light_queries;         // per lit path and light sample
+  std::vector<LightFootprint> light_footprints;  // the same, for lights that filter by them
   std::vector<LightAnswer> answers;
   std::vector<float> cos_shading;
   std::vector<int32_t> request;  // which visibility answer a sample reads, -1 if none reaches

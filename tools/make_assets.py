@@ -19,7 +19,7 @@ Writes
   l_block.gltf         a closed L-shaped prism (positions and indices only): a concave
                        object that shadows itself, for the shadow homework scenes
   teapot_like.gltf     a teapot-like mirror model (lathed body and lid, spout, handle; smooth
-                       normals), about 1.9 wide and 1 high, resting on y = 0
+                       normals), 2.2 wide and 1 high, resting on y = 0
   normal_tile.gltf     a 2 x 2 square facing +y with a tangent-space normal map of domes
                        (NORMAL and TEXCOORD_0, no TANGENT: the renderer generates them)
 
@@ -569,7 +569,7 @@ def teapot_body(t, u):
         a, b, cc, d = p0[c], p1[c], p2[c], p3[c]
         return 0.5 * ((-a + cc) + 2 * (2 * a - 5 * b + 4 * cc - d) * f +
                       3 * (-a + 3 * b - 3 * cc + d) * f * f)
-    r, y = curve(0), curve(1)
+    r, y = curve(0), max(curve(1), 0.0)  # the spline dips below its flat base: rest on y = 0
     dr, dy = slope(0), slope(1)
     phi = 2 * math.pi * u
     c, s = math.cos(phi), math.sin(phi)
@@ -593,8 +593,9 @@ def tube(path, radius):
 
 
 def teapot_geometry():
-    """A teapot-like model about 1.9 wide and 1 high, resting on y = 0: a lathed body and lid,
-    a spout curving up on +x and a handle arching on -x (open tubes). Smooth analytic normals."""
+    """A teapot-like model 2.2 wide (x from -0.98 to 1.21) and 1 high, resting on y = 0: a
+    lathed body and lid, a spout curving up on +x and a handle arching on -x (open tubes).
+    Smooth analytic normals."""
     def spout_path(t):  # a quadratic Bezier from inside the body up and out
         p0, p1, p2 = (0.55, 0.3, 0.0), (1.05, 0.3, 0.0), (1.15, 0.78, 0.0)
         return tuple((1 - t) ** 2 * a + 2 * (1 - t) * t * b + t * t * c

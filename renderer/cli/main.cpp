@@ -301,8 +301,8 @@ int run_bench_command(const Arguments& a) {
 // Runs the parsed command; typed errors become messages and exit codes.
 int run_command(const Commands& c, const Arguments& a) {
   try {
-    // Every command but bench writes images: a missing image-file module is found before the
-    // work, not after it.
+    // Every command but bench may write images (bake writes captured environment maps): a
+    // missing image-file module is found before the work, not after it.
     if (!*c.bench) image_file::module();
     if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
     if (*c.compare) return run_compare_command(a);

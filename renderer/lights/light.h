@@ -30,6 +30,13 @@ struct LightQuery {
   glm::vec2 u{0.5f};
 };
 
+// The pixel footprint of a query's shading point on its tangent plane, and the offset from the
+// sample to the footprint's centre in steps of dp's two axes (what a filter centres on).
+struct LightFootprint {
+  HitDifferential dp;
+  glm::vec2 to_centre{0.0f};
+};
+
 // reached is false when the light cannot reach p (outside a spot cone, behind a rect light).
 // Otherwise weight is the incident radiance weight such that the sample's contribution is
 // brdf * weight * cos(theta_p) * visibility, already divided by the sample count.
@@ -62,11 +69,11 @@ class Light {
 
   virtual void sample(std::span<const LightQuery> queries,
                       std::span<LightAnswer> answers) const = 0;
-  // sample() with footprints[i], the pixel footprint of queries[i]'s shading point on its
-  // tangent plane, for a light that filters what it projects (uses_footprint()); the others
-  // ignore them. Apart from sample() so that lights that need none carry none.
+  // sample() with footprints[i], the footprint of queries[i]'s shading point, for a light that
+  // filters what it projects (uses_footprint()); the others ignore them. Apart from sample()
+  // so that lights that need none carry none.
   virtual void sample_with_footprints(std::span<const LightQuery> queries,
-                                      std::span<const HitDifferential> /*footprints*/,
+                                      std::span<const LightFootprint> /*footprints*/,
                                       std::span<LightAnswer> answers) const {
     sample(queries, answers);
   }

@@ -1,6 +1,7 @@
 #include "renderer/lights/projector_light.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "renderer/lights/point_light.h"
@@ -43,12 +44,13 @@ glm::vec2 ProjectorLight::image_differential(const glm::vec3& p, float q,
 }
 
 glm::vec3 ProjectorLight::colour(const glm::vec3& p, glm::vec2 st, float q,
-                                 const HitDifferential* footprint) const {
+                                 const LightFootprint* footprint) const {
   TextureQuery query;
   query.uv = st;
   if (footprint) {
-    query.duv_dx = image_differential(p, q, footprint->dp_dx);
-    query.duv_dy = image_differential(p, q, footprint->dp_dy);
+    query.duv_dx = image_differential(p, q, footprint->dp.dp_dx);
+    query.duv_dy = image_differential(p, q, footprint->dp.dp_dy);
+    query.to_footprint_centre = footprint->to_centre;
   }
   return image_->filtered(query);
 }
@@ -59,13 +61,14 @@ void ProjectorLight::sample(std::span<const LightQuery> queries,
 }
 
 void ProjectorLight::sample_with_footprints(std::span<const LightQuery> queries,
-                                            std::span<const HitDifferential> footprints,
+                                            std::span<const LightFootprint> footprints,
                                             std::span<LightAnswer> answers) const {
+  assert(footprints.size() == queries.size());
   answer(queries, footprints, answers);
 }
 
 void ProjectorLight::answer(std::span<const LightQuery> queries,
-                            std::span<const HitDifferential> footprints,
+                            std::span<const LightFootprint> footprints,
                             std::span<LightAnswer> answers) const {
   uint64_t lit = 0, behind = 0;
   for (size_t i = 0; i < queries.size(); ++i) {
@@ -75,7 +78,7 @@ void ProjectorLight::answer(std::span<const LightQuery> queries,
     a.reached =
         project(queries[i].p, st, q) && sample_towards(position_, queries[i].p, a.sample, dist2);
     if (!a.reached) continue;
-    const HitDifferential* footprint = footprints.empty() ? nullptr : &footprints[i];
+    const LightFootprint* footprint = footprints.empty() ? nullptr : &footprints[i];
     const glm::vec3 power = intensity_ * colour(queries[i].p, st, q, footprint);
     a.reached = power != glm::vec3(0.0f);
     if (!a.reached) continue;

@@ -43,7 +43,7 @@ class ProjectorLight final : public Light {
 
   void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
   void sample_with_footprints(std::span<const LightQuery> queries,
-                              std::span<const HitDifferential> footprints,
+                              std::span<const LightFootprint> footprints,
                               std::span<LightAnswer> answers) const override;
   ShadowLight shadow_light() const override;
   bool uses_footprint() const override { return image_->uses_footprint(); }
@@ -63,9 +63,9 @@ class ProjectorLight final : public Light {
  private:
   // The image's colour at (s, t) of p, filtered over footprint (when known) as seen from here.
   glm::vec3 colour(const glm::vec3& p, glm::vec2 st, float q,
-                   const HitDifferential* footprint) const;
+                   const LightFootprint* footprint) const;
   // sample() with footprints, or without them when the span is empty.
-  void answer(std::span<const LightQuery> queries, std::span<const HitDifferential> footprints,
+  void answer(std::span<const LightQuery> queries, std::span<const LightFootprint> footprints,
               std::span<LightAnswer> answers) const;
 
   glm::vec3 position_, right_, up_, forward_, intensity_;

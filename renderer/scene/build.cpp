@@ -437,7 +437,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   auto out = std::make_unique<BuiltScene>();
   out->render = desc.render;
   if (desc.environment.color) out->render.background = *desc.environment.color;
-  out->mirror_channel = !desc.envmaps.empty();
+  out->mirror_channel = has_mirror_channel(desc);
   out->device = std::make_unique<EmbreeDevice>(threads);
   out->scene = std::make_unique<EmbreeScene>(*out->device);
   out->build_times.device_s = seconds_since(start);

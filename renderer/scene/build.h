@@ -36,8 +36,7 @@ struct BuiltScene {
   std::shared_ptr<const EnvironmentMap> environment;
   // Every environment map made (read or captured), by name.
   std::map<std::string, std::shared_ptr<const EnvironmentMap>> envmaps;
-  // The scene declares environment maps (used or not, so that an approximation and its
-  // reference have the same channels): the film carries mirror_in_mirror (integrator.h).
+  // The film carries mirror_in_mirror (integrator.h; has_mirror_channel).
   bool mirror_channel = false;
   std::map<std::string, StructureStats> structures;
   std::map<std::string, Figures> figures;  // per approximation, by its name (approximation.h)

@@ -273,6 +273,13 @@ inline constexpr int kDefaultReferenceSpp = 256;
 // assert and abort the whole process, which no exception can report.
 inline constexpr double kMaxCoordinate = 1e7;
 
+// Whether the scene's films carry mirror_in_mirror (renderer/integrator.h): when it declares
+// environment maps, used or not, so that an approximation and its reference have the same
+// channels.
+inline bool has_mirror_channel(const SceneDesc& scene) {
+  return !scene.envmaps.empty();
+}
+
 // The names of the objects whose materials read environment map `name` (method "envmap").
 std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name);
 

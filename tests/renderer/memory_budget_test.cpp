@@ -97,8 +97,8 @@ TEST(MemoryBudget, CountsEnvironmentMapsTheMirrorsRead) {
   const SceneDesc traced =
       load_scene(room, {{"materials.chrome.reflection", "{ method = \"ray\", map = \"room\" }"}});
   EXPECT_EQ(item_bytes(estimate_render_memory(traced), "envmap 'room'"), 0u);
-  // A capture builds the scene again beside the frame's build: its textures count twice.
-  const std::string again = "the scene built again for a capture";
+  // A capture builds the scene again while the frame's build holds its textures and objects.
+  const std::string again = "the frame's textures and objects, held during a capture";
   const MemoryEstimate captured = estimate_render_memory(load_scene(room));
   EXPECT_GE(item_bytes(captured, again),
             item_bytes(captured, "texture 'bricks'") + item_bytes(captured, "texture 'marble'"));

@@ -102,8 +102,8 @@ TEST(ProjectorLight, FiltersItsImageOverTheFootprintItSees) {
   // texel (129, 64).
   const float q = 2.0f, texel = 4.0f * q * std::tan(glm::radians(20.0f)) / 256.0f;
   const glm::vec3 p(1.5f * texel, -0.5f * texel, -q);
-  const HitDifferential wide{glm::vec3(16.0f * texel, 0, 0), glm::vec3(0, 16.0f * texel, 0)};
-  auto grey = [&](const ProjectorLight& light, const HitDifferential* footprint) {
+  const LightFootprint wide{{glm::vec3(16.0f * texel, 0, 0), glm::vec3(0, 16.0f * texel, 0)}};
+  auto grey = [&](const ProjectorLight& light, const LightFootprint* footprint) {
     const LightQuery query{p, 0, glm::vec2(0.5f)};
     LightAnswer answer;
     if (footprint)
@@ -174,8 +174,10 @@ TEST(ProjectorLight, LightsAWallFacingItByTheClosedForm) {
   EXPECT_EQ(figures.behind_fraction, 1.0);
 }
 
-// A spot light simulated as a projector whose slide is its falloff (tools/make_assets.py): on
-// every pixel within the slide's 8-bit quantisation of the analytic spot. Near the top of the
+// A spot light simulated as a projector whose slide is its falloff (tools/make_assets.py), read
+// bilinearly at each point as the spot is evaluated (a footprint filter would average it over
+// the pixel, which the 1-sample spot does not): on every pixel within the slide's 8-bit
+// quantisation of the analytic spot. Near the top of the
 // range one sRGB step (1/255) is 0.9% of the linear value (d linear / d sRGB = 2.4 / 1.055 at
 // 1), and a rounded value is within half a step, so no pixel errs by more than 1.5% of the
 // brightest, plus float rounding.
@@ -189,7 +191,8 @@ TEST(ProjectorLight, SimulatesASpotLightWithItsFalloffAsTheSlide) {
                                       {"lights.key",
                                        "{ type = \"projector\", position = [0.0, 3.0, 1.0], "
                                        "look_at = [0.0, 0.0, -0.5], fov = 60, image = "
-                                       "\"../assets/spot_falloff_256.png\", intensity = 40 }"}}),
+                                       "\"../assets/spot_falloff_256.png\", intensity = 40, "
+                                       "filter = \"bilinear\" }"}}),
                    RenderOptions{});
   float brightest = 0.0f, worst = 0.0f;
   for (int y = 0; y < 75; ++y) {
@@ -219,6 +222,25 @@ TEST(ProjectorLight, MipMappedSlideAliasesLessThanBilinear) {
   const double bilinear = compare_images(render("\"bilinear\"", 1), reference).rmse;
   const double trilinear = compare_images(render("\"trilinear\"", 1), reference).rmse;
   EXPECT_LT(trilinear, 0.85 * bilinear) << trilinear << " against " << bilinear;
+}
+
+// lights.NAME.image is an approximation: its reference reads the slide bilinearly (and is it
+// when the scene does), and its figures hold the slide's bytes, mip levels included.
+TEST(ProjectorLight, TheSlideFilterIsAnApproximationWithFigures) {
+  const std::string scene = (test::source_dir() / "scenes/projector/fine-slide.toml").string();
+  const SceneDesc trilinear = load_scene(scene, {{"render.resolution", "[8, 6]"}});
+  const SceneDesc reference = to_reference(trilinear, std::nullopt, "lights.slide.image");
+  EXPECT_EQ(trilinear.lights.at("slide").image_filter, TextureFilter::kTrilinear);
+  EXPECT_EQ(reference.lights.at("slide").image_filter, kReferenceImageFilter);
+  bool found = false;
+  for (const Approximation& a : approximations(reference))
+    if (a.name == "lights.slide.image") found = a.is_reference;
+  EXPECT_TRUE(found);
+  const uint64_t level0 = 512u * 512u * 12u;
+  const RenderResult mipped = render_scene(trilinear, RenderOptions{});
+  const RenderResult plain = render_scene(reference, RenderOptions{});
+  EXPECT_EQ(plain.figures.at("lights.slide.image").memory_bytes, level0);
+  EXPECT_GT(mipped.figures.at("lights.slide.image").memory_bytes, level0 * 4 / 3 - 100);
 }
 
 FileLoc error_at(const std::string& text) {

@@ -68,9 +68,9 @@ TEST(EnvironmentCapture, MarksTracedReflectionsThatShowAMirror) {
   const Image balls = film("scenes/envmap/mirror-balls.toml", true);
   const MirrorError split = mirror_error(balls, balls);
   EXPECT_GT(split.mirror_in_mirror.pixels, 80 * 60 / 50);
-  EXPECT_EQ(split.mirror_in_mirror.pixels + split.surroundings.pixels, split.all.pixels);
-  // Marked pixels that are not mirror pixels are mixed ones on a ball's outline.
-  EXPECT_GE(marked(balls), split.mirror_in_mirror.pixels);
+  EXPECT_GT(split.surroundings.pixels, split.mirror_in_mirror.pixels);
+  // Nearly every marked pixel is a mirror pixel (the rest are mixed ones on an outline).
+  EXPECT_LE(marked(balls), 1.2 * double(split.mirror_in_mirror.pixels));
   EXPECT_EQ(marked(film("scenes/envmap/mirror-balls.toml", false)), 0);
   const Image plain =
       render_scene(load_scene((test::source_dir() / "scenes/mip/mirror-sphere.toml").string(),
@@ -194,6 +194,12 @@ TEST(EnvironmentCapture, RefusesBadMaps) {
   EXPECT_EQ(error_at(scene("layout = \"cube\"", "{ method = \"envmap\" }"), "'map'").line, 8);
   EXPECT_EQ(
       error_at(scene("layout = \"cube\"\nfile = \"missing.exr\"", envmap), "missing.exr").line, 6);
+  // A capture's keys are still checked beside a file (line 7: resolution = 0).
+  EXPECT_EQ(error_at(scene("layout = \"sphere\"\nfile = \"" + dir + "/square.png\"\nresolution = 0",
+                           envmap),
+                     "'resolution'")
+                .line,
+            7);
   // The background must be a file's map (line 5: [environment] map = ...).
   const std::string sky = "format = 1\n[envmaps.sky]\nlayout = \"cube\"\n[environment]\nmap = ";
   EXPECT_EQ(error_at(sky + "\"sky\"\n", "is captured from the scene").line, 5);
