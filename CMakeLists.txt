@@ -84,7 +84,8 @@ add_link_options(-Wl,--as-needed)
 # Only renderer/core/subdivision*.cpp and limit_surface.cpp include OpenSubdiv.
 target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
-mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp textures/environment/*.cpp)
+mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp textures/environment/*.cpp
+               textures/linear/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)
 # Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
 # unit); PRIVATE keeps them out of everything that links the textures.

@@ -68,6 +68,10 @@ std::set<std::string> used_file_textures(const SceneDesc& scene) {
     if (material == scene.materials.end()) continue;
     note(material->second.albedo.texture);
     note(material->second.bump.texture);
+    // A texgen albedo reads the image it feeds.
+    const auto albedo = scene.textures.find(material->second.albedo.texture);
+    if (albedo != scene.textures.end() && albedo->second.type == TextureType::kTexgen)
+      note(albedo->second.texgen.texture);
   }
   return used;
 }

@@ -20,6 +20,9 @@ Writes
                        object that shadows itself, for the shadow homework scenes
   teapot_like.gltf     a teapot-like mirror model (lathed body and lid, spout, handle; smooth
                        normals), 2.2 wide and 1 high, resting on y = 0
+  terrain_like.gltf    an 8 x 8 heightfield of smooth hills (heights 0 to about 1.2) with
+                       normals, centred on the origin: contour lines of height
+  stripes_256.png      256x4 soft vertical stripes: a 1D texture for texgen
   normal_tile.gltf     a 2 x 2 square facing +y with a tangent-space normal map of domes
                        (NORMAL and TEXCOORD_0, no TANGENT: the renderer generates them)
 
@@ -269,6 +272,19 @@ def direction_checker_latlong(width=1024, circles=24):
         inside = sum(sum(a * b for a, b in zip(n, d)) > c for n, c in planes)
         return (0.85 if inside % 2 else 0.15,) * 3
     return latlong_image(width, colour)
+
+
+def stripes(width=256, height=4, bands=8):
+    """Vertical stripes along u, `bands` dark and light pairs with soft edges: a 1D texture (the
+    rows repeat) for texgen, read along s."""
+    out = bytearray()
+    for y in range(height):
+        for x in range(width):
+            phase = (x + 0.5) / width * bands
+            v = 0.5 + 0.5 * math.tanh(6.0 * math.sin(2.0 * math.pi * phase))
+            c = mix((0.1, 0.15, 0.35), (0.95, 0.85, 0.6), v)
+            out += bytes(to_byte(srgb_encode(a)) for a in c)
+    return out
 
 
 def crate(size=128):
@@ -620,6 +636,34 @@ def teapot_gltf():
     return plain_mesh_gltf("teapot", positions, indices, normals)
 
 
+def terrain_geometry(cells=64, size=8.0):
+    """A heightfield of smooth hills over a size x size square centred on the origin, heights
+    0 to about 1.2: a sum of Gaussian bumps, with normals from its exact gradient."""
+    hills = [(-1.8, -1.2, 1.1, 1.3), (1.5, 0.8, 0.8, 1.0), (0.4, -2.4, 0.6, 0.8),
+             (-0.6, 2.2, 0.9, 1.1), (2.6, -1.9, 0.5, 0.7)]
+    def height(x, z):
+        h, gx, gz = 0.0, 0.0, 0.0
+        for cx, cz, amplitude, radius in hills:
+            e = amplitude * math.exp(-((x - cx) ** 2 + (z - cz) ** 2) / (2 * radius * radius))
+            h += e
+            gx -= e * (x - cx) / (radius * radius)
+            gz -= e * (z - cz) / (radius * radius)
+        return h, gx, gz
+    positions, normals, indices = [], [], []
+    for i in range(cells + 1):
+        for j in range(cells + 1):
+            x, z = size * (j / cells - 0.5), size * (i / cells - 0.5)
+            h, gx, gz = height(x, z)
+            positions.append((x, h, z))
+            normals.append(normalised((-gx, 1.0, -gz)))
+    for i in range(cells):
+        for j in range(cells):
+            a = i * (cells + 1) + j
+            b, c, d = a + 1, a + cells + 1, a + cells + 2
+            indices += [a, c, b, b, c, d]  # counter-clockwise seen from +y
+    return positions, normals, indices
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "assets")
@@ -642,6 +686,9 @@ def main():
     write("textured_cube.glb", cube_gltf(crate_png, binary=True))
     write("l_block.gltf", l_block_gltf())
     write("teapot_like.gltf", teapot_gltf())
+    positions, normals, indices = terrain_geometry()
+    write("terrain_like.gltf", plain_mesh_gltf("terrain", positions, indices, normals))
+    write("stripes_256.png", png_bytes(256, 4, stripes()))
     write("normal_tile.gltf", normal_tile_gltf(png_bytes(128, 128, dome_normals(128))))
 
 

@@ -49,6 +49,9 @@ std::set<std::string> used_textures(const SceneDesc& scene) {
     if (!material->second.albedo.texture.empty()) used.insert(material->second.albedo.texture);
     if (!material->second.bump.texture.empty()) used.insert(material->second.bump.texture);
   }
+  for (const auto& [name, texture] : scene.textures)  // what a used texgen feeds is used
+    if (texture.type == TextureType::kTexgen && used.count(name))
+      used.insert(texture.texgen.texture);
   return used;
 }
 
@@ -88,8 +91,9 @@ Approximation solid_texture(const std::string& name, const TextureDesc& texture,
   return a;
 }
 
-// A texture's filter: level 0 (images), the exact board (checkerboards) or the exact height,
-// supersampled by the reference's pixel samples. Constants are exact.
+// A texture's filter: level 0 (images), the exact board (checkerboards), the exact height or
+// the point-sampled ramp and lines (distances), supersampled by the reference's pixel samples.
+// Constants and texgen's linear coordinates are exact (what a texgen feeds has its own).
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
   const std::set<std::string> used = used_textures(scene);
   for (const auto& [name, texture] : scene.textures) {
@@ -110,6 +114,10 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
                                    BumpGridTexture::kReferenceFilter));
     } else if (texture.type == TextureType::kSolid) {
       out.push_back(solid_texture(name, texture, in_use));
+    } else if (texture.type == TextureType::kDistance) {
+      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::distance_filter,
+                                   DistanceTexture::filter_names(),
+                                   DistanceTexture::kReferenceFilter));
     } else if (texture.type == TextureType::kVdb) {  // data, its own reference: its figures
       const std::string setting = "grid = \"" + texture.vdb_grid + "\"";
       Approximation a{texture_name(name), setting, setting, true, in_use, false, [](SceneDesc&) {}};

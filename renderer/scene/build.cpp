@@ -5,6 +5,8 @@
 #include <cmath>
 #include <set>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "renderer/core/stopwatch.h"
 #include "renderer/core/warnings.h"
 #include "renderer/lights/light_factory.h"
@@ -78,7 +80,11 @@ class Builder {
     auto found = textures_.find(name);
     if (found != textures_.end()) return found->second;
     auto start = std::chrono::steady_clock::now();
-    std::shared_ptr<Texture> texture = make_texture(desc_.textures.at(name));
+    TextureContext context;
+    context.named = [this](const std::string& fed) { return texture(fed); };
+    context.eye_from_world =
+        glm::lookAt(desc_.camera.position, desc_.camera.look_at, desc_.camera.up);
+    std::shared_ptr<Texture> texture = make_texture(desc_.textures.at(name), context);
     StructureStats& stats = out_.structures["texture." + name];
     stats.memory_bytes = texture->memory_bytes();
     stats.build_s = seconds_since(start);

@@ -19,6 +19,8 @@
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
 #include "textures/environment/environment_map.h"
+#include "textures/linear/distance_texture.h"
+#include "textures/linear/texgen_texture.h"
 #include "textures/sine_texture.h"
 #include "textures/solid/baked_solid.h"
 #include "textures/solid/procedural_solid.h"
@@ -67,7 +69,29 @@ struct CameraDesc {
 
 // kSolid: a procedural solid texture, its pattern (fbm, turbulence, marble, wood) in `solid`.
 // kVdb: a float grid read from a .vdb file (textures/solid/vdb_texture.h).
-enum class TextureType { kImage, kCheckerboard, kConstant, kSine, kBumpGrid, kSolid, kVdb };
+// kTexgen: linear coordinates feeding another texture (textures/linear/texgen_texture.h).
+// kDistance: a ramp and contour lines over a distance (textures/linear/distance_texture.h).
+enum class TextureType {
+  kImage,
+  kCheckerboard,
+  kConstant,
+  kSine,
+  kBumpGrid,
+  kSolid,
+  kVdb,
+  kTexgen,
+  kDistance
+};
+
+// A texgen texture's keys: the texture it feeds (image, checkerboard or constant), its space
+// and its two planes.
+struct TexgenDesc {
+  std::string texture;
+  FileLoc texture_loc;
+  TexgenTexture::Space space = TexgenTexture::Space::kObject;
+  glm::vec4 plane_s{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec4 plane_t{0.0f, 1.0f, 0.0f, 0.0f};
+};
 
 // A solid texture stored in a narrow-band grid (textures/solid/baked_solid.h).
 struct SolidBakeDesc {
@@ -108,6 +132,9 @@ struct TextureDesc {
   std::string vdb_grid;
   FileLoc vdb_grid_loc;
   VdbGrid::Sampling vdb_sampling = VdbGrid::Sampling::kTrilinear;
+  TexgenDesc texgen;
+  DistanceTexture::Params distance;
+  DistanceTexture::Filter distance_filter = DistanceTexture::Filter::kBox;
   // all but solid: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};
   FileLoc loc;

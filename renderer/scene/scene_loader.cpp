@@ -33,6 +33,30 @@
 namespace mapray {
 namespace {
 
+// Every texgen texture feeds a uv texture of the scene (an image, checkerboard or constant):
+// not itself, another texgen or a 3D one.
+void check_texgen_references(const std::map<std::string, TextureDesc>& textures) {
+  std::vector<std::string> names;
+  for (const auto& [name, texture] : textures) names.push_back(name);
+  for (const auto& [name, texture] : textures) {
+    if (texture.type != TextureType::kTexgen) continue;
+    const std::string& fed = texture.texgen.texture;
+    const auto found = textures.find(fed);
+    if (found == textures.end()) {
+      throw SceneError(texture.texgen.texture_loc,
+                       "no texture named '" + fed + "' in [textures]" + did_you_mean(fed, names));
+    }
+    const TextureType type = found->second.type;
+    if (type != TextureType::kImage && type != TextureType::kCheckerboard &&
+        type != TextureType::kConstant) {
+      throw SceneError(texture.texgen.texture_loc,
+                       "texture '" + fed +
+                           "' is not a uv texture; a texgen feeds an image, checkerboard or "
+                           "constant texture");
+    }
+  }
+}
+
 const NamedValues<SubdivisionScheme> kSchemes = {
     {"loop", SubdivisionScheme::kLoop}, {"catmull-clark", SubdivisionScheme::kCatmullClark}};
 
@@ -134,6 +158,7 @@ SceneDesc SceneReader::read() {
     texture.name = name;
     scene_.textures.emplace(name, std::move(texture));
   });
+  check_texgen_references(scene_.textures);
   for_each_entry(root, "envmaps", "environment map",
                  [&](const std::string& name, TableReader& table) {
                    EnvmapDesc map = read_envmap(table, scene_.dir);

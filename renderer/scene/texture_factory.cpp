@@ -24,7 +24,7 @@ ImageSampling image_sampling(const TextureDesc& desc) {
 
 }  // namespace
 
-std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
+std::shared_ptr<Texture> make_texture(const TextureDesc& desc, const TextureContext& context) {
   switch (desc.type) {
     case TextureType::kImage:
       try {
@@ -58,6 +58,13 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc) {
         throw SceneError(e.about_grid ? desc.vdb_grid_loc : desc.file_loc,
                          std::string("texture '") + desc.name + "': " + e.what());
       }
+    case TextureType::kTexgen:
+      if (!context.named) throw SceneError(desc.loc, "texture '" + desc.name + "': no scene");
+      return std::make_shared<TexgenTexture>(context.named(desc.texgen.texture), desc.texgen.space,
+                                             desc.texgen.plane_s, desc.texgen.plane_t,
+                                             context.eye_from_world);
+    case TextureType::kDistance:
+      return std::make_shared<DistanceTexture>(desc.distance, desc.distance_filter);
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");
 }

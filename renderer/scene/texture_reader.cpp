@@ -71,6 +71,48 @@ void read_solid(TableReader& r, TextureDesc& texture) {
   }
 }
 
+// A texgen texture's keys (texgen_texture.h); the texture it feeds is checked once every
+// texture is known (check_texgen_references).
+void read_texgen(TableReader& r, TexgenDesc& texgen) {
+  texgen.texture = r.required_string("texture");
+  texgen.texture_loc = r.loc_of("texture");
+  texgen.space = r.choice("space", texgen.space, TexgenTexture::space_names());
+  const Range coefficient = Range::closed(-1e6, 1e6);
+  texgen.plane_s = r.vec4("s", texgen.plane_s, coefficient);
+  texgen.plane_t = r.vec4("t", texgen.plane_t, coefficient);
+}
+
+// A distance texture's keys (distance_texture.h): `point` or `plane`, the ramp over `range`
+// and the contour lines.
+void read_distance(TableReader& r, TextureDesc& texture) {
+  DistanceTexture::Params& d = texture.distance;
+  const bool point = r.get("point") != nullptr, plane = r.get("plane") != nullptr;
+  if (point && plane) r.fail(r.loc_of("plane"), "give 'point' or 'plane', not both");
+  if (!point && !plane) r.fail(r.loc(), "a distance texture needs 'point' or 'plane'");
+  if (point) d.point = r.vec3("point", d.point, coordinate_range());
+  if (plane) {
+    const glm::vec4 p = r.vec4("plane", d.plane, Range::closed(-1e7, 1e7));
+    const std::optional<glm::vec3> n = normalized(glm::vec3(p));
+    if (!n) r.fail(r.loc_of("plane"), "'plane' needs a normal [a, b, c] that is not zero");
+    // d = (n . p + c) / |n|: a distance in world units whatever the plane's scale.
+    const float length = glm::length(glm::vec3(p));
+    d.from_plane = true;
+    d.plane = glm::vec4(*n, p.w / length);
+  }
+  d.range = r.vec2("range", d.range, Range::closed(-1e7, 1e7));
+  if (!(d.range.y > d.range.x))
+    r.fail(r.loc_of("range"), "'range' must run from a smaller distance to a larger one");
+  d.ramp = r.vec3_list("ramp", 1, 64, Range::closed(0, 1));
+  if (d.ramp.empty()) d.ramp = {glm::vec3(0.1f, 0.2f, 0.8f), glm::vec3(0.9f, 0.9f, 0.2f)};
+  d.interval = static_cast<float>(r.number("interval", d.interval, Range::closed(0, 1e7)));
+  d.line_width = static_cast<float>(r.number("line_width", 0.05f * d.interval, Range::at_least(0)));
+  if (d.interval > 0.0f && !(d.line_width < d.interval))
+    r.fail(r.loc_of("line_width"), "'line_width' must be below 'interval'");
+  d.line_color = r.vec3("line_color", d.line_color, Range::closed(0, 1));
+  texture.distance_filter =
+      r.choice("filter", texture.distance_filter, DistanceTexture::filter_names());
+}
+
 }  // namespace
 
 TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
@@ -86,7 +128,9 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
                                               {"turbulence", TextureType::kSolid},
                                               {"marble", TextureType::kSolid},
                                               {"wood", TextureType::kSolid},
-                                              {"vdb", TextureType::kVdb}});
+                                              {"vdb", TextureType::kVdb},
+                                              {"texgen", TextureType::kTexgen},
+                                              {"distance", TextureType::kDistance}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -144,8 +188,15 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       texture.solid.placement = read_placement(r);
       texture.solid.colors = r.vec3_list("colors", 1, 64, Range::closed(0, 1));
       break;
+    case TextureType::kTexgen:
+      read_texgen(r, texture.texgen);
+      break;
+    case TextureType::kDistance:
+      read_distance(r, texture);
+      break;
   }
-  if (texture.type != TextureType::kSolid && texture.type != TextureType::kVdb)
+  if (texture.type != TextureType::kSolid && texture.type != TextureType::kVdb &&
+      texture.type != TextureType::kTexgen && texture.type != TextureType::kDistance)
     texture.uv_scale = r.vec2("uv_scale", texture.uv_scale, Range::non_zero());
   r.finish();
   return texture;

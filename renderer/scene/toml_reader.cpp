@@ -268,6 +268,18 @@ glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback, Range rang
   return out;
 }
 
+glm::vec4 TableReader::vec4(std::string_view key, glm::vec4 fallback, Range range) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  const toml::array& array = as_array(*node, key, 4, "numbers");
+  glm::vec4 out;
+  for (int i = 0; i < 4; ++i) {
+    const std::string what = quote(std::string(key) + "[" + std::to_string(i) + "]");
+    out[i] = static_cast<float>(as_number(array[static_cast<size_t>(i)], what, range));
+  }
+  return out;
+}
+
 std::vector<glm::vec3> TableReader::vec3_list(std::string_view key, size_t min_count,
                                               size_t max_count, Range range) {
   const toml::node* node = get(key);

@@ -103,6 +103,7 @@ class TableReader {
   double number(std::string_view key, double fallback, Range range);
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback, Range range);
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback, Range range);
+  glm::vec4 vec4(std::string_view key, glm::vec4 fallback, Range range);
   // An array of min_count..max_count 3-arrays (a colour ramp); empty when absent.
   std::vector<glm::vec3> vec3_list(std::string_view key, size_t min_count, size_t max_count,
                                    Range range);

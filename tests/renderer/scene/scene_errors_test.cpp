@@ -301,6 +301,34 @@ const std::vector<BadScene>& bad_scenes() {
       {"constant_value_negative",
        "format = 1\n[textures.c]\ntype = \"constant\"\nvalue = [0, -0.1, 0]\n", 4, 13,
        "'value[1]' must be in [0, 1], got -0.1"},
+      {"texgen_misspelt",
+       "format = 1\n[textures.stripes]\ntype = \"checkerboard\"\n"
+       "[textures.t]\ntype = \"texgen\"\ntexture = \"strpes\"\n",
+       6, 11, "did you mean 'stripes'"},
+      {"texgen_feeds_solid",
+       "format = 1\n[textures.wood]\ntype = \"wood\"\n"
+       "[textures.t]\ntype = \"texgen\"\ntexture = \"wood\"\n",
+       6, 11, "is not a uv texture"},
+      {"texgen_plane_short",
+       "format = 1\n[textures.t]\ntype = \"texgen\"\ntexture = \"t\"\n"
+       "s = [1, 0, 0]\n",
+       5, 5, "array of 4 numbers for 's'"},
+      {"distance_without_reference", "format = 1\n[textures.d]\ntype = \"distance\"\n", 2, 1,
+       "needs 'point' or 'plane'"},
+      {"distance_point_and_plane",
+       "format = 1\n[textures.d]\ntype = \"distance\"\npoint = [0, 0, 0]\n"
+       "plane = [0, 1, 0, 0]\n",
+       5, 9, "not both"},
+      {"distance_zero_normal",
+       "format = 1\n[textures.d]\ntype = \"distance\"\nplane = [0, 0, 0, 1]\n", 4, 9,
+       "normal [a, b, c] that is not zero"},
+      {"distance_line_too_wide",
+       "format = 1\n[textures.d]\ntype = \"distance\"\npoint = [0, 0, 0]\ninterval = 0.1\n"
+       "line_width = 0.1\n",
+       6, 14, "'line_width' must be below 'interval'"},
+      {"distance_range_reversed",
+       "format = 1\n[textures.d]\ntype = \"distance\"\npoint = [0, 0, 0]\nrange = [2, 1]\n", 5, 9,
+       "'range' must run from a smaller distance"},
   };
   return scenes;
 }

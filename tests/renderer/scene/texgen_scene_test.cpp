@@ -1,0 +1,83 @@
+// Texgen and distance textures in scenes: eye-linear stripes stay on the screen when their
+// object moves and object-linear ones go with it; a distance texture is an approximation whose
+// reference point-samples it; what a texgen feeds counts as used.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "renderer/render.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+// A square facing the camera under a light along the view, its stripes in `space`, moved
+// sideways by `shift` in its own plane.
+Image stripes(const std::string& space, float shift) {
+  const std::string text =
+      "format = 1\n[render]\nresolution = [40, 20]\nspp = 1\n[camera]\nposition = [0, 0, 4]\n"
+      "fov = 30\n[textures.board]\ntype = \"checkerboard\"\nuv_scale = [1, 1]\nfilter = "
+      "\"point\"\n[textures.lines]\ntype = \"texgen\"\ntexture = \"board\"\nspace = \"" +
+      space +
+      "\"\ns = [2.5, 0, 0, 0]\nt = [0, 0, 0, 0.25]\n[materials.m]\ntype = \"diffuse\"\n"
+      "albedo = \"lines\"\n[lights.sun]\ntype = \"directional\"\ndirection = [0, 0, -1]\n"
+      "[objects.square]\ntype = \"plane\"\nmaterial = \"m\"\nsize = [8, 8]\n"
+      "transform = { translate = [" +
+      std::to_string(shift) + ", 0, 0], rotate = [90, 0, 0] }\n";
+  return render_scene(load_scene_from_string(text, "s.toml"), RenderOptions{}).film;
+}
+
+int differing_pixels(const Image& a, const Image& b) {
+  int count = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) count += a.at(x, y, 0) != b.at(x, y, 0);
+  return count;
+}
+
+TEST(TexgenScene, EyeLinearStaysOnTheScreenObjectLinearMovesWithTheObject) {
+  // The square covers the whole frame at either place; 0.37 is not a whole number of stripes.
+  EXPECT_EQ(differing_pixels(stripes("eye", 0.0f), stripes("eye", 0.37f)), 0);
+  EXPECT_GT(differing_pixels(stripes("object", 0.0f), stripes("object", 0.37f)), 40 * 20 / 10);
+}
+
+TEST(TexgenScene, ADistanceTextureIsAnApproximationAndATexgensImageIsInUse) {
+  const SceneDesc contours =
+      load_scene((test::source_dir() / "scenes/texgen/terrain-contours.toml").string());
+  const SceneDesc reference = to_reference(contours, std::nullopt, "textures.height");
+  EXPECT_EQ(contours.textures.at("height").distance_filter, DistanceTexture::Filter::kBox);
+  EXPECT_EQ(reference.textures.at("height").distance_filter, DistanceTexture::kReferenceFilter);
+  const SceneDesc stripes_scene =
+      load_scene((test::source_dir() / "scenes/texgen/eye-stripes.toml").string());
+  bool image_in_use = false;
+  for (const Approximation& a : approximations(stripes_scene))
+    if (a.name == "textures.stripes") image_in_use = a.in_use;
+  EXPECT_TRUE(image_in_use);
+}
+
+// Far away the box filter fades the contour lines that point samples alias: against 64
+// point samples a pixel, one box-filtered sample errs less than one point sample.
+TEST(TexgenScene, BoxFilteredContoursAliasLessThanPointSamples) {
+  const std::string scene = (test::source_dir() / "scenes/texgen/terrain-contours.toml").string();
+  auto render = [&](const char* filter, int spp) {
+    return render_scene(load_scene(scene, {{"render.resolution", "[240, 135]"},
+                                           {"render.spp", std::to_string(spp)},
+                                           {"textures.height.filter", filter}}),
+                        RenderOptions{})
+        .film;
+  };
+  const Image reference = render("\"point\"", 64);
+  auto rmse = [&](const Image& image) {
+    double sum = 0.0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        for (int c = 0; c < 3; ++c) sum += std::pow(image.at(x, y, c) - reference.at(x, y, c), 2);
+    return std::sqrt(sum / (3.0 * image.width() * image.height()));
+  };
+  const double box = rmse(render("\"box\"", 1)), point = rmse(render("\"point\"", 1));
+  EXPECT_LT(box, 0.7 * point) << box << " against " << point;
+}
+
+}  // namespace
+}  // namespace mapray

@@ -1,0 +1,104 @@
+#include "textures/linear/distance_texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapray {
+
+namespace {
+
+// Footprint widths below this share of the interval count as none: a second difference over
+// them would lose its digits.
+constexpr double kPointWidth = 1e-6;
+
+}  // namespace
+
+const NamedValues<DistanceTexture::Filter>& DistanceTexture::filter_names() {
+  static const NamedValues<Filter> names = {{"box", Filter::kBox}, {"point", Filter::kPoint}};
+  return names;
+}
+
+DistanceTexture::DistanceTexture(const Params& params, Filter filter)
+    : params_(params), filter_(filter) {}
+
+float DistanceTexture::distance(const glm::vec3& p) const {
+  if (params_.from_plane) return glm::dot(glm::vec3(params_.plane), p) + params_.plane.w;
+  return glm::length(p - params_.point);
+}
+
+glm::vec3 DistanceTexture::gradient(const glm::vec3& p) const {
+  if (params_.from_plane) return glm::vec3(params_.plane);
+  const glm::vec3 v = p - params_.point;
+  const float length = glm::length(v);
+  return length > 0.0f ? v / length : glm::vec3(0.0f);
+}
+
+glm::vec3 DistanceTexture::ramp(float d) const {
+  const std::vector<glm::vec3>& colours = params_.ramp;
+  if (colours.size() == 1) return colours[0];
+  const float span = params_.range.y - params_.range.x;
+  const float x = std::clamp((d - params_.range.x) / span, 0.0f, 1.0f) * float(colours.size() - 1);
+  const size_t i = std::min(size_t(x), colours.size() - 2);
+  return glm::mix(colours[i], colours[i + 1], x - float(i));
+}
+
+double DistanceTexture::band_integral1(double d) const {
+  // With x = d + w/2 the lines are [k I, k I + w) (x = n I + r): n whole bands and a part.
+  const double period = params_.interval, width = params_.line_width;
+  const double x = d + 0.5 * width;
+  const double n = std::floor(x / period), r = x - n * period;
+  return n * width + std::min(r, width);
+}
+
+double DistanceTexture::band_integral2(double d) const {
+  // The integral of band_integral1: over period k it is k w I + w I - w^2 / 2, summed over the
+  // n whole periods, plus the part of the last one.
+  const double period = params_.interval, width = params_.line_width;
+  const double x = d + 0.5 * width;
+  const double n = std::floor(x / period), r = x - n * period;
+  const double whole =
+      width * period * n * (n - 1.0) / 2.0 + n * (width * period - 0.5 * width * width);
+  const double part =
+      n * width * r + (r < width ? 0.5 * r * r : 0.5 * width * width + width * (r - width));
+  return whole + part;
+}
+
+double DistanceTexture::line_coverage(double d, double wx, double wy) const {
+  if (!(params_.interval > 0.0f)) return 0.0;
+  const double period = params_.interval;
+  // Whole periods change nothing: keep d near zero, where the antiderivatives keep their digits.
+  d -= period * std::round(d / period);
+  const double a = std::max(wx, wy), b = std::min(wx, wy);
+  if (!(a >= kPointWidth * period))  // a point (or a NaN footprint): on a line or not
+    return std::abs(d) < 0.5 * params_.line_width ? 1.0 : 0.0;
+  double mean;
+  if (b < kPointWidth * period) {  // one box: a first difference of the first antiderivative
+    mean = (band_integral1(d + 0.5 * a) - band_integral1(d - 0.5 * a)) / a;
+  } else {  // two boxes' convolution: a second difference of the second antiderivative
+    mean = (band_integral2(d + 0.5 * (a + b)) - band_integral2(d + 0.5 * (a - b)) -
+            band_integral2(d - 0.5 * (a - b)) + band_integral2(d - 0.5 * (a + b))) /
+           (a * b);
+  }
+  return std::clamp(mean, 0.0, 1.0);
+}
+
+void DistanceTexture::eval_rgb(std::span<const TextureQuery> queries,
+                               std::span<glm::vec3> out) const {
+  for (size_t i = 0; i < queries.size(); ++i) {
+    const TextureQuery& q = queries[i];
+    if (filter_ == Filter::kPoint) {
+      const float d = distance(q.p);
+      out[i] = glm::mix(ramp(d), params_.line_color, float(line_coverage(d, 0.0, 0.0)));
+      continue;
+    }
+    const glm::vec3 centre =
+        q.p + q.to_footprint_centre.x * q.dp_dx + q.to_footprint_centre.y * q.dp_dy;
+    const glm::vec3 g = gradient(centre);
+    const float d = distance(centre);
+    const double coverage =
+        line_coverage(d, std::abs(glm::dot(g, q.dp_dx)), std::abs(glm::dot(g, q.dp_dy)));
+    out[i] = glm::mix(ramp(d), params_.line_color, float(coverage));
+  }
+}
+
+}  // namespace mapray
