@@ -36,6 +36,7 @@ class Builder {
   void build_objects() {
     for (const auto& [name, object] : desc_.objects) build_object(object);
     for (auto& [name, texture] : baked_) bake(name, *texture);
+    for (auto& [name, texture] : distances_) measure_from_object(name, *texture);
     for (auto& [name, mirrors] : envmap_mirrors_) build_envmap(name, mirrors);
     if (!desc_.environment.map.empty())
       out_.environment = environment_map(desc_.environment.map, glm::vec3(0.0f));
@@ -97,6 +98,9 @@ class Builder {
       if (grid->grid()) figures.grid = grid_figures(*grid->grid());  // a file's (texture_bake.h)
     }
     if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) baked_[name] = baked;
+    if (auto distance = std::dynamic_pointer_cast<DistanceTexture>(texture);
+        distance && !desc_.textures.at(name).distance_object.empty())
+      distances_[name] = distance;
     return texture;
   }
 
@@ -373,8 +377,30 @@ class Builder {
     return result;
   }
 
+  // A distance texture measured from an object, once every object's shapes exist: the
+  // closest-point query over the object's triangles (a tessellated shape's facets).
+  void measure_from_object(const std::string& name, DistanceTexture& texture) {
+    const TextureDesc& desc = desc_.textures.at(name);
+    auto mesh = std::make_shared<TriangleMesh>();
+    for (const auto& shape : object_shapes_[desc.distance_object]) {
+      const std::shared_ptr<const TriangleMesh> part = shape->triangles();
+      const auto base = static_cast<unsigned>(mesh->positions.size());
+      mesh->positions.insert(mesh->positions.end(), part->positions.begin(), part->positions.end());
+      for (const glm::uvec3& t : part->triangles) mesh->triangles.push_back(t + base);
+    }
+    if (mesh->triangles.empty()) {
+      throw SceneError(desc.distance_object_loc, "texture '" + name + "': object '" +
+                                                     desc.distance_object + "' has no surface");
+    }
+    texture.set_object(std::make_shared<ClosestPoint>(*out_.device, std::move(mesh)));
+    const size_t bytes = texture.memory_bytes();
+    out_.structures["texture." + name].memory_bytes = bytes;
+    out_.figures[texture_name(name)].memory_bytes = bytes;
+  }
+
   unsigned add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
                             int material) {
+    object_shapes_[object.name].push_back(shape);
     // Shapes that hold vertex arrays (meshes) are listed with them.
     if (!shape->tessellated())
       out_.structures["mesh." + object.name].memory_bytes += shape->memory_bytes();
@@ -414,6 +440,8 @@ class Builder {
   int threads_;
   std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
+  std::map<std::string, std::shared_ptr<DistanceTexture>> distances_;  // from an object
+  std::map<std::string, std::vector<std::shared_ptr<const Shape>>> object_shapes_;
 };
 
 // Each displaced object's share of the scene's Embree bytes, by its share of the primitives

@@ -134,6 +134,8 @@ struct TextureDesc {
   VdbGrid::Sampling vdb_sampling = VdbGrid::Sampling::kTrilinear;
   TexgenDesc texgen;
   DistanceTexture::Params distance;
+  std::string distance_object;  // From::kObject: the object's name
+  FileLoc distance_object_loc;
   DistanceTexture::Filter distance_filter = DistanceTexture::Filter::kBox;
   // all but solid: uv scale (tiling)
   glm::vec2 uv_scale{1.0f};

@@ -33,6 +33,20 @@
 namespace mapray {
 namespace {
 
+// Every distance texture measured from an object names one of the scene's objects.
+void check_distance_objects(const SceneDesc& scene) {
+  std::vector<std::string> names;
+  for (const auto& [name, object] : scene.objects) names.push_back(name);
+  for (const auto& [name, texture] : scene.textures) {
+    if (texture.type != TextureType::kDistance || texture.distance_object.empty()) continue;
+    if (!scene.objects.count(texture.distance_object)) {
+      throw SceneError(texture.distance_object_loc,
+                       "no object named '" + texture.distance_object + "' in [objects]" +
+                           did_you_mean(texture.distance_object, names));
+    }
+  }
+}
+
 // Every texgen texture feeds a uv texture of the scene (an image, checkerboard or constant):
 // not itself, another texgen or a 3D one.
 void check_texgen_references(const std::map<std::string, TextureDesc>& textures) {
@@ -200,6 +214,7 @@ SceneDesc SceneReader::read() {
   if (scene_.objects.empty()) {
     root.fail(root.loc_of("objects"), "the scene has no objects; add an [objects.NAME] table");
   }
+  check_distance_objects(scene_);
   return std::move(scene_);
 }
 

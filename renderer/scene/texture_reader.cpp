@@ -82,21 +82,31 @@ void read_texgen(TableReader& r, TexgenDesc& texgen) {
   texgen.plane_t = r.vec4("t", texgen.plane_t, coefficient);
 }
 
-// A distance texture's keys (distance_texture.h): `point` or `plane`, the ramp over `range`
-// and the contour lines.
+// A distance texture's keys (distance_texture.h): `point`, `plane` or `object`, the ramp over
+// `range` and the contour lines.
 void read_distance(TableReader& r, TextureDesc& texture) {
   DistanceTexture::Params& d = texture.distance;
-  const bool point = r.get("point") != nullptr, plane = r.get("plane") != nullptr;
-  if (point && plane) r.fail(r.loc_of("plane"), "give 'point' or 'plane', not both");
-  if (!point && !plane) r.fail(r.loc(), "a distance texture needs 'point' or 'plane'");
+  const bool point = r.get("point") != nullptr, plane = r.get("plane") != nullptr,
+             object = r.get("object") != nullptr;
+  if (int(point) + int(plane) + int(object) > 1) {
+    r.fail(r.loc_of(object ? "object" : "plane"),
+           "give one of 'point', 'plane' and 'object', not several");
+  }
+  if (!point && !plane && !object)
+    r.fail(r.loc(), "a distance texture needs 'point', 'plane' or 'object'");
   if (point) d.point = r.vec3("point", d.point, coordinate_range());
+  if (object) {  // checked once the objects are read (check_distance_objects)
+    d.from = DistanceTexture::From::kObject;
+    texture.distance_object = r.required_string("object");
+    texture.distance_object_loc = r.loc_of("object");
+  }
   if (plane) {
     const glm::vec4 p = r.vec4("plane", d.plane, Range::closed(-1e7, 1e7));
     const std::optional<glm::vec3> n = normalized(glm::vec3(p));
     if (!n) r.fail(r.loc_of("plane"), "'plane' needs a normal [a, b, c] that is not zero");
     // d = (n . p + c) / |n|: a distance in world units whatever the plane's scale.
     const float length = glm::length(glm::vec3(p));
-    d.from_plane = true;
+    d.from = DistanceTexture::From::kPlane;
     d.plane = glm::vec4(*n, p.w / length);
   }
   d.range = r.vec2("range", d.range, Range::closed(-1e7, 1e7));

@@ -22,15 +22,28 @@ DistanceTexture::DistanceTexture(const Params& params, Filter filter)
     : params_(params), filter_(filter) {}
 
 float DistanceTexture::distance(const glm::vec3& p) const {
-  if (params_.from_plane) return glm::dot(glm::vec3(params_.plane), p) + params_.plane.w;
-  return glm::length(p - params_.point);
+  switch (params_.from) {
+    case From::kPlane:
+      return glm::dot(glm::vec3(params_.plane), p) + params_.plane.w;
+    case From::kObject:
+      return object_ ? glm::length(p - object_->closest(p)) : 0.0f;
+    case From::kPoint:
+    default:
+      return glm::length(p - params_.point);
+  }
 }
 
-glm::vec3 DistanceTexture::gradient(const glm::vec3& p) const {
-  if (params_.from_plane) return glm::vec3(params_.plane);
-  const glm::vec3 v = p - params_.point;
+float DistanceTexture::distance(const glm::vec3& p, glm::vec3& gradient) const {
+  if (params_.from == From::kPlane) {
+    gradient = glm::vec3(params_.plane);
+    return distance(p);
+  }
+  const glm::vec3 from =
+      params_.from == From::kObject ? (object_ ? object_->closest(p) : p) : params_.point;
+  const glm::vec3 v = p - from;
   const float length = glm::length(v);
-  return length > 0.0f ? v / length : glm::vec3(0.0f);
+  gradient = length > 0.0f ? v / length : glm::vec3(0.0f);
+  return length;
 }
 
 glm::vec3 DistanceTexture::ramp(float d) const {
@@ -93,8 +106,8 @@ void DistanceTexture::eval_rgb(std::span<const TextureQuery> queries,
     }
     const glm::vec3 centre =
         q.p + q.to_footprint_centre.x * q.dp_dx + q.to_footprint_centre.y * q.dp_dy;
-    const glm::vec3 g = gradient(centre);
-    const float d = distance(centre);
+    glm::vec3 g;
+    const float d = distance(centre, g);
     const double coverage =
         line_coverage(d, std::abs(glm::dot(g, q.dp_dx)), std::abs(glm::dot(g, q.dp_dy)));
     out[i] = glm::mix(ramp(d), params_.line_color, float(coverage));

@@ -1,9 +1,10 @@
 // Distance visualisation (the lecture's linear mapping "can be used to visualise distance from
 // objects; mapping of distances from laser range data"): the distance d of each point from a
-// reference point or plane, shown as a colour ramp over `range` with contour lines every
-// `interval`.
+// reference point, plane or object, shown as a colour ramp over `range` with contour lines
+// every `interval`.
 //
-// Method: d = |p - point|, or n . p + c for a plane (signed; n unit). The ramp is piecewise
+// Method: d = |p - point|, n . p + c for a plane (signed; n unit), or |p - q| for an object,
+// q the closest point of its triangles (renderer/core/closest_point.h). The ramp is piecewise
 // linear over its colours, spread evenly over range, clamped outside it. A contour line is the
 // band |d - k interval| < line_width / 2 for every integer k, drawn in line_color over the ramp.
 //   point: ramp and lines at the sample (the reference, supersampled);
@@ -19,10 +20,12 @@
 // filtered (it is smooth).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/closest_point.h"
 #include "renderer/core/named_values.h"
 #include "textures/texture.h"
 
@@ -34,8 +37,9 @@ class DistanceTexture final : public Texture {
   static constexpr Filter kReferenceFilter = Filter::kPoint;
   static const NamedValues<Filter>& filter_names();  // the default (box) first
 
+  enum class From { kPoint, kPlane, kObject };
   struct Params {
-    bool from_plane = false;
+    From from = From::kPoint;
     glm::vec3 point{0.0f};
     glm::vec4 plane{0.0f, 1.0f, 0.0f, 0.0f};  // n (unit) and c: d = n . p + c
     glm::vec2 range{0.0f, 10.0f};
@@ -45,10 +49,12 @@ class DistanceTexture final : public Texture {
     glm::vec3 line_color{0.0f};
   };
   DistanceTexture(const Params& params, Filter filter);
+  // From::kObject: the object's surface, once it is built (until then every distance is 0).
+  void set_object(std::shared_ptr<const ClosestPoint> object) { object_ = std::move(object); }
 
   void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
   bool uses_footprint() const override { return filter_ == Filter::kBox; }
-  size_t memory_bytes() const override { return 0; }
+  size_t memory_bytes() const override { return object_ ? object_->memory_bytes() : 0; }
 
   float distance(const glm::vec3& p) const;
   glm::vec3 ramp(float d) const;
@@ -57,7 +63,8 @@ class DistanceTexture final : public Texture {
   double line_coverage(double d, double wx, double wy) const;
 
  private:
-  glm::vec3 gradient(const glm::vec3& p) const;
+  // distance(p) and its gradient there (unit, or zero where it has none).
+  float distance(const glm::vec3& p, glm::vec3& gradient) const;
   // The first and second antiderivatives of the band (1 on the lines, 0 between), up to
   // constants (only their differences are read).
   double band_integral1(double d) const;
@@ -65,6 +72,7 @@ class DistanceTexture final : public Texture {
 
   Params params_;
   Filter filter_;
+  std::shared_ptr<const ClosestPoint> object_;
 };
 
 }  // namespace mapray

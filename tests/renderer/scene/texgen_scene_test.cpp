@@ -3,6 +3,7 @@
 // reference point-samples it; what a texgen feeds counts as used.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "renderer/render.h"
@@ -77,6 +78,34 @@ TEST(TexgenScene, BoxFilteredContoursAliasLessThanPointSamples) {
   };
   const double box = rmse(render("\"box\"", 1)), point = rmse(render("\"point\"", 1));
   EXPECT_LT(box, 0.7 * point) << box << " against " << point;
+}
+
+// Rings of distance from a ball's surface are the rings of distance from its centre, less its
+// radius (a multiple of the interval, so the same lines): the two frames agree to the
+// tessellation of the ball.
+TEST(TexgenScene, DistanceFromAnObjectIsFromItsSurface) {
+  const std::string scene = (test::source_dir() / "scenes/texgen/distance-sphere.toml").string();
+  auto render = [&](const std::string& from, const std::string& range) {
+    return render_scene(
+               load_scene(scene, {{"render.resolution", "[120, 68]"},
+                                  {"objects.ball.radius", "0.5"},
+                                  {"textures.rings", "{ type = \"distance\", " + from +
+                                                         ", range = " + range +
+                                                         ", interval = 0.25, line_width = 0.03 }"}}),
+               RenderOptions{})
+        .film;
+  };
+  const Image centre = render("point = [0.0, 0.6, 0.0]", "[0.5, 8.5]");
+  const Image surface = render("object = \"ball\"", "[0.0, 8.0]");
+  double sum = 0.0, spread = 0.0;
+  for (int y = 0; y < centre.height(); ++y) {
+    for (int x = 0; x < centre.width(); ++x) {
+      sum += std::pow(centre.at(x, y, 0) - surface.at(x, y, 0), 2);
+      spread += std::pow(centre.at(x, y, 0) - centre.at(0, centre.height() - 1, 0), 2);
+    }
+  }
+  EXPECT_LT(std::sqrt(sum / (120 * 68)), 0.003);
+  EXPECT_GT(std::sqrt(spread / (120 * 68)), 0.05);  // the frames are not flat
 }
 
 }  // namespace

@@ -91,7 +91,7 @@ TEST(DistanceTexture, RampSpreadsItsColoursOverTheRange) {
   EXPECT_NEAR(t.ramp(5.0f).g, 0.5f, 1e-6f);
   EXPECT_EQ(t.ramp(60.0f), glm::vec3(1.0f));  // clamped above
   // A plane's signed distance.
-  p.from_plane = true;
+  p.from = DistanceTexture::From::kPlane;
   p.plane = glm::vec4(0.0f, 1.0f, 0.0f, -1.0f);
   EXPECT_FLOAT_EQ(DistanceTexture(p, DistanceTexture::Filter::kPoint).distance({3, 0.25f, 8}),
                   -0.75f);
