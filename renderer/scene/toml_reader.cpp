@@ -244,40 +244,30 @@ double TableReader::number(std::string_view key, double fallback, Range range) {
   return node ? as_number(*node, quote(key), range) : fallback;
 }
 
-glm::vec2 TableReader::vec2(std::string_view key, glm::vec2 fallback, Range range) {
+bool TableReader::numbers(std::string_view key, int count, Range range, float* out) {
   const toml::node* node = get(key);
-  if (!node) return fallback;
-  const toml::array& array = as_array(*node, key, 2, "numbers");
-  glm::vec2 out;
-  for (int i = 0; i < 2; ++i) {
+  if (!node) return false;
+  const toml::array& array = as_array(*node, key, count, "numbers");
+  for (int i = 0; i < count; ++i) {
     const std::string what = quote(std::string(key) + "[" + std::to_string(i) + "]");
     out[i] = static_cast<float>(as_number(array[static_cast<size_t>(i)], what, range));
   }
-  return out;
+  return true;
+}
+
+glm::vec2 TableReader::vec2(std::string_view key, glm::vec2 fallback, Range range) {
+  glm::vec2 out;
+  return numbers(key, 2, range, &out.x) ? out : fallback;
 }
 
 glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback, Range range) {
-  const toml::node* node = get(key);
-  if (!node) return fallback;
-  const toml::array& array = as_array(*node, key, 3, "numbers");
   glm::vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    const std::string what = quote(std::string(key) + "[" + std::to_string(i) + "]");
-    out[i] = static_cast<float>(as_number(array[static_cast<size_t>(i)], what, range));
-  }
-  return out;
+  return numbers(key, 3, range, &out.x) ? out : fallback;
 }
 
 glm::vec4 TableReader::vec4(std::string_view key, glm::vec4 fallback, Range range) {
-  const toml::node* node = get(key);
-  if (!node) return fallback;
-  const toml::array& array = as_array(*node, key, 4, "numbers");
   glm::vec4 out;
-  for (int i = 0; i < 4; ++i) {
-    const std::string what = quote(std::string(key) + "[" + std::to_string(i) + "]");
-    out[i] = static_cast<float>(as_number(array[static_cast<size_t>(i)], what, range));
-  }
-  return out;
+  return numbers(key, 4, range, &out.x) ? out : fallback;
 }
 
 std::vector<glm::vec3> TableReader::vec3_list(std::string_view key, size_t min_count,

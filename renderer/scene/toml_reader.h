@@ -165,6 +165,9 @@ class TableReader {
   const toml::array& as_array(const toml::node& node, std::string_view key, size_t size,
                               std::string_view element) const;
   void note_key(std::string_view key);
+  // The array of `count` numbers at `key` into out (each checked against range); false when the
+  // key is absent.
+  bool numbers(std::string_view key, int count, Range range, float* out);
 
   const toml::table& table_;
   std::string name_;
