@@ -58,9 +58,15 @@ std::set<std::string> used_file_textures(const SceneDesc& scene) {
   std::set<std::string> used;
   auto note = [&](const std::string& texture) {
     const auto found = scene.textures.find(texture);
-    if (found != scene.textures.end() &&
-        (found->second.type == TextureType::kImage || found->second.type == TextureType::kVdb))
-      used.insert(texture);
+    if (found == scene.textures.end()) return;
+    const TextureType type = found->second.type;
+    if (type == TextureType::kImage || type == TextureType::kVdb) used.insert(texture);
+    // A texgen reads the texture it feeds (never another texgen).
+    if (type == TextureType::kTexgen) {
+      const auto fed = scene.textures.find(found->second.texgen.texture);
+      if (fed != scene.textures.end() && fed->second.type == TextureType::kImage)
+        used.insert(fed->first);
+    }
   };
   for (const auto& [name, object] : scene.objects) {
     note(object.displacement.texture);
@@ -68,10 +74,6 @@ std::set<std::string> used_file_textures(const SceneDesc& scene) {
     if (material == scene.materials.end()) continue;
     note(material->second.albedo.texture);
     note(material->second.bump.texture);
-    // A texgen albedo reads the image it feeds.
-    const auto albedo = scene.textures.find(material->second.albedo.texture);
-    if (albedo != scene.textures.end() && albedo->second.type == TextureType::kTexgen)
-      note(albedo->second.texgen.texture);
   }
   return used;
 }

@@ -36,6 +36,11 @@ glm::vec3 closest_on_triangle(const glm::vec3& p, const glm::vec3& a, const glm:
                               const glm::vec3& c) {
   // Which Voronoi region of the triangle p lies in: a vertex, an edge or the face.
   const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const glm::vec3 normal = glm::cross(ab, ac);
+  if (!(glm::dot(normal, normal) > 0.0f)) {  // degenerate: the closest corner will do
+    const float da = glm::length(p - a), db = glm::length(p - b), dc = glm::length(p - c);
+    return da <= db && da <= dc ? a : (db <= dc ? b : c);
+  }
   const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
   if (d1 <= 0.0f && d2 <= 0.0f) return a;
   const glm::vec3 bp = p - b;
@@ -52,7 +57,6 @@ glm::vec3 closest_on_triangle(const glm::vec3& p, const glm::vec3& a, const glm:
   if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f)
     return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const float denominator = va + vb + vc;
-  if (!(denominator > 0.0f)) return a;  // a degenerate triangle: its first corner
   return a + ab * (vb / denominator) + ac * (vc / denominator);
 }
 
@@ -69,14 +73,25 @@ ClosestPoint::ClosestPoint(const EmbreeDevice& device, std::shared_ptr<const Tri
   auto* indices = static_cast<glm::uvec3*>(
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                               sizeof(glm::uvec3), mesh_->triangles.size()));
-  device.check("allocating a closest-point query");
+  try {
+    device.check("allocating a closest-point query");
+  } catch (...) {
+    rtcReleaseGeometry(geometry);
+    rtcReleaseScene(scene_);
+    throw;
+  }
   std::copy(mesh_->positions.begin(), mesh_->positions.end(), vertices);
   std::copy(mesh_->triangles.begin(), mesh_->triangles.end(), indices);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(scene_);
-  device.check("building a closest-point query");
+  try {
+    device.check("building a closest-point query");
+  } catch (...) {
+    rtcReleaseScene(scene_);
+    throw;
+  }
 }
 
 ClosestPoint::~ClosestPoint() {

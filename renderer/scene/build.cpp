@@ -36,10 +36,15 @@ class Builder {
   void build_objects() {
     for (const auto& [name, object] : desc_.objects) build_object(object);
     for (auto& [name, texture] : baked_) bake(name, *texture);
-    for (auto& [name, texture] : distances_) measure_from_object(name, *texture);
     for (auto& [name, mirrors] : envmap_mirrors_) build_envmap(name, mirrors);
     if (!desc_.environment.map.empty())
       out_.environment = environment_map(desc_.environment.map, glm::vec3(0.0f));
+  }
+
+  // Every distance texture measured from an object, after the scene's BVH is counted (the
+  // loader refuses them as displacement heights, which are read while objects are built).
+  void measure_distances() {
+    for (auto& [name, texture] : distances_) measure_from_object(name, *texture);
   }
 
  private:
@@ -99,7 +104,7 @@ class Builder {
     }
     if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) baked_[name] = baked;
     if (auto distance = std::dynamic_pointer_cast<DistanceTexture>(texture);
-        distance && !desc_.textures.at(name).distance_object.empty())
+        distance && desc_.textures.at(name).distance.from == DistanceTexture::From::kObject)
       distances_[name] = distance;
     return texture;
   }
@@ -377,12 +382,17 @@ class Builder {
     return result;
   }
 
-  // A distance texture measured from an object, once every object's shapes exist: the
-  // closest-point query over the object's triangles (a tessellated shape's facets).
+  // The closest-point query over the object's triangles (a tessellated shape's facets), once
+  // every object's shapes exist; its bytes are its triangles and Embree's copy and BVH.
   void measure_from_object(const std::string& name, DistanceTexture& texture) {
+    const auto start = std::chrono::steady_clock::now();
     const TextureDesc& desc = desc_.textures.at(name);
     auto mesh = std::make_shared<TriangleMesh>();
     for (const auto& shape : object_shapes_[desc.distance_object]) {
+      if (!std::isfinite(shape->tessellation_error())) {
+        report_warning("texture '" + name + "': object '" + desc.distance_object +
+                       "' is measured from its control cage, not its limit surface");
+      }
       const std::shared_ptr<const TriangleMesh> part = shape->triangles();
       const auto base = static_cast<unsigned>(mesh->positions.size());
       mesh->positions.insert(mesh->positions.end(), part->positions.begin(), part->positions.end());
@@ -392,10 +402,14 @@ class Builder {
       throw SceneError(desc.distance_object_loc, "texture '" + name + "': object '" +
                                                      desc.distance_object + "' has no surface");
     }
+    const int64_t embree_before = out_.device->allocated_bytes();
     texture.set_object(std::make_shared<ClosestPoint>(*out_.device, std::move(mesh)));
-    const size_t bytes = texture.memory_bytes();
+    const int64_t embree = std::max<int64_t>(0, out_.device->allocated_bytes() - embree_before);
+    const size_t bytes = texture.memory_bytes() + size_t(embree);
     out_.structures["texture." + name].memory_bytes = bytes;
-    out_.figures[texture_name(name)].memory_bytes = bytes;
+    Figures& figures = out_.figures[texture_name(name)];
+    figures.memory_bytes = bytes;
+    figures.build_s += seconds_since(start);
   }
 
   unsigned add_object_shape(const ObjectDesc& object, std::shared_ptr<const Shape> shape,
@@ -478,7 +492,8 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   auto shapes_start = std::chrono::steady_clock::now();
   out->camera =
       std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
-  Builder(desc, *out, threads).build_objects();
+  Builder builder(desc, *out, threads);
+  builder.build_objects();
   out->build_times.shapes_s = seconds_since(shapes_start);
   out->scene->commit();
   out->build_times.bvh_s = out->scene->build_s();
@@ -486,6 +501,8 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
   out->structures["bvh"].memory_bytes = out->scene->memory_bytes();
   out->structures["bvh"].build_s = out->scene->build_s();
   share_bvh_bytes(*out);
+  // After the scene's BVH is counted, so that their own Embree bytes are theirs.
+  builder.measure_distances();
 
   for (const auto& [name, light_desc] : desc.lights) {
     auto light_start = std::chrono::steady_clock::now();

@@ -33,12 +33,27 @@
 namespace mapray {
 namespace {
 
-// Every distance texture measured from an object names one of the scene's objects.
+// Every distance texture measured from an object names one of the scene's objects, and is no
+// displacement height (heights displace a mesh before the objects it measures from exist).
 void check_distance_objects(const SceneDesc& scene) {
   std::vector<std::string> names;
   for (const auto& [name, object] : scene.objects) names.push_back(name);
+  auto from_object = [&](const std::string& texture) {
+    const auto found = scene.textures.find(texture);
+    return found != scene.textures.end() && found->second.type == TextureType::kDistance &&
+           found->second.distance.from == DistanceTexture::From::kObject;
+  };
+  for (const auto& [name, object] : scene.objects) {
+    if (from_object(object.displacement.texture)) {
+      throw SceneError(object.displacement.loc,
+                       "texture '" + object.displacement.texture +
+                           "' measures a distance from an object; it cannot displace one");
+    }
+  }
   for (const auto& [name, texture] : scene.textures) {
-    if (texture.type != TextureType::kDistance || texture.distance_object.empty()) continue;
+    if (texture.type != TextureType::kDistance ||
+        texture.distance.from != DistanceTexture::From::kObject)
+      continue;
     if (!scene.objects.count(texture.distance_object)) {
       throw SceneError(texture.distance_object_loc,
                        "no object named '" + texture.distance_object + "' in [objects]" +

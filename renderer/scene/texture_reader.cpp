@@ -99,6 +99,7 @@ void read_distance(TableReader& r, TextureDesc& texture) {
     d.from = DistanceTexture::From::kObject;
     texture.distance_object = r.required_string("object");
     texture.distance_object_loc = r.loc_of("object");
+    if (texture.distance_object.empty()) r.fail(texture.distance_object_loc, "'object' is empty");
   }
   if (plane) {
     const glm::vec4 p = r.vec4("plane", d.plane, Range::closed(-1e7, 1e7));

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/gtc/type_ptr.hpp>
+
 namespace mapray {
 
 FileLoc SourceMap::loc(const toml::source_region& region) const {
@@ -257,17 +259,17 @@ bool TableReader::numbers(std::string_view key, int count, Range range, float* o
 
 glm::vec2 TableReader::vec2(std::string_view key, glm::vec2 fallback, Range range) {
   glm::vec2 out;
-  return numbers(key, 2, range, &out.x) ? out : fallback;
+  return numbers(key, 2, range, glm::value_ptr(out)) ? out : fallback;
 }
 
 glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback, Range range) {
   glm::vec3 out;
-  return numbers(key, 3, range, &out.x) ? out : fallback;
+  return numbers(key, 3, range, glm::value_ptr(out)) ? out : fallback;
 }
 
 glm::vec4 TableReader::vec4(std::string_view key, glm::vec4 fallback, Range range) {
   glm::vec4 out;
-  return numbers(key, 4, range, &out.x) ? out : fallback;
+  return numbers(key, 4, range, glm::value_ptr(out)) ? out : fallback;
 }
 
 std::vector<glm::vec3> TableReader::vec3_list(std::string_view key, size_t min_count,

@@ -49,6 +49,7 @@ float DistanceTexture::distance(const glm::vec3& p, glm::vec3& gradient) const {
 glm::vec3 DistanceTexture::ramp(float d) const {
   const std::vector<glm::vec3>& colours = params_.ramp;
   if (colours.size() == 1) return colours[0];
+  if (std::isnan(d)) d = params_.range.x;  // no distance: the ramp's start, not undefined
   const float span = params_.range.y - params_.range.x;
   const float x = std::clamp((d - params_.range.x) / span, 0.0f, 1.0f) * float(colours.size() - 1);
   const size_t i = std::min(size_t(x), colours.size() - 2);
@@ -79,13 +80,18 @@ double DistanceTexture::band_integral2(double d) const {
 double DistanceTexture::line_coverage(double d, double wx, double wy) const {
   if (!(params_.interval > 0.0f)) return 0.0;
   const double period = params_.interval;
+  // An unbounded footprint (or distance) covers every line alike: their mean tint.
+  if (std::isinf(wx) || std::isinf(wy) || !std::isfinite(d)) return params_.line_width / period;
   // Whole periods change nothing: keep d near zero, where the antiderivatives keep their digits.
   d -= period * std::round(d / period);
-  const double a = std::max(wx, wy), b = std::min(wx, wy);
-  if (!(a >= kPointWidth * period))  // a point (or a NaN footprint): on a line or not
+  // A NaN width counts as none, so a half-broken footprint keeps its valid part.
+  const double x = std::isnan(wx) ? 0.0 : wx, y = std::isnan(wy) ? 0.0 : wy;
+  const double a = std::max(x, y), b = std::min(x, y);
+  if (!(a >= kPointWidth * period))  // a point: on a line or not
     return std::abs(d) < 0.5 * params_.line_width ? 1.0 : 0.0;
   double mean;
-  if (b < kPointWidth * period) {  // one box: a first difference of the first antiderivative
+  // The second difference loses about eps a / b of its digits: narrow ones take one box.
+  if (b < kPointWidth * std::max(a, period)) {  // one box: a first difference of F1
     mean = (band_integral1(d + 0.5 * a) - band_integral1(d - 0.5 * a)) / a;
   } else {  // two boxes' convolution: a second difference of the second antiderivative
     mean = (band_integral2(d + 0.5 * (a + b)) - band_integral2(d + 0.5 * (a - b)) -
@@ -104,8 +110,8 @@ void DistanceTexture::eval_rgb(std::span<const TextureQuery> queries,
       out[i] = glm::mix(ramp(d), params_.line_color, float(line_coverage(d, 0.0, 0.0)));
       continue;
     }
-    const glm::vec3 centre =
-        q.p + q.to_footprint_centre.x * q.dp_dx + q.to_footprint_centre.y * q.dp_dy;
+    glm::vec3 centre = q.p + q.to_footprint_centre.x * q.dp_dx + q.to_footprint_centre.y * q.dp_dy;
+    if (!std::isfinite(centre.x + centre.y + centre.z)) centre = q.p;  // a broken footprint
     glm::vec3 g;
     const float d = distance(centre, g);
     const double coverage =

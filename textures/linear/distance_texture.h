@@ -15,9 +15,9 @@
 //          antiderivative. Far away (a footprint wider than the interval) the lines fade to their
 //          mean tint, line_width / interval, instead of aliasing or vanishing. The ramp is read
 //          at the footprint's centre.
-// Known failure modes: grad d is taken at the sample, so a footprint across a point's
-// neighbourhood (where d turns) is filtered as if d were linear over it; the ramp itself is not
-// filtered (it is smooth).
+// Known failure modes: d and grad d are taken at the footprint's centre, so a footprint across
+// a point's neighbourhood (where d turns) is filtered as if d were linear over it; the ramp
+// itself is not filtered (it is smooth).
 #pragma once
 
 #include <memory>

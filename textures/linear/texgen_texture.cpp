@@ -36,19 +36,23 @@ TextureQuery TexgenTexture::mapped(const TextureQuery& query) const {
   return out;
 }
 
-void TexgenTexture::eval_rgb(std::span<const TextureQuery> queries,
-                             std::span<glm::vec3> out) const {
+template <typename Out, typename Eval>
+void TexgenTexture::eval_mapped(std::span<const TextureQuery> queries, std::span<Out> out,
+                                Eval eval) const {
+  // Per thread: the fed texture is never a texgen (the loader refuses it), so no re-entry.
   thread_local std::vector<TextureQuery> fed;
   fed.resize(queries.size());
   for (size_t i = 0; i < queries.size(); ++i) fed[i] = mapped(queries[i]);
-  fed_->eval_rgb(fed, out);
+  eval(std::span<const TextureQuery>(fed), out);
+}
+
+void TexgenTexture::eval_rgb(std::span<const TextureQuery> queries,
+                             std::span<glm::vec3> out) const {
+  eval_mapped(queries, out, [&](auto q, auto o) { fed_->eval_rgb(q, o); });
 }
 
 void TexgenTexture::eval_float(std::span<const TextureQuery> queries, std::span<float> out) const {
-  thread_local std::vector<TextureQuery> fed;
-  fed.resize(queries.size());
-  for (size_t i = 0; i < queries.size(); ++i) fed[i] = mapped(queries[i]);
-  fed_->eval_float(fed, out);
+  eval_mapped(queries, out, [&](auto q, auto o) { fed_->eval_float(q, o); });
 }
 
 }  // namespace mapray

@@ -36,9 +36,7 @@ class TexgenTexture final : public Texture {
   bool uses_footprint() const override { return fed_->uses_footprint(); }
   bool uses_object_point() const override { return space_ == Space::kObject; }
   float level(const TextureQuery& query) const override { return fed_->level(mapped(query)); }
-  glm::vec2 difference_step(const TextureQuery& query) const override {
-    return fed_->difference_step(mapped(query));
-  }
+  // difference_step stays the base one: bump mapping steps in the hit's uv, not in (s, t).
   // The texture fed is counted on its own.
   size_t memory_bytes() const override { return 0; }
 
@@ -46,6 +44,10 @@ class TexgenTexture final : public Texture {
   TextureQuery mapped(const TextureQuery& query) const;
 
  private:
+  // The fed texture's eval over the mapped queries.
+  template <typename Out, typename Eval>
+  void eval_mapped(std::span<const TextureQuery> queries, std::span<Out> out, Eval eval) const;
+
   std::shared_ptr<const Texture> fed_;
   Space space_;
   glm::vec4 plane_s_, plane_t_;

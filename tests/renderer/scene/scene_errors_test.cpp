@@ -315,6 +315,15 @@ const std::vector<BadScene>& bad_scenes() {
        5, 5, "array of 4 numbers for 's'"},
       {"distance_without_reference", "format = 1\n[textures.d]\ntype = \"distance\"\n", 2, 1,
        "needs 'point', 'plane' or 'object'"},
+      {"texgen_feeds_itself", "format = 1\n[textures.t]\ntype = \"texgen\"\ntexture = \"t\"\n", 4,
+       11, "is not a uv texture"},
+      {"distance_object_empty", "format = 1\n[textures.d]\ntype = \"distance\"\nobject = \"\"\n", 4,
+       10, "'object' is empty"},
+      {"distance_object_displaces",
+       "format = 1\n[textures.d]\ntype = \"distance\"\nobject = \"ball\"\n"
+       "[objects.slab]\ntype = \"plane\"\nmaterial = \"steel\"\n"
+       "displacement = { texture = \"d\" }\n",
+       8, 16, "cannot displace one"},
       {"distance_object_misspelt",
        "format = 1\n[textures.d]\ntype = \"distance\"\nobject = \"bal\"\n", 4, 10,
        "did you mean 'ball'"},

@@ -15,11 +15,13 @@ namespace mapray {
 namespace {
 
 // A square facing the camera under a light along the view, its stripes in `space`, moved
-// sideways by `shift` in its own plane.
-Image stripes(const std::string& space, float shift) {
+// sideways by `shift` in its own plane, the camera by `camera` along x.
+Image stripes(const std::string& space, float shift, float camera = 0.0f) {
+  const std::string c = std::to_string(camera);
   const std::string text =
-      "format = 1\n[render]\nresolution = [40, 20]\nspp = 1\n[camera]\nposition = [0, 0, 4]\n"
-      "fov = 30\n[textures.board]\ntype = \"checkerboard\"\nuv_scale = [1, 1]\nfilter = "
+      "format = 1\n[render]\nresolution = [40, 20]\nspp = 1\n[camera]\nposition = [" + c +
+      ", 0, 4]\nlook_at = [" + c +
+      ", 0, 0]\nfov = 30\n[textures.board]\ntype = \"checkerboard\"\nuv_scale = [1, 1]\nfilter = "
       "\"point\"\n[textures.lines]\ntype = \"texgen\"\ntexture = \"board\"\nspace = \"" +
       space +
       "\"\ns = [2.5, 0, 0, 0]\nt = [0, 0, 0, 0.25]\n[materials.m]\ntype = \"diffuse\"\n"
@@ -41,6 +43,10 @@ TEST(TexgenScene, EyeLinearStaysOnTheScreenObjectLinearMovesWithTheObject) {
   // The square covers the whole frame at either place; 0.37 is not a whole number of stripes.
   EXPECT_EQ(differing_pixels(stripes("eye", 0.0f), stripes("eye", 0.37f)), 0);
   EXPECT_GT(differing_pixels(stripes("object", 0.0f), stripes("object", 0.37f)), 40 * 20 / 10);
+  // The camera and the square moved together: both patterns go with the camera's frame and the
+  // object's, so neither changes (world coordinates would).
+  EXPECT_EQ(differing_pixels(stripes("eye", 0.0f), stripes("eye", 0.37f, 0.37f)), 0);
+  EXPECT_EQ(differing_pixels(stripes("object", 0.0f), stripes("object", 0.37f, 0.37f)), 0);
 }
 
 TEST(TexgenScene, ADistanceTextureIsAnApproximationAndATexgensImageIsInUse) {
@@ -86,13 +92,12 @@ TEST(TexgenScene, BoxFilteredContoursAliasLessThanPointSamples) {
 TEST(TexgenScene, DistanceFromAnObjectIsFromItsSurface) {
   const std::string scene = (test::source_dir() / "scenes/texgen/distance-sphere.toml").string();
   auto render = [&](const std::string& from, const std::string& range) {
-    return render_scene(
-               load_scene(scene, {{"render.resolution", "[120, 68]"},
-                                  {"objects.ball.radius", "0.5"},
-                                  {"textures.rings", "{ type = \"distance\", " + from +
-                                                         ", range = " + range +
-                                                         ", interval = 0.25, line_width = 0.03 }"}}),
-               RenderOptions{})
+    return render_scene(load_scene(scene, {{"render.resolution", "[120, 68]"},
+                                           {"objects.ball.radius", "0.5"},
+                                           {"textures.rings",
+                                            "{ type = \"distance\", " + from + ", range = " +
+                                                range + ", interval = 0.25, line_width = 0.03 }"}}),
+                        RenderOptions{})
         .film;
   };
   const Image centre = render("point = [0.0, 0.6, 0.0]", "[0.5, 8.5]");

@@ -77,8 +77,18 @@ TEST(DistanceTexture, FarLinesFadeToTheirMeanTint) {
   // No footprint: exactly on a line or not.
   EXPECT_EQ(t.line_coverage(2.02, 0.0, 0.0), 1.0);
   EXPECT_EQ(t.line_coverage(2.2, 0.0, 0.0), 0.0);
-  // A NaN footprint counts as none rather than NaN.
+  // A NaN footprint counts as none rather than NaN; an unbounded one reads the mean tint.
   EXPECT_EQ(t.line_coverage(2.02, std::nan(""), 0.0), 1.0);
+  EXPECT_EQ(t.line_coverage(2.02, 0.0, std::nan("")), 1.0);
+  EXPECT_NEAR(t.line_coverage(2.2, INFINITY, 0.0), 0.1, 1e-7);
+  // Through eval: a broken footprint gives a finite colour, the mean tint over the ramp.
+  TextureQuery q;
+  q.p = glm::vec3(2.2f, 0.0f, 0.0f);
+  q.dp_dx = glm::vec3(INFINITY, 0.0f, 0.0f);
+  q.to_footprint_centre = glm::vec2(0.1f, 0.0f);
+  const glm::vec3 c = t.eval(q);
+  EXPECT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z));
+  EXPECT_NEAR(c.x, 0.9f, 1e-5f);  // white ramp, 10% black lines
 }
 
 TEST(DistanceTexture, RampSpreadsItsColoursOverTheRange) {

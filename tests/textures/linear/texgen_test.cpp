@@ -69,6 +69,16 @@ TEST(Texgen, EyeCoordinatesFollowTheCamera) {
   query.dp_dx = glm::vec3(0.1f, 0.0f, 0.0f);
   moved.eval(query);
   EXPECT_NEAR(probe->last_.duv_dx.x, 0.2f, 1e-6f);
+  // A camera on +x looking back at the origin: its right is world -z, its view world -x.
+  const TexgenTexture turned(probe, TexgenTexture::Space::kEye, kS, kT,
+                             glm::lookAt(glm::vec3(5, 0, 0), glm::vec3(0), glm::vec3(0, 1, 0)));
+  TextureQuery side;
+  side.p = glm::vec3(1.0f, 0.5f, 0.25f);  // eye (-0.25, 0.5, -4)
+  side.dp_dx = glm::vec3(0.0f, 0.0f, 0.1f);
+  uv = turned.eval(side);
+  EXPECT_NEAR(uv.x, 2.0f * -0.25f + 0.5f, 1e-5f);
+  EXPECT_NEAR(uv.y, -4.0f - 1.0f, 1e-5f);
+  EXPECT_NEAR(probe->last_.duv_dx.x, -0.2f, 1e-6f);
 }
 
 }  // namespace
