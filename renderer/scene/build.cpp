@@ -22,6 +22,7 @@
 #include "renderer/shapes/embree_subdivision.h"
 #include "renderer/shapes/gltf_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/sphere.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -382,13 +383,22 @@ class Builder {
     return result;
   }
 
-  // The closest-point query over the object's triangles (a tessellated shape's facets), once
-  // every object's shapes exist; its bytes are its triangles and Embree's copy and BVH.
+  // The object's closest points, once every object's shapes exist: an analytic sphere's own,
+  // else a query over its triangles (a tessellated shape's facets), whose bytes are its
+  // triangles and Embree's copy and BVH.
   void measure_from_object(const std::string& name, DistanceTexture& texture) {
     const auto start = std::chrono::steady_clock::now();
     const TextureDesc& desc = desc_.textures.at(name);
+    const auto& shapes = object_shapes_[desc.distance_object];
+    if (shapes.size() == 1) {
+      if (const auto* sphere = dynamic_cast<const SphereShape*>(shapes[0].get())) {
+        texture.set_object(std::make_shared<SphereSurface>(sphere->center(), sphere->radius()));
+        out_.figures[texture_name(name)].build_s += seconds_since(start);
+        return;
+      }
+    }
     auto mesh = std::make_shared<TriangleMesh>();
-    for (const auto& shape : object_shapes_[desc.distance_object]) {
+    for (const auto& shape : shapes) {
       if (!std::isfinite(shape->tessellation_error())) {
         report_warning("texture '" + name + "': object '" + desc.distance_object +
                        "' is measured from its control cage, not its limit surface");

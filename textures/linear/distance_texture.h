@@ -4,7 +4,8 @@
 // every `interval`.
 //
 // Method: d = |p - point|, n . p + c for a plane (signed; n unit), or |p - q| for an object,
-// q the closest point of its triangles (renderer/core/closest_point.h). The ramp is piecewise
+// q the closest point of its surface (renderer/core/closest_point.h: an analytic sphere's own,
+// else its triangles'). The ramp is piecewise
 // linear over its colours, spread evenly over range, clamped outside it. A contour line is the
 // band |d - k interval| < line_width / 2 for every integer k, drawn in line_color over the ramp.
 //   point: ramp and lines at the sample (the reference, supersampled);
@@ -50,7 +51,7 @@ class DistanceTexture final : public Texture {
   };
   DistanceTexture(const Params& params, Filter filter);
   // From::kObject: the object's surface, once it is built (until then every distance is 0).
-  void set_object(std::shared_ptr<const ClosestPoint> object) { object_ = std::move(object); }
+  void set_object(std::shared_ptr<const ClosestSurface> object) { object_ = std::move(object); }
 
   void eval_rgb(std::span<const TextureQuery> queries, std::span<glm::vec3> out) const override;
   bool uses_footprint() const override { return filter_ == Filter::kBox; }
@@ -72,7 +73,7 @@ class DistanceTexture final : public Texture {
 
   Params params_;
   Filter filter_;
-  std::shared_ptr<const ClosestPoint> object_;
+  std::shared_ptr<const ClosestSurface> object_;
 };
 
 }  // namespace mapray

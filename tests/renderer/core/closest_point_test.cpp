@@ -39,8 +39,8 @@ TEST(ClosestPoint, OnATriangleEveryRegion) {
 TEST(ClosestPoint, OfAMeshIsTheClosestOfItsTriangles) {
   auto cube = std::make_shared<TriangleMesh>();
   for (int i = 0; i < 8; ++i)
-    cube->positions.push_back(glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f,
-                                        i & 4 ? 1.0f : -1.0f));
+    cube->positions.push_back(
+        glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
   const unsigned quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
                                 {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
   for (const auto& q : quads) {
@@ -54,12 +54,21 @@ TEST(ClosestPoint, OfAMeshIsTheClosestOfItsTriangles) {
   for (int k = 0; k < 300; ++k) {
     const glm::vec3 p(u(rng), u(rng), u(rng));
     const glm::vec3 outside = glm::max(glm::abs(p) - glm::vec3(1.0f), glm::vec3(0.0f));
-    const float inside = std::min(0.0f, glm::max(glm::abs(p).x - 1.0f,
-                                                 glm::max(glm::abs(p).y - 1.0f, glm::abs(p).z - 1.0f)));
+    const float inside = std::min(
+        0.0f, glm::max(glm::abs(p).x - 1.0f, glm::max(glm::abs(p).y - 1.0f, glm::abs(p).z - 1.0f)));
     const float expected = glm::length(outside) + std::abs(inside);  // unsigned
     EXPECT_NEAR(glm::length(query.closest(p) - p), expected, 1e-4f) << k;
   }
   EXPECT_THROW(ClosestPoint(device, std::make_shared<TriangleMesh>()), std::invalid_argument);
+}
+
+TEST(ClosestPoint, OfASphereIsOnItsSurfaceTowardsThePoint) {
+  const SphereSurface sphere(glm::vec3(1, 2, 3), 0.5f);
+  const glm::vec3 q = sphere.closest(glm::vec3(1, 2, 7));
+  EXPECT_NEAR(q.z, 3.5f, 1e-6f);
+  EXPECT_NEAR(glm::length(sphere.closest(glm::vec3(0.9f, 2.1f, 3.0f)) - glm::vec3(1, 2, 3)), 0.5f,
+              1e-6f);  // from inside
+  EXPECT_NEAR(glm::length(sphere.closest(glm::vec3(1, 2, 3)) - glm::vec3(1, 2, 3)), 0.5f, 1e-6f);
 }
 
 }  // namespace

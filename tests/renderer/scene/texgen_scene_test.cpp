@@ -91,9 +91,11 @@ TEST(TexgenScene, BoxFilteredContoursAliasLessThanPointSamples) {
 // tessellation of the ball.
 TEST(TexgenScene, DistanceFromAnObjectIsFromItsSurface) {
   const std::string scene = (test::source_dir() / "scenes/texgen/distance-sphere.toml").string();
-  auto render = [&](const std::string& from, const std::string& range) {
+  auto render = [&](const std::string& from, const std::string& range,
+                    const std::string& tessellation = "0") {
     return render_scene(load_scene(scene, {{"render.resolution", "[120, 68]"},
                                            {"objects.ball.radius", "0.5"},
+                                           {"objects.ball.tessellation", tessellation},
                                            {"textures.rings",
                                             "{ type = \"distance\", " + from + ", range = " +
                                                 range + ", interval = 0.25, line_width = 0.03 }"}}),
@@ -101,16 +103,20 @@ TEST(TexgenScene, DistanceFromAnObjectIsFromItsSurface) {
         .film;
   };
   const Image centre = render("point = [0.0, 0.6, 0.0]", "[0.5, 8.5]");
-  const Image surface = render("object = \"ball\"", "[0.0, 8.0]");
-  double sum = 0.0, spread = 0.0;
-  for (int y = 0; y < centre.height(); ++y) {
-    for (int x = 0; x < centre.width(); ++x) {
-      sum += std::pow(centre.at(x, y, 0) - surface.at(x, y, 0), 2);
-      spread += std::pow(centre.at(x, y, 0) - centre.at(0, centre.height() - 1, 0), 2);
-    }
-  }
-  EXPECT_LT(std::sqrt(sum / (120 * 68)), 0.003);
-  EXPECT_GT(std::sqrt(spread / (120 * 68)), 0.05);  // the frames are not flat
+  auto rmse = [&](const Image& image) {
+    double sum = 0.0;
+    for (int y = 0; y < centre.height(); ++y)
+      for (int x = 0; x < centre.width(); ++x)
+        sum += std::pow(centre.at(x, y, 0) - image.at(x, y, 0), 2);
+    return std::sqrt(sum / (120 * 68));
+  };
+  // The analytic ball's own surface, and an icosphere's 5 120 facets (the mesh query).
+  EXPECT_LT(rmse(render("object = \"ball\"", "[0.0, 8.0]")), 0.003);
+  EXPECT_LT(rmse(render("object = \"ball\"", "[0.0, 8.0]", "4")), 0.01);
+  const double facets = rmse(render("object = \"ball\"", "[0.0, 8.0]", "4"));
+  // A centre 5 cm off moves the rings by up to 5 cm: far more than the facets do.
+  const double off = rmse(render("point = [0.05, 0.6, 0.0]", "[0.5, 8.5]"));
+  EXPECT_GT(off, 4.0 * facets) << off << " against " << facets;
 }
 
 }  // namespace
