@@ -71,6 +71,7 @@ struct CameraDesc {
 // kVdb: a float grid read from a .vdb file (textures/solid/vdb_texture.h).
 // kTexgen: linear coordinates feeding another texture (textures/linear/texgen_texture.h).
 // kDistance: a ramp and contour lines over a distance (textures/linear/distance_texture.h).
+// kRamp: colours along u (textures/ramp_texture.h), in `ramp_colors`, `wrap` and `uv_scale`.
 enum class TextureType {
   kImage,
   kCheckerboard,
@@ -80,10 +81,11 @@ enum class TextureType {
   kSolid,
   kVdb,
   kTexgen,
-  kDistance
+  kDistance,
+  kRamp
 };
 
-// A texgen texture's keys: the texture it feeds (image, checkerboard or constant), its space
+// A texgen texture's keys: the texture it feeds (image, checkerboard, constant or ramp), its space
 // and its two planes.
 struct TexgenDesc {
   std::string texture;
@@ -133,6 +135,7 @@ struct TextureDesc {
   FileLoc vdb_grid_loc;
   VdbGrid::Sampling vdb_sampling = VdbGrid::Sampling::kTrilinear;
   TexgenDesc texgen;
+  std::vector<glm::vec3> ramp_colors;
   DistanceTexture::Params distance;
   std::string distance_object;  // From::kObject: the object's name
   FileLoc distance_object_loc;

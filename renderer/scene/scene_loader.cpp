@@ -62,7 +62,7 @@ void check_distance_objects(const SceneDesc& scene) {
   }
 }
 
-// Every texgen texture feeds a uv texture of the scene (an image, checkerboard or constant):
+// Every texgen texture feeds a uv texture of the scene (an image, checkerboard, constant or ramp):
 // not itself, another texgen or a 3D one.
 void check_texgen_references(const std::map<std::string, TextureDesc>& textures) {
   std::vector<std::string> names;
@@ -77,11 +77,11 @@ void check_texgen_references(const std::map<std::string, TextureDesc>& textures)
     }
     const TextureType type = found->second.type;
     if (type != TextureType::kImage && type != TextureType::kCheckerboard &&
-        type != TextureType::kConstant) {
+        type != TextureType::kConstant && type != TextureType::kRamp) {
       throw SceneError(texture.texgen.texture_loc,
                        "texture '" + fed +
-                           "' is not a uv texture; a texgen feeds an image, checkerboard or "
-                           "constant texture");
+                           "' is not a uv texture; a texgen feeds an image, checkerboard, "
+                           "constant or ramp texture");
     }
   }
 }

@@ -5,6 +5,7 @@
 #include "textures/checkerboard.h"
 #include "textures/constant_texture.h"
 #include "textures/image_texture.h"
+#include "textures/ramp_texture.h"
 #include "textures/sine_texture.h"
 #include "textures/solid/vdb_texture.h"
 
@@ -65,6 +66,8 @@ std::shared_ptr<Texture> make_texture(const TextureDesc& desc, const TextureCont
                                              context.eye_from_world);
     case TextureType::kDistance:
       return std::make_shared<DistanceTexture>(desc.distance, desc.distance_filter);
+    case TextureType::kRamp:
+      return std::make_shared<RampTexture>(desc.ramp_colors, desc.wrap, desc.uv_scale);
   }
   throw SceneError(desc.loc, "texture '" + desc.name + "': unknown texture type");
 }

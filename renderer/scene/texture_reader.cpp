@@ -141,7 +141,8 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
                                               {"wood", TextureType::kSolid},
                                               {"vdb", TextureType::kVdb},
                                               {"texgen", TextureType::kTexgen},
-                                              {"distance", TextureType::kDistance}});
+                                              {"distance", TextureType::kDistance},
+                                              {"ramp", TextureType::kRamp}});
   switch (texture.type) {
     case TextureType::kImage:
       texture.file = read_asset_file(r, "file", "texture", scene_dir, texture.file_loc);
@@ -204,6 +205,15 @@ TextureDesc read_texture(TableReader& r, const std::string& scene_dir) {
       break;
     case TextureType::kDistance:
       read_distance(r, texture);
+      break;
+    case TextureType::kRamp:
+      texture.ramp_colors = r.vec3_list("colors", 1, 64, Range::closed(0, 1));
+      if (texture.ramp_colors.empty())
+        r.fail(r.loc(), "a ramp needs 'colors', a list of [r, g, b] in [0, 1]");
+      texture.wrap = r.choice("wrap", WrapMode::kClamp,
+                              {{"clamp", WrapMode::kClamp},
+                               {"repeat", WrapMode::kRepeat},
+                               {"mirror", WrapMode::kMirror}});
       break;
   }
   if (texture.type != TextureType::kSolid && texture.type != TextureType::kVdb &&

@@ -315,6 +315,8 @@ const std::vector<BadScene>& bad_scenes() {
        5, 5, "array of 4 numbers for 's'"},
       {"distance_without_reference", "format = 1\n[textures.d]\ntype = \"distance\"\n", 2, 1,
        "needs 'point', 'plane' or 'object'"},
+      {"ramp_without_colors", "format = 1\n[textures.r]\ntype = \"ramp\"\n", 2, 1,
+       "a ramp needs 'colors'"},
       {"texgen_feeds_itself", "format = 1\n[textures.t]\ntype = \"texgen\"\ntexture = \"t\"\n", 4,
        11, "is not a uv texture"},
       {"distance_object_empty", "format = 1\n[textures.d]\ntype = \"distance\"\nobject = \"\"\n", 4,
