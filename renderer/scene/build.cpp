@@ -32,7 +32,10 @@ namespace {
 class Builder {
  public:
   Builder(const SceneDesc& desc, BuiltScene& out, int threads)
-      : desc_(desc), out_(out), threads_(threads) {}
+      : desc_(desc),
+        out_(out),
+        threads_(threads),
+        eye_from_world_(glm::lookAt(desc.camera.position, desc.camera.look_at, desc.camera.up)) {}
 
   void build_objects() {
     for (const auto& [name, object] : desc_.objects) build_object(object);
@@ -89,8 +92,7 @@ class Builder {
     auto start = std::chrono::steady_clock::now();
     TextureContext context;
     context.named = [this](const std::string& fed) { return texture(fed); };
-    context.eye_from_world =
-        glm::lookAt(desc_.camera.position, desc_.camera.look_at, desc_.camera.up);
+    context.eye_from_world = eye_from_world_;
     std::shared_ptr<Texture> texture = make_texture(desc_.textures.at(name), context);
     StructureStats& stats = out_.structures["texture." + name];
     stats.memory_bytes = texture->memory_bytes();
@@ -462,6 +464,7 @@ class Builder {
   std::map<std::string, std::shared_ptr<BakedSolidTexture>> baked_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> baked_users_;
   int threads_;
+  glm::mat4 eye_from_world_;  // the camera's view, a texgen's eye space
   std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
   std::map<std::string, std::shared_ptr<DistanceTexture>> distances_;  // from an object

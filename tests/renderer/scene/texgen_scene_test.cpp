@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "renderer/metrics.h"
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
@@ -75,14 +76,8 @@ TEST(TexgenScene, BoxFilteredContoursAliasLessThanPointSamples) {
         .film;
   };
   const Image reference = render("\"point\"", 64);
-  auto rmse = [&](const Image& image) {
-    double sum = 0.0;
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x)
-        for (int c = 0; c < 3; ++c) sum += std::pow(image.at(x, y, c) - reference.at(x, y, c), 2);
-    return std::sqrt(sum / (3.0 * image.width() * image.height()));
-  };
-  const double box = rmse(render("\"box\"", 1)), point = rmse(render("\"point\"", 1));
+  const double box = compare_images(render("\"box\"", 1), reference).rmse;
+  const double point = compare_images(render("\"point\"", 1), reference).rmse;
   EXPECT_LT(box, 0.7 * point) << box << " against " << point;
 }
 
