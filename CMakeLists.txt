@@ -85,7 +85,7 @@ add_link_options(-Wl,--as-needed)
 target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
 mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp textures/environment/*.cpp
-               textures/linear/*.cpp)
+               textures/linear/*.cpp textures/lightmap/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)
 # Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
 # unit); PRIVATE keeps them out of everything that links the textures.

@@ -44,6 +44,16 @@ std::vector<std::pair<std::string, double>> projector_values(const ProjectorFigu
   return {{"lit_points", double(p.lit_points)}, {"behind_fraction", p.behind_fraction}};
 }
 
+std::vector<std::pair<std::string, double>> lightmap_values(const LightMapFigures& m) {
+  return {{"luxel_size", m.luxel_size},
+          {"charts", double(m.charts)},
+          {"luxels", double(m.luxels)},
+          {"atlas_luxels", double(m.atlas_luxels)},
+          {"baked_luxels", double(m.baked_luxels)},
+          {"shadow_rays", double(m.shadow_rays)},
+          {"bake_s", m.bake_s}};
+}
+
 }  // namespace
 
 nlohmann::json figures_json(const Figures& f) {
@@ -78,6 +88,13 @@ nlohmann::json figures_json(const Figures& f) {
     json["projector"] = {{"lit_points", f.projector->lit_points},
                          {"behind_fraction", f.projector->behind_fraction}};
   }
+  if (f.lightmap) {
+    const LightMapFigures& m = *f.lightmap;
+    json["lightmap"] = {{"luxel_size", m.luxel_size},     {"charts", m.charts},
+                        {"luxels", m.luxels},             {"atlas_luxels", m.atlas_luxels},
+                        {"baked_luxels", m.baked_luxels}, {"shadow_rays", m.shadow_rays},
+                        {"bake_s", m.bake_s}};
+  }
   return json;
 }
 
@@ -102,6 +119,10 @@ std::vector<std::pair<std::string, double>> figure_columns(const Figures& f, Fig
   if (groups.projector) {
     for (auto& [name, value] : projector_values(f.projector.value_or(ProjectorFigures{})))
       columns.emplace_back("projector." + name, value);
+  }
+  if (groups.lightmap) {
+    for (auto& [name, value] : lightmap_values(f.lightmap.value_or(LightMapFigures{})))
+      columns.emplace_back("lightmap." + name, value);
   }
   return columns;
 }

@@ -48,6 +48,17 @@ struct ProjectorFigures {
   double behind_fraction = 0.0;
 };
 
+// A light map's bake (textures/lightmap/light_map.h), over the object's meshes.
+struct LightMapFigures {
+  double luxel_size = 0.0;  // the asked one, or resolution's (world units)
+  uint64_t charts = 0;
+  uint64_t luxels = 0;        // in the charts and their gutters
+  uint64_t atlas_luxels = 0;  // the atlases' (packing wastes the rest)
+  uint64_t baked_luxels = 0;  // this build's (a partial re-bake keeps the others)
+  uint64_t shadow_rays = 0;   // the bake's
+  double bake_s = 0.0;
+};
+
 struct Figures {
   // What the build made for it.
   double build_s = 0.0;
@@ -61,6 +72,7 @@ struct Figures {
   std::optional<RefinementFigures> refinement;  // a displaced object's
   std::optional<GridFigures> grid;              // a baked solid texture's
   std::optional<ProjectorFigures> projector;    // a projector light's shadow method
+  std::optional<LightMapFigures> lightmap;      // a light-mapped object's
 };
 
 // The optional groups of figures an approximation has, which a sweep's columns include (zero
@@ -70,6 +82,7 @@ struct FigureGroups {
   bool refinement = false;
   bool grid = false;
   bool projector = false;
+  bool lightmap = false;
 };
 
 // {"build_s", "memory_bytes", "extra_primitives", "light_view_rays", "warnings", "lookups": {
@@ -79,7 +92,8 @@ struct FigureGroups {
 // "visibility_rmse"}, "refinement": {"triangles", "refine_s", "displace_s", "vertex_bytes",
 // "bvh_bytes"}, "grid": {"voxel_size", "active_voxels", "leaf_nodes", "dense_bytes",
 // "lookups_per_s", "exact_per_s", "outside_fraction"}, "projector": {"lit_points",
-// "behind_fraction"}}; "lookups", "refinement", "grid" and "projector" only when measured.
+// "behind_fraction"}, "lightmap": {"luxel_size", "charts", "luxels", "atlas_luxels",
+// "baked_luxels", "shadow_rays", "bake_s"}}; the optional groups only when measured.
 nlohmann::json figures_json(const Figures& figures);
 
 // The same numbers as named columns, in that order ("lookups.mismatch_fraction", ...), with

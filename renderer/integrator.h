@@ -168,7 +168,14 @@ class Integrator {
   void shade_hits(PathWave& wave, int depth) const;
   // The direct light of every path shaded diffuse at this depth, which ends them.
   void light_diffuse_paths(PathWave& wave, int depth, RayCounts& counts, RayLog* log) const;
-  void light_batch(PathWave& wave, size_t light, int depth, ShadowQueryStats& stats) const;
+  // One light's samples and shadow queries for the lit paths `subset` names (indices into the
+  // wave's lit paths), or for all of them when it is empty.
+  void light_batch(PathWave& wave, size_t light, std::span<const uint32_t> subset, int depth,
+                   ShadowQueryStats& stats) const;
+  // Which lit paths a light map covers (the wave's lightmap); false when none is.
+  bool find_lightmaps(PathWave& wave) const;
+  // The covered paths' direct light from their maps.
+  void add_lightmaps(PathWave& wave) const;
   // Mirror paths go on (next depth) or end.
   void bounce_mirror_paths(PathWave& wave, int depth) const;
   // Adds the wave's finished samples to their pixels, in sample order.

@@ -1,6 +1,7 @@
 // The integrator's direct lighting over a wave: per light, every diffuse hit's light samples
 // are drawn and asked of the light as one span, and the samples that reach their points are
-// handed to the light's shadow technique as one span (integrator.h).
+// handed to the light's shadow technique as one span (integrator.h). A hit a light map covers
+// reads the lights the map holds from it instead of sampling them.
 #include <glm/gtc/constants.hpp>
 
 #include "renderer/integrator.h"
@@ -26,9 +27,20 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
   wave.points.resize(n);
   wave.direct.assign(n, glm::vec3(0.0f));
   for (size_t j = 0; j < n; ++j) set_shading_point(wave.hits[wave.lit[j]], wave.points[j]);
+  const bool lightmapped = find_lightmaps(wave);
   ShadowQueryStats stats;
   stats.log = log;
-  for (size_t l = 0; l < scene_.lights.size(); ++l) light_batch(wave, l, depth, stats);
+  for (size_t l = 0; l < scene_.lights.size(); ++l) {
+    if (!lightmapped) {
+      light_batch(wave, l, {}, depth, stats);
+      continue;
+    }
+    wave.sampling.clear();
+    for (uint32_t j = 0; j < n; ++j)
+      if (!wave.lightmap[j] || !wave.lightmap[j]->holds_light[l]) wave.sampling.push_back(j);
+    if (!wave.sampling.empty()) light_batch(wave, l, wave.sampling, depth, stats);
+  }
+  if (lightmapped) add_lightmaps(wave);
   counts.shadow += stats.rays;
   for (size_t j = 0; j < n; ++j) {
     PathWave::Path& path = wave.paths[wave.lit[j]];
@@ -40,19 +52,51 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
   }
 }
 
-void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQueryStats& stats) const {
+bool Integrator::find_lightmaps(PathWave& wave) const {
+  if (scene_.lightmaps.empty()) return false;
+  const size_t n = wave.lit.size();
+  wave.lightmap.assign(n, nullptr);
+  bool any = false;
+  for (size_t j = 0; j < n; ++j) {
+    const SurfaceHit& hit = wave.hits[wave.lit[j]];
+    const GeometryLightMap& map = scene_.lightmaps[hit.geometry_id];
+    if (!map.map || !map.map->covers(wave.traced[wave.lit[j]].record.prim_id, hit.geometric_normal))
+      continue;
+    wave.lightmap[j] = &map;
+    any = true;
+  }
+  return any;
+}
+
+void Integrator::add_lightmaps(PathWave& wave) const {
+  for (size_t j = 0; j < wave.lit.size(); ++j) {
+    const GeometryLightMap* map = wave.lightmap[j];
+    if (!map) continue;
+    const uint32_t i = wave.lit[j];
+    const glm::vec3 irradiance =
+        map->map->lookup(wave.traced[i].record.prim_id, wave.hits[i].position, map->filter);
+    wave.direct[j] += wave.shading[i].albedo * kInvPi * irradiance;  // Lambertian
+  }
+}
+
+void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t> subset, int depth,
+                             ShadowQueryStats& stats) const {
   const Light& light = *scene_.lights[l];
   const ShadowTechnique& shadow = light.shadow();
-  const size_t n = wave.lit.size();
+  const bool all = subset.empty();
+  const size_t n = all ? wave.lit.size() : subset.size();
+  // The lit path (index into lit) of the batch's s-th point.
+  const auto lit_index = [&](size_t s) { return all ? s : size_t(subset[s]); };
   const size_t count = static_cast<size_t>(light.sample_count());
   // Every path draws its samples in sample order from its own stream.
   wave.light_queries.resize(n * count);
   wave.answers.resize(n * count);
-  for (size_t j = 0; j < n; ++j) {
+  for (size_t s = 0; s < n; ++s) {
+    const size_t j = lit_index(s);
     PathWave::Path& path = wave.paths[wave.lit[j]];
     const glm::vec3& p = wave.hits[wave.lit[j]].position;
     for (size_t k = 0; k < count; ++k) {
-      LightQuery& query = wave.light_queries[j * count + k];  // in place: no copy to stall on
+      LightQuery& query = wave.light_queries[s * count + k];  // in place: no copy to stall on
       query.p = p;
       query.index = static_cast<int>(k);
       query.u = path.rng.next_2d();
@@ -60,10 +104,10 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   }
   if (light.uses_footprint()) {
     wave.light_footprints.resize(n * count);
-    for (size_t j = 0; j < n; ++j) {
-      const LightFootprint footprint{wave.hits[wave.lit[j]].dp,
-                                     footprint_offset(wave, wave.lit[j], depth, true)};
-      std::fill_n(wave.light_footprints.begin() + j * count, count, footprint);
+    for (size_t s = 0; s < n; ++s) {
+      const size_t i = wave.lit[lit_index(s)];
+      const LightFootprint footprint{wave.hits[i].dp, footprint_offset(wave, i, depth, true)};
+      std::fill_n(wave.light_footprints.begin() + s * count, count, footprint);
     }
     light.sample_with_footprints(wave.light_queries, wave.light_footprints, wave.answers);
   } else {
@@ -77,11 +121,12 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   wave.request_owner.resize(n * count);
   wave.request_samples.resize(n * count);
   size_t requests = 0;
-  for (size_t j = 0; j < n; ++j) {
+  for (size_t s = 0; s < n; ++s) {
+    const size_t j = lit_index(s);
     const SurfaceHit& hit = wave.hits[wave.lit[j]];
     int32_t shared = -1;
     for (size_t k = 0; k < count; ++k) {
-      const size_t q = j * count + k;
+      const size_t q = s * count + k;
       wave.request[q] = -1;
       if (!sample_reaches(wave.answers[q], hit.geometric_normal, hit.shading_normal,
                           wave.cos_shading[q]))
@@ -103,7 +148,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
     // point): the requests are the points themselves; otherwise a copy of each one's point.
     const bool one_per_point = count == 1 || !shadow.uses_light_sample();
     std::span<const ShadingPoint> points(wave.points);
-    if (!(one_per_point && requests == n)) {
+    if (!(one_per_point && requests == n && all)) {
       wave.request_points.resize(requests);
       for (size_t r = 0; r < requests; ++r)
         wave.request_points[r] = wave.points[wave.request_owner[r]];
@@ -113,13 +158,14 @@ void Integrator::light_batch(PathWave& wave, size_t l, int depth, ShadowQuerySta
   }
 
   const size_t lights = scene_.lights.size();
-  for (size_t j = 0; j < n; ++j) {
+  for (size_t s = 0; s < n; ++s) {
+    const size_t j = lit_index(s);
     const Shading& shading = wave.shading[wave.lit[j]];
     const glm::vec3 brdf = shading.albedo * kInvPi;  // Lambertian
     float visible = 0.0f;
     int reachable = 0;
     for (size_t k = 0; k < count; ++k) {
-      const size_t q = j * count + k;
+      const size_t q = s * count + k;
       if (wave.request[q] < 0) continue;
       const float v = wave.visible[static_cast<size_t>(wave.request[q])];
       ++reachable;

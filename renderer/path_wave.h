@@ -15,6 +15,7 @@
 #include "renderer/core/surface_hit.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
+#include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {
@@ -66,6 +67,10 @@ struct PathWave {
   std::vector<ShadingPoint> request_points;
   std::vector<LightSample> request_samples;
   std::vector<float> visible;
+  // Light maps: per lit path, the map that covers its hit (or null); per light, the lit paths
+  // (indices into lit) that sample it because no map holds it for them.
+  std::vector<const GeometryLightMap*> lightmap;
+  std::vector<uint32_t> sampling;
 };
 
 }  // namespace mapray

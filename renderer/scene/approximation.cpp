@@ -265,6 +265,32 @@ void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
 
 }  // namespace
 
+std::string lightmap_name(const std::string& object) {
+  return "objects." + object + ".lightmap";
+}
+
+namespace {
+
+// A light map stands for the lights it holds, sampled per shading point: its reference drops
+// the map.
+void declare_lightmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, object] : scene.objects) {
+    const LightMapDesc& map = object.lightmap;
+    if (!map.enabled) continue;
+    const std::string size = map.luxel_size > 0.0f
+                                 ? "luxel_size = " + format_number(map.luxel_size)
+                                 : "resolution = " + std::to_string(map.resolution);
+    out.push_back({lightmap_name(name),
+                   size + ", samples = " + std::to_string(map.samples) + ", " +
+                       setting("filter", LightMap::filter_names(), map.filter),
+                   "its lights sampled per shading point (no light map)", false, true, false,
+                   [name](SceneDesc& s) { s.objects.at(name).lightmap.enabled = false; }});
+    out.back().has_lightmap = true;
+  }
+}
+
+}  // namespace
+
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;
   declare_shadows(scene, out);
@@ -274,6 +300,7 @@ std::vector<Approximation> approximations(const SceneDesc& scene) {
   declare_bumps(scene, out);
   declare_mesh_textures(scene, out);
   declare_displacements(scene, out);
+  declare_lightmaps(scene, out);
   return out;
 }
 

@@ -34,9 +34,11 @@ struct Approximation {
   bool has_grid = false;
   // Whether it is a projector's shadow method (Figures::projector).
   bool has_projector = false;
+  // Whether it is a light map (Figures::lightmap).
+  bool has_lightmap = false;
 
   FigureGroups figure_groups() const {
-    return {has_lookups, has_refinement, has_grid, has_projector};
+    return {has_lookups, has_refinement, has_grid, has_projector, has_lightmap};
   }
 };
 
@@ -52,6 +54,7 @@ std::string object_textures_name(const std::string& object);
 std::string displacement_name(const std::string& object);
 std::string bump_name(const std::string& material);
 std::string envmap_name(const std::string& envmap);
+std::string lightmap_name(const std::string& object);
 
 // The scene with every approximation in use swapped for its reference, or with `only` that
 // one (UsageError naming the choices when no approximation has that name). Samples per pixel:

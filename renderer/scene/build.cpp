@@ -14,6 +14,7 @@
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/environment_capture.h"
+#include "renderer/scene/lightmap_build.h"
 #include "renderer/scene/texture_bake.h"
 #include "renderer/scene/texture_factory.h"
 #include "renderer/scene/toml_reader.h"
@@ -49,6 +50,10 @@ class Builder {
   // loader refuses them as displacement heights, which are read while objects are built).
   void measure_distances() {
     for (auto& [name, texture] : distances_) measure_from_object(name, *texture);
+  }
+
+  const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& object_shapes() const {
+    return object_shapes_;
   }
 
  private:
@@ -493,7 +498,8 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
   return Camera(Camera::Projection::kOrthographic, frame, desc.height, width, height);
 }
 
-std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
+std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
+                                        LightMapHistory* history) {
   auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<BuiltScene>();
   out->render = desc.render;
@@ -553,6 +559,9 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads) {
     out->lights.push_back(std::move(light));
   }
   out->build_times.shadows_s = seconds_since(shadows_start);
+  auto lightmaps_start = std::chrono::steady_clock::now();
+  build_lightmaps(desc, builder.object_shapes(), threads, *out, history);
+  out->build_times.lightmaps_s = seconds_since(lightmaps_start);
   out->build_s = seconds_since(start);
   return out;
 }

@@ -17,10 +17,18 @@
 #include "renderer/materials/material.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_desc.h"
+#include "renderer/scene/lightmap_history.h"
 #include "textures/environment/environment_map.h"
 #include "textures/texture.h"
 
 namespace mapray {
+
+// A mesh's light map: its irradiance stands for the lights it holds wherever it covers a hit.
+struct GeometryLightMap {
+  std::shared_ptr<const LightMap> map;  // null: the geometry has none
+  std::vector<uint8_t> holds_light;     // by index into BuiltScene::lights
+  LightMap::Filter filter = LightMap::Filter::kBilinear;
+};
 
 struct BuiltScene {
   std::unique_ptr<EmbreeDevice> device;
@@ -30,6 +38,8 @@ struct BuiltScene {
   std::vector<int> geometry_material;                // by Embree geometry ID: index into materials
   std::vector<std::shared_ptr<const Material>> materials;
   std::vector<std::unique_ptr<Light>> lights;
+  // By Embree geometry ID; empty when no object has a light map.
+  std::vector<GeometryLightMap> lightmaps;
   RenderDesc render;
   // What camera and mirror rays see when they leave the scene ([environment]); null: the
   // background colour.
@@ -45,14 +55,17 @@ struct BuiltScene {
   std::map<std::string, std::shared_ptr<const GridTexture>> grid_textures;
   double build_s = 0.0;
   // Where build_s went: the Embree device, the shapes (meshes made, placed and handed to
-  // Embree), Embree's BVH build (rtcCommitScene), and every light's shadow technique.
+  // Embree), Embree's BVH build (rtcCommitScene), every light's shadow technique, and the light maps.
   struct Times {
-    double device_s = 0.0, shapes_s = 0.0, bvh_s = 0.0, shadows_s = 0.0;
+    double device_s = 0.0, shapes_s = 0.0, bvh_s = 0.0, shadows_s = 0.0, lightmaps_s = 0.0;
   } build_times;
 };
 
 // Throws SceneError for assets that turn out unreadable, RuntimeFailure for Embree errors.
-std::unique_ptr<BuiltScene> build_scene(const SceneDesc& scene, int threads);
+// With `history`, light maps re-bake only what its changed lights can reach (or, with
+// Rebake::kNone, keep its maps as they are), and it receives this build's maps.
+std::unique_ptr<BuiltScene> build_scene(const SceneDesc& scene, int threads,
+                                        LightMapHistory* history = nullptr);
 
 Camera make_camera(const CameraDesc& desc, int width, int height);
 

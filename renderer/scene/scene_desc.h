@@ -21,6 +21,7 @@
 #include "textures/environment/environment_map.h"
 #include "textures/linear/distance_texture.h"
 #include "textures/linear/texgen_texture.h"
+#include "textures/lightmap/light_map.h"
 #include "textures/sine_texture.h"
 #include "textures/solid/baked_solid.h"
 #include "textures/solid/procedural_solid.h"
@@ -248,6 +249,18 @@ struct DisplacementDesc {
   FileLoc loc;
 };
 
+// An object's light map (textures/lightmap/light_map.h); `enabled` false for none. The luxel
+// size is luxel_size when given, else the object's largest extent over `resolution`.
+struct LightMapDesc {
+  bool enabled = false;
+  float luxel_size = 0.0f;  // world units; 0: from resolution
+  int resolution = 0;
+  std::vector<std::string> lights;  // the lights it holds, in the scene's order; all by default
+  int samples = 4;                  // per luxel side: samples^2 points per luxel
+  LightMap::Filter filter = LightMap::Filter::kBilinear;
+  FileLoc loc;
+};
+
 struct ObjectDesc {
   std::string name;
   const ShapeType* type = nullptr;         // shape_types() (renderer/shapes/shape_desc.h)
@@ -256,6 +269,7 @@ struct ObjectDesc {
   FileLoc material_loc;
   TransformDesc transform;
   DisplacementDesc displacement;
+  LightMapDesc lightmap;
   // True (a displaced object): shadows come from its undisplaced surface, while rays from the
   // camera see the displaced one; set by with_undisplaced_shadows, never by the scene file.
   bool undisplaced_shadows = false;
@@ -291,6 +305,8 @@ struct SceneDesc {
 };
 
 // Caps on sizes so a typo cannot ask for terabytes.
+inline constexpr double kMaxLightMapLuxels = double(1 << 24);  // per object: 192 MiB of floats
+inline constexpr int kMaxLightMapSamples = 64;                  // per luxel side
 inline constexpr int kMaxResolution = 16384;
 inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxDepth = 64;

@@ -25,6 +25,7 @@
 #include "renderer/lights/light_reader.h"
 #include "renderer/materials/material_reader.h"
 #include "renderer/scene/envmap_reader.h"
+#include "renderer/scene/lightmap_reader.h"
 #include "renderer/scene/texture_reader.h"
 #include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
@@ -372,6 +373,14 @@ ObjectDesc SceneReader::read_object(TableReader& r) const {
   object.transform = read_transform(r, object.type);
   if (std::optional<TableReader> displacement = r.table("displacement"))
     object.displacement = read_displacement(*displacement);
+  if (std::optional<TableReader> lightmap = r.table("lightmap")) {
+    object.lightmap = read_lightmap(*lightmap, scene_.lights, *object.type);
+    if (!object.displacement.texture.empty()) {
+      r.fail(object.lightmap.loc,
+             "a light map lies on the surface as built, and a displacement map moves it; give "
+             "the object one or the other");
+    }
+  }
   ShapeReading reading{r, object.transform, scene_.dir};
   object.shape = object.type->read(reading);
   r.finish();

@@ -1,0 +1,63 @@
+// A light map: the direct irradiance over a mesh, baked into the luxels of its atlas
+// (lightmap_atlas.h), read back at a hit instead of sampling the lights it covers. A light-mapped
+// diffuse surface returns albedo / pi times the irradiance read (the lecture's light map, which
+// "simulates the effect of a local light source; can be pre-computed and dynamically adapted").
+//
+// Reading: bilinear over the four luxels around the point, or bicubic (Catmull-Rom over sixteen,
+// clamped at zero where it overshoots); both stay inside the chart's gutter.
+// Known failure modes: light that changes faster than a luxel (a shadow's edge) is blurred over
+// it; a luxel straddles whatever meets the surface along it, so a wall standing on a floor leaks
+// the light of one side under it to the other; a map baked for lights that have since moved is
+// stale; only the chart's front side (its normal's) is stored, and its normal is the geometric
+// one (a bump or normal map's shading normal is not seen by the map).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/core/named_values.h"
+#include "textures/lightmap/lightmap_atlas.h"
+
+namespace mapray {
+
+class LightMap {
+ public:
+  enum class Filter { kBilinear, kBicubic };
+  static const NamedValues<Filter>& filter_names();  // the default (bilinear) first
+
+  explicit LightMap(LightMapAtlas atlas);
+
+  const LightMapAtlas& atlas() const { return atlas_; }
+  // The atlas's luxels row by row (W/m^2, zero outside every chart).
+  std::vector<glm::vec3>& irradiance() { return irradiance_; }
+  const std::vector<glm::vec3>& irradiance() const { return irradiance_; }
+  glm::vec3& luxel(const LightMapChart& chart, int x, int y) {
+    return irradiance_[index(chart, x, y)];
+  }
+  size_t index(const LightMapChart& chart, int x, int y) const {
+    return size_t(chart.corner.y + y) * size_t(atlas_.width()) + size_t(chart.corner.x + x);
+  }
+
+  // Whether the map holds the light at a hit on `triangle` whose geometric normal (facing the
+  // ray that found it) is n: the triangle has a chart and the ray met its front side.
+  bool covers(uint32_t triangle, const glm::vec3& n) const {
+    const uint32_t chart = atlas_.chart_of(triangle);
+    return chart != LightMapAtlas::kNoChart && glm::dot(atlas_.charts()[chart].normal, n) > 0.0f;
+  }
+  // The irradiance at world point p of `triangle` (covers() must hold).
+  glm::vec3 lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const;
+  size_t memory_bytes() const {
+    return irradiance_.size() * sizeof(glm::vec3) + atlas_.memory_bytes();
+  }
+
+ private:
+  glm::vec3 tap(const LightMapChart& chart, int x, int y) const;
+
+  LightMapAtlas atlas_;
+  std::vector<glm::vec3> irradiance_;
+};
+
+}  // namespace mapray
