@@ -8,6 +8,7 @@
 
 #include "renderer/core/image.h"
 #include "renderer/figures.h"
+#include "renderer/scene/lightmap_history.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -20,6 +21,8 @@ struct RenderOptions {
   bool light_queries = false;
   // A scene estimated to hold more (memory_budget.h) is refused before it is built; 0: none.
   uint64_t max_memory_bytes = 0;
+  // A frame sequence's light maps, carried from one render to the next (lightmap_history.h).
+  LightMapHistory* lightmaps = nullptr;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name

@@ -212,11 +212,11 @@ void write_csv_header(std::ostream& csv, const Columns& columns) {
   csv << "\n";
 }
 
-void write_csv_row(std::ostream& csv, const Columns& columns, const std::vector<size_t>& choice,
-                   double time_s, const RenderResult& approx, const Comparison& comparison) {
-  for (size_t i = 0; i < columns.varies.size(); ++i) {
-    csv << csv_field(columns.varies[i].values[choice[i]]) << ",";
-  }
+// One configuration's row; `settings`: its value of each varied path.
+void write_csv_row(std::ostream& csv, const Columns& columns,
+                   const std::vector<std::string>& settings, double time_s,
+                   const RenderResult& approx, const Comparison& comparison) {
+  for (const std::string& setting : settings) csv << csv_field(setting) << ",";
   csv << format_number(time_s, "%.6f") << "," << approx.total_memory_bytes() << ","
       << format_number(comparison.image.rmse, "%.9g") << ","
       << format_number(comparison.image.psnr_db, "%.6f") << ","
@@ -373,7 +373,10 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
     const RenderResult approx = render_scene(scene, render);
     const Comparison comparison = compare_renders(approx, reference, options.region);
     const double time_s = best_time(scene, render, options.repeats, approx);
-    write_csv_row(csv, columns, configurations.choices[n], time_s, approx, comparison);
+    std::vector<std::string> settings;
+    for (size_t i = 0; i < varies.size(); ++i)
+      settings.push_back(varies[i].values[configurations.choices[n][i]]);
+    write_csv_row(csv, columns, settings, time_s, approx, comparison);
     if (options.log) {
       *options.log << "sweep: [" << n + 1 << "/" << count << "] "
                    << describe(varies, configurations.choices[n]) << ": "
@@ -381,6 +384,15 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
                    << format_number(comparison.image.rmse, "%.4g") << ", ssim "
                    << format_number(comparison.image.ssim, "%.4f") << "\n";
     }
+  }
+
+  if (options.reference_row) {
+    // The ground truth's own cost, beside what approximates it (its error is zero by definition).
+    render.light_queries = false;
+    render.progress_label = "reference";
+    const double time_s = best_time(reference_scene, render, options.repeats, reference);
+    write_csv_row(csv, columns, std::vector<std::string>(varies.size(), "reference"), time_s,
+                  reference, compare_renders(reference, reference, options.region));
   }
 
   SweepResult result;

@@ -31,6 +31,9 @@ struct SweepOptions {
   std::optional<PixelRegion> region;  // metrics over these pixels only
   int repeats = 1;                    // time_s is the best of this many renders
   std::optional<std::string> only;    // as CompareOptions::only
+  // Also a last row for the reference itself (every varied path "reference"): its time and
+  // memory beside the configurations'.
+  bool reference_row = false;
   RenderOptions render;
   std::ostream* log = nullptr;  // one line per configuration, when set
 };

@@ -664,6 +664,40 @@ def terrain_geometry(cells=64, size=8.0):
     return positions, normals, indices
 
 
+def box_faces(lower, upper, inward=False):
+    """The six faces of an axis-aligned box as separate quads (each face its own four vertices,
+    as a light map charts it), wound outwards, or inwards for a room's shell."""
+    (x0, y0, z0), (x1, y1, z1) = lower, upper
+    faces = [  # each counter-clockwise seen from outside
+        [(x1, y0, z0), (x1, y1, z0), (x1, y1, z1), (x1, y0, z1)],  # +x
+        [(x0, y0, z1), (x0, y1, z1), (x0, y1, z0), (x0, y0, z0)],  # -x
+        [(x0, y1, z0), (x0, y1, z1), (x1, y1, z1), (x1, y1, z0)],  # +y
+        [(x0, y0, z1), (x0, y0, z0), (x1, y0, z0), (x1, y0, z1)],  # -y
+        [(x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)],  # +z
+        [(x1, y0, z0), (x0, y0, z0), (x0, y1, z0), (x1, y1, z0)],  # -z
+    ]
+    if inward:
+        faces = [list(reversed(f)) for f in faces]
+    return faces
+
+
+def quake_room_geometry():
+    """A Quake-like room, 10 x 4 x 10 m, its shell facing inwards, with two crates, a pillar
+    from floor to ceiling and a thin partition wall (0.1 m) standing on the floor: the wall
+    light maps leak under. One mesh, every face a separate quad."""
+    quads = box_faces((-5.0, 0.0, -5.0), (5.0, 4.0, 5.0), inward=True)
+    quads += box_faces((-2.5, 0.0, -1.5), (-1.5, 1.0, -0.5))   # crate
+    quads += box_faces((1.1, 0.0, 1.1), (1.9, 0.8, 1.9))       # small crate
+    quads += box_faces((-0.3, 0.0, -2.8), (0.3, 4.0, -2.2))    # pillar
+    quads += box_faces((2.5, 0.0, -1.05), (5.0, 2.5, -0.95))   # thin partition
+    positions, indices = [], []
+    for quad in quads:
+        base = len(positions)
+        positions += quad
+        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+    return positions, indices
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "assets")
@@ -690,6 +724,8 @@ def main():
     write("terrain_like.gltf", plain_mesh_gltf("terrain", positions, indices, normals))
     write("stripes_256.png", png_bytes(256, 4, stripes()))
     write("normal_tile.gltf", normal_tile_gltf(png_bytes(128, 128, dome_normals(128))))
+    positions, indices = quake_room_geometry()
+    write("quake_room.gltf", plain_mesh_gltf("quake_room", positions, indices))
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@
 #include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
 #include "renderer/frame.h"
+#include "renderer/frames.h"
 #include "renderer/heatmap.h"
 #include "renderer/homework.h"
 #include "renderer/memory_budget.h"
@@ -157,6 +158,9 @@ struct Arguments {
   int sweep_repeats = 1;
   bool thread_scaling = false;
   bool error_sources = false;
+  bool reference_row = false;
+  std::string frames, rebake = "partial";
+  bool frame_reference = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
 };
 
@@ -172,6 +176,16 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.render->add_option("--spp", a.spp, "Samples per pixel (overrides render.spp)")
       ->check(CLI::Range(1, kMaxSpp));
   c.render->add_option("--lod-png", a.lod_png, "Also write the mip level AOV in false colour");
+  c.render->add_option("--frames", a.frames,
+                       "Render a sequence: FILE has a frame per line, PATH=VALUE edits separated "
+                       "by ';'; -o is then a folder (frame_NNNN.exr and frames.json)");
+  c.render
+      ->add_option("--rebake", a.rebake,
+                   "With --frames, what a light map re-bakes when only lights change: partial "
+                   "(the luxels they reach; default), full, or none (stale maps)")
+      ->check(CLI::IsMember({"partial", "full", "none"}));
+  c.render->add_flag("--frame-reference", a.frame_reference,
+                     "With --frames, also render each frame's reference and report its error");
   a.common.add_to(*c.render);
 
   c.compare = app.add_subcommand(
@@ -194,6 +208,8 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.compare->add_flag("--error-sources", a.error_sources,
                       "Also render the reference with shadows from the undisplaced surfaces and "
                       "report the error's shares: silhouettes, self-shadowing, the rest");
+  c.sweep->add_flag("--reference-row", a.reference_row,
+                    "Also time the reference and write it as the last row");
   c.sweep
       ->add_option("--repeats", a.sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
@@ -261,6 +277,7 @@ int run_sweep_command(const Arguments& a) {
   if (!a.region.empty()) options.region = parse_region(a.region);
   options.repeats = a.sweep_repeats;
   options.only = a.only;
+  options.reference_row = a.reference_row;
   options.render = a.common.render_options("sweep");
   if (!a.common.quiet) options.log = &std::cout;
   SweepResult result = run_sweep(a.scene_path, a.common.overrides(), parsed, options);
@@ -277,6 +294,22 @@ int run_homework_command(const Arguments& a) {
   options.threads = resolve_threads(a.common.render_options("homework").threads);
   const std::string table = run_homework(options);
   if (!a.common.quiet) std::printf("%s-> %s/homework.md\n", table.c_str(), a.output.c_str());
+  return 0;
+}
+
+int run_frames_command(const Arguments& a) {
+  if (a.output.empty()) throw UsageError("--frames needs -o, the folder the frames go in");
+  if (!a.lod_png.empty()) throw UsageError("--lod-png writes one frame's; it does not take --frames");
+  FramesOptions options;
+  options.frames_file = a.frames;
+  options.out_dir = a.output;
+  options.rebake = value_of(rebake_names(), a.rebake);
+  options.reference = a.frame_reference;
+  options.render = a.common.render_options("render");
+  std::vector<Override> overrides = a.common.overrides();
+  if (a.spp) overrides.push_back({"render.spp", std::to_string(*a.spp)});
+  const std::string summary = run_frames(a.scene_path, overrides, options);
+  if (!a.common.quiet) std::printf("%s-> %s/frames.json\n", summary.c_str(), a.output.c_str());
   return 0;
 }
 
@@ -304,7 +337,12 @@ int run_command(const Commands& c, const Arguments& a) {
     // Every command but bench may write images (bake writes captured environment maps): a
     // missing image-file module is found before the work, not after it.
     if (!*c.bench) image_file::module();
-    if (*c.render) return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
+    if (*c.render && !a.frames.empty()) return run_frames_command(a);
+    if (*c.render) {
+      if (a.rebake != "partial" || a.frame_reference)
+        throw UsageError("--rebake and --frame-reference need --frames");
+      return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
+    }
     if (*c.compare) return run_compare_command(a);
     if (*c.sweep) return run_sweep_command(a);
     if (*c.homework) return run_homework_command(a);

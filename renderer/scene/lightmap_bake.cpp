@@ -1,6 +1,9 @@
 #include "renderer/scene/lightmap_bake.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <optional>
 #include <chrono>
 #include <string>
 
@@ -55,13 +58,13 @@ class LuxelBaker {
     }
   }
 
-  // The mean irradiance over the luxel's points.
-  glm::vec3 irradiance(const LightMapChart& chart, size_t luxel, std::span<const glm::vec3> at,
-                       ShadowQueryStats& stats) const {
+  // Light l's mean irradiance over the luxel's points, from its own stream.
+  glm::vec3 irradiance(const LightMapChart& chart, size_t luxel, size_t l,
+                       std::span<const glm::vec3> at, ShadowQueryStats& stats) const {
+    const Light& light = *lights_[l];
+    const ShadowTechnique& shadow = light.shadow();
+    Rng rng(luxel, light_stream(light.name()), kLuxelSeed);
     const glm::vec3 n = chart.normal;
-    std::vector<Rng> streams(lights_.size());
-    for (size_t l = 0; l < lights_.size(); ++l)
-      streams[l] = Rng(luxel, light_stream(lights_[l]->name()), kLuxelSeed);
     glm::vec3 sum(0.0f);
     for (const glm::vec3& q : at) {
       ShadingPoint point;
@@ -70,18 +73,13 @@ class LuxelBaker {
       point.geometry_id = settings_.geometry_id;
       point.spawn_offset = spawn_offset(q, 0.0f);
       point.view_origin = settings_.view_origin;
-      for (size_t l = 0; l < lights_.size(); ++l) {
-        const Light* light = lights_[l];
-        Rng& rng = streams[l];
-        const ShadowTechnique& shadow = light->shadow();
-        visit_reaching_samples(
-            *light, q, n, n, [&] { return rng.next_2d(); },
-            [&](const LightAnswer& answer, float cosine) {
-              const float v = shadow.visibility(point, answer.sample, stats);
-              if (v > 0.0f) sum += answer.weight * (cosine * v);
-              return true;
-            });
-      }
+      visit_reaching_samples(
+          light, q, n, n, [&] { return rng.next_2d(); },
+          [&](const LightAnswer& answer, float cosine) {
+            const float v = shadow.visibility(point, answer.sample, stats);
+            if (v > 0.0f) sum += answer.weight * (cosine * v);
+            return true;
+          });
     }
     return sum / float(at.size());
   }
@@ -92,24 +90,116 @@ class LuxelBaker {
   const LightMapBakeSettings& settings_;
 };
 
-// Whether `light` may add anything at q on a surface facing n. A light of one sample (point,
-// spot, direction) reaches q from one direction whatever the jitter; an area light's reach is
-// whether q lies in front of it, which no jitter changes either.
-bool may_light(const Light& light, const glm::vec3& q, const glm::vec3& n) {
-  const LightAnswer answer = light.sample_one(q, 0, glm::vec2(0.5f));
-  if (!answer.reached) return false;
-  return light.sample_count() > 1 || glm::dot(n, answer.sample.wi) > 0.0f;
-}
+// Where a light can add anything, from what shadow techniques know of it (shadow_light()): it
+// says no only where its light provably adds exactly nothing, so that a luxel it cannot reach
+// keeps the value a full re-bake would give it.
+class LightReach {
+ public:
+  explicit LightReach(const Light& light) : light_(light.shadow_light()) {}
 
-bool may_change(const LightMapRebake& rebake, const glm::vec3& n,
-                std::span<const glm::vec3> points) {
-  for (const glm::vec3& q : points) {
-    for (const Light* light : rebake.before)
-      if (may_light(*light, q, n)) return true;
-    for (const Light* light : rebake.after)
-      if (may_light(*light, q, n)) return true;
+  // Whether it can light the chart's plane at all: a light behind the plane (its position, all
+  // of an area's corners, or a direction along it) gives every point of it a cosine <= 0; an
+  // area light the whole chart lies behind cannot reach it either.
+  bool may_light(const LightMapChart& chart) const {
+    const glm::vec3& n = chart.normal;
+    if (light_.directional) return glm::dot(n, -light_.direction) > -kCosineMargin;
+    const float scale = 1.0f + max_abs(light_.position) + max_abs(chart.origin);
+    const float margin = kPlaneMargin * scale;
+    if (!light_.has_area()) return glm::dot(n, light_.position - chart.origin) > -margin;
+    bool light_in_front = false, chart_in_front = false;
+    for (const glm::vec2 s : {glm::vec2(-0.5f), glm::vec2(0.5f, -0.5f), glm::vec2(-0.5f, 0.5f),
+                              glm::vec2(0.5f)}) {
+      const glm::vec3 corner = light_.position + s.x * light_.edge_u + s.y * light_.edge_v;
+      light_in_front |= glm::dot(n, corner - chart.origin) > -margin;
+    }
+    for (const glm::vec2 s : {glm::vec2(0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f),
+                              glm::vec2(1.0f)}) {
+      const glm::vec3 corner =
+          chart.origin + s.x * chart.extent.x * chart.axis_u + s.y * chart.extent.y * chart.axis_v;
+      chart_in_front |= glm::dot(light_.direction, corner - light_.position) > -margin;
+    }
+    return light_in_front && chart_in_front;
   }
-  return false;
+  // Whether it can reach a point within radius of centre: not outside a spot's cone.
+  bool may_reach(const glm::vec3& centre, float radius) const {
+    if (!light_.has_cone()) return true;
+    const glm::vec3 v = centre - light_.position;
+    const float d = glm::length(v);
+    if (!(d > radius)) return true;
+    const float angle = std::acos(std::clamp(glm::dot(v, light_.direction) / d, -1.0f, 1.0f));
+    return angle - std::asin(std::min(1.0f, radius / d)) <= light_.cone_half_angle_rad + kAngleMargin;
+  }
+
+ private:
+  static constexpr float kCosineMargin = 1e-6f;
+  static constexpr float kPlaneMargin = 1e-4f;
+  static constexpr float kAngleMargin = 1e-3f;
+  static float max_abs(const glm::vec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  }
+  ShadowLight light_;
+};
+
+// What a partial re-bake does with one light's layer: copy it whole (the light did not change),
+// bake it whole (the previous map has no layer of it), or bake the luxels the light can reach
+// as it was or as it is and copy the others.
+class LayerPlan {
+ public:
+  enum Kind { kCopy, kBake, kCull };
+
+  LayerPlan(const Light& light, const LightMapRebake& rebake,
+            const std::vector<LightMapChart>& charts) {
+    previous_ = rebake.previous->layer(light.name());
+    if (!previous_) return;
+    for (const auto* list : {&rebake.before, &rebake.after})
+      for (const Light* changed : *list)
+        if (changed->name() == light.name()) reaches_.emplace_back(*changed);
+    if (reaches_.empty()) {
+      kind_ = kCopy;
+      return;
+    }
+    kind_ = kCull;
+    chart_reaches_.resize(charts.size());
+    for (size_t c = 0; c < charts.size(); ++c)
+      for (size_t r = 0; r < reaches_.size(); ++r)
+        if (reaches_[r].may_light(charts[c])) chart_reaches_[c].push_back(r);
+  }
+  Kind kind() const { return kind_; }
+  const std::vector<glm::vec3>& previous() const { return *previous_; }
+  bool chart_may_change(uint32_t chart) const { return !chart_reaches_[chart].empty(); }
+  // Whether the light, as it was or is, may reach a point within radius of centre on the chart.
+  bool may_change(uint32_t chart, const glm::vec3& centre, float radius) const {
+    for (size_t r : chart_reaches_[chart])
+      if (reaches_[r].may_reach(centre, radius)) return true;
+    return false;
+  }
+
+ private:
+  Kind kind_ = kBake;
+  const std::vector<glm::vec3>* previous_ = nullptr;
+  std::vector<LightReach> reaches_;
+  std::vector<std::vector<size_t>> chart_reaches_;
+};
+
+// A ball around every point luxel (x, y) bakes: of a rectangle chart, around its square
+// clamped onto the chart; otherwise around the points themselves.
+void luxel_ball(const LightMapChart& chart, int x, int y, std::span<const glm::vec3> points,
+                glm::vec3& centre, float& radius) {
+  if (chart.rectangle) {
+    const glm::vec2 lo = glm::clamp(glm::vec2(x, y) * chart.luxel_size, glm::vec2(0.0f), chart.extent);
+    const glm::vec2 hi =
+        glm::clamp(glm::vec2(x + 1, y + 1) * chart.luxel_size, glm::vec2(0.0f), chart.extent);
+    const glm::vec2 mid = 0.5f * (lo + hi);
+    centre = chart.origin + mid.x * chart.axis_u + mid.y * chart.axis_v;
+    radius = 0.5f * glm::length(hi - lo) * (1.0f + 1e-4f) + 1e-6f;
+    return;
+  }
+  centre = glm::vec3(0.0f);
+  for (const glm::vec3& q : points) centre += q;
+  centre /= float(points.size());
+  radius = 0.0f;
+  for (const glm::vec3& q : points) radius = std::max(radius, glm::length(q - centre));
+  radius = radius * (1.0f + 1e-4f) + 1e-6f;
 }
 
 }  // namespace
@@ -126,6 +216,13 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
     for (int y = -g; y < charts[c].luxels.y + g; ++y) rows.push_back({c, y});
     stats.luxels += uint64_t(charts[c].luxels.x + 2 * g) * uint64_t(charts[c].luxels.y + 2 * g);
   }
+  std::vector<LayerPlan> plans;
+  if (rebake) {
+    for (const Light* light : lights) plans.emplace_back(*light, *rebake, charts);
+    for (size_t l = 0; l < lights.size(); ++l)
+      if (plans[l].kind() == LayerPlan::kCopy) map.layer(l) = plans[l].previous();
+  }
+  const auto plan = [&](size_t l) { return plans.empty() ? LayerPlan::kBake : plans[l].kind(); };
   const LuxelBaker baker(map, lights, settings);
   std::atomic<uint64_t> baked{0}, rays{0};
   tbb::task_arena arena(settings.threads);
@@ -135,17 +232,34 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
       ShadowQueryStats shadow_stats;
       uint64_t baked_here = 0;
       for (size_t r = range.begin(); r != range.end(); ++r) {
-        const LightMapChart& chart = charts[rows[r].chart];
+        const uint32_t c = rows[r].chart;
+        const LightMapChart& chart = charts[c];
         const int y = rows[r].y;
         for (int x = -g; x < chart.luxels.x + g; ++x) {
           const size_t luxel = map.index(chart, x, y);
-          baker.points(chart, x, y, points);
-          if (rebake && !may_change(*rebake, chart.normal, points)) {
-            map.irradiance()[luxel] = rebake->previous->irradiance()[luxel];
-            continue;
+          bool have_points = false, have_ball = false, any = false;
+          glm::vec3 centre(0.0f);
+          float radius = 0.0f;
+          for (size_t l = 0; l < lights.size(); ++l) {
+            const LayerPlan::Kind kind = plan(l);
+            if (kind == LayerPlan::kCopy) continue;
+            if (kind == LayerPlan::kCull) {
+              bool may_change = plans[l].chart_may_change(c);
+              if (may_change) {
+                if (!chart.rectangle && !have_points) baker.points(chart, x, y, points), have_points = true;
+                if (!have_ball) luxel_ball(chart, x, y, points, centre, radius), have_ball = true;
+                may_change = plans[l].may_change(c, centre, radius);
+              }
+              if (!may_change) {
+                map.layer(l)[luxel] = plans[l].previous()[luxel];
+                continue;
+              }
+            }
+            if (!have_points) baker.points(chart, x, y, points), have_points = true;
+            map.layer(l)[luxel] = baker.irradiance(chart, luxel, l, points, shadow_stats);
+            any = true;
           }
-          map.irradiance()[luxel] = baker.irradiance(chart, luxel, points, shadow_stats);
-          ++baked_here;
+          baked_here += any ? 1 : 0;
         }
       }
       baked += baked_here;

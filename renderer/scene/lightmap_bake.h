@@ -1,14 +1,15 @@
 // Bakes a light map (textures/lightmap/light_map.h): per luxel, the direct irradiance from the
 // lights it holds, each seen through its own shadow technique (exact rays by default),
 // averaged over samples x samples stratified points of the luxel's square (clamped onto its
-// chart). Parallel over atlas rows and deterministic: a luxel's points and light samples come
+// chart), one layer per light. Parallel over atlas rows and deterministic: a luxel's points and light samples come
 // from its own stream, so its value never depends on threads or on which other luxels are baked.
 //
-// A partial re-bake (the lecture's "dynamically adapted") keeps the luxels of a previous bake
-// that no changed light can reach, as it was or as it is: a light that cannot reach any of a
-// luxel's points (outside a spot's cone, behind a rect light, or a point or spot light the
-// chart faces away from) adds exactly nothing to it, before and after, so the kept luxels are
-// the full re-bake's, bit for bit. The others are baked again whole.
+// A partial re-bake (the lecture's "dynamically adapted") bakes again only what a change can
+// alter. Each light has its own layer of the map: an unchanged light's layer is kept whole; a
+// changed light's is baked again at the luxels it can reach as it was or as it is, and kept
+// elsewhere. A light that cannot reach any of a luxel's points (outside a spot's cone, behind a
+// rect light, or a point, spot or direction the chart faces away from) adds exactly nothing
+// there, before and after, so every kept luxel is the full re-bake's, bit for bit.
 #pragma once
 
 #include <cstdint>

@@ -78,6 +78,8 @@ void build_lightmaps(const SceneDesc& desc,
       holds[l] = 1;
       held.push_back(light);
     }
+    std::vector<std::string> held_names;
+    for (const Light* light : held) held_names.push_back(light->name());
     const float luxel_size = luxel_size_of(desc_map, shapes);
     Figures& figures = scene.figures[lightmap_name(name)];
     LightMapFigures& f = figures.lightmap.emplace();
@@ -88,7 +90,7 @@ void build_lightmaps(const SceneDesc& desc,
       std::shared_ptr<LightMap> map;
       try {
         map = std::make_shared<LightMap>(
-            LightMapAtlas(shape->triangles(), luxel_size, kMaxLightMapLuxels));
+            LightMapAtlas(shape->triangles(), luxel_size, kMaxLightMapLuxels), held_names);
       } catch (const LightMapTooLarge& e) {
         throw SceneError(desc_map.loc, "object '" + name + "': a light map of luxel size " +
                                            format_number(luxel_size) + " needs " +

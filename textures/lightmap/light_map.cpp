@@ -22,14 +22,22 @@ const NamedValues<LightMap::Filter>& LightMap::filter_names() {
   return names;
 }
 
-LightMap::LightMap(LightMapAtlas atlas)
-    : atlas_(std::move(atlas)), irradiance_(atlas_.luxel_count(), glm::vec3(0.0f)) {}
+LightMap::LightMap(LightMapAtlas atlas, std::vector<std::string> lights)
+    : atlas_(std::move(atlas)),
+      lights_(std::move(lights)),
+      layers_(lights_.size(), std::vector<glm::vec3>(atlas_.luxel_count(), glm::vec3(0.0f))) {}
+
+const std::vector<glm::vec3>* LightMap::layer(const std::string& light) const {
+  for (size_t l = 0; l < lights_.size(); ++l)
+    if (lights_[l] == light) return &layers_[l];
+  return nullptr;
+}
 
 glm::vec3 LightMap::tap(const LightMapChart& chart, int x, int y) const {
   constexpr int g = LightMapAtlas::kGutter;
   x = std::clamp(x, -g, chart.luxels.x + g - 1);
   y = std::clamp(y, -g, chart.luxels.y + g - 1);
-  return irradiance_[index(chart, x, y)];
+  return irradiance(index(chart, x, y));
 }
 
 glm::vec3 LightMap::lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const {

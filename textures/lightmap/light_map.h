@@ -1,5 +1,6 @@
 // A light map: the direct irradiance over a mesh, baked into the luxels of its atlas
-// (lightmap_atlas.h), read back at a hit instead of sampling the lights it covers. A light-mapped
+// (lightmap_atlas.h) in one layer per light, read back at a hit (the layers summed) instead of
+// sampling the lights it covers. A light-mapped
 // diffuse surface returns albedo / pi times the irradiance read (the lecture's light map, which
 // "simulates the effect of a local light source; can be pre-computed and dynamically adapted").
 //
@@ -14,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,14 +30,22 @@ class LightMap {
   enum class Filter { kBilinear, kBicubic };
   static const NamedValues<Filter>& filter_names();  // the default (bilinear) first
 
-  explicit LightMap(LightMapAtlas atlas);
+  // One layer per light, in this order: the irradiance each gives (Quake's light styles), so
+  // that one light's change re-bakes its layer alone. Zero until baked.
+  LightMap(LightMapAtlas atlas, std::vector<std::string> lights);
 
   const LightMapAtlas& atlas() const { return atlas_; }
-  // The atlas's luxels row by row (W/m^2, zero outside every chart).
-  std::vector<glm::vec3>& irradiance() { return irradiance_; }
-  const std::vector<glm::vec3>& irradiance() const { return irradiance_; }
-  glm::vec3& luxel(const LightMapChart& chart, int x, int y) {
-    return irradiance_[index(chart, x, y)];
+  const std::vector<std::string>& lights() const { return lights_; }
+  // Light l's layer: the atlas's luxels row by row (W/m^2, zero outside every chart).
+  std::vector<glm::vec3>& layer(size_t l) { return layers_[l]; }
+  const std::vector<glm::vec3>& layer(size_t l) const { return layers_[l]; }
+  // The layer of the light named `light`, or null.
+  const std::vector<glm::vec3>* layer(const std::string& light) const;
+  // Every layer's irradiance at a luxel, summed in layer order.
+  glm::vec3 irradiance(size_t luxel) const {
+    glm::vec3 sum(0.0f);
+    for (const std::vector<glm::vec3>& layer : layers_) sum += layer[luxel];
+    return sum;
   }
   size_t index(const LightMapChart& chart, int x, int y) const {
     return size_t(chart.corner.y + y) * size_t(atlas_.width()) + size_t(chart.corner.x + x);
@@ -50,14 +60,15 @@ class LightMap {
   // The irradiance at world point p of `triangle` (covers() must hold).
   glm::vec3 lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const;
   size_t memory_bytes() const {
-    return irradiance_.size() * sizeof(glm::vec3) + atlas_.memory_bytes();
+    return layers_.size() * atlas_.luxel_count() * sizeof(glm::vec3) + atlas_.memory_bytes();
   }
 
  private:
   glm::vec3 tap(const LightMapChart& chart, int x, int y) const;
 
   LightMapAtlas atlas_;
-  std::vector<glm::vec3> irradiance_;
+  std::vector<std::string> lights_;
+  std::vector<std::vector<glm::vec3>> layers_;
 };
 
 }  // namespace mapray
