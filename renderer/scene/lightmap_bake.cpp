@@ -149,8 +149,9 @@ class LayerPlan {
 
   LayerPlan(const Light& light, const LightMapRebake& rebake,
             const std::vector<LightMapChart>& charts) {
-    previous_ = rebake.previous->layer(light.name());
-    if (!previous_) return;
+    previous_ = rebake.previous;
+    previous_layer_ = previous_->layer_of(light.name());
+    if (previous_layer_ == LightMap::kNoLayer) return;
     for (const auto* list : {&rebake.before, &rebake.after})
       for (const Light* changed : *list)
         if (changed->name() == light.name()) reaches_.emplace_back(*changed);
@@ -165,7 +166,8 @@ class LayerPlan {
         if (reaches_[r].may_light(charts[c])) chart_reaches_[c].push_back(r);
   }
   Kind kind() const { return kind_; }
-  const std::vector<glm::vec3>& previous() const { return *previous_; }
+  // The previous bake's value of this light's layer at a luxel.
+  const glm::vec3& previous(size_t luxel) const { return previous_->at(luxel, previous_layer_); }
   bool chart_may_change(uint32_t chart) const { return !chart_reaches_[chart].empty(); }
   // Whether the light, as it was or is, may reach a point within radius of centre on the chart.
   bool may_change(uint32_t chart, const glm::vec3& centre, float radius) const {
@@ -176,7 +178,8 @@ class LayerPlan {
 
  private:
   Kind kind_ = kBake;
-  const std::vector<glm::vec3>* previous_ = nullptr;
+  const LightMap* previous_ = nullptr;
+  size_t previous_layer_ = LightMap::kNoLayer;
   std::vector<LightReach> reaches_;
   std::vector<std::vector<size_t>> chart_reaches_;
 };
@@ -219,8 +222,6 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
   std::vector<LayerPlan> plans;
   if (rebake) {
     for (const Light* light : lights) plans.emplace_back(*light, *rebake, charts);
-    for (size_t l = 0; l < lights.size(); ++l)
-      if (plans[l].kind() == LayerPlan::kCopy) map.layer(l) = plans[l].previous();
   }
   const auto plan = [&](size_t l) { return plans.empty() ? LayerPlan::kBake : plans[l].kind(); };
   const LuxelBaker baker(map, lights, settings);
@@ -242,7 +243,10 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
           float radius = 0.0f;
           for (size_t l = 0; l < lights.size(); ++l) {
             const LayerPlan::Kind kind = plan(l);
-            if (kind == LayerPlan::kCopy) continue;
+            if (kind == LayerPlan::kCopy) {
+              map.at(luxel, l) = plans[l].previous(luxel);
+              continue;
+            }
             if (kind == LayerPlan::kCull) {
               bool may_change = plans[l].chart_may_change(c);
               if (may_change) {
@@ -251,12 +255,12 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
                 may_change = plans[l].may_change(c, centre, radius);
               }
               if (!may_change) {
-                map.layer(l)[luxel] = plans[l].previous()[luxel];
+                map.at(luxel, l) = plans[l].previous(luxel);
                 continue;
               }
             }
             if (!have_points) baker.points(chart, x, y, points), have_points = true;
-            map.layer(l)[luxel] = baker.irradiance(chart, luxel, l, points, shadow_stats);
+            map.at(luxel, l) = baker.irradiance(chart, luxel, l, points, shadow_stats);
             any = true;
           }
           baked_here += any ? 1 : 0;

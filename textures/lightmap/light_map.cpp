@@ -25,38 +25,38 @@ const NamedValues<LightMap::Filter>& LightMap::filter_names() {
 LightMap::LightMap(LightMapAtlas atlas, std::vector<std::string> lights)
     : atlas_(std::move(atlas)),
       lights_(std::move(lights)),
-      layers_(lights_.size(), std::vector<glm::vec3>(atlas_.luxel_count(), glm::vec3(0.0f))) {}
+      values_(atlas_.luxel_count() * lights_.size(), glm::vec3(0.0f)) {}
 
-const std::vector<glm::vec3>* LightMap::layer(const std::string& light) const {
+size_t LightMap::layer_of(const std::string& light) const {
   for (size_t l = 0; l < lights_.size(); ++l)
-    if (lights_[l] == light) return &layers_[l];
-  return nullptr;
-}
-
-glm::vec3 LightMap::tap(const LightMapChart& chart, int x, int y) const {
-  constexpr int g = LightMapAtlas::kGutter;
-  x = std::clamp(x, -g, chart.luxels.x + g - 1);
-  y = std::clamp(y, -g, chart.luxels.y + g - 1);
-  return irradiance(index(chart, x, y));
+    if (lights_[l] == light) return l;
+  return kNoLayer;
 }
 
 glm::vec3 LightMap::lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const {
   const LightMapChart& chart = atlas_.charts()[atlas_.chart_of(triangle)];
-  // Luxel (i, j) holds the light at its centre, (i + 1/2, j + 1/2) luxels into the chart.
-  const glm::vec2 at = chart.coordinates(p) / chart.luxel_size - 0.5f;
-  const glm::vec2 base = glm::floor(at);
-  const glm::vec2 f = at - base;
-  const int x = static_cast<int>(base.x), y = static_cast<int>(base.y);
+  // Luxel (i, j) holds the light at its centre, (i + 1/2, j + 1/2) luxels into the chart; taps
+  // are clamped to the chart's gutter.
+  constexpr int g = LightMapAtlas::kGutter;
+  // floor() by truncation past a bias: points more than kBias luxels outside clamp anyway.
+  constexpr float kBias = 16.0f;
+  const glm::vec2 at = chart.coordinates(p) * chart.luxels_per_unit + (kBias - 0.5f);
+  const int x = static_cast<int>(at.x) - int(kBias), y = static_cast<int>(at.y) - int(kBias);
+  const glm::vec2 f = glm::clamp(at - glm::vec2(x + int(kBias), y + int(kBias)), 0.0f, 1.0f);
+  const auto column = [&](int i) { return std::clamp(x + i, -g, chart.luxels.x + g - 1); };
+  const auto row = [&](int j) { return std::clamp(y + j, -g, chart.luxels.y + g - 1); };
   if (filter == Filter::kBilinear) {
-    return glm::mix(glm::mix(tap(chart, x, y), tap(chart, x + 1, y), f.x),
-                    glm::mix(tap(chart, x, y + 1), tap(chart, x + 1, y + 1), f.x), f.y);
+    const int x0 = column(0), x1 = column(1), y0 = row(0), y1 = row(1);
+    return glm::mix(glm::mix(irradiance(index(chart, x0, y0)), irradiance(index(chart, x1, y0)), f.x),
+                    glm::mix(irradiance(index(chart, x0, y1)), irradiance(index(chart, x1, y1)), f.x),
+                    f.y);
   }
   const glm::vec4 wx = catmull_rom(f.x), wy = catmull_rom(f.y);
   glm::vec3 sum(0.0f);
   for (int j = 0; j < 4; ++j) {
-    glm::vec3 row(0.0f);
-    for (int i = 0; i < 4; ++i) row += wx[i] * tap(chart, x - 1 + i, y - 1 + j);
-    sum += wy[j] * row;
+    glm::vec3 line(0.0f);
+    for (int i = 0; i < 4; ++i) line += wx[i] * irradiance(index(chart, column(i - 1), row(j - 1)));
+    sum += wy[j] * line;
   }
   return glm::max(sum, glm::vec3(0.0f));
 }

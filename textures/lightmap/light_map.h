@@ -36,15 +36,18 @@ class LightMap {
 
   const LightMapAtlas& atlas() const { return atlas_; }
   const std::vector<std::string>& lights() const { return lights_; }
-  // Light l's layer: the atlas's luxels row by row (W/m^2, zero outside every chart).
-  std::vector<glm::vec3>& layer(size_t l) { return layers_[l]; }
-  const std::vector<glm::vec3>& layer(size_t l) const { return layers_[l]; }
-  // The layer of the light named `light`, or null.
-  const std::vector<glm::vec3>* layer(const std::string& light) const;
+  static constexpr size_t kNoLayer = static_cast<size_t>(-1);
+  // The layer of the light named `light`, or kNoLayer.
+  size_t layer_of(const std::string& light) const;
+  // Layer l's irradiance at a luxel (W/m^2; zero outside every chart). The layers of a luxel lie
+  // side by side, so that a lookup sums them from one place.
+  glm::vec3& at(size_t luxel, size_t l) { return values_[luxel * lights_.size() + l]; }
+  const glm::vec3& at(size_t luxel, size_t l) const { return values_[luxel * lights_.size() + l]; }
   // Every layer's irradiance at a luxel, summed in layer order.
   glm::vec3 irradiance(size_t luxel) const {
+    const glm::vec3* v = values_.data() + luxel * lights_.size();
     glm::vec3 sum(0.0f);
-    for (const std::vector<glm::vec3>& layer : layers_) sum += layer[luxel];
+    for (size_t l = 0; l < lights_.size(); ++l) sum += v[l];
     return sum;
   }
   size_t index(const LightMapChart& chart, int x, int y) const {
@@ -60,15 +63,13 @@ class LightMap {
   // The irradiance at world point p of `triangle` (covers() must hold).
   glm::vec3 lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const;
   size_t memory_bytes() const {
-    return layers_.size() * atlas_.luxel_count() * sizeof(glm::vec3) + atlas_.memory_bytes();
+    return values_.size() * sizeof(glm::vec3) + atlas_.memory_bytes();
   }
 
  private:
-  glm::vec3 tap(const LightMapChart& chart, int x, int y) const;
-
   LightMapAtlas atlas_;
   std::vector<std::string> lights_;
-  std::vector<std::vector<glm::vec3>> layers_;
+  std::vector<glm::vec3> values_;  // luxel by luxel, each its layers in order
 };
 
 }  // namespace mapray

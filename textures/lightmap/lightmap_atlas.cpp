@@ -147,6 +147,7 @@ void LightMapAtlas::pack(float luxel_size, double max_luxels) {
     chart.luxel_size = glm::vec2(chart.extent) / glm::vec2(chart.luxels);
     if (chart.extent.x <= 0.0f) chart.luxel_size.x = luxel_size;
     if (chart.extent.y <= 0.0f) chart.luxel_size.y = luxel_size;
+    chart.luxels_per_unit = 1.0f / chart.luxel_size;
   }
   // Shelves as wide as a square atlas would be, tallest charts first.
   std::vector<size_t> order(charts_.size());
