@@ -112,8 +112,14 @@ std::string run_frames(const std::string& scene_path, const std::vector<Override
     try {
       scenes.push_back(load_scene(scene_path, sets));
     } catch (const SceneError& e) {
-      throw SceneError(FileLoc{options.frames_file, frame.line},
-                       "frame " + std::to_string(scenes.size()) + ": " + e.what());
+      // An edit of the frame's own is reported at its line; the scene's errors stay the scene's.
+      for (const Override& o : frame.sets) {
+        if (e.loc().file != "--set " + o.path) continue;
+        throw SceneError(FileLoc{options.frames_file, frame.line, 1},
+                         "frame " + std::to_string(scenes.size()) + ", edit '" + o.path +
+                             "': " + e.message());
+      }
+      throw;
     }
   }
 

@@ -95,7 +95,10 @@ class LuxelBaker {
 // keeps the value a full re-bake would give it.
 class LightReach {
  public:
-  explicit LightReach(const Light& light) : light_(light.shadow_light()) {}
+  explicit LightReach(const Light& light) : light_(light.shadow_light()) {
+    const float widest = light_.cone_half_angle_rad + kAngleMargin;
+    cos_cone_ = std::cos(widest), sin_cone_ = std::sin(widest);
+  }
 
   // Whether it can light the chart's plane at all: a light behind the plane (its position, all
   // of an area's corners, or a direction along it) gives every point of it a cosine <= 0; an
@@ -120,14 +123,18 @@ class LightReach {
     }
     return light_in_front && chart_in_front;
   }
-  // Whether it can reach a point within radius of centre: not outside a spot's cone.
+  // Whether it can reach a point within radius of centre: not outside a spot's cone. The ball
+  // subtends a half-angle phi (sin phi = radius / d) from the apex; it meets the cone when the
+  // angle to its centre is at most the cone's plus phi, compared as cosines.
   bool may_reach(const glm::vec3& centre, float radius) const {
     if (!light_.has_cone()) return true;
     const glm::vec3 v = centre - light_.position;
     const float d = glm::length(v);
     if (!(d > radius)) return true;
-    const float angle = std::acos(std::clamp(glm::dot(v, light_.direction) / d, -1.0f, 1.0f));
-    return angle - std::asin(std::min(1.0f, radius / d)) <= light_.cone_half_angle_rad + kAngleMargin;
+    const float sin_phi = radius / d, cos_phi = std::sqrt(1.0f - sin_phi * sin_phi);
+    const float cos_widest = cos_cone_ * cos_phi - sin_cone_ * sin_phi;  // cos(cone + phi)
+    if (cos_cone_ * sin_phi + sin_cone_ * cos_phi < 0.0f) return true;   // cone + phi past pi
+    return glm::dot(v, light_.direction) >= d * cos_widest;
   }
 
  private:
@@ -138,6 +145,7 @@ class LightReach {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   }
   ShadowLight light_;
+  float cos_cone_ = 1.0f, sin_cone_ = 0.0f;  // of the cone's half-angle and its margin
 };
 
 // What a partial re-bake does with one light's layer: copy it whole (the light did not change),
@@ -161,9 +169,16 @@ class LayerPlan {
     }
     kind_ = kCull;
     chart_reaches_.resize(charts.size());
-    for (size_t c = 0; c < charts.size(); ++c)
+    for (size_t c = 0; c < charts.size(); ++c) {
+      // The chart's rectangle and gutter inside one ball: a cone that misses it skips the chart.
+      const LightMapChart& chart = charts[c];
+      const glm::vec2 mid = 0.5f * chart.extent;
+      const glm::vec3 centre = chart.origin + mid.x * chart.axis_u + mid.y * chart.axis_v;
+      const float radius = glm::length(mid + float(LightMapAtlas::kGutter) * chart.luxel_size) * 1.001f;
       for (size_t r = 0; r < reaches_.size(); ++r)
-        if (reaches_[r].may_light(charts[c])) chart_reaches_[c].push_back(r);
+        if (reaches_[r].may_light(chart) && reaches_[r].may_reach(centre, radius))
+          chart_reaches_[c].push_back(r);
+    }
   }
   Kind kind() const { return kind_; }
   // The previous bake's value of this light's layer at a luxel.

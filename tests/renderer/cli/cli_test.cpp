@@ -111,6 +111,70 @@ TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
   EXPECT_NE(read(err).find("missing.toml"), std::string::npos) << read(err);
 }
 
+// A light-mapped floor under a spot that turns between frames.
+constexpr char kLightMappedScene[] = R"(
+format = 1
+[render]
+resolution = [24, 16]
+spp = 1
+[camera]
+position = [0, 2, 4]
+[materials.grey]
+type = "diffuse"
+albedo = [0.5, 0.5, 0.5]
+[lights.spot]
+type = "spot"
+position = [0, 3, 0]
+look_at = [0, 0, 0]
+intensity = 20
+[objects.floor]
+type = "plane"
+material = "grey"
+size = [4, 4]
+lightmap = { luxel_size = 0.1 }
+)";
+
+TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
+  auto dir = test::temp_dir("cli-frames");
+  auto scene = test::write_file(dir / "s.toml", kLightMappedScene);
+  auto frames = test::write_file(dir / "f.txt",
+                                 "# the spot turns\n\nlights.spot.look_at = [1, 0, 0]\n"
+                                 "lights.spot.look_at = [1, 0, 1]; render.spp = 1\n");
+  for (const char* rebake : {"partial", "full"}) {
+    const auto out = dir / rebake;
+    ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " +
+                                frames.string() + " --rebake " + rebake + " -o " + out.string() +
+                                " --frame-reference -q"),
+              0);
+    for (const char* name : {"frame_0000.exr", "frame_0001.exr", "frame_0002.exr"})
+      EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
+    const std::string json = read(out / "frames.json");
+    EXPECT_NE(json.find("\"baked_luxels\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"rmse\""), std::string::npos) << json;
+  }
+  for (const char* name : {"frame_0001.exr", "frame_0002.exr"})
+    EXPECT_EQ(read(dir / "partial" / name), read(dir / "full" / name)) << name;
+
+  // A frame without '=' is an error at its line and column, and no frame is written.
+  auto bad = test::write_file(dir / "bad.txt", "lights.spot.look_at = [1, 0, 0]\n  nonsense\n");
+  auto err = (dir / "err.txt").string();
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " + bad.string() +
+                              " -o " + (dir / "bad").string() + " 2> " + err),
+            2);
+  EXPECT_NE(read(err).find(bad.string() + ":2:1: error"), std::string::npos) << read(err);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  // A bad value in a frame names the frames file's line.
+  auto bad_value = test::write_file(dir / "bad_value.txt", "\nrender.spp = 0\n");
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " +
+                              bad_value.string() + " -o " + (dir / "bad").string() + " 2> " + err),
+            2);
+  EXPECT_NE(read(err).find(bad_value.string() + ":2"), std::string::npos) << read(err);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --rebake full -o " +
+                              (dir / "x.png").string() + " 2> " + err),
+            2);
+}
+
 TEST(Cli, UnwritableOutputIsARuntimeFailure) {
   auto dir = test::temp_dir("cli-io");
   auto scene = test::write_file(dir / "s.toml", kScene);
