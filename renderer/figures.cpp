@@ -90,9 +90,12 @@ nlohmann::json figures_json(const Figures& f) {
   }
   if (f.lightmap) {
     const LightMapFigures& m = *f.lightmap;
-    json["lightmap"] = {{"luxel_size", m.luxel_size},     {"charts", m.charts},
-                        {"luxels", m.luxels},             {"atlas_luxels", m.atlas_luxels},
-                        {"baked_luxels", m.baked_luxels}, {"shadow_rays", m.shadow_rays},
+    json["lightmap"] = {{"luxel_size", m.luxel_size},
+                        {"charts", m.charts},
+                        {"luxels", m.luxels},
+                        {"atlas_luxels", m.atlas_luxels},
+                        {"baked_luxels", m.baked_luxels},
+                        {"shadow_rays", m.shadow_rays},
                         {"bake_s", m.bake_s}};
   }
   return json;

@@ -115,9 +115,9 @@ std::string run_frames(const std::string& scene_path, const std::vector<Override
       // An edit of the frame's own is reported at its line; the scene's errors stay the scene's.
       for (const Override& o : frame.sets) {
         if (e.loc().file != "--set " + o.path) continue;
-        throw SceneError(FileLoc{options.frames_file, frame.line, 1},
-                         "frame " + std::to_string(scenes.size()) + ", edit '" + o.path +
-                             "': " + e.message());
+        throw SceneError(
+            FileLoc{options.frames_file, frame.line, 1},
+            "frame " + std::to_string(scenes.size()) + ", edit '" + o.path + "': " + e.message());
       }
       throw;
     }
@@ -175,11 +175,13 @@ std::string run_frames(const std::string& scene_path, const std::vector<Override
   create_output_folder(options.out_dir);
   OutputGroup outputs;
   for (size_t k = 0; k < films.size(); ++k) {
-    const std::string target = (fs::path(options.out_dir) / frame_file_name(k, options.extension)).string();
+    const std::string target =
+        (fs::path(options.out_dir) / frame_file_name(k, options.extension)).string();
     write_image(films[k], outputs.add(target));
   }
   outputs.commit();
-  write_text_file_atomic((fs::path(options.out_dir) / "frames.json").string(), report.dump(1) + "\n");
+  write_text_file_atomic((fs::path(options.out_dir) / "frames.json").string(),
+                         report.dump(1) + "\n");
   return summary.str();
 }
 

@@ -91,7 +91,8 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
 
 RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   check_memory_budget(desc, options.max_memory_bytes);
-  std::unique_ptr<BuiltScene> scene = build_scene(desc, resolve_threads(options.threads), options.lightmaps);
+  std::unique_ptr<BuiltScene> scene =
+      build_scene(desc, resolve_threads(options.threads), options.lightmaps);
   FrameOutput frame = render_frame(*scene, options);
   RenderResult result;
   result.film = std::move(frame.film);

@@ -299,7 +299,8 @@ int run_homework_command(const Arguments& a) {
 
 int run_frames_command(const Arguments& a) {
   if (a.output.empty()) throw UsageError("--frames needs -o, the folder the frames go in");
-  if (!a.lod_png.empty()) throw UsageError("--lod-png writes one frame's; it does not take --frames");
+  if (!a.lod_png.empty())
+    throw UsageError("--lod-png writes one frame's; it does not take --frames");
   FramesOptions options;
   options.frames_file = a.frames;
   options.out_dir = a.output;

@@ -16,8 +16,8 @@
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
 #include "renderer/render.h"
-#include "renderer/scene/scene_desc.h"
 #include "renderer/scene/lightmap_history.h"
+#include "renderer/scene/scene_desc.h"
 #include "textures/environment/environment_map.h"
 #include "textures/texture.h"
 
@@ -55,7 +55,8 @@ struct BuiltScene {
   std::map<std::string, std::shared_ptr<const GridTexture>> grid_textures;
   double build_s = 0.0;
   // Where build_s went: the Embree device, the shapes (meshes made, placed and handed to
-  // Embree), Embree's BVH build (rtcCommitScene), every light's shadow technique, and the light maps.
+  // Embree), Embree's BVH build (rtcCommitScene), every light's shadow technique, and the light
+  // maps.
   struct Times {
     double device_s = 0.0, shapes_s = 0.0, bvh_s = 0.0, shadows_s = 0.0, lightmaps_s = 0.0;
   } build_times;

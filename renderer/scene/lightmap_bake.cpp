@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <optional>
-#include <chrono>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -110,13 +110,13 @@ class LightReach {
     const float margin = kPlaneMargin * scale;
     if (!light_.has_area()) return glm::dot(n, light_.position - chart.origin) > -margin;
     bool light_in_front = false, chart_in_front = false;
-    for (const glm::vec2 s : {glm::vec2(-0.5f), glm::vec2(0.5f, -0.5f), glm::vec2(-0.5f, 0.5f),
-                              glm::vec2(0.5f)}) {
+    for (const glm::vec2 s :
+         {glm::vec2(-0.5f), glm::vec2(0.5f, -0.5f), glm::vec2(-0.5f, 0.5f), glm::vec2(0.5f)}) {
       const glm::vec3 corner = light_.position + s.x * light_.edge_u + s.y * light_.edge_v;
       light_in_front |= glm::dot(n, corner - chart.origin) > -margin;
     }
-    for (const glm::vec2 s : {glm::vec2(0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f),
-                              glm::vec2(1.0f)}) {
+    for (const glm::vec2 s :
+         {glm::vec2(0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f), glm::vec2(1.0f)}) {
       const glm::vec3 corner =
           chart.origin + s.x * chart.extent.x * chart.axis_u + s.y * chart.extent.y * chart.axis_v;
       chart_in_front |= glm::dot(light_.direction, corner - light_.position) > -margin;
@@ -174,7 +174,8 @@ class LayerPlan {
       const LightMapChart& chart = charts[c];
       const glm::vec2 mid = 0.5f * chart.extent;
       const glm::vec3 centre = chart.origin + mid.x * chart.axis_u + mid.y * chart.axis_v;
-      const float radius = glm::length(mid + float(LightMapAtlas::kGutter) * chart.luxel_size) * 1.001f;
+      const float radius =
+          glm::length(mid + float(LightMapAtlas::kGutter) * chart.luxel_size) * 1.001f;
       for (size_t r = 0; r < reaches_.size(); ++r)
         if (reaches_[r].may_light(chart) && reaches_[r].may_reach(centre, radius))
           chart_reaches_[c].push_back(r);
@@ -204,7 +205,8 @@ class LayerPlan {
 void luxel_ball(const LightMapChart& chart, int x, int y, std::span<const glm::vec3> points,
                 glm::vec3& centre, float& radius) {
   if (chart.rectangle) {
-    const glm::vec2 lo = glm::clamp(glm::vec2(x, y) * chart.luxel_size, glm::vec2(0.0f), chart.extent);
+    const glm::vec2 lo =
+        glm::clamp(glm::vec2(x, y) * chart.luxel_size, glm::vec2(0.0f), chart.extent);
     const glm::vec2 hi =
         glm::clamp(glm::vec2(x + 1, y + 1) * chart.luxel_size, glm::vec2(0.0f), chart.extent);
     const glm::vec2 mid = 0.5f * (lo + hi);
@@ -265,7 +267,8 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
             if (kind == LayerPlan::kCull) {
               bool may_change = plans[l].chart_may_change(c);
               if (may_change) {
-                if (!chart.rectangle && !have_points) baker.points(chart, x, y, points), have_points = true;
+                if (!chart.rectangle && !have_points)
+                  baker.points(chart, x, y, points), have_points = true;
                 if (!have_ball) luxel_ball(chart, x, y, points, centre, radius), have_ball = true;
                 may_change = plans[l].may_change(c, centre, radius);
               }

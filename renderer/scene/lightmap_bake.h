@@ -1,8 +1,9 @@
 // Bakes a light map (textures/lightmap/light_map.h): per luxel, the direct irradiance from the
 // lights it holds, each seen through its own shadow technique (exact rays by default),
 // averaged over samples x samples stratified points of the luxel's square (clamped onto its
-// chart), one layer per light. Parallel over atlas rows and deterministic: a luxel's points and light samples come
-// from its own stream, so its value never depends on threads or on which other luxels are baked.
+// chart), one layer per light. Parallel over atlas rows and deterministic: a luxel's points and
+// light samples come from its own stream, so its value never depends on threads or on which other
+// luxels are baked.
 //
 // A partial re-bake (the lecture's "dynamically adapted") bakes again only what a change can
 // alter. Each light has its own layer of the map: an unchanged light's layer is kept whole; a
@@ -26,7 +27,7 @@ namespace mapray {
 struct LightMapBakeSettings {
   int samples = 4;  // per luxel side
   int threads = 1;
-  unsigned geometry_id = 0;  // the mesh's, for shadow techniques that tell receivers apart
+  unsigned geometry_id = 0;     // the mesh's, for shadow techniques that tell receivers apart
   glm::vec3 view_origin{0.0f};  // the camera's position, as a shading point seen by it has
 };
 

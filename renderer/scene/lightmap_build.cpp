@@ -13,11 +13,13 @@ namespace mapray {
 namespace {
 
 // World units per luxel: the asked size, or the object's largest side over its resolution.
-float luxel_size_of(const LightMapDesc& map, const std::vector<std::shared_ptr<const Shape>>& shapes) {
+float luxel_size_of(const LightMapDesc& map,
+                    const std::vector<std::shared_ptr<const Shape>>& shapes) {
   if (map.luxel_size > 0.0f) return map.luxel_size;
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
   for (const auto& shape : shapes) {
-    for (const glm::vec3& p : shape->triangles()->positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::vec3& p : shape->triangles()->positions)
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
   }
   const glm::vec3 extent = glm::max(hi - lo, glm::vec3(0.0f));
   const float largest = std::max({extent.x, extent.y, extent.z});
@@ -57,10 +59,10 @@ PartialRebake partial_rebake(const LightMap& previous, const std::vector<const L
 
 }  // namespace
 
-void build_lightmaps(const SceneDesc& desc,
-                     const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>&
-                         object_shapes,
-                     int threads, BuiltScene& scene, LightMapHistory* history) {
+void build_lightmaps(
+    const SceneDesc& desc,
+    const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& object_shapes,
+    int threads, BuiltScene& scene, LightMapHistory* history) {
   std::map<std::string, std::shared_ptr<const LightMap>> built;
   for (const auto& [name, object] : desc.objects) {
     const LightMapDesc& desc_map = object.lightmap;
@@ -89,15 +91,18 @@ void build_lightmaps(const SceneDesc& desc,
       const std::string key = name + "#" + std::to_string(k);
       std::shared_ptr<LightMap> map;
       try {
-        map = std::make_shared<LightMap>(
-            LightMapAtlas(shape->triangles(), luxel_size, kMaxLightMapLuxels), held_names);
+        const double max_luxels = kMaxLightMapValues / double(std::max<size_t>(1, held.size()));
+        map = std::make_shared<LightMap>(LightMapAtlas(shape->triangles(), luxel_size, max_luxels),
+                                         held_names);
       } catch (const LightMapTooLarge& e) {
+        const std::string per_light =
+            held.size() > 1 ? " for each of its " + std::to_string(held.size()) + " lights" : "";
         throw SceneError(desc_map.loc, "object '" + name + "': a light map of luxel size " +
                                            format_number(luxel_size) + " needs " +
-                                           format_number(e.luxels, "%.3g") + " luxels, above " +
-                                           format_number(kMaxLightMapLuxels, "%.3g") +
-                                           "; give it a larger 'luxel_size' or a smaller "
-                                           "'resolution'");
+                                           format_number(e.luxels, "%.3g") + " luxels" + per_light +
+                                           ", above " + format_number(kMaxLightMapValues, "%.3g") +
+                                           " in all; give it a larger 'luxel_size' or a "
+                                           "smaller 'resolution'");
       }
       std::shared_ptr<const LightMap> previous;
       if (history) {

@@ -16,9 +16,9 @@ namespace mapray {
 // `object_shapes`: each object's shapes, as built. Fills scene.lightmaps, its figures and
 // structures, and `history` (when given) with this build's maps. Throws SceneError at the
 // lightmap table for an atlas beyond kMaxLightMapLuxels.
-void build_lightmaps(const SceneDesc& desc,
-                     const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>&
-                         object_shapes,
-                     int threads, BuiltScene& scene, LightMapHistory* history);
+void build_lightmaps(
+    const SceneDesc& desc,
+    const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& object_shapes,
+    int threads, BuiltScene& scene, LightMapHistory* history);
 
 }  // namespace mapray

@@ -10,7 +10,8 @@ namespace {
 
 // The `lights` array: every name a light of the scene's that a map can hold, none twice, in the
 // scene's order (the order a bake adds them in). Absent: every light but projectors.
-std::vector<std::string> read_lights(TableReader& r, const std::map<std::string, LightDesc>& lights) {
+std::vector<std::string> read_lights(TableReader& r,
+                                     const std::map<std::string, LightDesc>& lights) {
   std::vector<std::string> names;
   const toml::node* node = r.get("lights");
   if (!node) {

@@ -19,9 +19,9 @@
 #include "textures/checkerboard.h"
 #include "textures/color_space.h"
 #include "textures/environment/environment_map.h"
+#include "textures/lightmap/light_map.h"
 #include "textures/linear/distance_texture.h"
 #include "textures/linear/texgen_texture.h"
-#include "textures/lightmap/light_map.h"
 #include "textures/sine_texture.h"
 #include "textures/solid/baked_solid.h"
 #include "textures/solid/procedural_solid.h"
@@ -305,8 +305,9 @@ struct SceneDesc {
 };
 
 // Caps on sizes so a typo cannot ask for terabytes.
-inline constexpr double kMaxLightMapLuxels = double(1 << 24);  // per object: 192 MiB of floats
-inline constexpr int kMaxLightMapSamples = 64;                  // per luxel side
+// A mesh's light map: luxels times the lights it holds (192 MiB of irradiance).
+inline constexpr double kMaxLightMapValues = double(1 << 24);
+inline constexpr int kMaxLightMapSamples = 64;  // per luxel side
 inline constexpr int kMaxResolution = 16384;
 inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxDepth = 64;

@@ -132,6 +132,12 @@ void make_small(SceneDesc& scene) {
     map.resolution = std::min(map.resolution, 16);
     map.samples = std::min(map.samples, 2);
   }
+  for (auto& [name, object] : scene.objects) {
+    LightMapDesc& map = object.lightmap;
+    if (map.luxel_size > 0.0f) map.luxel_size = std::max(map.luxel_size, 0.1f);
+    map.resolution = std::min(map.resolution, 64);
+    map.samples = std::min(map.samples, 2);
+  }
 }
 
 // The first pixel value that is not finite, or a negative colour; empty when there is none.

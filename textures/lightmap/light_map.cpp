@@ -47,9 +47,9 @@ glm::vec3 LightMap::lookup(uint32_t triangle, const glm::vec3& p, Filter filter)
   const auto row = [&](int j) { return std::clamp(y + j, -g, chart.luxels.y + g - 1); };
   if (filter == Filter::kBilinear) {
     const int x0 = column(0), x1 = column(1), y0 = row(0), y1 = row(1);
-    return glm::mix(glm::mix(irradiance(index(chart, x0, y0)), irradiance(index(chart, x1, y0)), f.x),
-                    glm::mix(irradiance(index(chart, x0, y1)), irradiance(index(chart, x1, y1)), f.x),
-                    f.y);
+    return glm::mix(
+        glm::mix(irradiance(index(chart, x0, y0)), irradiance(index(chart, x1, y0)), f.x),
+        glm::mix(irradiance(index(chart, x0, y1)), irradiance(index(chart, x1, y1)), f.x), f.y);
   }
   const glm::vec4 wx = catmull_rom(f.x), wy = catmull_rom(f.y);
   glm::vec3 sum(0.0f);

@@ -62,9 +62,7 @@ class LightMap {
   }
   // The irradiance at world point p of `triangle` (covers() must hold).
   glm::vec3 lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const;
-  size_t memory_bytes() const {
-    return values_.size() * sizeof(glm::vec3) + atlas_.memory_bytes();
-  }
+  size_t memory_bytes() const { return values_.size() * sizeof(glm::vec3) + atlas_.memory_bytes(); }
 
  private:
   LightMapAtlas atlas_;

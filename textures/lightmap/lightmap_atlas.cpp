@@ -136,8 +136,8 @@ void LightMapAtlas::fit_rectangle(LightMapChart& chart) const {
 void LightMapAtlas::pack(float luxel_size, double max_luxels) {
   double needed = 0.0;
   for (LightMapChart& chart : charts_) {
-    const glm::dvec2 count = glm::max(glm::ceil(glm::dvec2(chart.extent) / double(luxel_size)),
-                                      glm::dvec2(1.0));
+    const glm::dvec2 count =
+        glm::max(glm::ceil(glm::dvec2(chart.extent) / double(luxel_size)), glm::dvec2(1.0));
     needed += (count.x + 2 * kGutter) * (count.y + 2 * kGutter);
     if (needed > max_luxels) throw LightMapTooLarge(needed);
   }
@@ -152,9 +152,8 @@ void LightMapAtlas::pack(float luxel_size, double max_luxels) {
   // Shelves as wide as a square atlas would be, tallest charts first.
   std::vector<size_t> order(charts_.size());
   std::iota(order.begin(), order.end(), size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return charts_[a].luxels.y > charts_[b].luxels.y;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return charts_[a].luxels.y > charts_[b].luxels.y; });
   int widest = 0;
   for (const LightMapChart& chart : charts_) widest = std::max(widest, chart.luxels.x);
   width_ = std::max(widest + 2 * kGutter, static_cast<int>(std::ceil(std::sqrt(needed))));
@@ -191,7 +190,8 @@ glm::vec3 LightMapAtlas::surface_point(const LightMapChart& chart, glm::vec2 ab)
 }
 
 size_t LightMapAtlas::memory_bytes() const {
-  size_t bytes = chart_of_triangle_.size() * sizeof(uint32_t) + charts_.size() * sizeof(LightMapChart);
+  size_t bytes =
+      chart_of_triangle_.size() * sizeof(uint32_t) + charts_.size() * sizeof(LightMapChart);
   for (const LightMapChart& chart : charts_) bytes += chart.triangles.size() * sizeof(uint32_t);
   return bytes;
 }

@@ -29,13 +29,13 @@ namespace mapray {
 struct LightMapChart {
   glm::vec3 origin{0.0f};                // world point of chart coordinates (0, 0)
   glm::vec3 axis_u{0.0f}, axis_v{0.0f};  // unit, in the chart's plane
-  glm::vec3 normal{0.0f};  // unit: the side its triangles wind counter-clockwise around
-  glm::vec2 extent{0.0f};  // world size along axis_u and axis_v
-  glm::vec2 luxel_size{0.0f};  // world units per luxel along each axis
+  glm::vec3 normal{0.0f};           // unit: the side its triangles wind counter-clockwise around
+  glm::vec2 extent{0.0f};           // world size along axis_u and axis_v
+  glm::vec2 luxel_size{0.0f};       // world units per luxel along each axis
   glm::vec2 luxels_per_unit{0.0f};  // its inverse
-  glm::ivec2 luxels{1};        // inside the chart, without its gutter
-  glm::ivec2 corner{0};        // the atlas luxel of the chart's luxel (0, 0)
-  bool rectangle = false;      // its triangles fill its rectangle
+  glm::ivec2 luxels{1};             // inside the chart, without its gutter
+  glm::ivec2 corner{0};             // the atlas luxel of the chart's luxel (0, 0)
+  bool rectangle = false;           // its triangles fill its rectangle
   std::vector<uint32_t> triangles;
 
   // World point p in chart coordinates (world units along axis_u and axis_v).

@@ -142,10 +142,10 @@ TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
                                  "lights.spot.look_at = [1, 0, 1]; render.spp = 1\n");
   for (const char* rebake : {"partial", "full"}) {
     const auto out = dir / rebake;
-    ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " +
-                                frames.string() + " --rebake " + rebake + " -o " + out.string() +
-                                " --frame-reference -q"),
-              0);
+    ASSERT_EQ(
+        test::run_command(kExe + " render " + scene.string() + " --frames " + frames.string() +
+                          " --rebake " + rebake + " -o " + out.string() + " --frame-reference -q"),
+        0);
     for (const char* name : {"frame_0000.exr", "frame_0001.exr", "frame_0002.exr"})
       EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
     const std::string json = read(out / "frames.json");

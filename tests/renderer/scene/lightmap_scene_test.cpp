@@ -65,8 +65,10 @@ TEST(LightMapScene, ALuxelIsTheClosedFormIrradianceAtItsCentre) {
       float spread = 0.0f;
       for (int j = 0; j <= 8; ++j)
         for (int i = 0; i <= 8; ++i)
-          spread = std::max(spread, std::abs(irradiance(world(corner + glm::vec2(i, j) / 8.0f *
-                                                                       chart.luxel_size)) - centre));
+          spread = std::max(
+              spread,
+              std::abs(irradiance(world(corner + glm::vec2(i, j) / 8.0f * chart.luxel_size)) -
+                       centre));
       const float baked = map.irradiance(map.index(chart, x, y)).x;
       EXPECT_NEAR(baked, centre, 1.05f * spread + 1e-5f * centre) << x << ", " << y;
     }
@@ -242,7 +244,7 @@ TEST(LightMapScene, AnAtlasBeyondTheCapIsASceneErrorAtItsTable) {
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.loc().line, 15);
-    EXPECT_NE(e.message().find("luxels, above"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("needs 1.6e+09 luxels, above 1.68e+07"), std::string::npos) << e.what();
   }
 }
 

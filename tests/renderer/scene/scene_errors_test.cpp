@@ -347,9 +347,14 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[lights.l]\ntype = \"point\"\n[objects.b]\ntype = \"sphere\"\n"
        "material = \"steel\"\nlightmap = { luxel_size = 0.1 }\n",
        7, 12, "a sphere is an analytic surface"},
-      {"lightmap_size_and_resolution", "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\nlightmap = { luxel_size = 0.1, resolution = 64 }\n", 7,
-       45, "'luxel_size' (world units) or 'resolution'"},
-      {"lightmap_no_size", "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\nlightmap = { samples = 2 }\n", 7, 12, "one of them"},
+      {"lightmap_size_and_resolution",
+       "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = "
+       "\"steel\"\nlightmap = { luxel_size = 0.1, resolution = 64 }\n",
+       7, 45, "'luxel_size' (world units) or 'resolution'"},
+      {"lightmap_no_size",
+       "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = "
+       "\"steel\"\nlightmap = { samples = 2 }\n",
+       7, 12, "one of them"},
       {"lightmap_unknown_light",
        "format = 1\n[lights.lamp]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\n"
        "material = \"steel\"\nlightmap = { luxel_size = 0.1, lights = [\"lmap\"] }\n",
@@ -362,10 +367,14 @@ const std::vector<BadScene>& bad_scenes() {
        "format = 1\n[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\n"
        "lightmap = { luxel_size = 0.1 }\n",
        5, 12, "the scene has none to bake"},
-      {"lightmap_unknown_key", "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\nlightmap = { luxel_size = 0.1, fliter = \"bicubic\" }\n", 7,
-       32, "unknown key 'fliter' in [objects.f.lightmap]; did you mean 'filter'?"},
-      {"lightmap_zero_size", "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\nlightmap = { luxel_size = 0 }\n", 7, 27,
-       "'luxel_size' must be in (0, 1e+07], got 0"},
+      {"lightmap_unknown_key",
+       "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = "
+       "\"steel\"\nlightmap = { luxel_size = 0.1, fliter = \"bicubic\" }\n",
+       7, 32, "unknown key 'fliter' in [objects.f.lightmap]; did you mean 'filter'?"},
+      {"lightmap_zero_size",
+       "format = 1\n[lights.l]\ntype = \"point\"\n[objects.f]\ntype = \"plane\"\nmaterial = "
+       "\"steel\"\nlightmap = { luxel_size = 0 }\n",
+       7, 27, "'luxel_size' must be in (0, 1e+07], got 0"},
       {"lightmap_with_displacement",
        "format = 1\n[textures.h]\ntype = \"sine\"\n[lights.l]\ntype = \"point\"\n"
        "[objects.f]\ntype = \"plane\"\nmaterial = \"steel\"\ndisplacement = { texture = \"h\" }\n"

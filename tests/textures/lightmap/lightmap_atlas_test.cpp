@@ -38,7 +38,8 @@ std::shared_ptr<TriangleMesh> grid(float size, int cells) {
   auto mesh = std::make_shared<TriangleMesh>();
   for (int i = 0; i <= cells; ++i)
     for (int j = 0; j <= cells; ++j)
-      mesh->positions.push_back({size * (float(j) / cells - 0.5f), 0.0f, size * (float(i) / cells - 0.5f)});
+      mesh->positions.push_back(
+          {size * (float(j) / cells - 0.5f), 0.0f, size * (float(i) / cells - 0.5f)});
   for (int i = 0; i < cells; ++i) {
     for (int j = 0; j < cells; ++j) {
       const uint32_t a = i * (cells + 1) + j, b = a + 1, c = a + cells + 1, d = c + 1;
@@ -108,7 +109,8 @@ TEST(LightMapAtlas, ALookupReadsOnlyItsOwnChartAtBordersAndCorners) {
   for (size_t c = 0; c < atlas.charts().size(); ++c) {
     const LightMapChart& chart = atlas.charts()[c];
     for (int y = -g; y < chart.luxels.y + g; ++y)
-      for (int x = -g; x < chart.luxels.x + g; ++x) map.at(map.index(chart, x, y), 0) = glm::vec3(float(c + 1));
+      for (int x = -g; x < chart.luxels.x + g; ++x)
+        map.at(map.index(chart, x, y), 0) = glm::vec3(float(c + 1));
   }
   const TriangleMesh& mesh = atlas.mesh();
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -116,7 +118,8 @@ TEST(LightMapAtlas, ALookupReadsOnlyItsOwnChartAtBordersAndCorners) {
     const glm::uvec3& tri = mesh.triangles[t];
     const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
     // Its corners, edge midpoints and centre: every border of the face and the box's corners.
-    for (const glm::vec3& p : {a, b, c, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a), (a + b + c) / 3.0f}) {
+    for (const glm::vec3& p :
+         {a, b, c, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a), (a + b + c) / 3.0f}) {
       EXPECT_EQ(map.lookup(t, p, LightMap::Filter::kBilinear).x, expected);
       EXPECT_NEAR(map.lookup(t, p, LightMap::Filter::kBicubic).x, expected, 1e-5f * expected);
     }
