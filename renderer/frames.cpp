@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr size_t kMaxFrames = 100000;
+constexpr size_t kMaxFrames = 10000;  // frame_0000 .. frame_9999 sort as they are numbered
 
 // The frame's edits as path → value (a later edit of a path wins, as --set applies them).
 std::map<std::string, std::string> edit_map(const FrameEdits& frame) {
@@ -72,7 +72,8 @@ std::vector<FrameEdits> read_frames_file(const std::string& path) {
   std::vector<FrameEdits> frames;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
-    const size_t first = text.find_first_not_of(" \t\r");
+    if (!text.empty() && text.back() == '\r') text.pop_back();  // CRLF
+    const size_t first = text.find_first_not_of(" \t");
     if (first != std::string::npos && text[first] == '#') continue;
     FrameEdits frame;
     frame.line = line;
@@ -81,15 +82,13 @@ std::vector<FrameEdits> read_frames_file(const std::string& path) {
       size_t end = text.find(';', start);
       if (end == std::string::npos) end = text.size();
       const std::string edit = text.substr(start, end - start);
-      if (edit.find_first_not_of(" \t\r") != std::string::npos) {
+      if (edit.find_first_not_of(" \t") != std::string::npos) {
         try {
           frame.sets.push_back(parse_override(edit));
         } catch (const UsageError& e) {
           throw SceneError(FileLoc{path, line, int(start) + 1},
                            "expected PATH=VALUE edits separated by ';', got '" + edit + "'");
         }
-        if (!frame.sets.back().value.empty() && frame.sets.back().value.back() == '\r')
-          frame.sets.back().value.pop_back();
       }
       start = end + 1;
     }

@@ -7,8 +7,8 @@
 // build and render times, each light map's luxels baked and bake time, and with `reference`
 // its error against the same frame without approximations.
 //
-// FILE holds one frame per line: `PATH=VALUE` edits separated by ';' (an empty line is a frame
-// with none); '#' starts a comment line.
+// FILE holds one frame per line: `PATH=VALUE` edits separated by ';' (so no value may hold a
+// ';'; an empty line is a frame with none); '#' starts a comment line. At most 10000 frames.
 #pragma once
 
 #include <string>

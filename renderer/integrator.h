@@ -176,6 +176,8 @@ class Integrator {
   bool find_lightmaps(PathWave& wave) const;
   // The covered paths' direct light from their maps.
   void add_lightmaps(PathWave& wave) const;
+  // A primary hit's visibility sums of the lights its map holds: none sampled, none counted.
+  void clear_lightmapped_sums(PathWave& wave) const;
   // Mirror paths go on (next depth) or end.
   void bounce_mirror_paths(PathWave& wave, int depth) const;
   // Adds the wave's finished samples to their pixels, in sample order.

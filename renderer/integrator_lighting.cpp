@@ -28,6 +28,7 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
   wave.direct.assign(n, glm::vec3(0.0f));
   for (size_t j = 0; j < n; ++j) set_shading_point(wave.hits[wave.lit[j]], wave.points[j]);
   const bool lightmapped = find_lightmaps(wave);
+  if (lightmapped && depth == 0) clear_lightmapped_sums(wave);
   ShadowQueryStats stats;
   stats.log = log;
   for (size_t l = 0; l < scene_.lights.size(); ++l) {
@@ -66,6 +67,18 @@ bool Integrator::find_lightmaps(PathWave& wave) const {
     any = true;
   }
   return any;
+}
+
+void Integrator::clear_lightmapped_sums(PathWave& wave) const {
+  const size_t lights = scene_.lights.size();
+  for (size_t j = 0; j < wave.lit.size(); ++j) {
+    const GeometryLightMap* map = wave.lightmap[j];
+    if (!map) continue;
+    float* sums = wave.light_sums.data() + wave.lit[j] * 2 * lights;
+    for (size_t l = 0; l < lights; ++l) {
+      if (map->holds_light[l]) sums[l] = sums[lights + l] = 0.0f;
+    }
+  }
 }
 
 void Integrator::add_lightmaps(PathWave& wave) const {

@@ -159,7 +159,7 @@ struct Arguments {
   bool thread_scaling = false;
   bool error_sources = false;
   bool reference_row = false;
-  std::string frames, rebake = "partial";
+  std::string frames, rebake;  // rebake empty: "partial"
   bool frame_reference = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
 };
@@ -304,7 +304,7 @@ int run_frames_command(const Arguments& a) {
   FramesOptions options;
   options.frames_file = a.frames;
   options.out_dir = a.output;
-  options.rebake = value_of(rebake_names(), a.rebake);
+  if (!a.rebake.empty()) options.rebake = value_of(rebake_names(), a.rebake);
   options.reference = a.frame_reference;
   options.render = a.common.render_options("render");
   std::vector<Override> overrides = a.common.overrides();
@@ -340,7 +340,7 @@ int run_command(const Commands& c, const Arguments& a) {
     if (!*c.bench) image_file::module();
     if (*c.render && !a.frames.empty()) return run_frames_command(a);
     if (*c.render) {
-      if (a.rebake != "partial" || a.frame_reference)
+      if (!a.rebake.empty() || a.frame_reference)
         throw UsageError("--rebake and --frame-reference need --frames");
       return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
     }

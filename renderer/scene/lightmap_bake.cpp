@@ -149,8 +149,8 @@ class LightReach {
 };
 
 // What a partial re-bake does with one light's layer: copy it whole (the light did not change),
-// bake it whole (the previous map has no layer of it), or bake the luxels the light can reach
-// as it was or as it is and copy the others.
+// bake it whole (unchanged, yet the previous map has no layer of it), or bake the luxels the
+// light can reach as it was or as it is and copy the others (zero for a light that is new).
 class LayerPlan {
  public:
   enum Kind { kCopy, kBake, kCull };
@@ -159,12 +159,12 @@ class LayerPlan {
             const std::vector<LightMapChart>& charts) {
     previous_ = rebake.previous;
     previous_layer_ = previous_->layer_of(light.name());
-    if (previous_layer_ == LightMap::kNoLayer) return;
     for (const auto* list : {&rebake.before, &rebake.after})
       for (const Light* changed : *list)
         if (changed->name() == light.name()) reaches_.emplace_back(*changed);
     if (reaches_.empty()) {
-      kind_ = kCopy;
+      // Unchanged: its layer as it was, or (not one the previous map held) baked whole.
+      kind_ = previous_layer_ == LightMap::kNoLayer ? kBake : kCopy;
       return;
     }
     kind_ = kCull;
@@ -182,8 +182,12 @@ class LayerPlan {
     }
   }
   Kind kind() const { return kind_; }
-  // The previous bake's value of this light's layer at a luxel.
-  const glm::vec3& previous(size_t luxel) const { return previous_->at(luxel, previous_layer_); }
+  // The previous bake's value of this light's layer at a luxel: zero for a light it did not
+  // hold (a light that is new cannot have lit it).
+  glm::vec3 previous(size_t luxel) const {
+    if (previous_layer_ == LightMap::kNoLayer) return glm::vec3(0.0f);
+    return previous_->at(luxel, previous_layer_);
+  }
   bool chart_may_change(uint32_t chart) const { return !chart_reaches_[chart].empty(); }
   // Whether the light, as it was or is, may reach a point within radius of centre on the chart.
   bool may_change(uint32_t chart, const glm::vec3& centre, float radius) const {

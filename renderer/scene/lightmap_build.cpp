@@ -26,6 +26,12 @@ float luxel_size_of(const LightMapDesc& map,
   return largest > 0.0f ? largest / float(map.resolution) : 1.0f;
 }
 
+bool same_atlas(const LightMapAtlas& a, const LightMapAtlas& b) {
+  return a.width() == b.width() && a.height() == b.height() &&
+         a.charts().size() == b.charts().size() &&
+         a.mesh().triangles.size() == b.mesh().triangles.size();
+}
+
 unsigned geometry_id_of(const BuiltScene& scene, const Shape* shape) {
   for (unsigned id = 0; id < scene.shapes.size(); ++id)
     if (scene.shapes[id].get() == shape) return id;
@@ -66,7 +72,9 @@ void build_lightmaps(
   std::map<std::string, std::shared_ptr<const LightMap>> built;
   for (const auto& [name, object] : desc.objects) {
     const LightMapDesc& desc_map = object.lightmap;
-    if (!desc_map.enabled) continue;
+    // A displaced object (a bump's reference displaces its objects) is sampled: its surface is
+    // not the one the map would chart.
+    if (!desc_map.enabled || !object.displacement.texture.empty()) continue;
     const auto found = object_shapes.find(name);
     if (found == object_shapes.end()) continue;
     const std::vector<std::shared_ptr<const Shape>>& shapes = found->second;
@@ -104,11 +112,12 @@ void build_lightmaps(
                                            " in all; give it a larger 'luxel_size' or a "
                                            "smaller 'resolution'");
       }
+      // The previous frame's map, when only lights (or render settings) changed since: the
+      // same mesh, so the same atlas.
       std::shared_ptr<const LightMap> previous;
-      if (history) {
+      if (history && history->changed_lights) {
         const auto kept = history->maps.find(key);
-        if (kept != history->maps.end() && kept->second->atlas().width() == map->atlas().width() &&
-            kept->second->atlas().height() == map->atlas().height())
+        if (kept != history->maps.end() && same_atlas(kept->second->atlas(), map->atlas()))
           previous = kept->second;
       }
       LightMapBakeSettings settings;
@@ -118,12 +127,12 @@ void build_lightmaps(
       settings.view_origin = desc.camera.position;
       LightMapBakeStats stats;
       std::shared_ptr<const LightMap> result = map;
-      if (previous && history->rebake == Rebake::kNone) {
+      if (previous && history->rebake == Rebake::kNone && previous->lights() == held_names) {
         result = previous;  // stale on purpose
         for (const LightMapChart& chart : previous->atlas().charts())
           stats.luxels += uint64_t(chart.luxels.x + 2 * LightMapAtlas::kGutter) *
                           uint64_t(chart.luxels.y + 2 * LightMapAtlas::kGutter);
-      } else if (previous && history->rebake == Rebake::kPartial && history->changed_lights) {
+      } else if (previous && history->rebake == Rebake::kPartial) {
         const PartialRebake partial = partial_rebake(*previous, held, *history);
         stats = bake_light_map(*map, held, settings, &partial.rebake);
       } else {

@@ -24,8 +24,8 @@ inline const NamedValues<Rebake>& rebake_names() {  // the default (partial) fir
 struct LightMapHistory {
   Rebake rebake = Rebake::kPartial;
   // Set before a build: the lights whose settings differ from the previous build's, when only
-  // lights (or the camera or render settings) changed; nullopt: anything may have changed, and
-  // every map is baked whole.
+  // lights (or render settings) changed; nullopt: anything may have changed (the camera too,
+  // which shadow volumes count from), and every map is baked whole.
   std::optional<std::set<std::string>> changed_lights;
   // Kept by the build: each mesh's map (by object and shape), and the lights it was baked under.
   std::map<std::string, std::shared_ptr<const LightMap>> maps;

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 #include <numeric>
+#include <utility>
 
 #include "renderer/core/closest_point.h"
 
@@ -15,6 +16,8 @@ namespace {
 
 // Normals this close are one plane (with a shared edge, the triangles are then coplanar).
 constexpr float kCoplanarCosine = 1.0f - 1e-5f;
+// How far (relative to the coordinates) a chart's corners may lie off its plane.
+constexpr float kPlaneTolerance = 1e-5f;
 // A chart direction is tried per edge of its first triangles, up to this many.
 constexpr size_t kMaxFitDirections = 48;
 
@@ -26,22 +29,9 @@ PointKey point_key(const glm::vec3& p) {
   return key;
 }
 
-// Union-find over the triangles.
-class Groups {
- public:
-  explicit Groups(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  uint32_t find(uint32_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void join(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<uint32_t> parent_;
-};
+float max_abs(const glm::vec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
 
 }  // namespace
 
@@ -53,41 +43,61 @@ LightMapAtlas::LightMapAtlas(std::shared_ptr<const TriangleMesh> mesh, float lux
   pack(luxel_size, max_luxels);
 }
 
+// Each chart grows from its first triangle across shared edges, taking a neighbour only when
+// it lies in the first triangle's plane (its normal within kCoplanarCosine of the seed's and its
+// corners on the seed's plane), so that a finely curved mesh cannot drift into one flat chart.
 void LightMapAtlas::make_charts() {
   const TriangleMesh& mesh = *mesh_;
   const size_t n = mesh.triangles.size();
-  std::vector<glm::vec3> normals(n);
-  chart_of_triangle_.assign(n, kNoChart);
-  Groups groups(n);
+  const auto corner = [&](uint32_t t, int k) -> const glm::vec3& {
+    return mesh.positions[mesh.triangles[t][k]];
+  };
+  std::vector<glm::vec3> normals(n, glm::vec3(0.0f));
   std::map<std::pair<PointKey, PointKey>, uint32_t> edges;  // (from, to) → its triangle
   for (uint32_t t = 0; t < n; ++t) {
-    const glm::uvec3& tri = mesh.triangles[t];
-    const glm::vec3 c = glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
-                                   mesh.positions[tri.z] - mesh.positions[tri.x]);
+    const glm::vec3 c = glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
     const float length = glm::length(c);
     if (!(length > 0.0f) || !std::isfinite(length)) continue;
     normals[t] = c / length;
-    for (int e = 0; e < 3; ++e) {
-      const PointKey a = point_key(mesh.positions[tri[e]]);
-      const PointKey b = point_key(mesh.positions[tri[(e + 1) % 3]]);
-      // A neighbour wound the same way runs the shared edge the other way round.
-      const auto other = edges.find({b, a});
-      if (other != edges.end() && glm::dot(normals[other->second], normals[t]) > kCoplanarCosine)
-        groups.join(other->second, t);
-      edges.emplace(std::make_pair(a, b), t);
-    }
+    for (int e = 0; e < 3; ++e)
+      edges.emplace(std::make_pair(point_key(corner(t, e)), point_key(corner(t, (e + 1) % 3))), t);
   }
-  std::map<uint32_t, uint32_t> chart_of_root;
-  for (uint32_t t = 0; t < n; ++t) {
-    if (normals[t] == glm::vec3(0.0f)) continue;
-    const uint32_t root = groups.find(t);
-    auto [found, added] = chart_of_root.emplace(root, static_cast<uint32_t>(charts_.size()));
-    if (added) {
-      charts_.emplace_back();
-      charts_.back().normal = normals[root];
+  chart_of_triangle_.assign(n, kNoChart);
+  std::vector<uint32_t> queue;
+  for (uint32_t seed = 0; seed < n; ++seed) {
+    if (chart_of_triangle_[seed] != kNoChart || normals[seed] == glm::vec3(0.0f)) continue;
+    const uint32_t chart = static_cast<uint32_t>(charts_.size());
+    charts_.emplace_back();
+    const glm::vec3 normal = normals[seed];
+    const float offset = glm::dot(normal, corner(seed, 0));
+    charts_.back().normal = normal;
+    const auto in_plane = [&](uint32_t t) {
+      if (!(glm::dot(normals[t], normal) > kCoplanarCosine)) return false;
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec3& p = corner(t, k);
+        if (std::abs(glm::dot(normal, p) - offset) > kPlaneTolerance * (1.0f + max_abs(p)))
+          return false;
+      }
+      return true;
+    };
+    chart_of_triangle_[seed] = chart;
+    queue.assign(1, seed);
+    while (!queue.empty()) {
+      const uint32_t t = queue.back();
+      queue.pop_back();
+      charts_[chart].triangles.push_back(t);
+      for (int e = 0; e < 3; ++e) {
+        // A neighbour wound the same way runs the shared edge the other way round.
+        const auto other = edges.find({point_key(corner(t, (e + 1) % 3)), point_key(corner(t, e))});
+        if (other == edges.end()) continue;
+        const uint32_t u = other->second;
+        if (chart_of_triangle_[u] != kNoChart || normals[u] == glm::vec3(0.0f) || !in_plane(u))
+          continue;
+        chart_of_triangle_[u] = chart;
+        queue.push_back(u);
+      }
     }
-    chart_of_triangle_[t] = found->second;
-    charts_[found->second].triangles.push_back(t);
+    std::sort(charts_[chart].triangles.begin(), charts_[chart].triangles.end());
   }
 }
 
@@ -110,8 +120,10 @@ void LightMapAtlas::fit_rectangle(LightMapChart& chart) const {
   double area = 0.0;
   for (uint32_t t : chart.triangles) {
     const glm::uvec3& tri = mesh.triangles[t];
-    area += 0.5 * glm::length(glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
-                                         mesh.positions[tri.z] - mesh.positions[tri.x]));
+    // Projected onto the chart's plane, as the rectangle is.
+    area += 0.5 * std::abs(glm::dot(glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
+                                               mesh.positions[tri.z] - mesh.positions[tri.x]),
+                                    n));
   }
   for (const glm::vec3& u : directions) {
     const glm::vec3 v = glm::cross(n, u);

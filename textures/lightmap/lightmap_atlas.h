@@ -2,15 +2,16 @@
 // "texture mapping in Quake: textures and light maps", a light map being one unique texel grid
 // over every surface, beside the tiled detail textures).
 //
-// Method: the mesh's triangles are joined across shared edges (equal end points) where their
-// normals agree, each group one planar chart. A chart lies on the smallest bounding rectangle
-// found among its edges' directions (a box face's own sides), cut into luxels of at most the
-// asked size (stretched so that a whole number of them spans it), and gets kGutter luxels more
-// on every side. Charts are packed onto shelves, tallest first. Every luxel of a chart's
-// rectangle and gutter stands for a point clamped onto the chart (surface_point), so a filter
-// reading past a chart's border reads its own border's light, never a neighbour chart's.
+// Method: a chart grows from a triangle across shared edges (equal end points) to neighbours
+// that lie in that first triangle's plane, so each chart is planar. A chart lies on the smallest
+// bounding rectangle found among its edges' directions (a box face's own sides), cut into luxels of
+// at most the asked size (stretched so that a whole number of them spans it), and gets kGutter
+// luxels more on every side. Charts are packed onto shelves, tallest first. Every luxel of a
+// chart's rectangle and gutter stands for a point clamped onto the chart (surface_point), so a
+// filter reading past a chart's border reads its own border's light, never a neighbour chart's.
 //
-// Known failure modes: a curved mesh becomes one chart per triangle, each with its own gutter;
+// Known failure modes: a curved mesh becomes one chart per triangle (or per flat patch), each
+// with its own gutter;
 // neighbouring charts do not share luxels, so their common edge can disagree (a seam).
 #pragma once
 

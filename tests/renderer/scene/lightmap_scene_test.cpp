@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "renderer/compare.h"
@@ -32,7 +33,7 @@ intensity = 10
 type = "plane"
 material = "m"
 size = [4, 4]
-lightmap = { luxel_size = 0.25 }
+lightmap = { luxel_size = 0.25, samples = 8 }
 )";
 
 const GeometryLightMap& only_map(const BuiltScene& scene) {
@@ -60,17 +61,27 @@ TEST(LightMapScene, ALuxelIsTheClosedFormIrradianceAtItsCentre) {
     for (int x = 0; x < 16; ++x) {
       const glm::vec2 corner = glm::vec2(x, y) * chart.luxel_size;
       const float centre = irradiance(world(corner + 0.5f * chart.luxel_size));
-      // The samples' mean lies between the light's least and most over the luxel: it differs
-      // from the centre's by at most their largest difference from it.
+      // The luxel's mean, densely: each of its 8 x 8 strata holds one sample, which differs from
+      // its stratum's mean by at most the light's spread over a stratum (an eighth of the
+      // luxel's spread, near enough for this smooth light: 2x that is the bound).
+      double mean = 0.0;
       float spread = 0.0f;
-      for (int j = 0; j <= 8; ++j)
-        for (int i = 0; i <= 8; ++i)
-          spread = std::max(
-              spread,
-              std::abs(irradiance(world(corner + glm::vec2(i, j) / 8.0f * chart.luxel_size)) -
-                       centre));
-      const float baked = map.irradiance(map.index(chart, x, y)).x;
+      for (int j = 0; j < 64; ++j) {
+        for (int i = 0; i < 64; ++i) {
+          const glm::vec2 at = corner + (glm::vec2(i, j) + 0.5f) / 64.0f * chart.luxel_size;
+          const float e = irradiance(world(at));
+          mean += e / 4096.0;
+          spread = std::max(spread, std::abs(e - centre));
+        }
+      }
+      const size_t luxel = map.index(chart, x, y);
+      const float baked = map.irradiance(luxel).x;
+      EXPECT_NEAR(baked, float(mean), 2.0f * spread / 8.0f + 1e-5f * centre) << x << ", " << y;
+      // And within the spread of I cos(theta) / r^2 at its centre, the closed form itself.
       EXPECT_NEAR(baked, centre, 1.05f * spread + 1e-5f * centre) << x << ", " << y;
+      // The lookup reads a luxel's own value at its centre: bake and lookup agree on where it is.
+      const glm::vec3 middle = world(corner + 0.5f * chart.luxel_size);
+      EXPECT_FLOAT_EQ(map.lookup(0, middle, LightMap::Filter::kBilinear).x, baked);
     }
   }
 }
@@ -110,8 +121,10 @@ lightmap = { luxel_size = 0.3, filter = "bicubic" }
   }
 }
 
-// A floor with a crate on it under a lamp and a spot aimed at `aim`.
-SceneDesc room(const std::string& aim, const std::string& lamp = "[-1, 2.5, 1]") {
+// A floor with a crate and an L-shaped block (whose caps are not rectangles) on it, under a
+// lamp, a spot aimed at `aim` and a panel; `extra` is appended, then `sets` applied.
+SceneDesc room(const std::string& aim, const std::string& lamp = "[-1, 2.5, 1]",
+               const std::string& extra = "", const std::vector<Override>& sets = {}) {
   const std::string text = R"(format = 1
 [materials.m]
 type = "diffuse"
@@ -144,8 +157,15 @@ material = "m"
 size = [0.8, 0.8, 0.8]
 transform = { translate = [0.2, 0.4, -0.3] }
 lightmap = { luxel_size = 0.1, samples = 2 }
-)";
-  return load_scene_from_string(text, "room.toml");
+[objects.block]
+type = "mesh"
+file = ")" + (test::source_dir() / "scenes/assets/l_block.gltf").string() +
+                           R"("
+material = "m"
+transform = { translate = [-1.5, 0.5, 0.5], scale = 0.5 }
+lightmap = { luxel_size = 0.1, samples = 2 }
+)" + extra;
+  return load_scene_from_string(text, "room.toml", sets);
 }
 
 // Every layer value of every map, as bits.
@@ -176,9 +196,19 @@ TEST(LightMapScene, APartialRebakeGivesTheFullRebakesLuxelsBitForBit) {
     SceneDesc before, after;
     const char* light;
   };
+  const std::string sun =
+      "[lights.sun]\ntype = \"directional\"\ndirection = [0.3, -1, 0.2]\nirradiance = 0.5\n";
+  const std::string turned_sun =
+      "[lights.sun]\ntype = \"directional\"\ndirection = [-0.4, -1, 0]\nirradiance = 0.5\n";
+  const std::string same_lamp = "[-1, 2.5, 1]";
   const Step steps[] = {
       {"the spot turns", room("[-1, 0, -1]"), room("[0.5, 0, 0]"), "spot"},
       {"the lamp moves", room("[0, 0, 0]"), room("[0, 0, 0]", "[1.2, 2.0, -1.6]"), "lamp"},
+      {"the panel takes more samples", room("[0, 0, 0]"),
+       room("[0, 0, 0]", same_lamp, "", {{"lights.panel.samples", "9"}}), "panel"},
+      {"a sun comes out", room("[0, 0, 0]"), room("[0, 0, 0]", same_lamp, sun), "sun"},
+      {"the sun turns", room("[0, 0, 0]", same_lamp, sun), room("[0, 0, 0]", same_lamp, turned_sun),
+       "sun"},
   };
   for (const Step& step : steps) {
     SCOPED_TRACE(step.what);
@@ -189,26 +219,30 @@ TEST(LightMapScene, APartialRebakeGivesTheFullRebakesLuxelsBitForBit) {
     const auto full = build_scene(step.after, 2);
     EXPECT_EQ(luxel_bits(*partial), luxel_bits(*full));
     EXPECT_NE(luxel_bits(*first), luxel_bits(*full));  // the change changed the map
-    for (const char* object : {"floor", "crate"}) {
+    for (const char* object : {"floor", "crate", "block"}) {
       EXPECT_EQ(figure(*full, object, &LightMapFigures::baked_luxels),
                 figure(*full, object, &LightMapFigures::luxels));
     }
-    // The spot reaches part of the floor; the lamp lights every face above the floor's plane but
-    // not the crate's bottom, so both keep luxels.
-    EXPECT_LT(figure(*partial, "floor", &LightMapFigures::baked_luxels) +
-                  figure(*partial, "crate", &LightMapFigures::baked_luxels),
-              figure(*full, "floor", &LightMapFigures::luxels) +
-                  figure(*full, "crate", &LightMapFigures::luxels));
+    // Each light reaches only part of the surfaces (a spot's cone, the faces that face a lamp,
+    // the sun or the panel's front), so every step keeps luxels.
+    uint64_t baked = 0, all = 0;
+    for (const char* object : {"floor", "crate", "block"}) {
+      baked += figure(*partial, object, &LightMapFigures::baked_luxels);
+      all += figure(*full, object, &LightMapFigures::luxels);
+    }
+    EXPECT_LT(baked, all);
   }
 }
 
 TEST(LightMapScene, StaleMapsAreKeptWhenAskedAndAnythingElseBakesWhole) {
   LightMapHistory history;
   history.rebake = Rebake::kNone;
-  const auto first = build_scene(room("[-1, 0, -1]"), 1, &history);
+  build_scene(room("[-1, 0, -1]"), 1, &history);
   history.changed_lights = std::set<std::string>{"spot"};
   const auto stale = build_scene(room("[0.5, 0, 0]"), 1, &history);
-  EXPECT_EQ(luxel_bits(*stale), luxel_bits(*first));
+  // The first frame's light, not this one's.
+  EXPECT_EQ(luxel_bits(*stale), luxel_bits(*build_scene(room("[-1, 0, -1]"), 1)));
+  EXPECT_NE(luxel_bits(*stale), luxel_bits(*build_scene(room("[0.5, 0, 0]"), 1)));
   EXPECT_EQ(figure(*stale, "floor", &LightMapFigures::baked_luxels), 0u);
   history.rebake = Rebake::kPartial;
   history.changed_lights.reset();  // something else changed
@@ -228,6 +262,14 @@ TEST(LightMapScene, ALightMappedRoomTracesNoShadowRayAndStaysNearItsReference) {
   const RenderResult mapped = render_scene(scene, RenderOptions{});
   const RenderResult exact = render_scene(reference, RenderOptions{});
   EXPECT_EQ(mapped.shadow_rays, 0u);  // every surface the camera sees is light-mapped
+  // Nothing sampled the lights, so no pixel counts a sample of them in its vis and reach.
+  double counted = 0.0;
+  for (const char* channel : {"vis.lamp", "reach.lamp", "vis.torch", "reach.torch"}) {
+    const int c = mapped.film.channel_index(channel);
+    for (int y = 0; y < mapped.film.height(); ++y)
+      for (int x = 0; x < mapped.film.width(); ++x) counted += mapped.film.at(x, y, c);
+  }
+  EXPECT_EQ(counted, 0.0);
   EXPECT_GT(exact.shadow_rays, mapped.camera_rays);
   ASSERT_TRUE(mapped.figures.at(name).lightmap);
   EXPECT_GT(mapped.figures.at(name).memory_bytes, 0u);
@@ -244,7 +286,8 @@ TEST(LightMapScene, AnAtlasBeyondTheCapIsASceneErrorAtItsTable) {
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.loc().line, 15);
-    EXPECT_NE(e.message().find("needs 1.6e+09 luxels, above 1.68e+07"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("needs 1.6e+09 luxels, above 1.68e+07"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -126,7 +126,27 @@ TEST(LightMapAtlas, ALookupReadsOnlyItsOwnChartAtBordersAndCorners) {
   }
 }
 
-TEST(LightMapAtlas, TooManyLuxelsIsRefusedBeforeAnyIsAllocated) {
+TEST(LightMapAtlas, BothFiltersReproduceALinearRampOfLuxels) {
+  // Bilinear and Catmull-Rom weights reproduce linear data exactly: a luxel holding its own
+  // column index reads back the point's continuous luxel coordinate, a - 1/2 luxel.
+  const LightMapAtlas atlas(grid(4.0f, 1), 0.25f, 1e7);
+  LightMap map(atlas, {"only"});
+  const LightMapChart& chart = atlas.charts()[0];
+  constexpr int g = LightMapAtlas::kGutter;
+  for (int y = -g; y < chart.luxels.y + g; ++y)
+    for (int x = -g; x < chart.luxels.x + g; ++x)
+      map.at(map.index(chart, x, y), 0) = glm::vec3(float(x));
+  for (float a : {1.6f, 2.0f, 2.31f, 3.05f}) {  // two luxels and more inside: no clamped tap
+    for (float b : {0.9f, 2.5f}) {
+      const glm::vec3 p = chart.origin + a * chart.axis_u + b * chart.axis_v;
+      const float expected = a / chart.luxel_size.x - 0.5f;
+      EXPECT_NEAR(map.lookup(0, p, LightMap::Filter::kBilinear).x, expected, 1e-4f);
+      EXPECT_NEAR(map.lookup(0, p, LightMap::Filter::kBicubic).x, expected, 1e-4f);
+    }
+  }
+}
+
+TEST(LightMapAtlas, TooManyLuxelsIsRefused) {
   EXPECT_THROW(LightMapAtlas(box({1000.0f, 1000.0f, 1000.0f}), 1e-3f, 1e7), LightMapTooLarge);
 }
 
