@@ -502,12 +502,14 @@ def l_block_gltf():
     return plain_mesh_gltf("l_block", positions, indices)
 
 
-def plain_mesh_gltf(name, positions, indices, normals=None):
-    """A glTF 2.0 file of one untextured triangle mesh named `name` (POSITION, NORMAL when
-    given, 16-bit indices), its buffer embedded as a base64 data URI."""
+def plain_mesh_gltf(name, positions, indices, normals=None, lightmap_uvs=None):
+    """A glTF 2.0 file of one untextured triangle mesh named `name` (POSITION, NORMAL and
+    TEXCOORD_1 when given, 16-bit indices), its buffer embedded as a base64 data URI."""
     arrays = [b"".join(struct.pack("<3f", *p) for p in positions)]
     if normals is not None:
         arrays.append(b"".join(struct.pack("<3f", *n) for n in normals))
+    if lightmap_uvs is not None:
+        arrays.append(b"".join(struct.pack("<2f", *uv) for uv in lightmap_uvs))
     arrays.append(pad4(b"".join(struct.pack("<H", i) for i in indices)))
     lower = [min(p[i] for p in positions) for i in range(3)]
     upper = [max(p[i] for p in positions) for i in range(3)]
@@ -515,9 +517,13 @@ def plain_mesh_gltf(name, positions, indices, normals=None):
     accessors = [{"bufferView": 0, "componentType": 5126, "count": len(positions),
                   "type": "VEC3", "min": lower, "max": upper}]
     if normals is not None:
-        attributes["NORMAL"] = 1
-        accessors.append({"bufferView": 1, "componentType": 5126, "count": len(normals),
-                          "type": "VEC3"})
+        attributes["NORMAL"] = len(accessors)
+        accessors.append({"bufferView": len(accessors), "componentType": 5126,
+                          "count": len(normals), "type": "VEC3"})
+    if lightmap_uvs is not None:
+        attributes["TEXCOORD_1"] = len(accessors)
+        accessors.append({"bufferView": len(accessors), "componentType": 5126,
+                          "count": len(lightmap_uvs), "type": "VEC2"})
     accessors.append({"bufferView": len(accessors), "componentType": 5123,
                       "count": len(indices), "type": "SCALAR"})
     views, offset = [], 0
@@ -681,6 +687,36 @@ def box_faces(lower, upper, inward=False):
     return faces
 
 
+def quad_lightmap_uvs(positions, texels=512, padding=3):
+    """TEXCOORD_1 for a mesh of separate quads (four vertices each, corners 0-1 and 0-3 its
+    sides): each quad an island of its own world proportions, shelf-packed tallest first into
+    the unit square with `padding` texels of an atlas `texels` wide around every island, the
+    scale the largest that fits (a light-map unwrap as a tool would make it)."""
+    quads = [positions[i:i + 4] for i in range(0, len(positions), 4)]
+    dist = lambda a, b: math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
+    sizes = [(dist(q[0], q[1]), dist(q[0], q[3])) for q in quads]
+    pad = padding / texels
+    order = sorted(range(len(quads)), key=lambda i: -sizes[i][1])
+    scale = math.sqrt(0.8 / sum(w * h for w, h in sizes))
+    while True:
+        places, x, y, shelf = {}, pad, pad, 0.0
+        for i in order:
+            w, h = sizes[i][0] * scale, sizes[i][1] * scale
+            if x + w + pad > 1.0:
+                x, y, shelf = pad, y + shelf + 2 * pad, 0.0
+            places[i] = (x, y, w, h)
+            x += w + 2 * pad
+            shelf = max(shelf, h)
+        if y + shelf + pad <= 1.0:
+            break
+        scale *= 0.97
+    uvs = []
+    for i in range(len(quads)):
+        x, y, w, h = places[i]
+        uvs += [(x, y), (x + w, y), (x + w, y + h), (x, y + h)]
+    return uvs
+
+
 def quake_room_geometry():
     """A Quake-like room, 10 x 4 x 10 m, its shell facing inwards, with two crates, a pillar
     from floor to ceiling and a thin partition wall (0.1 m) standing on the floor: the wall
@@ -726,6 +762,12 @@ def main():
     write("normal_tile.gltf", normal_tile_gltf(png_bytes(128, 128, dome_normals(128))))
     positions, indices = quake_room_geometry()
     write("quake_room.gltf", plain_mesh_gltf("quake_room", positions, indices))
+    write("quake_room_uv1.gltf", plain_mesh_gltf("quake_room", positions, indices,
+                                                 lightmap_uvs=quad_lightmap_uvs(positions)))
+    cube = [p for face in box_faces((-0.5, -0.5, -0.5), (0.5, 0.5, 0.5)) for p in face]
+    cube_indices = [k + 4 * (i // 6) for i, k in enumerate([0, 1, 2, 0, 2, 3] * 6)]
+    write("crate_uv1.gltf", plain_mesh_gltf("crate", cube, cube_indices,
+                                            lightmap_uvs=quad_lightmap_uvs(cube, 64, 3)))
 
 
 if __name__ == "__main__":

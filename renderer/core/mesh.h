@@ -12,6 +12,8 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;  // per vertex, or empty (flat shading)
   std::vector<glm::vec2> uvs;      // per vertex, or empty (uv = 0)
+  // Per vertex, or empty: a second uv set laying out a light map (glTF's TEXCOORD_1).
+  std::vector<glm::vec2> lightmap_uvs;
   // Per vertex, or empty: the direction of increasing u (xyz, perpendicular to the normal) and,
   // in w (+1 or -1), the side of the bitangent B = w cross(N, T), which points up the image,
   // towards decreasing v (glTF's TANGENT: a normal map's +y is up, and v = 0 is the image's
@@ -21,8 +23,8 @@ struct TriangleMesh {
 
   size_t memory_bytes() const {
     return positions.size() * sizeof(glm::vec3) + normals.size() * sizeof(glm::vec3) +
-           uvs.size() * sizeof(glm::vec2) + tangents.size() * sizeof(glm::vec4) +
-           triangles.size() * sizeof(glm::uvec3);
+           (uvs.size() + lightmap_uvs.size()) * sizeof(glm::vec2) +
+           tangents.size() * sizeof(glm::vec4) + triangles.size() * sizeof(glm::uvec3);
   }
   // Applies a world-from-object matrix to positions, (inverse-transpose) normals and tangents
   // (w turns under a mirror).

@@ -464,6 +464,8 @@ class GltfLoader {
                           mesh.uvs);
     read_vertex_attribute(source, "TANGENT", TINYGLTF_TYPE_VEC4, false, what, vertex_count,
                           mesh.tangents);
+    read_vertex_attribute(source, "TEXCOORD_1", TINYGLTF_TYPE_VEC2, true, what, vertex_count,
+                          mesh.lightmap_uvs);
 
     std::vector<uint32_t> indices;
     if (source.indices >= 0) {

@@ -28,11 +28,11 @@ struct GltfPrimitive {
 
 // Loads every TRIANGLES primitive reachable from the default scene (the first scene when none
 // is marked default; every root node when the file has no scenes). Reads POSITION (required),
-// NORMAL, TEXCOORD_0 and TANGENT (optional), indexed or not; a primitive with a normalTexture
-// but no TANGENT gets generated tangents (generate_tangents, mesh.h). Any malformed or unsupported
-// content throws SceneError(file_loc, "<path>: <what is wrong>"); file_loc is where the scene names
-// the file. kSkip leaves base colours at their defaults and decodes no image: for objects whose
-// scene material replaces the file's.
+// NORMAL, TEXCOORD_0, TEXCOORD_1 (a light map's layout) and TANGENT (optional), indexed or not; a
+// primitive with a normalTexture but no TANGENT gets generated tangents (generate_tangents,
+// mesh.h). Any malformed or unsupported content throws SceneError(file_loc, "<path>: <what is
+// wrong>"); file_loc is where the scene names the file. kSkip leaves base colours at their defaults
+// and decodes no image: for objects whose scene material replaces the file's.
 enum class GltfMaterials { kLoad, kSkip };
 // Base-colour textures are looked up with `filter` (mip pyramids built only when it needs them).
 std::vector<GltfPrimitive> load_gltf(const std::string& path, const FileLoc& file_loc,

@@ -103,7 +103,8 @@ class LightReach {
   // Whether it can light the chart's plane at all: a light behind the plane (its position, all
   // of an area's corners, or a direction along it) gives every point of it a cosine <= 0; an
   // area light the whole chart lies behind cannot reach it either.
-  bool may_light(const LightMapChart& chart) const {
+  // `corners`: of the chart's triangles, which every point it bakes lies on.
+  bool may_light(const LightMapChart& chart, std::span<const glm::vec3> corners) const {
     const glm::vec3& n = chart.normal;
     if (light_.directional) return glm::dot(n, -light_.direction) > -kCosineMargin;
     const float scale = 1.0f + max_abs(light_.position) + max_abs(chart.origin);
@@ -115,12 +116,8 @@ class LightReach {
       const glm::vec3 corner = light_.position + s.x * light_.edge_u + s.y * light_.edge_v;
       light_in_front |= glm::dot(n, corner - chart.origin) > -margin;
     }
-    for (const glm::vec2 s :
-         {glm::vec2(0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f), glm::vec2(1.0f)}) {
-      const glm::vec3 corner =
-          chart.origin + s.x * chart.extent.x * chart.axis_u + s.y * chart.extent.y * chart.axis_v;
+    for (const glm::vec3& corner : corners)
       chart_in_front |= glm::dot(light_.direction, corner - light_.position) > -margin;
-    }
     return light_in_front && chart_in_front;
   }
   // Whether it can reach a point within radius of centre: not outside a spot's cone. The ball
@@ -148,6 +145,14 @@ class LightReach {
   float cos_cone_ = 1.0f, sin_cone_ = 0.0f;  // of the cone's half-angle and its margin
 };
 
+// The corners of a chart's triangles.
+void chart_corners(const TriangleMesh& mesh, const LightMapChart& chart,
+                   std::vector<glm::vec3>& out) {
+  out.clear();
+  for (uint32_t t : chart.triangles)
+    for (int k = 0; k < 3; ++k) out.push_back(mesh.positions[mesh.triangles[t][k]]);
+}
+
 // What a partial re-bake does with one light's layer: copy it whole (the light did not change),
 // bake it whole (unchanged, yet the previous map has no layer of it), or bake the luxels the
 // light can reach as it was or as it is and copy the others (zero for a light that is new).
@@ -155,8 +160,8 @@ class LayerPlan {
  public:
   enum Kind { kCopy, kBake, kCull };
 
-  LayerPlan(const Light& light, const LightMapRebake& rebake,
-            const std::vector<LightMapChart>& charts) {
+  LayerPlan(const Light& light, const LightMapRebake& rebake, const LightMapAtlas& atlas) {
+    const std::vector<LightMapChart>& charts = atlas.charts();
     previous_ = rebake.previous;
     previous_layer_ = previous_->layer_of(light.name());
     for (const auto* list : {&rebake.before, &rebake.after})
@@ -169,15 +174,20 @@ class LayerPlan {
     }
     kind_ = kCull;
     chart_reaches_.resize(charts.size());
+    std::vector<glm::vec3> corners;
     for (size_t c = 0; c < charts.size(); ++c) {
-      // The chart's rectangle and gutter inside one ball: a cone that misses it skips the chart.
+      // Every point a chart's luxels bake lies on its triangles: inside one ball around their
+      // corners, and a cone that misses the ball skips the chart.
       const LightMapChart& chart = charts[c];
-      const glm::vec2 mid = 0.5f * chart.extent;
-      const glm::vec3 centre = chart.origin + mid.x * chart.axis_u + mid.y * chart.axis_v;
-      const float radius =
-          glm::length(mid + float(LightMapAtlas::kGutter) * chart.luxel_size) * 1.001f;
+      chart_corners(atlas.mesh(), chart, corners);
+      glm::vec3 centre(0.0f);
+      for (const glm::vec3& p : corners) centre += p;
+      centre /= float(corners.size());
+      float radius = 0.0f;
+      for (const glm::vec3& p : corners) radius = std::max(radius, glm::length(p - centre));
+      radius = radius * 1.001f + 1e-6f;
       for (size_t r = 0; r < reaches_.size(); ++r)
-        if (reaches_[r].may_light(chart) && reaches_[r].may_reach(centre, radius))
+        if (reaches_[r].may_light(chart, corners) && reaches_[r].may_reach(centre, radius))
           chart_reaches_[c].push_back(r);
     }
   }
@@ -234,15 +244,21 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
   const auto start = std::chrono::steady_clock::now();
   constexpr int g = LightMapAtlas::kGutter;
   const std::vector<LightMapChart>& charts = map.atlas().charts();
+  const LightMapAtlas& atlas = map.atlas();
+  // A chart's rows with its gutter, or a file layout's atlas rows (chart kNoChart: each texel's
+  // owner says).
   std::vector<LuxelRow> rows;
-  LightMapBakeStats stats;
-  for (uint32_t c = 0; c < charts.size(); ++c) {
-    for (int y = -g; y < charts[c].luxels.y + g; ++y) rows.push_back({c, y});
-    stats.luxels += uint64_t(charts[c].luxels.x + 2 * g) * uint64_t(charts[c].luxels.y + 2 * g);
+  if (atlas.file_layout()) {
+    for (int y = 0; y < atlas.height(); ++y) rows.push_back({LightMapAtlas::kNoChart, y});
+  } else {
+    for (uint32_t c = 0; c < charts.size(); ++c)
+      for (int y = -g; y < charts[c].luxels.y + g; ++y) rows.push_back({c, y});
   }
+  LightMapBakeStats stats;
+  stats.luxels = atlas.baked_luxel_count();
   std::vector<LayerPlan> plans;
   if (rebake) {
-    for (const Light* light : lights) plans.emplace_back(*light, *rebake, charts);
+    for (const Light* light : lights) plans.emplace_back(*light, *rebake, atlas);
   }
   const auto plan = [&](size_t l) { return plans.empty() ? LayerPlan::kBake : plans[l].kind(); };
   const LuxelBaker baker(map, lights, settings);
@@ -253,40 +269,47 @@ LightMapBakeStats bake_light_map(LightMap& map, std::span<const Light* const> li
       std::vector<glm::vec3> points;
       ShadowQueryStats shadow_stats;
       uint64_t baked_here = 0;
-      for (size_t r = range.begin(); r != range.end(); ++r) {
-        const uint32_t c = rows[r].chart;
+      // Bakes the luxel (x, y) of chart c: the layers the plan asks for.
+      const auto bake_luxel = [&](uint32_t c, int x, int y) {
         const LightMapChart& chart = charts[c];
-        const int y = rows[r].y;
-        for (int x = -g; x < chart.luxels.x + g; ++x) {
-          const size_t luxel = map.index(chart, x, y);
-          bool have_points = false, have_ball = false, any = false;
-          glm::vec3 centre(0.0f);
-          float radius = 0.0f;
-          for (size_t l = 0; l < lights.size(); ++l) {
-            const LayerPlan::Kind kind = plan(l);
-            if (kind == LayerPlan::kCopy) {
+        const size_t luxel = map.index(chart, x, y);
+        bool have_points = false, have_ball = false, any = false;
+        glm::vec3 centre(0.0f);
+        float radius = 0.0f;
+        for (size_t l = 0; l < lights.size(); ++l) {
+          const LayerPlan::Kind kind = plan(l);
+          if (kind == LayerPlan::kCopy) {
+            map.at(luxel, l) = plans[l].previous(luxel);
+            continue;
+          }
+          if (kind == LayerPlan::kCull) {
+            bool may_change = plans[l].chart_may_change(c);
+            if (may_change) {
+              if (!chart.rectangle && !have_points)
+                baker.points(chart, x, y, points), have_points = true;
+              if (!have_ball) luxel_ball(chart, x, y, points, centre, radius), have_ball = true;
+              may_change = plans[l].may_change(c, centre, radius);
+            }
+            if (!may_change) {
               map.at(luxel, l) = plans[l].previous(luxel);
               continue;
             }
-            if (kind == LayerPlan::kCull) {
-              bool may_change = plans[l].chart_may_change(c);
-              if (may_change) {
-                if (!chart.rectangle && !have_points)
-                  baker.points(chart, x, y, points), have_points = true;
-                if (!have_ball) luxel_ball(chart, x, y, points, centre, radius), have_ball = true;
-                may_change = plans[l].may_change(c, centre, radius);
-              }
-              if (!may_change) {
-                map.at(luxel, l) = plans[l].previous(luxel);
-                continue;
-              }
-            }
-            if (!have_points) baker.points(chart, x, y, points), have_points = true;
-            map.at(luxel, l) = baker.irradiance(chart, luxel, l, points, shadow_stats);
-            any = true;
           }
-          baked_here += any ? 1 : 0;
+          if (!have_points) baker.points(chart, x, y, points), have_points = true;
+          map.at(luxel, l) = baker.irradiance(chart, luxel, l, points, shadow_stats);
+          any = true;
         }
+        baked_here += any ? 1 : 0;
+      };
+      for (size_t r = range.begin(); r != range.end(); ++r) {
+        const int y = rows[r].y;
+        if (rows[r].chart == LightMapAtlas::kNoChart) {
+          for (int x = 0; x < atlas.width(); ++x)
+            if (atlas.owner(x, y) != LightMapAtlas::kNoChart) bake_luxel(atlas.owner(x, y), x, y);
+          continue;
+        }
+        for (int x = -g; x < charts[rows[r].chart].luxels.x + g; ++x)
+          bake_luxel(rows[r].chart, x, y);
       }
       baked += baked_here;
       rays += shadow_stats.rays;

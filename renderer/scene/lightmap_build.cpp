@@ -26,6 +26,18 @@ float luxel_size_of(const LightMapDesc& map,
   return largest > 0.0f ? largest / float(map.resolution) : 1.0f;
 }
 
+// The mesh's own TEXCOORD_1 layout (at `resolution` texels a side, or at texels of about
+// luxel_size), or generated charts.
+LightMapAtlas atlas_for(const LightMapDesc& desc, std::shared_ptr<const TriangleMesh> mesh,
+                        float luxel_size, double max_luxels) {
+  if (desc.charts == LightMapDesc::Charts::kGenerated || mesh->lightmap_uvs.empty())
+    return LightMapAtlas(std::move(mesh), luxel_size, max_luxels);
+  const double size =
+      desc.resolution > 0 ? desc.resolution : LightMapAtlas::lightmap_uv_size(*mesh, luxel_size);
+  if (size * size > max_luxels) throw LightMapTooLarge(size * size);
+  return LightMapAtlas::from_lightmap_uvs(std::move(mesh), static_cast<int>(size), max_luxels);
+}
+
 bool same_atlas(const LightMapAtlas& a, const LightMapAtlas& b) {
   return a.width() == b.width() && a.height() == b.height() &&
          a.charts().size() == b.charts().size() &&
@@ -100,8 +112,8 @@ void build_lightmaps(
       std::shared_ptr<LightMap> map;
       try {
         const double max_luxels = kMaxLightMapValues / double(std::max<size_t>(1, held.size()));
-        map = std::make_shared<LightMap>(LightMapAtlas(shape->triangles(), luxel_size, max_luxels),
-                                         held_names);
+        map = std::make_shared<LightMap>(
+            atlas_for(desc_map, shape->triangles(), luxel_size, max_luxels), held_names);
       } catch (const LightMapTooLarge& e) {
         const std::string per_light =
             held.size() > 1 ? " for each of its " + std::to_string(held.size()) + " lights" : "";
@@ -129,9 +141,7 @@ void build_lightmaps(
       std::shared_ptr<const LightMap> result = map;
       if (previous && history->rebake == Rebake::kNone && previous->lights() == held_names) {
         result = previous;  // stale on purpose
-        for (const LightMapChart& chart : previous->atlas().charts())
-          stats.luxels += uint64_t(chart.luxels.x + 2 * LightMapAtlas::kGutter) *
-                          uint64_t(chart.luxels.y + 2 * LightMapAtlas::kGutter);
+        stats.luxels = previous->atlas().baked_luxel_count();
       } else if (previous && history->rebake == Rebake::kPartial) {
         const PartialRebake partial = partial_rebake(*previous, held, *history);
         stats = bake_light_map(*map, held, settings, &partial.rebake);

@@ -66,6 +66,9 @@ LightMapDesc read_lightmap(TableReader& r, const std::map<std::string, LightDesc
   map.lights = read_lights(r, lights);
   map.samples = static_cast<int>(r.integer("samples", map.samples, 1, kMaxLightMapSamples));
   map.filter = r.choice("filter", map.filter, LightMap::filter_names());
+  static const NamedValues<LightMapDesc::Charts> kCharts{
+      {"auto", LightMapDesc::Charts::kAuto}, {"generated", LightMapDesc::Charts::kGenerated}};
+  map.charts = r.choice("charts", map.charts, kCharts);
   r.finish();
   return map;
 }

@@ -258,6 +258,10 @@ struct LightMapDesc {
   std::vector<std::string> lights;  // the lights it holds, in the scene's order; all by default
   int samples = 4;                  // per luxel side: samples^2 points per luxel
   LightMap::Filter filter = LightMap::Filter::kBilinear;
+  // Whose layout: a mesh's own TEXCOORD_1 when it has one (kAuto), else (or always, with
+  // kGenerated) charts mapray makes.
+  enum class Charts { kAuto, kGenerated };
+  Charts charts = Charts::kAuto;
   FileLoc loc;
 };
 

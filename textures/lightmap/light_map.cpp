@@ -37,14 +37,13 @@ glm::vec3 LightMap::lookup(uint32_t triangle, const glm::vec3& p, Filter filter)
   const LightMapChart& chart = atlas_.charts()[atlas_.chart_of(triangle)];
   // Luxel (i, j) holds the light at its centre, (i + 1/2, j + 1/2) luxels into the chart; taps
   // are clamped to the chart's gutter.
-  constexpr int g = LightMapAtlas::kGutter;
   // floor() by truncation past a bias: points more than kBias luxels outside clamp anyway.
   constexpr float kBias = 16.0f;
   const glm::vec2 at = chart.coordinates(p) * chart.luxels_per_unit + (kBias - 0.5f);
   const int x = static_cast<int>(at.x) - int(kBias), y = static_cast<int>(at.y) - int(kBias);
   const glm::vec2 f = glm::clamp(at - glm::vec2(x + int(kBias), y + int(kBias)), 0.0f, 1.0f);
-  const auto column = [&](int i) { return std::clamp(x + i, -g, chart.luxels.x + g - 1); };
-  const auto row = [&](int j) { return std::clamp(y + j, -g, chart.luxels.y + g - 1); };
+  const auto column = [&](int i) { return std::clamp(x + i, chart.tap_min.x, chart.tap_max.x); };
+  const auto row = [&](int j) { return std::clamp(y + j, chart.tap_min.y, chart.tap_max.y); };
   if (filter == Filter::kBilinear) {
     const int x0 = column(0), x1 = column(1), y0 = row(0), y1 = row(1);
     return glm::mix(

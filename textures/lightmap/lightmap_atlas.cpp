@@ -160,6 +160,8 @@ void LightMapAtlas::pack(float luxel_size, double max_luxels) {
     if (chart.extent.x <= 0.0f) chart.luxel_size.x = luxel_size;
     if (chart.extent.y <= 0.0f) chart.luxel_size.y = luxel_size;
     chart.luxels_per_unit = 1.0f / chart.luxel_size;
+    chart.back_u = chart.axis_u, chart.back_v = chart.axis_v;  // orthonormal
+    chart.tap_min = glm::ivec2(-kGutter), chart.tap_max = chart.luxels + kGutter - 1;
   }
   // Shelves as wide as a square atlas would be, tallest charts first.
   std::vector<size_t> order(charts_.size());
@@ -185,7 +187,8 @@ void LightMapAtlas::pack(float luxel_size, double max_luxels) {
 
 glm::vec3 LightMapAtlas::surface_point(const LightMapChart& chart, glm::vec2 ab) const {
   if (chart.rectangle) ab = glm::clamp(ab, glm::vec2(0.0f), chart.extent);
-  const glm::vec3 p = chart.origin + ab.x * chart.axis_u + ab.y * chart.axis_v;
+  const glm::vec2 d = ab - chart.offset;
+  const glm::vec3 p = chart.origin + d.x * chart.back_u + d.y * chart.back_v;
   if (chart.rectangle) return p;
   const TriangleMesh& mesh = *mesh_;
   glm::vec3 best = p;
@@ -201,9 +204,20 @@ glm::vec3 LightMapAtlas::surface_point(const LightMapChart& chart, glm::vec2 ab)
   return best;
 }
 
+size_t LightMapAtlas::baked_luxel_count() const {
+  size_t count = 0;
+  if (file_layout()) {
+    for (uint32_t chart : owner_) count += chart != kNoChart;
+    return count;
+  }
+  for (const LightMapChart& chart : charts_)
+    count += size_t(chart.luxels.x + 2 * kGutter) * size_t(chart.luxels.y + 2 * kGutter);
+  return count;
+}
+
 size_t LightMapAtlas::memory_bytes() const {
-  size_t bytes =
-      chart_of_triangle_.size() * sizeof(uint32_t) + charts_.size() * sizeof(LightMapChart);
+  size_t bytes = (chart_of_triangle_.size() + owner_.size()) * sizeof(uint32_t) +
+                 charts_.size() * sizeof(LightMapChart);
   for (const LightMapChart& chart : charts_) bytes += chart.triangles.size() * sizeof(uint32_t);
   return bytes;
 }

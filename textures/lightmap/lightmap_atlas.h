@@ -27,22 +27,29 @@
 
 namespace mapray {
 
+// A planar piece of the surface and its affine map to the atlas: chart coordinates
+// c(p) = offset + (axis_u . (p - origin), axis_v . (p - origin)), world units for a generated
+// chart (unit axes, offset 0), texels of the file's layout for a TEXCOORD_1 triangle.
 struct LightMapChart {
-  glm::vec3 origin{0.0f};                // world point of chart coordinates (0, 0)
-  glm::vec3 axis_u{0.0f}, axis_v{0.0f};  // unit, in the chart's plane
+  glm::vec3 origin{0.0f};                // world point of chart coordinates `offset`
+  glm::vec3 axis_u{0.0f}, axis_v{0.0f};  // in the chart's plane (unit for a generated chart)
+  glm::vec3 back_u{0.0f}, back_v{0.0f};  // world step per chart unit along each coordinate
+  glm::vec2 offset{0.0f};
   glm::vec3 normal{0.0f};           // unit: the side its triangles wind counter-clockwise around
   glm::vec2 extent{0.0f};           // world size along axis_u and axis_v
   glm::vec2 luxel_size{0.0f};       // world units per luxel along each axis
   glm::vec2 luxels_per_unit{0.0f};  // its inverse
   glm::ivec2 luxels{1};             // inside the chart, without its gutter
   glm::ivec2 corner{0};             // the atlas luxel of the chart's luxel (0, 0)
-  bool rectangle = false;           // its triangles fill its rectangle
+  // The luxels (chart-relative, inclusive) its lookups may tap: its own and its gutter's, or
+  // the whole atlas of a file's layout.
+  glm::ivec2 tap_min{0}, tap_max{0};
+  bool rectangle = false;  // its triangles fill its rectangle
   std::vector<uint32_t> triangles;
 
-  // World point p in chart coordinates (world units along axis_u and axis_v).
   glm::vec2 coordinates(const glm::vec3& p) const {
     const glm::vec3 d = p - origin;
-    return {glm::dot(d, axis_u), glm::dot(d, axis_v)};
+    return offset + glm::vec2(glm::dot(d, axis_u), glm::dot(d, axis_v));
   }
 };
 
@@ -60,6 +67,19 @@ class LightMapAtlas {
   // Charts for `mesh` (world space) at luxels of at most luxel_size world units. Throws
   // LightMapTooLarge beyond max_luxels.
   LightMapAtlas(std::shared_ptr<const TriangleMesh> mesh, float luxel_size, double max_luxels);
+  // The layout of the mesh's own lightmap_uvs (TEXCOORD_1) on an atlas of size x size texels
+  // (lightmap_file_layout.cpp): each triangle a chart. A texel belongs to the triangle its
+  // centre lies in, or to the nearest within kGutter texels (its gutter); others to none.
+  static LightMapAtlas from_lightmap_uvs(std::shared_ptr<const TriangleMesh> mesh, int size,
+                                         double max_luxels);
+  // The atlas side a TEXCOORD_1 layout needs for texels of about luxel_size world units.
+  static double lightmap_uv_size(const TriangleMesh& mesh, float luxel_size);
+
+  // Whether the layout is the file's (TEXCOORD_1), whose texels owner() assigns.
+  bool file_layout() const { return !owner_.empty(); }
+  uint32_t owner(int x, int y) const { return owner_[size_t(y) * size_t(width_) + size_t(x)]; }
+  // The luxels a bake fills: every chart's with its gutter, or a file layout's owned texels.
+  size_t baked_luxel_count() const;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -77,9 +97,12 @@ class LightMapAtlas {
   void fit_rectangle(LightMapChart& chart) const;
   void pack(float luxel_size, double max_luxels);
 
+  LightMapAtlas() = default;
+
   std::shared_ptr<const TriangleMesh> mesh_;
   std::vector<LightMapChart> charts_;
   std::vector<uint32_t> chart_of_triangle_;
+  std::vector<uint32_t> owner_;  // a file layout's chart per texel
   int width_ = 0, height_ = 0;
 };
 

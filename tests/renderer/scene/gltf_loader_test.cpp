@@ -157,6 +157,20 @@ TEST(GltfLoader, LoadsCommittedTexturedCubeGlb) {
   check_committed_cube(load_gltf(asset("textured_cube.glb").string(), kLoc));
 }
 
+// TEXCOORD_1 is a light map's layout: one per vertex, inside the unit square; a file without
+// one has none.
+TEST(GltfLoader, ReadsTexcoord1AsTheLightMapLayout) {
+  const auto primitives = load_gltf(asset("crate_uv1.gltf").string(), kLoc);
+  ASSERT_EQ(primitives.size(), 1u);
+  const TriangleMesh& mesh = primitives[0].mesh;
+  ASSERT_EQ(mesh.lightmap_uvs.size(), mesh.positions.size());
+  for (const glm::vec2& uv : mesh.lightmap_uvs) {
+    EXPECT_GT(uv.x, 0.0f);
+    EXPECT_LT(uv.y, 1.0f);
+  }
+  EXPECT_TRUE(load_gltf(asset("l_block.gltf").string(), kLoc)[0].mesh.lightmap_uvs.empty());
+}
+
 // The normal tile (tools/make_assets.py) has NORMAL and TEXCOORD_0 but no TANGENT: its frame
 // is generated (u along +x, v along +z on a square facing +y: the bitangent points to -z, up
 // the image, so w = +1), and its normal map is

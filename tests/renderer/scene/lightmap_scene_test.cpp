@@ -121,7 +121,8 @@ lightmap = { luxel_size = 0.3, filter = "bicubic" }
   }
 }
 
-// A floor with a crate and an L-shaped block (whose caps are not rectangles) on it, under a
+// A floor with a crate, an L-shaped block (whose caps are not rectangles) and a crate laid out
+// by its own TEXCOORD_1 on it, under a
 // lamp, a spot aimed at `aim` and a panel; `extra` is appended, then `sets` applied.
 SceneDesc room(const std::string& aim, const std::string& lamp = "[-1, 2.5, 1]",
                const std::string& extra = "", const std::vector<Override>& sets = {}) {
@@ -164,6 +165,13 @@ file = ")" + (test::source_dir() / "scenes/assets/l_block.gltf").string() +
 material = "m"
 transform = { translate = [-1.5, 0.5, 0.5], scale = 0.5 }
 lightmap = { luxel_size = 0.1, samples = 2 }
+[objects.uv_crate]
+type = "mesh"
+file = ")" + (test::source_dir() / "scenes/assets/crate_uv1.gltf").string() +
+                           R"("
+material = "m"
+transform = { translate = [1.2, 0.3, -1.4], scale = 0.6 }
+lightmap = { resolution = 48, samples = 2 }
 )" + extra;
   return load_scene_from_string(text, "room.toml", sets);
 }
@@ -219,14 +227,14 @@ TEST(LightMapScene, APartialRebakeGivesTheFullRebakesLuxelsBitForBit) {
     const auto full = build_scene(step.after, 2);
     EXPECT_EQ(luxel_bits(*partial), luxel_bits(*full));
     EXPECT_NE(luxel_bits(*first), luxel_bits(*full));  // the change changed the map
-    for (const char* object : {"floor", "crate", "block"}) {
+    for (const char* object : {"floor", "crate", "block", "uv_crate"}) {
       EXPECT_EQ(figure(*full, object, &LightMapFigures::baked_luxels),
                 figure(*full, object, &LightMapFigures::luxels));
     }
     // Each light reaches only part of the surfaces (a spot's cone, the faces that face a lamp,
     // the sun or the panel's front), so every step keeps luxels.
     uint64_t baked = 0, all = 0;
-    for (const char* object : {"floor", "crate", "block"}) {
+    for (const char* object : {"floor", "crate", "block", "uv_crate"}) {
       baked += figure(*partial, object, &LightMapFigures::baked_luxels);
       all += figure(*full, object, &LightMapFigures::luxels);
     }
@@ -275,6 +283,23 @@ TEST(LightMapScene, ALightMappedRoomTracesNoShadowRayAndStaysNearItsReference) {
   EXPECT_GT(mapped.figures.at(name).memory_bytes, 0u);
   // Measured 50.5 dB at luxel size 0.1 on the full frame; a broken lookup or bake (a wrong
   // chart, a swapped axis, light counted twice) falls far below.
+  EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 40.0);
+}
+
+TEST(LightMapScene, AFilesTexcoord1LaysOutItsMapUnlessChartsAreGenerated) {
+  const std::string path = (test::source_dir() / "scenes/lightmap/quake-room-uv1.toml").string();
+  const std::vector<Override> small = {{"render.resolution", "[160, 90]"}};
+  const auto scene = build_scene(load_scene(path, small), 1);
+  EXPECT_TRUE(only_map(*scene).map->atlas().file_layout());
+  std::vector<Override> generated = small;
+  generated.push_back({"objects.room.lightmap.charts", "\"generated\""});
+  EXPECT_FALSE(only_map(*build_scene(load_scene(path, generated), 1)).map->atlas().file_layout());
+  const SceneDesc desc = load_scene(path, small);
+  const RenderResult mapped = render_scene(desc, RenderOptions{});
+  const RenderResult exact =
+      render_scene(to_reference(desc, std::nullopt, lightmap_name("room")), RenderOptions{});
+  EXPECT_EQ(mapped.shadow_rays, 0u);
+  // Measured 49.5 dB on the full frame at texels of about 0.1 m (generated charts: 50.5 dB).
   EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 40.0);
 }
 

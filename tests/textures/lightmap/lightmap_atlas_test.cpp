@@ -146,6 +146,56 @@ TEST(LightMapAtlas, BothFiltersReproduceALinearRampOfLuxels) {
   }
 }
 
+// A 4 x 4 square facing +y whose TEXCOORD_1 covers [0.25, 0.75]^2.
+std::shared_ptr<TriangleMesh> square_with_lightmap_uvs() {
+  auto mesh = grid(4.0f, 1);
+  for (const glm::vec3& p : mesh->positions)
+    mesh->lightmap_uvs.push_back(glm::vec2(0.5f) + p.x / 8.0f * glm::vec2(1, 0) +
+                                 p.z / 8.0f * glm::vec2(0, 1));
+  return mesh;
+}
+
+TEST(LightMapAtlas, AFileLayoutOwnsTheTexelsItCoversAndAGutterRing) {
+  const LightMapAtlas atlas = LightMapAtlas::from_lightmap_uvs(square_with_lightmap_uvs(), 16, 1e7);
+  ASSERT_TRUE(atlas.file_layout());
+  EXPECT_EQ(atlas.charts().size(), 2u);  // a chart per triangle
+  constexpr uint32_t none = LightMapAtlas::kNoChart;
+  // Texels 4..11 lie inside [4, 12); centres up to 2 texels outside are its gutter.
+  EXPECT_NE(atlas.owner(7, 7), none);
+  EXPECT_NE(atlas.owner(4, 11), none);
+  EXPECT_NE(atlas.owner(2, 7), none);   // centre 1.5 texels out
+  EXPECT_NE(atlas.owner(13, 7), none);  // centre 1.5 texels out
+  EXPECT_EQ(atlas.owner(1, 7), none);   // 2.5 out
+  EXPECT_EQ(atlas.owner(14, 7), none);
+  EXPECT_NE(atlas.owner(3, 3), none);  // 0.7 from the corner
+  EXPECT_EQ(atlas.owner(2, 2), none);  // 2.1 from the corner
+  EXPECT_EQ(atlas.baked_luxel_count(), 12u * 12u - 4u);
+}
+
+TEST(LightMapAtlas, AFileLayoutsLookupsFollowItsTexcoords) {
+  const auto mesh = square_with_lightmap_uvs();
+  const LightMapAtlas atlas = LightMapAtlas::from_lightmap_uvs(mesh, 16, 1e7);
+  LightMap map(atlas, {"only"});
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      map.at(size_t(y) * 16 + x, 0) = glm::vec3(float(x), float(y), 0.0f);
+  for (uint32_t t = 0; t < 2; ++t) {
+    const glm::uvec3& tri = mesh->triangles[t];
+    const glm::vec3 p =
+        (mesh->positions[tri.x] + mesh->positions[tri.y] * 2.0f + mesh->positions[tri.z]) / 4.0f;
+    const glm::vec2 texel = 16.0f * (glm::vec2(0.5f) + glm::vec2(p.x, p.z) / 8.0f);
+    for (LightMap::Filter filter : {LightMap::Filter::kBilinear, LightMap::Filter::kBicubic}) {
+      const glm::vec3 v = map.lookup(t, p, filter);
+      EXPECT_NEAR(v.x, texel.x - 0.5f, 1e-4f);
+      EXPECT_NEAR(v.y, texel.y - 0.5f, 1e-4f);
+    }
+    // A luxel's points map back onto the square.
+    const LightMapChart& chart = atlas.charts()[atlas.chart_of(t)];
+    const glm::vec3 back = atlas.surface_point(chart, chart.coordinates(p));
+    EXPECT_NEAR(glm::length(back - p), 0.0f, 1e-5f);
+  }
+}
+
 TEST(LightMapAtlas, TooManyLuxelsIsRefused) {
   EXPECT_THROW(LightMapAtlas(box({1000.0f, 1000.0f, 1000.0f}), 1e-3f, 1e7), LightMapTooLarge);
 }
