@@ -145,12 +145,18 @@ class LightReach {
   float cos_cone_ = 1.0f, sin_cone_ = 0.0f;  // of the cone's half-angle and its margin
 };
 
-// The corners of a chart's triangles.
+// The corners of a chart's triangles (and of its rectangle).
 void chart_corners(const TriangleMesh& mesh, const LightMapChart& chart,
                    std::vector<glm::vec3>& out) {
   out.clear();
   for (uint32_t t : chart.triangles)
     for (int k = 0; k < 3; ++k) out.push_back(mesh.positions[mesh.triangles[t][k]]);
+  // A rectangle chart's points lie on its rectangle, which may reach past its triangles.
+  if (chart.rectangle) {
+    for (glm::vec2 s : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1)})
+      out.push_back(chart.origin + s.x * chart.extent.x * chart.axis_u +
+                    s.y * chart.extent.y * chart.axis_v);
+  }
 }
 
 // What a partial re-bake does with one light's layer: copy it whole (the light did not change),

@@ -114,6 +114,12 @@ void build_lightmaps(
         const double max_luxels = kMaxLightMapValues / double(std::max<size_t>(1, held.size()));
         map = std::make_shared<LightMap>(
             atlas_for(desc_map, shape->triangles(), luxel_size, max_luxels), held_names);
+      } catch (const LightMapUvOverlap& e) {
+        throw SceneError(
+            desc_map.loc,
+            "object '" + name + "': its TEXCOORD_1 does not lay out a light map: its " +
+                "triangles cover the atlas " + format_number(e.coverage, "%.3g") +
+                " times over (overlapping or tiling uv); give it charts = " + "\"generated\"");
       } catch (const LightMapTooLarge& e) {
         const std::string per_light =
             held.size() > 1 ? " for each of its " + std::to_string(held.size()) + " lights" : "";

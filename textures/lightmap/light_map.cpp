@@ -39,7 +39,10 @@ glm::vec3 LightMap::lookup(uint32_t triangle, const glm::vec3& p, Filter filter)
   // are clamped to the chart's gutter.
   // floor() by truncation past a bias: points more than kBias luxels outside clamp anyway.
   constexpr float kBias = 16.0f;
-  const glm::vec2 at = chart.coordinates(p) * chart.luxels_per_unit + (kBias - 0.5f);
+  // Clamped before the casts: a point far outside (a file's island beyond its square) reads the
+  // nearest border.
+  const glm::vec2 at = glm::clamp(chart.coordinates(p) * chart.luxels_per_unit + (kBias - 0.5f),
+                                  glm::vec2(0.0f), glm::vec2(float(1 << 30)));
   const int x = static_cast<int>(at.x) - int(kBias), y = static_cast<int>(at.y) - int(kBias);
   const glm::vec2 f = glm::clamp(at - glm::vec2(x + int(kBias), y + int(kBias)), 0.0f, 1.0f);
   const auto column = [&](int i) { return std::clamp(x + i, chart.tap_min.x, chart.tap_max.x); };

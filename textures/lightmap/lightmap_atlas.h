@@ -59,6 +59,14 @@ struct LightMapTooLarge : std::length_error {
   double luxels;
 };
 
+// Thrown when a TEXCOORD_1 layout's triangles cover the atlas `coverage` times over, as no
+// light-map unwrap does (overlapping or tiling uv).
+struct LightMapUvOverlap : std::invalid_argument {
+  LightMapUvOverlap(double times)
+      : std::invalid_argument("overlapping light-map uv"), coverage(times) {}
+  double coverage;
+};
+
 class LightMapAtlas {
  public:
   static constexpr int kGutter = 2;  // enough for a bicubic filter's four taps
@@ -69,7 +77,8 @@ class LightMapAtlas {
   LightMapAtlas(std::shared_ptr<const TriangleMesh> mesh, float luxel_size, double max_luxels);
   // The layout of the mesh's own lightmap_uvs (TEXCOORD_1) on an atlas of size x size texels
   // (lightmap_file_layout.cpp): each triangle a chart. A texel belongs to the triangle its
-  // centre lies in, or to the nearest within kGutter texels (its gutter); others to none.
+  // centre lies in, or to the nearest within a bicubic lookup's reach (its gutter); others to
+  // none. A triangle wholly outside the uv square gets no chart. Throws LightMapUvOverlap.
   static LightMapAtlas from_lightmap_uvs(std::shared_ptr<const TriangleMesh> mesh, int size,
                                          double max_luxels);
   // The atlas side a TEXCOORD_1 layout needs for texels of about luxel_size world units.

@@ -1,6 +1,7 @@
 // LightMapAtlas::from_lightmap_uvs: a light map laid out by the mesh's own second uv set (glTF's
 // TEXCOORD_1), as an artist or a tool unwrapped it, instead of generated charts.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -33,14 +34,13 @@ bool triangle_chart(const TriangleMesh& mesh, uint32_t t, int size, LightMapChar
   const glm::vec2 d1 = mesh.lightmap_uvs[tri.y] * float(size) - ta,
                   d2 = mesh.lightmap_uvs[tri.z] * float(size) - ta;
   const glm::vec3 n = glm::cross(e1, e2);
-  const float a11 = glm::dot(e1, e1), a12 = glm::dot(e1, e2), a22 = glm::dot(e2, e2);
-  const float world_det = a11 * a22 - a12 * a12;
+  const float w = glm::dot(n, n);
   const float uv_det = d1.x * d2.y - d1.y * d2.x;
-  if (!(glm::length(n) > 0.0f) || !(std::abs(world_det) > 0.0f) || !(std::abs(uv_det) > 0.0f) ||
-      !std::isfinite(world_det * uv_det))
-    return false;
-  // (s, t) = barycentric steps along e1, e2 of a point in the plane; texels = ta + s d1 + t d2.
-  const glm::vec3 r1 = (a22 * e1 - a12 * e2) / world_det, r2 = (a11 * e2 - a12 * e1) / world_det;
+  if (!(w > 0.0f) || !(std::abs(uv_det) > 0.0f) || !std::isfinite(w * uv_det)) return false;
+  // (s, t) = barycentric steps along e1, e2 of a point in the plane, by the dual basis
+  // (cross products keep a sliver's map exact where a Gram determinant would cancel); texels =
+  // ta + s d1 + t d2.
+  const glm::vec3 r1 = glm::cross(e2, n) / w, r2 = glm::cross(n, e1) / w;
   chart.origin = a;
   chart.offset = ta;
   chart.axis_u = d1.x * r1 + d2.x * r2;
@@ -70,6 +70,22 @@ double LightMapAtlas::lightmap_uv_size(const TriangleMesh& mesh, float luxel_siz
   return std::max(1.0, std::ceil(std::sqrt(world / uv) / double(luxel_size)));
 }
 
+// A triangle's corners in texels.
+std::array<glm::vec2, 3> texel_corners(const TriangleMesh& mesh, uint32_t t, int size) {
+  const glm::uvec3& tri = mesh.triangles[t];
+  return {mesh.lightmap_uvs[tri.x] * float(size), mesh.lightmap_uvs[tri.y] * float(size),
+          mesh.lightmap_uvs[tri.z] * float(size)};
+}
+
+// A gutter as wide as the taps reach: a bicubic lookup at a point reads texel centres up to
+// kGutter away along each axis, so a texel whose centre lies within kGutter of a triangle along
+// both axes (within kGutter * sqrt(2) in all) belongs to some triangle's gutter.
+const float kGutterReach = float(LightMapAtlas::kGutter) * std::sqrt(2.0f);
+
+// Far more texel visits than an unwrap's islands make (their boxes cover the atlas a few times
+// over): overlapping or tiling uv (a TEXCOORD_0 copied over), refused before the work.
+constexpr double kMaxCoverage = 16.0;
+
 LightMapAtlas LightMapAtlas::from_lightmap_uvs(std::shared_ptr<const TriangleMesh> mesh, int size,
                                                double max_luxels) {
   if (double(size) * double(size) > max_luxels) throw LightMapTooLarge(double(size) * size);
@@ -79,27 +95,38 @@ LightMapAtlas LightMapAtlas::from_lightmap_uvs(std::shared_ptr<const TriangleMes
   atlas.width_ = atlas.height_ = size;
   atlas.chart_of_triangle_.assign(m.triangles.size(), kNoChart);
   atlas.owner_.assign(size_t(size) * size_t(size), kNoChart);
+  // Each triangle's texels: its box grown by the gutter, inside the atlas; none for a box
+  // outside it (the triangle is then not mapped: its lights are sampled).
+  const auto box = [&](uint32_t t, glm::ivec2& lo, glm::ivec2& hi) {
+    const std::array<glm::vec2, 3> c = texel_corners(m, t, size);
+    const glm::vec2 low = glm::min(c[0], glm::min(c[1], c[2])) - kGutterReach;
+    const glm::vec2 high = glm::max(c[0], glm::max(c[1], c[2])) + kGutterReach;
+    const glm::vec2 limit = glm::vec2(float(size));
+    lo = glm::ivec2(glm::floor(glm::clamp(low, glm::vec2(-1.0f), limit)));
+    hi = glm::ivec2(glm::floor(glm::clamp(high, glm::vec2(-1.0f), limit)));
+    lo = glm::max(lo, glm::ivec2(0)), hi = glm::min(hi, glm::ivec2(size - 1));
+    return lo.x <= hi.x && lo.y <= hi.y;
+  };
+  double visits = 0.0;
+  for (uint32_t t = 0; t < m.triangles.size(); ++t) {
+    glm::ivec2 lo, hi;
+    if (box(t, lo, hi)) visits += double(hi.x - lo.x + 1) * double(hi.y - lo.y + 1);
+  }
+  if (visits > kMaxCoverage * double(size) * double(size) + 1e6)
+    throw LightMapUvOverlap(visits / (double(size) * double(size)));
   std::vector<float> nearest(atlas.owner_.size(), std::numeric_limits<float>::infinity());
   for (uint32_t t = 0; t < m.triangles.size(); ++t) {
     LightMapChart chart;
-    if (!triangle_chart(m, t, size, chart)) continue;
+    glm::ivec2 lo, hi;
+    if (!box(t, lo, hi) || !triangle_chart(m, t, size, chart)) continue;
     const uint32_t c = static_cast<uint32_t>(atlas.charts_.size());
     atlas.chart_of_triangle_[t] = c;
-    const glm::uvec3& tri = m.triangles[t];
-    const glm::vec2 a = m.lightmap_uvs[tri.x] * float(size),
-                    b = m.lightmap_uvs[tri.y] * float(size),
-                    cc = m.lightmap_uvs[tri.z] * float(size);
-    const glm::vec2 lo = glm::min(a, glm::min(b, cc)) - float(kGutter);
-    const glm::vec2 hi = glm::max(a, glm::max(b, cc)) + float(kGutter);
-    const int x0 = std::max(0, int(std::floor(lo.x))),
-              x1 = std::min(size - 1, int(std::floor(hi.x)));
-    const int y0 = std::max(0, int(std::floor(lo.y))),
-              y1 = std::min(size - 1, int(std::floor(hi.y)));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const float d = distance_2d(glm::vec2(x, y) + 0.5f, a, b, cc);
+    const std::array<glm::vec2, 3> corner = texel_corners(m, t, size);
+    for (int y = lo.y; y <= hi.y; ++y) {
+      for (int x = lo.x; x <= hi.x; ++x) {
+        const float d = distance_2d(glm::vec2(x, y) + 0.5f, corner[0], corner[1], corner[2]);
         const size_t i = size_t(y) * size_t(size) + size_t(x);
-        if (d <= float(kGutter) && d < nearest[i]) nearest[i] = d, atlas.owner_[i] = c;
+        if (d <= kGutterReach && d < nearest[i]) nearest[i] = d, atlas.owner_[i] = c;
       }
     }
     atlas.charts_.push_back(std::move(chart));

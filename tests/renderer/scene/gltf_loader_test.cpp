@@ -165,8 +165,7 @@ TEST(GltfLoader, ReadsTexcoord1AsTheLightMapLayout) {
   const TriangleMesh& mesh = primitives[0].mesh;
   ASSERT_EQ(mesh.lightmap_uvs.size(), mesh.positions.size());
   for (const glm::vec2& uv : mesh.lightmap_uvs) {
-    EXPECT_GT(uv.x, 0.0f);
-    EXPECT_LT(uv.y, 1.0f);
+    EXPECT_TRUE(uv.x > 0.0f && uv.x < 1.0f && uv.y > 0.0f && uv.y < 1.0f) << uv.x << ", " << uv.y;
   }
   EXPECT_TRUE(load_gltf(asset("l_block.gltf").string(), kLoc)[0].mesh.lightmap_uvs.empty());
 }

@@ -239,6 +239,10 @@ TEST(LightMapScene, APartialRebakeGivesTheFullRebakesLuxelsBitForBit) {
       all += figure(*full, object, &LightMapFigures::luxels);
     }
     EXPECT_LT(baked, all);
+    if (std::string(step.light) == "lamp") {  // the file-layout crate's bottom faces away
+      EXPECT_LT(figure(*partial, "uv_crate", &LightMapFigures::baked_luxels),
+                figure(*full, "uv_crate", &LightMapFigures::luxels));
+    }
   }
 }
 
@@ -282,8 +286,8 @@ TEST(LightMapScene, ALightMappedRoomTracesNoShadowRayAndStaysNearItsReference) {
   ASSERT_TRUE(mapped.figures.at(name).lightmap);
   EXPECT_GT(mapped.figures.at(name).memory_bytes, 0u);
   // Measured 50.5 dB at luxel size 0.1 on the full frame; a broken lookup or bake (a wrong
-  // chart, a swapped axis, light counted twice) falls far below.
-  EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 40.0);
+  // chart, a swapped axis, light counted twice, a half-luxel shift) falls below.
+  EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 47.0);
 }
 
 TEST(LightMapScene, AFilesTexcoord1LaysOutItsMapUnlessChartsAreGenerated) {
@@ -299,8 +303,9 @@ TEST(LightMapScene, AFilesTexcoord1LaysOutItsMapUnlessChartsAreGenerated) {
   const RenderResult exact =
       render_scene(to_reference(desc, std::nullopt, lightmap_name("room")), RenderOptions{});
   EXPECT_EQ(mapped.shadow_rays, 0u);
-  // Measured 49.5 dB on the full frame at texels of about 0.1 m (generated charts: 50.5 dB).
-  EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 40.0);
+  // Measured 49.5 dB on the full frame at texels of about 0.1 m (generated charts: 50.5 dB); a
+  // half-texel shift between bake and lookup costs several dB.
+  EXPECT_GT(compare_renders(mapped, exact).image.psnr_db, 47.0);
 }
 
 TEST(LightMapScene, AnAtlasBeyondTheCapIsASceneErrorAtItsTable) {

@@ -160,16 +160,62 @@ TEST(LightMapAtlas, AFileLayoutOwnsTheTexelsItCoversAndAGutterRing) {
   ASSERT_TRUE(atlas.file_layout());
   EXPECT_EQ(atlas.charts().size(), 2u);  // a chart per triangle
   constexpr uint32_t none = LightMapAtlas::kNoChart;
-  // Texels 4..11 lie inside [4, 12); centres up to 2 texels outside are its gutter.
+  // Texels 4..11 lie inside [4, 12); centres up to 2 sqrt(2) texels outside (what a bicubic
+  // tap 2 texels away along each axis reaches) are its gutter.
   EXPECT_NE(atlas.owner(7, 7), none);
   EXPECT_NE(atlas.owner(4, 11), none);
-  EXPECT_NE(atlas.owner(2, 7), none);   // centre 1.5 texels out
-  EXPECT_NE(atlas.owner(13, 7), none);  // centre 1.5 texels out
-  EXPECT_EQ(atlas.owner(1, 7), none);   // 2.5 out
-  EXPECT_EQ(atlas.owner(14, 7), none);
-  EXPECT_NE(atlas.owner(3, 3), none);  // 0.7 from the corner
-  EXPECT_EQ(atlas.owner(2, 2), none);  // 2.1 from the corner
-  EXPECT_EQ(atlas.baked_luxel_count(), 12u * 12u - 4u);
+  EXPECT_NE(atlas.owner(1, 7), none);   // centre 2.5 texels out
+  EXPECT_NE(atlas.owner(14, 7), none);  // centre 2.5 texels out
+  EXPECT_EQ(atlas.owner(0, 7), none);   // 3.5 out
+  EXPECT_EQ(atlas.owner(15, 7), none);
+  EXPECT_NE(atlas.owner(2, 2), none);  // 2.1 from the corner
+  EXPECT_NE(atlas.owner(1, 3), none);  // 2.55 from it
+  EXPECT_EQ(atlas.owner(1, 2), none);  // 2.9 from it
+  EXPECT_EQ(atlas.baked_luxel_count(), 14u * 14u - 4u * 3u);
+}
+
+// The square's uv1 sheared and mirrored (a negative determinant), around the atlas's middle.
+glm::vec2 sheared_uv(const glm::vec3& p) {
+  return glm::vec2(0.5f) + glm::vec2(0.08f * p.x + 0.03f * p.z, -0.02f * p.x - 0.09f * p.z);
+}
+
+TEST(LightMapAtlas, AShearedMirroredFileLayoutMapsBackAndForth) {
+  auto mesh = grid(4.0f, 1);
+  for (const glm::vec3& p : mesh->positions) mesh->lightmap_uvs.push_back(sheared_uv(p));
+  const LightMapAtlas atlas = LightMapAtlas::from_lightmap_uvs(mesh, 32, 1e7);
+  LightMap map(atlas, {"only"});
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      map.at(size_t(y) * 32 + x, 0) = glm::vec3(float(x), float(y), 0.0f);
+  for (uint32_t t = 0; t < 2; ++t) {
+    const glm::uvec3& tri = mesh->triangles[t];
+    const glm::vec3 p = 0.5f * mesh->positions[tri.x] + 0.3f * mesh->positions[tri.y] +
+                        0.2f * mesh->positions[tri.z];
+    const LightMapChart& chart = atlas.charts()[atlas.chart_of(t)];
+    const glm::vec2 texel = 32.0f * sheared_uv(p);
+    EXPECT_NEAR(glm::length(chart.coordinates(p) - texel), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::length(atlas.surface_point(chart, texel) - p), 0.0f, 1e-4f);
+    EXPECT_NE(atlas.owner(int(texel.x), int(texel.y)), LightMapAtlas::kNoChart);
+    for (LightMap::Filter filter : {LightMap::Filter::kBilinear, LightMap::Filter::kBicubic}) {
+      const glm::vec3 v = map.lookup(t, p, filter);
+      EXPECT_NEAR(v.x, texel.x - 0.5f, 1e-3f);
+      EXPECT_NEAR(v.y, texel.y - 0.5f, 1e-3f);
+    }
+  }
+}
+
+TEST(LightMapAtlas, OverlappingUvIsRefused) {
+  // 64 separate triangles, each laid over the whole uv square, as a tiling TEXCOORD_0 would.
+  auto mesh = std::make_shared<TriangleMesh>();
+  for (uint32_t t = 0; t < 64; ++t) {
+    const glm::vec3 base(float(t), 0.0f, 0.0f);
+    for (glm::vec2 c : {glm::vec2(0, 0), glm::vec2(0, 1), glm::vec2(1, 0)}) {
+      mesh->positions.push_back(base + 0.9f * glm::vec3(c.x, 0.0f, c.y));
+      mesh->lightmap_uvs.push_back(glm::vec2(c.x, c.y));
+    }
+    mesh->triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+  }
+  EXPECT_THROW(LightMapAtlas::from_lightmap_uvs(mesh, 256, 1e7), LightMapUvOverlap);
 }
 
 TEST(LightMapAtlas, AFileLayoutsLookupsFollowItsTexcoords) {
