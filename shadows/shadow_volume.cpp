@@ -15,10 +15,6 @@ namespace {
 
 constexpr unsigned kNone = std::numeric_limits<unsigned>::max();
 
-float max_abs(const glm::vec3& v) {
-  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-}
-
 struct Cell {
   int64_t x, y, z;
   bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }

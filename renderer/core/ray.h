@@ -65,6 +65,11 @@ RayDifferential reflect_differential(const Ray& ray, const RayDifferential& diff
                                      const HitDifferential& hit, const glm::vec3& n,
                                      const glm::vec3& dn_dx, const glm::vec3& dn_dy);
 
+// The largest of a vector's components in magnitude.
+inline float max_abs(const glm::vec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
 // How far a ray leaving a hit at point p, reached at distance t, must start off the surface
 // to clear it: float spacing grows with |p|, and the hit point's own error grows with t.
 inline float spawn_offset(const glm::vec3& p, float t) {

@@ -41,7 +41,9 @@ class LuxelBaker {
  public:
   LuxelBaker(const LightMap& map, std::span<const Light* const> lights,
              const LightMapBakeSettings& settings)
-      : map_(map), lights_(lights), settings_(settings) {}
+      : map_(map), lights_(lights), settings_(settings) {
+    for (const Light* light : lights) streams_.push_back(light_stream(light->name()));
+  }
 
   // Luxel (x, y) of `chart`'s points: one jittered in each of its samples^2 strata, clamped
   // onto the chart.
@@ -63,7 +65,7 @@ class LuxelBaker {
                        std::span<const glm::vec3> at, ShadowQueryStats& stats) const {
     const Light& light = *lights_[l];
     const ShadowTechnique& shadow = light.shadow();
-    Rng rng(luxel, light_stream(light.name()), kLuxelSeed);
+    Rng rng(luxel, streams_[l], kLuxelSeed);
     const glm::vec3 n = chart.normal;
     glm::vec3 sum(0.0f);
     for (const glm::vec3& q : at) {
@@ -88,6 +90,7 @@ class LuxelBaker {
   const LightMap& map_;
   std::span<const Light* const> lights_;
   const LightMapBakeSettings& settings_;
+  std::vector<uint64_t> streams_;  // light_stream() of each light
 };
 
 // Where a light can add anything, from what shadow techniques know of it (shadow_light()): it
@@ -138,9 +141,6 @@ class LightReach {
   static constexpr float kCosineMargin = 1e-6f;
   static constexpr float kPlaneMargin = 1e-4f;
   static constexpr float kAngleMargin = 1e-3f;
-  static float max_abs(const glm::vec3& v) {
-    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  }
   ShadowLight light_;
   float cos_cone_ = 1.0f, sin_cone_ = 0.0f;  // of the cone's half-angle and its margin
 };

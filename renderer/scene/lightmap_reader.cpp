@@ -8,8 +8,8 @@ namespace mapray {
 
 namespace {
 
-// The `lights` array: every name a light of the scene's that a map can hold, none twice, in the
-// scene's order (the order a bake adds them in). Absent: every light but projectors.
+// The `lights` array: every name a light of the scene's that a map can hold, none twice (the
+// build keeps the scene's order). Absent: every light but projectors.
 std::vector<std::string> read_lights(TableReader& r,
                                      const std::map<std::string, LightDesc>& lights) {
   std::vector<std::string> names;
@@ -38,7 +38,6 @@ std::vector<std::string> read_lights(TableReader& r,
       r.fail(item, "light '" + name + "' is named twice");
     names.push_back(name);
   }
-  std::sort(names.begin(), names.end());  // the scene's order: [lights] is a sorted map
   return names;
 }
 

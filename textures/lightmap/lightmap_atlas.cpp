@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "renderer/core/closest_point.h"
+#include "renderer/core/ray.h"
 
 namespace mapray {
 
@@ -27,10 +28,6 @@ PointKey point_key(const glm::vec3& p) {
   PointKey key;
   std::memcpy(key.data(), &p, sizeof(key));
   return key;
-}
-
-float max_abs(const glm::vec3& v) {
-  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
 }  // namespace
