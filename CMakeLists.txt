@@ -100,7 +100,8 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PR
 
 mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp
                 renderer/shapes/*.cpp renderer/lights/*.cpp
-                renderer/materials/*.cpp)
+                renderer/materials/*.cpp renderer/parts/*.cpp
+                renderer/cluster/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.

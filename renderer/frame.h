@@ -29,10 +29,14 @@ inline PixelRect frame_tile(int index, int width, int height) {
 
 struct FrameOutput {
   Image film;
+  RowBand rows;
+  std::vector<SampleNode> sum_nodes;
+  std::vector<PixelSums> sums;  // options.unit's sample range: per pixel of rows, per node
   double render_s = 0.0;
   RayCounts counts;
 };
 
+// options.unit, when not whole, renders its band (film holds those rows) and its samples.
 // log, when given, receives every ray traced, tile by tile in a fixed order and in the batches
 // traced (bench replays them through raw Embree).
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options,

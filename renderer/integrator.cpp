@@ -15,7 +15,10 @@ Integrator::Integrator(const BuiltScene& scene)
     if (material->uses_footprint()) needs_footprint_ = true;
     hit_fields_.push_back(material->hit_fields());
   }
+  finish_.spp = scene.render.spp;
+  finish_.mirror_channel = scene.mirror_channel;
   for (const auto& light : scene.lights) {
+    finish_.light_samples.push_back(light->sample_count());
     if (light->visible()) visible_lights_.push_back(light.get());
     if (light->uses_footprint()) needs_footprint_ = true;
   }
@@ -96,37 +99,6 @@ void Integrator::reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& d
     cone = reflect_cone(cone, hit.t, curvature);
   }
   ray = reflected;
-}
-
-void Integrator::finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const {
-  const int spp = scene_.render.spp;
-  float inv_spp = 1.0f / static_cast<float>(spp);
-  out[kR] = static_cast<float>(sum.x / spp);
-  out[kG] = static_cast<float>(sum.y / spp);
-  out[kB] = static_cast<float>(sum.z / spp);
-  out[kCoverage] = static_cast<float>(tally.shaded) * inv_spp;
-  if (tally.primary_hits > 0) {
-    float inv_hits = 1.0f / static_cast<float>(tally.primary_hits);
-    out[kDepth] *= inv_hits;
-    glm::vec3 n(out[kNormalX], out[kNormalY], out[kNormalZ]);
-    float length = glm::length(n);
-    if (length > 0.0f) n /= length;
-    out[kNormalX] = n.x;
-    out[kNormalY] = n.y;
-    out[kNormalZ] = n.z;
-  }
-  if (tally.shaded > 0) {
-    float inv_shaded = 1.0f / static_cast<float>(tally.shaded);
-    if (tally.textured > 0) out[kLod] /= static_cast<float>(tally.textured);
-    const size_t lights = scene_.lights.size();
-    float* visible = out + kFirstLight;
-    float* reachable = visible + lights;
-    for (size_t l = 0; l < lights; ++l) {
-      visible[l] = reachable[l] > 0.0f ? visible[l] / reachable[l] : 0.0f;
-      reachable[l] *= inv_shaded / static_cast<float>(scene_.lights[l]->sample_count());
-    }
-  }
-  if (scene_.mirror_channel) out[channel_count() - 1] *= inv_spp;
 }
 
 }  // namespace mapray

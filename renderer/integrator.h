@@ -20,6 +20,8 @@
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/materials/material.h"
+#include "renderer/parts/pixel_sums.h"
+#include "renderer/parts/sample_tree.h"
 #include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 
@@ -120,10 +122,35 @@ class Integrator {
         float* outs[kBlockSize * kBlockSize];
         const int n = block_pixels(block, pixels);
         for (int i = 0; i < n; ++i) outs[i] = pixel(pixels[i].x, pixels[i].y);
-        render_block(pixels, n, outs, counts, log);
+        render_block(pixels, n, outs, all_samples(), nullptr, counts, log);
       }
     }
   }
+  // Renders samples `range` (chunk-aligned, sample_tree.h) of every pixel in rect; store(x, y,
+  // sums) receives (x, y)'s sums, one per node of sample_range_nodes(range, spp), unfinished.
+  template <typename Store>
+  void render_rect_sums(const PixelRect& rect, SampleRange range, Store&& store,
+                        RayCounts& counts) const {
+    std::vector<std::vector<PixelSums>> sums(kBlockSize * kBlockSize);
+    std::vector<float> scratch(sums.size() * channel_count());
+    std::vector<PixelSums>* node_outs[kBlockSize * kBlockSize];
+    float* outs[kBlockSize * kBlockSize];
+    for (size_t i = 0; i < sums.size(); ++i) {
+      node_outs[i] = &sums[i];
+      outs[i] = scratch.data() + i * channel_count();
+    }
+    for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
+      for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
+        const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
+                              std::min(by + kBlockSize, rect.y1)};
+        glm::ivec2 pixels[kBlockSize * kBlockSize];
+        const int n = block_pixels(block, pixels);
+        render_block(pixels, n, outs, range, node_outs, counts, nullptr);
+        for (int i = 0; i < n; ++i) store(pixels[i].x, pixels[i].y, sums[i]);
+      }
+    }
+  }
+  const PixelFinish& pixel_finish() const { return finish_; }
   // One pixel (for tests). A wave of one ray is traced with rtcIntersect1, not as a packet, so
   // a pixel may differ from the frame's in the last bits where packets round differently.
   void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
@@ -141,22 +168,29 @@ class Integrator {
   static constexpr int kBlockSize = 16;
   static constexpr int kPacketBlockSize = 4;
   static constexpr int kWavePaths = 256;
-  struct PixelTally {
-    int primary_hits = 0, shaded = 0, textured = 0;
-  };
-  // A pixel's sums over the waves that trace its samples.
-  struct PixelSums {
+  // A pixel's sums over the waves that trace its samples: the current chunk's (its channel
+  // sums in `out`), and the tree nodes of the chunks before it (sample_tree.h).
+  struct PixelAccumulator {
     float* out = nullptr;
     glm::dvec3 radiance{0.0};
     PixelTally tally;
+    std::vector<PixelSums> nodes;
   };
+  SampleRange all_samples() const { return {0, scene_.render.spp}; }
 
   // The block's pixels in wave order (packet blocks row by row, pixels row by row in each);
   // returns how many.
   static int block_pixels(const PixelRect& block, glm::ivec2* pixels);
-  // Every sample of the pixels; outs[i] receives pixels[i]'s channels.
-  void render_block(const glm::ivec2* pixels, int count, float* const* outs, RayCounts& counts,
+  // Samples `range` of the pixels. Without node_outs, outs[i] receives pixels[i]'s channels
+  // (range is then every sample); with them, node_outs[i] receives its sums per range node and
+  // outs[i] is scratch.
+  void render_block(const glm::ivec2* pixels, int count, float* const* outs, SampleRange range,
+                    std::vector<PixelSums>* const* node_outs, RayCounts& counts,
                     RayLog* log) const;
+  // The pixel's current chunk becomes a node (merged with its left sibling up the tree).
+  void close_chunk(PixelAccumulator& pixel, int chunk) const;
+  // The pixel's sums over `target` from its closed nodes.
+  PixelSums node_sums(const PixelAccumulator& pixel, SampleNode target) const;
   // Samples [s0, s1) of the wave's pixels, traced to the end of their paths.
   void trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const;
   void start_paths(PathWave& wave, int s0, int s1) const;
@@ -181,7 +215,8 @@ class Integrator {
   // Mirror paths go on (next depth) or end.
   void bounce_mirror_paths(PathWave& wave, int depth) const;
   // Adds the wave's finished samples to their pixels, in sample order.
-  void add_wave_to_pixels(const PathWave& wave, PixelSums* sums, RayCounts& counts) const;
+  void add_wave_to_pixels(const PathWave& wave, int range_begin, PixelAccumulator* sums,
+                          RayCounts& counts) const;
 
   // The camera ray's footprint: one stratum of the pixel, as a differential or a cone.
   void camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum, RayDifferential& diff,
@@ -194,8 +229,6 @@ class Integrator {
   glm::vec2 footprint_offset(const PathWave& wave, size_t i, int depth, bool cones) const;
   // The mirror-reflected ray leaving hit, with its differential or cone.
   void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
-  // The sums in out become the pixel's means.
-  void finish_pixel(const glm::dvec3& sum, const PixelTally& tally, float* out) const;
   // A fresh hit for a traced ray whose record holds Embree's hit: what the caller sets (ray
   // origin, geometry, material) before the shape fills the rest.
   void start_hit(const TracedRay& traced, SurfaceHit& hit) const;
@@ -206,6 +239,7 @@ class Integrator {
 
   const BuiltScene& scene_;
   glm::ivec2 strata_;
+  PixelFinish finish_;
   // Ray differentials cost a third of a camera ray's shading; only footprint filters read
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;

@@ -2,6 +2,7 @@
 // and summed into their pixels in sample order (integrator.h).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "renderer/integrator.h"
 #include "renderer/path_wave.h"
@@ -60,22 +61,75 @@ int Integrator::block_pixels(const PixelRect& block, glm::ivec2* pixels) {
 }
 
 void Integrator::render_block(const glm::ivec2* pixels, int count, float* const* outs,
+                              SampleRange range, std::vector<PixelSums>* const* node_outs,
                               RayCounts& counts, RayLog* log) const {
   // One wave per thread, its storage kept from block to block.
   thread_local PathWave wave;
   wave.pixels.assign(pixels, pixels + count);
-  PixelSums sums[kBlockSize * kBlockSize];
+  PixelAccumulator sums[kBlockSize * kBlockSize];
   for (int i = 0; i < count; ++i) {
     sums[i].out = outs[i];
     std::fill(outs[i], outs[i] + channel_count(), 0.0f);
   }
   const int spp = scene_.render.spp;
-  const int per_wave = std::clamp(kWavePaths / count, 1, spp);
-  for (int s0 = 0; s0 < spp; s0 += per_wave) {
-    trace_wave(wave, s0, std::min(spp, s0 + per_wave), counts, log);
-    add_wave_to_pixels(wave, sums, counts);
+  const int per_wave = std::clamp(kWavePaths / count, 1, range.end - range.begin);
+  for (int s0 = range.begin; s0 < range.end; s0 += per_wave) {
+    trace_wave(wave, s0, std::min(range.end, s0 + per_wave), counts, log);
+    add_wave_to_pixels(wave, range.begin, sums, counts);
   }
-  for (int i = 0; i < count; ++i) finish_pixel(sums[i].radiance, sums[i].tally, sums[i].out);
+  const int last_chunk = (range.end - 1) / kSampleChunk;
+  const bool one_chunk = range.begin / kSampleChunk == last_chunk;
+  if (!node_outs && one_chunk) {
+    // The common case, spp <= kSampleChunk: the one chunk's sums are the pixel's.
+    for (int i = 0; i < count; ++i) finish_pixel(finish_, sums[i].radiance, sums[i].tally, outs[i]);
+    return;
+  }
+  const std::vector<SampleNode> targets =
+      node_outs ? sample_range_nodes(range, spp) : std::vector{sample_tree_root(spp)};
+  for (int i = 0; i < count; ++i) {
+    close_chunk(sums[i], last_chunk);
+    if (node_outs) {
+      node_outs[i]->clear();
+      for (const SampleNode& target : targets) node_outs[i]->push_back(node_sums(sums[i], target));
+      continue;
+    }
+    const PixelSums root = node_sums(sums[i], targets[0]);
+    std::copy(root.channels.begin(), root.channels.end(), outs[i] + kDepth);
+    finish_pixel(finish_, root.radiance, root.tally, outs[i]);
+  }
+}
+
+void Integrator::close_chunk(PixelAccumulator& pixel, int chunk) const {
+  PixelSums node;
+  node.node = {0, chunk};
+  node.radiance = pixel.radiance;
+  node.tally = pixel.tally;
+  node.channels.assign(pixel.out + kDepth, pixel.out + channel_count());
+  pixel.radiance = glm::dvec3(0.0);
+  pixel.tally = PixelTally{};
+  std::fill(pixel.out + kDepth, pixel.out + channel_count(), 0.0f);
+  pixel.nodes.push_back(std::move(node));
+  // Siblings become their parent as soon as both are closed (a binary counter), so a pixel holds
+  // about two nodes per level.
+  for (size_t n = pixel.nodes.size(); n >= 2; n = pixel.nodes.size()) {
+    const SampleNode left = pixel.nodes[n - 2].node, right = pixel.nodes[n - 1].node;
+    if (left.level != right.level || left.index % 2 != 0 || right.index != left.index + 1) break;
+    PixelSums parent = add_pixel_sums(pixel.nodes[n - 2], pixel.nodes[n - 1]);
+    parent.node = {left.level + 1, left.index / 2};
+    pixel.nodes.resize(n - 2);
+    pixel.nodes.push_back(std::move(parent));
+  }
+}
+
+PixelSums Integrator::node_sums(const PixelAccumulator& pixel, SampleNode target) const {
+  std::vector<SampleNode> closed;
+  for (const PixelSums& node : pixel.nodes) closed.push_back(node.node);
+  std::optional<PixelSums> sum = sum_sample_node<PixelSums>(
+      closed, scene_.render.spp, target, [&](size_t i) { return pixel.nodes[i]; },
+      add_pixel_sums);
+  // Every chunk of the range was closed, and a target is a node of the range.
+  sum->node = target;
+  return *sum;
 }
 
 void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const {
@@ -297,13 +351,15 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
   }
 }
 
-void Integrator::add_wave_to_pixels(const PathWave& wave, PixelSums* sums,
-                                    RayCounts& counts) const {
+void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin,
+                                    PixelAccumulator* sums, RayCounts& counts) const {
   const size_t lights = scene_.lights.size();
   // Sample-major, so every pixel receives its samples in order.
   for (size_t i = 0; i < wave.paths.size(); ++i) {
     const PathWave::Path& path = wave.paths[i];
-    PixelSums& pixel = sums[path.pixel];
+    PixelAccumulator& pixel = sums[path.pixel];
+    if (path.sample % kSampleChunk == 0 && path.sample != range_begin)
+      close_chunk(pixel, path.sample / kSampleChunk - 1);
     // Each sample is clamped to the float maximum (a NaN one, a defect, counts as black);
     // their sum is taken in double so that even spp samples of that maximum do not overflow.
     if (glm::any(glm::isnan(path.radiance))) {

@@ -47,11 +47,37 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
   tbb::task_arena arena(resolve_threads(options.threads));
   Integrator integrator(scene);
   const int width = scene.render.width, height = scene.render.height;
+  const RenderUnit& unit = options.unit;
+  check_render_unit(unit, height, scene.render.spp);
   FrameOutput output;
-  output.film = Image(width, height, integrator.channel_names());
-  const int tiles = tile_count(width, height);
+  output.rows = band_rows(unit.tile, unit.tiles, height);
+  const int y0 = output.rows.y0;
+  output.film = Image(width, output.rows.y1 - y0, integrator.channel_names());
+  if (unit.samples) {
+    output.sum_nodes = sample_range_nodes(*unit.samples, scene.render.spp);
+    output.sums.resize(size_t(width) * output.film.height() * output.sum_nodes.size());
+  }
+  // The band's tiles, in the frame's tile order.
+  const int tiles_x = (width + kRenderTileSize - 1) / kRenderTileSize;
+  const int first_tile = y0 / kRenderTileSize * tiles_x;
+  const int tiles = tile_count(width, output.film.height());
   std::vector<RayLog> tile_logs(log ? tiles : 0);
   std::mutex counts_mutex;
+  const auto render_tile = [&](const PixelRect& t, RayCounts& counts, RayLog* tile_log) {
+    if (!unit.samples) {
+      integrator.render_rect(
+          t, [&](int x, int y) { return output.film.pixel(x, y - y0); }, counts, tile_log);
+      return;
+    }
+    const size_t nodes = output.sum_nodes.size();
+    integrator.render_rect_sums(
+        t, *unit.samples,
+        [&](int x, int y, const std::vector<PixelSums>& sums) {
+          std::copy(sums.begin(), sums.end(),
+                    output.sums.begin() + ((size_t(y - y0) * width + x) * nodes));
+        },
+        counts);
+  };
 
   auto start = std::chrono::steady_clock::now();
   {
@@ -61,11 +87,9 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
           tbb::blocked_range<int>(0, tiles, 1),
           [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
-              const PixelRect t = frame_tile(tile, width, height);
+              const PixelRect t = frame_tile(first_tile + tile, width, height);
               RayCounts counts;
-              RayLog* tile_log = log ? &tile_logs[tile] : nullptr;
-              integrator.render_rect(
-                  t, [&](int x, int y) { return output.film.pixel(x, y); }, counts, tile_log);
+              render_tile(t, counts, log ? &tile_logs[tile] : nullptr);
               std::lock_guard<std::mutex> lock(counts_mutex);
               output.counts.add(counts);
               progress.advance(1);
@@ -96,6 +120,10 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   FrameOutput frame = render_frame(*scene, options);
   RenderResult result;
   result.film = std::move(frame.film);
+  result.rows = frame.rows;
+  result.sum_nodes = std::move(frame.sum_nodes);
+  result.sums = std::move(frame.sums);
+  result.finish = Integrator(*scene).pixel_finish();
   result.render_s = frame.render_s;
   result.build_s = scene->build_s;
   result.camera_rays = frame.counts.camera;

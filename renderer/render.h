@@ -8,6 +8,8 @@
 
 #include "renderer/core/image.h"
 #include "renderer/figures.h"
+#include "renderer/parts/pixel_sums.h"
+#include "renderer/parts/render_unit.h"
 #include "renderer/scene/lightmap_history.h"
 #include "renderer/scene/scene_desc.h"
 
@@ -23,6 +25,8 @@ struct RenderOptions {
   uint64_t max_memory_bytes = 0;
   // A frame sequence's light maps, carried from one render to the next (lightmap_history.h).
   LightMapHistory* lightmaps = nullptr;
+  // A part of the frame (render_unit.h); the film is then its band of rows only.
+  RenderUnit unit;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name
@@ -38,6 +42,12 @@ struct RenderResult {
   // ray hits), then vis.NAME per light (mean visibility 0..1 over the light samples that reach
   // the pixel), then reach.NAME per light (fraction of samples that do).
   Image film;
+  RowBand rows;  // the film's rows in the whole frame (all of them unless a unit's band)
+  // With a unit's sample range: each pixel's sums, row by row, sum_nodes.size() per pixel (the
+  // film's channels are then zero), and what finishes them once merged.
+  std::vector<SampleNode> sum_nodes;
+  std::vector<PixelSums> sums;
+  PixelFinish finish;
   double render_s = 0.0;  // tracing and shading only
   double build_s = 0.0;   // everything built before the frame
   uint64_t camera_rays = 0;

@@ -1,9 +1,7 @@
 #include "renderer/sweep.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
+
 #include <algorithm>
 
 #include <cerrno>
@@ -11,21 +9,22 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <system_error>
 
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
+#include "renderer/core/process.h"
 #include "renderer/core/text.h"
 #include "renderer/memory_budget.h"
 #include "renderer/metrics.h"
+#include "renderer/parts/part_file.h"
 
 #ifndef MAPRAY_TOOLS_DIR
 #define MAPRAY_TOOLS_DIR "tools"
 #endif
-
-extern char** environ;
 
 namespace mapray {
 namespace {
@@ -34,56 +33,6 @@ namespace fs = std::filesystem;
 
 // A product this large is a typo (a missing comma split), not a sweep anyone will wait for.
 constexpr size_t kMaxConfigurations = 10000;
-
-struct ProcessOutcome {
-  bool started = false;
-  int exit_code = -1;
-  std::string output;  // stdout and stderr, interleaved
-};
-
-// Runs argv[0] (searched on PATH when it has no '/') without a shell, so paths need no
-// quoting, and captures its output so the library itself prints nothing.
-ProcessOutcome run_process(const std::vector<std::string>& args) {
-  ProcessOutcome outcome;
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) {
-    outcome.output = std::string("pipe: ") + std::strerror(errno);
-    return outcome;
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (spawn_error != 0) {
-    close(fds[0]);
-    outcome.output = args[0] + ": " + std::strerror(spawn_error);
-    return outcome;
-  }
-  outcome.started = true;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n > 0) {
-      outcome.output.append(buffer, size_t(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return outcome;
-}
 
 std::string tail(const std::string& text, size_t max_chars = 2000) {
   const std::string t = trim(text);
@@ -185,14 +134,22 @@ Configurations load_configurations(const std::string& scene_path,
 
 // What names the CSV's columns, the same for every row.
 struct Columns {
-  const std::vector<Vary>& varies;
-  const std::vector<std::string>& lights;      // the reference's
-  const std::vector<Approximation>& measured;  // the base scene's
-  bool mirrors;  // the error on mirror pixels (a scene with environment maps)
+  std::vector<std::string> varied;   // the --vary paths
+  std::vector<std::string> lights;   // the reference's
+  std::vector<std::string> figures;  // "APPROXIMATION.COLUMN" of the base scene's approximations
+  bool mirrors = false;  // the error on mirror pixels (a scene with environment maps)
+};
+
+// What a configuration's render gives its row besides its error against the reference.
+struct SweepRow {
+  std::vector<std::string> settings;  // its value of each varied path
+  double time_s = 0.0;
+  uint64_t memory_bytes = 0;
+  std::vector<double> figures;  // in Columns::figures' order
 };
 
 void write_csv_header(std::ostream& csv, const Columns& columns) {
-  for (const Vary& vary : columns.varies) csv << csv_field(vary.path) << ",";
+  for (const std::string& path : columns.varied) csv << csv_field(path) << ",";
   csv << "time_s,memory_bytes,rmse,psnr_db,ssim";
   if (columns.mirrors) {
     csv << ",mirror_pixels,mirror_rmse,mirror_psnr_db,mirror_in_mirror_pixels,"
@@ -203,21 +160,14 @@ void write_csv_header(std::ostream& csv, const Columns& columns) {
         << csv_field(light + ".false_shadow_fraction") << ","
         << csv_field(light + ".false_lit_fraction");
   }
-  // A shadow technique's lookups are its queries alone, against exact rays at the same points
-  // (light_queries.h): free of the pixel-sampling noise in the image-based figures above.
-  for (const Approximation& a : columns.measured) {
-    for (const auto& [column, value] : figure_columns(Figures{}, a.figure_groups()))
-      csv << "," << csv_field(a.name + "." + column);
-  }
+  for (const std::string& figure : columns.figures) csv << "," << csv_field(figure);
   csv << "\n";
 }
 
-// One configuration's row; `settings`: its value of each varied path.
-void write_csv_row(std::ostream& csv, const Columns& columns,
-                   const std::vector<std::string>& settings, double time_s,
-                   const RenderResult& approx, const Comparison& comparison) {
-  for (const std::string& setting : settings) csv << csv_field(setting) << ",";
-  csv << format_number(time_s, "%.6f") << "," << approx.total_memory_bytes() << ","
+void write_csv_row(std::ostream& csv, const Columns& columns, const SweepRow& row,
+                   const Comparison& comparison) {
+  for (const std::string& setting : row.settings) csv << csv_field(setting) << ",";
+  csv << format_number(row.time_s, "%.6f") << "," << row.memory_bytes << ","
       << format_number(comparison.image.rmse, "%.9g") << ","
       << format_number(comparison.image.psnr_db, "%.6f") << ","
       << format_number(comparison.image.ssim, "%.9g");
@@ -234,12 +184,7 @@ void write_csv_row(std::ostream& csv, const Columns& columns,
         << format_number(v.false_shadow_fraction, "%.9g") << ","
         << format_number(v.false_lit_fraction, "%.9g");
   }
-  for (const Approximation& a : columns.measured) {
-    const auto found = approx.figures.find(a.name);
-    const Figures figures = found == approx.figures.end() ? Figures{} : found->second;
-    for (const auto& [column, value] : figure_columns(figures, a.figure_groups()))
-      csv << "," << format_number(value, "%.9g");
-  }
+  for (const double value : row.figures) csv << "," << format_number(value, "%.9g");
   csv << "\n";
 }
 
@@ -254,6 +199,184 @@ double best_time(const SceneDesc& scene, const RenderOptions& render, int repeat
     time_s = std::min(time_s, again.build_s + again.render_s);
   }
   return time_s;
+}
+
+// Everything a sweep's units share, loaded and checked before anything renders.
+struct SweepPlan {
+  std::string scene_path;
+  SceneDesc base, reference_scene;
+  std::vector<Approximation> measured;  // the base scene's
+  Configurations configurations;
+  std::vector<Vary> varies;
+  SweepOptions options;
+  RenderOptions render;  // memory checked already
+};
+
+SweepPlan plan_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
+                     const std::vector<Vary>& varies, const SweepOptions& options) {
+  const size_t count = count_configurations(varies);
+  SweepPlan plan{scene_path, load_scene(scene_path, overrides), {}, {}, {}, varies, options,
+                 options.render};
+  plan.reference_scene = to_reference(plan.base, options.reference_spp, options.only);
+  // Each approximation's figures (figures.h), as columns named after it: the base scene's
+  // approximations, so that every configuration writes the same columns.
+  plan.measured = approximations(plan.base);
+  plan.configurations =
+      load_configurations(scene_path, overrides, varies, count, plan.reference_scene);
+  // Before any render: each configuration is held beside the reference and their errors.
+  check_memory_budget(plan.reference_scene, options.render.max_memory_bytes,
+                      kFilmsHeldByComparisons);
+  for (const SceneDesc& scene : plan.configurations.scenes)
+    check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
+  plan.render.max_memory_bytes = 0;
+  return plan;
+}
+
+// The settings a sweep's parts share beyond the base scene: a part of another sweep of the
+// same scene must not merge.
+std::string sweep_settings(const SweepPlan& plan) {
+  std::ostringstream out;
+  for (const Vary& vary : plan.varies) {
+    out << vary.path << "=";
+    for (const std::string& value : vary.values) out << value << "\x1f";
+    out << "\n";
+  }
+  const SweepOptions& o = plan.options;
+  out << "reference_spp=" << (o.reference_spp ? std::to_string(*o.reference_spp) : "scene")
+      << "\nonly=" << o.only.value_or("") << "\nrepeats=" << o.repeats
+      << "\nreference_row=" << o.reference_row << "\nregion=";
+  if (o.region) out << o.region->x0 << "," << o.region->y0 << "," << o.region->x1 << "," << o.region->y1;
+  out << "\n";
+  return out.str();
+}
+
+Columns sweep_columns(const SweepPlan& plan, const RenderResult& reference) {
+  Columns columns;
+  for (const Vary& vary : plan.varies) columns.varied.push_back(vary.path);
+  columns.lights = reference.light_names;
+  for (const Approximation& a : plan.measured) {
+    for (const auto& [column, value] : figure_columns(Figures{}, a.figure_groups()))
+      columns.figures.push_back(a.name + "." + column);
+  }
+  columns.mirrors = !plan.base.envmaps.empty();
+  return columns;
+}
+
+SweepRow make_row(const SweepPlan& plan, std::vector<std::string> settings, double time_s,
+                  const RenderResult& result) {
+  SweepRow row{std::move(settings), time_s, result.total_memory_bytes(), {}};
+  for (const Approximation& a : plan.measured) {
+    const auto found = result.figures.find(a.name);
+    const Figures figures = found == result.figures.end() ? Figures{} : found->second;
+    for (const auto& [column, value] : figure_columns(figures, a.figure_groups()))
+      row.figures.push_back(value);
+  }
+  return row;
+}
+
+RenderResult render_reference(const SweepPlan& plan) {
+  RenderOptions render = plan.render;
+  render.progress_label = "reference";
+  return render_scene(plan.reference_scene, render);
+}
+
+// The ground truth's own cost, beside what approximates it (its error is zero by definition).
+SweepRow reference_row(const SweepPlan& plan, const RenderResult& reference) {
+  RenderOptions render = plan.render;
+  render.progress_label = "reference";
+  const double time_s = best_time(plan.reference_scene, render, plan.options.repeats, reference);
+  return make_row(plan, std::vector<std::string>(plan.varies.size(), "reference"), time_s,
+                  reference);
+}
+
+// Configuration n (from 0): its film and its row.
+std::pair<RenderResult, SweepRow> render_configuration(const SweepPlan& plan, size_t n) {
+  const SceneDesc& scene = plan.configurations.scenes[n];
+  RenderOptions render = plan.render;
+  render.light_queries = true;
+  render.progress_label = "config " + std::to_string(n + 1) + "/" +
+                          std::to_string(plan.configurations.scenes.size());
+  RenderResult approx = render_scene(scene, render);
+  const double time_s = best_time(scene, render, plan.options.repeats, approx);
+  std::vector<std::string> settings;
+  for (size_t i = 0; i < plan.varies.size(); ++i)
+    settings.push_back(plan.varies[i].values[plan.configurations.choices[n][i]]);
+  SweepRow row = make_row(plan, std::move(settings), time_s, approx);
+  return {std::move(approx), std::move(row)};
+}
+
+void log_configuration(std::ostream* log, size_t n, size_t count, const std::string& what,
+                       const SweepRow& row, const Comparison& comparison) {
+  if (!log) return;
+  *log << "sweep: [" << n + 1 << "/" << count << "] " << what << ": "
+       << format_number(row.time_s, "%.3f") << " s, rmse "
+       << format_number(comparison.image.rmse, "%.4g") << ", ssim "
+       << format_number(comparison.image.ssim, "%.4f") << "\n";
+}
+
+SweepResult finish_sweep(const std::string& out_dir, const std::string& csv,
+                         const std::string& title, size_t count) {
+  SweepResult result;
+  result.configurations = int(count);
+  result.csv_path = (fs::path(out_dir) / "sweep.csv").string();
+  result.plot_path = (fs::path(out_dir) / "sweep.png").string();
+  write_text_file_atomic(result.csv_path, csv);
+  plot(result.csv_path, result.plot_path, title);
+  return result;
+}
+
+nlohmann::json row_json(const SweepRow& row) {
+  return {{"settings", row.settings},
+          {"time_s", row.time_s},
+          {"memory_bytes", row.memory_bytes},
+          {"figures", row.figures}};
+}
+
+SweepRow row_from_json(const nlohmann::json& j) {
+  return {j.at("settings").get<std::vector<std::string>>(), j.at("time_s").get<double>(),
+          j.at("memory_bytes").get<uint64_t>(), j.at("figures").get<std::vector<double>>()};
+}
+
+std::string unit_part_path(const std::string& out_dir, int unit) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "unit-%05d.exr", unit);
+  return (fs::path(out_dir) / "parts" / name).string();
+}
+
+// Unit 0 is the reference, unit n the n-th configuration: renders it and writes its part.
+void run_sweep_unit(const SweepPlan& plan, int unit) {
+  const int count = static_cast<int>(plan.configurations.scenes.size());
+  if (unit < 0 || unit > count)
+    throw UsageError("--unit " + std::to_string(unit) + ": this sweep has units 0 (the "
+                     "reference) to " + std::to_string(count));
+  RenderResult result;
+  nlohmann::json extra;
+  std::string name;
+  if (unit == 0) {
+    result = render_reference(plan);
+    const Columns columns = sweep_columns(plan, result);
+    extra = {{"varied", columns.varied},
+             {"lights", columns.lights},
+             {"figures", columns.figures},
+             {"mirrors", columns.mirrors},
+             {"configurations", count}};
+    if (const auto& r = plan.options.region) extra["region"] = {r->x0, r->y0, r->x1, r->y1};
+    if (plan.options.reference_row) extra["reference_row"] = row_json(reference_row(plan, result));
+    name = "reference";
+  } else {
+    auto [approx, row] = render_configuration(plan, size_t(unit - 1));
+    result = std::move(approx);
+    extra = {{"row", row_json(row)}};
+    name = "config " + std::to_string(unit) + "/" + std::to_string(count);
+  }
+  PartHeader header = render_part_header("sweep", plan.base, sweep_settings(plan), result, {});
+  header.scene = plan.scene_path;
+  header.unit = name;
+  header.extra = extra;
+  header.extra["unit"] = unit;
+  const std::string path = unit_part_path(plan.options.out_dir, unit);
+  create_output_folder(fs::path(path).parent_path().string());
+  write_part(header, result, path);
 }
 
 }  // namespace
@@ -337,71 +460,95 @@ std::string csv_field(const std::string& text) {
 
 SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                       const std::vector<Vary>& varies, const SweepOptions& options) {
-  const size_t count = count_configurations(varies);
-  const SceneDesc base = load_scene(scene_path, overrides);
-  const SceneDesc reference_scene = to_reference(base, options.reference_spp, options.only);
-  // Each approximation's figures (figures.h), as columns named after it: the base scene's
-  // approximations, so that every configuration writes the same columns.
-  const std::vector<Approximation> measured = approximations(base);
-  const Configurations configurations =
-      load_configurations(scene_path, overrides, varies, count, reference_scene);
-  // Before any render: each configuration is held beside the reference and their errors.
-  check_memory_budget(reference_scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
-  for (const SceneDesc& scene : configurations.scenes) {
-    check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
-  }
-
+  const SweepPlan plan = plan_sweep(scene_path, overrides, varies, options);
   create_output_folder(options.out_dir);
-
-  RenderOptions render = options.render;
-  render.max_memory_bytes = 0;  // checked above
-  render.progress_label = "reference";
-  const RenderResult reference = render_scene(reference_scene, render);
+  if (options.unit) {
+    run_sweep_unit(plan, *options.unit);
+    return SweepResult{};
+  }
+  const RenderResult reference = render_reference(plan);
   if (options.log) {
     *options.log << "sweep: reference " << format_number(reference.build_s, "%.3f") << " s build + "
                  << format_number(reference.render_s, "%.3f") << " s render\n";
   }
-
-  const Columns columns{varies, reference.light_names, measured, !base.envmaps.empty()};
+  const Columns columns = sweep_columns(plan, reference);
   std::ostringstream csv;
   write_csv_header(csv, columns);
-  render.light_queries = true;
-
-  for (size_t n = 0; n < configurations.scenes.size(); ++n) {
-    const SceneDesc& scene = configurations.scenes[n];
-    render.progress_label = "config " + std::to_string(n + 1) + "/" + std::to_string(count);
-    const RenderResult approx = render_scene(scene, render);
+  const size_t count = plan.configurations.scenes.size();
+  for (size_t n = 0; n < count; ++n) {
+    const auto [approx, row] = render_configuration(plan, n);
     const Comparison comparison = compare_renders(approx, reference, options.region);
-    const double time_s = best_time(scene, render, options.repeats, approx);
-    std::vector<std::string> settings;
-    for (size_t i = 0; i < varies.size(); ++i)
-      settings.push_back(varies[i].values[configurations.choices[n][i]]);
-    write_csv_row(csv, columns, settings, time_s, approx, comparison);
-    if (options.log) {
-      *options.log << "sweep: [" << n + 1 << "/" << count << "] "
-                   << describe(varies, configurations.choices[n]) << ": "
-                   << format_number(time_s, "%.3f") << " s, rmse "
-                   << format_number(comparison.image.rmse, "%.4g") << ", ssim "
-                   << format_number(comparison.image.ssim, "%.4f") << "\n";
-    }
+    write_csv_row(csv, columns, row, comparison);
+    log_configuration(options.log, n, count, describe(varies, plan.configurations.choices[n]), row,
+                      comparison);
   }
-
   if (options.reference_row) {
-    // The ground truth's own cost, beside what approximates it (its error is zero by definition).
-    render.light_queries = false;
-    render.progress_label = "reference";
-    const double time_s = best_time(reference_scene, render, options.repeats, reference);
-    write_csv_row(csv, columns, std::vector<std::string>(varies.size(), "reference"), time_s,
-                  reference, compare_renders(reference, reference, options.region));
+    write_csv_row(csv, columns, reference_row(plan, reference),
+                  compare_renders(reference, reference, options.region));
   }
+  return finish_sweep(options.out_dir, csv.str(), scene_path, count);
+}
 
-  SweepResult result;
-  result.configurations = int(count);
-  result.csv_path = (fs::path(options.out_dir) / "sweep.csv").string();
-  result.plot_path = (fs::path(options.out_dir) / "sweep.png").string();
-  write_text_file_atomic(result.csv_path, csv.str());
-  plot(result.csv_path, result.plot_path, scene_path);
-  return result;
+int check_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
+                const std::vector<Vary>& varies, const SweepOptions& options) {
+  return static_cast<int>(plan_sweep(scene_path, overrides, varies, options)
+                              .configurations.scenes.size()) +
+         1;
+}
+
+SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
+  std::vector<std::string> paths;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(fs::path(out_dir) / "parts", error))
+    if (entry.path().extension() == ".exr") paths.push_back(entry.path().string());
+  if (error) throw UsageError("sweep --merge " + out_dir + ": no parts folder (" + error.message() + ")");
+  std::sort(paths.begin(), paths.end());
+  const std::vector<PartHeader> headers = read_job_parts(paths, "sweep");
+  std::map<int, size_t> units;  // unit -> part
+  for (size_t p = 0; p < headers.size(); ++p) {
+    const int unit = headers[p].extra.at("unit").get<int>();
+    if (!units.emplace(unit, p).second)
+      throw UsageError(paths[units[unit]] + " and " + paths[p] + " are both " + headers[p].unit);
+  }
+  const auto reference_part = units.find(0);
+  if (reference_part == units.end())
+    throw UsageError("cannot merge " + out_dir + ": the reference (unit 0) is missing; nothing was written");
+  const PartHeader& ref = headers[reference_part->second];
+  const int count = ref.extra.at("configurations").get<int>();
+  std::string missing;
+  for (int unit = 1; unit <= count; ++unit)
+    if (!units.count(unit)) missing += (missing.empty() ? "" : ", ") + std::to_string(unit);
+  if (!missing.empty())
+    throw UsageError("cannot merge " + out_dir + ": configuration units " + missing +
+                     " of " + std::to_string(count) + " are missing; nothing was written");
+  Columns columns;
+  columns.varied = ref.extra.at("varied").get<std::vector<std::string>>();
+  columns.lights = ref.extra.at("lights").get<std::vector<std::string>>();
+  columns.figures = ref.extra.at("figures").get<std::vector<std::string>>();
+  columns.mirrors = ref.extra.at("mirrors").get<bool>();
+  std::optional<PixelRegion> region;
+  if (ref.extra.contains("region")) {
+    const auto r = ref.extra["region"].get<std::vector<int>>();
+    region = PixelRegion{r.at(0), r.at(1), r.at(2), r.at(3)};
+  }
+  RenderResult reference;
+  reference.film = read_image(paths[reference_part->second]);
+  reference.light_names = columns.lights;
+  std::ostringstream csv;
+  write_csv_header(csv, columns);
+  for (int unit = 1; unit <= count; ++unit) {
+    RenderResult approx;
+    approx.film = read_image(paths[units[unit]]);
+    const SweepRow row = row_from_json(headers[units[unit]].extra.at("row"));
+    const Comparison comparison = compare_renders(approx, reference, region);
+    write_csv_row(csv, columns, row, comparison);
+    log_configuration(log, size_t(unit - 1), size_t(count), headers[units[unit]].unit, row, comparison);
+  }
+  if (ref.extra.contains("reference_row")) {
+    write_csv_row(csv, columns, row_from_json(ref.extra["reference_row"]),
+                  compare_renders(reference, reference, region));
+  }
+  return finish_sweep(out_dir, csv.str(), ref.scene, size_t(count));
 }
 
 }  // namespace mapray

@@ -36,6 +36,9 @@ struct SweepOptions {
   bool reference_row = false;
   RenderOptions render;
   std::ostream* log = nullptr;  // one line per configuration, when set
+  // Only this unit (0: the reference, n: the n-th configuration), written as
+  // out_dir/parts/unit-NNNNN.exr for merge_sweep (part_file.h); no CSV.
+  std::optional<int> unit;
 };
 
 struct SweepResult {
@@ -52,6 +55,16 @@ struct SweepResult {
 // size), SceneError, IoError, RuntimeFailure (also when plotting fails; the CSV is kept).
 SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                       const std::vector<Vary>& varies, const SweepOptions& options);
+
+// Loads and checks every configuration as run_sweep does, renders nothing, and returns the
+// sweep's unit count: the reference and one per configuration. Throws as run_sweep.
+int check_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
+                const std::vector<Vary>& varies, const SweepOptions& options);
+
+// sweep.csv and sweep.png in out_dir from the parts its units wrote (out_dir/parts), the same
+// as run_sweep's but for the time columns (each unit timed where it ran). Throws UsageError
+// for parts of different sweeps and for missing units (naming them; nothing is written).
+SweepResult merge_sweep(const std::string& out_dir, std::ostream* log);
 
 // A CSV field, quoted when it holds a comma, quote or newline (RFC 4180).
 std::string csv_field(const std::string& text);

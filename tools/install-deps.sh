@@ -15,6 +15,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib       # sweep charts (tools/plot_sweep.py)
+  slurm-wlm munge          # the cluster test's local Slurm (tools/slurm-local.sh)
 )
 
 missing=()

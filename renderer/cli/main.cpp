@@ -12,6 +12,7 @@
 
 #include "renderer/bake.h"
 #include "renderer/bench.h"
+#include "renderer/cluster/slurm_job.h"
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
@@ -24,6 +25,8 @@
 #include "renderer/heatmap.h"
 #include "renderer/homework.h"
 #include "renderer/memory_budget.h"
+#include "renderer/parts/part_file.h"
+#include "renderer/parts/render_unit.h"
 #include "renderer/progress.h"
 #include "renderer/render.h"
 #include "renderer/scene/scene_loader.h"
@@ -102,9 +105,35 @@ void create_parent_folder(const std::string& output) {
   if (!parent.empty()) create_output_folder(parent.string());
 }
 
+// A render of one unit (--tile, --samples): its part, for `mapray merge`.
+int run_render_unit(const std::string& scene_path, const std::string& output,
+                    const std::vector<Override>& overrides, const RenderUnit& unit,
+                    const CommonOptions& common) {
+  if (std::filesystem::path(output).extension() != ".exr")
+    throw UsageError("-o " + output + ": a part of a render (--tile, --samples) is an .exr file");
+  const SceneDesc scene = load_scene(scene_path, overrides);
+  check_render_unit(unit, scene.render.height, scene.render.spp);
+  RenderOptions options = common.render_options("render " + unit_name(unit));
+  options.unit = unit;
+  const RenderResult result = render_scene(scene, options);
+  create_parent_folder(output);
+  write_part(render_part_header("render", scene, "", result, unit), result, output);
+  if (!common.quiet)
+    std::printf("%s: %s of %dx%d, render %.2f s (build %.2f s)\n", output.c_str(),
+                unit_name(unit).c_str(), scene.render.width, scene.render.height, result.render_s,
+                result.build_s);
+  return 0;
+}
+
 int run_render(const std::string& scene_path, std::string output, std::optional<int> spp,
-               const std::string& lod_png, const CommonOptions& common) {
+               const std::string& lod_png, const RenderUnit& unit, const CommonOptions& common) {
   if (output.empty()) output = std::filesystem::path(scene_path).stem().string() + ".exr";
+  if (!unit.whole()) {
+    if (!lod_png.empty()) throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
+    std::vector<Override> overrides = common.overrides();
+    if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
+    return run_render_unit(scene_path, output, overrides, unit, common);
+  }
   if (!is_supported_output(output))
     throw UsageError("-o " + output + ": the output must end in .exr or .png");
   if (!lod_png.empty() && std::filesystem::path(lod_png).extension() != ".png")
@@ -162,10 +191,33 @@ struct Arguments {
   std::string frames, rebake;  // rebake empty: "partial"
   bool frame_reference = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
+  std::string tile, samples;  // render --tile I/N, --samples A:B
+  int tiles = 0;              // render --slurm --tiles N
+  std::optional<int> unit;    // sweep --unit K
+  std::string merge_dir;      // sweep --merge DIR
+  std::vector<std::string> parts;  // merge PARTS...
+  bool slurm = false;
+  SlurmOptions slurm_options;
 };
 
+// The options every command that can go to Slurm takes.
+void add_slurm_options(CLI::App& command, Arguments& a) {
+  command.add_flag("--slurm", a.slurm,
+                   "Run the units as a Slurm job array, merged by a dependent job; prints the job "
+                   "ids");
+  command.add_flag("--dry-run", a.slurm_options.dry_run,
+                   "With --slurm, write the job scripts but submit nothing");
+  command.add_option("--partition", a.slurm_options.partition, "With --slurm, the partition");
+  command.add_option("--time", a.slurm_options.time,
+                     "With --slurm, each task's time limit (as sbatch --time takes it)");
+  command
+      .add_option("--cpus-per-task", a.slurm_options.cpus_per_task,
+                  "With --slurm, the cores of each task (and its --threads; default 1)")
+      ->check(CLI::Range(1, 1024));
+}
+
 struct Commands {
-  CLI::App *render, *compare, *sweep, *bench, *homework, *bake;
+  CLI::App *render, *compare, *sweep, *merge, *bench, *homework, *bake;
 };
 
 Commands add_commands(CLI::App& app, Arguments& a) {
@@ -186,6 +238,17 @@ Commands add_commands(CLI::App& app, Arguments& a) {
       ->check(CLI::IsMember({"partial", "full", "none"}));
   c.render->add_flag("--frame-reference", a.frame_reference,
                      "With --frames, also render each frame's reference and report its error");
+  c.render->add_option("--tile", a.tile,
+                       "Render band I of N of the film's rows (whole 16-row tiles) as a part for "
+                       "`mapray merge`")
+      ->type_name("I/N");
+  c.render->add_option("--samples", a.samples,
+                       "Render samples A..B-1 of every pixel as a part of their sums for `mapray "
+                       "merge` (A, B multiples of 16, or B the spp)")
+      ->type_name("A:B");
+  c.render->add_option("--tiles", a.tiles, "With --slurm, split the film into N bands, a task each")
+      ->check(CLI::Range(1, 100000));
+  add_slurm_options(*c.render, a);
   a.common.add_to(*c.render);
 
   c.compare = app.add_subcommand(
@@ -193,12 +256,16 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.sweep = app.add_subcommand("sweep",
                                "Render every combination of varied settings against one reference");
   for (CLI::App* command : {c.compare, c.sweep}) {
-    command->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
-    if (command == c.sweep)
+    if (command == c.sweep) {
+      // Not required by CLI11: `sweep --merge DIR` takes neither (run_sweep_command checks).
+      command->add_option("scene", a.scene_path, "Scene file (.toml)");
       command->add_option("--vary", a.varies, "PATH=V1,V2,... (repeatable; cartesian product)")
-          ->required()
           ->type_name("PATH=VALUES");
-    command->add_option("-o,--output", a.output, "Output folder")->required();
+      command->add_option("-o,--output", a.output, "Output folder");
+    } else {
+      command->add_option("scene", a.scene_path, "Scene file (.toml)")->required();
+      command->add_option("-o,--output", a.output, "Output folder")->required();
+    }
     command->add_option("--reference-spp", a.reference_spp, "Samples per pixel of the reference")
         ->check(CLI::Range(1, kMaxSpp));
     command->add_option("--region", a.region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
@@ -214,8 +281,21 @@ Commands add_commands(CLI::App& app, Arguments& a) {
       ->add_option("--repeats", a.sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
       ->check(CLI::Range(1, 100));
+  c.sweep->add_option("--unit", a.unit,
+                      "Run only unit K (0: the reference, K: configuration K) and write "
+                      "OUT/parts/unit-K.exr for --merge")
+      ->check(CLI::Range(0, 100000));
+  c.sweep->add_option("--merge", a.merge_dir,
+                      "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
+      ->type_name("DIR");
+  add_slurm_options(*c.sweep, a);
   a.common.add_to(*c.compare);
   a.common.add_to(*c.sweep);
+
+  c.merge = app.add_subcommand("merge", "Merge render parts (--tile, --samples) into one image");
+  c.merge->add_option("parts", a.parts, "Part files, or folders of them")->required();
+  c.merge->add_option("-o,--output", a.output, "Output image (.exr or .png)")->required();
+  c.merge->add_flag("--quiet,-q", a.common.quiet, "No summary line");
 
   c.bench = app.add_subcommand(
       "bench", "Measure the renderer against raw Embree traversal of the same rays");
@@ -268,7 +348,74 @@ int run_compare_command(const Arguments& a) {
   return 0;
 }
 
+std::string absolute_path(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+// The options a task passes on to its mapray as given here: overrides, memory cap, threads.
+std::vector<std::string> task_options(const Arguments& a) {
+  std::vector<std::string> words;
+  for (const std::string& set : a.common.sets) words.insert(words.end(), {"--set", set});
+  if (!a.common.max_memory.empty()) words.insert(words.end(), {"--max-memory", a.common.max_memory});
+  words.insert(words.end(), {"--threads", std::to_string(a.slurm_options.cpus_per_task), "-q"});
+  return words;
+}
+
+void print_submitted(const SubmittedJob& job, int tasks, const std::string& result,
+                     const Arguments& a) {
+  if (a.common.quiet) return;
+  if (a.slurm_options.dry_run) {
+    std::printf("slurm: wrote %s (%d tasks) and %s; nothing submitted\n", job.array_script.c_str(),
+                tasks, job.merge_script.c_str());
+    return;
+  }
+  std::printf("slurm: array job %s (%d tasks), merge job %s -> %s\n", job.array_id.c_str(), tasks,
+              job.merge_id.c_str(), result.c_str());
+}
+
+void refuse_slurm_options(const Arguments& a) {
+  if (a.slurm_options.dry_run || !a.slurm_options.partition.empty() ||
+      !a.slurm_options.time.empty() || a.slurm_options.cpus_per_task != 1)
+    throw UsageError("--dry-run, --partition, --time and --cpus-per-task go with --slurm");
+}
+
+// `sweep --slurm`: every configuration checked here, then a task per unit and a merge.
+int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vector<Vary>& varies) {
+  const int units = check_sweep(a.scene_path, a.common.overrides(), varies, options);
+  const std::string out = absolute_path(a.output);
+  SlurmJob job;
+  job.name = "sweep";
+  job.dir = out + "/slurm";
+  job.tasks = units;
+  job.task_command = {mapray_executable(), "sweep", absolute_path(a.scene_path)};
+  for (const std::string& vary : a.varies) job.task_command.insert(job.task_command.end(), {"--vary", vary});
+  job.task_command.insert(job.task_command.end(), {"-o", out, "--unit", "{task}"});
+  if (a.reference_spp) job.task_command.insert(job.task_command.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (!a.region.empty()) job.task_command.insert(job.task_command.end(), {"--region", a.region});
+  if (a.only) job.task_command.insert(job.task_command.end(), {"--only", *a.only});
+  if (a.sweep_repeats != 1) job.task_command.insert(job.task_command.end(), {"--repeats", std::to_string(a.sweep_repeats)});
+  if (a.reference_row) job.task_command.push_back("--reference-row");
+  const std::vector<std::string> passed = task_options(a);
+  job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
+  job.merge_command = {mapray_executable(), "sweep", "--merge", out, "-q"};
+  print_submitted(submit_slurm_job(job, a.slurm_options), units, out + "/sweep.csv", a);
+  return 0;
+}
+
 int run_sweep_command(const Arguments& a) {
+  if (!a.merge_dir.empty()) {
+    if (!a.scene_path.empty() || !a.varies.empty() || !a.output.empty() || a.slurm || a.unit)
+      throw UsageError("sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what they are");
+    const SweepResult result = merge_sweep(a.merge_dir, a.common.quiet ? nullptr : &std::cout);
+    if (!a.common.quiet)
+      std::printf("sweep: merged %d configurations -> %s, %s\n", result.configurations,
+                  result.csv_path.c_str(), result.plot_path.c_str());
+    return 0;
+  }
+  if (a.scene_path.empty() || a.varies.empty() || a.output.empty())
+    throw UsageError("sweep needs a scene, at least one --vary and -o (or --merge DIR)");
+  if (a.slurm && a.unit) throw UsageError("--unit runs one unit here; --slurm runs them all as tasks");
+  if (!a.slurm) refuse_slurm_options(a);
   std::vector<Vary> parsed;
   for (const auto& v : a.varies) parsed.push_back(parse_vary(v));
   SweepOptions options;
@@ -279,11 +426,78 @@ int run_sweep_command(const Arguments& a) {
   options.only = a.only;
   options.reference_row = a.reference_row;
   options.render = a.common.render_options("sweep");
+  options.unit = a.unit;
+  if (a.slurm) return submit_sweep(a, options, parsed);
   if (!a.common.quiet) options.log = &std::cout;
   SweepResult result = run_sweep(a.scene_path, a.common.overrides(), parsed, options);
+  if (a.unit) {
+    if (!a.common.quiet) std::printf("sweep: unit %d -> %s/parts\n", *a.unit, a.output.c_str());
+    return 0;
+  }
   if (!a.common.quiet)
     std::printf("sweep: %d configurations -> %s, %s\n", result.configurations,
                 result.csv_path.c_str(), result.plot_path.c_str());
+  return 0;
+}
+
+// `render --slurm --tiles N`: a task per band, merged into -o.
+int submit_render(const Arguments& a) {
+  if (a.tiles < 1) throw UsageError("render --slurm needs --tiles N, the number of tasks");
+  if (!a.tile.empty() || !a.samples.empty() || !a.lod_png.empty())
+    throw UsageError("render --slurm --tiles N runs every tile; it takes no --tile, --samples or --lod-png");
+  if (a.output.empty() || !is_supported_output(a.output))
+    throw UsageError("render --slurm needs -o, an .exr or .png file for the merged image");
+  std::vector<Override> overrides = a.common.overrides();
+  if (a.spp) overrides.push_back({"render.spp", std::to_string(*a.spp)});
+  const SceneDesc scene = load_scene(a.scene_path, overrides);
+  check_render_unit(RenderUnit{0, a.tiles, {}}, scene.render.height, scene.render.spp);
+  const std::string output = absolute_path(a.output);
+  const std::string parts = std::filesystem::path(output).replace_extension(".parts").string();
+  SlurmJob job;
+  job.name = "render";
+  job.dir = parts + "/slurm";
+  job.tasks = a.tiles;
+  job.task_command = {mapray_executable(), "render", absolute_path(a.scene_path), "--tile",
+                      "{task}/" + std::to_string(a.tiles), "-o", parts + "/tile-{task}.exr"};
+  if (a.spp) job.task_command.insert(job.task_command.end(), {"--spp", std::to_string(*a.spp)});
+  const std::vector<std::string> passed = task_options(a);
+  job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
+  job.merge_command = {mapray_executable(), "merge", parts, "-o", output, "-q"};
+  print_submitted(submit_slurm_job(job, a.slurm_options), a.tiles, output, a);
+  return 0;
+}
+
+// The .exr files PARTS names: files as given, folders' .exr files in name order.
+std::vector<std::string> part_files(const std::vector<std::string>& parts) {
+  std::vector<std::string> files;
+  for (const std::string& part : parts) {
+    if (!std::filesystem::is_directory(part)) {
+      files.push_back(part);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(part))
+      if (entry.is_regular_file() && entry.path().extension() == ".exr")
+        found.push_back(entry.path().string());
+    if (found.empty()) throw UsageError(part + ": a folder without .exr parts");
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
+int run_merge_command(const Arguments& a) {
+  if (!is_supported_output(a.output))
+    throw UsageError("-o " + a.output + ": the output must end in .exr or .png");
+  const std::vector<std::string> files = part_files(a.parts);
+  for (const std::string& file : files)
+    if (same_file_path(file, a.output)) throw UsageError("-o " + a.output + " is one of the parts");
+  const Image film = merge_render_parts(files);
+  create_parent_folder(a.output);
+  write_image(film, a.output);
+  if (!a.common.quiet)
+    std::printf("merge: %zu parts -> %s (%dx%d)\n", files.size(), a.output.c_str(), film.width(),
+                film.height());
   return 0;
 }
 
@@ -301,6 +515,9 @@ int run_frames_command(const Arguments& a) {
   if (a.output.empty()) throw UsageError("--frames needs -o, the folder the frames go in");
   if (!a.lod_png.empty())
     throw UsageError("--lod-png writes one frame's; it does not take --frames");
+  if (!a.tile.empty() || !a.samples.empty() || a.tiles || a.slurm)
+    throw UsageError("--frames renders whole frames in one process; it takes no --tile, --samples, "
+                     "--tiles or --slurm");
   FramesOptions options;
   options.frames_file = a.frames;
   options.out_dir = a.output;
@@ -342,8 +559,15 @@ int run_command(const Commands& c, const Arguments& a) {
     if (*c.render) {
       if (!a.rebake.empty() || a.frame_reference)
         throw UsageError("--rebake and --frame-reference need --frames");
-      return run_render(a.scene_path, a.output, a.spp, a.lod_png, a.common);
+      if (a.slurm) return submit_render(a);
+      refuse_slurm_options(a);
+      if (a.tiles) throw UsageError("--tiles N splits a render for --slurm; one band is --tile I/N");
+      RenderUnit unit;
+      if (!a.tile.empty()) parse_tile(a.tile, "--tile", unit);
+      if (!a.samples.empty()) unit.samples = parse_samples(a.samples);
+      return run_render(a.scene_path, a.output, a.spp, a.lod_png, unit, a.common);
     }
+    if (*c.merge) return run_merge_command(a);
     if (*c.compare) return run_compare_command(a);
     if (*c.sweep) return run_sweep_command(a);
     if (*c.homework) return run_homework_command(a);

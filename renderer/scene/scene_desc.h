@@ -298,6 +298,9 @@ struct EnvironmentDesc {
 struct SceneDesc {
   std::string path;  // the scene file
   std::string dir;   // its folder; relative asset paths resolve against it
+  // Of the scene's TOML with its overrides applied, as toml++ prints it (renderer/parts/):
+  // one scene description, however its file is laid out.
+  std::string description_digest;
   RenderDesc render;
   CameraDesc camera;
   std::map<std::string, TextureDesc> textures;

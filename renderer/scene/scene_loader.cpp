@@ -15,6 +15,7 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string_view>
 #include <utility>
 
@@ -24,6 +25,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/lights/light_reader.h"
 #include "renderer/materials/material_reader.h"
+#include "renderer/parts/digest.h"
 #include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/lightmap_reader.h"
 #include "renderer/scene/texture_reader.h"
@@ -432,7 +434,11 @@ SceneDesc load_scene_from_string(const std::string& toml_text, const std::string
                      std::string(error.description()));
   }
   apply_overrides(document, overrides);
-  return SceneReader(document, path).read();
+  SceneDesc scene = SceneReader(document, path).read();
+  std::ostringstream description;
+  description << document;
+  scene.description_digest = Digest().add(description.str()).hex();
+  return scene;
 }
 
 }  // namespace mapray

@@ -1,0 +1,322 @@
+#include "renderer/parts/part_file.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "renderer/core/errors.h"
+#include "renderer/integrator.h"
+#include "renderer/parts/digest.h"
+
+namespace mapray {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int kPartFormat = 1;
+
+// A node's words: radiance as three doubles (low word, high word), the channels from kDepth
+// on as float bits, the three tallies.
+size_t node_words(size_t channels) {
+  return 6 + (channels - kDepth) + 3;
+}
+
+void put_words(const PixelSums& sums, uint32_t* out) {
+  for (int k = 0; k < 3; ++k) {
+    uint64_t bits;
+    std::memcpy(&bits, &sums.radiance[k], sizeof(bits));
+    out[2 * k] = static_cast<uint32_t>(bits);
+    out[2 * k + 1] = static_cast<uint32_t>(bits >> 32);
+  }
+  out += 6;
+  for (const float value : sums.channels) std::memcpy(out++, &value, sizeof(float));
+  out[0] = static_cast<uint32_t>(sums.tally.primary_hits);
+  out[1] = static_cast<uint32_t>(sums.tally.shaded);
+  out[2] = static_cast<uint32_t>(sums.tally.textured);
+}
+
+PixelSums get_words(const uint32_t* in, size_t channels) {
+  PixelSums sums;
+  for (int k = 0; k < 3; ++k) {
+    const uint64_t bits = uint64_t(in[2 * k]) | (uint64_t(in[2 * k + 1]) << 32);
+    std::memcpy(&sums.radiance[k], &bits, sizeof(bits));
+  }
+  in += 6;
+  sums.channels.resize(channels - kDepth);
+  for (float& value : sums.channels) std::memcpy(&value, in++, sizeof(float));
+  sums.tally = {static_cast<int>(in[0]), static_cast<int>(in[1]), static_cast<int>(in[2])};
+  return sums;
+}
+
+json header_json(const PartHeader& h) {
+  json nodes = json::array();
+  for (const SampleNode& n : h.nodes) nodes.push_back({n.level, n.index});
+  json j = {{"format", kPartFormat},
+            {"version", h.version},
+            {"build", h.build},
+            {"job", h.job},
+            {"kind", h.kind},
+            {"scene", h.scene},
+            {"unit", h.unit},
+            {"width", h.width},
+            {"height", h.height},
+            {"spp", h.spp},
+            {"tile", h.render_unit.tile},
+            {"tiles", h.render_unit.tiles},
+            {"rows", {h.rows.y0, h.rows.y1}},
+            {"nodes", nodes},
+            {"light_samples", h.finish.light_samples},
+            {"mirror_channel", h.finish.mirror_channel},
+            {"channels", h.channels},
+            {"extra", h.extra}};
+  if (h.render_unit.samples)
+    j["samples"] = {h.render_unit.samples->begin, h.render_unit.samples->end};
+  return j;
+}
+
+PartHeader parse_header(const std::string& text) {
+  const json j = json::parse(text);
+  if (j.at("format").get<int>() != kPartFormat) throw std::runtime_error("unknown part format");
+  PartHeader h;
+  h.version = j.at("version");
+  h.build = j.at("build");
+  h.job = j.at("job");
+  h.kind = j.at("kind");
+  h.scene = j.at("scene");
+  h.unit = j.at("unit");
+  h.width = j.at("width");
+  h.height = j.at("height");
+  h.spp = j.at("spp");
+  h.render_unit.tile = j.at("tile");
+  h.render_unit.tiles = j.at("tiles");
+  h.rows = {j.at("rows").at(0), j.at("rows").at(1)};
+  if (j.contains("samples"))
+    h.render_unit.samples = SampleRange{j["samples"].at(0), j["samples"].at(1)};
+  for (const json& n : j.at("nodes")) h.nodes.push_back({n.at(0), n.at(1)});
+  h.finish.spp = h.spp;
+  h.finish.light_samples = j.at("light_samples").get<std::vector<int>>();
+  h.finish.mirror_channel = j.at("mirror_channel");
+  h.channels = j.at("channels").get<std::vector<std::string>>();
+  h.extra = j.at("extra");
+  return h;
+}
+
+// Why b cannot merge with a, or "".
+std::string mismatch(const PartHeader& a, const PartHeader& b) {
+  if (a.version != b.version) return "mapray versions differ (" + a.version + ", " + b.version + ")";
+  if (a.build != b.build) return "they come from different builds of mapray";
+  if (a.kind != b.kind) return "one is a " + a.kind + " part, the other a " + b.kind + " part";
+  if (a.job != b.job)
+    return "their scene descriptions or settings differ (scenes " + a.scene + ", " + b.scene + ")";
+  return "";
+}
+
+// The band's film from its sample-range parts: each pixel's root sum, finished.
+void merge_band_samples(const std::vector<const PartHeader*>& parts,
+                        const std::vector<std::string>& paths, Image& film) {
+  const PartHeader& first = *parts[0];
+  const size_t channels = first.channels.size();
+  std::vector<WordImage> words;
+  std::vector<SampleNode> nodes;
+  std::vector<std::pair<size_t, size_t>> where;  // per node: part, node within part
+  for (size_t p = 0; p < parts.size(); ++p) {
+    words.push_back(read_word_image(paths[p]));
+    const size_t expected = parts[p]->nodes.size() * node_words(channels);
+    if (words.back().channel_names.size() != expected || words.back().width != first.width ||
+        words.back().height != first.rows.y1 - first.rows.y0)
+      throw UsageError(paths[p] + ": its pixels do not match its description");
+    for (size_t n = 0; n < parts[p]->nodes.size(); ++n) {
+      nodes.push_back(parts[p]->nodes[n]);
+      where.emplace_back(p, n);
+    }
+  }
+  const size_t per_node = node_words(channels);
+  for (int y = first.rows.y0; y < first.rows.y1; ++y) {
+    for (int x = 0; x < first.width; ++x) {
+      const auto value = [&](size_t i) {
+        const auto [p, n] = where[i];
+        const size_t pixel = size_t(y - first.rows.y0) * first.width + x;
+        const size_t stride = parts[p]->nodes.size() * per_node;
+        return get_words(words[p].words.data() + pixel * stride + n * per_node, channels);
+      };
+      const std::optional<PixelSums> root = sum_sample_node<PixelSums>(
+          nodes, first.spp, sample_tree_root(first.spp), value, add_pixel_sums);
+      float* out = film.pixel(x, y);
+      std::copy(root->channels.begin(), root->channels.end(), out + kDepth);
+      finish_pixel(first.finish, root->radiance, root->tally, out);
+    }
+  }
+}
+
+std::string range_text(SampleRange r) {
+  return std::to_string(r.begin) + ":" + std::to_string(r.end);
+}
+
+// The sample ranges a band's parts leave out of [0, spp), as "samples A:B" names; throws for
+// overlapping ranges.
+std::vector<std::string> missing_samples(std::vector<const PartHeader*> parts, int spp) {
+  std::sort(parts.begin(), parts.end(), [](const PartHeader* a, const PartHeader* b) {
+    return a->render_unit.samples->begin < b->render_unit.samples->begin;
+  });
+  std::vector<std::string> missing;
+  int covered = 0;
+  for (const PartHeader* part : parts) {
+    const SampleRange r = *part->render_unit.samples;
+    if (r.begin < covered)
+      throw UsageError("parts overlap: " + part->unit + " and samples before " +
+                       std::to_string(covered) + " of the same band");
+    if (r.begin > covered) missing.push_back("samples " + range_text({covered, r.begin}));
+    covered = r.end;
+  }
+  if (covered < spp) missing.push_back("samples " + range_text({covered, spp}));
+  return missing;
+}
+
+}  // namespace
+
+std::string job_digest(const std::string& kind, const SceneDesc& scene,
+                       const std::string& settings) {
+  return Digest()
+      .add(kMaprayVersion)
+      .add(build_digest())
+      .add(kind)
+      .add(scene.description_digest)
+      .add(settings)
+      .hex();
+}
+
+PartHeader render_part_header(const std::string& kind, const SceneDesc& scene,
+                              const std::string& settings, const RenderResult& result,
+                              const RenderUnit& unit) {
+  PartHeader h;
+  h.version = kMaprayVersion;
+  h.build = build_digest();
+  h.job = job_digest(kind, scene, settings);
+  h.kind = kind;
+  h.scene = scene.path;
+  h.unit = unit_name(unit);
+  h.width = scene.render.width;
+  h.height = scene.render.height;
+  h.spp = scene.render.spp;
+  h.render_unit = unit;
+  h.rows = result.rows;
+  h.nodes = result.sum_nodes;
+  h.finish = result.finish;
+  h.channels = result.film.channel_names();
+  return h;
+}
+
+void write_part(const PartHeader& header, const RenderResult& result, const std::string& path) {
+  const ImageAttributes attributes = {{kPartAttribute, header_json(header).dump()}};
+  if (header.nodes.empty()) {
+    write_image(result.film, path, attributes);
+    return;
+  }
+  const size_t per_node = node_words(header.channels.size());
+  const size_t nodes = header.nodes.size();
+  WordImage image;
+  image.width = result.film.width();
+  image.height = result.film.height();
+  for (size_t w = 0; w < nodes * per_node; ++w) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "w%05zu", w);  // sorted as numbered: EXR sorts by name
+    image.channel_names.push_back(name);
+  }
+  image.words.resize(size_t(image.width) * image.height * nodes * per_node);
+  for (size_t i = 0; i < result.sums.size(); ++i) put_words(result.sums[i], &image.words[i * per_node]);
+  write_word_image(image, path, attributes);
+}
+
+PartHeader read_part_header(const std::string& path) {
+  const ImageAttributes attributes = read_image_attributes(path);
+  for (const auto& [name, value] : attributes) {
+    if (name != kPartAttribute) continue;
+    try {
+      return parse_header(value);
+    } catch (const std::exception& e) {
+      throw UsageError(path + ": its part description cannot be read (" + e.what() + ")");
+    }
+  }
+  throw UsageError(path + ": not a mapray part (no " + std::string(kPartAttribute) +
+                   " attribute)");
+}
+
+std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
+                                       const std::string& kind) {
+  if (paths.empty()) throw UsageError("no parts to merge");
+  std::vector<PartHeader> headers;
+  for (const std::string& path : paths) {
+    headers.push_back(read_part_header(path));
+    if (headers.back().kind != kind)
+      throw UsageError(path + ": a " + headers.back().kind + " part, not a " + kind + " part");
+    const std::string why = mismatch(headers.front(), headers.back());
+    if (!why.empty())
+      throw UsageError(paths.front() + " and " + path + " are parts of different jobs: " + why);
+  }
+  return headers;
+}
+
+Image merge_render_parts(const std::vector<std::string>& paths) {
+  const std::vector<PartHeader> headers = read_job_parts(paths, "render");
+  const PartHeader& first = headers.front();
+  std::map<int, std::vector<size_t>> bands;  // tile -> parts
+  for (size_t p = 0; p < headers.size(); ++p) {
+    if (headers[p].render_unit.tiles != first.render_unit.tiles)
+      throw UsageError(paths[p] + " splits the film into " +
+                       std::to_string(headers[p].render_unit.tiles) + " tiles, " + paths[0] +
+                       " into " + std::to_string(first.render_unit.tiles));
+    bands[headers[p].render_unit.tile].push_back(p);
+  }
+  std::vector<std::string> missing;
+  const int tiles = first.render_unit.tiles;
+  const auto tile_text = [&](int tile) {
+    return tiles > 1 ? "tile " + std::to_string(tile) + "/" + std::to_string(tiles) + " " : "";
+  };
+  for (int tile = 0; tile < tiles; ++tile) {
+    const auto found = bands.find(tile);
+    if (found == bands.end()) {
+      missing.push_back(tiles > 1 ? tile_text(tile) + "(every sample)" : "every sample");
+      continue;
+    }
+    std::vector<const PartHeader*> parts;
+    for (const size_t p : found->second) parts.push_back(&headers[p]);
+    const bool whole = std::any_of(parts.begin(), parts.end(),
+                                   [](const PartHeader* h) { return !h->render_unit.samples; });
+    if (whole && parts.size() > 1)
+      throw UsageError("more than one part for " + parts[0]->unit + " (" +
+                       paths[found->second[0]] + ", " + paths[found->second[1]] + ")");
+    if (whole) continue;
+    for (const std::string& range : missing_samples(parts, first.spp))
+      missing.push_back(tile_text(tile) + range);
+  }
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& unit : missing) list += (list.empty() ? "" : ", ") + unit;
+    throw UsageError("cannot merge: " + std::to_string(missing.size()) +
+                     " units are missing (" + list + "); nothing was written");
+  }
+  Image film(first.width, first.height, first.channels);
+  for (const auto& [tile, indices] : bands) {
+    std::vector<const PartHeader*> parts;
+    std::vector<std::string> part_paths;
+    for (const size_t p : indices) {
+      parts.push_back(&headers[p]);
+      part_paths.push_back(paths[p]);
+    }
+    const RowBand rows = parts[0]->rows;
+    if (parts[0]->render_unit.samples) {
+      merge_band_samples(parts, part_paths, film);
+      continue;
+    }
+    const Image band = read_image(part_paths[0]);
+    if (band.width() != first.width || band.height() != rows.y1 - rows.y0 ||
+        band.channel_names() != first.channels)
+      throw UsageError(part_paths[0] + ": its pixels do not match its description");
+    std::copy(band.data().begin(), band.data().end(), film.pixel(0, rows.y0));
+  }
+  return film;
+}
+
+}  // namespace mapray

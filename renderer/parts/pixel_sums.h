@@ -1,0 +1,41 @@
+// A pixel's sums over some of its samples (one node of sample_tree.h), and how they become the
+// film's channels.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "renderer/parts/sample_tree.h"
+
+namespace mapray {
+
+struct PixelTally {
+  int primary_hits = 0, shaded = 0, textured = 0;
+};
+
+// Radiance in double; the film's channels from kDepth on (depth, normal, lod, vis, reach,
+// mirror_in_mirror) as float sums, in the film's order; the tallies.
+struct PixelSums {
+  SampleNode node;
+  glm::dvec3 radiance{0.0};
+  PixelTally tally;
+  std::vector<float> channels;
+};
+
+// left + right, the way the sample tree adds a node's children.
+PixelSums add_pixel_sums(const PixelSums& left, const PixelSums& right);
+
+// What turns a pixel's sums over all its samples into its channels.
+struct PixelFinish {
+  int spp = 1;
+  std::vector<int> light_samples;  // per light: its samples per shading point
+  bool mirror_channel = false;
+  int channel_count() const;
+};
+
+// out holds the sums of the channels from kDepth on; they become the pixel's means, and R, G,
+// B and coverage are written from radiance and tally.
+void finish_pixel(const PixelFinish& finish, const glm::dvec3& radiance, const PixelTally& tally,
+                  float* out);
+
+}  // namespace mapray
