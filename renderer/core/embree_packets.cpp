@@ -35,6 +35,15 @@ void load_lane(Packet& packet, int i, const Ray& ray, uint32_t mask) {
   packet.flags[i] = 0;
 }
 
+// An unused lane: a ray whose interval is empty. Embree on a processor without 16-wide vectors
+// (AVX2) splits a 16-wide query through its ray-stream path, which does not read `valid` but
+// skips lanes whose tnear exceeds tfar; it asserts that every other lane is a valid ray, which
+// uninitialised memory need not be.
+template <typename Packet>
+void load_unused_lane(Packet& packet, int i) {
+  load_lane(packet, i, Ray{glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, 1.0f), 1.0f, 0.0f}, 0u);
+}
+
 }  // namespace
 
 void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const {
@@ -51,7 +60,11 @@ void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord
       valid[i] = i < n ? -1 : 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-      if (i < n) load_lane(packet.ray, i, rays[first + i], camera_ray_mask_);
+      if (i < n) {
+        load_lane(packet.ray, i, rays[first + i], camera_ray_mask_);
+      } else {
+        load_unused_lane(packet.ray, i);
+      }
     }
     RTCIntersectContext context;
     init_coherent(context);
@@ -85,7 +98,11 @@ void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> o
       // An empty interval holds no occluder (as occluded() answers): its lane stays invalid.
       const bool live = i < n && rays[first + i].tmax > rays[first + i].tmin;
       valid[i] = live ? -1 : 0;
-      if (live) load_lane(packet, i, rays[first + i], shadow_ray_mask_);
+      if (live) {
+        load_lane(packet, i, rays[first + i], shadow_ray_mask_);
+      } else {
+        load_unused_lane(packet, i);
+      }
     }
     RTCIntersectContext context;
     init_coherent(context);
