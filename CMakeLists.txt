@@ -137,6 +137,13 @@ add_executable(mapray_fuzz ${fuzz_sources})
 target_compile_options(mapray_fuzz PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_fuzz PRIVATE mapray_renderer)
 set(MAPRAY_FUZZ_SECONDS 20 CACHE STRING "How long the suite's fuzz run lasts")
+# A sweep and a tiled render through a local Slurm (tools/slurm-local.sh), against one process;
+# skipped (exit 77) only where the daemons cannot start.
+add_test(NAME cluster.slurm
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_test.sh $<TARGET_FILE:mapray>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 add_test(NAME fuzz.scenes
          COMMAND mapray_fuzz --corpus ${PROJECT_SOURCE_DIR}/scenes --seconds ${MAPRAY_FUZZ_SECONDS}
                  --seed 1 --findings ${PROJECT_BINARY_DIR}/fuzz-findings)

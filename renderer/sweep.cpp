@@ -532,13 +532,13 @@ SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
     region = PixelRegion{r.at(0), r.at(1), r.at(2), r.at(3)};
   }
   RenderResult reference;
-  reference.film = read_image(paths[reference_part->second]);
+  reference.film = read_part_film(ref, paths[reference_part->second]);
   reference.light_names = columns.lights;
   std::ostringstream csv;
   write_csv_header(csv, columns);
   for (int unit = 1; unit <= count; ++unit) {
     RenderResult approx;
-    approx.film = read_image(paths[units[unit]]);
+    approx.film = read_part_film(headers[units[unit]], paths[units[unit]]);
     const SweepRow row = row_from_json(headers[units[unit]].extra.at("row"));
     const Comparison comparison = compare_renders(approx, reference, region);
     write_csv_row(csv, columns, row, comparison);

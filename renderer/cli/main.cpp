@@ -300,7 +300,6 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   c.bench = app.add_subcommand(
       "bench", "Measure the renderer against raw Embree traversal of the same rays");
   const std::string default_bench_scene = std::string(MAPRAY_SCENES_DIR) + "/bench/cornell.toml";
-  a.scene_path = default_bench_scene;
   c.bench->add_option("scene", a.scene_path, "Scene file (default: " + default_bench_scene + ")");
   c.bench->add_option("-o,--output", a.output, "Output folder")->required();
   c.bench->add_option("--repeats", a.repeats, "Median of N timings")->check(CLI::Range(1, 100));
@@ -539,12 +538,14 @@ int run_bake_command(const Arguments& a) {
 }
 
 int run_bench_command(const Arguments& a) {
+  const std::string scene_path =
+      a.scene_path.empty() ? std::string(MAPRAY_SCENES_DIR) + "/bench/cornell.toml" : a.scene_path;
   BenchOptions options;
   options.out_dir = a.output;
   options.render = a.common.render_options("bench");
   options.repeats = a.repeats;
   options.thread_scaling = a.thread_scaling;
-  std::string summary = run_bench(a.scene_path, a.common.overrides(), options);
+  std::string summary = run_bench(scene_path, a.common.overrides(), options);
   if (!a.common.quiet) std::printf("%s\n", summary.c_str());
   return 0;
 }

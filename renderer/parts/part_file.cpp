@@ -258,6 +258,17 @@ std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
   return headers;
 }
 
+Image read_part_film(const PartHeader& header, const std::string& path) {
+  const Image film = read_image(path);
+  const int rows = header.rows.y1 - header.rows.y0;
+  std::vector<std::string> stored = film.channel_names(), expected = header.channels;
+  std::sort(stored.begin(), stored.end());
+  std::sort(expected.begin(), expected.end());
+  if (film.width() != header.width || film.height() != rows || stored != expected)
+    throw UsageError(path + ": its pixels do not match its description");
+  return film.select(header.channels);
+}
+
 Image merge_render_parts(const std::vector<std::string>& paths) {
   const std::vector<PartHeader> headers = read_job_parts(paths, "render");
   const PartHeader& first = headers.front();
@@ -310,10 +321,7 @@ Image merge_render_parts(const std::vector<std::string>& paths) {
       merge_band_samples(parts, part_paths, film);
       continue;
     }
-    const Image band = read_image(part_paths[0]);
-    if (band.width() != first.width || band.height() != rows.y1 - rows.y0 ||
-        band.channel_names() != first.channels)
-      throw UsageError(part_paths[0] + ": its pixels do not match its description");
+    const Image band = read_part_film(*parts[0], part_paths[0]);
     std::copy(band.data().begin(), band.data().end(), film.pixel(0, rows.y0));
   }
   return film;

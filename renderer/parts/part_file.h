@@ -56,6 +56,10 @@ void write_part(const PartHeader& header, const RenderResult& result, const std:
 // cannot be read.
 PartHeader read_part_header(const std::string& path);
 
+// A part's finished channels, in the order its header lists them (an EXR stores channels
+// sorted by name). Throws UsageError when they do not match the header, IoError.
+Image read_part_film(const PartHeader& header, const std::string& path);
+
 // The whole film from render parts of one job, bit for bit what one process renders. Throws
 // UsageError (parts of different jobs, a unit twice, units missing: each named), IoError.
 Image merge_render_parts(const std::vector<std::string>& paths);

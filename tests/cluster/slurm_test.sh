@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# A sweep and a tiled render through a real Slurm (tools/slurm-local.sh: one node, this
+# machine), checked against the same work done in one process: the merged sweep.csv (less its
+# time column) and the merged image must be equal bit for bit. One task of the tiled render is
+# killed mid-way; the job script's requeue must re-run it and the merge must still complete.
+#
+# Usage: tests/cluster/slurm_test.sh MAPRAY SOURCE_DIR
+# Exit status: 0 passed, 1 failed, 77 skipped (the daemons cannot start here; ctest reports it).
+set -euo pipefail
+
+mapray=$1
+source_dir=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/mapray-slurm-test.XXXXXX")
+state=$work/cluster
+
+cleanup() {
+  "$source_dir/tools/slurm-local.sh" stop "$state" > /dev/null 2>&1 || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+fail() {
+  echo "FAILED: $*"
+  exit 1
+}
+
+if ! started=$("$source_dir/tools/slurm-local.sh" start "$state" 2> "$work/start.log"); then
+  status=$?
+  if [ "$status" -eq 3 ]; then
+    echo "SKIPPED: a local Slurm cannot start on this machine: $(tail -n 1 "$work/start.log")"
+    exit 77
+  fi
+  cat "$work/start.log"
+  fail "tools/slurm-local.sh start exited with $status"
+fi
+eval "$started"
+
+# Waits until Slurm job $1 has ended; fails unless it COMPLETED.
+wait_for_job() {
+  local id=$1 state="" deadline=$((SECONDS + 600))
+  while [ "$SECONDS" -lt "$deadline" ]; do
+    state=$(scontrol show job "$id" -o 2> /dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1)
+    state=${state#JobState=}
+    case $state in
+      COMPLETED) return 0 ;;
+      FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE)
+        scontrol show job "$id" || true
+        fail "job $id ended $state" ;;
+    esac
+    sleep 0.5
+  done
+  fail "job $id still ${state:-unknown} after 600 s"
+}
+
+# The merge job's id from `mapray ... --slurm`'s answer.
+merge_job() {
+  sed -n 's/^slurm: array job \([0-9]*\) (.*), merge job \([0-9]*\) -> .*/\2/p' "$1"
+}
+array_job() {
+  sed -n 's/^slurm: array job \([0-9]*\) (.*/\1/p' "$1"
+}
+
+# The CSV less its time columns (time_s, other seconds, and rates and ratios made of them):
+# each unit is timed where it ran.
+without_time() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) timed[i] = ($i ~ /(_s|_ns_per_query|speedup)$/) }
+           { out = ""; for (i = 1; i <= NF; ++i) if (!timed[i]) out = out $i ","; print out }' "$1"
+}
+
+cd "$work"
+
+# --- A sweep: 6 configurations and the reference, a task each. ---
+sweep_args=(sweep "$source_dir/scenes/shadows/bias.toml" --reference-spp 1
+            --set 'render.resolution=[96,72]' --reference-row
+            --vary lights.key.shadow.constant_bias=0,0.01,0.1
+            --vary lights.key.shadow.resolution=256,512)
+"$mapray" "${sweep_args[@]}" -o one-sweep -q
+"$mapray" "${sweep_args[@]}" -o slurm-sweep --slurm > sweep-submit.txt
+cat sweep-submit.txt
+id=$(merge_job sweep-submit.txt)
+[ -n "$id" ] || fail "no merge job id in: $(cat sweep-submit.txt)"
+wait_for_job "$id"
+[ -f slurm-sweep/sweep.csv ] || fail "the merge job wrote no sweep.csv"
+if ! diff <(without_time one-sweep/sweep.csv) <(without_time slurm-sweep/sweep.csv); then
+  fail "the sweep through Slurm differs from the one-process sweep"
+fi
+echo "sweep: $(($(wc -l < slurm-sweep/sweep.csv) - 1)) rows equal to the one-process sweep"
+
+# --- A tiled render, one of whose tasks is killed while it renders. ---
+render_args=(render "$source_dir/scenes/showcase.toml" --set 'render.resolution=[160,128]'
+             --spp 32)
+"$mapray" "${render_args[@]}" -o one-frame.exr -q
+"$mapray" "${render_args[@]}" -o slurm-frame.exr --slurm --tiles 4 > render-submit.txt
+cat render-submit.txt
+id=$(merge_job render-submit.txt)
+array=$(array_job render-submit.txt)
+[ -n "$id" ] && [ -n "$array" ] || fail "no job ids in: $(cat render-submit.txt)"
+killed=""
+for _ in $(seq 1 600); do
+  if pkill -KILL -f -- "--tile 1/4" 2> /dev/null; then
+    killed=yes
+    break
+  fi
+  sleep 0.1
+done
+[ -n "$killed" ] || fail "task 1 was never seen running, so it could not be killed"
+echo "render: killed task 1 while it ran"
+wait_for_job "$id"
+restarts=$(scontrol show job "${array}_1" -o | grep -o 'Restarts=[0-9]*' | cut -d= -f2)
+[ "${restarts:-0}" -ge 1 ] || fail "task 1 was not requeued (Restarts=${restarts:-none})"
+grep -q "requeued" "slurm-frame.parts/slurm/task-1.log" ||
+  fail "task 1's log does not say it was requeued"
+cmp one-frame.exr slurm-frame.exr || fail "the merged image differs from the one-process image"
+echo "render: task 1 re-ran (Restarts=$restarts); the merged image equals the one-process image"
+echo "PASSED"

@@ -1,0 +1,153 @@
+// `mapray render --tile / --samples` and `mapray merge`: parts merge to the one-process image
+// bit for bit, and parts that do not belong together are refused.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "renderer/core/image.h"
+#include "renderer/parts/part_file.h"
+#include "tests/test_util.h"
+
+namespace mapray {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kExe = MAPRAY_EXE;
+
+// 40x36 is three bands of 16-row tiles, the last 4 rows; 40 spp are chunks of 16, 16 and 8.
+const std::string kSmall = " --set render.resolution=[40,36] --spp 40 --threads 2 -q";
+
+std::string scene(const std::string& name) {
+  return (test::source_dir() / "scenes" / name).string();
+}
+
+int render(const std::string& scene_path, const std::string& extra, const fs::path& out) {
+  return test::run_command(kExe + " render " + scene_path + kSmall + " " + extra + " -o " +
+                           out.string() + " 2> " + out.string() + ".err");
+}
+
+int merge(const std::vector<fs::path>& parts, const fs::path& out) {
+  std::string command = kExe + " merge";
+  for (const fs::path& part : parts) command += " " + part.string();
+  return test::run_command(command + " -q -o " + out.string() + " 2> " + out.string() + ".err");
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void expect_same_pixels(const fs::path& a, const fs::path& b) {
+  const Image x = read_image(a.string()), y = read_image(b.string());
+  ASSERT_EQ(x.channel_names(), y.channel_names()) << b;
+  ASSERT_EQ(x.width(), y.width());
+  ASSERT_EQ(x.height(), y.height());
+  size_t differing = 0;
+  for (size_t i = 0; i < x.data().size(); ++i)
+    differing += std::memcmp(&x.data()[i], &y.data()[i], sizeof(float)) != 0;
+  EXPECT_EQ(differing, 0u) << b << " differs from " << a;
+}
+
+class RenderParts : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RenderParts, TilesAndSampleRangesMergeToTheOneProcessImage) {
+  const fs::path dir = test::temp_dir("render-parts");
+  const std::string s = scene(GetParam());
+  ASSERT_EQ(render(s, "", dir / "whole.exr"), 0) << read(dir / "whole.exr.err");
+
+  std::vector<fs::path> tiles;
+  for (int i = 0; i < 3; ++i) {
+    tiles.push_back(dir / ("tile" + std::to_string(i) + ".exr"));
+    ASSERT_EQ(render(s, "--tile " + std::to_string(i) + "/3", tiles.back()), 0);
+  }
+  ASSERT_EQ(merge(tiles, dir / "tiles.exr"), 0) << read(dir / "tiles.exr.err");
+  expect_same_pixels(dir / "whole.exr", dir / "tiles.exr");
+
+  // Uneven ranges, the last cut at the spp, merged in any order.
+  const fs::path late = dir / "s16-40.exr", early = dir / "s0-16.exr";
+  ASSERT_EQ(render(s, "--samples 16:40", late), 0) << read(late.string() + ".err");
+  ASSERT_EQ(render(s, "--samples 0:16", early), 0);
+  ASSERT_EQ(merge({late, early}, dir / "samples.exr"), 0) << read(dir / "samples.exr.err");
+  expect_same_pixels(dir / "whole.exr", dir / "samples.exr");
+
+  // Both at once: band 1 in two sample ranges, the other bands whole.
+  const fs::path b1a = dir / "t1-s0-32.exr", b1b = dir / "t1-s32-40.exr";
+  ASSERT_EQ(render(s, "--tile 1/3 --samples 0:32", b1a), 0);
+  ASSERT_EQ(render(s, "--tile 1/3 --samples 32:40", b1b), 0);
+  ASSERT_EQ(merge({tiles[0], b1a, b1b, tiles[2]}, dir / "mixed.exr"), 0)
+      << read(dir / "mixed.exr.err");
+  expect_same_pixels(dir / "whole.exr", dir / "mixed.exr");
+}
+
+// A textured floor with a spot and its shadow map; mirrors, an area light and an environment
+// map (the mirror_in_mirror channel).
+INSTANTIATE_TEST_SUITE_P(Scenes, RenderParts,
+                         ::testing::Values("showcase.toml", "envmap/mirror-balls.toml"));
+
+TEST(RenderParts, APartSaysWhatItIs) {
+  const fs::path dir = test::temp_dir("render-part-header");
+  ASSERT_EQ(render(scene("showcase.toml"), "--tile 2/3 --samples 16:40", dir / "p.exr"), 0);
+  const PartHeader header = read_part_header((dir / "p.exr").string());
+  EXPECT_EQ(header.kind, "render");
+  EXPECT_EQ(header.unit, "tile 2/3 samples 16:40");
+  EXPECT_EQ(header.rows.y0, 32);
+  EXPECT_EQ(header.rows.y1, 36);
+  EXPECT_EQ(header.spp, 40);
+  EXPECT_EQ(header.nodes, (std::vector<SampleNode>{{0, 1}, {1, 1}}));  // chunk 1, chunks 2-3 cut at 2
+  EXPECT_EQ(header.version, "mapray 0.1");
+  EXPECT_EQ(header.job.size(), 16u);
+}
+
+TEST(RenderParts, MergeRefusesPartsThatDoNotBelongTogether) {
+  const fs::path dir = test::temp_dir("render-parts-refused");
+  const std::string s = scene("showcase.toml");
+  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", t2 = dir / "t2.exr";
+  ASSERT_EQ(render(s, "--tile 0/3", t0), 0);
+  ASSERT_EQ(render(s, "--tile 1/3", t1), 0);
+  ASSERT_EQ(render(s, "--tile 2/3 --set lights.spot.intensity=3", t2), 0);
+  const fs::path out = dir / "out.exr";
+
+  EXPECT_EQ(merge({t0, t1, t2}, out), 2);
+  EXPECT_NE(read(out.string() + ".err").find("different jobs"), std::string::npos)
+      << read(out.string() + ".err");
+  EXPECT_FALSE(fs::exists(out));
+
+  EXPECT_EQ(merge({t0, t1}, out), 2);  // tile 2/3 missing
+  EXPECT_NE(read(out.string() + ".err").find("tile 2/3"), std::string::npos)
+      << read(out.string() + ".err");
+  EXPECT_FALSE(fs::exists(out));
+
+  EXPECT_EQ(merge({t0, t0, t1}, out), 2);  // a unit twice
+  EXPECT_FALSE(fs::exists(out));
+
+  const fs::path s0 = dir / "s0.exr", s1 = dir / "s1.exr";
+  ASSERT_EQ(render(s, "--samples 0:32", s0), 0);
+  ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
+  EXPECT_EQ(merge({s0, s1}, out), 2);  // overlapping ranges
+  EXPECT_EQ(merge({s0}, out), 2);      // samples 32:40 missing
+  EXPECT_NE(read(out.string() + ".err").find("samples 32:40"), std::string::npos)
+      << read(out.string() + ".err");
+  EXPECT_FALSE(fs::exists(out));
+
+  ASSERT_EQ(render(s, "", dir / "plain.exr"), 0);
+  EXPECT_EQ(merge({dir / "plain.exr"}, out), 2);  // not a part
+  EXPECT_NE(read(out.string() + ".err").find("not a mapray part"), std::string::npos);
+}
+
+TEST(RenderParts, BadUnitsAreUsageErrors) {
+  const fs::path dir = test::temp_dir("render-parts-usage");
+  const std::string s = scene("showcase.toml");
+  for (const char* unit : {"--tile 3/3", "--tile 1/4", "--tile x", "--samples 0:10",
+                           "--samples 8:16", "--samples 0:80", "--samples 5", "--tiles 2"}) {
+    EXPECT_EQ(render(s, unit, dir / "p.exr"), 2) << unit;
+    EXPECT_FALSE(fs::exists(dir / "p.exr")) << unit;
+  }
+  EXPECT_EQ(render(s, "--tile 0/3", dir / "p.png"), 2);
+}
+
+}  // namespace
+}  // namespace mapray
