@@ -16,6 +16,7 @@
 #include "renderer/core/text.h"
 #include "renderer/heatmap.h"
 #include "renderer/memory_budget.h"
+#include "renderer/parts/part_file.h"
 
 namespace mapray {
 namespace {
@@ -94,10 +95,82 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
   return comparison;
 }
 
+namespace {
+
+// What a compare's parts share beyond the scene.
+std::string compare_settings(const CompareOptions& options) {
+  return "reference_spp=" +
+         (options.reference_spp ? std::to_string(*options.reference_spp) : std::string("scene")) +
+         "\nonly=" + options.only.value_or("") + "\n";
+}
+
+std::string reference_part_path(const CompareOptions& options, int tile) {
+  return (fs::path(options.out_dir) / "parts" / ("reference-" + std::to_string(tile) + ".exr"))
+      .string();
+}
+
+// A reference band's costs, for the report once merged.
+nlohmann::json reference_costs(const RenderResult& r) {
+  nlohmann::json structures = nlohmann::json::array();
+  for (const auto& [name, s] : r.structures) structures.push_back({name, s.memory_bytes, s.build_s});
+  return {{"render_s", r.render_s},           {"build_s", r.build_s},
+          {"camera_rays", r.camera_rays},     {"shadow_rays", r.shadow_rays},
+          {"reflection_rays", r.reflection_rays}, {"structures", structures},
+          {"lights", r.light_names}};
+}
+
+// The reference from the parts its bands wrote: the film merged, the costs added up.
+RenderResult merged_reference(const SceneDesc& scene, const CompareOptions& options) {
+  const std::string dir = (fs::path(options.out_dir) / "parts").string();
+  const std::vector<std::string> paths = part_files_in(dir);
+  if (paths.empty()) throw UsageError("compare --merge: no reference parts in " + dir);
+  MergedFilm merged = merge_film_parts(paths, "compare");
+  if (merged.parts.front().job != job_digest("compare", scene, compare_settings(options)))
+    throw UsageError("compare --merge: the parts in " + dir +
+                     " are of another scene, settings or build than this compare");
+  RenderResult reference;
+  reference.film = std::move(merged.film);
+  for (const PartHeader& part : merged.parts) {
+    const nlohmann::json& costs = part.extra;
+    reference.render_s += costs.at("render_s").get<double>();
+    reference.build_s = std::max(reference.build_s, costs.at("build_s").get<double>());
+    reference.camera_rays += costs.at("camera_rays").get<uint64_t>();
+    reference.shadow_rays += costs.at("shadow_rays").get<uint64_t>();
+    reference.reflection_rays += costs.at("reflection_rays").get<uint64_t>();
+  }
+  const nlohmann::json& first = merged.parts.front().extra;
+  for (const nlohmann::json& s : first.at("structures"))
+    reference.structures[s.at(0).get<std::string>()] = {s.at(1).get<uint64_t>(), s.at(2).get<double>()};
+  reference.light_names = first.at("lights").get<std::vector<std::string>>();
+  return reference;
+}
+
+void render_reference_tile(const SceneDesc& scene, const SceneDesc& reference_scene,
+                           const CompareOptions& options) {
+  const RenderUnit& unit = *options.reference_tile;
+  check_render_unit(unit, reference_scene.render.height, reference_scene.render.spp);
+  RenderOptions render = options.render;
+  render.progress_label = "reference " + unit_name(unit);
+  render.unit = unit;
+  const RenderResult result = render_scene(reference_scene, render);
+  PartHeader header = render_part_header("compare", scene, compare_settings(options), result, unit);
+  header.extra = reference_costs(result);
+  const std::string path = reference_part_path(options, unit.tile);
+  create_output_folder(fs::path(path).parent_path().string());
+  write_part(header, result, path);
+}
+
+}  // namespace
+
 CompareResult run_compare(const std::string& scene_path, const std::vector<Override>& overrides,
                           const CompareOptions& options) {
   const SceneDesc scene = load_scene(scene_path, overrides);
   const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
+  if (options.reference_tile) {
+    check_memory_budget(reference_scene, options.render.max_memory_bytes);
+    render_reference_tile(scene, reference_scene, options);
+    return CompareResult{};
+  }
   // The approximation's film, the reference's and their error images are held together.
   check_memory_budget(scene, options.render.max_memory_bytes,
                       kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
@@ -106,6 +179,9 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   create_output_folder(options.out_dir);
   auto out = [&](const char* name) { return (fs::path(options.out_dir) / name).string(); };
 
+  // Merged first: a missing part must not cost the approximation's render.
+  RenderResult reference;
+  if (options.reference_from_parts) reference = merged_reference(scene, options);
   RenderOptions render = options.render;
   render.max_memory_bytes = 0;  // checked above, for everything the comparison holds
   render.progress_label = "approx";
@@ -113,7 +189,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   const RenderResult approx = render_scene(scene, render);
   render.light_queries = false;
   render.progress_label = "reference";
-  const RenderResult reference = render_scene(reference_scene, render);
+  if (!options.reference_from_parts) reference = render_scene(reference_scene, render);
 
   CompareResult result;
   result.comparison = compare_renders(approx, reference, options.region);

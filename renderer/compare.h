@@ -27,6 +27,12 @@ struct CompareOptions {
   // surfaces (with_undisplaced_shadows) and report the error's sources (ErrorSources).
   bool error_sources = false;
   RenderOptions render;
+  // Render only this band of the reference, as out_dir/parts/reference-I.exr (part_file.h),
+  // and write nothing else: a unit of `compare --slurm`.
+  std::optional<RenderUnit> reference_tile;
+  // Take the reference from those parts, merged, instead of rendering it. Its render time is
+  // then the sum of the parts' (their work), its build time the longest part's.
+  bool reference_from_parts = false;
 };
 
 // The metrics of one approximate film against its reference.

@@ -497,12 +497,8 @@ int check_sweep(const std::string& scene_path, const std::vector<Override>& over
 }
 
 SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
-  std::vector<std::string> paths;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(fs::path(out_dir) / "parts", error))
-    if (entry.path().extension() == ".exr") paths.push_back(entry.path().string());
-  if (error) throw UsageError("sweep --merge " + out_dir + ": no parts folder (" + error.message() + ")");
-  std::sort(paths.begin(), paths.end());
+  const std::vector<std::string> paths = part_files_in((fs::path(out_dir) / "parts").string());
+  if (paths.empty()) throw UsageError("sweep --merge " + out_dir + ": no parts in " + out_dir + "/parts");
   const std::vector<PartHeader> headers = read_job_parts(paths, "sweep");
   std::map<int, size_t> units;  // unit -> part
   for (size_t p = 0; p < headers.size(); ++p) {

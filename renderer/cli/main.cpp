@@ -195,6 +195,8 @@ struct Arguments {
   int tiles = 0;              // render --slurm --tiles N
   std::optional<int> unit;    // sweep --unit K
   std::string merge_dir;      // sweep --merge DIR
+  std::string reference_tile;  // compare --reference-tile I/N
+  bool compare_merge = false;  // compare --merge
   std::vector<std::string> parts;  // merge PARTS...
   bool slurm = false;
   SlurmOptions slurm_options;
@@ -272,6 +274,16 @@ Commands add_commands(CLI::App& app, Arguments& a) {
     command->add_option("--only", a.only,
                         "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
   }
+  c.compare->add_option("--reference-tile", a.reference_tile,
+                        "Render only band I of N of the reference, as OUT/parts/reference-I.exr "
+                        "for --merge")
+      ->type_name("I/N");
+  c.compare->add_flag("--merge", a.compare_merge,
+                      "Take the reference from the parts in OUT/parts instead of rendering it");
+  c.compare->add_option("--tiles", a.tiles,
+                        "With --slurm, split the reference into N bands, a task each (default 1)")
+      ->check(CLI::Range(1, 100000));
+  add_slurm_options(*c.compare, a);
   c.compare->add_flag("--error-sources", a.error_sources,
                       "Also render the reference with shadows from the undisplaced surfaces and "
                       "report the error's shares: silhouettes, self-shadowing, the rest");
@@ -327,26 +339,6 @@ Commands add_commands(CLI::App& app, Arguments& a) {
   return c;
 }
 
-int run_compare_command(const Arguments& a) {
-  CompareOptions options;
-  options.out_dir = a.output;
-  options.reference_spp = a.reference_spp;
-  if (!a.region.empty()) options.region = parse_region(a.region);
-  options.only = a.only;
-  options.error_sources = a.error_sources;
-  options.render = a.common.render_options("compare");
-  CompareResult result = run_compare(a.scene_path, a.common.overrides(), options);
-  if (!a.common.quiet) {
-    const ImageMetrics& m = result.comparison.image;
-    std::printf(
-        "compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
-        "%.2f s -> %s\n",
-        m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
-        result.report_html_path.c_str());
-  }
-  return 0;
-}
-
 std::string absolute_path(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
@@ -398,6 +390,71 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
   job.merge_command = {mapray_executable(), "sweep", "--merge", out, "-q"};
   print_submitted(submit_slurm_job(job, a.slurm_options), units, out + "/sweep.csv", a);
+  return 0;
+}
+
+// `compare --slurm`: the reference's bands as tasks; the merge job renders the approximation
+// and writes the report.
+int submit_compare(const Arguments& a, const CompareOptions& options) {
+  const int tiles = a.tiles > 0 ? a.tiles : 1;
+  const SceneDesc scene = load_scene(a.scene_path, a.common.overrides());
+  const SceneDesc reference = to_reference(scene, a.reference_spp, a.only);
+  check_render_unit(RenderUnit{0, tiles, {}}, reference.render.height, reference.render.spp);
+  const std::string out = absolute_path(a.output);
+  std::vector<std::string> shared;
+  if (a.reference_spp) shared.insert(shared.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (a.only) shared.insert(shared.end(), {"--only", *a.only});
+  const std::vector<std::string> passed = task_options(a);
+  shared.insert(shared.end(), passed.begin(), passed.end());
+  SlurmJob job;
+  job.name = "compare";
+  job.dir = out + "/slurm";
+  job.tasks = tiles;
+  job.task_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
+                      "--reference-tile", "{task}/" + std::to_string(tiles)};
+  job.task_command.insert(job.task_command.end(), shared.begin(), shared.end());
+  job.merge_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
+                       "--merge"};
+  if (!a.region.empty()) job.merge_command.insert(job.merge_command.end(), {"--region", a.region});
+  if (a.error_sources) job.merge_command.push_back("--error-sources");
+  job.merge_command.insert(job.merge_command.end(), shared.begin(), shared.end());
+  print_submitted(submit_slurm_job(job, a.slurm_options), tiles, out + "/report.html", a);
+  return 0;
+}
+
+int run_compare_command(const Arguments& a) {
+  CompareOptions options;
+  options.out_dir = a.output;
+  options.reference_spp = a.reference_spp;
+  if (!a.region.empty()) options.region = parse_region(a.region);
+  options.only = a.only;
+  options.error_sources = a.error_sources;
+  options.render = a.common.render_options("compare");
+  if (a.slurm) return submit_compare(a, options);
+  refuse_slurm_options(a);
+  if (a.tiles) throw UsageError("--tiles N splits the reference for --slurm; one band is --reference-tile I/N");
+  if (!a.reference_tile.empty() && a.compare_merge)
+    throw UsageError("--reference-tile renders a part; --merge uses the parts");
+  if (!a.reference_tile.empty()) {
+    RenderUnit unit;
+    parse_tile(a.reference_tile, "--reference-tile", unit);
+    options.reference_tile = unit;
+  }
+  options.reference_from_parts = a.compare_merge;
+  CompareResult result = run_compare(a.scene_path, a.common.overrides(), options);
+  if (options.reference_tile) {
+    if (!a.common.quiet)
+      std::printf("compare: reference tile %s -> %s/parts\n", a.reference_tile.c_str(), a.output.c_str());
+    return 0;
+  }
+  if (!a.common.quiet) {
+    const ImageMetrics& m = result.comparison.image;
+    std::printf(
+        "compare: rmse %.6g, psnr %.2f dB, ssim %.4f, approx %.2f s, reference "
+        "%.2f s -> %s\n",
+        m.rmse, m.psnr_db, m.ssim, result.approx_s, result.reference_s,
+        result.report_html_path.c_str());
+  }
   return 0;
 }
 
@@ -491,7 +548,7 @@ int run_merge_command(const Arguments& a) {
   const std::vector<std::string> files = part_files(a.parts);
   for (const std::string& file : files)
     if (same_file_path(file, a.output)) throw UsageError("-o " + a.output + " is one of the parts");
-  const Image film = merge_render_parts(files);
+  const Image film = merge_film_parts(files, "render").film;
   create_parent_folder(a.output);
   write_image(film, a.output);
   if (!a.common.quiet)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -269,8 +270,18 @@ Image read_part_film(const PartHeader& header, const std::string& path) {
   return film.select(header.channels);
 }
 
-Image merge_render_parts(const std::vector<std::string>& paths) {
-  const std::vector<PartHeader> headers = read_job_parts(paths, "render");
+std::vector<std::string> part_files_in(const std::string& dir) {
+  std::vector<std::string> paths;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error))
+    if (entry.is_regular_file() && entry.path().extension() == ".exr")
+      paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::string& kind) {
+  std::vector<PartHeader> headers = read_job_parts(paths, kind);
   const PartHeader& first = headers.front();
   std::map<int, std::vector<size_t>> bands;  // tile -> parts
   for (size_t p = 0; p < headers.size(); ++p) {
@@ -324,7 +335,7 @@ Image merge_render_parts(const std::vector<std::string>& paths) {
     const Image band = read_part_film(*parts[0], part_paths[0]);
     std::copy(band.data().begin(), band.data().end(), film.pixel(0, rows.y0));
   }
-  return film;
+  return {std::move(film), std::move(headers)};
 }
 
 }  // namespace mapray

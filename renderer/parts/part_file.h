@@ -60,9 +60,17 @@ PartHeader read_part_header(const std::string& path);
 // sorted by name). Throws UsageError when they do not match the header, IoError.
 Image read_part_film(const PartHeader& header, const std::string& path);
 
-// The whole film from render parts of one job, bit for bit what one process renders. Throws
-// UsageError (parts of different jobs, a unit twice, units missing: each named), IoError.
-Image merge_render_parts(const std::vector<std::string>& paths);
+// The whole film from render parts of one job (of `kind`: "render", or "compare" for a
+// compare's reference), bit for bit what one process renders. Throws UsageError (parts of
+// different jobs, a unit twice, units missing: each named), IoError.
+struct MergedFilm {
+  Image film;
+  std::vector<PartHeader> parts;
+};
+MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::string& kind);
+
+// The .exr files in `dir`, in name order (none when it does not exist).
+std::vector<std::string> part_files_in(const std::string& dir);
 
 // Parts of one job, each header read: throws UsageError for a part of another job (saying
 // whether the version, the build or the scene and settings differ) or of another kind.
