@@ -112,4 +112,17 @@ grep -q "requeued" "slurm-frame.parts/slurm/task-1.log" ||
   fail "task 1's log does not say it was requeued"
 cmp one-frame.exr slurm-frame.exr || fail "the merged image differs from the one-process image"
 echo "render: task 1 re-ran (Restarts=$restarts); the merged image equals the one-process image"
+# --- A compare whose reference is rendered in 3 bands; the merge job renders the rest. ---
+compare_args=(compare "$source_dir/scenes/showcase.toml" --set 'render.resolution=[96,72]'
+              --reference-spp 24)
+"$mapray" "${compare_args[@]}" -o one-compare -q
+"$mapray" "${compare_args[@]}" -o slurm-compare --slurm --tiles 3 > compare-submit.txt
+cat compare-submit.txt
+id=$(merge_job compare-submit.txt)
+[ -n "$id" ] || fail "no merge job id in: $(cat compare-submit.txt)"
+wait_for_job "$id"
+for file in approx.exr reference.exr error.exr error.png; do
+  cmp "one-compare/$file" "slurm-compare/$file" || fail "compare: $file differs from one process's"
+done
+echo "compare: approx, reference and error images equal to the one-process compare"
 echo "PASSED"
