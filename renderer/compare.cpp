@@ -74,9 +74,7 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
                            const std::optional<PixelRegion>& region) {
   Comparison comparison;
   const Image& full = reference.film;
-  if (region && (region->x1 > full.width() || region->y1 > full.height()))
-    throw UsageError("--region lies outside the " + std::to_string(full.width()) + "x" +
-                     std::to_string(full.height()) + " image");
+  check_region(region, full.width(), full.height());
   auto measured = [&](const Image& film) {
     return region ? film.crop(region->x0, region->y0, region->x1, region->y1) : film;
   };
@@ -119,12 +117,9 @@ nlohmann::json reference_costs(const RenderResult& r) {
           {"lights", r.light_names}};
 }
 
-// The reference from the parts its bands wrote: the film merged, the costs added up.
-RenderResult merged_reference(const SceneDesc& scene, const CompareOptions& options) {
-  const std::string dir = (fs::path(options.out_dir) / "parts").string();
-  const std::vector<std::string> paths = part_files_in(dir);
-  if (paths.empty()) throw UsageError("compare --merge: no reference parts in " + dir);
-  MergedFilm merged = merge_film_parts(paths, "compare");
+// The reference from its merged parts: the film, the costs added up.
+RenderResult reference_from(MergedFilm& merged, const SceneDesc& scene,
+                            const CompareOptions& options, const std::string& dir) {
   if (merged.parts.front().job != job_digest("compare", scene, compare_settings(options)))
     throw UsageError("compare --merge: the parts in " + dir +
                      " are of another scene, settings or build than this compare");
@@ -143,6 +138,20 @@ RenderResult merged_reference(const SceneDesc& scene, const CompareOptions& opti
     reference.structures[s.at(0).get<std::string>()] = {s.at(1).get<uint64_t>(), s.at(2).get<double>()};
   reference.light_names = first.at("lights").get<std::vector<std::string>>();
   return reference;
+}
+
+// The reference from the parts its bands wrote.
+RenderResult merged_reference(const SceneDesc& scene, const CompareOptions& options) {
+  const std::string dir = (fs::path(options.out_dir) / "parts").string();
+  const std::vector<std::string> paths = part_files_in(dir);
+  if (paths.empty()) throw UsageError("compare --merge: no reference parts in " + dir);
+  MergedFilm merged = merge_film_parts(paths, "compare");
+  try {
+    return reference_from(merged, scene, options, dir);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError("compare --merge: a part in " + dir + " lacks what a reference part holds (" +
+                     e.what() + ")");
+  }
 }
 
 void render_reference_tile(const SceneDesc& scene, const SceneDesc& reference_scene,
@@ -166,6 +175,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
                           const CompareOptions& options) {
   const SceneDesc scene = load_scene(scene_path, overrides);
   const SceneDesc reference_scene = to_reference(scene, options.reference_spp, options.only);
+  check_region(options.region, scene.render.width, scene.render.height);
   if (options.reference_tile) {
     check_memory_budget(reference_scene, options.render.max_memory_bytes);
     render_reference_tile(scene, reference_scene, options);

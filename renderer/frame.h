@@ -31,7 +31,7 @@ struct FrameOutput {
   Image film;
   RowBand rows;
   std::vector<SampleNode> sum_nodes;
-  std::vector<PixelSums> sums;  // options.unit's sample range: per pixel of rows, per node
+  std::vector<uint32_t> sum_words;  // options.unit's sample range (RenderResult::sum_words)
   double render_s = 0.0;
   RayCounts counts;
 };

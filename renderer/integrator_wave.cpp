@@ -72,10 +72,15 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
     std::fill(outs[i], outs[i] + channel_count(), 0.0f);
   }
   const int spp = scene_.render.spp;
-  const int per_wave = std::clamp(kWavePaths / count, 1, range.end - range.begin);
-  for (int s0 = range.begin; s0 < range.end; s0 += per_wave) {
-    trace_wave(wave, s0, std::min(range.end, s0 + per_wave), counts, log);
+  // Waves end at chunk boundaries, so a chunk's waves (and packets) are the same whichever
+  // range of samples it is rendered in; with spp <= kSampleChunk nothing is cut.
+  const int per_wave = std::clamp(kWavePaths / count, 1, spp);
+  for (int s0 = range.begin; s0 < range.end;) {
+    const int chunk_end = (s0 / kSampleChunk + 1) * kSampleChunk;
+    const int s1 = std::min({range.end, s0 + per_wave, chunk_end});
+    trace_wave(wave, s0, s1, counts, log);
     add_wave_to_pixels(wave, range.begin, sums, counts);
+    s0 = s1;
   }
   const int last_chunk = (range.end - 1) / kSampleChunk;
   const bool one_chunk = range.begin / kSampleChunk == last_chunk;

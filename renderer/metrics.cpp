@@ -157,6 +157,12 @@ ImageMetrics compare_images(const Image& approx, const Image& reference) {
   return metrics;
 }
 
+void check_region(const std::optional<PixelRegion>& region, int width, int height) {
+  if (region && (region->x1 > width || region->y1 > height))
+    throw UsageError("--region lies outside the " + std::to_string(width) + "x" +
+                     std::to_string(height) + " image");
+}
+
 PixelRegion parse_region(const std::string& text) {
   PixelRegion r;
   char tail = 0;

@@ -3,6 +3,7 @@
 // agreement split into false shadow (acne) and false lit (leaks, peter-panning).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "renderer/core/image.h"
@@ -41,6 +42,8 @@ struct PixelRegion {
 };
 
 // "X0,Y0,X1,Y1" → a region. Throws UsageError when malformed or empty.
+// Throws UsageError when region (if any) leaves a width x height image.
+void check_region(const std::optional<PixelRegion>& region, int width, int height);
 PixelRegion parse_region(const std::string& text);
 
 // A pixel is shadowed when its visibility is below this.

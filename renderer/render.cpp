@@ -55,7 +55,8 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
   output.film = Image(width, output.rows.y1 - y0, integrator.channel_names());
   if (unit.samples) {
     output.sum_nodes = sample_range_nodes(*unit.samples, scene.render.spp);
-    output.sums.resize(size_t(width) * output.film.height() * output.sum_nodes.size());
+    output.sum_words.resize(size_t(width) * output.film.height() * output.sum_nodes.size() *
+                            pixel_sums_words(output.film.channels()));
   }
   // The band's tiles, in the frame's tile order.
   const int tiles_x = (width + kRenderTileSize - 1) / kRenderTileSize;
@@ -69,12 +70,13 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
           t, [&](int x, int y) { return output.film.pixel(x, y - y0); }, counts, tile_log);
       return;
     }
-    const size_t nodes = output.sum_nodes.size();
+    const size_t words = pixel_sums_words(output.film.channels());
+    const size_t pixel_words = output.sum_nodes.size() * words;
     integrator.render_rect_sums(
         t, *unit.samples,
         [&](int x, int y, const std::vector<PixelSums>& sums) {
-          std::copy(sums.begin(), sums.end(),
-                    output.sums.begin() + ((size_t(y - y0) * width + x) * nodes));
+          uint32_t* out = output.sum_words.data() + (size_t(y - y0) * width + x) * pixel_words;
+          for (size_t n = 0; n < sums.size(); ++n) encode_pixel_sums(sums[n], out + n * words);
         },
         counts);
   };
@@ -122,7 +124,7 @@ RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
   result.film = std::move(frame.film);
   result.rows = frame.rows;
   result.sum_nodes = std::move(frame.sum_nodes);
-  result.sums = std::move(frame.sums);
+  result.sum_words = std::move(frame.sum_words);
   result.finish = Integrator(*scene).pixel_finish();
   result.render_s = frame.render_s;
   result.build_s = scene->build_s;

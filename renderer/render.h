@@ -43,10 +43,11 @@ struct RenderResult {
   // the pixel), then reach.NAME per light (fraction of samples that do).
   Image film;
   RowBand rows;  // the film's rows in the whole frame (all of them unless a unit's band)
-  // With a unit's sample range: each pixel's sums, row by row, sum_nodes.size() per pixel (the
-  // film's channels are then zero), and what finishes them once merged.
+  // With a unit's sample range: each pixel's sums as words (pixel_sums.h), row by row,
+  // sum_nodes.size() nodes per pixel (the film's channels are then zero), and what finishes
+  // them once merged.
   std::vector<SampleNode> sum_nodes;
-  std::vector<PixelSums> sums;
+  std::vector<uint32_t> sum_words;
   PixelFinish finish;
   double render_s = 0.0;  // tracing and shading only
   double build_s = 0.0;   // everything built before the frame

@@ -14,12 +14,16 @@
 #include <sstream>
 #include <system_error>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "renderer/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/process.h"
 #include "renderer/core/text.h"
 #include "renderer/memory_budget.h"
 #include "renderer/metrics.h"
+#include "renderer/frame.h"
 #include "renderer/parts/part_file.h"
 
 #ifndef MAPRAY_TOOLS_DIR
@@ -218,6 +222,8 @@ SweepPlan plan_sweep(const std::string& scene_path, const std::vector<Override>&
   SweepPlan plan{scene_path, load_scene(scene_path, overrides), {}, {}, {}, varies, options,
                  options.render};
   plan.reference_scene = to_reference(plan.base, options.reference_spp, options.only);
+  check_region(options.region, plan.reference_scene.render.width,
+               plan.reference_scene.render.height);
   // Each approximation's figures (figures.h), as columns named after it: the base scene's
   // approximations, so that every configuration writes the same columns.
   plan.measured = approximations(plan.base);
@@ -346,9 +352,6 @@ std::string unit_part_path(const std::string& out_dir, int unit) {
 // Unit 0 is the reference, unit n the n-th configuration: renders it and writes its part.
 void run_sweep_unit(const SweepPlan& plan, int unit) {
   const int count = static_cast<int>(plan.configurations.scenes.size());
-  if (unit < 0 || unit > count)
-    throw UsageError("--unit " + std::to_string(unit) + ": this sweep has units 0 (the "
-                     "reference) to " + std::to_string(count));
   RenderResult result;
   nlohmann::json extra;
   std::string name;
@@ -461,6 +464,10 @@ std::string csv_field(const std::string& text) {
 SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                       const std::vector<Vary>& varies, const SweepOptions& options) {
   const SweepPlan plan = plan_sweep(scene_path, overrides, varies, options);
+  const int count = static_cast<int>(plan.configurations.scenes.size());
+  if (options.unit && (*options.unit < 0 || *options.unit > count))
+    throw UsageError("--unit " + std::to_string(*options.unit) + ": this sweep has units 0 (the "
+                     "reference) to " + std::to_string(count));
   create_output_folder(options.out_dir);
   if (options.unit) {
     run_sweep_unit(plan, *options.unit);
@@ -474,19 +481,18 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
   const Columns columns = sweep_columns(plan, reference);
   std::ostringstream csv;
   write_csv_header(csv, columns);
-  const size_t count = plan.configurations.scenes.size();
-  for (size_t n = 0; n < count; ++n) {
+  for (size_t n = 0; n < size_t(count); ++n) {
     const auto [approx, row] = render_configuration(plan, n);
     const Comparison comparison = compare_renders(approx, reference, options.region);
     write_csv_row(csv, columns, row, comparison);
-    log_configuration(options.log, n, count, describe(varies, plan.configurations.choices[n]), row,
-                      comparison);
+    log_configuration(options.log, n, size_t(count), describe(varies, plan.configurations.choices[n]),
+                      row, comparison);
   }
   if (options.reference_row) {
     write_csv_row(csv, columns, reference_row(plan, reference),
                   compare_renders(reference, reference, options.region));
   }
-  return finish_sweep(options.out_dir, csv.str(), scene_path, count);
+  return finish_sweep(options.out_dir, csv.str(), scene_path, size_t(count));
 }
 
 int check_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
@@ -496,7 +502,24 @@ int check_sweep(const std::string& scene_path, const std::vector<Override>& over
          1;
 }
 
-SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
+namespace {
+
+SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostream* log);
+
+}  // namespace
+
+SweepResult merge_sweep(const std::string& out_dir, int threads, std::ostream* log) {
+  try {
+    return merge_sweep_parts(out_dir, threads, log);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError("sweep --merge " + out_dir + ": a part's description lacks what a sweep " +
+                     "part holds (" + e.what() + ")");
+  }
+}
+
+namespace {
+
+SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostream* log) {
   const std::vector<std::string> paths = part_files_in((fs::path(out_dir) / "parts").string());
   if (paths.empty()) throw UsageError("sweep --merge " + out_dir + ": no parts in " + out_dir + "/parts");
   const std::vector<PartHeader> headers = read_job_parts(paths, "sweep");
@@ -532,13 +555,21 @@ SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
   reference.light_names = columns.lights;
   std::ostringstream csv;
   write_csv_header(csv, columns);
+  // Each configuration's part read and compared on its own thread (reading a film is most of
+  // the merge), the rows then written in order.
+  std::vector<Comparison> comparisons(static_cast<size_t>(count));
+  tbb::task_arena(resolve_threads(threads)).execute([&] {
+    tbb::parallel_for(1, count + 1, [&](int unit) {
+      RenderResult approx;
+      approx.film = read_part_film(headers[units.at(unit)], paths[units.at(unit)]);
+      comparisons[size_t(unit - 1)] = compare_renders(approx, reference, region);
+    });
+  });
   for (int unit = 1; unit <= count; ++unit) {
-    RenderResult approx;
-    approx.film = read_part_film(headers[units[unit]], paths[units[unit]]);
     const SweepRow row = row_from_json(headers[units[unit]].extra.at("row"));
-    const Comparison comparison = compare_renders(approx, reference, region);
-    write_csv_row(csv, columns, row, comparison);
-    log_configuration(log, size_t(unit - 1), size_t(count), headers[units[unit]].unit, row, comparison);
+    write_csv_row(csv, columns, row, comparisons[size_t(unit - 1)]);
+    log_configuration(log, size_t(unit - 1), size_t(count), headers[units[unit]].unit, row,
+                      comparisons[size_t(unit - 1)]);
   }
   if (ref.extra.contains("reference_row")) {
     write_csv_row(csv, columns, row_from_json(ref.extra["reference_row"]),
@@ -546,5 +577,7 @@ SweepResult merge_sweep(const std::string& out_dir, std::ostream* log) {
   }
   return finish_sweep(out_dir, csv.str(), ref.scene, size_t(count));
 }
+
+}  // namespace
 
 }  // namespace mapray

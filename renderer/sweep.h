@@ -62,9 +62,10 @@ int check_sweep(const std::string& scene_path, const std::vector<Override>& over
                 const std::vector<Vary>& varies, const SweepOptions& options);
 
 // sweep.csv and sweep.png in out_dir from the parts its units wrote (out_dir/parts), the same
-// as run_sweep's but for the time columns (each unit timed where it ran). Throws UsageError
-// for parts of different sweeps and for missing units (naming them; nothing is written).
-SweepResult merge_sweep(const std::string& out_dir, std::ostream* log);
+// as run_sweep's but for the time columns (each unit timed where it ran), read and compared on
+// `threads` threads (0: all cores). Throws UsageError for parts of different sweeps and for
+// missing units (naming them; nothing is written).
+SweepResult merge_sweep(const std::string& out_dir, int threads, std::ostream* log);
 
 // A CSV field, quoted when it holds a comma, quote or newline (RFC 4180).
 std::string csv_field(const std::string& text);

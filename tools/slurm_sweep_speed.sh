@@ -5,23 +5,32 @@
 # wall clock from start to sweep.csv. Prints both times, their ratio, and whether the two CSVs
 # agree less their time columns.
 #
-# Usage: tools/slurm_sweep_speed.sh [MAPRAY] [OUT]   (defaults: build/mapray, out/slurm-speed)
+# Usage: tools/slurm_sweep_speed.sh [MAPRAY [OUT [SWEEP OPTIONS...]]]
+#   defaults: build/mapray, out/slurm-speed; SWEEP OPTIONS are added to both sweeps, e.g.
+#   --set 'render.resolution=[1280,960]' --set render.spp=4 for configurations 16x as costly.
 # Needs root (slurmd) and the Debian packages slurm-wlm and munge.
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
 mapray=$(realpath "${1:-$source_dir/build/mapray}")
 out=$(realpath -m "${2:-out/slurm-speed}")
+shift $(($# < 2 ? $# : 2))
 state=$out/cluster
+# OUT is emptied: refuse a folder this script did not make.
+if [ -e "$out" ] && [ ! -e "$out/.slurm-sweep-speed" ]; then
+  echo "slurm_sweep_speed: $out exists and is not this script's; give another OUT" >&2
+  exit 2
+fi
 rm -rf "$out"
 mkdir -p "$out"
+touch "$out/.slurm-sweep-speed"
 trap '"$source_dir/tools/slurm-local.sh" stop "$state" > /dev/null 2>&1 || true' EXIT
 eval "$("$source_dir/tools/slurm-local.sh" start "$state")"
 
 # 16 configurations of the shadow-bias scene at its own 640x480.
 args=(sweep "$source_dir/scenes/shadows/bias.toml" --reference-spp 1
       --vary lights.key.shadow.constant_bias=0,0.001,0.003,0.01,0.03,0.1,0.3,1
-      --vary lights.key.shadow.resolution=512,2048)
+      --vary lights.key.shadow.resolution=512,2048 "$@")
 
 start=$(date +%s.%N)
 "$mapray" "${args[@]}" -o "$out/one" -q

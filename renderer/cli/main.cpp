@@ -125,10 +125,13 @@ int run_render_unit(const std::string& scene_path, const std::string& output,
   return 0;
 }
 
+// part: the unit of a part (--tile, --samples, even tile 0/1), or nothing for a whole render.
 int run_render(const std::string& scene_path, std::string output, std::optional<int> spp,
-               const std::string& lod_png, const RenderUnit& unit, const CommonOptions& common) {
+               const std::string& lod_png, const std::optional<RenderUnit>& part,
+               const CommonOptions& common) {
   if (output.empty()) output = std::filesystem::path(scene_path).stem().string() + ".exr";
-  if (!unit.whole()) {
+  if (part) {
+    const RenderUnit& unit = *part;
     if (!lod_png.empty()) throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
     std::vector<Override> overrides = common.overrides();
     if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
@@ -377,6 +380,7 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   SlurmJob job;
   job.name = "sweep";
   job.dir = out + "/slurm";
+  job.parts_dir = out + "/parts";
   job.tasks = units;
   job.task_command = {mapray_executable(), "sweep", absolute_path(a.scene_path)};
   for (const std::string& vary : a.varies) job.task_command.insert(job.task_command.end(), {"--vary", vary});
@@ -396,10 +400,16 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
 // `compare --slurm`: the reference's bands as tasks; the merge job renders the approximation
 // and writes the report.
 int submit_compare(const Arguments& a, const CompareOptions& options) {
+  if (!a.reference_tile.empty() || a.compare_merge)
+    throw UsageError("compare --slurm runs every --reference-tile and the --merge itself");
   const int tiles = a.tiles > 0 ? a.tiles : 1;
   const SceneDesc scene = load_scene(a.scene_path, a.common.overrides());
   const SceneDesc reference = to_reference(scene, a.reference_spp, a.only);
   check_render_unit(RenderUnit{0, tiles, {}}, reference.render.height, reference.render.spp);
+  check_region(options.region, scene.render.width, scene.render.height);
+  // The merge job holds what a one-process compare holds.
+  check_memory_budget(scene, options.render.max_memory_bytes,
+                      kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
   const std::string out = absolute_path(a.output);
   std::vector<std::string> shared;
   if (a.reference_spp) shared.insert(shared.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
@@ -409,6 +419,7 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
   SlurmJob job;
   job.name = "compare";
   job.dir = out + "/slurm";
+  job.parts_dir = out + "/parts";
   job.tasks = tiles;
   job.task_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
                       "--reference-tile", "{task}/" + std::to_string(tiles)};
@@ -462,7 +473,7 @@ int run_sweep_command(const Arguments& a) {
   if (!a.merge_dir.empty()) {
     if (!a.scene_path.empty() || !a.varies.empty() || !a.output.empty() || a.slurm || a.unit)
       throw UsageError("sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what they are");
-    const SweepResult result = merge_sweep(a.merge_dir, a.common.quiet ? nullptr : &std::cout);
+    const SweepResult result = merge_sweep(a.merge_dir, a.common.threads, a.common.quiet ? nullptr : &std::cout);
     if (!a.common.quiet)
       std::printf("sweep: merged %d configurations -> %s, %s\n", result.configurations,
                   result.csv_path.c_str(), result.plot_path.c_str());
@@ -507,11 +518,13 @@ int submit_render(const Arguments& a) {
   if (a.spp) overrides.push_back({"render.spp", std::to_string(*a.spp)});
   const SceneDesc scene = load_scene(a.scene_path, overrides);
   check_render_unit(RenderUnit{0, a.tiles, {}}, scene.render.height, scene.render.spp);
+  check_memory_budget(scene, a.common.render_options("render").max_memory_bytes);
   const std::string output = absolute_path(a.output);
   const std::string parts = std::filesystem::path(output).replace_extension(".parts").string();
   SlurmJob job;
   job.name = "render";
   job.dir = parts + "/slurm";
+  job.parts_dir = parts;
   job.tasks = a.tiles;
   job.task_command = {mapray_executable(), "render", absolute_path(a.scene_path), "--tile",
                       "{task}/" + std::to_string(a.tiles), "-o", parts + "/tile-{task}.exr"};
@@ -523,7 +536,7 @@ int submit_render(const Arguments& a) {
   return 0;
 }
 
-// The .exr files PARTS names: files as given, folders' .exr files in name order.
+// The .exr files PARTS names: files as given, folders' parts in name order.
 std::vector<std::string> part_files(const std::vector<std::string>& parts) {
   std::vector<std::string> files;
   for (const std::string& part : parts) {
@@ -531,12 +544,8 @@ std::vector<std::string> part_files(const std::vector<std::string>& parts) {
       files.push_back(part);
       continue;
     }
-    std::vector<std::string> found;
-    for (const auto& entry : std::filesystem::directory_iterator(part))
-      if (entry.is_regular_file() && entry.path().extension() == ".exr")
-        found.push_back(entry.path().string());
+    const std::vector<std::string> found = part_files_in(part);
     if (found.empty()) throw UsageError(part + ": a folder without .exr parts");
-    std::sort(found.begin(), found.end());
     files.insert(files.end(), found.begin(), found.end());
   }
   return files;
@@ -574,6 +583,7 @@ int run_frames_command(const Arguments& a) {
   if (!a.tile.empty() || !a.samples.empty() || a.tiles || a.slurm)
     throw UsageError("--frames renders whole frames in one process; it takes no --tile, --samples, "
                      "--tiles or --slurm");
+  refuse_slurm_options(a);
   FramesOptions options;
   options.frames_file = a.frames;
   options.out_dir = a.output;
@@ -620,10 +630,11 @@ int run_command(const Commands& c, const Arguments& a) {
       if (a.slurm) return submit_render(a);
       refuse_slurm_options(a);
       if (a.tiles) throw UsageError("--tiles N splits a render for --slurm; one band is --tile I/N");
-      RenderUnit unit;
-      if (!a.tile.empty()) parse_tile(a.tile, "--tile", unit);
-      if (!a.samples.empty()) unit.samples = parse_samples(a.samples);
-      return run_render(a.scene_path, a.output, a.spp, a.lod_png, unit, a.common);
+      std::optional<RenderUnit> part;
+      if (!a.tile.empty() || !a.samples.empty()) part.emplace();
+      if (!a.tile.empty()) parse_tile(a.tile, "--tile", *part);
+      if (!a.samples.empty()) part->samples = parse_samples(a.samples);
+      return run_render(a.scene_path, a.output, a.spp, a.lod_png, part, a.common);
     }
     if (*c.merge) return run_merge_command(a);
     if (*c.compare) return run_compare_command(a);

@@ -43,12 +43,18 @@ std::string common_directives(const SlurmJob& job, const SlurmOptions& options,
   return out.str();
 }
 
-// sbatch's --parsable answer: "ID" or "ID;CLUSTER".
+// sbatch's --parsable answer, "ID" or "ID;CLUSTER", is its last such line: a site may print
+// notices before it.
 std::string job_id(const std::string& output) {
-  std::string id = trim(output);
-  if (const size_t semicolon = id.find(';'); semicolon != std::string::npos) id.resize(semicolon);
-  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-    throw RuntimeFailure("sbatch answered '" + printable(trim(output)) + "', not a job id");
+  std::istringstream lines(output);
+  std::string id;
+  for (std::string line; std::getline(lines, line);) {
+    line = trim(line);
+    if (const size_t semicolon = line.find(';'); semicolon != std::string::npos) line.resize(semicolon);
+    if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos) id = line;
+  }
+  if (id.empty())
+    throw RuntimeFailure("sbatch answered '" + printable(trim(output)) + "', without a job id");
   return id;
 }
 
@@ -131,10 +137,21 @@ SubmittedJob submit_slurm_job(const SlurmJob& job, const SlurmOptions& options) 
   write_text_file_atomic(submitted.array_script, array_script(job, options));
   write_text_file_atomic(submitted.merge_script, merge_script(job, options));
   if (options.dry_run) return submitted;
+  // An earlier job's parts would be merged with this one's (and refused).
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(job.parts_dir, error))
+    if (entry.is_regular_file() && entry.path().extension() == ".exr") fs::remove(entry.path(), error);
   submitted.array_id = sbatch({"sbatch", "--parsable", submitted.array_script});
-  submitted.merge_id = sbatch({"sbatch", "--parsable", "--kill-on-invalid-dep=yes",
-                               "--dependency=afterok:" + submitted.array_id,
-                               submitted.merge_script});
+  try {
+    submitted.merge_id = sbatch({"sbatch", "--parsable", "--kill-on-invalid-dep=yes",
+                                 "--dependency=afterok:" + submitted.array_id,
+                                 submitted.merge_script});
+  } catch (const RuntimeFailure& e) {
+    // An array nobody merges only costs the cluster: cancel it.
+    const ProcessOutcome cancelled = run_process({"scancel", submitted.array_id});
+    throw RuntimeFailure(std::string(e.what()) + "; the array job " + submitted.array_id +
+                         (cancelled.exit_code == 0 ? " was cancelled" : " could not be cancelled"));
+  }
   return submitted;
 }
 

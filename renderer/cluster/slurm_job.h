@@ -26,6 +26,7 @@ struct SlurmOptions {
 struct SlurmJob {
   std::string name;                       // "render", "sweep", "compare"
   std::string dir;                        // scripts and logs go here (made when missing)
+  std::string parts_dir;                  // emptied of .exr files on submission
   int tasks = 0;                          // array tasks 0 .. tasks - 1
   std::vector<std::string> task_command;  // absolute paths; `{task}` is the task index
   std::vector<std::string> merge_command;
@@ -40,8 +41,9 @@ struct SubmittedJob {
 std::string array_script(const SlurmJob& job, const SlurmOptions& options);
 std::string merge_script(const SlurmJob& job, const SlurmOptions& options);
 
-// Writes job.dir/array.sh and job.dir/merge.sh and, unless dry_run, submits them with sbatch
-// (the merge after the array). Throws UsageError (bad options), IoError, RuntimeFailure (sbatch
+// Writes job.dir/array.sh and job.dir/merge.sh and, unless dry_run, empties job.parts_dir of
+// an earlier job's parts and submits them with sbatch (the merge after the array; when the
+// merge cannot be submitted, the array is cancelled). Throws UsageError (bad options), IoError, RuntimeFailure (sbatch
 // missing or refusing, with what it printed).
 SubmittedJob submit_slurm_job(const SlurmJob& job, const SlurmOptions& options);
 

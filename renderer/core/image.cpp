@@ -116,7 +116,8 @@ bool is_supported_output(const std::string& path) {
   return ext == ".exr" || ext == ".png";
 }
 
-void write_image(const Image& image, const std::string& path, const ImageAttributes& attributes) {
+void write_image(const Image& image, const std::string& path, const ImageAttributes& attributes,
+                 bool compressed) {
   const std::string ext = lower_extension(path);
   if (ext != ".exr" && ext != ".png") {
     throw IoError(path, "unsupported image extension '" + ext + "' (expected .exr or .png)");
@@ -134,7 +135,7 @@ void write_image(const Image& image, const std::string& path, const ImageAttribu
     // (and "Z" depth), otherwise an AOV such as "coverage" would be treated as alpha.
     spec.alpha_channel = image.channel_index("A");
     spec.z_channel = image.channel_index("Z");
-    spec.compression = "zip";
+    spec.compression = compressed ? "zip" : "none";
     // OpenImageIO stamps the time of writing when no date is given (it cannot be left out).
     spec.date_time = kExrDateTime;
     spec.attributes = attributes;
@@ -244,7 +245,7 @@ void write_word_image(const WordImage& image, const std::string& path,
   spec.channels = static_cast<int>(channels);
   spec.channel_names = image.channel_names;
   spec.uint32 = true;
-  spec.compression = "zip";
+  spec.compression = "none";
   spec.date_time = kExrDateTime;
   spec.attributes = attributes;
   write_through_temp(path, spec, image.words.data());

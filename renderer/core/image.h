@@ -54,9 +54,11 @@ float linear_to_srgb(float v);
 // Two writes of one image are byte-identical files: an EXR's date (OpenImageIO's `DateTime`,
 // the EXR attribute `capDate`, which would otherwise be the time of writing) is kExrDateTime.
 // `attributes` (EXR only) are string attributes; their names must start with "mapray".
+// An EXR is zip-compressed unless `compressed` is false (a part, read once and soon: reading
+// it is then a copy, not a decompression).
 using ImageAttributes = std::vector<std::pair<std::string, std::string>>;
 void write_image(const Image& image, const std::string& path,
-                 const ImageAttributes& attributes = {});
+                 const ImageAttributes& attributes = {}, bool compressed = true);
 inline constexpr char kExrDateTime[] = "1970:01:01 00:00:00";
 
 // Writes 8-bit RGB pixels that are already display-encoded (heatmaps, charts) as PNG.
@@ -68,7 +70,8 @@ void write_png_rgb8(const std::string& path, int width, int height,
 // are linear by convention, integer samples display-encoded (sRGB).
 Image read_image(const std::string& path, bool* float_samples = nullptr);
 
-// 32-bit unsigned words per pixel and channel, stored exactly in an EXR (a part's sums).
+// 32-bit unsigned words per pixel and channel, stored exactly in an uncompressed EXR (a
+// part's sums, which zip barely shrinks).
 struct WordImage {
   int width = 0, height = 0;
   std::vector<std::string> channel_names;

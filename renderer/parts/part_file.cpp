@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "renderer/core/errors.h"
@@ -17,39 +18,6 @@ namespace {
 using nlohmann::json;
 
 constexpr int kPartFormat = 1;
-
-// A node's words: radiance as three doubles (low word, high word), the channels from kDepth
-// on as float bits, the three tallies.
-size_t node_words(size_t channels) {
-  return 6 + (channels - kDepth) + 3;
-}
-
-void put_words(const PixelSums& sums, uint32_t* out) {
-  for (int k = 0; k < 3; ++k) {
-    uint64_t bits;
-    std::memcpy(&bits, &sums.radiance[k], sizeof(bits));
-    out[2 * k] = static_cast<uint32_t>(bits);
-    out[2 * k + 1] = static_cast<uint32_t>(bits >> 32);
-  }
-  out += 6;
-  for (const float value : sums.channels) std::memcpy(out++, &value, sizeof(float));
-  out[0] = static_cast<uint32_t>(sums.tally.primary_hits);
-  out[1] = static_cast<uint32_t>(sums.tally.shaded);
-  out[2] = static_cast<uint32_t>(sums.tally.textured);
-}
-
-PixelSums get_words(const uint32_t* in, size_t channels) {
-  PixelSums sums;
-  for (int k = 0; k < 3; ++k) {
-    const uint64_t bits = uint64_t(in[2 * k]) | (uint64_t(in[2 * k + 1]) << 32);
-    std::memcpy(&sums.radiance[k], &bits, sizeof(bits));
-  }
-  in += 6;
-  sums.channels.resize(channels - kDepth);
-  for (float& value : sums.channels) std::memcpy(&value, in++, sizeof(float));
-  sums.tally = {static_cast<int>(in[0]), static_cast<int>(in[1]), static_cast<int>(in[2])};
-  return sums;
-}
 
 json header_json(const PartHeader& h) {
   json nodes = json::array();
@@ -104,6 +72,33 @@ PartHeader parse_header(const std::string& text) {
   return h;
 }
 
+// What is inconsistent in a part's description (it may have been edited or damaged), or "".
+std::string header_problem(const PartHeader& h) {
+  if (h.width < 1 || h.width > kMaxResolution || h.height < 1 || h.height > kMaxResolution)
+    return "its film size is out of range";
+  if (h.spp < 1 || h.spp > kMaxSpp) return "its spp is out of range";
+  for (const int samples : h.finish.light_samples)
+    if (samples < 1 || samples > kMaxLightSamples * kMaxLightSamples)
+      return "a light's sample count is out of range";
+  if (h.channels.size() !=
+      size_t(film_channel_count(h.finish.light_samples.size(), h.finish.mirror_channel)))
+    return "its channels do not match its lights";
+  try {
+    check_render_unit(h.render_unit, h.height, h.spp);
+  } catch (const UsageError& e) {
+    return std::string("its unit does not fit its film (") + e.what() + ")";
+  }
+  if (h.render_unit.tile < 0 || h.render_unit.tile >= h.render_unit.tiles)
+    return "its tile is out of range";
+  const RowBand rows = band_rows(h.render_unit.tile, h.render_unit.tiles, h.height);
+  if (h.rows.y0 != rows.y0 || h.rows.y1 != rows.y1) return "its rows are not its tile's";
+  const std::vector<SampleNode> nodes =
+      h.render_unit.samples ? sample_range_nodes(*h.render_unit.samples, h.spp)
+                            : std::vector<SampleNode>{};
+  if (h.nodes != nodes) return "its sums' nodes are not its sample range's";
+  return "";
+}
+
 // Why b cannot merge with a, or "".
 std::string mismatch(const PartHeader& a, const PartHeader& b) {
   if (a.version != b.version) return "mapray versions differ (" + a.version + ", " + b.version + ")";
@@ -111,6 +106,10 @@ std::string mismatch(const PartHeader& a, const PartHeader& b) {
   if (a.kind != b.kind) return "one is a " + a.kind + " part, the other a " + b.kind + " part";
   if (a.job != b.job)
     return "their scene descriptions or settings differ (scenes " + a.scene + ", " + b.scene + ")";
+  if (a.width != b.width || a.height != b.height || a.spp != b.spp || a.channels != b.channels ||
+      a.finish.light_samples != b.finish.light_samples ||
+      a.finish.mirror_channel != b.finish.mirror_channel)
+    return "their films differ (size, spp or channels)";
   return "";
 }
 
@@ -124,7 +123,7 @@ void merge_band_samples(const std::vector<const PartHeader*>& parts,
   std::vector<std::pair<size_t, size_t>> where;  // per node: part, node within part
   for (size_t p = 0; p < parts.size(); ++p) {
     words.push_back(read_word_image(paths[p]));
-    const size_t expected = parts[p]->nodes.size() * node_words(channels);
+    const size_t expected = parts[p]->nodes.size() * pixel_sums_words(channels);
     if (words.back().channel_names.size() != expected || words.back().width != first.width ||
         words.back().height != first.rows.y1 - first.rows.y0)
       throw UsageError(paths[p] + ": its pixels do not match its description");
@@ -133,17 +132,18 @@ void merge_band_samples(const std::vector<const PartHeader*>& parts,
       where.emplace_back(p, n);
     }
   }
-  const size_t per_node = node_words(channels);
+  const size_t per_node = pixel_sums_words(channels);
   for (int y = first.rows.y0; y < first.rows.y1; ++y) {
     for (int x = 0; x < first.width; ++x) {
       const auto value = [&](size_t i) {
         const auto [p, n] = where[i];
         const size_t pixel = size_t(y - first.rows.y0) * first.width + x;
         const size_t stride = parts[p]->nodes.size() * per_node;
-        return get_words(words[p].words.data() + pixel * stride + n * per_node, channels);
+        return decode_pixel_sums(words[p].words.data() + pixel * stride + n * per_node, channels);
       };
       const std::optional<PixelSums> root = sum_sample_node<PixelSums>(
           nodes, first.spp, sample_tree_root(first.spp), value, add_pixel_sums);
+      if (!root) throw UsageError(paths[0] + ": its band's sample ranges leave samples out");
       float* out = film.pixel(x, y);
       std::copy(root->channels.begin(), root->channels.end(), out + kDepth);
       finish_pixel(first.finish, root->radiance, root->tally, out);
@@ -212,10 +212,10 @@ PartHeader render_part_header(const std::string& kind, const SceneDesc& scene,
 void write_part(const PartHeader& header, const RenderResult& result, const std::string& path) {
   const ImageAttributes attributes = {{kPartAttribute, header_json(header).dump()}};
   if (header.nodes.empty()) {
-    write_image(result.film, path, attributes);
+    write_image(result.film, path, attributes, /*compressed=*/false);
     return;
   }
-  const size_t per_node = node_words(header.channels.size());
+  const size_t per_node = pixel_sums_words(header.channels.size());
   const size_t nodes = header.nodes.size();
   WordImage image;
   image.width = result.film.width();
@@ -225,8 +225,7 @@ void write_part(const PartHeader& header, const RenderResult& result, const std:
     std::snprintf(name, sizeof(name), "w%05zu", w);  // sorted as numbered: EXR sorts by name
     image.channel_names.push_back(name);
   }
-  image.words.resize(size_t(image.width) * image.height * nodes * per_node);
-  for (size_t i = 0; i < result.sums.size(); ++i) put_words(result.sums[i], &image.words[i * per_node]);
+  image.words = result.sum_words;
   write_word_image(image, path, attributes);
 }
 
@@ -250,6 +249,8 @@ std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
   std::vector<PartHeader> headers;
   for (const std::string& path : paths) {
     headers.push_back(read_part_header(path));
+    if (const std::string problem = header_problem(headers.back()); !problem.empty())
+      throw UsageError(path + ": a damaged part: " + problem);
     if (headers.back().kind != kind)
       throw UsageError(path + ": a " + headers.back().kind + " part, not a " + kind + " part");
     const std::string why = mismatch(headers.front(), headers.back());
@@ -271,11 +272,16 @@ Image read_part_film(const PartHeader& header, const std::string& path) {
 }
 
 std::vector<std::string> part_files_in(const std::string& dir) {
+  // What a killed writer may leave behind (temporary_file.h names them NAME.PID-N.TAG.exr).
+  static const std::regex temporary(R"(.*\.[0-9]+-[0-9]+\.(tmp|part)\.exr)");
   std::vector<std::string> paths;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error))
-    if (entry.is_regular_file() && entry.path().extension() == ".exr")
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && entry.path().extension() == ".exr" &&
+        !std::regex_match(name, temporary))
       paths.push_back(entry.path().string());
+  }
   std::sort(paths.begin(), paths.end());
   return paths;
 }

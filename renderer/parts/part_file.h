@@ -69,7 +69,8 @@ struct MergedFilm {
 };
 MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::string& kind);
 
-// The .exr files in `dir`, in name order (none when it does not exist).
+// The .exr files in `dir`, in name order (none when it does not exist), less the temporaries
+// a writer killed mid-write leaves.
 std::vector<std::string> part_files_in(const std::string& dir);
 
 // Parts of one job, each header read: throws UsageError for a part of another job (saying

@@ -1,5 +1,7 @@
 #include "renderer/parts/pixel_sums.h"
 
+#include <cstring>
+
 #include "renderer/integrator.h"
 
 namespace mapray {
@@ -12,6 +14,37 @@ PixelSums add_pixel_sums(const PixelSums& left, const PixelSums& right) {
   sum.tally.textured += right.tally.textured;
   for (size_t c = 0; c < sum.channels.size(); ++c) sum.channels[c] += right.channels[c];
   return sum;
+}
+
+size_t pixel_sums_words(size_t channels) {
+  return 6 + (channels - kDepth) + 3;
+}
+
+void encode_pixel_sums(const PixelSums& sums, uint32_t* out) {
+  for (int k = 0; k < 3; ++k) {
+    uint64_t bits;
+    std::memcpy(&bits, &sums.radiance[k], sizeof(bits));
+    out[2 * k] = static_cast<uint32_t>(bits);
+    out[2 * k + 1] = static_cast<uint32_t>(bits >> 32);
+  }
+  out += 6;
+  for (const float value : sums.channels) std::memcpy(out++, &value, sizeof(float));
+  out[0] = static_cast<uint32_t>(sums.tally.primary_hits);
+  out[1] = static_cast<uint32_t>(sums.tally.shaded);
+  out[2] = static_cast<uint32_t>(sums.tally.textured);
+}
+
+PixelSums decode_pixel_sums(const uint32_t* in, size_t channels) {
+  PixelSums sums;
+  for (int k = 0; k < 3; ++k) {
+    const uint64_t bits = uint64_t(in[2 * k]) | (uint64_t(in[2 * k + 1]) << 32);
+    std::memcpy(&sums.radiance[k], &bits, sizeof(bits));
+  }
+  in += 6;
+  sums.channels.resize(channels - kDepth);
+  for (float& value : sums.channels) std::memcpy(&value, in++, sizeof(float));
+  sums.tally = {static_cast<int>(in[0]), static_cast<int>(in[1]), static_cast<int>(in[2])};
+  return sums;
 }
 
 int PixelFinish::channel_count() const {

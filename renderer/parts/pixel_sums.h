@@ -2,8 +2,11 @@
 // film's channels.
 #pragma once
 
-#include <glm/glm.hpp>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "renderer/parts/sample_tree.h"
 
@@ -24,6 +27,13 @@ struct PixelSums {
 
 // left + right, the way the sample tree adds a node's children.
 PixelSums add_pixel_sums(const PixelSums& left, const PixelSums& right);
+
+// Sums as exact 32-bit words, for a part file: radiance as three doubles (low word, high
+// word), the channels from kDepth on as float bits, the three tallies. `channels` is the
+// film's channel count.
+size_t pixel_sums_words(size_t channels);
+void encode_pixel_sums(const PixelSums& sums, uint32_t* out);
+PixelSums decode_pixel_sums(const uint32_t* in, size_t channels);
 
 // What turns a pixel's sums over all its samples into its channels.
 struct PixelFinish {

@@ -97,7 +97,7 @@ array=$(array_job render-submit.txt)
 [ -n "$id" ] && [ -n "$array" ] || fail "no job ids in: $(cat render-submit.txt)"
 killed=""
 for _ in $(seq 1 600); do
-  if pkill -KILL -f -- "--tile 1/4" 2> /dev/null; then
+  if pkill -KILL -f -- "--tile 1/4 -o $work/" 2> /dev/null; then
     killed=yes
     break
   fi

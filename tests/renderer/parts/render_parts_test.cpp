@@ -138,6 +138,70 @@ TEST(RenderParts, MergeRefusesPartsThatDoNotBelongTogether) {
   EXPECT_NE(read(out.string() + ".err").find("not a mapray part"), std::string::npos);
 }
 
+// A copy of `part` whose description has `key` set to `value` (JSON).
+fs::path edited(const fs::path& part, const std::string& key, const nlohmann::json& value,
+                const fs::path& out) {
+  nlohmann::json header;
+  for (const auto& [name, text] : read_image_attributes(part.string()))
+    if (name == kPartAttribute) header = nlohmann::json::parse(text);
+  header[key] = value;
+  if (header.at("nodes").empty()) {
+    write_image(read_image(part.string()), out.string(), {{kPartAttribute, header.dump()}});
+  } else {
+    write_word_image(read_word_image(part.string()), out.string(),
+                     {{kPartAttribute, header.dump()}});
+  }
+  return out;
+}
+
+TEST(RenderParts, MergeRefusesDamagedDescriptions) {
+  const fs::path dir = test::temp_dir("render-parts-damaged");
+  const std::string s = scene("envmap/mirror-balls.toml");
+  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", t2 = dir / "t2.exr";
+  const fs::path s0 = dir / "s0.exr", s1 = dir / "s1.exr";
+  ASSERT_EQ(render(s, "--tile 0/3", t0), 0);
+  ASSERT_EQ(render(s, "--tile 1/3", t1), 0);
+  ASSERT_EQ(render(s, "--tile 2/3", t2), 0);
+  ASSERT_EQ(render(s, "--samples 0:16", s0), 0);
+  ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
+  const fs::path out = dir / "out.exr";
+  const std::vector<std::pair<std::string, nlohmann::json>> damages = {
+      {"rows", {100000, 100004}},
+      {"rows", {-16, 0}},
+      {"width", 100000},
+      {"spp", 0},
+      {"light_samples", {1, 1, 1, 1, 1, 1, 1, 1}},
+      {"mirror_channel", false},
+      {"tile", 5}};
+  for (const auto& [key, value] : damages) {
+    const fs::path bad = edited(t1, key, value, dir / "bad.exr");
+    EXPECT_EQ(merge({t0, bad, t2}, out), 2) << key << " " << value;
+    EXPECT_NE(read(out.string() + ".err").find("bad.exr"), std::string::npos)
+        << key << ": " << read(out.string() + ".err");
+    EXPECT_FALSE(fs::exists(out)) << key;
+  }
+  // Sums whose nodes are not their range's: a chunk left out, or another range's nodes.
+  for (const nlohmann::json& nodes : {nlohmann::json{{0, 1}, {0, 3}}, nlohmann::json{{1, 0}, {1, 1}}}) {
+    const fs::path bad = edited(s1, "nodes", nodes, dir / "bad.exr");
+    EXPECT_EQ(merge({s0, bad}, out), 2) << nodes;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
+  const fs::path dir = test::temp_dir("render-parts-one");
+  const std::string s = scene("showcase.toml");
+  ASSERT_EQ(render(s, "", dir / "whole.exr"), 0);
+  const fs::path parts = dir / "parts";
+  fs::create_directories(parts);
+  ASSERT_EQ(render(s, "--tile 0/1", parts / "tile-0.exr"), 0);
+  EXPECT_EQ(read_part_header((parts / "tile-0.exr").string()).unit, "whole");
+  // What a writer killed mid-write leaves beside its part.
+  fs::copy_file(parts / "tile-0.exr", parts / "tile-0.4242-0.tmp.exr");
+  ASSERT_EQ(merge({parts}, dir / "merged.exr"), 0) << read(dir / "merged.exr.err");
+  expect_same_pixels(dir / "whole.exr", dir / "merged.exr");
+}
+
 TEST(RenderParts, BadUnitsAreUsageErrors) {
   const fs::path dir = test::temp_dir("render-parts-usage");
   const std::string s = scene("showcase.toml");
