@@ -75,11 +75,15 @@ Comparison compare_renders(const RenderResult& approx, const RenderResult& refer
   Comparison comparison;
   const Image& full = reference.film;
   check_region(region, full.width(), full.height());
-  auto measured = [&](const Image& film) {
-    return region ? film.crop(region->x0, region->y0, region->x1, region->y1) : film;
-  };
+  // The films themselves unless a region is cropped: a sweep compares dozens of films.
+  std::optional<Image> cropped_approx, cropped_reference;
+  if (region) {
+    cropped_approx = approx.film.crop(region->x0, region->y0, region->x1, region->y1);
+    cropped_reference = reference.film.crop(region->x0, region->y0, region->x1, region->y1);
+  }
   try {
-    const Image a = measured(approx.film), r = measured(reference.film);
+    const Image& a = region ? *cropped_approx : approx.film;
+    const Image& r = region ? *cropped_reference : reference.film;
     comparison.image = compare_images(a, r);
     comparison.silhouette = split_error(a, r, silhouette_mask(a, r));
     comparison.mirrors = mirror_error(a, r);

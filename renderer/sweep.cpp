@@ -465,12 +465,12 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
                       const std::vector<Vary>& varies, const SweepOptions& options) {
   const SweepPlan plan = plan_sweep(scene_path, overrides, varies, options);
   const int count = static_cast<int>(plan.configurations.scenes.size());
-  if (options.unit && (*options.unit < 0 || *options.unit > count))
-    throw UsageError("--unit " + std::to_string(*options.unit) + ": this sweep has units 0 (the "
-                     "reference) to " + std::to_string(count));
+  if (const auto& u = options.units; u && (u->first < 0 || u->end > count + 1 || u->first >= u->end))
+    throw UsageError("--unit " + std::to_string(u->first) + ":" + std::to_string(u->end) +
+                     ": this sweep has units 0 (the reference) to " + std::to_string(count));
   create_output_folder(options.out_dir);
-  if (options.unit) {
-    run_sweep_unit(plan, *options.unit);
+  if (options.units) {
+    for (int unit = options.units->first; unit < options.units->end; ++unit) run_sweep_unit(plan, unit);
     return SweepResult{};
   }
   const RenderResult reference = render_reference(plan);

@@ -36,9 +36,12 @@ struct SweepOptions {
   bool reference_row = false;
   RenderOptions render;
   std::ostream* log = nullptr;  // one line per configuration, when set
-  // Only this unit (0: the reference, n: the n-th configuration), written as
-  // out_dir/parts/unit-NNNNN.exr for merge_sweep (part_file.h); no CSV.
-  std::optional<int> unit;
+  // Only units [first, end) (0: the reference, n: the n-th configuration), one after another,
+  // each written as out_dir/parts/unit-NNNNN.exr for merge_sweep (part_file.h); no CSV.
+  struct Units {
+    int first = 0, end = 0;
+  };
+  std::optional<Units> units;
 };
 
 struct SweepResult {

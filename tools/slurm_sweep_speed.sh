@@ -8,6 +8,7 @@
 # Usage: tools/slurm_sweep_speed.sh [MAPRAY [OUT [SWEEP OPTIONS...]]]
 #   defaults: build/mapray, out/slurm-speed; SWEEP OPTIONS are added to both sweeps, e.g.
 #   --set 'render.resolution=[1280,960]' --set render.spp=4 for configurations 16x as costly.
+#   UNITS_PER_TASK=P packs P units into each task (sweep --units-per-task).
 # Needs root (slurmd) and the Debian packages slurm-wlm and munge.
 set -euo pipefail
 
@@ -37,7 +38,8 @@ start=$(date +%s.%N)
 one=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 
 start=$(date +%s.%N)
-"$mapray" "${args[@]}" -o "$out/slurm" --slurm --cpus-per-task 1 > "$out/submit.txt"
+"$mapray" "${args[@]}" -o "$out/slurm" --slurm --cpus-per-task 1 \
+  --units-per-task "${UNITS_PER_TASK:-1}" > "$out/submit.txt"
 merge=$(sed -n 's/.*merge job \([0-9]*\) -> .*/\1/p' "$out/submit.txt")
 while :; do
   state_now=$(scontrol show job "$merge" -o | grep -o 'JobState=[A-Z_]*' | cut -d= -f2)
@@ -55,6 +57,8 @@ untimed() {
 }
 same=no
 diff -q <(untimed "$out/one/sweep.csv") <(untimed "$out/slurm/sweep.csv") > /dev/null && same=yes
-printf 'one process: %.2f s\nslurm:       %.2f s (%d tasks + merge)\nratio:       %.3f\n' \
-  "$one" "$slurm" "$(($(wc -l < "$out/slurm/sweep.csv")))" "$(awk -v a="$one" -v b="$slurm" 'BEGIN { print b / a }')"
+units=$(($(wc -l < "$out/slurm/sweep.csv")))
+tasks=$(((units + ${UNITS_PER_TASK:-1} - 1) / ${UNITS_PER_TASK:-1}))
+printf 'one process: %.2f s\nslurm:       %.2f s (%d units in %d tasks, then the merge)\nratio:       %.3f\n' \
+  "$one" "$slurm" "$units" "$tasks" "$(awk -v a="$one" -v b="$slurm" 'BEGIN { print b / a }')"
 echo "csv equal less time columns: $same"

@@ -1,5 +1,7 @@
 // The `mapray` command: render, compare, sweep, bench, report.
 // Exit codes: 0 success, 1 runtime failure, 2 usage or scene error.
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -196,7 +198,8 @@ struct Arguments {
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
   std::string tile, samples;  // render --tile I/N, --samples A:B
   int tiles = 0;              // render --slurm --tiles N
-  std::optional<int> unit;    // sweep --unit K
+  std::string unit;           // sweep --unit K or A:B
+  int units_per_task = 1;     // sweep --slurm --units-per-task P
   std::string merge_dir;      // sweep --merge DIR
   std::string reference_tile;  // compare --reference-tile I/N
   bool compare_merge = false;  // compare --merge
@@ -297,9 +300,12 @@ Commands add_commands(CLI::App& app, Arguments& a) {
                    "Time each configuration as the best of N renders (default 1)")
       ->check(CLI::Range(1, 100));
   c.sweep->add_option("--unit", a.unit,
-                      "Run only unit K (0: the reference, K: configuration K) and write "
-                      "OUT/parts/unit-K.exr for --merge")
-      ->check(CLI::Range(0, 100000));
+                      "Run only unit K (0: the reference, K: configuration K), or units A..B-1, "
+                      "writing OUT/parts/unit-K.exr for --merge")
+      ->type_name("K|A:B");
+  c.sweep->add_option("--units-per-task", a.units_per_task,
+                      "With --slurm, run P units one after another in each task (default 1)")
+      ->check(CLI::Range(1, 100000));
   c.sweep->add_option("--merge", a.merge_dir,
                       "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
       ->type_name("DIR");
@@ -381,10 +387,11 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   job.name = "sweep";
   job.dir = out + "/slurm";
   job.parts_dir = out + "/parts";
-  job.tasks = units;
+  job.units = units;
+  job.units_per_task = a.units_per_task;
   job.task_command = {mapray_executable(), "sweep", absolute_path(a.scene_path)};
   for (const std::string& vary : a.varies) job.task_command.insert(job.task_command.end(), {"--vary", vary});
-  job.task_command.insert(job.task_command.end(), {"-o", out, "--unit", "{task}"});
+  job.task_command.insert(job.task_command.end(), {"-o", out, "--unit", "{first}:{end}"});
   if (a.reference_spp) job.task_command.insert(job.task_command.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
   if (!a.region.empty()) job.task_command.insert(job.task_command.end(), {"--region", a.region});
   if (a.only) job.task_command.insert(job.task_command.end(), {"--only", *a.only});
@@ -393,7 +400,7 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   const std::vector<std::string> passed = task_options(a);
   job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
   job.merge_command = {mapray_executable(), "sweep", "--merge", out, "-q"};
-  print_submitted(submit_slurm_job(job, a.slurm_options), units, out + "/sweep.csv", a);
+  print_submitted(submit_slurm_job(job, a.slurm_options), slurm_tasks(job), out + "/sweep.csv", a);
   return 0;
 }
 
@@ -420,7 +427,7 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
   job.name = "compare";
   job.dir = out + "/slurm";
   job.parts_dir = out + "/parts";
-  job.tasks = tiles;
+  job.units = tiles;
   job.task_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
                       "--reference-tile", "{task}/" + std::to_string(tiles)};
   job.task_command.insert(job.task_command.end(), shared.begin(), shared.end());
@@ -469,9 +476,19 @@ int run_compare_command(const Arguments& a) {
   return 0;
 }
 
+// --unit K or A:B.
+SweepOptions::Units parse_units(const std::string& text) {
+  SweepOptions::Units units;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d:%d%c", &units.first, &units.end, &tail) == 2) return units;
+  if (std::sscanf(text.c_str(), "%d%c", &units.first, &tail) == 1) return {units.first, units.first + 1};
+  throw UsageError("--unit " + text + ": expected K or A:B (units A..B-1)");
+}
+
 int run_sweep_command(const Arguments& a) {
   if (!a.merge_dir.empty()) {
-    if (!a.scene_path.empty() || !a.varies.empty() || !a.output.empty() || a.slurm || a.unit)
+    if (!a.scene_path.empty() || !a.varies.empty() || !a.output.empty() || a.slurm ||
+        !a.unit.empty())
       throw UsageError("sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what they are");
     const SweepResult result = merge_sweep(a.merge_dir, a.common.threads, a.common.quiet ? nullptr : &std::cout);
     if (!a.common.quiet)
@@ -481,7 +498,9 @@ int run_sweep_command(const Arguments& a) {
   }
   if (a.scene_path.empty() || a.varies.empty() || a.output.empty())
     throw UsageError("sweep needs a scene, at least one --vary and -o (or --merge DIR)");
-  if (a.slurm && a.unit) throw UsageError("--unit runs one unit here; --slurm runs them all as tasks");
+  if (a.slurm && !a.unit.empty())
+    throw UsageError("--unit runs units here; --slurm runs them all as tasks");
+  if (!a.slurm && a.units_per_task != 1) throw UsageError("--units-per-task goes with --slurm");
   if (!a.slurm) refuse_slurm_options(a);
   std::vector<Vary> parsed;
   for (const auto& v : a.varies) parsed.push_back(parse_vary(v));
@@ -493,12 +512,12 @@ int run_sweep_command(const Arguments& a) {
   options.only = a.only;
   options.reference_row = a.reference_row;
   options.render = a.common.render_options("sweep");
-  options.unit = a.unit;
+  if (!a.unit.empty()) options.units = parse_units(a.unit);
   if (a.slurm) return submit_sweep(a, options, parsed);
   if (!a.common.quiet) options.log = &std::cout;
   SweepResult result = run_sweep(a.scene_path, a.common.overrides(), parsed, options);
-  if (a.unit) {
-    if (!a.common.quiet) std::printf("sweep: unit %d -> %s/parts\n", *a.unit, a.output.c_str());
+  if (options.units) {
+    if (!a.common.quiet) std::printf("sweep: unit %s -> %s/parts\n", a.unit.c_str(), a.output.c_str());
     return 0;
   }
   if (!a.common.quiet)
@@ -525,7 +544,7 @@ int submit_render(const Arguments& a) {
   job.name = "render";
   job.dir = parts + "/slurm";
   job.parts_dir = parts;
-  job.tasks = a.tiles;
+  job.units = a.tiles;
   job.task_command = {mapray_executable(), "render", absolute_path(a.scene_path), "--tile",
                       "{task}/" + std::to_string(a.tiles), "-o", parts + "/tile-{task}.exr"};
   if (a.spp) job.task_command.insert(job.task_command.end(), {"--spp", std::to_string(*a.spp)});
@@ -674,6 +693,10 @@ bool is_unknown_command(const CLI::App& app, int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
+  // Films of tens of megabytes are made and dropped again and again (a sweep, its merge): kept
+  // in the heap rather than mapped and unmapped each time, they fault their pages in once.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mapray 0.1");

@@ -15,7 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kTaskPlaceholder[] = "{task}";
+// Placeholders and the shell words they become.
+constexpr std::pair<const char*, const char*> kPlaceholders[] = {
+    {"{task}", "\"${SLURM_ARRAY_TASK_ID}\""}, {"{first}", "\"${first}\""}, {"{end}", "\"${end}\""}};
 
 std::string single_quoted(const std::string& text) {
   std::string out = "'";
@@ -83,13 +85,24 @@ void check_options(const SlurmOptions& options) {
 std::string shell_word(const std::string& word) {
   std::string out;
   size_t start = 0;
-  for (size_t at; (at = word.find(kTaskPlaceholder, start)) != std::string::npos;) {
+  for (;;) {
+    size_t at = std::string::npos;
+    const std::pair<const char*, const char*>* found = nullptr;
+    for (const auto& placeholder : kPlaceholders) {
+      const size_t p = word.find(placeholder.first, start);
+      if (p < at) at = p, found = &placeholder;
+    }
+    if (!found) break;
     if (at > start) out += single_quoted(word.substr(start, at - start));
-    out += "\"${SLURM_ARRAY_TASK_ID}\"";
-    start = at + sizeof(kTaskPlaceholder) - 1;
+    out += found->second;
+    start = at + std::string(found->first).size();
   }
   if (start < word.size() || out.empty()) out += single_quoted(word.substr(start));
   return out;
+}
+
+int slurm_tasks(const SlurmJob& job) {
+  return (job.units + job.units_per_task - 1) / job.units_per_task;
 }
 
 std::string mapray_executable() {
@@ -103,9 +116,12 @@ std::string array_script(const SlurmJob& job, const SlurmOptions& options) {
   std::ostringstream out;
   out << "#!/bin/bash\n"
       << "# Written by mapray: task K of this array renders unit K of the job.\n"
-      << "#SBATCH --array=0-" << job.tasks - 1 << "\n"
+      << "#SBATCH --array=0-" << slurm_tasks(job) - 1 << "\n"
       << common_directives(job, options, "task-%a.log") << "#SBATCH --requeue\n"
       << "cd " << single_quoted(fs::current_path().string()) << " || exit 1\n"
+      << "first=$((SLURM_ARRAY_TASK_ID * " << job.units_per_task << "))\n"
+      << "end=$((first + " << job.units_per_task << " < " << job.units << " ? first + "
+      << job.units_per_task << " : " << job.units << "))\n"
       << command_line(job.task_command) << "\n"
       << "status=$?\n"
       << "# Bad input (2) fails again on every node; a run-time failure or a kill may not.\n"

@@ -22,12 +22,14 @@ struct SlurmOptions {
   int cpus_per_task = 1;    // and mapray's --threads in each task
 };
 
-// A word of a command line; `{task}` stands for the array task's index.
+// A word of a command line; `{task}` stands for the array task's index, `{first}` and `{end}`
+// for the units it runs, first .. end - 1 (units_per_task of them, fewer in the last task).
 struct SlurmJob {
   std::string name;                       // "render", "sweep", "compare"
   std::string dir;                        // scripts and logs go here (made when missing)
   std::string parts_dir;                  // emptied of .exr files on submission
-  int tasks = 0;                          // array tasks 0 .. tasks - 1
+  int units = 0;
+  int units_per_task = 1;                 // array tasks 0 .. ceil(units / units_per_task) - 1
   std::vector<std::string> task_command;  // absolute paths; `{task}` is the task index
   std::vector<std::string> merge_command;
 };
@@ -47,7 +49,10 @@ std::string merge_script(const SlurmJob& job, const SlurmOptions& options);
 // missing or refusing, with what it printed).
 SubmittedJob submit_slurm_job(const SlurmJob& job, const SlurmOptions& options);
 
-// A word quoted for the shell, with `{task}` left to expand to the task index.
+// The array's task count.
+int slurm_tasks(const SlurmJob& job);
+
+// A word quoted for the shell, with `{task}`, `{first}` and `{end}` left to expand.
 std::string shell_word(const std::string& word);
 
 // The running mapray's own path, for the scripts to run (the same build on every node).

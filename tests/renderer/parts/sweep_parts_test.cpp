@@ -66,8 +66,10 @@ TEST(SweepParts, UnitsMergeToTheOneProcessSweep) {
   ASSERT_EQ(sweep(kSweep + " -o " + (dir / "one").string(), dir / "one.log"), 0)
       << read(dir / "one.log");
   const fs::path units = dir / "units";
-  // In reverse order: a unit needs no other.
-  for (int unit = kUnits - 1; unit >= 0; --unit) {
+  // Units 4..6 in one process, then the others in reverse order: a unit needs no other.
+  ASSERT_EQ(sweep(kSweep + " -o " + units.string() + " --unit 4:7", dir / "unit.log"), 0)
+      << read(dir / "unit.log");
+  for (int unit = 3; unit >= 0; --unit) {
     ASSERT_EQ(sweep(kSweep + " -o " + units.string() + " --unit " + std::to_string(unit),
                     dir / "unit.log"),
               0)
@@ -136,7 +138,15 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
       << read(dir / "log");
   const std::string sweep_array = read(dir / "sweep/slurm/array.sh");
   EXPECT_NE(sweep_array.find("#SBATCH --array=0-6\n"), std::string::npos) << sweep_array;
-  EXPECT_NE(sweep_array.find("'--unit' \"${SLURM_ARRAY_TASK_ID}\""), std::string::npos);
+  EXPECT_NE(sweep_array.find("'--unit' \"${first}\"':'\"${end}\""), std::string::npos);
+  // Three units a task: tasks 0..2, the last running unit 6 alone.
+  ASSERT_EQ(sweep(kSweep + " -o " + (dir / "packed").string() + " --slurm --dry-run --units-per-task 3",
+                  dir / "log"),
+            0)
+      << read(dir / "log");
+  const std::string packed = read(dir / "packed/slurm/array.sh");
+  EXPECT_NE(packed.find("#SBATCH --array=0-2\n"), std::string::npos) << packed;
+  EXPECT_NE(packed.find("end=$((first + 3 < 7 ? first + 3 : 7))"), std::string::npos) << packed;
   EXPECT_NE(read(dir / "sweep/slurm/merge.sh").find("'--merge'"), std::string::npos);
 
   // Slurm's options need --slurm; a bad configuration is found before anything is written.
