@@ -114,10 +114,14 @@ std::string reference_part_path(const CompareOptions& options, int tile) {
 // A reference band's costs, for the report once merged.
 nlohmann::json reference_costs(const RenderResult& r) {
   nlohmann::json structures = nlohmann::json::array();
-  for (const auto& [name, s] : r.structures) structures.push_back({name, s.memory_bytes, s.build_s});
-  return {{"render_s", r.render_s},           {"build_s", r.build_s},
-          {"camera_rays", r.camera_rays},     {"shadow_rays", r.shadow_rays},
-          {"reflection_rays", r.reflection_rays}, {"structures", structures},
+  for (const auto& [name, s] : r.structures)
+    structures.push_back({name, s.memory_bytes, s.build_s});
+  return {{"render_s", r.render_s},
+          {"build_s", r.build_s},
+          {"camera_rays", r.camera_rays},
+          {"shadow_rays", r.shadow_rays},
+          {"reflection_rays", r.reflection_rays},
+          {"structures", structures},
           {"lights", r.light_names}};
 }
 
@@ -139,7 +143,8 @@ RenderResult reference_from(MergedFilm& merged, const SceneDesc& scene,
   }
   const nlohmann::json& first = merged.parts.front().extra;
   for (const nlohmann::json& s : first.at("structures"))
-    reference.structures[s.at(0).get<std::string>()] = {s.at(1).get<uint64_t>(), s.at(2).get<double>()};
+    reference.structures[s.at(0).get<std::string>()] = {s.at(1).get<uint64_t>(),
+                                                        s.at(2).get<double>()};
   reference.light_names = first.at("lights").get<std::vector<std::string>>();
   return reference;
 }

@@ -112,8 +112,7 @@ class Integrator {
   // Renders every sample of every pixel in rect; pixel(x, y) is where (x, y)'s channels go.
   // log, when given, receives every ray traced, in the batches traced.
   template <typename PixelOut>
-  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts,
-                   RayLog* log) const {
+  void render_rect(const PixelRect& rect, PixelOut&& pixel, RayCounts& counts, RayLog* log) const {
     for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
       for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
         const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
@@ -154,7 +153,8 @@ class Integrator {
   // One pixel (for tests). A wave of one ray is traced with rtcIntersect1, not as a packet, so
   // a pixel may differ from the frame's in the last bits where packets round differently.
   void render_pixel(int x, int y, float* out, RayCounts& counts, RayLog* log) const {
-    render_rect(PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
+    render_rect(
+        PixelRect{x, y, x + 1, y + 1}, [&](int, int) { return out; }, counts, log);
   }
 
   // Closest hit with its differential geometry; false on a miss. The footprint comes from diff
@@ -185,8 +185,7 @@ class Integrator {
   // (range is then every sample); with them, node_outs[i] receives its sums per range node and
   // outs[i] is scratch.
   void render_block(const glm::ivec2* pixels, int count, float* const* outs, SampleRange range,
-                    std::vector<PixelSums>* const* node_outs, RayCounts& counts,
-                    RayLog* log) const;
+                    std::vector<PixelSums>* const* node_outs, RayCounts& counts, RayLog* log) const;
   // The pixel's current chunk becomes a node (merged with its left sibling up the tree).
   void close_chunk(PixelAccumulator& pixel, int chunk) const;
   // The pixel's sums over `target` from its closed nodes.

@@ -130,8 +130,7 @@ PixelSums Integrator::node_sums(const PixelAccumulator& pixel, SampleNode target
   std::vector<SampleNode> closed;
   for (const PixelSums& node : pixel.nodes) closed.push_back(node.node);
   std::optional<PixelSums> sum = sum_sample_node<PixelSums>(
-      closed, scene_.render.spp, target, [&](size_t i) { return pixel.nodes[i]; },
-      add_pixel_sums);
+      closed, scene_.render.spp, target, [&](size_t i) { return pixel.nodes[i]; }, add_pixel_sums);
   // Every chunk of the range was closed, and a target is a node of the range.
   sum->node = target;
   return *sum;
@@ -356,8 +355,8 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
   }
 }
 
-void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin,
-                                    PixelAccumulator* sums, RayCounts& counts) const {
+void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin, PixelAccumulator* sums,
+                                    RayCounts& counts) const {
   const size_t lights = scene_.lights.size();
   // Sample-major, so every pixel receives its samples in order.
   for (size_t i = 0; i < wave.paths.size(); ++i) {

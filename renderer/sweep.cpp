@@ -21,9 +21,9 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/process.h"
 #include "renderer/core/text.h"
+#include "renderer/frame.h"
 #include "renderer/memory_budget.h"
 #include "renderer/metrics.h"
-#include "renderer/frame.h"
 #include "renderer/parts/part_file.h"
 
 #ifndef MAPRAY_TOOLS_DIR
@@ -141,7 +141,7 @@ struct Columns {
   std::vector<std::string> varied;   // the --vary paths
   std::vector<std::string> lights;   // the reference's
   std::vector<std::string> figures;  // "APPROXIMATION.COLUMN" of the base scene's approximations
-  bool mirrors = false;  // the error on mirror pixels (a scene with environment maps)
+  bool mirrors = false;              // the error on mirror pixels (a scene with environment maps)
 };
 
 // What a configuration's render gives its row besides its error against the reference.
@@ -219,7 +219,7 @@ struct SweepPlan {
 SweepPlan plan_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                      const std::vector<Vary>& varies, const SweepOptions& options) {
   const size_t count = count_configurations(varies);
-  SweepPlan plan{scene_path, load_scene(scene_path, overrides), {}, {}, {}, varies, options,
+  SweepPlan plan{scene_path,    load_scene(scene_path, overrides), {}, {}, {}, varies, options,
                  options.render};
   plan.reference_scene = to_reference(plan.base, options.reference_spp, options.only);
   check_region(options.region, plan.reference_scene.render.width,
@@ -251,7 +251,8 @@ std::string sweep_settings(const SweepPlan& plan) {
   out << "reference_spp=" << (o.reference_spp ? std::to_string(*o.reference_spp) : "scene")
       << "\nonly=" << o.only.value_or("") << "\nrepeats=" << o.repeats
       << "\nreference_row=" << o.reference_row << "\nregion=";
-  if (o.region) out << o.region->x0 << "," << o.region->y0 << "," << o.region->x1 << "," << o.region->y1;
+  if (o.region)
+    out << o.region->x0 << "," << o.region->y0 << "," << o.region->x1 << "," << o.region->y1;
   out << "\n";
   return out.str();
 }
@@ -300,8 +301,8 @@ std::pair<RenderResult, SweepRow> render_configuration(const SweepPlan& plan, si
   const SceneDesc& scene = plan.configurations.scenes[n];
   RenderOptions render = plan.render;
   render.light_queries = true;
-  render.progress_label = "config " + std::to_string(n + 1) + "/" +
-                          std::to_string(plan.configurations.scenes.size());
+  render.progress_label =
+      "config " + std::to_string(n + 1) + "/" + std::to_string(plan.configurations.scenes.size());
   RenderResult approx = render_scene(scene, render);
   const double time_s = best_time(scene, render, plan.options.repeats, approx);
   std::vector<std::string> settings;
@@ -465,12 +466,14 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
                       const std::vector<Vary>& varies, const SweepOptions& options) {
   const SweepPlan plan = plan_sweep(scene_path, overrides, varies, options);
   const int count = static_cast<int>(plan.configurations.scenes.size());
-  if (const auto& u = options.units; u && (u->first < 0 || u->end > count + 1 || u->first >= u->end))
+  if (const auto& u = options.units;
+      u && (u->first < 0 || u->end > count + 1 || u->first >= u->end))
     throw UsageError("--unit " + std::to_string(u->first) + ":" + std::to_string(u->end) +
                      ": this sweep has units 0 (the reference) to " + std::to_string(count));
   create_output_folder(options.out_dir);
   if (options.units) {
-    for (int unit = options.units->first; unit < options.units->end; ++unit) run_sweep_unit(plan, unit);
+    for (int unit = options.units->first; unit < options.units->end; ++unit)
+      run_sweep_unit(plan, unit);
     return SweepResult{};
   }
   const RenderResult reference = render_reference(plan);
@@ -485,8 +488,8 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
     const auto [approx, row] = render_configuration(plan, n);
     const Comparison comparison = compare_renders(approx, reference, options.region);
     write_csv_row(csv, columns, row, comparison);
-    log_configuration(options.log, n, size_t(count), describe(varies, plan.configurations.choices[n]),
-                      row, comparison);
+    log_configuration(options.log, n, size_t(count),
+                      describe(varies, plan.configurations.choices[n]), row, comparison);
   }
   if (options.reference_row) {
     write_csv_row(csv, columns, reference_row(plan, reference),
@@ -497,8 +500,8 @@ SweepResult run_sweep(const std::string& scene_path, const std::vector<Override>
 
 int check_sweep(const std::string& scene_path, const std::vector<Override>& overrides,
                 const std::vector<Vary>& varies, const SweepOptions& options) {
-  return static_cast<int>(plan_sweep(scene_path, overrides, varies, options)
-                              .configurations.scenes.size()) +
+  return static_cast<int>(
+             plan_sweep(scene_path, overrides, varies, options).configurations.scenes.size()) +
          1;
 }
 
@@ -521,7 +524,8 @@ namespace {
 
 SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostream* log) {
   const std::vector<std::string> paths = part_files_in((fs::path(out_dir) / "parts").string());
-  if (paths.empty()) throw UsageError("sweep --merge " + out_dir + ": no parts in " + out_dir + "/parts");
+  if (paths.empty())
+    throw UsageError("sweep --merge " + out_dir + ": no parts in " + out_dir + "/parts");
   const std::vector<PartHeader> headers = read_job_parts(paths, "sweep");
   std::map<int, size_t> units;  // unit -> part
   for (size_t p = 0; p < headers.size(); ++p) {
@@ -531,15 +535,16 @@ SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostr
   }
   const auto reference_part = units.find(0);
   if (reference_part == units.end())
-    throw UsageError("cannot merge " + out_dir + ": the reference (unit 0) is missing; nothing was written");
+    throw UsageError("cannot merge " + out_dir +
+                     ": the reference (unit 0) is missing; nothing was written");
   const PartHeader& ref = headers[reference_part->second];
   const int count = ref.extra.at("configurations").get<int>();
   std::string missing;
   for (int unit = 1; unit <= count; ++unit)
     if (!units.count(unit)) missing += (missing.empty() ? "" : ", ") + std::to_string(unit);
   if (!missing.empty())
-    throw UsageError("cannot merge " + out_dir + ": configuration units " + missing +
-                     " of " + std::to_string(count) + " are missing; nothing was written");
+    throw UsageError("cannot merge " + out_dir + ": configuration units " + missing + " of " +
+                     std::to_string(count) + " are missing; nothing was written");
   Columns columns;
   columns.varied = ref.extra.at("varied").get<std::vector<std::string>>();
   columns.lights = ref.extra.at("lights").get<std::vector<std::string>>();

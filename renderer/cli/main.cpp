@@ -134,7 +134,8 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   if (output.empty()) output = std::filesystem::path(scene_path).stem().string() + ".exr";
   if (part) {
     const RenderUnit& unit = *part;
-    if (!lod_png.empty()) throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
+    if (!lod_png.empty())
+      throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
     std::vector<Override> overrides = common.overrides();
     if (spp) overrides.push_back({"render.spp", std::to_string(*spp)});
     return run_render_unit(scene_path, output, overrides, unit, common);
@@ -196,13 +197,13 @@ struct Arguments {
   std::string frames, rebake;  // rebake empty: "partial"
   bool frame_reference = false;
   std::string homework_scenes = std::string(MAPRAY_SCENES_DIR) + "/shadows/homework";
-  std::string tile, samples;  // render --tile I/N, --samples A:B
-  int tiles = 0;              // render --slurm --tiles N
-  std::string unit;           // sweep --unit K or A:B
-  int units_per_task = 1;     // sweep --slurm --units-per-task P
-  std::string merge_dir;      // sweep --merge DIR
-  std::string reference_tile;  // compare --reference-tile I/N
-  bool compare_merge = false;  // compare --merge
+  std::string tile, samples;       // render --tile I/N, --samples A:B
+  int tiles = 0;                   // render --slurm --tiles N
+  std::string unit;                // sweep --unit K or A:B
+  int units_per_task = 1;          // sweep --slurm --units-per-task P
+  std::string merge_dir;           // sweep --merge DIR
+  std::string reference_tile;      // compare --reference-tile I/N
+  bool compare_merge = false;      // compare --merge
   std::vector<std::string> parts;  // merge PARTS...
   bool slurm = false;
   SlurmOptions slurm_options;
@@ -246,13 +247,15 @@ Commands add_commands(CLI::App& app, Arguments& a) {
       ->check(CLI::IsMember({"partial", "full", "none"}));
   c.render->add_flag("--frame-reference", a.frame_reference,
                      "With --frames, also render each frame's reference and report its error");
-  c.render->add_option("--tile", a.tile,
-                       "Render band I of N of the film's rows (whole 16-row tiles) as a part for "
-                       "`mapray merge`")
+  c.render
+      ->add_option("--tile", a.tile,
+                   "Render band I of N of the film's rows (whole 16-row tiles) as a part for "
+                   "`mapray merge`")
       ->type_name("I/N");
-  c.render->add_option("--samples", a.samples,
-                       "Render samples A..B-1 of every pixel as a part of their sums for `mapray "
-                       "merge` (A, B multiples of 16, or B the spp)")
+  c.render
+      ->add_option("--samples", a.samples,
+                   "Render samples A..B-1 of every pixel as a part of their sums for `mapray "
+                   "merge` (A, B multiples of 16, or B the spp)")
       ->type_name("A:B");
   c.render->add_option("--tiles", a.tiles, "With --slurm, split the film into N bands, a task each")
       ->check(CLI::Range(1, 100000));
@@ -280,14 +283,16 @@ Commands add_commands(CLI::App& app, Arguments& a) {
     command->add_option("--only", a.only,
                         "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
   }
-  c.compare->add_option("--reference-tile", a.reference_tile,
-                        "Render only band I of N of the reference, as OUT/parts/reference-I.exr "
-                        "for --merge")
+  c.compare
+      ->add_option("--reference-tile", a.reference_tile,
+                   "Render only band I of N of the reference, as OUT/parts/reference-I.exr "
+                   "for --merge")
       ->type_name("I/N");
   c.compare->add_flag("--merge", a.compare_merge,
                       "Take the reference from the parts in OUT/parts instead of rendering it");
-  c.compare->add_option("--tiles", a.tiles,
-                        "With --slurm, split the reference into N bands, a task each (default 1)")
+  c.compare
+      ->add_option("--tiles", a.tiles,
+                   "With --slurm, split the reference into N bands, a task each (default 1)")
       ->check(CLI::Range(1, 100000));
   add_slurm_options(*c.compare, a);
   c.compare->add_flag("--error-sources", a.error_sources,
@@ -299,15 +304,18 @@ Commands add_commands(CLI::App& app, Arguments& a) {
       ->add_option("--repeats", a.sweep_repeats,
                    "Time each configuration as the best of N renders (default 1)")
       ->check(CLI::Range(1, 100));
-  c.sweep->add_option("--unit", a.unit,
-                      "Run only unit K (0: the reference, K: configuration K), or units A..B-1, "
-                      "writing OUT/parts/unit-K.exr for --merge")
+  c.sweep
+      ->add_option("--unit", a.unit,
+                   "Run only unit K (0: the reference, K: configuration K), or units A..B-1, "
+                   "writing OUT/parts/unit-K.exr for --merge")
       ->type_name("K|A:B");
-  c.sweep->add_option("--units-per-task", a.units_per_task,
-                      "With --slurm, run P units one after another in each task (default 1)")
+  c.sweep
+      ->add_option("--units-per-task", a.units_per_task,
+                   "With --slurm, run P units one after another in each task (default 1)")
       ->check(CLI::Range(1, 100000));
-  c.sweep->add_option("--merge", a.merge_dir,
-                      "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
+  c.sweep
+      ->add_option("--merge", a.merge_dir,
+                   "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
       ->type_name("DIR");
   add_slurm_options(*c.sweep, a);
   a.common.add_to(*c.compare);
@@ -356,7 +364,8 @@ std::string absolute_path(const std::string& path) {
 std::vector<std::string> task_options(const Arguments& a) {
   std::vector<std::string> words;
   for (const std::string& set : a.common.sets) words.insert(words.end(), {"--set", set});
-  if (!a.common.max_memory.empty()) words.insert(words.end(), {"--max-memory", a.common.max_memory});
+  if (!a.common.max_memory.empty())
+    words.insert(words.end(), {"--max-memory", a.common.max_memory});
   words.insert(words.end(), {"--threads", std::to_string(a.slurm_options.cpus_per_task), "-q"});
   return words;
 }
@@ -390,12 +399,16 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   job.units = units;
   job.units_per_task = a.units_per_task;
   job.task_command = {mapray_executable(), "sweep", absolute_path(a.scene_path)};
-  for (const std::string& vary : a.varies) job.task_command.insert(job.task_command.end(), {"--vary", vary});
+  for (const std::string& vary : a.varies)
+    job.task_command.insert(job.task_command.end(), {"--vary", vary});
   job.task_command.insert(job.task_command.end(), {"-o", out, "--unit", "{first}:{end}"});
-  if (a.reference_spp) job.task_command.insert(job.task_command.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (a.reference_spp)
+    job.task_command.insert(job.task_command.end(),
+                            {"--reference-spp", std::to_string(*a.reference_spp)});
   if (!a.region.empty()) job.task_command.insert(job.task_command.end(), {"--region", a.region});
   if (a.only) job.task_command.insert(job.task_command.end(), {"--only", *a.only});
-  if (a.sweep_repeats != 1) job.task_command.insert(job.task_command.end(), {"--repeats", std::to_string(a.sweep_repeats)});
+  if (a.sweep_repeats != 1)
+    job.task_command.insert(job.task_command.end(), {"--repeats", std::to_string(a.sweep_repeats)});
   if (a.reference_row) job.task_command.push_back("--reference-row");
   const std::vector<std::string> passed = task_options(a);
   job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
@@ -419,7 +432,8 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
                       kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
   const std::string out = absolute_path(a.output);
   std::vector<std::string> shared;
-  if (a.reference_spp) shared.insert(shared.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (a.reference_spp)
+    shared.insert(shared.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
   if (a.only) shared.insert(shared.end(), {"--only", *a.only});
   const std::vector<std::string> passed = task_options(a);
   shared.insert(shared.end(), passed.begin(), passed.end());
@@ -428,11 +442,16 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
   job.dir = out + "/slurm";
   job.parts_dir = out + "/parts";
   job.units = tiles;
-  job.task_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
-                      "--reference-tile", "{task}/" + std::to_string(tiles)};
+  job.task_command = {mapray_executable(),
+                      "compare",
+                      absolute_path(a.scene_path),
+                      "-o",
+                      out,
+                      "--reference-tile",
+                      "{task}/" + std::to_string(tiles)};
   job.task_command.insert(job.task_command.end(), shared.begin(), shared.end());
-  job.merge_command = {mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out,
-                       "--merge"};
+  job.merge_command = {
+      mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out, "--merge"};
   if (!a.region.empty()) job.merge_command.insert(job.merge_command.end(), {"--region", a.region});
   if (a.error_sources) job.merge_command.push_back("--error-sources");
   job.merge_command.insert(job.merge_command.end(), shared.begin(), shared.end());
@@ -450,7 +469,9 @@ int run_compare_command(const Arguments& a) {
   options.render = a.common.render_options("compare");
   if (a.slurm) return submit_compare(a, options);
   refuse_slurm_options(a);
-  if (a.tiles) throw UsageError("--tiles N splits the reference for --slurm; one band is --reference-tile I/N");
+  if (a.tiles)
+    throw UsageError(
+        "--tiles N splits the reference for --slurm; one band is --reference-tile I/N");
   if (!a.reference_tile.empty() && a.compare_merge)
     throw UsageError("--reference-tile renders a part; --merge uses the parts");
   if (!a.reference_tile.empty()) {
@@ -462,7 +483,8 @@ int run_compare_command(const Arguments& a) {
   CompareResult result = run_compare(a.scene_path, a.common.overrides(), options);
   if (options.reference_tile) {
     if (!a.common.quiet)
-      std::printf("compare: reference tile %s -> %s/parts\n", a.reference_tile.c_str(), a.output.c_str());
+      std::printf("compare: reference tile %s -> %s/parts\n", a.reference_tile.c_str(),
+                  a.output.c_str());
     return 0;
   }
   if (!a.common.quiet) {
@@ -481,7 +503,8 @@ SweepOptions::Units parse_units(const std::string& text) {
   SweepOptions::Units units;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%d:%d%c", &units.first, &units.end, &tail) == 2) return units;
-  if (std::sscanf(text.c_str(), "%d%c", &units.first, &tail) == 1) return {units.first, units.first + 1};
+  if (std::sscanf(text.c_str(), "%d%c", &units.first, &tail) == 1)
+    return {units.first, units.first + 1};
   throw UsageError("--unit " + text + ": expected K or A:B (units A..B-1)");
 }
 
@@ -489,8 +512,11 @@ int run_sweep_command(const Arguments& a) {
   if (!a.merge_dir.empty()) {
     if (!a.scene_path.empty() || !a.varies.empty() || !a.output.empty() || a.slurm ||
         !a.unit.empty())
-      throw UsageError("sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what they are");
-    const SweepResult result = merge_sweep(a.merge_dir, a.common.threads, a.common.quiet ? nullptr : &std::cout);
+      throw UsageError(
+          "sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what "
+          "they are");
+    const SweepResult result =
+        merge_sweep(a.merge_dir, a.common.threads, a.common.quiet ? nullptr : &std::cout);
     if (!a.common.quiet)
       std::printf("sweep: merged %d configurations -> %s, %s\n", result.configurations,
                   result.csv_path.c_str(), result.plot_path.c_str());
@@ -517,7 +543,8 @@ int run_sweep_command(const Arguments& a) {
   if (!a.common.quiet) options.log = &std::cout;
   SweepResult result = run_sweep(a.scene_path, a.common.overrides(), parsed, options);
   if (options.units) {
-    if (!a.common.quiet) std::printf("sweep: unit %s -> %s/parts\n", a.unit.c_str(), a.output.c_str());
+    if (!a.common.quiet)
+      std::printf("sweep: unit %s -> %s/parts\n", a.unit.c_str(), a.output.c_str());
     return 0;
   }
   if (!a.common.quiet)
@@ -530,7 +557,8 @@ int run_sweep_command(const Arguments& a) {
 int submit_render(const Arguments& a) {
   if (a.tiles < 1) throw UsageError("render --slurm needs --tiles N, the number of tasks");
   if (!a.tile.empty() || !a.samples.empty() || !a.lod_png.empty())
-    throw UsageError("render --slurm --tiles N runs every tile; it takes no --tile, --samples or --lod-png");
+    throw UsageError(
+        "render --slurm --tiles N runs every tile; it takes no --tile, --samples or --lod-png");
   if (a.output.empty() || !is_supported_output(a.output))
     throw UsageError("render --slurm needs -o, an .exr or .png file for the merged image");
   std::vector<Override> overrides = a.common.overrides();
@@ -545,8 +573,13 @@ int submit_render(const Arguments& a) {
   job.dir = parts + "/slurm";
   job.parts_dir = parts;
   job.units = a.tiles;
-  job.task_command = {mapray_executable(), "render", absolute_path(a.scene_path), "--tile",
-                      "{task}/" + std::to_string(a.tiles), "-o", parts + "/tile-{task}.exr"};
+  job.task_command = {mapray_executable(),
+                      "render",
+                      absolute_path(a.scene_path),
+                      "--tile",
+                      "{task}/" + std::to_string(a.tiles),
+                      "-o",
+                      parts + "/tile-{task}.exr"};
   if (a.spp) job.task_command.insert(job.task_command.end(), {"--spp", std::to_string(*a.spp)});
   const std::vector<std::string> passed = task_options(a);
   job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
@@ -600,8 +633,9 @@ int run_frames_command(const Arguments& a) {
   if (!a.lod_png.empty())
     throw UsageError("--lod-png writes one frame's; it does not take --frames");
   if (!a.tile.empty() || !a.samples.empty() || a.tiles || a.slurm)
-    throw UsageError("--frames renders whole frames in one process; it takes no --tile, --samples, "
-                     "--tiles or --slurm");
+    throw UsageError(
+        "--frames renders whole frames in one process; it takes no --tile, --samples, "
+        "--tiles or --slurm");
   refuse_slurm_options(a);
   FramesOptions options;
   options.frames_file = a.frames;
@@ -648,7 +682,8 @@ int run_command(const Commands& c, const Arguments& a) {
         throw UsageError("--rebake and --frame-reference need --frames");
       if (a.slurm) return submit_render(a);
       refuse_slurm_options(a);
-      if (a.tiles) throw UsageError("--tiles N splits a render for --slurm; one band is --tile I/N");
+      if (a.tiles)
+        throw UsageError("--tiles N splits a render for --slurm; one band is --tile I/N");
       std::optional<RenderUnit> part;
       if (!a.tile.empty() || !a.samples.empty()) part.emplace();
       if (!a.tile.empty()) parse_tile(a.tile, "--tile", *part);

@@ -52,7 +52,8 @@ std::string job_id(const std::string& output) {
   std::string id;
   for (std::string line; std::getline(lines, line);) {
     line = trim(line);
-    if (const size_t semicolon = line.find(';'); semicolon != std::string::npos) line.resize(semicolon);
+    if (const size_t semicolon = line.find(';'); semicolon != std::string::npos)
+      line.resize(semicolon);
     if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos) id = line;
   }
   if (id.empty())
@@ -138,8 +139,8 @@ std::string merge_script(const SlurmJob& job, const SlurmOptions& options) {
   std::ostringstream out;
   out << "#!/bin/bash\n"
       << "# Written by mapray: merges the array's parts once every task has ended well.\n"
-      << common_directives(job, options, "merge.log")
-      << "cd " << single_quoted(fs::current_path().string()) << " || exit 1\n"
+      << common_directives(job, options, "merge.log") << "cd "
+      << single_quoted(fs::current_path().string()) << " || exit 1\n"
       << "exec " << command_line(job.merge_command) << "\n";
   return out.str();
 }
@@ -156,12 +157,13 @@ SubmittedJob submit_slurm_job(const SlurmJob& job, const SlurmOptions& options) 
   // An earlier job's parts would be merged with this one's (and refused).
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(job.parts_dir, error))
-    if (entry.is_regular_file() && entry.path().extension() == ".exr") fs::remove(entry.path(), error);
+    if (entry.is_regular_file() && entry.path().extension() == ".exr")
+      fs::remove(entry.path(), error);
   submitted.array_id = sbatch({"sbatch", "--parsable", submitted.array_script});
   try {
-    submitted.merge_id = sbatch({"sbatch", "--parsable", "--kill-on-invalid-dep=yes",
-                                 "--dependency=afterok:" + submitted.array_id,
-                                 submitted.merge_script});
+    submitted.merge_id =
+        sbatch({"sbatch", "--parsable", "--kill-on-invalid-dep=yes",
+                "--dependency=afterok:" + submitted.array_id, submitted.merge_script});
   } catch (const RuntimeFailure& e) {
     // An array nobody merges only costs the cluster: cancel it.
     const ProcessOutcome cancelled = run_process({"scancel", submitted.array_id});

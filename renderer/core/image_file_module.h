@@ -9,8 +9,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mapray::image_file {
@@ -33,7 +33,7 @@ struct WriteSpec {
   bool uint32 = false;                     // 32-bit unsigned samples (EXR)
   std::vector<std::string> channel_names;  // empty: the format's defaults
   int alpha_channel = -1, z_channel = -1;
-  std::string compression, date_time, color_space;  // empty: not set
+  std::string compression, date_time, color_space;              // empty: not set
   std::vector<std::pair<std::string, std::string>> attributes;  // string attributes to write
 };
 

@@ -54,5 +54,4 @@ ProcessOutcome run_process(const std::vector<std::string>& args) {
   return outcome;
 }
 
-
 }  // namespace mapray

@@ -59,7 +59,8 @@ std::string read_spec(const std::string& path, Spec& spec) {
   spec.channel_names = s.channelnames;
   spec.channel_names.resize(s.nchannels);
   for (const OIIO::ParamValue& p : s.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING && OIIO::Strutil::starts_with(p.name(), kAttributePrefix))
+    if (p.type() == OIIO::TypeDesc::STRING &&
+        OIIO::Strutil::starts_with(p.name(), kAttributePrefix))
       spec.attributes.emplace_back(p.name().string(), p.get_string());
   }
   return "";
@@ -88,7 +89,7 @@ std::string read_uint32_pixels(const std::string& path, const Spec& spec, uint32
   return read_as(path, spec, OIIO::TypeDesc::UINT32, pixels);
 }
 
-const Functions kFunctions = {kAbiVersion, sizeof(Spec), sizeof(WriteSpec), &write,
+const Functions kFunctions = {kAbiVersion, sizeof(Spec), sizeof(WriteSpec),  &write,
                               &read_spec,  &read_pixels, &read_uint32_pixels};
 
 }  // namespace

@@ -26,7 +26,8 @@ std::string Digest::hex() const {
 const std::string& build_digest() {
   static const std::string digest = [] {
     std::ifstream exe("/proc/self/exe", std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(exe)), std::istreambuf_iterator<char>());
+    const std::string bytes((std::istreambuf_iterator<char>(exe)),
+                            std::istreambuf_iterator<char>());
     // Without /proc the version alone tells builds apart.
     return Digest().add(kMaprayVersion).add(bytes).hex();
   }();

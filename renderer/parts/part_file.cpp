@@ -92,16 +92,17 @@ std::string header_problem(const PartHeader& h) {
     return "its tile is out of range";
   const RowBand rows = band_rows(h.render_unit.tile, h.render_unit.tiles, h.height);
   if (h.rows.y0 != rows.y0 || h.rows.y1 != rows.y1) return "its rows are not its tile's";
-  const std::vector<SampleNode> nodes =
-      h.render_unit.samples ? sample_range_nodes(*h.render_unit.samples, h.spp)
-                            : std::vector<SampleNode>{};
+  const std::vector<SampleNode> nodes = h.render_unit.samples
+                                            ? sample_range_nodes(*h.render_unit.samples, h.spp)
+                                            : std::vector<SampleNode>{};
   if (h.nodes != nodes) return "its sums' nodes are not its sample range's";
   return "";
 }
 
 // Why b cannot merge with a, or "".
 std::string mismatch(const PartHeader& a, const PartHeader& b) {
-  if (a.version != b.version) return "mapray versions differ (" + a.version + ", " + b.version + ")";
+  if (a.version != b.version)
+    return "mapray versions differ (" + a.version + ", " + b.version + ")";
   if (a.build != b.build) return "they come from different builds of mapray";
   if (a.kind != b.kind) return "one is a " + a.kind + " part, the other a " + b.kind + " part";
   if (a.job != b.job)
@@ -239,8 +240,7 @@ PartHeader read_part_header(const std::string& path) {
       throw UsageError(path + ": its part description cannot be read (" + e.what() + ")");
     }
   }
-  throw UsageError(path + ": not a mapray part (no " + std::string(kPartAttribute) +
-                   " attribute)");
+  throw UsageError(path + ": not a mapray part (no " + std::string(kPartAttribute) + " attribute)");
 }
 
 std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
@@ -313,8 +313,8 @@ MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::st
     const bool whole = std::any_of(parts.begin(), parts.end(),
                                    [](const PartHeader* h) { return !h->render_unit.samples; });
     if (whole && parts.size() > 1)
-      throw UsageError("more than one part for " + parts[0]->unit + " (" +
-                       paths[found->second[0]] + ", " + paths[found->second[1]] + ")");
+      throw UsageError("more than one part for " + parts[0]->unit + " (" + paths[found->second[0]] +
+                       ", " + paths[found->second[1]] + ")");
     if (whole) continue;
     for (const std::string& range : missing_samples(parts, first.spp))
       missing.push_back(tile_text(tile) + range);
@@ -322,8 +322,8 @@ MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::st
   if (!missing.empty()) {
     std::string list;
     for (const std::string& unit : missing) list += (list.empty() ? "" : ", ") + unit;
-    throw UsageError("cannot merge: " + std::to_string(missing.size()) +
-                     " units are missing (" + list + "); nothing was written");
+    throw UsageError("cannot merge: " + std::to_string(missing.size()) + " units are missing (" +
+                     list + "); nothing was written");
   }
   Image film(first.width, first.height, first.channels);
   for (const auto& [tile, indices] : bands) {

@@ -18,8 +18,8 @@ int tile_rows(int height) {
 void parse_tile(const std::string& text, const std::string& option, RenderUnit& unit) {
   int index = 0, count = 0;
   char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 ||
-      index < 0 || index >= count)
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 || index < 0 ||
+      index >= count)
     throw UsageError(option + " " + text + ": expected I/N with 0 <= I < N");
   unit.tile = index;
   unit.tiles = count;
@@ -61,8 +61,8 @@ std::string unit_name(const RenderUnit& unit) {
   if (unit.tiles > 1) name = "tile " + std::to_string(unit.tile) + "/" + std::to_string(unit.tiles);
   if (unit.samples) {
     if (!name.empty()) name += " ";
-    name += "samples " + std::to_string(unit.samples->begin) + ":" +
-            std::to_string(unit.samples->end);
+    name +=
+        "samples " + std::to_string(unit.samples->begin) + ":" + std::to_string(unit.samples->end);
   }
   return name.empty() ? "whole" : name;
 }

@@ -97,7 +97,8 @@ TEST(RenderParts, APartSaysWhatItIs) {
   EXPECT_EQ(header.rows.y0, 32);
   EXPECT_EQ(header.rows.y1, 36);
   EXPECT_EQ(header.spp, 40);
-  EXPECT_EQ(header.nodes, (std::vector<SampleNode>{{0, 1}, {1, 1}}));  // chunk 1, chunks 2-3 cut at 2
+  EXPECT_EQ(header.nodes,
+            (std::vector<SampleNode>{{0, 1}, {1, 1}}));  // chunk 1, chunks 2-3 cut at 2
   EXPECT_EQ(header.version, "mapray 0.1");
   EXPECT_EQ(header.job.size(), 16u);
 }
@@ -181,7 +182,8 @@ TEST(RenderParts, MergeRefusesDamagedDescriptions) {
     EXPECT_FALSE(fs::exists(out)) << key;
   }
   // Sums whose nodes are not their range's: a chunk left out, or another range's nodes.
-  for (const nlohmann::json& nodes : {nlohmann::json{{0, 1}, {0, 3}}, nlohmann::json{{1, 0}, {1, 1}}}) {
+  for (const nlohmann::json& nodes :
+       {nlohmann::json{{0, 1}, {0, 3}}, nlohmann::json{{1, 0}, {1, 1}}}) {
     const fs::path bad = edited(s1, "nodes", nodes, dir / "bad.exr");
     EXPECT_EQ(merge({s0, bad}, out), 2) << nodes;
     EXPECT_FALSE(fs::exists(out));

@@ -21,7 +21,7 @@ float chunk_value(int chunk) {
 float node_value(SampleNode node, int spp) {
   std::vector<SampleNode> leaves;
   const SampleRange samples = node_samples(node, spp);
-  for (int c = samples.begin / kSampleChunk; c < sample_chunk_count(samples.end) ; ++c)
+  for (int c = samples.begin / kSampleChunk; c < sample_chunk_count(samples.end); ++c)
     leaves.push_back({0, c});
   return *sum_sample_node<float>(
       leaves, spp, node, [&](size_t i) { return chunk_value(leaves[i].index); },

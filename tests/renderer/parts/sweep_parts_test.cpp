@@ -51,14 +51,14 @@ std::string without_times(const std::string& csv) {
 }
 
 const std::string kBias = (test::source_dir() / "scenes/shadows/bias.toml").string();
-const std::string kSweep = " --reference-spp 1 --set render.resolution=[64,48] --threads 2 -q"
-                           " --vary lights.key.shadow.constant_bias=0,0.01,0.1"
-                           " --vary lights.key.shadow.resolution=256,512 --reference-row";
+const std::string kSweep =
+    " --reference-spp 1 --set render.resolution=[64,48] --threads 2 -q"
+    " --vary lights.key.shadow.constant_bias=0,0.01,0.1"
+    " --vary lights.key.shadow.resolution=256,512 --reference-row";
 constexpr int kUnits = 1 + 3 * 2;
 
 int sweep(const std::string& args, const fs::path& log) {
-  return test::run_command(kExe + " sweep " + kBias + " " + args + " > " + log.string() +
-                           " 2>&1");
+  return test::run_command(kExe + " sweep " + kBias + " " + args + " > " + log.string() + " 2>&1");
 }
 
 TEST(SweepParts, UnitsMergeToTheOneProcessSweep) {
@@ -93,8 +93,8 @@ TEST(SweepParts, MergeRefusesMissingUnitsAndOtherSweeps) {
     ASSERT_EQ(sweep(kSweep + " -o " + units.string() + " --unit " + std::to_string(unit),
                     dir / "unit.log"),
               0);
-  const std::string merge = kExe + " sweep --merge " + units.string() + " > " +
-                            (dir / "merge.log").string() + " 2>&1";
+  const std::string merge =
+      kExe + " sweep --merge " + units.string() + " > " + (dir / "merge.log").string() + " 2>&1";
   EXPECT_EQ(test::run_command(merge), 2);
   EXPECT_NE(read(dir / "merge.log").find("units 3 of 6 are missing"), std::string::npos)
       << read(dir / "merge.log");
@@ -132,17 +132,17 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
       << merge;
   EXPECT_FALSE(fs::exists(out));
 
-  ASSERT_EQ(sweep(kSweep + " -o " + (dir / "sweep").string() + " --slurm --dry-run",
-                  dir / "log"),
+  ASSERT_EQ(sweep(kSweep + " -o " + (dir / "sweep").string() + " --slurm --dry-run", dir / "log"),
             0)
       << read(dir / "log");
   const std::string sweep_array = read(dir / "sweep/slurm/array.sh");
   EXPECT_NE(sweep_array.find("#SBATCH --array=0-6\n"), std::string::npos) << sweep_array;
   EXPECT_NE(sweep_array.find("'--unit' \"${first}\"':'\"${end}\""), std::string::npos);
   // Three units a task: tasks 0..2, the last running unit 6 alone.
-  ASSERT_EQ(sweep(kSweep + " -o " + (dir / "packed").string() + " --slurm --dry-run --units-per-task 3",
-                  dir / "log"),
-            0)
+  ASSERT_EQ(
+      sweep(kSweep + " -o " + (dir / "packed").string() + " --slurm --dry-run --units-per-task 3",
+            dir / "log"),
+      0)
       << read(dir / "log");
   const std::string packed = read(dir / "packed/slurm/array.sh");
   EXPECT_NE(packed.find("#SBATCH --array=0-2\n"), std::string::npos) << packed;
