@@ -22,6 +22,9 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Part files (renderer/parts/part_exr.cpp) are EXRs written with OpenEXR alone: its ten
+# libraries load in milliseconds, where the image-file module's take a third of a second.
+find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # OpenSubdiv's CMake config names a static libosdCPU.a that Debian does not ship: find the
 # shared library and the headers instead.
@@ -104,6 +107,8 @@ mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp
                 renderer/cluster/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+# Only renderer/parts/part_exr.cpp includes OpenEXR.
+target_link_libraries(mapray_renderer PRIVATE OpenEXR::OpenEXR)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.
 target_compile_definitions(mapray_renderer PRIVATE
                            MAPRAY_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev            # ray traversal (Embree 3)
   libopenimageio-dev       # image textures, EXR/PNG output
+  libopenexr-dev           # part files of split jobs (renderer/parts/part_exr.cpp)
   libosd-dev               # OpenSubdiv (displacement issues)
   libopenvdb-dev libboost-iostreams-dev   # solid textures in VDB grids
   libglm-dev libtbb-dev

@@ -670,12 +670,22 @@ int run_bench_command(const Arguments& a) {
   return 0;
 }
 
+// Whether the command may write images (bake writes captured environment maps): a missing
+// image-file module is then found before the work, not after it. Bench writes none; a part, a
+// sweep's unit or its merged CSV neither (parts are OpenEXR's alone, part_exr.h), so a cluster
+// task does not load OpenImageIO unless its scene reads an image.
+bool writes_images(const Commands& c, const Arguments& a) {
+  if (*c.bench) return false;
+  if (*c.render) return a.slurm || !a.frames.empty() || (a.tile.empty() && a.samples.empty());
+  if (*c.sweep) return a.slurm || (a.unit.empty() && a.merge_dir.empty());
+  if (*c.compare) return a.slurm || a.reference_tile.empty();
+  return true;
+}
+
 // Runs the parsed command; typed errors become messages and exit codes.
 int run_command(const Commands& c, const Arguments& a) {
   try {
-    // Every command but bench may write images (bake writes captured environment maps): a
-    // missing image-file module is found before the work, not after it.
-    if (!*c.bench) image_file::module();
+    if (writes_images(c, a)) image_file::module();
     if (*c.render && !a.frames.empty()) return run_frames_command(a);
     if (*c.render) {
       if (!a.rebake.empty() || a.frame_reference)

@@ -116,8 +116,7 @@ bool is_supported_output(const std::string& path) {
   return ext == ".exr" || ext == ".png";
 }
 
-void write_image(const Image& image, const std::string& path, const ImageAttributes& attributes,
-                 bool compressed) {
+void write_image(const Image& image, const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".exr" && ext != ".png") {
     throw IoError(path, "unsupported image extension '" + ext + "' (expected .exr or .png)");
@@ -135,14 +134,12 @@ void write_image(const Image& image, const std::string& path, const ImageAttribu
     // (and "Z" depth), otherwise an AOV such as "coverage" would be treated as alpha.
     spec.alpha_channel = image.channel_index("A");
     spec.z_channel = image.channel_index("Z");
-    spec.compression = compressed ? "zip" : "none";
+    spec.compression = "zip";
     // OpenImageIO stamps the time of writing when no date is given (it cannot be left out).
     spec.date_time = kExrDateTime;
-    spec.attributes = attributes;
     write_through_temp(path, spec, image.data().data());
     return;
   }
-  if (!attributes.empty()) throw IoError(path, "only an .exr file keeps attributes");
   // PNG: the first three channels; a one- or two-channel image is written as grey.
   const int w = image.width(), h = image.height();
   const int c = image.channels();
@@ -230,52 +227,6 @@ Image read_image(const std::string& path, bool* float_samples) {
   report_library_output(capture, path);
   if (float_samples) *float_samples = spec.float_samples;
   return image;
-}
-
-void write_word_image(const WordImage& image, const std::string& path,
-                      const ImageAttributes& attributes) {
-  if (lower_extension(path) != ".exr") throw IoError(path, "32-bit word images must be .exr");
-  const size_t channels = image.channel_names.size();
-  if (image.width <= 0 || image.height <= 0 || channels == 0 ||
-      image.words.size() != size_t(image.width) * size_t(image.height) * channels)
-    throw IoError(path, "cannot write an empty or inconsistent word image");
-  image_file::WriteSpec spec;
-  spec.width = image.width;
-  spec.height = image.height;
-  spec.channels = static_cast<int>(channels);
-  spec.channel_names = image.channel_names;
-  spec.uint32 = true;
-  spec.compression = "none";
-  spec.date_time = kExrDateTime;
-  spec.attributes = attributes;
-  write_through_temp(path, spec, image.words.data());
-}
-
-WordImage read_word_image(const std::string& path) {
-  require_image_file(path);
-  StderrCapture capture;
-  const image_file::Spec spec = read_spec(path);
-  const uint64_t words = uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.channels);
-  if (spec.deep || spec.depth > 1 || words == 0 || words > kMaxReadFloats)
-    throw IoError(path, "not a flat image of a readable size");
-  WordImage image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channel_names = spec.channel_names;
-  image.words.resize(words);
-  const std::string failure =
-      image_file::module().read_uint32_pixels(path, spec, image.words.data());
-  if (!failure.empty()) throw IoError(path, one_line(failure, "read failed"));
-  report_library_output(capture, path);
-  return image;
-}
-
-ImageAttributes read_image_attributes(const std::string& path) {
-  require_image_file(path);
-  StderrCapture capture;
-  const image_file::Spec spec = read_spec(path);
-  report_library_output(capture, path);
-  return spec.attributes;
 }
 
 Image read_linear_rgb(const std::string& path) {

@@ -2,9 +2,7 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace mapray {
@@ -53,12 +51,7 @@ float linear_to_srgb(float v);
 // so a failed write leaves no partial file. Throws IoError.
 // Two writes of one image are byte-identical files: an EXR's date (OpenImageIO's `DateTime`,
 // the EXR attribute `capDate`, which would otherwise be the time of writing) is kExrDateTime.
-// `attributes` (EXR only) are string attributes; their names must start with "mapray".
-// An EXR is zip-compressed unless `compressed` is false (a part, read once and soon: reading
-// it is then a copy, not a decompression).
-using ImageAttributes = std::vector<std::pair<std::string, std::string>>;
-void write_image(const Image& image, const std::string& path,
-                 const ImageAttributes& attributes = {}, bool compressed = true);
+void write_image(const Image& image, const std::string& path);
 inline constexpr char kExrDateTime[] = "1970:01:01 00:00:00";
 
 // Writes 8-bit RGB pixels that are already display-encoded (heatmaps, charts) as PNG.
@@ -69,21 +62,6 @@ void write_png_rgb8(const std::string& path, int width, int height,
 // given, receives whether the file stores floating-point samples (EXR, HDR, float TIFF): those
 // are linear by convention, integer samples display-encoded (sRGB).
 Image read_image(const std::string& path, bool* float_samples = nullptr);
-
-// 32-bit unsigned words per pixel and channel, stored exactly in an uncompressed EXR (a
-// part's sums, which zip barely shrinks).
-struct WordImage {
-  int width = 0, height = 0;
-  std::vector<std::string> channel_names;
-  std::vector<uint32_t> words;  // row by row, channel_names.size() per pixel
-};
-void write_word_image(const WordImage& image, const std::string& path,
-                      const ImageAttributes& attributes);
-// Throws IoError naming the path, also when the file does not hold 32-bit unsigned samples.
-WordImage read_word_image(const std::string& path);
-
-// The string attributes of an image file whose names start with "mapray". Throws IoError.
-ImageAttributes read_image_attributes(const std::string& path);
 
 // An image file's size as its header states it, without reading the pixels. Throws IoError.
 struct ImageHeader {

@@ -8,9 +8,7 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace mapray::image_file {
@@ -20,21 +18,14 @@ struct Spec {
   bool deep = false;
   bool float_samples = false;  // EXR, HDR, float TIFF: linear by convention
   std::vector<std::string> channel_names;
-  // The file's string attributes whose names start with kAttributePrefix.
-  std::vector<std::pair<std::string, std::string>> attributes;
 };
-
-// Attributes mapray writes and reads back (a part's description) start with this.
-inline constexpr const char* kAttributePrefix = "mapray";
 
 struct WriteSpec {
   int width = 0, height = 0, channels = 0;
   bool uint8 = false;                      // else 32-bit float samples
-  bool uint32 = false;                     // 32-bit unsigned samples (EXR)
   std::vector<std::string> channel_names;  // empty: the format's defaults
   int alpha_channel = -1, z_channel = -1;
-  std::string compression, date_time, color_space;              // empty: not set
-  std::vector<std::pair<std::string, std::string>> attributes;  // string attributes to write
+  std::string compression, date_time, color_space;  // empty: not set
 };
 
 // Each returns "" on success, else what failed with the library's message.
@@ -46,11 +37,9 @@ struct Functions {
   std::string (*read_spec)(const std::string& path, Spec& spec);
   // Every channel as floats into pixels (spec's width x height x channels).
   std::string (*read_pixels)(const std::string& path, const Spec& spec, float* pixels);
-  // Every channel as 32-bit unsigned integers, as stored (a uint32 file).
-  std::string (*read_uint32_pixels)(const std::string& path, const Spec& spec, uint32_t* pixels);
 };
 
-inline constexpr int kAbiVersion = 2;
+inline constexpr int kAbiVersion = 1;
 inline constexpr const char* kEntryPoint = "mapray_image_file_functions";
 
 // The module's functions, loaded on first use; throws RuntimeFailure when it cannot be loaded.

@@ -1,7 +1,6 @@
 // The image-file module (image_file_module.h): the only code that links OpenImageIO. Built as
 // libmapray_image_io.so and opened by mapray on its first image read or write.
 #include <OpenImageIO/imageio.h>
-#include <OpenImageIO/strutil.h>
 
 #include "renderer/core/image_file_module.h"
 
@@ -14,9 +13,7 @@ std::string message_or(const std::string& message, const char* fallback) {
 }
 
 std::string write(const std::string& path, const WriteSpec& spec, const void* pixels) {
-  const OIIO::TypeDesc format = spec.uint8    ? OIIO::TypeDesc::UINT8
-                                : spec.uint32 ? OIIO::TypeDesc::UINT32
-                                              : OIIO::TypeDesc::FLOAT;
+  const OIIO::TypeDesc format = spec.uint8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   OIIO::ImageSpec oiio_spec(spec.width, spec.height, spec.channels, format);
   if (!spec.channel_names.empty()) oiio_spec.channelnames = spec.channel_names;
   oiio_spec.alpha_channel = spec.alpha_channel;
@@ -24,7 +21,6 @@ std::string write(const std::string& path, const WriteSpec& spec, const void* pi
   if (!spec.compression.empty()) oiio_spec.attribute("compression", spec.compression);
   if (!spec.date_time.empty()) oiio_spec.attribute("DateTime", spec.date_time);
   if (!spec.color_space.empty()) oiio_spec.attribute("oiio:ColorSpace", spec.color_space);
-  for (const auto& [name, value] : spec.attributes) oiio_spec.attribute(name, value);
   auto out = OIIO::ImageOutput::create(path);
   if (!out)
     return "cannot create an image writer: " + message_or(OIIO::geterror(), "unknown format");
@@ -58,39 +54,23 @@ std::string read_spec(const std::string& path, Spec& spec) {
   spec.float_samples = s.format.is_floating_point();
   spec.channel_names = s.channelnames;
   spec.channel_names.resize(s.nchannels);
-  for (const OIIO::ParamValue& p : s.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING &&
-        OIIO::Strutil::starts_with(p.name(), kAttributePrefix))
-      spec.attributes.emplace_back(p.name().string(), p.get_string());
-  }
   return "";
 }
 
-std::string read_as(const std::string& path, const Spec& spec, OIIO::TypeDesc format,
-                    void* pixels) {
+std::string read_pixels(const std::string& path, const Spec& spec, float* pixels) {
   auto in = open_input(path);
   if (!in) return message_or(OIIO::geterror(), "cannot open as an image");
   const OIIO::ImageSpec& s = in->spec();
   if (s.width != spec.width || s.height != spec.height || s.nchannels != spec.channels)
     return "the file changed while it was read";
-  if (format == OIIO::TypeDesc::UINT32 && s.format != OIIO::TypeDesc::UINT32)
-    return "the file does not hold 32-bit unsigned samples";
-  if (!in->read_image(0, 0, 0, s.nchannels, format, pixels))
+  if (!in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, pixels))
     return "cannot read pixels: " + message_or(in->geterror(), "read failed");
   in->close();
   return "";
 }
 
-std::string read_pixels(const std::string& path, const Spec& spec, float* pixels) {
-  return read_as(path, spec, OIIO::TypeDesc::FLOAT, pixels);
-}
-
-std::string read_uint32_pixels(const std::string& path, const Spec& spec, uint32_t* pixels) {
-  return read_as(path, spec, OIIO::TypeDesc::UINT32, pixels);
-}
-
-const Functions kFunctions = {kAbiVersion, sizeof(Spec), sizeof(WriteSpec),  &write,
-                              &read_spec,  &read_pixels, &read_uint32_pixels};
+const Functions kFunctions = {kAbiVersion, sizeof(Spec), sizeof(WriteSpec),
+                              &write,      &read_spec,   &read_pixels};
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/integrator.h"
 #include "renderer/parts/digest.h"
+#include "renderer/parts/part_exr.h"
 
 namespace mapray {
 
@@ -123,7 +124,7 @@ void merge_band_samples(const std::vector<const PartHeader*>& parts,
   std::vector<SampleNode> nodes;
   std::vector<std::pair<size_t, size_t>> where;  // per node: part, node within part
   for (size_t p = 0; p < parts.size(); ++p) {
-    words.push_back(read_word_image(paths[p]));
+    words.push_back(read_part_words(paths[p]));
     const size_t expected = parts[p]->nodes.size() * pixel_sums_words(channels);
     if (words.back().channel_names.size() != expected || words.back().width != first.width ||
         words.back().height != first.rows.y1 - first.rows.y0)
@@ -211,9 +212,9 @@ PartHeader render_part_header(const std::string& kind, const SceneDesc& scene,
 }
 
 void write_part(const PartHeader& header, const RenderResult& result, const std::string& path) {
-  const ImageAttributes attributes = {{kPartAttribute, header_json(header).dump()}};
+  const std::string description = header_json(header).dump();
   if (header.nodes.empty()) {
-    write_image(result.film, path, attributes, /*compressed=*/false);
+    write_part_floats(result.film, path, kPartAttribute, description);
     return;
   }
   const size_t per_node = pixel_sums_words(header.channels.size());
@@ -227,20 +228,19 @@ void write_part(const PartHeader& header, const RenderResult& result, const std:
     image.channel_names.push_back(name);
   }
   image.words = result.sum_words;
-  write_word_image(image, path, attributes);
+  write_part_words(image, path, kPartAttribute, description);
 }
 
 PartHeader read_part_header(const std::string& path) {
-  const ImageAttributes attributes = read_image_attributes(path);
-  for (const auto& [name, value] : attributes) {
-    if (name != kPartAttribute) continue;
-    try {
-      return parse_header(value);
-    } catch (const std::exception& e) {
-      throw UsageError(path + ": its part description cannot be read (" + e.what() + ")");
-    }
+  const std::string description = read_part_attribute(path, kPartAttribute);
+  if (description.empty())
+    throw UsageError(path + ": not a mapray part (no " + std::string(kPartAttribute) +
+                     " attribute)");
+  try {
+    return parse_header(description);
+  } catch (const std::exception& e) {
+    throw UsageError(path + ": its part description cannot be read (" + e.what() + ")");
   }
-  throw UsageError(path + ": not a mapray part (no " + std::string(kPartAttribute) + " attribute)");
 }
 
 std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
@@ -261,7 +261,7 @@ std::vector<PartHeader> read_job_parts(const std::vector<std::string>& paths,
 }
 
 Image read_part_film(const PartHeader& header, const std::string& path) {
-  const Image film = read_image(path);
+  const Image film = read_part_floats(path);
   const int rows = header.rows.y1 - header.rows.y0;
   std::vector<std::string> stored = film.channel_names(), expected = header.channels;
   std::sort(stored.begin(), stored.end());

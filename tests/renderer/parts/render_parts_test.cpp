@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "renderer/core/image.h"
+#include "renderer/parts/part_exr.h"
 #include "renderer/parts/part_file.h"
 #include "tests/test_util.h"
 
@@ -142,15 +143,12 @@ TEST(RenderParts, MergeRefusesPartsThatDoNotBelongTogether) {
 // A copy of `part` whose description has `key` set to `value` (JSON).
 fs::path edited(const fs::path& part, const std::string& key, const nlohmann::json& value,
                 const fs::path& out) {
-  nlohmann::json header;
-  for (const auto& [name, text] : read_image_attributes(part.string()))
-    if (name == kPartAttribute) header = nlohmann::json::parse(text);
+  nlohmann::json header = nlohmann::json::parse(read_part_attribute(part.string(), kPartAttribute));
   header[key] = value;
   if (header.at("nodes").empty()) {
-    write_image(read_image(part.string()), out.string(), {{kPartAttribute, header.dump()}});
+    write_part_floats(read_part_floats(part.string()), out.string(), kPartAttribute, header.dump());
   } else {
-    write_word_image(read_word_image(part.string()), out.string(),
-                     {{kPartAttribute, header.dump()}});
+    write_part_words(read_part_words(part.string()), out.string(), kPartAttribute, header.dump());
   }
   return out;
 }
@@ -188,6 +186,49 @@ TEST(RenderParts, MergeRefusesDamagedDescriptions) {
     EXPECT_EQ(merge({s0, bad}, out), 2) << nodes;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+// A copy of the file's first `bytes` bytes: what a full disk or a lost node leaves.
+fs::path truncated(const fs::path& part, size_t bytes, const fs::path& out) {
+  std::string text = read(part);
+  text.resize(std::min(bytes, text.size()));
+  std::ofstream(out, std::ios::binary) << text;
+  return out;
+}
+
+TEST(RenderParts, MergeRefusesFilesThatAreNotWholeParts) {
+  const fs::path dir = test::temp_dir("render-parts-files");
+  const std::string s = scene("envmap/mirror-balls.toml");
+  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", t2 = dir / "t2.exr";
+  const fs::path s0 = dir / "s0.exr", s1 = dir / "s1.exr";
+  ASSERT_EQ(render(s, "--tile 0/3", t0), 0);
+  ASSERT_EQ(render(s, "--tile 1/3", t1), 0);
+  ASSERT_EQ(render(s, "--tile 2/3", t2), 0);
+  ASSERT_EQ(render(s, "--samples 0:16", s0), 0);
+  ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
+  ASSERT_EQ(render(s, "", dir / "plain.png"), 0);
+  const fs::path out = dir / "out.exr";
+  const size_t size = fs::file_size(t1);
+  const std::vector<std::pair<std::string, fs::path>> bad_bands = {
+      {"header cut", truncated(t1, 200, dir / "cut-header.exr")},
+      {"pixels cut", truncated(t1, size - size / 3, dir / "cut-pixels.exr")},
+      {"a PNG", fs::copy_file(dir / "plain.png", dir / "png.exr") ? dir / "png.exr" : ""}};
+  for (const auto& [what, bad] : bad_bands) {
+    EXPECT_EQ(merge({t0, bad, t2}, out), 2) << what;
+    EXPECT_NE(read(out.string() + ".err").find(bad.filename().string()), std::string::npos)
+        << what << ": " << read(out.string() + ".err");
+    EXPECT_FALSE(fs::exists(out)) << what;
+  }
+  // A sample range's sums are words: a film's floats in their place are refused.
+  const nlohmann::json header =
+      nlohmann::json::parse(read_part_attribute(s1.string(), kPartAttribute));
+  WordImage sums = read_part_words(s1.string());
+  Image floats(sums.width, sums.height, sums.channel_names);
+  write_part_floats(floats, (dir / "floats.exr").string(), kPartAttribute, header.dump());
+  EXPECT_EQ(merge({s0, dir / "floats.exr"}, out), 2);
+  EXPECT_NE(read(out.string() + ".err").find("floats.exr"), std::string::npos)
+      << read(out.string() + ".err");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
