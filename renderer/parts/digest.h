@@ -20,7 +20,8 @@ class Digest {
   uint64_t state_ = 14695981039346656037ull;
 };
 
-// The running executable's bytes, digested once: parts from different builds never merge.
+// The running executable's identity, digested once: its linker build ID (a hash of the linked
+// output), else its bytes. Parts from different builds never merge.
 const std::string& build_digest();
 
 }  // namespace mapray

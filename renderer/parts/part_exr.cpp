@@ -17,8 +17,8 @@ namespace mapray {
 
 namespace {
 
-// A part is a film or a band of one, of at most a few thousand words per pixel: a header that
-// claims more is damaged, and is refused before anything is allocated.
+// The most samples a part may hold (8 GiB; a 1080p band's sums at 4096 spp are 2.3 GiB): a
+// header that claims more is refused before anything is allocated.
 constexpr uint64_t kMaxPartSamples = uint64_t(1) << 31;
 
 template <typename Sample>
@@ -75,8 +75,12 @@ void read_part(const std::string& path, Imf::PixelType type, int& width, int& he
       channels.push_back(c.name());
     }
     const uint64_t count = uint64_t(width) * uint64_t(height) * channels.size();
-    if (window.min.x != 0 || window.min.y != 0 || count == 0 || count > kMaxPartSamples)
-      throw UsageError(path + ": its pixels are not a part's (window or size)");
+    if (window.min.x != 0 || window.min.y != 0 || count == 0)
+      throw UsageError(path + ": its pixels are not a part's (its data window)");
+    if (count > kMaxPartSamples)
+      throw UsageError(path + ": " + std::to_string(count) +
+                       " samples, more than a part may hold (" + std::to_string(kMaxPartSamples) +
+                       "): split the film into more tiles");
     samples.assign(count, Sample{});
     Imf::FrameBuffer frame;
     const size_t pixel_bytes = sizeof(Sample) * channels.size();

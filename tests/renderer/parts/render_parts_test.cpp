@@ -153,7 +153,15 @@ fs::path edited(const fs::path& part, const std::string& key, const nlohmann::js
   return out;
 }
 
-TEST(RenderParts, MergeRefusesDamagedDescriptions) {
+// A copy of the file's first `bytes` bytes: what a full disk or a lost node leaves.
+fs::path truncated(const fs::path& part, size_t bytes, const fs::path& out) {
+  std::string text = read(part);
+  text.resize(std::min(bytes, text.size()));
+  std::ofstream(out, std::ios::binary) << text;
+  return out;
+}
+
+TEST(RenderParts, MergeRefusesDamagedParts) {
   const fs::path dir = test::temp_dir("render-parts-damaged");
   const std::string s = scene("envmap/mirror-balls.toml");
   const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", t2 = dir / "t2.exr";
@@ -186,33 +194,14 @@ TEST(RenderParts, MergeRefusesDamagedDescriptions) {
     EXPECT_EQ(merge({s0, bad}, out), 2) << nodes;
     EXPECT_FALSE(fs::exists(out));
   }
-}
-
-// A copy of the file's first `bytes` bytes: what a full disk or a lost node leaves.
-fs::path truncated(const fs::path& part, size_t bytes, const fs::path& out) {
-  std::string text = read(part);
-  text.resize(std::min(bytes, text.size()));
-  std::ofstream(out, std::ios::binary) << text;
-  return out;
-}
-
-TEST(RenderParts, MergeRefusesFilesThatAreNotWholeParts) {
-  const fs::path dir = test::temp_dir("render-parts-files");
-  const std::string s = scene("envmap/mirror-balls.toml");
-  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", t2 = dir / "t2.exr";
-  const fs::path s0 = dir / "s0.exr", s1 = dir / "s1.exr";
-  ASSERT_EQ(render(s, "--tile 0/3", t0), 0);
-  ASSERT_EQ(render(s, "--tile 1/3", t1), 0);
-  ASSERT_EQ(render(s, "--tile 2/3", t2), 0);
-  ASSERT_EQ(render(s, "--samples 0:16", s0), 0);
-  ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
-  ASSERT_EQ(render(s, "", dir / "plain.png"), 0);
-  const fs::path out = dir / "out.exr";
+  // Files that are not whole parts: cut short, or not an EXR at all.
+  write_image(Image(8, 8, {"R", "G", "B"}), (dir / "png.exr.png").string());
+  fs::rename(dir / "png.exr.png", dir / "png.exr");
   const size_t size = fs::file_size(t1);
   const std::vector<std::pair<std::string, fs::path>> bad_bands = {
       {"header cut", truncated(t1, 200, dir / "cut-header.exr")},
       {"pixels cut", truncated(t1, size - size / 3, dir / "cut-pixels.exr")},
-      {"a PNG", fs::copy_file(dir / "plain.png", dir / "png.exr") ? dir / "png.exr" : ""}};
+      {"a PNG", dir / "png.exr"}};
   for (const auto& [what, bad] : bad_bands) {
     EXPECT_EQ(merge({t0, bad, t2}, out), 2) << what;
     EXPECT_NE(read(out.string() + ".err").find(bad.filename().string()), std::string::npos)
