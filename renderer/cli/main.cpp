@@ -149,6 +149,7 @@ int run_render(const std::string& scene_path, std::string output, std::optional<
   if (!lod_png.empty() && same_file_path(output, lod_png))
     throw UsageError("--lod-png " + lod_png + " is the -o image; give it another name");
   SceneDesc scene = load_scene(scene_path, overrides);
+  image_file::module();  // writes the image: found missing before the render, not after it
   RenderResult result = render_scene(scene, common.render_options("render"));
   // Folders are made only now, so a scene error leaves nothing behind; the image and its LOD
   // heatmap appear together or not at all.
@@ -673,10 +674,11 @@ int run_bench_command(const Arguments& a) {
 // Whether the command may write images (bake writes captured environment maps): a missing
 // image-file module is then found before the work, not after it. Bench writes none; a part, a
 // sweep's unit or its merged CSV neither (parts are OpenEXR's alone, part_exr.h), so a cluster
-// task does not load OpenImageIO unless its scene reads an image.
+// task does not load OpenImageIO unless its scene reads an image. A plain render loads it
+// once its scene has loaded (run_render): a bad scene is reported without the 0.3 s it takes.
 bool writes_images(const Commands& c, const Arguments& a) {
   if (*c.bench) return false;
-  if (*c.render) return a.slurm || !a.frames.empty() || (a.tile.empty() && a.samples.empty());
+  if (*c.render) return a.slurm || !a.frames.empty();
   if (*c.sweep) return a.slurm || (a.unit.empty() && a.merge_dir.empty());
   if (*c.compare) return a.slurm || a.reference_tile.empty();
   return true;
