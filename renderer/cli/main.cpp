@@ -361,13 +361,17 @@ std::string absolute_path(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
+// Adds `words` to the end of a command line.
+void append(std::vector<std::string>& command, const std::vector<std::string>& words) {
+  command.insert(command.end(), words.begin(), words.end());
+}
+
 // The options a task passes on to its mapray as given here: overrides, memory cap, threads.
 std::vector<std::string> task_options(const Arguments& a) {
   std::vector<std::string> words;
-  for (const std::string& set : a.common.sets) words.insert(words.end(), {"--set", set});
-  if (!a.common.max_memory.empty())
-    words.insert(words.end(), {"--max-memory", a.common.max_memory});
-  words.insert(words.end(), {"--threads", std::to_string(a.slurm_options.cpus_per_task), "-q"});
+  for (const std::string& set : a.common.sets) append(words, {"--set", set});
+  if (!a.common.max_memory.empty()) append(words, {"--max-memory", a.common.max_memory});
+  append(words, {"--threads", std::to_string(a.slurm_options.cpus_per_task), "-q"});
   return words;
 }
 
@@ -400,19 +404,17 @@ int submit_sweep(const Arguments& a, const SweepOptions& options, const std::vec
   job.units = units;
   job.units_per_task = a.units_per_task;
   job.task_command = {mapray_executable(), "sweep", absolute_path(a.scene_path)};
-  for (const std::string& vary : a.varies)
-    job.task_command.insert(job.task_command.end(), {"--vary", vary});
-  job.task_command.insert(job.task_command.end(), {"-o", out, "--unit", "{first}:{end}"});
+  for (const std::string& vary : a.varies) append(job.task_command, {"--vary", vary});
+  append(job.task_command, {"-o", out, "--unit", "{first}:{end}"});
   if (a.reference_spp)
-    job.task_command.insert(job.task_command.end(),
-                            {"--reference-spp", std::to_string(*a.reference_spp)});
-  if (!a.region.empty()) job.task_command.insert(job.task_command.end(), {"--region", a.region});
-  if (a.only) job.task_command.insert(job.task_command.end(), {"--only", *a.only});
+    append(job.task_command, {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (!a.region.empty()) append(job.task_command, {"--region", a.region});
+  if (a.only) append(job.task_command, {"--only", *a.only});
   if (a.sweep_repeats != 1)
-    job.task_command.insert(job.task_command.end(), {"--repeats", std::to_string(a.sweep_repeats)});
+    append(job.task_command, {"--repeats", std::to_string(a.sweep_repeats)});
   if (a.reference_row) job.task_command.push_back("--reference-row");
   const std::vector<std::string> passed = task_options(a);
-  job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
+  append(job.task_command, passed);
   job.merge_command = {mapray_executable(), "sweep", "--merge", out, "-q"};
   print_submitted(submit_slurm_job(job, a.slurm_options), slurm_tasks(job), out + "/sweep.csv", a);
   return 0;
@@ -433,11 +435,10 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
                       kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
   const std::string out = absolute_path(a.output);
   std::vector<std::string> shared;
-  if (a.reference_spp)
-    shared.insert(shared.end(), {"--reference-spp", std::to_string(*a.reference_spp)});
-  if (a.only) shared.insert(shared.end(), {"--only", *a.only});
+  if (a.reference_spp) append(shared, {"--reference-spp", std::to_string(*a.reference_spp)});
+  if (a.only) append(shared, {"--only", *a.only});
   const std::vector<std::string> passed = task_options(a);
-  shared.insert(shared.end(), passed.begin(), passed.end());
+  append(shared, passed);
   SlurmJob job;
   job.name = "compare";
   job.dir = out + "/slurm";
@@ -450,12 +451,12 @@ int submit_compare(const Arguments& a, const CompareOptions& options) {
                       out,
                       "--reference-tile",
                       "{task}/" + std::to_string(tiles)};
-  job.task_command.insert(job.task_command.end(), shared.begin(), shared.end());
+  append(job.task_command, shared);
   job.merge_command = {
       mapray_executable(), "compare", absolute_path(a.scene_path), "-o", out, "--merge"};
-  if (!a.region.empty()) job.merge_command.insert(job.merge_command.end(), {"--region", a.region});
+  if (!a.region.empty()) append(job.merge_command, {"--region", a.region});
   if (a.error_sources) job.merge_command.push_back("--error-sources");
-  job.merge_command.insert(job.merge_command.end(), shared.begin(), shared.end());
+  append(job.merge_command, shared);
   print_submitted(submit_slurm_job(job, a.slurm_options), tiles, out + "/report.html", a);
   return 0;
 }
@@ -581,9 +582,9 @@ int submit_render(const Arguments& a) {
                       "{task}/" + std::to_string(a.tiles),
                       "-o",
                       parts + "/tile-{task}.exr"};
-  if (a.spp) job.task_command.insert(job.task_command.end(), {"--spp", std::to_string(*a.spp)});
+  if (a.spp) append(job.task_command, {"--spp", std::to_string(*a.spp)});
   const std::vector<std::string> passed = task_options(a);
-  job.task_command.insert(job.task_command.end(), passed.begin(), passed.end());
+  append(job.task_command, passed);
   job.merge_command = {mapray_executable(), "merge", parts, "-o", output, "-q"};
   print_submitted(submit_slurm_job(job, a.slurm_options), a.tiles, output, a);
   return 0;
@@ -599,7 +600,7 @@ std::vector<std::string> part_files(const std::vector<std::string>& parts) {
     }
     const std::vector<std::string> found = part_files_in(part);
     if (found.empty()) throw UsageError(part + ": a folder without .exr parts");
-    files.insert(files.end(), found.begin(), found.end());
+    append(files, found);
   }
   return files;
 }

@@ -29,31 +29,33 @@ std::string Digest::hex() const {
 
 namespace {
 
+// The GNU build ID among the notes in [p, end) (entries padded to `align`), or "".
+std::string build_id_note(const char* p, const char* end, size_t align) {
+  const auto padded = [align](size_t n) { return (n + align - 1) & ~(align - 1); };
+  while (p + sizeof(ElfW(Nhdr)) <= end) {
+    const auto* note = reinterpret_cast<const ElfW(Nhdr)*>(p);
+    const char* name = p + sizeof(ElfW(Nhdr));
+    const char* desc = name + padded(note->n_namesz);
+    if (desc + note->n_descsz > end) break;
+    if (note->n_type == NT_GNU_BUILD_ID && note->n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0)
+      return std::string(desc, note->n_descsz);
+    p = desc + padded(note->n_descsz);
+  }
+  return "";
+}
+
 // The GNU build ID of the running executable (a hash of the linked output that the linker
 // writes into a note, on by default with Debian's toolchain), or "" when it has none.
 std::string linker_build_id() {
   std::string id;
   dl_iterate_phdr(
       [](dl_phdr_info* info, size_t, void* data) {
-        for (int i = 0; i < info->dlpi_phnum; ++i) {
+        auto& found = *static_cast<std::string*>(data);
+        for (int i = 0; i < info->dlpi_phnum && found.empty(); ++i) {
           const ElfW(Phdr)& segment = info->dlpi_phdr[i];
           if (segment.p_type != PT_NOTE) continue;
-          const size_t align = segment.p_align == 8 ? 8 : 4;
-          const auto padded = [align](size_t n) { return (n + align - 1) & ~(align - 1); };
-          const char* p = reinterpret_cast<const char*>(info->dlpi_addr + segment.p_vaddr);
-          const char* end = p + segment.p_memsz;
-          while (p + sizeof(ElfW(Nhdr)) <= end) {
-            const auto* note = reinterpret_cast<const ElfW(Nhdr)*>(p);
-            const char* name = p + sizeof(ElfW(Nhdr));
-            const char* desc = name + padded(note->n_namesz);
-            if (desc + note->n_descsz > end) break;
-            if (note->n_type == NT_GNU_BUILD_ID && note->n_namesz == 4 &&
-                std::memcmp(name, "GNU", 4) == 0) {
-              static_cast<std::string*>(data)->assign(desc, note->n_descsz);
-              return 1;
-            }
-            p = desc + padded(note->n_descsz);
-          }
+          const char* notes = reinterpret_cast<const char*>(info->dlpi_addr + segment.p_vaddr);
+          found = build_id_note(notes, notes + segment.p_memsz, segment.p_align == 8 ? 8 : 4);
         }
         return 1;  // the first object is the executable: look no further
       },

@@ -21,6 +21,20 @@ namespace {
 // header that claims more is refused before anything is allocated.
 constexpr uint64_t kMaxPartSamples = uint64_t(1) << 31;
 
+// Slices over interleaved pixels: channel c of pixel (x, y) at samples[(y * width + x) *
+// channels + c]. OpenEXR's slices take a writable base even for writing.
+template <typename Sample>
+Imf::FrameBuffer interleaved(const std::vector<std::string>& channels, const Sample* samples,
+                             Imf::PixelType type, int width) {
+  Imf::FrameBuffer frame;
+  const size_t pixel_bytes = sizeof(Sample) * channels.size();
+  for (size_t c = 0; c < channels.size(); ++c) {
+    char* base = reinterpret_cast<char*>(const_cast<Sample*>(samples + c));
+    frame.insert(channels[c], Imf::Slice(type, base, pixel_bytes, pixel_bytes * size_t(width)));
+  }
+  return frame;
+}
+
 template <typename Sample>
 void write_part(int width, int height, const std::vector<std::string>& channels,
                 const Sample* samples, Imf::PixelType type, const std::string& path,
@@ -30,18 +44,11 @@ void write_part(int width, int height, const std::vector<std::string>& channels,
   Imf::Header header(width, height);
   header.compression() = Imf::NO_COMPRESSION;  // read once and soon: reading it is a copy
   header.insert(attribute, Imf::StringAttribute(description));
-  Imf::FrameBuffer frame;
-  const size_t pixel_bytes = sizeof(Sample) * channels.size();
-  for (size_t c = 0; c < channels.size(); ++c) {
-    header.channels().insert(channels[c], Imf::Channel(type));
-    // OpenEXR's slices take a writable base even for writing.
-    char* base = reinterpret_cast<char*>(const_cast<Sample*>(samples + c));
-    frame.insert(channels[c], Imf::Slice(type, base, pixel_bytes, pixel_bytes * size_t(width)));
-  }
+  for (const std::string& channel : channels) header.channels().insert(channel, Imf::Channel(type));
   TemporaryFile temporary(unique_temporary_name(path, "tmp"));
   try {
     Imf::OutputFile file(temporary.path().c_str(), header);
-    file.setFrameBuffer(frame);
+    file.setFrameBuffer(interleaved(channels, samples, type, width));
     file.writePixels(height);
   } catch (const std::exception& e) {
     throw IoError(path, std::string("cannot write the part: ") + e.what());
@@ -82,13 +89,7 @@ void read_part(const std::string& path, Imf::PixelType type, int& width, int& he
                        " samples, more than a part may hold (" + std::to_string(kMaxPartSamples) +
                        "): split the film into more tiles");
     samples.assign(count, Sample{});
-    Imf::FrameBuffer frame;
-    const size_t pixel_bytes = sizeof(Sample) * channels.size();
-    for (size_t c = 0; c < channels.size(); ++c) {
-      char* base = reinterpret_cast<char*>(samples.data() + c);
-      frame.insert(channels[c], Imf::Slice(type, base, pixel_bytes, pixel_bytes * size_t(width)));
-    }
-    file.setFrameBuffer(frame);
+    file.setFrameBuffer(interleaved(channels, samples.data(), type, width));
     file.readPixels(window.min.y, window.max.y);
   } catch (const UsageError&) {
     throw;
