@@ -111,11 +111,12 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   SceneDesc desc = load_scene(scene_path, overrides);
   const double parse_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - parse_start).count();
-  check_memory_budget(desc, options.render.max_memory_bytes);
+  const MemoryEstimate estimate = check_memory_budget(desc, options.render.max_memory_bytes);
+  MemoryLedger ledger(options.render.max_memory_bytes, estimate.total_bytes(), estimate.describe());
   // The folder first: a bench that cannot write its result should fail before it runs.
   create_output_folder(options.out_dir);
   const int threads = resolve_threads(options.render.threads);
-  std::unique_ptr<BuiltScene> scene = build_scene(desc, threads);
+  std::unique_ptr<BuiltScene> scene = build_scene(desc, threads, nullptr, &ledger);
   RenderOptions render_options = options.render;
   render_options.threads = threads;
   const int repeats = std::max(1, options.repeats);

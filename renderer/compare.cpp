@@ -202,7 +202,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   RenderResult reference;
   if (options.reference_from_parts) reference = merged_reference(scene, options);
   RenderOptions render = options.render;
-  render.max_memory_bytes = 0;  // checked above, for everything the comparison holds
+  // Checked above for the films; each render's bakes and light maps are charged beside them.
+  render.films_held = kFilmsHeldByComparisons + (options.error_sources ? 1 : 0);
   render.progress_label = "approx";
   render.light_queries = true;
   const RenderResult approx = render_scene(scene, render);

@@ -214,10 +214,10 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   return estimate;
 }
 
-void check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films) {
-  if (budget_bytes == 0) return;
-  const MemoryEstimate estimate = estimate_render_memory(scene, films);
-  if (estimate.total_bytes() <= budget_bytes) return;
+MemoryEstimate check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films) {
+  if (budget_bytes == 0) return {};
+  MemoryEstimate estimate = estimate_render_memory(scene, films);
+  if (estimate.total_bytes() <= budget_bytes) return estimate;
   throw SceneError(scene.render.loc, "this render would hold an estimated " + estimate.describe() +
                                          ", more than the memory budget of " +
                                          format_bytes(budget_bytes) +

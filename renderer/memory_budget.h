@@ -28,17 +28,17 @@ struct MemoryEstimate {
 // their error images at once), every shadow technique that stores a map, every image texture
 // the scene's objects use (sized from the file's header, with its mip pyramid), every .vdb grid
 // they use (from the file's metadata) and every mesh (from its triangle count, or its file's
-// size). Throws SceneError for a texture whose header cannot be read. Baked solid textures are
-// not counted here: their bands are sized once the surfaces exist, and refused past
-// kMaxBakeBytes (textures/solid/baked_solid.h).
+// size). Throws SceneError for a texture whose header cannot be read. Baked solid textures'
+// bands and light maps are not counted here: they are sized once the surfaces exist, and
+// charged then, before each is made, on top of this estimate (renderer/scene/memory_ledger.h).
 MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films = 1);
 
 // An approximation's film, its reference's and the error images between them.
 inline constexpr int kFilmsHeldByComparisons = 3;
 
 // Refuses (SceneError at the [render] table) a scene whose estimate exceeds budget_bytes;
-// a budget of 0 is no budget.
-void check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films = 1);
+// a budget of 0 is no budget (and nothing is estimated). Returns the estimate.
+MemoryEstimate check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films = 1);
 
 // Half of the physical memory, or of the memory limit of the control group the process runs
 // in when that is lower (a container's limit).

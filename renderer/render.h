@@ -21,8 +21,11 @@ struct RenderOptions {
   std::string progress_label = "render";
   // Also time each light's visibility queries alone (light_queries.h) while the scene is built.
   bool light_queries = false;
-  // A scene estimated to hold more (memory_budget.h) is refused before it is built; 0: none.
+  // A scene estimated to hold more (memory_budget.h) is refused before it is built, and a bake
+  // or light map that would take it past this while it builds (memory_ledger.h); 0: none.
   uint64_t max_memory_bytes = 0;
+  // How many films of this size the caller holds at once (memory_budget.h's `films`).
+  int films_held = 1;
   // A frame sequence's light maps, carried from one render to the next (lightmap_history.h).
   LightMapHistory* lightmaps = nullptr;
   // A part of the frame (render_unit.h); the film is then its band of rows only.

@@ -234,7 +234,8 @@ SweepPlan plan_sweep(const std::string& scene_path, const std::vector<Override>&
                       kFilmsHeldByComparisons);
   for (const SceneDesc& scene : plan.configurations.scenes)
     check_memory_budget(scene, options.render.max_memory_bytes, kFilmsHeldByComparisons);
-  plan.render.max_memory_bytes = 0;
+  // Checked above for the films; each render's bakes and light maps are charged beside them.
+  plan.render.films_held = kFilmsHeldByComparisons;
   return plan;
 }
 

@@ -50,6 +50,10 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device) : device_(device) {
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
 }
 
+void EmbreeScene::set_watertight() {
+  rtcSetSceneFlags(scene_, rtcGetSceneFlags(scene_) | RTC_SCENE_FLAG_ROBUST);
+}
+
 EmbreeScene::~EmbreeScene() {
   rtcReleaseScene(scene_);
 }

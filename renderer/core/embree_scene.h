@@ -98,6 +98,11 @@ class EmbreeScene {
   RTCDevice device() const { return device_.handle(); }
   // The surface must outlive the scene.
   unsigned add_analytic(const AnalyticSurface& surface);
+  // Trades some speed (Embree's single rays about 15% slower) for ray-triangle tests that
+  // cannot slip between two triangles sharing an edge (RTC_SCENE_FLAG_ROBUST): without it, a
+  // ray that meets an edge exactly, as a camera ray in the plane of a cage edge does, can miss
+  // both. Before commit.
+  void set_watertight();
   // Builds the BVH. Queries are valid only after commit.
   void commit();
 

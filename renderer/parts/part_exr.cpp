@@ -7,8 +7,13 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
+#include <fcntl.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/temporary_file.h"
@@ -35,6 +40,91 @@ Imf::FrameBuffer interleaved(const std::vector<std::string>& channels, const Sam
   return frame;
 }
 
+// An OpenEXR output stream on a file descriptor that keeps the first error it meets. OpenEXR
+// writes the line-offset table from OutputFile's destructor and swallows what that throws, and
+// std::ofstream's last buffer is flushed by its destructor unchecked: on a full disk either
+// would leave a truncated part behind a successful exit. finish() reports every write, the
+// fsync and the close.
+class CheckedFileStream : public Imf::OStream {
+ public:
+  // Creates `path` (which must not exist); `target` names the part in messages.
+  CheckedFileStream(const std::string& path, const std::string& target)
+      : Imf::OStream(path.c_str()),
+        target_(target),
+        fd_(open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)) {
+    if (fd_ < 0) throw IoError(target_, "cannot create " + path + ": " + std::strerror(errno));
+    buffer_.reserve(kBufferBytes);
+  }
+  ~CheckedFileStream() override {
+    if (fd_ >= 0) close(fd_);
+  }
+
+  void write(const char c[], int n) override {
+    check();
+    buffer_.insert(buffer_.end(), c, c + n);
+    position_ += uint64_t(n);
+    if (buffer_.size() >= kBufferBytes) flush();
+    check();
+  }
+  uint64_t tellp() override { return position_; }
+  void seekp(uint64_t pos) override {
+    flush();
+    if (error_.empty() && lseek(fd_, off_t(pos), SEEK_SET) < 0) record("cannot seek");
+    check();
+    position_ = pos;
+  }
+
+  // Everything written, on the disk and closed; throws IoError with the first failure.
+  void finish() {
+    flush();
+    check();
+    if (fsync(fd_) != 0) record("cannot sync");
+    const int fd = fd_;
+    fd_ = -1;
+    if (close(fd) != 0 && error_.empty()) record("cannot close");
+    check();
+  }
+
+ private:
+  static constexpr size_t kBufferBytes = size_t(1) << 20;
+
+  void record(const char* what) {
+    if (error_.empty()) error_ = std::string(what) + " the part: " + std::strerror(errno);
+  }
+  void check() const {
+    if (!error_.empty()) throw IoError(target_, error_);
+  }
+  // Writes the buffer out, short writes and interruptions included; records a failure.
+  void flush() {
+    size_t done = 0;
+    while (error_.empty() && done < buffer_.size()) {
+      const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+      if (n > 0) {
+        done += size_t(n);
+      } else if (n == 0 || errno != EINTR) {
+        if (n == 0) errno = EIO;
+        record("cannot write");
+      }
+    }
+    buffer_.clear();
+  }
+
+  std::string target_;
+  int fd_;
+  std::vector<char> buffer_;
+  uint64_t position_ = 0;
+  std::string error_;
+};
+
+// Makes a rename into `dir` survive a crash of the node. The part's bytes are synced already;
+// a folder that cannot be synced (some file systems refuse) is left as it is.
+void sync_folder(const std::string& dir) {
+  const int fd = open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  fsync(fd);
+  close(fd);
+}
+
 template <typename Sample>
 void write_part(int width, int height, const std::vector<std::string>& channels,
                 const Sample* samples, Imf::PixelType type, const std::string& path,
@@ -47,13 +137,20 @@ void write_part(int width, int height, const std::vector<std::string>& channels,
   for (const std::string& channel : channels) header.channels().insert(channel, Imf::Channel(type));
   TemporaryFile temporary(unique_temporary_name(path, "tmp"));
   try {
-    Imf::OutputFile file(temporary.path().c_str(), header);
-    file.setFrameBuffer(interleaved(channels, samples, type, width));
-    file.writePixels(height);
+    CheckedFileStream stream(temporary.path(), path);
+    {
+      Imf::OutputFile file(stream, header);
+      file.setFrameBuffer(interleaved(channels, samples, type, width));
+      file.writePixels(height);
+    }  // the destructor writes the line offsets: a failure there is the stream's to report
+    stream.finish();
+  } catch (const IoError&) {
+    throw;
   } catch (const std::exception& e) {
     throw IoError(path, std::string("cannot write the part: ") + e.what());
   }
   temporary.commit(path);
+  sync_folder(std::filesystem::path(path).parent_path().string());
 }
 
 // Opens `path` as a flat scanline EXR, or throws UsageError saying why it is not a part.

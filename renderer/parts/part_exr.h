@@ -20,9 +20,10 @@ struct WordImage {
   std::vector<uint32_t> words;  // row by row, channel_names.size() per pixel
 };
 
-// Write to a temporary beside `path` and rename it into place (a killed writer leaves no file
-// that looks complete), the description stored as the string attribute `attribute`. Throw
-// IoError naming the path.
+// Write to a temporary beside `path`, synced to the disk, and rename it into place (a killed
+// writer leaves no file that looks complete), the description stored as the string attribute
+// `attribute`. Throw IoError naming the path when any write, the sync, the close or the rename
+// fails (a full disk): the temporary is then removed, and no part is left.
 void write_part_floats(const Image& film, const std::string& path, const std::string& attribute,
                        const std::string& description);
 void write_part_words(const WordImage& image, const std::string& path, const std::string& attribute,

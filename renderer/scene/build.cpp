@@ -32,10 +32,11 @@ namespace {
 
 class Builder {
  public:
-  Builder(const SceneDesc& desc, BuiltScene& out, int threads)
+  Builder(const SceneDesc& desc, BuiltScene& out, int threads, MemoryLedger* ledger)
       : desc_(desc),
         out_(out),
         threads_(threads),
+        ledger_(ledger),
         eye_from_world_(glm::lookAt(desc.camera.position, desc.camera.look_at, desc.camera.up)) {}
 
   void build_objects() {
@@ -138,7 +139,7 @@ class Builder {
     std::vector<const Shape*> users;
     for (const auto& shape : baked_users_[name]) users.push_back(shape.get());
     const GridFigures grid =
-        bake_texture(name, *desc_.textures.at(name).bake, users, *out_.camera, texture);
+        bake_texture(name, *desc_.textures.at(name).bake, users, *out_.camera, texture, ledger_);
     Figures& figures = out_.figures[texture_name(name)];
     figures.build_s += seconds_since(start);
     figures.memory_bytes = texture.memory_bytes();
@@ -469,6 +470,7 @@ class Builder {
   std::map<std::string, std::shared_ptr<BakedSolidTexture>> baked_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> baked_users_;
   int threads_;
+  MemoryLedger* ledger_;  // null: no budget
   glm::mat4 eye_from_world_;  // the camera's view, a texgen's eye space
   std::map<std::string, std::vector<std::shared_ptr<MirrorMaterial>>> envmap_mirrors_;
   std::map<std::string, std::vector<std::shared_ptr<const Shape>>> envmap_users_;
@@ -499,7 +501,7 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
 }
 
 std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
-                                        LightMapHistory* history) {
+                                        LightMapHistory* history, MemoryLedger* ledger) {
   auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<BuiltScene>();
   out->render = desc.render;
@@ -507,11 +509,16 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
   out->mirror_channel = has_mirror_channel(desc);
   out->device = std::make_unique<EmbreeDevice>(threads);
   out->scene = std::make_unique<EmbreeScene>(*out->device);
+  // A displaced closed surface must show no see-through pixel, even where camera rays lie in
+  // the plane of its refined edges (a sphere's meridians, a box's diagonals, seen head on).
+  if (std::any_of(desc.objects.begin(), desc.objects.end(),
+                  [](const auto& o) { return !o.second.displacement.texture.empty(); }))
+    out->scene->set_watertight();
   out->build_times.device_s = seconds_since(start);
   auto shapes_start = std::chrono::steady_clock::now();
   out->camera =
       std::make_unique<Camera>(make_camera(desc.camera, desc.render.width, desc.render.height));
-  Builder builder(desc, *out, threads);
+  Builder builder(desc, *out, threads, ledger);
   builder.build_objects();
   out->build_times.shapes_s = seconds_since(shapes_start);
   out->scene->commit();
@@ -560,7 +567,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
   }
   out->build_times.shadows_s = seconds_since(shadows_start);
   auto lightmaps_start = std::chrono::steady_clock::now();
-  build_lightmaps(desc, builder.object_shapes(), threads, *out, history);
+  build_lightmaps(desc, builder.object_shapes(), threads, *out, history, ledger);
   out->build_times.lightmaps_s = seconds_since(lightmaps_start);
   out->build_s = seconds_since(start);
   return out;

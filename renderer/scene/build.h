@@ -17,6 +17,7 @@
 #include "renderer/materials/material.h"
 #include "renderer/render.h"
 #include "renderer/scene/lightmap_history.h"
+#include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"
 #include "textures/environment/environment_map.h"
 #include "textures/texture.h"
@@ -64,9 +65,11 @@ struct BuiltScene {
 
 // Throws SceneError for assets that turn out unreadable, RuntimeFailure for Embree errors.
 // With `history`, light maps re-bake only what its changed lights can reach (or, with
-// Rebake::kNone, keep its maps as they are), and it receives this build's maps.
+// Rebake::kNone, keep its maps as they are), and it receives this build's maps. With `ledger`,
+// every bake and light map is charged to it before it is made (SceneError past its budget).
 std::unique_ptr<BuiltScene> build_scene(const SceneDesc& scene, int threads,
-                                        LightMapHistory* history = nullptr);
+                                        LightMapHistory* history = nullptr,
+                                        MemoryLedger* ledger = nullptr);
 
 Camera make_camera(const CameraDesc& desc, int width, int height);
 

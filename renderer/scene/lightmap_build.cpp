@@ -80,7 +80,7 @@ PartialRebake partial_rebake(const LightMap& previous, const std::vector<const L
 void build_lightmaps(
     const SceneDesc& desc,
     const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& object_shapes,
-    int threads, BuiltScene& scene, LightMapHistory* history) {
+    int threads, BuiltScene& scene, LightMapHistory* history, MemoryLedger* ledger) {
   std::map<std::string, std::shared_ptr<const LightMap>> built;
   for (const auto& [name, object] : desc.objects) {
     const LightMapDesc& desc_map = object.lightmap;
@@ -112,8 +112,15 @@ void build_lightmaps(
       std::shared_ptr<LightMap> map;
       try {
         const double max_luxels = kMaxLightMapValues / double(std::max<size_t>(1, held.size()));
-        map = std::make_shared<LightMap>(
-            atlas_for(desc_map, shape->triangles(), luxel_size, max_luxels), held_names);
+        LightMapAtlas atlas = atlas_for(desc_map, shape->triangles(), luxel_size, max_luxels);
+        if (ledger) {
+          const uint64_t layers_bytes =
+              uint64_t(atlas.luxel_count()) * held_names.size() * sizeof(glm::vec3);
+          ledger->charge(desc_map.loc, "the light map of object '" + name + "'",
+                         atlas.memory_bytes() + layers_bytes,
+                         "give it a larger 'luxel_size' or a smaller 'resolution'");
+        }
+        map = std::make_shared<LightMap>(std::move(atlas), held_names);
       } catch (const LightMapUvOverlap& e) {
         throw SceneError(
             desc_map.loc,

@@ -14,11 +14,13 @@
 namespace mapray {
 
 // `object_shapes`: each object's shapes, as built. Fills scene.lightmaps, its figures and
-// structures, and `history` (when given) with this build's maps. Throws SceneError at the
-// lightmap table for an atlas beyond kMaxLightMapLuxels.
+// structures, and `history` (when given) with this build's maps. Each map is charged to
+// `ledger` (when given) once its atlas is laid out, before its irradiance is allocated. Throws
+// SceneError at the lightmap table for an atlas beyond kMaxLightMapLuxels or the ledger's
+// budget.
 void build_lightmaps(
     const SceneDesc& desc,
     const std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& object_shapes,
-    int threads, BuiltScene& scene, LightMapHistory* history);
+    int threads, BuiltScene& scene, LightMapHistory* history, MemoryLedger* ledger = nullptr);
 
 }  // namespace mapray

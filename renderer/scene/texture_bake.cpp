@@ -142,7 +142,7 @@ GridFigures grid_figures(const VdbGrid& grid) {
 
 GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
                          const std::vector<const Shape*>& users, const Camera& camera,
-                         BakedSolidTexture& texture) {
+                         BakedSolidTexture& texture, MemoryLedger* ledger) {
   const BakeSurfaces surfaces = bake_surfaces(name, desc, users, texture);
   const double gib = double(uint64_t(1) << 30), cap = double(kMaxBakeBytes);
   double s = desc.voxel_size;
@@ -180,6 +180,10 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
                       " would hold about " + format_number(std::round(bytes / gib * 10.0) / 10.0) +
                       " GiB for its surfaces' area " + format_number(surfaces.area) +
                       ", more than " + format_number(cap / gib) + " GiB: raise 'voxel_size'");
+  }
+  if (ledger) {
+    ledger->charge(desc.loc, "the bake of texture '" + name + "' at voxel_size " + format_number(s),
+                   static_cast<uint64_t>(bytes), "raise its 'voxel_size'");
   }
   std::vector<glm::vec3> points;
   for (const auto& [mesh, to_texture] : surfaces.placed)

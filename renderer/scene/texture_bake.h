@@ -10,6 +10,7 @@
 #include "renderer/core/camera.h"
 #include "renderer/core/shape.h"
 #include "renderer/figures.h"
+#include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"
 #include "textures/solid/baked_solid.h"
 
@@ -20,10 +21,11 @@ namespace mapray {
 // surfaces finest (their vertices and points at 1/32 of their longest edge, in view), coarsened
 // with a warning to fit kMaxBakeBytes. Throws SceneError (at desc.loc) for a surface the bake
 // cannot see (made inside Embree), an explicit voxel size whose band is estimated past
-// kMaxBakeBytes (before anything is allocated), and "auto" with no surface in view.
+// kMaxBakeBytes (before anything is allocated), a band `ledger` (when given) cannot hold
+// beside what it holds already, and "auto" with no surface in view.
 GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
                          const std::vector<const Shape*>& users, const Camera& camera,
-                         BakedSolidTexture& texture);
+                         BakedSolidTexture& texture, MemoryLedger* ledger = nullptr);
 
 // A grid's size: active voxels, leaves, a dense grid's bytes.
 GridFigures grid_figures(const VdbGrid& grid);

@@ -27,6 +27,9 @@ T* new_buffer(RTCGeometry geometry, RTCBufferType type, unsigned slot, RTCFormat
   return static_cast<T*>(buffer);
 }
 
+// The vertex attribute slots: the texture uv (face-varying) and the displacement directions.
+constexpr unsigned kUvSlot = 0, kDirectionSlot = 1;
+
 glm::vec3 unit_or(const glm::vec3& v, const glm::vec3& fallback) {
   const float length = glm::length(v);
   return length > 0.0f && std::isfinite(length) ? v / length : fallback;
@@ -34,17 +37,54 @@ glm::vec3 unit_or(const glm::vec3& v, const glm::vec3& fallback) {
 
 glm::vec2 texture_uv(RTCGeometry geometry, unsigned face, float u, float v) {
   glm::vec2 uv(0.0f);
-  rtcInterpolate0(geometry, face, u, v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0, &uv.x, 2);
+  rtcInterpolate0(geometry, face, u, v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kUvSlot, &uv.x, 2);
   return uv;
 }
 
-// Embree's callback while it tessellates: each point moved along its limit normal.
+// Each cage vertex's normal: its faces' normals weighted by their angles there (zero where
+// they cancel).
+std::vector<glm::vec3> cage_vertex_normals(const PolygonMesh& cage) {
+  std::vector<glm::vec3> normals(cage.positions.size(), glm::vec3(0.0f));
+  size_t first = 0;
+  for (int size : cage.face_sizes) {
+    const auto corner = [&](int k) {
+      return size_t(cage.face_vertices[first + size_t((k + size) % size)]);
+    };
+    glm::vec3 face(0.0f);  // Newell's normal: any polygon, any winding
+    for (int k = 0; k < size; ++k)
+      face += glm::cross(cage.positions[corner(k)], cage.positions[corner(k + 1)]);
+    face = unit_or(face, glm::vec3(0.0f));
+    for (int k = 0; k < size; ++k) {
+      const glm::vec3& p = cage.positions[corner(k)];
+      const glm::vec3 a = unit_or(cage.positions[corner(k + 1)] - p, glm::vec3(0.0f));
+      const glm::vec3 b = unit_or(cage.positions[corner(k - 1)] - p, glm::vec3(0.0f));
+      normals[corner(k)] += std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f)) * face;
+    }
+    first += size_t(size);
+  }
+  for (glm::vec3& n : normals) n = unit_or(n, glm::vec3(0.0f));
+  return normals;
+}
+
+// The direction a point is displaced along. Not Embree's Ng: its irregular patches (Gregory
+// patches around extraordinary vertices, a pole's fan) do not agree on the normal along the
+// edges they share, so points displaced along Ng part there and the shell cracks (a pole's Ng
+// may also be zero). The cage's vertex normals, subdivided over the vertex topology as Embree
+// subdivides the positions, agree wherever the positions do.
+glm::vec3 displacement_direction(const RTCDisplacementFunctionNArguments* args, unsigned i) {
+  glm::vec3 n(0.0f);
+  rtcInterpolate0(args->geometry, args->primID, args->u[i], args->v[i],
+                  RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kDirectionSlot, &n.x, 3);
+  const glm::vec3 ng(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]);
+  return unit_or(n, unit_or(ng, glm::vec3(0.0f)));
+}
+
+// Embree's callback while it tessellates: each point moved along its direction.
 void displace_points(const RTCDisplacementFunctionNArguments* args) {
   const auto* shape = static_cast<const EmbreeSubdivisionShape*>(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {
     const glm::vec2 uv = texture_uv(args->geometry, args->primID, args->u[i], args->v[i]);
-    const glm::vec3 n =
-        unit_or(glm::vec3(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]), glm::vec3(0.0f));
+    const glm::vec3 n = displacement_direction(args, i);
     float h = shape->height_at(uv, glm::vec3(args->P_x[i], args->P_y[i], args->P_z[i]));
     if (!std::isfinite(h)) h = 0.0f;  // the callback cannot report an error: no displacement
     args->P_x[i] += h * n.x;
@@ -112,15 +152,21 @@ unsigned EmbreeSubdivisionShape::add_to(EmbreeScene& scene) const {
   rtcSetGeometrySubdivisionMode(geometry, 0, RTC_SUBDIVISION_MODE_PIN_CORNERS);
   // uv: its own topology (uv seams are boundaries there), as the vertex attribute in slot 0.
   rtcSetGeometryTopologyCount(geometry, 2);
-  rtcSetGeometryVertexAttributeCount(geometry, 1);
+  rtcSetGeometryVertexAttributeCount(geometry, 2);
   auto* uv_indices =
       new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_INDEX, 1, RTC_FORMAT_UINT, corners);
   std::copy(cage_.face_uvs.begin(), cage_.face_uvs.end(), uv_indices);
   rtcSetGeometrySubdivisionMode(geometry, 1, RTC_SUBDIVISION_MODE_PIN_CORNERS);
-  rtcSetGeometryVertexAttributeTopology(geometry, 0, 1);
-  auto* uvs = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 0,
+  rtcSetGeometryVertexAttributeTopology(geometry, kUvSlot, 1);
+  auto* uvs = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kUvSlot,
                                     RTC_FORMAT_FLOAT2, cage_.uvs.size());  // padded, as above
   for (size_t t = 0; t < cage_.uvs.size(); ++t) uvs[t] = glm::vec4(cage_.uvs[t], 0.0f, 0.0f);
+  // The displacement directions: on the vertex topology, so that they are smooth across uv seams.
+  rtcSetGeometryVertexAttributeTopology(geometry, kDirectionSlot, 0);
+  auto* directions = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE,
+                                           kDirectionSlot, RTC_FORMAT_FLOAT3, cage_.positions.size());
+  const std::vector<glm::vec3> normals = cage_vertex_normals(cage_);
+  for (size_t v = 0; v < normals.size(); ++v) directions[v] = glm::vec4(normals[v], 0.0f);
   rtcSetGeometryUserData(geometry, const_cast<EmbreeSubdivisionShape*>(this));
   rtcSetGeometryDisplacementFunction(geometry, &displace_points);
   if (rtcGetDeviceError(scene.device()) != RTC_ERROR_NONE)

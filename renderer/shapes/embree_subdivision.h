@@ -8,7 +8,10 @@
 // and a tessellation level per face edge (the quads along it: 2^level for `level`, the edge's
 // undisplaced length in pixels over E for `max_edge_pixels`, as adaptive_tessellation.h
 // measures it). Embree tessellates while it builds the BVH and calls back to displace each
-// point along its limit normal by the height at the uv it interpolates there.
+// point by the height at the uv it interpolates there, along the cage's vertex normals
+// subdivided as the positions are (a vertex attribute on the vertex topology). Not along the
+// limit normal Embree passes: its irregular patches disagree on it along shared edges, and a
+// closed shell displaced along it cracks (a sphere's pole fan, most of all).
 // Hits: the point and the normal are Embree's, the tessellated triangle's (flat across it, as
 // Embree's own tutorials shade; the exact displaced normal by central differences of the
 // displaced limit surface costs eight interpolations a hit).

@@ -172,6 +172,7 @@ Outcome run_one(const Mutant& mutant, const std::string& seed_path, uint64_t ind
     make_small(scene);
     RenderOptions options;
     options.threads = 1;
+    options.max_memory_bytes = kBudgetBytes;  // its bakes and light maps too
     finding = bad_pixel(render_scene(scene, options).film);
     if (finding.empty() && index % 8 == 0) {
       // Every eighth input's reference too: its techniques swapped for exact ones.

@@ -234,6 +234,36 @@ TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
   expect_same_pixels(dir / "whole.exr", dir / "merged.exr");
 }
 
+// A write that fails part-way, as on a full disk (here the file-size limit, which fails a write
+// the same way without a full file system): exit 1, the part named, and nothing left in its
+// folder, wherever in the file the failure falls. The limits near the end matter most: OpenEXR
+// writes a part's last bytes and its line offsets from destructors, which swallow errors.
+TEST(RenderParts, AFailedWriteLeavesNoPart) {
+  const fs::path dir = test::temp_dir("render-part-fails");
+  const std::string command = kExe + " render " + scene("shadows/bias.toml") +
+                              " --set render.resolution=[32,16] --spp 1 --threads 1 -q" +
+                              " --tile 0/1 -o ";
+  ASSERT_EQ(test::run_command(command + (dir / "whole.exr").string()), 0);
+  const uintmax_t size = fs::file_size(dir / "whole.exr");
+  std::vector<uintmax_t> limits = {0, 1024, size / 2};
+  for (uintmax_t short_by = 1; short_by <= 8192 && short_by < size; short_by += 509)
+    limits.push_back(size - short_by);
+  for (const uintmax_t limit : limits) {
+    const fs::path folder = dir / ("limit-" + std::to_string(limit));
+    const fs::path part = folder / "part.exr", err = dir / ("limit-" + std::to_string(limit));
+    fs::create_directories(folder);
+    // SIGXFSZ ignored: the write past the limit fails with EFBIG instead of ending the process.
+    const int status =
+        test::run_command("trap '' XFSZ; exec prlimit --fsize=" + std::to_string(limit) + " " +
+                          command + part.string() + " 2> " + err.string() + ".err");
+    EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": " << read(err.string() + ".err");
+    EXPECT_TRUE(fs::is_empty(folder)) << "limit " << limit << " of " << size;
+    if (limit >= 1024)  // room for the message itself
+      EXPECT_NE(read(err.string() + ".err").find(part.string()), std::string::npos)
+          << read(err.string() + ".err");
+  }
+}
+
 TEST(RenderParts, BadUnitsAreUsageErrors) {
   const fs::path dir = test::temp_dir("render-parts-usage");
   const std::string s = scene("showcase.toml");
