@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -263,8 +264,41 @@ glm::vec2 TableReader::vec2(std::string_view key, glm::vec2 fallback, Range rang
 }
 
 glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback, Range range) {
+  if (range.lo == 0.0 && range.hi == 1.0) refuse_8bit_colour(key);
   glm::vec3 out;
   return numbers(key, 3, range, glm::value_ptr(out)) ? out : fallback;
+}
+
+void TableReader::refuse_8bit_colour(std::string_view key) {
+  const toml::node* node = get(key);
+  const toml::array* array = node ? node->as_array() : nullptr;
+  if (!array || array->size() != 3) return;
+  // Whole numbers up to 255, one of them at least 8: [1, 2, 1] is more likely a typo in a
+  // linear colour than bytes, and gets the range's own error.
+  double rgb[3];
+  bool bytes = false;
+  for (size_t i = 0; i < 3; ++i) {
+    const std::optional<double> value = (*array)[i].value<double>();
+    if (!value || *value < 0.0 || *value > 255.0 || *value != std::floor(*value)) return;
+    rgb[i] = *value;
+    bytes = bytes || *value >= 8.0;
+  }
+  if (!bytes) return;
+  // The values a colour picker shows: sRGB-encoded bytes. The renderer's are linear.
+  const auto linear = [](double byte) {
+    const double c = byte / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  const auto list = [](double a, double b, double c) {
+    char text[96];
+    std::snprintf(text, sizeof text, "[%.3g, %.3g, %.3g]", a, b, c);
+    return std::string(text);
+  };
+  fail(*node, quote(key) + " " + list(rgb[0], rgb[1], rgb[2]) +
+                  " looks like 8-bit values; colours here are linear, in [0, 1]: decoded from "
+                  "sRGB that is " + list(linear(rgb[0]), linear(rgb[1]), linear(rgb[2])) +
+                  " (divided by 255 without decoding: " +
+                  list(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0) + ")");
 }
 
 glm::vec4 TableReader::vec4(std::string_view key, glm::vec4 fallback, Range range) {

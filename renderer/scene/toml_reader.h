@@ -102,6 +102,8 @@ class TableReader {
   glm::ivec2 ivec2(std::string_view key, glm::ivec2 fallback, int64_t lo, int64_t hi);
   double number(std::string_view key, double fallback, Range range);
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback, Range range);
+  // A colour (`range` [0, 1]) written as 8-bit values ([200, 120, 40]) is refused with its
+  // linear values.
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback, Range range);
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback, Range range);
   // An array of min_count..max_count 3-arrays (a colour ramp); empty when absent.
@@ -168,6 +170,7 @@ class TableReader {
   // The array of `count` numbers at `key` into out (each checked against range); false when the
   // key is absent.
   bool numbers(std::string_view key, int count, Range range, float* out);
+  void refuse_8bit_colour(std::string_view key);
 
   const toml::table& table_;
   std::string name_;

@@ -1,6 +1,7 @@
 #include "renderer/scene/value_checks.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -117,7 +118,18 @@ std::string read_asset_file(TableReader& table, std::string_view key, std::strin
   // A FIFO would block the open below and a device (/dev/zero) never ends: only regular files
   // (or symbolic links to them) are assets.
   std::error_code error;
-  if (!fs::exists(path, error)) table.fail(node, std::string(kind) + " file not found: " + path);
+  if (!fs::exists(path, error)) {
+    std::string message = std::string(kind) + " file not found: " + path;
+    // The mistake of a scene run from another folder: its paths are its own folder's.
+    if (!scene_dir.empty() && fs::path(file).is_relative() && fs::exists(file, error)) {
+      const fs::path from_scene =
+          fs::relative(fs::absolute(file, error), fs::absolute(scene_dir, error), error);
+      message += " (a relative path is read from the scene's folder; " + file +
+                 " is in the current folder: write \"" + from_scene.string() +
+                 "\" or its absolute path)";
+    }
+    table.fail(node, message);
+  }
   if (const auto reason = not_a_regular_file(path)) {
     table.fail(node, "cannot use " + path + " as a " + std::string(kind) + " file: " + *reason);
   }
@@ -127,14 +139,58 @@ std::string read_asset_file(TableReader& table, std::string_view key, std::strin
   return path;
 }
 
+namespace {
+
+// The scene table that holds the entries of `kind` ("environment map": envmaps).
+std::string table_of(std::string_view kind) {
+  if (kind == "environment map") return "envmaps";
+  return std::string(kind) + "s";
+}
+
+// A name that is a file's: a folder in it, or an asset's extension.
+bool looks_like_file(const std::string& name) {
+  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".exr", ".hdr", ".tif",
+                                            ".tiff", ".vdb", ".gltf", ".glb", ".toml"};
+  if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos) return true;
+  std::string extension = fs::path(name).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return std::find(std::begin(kExtensions), std::end(kExtensions), extension) !=
+         std::end(kExtensions);
+}
+
+// What to write instead of a file where a table's name is expected: the table that reads the
+// file, and the key (in `table`) naming it.
+std::string declare_file_instead(const TableReader& table, std::string_view key,
+                                 const std::string& file, std::string_view kind) {
+  std::string name = fs::path(file).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  if (name.empty()) name = "file";
+  const std::string entries = table_of(kind);
+  std::string body = "file = \"" + file + "\"";
+  if (kind == "texture") {
+    const bool grid = fs::path(file).extension() == ".vdb";
+    body = std::string("type = \"") + (grid ? "vdb" : "image") + "\", " + body +
+           (grid ? ", grid = \"NAME\" (the grid's name in the file)" : "");
+  }
+  return "'" + std::string(key) + "' names an entry of [" + entries + "], not a file: read the " +
+         "file in a table of its own and name that, as in [" + entries + "." + name + "] " + body +
+         " with [" + table.name() + "] " + std::string(key) + " = \"" + name + "\"";
+}
+
+}  // namespace
+
 void check_reference(const TableReader& table, std::string_view key, const std::string& name,
                      const std::vector<std::string>& entries, std::string_view kind) {
   if (std::find(entries.begin(), entries.end(), name) != entries.end()) return;
+  if (looks_like_file(name) && kind != "object" && kind != "material")
+    table.fail(table.loc_of(key), declare_file_instead(table, key, name, kind));
   std::string message = "no " + std::string(kind) + " named '" + name + "'";
   if (entries.empty()) {
-    message += "; the scene has no [" + std::string(kind) + "s]";
+    message += "; the scene has no [" + table_of(kind) + "]";
   } else {
-    message += " in [" + std::string(kind) + "s]" + did_you_mean(name, entries);
+    message += " in [" + table_of(kind) + "]" + did_you_mean(name, entries);
   }
   table.fail(table.loc_of(key), message);
 }

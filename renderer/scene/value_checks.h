@@ -44,7 +44,8 @@ void check_scaled_length(TableReader& r, std::string_view key, int index, float 
                          float scale);
 
 // `name` (written at `key`) must be one of `entries`, the names of the scene's `kind`s
-// ("material" for [materials]); the error has a did-you-mean.
+// ("material" for [materials]); the error has a did-you-mean, or, for a file's name where a
+// texture or environment map is expected, the table that would read the file.
 void check_reference(const TableReader& table, std::string_view key, const std::string& name,
                      const std::vector<std::string>& entries, std::string_view kind);
 
