@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
+#include <openvdb/io/GridDescriptor.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tree/LeafManager.h>
@@ -204,10 +206,70 @@ VdbFileError no_such_grid(const std::string& path, const std::string& name,
                       true);
 }
 
+// Refuses a file cut short before OpenVDB reads it: OpenVDB does not check its reads, and
+// past the end of a file it goes on with sizes it never read (a cut vector grid's file took
+// 13 s to fail, or ended in std::bad_alloc). Its header, metadata and grid descriptors are read
+// here with every read checked, and each grid must end within the file.
+void check_complete(const std::string& path) {
+  std::error_code error;
+  const uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) throw VdbFileError("cannot read '" + path + "': " + error.message(), false);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw VdbFileError("cannot read '" + path + "'", false);
+  in.exceptions(std::ios::failbit | std::ios::badbit);
+  const auto read = [&in](auto& value) {
+    in.read(reinterpret_cast<char*>(&value), sizeof value);
+  };
+  try {
+    int64_t magic = 0;
+    uint32_t version = 0, major = 0, minor = 0;
+    char has_offsets = 0;
+    read(magic);
+    if (magic != openvdb::OPENVDB_MAGIC)
+      throw VdbFileError("'" + path + "' is not an OpenVDB file", false);
+    read(version);
+    read(major);
+    read(minor);
+    read(has_offsets);
+    if (version >= openvdb::OPENVDB_FILE_VERSION_SELECTIVE_COMPRESSION &&
+        version < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) {
+      uint32_t compression = 0;
+      read(compression);
+    }
+    char uuid[36];
+    in.read(uuid, sizeof uuid);
+    openvdb::io::setVersion(in, openvdb::VersionId(major, minor), version);
+    openvdb::MetaMap().readMeta(in);
+    int32_t grids = 0;
+    read(grids);
+    if (grids < 0) throw VdbFileError("'" + path + "' is damaged: a negative grid count", false);
+    if (!has_offsets) return;  // a stream's: its grids are not located before they are read
+    for (int32_t g = 0; g < grids; ++g) {
+      openvdb::io::GridDescriptor descriptor;
+      descriptor.read(in);
+      const int64_t end = descriptor.getEndPos();
+      if (end < int64_t(in.tellg()) || uintmax_t(end) > size) {
+        throw VdbFileError("'" + path + "' is cut short or damaged: its grid '" +
+                               descriptor.gridName() + "' ends at byte " + std::to_string(end) +
+                               " of " + std::to_string(size),
+                           false);
+      }
+      in.seekg(end);
+    }
+  } catch (const std::ios_base::failure&) {
+    throw VdbFileError("'" + path + "' is cut short (" + std::to_string(size) +
+                           " bytes end inside its header or grid descriptors)",
+                       false);
+  } catch (const openvdb::Exception& e) {
+    throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
+  }
+}
+
 }  // namespace
 
 VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   openvdb::initialize();
+  check_complete(path);
   openvdb::GridBase::Ptr base;
   try {
     openvdb::io::File file(path);
@@ -232,6 +294,7 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
 
 uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& name) {
   openvdb::initialize();
+  check_complete(path);
   try {
     openvdb::io::File file(path);
     file.open(false);

@@ -4,15 +4,23 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
+
+#include <openvdb/openvdb.h>
 
 #include "tests/test_util.h"
 #include "textures/solid/vdb_grid.h"
 
 namespace mapray {
 namespace {
+
+namespace fs = std::filesystem;
 
 float linear(const glm::vec3& p) {
   return p.x + 2.0f * p.y + 3.0f * p.z;
@@ -241,6 +249,52 @@ TEST(VdbGrid, SizesAFilesGridWithoutReadingIt) {
             VdbGrid::read(path, "velocity").memory_bytes());
   EXPECT_THROW(VdbGrid::file_grid_bytes(path, "smoke"), VdbFileError);
   EXPECT_THROW(VdbGrid::file_grid_bytes(path + ".missing", "density"), VdbFileError);
+}
+
+// A grid file of (-y, x, 0) vectors over a ball of radius 6 voxels, as another tool writes it.
+std::string vector_grid_file() {
+  openvdb::initialize();
+  auto grid = openvdb::Vec3SGrid::create();
+  grid->setName("velocity");
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(1.0 / 16.0));
+  auto accessor = grid->getAccessor();
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      for (int k = -6; k <= 6; ++k)
+        if (i * i + j * j + k * k <= 36)
+          accessor.setValue(openvdb::Coord(i, j, k), openvdb::Vec3s(-j / 16.0f, i / 16.0f, 0.0f));
+  const fs::path path = test::temp_dir("vdb-vector") / "velocity.vdb";
+  openvdb::io::File file(path.string());
+  file.write({grid});
+  file.close();
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A file cut short anywhere is refused as unreadable (VdbFileError) at once, never with another
+// exception: OpenVDB read on past the end of a cut file with sizes it never read, taking 13 s
+// to fail at most lengths and ending in std::bad_alloc at some.
+TEST(VdbGrid, AFileCutShortAnywhereIsRefusedAsUnreadable) {
+  const std::string bytes = vector_grid_file();
+  const fs::path cut = test::temp_dir("vdb-cut") / "cut.vdb";
+  // Every length through the header, metadata and descriptors, then every 61st.
+  for (size_t length = 0; length < bytes.size(); length += length < 400 ? 1 : 61) {
+    test::write_file(cut, bytes.substr(0, length));
+    SCOPED_TRACE(std::to_string(length) + " of " + std::to_string(bytes.size()) + " bytes");
+    for (int reading = 0; reading < 2; ++reading) {
+      try {
+        if (reading)
+          VdbGrid::read(cut.string(), "velocity");
+        else
+          VdbGrid::file_grid_bytes(cut.string(), "velocity");
+      } catch (const VdbFileError& e) {
+        EXPECT_NE(std::string(e.what()).find(cut.string()), std::string::npos) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << (reading ? "read: " : "file_grid_bytes: ") << typeid(e).name() << ": "
+                      << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace
