@@ -9,8 +9,10 @@ FUZZ_SEED ?= $(shell date +%s)
 # threads of both renderers (0: all cores).
 MAPRAY_PEERS_VENV ?= out/peers-venv
 PEERS_THREADS ?= 0
-# Any sanitizer report ends the process with an error, so the test or the fuzzer fails.
-SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+# Any sanitizer report ends the process with an error, so the test or the fuzzer fails. An
+# allocation too large to make throws std::bad_alloc as it does without the sanitizers (a
+# damaged asset may claim any size), rather than ending the process.
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "renderer/core/image.h"
+#include "tests/fuzz/hostile_grids.h"
 
 namespace mapray::fuzz {
 
@@ -75,6 +76,8 @@ HostileFiles make_hostile_files(const std::string& folder, const std::string& pn
   add(dir / "fifo-buffer.gltf");
   write(dir / "folder-buffer.gltf", gltf_with_buffer("folder.gltf", 3));
   add(dir / "folder-buffer.gltf");
+  for (const std::string& grid : make_hostile_grids((dir / "grids").string()))
+    files.paths.push_back(grid);
   return files;
 }
 

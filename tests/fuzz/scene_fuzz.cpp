@@ -1,5 +1,7 @@
 // Fuzz driver for the scene parser, loader, builder and renderer: mutated scene files are
-// loaded, checked against a memory budget, and rendered small. A finding is anything but a
+// loaded, checked against a memory budget, and rendered small; every fourth input is instead a
+// seed scene whose asset file (a .vdb grid, an EXR or PNG image, a glTF mesh) is a mutated
+// copy (asset_mutator.h). A finding is anything but a
 // clean SceneError or a finite image: another exception, a hang, memory past a limit, a NaN,
 // infinite or negative pixel, and (under the sanitizers) any report. Runs deterministically:
 // input i of seed s is always the same text, so `--start i --count 1` replays a finding.
@@ -28,6 +30,7 @@
 #include "renderer/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/fuzz/asset_mutator.h"
 #include "tests/fuzz/hostile_files.h"
 #include "tests/fuzz/scene_mutator.h"
 
@@ -235,23 +238,35 @@ int run(const Options& o) {
   const std::vector<SeedScene> seeds = read_corpus(o.corpus);
   const std::string png = (fs::path(o.corpus) / "assets/bricks_512.png").string();
   const SceneMutator mutator(seeds, make_hostile_files((findings / "assets").string(), png));
+  const AssetMutator asset_mutator(o.corpus, seeds, (findings / "asset-inputs").string());
+  // Input i: a mutated scene, or (every fourth) a seed scene naming a mutated asset.
+  const auto input = [&](uint64_t index) {
+    AssetMutant mutant;
+    if (index % 4 == 3) {
+      if (auto asset = asset_mutator.mutate(o.seed, index)) return *asset;
+    }
+    mutant.scene = mutator.mutate(o.seed, index);
+    return mutant;
+  };
   if (o.print >= 0) {
-    std::fputs(mutator.mutate(o.seed, uint64_t(o.print)).text.c_str(), stdout);
+    std::fputs(input(uint64_t(o.print)).scene.text.c_str(), stdout);
     return 0;
   }
   // The input being run is always on disk, so a crash leaves it behind.
   const fs::path current = findings / "current.toml";
   Watchdog watchdog(o.timeout_s, current);
   const auto start = Clock::now();
-  uint64_t rejected = 0, rendered = 0, found = 0, index = o.start;
+  uint64_t rejected = 0, rendered = 0, found = 0, asset_inputs = 0, index = o.start;
   for (;; ++index) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (o.count > 0 && index - o.start >= o.count) break;
     if (o.seconds > 0.0 && elapsed >= o.seconds) break;
-    const Mutant mutant = mutator.mutate(o.seed, index);
+    const AssetMutant asset_mutant = input(index);
+    const Mutant& mutant = asset_mutant.scene;
     const std::string& seed_path = seeds[mutant.seed_index].path;
-    const std::string header = "input " + std::to_string(index) + " of seed " +
-                               std::to_string(o.seed) + ", from " + seed_path;
+    const std::string header =
+        "input " + std::to_string(index) + " of seed " + std::to_string(o.seed) + ", from " +
+        seed_path + (asset_mutant.asset_path.empty() ? "" : ", " + asset_mutant.asset_label);
     save(current, header, mutant.text);
     watchdog.arm(index);
     std::string finding;
@@ -261,6 +276,10 @@ int run(const Options& o) {
       finding = "peak memory " + std::to_string(peak_rss_mb()) + " MiB";
       outcome = Outcome::kFinding;
     }
+    // A finding keeps its asset beside it; the others' are removed.
+    if (!asset_mutant.asset_path.empty() && outcome != Outcome::kFinding)
+      fs::remove(asset_mutant.asset_path);
+    if (!asset_mutant.asset_path.empty()) ++asset_inputs;
     switch (outcome) {
       case Outcome::kRejected:
         ++rejected;
@@ -280,11 +299,13 @@ int run(const Options& o) {
   }
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf(
-      "mapray_fuzz: seed %llu, inputs %llu..%llu: %llu executions in %.1f s, %llu rejected with "
-      "a scene error, %llu rendered, %llu findings, peak memory %llu MiB\n",
+      "mapray_fuzz: seed %llu, inputs %llu..%llu: %llu executions in %.1f s (%llu with a mutated "
+      "asset of %zu), %llu rejected with a scene error, %llu rendered, %llu findings, peak memory "
+      "%llu MiB\n",
       static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.start),
       static_cast<unsigned long long>(index), static_cast<unsigned long long>(index - o.start),
-      elapsed, static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(rendered),
+      elapsed, static_cast<unsigned long long>(asset_inputs), asset_mutator.asset_count(),
+      static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(rendered),
       static_cast<unsigned long long>(found), static_cast<unsigned long long>(peak_rss_mb()));
   fs::remove(current);
   return found == 0 ? 0 : 1;

@@ -206,6 +206,13 @@ VdbFileError no_such_grid(const std::string& path, const std::string& name,
                       true);
 }
 
+// A file whose grid data claim sizes that cannot be: OpenVDB reads its buffers' sizes from the
+// file and allocates them unchecked.
+VdbFileError damaged(const std::string& path) {
+  return VdbFileError("'" + path + "' is damaged: its grid data claim more memory than there is",
+                      false);
+}
+
 // Refuses a file cut short before OpenVDB reads it: OpenVDB does not check its reads, and
 // past the end of a file it goes on with sizes it never read (a cut vector grid's file took
 // 13 s to fail, or ended in std::bad_alloc). Its header, metadata and grid descriptors are read
@@ -279,6 +286,10 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
     file.close();
   } catch (const openvdb::Exception& e) {
     throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
+  } catch (const std::bad_alloc&) {
+    throw damaged(path);
+  } catch (const std::length_error&) {
+    throw damaged(path);
   }
   auto impl = std::make_unique<Impl>();
   impl->grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);

@@ -297,5 +297,22 @@ TEST(VdbGrid, AFileCutShortAnywhereIsRefusedAsUnreadable) {
   }
 }
 
+// A file whose grid data claim a buffer larger than memory (two bytes of its data set to 0xff,
+// as the asset fuzzer found) is refused as damaged; it ended in std::bad_alloc.
+TEST(VdbGrid, AGridThatClaimsTooMuchIsRefusedAsDamaged) {
+  std::ifstream in(test::source_dir() / "scenes/assets/smoke_ball.vdb", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 71229u);
+  bytes[71227] = bytes[71228] = '\xff';
+  const fs::path path = test::temp_dir("vdb-claims") / "claims.vdb";
+  test::write_file(path, bytes);
+  try {
+    VdbGrid::read(path.string(), "density");
+    FAIL() << "a damaged grid was read";
+  } catch (const VdbFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("is damaged"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mapray
