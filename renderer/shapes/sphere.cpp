@@ -118,36 +118,76 @@ void SphereShape::fill_one(const TracedRay& traced, HitFields fields, SurfaceHit
 }
 
 uint64_t SphereDesc::estimated_cage_triangles() const {
-  return tessellation > 0 ? estimated_bytes() / kEstimatedBytesPerTriangle : 2 * 64 * 32;
+  return tessellation > 0 ? estimated_bytes() / kEstimatedBytesPerTriangle : 2 * 64 * 32;  // at most
 }
 
+namespace {
+
+constexpr int kCageAround = 64, kCageRows = 32;
+
+// Columns of cage row j (0 and kCageRows: the poles, as many as the ring next to them): 64
+// around the middle, halved towards each pole down to 8 on its first ring. A pole of 64
+// triangles makes the limit surface around it saddle-shaped (curvature near -5 a radius
+// out), so that even a constant height folds it; 8 keep it round.
+int cage_columns(int j) {
+  const int from_pole = std::max(1, std::min(j, kCageRows - j));
+  return std::min(kCageAround, 8 << (from_pole - 1));
+}
+
+// The triangles between rows j and j + 1, wound counter-clockwise seen from outside (the uv
+// grid's u to the right, v down): a pole's fan, a strip of quads, or one where the columns
+// double or halve.
+void add_cage_strip(int j, const std::vector<unsigned>& first, std::vector<glm::uvec3>& out) {
+  const auto top = [&](int i) { return first[size_t(j)] + unsigned(i); };
+  const auto bottom = [&](int i) { return first[size_t(j) + 1] + unsigned(i); };
+  const int n_top = cage_columns(j), n_bottom = cage_columns(j + 1);
+  if (j == 0) {
+    for (int i = 0; i < n_bottom; ++i) out.push_back({top(i), bottom(i + 1), bottom(i)});
+  } else if (j + 1 == kCageRows) {
+    for (int i = 0; i < n_top; ++i) out.push_back({top(i), top(i + 1), bottom(i + 1)});
+  } else if (n_top == n_bottom) {
+    for (int i = 0; i < n_top; ++i) {
+      out.push_back({top(i), top(i + 1), bottom(i + 1)});
+      out.push_back({top(i), bottom(i + 1), bottom(i)});
+    }
+  } else if (n_bottom == 2 * n_top) {
+    for (int i = 0; i < n_top; ++i) {
+      out.push_back({top(i), top(i + 1), bottom(2 * i + 1)});
+      out.push_back({top(i), bottom(2 * i + 1), bottom(2 * i)});
+      out.push_back({top(i + 1), bottom(2 * i + 2), bottom(2 * i + 1)});
+    }
+  } else {  // n_top == 2 * n_bottom
+    for (int i = 0; i < n_bottom; ++i) {
+      out.push_back({top(2 * i), top(2 * i + 1), bottom(i)});
+      out.push_back({top(2 * i + 1), bottom(i + 1), bottom(i)});
+      out.push_back({top(2 * i + 1), top(2 * i + 2), bottom(i + 1)});
+    }
+  }
+}
+
+}  // namespace
+
 std::shared_ptr<const TriangleMesh> SphereShape::uv_cage() const {
-  constexpr int kAround = 64, kRows = 32;
   auto mesh = std::make_shared<TriangleMesh>();
   // The hits' uv: phi = 2 pi (u - 1/2), at -x for u = 0 and turning through -z, +x, +z;
   // theta = pi v from +y.
   // The seam's two columns and each pole's row are computed to the same bits, so that welding
   // closes them (sin(pi) in float is not 0).
-  for (int j = 0; j <= kRows; ++j) {
-    const float theta = glm::pi<float>() * float(j) / kRows;
-    const float ring = (j == 0 || j == kRows) ? 0.0f : std::sin(theta);
-    const float height = j == 0 ? 1.0f : j == kRows ? -1.0f : std::cos(theta);
-    for (int i = 0; i <= kAround; ++i) {
-      const float phi = glm::two_pi<float>() * (float(i % kAround) / kAround - 0.5f);
+  std::vector<unsigned> first;  // each row's first vertex
+  for (int j = 0; j <= kCageRows; ++j) {
+    first.push_back(unsigned(mesh->positions.size()));
+    const float theta = glm::pi<float>() * float(j) / kCageRows;
+    const float ring = (j == 0 || j == kCageRows) ? 0.0f : std::sin(theta);
+    const float height = j == 0 ? 1.0f : j == kCageRows ? -1.0f : std::cos(theta);
+    const int columns = cage_columns(j);
+    for (int i = 0; i <= columns; ++i) {
+      const float phi = glm::two_pi<float>() * (float(i % columns) / columns - 0.5f);
       mesh->positions.push_back(
           center_ + radius_ * glm::vec3(ring * std::cos(phi), height, ring * std::sin(phi)));
-      mesh->uvs.push_back({float(i) / kAround, float(j) / kRows});
+      mesh->uvs.push_back({float(i) / columns, float(j) / kCageRows});
     }
   }
-  // cross(p_u, p_v) points outwards, so (a, b, c) and (a, c, d) wind counter-clockwise seen
-  // from outside; the poles' triangles that collapse are dropped when the cage is welded.
-  auto index = [](int i, int j) { return static_cast<unsigned>(j * (kAround + 1) + i); };
-  for (int j = 0; j < kRows; ++j) {
-    for (int i = 0; i < kAround; ++i) {
-      mesh->triangles.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
-      mesh->triangles.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
-    }
-  }
+  for (int j = 0; j < kCageRows; ++j) add_cage_strip(j, first, mesh->triangles);
   return mesh;
 }
 

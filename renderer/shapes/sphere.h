@@ -40,7 +40,8 @@ class SphereShape final : public Shape {
   std::shared_ptr<const TriangleMesh> triangles() const override;
   bool tessellated() const override { return true; }
   float tessellation_error() const override;
-  // 64 x 32 quads in longitude and latitude, with the hits' uv (vertices on the surface).
+  // 32 rows in latitude of 64 quads around, halved towards each pole to 8 triangles around it,
+  // with the hits' uv (vertices on the surface).
   std::shared_ptr<const TriangleMesh> uv_cage() const override;
   bool knows_self_shadowing() const override { return true; }
   bool faces_away(const glm::vec3& p, const glm::vec3& d) const override;

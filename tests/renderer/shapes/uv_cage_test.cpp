@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <tuple>
 #include <utility>
 
 #include "renderer/core/embree_scene.h"
+#include "renderer/scene/primitives.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/sphere.h"
@@ -66,7 +68,7 @@ TEST(UvCage, SphereCageIsClosedWithTheHitsUv) {
   const std::shared_ptr<const TriangleMesh> cage = sphere.uv_cage();
   for (const auto& [edge, count] : edge_uses(welded_cage(*cage))) EXPECT_EQ(count, 2);
   expect_cage_uv_is_hit_uv(sphere, *cage, glm::vec3(0.0f), [](const glm::vec3&) { return false; });
-  // The limit of its 64 x 32 cage lies inside it, within 0.5% of the radius.
+  // The limit of its cage lies inside it, within 0.5% of the radius.
   const DisplacedMesh limit = displace(*cage, {std::make_shared<ConstantTexture>(glm::vec3(0.0f)),
                                                1.0f, 2, SubdivisionScheme::kLoop});
   for (const glm::vec3& p : limit.mesh.positions) {
@@ -107,6 +109,37 @@ TEST(UvCage, CylinderCageIsClosedWithTheHitsUvAndKeepsItsRims) {
   for (const glm::vec3& p : limit.mesh.positions) {
     EXPECT_LE(std::abs(p.y), 0.5f * height + 1e-5f);
     EXPECT_LE(std::hypot(p.x, p.z), radius * (1.0f + 1e-5f));
+  }
+}
+
+// A constant height folds no shape, at any level, by either scheme: a convex or flat surface
+// moved out along its normals only grows. (The sphere's cage had 64 triangles around each pole,
+// where the limit surface turns saddle-shaped: 256 triangles folded at level 3 under Loop,
+// 10,368 under Catmull-Clark.) Real folds are still counted (DisplacedMesh.FoldsAreCounted).
+TEST(UvCage, AConstantHeightFoldsNoShape) {
+  const SphereShape sphere("ball", glm::mat4(1.0f), 1.0f);
+  const CylinderShape tube("tube", glm::mat4(1.0f), 1.0f, 2.0f, true);
+  const std::pair<const char*, TriangleMesh> cages[] = {
+      {"sphere", *sphere.uv_cage()},
+      {"cylinder", *tube.uv_cage()},
+      {"box", make_box(glm::vec3(1.0f), 2)},
+      {"plane", make_plane(glm::vec2(2.0f), 2)}};
+  const auto height = std::make_shared<ConstantTexture>(glm::vec3(1.0f));
+  for (const auto& [name, cage] : cages) {
+    for (const float scale : {0.02f, 0.2f}) {
+      for (const int level : {2, 3, 4}) {
+        SCOPED_TRACE(std::string(name) + " scale " + std::to_string(scale) + " level " +
+                     std::to_string(level));
+        EXPECT_EQ(displace(cage, {height, scale, level, SubdivisionScheme::kLoop}).folded_triangles,
+                  0u);
+        if (level < 4) {
+          EXPECT_EQ(
+              displace(cage, {height, scale, level, SubdivisionScheme::kCatmullClark})
+                  .folded_triangles,
+              0u);
+        }
+      }
+    }
   }
 }
 
