@@ -605,13 +605,30 @@ std::vector<std::string> part_files(const std::vector<std::string>& parts) {
   return files;
 }
 
+// merge_film_parts, whose missing bands, in a `render --slurm` job's parts folder, come with
+// the command that runs only their tasks again (its array script, task K rendering band K).
+MergedFilm merge_with_resubmit_hint(const std::vector<std::string>& files, const Arguments& a) {
+  try {
+    return merge_film_parts(files, "render");
+  } catch (const MissingUnits& e) {
+    const auto script = std::filesystem::path(a.parts.front()) / "slurm" / "array.sh";
+    if (a.parts.size() != 1 || e.empty_tiles.empty() || !std::filesystem::is_regular_file(script))
+      throw;
+    std::string tasks;
+    for (const int tile : e.empty_tiles) tasks += (tasks.empty() ? "" : ",") + std::to_string(tile);
+    throw UsageError(std::string(e.what()) + "; to render only them again: sbatch --array=" +
+                     tasks + " " + shell_word(absolute_path(script.string())) +
+                     ", then merge again");
+  }
+}
+
 int run_merge_command(const Arguments& a) {
   if (!is_supported_output(a.output))
     throw UsageError("-o " + a.output + ": the output must end in .exr or .png");
   const std::vector<std::string> files = part_files(a.parts);
   for (const std::string& file : files)
     if (same_file_path(file, a.output)) throw UsageError("-o " + a.output + " is one of the parts");
-  const Image film = merge_film_parts(files, "render").film;
+  const Image film = merge_with_resubmit_hint(files, a).film;
   create_parent_folder(a.output);
   write_image(film, a.output);
   if (!a.common.quiet)

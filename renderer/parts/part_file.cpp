@@ -298,6 +298,7 @@ MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::st
     bands[headers[p].render_unit.tile].push_back(p);
   }
   std::vector<std::string> missing;
+  std::vector<int> empty_tiles;
   const int tiles = first.render_unit.tiles;
   const auto tile_text = [&](int tile) {
     return tiles > 1 ? "tile " + std::to_string(tile) + "/" + std::to_string(tiles) + " " : "";
@@ -306,6 +307,7 @@ MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::st
     const auto found = bands.find(tile);
     if (found == bands.end()) {
       missing.push_back(tiles > 1 ? tile_text(tile) + "(every sample)" : "every sample");
+      empty_tiles.push_back(tile);
       continue;
     }
     std::vector<const PartHeader*> parts;
@@ -322,8 +324,9 @@ MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::st
   if (!missing.empty()) {
     std::string list;
     for (const std::string& unit : missing) list += (list.empty() ? "" : ", ") + unit;
-    throw UsageError("cannot merge: " + std::to_string(missing.size()) + " units are missing (" +
-                     list + "); nothing was written");
+    throw MissingUnits("cannot merge: " + std::to_string(missing.size()) +
+                           " units are missing (" + list + "); nothing was written",
+                       std::move(empty_tiles));
   }
   Image film(first.width, first.height, first.channels);
   for (const auto& [tile, indices] : bands) {

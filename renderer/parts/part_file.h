@@ -69,6 +69,15 @@ struct MergedFilm {
 };
 MergedFilm merge_film_parts(const std::vector<std::string>& paths, const std::string& kind);
 
+// merge_film_parts' error for units that have no part, with the bands that have none at all
+// (a Slurm render's task K renders band K: those are the tasks to run again).
+class MissingUnits : public UsageError {
+ public:
+  MissingUnits(const std::string& message, std::vector<int> empty_tiles)
+      : UsageError(message), empty_tiles(std::move(empty_tiles)) {}
+  std::vector<int> empty_tiles;
+};
+
 // The .exr files in `dir`, in name order (none when it does not exist), less the temporaries
 // a writer killed mid-write leaves.
 std::vector<std::string> part_files_in(const std::string& dir);

@@ -3,6 +3,8 @@
 # machine), checked against the same work done in one process: the merged sweep.csv (less its
 # time column) and the merged image must be equal bit for bit. One task of the tiled render is
 # killed mid-way; the job script's requeue must re-run it and the merge must still complete.
+# A band's part is then removed: the merge refuses, and the command it gives (run with a task
+# whose part exists too) makes the merge complete again.
 #
 # Usage: tests/cluster/slurm_test.sh MAPRAY SOURCE_DIR
 # Exit status: 0 passed, 1 failed, 77 skipped (the daemons cannot start here; ctest reports it).
@@ -112,6 +114,24 @@ grep -q "requeued" "slurm-frame.parts/slurm/task-1.log" ||
   fail "task 1's log does not say it was requeued"
 cmp one-frame.exr slurm-frame.exr || fail "the merged image differs from the one-process image"
 echo "render: task 1 re-ran (Restarts=$restarts); the merged image equals the one-process image"
+
+# --- The same job short of a band: the merge names it, writes nothing, and gives the command
+# that runs only the missing tasks; run with a task whose part exists (run twice), the merge
+# then gives the one-process image again. ---
+rm slurm-frame.exr slurm-frame.parts/tile-2.exr
+if "$mapray" merge slurm-frame.parts -o slurm-frame.exr -q 2> merge-short.txt; then
+  fail "a merge short of tile 2 succeeded"
+fi
+[ ! -e slurm-frame.exr ] || fail "a merge short of tile 2 wrote its output"
+grep -q "tile 2/4 (every sample)" merge-short.txt || fail "the merge did not name tile 2: $(cat merge-short.txt)"
+resubmit=$(sed -n 's/.*to render only them again: \(sbatch --array=2 .*\), then merge again$/\1/p' merge-short.txt)
+[ -n "$resubmit" ] || fail "no command to render tile 2 again in: $(cat merge-short.txt)"
+again=$(eval "${resubmit/--array=2/--array=1,2} --parsable" | cut -d';' -f1)
+[ -n "$again" ] || fail "'$resubmit' submitted nothing"
+wait_for_job "$again"
+"$mapray" merge slurm-frame.parts -o slurm-frame.exr -q || fail "the merge after the resubmission failed"
+cmp one-frame.exr slurm-frame.exr || fail "the image merged after a resubmission differs"
+echo "render: tasks 1 (again) and 2 resubmitted as the merge said; the merged image is the same"
 # --- A compare whose reference is rendered in 3 bands; the merge job renders the rest. ---
 compare_args=(compare "$source_dir/scenes/showcase.toml" --set 'render.resolution=[96,72]'
               --reference-spp 24)

@@ -264,6 +264,27 @@ TEST(RenderParts, AFailedWriteLeavesNoPart) {
   }
 }
 
+// A Slurm render's parts folder that lacks bands: the merge names them, writes nothing, and
+// gives the command that runs only their tasks again (task K renders band K).
+TEST(RenderParts, AMergeShortOfBandsGivesTheCommandThatRendersThem) {
+  const fs::path dir = test::temp_dir("render-parts-resubmit");
+  const std::string s = scene("showcase.toml");
+  const fs::path out = dir / "frame.exr", parts = dir / "frame.parts";
+  ASSERT_EQ(render(s, "--slurm --tiles 3 --dry-run", out), 0) << read(out.string() + ".err");
+  ASSERT_TRUE(fs::is_regular_file(parts / "slurm" / "array.sh"));
+  ASSERT_EQ(render(s, "--tile 1/3", parts / "tile-1.exr"), 0);
+  fs::remove(parts / "tile-1.exr.err");
+  EXPECT_EQ(merge({parts}, out), 2);
+  const std::string message = read(out.string() + ".err");
+  EXPECT_NE(message.find("2 units are missing (tile 0/3 (every sample), tile 2/3 (every "
+                         "sample)); nothing was written; to render only them again: "
+                         "sbatch --array=0,2 '" +
+                         (parts / "slurm" / "array.sh").string() + "', then merge again"),
+            std::string::npos)
+      << message;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(RenderParts, BadUnitsAreUsageErrors) {
   const fs::path dir = test::temp_dir("render-parts-usage");
   const std::string s = scene("showcase.toml");
