@@ -126,7 +126,8 @@ fi
 grep -q "tile 2/4 (every sample)" merge-short.txt || fail "the merge did not name tile 2: $(cat merge-short.txt)"
 resubmit=$(sed -n 's/.*to render only them again: \(sbatch --array=2 .*\), then merge again$/\1/p' merge-short.txt)
 [ -n "$resubmit" ] || fail "no command to render tile 2 again in: $(cat merge-short.txt)"
-again=$(eval "${resubmit/--array=2/--array=1,2} --parsable" | cut -d';' -f1)
+resubmit=${resubmit/--array=2/--parsable --array=1,2}
+again=$(eval "$resubmit" | cut -d';' -f1)
 [ -n "$again" ] || fail "'$resubmit' submitted nothing"
 wait_for_job "$again"
 "$mapray" merge slurm-frame.parts -o slurm-frame.exr -q || fail "the merge after the resubmission failed"
