@@ -18,7 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kPartFormat = 1;
+constexpr int kPartFormat = 2;  // 2: with the pixels' digest
 
 json header_json(const PartHeader& h) {
   json nodes = json::array();
@@ -40,7 +40,8 @@ json header_json(const PartHeader& h) {
             {"light_samples", h.finish.light_samples},
             {"mirror_channel", h.finish.mirror_channel},
             {"channels", h.channels},
-            {"extra", h.extra}};
+            {"extra", h.extra},
+            {"pixels", h.pixels}};
   if (h.render_unit.samples)
     j["samples"] = {h.render_unit.samples->begin, h.render_unit.samples->end};
   return j;
@@ -70,7 +71,26 @@ PartHeader parse_header(const std::string& text) {
   h.finish.mirror_channel = j.at("mirror_channel");
   h.channels = j.at("channels").get<std::vector<std::string>>();
   h.extra = j.at("extra");
+  h.pixels = j.at("pixels");
   return h;
+}
+
+// The digest of `count` values' bytes.
+template <typename T>
+std::string pixels_digest(const std::vector<T>& values) {
+  return Digest()
+      .add(std::string_view(reinterpret_cast<const char*>(values.data()),
+                            values.size() * sizeof(T)))
+      .hex();
+}
+
+// Refuses a part whose pixels are not the ones its writer digested.
+template <typename T>
+void check_pixels(const PartHeader& header, const std::vector<T>& values, const std::string& path) {
+  if (pixels_digest(values) != header.pixels) {
+    throw UsageError(path + ": a damaged part: its pixels are not the ones it was written with "
+                            "(their digest differs from its description's)");
+  }
 }
 
 // What is inconsistent in a part's description (it may have been edited or damaged), or "".
@@ -129,6 +149,7 @@ void merge_band_samples(const std::vector<const PartHeader*>& parts,
     if (words.back().channel_names.size() != expected || words.back().width != first.width ||
         words.back().height != first.rows.y1 - first.rows.y0)
       throw UsageError(paths[p] + ": its pixels do not match its description");
+    check_pixels(*parts[p], words.back().words, paths[p]);
     for (size_t n = 0; n < parts[p]->nodes.size(); ++n) {
       nodes.push_back(parts[p]->nodes[n]);
       where.emplace_back(p, n);
@@ -212,7 +233,10 @@ PartHeader render_part_header(const std::string& kind, const SceneDesc& scene,
 }
 
 void write_part(const PartHeader& header, const RenderResult& result, const std::string& path) {
-  const std::string description = header_json(header).dump();
+  PartHeader digested = header;
+  digested.pixels = header.nodes.empty() ? pixels_digest(result.film.data())
+                                         : pixels_digest(result.sum_words);
+  const std::string description = header_json(digested).dump();
   if (header.nodes.empty()) {
     write_part_floats(result.film, path, kPartAttribute, description);
     return;
@@ -268,7 +292,9 @@ Image read_part_film(const PartHeader& header, const std::string& path) {
   std::sort(expected.begin(), expected.end());
   if (film.width() != header.width || film.height() != rows || stored != expected)
     throw UsageError(path + ": its pixels do not match its description");
-  return film.select(header.channels);
+  Image selected = film.select(header.channels);
+  check_pixels(header, selected.data(), path);
+  return selected;
 }
 
 std::vector<std::string> part_files_in(const std::string& dir) {

@@ -36,6 +36,9 @@ struct PartHeader {
   PixelFinish finish;
   std::vector<std::string> channels;
   nlohmann::json extra;  // what a merge needs besides pixels (a sweep row's figures)
+  // The digest of the pixel data as written (write_part sets it): a part whose bits changed
+  // since, on a disk or in a copy, is refused rather than merged.
+  std::string pixels;
 };
 
 // The digest every part of one job carries: version, build, the scene description and the

@@ -66,7 +66,8 @@ std::string base64_encode(const std::string& bytes) {
   return out;
 }
 
-// Byte mutations for any file.
+}  // namespace
+
 std::string mutate_bytes(std::string bytes, Random& random, std::string& label) {
   if (bytes.empty()) return bytes;
   switch (random.below(5)) {
@@ -110,6 +111,8 @@ std::string mutate_bytes(std::string bytes, Random& random, std::string& label) 
   }
   return bytes;
 }
+
+namespace {
 
 // The spans of the JSON numbers in `text`.
 std::vector<std::pair<size_t, size_t>> json_numbers(const std::string& text) {

@@ -11,9 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/fuzz/fuzz_random.h"
 #include "tests/fuzz/scene_mutator.h"
 
 namespace mapray::fuzz {
+
+// One mutation of a file's bytes (cut, bits flipped, a run overwritten, a chunk spliced in, a
+// 32-bit field near the start set to an edge value), described at the end of `label`.
+std::string mutate_bytes(std::string bytes, Random& random, std::string& label);
 
 struct AssetMutant {
   Mutant scene;             // the seed scene, naming `asset_path` instead of its asset

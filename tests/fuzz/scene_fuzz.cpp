@@ -1,7 +1,7 @@
 // Fuzz driver for the scene parser, loader, builder and renderer: mutated scene files are
 // loaded, checked against a memory budget, and rendered small; every fourth input is instead a
 // seed scene whose asset file (a .vdb grid, an EXR or PNG image, a glTF mesh) is a mutated
-// copy (asset_mutator.h). A finding is anything but a
+// copy (asset_mutator.h), and every eighth a mutated frames file or merge (command_inputs.h). A finding is anything but a
 // clean SceneError or a finite image: another exception, a hang, memory past a limit, a NaN,
 // infinite or negative pixel, and (under the sanitizers) any report. Runs deterministically:
 // input i of seed s is always the same text, so `--start i --count 1` replays a finding.
@@ -31,6 +31,8 @@
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/fuzz/asset_mutator.h"
+#include "tests/fuzz/bad_pixel.h"
+#include "tests/fuzz/command_inputs.h"
 #include "tests/fuzz/hostile_files.h"
 #include "tests/fuzz/scene_mutator.h"
 
@@ -143,21 +145,6 @@ void make_small(SceneDesc& scene) {
   }
 }
 
-// The first pixel value that is not finite, or a negative colour; empty when there is none.
-std::string bad_pixel(const Image& film) {
-  for (int y = 0; y < film.height(); ++y) {
-    for (int x = 0; x < film.width(); ++x) {
-      const float* px = film.pixel(x, y);
-      for (int c = 0; c < film.channels(); ++c) {
-        if (std::isfinite(px[c]) && !(c < 3 && px[c] < 0.0f)) continue;
-        return "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
-               film.channel_names()[c] + " is " + std::to_string(px[c]);
-      }
-    }
-  }
-  return "";
-}
-
 uint64_t peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -239,6 +226,8 @@ int run(const Options& o) {
   const std::string png = (fs::path(o.corpus) / "assets/bricks_512.png").string();
   const SceneMutator mutator(seeds, make_hostile_files((findings / "assets").string(), png));
   const AssetMutator asset_mutator(o.corpus, seeds, (findings / "asset-inputs").string());
+  const std::string command_folder = (findings / "command-inputs").string();
+  const CommandInputs command_inputs(o.corpus, command_folder);
   // Input i: a mutated scene, or (every fourth) a seed scene naming a mutated asset.
   const auto input = [&](uint64_t index) {
     AssetMutant mutant;
@@ -256,11 +245,27 @@ int run(const Options& o) {
   const fs::path current = findings / "current.toml";
   Watchdog watchdog(o.timeout_s, current);
   const auto start = Clock::now();
-  uint64_t rejected = 0, rendered = 0, found = 0, asset_inputs = 0, index = o.start;
+  uint64_t rejected = 0, rendered = 0, found = 0, asset_inputs = 0, command_inputs_run = 0;
+  uint64_t index = o.start;
   for (;; ++index) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (o.count > 0 && index - o.start >= o.count) break;
     if (o.seconds > 0.0 && elapsed >= o.seconds) break;
+    if (index % 8 == 1) {  // a frames file or parts for a merge, mutated
+      watchdog.arm(index);
+      std::string label, finding;
+      const CommandOutcome outcome = command_inputs.run(o.seed, index, label, finding);
+      ++command_inputs_run;
+      if (outcome == CommandOutcome::kRejected) ++rejected;
+      if (outcome == CommandOutcome::kAccepted) ++rendered;
+      if (outcome == CommandOutcome::kFinding) {
+        ++found;
+        std::fprintf(stderr, "mapray_fuzz: FINDING: input %llu (%s): %s (its files: %s)\n",
+                     static_cast<unsigned long long>(index), label.c_str(), finding.c_str(),
+                     command_folder.c_str());
+      }
+      continue;
+    }
     const AssetMutant asset_mutant = input(index);
     const Mutant& mutant = asset_mutant.scene;
     const std::string& seed_path = seeds[mutant.seed_index].path;
@@ -300,11 +305,12 @@ int run(const Options& o) {
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf(
       "mapray_fuzz: seed %llu, inputs %llu..%llu: %llu executions in %.1f s (%llu with a mutated "
-      "asset of %zu), %llu rejected with a scene error, %llu rendered, %llu findings, peak memory "
-      "%llu MiB\n",
+      "asset of %zu, %llu frames files or merges), %llu rejected with a scene or usage error, "
+      "%llu rendered or read, %llu findings, peak memory %llu MiB\n",
       static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.start),
       static_cast<unsigned long long>(index), static_cast<unsigned long long>(index - o.start),
       elapsed, static_cast<unsigned long long>(asset_inputs), asset_mutator.asset_count(),
+      static_cast<unsigned long long>(command_inputs_run),
       static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(rendered),
       static_cast<unsigned long long>(found), static_cast<unsigned long long>(peak_rss_mb()));
   fs::remove(current);
