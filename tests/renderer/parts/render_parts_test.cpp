@@ -2,6 +2,8 @@
 // bit for bit, and parts that do not belong together are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <sstream>
 
@@ -261,6 +263,42 @@ TEST(RenderParts, AFailedWriteLeavesNoPart) {
     if (limit >= 1024)  // room for the message itself
       EXPECT_NE(read(err.string() + ".err").find(part.string()), std::string::npos)
           << read(err.string() + ".err");
+  }
+}
+
+// A part whose pixel bits changed after it was written (one value, in a band or in a sample
+// range's sums) is refused as damaged: the fuzzer's bit flips merged into NaN, infinite and
+// negative pixels.
+TEST(RenderParts, APartWhosePixelsChangedIsRefused) {
+  const fs::path dir = test::temp_dir("render-parts-pixels");
+  const std::string s = scene("showcase.toml");
+  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr", s0 = dir / "s0.exr", s1 = dir / "s1.exr";
+  ASSERT_EQ(render(s, "--tile 0/2", t0), 0);
+  ASSERT_EQ(render(s, "--tile 1/2", t1), 0);
+  ASSERT_EQ(render(s, "--samples 0:16", s0), 0);
+  ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
+  const fs::path out = dir / "out.exr";
+  ASSERT_EQ(merge({t0, t1}, out), 0);
+  const std::string description = read_part_attribute(t1.string(), kPartAttribute);
+  Image film = read_part_floats(t1.string());
+  film.data()[film.data().size() / 2] = std::nanf("");
+  const fs::path bad_band = dir / "bad-band.exr";
+  write_part_floats(film, bad_band.string(), kPartAttribute, description);
+  WordImage words = read_part_words(s1.string());
+  words.words[words.words.size() / 3] ^= 1u;
+  const fs::path bad_sums = dir / "bad-sums.exr";
+  write_part_words(words, bad_sums.string(), kPartAttribute,
+                   read_part_attribute(s1.string(), kPartAttribute));
+  for (const auto& [parts, bad] : {std::pair{std::vector<fs::path>{t0, bad_band}, bad_band},
+                                   std::pair{std::vector<fs::path>{s0, bad_sums}, bad_sums}}) {
+    fs::remove(out);
+    EXPECT_EQ(merge(parts, out), 2) << bad;
+    EXPECT_NE(read(out.string() + ".err")
+                  .find(bad.string() + ": a damaged part: its pixels are not the ones it was "
+                                       "written with"),
+              std::string::npos)
+        << read(out.string() + ".err");
+    EXPECT_FALSE(fs::exists(out));
   }
 }
 
