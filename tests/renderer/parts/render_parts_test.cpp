@@ -260,9 +260,10 @@ TEST(RenderParts, AFailedWriteLeavesNoPart) {
                           command + part.string() + " 2> " + err.string() + ".err");
     EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": " << read(err.string() + ".err");
     EXPECT_TRUE(fs::is_empty(folder)) << "limit " << limit << " of " << size;
-    if (limit >= 1024)  // room for the message itself
+    if (limit >= 1024) {  // room for the message itself
       EXPECT_NE(read(err.string() + ".err").find(part.string()), std::string::npos)
           << read(err.string() + ".err");
+    }
   }
 }
 
