@@ -56,6 +56,11 @@ if(MAPRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  # In every target made below, as an object of its own: an executable's operator new preempts
+  # the sanitizer runtime's (one in a static library would not be pulled in).
+  add_library(mapray_operator_new OBJECT renderer/sanitizer/operator_new.cpp)
+  set_target_properties(mapray_operator_new PROPERTIES POSITION_INDEPENDENT_CODE ON)  # modules
+  link_libraries(mapray_operator_new)
 endif()
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
@@ -91,7 +96,8 @@ mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp textures/envi
                textures/linear/*.cpp textures/lightmap/*.cpp)
 target_link_libraries(mapray_textures PUBLIC mapray_core)
 # Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
-# unit); PRIVATE keeps them out of everything that links the textures.
+# unit), and two tests that write grids of their own (vdb_grid_test.cpp, fuzz/hostile_grids.cpp);
+# PRIVATE keeps them out of everything that links the textures.
 target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
 
 mapray_library(mapray_shadows shadows/*.cpp)
