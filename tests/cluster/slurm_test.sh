@@ -4,7 +4,8 @@
 # time column) and the merged image must be equal bit for bit. One task of the tiled render is
 # killed mid-way; the job script's requeue must re-run it and the merge must still complete.
 # A band's part is then removed: the merge refuses, and the command it gives (run with a task
-# whose part exists too) makes the merge complete again.
+# whose part exists too) makes the merge complete again. Last, the node goes down while the
+# array runs and comes back: the tasks it ran are requeued and the merge completes.
 #
 # Usage: tests/cluster/slurm_test.sh MAPRAY SOURCE_DIR
 # Exit status: 0 passed, 1 failed, 77 skipped (the daemons cannot start here; ctest reports it).
@@ -133,6 +134,44 @@ wait_for_job "$again"
 "$mapray" merge slurm-frame.parts -o slurm-frame.exr -q || fail "the merge after the resubmission failed"
 cmp one-frame.exr slurm-frame.exr || fail "the image merged after a resubmission differs"
 echo "render: tasks 1 (again) and 2 resubmitted as the merge said; the merged image is the same"
+
+# --- The node disappears while the array runs (set DOWN, then back): Slurm requeues the
+# tasks it was running (the array's --requeue) and the merge still gives the same image. ---
+"$mapray" "${render_args[@]}" -o slurm-frame.exr --slurm --tiles 4 > node-submit.txt
+id=$(merge_job node-submit.txt)
+array=$(array_job node-submit.txt)
+[ -n "$id" ] && [ -n "$array" ] || fail "no job ids in: $(cat node-submit.txt)"
+node=$(sinfo -h -N -o %N | head -n 1)
+running=""
+for _ in $(seq 1 600); do
+  if squeue -h -j "$array" -t RUNNING | grep -q .; then
+    running=yes
+    break
+  fi
+  sleep 0.1
+done
+[ -n "$running" ] || fail "no task of array $array was seen running"
+scontrol update nodename="$node" state=down reason="mapray test: the node disappears"
+# Back once its killed tasks are cleaned up (a node still completing them cannot resume; the
+# cluster's ReturnToService may bring it back by itself).
+back=""
+for _ in $(seq 1 120); do
+  sleep 0.5
+  case $(sinfo -h -n "$node" -o %T) in
+    down* | drain*) scontrol update nodename="$node" state=resume 2> /dev/null || true ;;
+    *) back=yes; break ;;
+  esac
+done
+[ -n "$back" ] || fail "node $node did not come back: $(sinfo -h -n "$node" -o %T)"
+wait_for_job "$id"
+requeued=0
+for task in 0 1 2 3; do
+  restarts=$(scontrol show job "${array}_$task" -o | grep -o 'Restarts=[0-9]*' | cut -d= -f2)
+  [ "${restarts:-0}" -ge 1 ] && requeued=$((requeued + 1))
+done
+[ "$requeued" -ge 1 ] || fail "no task of array $array was requeued when its node went down"
+cmp one-frame.exr slurm-frame.exr || fail "the image merged after the node came back differs"
+echo "render: node $node went down while array $array ran; $requeued tasks re-ran and the image is the same"
 # --- A compare whose reference is rendered in 3 bands; the merge job renders the rest. ---
 compare_args=(compare "$source_dir/scenes/showcase.toml" --set 'render.resolution=[96,72]'
               --reference-spp 24)
