@@ -66,8 +66,8 @@ std::vector<glm::vec3> cage_vertex_normals(const PolygonMesh& cage) {
   return normals;
 }
 
-// The direction a point is displaced along. Not Embree's Ng: its irregular patches (Gregory
-// patches around extraordinary vertices, a pole's fan) do not agree on the normal along the
+// The direction a point is displaced along. Not Embree's Ng: its patches around
+// extraordinary vertices (a pole's fan most of all) do not agree on the normal along the
 // edges they share, so points displaced along Ng part there and the shell cracks (a pole's Ng
 // may also be zero). The cage's vertex normals, subdivided over the vertex topology as Embree
 // subdivides the positions, agree wherever the positions do.
@@ -91,6 +91,27 @@ void displace_points(const RTCDisplacementFunctionNArguments* args) {
     args->P_y[i] += h * n.y;
     args->P_z[i] += h * n.z;
   }
+}
+
+// The cage's uv, on a topology of its own (uv seams are boundaries there), and its
+// displacement directions, on the vertex topology (smooth across uv seams), as the vertex
+// attributes in kUvSlot and kDirectionSlot. Four floats an item: Embree's loads read them all.
+void add_vertex_attributes(RTCGeometry geometry, const PolygonMesh& cage) {
+  rtcSetGeometryTopologyCount(geometry, 2);
+  rtcSetGeometryVertexAttributeCount(geometry, 2);
+  auto* uv_indices = new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_INDEX, 1, RTC_FORMAT_UINT,
+                                          cage.face_vertices.size());
+  std::copy(cage.face_uvs.begin(), cage.face_uvs.end(), uv_indices);
+  rtcSetGeometrySubdivisionMode(geometry, 1, RTC_SUBDIVISION_MODE_PIN_CORNERS);
+  rtcSetGeometryVertexAttributeTopology(geometry, kUvSlot, 1);
+  auto* uvs = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kUvSlot,
+                                    RTC_FORMAT_FLOAT2, cage.uvs.size());
+  for (size_t t = 0; t < cage.uvs.size(); ++t) uvs[t] = glm::vec4(cage.uvs[t], 0.0f, 0.0f);
+  rtcSetGeometryVertexAttributeTopology(geometry, kDirectionSlot, 0);
+  auto* directions = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE,
+                                           kDirectionSlot, RTC_FORMAT_FLOAT3, cage.positions.size());
+  const std::vector<glm::vec3> normals = cage_vertex_normals(cage);
+  for (size_t v = 0; v < normals.size(); ++v) directions[v] = glm::vec4(normals[v], 0.0f);
 }
 
 }  // namespace
@@ -150,23 +171,7 @@ unsigned EmbreeSubdivisionShape::add_to(EmbreeScene& scene) const {
                 cage_.corners.size(), sharp);
   }
   rtcSetGeometrySubdivisionMode(geometry, 0, RTC_SUBDIVISION_MODE_PIN_CORNERS);
-  // uv: its own topology (uv seams are boundaries there), as the vertex attribute in slot 0.
-  rtcSetGeometryTopologyCount(geometry, 2);
-  rtcSetGeometryVertexAttributeCount(geometry, 2);
-  auto* uv_indices =
-      new_buffer<unsigned>(geometry, RTC_BUFFER_TYPE_INDEX, 1, RTC_FORMAT_UINT, corners);
-  std::copy(cage_.face_uvs.begin(), cage_.face_uvs.end(), uv_indices);
-  rtcSetGeometrySubdivisionMode(geometry, 1, RTC_SUBDIVISION_MODE_PIN_CORNERS);
-  rtcSetGeometryVertexAttributeTopology(geometry, kUvSlot, 1);
-  auto* uvs = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kUvSlot,
-                                    RTC_FORMAT_FLOAT2, cage_.uvs.size());  // padded, as above
-  for (size_t t = 0; t < cage_.uvs.size(); ++t) uvs[t] = glm::vec4(cage_.uvs[t], 0.0f, 0.0f);
-  // The displacement directions: on the vertex topology, so that they are smooth across uv seams.
-  rtcSetGeometryVertexAttributeTopology(geometry, kDirectionSlot, 0);
-  auto* directions = new_buffer<glm::vec4>(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE,
-                                           kDirectionSlot, RTC_FORMAT_FLOAT3, cage_.positions.size());
-  const std::vector<glm::vec3> normals = cage_vertex_normals(cage_);
-  for (size_t v = 0; v < normals.size(); ++v) directions[v] = glm::vec4(normals[v], 0.0f);
+  add_vertex_attributes(geometry, cage_);
   rtcSetGeometryUserData(geometry, const_cast<EmbreeSubdivisionShape*>(this));
   rtcSetGeometryDisplacementFunction(geometry, &displace_points);
   if (rtcGetDeviceError(scene.device()) != RTC_ERROR_NONE)
