@@ -213,62 +213,108 @@ VdbFileError damaged(const std::string& path) {
                       false);
 }
 
-// Refuses a file cut short before OpenVDB reads it: OpenVDB does not check its reads, and
-// past the end of a file it goes on with sizes it never read (a cut vector grid's file took
-// 13 s to fail, or ended in std::bad_alloc). Its header, metadata and grid descriptors are read
-// here with every read checked, and each grid must end within the file.
+// A file's bytes read with every read checked and every length it claims held to the bytes
+// left: a damaged length cannot make it allocate more than the file.
+class CheckedReader {
+ public:
+  CheckedReader(const std::string& path, uintmax_t size)
+      : path_(path), size_(size), in_(path, std::ios::binary) {
+    if (!in_) throw VdbFileError("cannot read '" + path + "'", false);
+    in_.exceptions(std::ios::failbit | std::ios::badbit);
+  }
+  template <typename T>
+  T value(const char* what) {
+    hold(sizeof(T), what);
+    T v;
+    in_.read(reinterpret_cast<char*>(&v), sizeof v);
+    return v;
+  }
+  std::string string(const char* what) {
+    std::string text(hold(value<uint32_t>(what), what), '\0');
+    in_.read(text.data(), std::streamsize(text.size()));
+    return text;
+  }
+  void skip(uint64_t bytes, const char* what) {
+    in_.seekg(std::streamoff(hold(bytes, what)), std::ios::cur);
+  }
+  uint64_t position() { return uint64_t(in_.tellg()); }
+  void seek(uint64_t at) { in_.seekg(std::streamoff(at)); }
+  [[noreturn]] void damaged(const std::string& what) {
+    throw VdbFileError("'" + path_ + "' is cut short or damaged: " + what, false);
+  }
+
+ private:
+  // `bytes`, when the file has that many left.
+  uint64_t hold(uint64_t bytes, const char* what) {
+    const uint64_t left = size_ - std::min<uint64_t>(size_, position());
+    if (bytes > left) {
+      damaged("its " + std::string(what) + " needs " + std::to_string(bytes) + " bytes at byte " +
+              std::to_string(position()) + ", and " + std::to_string(left) + " are left");
+    }
+    return bytes;
+  }
+
+  std::string path_;
+  uintmax_t size_;
+  std::ifstream in_;
+};
+
+// A metadata map (the file's, or a grid's): a count, then each entry's name, type and value.
+void walk_metadata(CheckedReader& in) {
+  const int32_t entries = in.value<int32_t>("metadata count");
+  if (entries < 0) in.damaged("a negative metadata count");
+  for (int32_t e = 0; e < entries; ++e) {
+    in.string("metadata name");
+    in.string("metadata type");
+    in.skip(in.value<uint32_t>("metadata size"), "metadata value");
+  }
+}
+
+// Refuses a file cut short, or whose header claims more than it holds, before OpenVDB reads it:
+// OpenVDB does not check its reads or the lengths it reads (a cut vector grid's file took 13 s
+// to fail or ended in std::bad_alloc; a grid's metadata length set to 2^32 - 1 took 6 GB). Its
+// header, metadata, grid descriptors and grids' metadata are walked here, and each grid must lie
+// within the file.
 void check_complete(const std::string& path) {
   std::error_code error;
   const uintmax_t size = std::filesystem::file_size(path, error);
   if (error) throw VdbFileError("cannot read '" + path + "': " + error.message(), false);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw VdbFileError("cannot read '" + path + "'", false);
-  in.exceptions(std::ios::failbit | std::ios::badbit);
-  const auto read = [&in](auto& value) {
-    in.read(reinterpret_cast<char*>(&value), sizeof value);
-  };
+  CheckedReader in(path, size);
   try {
-    int64_t magic = 0;
-    uint32_t version = 0, major = 0, minor = 0;
-    char has_offsets = 0;
-    read(magic);
-    if (magic != openvdb::OPENVDB_MAGIC)
+    if (in.value<int64_t>("magic number") != openvdb::OPENVDB_MAGIC)
       throw VdbFileError("'" + path + "' is not an OpenVDB file", false);
-    read(version);
-    read(major);
-    read(minor);
-    read(has_offsets);
+    const uint32_t version = in.value<uint32_t>("file version");
+    in.skip(2 * sizeof(uint32_t), "library version");
+    const bool has_offsets = in.value<char>("offsets flag") != 0;
     if (version >= openvdb::OPENVDB_FILE_VERSION_SELECTIVE_COMPRESSION &&
-        version < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) {
-      uint32_t compression = 0;
-      read(compression);
-    }
-    char uuid[36];
-    in.read(uuid, sizeof uuid);
-    openvdb::io::setVersion(in, openvdb::VersionId(major, minor), version);
-    openvdb::MetaMap().readMeta(in);
-    int32_t grids = 0;
-    read(grids);
-    if (grids < 0) throw VdbFileError("'" + path + "' is damaged: a negative grid count", false);
+        version < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION)
+      in.skip(sizeof(uint32_t), "compression flags");
+    in.skip(36, "UUID");
+    walk_metadata(in);
+    const int32_t grids = in.value<int32_t>("grid count");
+    if (grids < 0) in.damaged("a negative grid count");
     if (!has_offsets) return;  // a stream's: its grids are not located before they are read
     for (int32_t g = 0; g < grids; ++g) {
-      openvdb::io::GridDescriptor descriptor;
-      descriptor.read(in);
-      const int64_t end = descriptor.getEndPos();
-      if (end < int64_t(in.tellg()) || uintmax_t(end) > size) {
-        throw VdbFileError("'" + path + "' is cut short or damaged: its grid '" +
-                               descriptor.gridName() + "' ends at byte " + std::to_string(end) +
-                               " of " + std::to_string(size),
-                           false);
+      const std::string name = in.string("grid name");
+      in.string("grid type");
+      if (version >= openvdb::OPENVDB_FILE_VERSION_GRID_INSTANCING) in.string("instance parent");
+      const int64_t start = in.value<int64_t>("grid start");
+      in.skip(sizeof(int64_t), "grid blocks");
+      const int64_t end = in.value<int64_t>("grid end");
+      if (start < int64_t(in.position()) || end < start || uintmax_t(end) > size) {
+        in.damaged("its grid '" + openvdb::io::GridDescriptor::nameAsString(name) +
+                   "' lies at bytes " + std::to_string(start) + " to " + std::to_string(end) +
+                   " of " + std::to_string(size));
       }
-      in.seekg(end);
+      // The grid's own metadata, which OpenVDB reads before its tree.
+      in.seek(uint64_t(start));
+      if (version >= openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION)
+        in.skip(sizeof(uint32_t), "grid compression");
+      walk_metadata(in);
+      in.seek(uint64_t(end));
     }
   } catch (const std::ios_base::failure&) {
-    throw VdbFileError("'" + path + "' is cut short (" + std::to_string(size) +
-                           " bytes end inside its header or grid descriptors)",
-                       false);
-  } catch (const openvdb::Exception& e) {
-    throw VdbFileError("cannot read '" + path + "': " + e.what(), false);
+    in.damaged("a read of its header or grid descriptors failed");
   }
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -311,6 +312,31 @@ TEST(VdbGrid, AGridThatClaimsTooMuchIsRefusedAsDamaged) {
     FAIL() << "a damaged grid was read";
   } catch (const VdbFileError& e) {
     EXPECT_NE(std::string(e.what()).find("is damaged"), std::string::npos) << e.what();
+  }
+}
+
+// A grid whose metadata count is 2^32 - 1 (four bytes set to 0xff, as the asset fuzzer found)
+// is refused before OpenVDB reads it; it took 6 GB and 12 s to fail.
+TEST(VdbGrid, AHeaderThatClaimsMoreThanTheFileIsRefused) {
+  std::ifstream in(test::source_dir() / "scenes/assets/smoke_ball.vdb", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 132u);
+  const uint32_t huge = 0xffffffffu;
+  std::memcpy(&bytes[128], &huge, sizeof huge);
+  const fs::path path = test::temp_dir("vdb-header") / "header.vdb";
+  test::write_file(path, bytes);
+  for (int reading = 0; reading < 2; ++reading) {
+    try {
+      if (reading)
+        VdbGrid::read(path.string(), "density");
+      else
+        VdbGrid::file_grid_bytes(path.string(), "density");
+      FAIL() << "a grid claiming 2^32 - 1 metadata entries was read";
+    } catch (const VdbFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("is cut short or damaged: a negative metadata count"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 
