@@ -70,8 +70,7 @@ BakeResult run_bake(const std::string& scene_path, const std::vector<Override>& 
                      ": the scene bakes nothing (give a solid texture bake = { voxel_size = S }, "
                      "or an environment map without a file)");
   }
-  const MemoryEstimate estimate = check_memory_budget(scene, options.max_memory_bytes);
-  MemoryLedger ledger(options.max_memory_bytes, estimate.total_bytes(), estimate.describe());
+  MemoryLedger ledger = budget_ledger(scene, options.max_memory_bytes);
   const std::unique_ptr<BuiltScene> built =
       build_scene(scene, resolve_threads(options.threads), nullptr, &ledger);
   // Made only now, so that a scene error leaves nothing behind.

@@ -111,8 +111,7 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   SceneDesc desc = load_scene(scene_path, overrides);
   const double parse_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - parse_start).count();
-  const MemoryEstimate estimate = check_memory_budget(desc, options.render.max_memory_bytes);
-  MemoryLedger ledger(options.render.max_memory_bytes, estimate.total_bytes(), estimate.describe());
+  MemoryLedger ledger = budget_ledger(desc, options.render.max_memory_bytes);
   // The folder first: a bench that cannot write its result should fail before it runs.
   create_output_folder(options.out_dir);
   const int threads = resolve_threads(options.render.threads);

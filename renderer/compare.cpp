@@ -191,8 +191,8 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
     return CompareResult{};
   }
   // The approximation's film, the reference's and their error images are held together.
-  check_memory_budget(scene, options.render.max_memory_bytes,
-                      kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
+  const int films = kFilmsHeldByComparisons + (options.error_sources ? 1 : 0);
+  check_memory_budget(scene, options.render.max_memory_bytes, films);
 
   // Create the folder before the (long) renders so a bad path fails at once.
   create_output_folder(options.out_dir);
@@ -203,7 +203,7 @@ CompareResult run_compare(const std::string& scene_path, const std::vector<Overr
   if (options.reference_from_parts) reference = merged_reference(scene, options);
   RenderOptions render = options.render;
   // Checked above for the films; each render's bakes and light maps are charged beside them.
-  render.films_held = kFilmsHeldByComparisons + (options.error_sources ? 1 : 0);
+  render.films_held = films;
   render.progress_label = "approx";
   render.light_queries = true;
   const RenderResult approx = render_scene(scene, render);

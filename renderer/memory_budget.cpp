@@ -224,6 +224,11 @@ MemoryEstimate check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes
                                          "; make its largest items smaller or raise --max-memory");
 }
 
+MemoryLedger budget_ledger(const SceneDesc& scene, uint64_t budget_bytes, int films) {
+  const MemoryEstimate estimate = check_memory_budget(scene, budget_bytes, films);
+  return MemoryLedger(budget_bytes, estimate.total_bytes(), estimate.describe());
+}
+
 uint64_t default_memory_budget() {
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page_size = sysconf(_SC_PAGE_SIZE);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {
@@ -39,6 +40,10 @@ inline constexpr int kFilmsHeldByComparisons = 3;
 // Refuses (SceneError at the [render] table) a scene whose estimate exceeds budget_bytes;
 // a budget of 0 is no budget (and nothing is estimated). Returns the estimate.
 MemoryEstimate check_memory_budget(const SceneDesc& scene, uint64_t budget_bytes, int films = 1);
+
+// check_memory_budget, then the ledger that charges the build's bakes and light maps on top of
+// the estimate (renderer/scene/memory_ledger.h).
+MemoryLedger budget_ledger(const SceneDesc& scene, uint64_t budget_bytes, int films = 1);
 
 // Half of the physical memory, or of the memory limit of the control group the process runs
 // in when that is lower (a container's limit).

@@ -116,9 +116,7 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
 }
 
 RenderResult render_scene(const SceneDesc& desc, const RenderOptions& options) {
-  const MemoryEstimate estimate =
-      check_memory_budget(desc, options.max_memory_bytes, options.films_held);
-  MemoryLedger ledger(options.max_memory_bytes, estimate.total_bytes(), estimate.describe());
+  MemoryLedger ledger = budget_ledger(desc, options.max_memory_bytes, options.films_held);
   std::unique_ptr<BuiltScene> scene =
       build_scene(desc, resolve_threads(options.threads), options.lightmaps, &ledger);
   FrameOutput frame = render_frame(*scene, options);

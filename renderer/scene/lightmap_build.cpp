@@ -114,10 +114,8 @@ void build_lightmaps(
         const double max_luxels = kMaxLightMapValues / double(std::max<size_t>(1, held.size()));
         LightMapAtlas atlas = atlas_for(desc_map, shape->triangles(), luxel_size, max_luxels);
         if (ledger) {
-          const uint64_t layers_bytes =
-              uint64_t(atlas.luxel_count()) * held_names.size() * sizeof(glm::vec3);
           ledger->charge(desc_map.loc, "the light map of object '" + name + "'",
-                         atlas.memory_bytes() + layers_bytes,
+                         LightMap::bytes_for(atlas, held_names.size()),
                          "give it a larger 'luxel_size' or a smaller 'resolution'");
         }
         map = std::make_shared<LightMap>(std::move(atlas), held_names);

@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/fuzz_random.h"
 
 namespace mapray::fuzz {
@@ -30,13 +29,6 @@ const std::vector<std::string> kEdgeNumbers = {
 const float kEdgeFloats[] = {std::numeric_limits<float>::quiet_NaN(),
                              std::numeric_limits<float>::infinity(),
                              -std::numeric_limits<float>::infinity(), 0.0f, 3.0e38f, 1e-45f};
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
@@ -223,7 +215,7 @@ std::optional<AssetMutant> AssetMutator::mutate(uint64_t seed, uint64_t index) c
   }
   mutant.asset_path =
       (fs::path(folder_) / ("input-" + std::to_string(index) + asset.extension)).string();
-  std::ofstream(mutant.asset_path, std::ios::binary) << bytes;
+  write_bytes(mutant.asset_path, bytes);
   mutant.scene.seed_index = use.seed;
   mutant.scene.text = repoint(seeds_[use.seed].text, asset.file_name, mutant.asset_path);
   return mutant;

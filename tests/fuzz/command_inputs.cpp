@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <typeinfo>
 
 #include "renderer/core/errors.h"
@@ -13,6 +11,7 @@
 #include "renderer/scene/scene_loader.h"
 #include "tests/fuzz/asset_mutator.h"
 #include "tests/fuzz/bad_pixel.h"
+#include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/fuzz_random.h"
 
 namespace mapray::fuzz {
@@ -20,17 +19,6 @@ namespace mapray::fuzz {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
 
 // Band `tile` of 2 of the scene at 24x32 (two rows of render tiles), 2 samples (and `spp_edit` samples when given: a
 // part of another job), written as a part.

@@ -4,10 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "renderer/core/image.h"
+#include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/hostile_grids.h"
 
 namespace mapray::fuzz {
@@ -15,17 +14,6 @@ namespace mapray::fuzz {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 std::string gltf_with_buffer(const std::string& uri, int count) {
   return R"({"asset": {"version": "2.0"}, "buffers": [{"uri": ")" + uri +
@@ -52,12 +40,12 @@ HostileFiles make_hostile_files(const std::string& folder, const std::string& pn
   add(dir / "folder.gltf");
   add(dir / "missing.png");
 
-  std::string bytes = read(png);
+  std::string bytes = read_bytes(png);
   std::string corrupt = bytes;
   corrupt[20] = char(corrupt[20] ^ 0xff);
-  write(dir / "corrupt.png", corrupt);
+  write_bytes(dir / "corrupt.png", corrupt);
   add(dir / "corrupt.png");
-  write(dir / "truncated.png", bytes.substr(0, bytes.size() / 3));
+  write_bytes(dir / "truncated.png", bytes.substr(0, bytes.size() / 3));
   add(dir / "truncated.png");
 
   Image texels(4, 4, {"R", "G", "B"});
@@ -66,15 +54,16 @@ HostileFiles make_hostile_files(const std::string& folder, const std::string& pn
   write_image(texels, (dir / "texels.exr").string());
   add(dir / "texels.exr");
 
-  write(dir / "claims.gltf", R"({"asset": {"version": "2.0"},
+  write_bytes(dir / "claims.gltf", R"({"asset": {"version": "2.0"},
   "accessors": [{"componentType": 5126, "count": 268435456, "type": "VEC3"}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]})");
   add(dir / "claims.gltf");
-  write(dir / "overrun.gltf", gltf_with_buffer("data:application/octet-stream;base64,AAAA", 1000));
+  write_bytes(dir / "overrun.gltf",
+              gltf_with_buffer("data:application/octet-stream;base64,AAAA", 1000));
   add(dir / "overrun.gltf");
-  write(dir / "fifo-buffer.gltf", gltf_with_buffer("fifo.png", 3));
+  write_bytes(dir / "fifo-buffer.gltf", gltf_with_buffer("fifo.png", 3));
   add(dir / "fifo-buffer.gltf");
-  write(dir / "folder-buffer.gltf", gltf_with_buffer("folder.gltf", 3));
+  write_bytes(dir / "folder-buffer.gltf", gltf_with_buffer("folder.gltf", 3));
   add(dir / "folder-buffer.gltf");
   for (const std::string& grid : make_hostile_grids((dir / "grids").string()))
     files.paths.push_back(grid);

@@ -62,7 +62,11 @@ class LightMap {
   }
   // The irradiance at world point p of `triangle` (covers() must hold).
   glm::vec3 lookup(uint32_t triangle, const glm::vec3& p, Filter filter) const;
-  size_t memory_bytes() const { return values_.size() * sizeof(glm::vec3) + atlas_.memory_bytes(); }
+  size_t memory_bytes() const { return bytes_for(atlas_, lights_.size()); }
+  // What a map of `lights` layers over `atlas` holds, before it is made (the memory budget).
+  static size_t bytes_for(const LightMapAtlas& atlas, size_t lights) {
+    return atlas.luxel_count() * lights * sizeof(glm::vec3) + atlas.memory_bytes();
+  }
 
  private:
   LightMapAtlas atlas_;

@@ -77,8 +77,7 @@ std::vector<MemoryLedger::Charge> charges_of(const SceneDesc& desc) {
 
 // Builds `desc` under `budget`, charging as render_scene does.
 void build_under(const SceneDesc& desc, uint64_t budget) {
-  const MemoryEstimate estimate = check_memory_budget(desc, budget);
-  MemoryLedger ledger(budget, estimate.total_bytes(), estimate.describe());
+  MemoryLedger ledger = budget_ledger(desc, budget);
   build_scene(desc, 1, nullptr, &ledger);
 }
 

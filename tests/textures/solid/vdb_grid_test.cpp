@@ -252,6 +252,12 @@ TEST(VdbGrid, SizesAFilesGridWithoutReadingIt) {
   EXPECT_THROW(VdbGrid::file_grid_bytes(path + ".missing", "density"), VdbFileError);
 }
 
+// The bytes of assets/smoke_ball.vdb (pyopenvdb's), to damage.
+std::string smoke_ball_bytes() {
+  std::ifstream in(test::source_dir() / "scenes/assets/smoke_ball.vdb", std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // A grid file of (-y, x, 0) vectors over a ball of radius 6 voxels, as another tool writes it.
 std::string vector_grid_file() {
   openvdb::initialize();
@@ -301,8 +307,7 @@ TEST(VdbGrid, AFileCutShortAnywhereIsRefusedAsUnreadable) {
 // A file whose grid data claim a buffer larger than memory (two bytes of its data set to 0xff,
 // as the asset fuzzer found) is refused as damaged; it ended in std::bad_alloc.
 TEST(VdbGrid, AGridThatClaimsTooMuchIsRefusedAsDamaged) {
-  std::ifstream in(test::source_dir() / "scenes/assets/smoke_ball.vdb", std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes = smoke_ball_bytes();
   ASSERT_GT(bytes.size(), 71229u);
   bytes[71227] = bytes[71228] = '\xff';
   const fs::path path = test::temp_dir("vdb-claims") / "claims.vdb";
@@ -318,8 +323,7 @@ TEST(VdbGrid, AGridThatClaimsTooMuchIsRefusedAsDamaged) {
 // A grid whose metadata count is 2^32 - 1 (four bytes set to 0xff, as the asset fuzzer found)
 // is refused before OpenVDB reads it; it took 6 GB and 12 s to fail.
 TEST(VdbGrid, AHeaderThatClaimsMoreThanTheFileIsRefused) {
-  std::ifstream in(test::source_dir() / "scenes/assets/smoke_ball.vdb", std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes = smoke_ball_bytes();
   ASSERT_GT(bytes.size(), 132u);
   const uint32_t huge = 0xffffffffu;
   std::memcpy(&bytes[128], &huge, sizeof huge);
