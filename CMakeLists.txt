@@ -148,11 +148,13 @@ add_executable(mapray_fuzz ${fuzz_sources})
 target_compile_options(mapray_fuzz PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_fuzz PRIVATE mapray_renderer)
 set(MAPRAY_FUZZ_SECONDS 20 CACHE STRING "How long the suite's fuzz run lasts")
-# A sweep and a tiled render through a local Slurm (tools/slurm-local.sh), against one process;
-# skipped (exit 77) only where the daemons cannot start.
+# A sweep and a tiled render through a local Slurm (tools/slurm-local.sh), against one process,
+# and the faults a cluster has; skipped (exit 77) only where the daemons cannot start.
+add_executable(mapray_kill_writer tests/cluster/kill_writer.cpp)
+target_compile_options(mapray_kill_writer PRIVATE ${MAPRAY_WARNINGS})
 add_test(NAME cluster.slurm
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_test.sh $<TARGET_FILE:mapray>
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mapray_kill_writer>)
 set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 add_test(NAME fuzz.scenes

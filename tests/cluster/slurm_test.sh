@@ -5,14 +5,16 @@
 # killed mid-way; the job script's requeue must re-run it and the merge must still complete.
 # A band's part is then removed: the merge refuses, and the command it gives (run with a task
 # whose part exists too) makes the merge complete again. Last, the node goes down while the
-# array runs and comes back: the tasks it ran are requeued and the merge completes.
+# array runs and comes back: the tasks it ran are requeued and the merge completes. A task is
+# killed mid-write while a merge starts, and a task writes onto a full disk.
 #
-# Usage: tests/cluster/slurm_test.sh MAPRAY SOURCE_DIR
+# Usage: tests/cluster/slurm_test.sh MAPRAY SOURCE_DIR KILL_WRITER
 # Exit status: 0 passed, 1 failed, 77 skipped (the daemons cannot start here; ctest reports it).
 set -euo pipefail
 
 mapray=$1
 source_dir=$2
+kill_writer=$3  # build/mapray_kill_writer (tests/cluster/kill_writer.cpp)
 work=$(mktemp -d "${TMPDIR:-/tmp}/mapray-slurm-test.XXXXXX")
 state=$work/cluster
 
@@ -172,6 +174,63 @@ done
 [ "$requeued" -ge 1 ] || fail "no task of array $array was requeued when its node went down"
 cmp one-frame.exr slurm-frame.exr || fail "the image merged after the node came back differs"
 echo "render: node $node went down while array $array ran; $requeued tasks re-ran and the image is the same"
+# --- A task killed while it writes its part (SIGKILL after the temporary is created, before its
+# rename). A merge started at once, while tasks still run, names the missing band and writes
+# nothing; the temporary is never taken for a part; the requeued task and the merge job then give
+# the one-process image. ---
+write_args=(render "$source_dir/scenes/showcase.toml" --set 'render.resolution=[640,480]' --spp 1)
+"$mapray" "${write_args[@]}" -o one-write.exr -q
+mkdir -p write-frame.parts
+"$kill_writer" "$work/write-frame.parts" 300 > killed.txt &
+watcher=$!
+for _ in $(seq 1 100); do grep -q watching killed.txt && break; sleep 0.05; done
+"$mapray" "${write_args[@]}" -o write-frame.exr --slurm --tiles 2 > write-submit.txt
+id=$(merge_job write-submit.txt)
+[ -n "$id" ] || fail "no merge job id in: $(cat write-submit.txt)"
+wait "$watcher" || fail "no task was seen writing its part"
+temporary=write-frame.parts/$(tail -n 1 killed.txt)
+band=$(basename "$temporary" | sed -n 's/^tile-\([0-9]*\)\..*/\1/p')
+[ -f "$temporary" ] || fail "$temporary was renamed before its writer was killed"
+if "$mapray" merge write-frame.parts -o write-frame.exr -q 2> merge-early.txt; then
+  fail "a merge while tile $band was still to be written succeeded"
+fi
+[ ! -e write-frame.exr ] || fail "a merge while tasks still ran wrote its output"
+grep -q "tile $band/2 (every sample)" merge-early.txt ||
+  fail "the merge did not name tile $band: $(cat merge-early.txt)"
+if grep -q "tmp.exr" merge-early.txt; then
+  fail "the merge read the killed writer's temporary: $(cat merge-early.txt)"
+fi
+echo "render: killed tile $band's writer mid-write; a merge at once named tile $band and wrote nothing"
+wait_for_job "$id"
+[ -f "$temporary" ] || fail "the killed writer's temporary is gone: nothing shows it was ignored"
+cmp one-write.exr write-frame.exr || fail "the image merged after a kill mid-write differs"
+echo "render: tile $band re-ran; the merge left its temporary alone and gave the one-process image"
+
+# --- A full disk while a part is written: a task of the job above run with its parts folder on
+# a 64 KiB file system (a private mount) ends with 1, says why and leaves no part and no
+# temporary. Skipped where this machine refuses the mount. ---
+cp write-frame.parts/slurm/array.sh full-disk-task.sh
+if unshare -m true 2> /dev/null; then
+  status=0
+  SLURM_ARRAY_TASK_ID=1 SLURM_RESTART_COUNT=99 unshare -m bash -c '
+    mount -t tmpfs -o size=64k tmpfs write-frame.parts || exit 77
+    bash full-disk-task.sh 2> full-disk.txt
+    status=$?
+    ls -A write-frame.parts > full-disk-left.txt
+    exit "$status"' || status=$?
+  if [ "$status" -eq 77 ]; then
+    echo "render: full disk not tried: a tmpfs cannot be mounted here"
+  else
+    [ "$status" -eq 1 ] || fail "a task on a full disk ended with $status, not 1: $(cat full-disk.txt)"
+    grep -q "No space left on device" full-disk.txt ||
+      fail "a task on a full disk did not say so: $(cat full-disk.txt)"
+    [ ! -s full-disk-left.txt ] || fail "a task on a full disk left: $(cat full-disk-left.txt)"
+    echo "render: a task on a full disk ended with 1 ($(tail -n 1 full-disk.txt)) and left nothing"
+  fi
+else
+  echo "render: full disk not tried: no private mount namespace here"
+fi
+
 # --- A compare whose reference is rendered in 3 bands; the merge job renders the rest. ---
 compare_args=(compare "$source_dir/scenes/showcase.toml" --set 'render.resolution=[96,72]'
               --reference-spp 24)
