@@ -25,6 +25,7 @@
 #include "renderer/memory_budget.h"
 #include "renderer/metrics.h"
 #include "renderer/parts/part_file.h"
+#include "renderer/parts/whole_number.h"
 
 #ifndef MAPRAY_TOOLS_DIR
 #define MAPRAY_TOOLS_DIR "tools"
@@ -518,6 +519,9 @@ SweepResult merge_sweep(const std::string& out_dir, int threads, std::ostream* l
   } catch (const nlohmann::json::exception& e) {
     throw UsageError("sweep --merge " + out_dir + ": a part's description lacks what a sweep " +
                      "part holds (" + e.what() + ")");
+  } catch (const WholeNumberError& e) {
+    throw UsageError("sweep --merge " + out_dir + ": a part's description is damaged (" +
+                     e.what() + ")");
   }
 }
 
@@ -530,7 +534,7 @@ SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostr
   const std::vector<PartHeader> headers = read_job_parts(paths, "sweep");
   std::map<int, size_t> units;  // unit -> part
   for (size_t p = 0; p < headers.size(); ++p) {
-    const int unit = headers[p].extra.at("unit").get<int>();
+    const int unit = whole_number(headers[p].extra.at("unit"), "its unit");
     if (!units.emplace(unit, p).second)
       throw UsageError(paths[units[unit]] + " and " + paths[p] + " are both " + headers[p].unit);
   }
@@ -539,7 +543,10 @@ SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostr
     throw UsageError("cannot merge " + out_dir +
                      ": the reference (unit 0) is missing; nothing was written");
   const PartHeader& ref = headers[reference_part->second];
-  const int count = ref.extra.at("configurations").get<int>();
+  const int count = whole_number(ref.extra.at("configurations"), "its configuration count");
+  if (count < 0 || size_t(count) > kMaxConfigurations)
+    throw UsageError(paths[reference_part->second] + ": a damaged part: it claims " +
+                     std::to_string(count) + " configurations");
   std::string missing;
   for (int unit = 1; unit <= count; ++unit)
     if (!units.count(unit)) missing += (missing.empty() ? "" : ", ") + std::to_string(unit);
@@ -553,7 +560,7 @@ SweepResult merge_sweep_parts(const std::string& out_dir, int threads, std::ostr
   columns.mirrors = ref.extra.at("mirrors").get<bool>();
   std::optional<PixelRegion> region;
   if (ref.extra.contains("region")) {
-    const auto r = ref.extra["region"].get<std::vector<int>>();
+    const auto r = whole_numbers(ref.extra["region"], "its region");
     region = PixelRegion{r.at(0), r.at(1), r.at(2), r.at(3)};
   }
   RenderResult reference;

@@ -11,6 +11,7 @@
 #include "renderer/integrator.h"
 #include "renderer/parts/digest.h"
 #include "renderer/parts/part_exr.h"
+#include "renderer/parts/whole_number.h"
 
 namespace mapray {
 
@@ -49,7 +50,14 @@ json header_json(const PartHeader& h) {
 
 PartHeader parse_header(const std::string& text) {
   const json j = json::parse(text);
-  if (j.at("format").get<int>() != kPartFormat) throw std::runtime_error("unknown part format");
+  if (whole_number(j.at("format"), "format") != kPartFormat)
+    throw std::runtime_error("unknown part format");
+  const auto number = [&](const char* key) { return whole_number(j.at(key), key); };
+  const auto pair = [&](const json& value, const std::string& what) {
+    const std::vector<int> two = whole_numbers(value, what);
+    if (two.size() != 2) throw std::runtime_error(what + " is not two numbers");
+    return std::pair(two[0], two[1]);
+  };
   PartHeader h;
   h.version = j.at("version");
   h.build = j.at("build");
@@ -57,17 +65,23 @@ PartHeader parse_header(const std::string& text) {
   h.kind = j.at("kind");
   h.scene = j.at("scene");
   h.unit = j.at("unit");
-  h.width = j.at("width");
-  h.height = j.at("height");
-  h.spp = j.at("spp");
-  h.render_unit.tile = j.at("tile");
-  h.render_unit.tiles = j.at("tiles");
-  h.rows = {j.at("rows").at(0), j.at("rows").at(1)};
-  if (j.contains("samples"))
-    h.render_unit.samples = SampleRange{j["samples"].at(0), j["samples"].at(1)};
-  for (const json& n : j.at("nodes")) h.nodes.push_back({n.at(0), n.at(1)});
+  h.width = number("width");
+  h.height = number("height");
+  h.spp = number("spp");
+  h.render_unit.tile = number("tile");
+  h.render_unit.tiles = number("tiles");
+  const auto [y0, y1] = pair(j.at("rows"), "rows");
+  h.rows = {y0, y1};
+  if (j.contains("samples")) {
+    const auto [begin, end] = pair(j["samples"], "samples");
+    h.render_unit.samples = SampleRange{begin, end};
+  }
+  for (const json& n : j.at("nodes")) {
+    const auto [level, index] = pair(n, "a node");
+    h.nodes.push_back({level, index});
+  }
   h.finish.spp = h.spp;
-  h.finish.light_samples = j.at("light_samples").get<std::vector<int>>();
+  h.finish.light_samples = whole_numbers(j.at("light_samples"), "light_samples");
   h.finish.mirror_channel = j.at("mirror_channel");
   h.channels = j.at("channels").get<std::vector<std::string>>();
   h.extra = j.at("extra");

@@ -222,6 +222,33 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Numbers that an int cannot hold are refused, not wrapped or cut: 2^32 more than the true
+// width or first row read as the true one, and a fraction as its whole part.
+TEST(RenderParts, MergeRefusesNumbersThatDoNotFit) {
+  const fs::path dir = test::temp_dir("render-parts-numbers");
+  const std::string s = scene("envmap/mirror-balls.toml");
+  const fs::path t0 = dir / "t0.exr", t1 = dir / "t1.exr";
+  ASSERT_EQ(render(s, "--tile 0/2", t0), 0);
+  ASSERT_EQ(render(s, "--tile 1/2", t1), 0);
+  const nlohmann::json header =
+      nlohmann::json::parse(read_part_attribute(t1.string(), kPartAttribute));
+  const int64_t wrap = int64_t(1) << 32;
+  const std::vector<std::pair<std::string, nlohmann::json>> lies = {
+      {"width", header["width"].get<int64_t>() + wrap},
+      {"rows", {header["rows"][0].get<int64_t>() + wrap, header["rows"][1]}},
+      {"tile", 1.5},
+      {"spp", 1e308},
+      {"light_samples", {1e300}}};
+  const fs::path out = dir / "out.exr";
+  for (const auto& [key, value] : lies) {
+    const fs::path bad = edited(t1, key, value, dir / "bad.exr");
+    EXPECT_EQ(merge({t0, bad}, out), 2) << key << " " << value;
+    EXPECT_NE(read(out.string() + ".err").find("bad.exr"), std::string::npos)
+        << key << ": " << read(out.string() + ".err");
+    EXPECT_FALSE(fs::exists(out)) << key;
+  }
+}
+
 TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
   const fs::path dir = test::temp_dir("render-parts-one");
   const std::string s = scene("showcase.toml");
