@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <limits>
 
+#include "tests/fuzz/base64.h"
 #include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/fuzz_random.h"
+#include "tests/fuzz/gltf_edits.h"
 
 namespace mapray::fuzz {
 
@@ -29,34 +31,6 @@ const std::vector<std::string> kEdgeNumbers = {
 const float kEdgeFloats[] = {std::numeric_limits<float>::quiet_NaN(),
                              std::numeric_limits<float>::infinity(),
                              -std::numeric_limits<float>::infinity(), 0.0f, 3.0e38f, 1e-45f};
-
-constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-std::string base64_decode(const std::string& text) {
-  std::string out;
-  uint32_t bits = 0;
-  int count = 0;
-  for (char c : text) {
-    const char* at = std::strchr(kBase64, c);
-    if (c == '\0' || !at) continue;  // '=' padding
-    bits = (bits << 6) | uint32_t(at - kBase64);
-    if ((count += 6) >= 8) out.push_back(char((bits >> (count -= 8)) & 0xff));
-  }
-  return out;
-}
-
-std::string base64_encode(const std::string& bytes) {
-  std::string out;
-  uint32_t bits = 0;
-  int count = 0;
-  for (unsigned char c : bytes) {
-    bits = (bits << 8) | c;
-    for (count += 8; count >= 6; count -= 6) out.push_back(kBase64[(bits >> (count - 6)) & 63]);
-  }
-  if (count > 0) out.push_back(kBase64[(bits << (6 - count)) & 63]);
-  while (out.size() % 4) out.push_back('=');
-  return out;
-}
 
 }  // namespace
 
@@ -208,10 +182,14 @@ std::optional<AssetMutant> AssetMutator::mutate(uint64_t seed, uint64_t index) c
   mutant.asset_label = asset.file_name + ":";
   std::string bytes = asset.bytes;
   const int mutations = 1 + int(random.below(3));
-  for (int m = 0; m < mutations; ++m) {
-    bytes = asset.extension == ".gltf" && random.below(3) != 0
-                ? mutate_gltf(std::move(bytes), random, mutant.asset_label)
-                : mutate_bytes(std::move(bytes), random, mutant.asset_label);
+  if (asset.extension == ".gltf" && random.below(3) == 0) {  // one structured edit, alone
+    bytes = edit_gltf(bytes, random, mutant.asset_label);
+  } else {
+    for (int m = 0; m < mutations; ++m) {
+      bytes = asset.extension == ".gltf" && random.below(3) != 0
+                  ? mutate_gltf(std::move(bytes), random, mutant.asset_label)
+                  : mutate_bytes(std::move(bytes), random, mutant.asset_label);
+    }
   }
   mutant.asset_path =
       (fs::path(folder_) / ("input-" + std::to_string(index) + asset.extension)).string();

@@ -3,7 +3,8 @@
 // asset, writes a mutated copy of that asset, and points the scene at the copy. Bytes are cut,
 // flipped, overwritten and spliced; 32-bit fields get edge values (counts and sizes that claim
 // too much); a glTF's JSON numbers get edge values and its embedded buffers NaN, infinite and
-// zero floats (attributes, degenerate tangents).
+// zero floats, or it gets one structured edit (gltf_edits.h: second uv sets, tangents, normal
+// textures, accessors that lie).
 #pragma once
 
 #include <cstdint>

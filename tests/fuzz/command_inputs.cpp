@@ -11,6 +11,7 @@
 #include "renderer/scene/scene_loader.h"
 #include "tests/fuzz/asset_mutator.h"
 #include "tests/fuzz/bad_pixel.h"
+#include "tests/fuzz/forged_parts.h"
 #include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/fuzz_random.h"
 
@@ -20,15 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Band `tile` of 2 of the scene at 24x32 (two rows of render tiles), 2 samples (and `spp_edit` samples when given: a
-// part of another job), written as a part.
-std::string render_band(const std::string& scene_path, int tile, const std::string& spp,
-                        const fs::path& path) {
+// Unit `unit` of the scene at 24x32 (two rows of render tiles) with `spp` samples (another
+// count is another job), written as a part.
+std::string render_part(const std::string& scene_path, const RenderUnit& unit,
+                        const std::string& spp, const fs::path& path) {
   SceneDesc scene = load_scene(scene_path, {{"render.resolution", "[24, 32]"},
                                             {"render.spp", spp}});
   RenderOptions options;
   options.threads = 1;
-  options.unit = RenderUnit{tile, 2, {}};
+  options.unit = unit;
   const RenderResult result = render_scene(scene, options);
   write_part(render_part_header("render", scene, "", result, options.unit), result,
              path.string());
@@ -82,9 +83,11 @@ CommandInputs::CommandInputs(const std::string& corpus, std::string folder)
   frames_text_ = read_bytes(fs::path(corpus_) / "lightmap" / "torch-swing.frames");
   const std::string scene = (fs::path(corpus_) / "shadows" / "bias.toml").string();
   const fs::path dir(folder_);
-  parts_ = {render_band(scene, 0, "2", dir / "seed-0.exr"),
-            render_band(scene, 1, "2", dir / "seed-1.exr"),
-            render_band(scene, 0, "3", dir / "seed-other.exr")};
+  parts_ = {render_part(scene, RenderUnit{0, 2, {}}, "2", dir / "seed-0.exr"),
+            render_part(scene, RenderUnit{1, 2, {}}, "2", dir / "seed-1.exr"),
+            render_part(scene, RenderUnit{0, 2, {}}, "3", dir / "seed-other.exr"),
+            render_part(scene, RenderUnit{0, 1, SampleRange{0, 16}}, "32", dir / "seed-s0.exr"),
+            render_part(scene, RenderUnit{0, 1, SampleRange{16, 32}}, "32", dir / "seed-s1.exr")};
 }
 
 CommandOutcome CommandInputs::run(uint64_t seed, uint64_t index, std::string& label,
@@ -122,15 +125,34 @@ CommandOutcome CommandInputs::run_merge(uint64_t seed, uint64_t index, std::stri
                                         std::string& finding) const {
   Random random(seed ^ 0x9a475, index);
   label = "merge:";
-  // Two bands, or a band of another job in place of one, and one of them mutated or repeated.
-  std::vector<std::string> bytes = {parts_[0], parts_[random.below(4) == 0 ? 2 : 1]};
+  // Two bands, or a band of another job in place of one, or two sample ranges; one of them
+  // repeated, its bytes mutated, or its description forged (or both's, alike).
+  std::vector<std::string> bytes;
+  switch (random.below(3)) {
+    case 0: bytes = {parts_[0], parts_[random.below(4) == 0 ? 2 : 1]}; break;
+    case 1: bytes = {parts_[0], parts_[1]}; break;
+    default: bytes = {parts_[3], parts_[4]}; label += " sample ranges"; break;
+  }
   const size_t mutated = random.below(2);
+  const std::string scratch = (fs::path(folder_) / "scratch.exr").string();
   if (random.below(8) == 0) {
     bytes[1] = bytes[0];
-    label += " band 0 twice";
-  } else {
+    label += " part 0 twice";
+  } else if (random.below(2) == 0) {
     label += " part " + std::to_string(mutated) + ":";
     bytes[mutated] = mutate_bytes(bytes[mutated], random, label);
+  } else {
+    const bool both = random.below(2) == 0;
+    label += both ? " both descriptions:" : " description " + std::to_string(mutated) + ":";
+    const uint64_t edits = random.next();
+    for (size_t p = 0; p < bytes.size(); ++p) {
+      if (!both && p != mutated) continue;
+      Random same(edits, 0);  // alike in both parts
+      std::string ignored;
+      const std::string forged = forged_description(part_description(bytes[p], scratch), same,
+                                                    p == 0 || !both ? label : ignored);
+      bytes[p] = with_description(bytes[p], forged, scratch);
+    }
   }
   std::vector<std::string> paths;
   for (size_t p = 0; p < bytes.size(); ++p) {

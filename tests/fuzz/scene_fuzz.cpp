@@ -1,10 +1,11 @@
 // Fuzz driver for the scene parser, loader, builder and renderer: mutated scene files are
 // loaded, checked against a memory budget, and rendered small; every fourth input is instead a
 // seed scene whose asset file (a .vdb grid, an EXR or PNG image, a glTF mesh) is a mutated
-// copy (asset_mutator.h), and every eighth a mutated frames file or merge (command_inputs.h). A finding is anything but a
-// clean SceneError or a finite image: another exception, a hang, memory past a limit, a NaN,
-// infinite or negative pixel, and (under the sanitizers) any report. Runs deterministically:
-// input i of seed s is always the same text, so `--start i --count 1` replays a finding.
+// copy (asset_mutator.h), and every eighth a mutated frames file or merge (command_inputs.h).
+// A finding is anything but a clean SceneError or a finite image: another exception, a hang,
+// memory past a limit, a NaN, infinite or negative pixel, and (under the sanitizers) any
+// report. Runs deterministically: input i of seed s is always the same text, so
+// `--start i --count 1` replays a finding.
 //
 //   mapray_fuzz --corpus DIR [--seconds S] [--count N] [--seed S] [--start I]
 //               [--findings DIR] [--timeout S] [--max-rss-mb M] [--print I]
