@@ -303,6 +303,7 @@ class GltfLoader {
     if (size == 0) {
       fail(name + ": unknown component type " + std::to_string(accessor.componentType));
     }
+    if (accessor.count == 0) fail(name + ": count is 0 (glTF requires at least 1)");
     if (accessor.count > kMaxAccessorCount) {
       fail(name + ": count " + std::to_string(accessor.count) + " is implausibly large");
     }

@@ -312,6 +312,14 @@ TEST(GltfLoader, AccessorPastTheEndOfItsBufferViewIsASceneError) {
   expect_scene_error(make_gltf(t), "accessor-bounds", "POSITION");
 }
 
+// An accessor of no elements (the fuzzer's structured glTF edits: a primitive of no vertices
+// reached a copy from a null buffer, which the sanitizers report).
+TEST(GltfLoader, AnAccessorOfNoElementsIsASceneError) {
+  TriangleGltf t;
+  t.position_count = 0;
+  expect_scene_error(make_gltf(t), "no-vertices", "POSITION (accessor 0): count is 0");
+}
+
 TEST(GltfLoader, IndexOutOfRangeIsASceneError) {
   TriangleGltf t;
   t.indices = {0, 1, 7};
