@@ -71,25 +71,32 @@ std::vector<glm::vec3> cage_vertex_normals(const PolygonMesh& cage) {
 // edges they share, so points displaced along Ng part there and the shell cracks (a pole's Ng
 // may also be zero). The cage's vertex normals, subdivided over the vertex topology as Embree
 // subdivides the positions, agree wherever the positions do.
-glm::vec3 displacement_direction(const RTCDisplacementFunctionNArguments* args, unsigned i) {
+glm::vec3 displacement_direction(RTCGeometry geometry, const PatchPoint& at,
+                                 const glm::vec3& ng) {
   glm::vec3 n(0.0f);
-  rtcInterpolate0(args->geometry, args->primID, args->u[i], args->v[i],
-                  RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, kDirectionSlot, &n.x, 3);
-  const glm::vec3 ng(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]);
+  rtcInterpolate0(geometry, at.face, at.u, at.v, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE,
+                  kDirectionSlot, &n.x, 3);
   return unit_or(n, unit_or(ng, glm::vec3(0.0f)));
 }
 
-// Embree's callback while it tessellates: each point moved along its direction.
+// Embree's callback while it tessellates: each point moved along its direction. A point on a
+// patch's border is first put where every patch sharing it puts it (embree_patch_seams.h), so
+// that the shell has no sliver there.
 void displace_points(const RTCDisplacementFunctionNArguments* args) {
   const auto* shape = static_cast<const EmbreeSubdivisionShape*>(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {
-    const glm::vec2 uv = texture_uv(args->geometry, args->primID, args->u[i], args->v[i]);
-    const glm::vec3 n = displacement_direction(args, i);
-    float h = shape->height_at(uv, glm::vec3(args->P_x[i], args->P_y[i], args->P_z[i]));
+    const PatchPoint at = shape->seams().canonical(args->primID, args->u[i], args->v[i]);
+    glm::vec3 p(args->P_x[i], args->P_y[i], args->P_z[i]);
+    if (at.shared)
+      rtcInterpolate0(args->geometry, at.face, at.u, at.v, RTC_BUFFER_TYPE_VERTEX, 0, &p.x, 3);
+    const glm::vec2 uv = texture_uv(args->geometry, at.face, at.u, at.v);
+    const glm::vec3 n = displacement_direction(
+        args->geometry, at, glm::vec3(args->Ng_x[i], args->Ng_y[i], args->Ng_z[i]));
+    float h = shape->height_at(uv, p);
     if (!std::isfinite(h)) h = 0.0f;  // the callback cannot report an error: no displacement
-    args->P_x[i] += h * n.x;
-    args->P_y[i] += h * n.y;
-    args->P_z[i] += h * n.z;
+    args->P_x[i] = p.x + h * n.x;
+    args->P_y[i] = p.y + h * n.y;
+    args->P_z[i] = p.z + h * n.z;
   }
 }
 
@@ -124,7 +131,8 @@ EmbreeSubdivisionShape::EmbreeSubdivisionShape(std::string object,
       cage_(std::move(cage)),
       levels_(std::move(levels)),
       displacement_(std::move(displacement)),
-      cage_triangles_(std::make_shared<const TriangleMesh>(triangulate(cage_))) {}
+      cage_triangles_(std::make_shared<const TriangleMesh>(triangulate(cage_))),
+      seams_(cage_, levels_) {}
 
 float EmbreeSubdivisionShape::height_at(glm::vec2 uv, const glm::vec3& position) const {
   const TextureQuery query =
@@ -216,7 +224,8 @@ void EmbreeSubdivisionShape::fill_one(const TracedRay& traced, HitFields fields,
 }
 
 size_t EmbreeSubdivisionShape::memory_bytes() const {
-  return cage_.memory_bytes() + levels_.size() * sizeof(float) + cage_triangles_->memory_bytes();
+  return cage_.memory_bytes() + levels_.size() * sizeof(float) + cage_triangles_->memory_bytes() +
+         seams_.memory_bytes();
 }
 
 std::vector<float> uniform_edge_levels(const PolygonMesh& cage, int level) {

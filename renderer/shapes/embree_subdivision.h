@@ -32,6 +32,7 @@
 #include "renderer/core/camera.h"
 #include "renderer/core/shape.h"
 #include "renderer/core/subdivision.h"
+#include "renderer/shapes/embree_patch_seams.h"
 #include "textures/texture.h"
 
 namespace mapray {
@@ -61,6 +62,7 @@ class EmbreeSubdivisionShape final : public Shape {
 
   // The displacement (world units) at a texture uv and the limit surface's world point there.
   float height_at(glm::vec2 uv, const glm::vec3& position) const;
+  const PatchSeams& seams() const { return seams_; }
 
  private:
   void fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const;
@@ -69,6 +71,7 @@ class EmbreeSubdivisionShape final : public Shape {
   std::vector<float> levels_;
   EmbreeDisplacement displacement_;
   std::shared_ptr<const TriangleMesh> cage_triangles_;
+  PatchSeams seams_;
   mutable RTCGeometry geometry_ = nullptr;  // the scene's, once added (for rtcInterpolate)
 };
 

@@ -112,15 +112,11 @@ TEST_P(DisplacedClosed, NoRayPassesThroughTheShell) {
   const Holes through = see_through_rays(*built, inside, 0.37f, 0.61f);
   EXPECT_EQ(through.count, 0) << through.first;
   // Through the centres, on this symmetric view, many rays lie in the plane of a cage edge
-  // (the meridians, the diagonals): OpenSubdiv's triangles share their edges' vertices, and
-  // none slips through. Embree's own tessellation (undisplaced too) leaves slivers a float wide
-  // along some patch edges (a flat face's triangles next to a crease: the box's top, the
-  // cylinder's caps; the patches around the sphere's poles), which rays in their planes find
-  // (13 to 16 of the sphere's 501^2 at levels 2 to 4): only OpenSubdiv is asserted here.
-  if (std::string(c.method) == "opensubdiv") {
-    const Holes centred = see_through_rays(*built, inside, 0.5f, 0.5f);
-    EXPECT_EQ(centred.count, 0) << centred.first;
-  }
+  // (the meridians, the diagonals), where a sliver between two patches' evaluations of their
+  // shared edge would let them through (Embree's own tessellation left 13 to 16 of the
+  // sphere's 501^2 at levels 2 to 4 until its border points were shared: embree_patch_seams.h).
+  const Holes centred = see_through_rays(*built, inside, 0.5f, 0.5f);
+  EXPECT_EQ(centred.count, 0) << centred.first;
 }
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
@@ -134,11 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"sphere", "opensubdiv", 4}, Case{"sphere", "embree_subdiv", 2},
                     Case{"sphere", "embree_subdiv", 3}, Case{"sphere", "embree_subdiv", 4},
                     Case{"cylinder", "opensubdiv", 2}, Case{"cylinder", "opensubdiv", 3},
-                    // Not Embree's cylinder at level 2: 1 of the 100,000 rays from its centre
-                    // escapes through a sliver along the edge between two sub-patches of a cage
-                    // triangle, where the directions and heights that rtcInterpolate gives the
-                    // two sides differ in their last bits.
-                    Case{"cylinder", "embree_subdiv", 3},
+                    Case{"cylinder", "embree_subdiv", 2}, Case{"cylinder", "embree_subdiv", 3},
                     Case{"cylinder", "embree_subdiv", 4}, Case{"box", "opensubdiv", 2},
                     Case{"box", "opensubdiv", 4}, Case{"box", "embree_subdiv", 2},
                     Case{"box", "embree_subdiv", 3}, Case{"box", "embree_subdiv", 4}),
