@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <utility>
 
 namespace mapray {
 
@@ -45,18 +45,21 @@ PatchSeams::PatchSeams(const PolygonMesh& cage, const std::vector<float>& levels
     const unsigned f = face_of[corner];
     return corner + 1 == first_corner_[f + 1] ? first_corner_[f] : corner + 1;
   };
-  // Faces in order: the first corner that meets an edge or a vertex is the lowest face's.
-  std::unordered_map<uint64_t, size_t> edge_first;
+  // Corners in order: the first that meets an edge or a vertex is the lowest face's.
+  std::vector<std::pair<uint64_t, size_t>> edges;  // (edge, corner), sorted
   std::vector<size_t> vertex_first(cage.positions.size(), std::numeric_limits<size_t>::max());
   for (size_t c = 0; c < face_of.size(); ++c) {
-    edge_first.emplace(edge_key(vertex(c), vertex(next(c))), c);
+    edges.emplace_back(edge_key(vertex(c), vertex(next(c))), c);
     size_t& first = vertex_first[size_t(vertex(c))];
     first = std::min(first, c);
   }
+  std::sort(edges.begin(), edges.end());
   edge_owner_.resize(face_of.size());
   vertex_owner_.resize(face_of.size());
   for (size_t c = 0; c < face_of.size(); ++c) {
-    const size_t owner = edge_first.at(edge_key(vertex(c), vertex(next(c))));
+    const uint64_t key = edge_key(vertex(c), vertex(next(c)));
+    const size_t owner =
+        std::lower_bound(edges.begin(), edges.end(), std::pair(key, size_t(0)))->second;
     const unsigned face = face_of[owner];
     edge_owner_[c] = {face, int(owner - first_corner_[face]), vertex(owner) != vertex(c),
                       edge_segments(cage.face_sizes[face], levels[owner])};

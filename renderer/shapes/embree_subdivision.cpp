@@ -70,7 +70,8 @@ std::vector<glm::vec3> cage_vertex_normals(const PolygonMesh& cage) {
 // extraordinary vertices (a pole's fan most of all) do not agree on the normal along the
 // edges they share, so points displaced along Ng part there and the shell cracks (a pole's Ng
 // may also be zero). The cage's vertex normals, subdivided over the vertex topology as Embree
-// subdivides the positions, agree wherever the positions do.
+// subdivides the positions, agree wherever the positions do. Ng (each patch's own) is only the
+// fallback where the cage's normals cancel.
 glm::vec3 displacement_direction(RTCGeometry geometry, const PatchPoint& at,
                                  const glm::vec3& ng) {
   glm::vec3 n(0.0f);

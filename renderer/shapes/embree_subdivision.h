@@ -11,7 +11,9 @@
 // point by the height at the uv it interpolates there, along the cage's vertex normals
 // subdivided as the positions are (a vertex attribute on the vertex topology). Not along the
 // limit normal Embree passes: its irregular patches disagree on it along shared edges, and a
-// closed shell displaced along it cracks (a sphere's pole fan, most of all).
+// closed shell displaced along it cracks (a sphere's pole fan, most of all). A point on a
+// patch's border is evaluated at the one (face, u, v) every patch sharing it uses
+// (embree_patch_seams.h): Embree's own evaluations from each side differ in their last bits.
 // Hits: the point and the normal are Embree's, the tessellated triangle's (flat across it, as
 // Embree's own tutorials shade; the exact displaced normal by central differences of the
 // displaced limit surface costs eight interpolations a hit).
