@@ -107,7 +107,8 @@ target_link_libraries(mapray_shadows PUBLIC mapray_core)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PROPERTIES
                             COMPILE_OPTIONS -ffp-contract=off)
 
-mapray_library(mapray_renderer renderer/*.cpp renderer/scene/*.cpp
+mapray_library(mapray_renderer renderer/commands/*.cpp renderer/integrator/*.cpp
+                renderer/analysis/*.cpp renderer/report/*.cpp renderer/scene/*.cpp
                 renderer/shapes/*.cpp renderer/lights/*.cpp
                 renderer/materials/*.cpp renderer/parts/*.cpp
                 renderer/cluster/*.cpp)

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "renderer/core/errors.h"
-#include "renderer/integrator.h"
+#include "renderer/integrator/integrator.h"
 #include "renderer/parts/digest.h"
 #include "renderer/parts/part_exr.h"
 #include "renderer/parts/whole_number.h"

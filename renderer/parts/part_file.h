@@ -17,7 +17,7 @@
 #include "renderer/core/image.h"
 #include "renderer/parts/pixel_sums.h"
 #include "renderer/parts/render_unit.h"
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {

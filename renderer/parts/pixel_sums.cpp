@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "renderer/integrator.h"
+#include "renderer/integrator/integrator.h"
 
 namespace mapray {
 

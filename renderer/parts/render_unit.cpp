@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "renderer/core/errors.h"
-#include "renderer/frame.h"
+#include "renderer/integrator/frame.h"
 
 namespace mapray {
 

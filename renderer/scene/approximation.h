@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/figures.h"
+#include "renderer/analysis/figures.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {

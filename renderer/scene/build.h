@@ -15,7 +15,7 @@
 #include "renderer/core/shape.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/lightmap_history.h"
 #include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "renderer/core/errors.h"
-#include "renderer/frame.h"
+#include "renderer/integrator/frame.h"
 #include "renderer/scene/build.h"
 
 namespace mapray {

@@ -329,7 +329,7 @@ inline constexpr int kDefaultReferenceSpp = 256;
 // assert and abort the whole process, which no exception can report.
 inline constexpr double kMaxCoordinate = 1e7;
 
-// Whether the scene's films carry mirror_in_mirror (renderer/integrator.h): when it declares
+// Whether the scene's films carry mirror_in_mirror (renderer/integrator/integrator.h): when it declares
 // environment maps, used or not, so that an approximation and its reference have the same
 // channels.
 inline bool has_mirror_channel(const SceneDesc& scene) {

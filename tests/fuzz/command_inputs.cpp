@@ -5,9 +5,9 @@
 #include <typeinfo>
 
 #include "renderer/core/errors.h"
-#include "renderer/frames.h"
+#include "renderer/commands/frames.h"
 #include "renderer/parts/part_file.h"
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/fuzz/asset_mutator.h"
 #include "tests/fuzz/bad_pixel.h"

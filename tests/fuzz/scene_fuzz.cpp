@@ -27,8 +27,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/warnings.h"
-#include "renderer/memory_budget.h"
-#include "renderer/render.h"
+#include "renderer/commands/memory_budget.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/fuzz/asset_mutator.h"

@@ -28,7 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/image.h"
-#include "renderer/integrator.h"
+#include "renderer/integrator/integrator.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "textures/image_texture.h"

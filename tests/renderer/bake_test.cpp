@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "renderer/bake.h"
+#include "renderer/commands/bake.h"
 #include "renderer/core/errors.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/compare.h"
-#include "renderer/sweep.h"
+#include "renderer/commands/compare.h"
+#include "renderer/commands/sweep.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -2,7 +2,7 @@
 // that is at least as accurate as the area light's technique.
 #include <gtest/gtest.h>
 
-#include "renderer/equal_error_rays.h"
+#include "renderer/analysis/equal_error_rays.h"
 #include "renderer/scene/scene_loader.h"
 
 namespace mapray {

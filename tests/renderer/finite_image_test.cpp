@@ -9,7 +9,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
 #include "renderer/core/warnings.h"
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
 

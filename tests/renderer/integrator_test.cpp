@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "renderer/integrator.h"
-#include "renderer/render.h"
+#include "renderer/integrator/integrator.h"
+#include "renderer/commands/render.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"

@@ -14,8 +14,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
 
-#include "renderer/integrator.h"
-#include "renderer/render.h"
+#include "renderer/integrator/integrator.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 
 namespace mapray {

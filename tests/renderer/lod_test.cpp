@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "renderer/integrator.h"
-#include "renderer/render.h"
+#include "renderer/integrator/integrator.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
 

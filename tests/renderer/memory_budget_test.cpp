@@ -3,7 +3,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
-#include "renderer/memory_budget.h"
+#include "renderer/commands/memory_budget.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "tests/test_util.h"

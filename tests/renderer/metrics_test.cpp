@@ -1,4 +1,4 @@
-#include "renderer/metrics.h"
+#include "renderer/analysis/metrics.h"
 
 #include <cmath>
 #include <limits>
@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "renderer/core/errors.h"
-#include "renderer/heatmap.h"
-#include "renderer/sweep.h"
+#include "renderer/analysis/heatmap.h"
+#include "renderer/commands/sweep.h"
 
 namespace mapray {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/lights/projector_light.h"
-#include "renderer/metrics.h"
-#include "renderer/render.h"
+#include "renderer/analysis/metrics.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"

@@ -6,9 +6,9 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "renderer/frame.h"
-#include "renderer/integrator.h"
-#include "renderer/render.h"
+#include "renderer/integrator/frame.h"
+#include "renderer/integrator/integrator.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
 

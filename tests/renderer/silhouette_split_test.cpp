@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "renderer/silhouette_split.h"
+#include "renderer/analysis/silhouette_split.h"
 
 namespace mapray {
 namespace {

@@ -1,7 +1,7 @@
 // worst_regions: the squares of largest summed error, worst first, disjoint.
 #include <gtest/gtest.h>
 
-#include "renderer/worst_regions.h"
+#include "renderer/analysis/worst_regions.h"
 
 namespace mapray {
 namespace {

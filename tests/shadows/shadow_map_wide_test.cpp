@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/light_queries.h"
+#include "renderer/integrator/light_queries.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "shadows/shadow_map.h"

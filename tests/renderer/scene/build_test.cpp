@@ -1,7 +1,7 @@
 // The build models no more than the scene needs: what no object uses is never loaded.
 #include <gtest/gtest.h>
 
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "renderer/core/errors.h"
-#include "renderer/integrator.h"
-#include "renderer/mirror_pixels.h"
-#include "renderer/render.h"
+#include "renderer/integrator/integrator.h"
+#include "renderer/analysis/mirror_pixels.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/environment_capture.h"
 #include "renderer/scene/scene_loader.h"

@@ -9,8 +9,8 @@
 #include <set>
 #include <string>
 
-#include "renderer/compare.h"
-#include "renderer/render.h"
+#include "renderer/commands/compare.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"

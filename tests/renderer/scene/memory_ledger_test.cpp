@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <string>
 
-#include "renderer/memory_budget.h"
+#include "renderer/commands/memory_budget.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "renderer/metrics.h"
-#include "renderer/render.h"
+#include "renderer/analysis/metrics.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"

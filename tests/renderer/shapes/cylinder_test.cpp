@@ -10,7 +10,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/integrator.h"
+#include "renderer/integrator/integrator.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/cylinder.h"

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "renderer/core/errors.h"
-#include "renderer/metrics.h"
-#include "renderer/render.h"
+#include "renderer/analysis/metrics.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "textures/solid/procedural_solid.h"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "renderer/core/errors.h"
-#include "renderer/render.h"
+#include "renderer/commands/render.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
