@@ -1,6 +1,8 @@
 // `mapray report homework`: the lecture's shadow-technique comparison table, measured.
 //
-// The lecture ends its shadow section with a homework table: for planar shadows, projective
+// The lecture mapray follows, "Texture Mapping II" (chapter 7 of a computer-graphics course:
+// light, environment, projective, bump, displacement and solid textures, mip-maps, shadows),
+// ends its shadow section with a homework table: for planar shadows, projective
 // shadows, shadow maps and shadow volumes, do they self-shadow, shadow curved receivers,
 // render from the light's viewpoint, generate extra primitives, show resolution artifacts?
 // Here every cell is a number from a scene in scenes/shadows/homework/ built to show it, with

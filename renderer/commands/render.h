@@ -40,10 +40,11 @@ struct StructureStats {
 };
 
 struct RenderResult {
-  // Channels: R, G, B, coverage (fraction of samples whose primary hit was shaded by direct
-  // light), depth, N.x, N.y, N.z, lod (mean mip level of the textured albedo lookups at camera
-  // ray hits), then vis.NAME per light (mean visibility 0..1 over the light samples that reach
-  // the pixel), then reach.NAME per light (fraction of samples that do).
+  // Channels (integrator.h's FilmChannel): R, G, B, coverage (fraction of samples whose
+  // primary hit was shaded by direct light), depth, N.x, N.y, N.z, lod (mean mip level of the
+  // textured albedo lookups at camera ray hits), then vis.NAME per light (mean visibility 0..1
+  // over the light samples that reach the pixel), then reach.NAME per light (fraction of
+  // samples that do), and last mirror_in_mirror in scenes that declare environment maps.
   Image film;
   RowBand rows;  // the film's rows in the whole frame (all of them unless a unit's band)
   // With a unit's sample range: each pixel's sums as words (pixel_sums.h), row by row,
