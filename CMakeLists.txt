@@ -120,7 +120,8 @@ target_link_libraries(mapray_renderer PRIVATE OpenEXR::OpenEXR)
 target_compile_definitions(mapray_renderer PRIVATE
                            MAPRAY_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
-add_executable(mapray renderer/cli/main.cpp)
+file(GLOB cli_sources CONFIGURE_DEPENDS renderer/cli/*.cpp)
+add_executable(mapray ${cli_sources})
 target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
 # `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.

@@ -1,0 +1,32 @@
+// A subcommand of `mapray`: it adds its options to the command line, which CLI11 fills while
+// it parses; run() then does the work. One file a subcommand (render_command.cpp, ...).
+#pragma once
+
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+namespace mapray::cli {
+
+class Command {
+ public:
+  virtual ~Command() = default;
+  // Whether this subcommand was the one given.
+  virtual bool chosen() const = 0;
+  // Whether the work may write images (bake writes captured environment maps), so that a
+  // missing image-file module is found before the work, not after it.
+  virtual bool writes_images() const { return true; }
+  // Throws the typed errors of renderer/core/errors.h; main turns them into exit codes.
+  virtual int run() = 0;
+};
+
+std::unique_ptr<Command> add_render_command(CLI::App& app);
+std::unique_ptr<Command> add_compare_command(CLI::App& app);
+std::unique_ptr<Command> add_sweep_command(CLI::App& app);
+std::unique_ptr<Command> add_merge_command(CLI::App& app);
+std::unique_ptr<Command> add_bench_command(CLI::App& app);
+std::unique_ptr<Command> add_bake_command(CLI::App& app);
+// `mapray report homework`, under `report`.
+std::unique_ptr<Command> add_homework_command(CLI::App& report);
+
+}  // namespace mapray::cli
