@@ -20,6 +20,9 @@ state=$work/cluster
 
 cleanup() {
   "$source_dir/tools/slurm-local.sh" stop "$state" > /dev/null 2>&1 || true
+  # Whatever of this cluster is left (a stop cut short), so that the next start finds its
+  # ports free.
+  pkill -KILL -f -- "$state/" 2> /dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -175,7 +178,7 @@ done
 cmp one-frame.exr slurm-frame.exr || fail "the image merged after the node came back differs"
 echo "render: node $node went down while array $array ran; $requeued tasks re-ran and the image is the same"
 # --- A task killed while it writes its part (SIGKILL after the temporary is created, before its
-# rename). A merge started at once, while tasks still run, names the missing band and writes
+# rename). A merge started while it waits to run again names the missing band and writes
 # nothing; the temporary is never taken for a part; the requeued task and the merge job then give
 # the one-process image. ---
 write_args=(render "$source_dir/scenes/showcase.toml" --set 'render.resolution=[640,480]' --spp 1)
@@ -186,11 +189,23 @@ watcher=$!
 for _ in $(seq 1 100); do grep -q watching killed.txt && break; sleep 0.05; done
 "$mapray" "${write_args[@]}" -o write-frame.exr --slurm --tiles 2 > write-submit.txt
 id=$(merge_job write-submit.txt)
-[ -n "$id" ] || fail "no merge job id in: $(cat write-submit.txt)"
+array=$(array_job write-submit.txt)
+[ -n "$id" ] && [ -n "$array" ] || fail "no job ids in: $(cat write-submit.txt)"
 wait "$watcher" || fail "no task was seen writing its part"
 temporary=write-frame.parts/$(tail -n 1 killed.txt)
 band=$(basename "$temporary" | sed -n 's/^tile-\([0-9]*\)\..*/\1/p')
 [ -f "$temporary" ] || fail "$temporary was renamed before its writer was killed"
+# Held once its script has requeued it, so that it runs again only after the merge below.
+held=""
+for _ in $(seq 1 600); do
+  scontrol hold "${array}_$band" 2> /dev/null && held=yes && break
+  sleep 0.05
+done
+[ -n "$held" ] || fail "tile $band's task was never pending again after its kill"
+# The other band's part first.
+other=write-frame.parts/tile-$((1 - band)).exr
+for _ in $(seq 1 600); do [ -f "$other" ] && break; sleep 0.1; done
+[ -f "$other" ] || fail "$other was never written"
 if "$mapray" merge write-frame.parts -o write-frame.exr -q 2> merge-early.txt; then
   fail "a merge while tile $band was still to be written succeeded"
 fi
@@ -200,7 +215,8 @@ grep -q "tile $band/2 (every sample)" merge-early.txt ||
 if grep -q "tmp.exr" merge-early.txt; then
   fail "the merge read the killed writer's temporary: $(cat merge-early.txt)"
 fi
-echo "render: killed tile $band's writer mid-write; a merge at once named tile $band and wrote nothing"
+echo "render: killed tile $band's writer mid-write; a merge meanwhile named tile $band and wrote nothing"
+scontrol release "${array}_$band"
 wait_for_job "$id"
 [ -f "$temporary" ] || fail "the killed writer's temporary is gone: nothing shows it was ignored"
 cmp one-write.exr write-frame.exr || fail "the image merged after a kill mid-write differs"
