@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -31,6 +32,13 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
   out << text;
   if (!out) throw std::runtime_error("cannot write " + path.string());
   return path;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 int run_command(const std::string& command) {

@@ -15,6 +15,9 @@ std::filesystem::path temp_dir(const std::string& tag);
 // Writes text to a file (creating folders) and returns its path.
 std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
 
+// A file's whole text ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
+
 // Runs a shell command; returns its exit code (or -1 if it did not exit normally).
 int run_command(const std::string& command);
 

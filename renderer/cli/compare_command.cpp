@@ -40,8 +40,9 @@ class CompareCommand final : public Command {
 };
 
 CompareCommand::CompareCommand(CLI::App& parent)
-    : app_(parent.add_subcommand(
-          "compare", "Render the scene and its reference; write images, error heatmap and report")) {
+    : app_(parent.add_subcommand("compare",
+                                 "Render the scene and its reference; write images, error "
+                                 "heatmap and report")) {
   CLI::App& c = *app_;
   c.add_option("scene", scene_path_, "Scene file (.toml)")->required();
   c.add_option("-o,--output", output_, "Output folder")->required();
@@ -115,11 +116,6 @@ int CompareCommand::submit(const CompareOptions& options) const {
   check_memory_budget(scene, options.render.max_memory_bytes,
                       kFilmsHeldByComparisons + (options.error_sources ? 1 : 0));
   const std::string out = absolute_path(output_);
-  std::vector<std::string> shared;
-  if (reference_.reference_spp)
-    append(shared, {"--reference-spp", std::to_string(*reference_.reference_spp)});
-  if (reference_.only) append(shared, {"--only", *reference_.only});
-  append(shared, slurm_.task_options(common_));
   SlurmJob job;
   job.name = "compare";
   job.dir = out + "/slurm";
@@ -132,12 +128,12 @@ int CompareCommand::submit(const CompareOptions& options) const {
                       out,
                       "--reference-tile",
                       "{task}/" + std::to_string(tiles)};
-  append(job.task_command, shared);
+  // The reference's bands need neither the region its metrics use nor the error sources.
+  append(job.task_command,
+         slurm_.task_options(*app_, {"--output", "--tiles", "--region", "--error-sources"}));
   job.merge_command = {
       mapray_executable(), "compare", absolute_path(scene_path_), "-o", out, "--merge"};
-  if (!reference_.region.empty()) append(job.merge_command, {"--region", reference_.region});
-  if (error_sources_) job.merge_command.push_back("--error-sources");
-  append(job.merge_command, shared);
+  append(job.merge_command, slurm_.task_options(*app_, {"--output", "--tiles"}));
   slurm_.print_submitted(submit_slurm_job(job, slurm_.options), tiles, out + "/report.html",
                          common_.quiet);
   return 0;

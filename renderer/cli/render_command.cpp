@@ -186,8 +186,7 @@ int RenderCommand::submit() const {
                       "{task}/" + std::to_string(tiles_),
                       "-o",
                       parts + "/tile-{task}.exr"};
-  if (spp_) append(job.task_command, {"--spp", std::to_string(*spp_)});
-  append(job.task_command, slurm_.task_options(common_));
+  append(job.task_command, slurm_.task_options(*app_, {"--output", "--tiles"}));
   job.merge_command = {mapray_executable(), "merge", parts, "-o", output, "-q"};
   slurm_.print_submitted(submit_slurm_job(job, slurm_.options), tiles_, output, common_.quiet);
   return 0;
@@ -195,7 +194,8 @@ int RenderCommand::submit() const {
 
 int RenderCommand::run_frames() const {
   if (output_.empty()) throw UsageError("--frames needs -o, the folder the frames go in");
-  if (!lod_png_.empty()) throw UsageError("--lod-png writes one frame's; it does not take --frames");
+  if (!lod_png_.empty())
+    throw UsageError("--lod-png writes one frame's; it does not take --frames");
   if (!tile_.empty() || !samples_.empty() || tiles_ || slurm_.slurm)
     throw UsageError(
         "--frames renders whole frames in one process; it takes no --tile, --samples, "

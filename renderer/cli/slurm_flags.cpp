@@ -1,5 +1,6 @@
 #include "renderer/cli/slurm_flags.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "renderer/core/errors.h"
@@ -17,7 +18,8 @@ void SlurmFlags::add_to(CLI::App& command) {
                      "With --slurm, each task's time limit (as sbatch --time takes it)");
   command
       .add_option("--cpus-per-task", options.cpus_per_task,
-                  "With --slurm, the cores of each task (and its --threads; default 1)")
+                  "With --slurm, the cores of each task (and its --threads unless given; "
+                  "default 1)")
       ->check(CLI::Range(1, 1024));
 }
 
@@ -27,11 +29,26 @@ void SlurmFlags::refuse_settings() const {
     throw UsageError("--dry-run, --partition, --time and --cpus-per-task go with --slurm");
 }
 
-std::vector<std::string> SlurmFlags::task_options(const CommonOptions& common) const {
+std::vector<std::string> SlurmFlags::task_options(const CLI::App& command,
+                                                  const std::vector<std::string>& kept) const {
+  static const std::vector<std::string> kSubmissions = {
+      "--slurm", "--dry-run", "--partition", "--time", "--cpus-per-task", "--quiet", "--progress"};
   std::vector<std::string> words;
-  for (const std::string& set : common.sets) append(words, {"--set", set});
-  if (!common.max_memory.empty()) append(words, {"--max-memory", common.max_memory});
-  append(words, {"--threads", std::to_string(options.cpus_per_task), "-q"});
+  for (const CLI::Option* option : command.get_options()) {
+    const std::string name = option->get_name();
+    if (!option->nonpositional() || option->count() == 0 || name == "--help") continue;
+    if (std::find(kSubmissions.begin(), kSubmissions.end(), name) != kSubmissions.end() ||
+        std::find(kept.begin(), kept.end(), name) != kept.end())
+      continue;
+    if (option->get_expected_max() == 0) {  // a flag
+      words.push_back(name);
+      continue;
+    }
+    for (const std::string& value : option->results()) append(words, {name, value});
+  }
+  if (command.get_option("--threads")->count() == 0)
+    append(words, {"--threads", std::to_string(options.cpus_per_task)});
+  words.push_back("-q");
   return words;
 }
 

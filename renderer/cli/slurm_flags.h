@@ -19,8 +19,13 @@ struct SlurmFlags {
   void add_to(CLI::App& command);
   // Throws UsageError when an sbatch setting is given without --slurm.
   void refuse_settings() const;
-  // The options a task passes on to its mapray as given here: overrides, memory cap, threads.
-  std::vector<std::string> task_options(const CommonOptions& common) const;
+  // The options given to `command` on this command line, as its tasks are to take them, then
+  // -q (and --threads --cpus-per-task when no --threads is given): every option but the
+  // positionals, Slurm's own, --quiet and --progress (the submission's), and `kept` (what the
+  // submission makes into each task's own, such as -o). One place for every command, so that
+  // no option is dropped: a new one reaches the tasks unless it is kept or refused.
+  std::vector<std::string> task_options(const CLI::App& command,
+                                        const std::vector<std::string>& kept) const;
   // The job ids (or, on a dry run, the scripts written), unless `quiet`.
   void print_submitted(const SubmittedJob& job, int tasks, const std::string& result,
                        bool quiet) const;

@@ -74,7 +74,8 @@ SweepCommand::SweepCommand(CLI::App& parent)
   c.add_option("--units-per-task", units_per_task_,
                "With --slurm, run P units one after another in each task (default 1)")
       ->check(CLI::Range(1, 100000));
-  c.add_option("--merge", merge_dir_, "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
+  c.add_option("--merge", merge_dir_,
+               "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
       ->type_name("DIR");
   slurm_.add_to(c);
   common_.add_to(c);
@@ -137,16 +138,9 @@ int SweepCommand::submit(const SweepOptions& options, const std::vector<Vary>& v
   job.parts_dir = out + "/parts";
   job.units = units;
   job.units_per_task = units_per_task_;
-  job.task_command = {mapray_executable(), "sweep", absolute_path(scene_path_)};
-  for (const std::string& vary : varies_) append(job.task_command, {"--vary", vary});
-  append(job.task_command, {"-o", out, "--unit", "{first}:{end}"});
-  if (reference_.reference_spp)
-    append(job.task_command, {"--reference-spp", std::to_string(*reference_.reference_spp)});
-  if (!reference_.region.empty()) append(job.task_command, {"--region", reference_.region});
-  if (reference_.only) append(job.task_command, {"--only", *reference_.only});
-  if (repeats_ != 1) append(job.task_command, {"--repeats", std::to_string(repeats_)});
-  if (reference_row_) job.task_command.push_back("--reference-row");
-  append(job.task_command, slurm_.task_options(common_));
+  job.task_command = {mapray_executable(), "sweep", absolute_path(scene_path_), "-o", out,
+                      "--unit", "{first}:{end}"};
+  append(job.task_command, slurm_.task_options(*app_, {"--output", "--units-per-task"}));
   job.merge_command = {mapray_executable(), "sweep", "--merge", out, "-q"};
   slurm_.print_submitted(submit_slurm_job(job, slurm_.options), slurm_tasks(job),
                          out + "/sweep.csv", common_.quiet);
