@@ -2,7 +2,6 @@
 // are drawn and asked of the light as one span, and the samples that reach their points are
 // handed to the light's shadow technique as one span (integrator.h). A hit a light map covers
 // reads the lights the map holds from it instead of sampling them.
-#include <glm/gtc/constants.hpp>
 
 #include "renderer/integrator/integrator.h"
 #include "renderer/lights/reaching_samples.h"
@@ -10,12 +9,6 @@
 #include "textures/bump.h"
 
 namespace mapray {
-
-namespace {
-
-constexpr float kInvPi = glm::one_over_pi<float>();
-
-}  // namespace
 
 void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& counts,
                                      RayLog* log) const {
@@ -88,7 +81,7 @@ void Integrator::add_lightmaps(PathWave& wave) const {
     const uint32_t i = wave.lit[j];
     const glm::vec3 irradiance =
         map->map->lookup(wave.traced[i].record.prim_id, wave.hits[i].position, map->filter);
-    wave.direct[j] += wave.shading[i].albedo * kInvPi * irradiance;  // Lambertian
+    wave.direct[j] += wave.shading[i].brdf * irradiance;
   }
 }
 
@@ -174,7 +167,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
   for (size_t s = 0; s < n; ++s) {
     const size_t j = lit_index(s);
     const Shading& shading = wave.shading[wave.lit[j]];
-    const glm::vec3 brdf = shading.albedo * kInvPi;  // Lambertian
+    const glm::vec3 brdf = shading.brdf;
     float visible = 0.0f;
     int reachable = 0;
     for (size_t k = 0; k < count; ++k) {

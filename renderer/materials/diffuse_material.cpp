@@ -1,6 +1,14 @@
 #include "renderer/materials/diffuse_material.h"
 
+#include <glm/gtc/constants.hpp>
+
 namespace mapray {
+
+namespace {
+
+constexpr float kInvPi = glm::one_over_pi<float>();
+
+}  // namespace
 
 DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const Texture> texture,
                                  BumpMap bump, NormalMap normal_map)
@@ -28,7 +36,7 @@ void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQ
   for (size_t i = 0; i < hits.size(); ++i) {
     Shading& s = shading[i];
     s.scattering = Scattering::kDiffuse;
-    s.albedo = albedo_;
+    s.brdf = albedo_ * kInvPi;  // Lambertian
     if (normal_map_.texture || bump_.height) s.smooth_normal = hits[i].shading_normal;
     if (normal_map_.texture) {
       hits[i].shading_normal = mapped_normal(normal_map_, hits[i], queries[i]);
@@ -41,7 +49,7 @@ void DiffuseMaterial::shade(std::span<SurfaceHit> hits, std::span<const TextureQ
     if (!texture_) continue;
     s.textured = true;
     if (levels) s.level = texture_->level(queries[i]);
-    s.albedo = albedo_ * texture_->eval(queries[i]);
+    s.brdf = albedo_ * texture_->eval(queries[i]) * kInvPi;
   }
 }
 

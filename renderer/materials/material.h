@@ -20,13 +20,15 @@ class EnvironmentMap;
 
 // What the integrator does next at a hit.
 enum class Scattering {
-  kDiffuse,  // Lambertian: direct light from every light, weighted by albedo / pi; the path ends
+  kDiffuse,  // direct light from every light, weighted by the BRDF; the path ends
   kMirror,   // perfect specular reflection, weighted by reflectance; the path goes on
 };
 
 struct Shading {
   Scattering scattering = Scattering::kDiffuse;
-  glm::vec3 albedo{0.0f};       // kDiffuse
+  // kDiffuse: the BRDF, the same for every pair of directions (a Lambertian surface's albedo / pi),
+  // which the integrator multiplies each light's irradiance by.
+  glm::vec3 brdf{0.0f};
   glm::vec3 reflectance{0.0f};  // kMirror
   // kMirror: the map the reflection is looked up in instead of traced, if any.
   const EnvironmentMap* environment = nullptr;
