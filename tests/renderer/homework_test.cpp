@@ -17,12 +17,7 @@
 namespace mapray {
 namespace {
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_file;
 
 // The text with every number replaced by '#', and the numbers ("10,762" reads as 10762).
 std::pair<std::string, std::vector<double>> split_numbers(const std::string& text) {
@@ -92,8 +87,8 @@ TEST(Homework, TableIsMeasuredAndMatchesTheReadme) {
   for (const char* method : {"planar", "volume"})
     EXPECT_LT(j[method]["resolution_low"]["mismatch"].get<double>(), 1e-3) << method;
 
-  const std::string table = read(dir / "out" / "homework.md");
-  const std::string readme = read(source / "README.md");
+  const std::string table = read_file(dir / "out" / "homework.md");
+  const std::string readme = read_file(source / "README.md");
   const std::string begin = "<!-- homework table: begin -->\n",
                     end = "<!-- homework table: end -->";
   const size_t a = readme.find(begin), b = readme.find(end);

@@ -9,6 +9,8 @@
 namespace mapray {
 namespace {
 
+using test::read_file;
+
 const std::string kExe = MAPRAY_EXE;
 
 constexpr char kScene[] = R"(
@@ -31,13 +33,6 @@ material = "grey"
 size = [4, 4]
 )";
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* command : {"render", "compare", "sweep", "bench", "report homework"})
     EXPECT_EQ(test::run_command(kExe + " " + command + " --help > /dev/null"), 0) << command;
@@ -56,7 +51,7 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
                                 (dir / "stdout.txt").string()),
               0);
     EXPECT_TRUE(std::filesystem::exists(out)) << name;
-    std::string summary = read(dir / "stdout.txt");
+    std::string summary = read_file(dir / "stdout.txt");
     EXPECT_NE(summary.find("rays/s"), std::string::npos) << summary;
     EXPECT_NE(summary.find("memory"), std::string::npos) << summary;
   }
@@ -65,7 +60,7 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
       test::run_command(kExe + " render " + scene.string() + " -o " + (dir / "q.png").string() +
                         " --quiet > " + (dir / "quiet.txt").string() + " 2>&1"),
       0);
-  EXPECT_EQ(read(dir / "quiet.txt"), "");
+  EXPECT_EQ(read_file(dir / "quiet.txt"), "");
 }
 
 // A technique's warning (shadow volumes over the open floor) reaches stderr, once, even with
@@ -78,7 +73,7 @@ TEST(Cli, TechniqueWarningsArePrintedOnce) {
                         " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
                         (dir / "stderr.txt").string()),
       0);
-  const std::string err = read(dir / "stderr.txt");
+  const std::string err = read_file(dir / "stderr.txt");
   const std::string warning = "warning: light 'key': shadow volume: mesh 'floor' is open";
   const size_t first = err.find(warning);
   ASSERT_NE(first, std::string::npos) << err;
@@ -93,14 +88,14 @@ TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
                               (dir / "x.jpg").string() + " 2> " + err),
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "x.jpg"));
-  EXPECT_NE(read(err).find(".exr or .png"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find(".exr or .png"), std::string::npos) << read_file(err);
 
   // A --set value is validated like the file and its error names the --set argument.
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
                               (dir / "y.png").string() + " --set render.spp=0 2> " + err),
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "y.png"));
-  EXPECT_NE(read(err).find("--set render.spp"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find("--set render.spp"), std::string::npos) << read_file(err);
 
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
                               (dir / "z.png").string() + " --set novalue 2> " + err),
@@ -108,7 +103,7 @@ TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
   EXPECT_EQ(test::run_command(kExe + " render " + (dir / "missing.toml").string() + " -o " +
                               (dir / "m.png").string() + " 2> " + err),
             2);
-  EXPECT_NE(read(err).find("missing.toml"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find("missing.toml"), std::string::npos) << read_file(err);
 }
 
 // A light-mapped floor under a spot that turns between frames.
@@ -148,12 +143,12 @@ TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
         0);
     for (const char* name : {"frame_0000.exr", "frame_0001.exr", "frame_0002.exr"})
       EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
-    const std::string json = read(out / "frames.json");
+    const std::string json = read_file(out / "frames.json");
     EXPECT_NE(json.find("\"baked_luxels\""), std::string::npos) << json;
     EXPECT_NE(json.find("\"rmse\""), std::string::npos) << json;
   }
   for (const char* name : {"frame_0001.exr", "frame_0002.exr"})
-    EXPECT_EQ(read(dir / "partial" / name), read(dir / "full" / name)) << name;
+    EXPECT_EQ(read_file(dir / "partial" / name), read_file(dir / "full" / name)) << name;
 
   // A frame without '=' is an error at its line and column, and no frame is written.
   auto bad = test::write_file(dir / "bad.txt", "lights.spot.look_at = [1, 0, 0]\n  nonsense\n");
@@ -161,14 +156,14 @@ TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " + bad.string() +
                               " -o " + (dir / "bad").string() + " 2> " + err),
             2);
-  EXPECT_NE(read(err).find(bad.string() + ":2:1: error"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find(bad.string() + ":2:1: error"), std::string::npos) << read_file(err);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   // A bad value in a frame names the frames file's line.
   auto bad_value = test::write_file(dir / "bad_value.txt", "\nrender.spp = 0\n");
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " +
                               bad_value.string() + " -o " + (dir / "bad").string() + " 2> " + err),
             2);
-  EXPECT_NE(read(err).find(bad_value.string() + ":2"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find(bad_value.string() + ":2"), std::string::npos) << read_file(err);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --rebake full -o " +
                               (dir / "x.png").string() + " 2> " + err),
@@ -196,7 +191,7 @@ TEST(Cli, BenchWritesTheRatio) {
   ASSERT_EQ(test::run_command(kExe + " bench " + scene.string() + " -o " + (dir / "b").string() +
                               " --repeats 1 --quiet"),
             0);
-  std::string json = read(dir / "b" / "bench.json");
+  std::string json = read_file(dir / "b" / "bench.json");
   for (const char* key : {"embree_rays_per_s", "embree_packet_rays_per_s", "render_rays_per_s",
                           "render_to_embree_ratio", "render_to_packet_ratio", "embree_bvh",
                           "bare_rtc_commit_warm", "batches", "threads", "structures"})
@@ -209,7 +204,7 @@ TEST(Cli, BenchDefaultsToTheSourceTreesSceneFromAnyFolder) {
                               " bench -o b --repeats 1 --quiet --set render.resolution=[16,16]"),
             0);
   const std::string scene = (test::source_dir() / "scenes/bench/cornell.toml").string();
-  const std::string json = read(dir / "b" / "bench.json");
+  const std::string json = read_file(dir / "b" / "bench.json");
   EXPECT_NE(json.find("\"scene\": \"" + scene + "\""), std::string::npos) << json;
 }
 

@@ -14,6 +14,8 @@
 namespace mapray {
 namespace {
 
+using test::read_file;
+
 namespace fs = std::filesystem;
 
 const std::string kExe = MAPRAY_EXE;
@@ -39,13 +41,6 @@ material = "grey"
 size = [4, 4]
 )";
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Runs `mapray ARGS` with a 20 s limit; stderr goes to `err`.
 int mapray(const std::string& args, const fs::path& err) {
   return test::run_command("timeout 20 " + kExe + " " + args + " 2> " + err.string() +
@@ -63,9 +58,9 @@ void expect_scene_error(const std::string& tag, const std::string& scene_text,
       mapray("render " + scene.string() + " -o " + (dir / "out.png").string() + " " + extra_args,
              err),
       2)
-      << tag << ": " << read(err);
+      << tag << ": " << read_file(err);
   EXPECT_FALSE(fs::exists(dir / "out.png")) << tag;
-  EXPECT_NE(read(err).find(message), std::string::npos) << tag << ": " << read(err);
+  EXPECT_NE(read_file(err).find(message), std::string::npos) << tag << ": " << read_file(err);
 }
 
 std::string repeated(const std::string& part, int times) {
@@ -174,8 +169,8 @@ TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
                          " --vary lights.key.shadow.resolution=64,8192 --max-memory 1G",
                      err),
               2);
-    EXPECT_NE(read(err).find("shadow map of light 'key': 1.5 GiB"), std::string::npos)
-        << read(err);
+    EXPECT_NE(read_file(err).find("shadow map of light 'key': 1.5 GiB"), std::string::npos)
+        << read_file(err);
     EXPECT_FALSE(fs::exists(dir / "out"));
   }
   expect_scene_error("budget-usage", std::string(kScene) + kFloor,
@@ -198,7 +193,7 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
                        " --lod-png " + (dir / "y/lod.png").string(),
                    err),
             0)
-      << read(err);
+      << read_file(err);
   EXPECT_TRUE(fs::exists(dir / "x/a.png"));
   EXPECT_TRUE(fs::exists(dir / "y/lod.png"));
   // One file cannot be both.
@@ -206,7 +201,7 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
                        (dir / "./b.png").string(),
                    err),
             2);
-  EXPECT_NE(read(err).find("is the -o image"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find("is the -o image"), std::string::npos) << read_file(err);
   EXPECT_FALSE(fs::exists(dir / "b.png"));
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".part"), std::string::npos) << entry.path();
@@ -233,7 +228,7 @@ wait $pid
 echo "never saw the temporary"
 )");
   ASSERT_EQ(test::run_command("bash " + script.string() + " > " + (dir / "out.txt").string()), 0);
-  EXPECT_EQ(read(dir / "out.txt"), "status 130\n");  // 128 + SIGINT
+  EXPECT_EQ(read_file(dir / "out.txt"), "status 130\n");  // 128 + SIGINT
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().filename().string().find("big"), std::string::npos) << entry.path();
   }
@@ -242,7 +237,7 @@ echo "never saw the temporary"
 TEST(HostileInput, MessagesComeAloneOnOneLine) {
   const fs::path dir = test::temp_dir("messages");
   // A corrupt PNG: libpng's own line is folded into mapray's message.
-  std::string png = read(test::source_dir() / "scenes/assets/bricks_512.png");
+  std::string png = read_file(test::source_dir() / "scenes/assets/bricks_512.png");
   png[20] = char(png[20] ^ 0xff);
   test::write_file(dir / "bad.png", png);
   const std::string textured =
@@ -253,32 +248,33 @@ TEST(HostileInput, MessagesComeAloneOnOneLine) {
   const fs::path scene = test::write_file(dir / "s.toml", textured);
   const fs::path err = dir / "err.txt";
   EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "a.png").string(), err), 2);
-  EXPECT_EQ(read(err).rfind(scene.string() + ":16:8: error: cannot read texture", 0), 0u)
-      << read(err);
+  EXPECT_EQ(read_file(err).rfind(scene.string() + ":16:8: error: cannot read texture", 0), 0u)
+      << read_file(err);
   // A NUL and an escape sequence in a string are spelt out, not cut short or sent raw.
   const fs::path nul = test::write_file(
       dir / "nul.toml", std::string(kScene) + "[objects.a]\ntype = \"pl\\u0000ane\\u001b[31m\"\n");
   EXPECT_EQ(mapray("render " + nul.string() + " -o " + (dir / "b.png").string(), err), 2);
-  EXPECT_NE(read(err).find("got \"pl\\x00ane\\x1b[31m\"\n"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find("got \"pl\\x00ane\\x1b[31m\"\n"), std::string::npos)
+      << read_file(err);
   // A [[render]] array is the scene's fault, not the --set argument's.
   std::string array = std::string(kScene) + kFloor;
   array.replace(array.find("[render]"), 8, "[[render]]");
   const fs::path arrays = test::write_file(dir / "array.toml", array);
   EXPECT_EQ(
       mapray("render " + arrays.string() + " -o " + (dir / "c.png").string() + " --spp 2", err), 2);
-  EXPECT_EQ(read(err).rfind(arrays.string() + ":2:1: error: 'render' is array", 0), 0u)
-      << read(err);
+  EXPECT_EQ(read_file(err).rfind(arrays.string() + ":2:1: error: 'render' is array", 0), 0u)
+      << read_file(err);
 }
 
 TEST(HostileInput, CommandLineMistakesExitTwoWithAMessage) {
   const fs::path dir = test::temp_dir("cli-mistakes");
   const fs::path err = dir / "err.txt";
   EXPECT_EQ(mapray("frobnicate", err), 2);
-  EXPECT_NE(read(err).find("unknown command 'frobnicate'; the commands are render, compare"),
+  EXPECT_NE(read_file(err).find("unknown command 'frobnicate'; the commands are render, compare"),
             std::string::npos)
-      << read(err);
+      << read_file(err);
   EXPECT_EQ(mapray("rendr x.toml", err), 2);
-  EXPECT_NE(read(err).find("did you mean 'render'?"), std::string::npos) << read(err);
+  EXPECT_NE(read_file(err).find("did you mean 'render'?"), std::string::npos) << read_file(err);
   EXPECT_EQ(mapray("report homework --scenes /nonexistent -o " + (dir / "hw").string(), err), 2);
   EXPECT_FALSE(fs::exists(dir / "hw"));
   // More threads than TBB allows: capped, and nothing printed with --quiet.
@@ -287,7 +283,7 @@ TEST(HostileInput, CommandLineMistakesExitTwoWithAMessage) {
                        " --quiet --threads 1024",
                    err),
             0);
-  EXPECT_EQ(read(err), "");
+  EXPECT_EQ(read_file(err), "");
 }
 
 }  // namespace

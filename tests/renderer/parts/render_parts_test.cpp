@@ -15,6 +15,8 @@
 namespace mapray {
 namespace {
 
+using test::read_file;
+
 namespace fs = std::filesystem;
 
 const std::string kExe = MAPRAY_EXE;
@@ -37,13 +39,6 @@ int merge(const std::vector<fs::path>& parts, const fs::path& out) {
   return test::run_command(command + " -q -o " + out.string() + " 2> " + out.string() + ".err");
 }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void expect_same_pixels(const fs::path& a, const fs::path& b) {
   const Image x = read_image(a.string()), y = read_image(b.string());
   ASSERT_EQ(x.channel_names(), y.channel_names()) << b;
@@ -60,21 +55,21 @@ class RenderParts : public ::testing::TestWithParam<const char*> {};
 TEST_P(RenderParts, TilesAndSampleRangesMergeToTheOneProcessImage) {
   const fs::path dir = test::temp_dir("render-parts");
   const std::string s = scene(GetParam());
-  ASSERT_EQ(render(s, "", dir / "whole.exr"), 0) << read(dir / "whole.exr.err");
+  ASSERT_EQ(render(s, "", dir / "whole.exr"), 0) << read_file(dir / "whole.exr.err");
 
   std::vector<fs::path> tiles;
   for (int i = 0; i < 3; ++i) {
     tiles.push_back(dir / ("tile" + std::to_string(i) + ".exr"));
     ASSERT_EQ(render(s, "--tile " + std::to_string(i) + "/3", tiles.back()), 0);
   }
-  ASSERT_EQ(merge(tiles, dir / "tiles.exr"), 0) << read(dir / "tiles.exr.err");
+  ASSERT_EQ(merge(tiles, dir / "tiles.exr"), 0) << read_file(dir / "tiles.exr.err");
   expect_same_pixels(dir / "whole.exr", dir / "tiles.exr");
 
   // Uneven ranges, the last cut at the spp, merged in any order.
   const fs::path late = dir / "s16-40.exr", early = dir / "s0-16.exr";
-  ASSERT_EQ(render(s, "--samples 16:40", late), 0) << read(late.string() + ".err");
+  ASSERT_EQ(render(s, "--samples 16:40", late), 0) << read_file(late.string() + ".err");
   ASSERT_EQ(render(s, "--samples 0:16", early), 0);
-  ASSERT_EQ(merge({late, early}, dir / "samples.exr"), 0) << read(dir / "samples.exr.err");
+  ASSERT_EQ(merge({late, early}, dir / "samples.exr"), 0) << read_file(dir / "samples.exr.err");
   expect_same_pixels(dir / "whole.exr", dir / "samples.exr");
 
   // Both at once: band 1 in two sample ranges, the other bands whole.
@@ -82,7 +77,7 @@ TEST_P(RenderParts, TilesAndSampleRangesMergeToTheOneProcessImage) {
   ASSERT_EQ(render(s, "--tile 1/3 --samples 0:32", b1a), 0);
   ASSERT_EQ(render(s, "--tile 1/3 --samples 32:40", b1b), 0);
   ASSERT_EQ(merge({tiles[0], b1a, b1b, tiles[2]}, dir / "mixed.exr"), 0)
-      << read(dir / "mixed.exr.err");
+      << read_file(dir / "mixed.exr.err");
   expect_same_pixels(dir / "whole.exr", dir / "mixed.exr");
 }
 
@@ -116,13 +111,13 @@ TEST(RenderParts, MergeRefusesPartsThatDoNotBelongTogether) {
   const fs::path out = dir / "out.exr";
 
   EXPECT_EQ(merge({t0, t1, t2}, out), 2);
-  EXPECT_NE(read(out.string() + ".err").find("different jobs"), std::string::npos)
-      << read(out.string() + ".err");
+  EXPECT_NE(read_file(out.string() + ".err").find("different jobs"), std::string::npos)
+      << read_file(out.string() + ".err");
   EXPECT_FALSE(fs::exists(out));
 
   EXPECT_EQ(merge({t0, t1}, out), 2);  // tile 2/3 missing
-  EXPECT_NE(read(out.string() + ".err").find("tile 2/3"), std::string::npos)
-      << read(out.string() + ".err");
+  EXPECT_NE(read_file(out.string() + ".err").find("tile 2/3"), std::string::npos)
+      << read_file(out.string() + ".err");
   EXPECT_FALSE(fs::exists(out));
 
   EXPECT_EQ(merge({t0, t0, t1}, out), 2);  // a unit twice
@@ -133,13 +128,13 @@ TEST(RenderParts, MergeRefusesPartsThatDoNotBelongTogether) {
   ASSERT_EQ(render(s, "--samples 16:40", s1), 0);
   EXPECT_EQ(merge({s0, s1}, out), 2);  // overlapping ranges
   EXPECT_EQ(merge({s0}, out), 2);      // samples 32:40 missing
-  EXPECT_NE(read(out.string() + ".err").find("samples 32:40"), std::string::npos)
-      << read(out.string() + ".err");
+  EXPECT_NE(read_file(out.string() + ".err").find("samples 32:40"), std::string::npos)
+      << read_file(out.string() + ".err");
   EXPECT_FALSE(fs::exists(out));
 
   ASSERT_EQ(render(s, "", dir / "plain.exr"), 0);
   EXPECT_EQ(merge({dir / "plain.exr"}, out), 2);  // not a part
-  EXPECT_NE(read(out.string() + ".err").find("not a mapray part"), std::string::npos);
+  EXPECT_NE(read_file(out.string() + ".err").find("not a mapray part"), std::string::npos);
 }
 
 // A copy of `part` whose description has `key` set to `value` (JSON).
@@ -157,7 +152,7 @@ fs::path edited(const fs::path& part, const std::string& key, const nlohmann::js
 
 // A copy of the file's first `bytes` bytes: what a full disk or a lost node leaves.
 fs::path truncated(const fs::path& part, size_t bytes, const fs::path& out) {
-  std::string text = read(part);
+  std::string text = read_file(part);
   text.resize(std::min(bytes, text.size()));
   std::ofstream(out, std::ios::binary) << text;
   return out;
@@ -185,8 +180,8 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
   for (const auto& [key, value] : damages) {
     const fs::path bad = edited(t1, key, value, dir / "bad.exr");
     EXPECT_EQ(merge({t0, bad, t2}, out), 2) << key << " " << value;
-    EXPECT_NE(read(out.string() + ".err").find("bad.exr"), std::string::npos)
-        << key << ": " << read(out.string() + ".err");
+    EXPECT_NE(read_file(out.string() + ".err").find("bad.exr"), std::string::npos)
+        << key << ": " << read_file(out.string() + ".err");
     EXPECT_FALSE(fs::exists(out)) << key;
   }
   // Sums whose nodes are not their range's: a chunk left out, or another range's nodes.
@@ -206,8 +201,8 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
       {"a PNG", dir / "png.exr"}};
   for (const auto& [what, bad] : bad_bands) {
     EXPECT_EQ(merge({t0, bad, t2}, out), 2) << what;
-    EXPECT_NE(read(out.string() + ".err").find(bad.filename().string()), std::string::npos)
-        << what << ": " << read(out.string() + ".err");
+    EXPECT_NE(read_file(out.string() + ".err").find(bad.filename().string()), std::string::npos)
+        << what << ": " << read_file(out.string() + ".err");
     EXPECT_FALSE(fs::exists(out)) << what;
   }
   // A sample range's sums are words: a film's floats in their place are refused.
@@ -217,8 +212,8 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
   Image floats(sums.width, sums.height, sums.channel_names);
   write_part_floats(floats, (dir / "floats.exr").string(), kPartAttribute, header.dump());
   EXPECT_EQ(merge({s0, dir / "floats.exr"}, out), 2);
-  EXPECT_NE(read(out.string() + ".err").find("floats.exr"), std::string::npos)
-      << read(out.string() + ".err");
+  EXPECT_NE(read_file(out.string() + ".err").find("floats.exr"), std::string::npos)
+      << read_file(out.string() + ".err");
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -243,8 +238,8 @@ TEST(RenderParts, MergeRefusesNumbersThatDoNotFit) {
   for (const auto& [key, value] : lies) {
     const fs::path bad = edited(t1, key, value, dir / "bad.exr");
     EXPECT_EQ(merge({t0, bad}, out), 2) << key << " " << value;
-    EXPECT_NE(read(out.string() + ".err").find("bad.exr"), std::string::npos)
-        << key << ": " << read(out.string() + ".err");
+    EXPECT_NE(read_file(out.string() + ".err").find("bad.exr"), std::string::npos)
+        << key << ": " << read_file(out.string() + ".err");
     EXPECT_FALSE(fs::exists(out)) << key;
   }
 }
@@ -259,7 +254,7 @@ TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
   EXPECT_EQ(read_part_header((parts / "tile-0.exr").string()).unit, "whole");
   // What a writer killed mid-write leaves beside its part.
   fs::copy_file(parts / "tile-0.exr", parts / "tile-0.4242-0.tmp.exr");
-  ASSERT_EQ(merge({parts}, dir / "merged.exr"), 0) << read(dir / "merged.exr.err");
+  ASSERT_EQ(merge({parts}, dir / "merged.exr"), 0) << read_file(dir / "merged.exr.err");
   expect_same_pixels(dir / "whole.exr", dir / "merged.exr");
 }
 
@@ -285,11 +280,11 @@ TEST(RenderParts, AFailedWriteLeavesNoPart) {
     const int status =
         test::run_command("trap '' XFSZ; exec prlimit --fsize=" + std::to_string(limit) + " " +
                           command + part.string() + " 2> " + err.string() + ".err");
-    EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": " << read(err.string() + ".err");
+    EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": " << read_file(err.string() + ".err");
     EXPECT_TRUE(fs::is_empty(folder)) << "limit " << limit << " of " << size;
     if (limit >= 1024) {  // room for the message itself
-      EXPECT_NE(read(err.string() + ".err").find(part.string()), std::string::npos)
-          << read(err.string() + ".err");
+      EXPECT_NE(read_file(err.string() + ".err").find(part.string()), std::string::npos)
+          << read_file(err.string() + ".err");
     }
   }
 }
@@ -321,11 +316,11 @@ TEST(RenderParts, APartWhosePixelsChangedIsRefused) {
                                    std::pair{std::vector<fs::path>{s0, bad_sums}, bad_sums}}) {
     fs::remove(out);
     EXPECT_EQ(merge(parts, out), 2) << bad;
-    EXPECT_NE(read(out.string() + ".err")
+    EXPECT_NE(read_file(out.string() + ".err")
                   .find(bad.string() + ": a damaged part: its pixels are not the ones it was "
                                        "written with"),
               std::string::npos)
-        << read(out.string() + ".err");
+        << read_file(out.string() + ".err");
     EXPECT_FALSE(fs::exists(out));
   }
 }
@@ -336,12 +331,12 @@ TEST(RenderParts, AMergeShortOfBandsGivesTheCommandThatRendersThem) {
   const fs::path dir = test::temp_dir("render-parts-resubmit");
   const std::string s = scene("showcase.toml");
   const fs::path out = dir / "frame.exr", parts = dir / "frame.parts";
-  ASSERT_EQ(render(s, "--slurm --tiles 3 --dry-run", out), 0) << read(out.string() + ".err");
+  ASSERT_EQ(render(s, "--slurm --tiles 3 --dry-run", out), 0) << read_file(out.string() + ".err");
   ASSERT_TRUE(fs::is_regular_file(parts / "slurm" / "array.sh"));
   ASSERT_EQ(render(s, "--tile 1/3", parts / "tile-1.exr"), 0);
   fs::remove(parts / "tile-1.exr.err");
   EXPECT_EQ(merge({parts}, out), 2);
-  const std::string message = read(out.string() + ".err");
+  const std::string message = read_file(out.string() + ".err");
   EXPECT_NE(message.find("2 units are missing (tile 0/3 (every sample), tile 2/3 (every "
                          "sample)); nothing was written; to render only them again: "
                          "sbatch --array=0,2 '" +

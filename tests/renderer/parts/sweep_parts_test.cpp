@@ -11,16 +11,11 @@
 namespace mapray {
 namespace {
 
+using test::read_file;
+
 namespace fs = std::filesystem;
 
 const std::string kExe = MAPRAY_EXE;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 bool ends_with(const std::string& text, const std::string& end) {
   return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
@@ -64,20 +59,21 @@ int sweep(const std::string& args, const fs::path& log) {
 TEST(SweepParts, UnitsMergeToTheOneProcessSweep) {
   const fs::path dir = test::temp_dir("sweep-parts");
   ASSERT_EQ(sweep(kSweep + " -o " + (dir / "one").string(), dir / "one.log"), 0)
-      << read(dir / "one.log");
+      << read_file(dir / "one.log");
   const fs::path units = dir / "units";
   // Units 4..6 in one process, then the others in reverse order: a unit needs no other.
   ASSERT_EQ(sweep(kSweep + " -o " + units.string() + " --unit 4:7", dir / "unit.log"), 0)
-      << read(dir / "unit.log");
+      << read_file(dir / "unit.log");
   for (int unit = 3; unit >= 0; --unit) {
     ASSERT_EQ(sweep(kSweep + " -o " + units.string() + " --unit " + std::to_string(unit),
                     dir / "unit.log"),
               0)
-        << read(dir / "unit.log");
+        << read_file(dir / "unit.log");
   }
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
   ASSERT_EQ(test::run_command(kExe + " sweep --merge " + units.string() + " -q"), 0);
-  const std::string one = read(dir / "one" / "sweep.csv"), merged = read(units / "sweep.csv");
+  const std::string one = read_file(dir / "one" / "sweep.csv");
+  const std::string merged = read_file(units / "sweep.csv");
   ASSERT_FALSE(one.empty());
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 1 + 6 + 1);
   EXPECT_EQ(without_times(one), without_times(merged));
@@ -96,8 +92,8 @@ TEST(SweepParts, MergeRefusesMissingUnitsAndOtherSweeps) {
   const std::string merge =
       kExe + " sweep --merge " + units.string() + " > " + (dir / "merge.log").string() + " 2>&1";
   EXPECT_EQ(test::run_command(merge), 2);
-  EXPECT_NE(read(dir / "merge.log").find("units 3 of 6 are missing"), std::string::npos)
-      << read(dir / "merge.log");
+  EXPECT_NE(read_file(dir / "merge.log").find("units 3 of 6 are missing"), std::string::npos)
+      << read_file(dir / "merge.log");
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
   // Unit 3 of a sweep with other values is a part of another job.
   ASSERT_EQ(sweep(" --reference-spp 1 --set render.resolution=[64,48] --threads 2 -q"
@@ -107,8 +103,8 @@ TEST(SweepParts, MergeRefusesMissingUnitsAndOtherSweeps) {
                   dir / "unit.log"),
             0);
   EXPECT_EQ(test::run_command(merge), 2);
-  EXPECT_NE(read(dir / "merge.log").find("different jobs"), std::string::npos)
-      << read(dir / "merge.log");
+  EXPECT_NE(read_file(dir / "merge.log").find("different jobs"), std::string::npos)
+      << read_file(dir / "merge.log");
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
   EXPECT_EQ(sweep(kSweep + " -o " + units.string() + " --unit 7", dir / "unit.log"), 2);
 }
@@ -121,8 +117,8 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
                               out.string() + " --partition gpu --time 0:30:00 --cpus-per-task 2" +
                               " --set render.spp=2 -q"),
             0);
-  const std::string array = read(dir / "frame.parts/slurm/array.sh");
-  const std::string merge = read(dir / "frame.parts/slurm/merge.sh");
+  const std::string array = read_file(dir / "frame.parts/slurm/array.sh");
+  const std::string merge = read_file(dir / "frame.parts/slurm/merge.sh");
   for (const char* line : {"#SBATCH --array=0-3\n", "#SBATCH --partition='gpu'\n",
                            "#SBATCH --time='0:30:00'\n", "#SBATCH --cpus-per-task=2\n",
                            "#SBATCH --requeue\n", "'--tile' \"${SLURM_ARRAY_TASK_ID}\"'/4'",
@@ -134,8 +130,8 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
 
   ASSERT_EQ(sweep(kSweep + " -o " + (dir / "sweep").string() + " --slurm --dry-run", dir / "log"),
             0)
-      << read(dir / "log");
-  const std::string sweep_array = read(dir / "sweep/slurm/array.sh");
+      << read_file(dir / "log");
+  const std::string sweep_array = read_file(dir / "sweep/slurm/array.sh");
   EXPECT_NE(sweep_array.find("#SBATCH --array=0-6\n"), std::string::npos) << sweep_array;
   EXPECT_NE(sweep_array.find("'--unit' \"${first}\"':'\"${end}\""), std::string::npos);
   // Three units a task: tasks 0..2, the last running unit 6 alone.
@@ -143,11 +139,11 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
       sweep(kSweep + " -o " + (dir / "packed").string() + " --slurm --dry-run --units-per-task 3",
             dir / "log"),
       0)
-      << read(dir / "log");
-  const std::string packed = read(dir / "packed/slurm/array.sh");
+      << read_file(dir / "log");
+  const std::string packed = read_file(dir / "packed/slurm/array.sh");
   EXPECT_NE(packed.find("#SBATCH --array=0-2\n"), std::string::npos) << packed;
   EXPECT_NE(packed.find("end=$((first + 3 < 7 ? first + 3 : 7))"), std::string::npos) << packed;
-  EXPECT_NE(read(dir / "sweep/slurm/merge.sh").find("'--merge'"), std::string::npos);
+  EXPECT_NE(read_file(dir / "sweep/slurm/merge.sh").find("'--merge'"), std::string::npos);
 
   // Slurm's options need --slurm; a bad configuration is found before anything is written.
   EXPECT_EQ(test::run_command(kExe + " render " + showcase + " --dry-run -o " + out.string() +

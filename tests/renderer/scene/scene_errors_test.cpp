@@ -439,12 +439,7 @@ TEST(SceneErrors, ValidTailAloneLoads) {
   EXPECT_NO_THROW(load_scene_from_string(std::string("format = 1\n") + kValidTail, "ok.toml"));
 }
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_file;
 
 // CLI TEST: needs the `mapray` executable (renderer/cli/main.cpp), which CMake builds before
 // the tests. `mapray render BAD.toml -o OUT.png --quiet` must print `BAD.toml:LINE:COL: error:`
