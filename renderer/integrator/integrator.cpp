@@ -82,23 +82,4 @@ glm::vec2 Integrator::cone_footprint_centre(const SurfaceHit& hit, glm::vec2 cen
   return PlaneBasis(hit.dp.dp_dx, hit.dp.dp_dy).coordinates(delta);
 }
 
-void Integrator::reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff,
-                             RayCone& cone) const {
-  Ray reflected;
-  reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
-  reflected.origin = spawn_origin(hit.position, hit.geometric_normal, reflected.direction,
-                                  spawn_offset(hit.position, hit.t));
-  if (diff.valid)
-    diff = reflect_differential(ray, diff, hit.dp, hit.shading_normal, hit.dn_dx, hit.dn_dy);
-  if (cone.valid) {
-    // The normal's turn per unit length across the footprint's minor axis, signed: it
-    // turns with the step on a convex surface, against it on a concave one.
-    float across = glm::length(hit.dp.dp_dy);
-    float curvature = across > 0.0f ? glm::length(hit.dn_dy) / across : 0.0f;
-    if (glm::dot(hit.dn_dy, hit.dp.dp_dy) < 0.0f) curvature = -curvature;
-    cone = reflect_cone(cone, hit.t, curvature);
-  }
-  ray = reflected;
-}
-
 }  // namespace mapray

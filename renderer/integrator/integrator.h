@@ -226,8 +226,6 @@ class Integrator {
   // From path i's sample to the centre of its footprint at this depth's hit, in steps of the
   // footprint's axes (what a filter centres on); `cones` also finds it for a camera cone.
   glm::vec2 footprint_offset(const PathWave& wave, size_t i, int depth, bool cones) const;
-  // The mirror-reflected ray leaving hit, with its differential or cone.
-  void reflect_ray(const SurfaceHit& hit, Ray& ray, RayDifferential& diff, RayCone& cone) const;
   // A fresh hit for a traced ray whose record holds Embree's hit: what the caller sets (ray
   // origin, geometry, material) before the shape fills the rest.
   void start_hit(const TracedRay& traced, SurfaceHit& hit) const;

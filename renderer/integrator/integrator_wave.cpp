@@ -344,7 +344,7 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
     path.throughput *= shading.reflectance;
     if (path.throughput == glm::vec3(0.0f)) continue;
     TracedRay& traced = wave.traced[i];
-    reflect_ray(wave.hits[i], traced.ray, traced.diff, traced.cone);
+    shading.material->scatter(wave.hits[i], traced);
     if (shading.environment) {  // looked up instead of traced: the path ends here
       path.radiance =
           path.radiance + path.throughput * shading.environment->lookup(traced.ray.direction,

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "textures/texture.h"
 
@@ -30,8 +31,10 @@ struct Shading {
   // which the integrator multiplies each light's irradiance by.
   glm::vec3 brdf{0.0f};
   glm::vec3 reflectance{0.0f};  // kMirror
-  // kMirror: the map the reflection is looked up in instead of traced, if any.
+  // kMirror: the map the reflection is looked up in instead of traced, if any, and the
+  // material whose scatter() turns the ray.
   const EnvironmentMap* environment = nullptr;
+  const class Material* material = nullptr;
   // The mip level of the albedo lookup, when the material has a texture and levels were asked.
   bool textured = false;
   float level = 0.0f;
@@ -58,6 +61,12 @@ class Material {
   // `levels`: also report the albedo lookups' mip levels.
   virtual void shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries, bool levels,
                      std::span<Shading> shading) const = 0;
+  // A kMirror surface's next ray: `traced`, which met `hit`, turned into the ray that leaves
+  // it, with its differential or cone. Materials whose paths end at them leave it as it is.
+  virtual void scatter(const SurfaceHit& hit, TracedRay& traced) const {
+    (void)hit;
+    (void)traced;
+  }
 };
 
 }  // namespace mapray

@@ -28,8 +28,11 @@ class MirrorMaterial final : public Material {
       shading[i].scattering = Scattering::kMirror;
       shading[i].reflectance = reflectance_;
       shading[i].environment = map_.get();
+      shading[i].material = this;
     }
   }
+  // The mirrored ray, from just off the surface, with its differential or cone reflected.
+  void scatter(const SurfaceHit& hit, TracedRay& traced) const override;
 
  private:
   glm::vec3 reflectance_;
