@@ -164,15 +164,16 @@ add_test(NAME fuzz.scenes
                  --seed 1 --findings ${PROJECT_BINARY_DIR}/fuzz-findings)
 set_tests_properties(fuzz.scenes PROPERTIES TIMEOUT 600)
 
-# Texture lookups against OpenImageIO's TextureSystem, run by hand: make bench-textures.
-add_executable(mapray_texture_peers tests/peers/oiio_texture_compare.cpp)
+# Texture lookups against OpenImageIO's TextureSystem, run by hand: make bench-textures. Not
+# built by default (nor the microbenchmarks below): `make test` does not need them.
+add_executable(mapray_texture_peers EXCLUDE_FROM_ALL tests/peers/oiio_texture_compare.cpp)
 target_compile_options(mapray_texture_peers PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_texture_peers PRIVATE mapray_renderer PkgConfig::OIIO)
 target_compile_definitions(mapray_texture_peers PRIVATE MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Microbenchmarks (Google Benchmark), run by hand: build/mapray_microbench
+# Microbenchmarks (Google Benchmark), run by hand: make microbench
 file(GLOB bench_sources CONFIGURE_DEPENDS tests/bench/*.cpp)
 if(bench_sources)
-  add_executable(mapray_microbench ${bench_sources})
+  add_executable(mapray_microbench EXCLUDE_FROM_ALL ${bench_sources})
   target_link_libraries(mapray_microbench PRIVATE mapray_renderer benchmark::benchmark)
 endif()

@@ -16,7 +16,8 @@ SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_retur
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
 
-.PHONY: deps build build-asan demo test test-asan fuzz bench bench-peers bench-textures bench-scaling clean
+.PHONY: deps build build-asan demo test test-asan fuzz bench bench-peers bench-textures microbench \
+	bench-scaling clean
 
 deps:
 	bash tools/install-deps.sh
@@ -62,8 +63,14 @@ bench-peers: build
 
 # mapray's texture filters against OpenImageIO's TextureSystem on a mip scene's footprints.
 bench-textures: build
+	cmake --build $(BUILD_DIR) --target mapray_texture_peers
 	mkdir -p out/peers
 	$(BUILD_DIR)/mapray_texture_peers -o out/peers/textures.json
+
+# Texture lookups per second (Google Benchmark).
+microbench: build
+	cmake --build $(BUILD_DIR) --target mapray_microbench
+	$(BUILD_DIR)/mapray_microbench
 
 # How frame and visibility-query time grow with triangles, per shadow method (about 10 min).
 bench-scaling: build
