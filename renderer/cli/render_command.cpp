@@ -36,6 +36,8 @@ class RenderCommand final : public Command {
 
  private:
   std::vector<Override> overrides() const;
+  // -o, or SCENE.exr in the current folder when it is not given.
+  std::string image_path() const;
   int run_unit(const RenderUnit& unit) const;
   int run_whole() const;
   int submit() const;
@@ -89,6 +91,10 @@ std::vector<Override> RenderCommand::overrides() const {
   return overrides;
 }
 
+std::string RenderCommand::image_path() const {
+  return output_.empty() ? std::filesystem::path(scene_path_).stem().string() + ".exr" : output_;
+}
+
 int RenderCommand::run() {
   if (!frames_.empty()) return run_frames();
   if (!rebake_.empty() || frame_reference_)
@@ -105,8 +111,7 @@ int RenderCommand::run() {
 
 // One unit (--tile, --samples, even tile 0/1): its part, for `mapray merge`.
 int RenderCommand::run_unit(const RenderUnit& unit) const {
-  const std::string output =
-      output_.empty() ? std::filesystem::path(scene_path_).stem().string() + ".exr" : output_;
+  const std::string output = image_path();
   if (!lod_png_.empty())
     throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
   const std::vector<Override> edits = overrides();
@@ -127,8 +132,7 @@ int RenderCommand::run_unit(const RenderUnit& unit) const {
 }
 
 int RenderCommand::run_whole() const {
-  const std::string output =
-      output_.empty() ? std::filesystem::path(scene_path_).stem().string() + ".exr" : output_;
+  const std::string output = image_path();
   if (!is_supported_output(output))
     throw UsageError("-o " + output + ": the output must end in .exr or .png");
   if (!lod_png_.empty() && std::filesystem::path(lod_png_).extension() != ".png")

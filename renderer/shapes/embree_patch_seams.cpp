@@ -31,8 +31,7 @@ uint64_t edge_key(int a, int b) {
 
 }  // namespace
 
-PatchSeams::PatchSeams(const PolygonMesh& cage, const std::vector<float>& levels)
-    : levels_(levels) {
+PatchSeams::PatchSeams(const PolygonMesh& cage, const std::vector<float>& levels) {
   std::vector<unsigned> face_of;  // per corner
   for (size_t f = 0, first = 0; f < cage.face_sizes.size(); ++f) {
     first_corner_.push_back(first);
@@ -56,6 +55,7 @@ PatchSeams::PatchSeams(const PolygonMesh& cage, const std::vector<float>& levels
   std::sort(edges.begin(), edges.end());
   edge_owner_.resize(face_of.size());
   vertex_owner_.resize(face_of.size());
+  seam_segments_.resize(face_of.size());
   for (size_t c = 0; c < face_of.size(); ++c) {
     const uint64_t key = edge_key(vertex(c), vertex(next(c)));
     const size_t owner =
@@ -65,6 +65,7 @@ PatchSeams::PatchSeams(const PolygonMesh& cage, const std::vector<float>& levels
                       edge_segments(cage.face_sizes[face], levels[owner])};
     const size_t corner = vertex_first[size_t(vertex(c))];
     vertex_owner_[c] = {face_of[corner], int(corner - first_corner_[face_of[corner]])};
+    seam_segments_[c] = std::max(1, int(0.5f * levels[c]));
   }
 }
 
@@ -102,7 +103,7 @@ PatchPoint PatchSeams::edge_point(size_t corner, float t) const {
 
 PatchPoint PatchSeams::seam_point(unsigned face, int seam, float w) const {
   // Sub-patch `seam`'s right side (s = 1): from the middle of edge `seam` to the centre.
-  const int segments = std::max(1, int(0.5f * levels_[first_corner_[face] + size_t(seam)]));
+  const int segments = seam_segments_[first_corner_[face] + size_t(seam)];
   const int k = std::clamp(int(std::lround(w * float(segments))), 0, segments);
   if (k == 0) return edge_point(first_corner_[face] + size_t(seam), 0.5f);
   if (k == segments) return shared(face, origin_u(0) + 1.0f, origin_v(0) + 1.0f);
@@ -149,7 +150,7 @@ PatchPoint PatchSeams::shared(unsigned face, float u, float v) { return {face, u
 
 size_t PatchSeams::memory_bytes() const {
   return first_corner_.size() * sizeof(size_t) + edge_owner_.size() * sizeof(EdgeOwner) +
-         vertex_owner_.size() * sizeof(CornerOwner) + levels_.size() * sizeof(float);
+         vertex_owner_.size() * sizeof(CornerOwner) + seam_segments_.size() * sizeof(int);
 }
 
 }  // namespace mapray

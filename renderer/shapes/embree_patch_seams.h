@@ -67,7 +67,9 @@ class PatchSeams {
   std::vector<size_t> first_corner_;  // per face, and the corner count at the end
   std::vector<EdgeOwner> edge_owner_;      // per face corner: its edge's
   std::vector<CornerOwner> vertex_owner_;  // per face corner: its vertex's
-  std::vector<float> levels_;
+  // Per face corner: the segments Embree puts along the seam from its edge's middle to the
+  // face's centre (half the edge's level, in a face of other than 4 corners).
+  std::vector<int> seam_segments_;
 };
 
 }  // namespace mapray

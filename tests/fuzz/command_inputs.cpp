@@ -149,9 +149,7 @@ CommandOutcome CommandInputs::run_merge(uint64_t seed, uint64_t index, std::stri
       if (!both && p != mutated) continue;
       Random same(edits, 0);  // alike in both parts
       std::string ignored;
-      const std::string forged = forged_description(part_description(bytes[p], scratch), same,
-                                                    p == 0 || !both ? label : ignored);
-      bytes[p] = with_description(bytes[p], forged, scratch);
+      bytes[p] = forged_part(bytes[p], same, p == 0 || !both ? label : ignored, scratch);
     }
   }
   std::vector<std::string> paths;

@@ -86,8 +86,6 @@ void edit(json& description, const json::json_pointer& place, Random& random,
   }
 }
 
-}  // namespace
-
 std::string forged_description(const std::string& description, Random& random,
                                std::string& label) {
   json forged = json::parse(description);
@@ -108,17 +106,16 @@ std::string forged_description(const std::string& description, Random& random,
   return forged.dump();
 }
 
-std::string part_description(const std::string& bytes, const std::string& scratch) {
-  write_bytes(scratch, bytes);
-  return read_part_attribute(scratch, kPartAttribute);
-}
+}  // namespace
 
-std::string with_description(const std::string& bytes, const std::string& description,
-                             const std::string& scratch) {
-  const json own = json::parse(part_description(bytes, scratch));
+std::string forged_part(const std::string& bytes, Random& random, std::string& label,
+                        const std::string& scratch) {
+  write_bytes(scratch, bytes);
+  const std::string own = read_part_attribute(scratch, kPartAttribute);
+  const std::string description = forged_description(own, random, label);
   const std::string forged = scratch + ".forged.exr";
   std::filesystem::remove(forged);
-  if (own.at("nodes").empty())
+  if (json::parse(own).at("nodes").empty())
     write_part_floats(read_part_floats(scratch), forged, kPartAttribute, description);
   else
     write_part_words(read_part_words(scratch), forged, kPartAttribute, description);

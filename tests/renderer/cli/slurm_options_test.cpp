@@ -1,6 +1,6 @@
-// Every option of a command that can go to Slurm reaches its tasks (its array or merge script,
-// and task 0 runs with it) or is refused with --slurm: none is dropped on the way. The options are read from the
-// command's --help, so a new one fails here until it is given a sample value below.
+// Every option of a command that can go to Slurm reaches its tasks (its array or merge script, and
+// task 0 runs with it) or is refused with --slurm: none is dropped on the way. The options are read
+// from the command's --help, so a new one fails here until it is given a sample value below.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -67,6 +67,7 @@ struct SlurmCommand {
   std::string arguments;          // besides -o and the option under test
   const char* output;             // -o
   std::set<std::string> refused;  // the options that cannot go to a task
+  std::map<std::string, std::string> samples = {};  // its own, in place of kSamples'
 };
 
 // shadows/bias.toml at 16x32 (two bands), so that a task renders in a moment.
@@ -79,16 +80,13 @@ void expect_every_option_reaches_or_is_refused(const SlurmCommand& c) {
   const std::filesystem::path dir = test::temp_dir(std::string("slurm-options-") + c.name);
   for (const std::string& option : help_options(c.name, dir.string())) {
     if (kSubmissions.count(option)) continue;
-    const auto sample = kSamples.find(option);
-    ASSERT_NE(sample, kSamples.end()) << c.name << " " << option
-                                      << ": no sample value here; give it one";
+    const auto own = c.samples.find(option);
+    const auto shared = kSamples.find(option);
+    ASSERT_TRUE(own != c.samples.end() || shared != kSamples.end())
+        << c.name << " " << option << ": no sample value here; give it one";
+    const std::string value = own != c.samples.end() ? own->second : shared->second;
     const std::filesystem::path out = dir / option.substr(2);
-    const std::string value = sample->second;
-    // The sweep's --merge takes a folder; compare's is a flag.
-    const std::string given =
-        option + (value.empty() && !(option == "--merge" && std::string(c.name) == "sweep")
-                      ? ""
-                      : " " + (value.empty() ? dir.string() : value));
+    const std::string given = option + (value.empty() ? "" : " " + value);
     const std::string log = (dir / "log.txt").string();
     const int status = test::run_command(kExe + " " + c.name + " " + c.arguments + " -o " +
                                          (out / c.output).string() + " --slurm --dry-run -q " +
@@ -133,7 +131,9 @@ TEST(SlurmOptions, EveryCompareOptionReachesItsTasksOrIsRefused) {
 TEST(SlurmOptions, EverySweepOptionReachesItsTasksOrIsRefused) {
   const std::string scene = small_scene();
   const std::string vary = " --vary lights.key.shadow.constant_bias=0,0.01";
-  expect_every_option_reaches_or_is_refused({"sweep", scene + vary, "out", {"--unit", "--merge"}});
+  // Its --merge takes a folder (compare's is a flag).
+  expect_every_option_reaches_or_is_refused(
+      {"sweep", scene + vary, "out", {"--unit", "--merge"}, {{"--merge", "merged"}}});
 }
 
 }  // namespace

@@ -39,6 +39,16 @@ int merge(const std::vector<fs::path>& parts, const fs::path& out) {
   return test::run_command(command + " -q -o " + out.string() + " 2> " + out.string() + ".err");
 }
 
+// Merging `parts` into `out` is refused (exit 2) with a message that holds `expected`, and
+// writes nothing; `what` names the case in failures.
+void expect_refused(const std::vector<fs::path>& parts, const fs::path& out,
+                    const std::string& expected, const std::string& what) {
+  EXPECT_EQ(merge(parts, out), 2) << what;
+  const std::string message = read_file(out.string() + ".err");
+  EXPECT_NE(message.find(expected), std::string::npos) << what << ": " << message;
+  EXPECT_FALSE(fs::exists(out)) << what;
+}
+
 void expect_same_pixels(const fs::path& a, const fs::path& b) {
   const Image x = read_image(a.string()), y = read_image(b.string());
   ASSERT_EQ(x.channel_names(), y.channel_names()) << b;
@@ -179,10 +189,7 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
       {"tile", 5}};
   for (const auto& [key, value] : damages) {
     const fs::path bad = edited(t1, key, value, dir / "bad.exr");
-    EXPECT_EQ(merge({t0, bad, t2}, out), 2) << key << " " << value;
-    EXPECT_NE(read_file(out.string() + ".err").find("bad.exr"), std::string::npos)
-        << key << ": " << read_file(out.string() + ".err");
-    EXPECT_FALSE(fs::exists(out)) << key;
+    expect_refused({t0, bad, t2}, out, "bad.exr", key + " " + value.dump());
   }
   // Sums whose nodes are not their range's: a chunk left out, or another range's nodes.
   for (const nlohmann::json& nodes :
@@ -199,22 +206,15 @@ TEST(RenderParts, MergeRefusesDamagedParts) {
       {"header cut", truncated(t1, 200, dir / "cut-header.exr")},
       {"pixels cut", truncated(t1, size - size / 3, dir / "cut-pixels.exr")},
       {"a PNG", dir / "png.exr"}};
-  for (const auto& [what, bad] : bad_bands) {
-    EXPECT_EQ(merge({t0, bad, t2}, out), 2) << what;
-    EXPECT_NE(read_file(out.string() + ".err").find(bad.filename().string()), std::string::npos)
-        << what << ": " << read_file(out.string() + ".err");
-    EXPECT_FALSE(fs::exists(out)) << what;
-  }
+  for (const auto& [what, bad] : bad_bands)
+    expect_refused({t0, bad, t2}, out, bad.filename().string(), what);
   // A sample range's sums are words: a film's floats in their place are refused.
   const nlohmann::json header =
       nlohmann::json::parse(read_part_attribute(s1.string(), kPartAttribute));
   WordImage sums = read_part_words(s1.string());
   Image floats(sums.width, sums.height, sums.channel_names);
   write_part_floats(floats, (dir / "floats.exr").string(), kPartAttribute, header.dump());
-  EXPECT_EQ(merge({s0, dir / "floats.exr"}, out), 2);
-  EXPECT_NE(read_file(out.string() + ".err").find("floats.exr"), std::string::npos)
-      << read_file(out.string() + ".err");
-  EXPECT_FALSE(fs::exists(out));
+  expect_refused({s0, dir / "floats.exr"}, out, "floats.exr", "floats for sums");
 }
 
 // Numbers that an int cannot hold are refused, not wrapped or cut: 2^32 more than the true
@@ -237,10 +237,7 @@ TEST(RenderParts, MergeRefusesNumbersThatDoNotFit) {
   const fs::path out = dir / "out.exr";
   for (const auto& [key, value] : lies) {
     const fs::path bad = edited(t1, key, value, dir / "bad.exr");
-    EXPECT_EQ(merge({t0, bad}, out), 2) << key << " " << value;
-    EXPECT_NE(read_file(out.string() + ".err").find("bad.exr"), std::string::npos)
-        << key << ": " << read_file(out.string() + ".err");
-    EXPECT_FALSE(fs::exists(out)) << key;
+    expect_refused({t0, bad}, out, "bad.exr", key + " " + value.dump());
   }
 }
 
@@ -280,7 +277,8 @@ TEST(RenderParts, AFailedWriteLeavesNoPart) {
     const int status =
         test::run_command("trap '' XFSZ; exec prlimit --fsize=" + std::to_string(limit) + " " +
                           command + part.string() + " 2> " + err.string() + ".err");
-    EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": " << read_file(err.string() + ".err");
+    EXPECT_EQ(status, 1) << "limit " << limit << " of " << size << ": "
+                         << read_file(err.string() + ".err");
     EXPECT_TRUE(fs::is_empty(folder)) << "limit " << limit << " of " << size;
     if (limit >= 1024) {  // room for the message itself
       EXPECT_NE(read_file(err.string() + ".err").find(part.string()), std::string::npos)
@@ -315,13 +313,10 @@ TEST(RenderParts, APartWhosePixelsChangedIsRefused) {
   for (const auto& [parts, bad] : {std::pair{std::vector<fs::path>{t0, bad_band}, bad_band},
                                    std::pair{std::vector<fs::path>{s0, bad_sums}, bad_sums}}) {
     fs::remove(out);
-    EXPECT_EQ(merge(parts, out), 2) << bad;
-    EXPECT_NE(read_file(out.string() + ".err")
-                  .find(bad.string() + ": a damaged part: its pixels are not the ones it was "
-                                       "written with"),
-              std::string::npos)
-        << read_file(out.string() + ".err");
-    EXPECT_FALSE(fs::exists(out));
+    expect_refused(parts, out,
+                   bad.string() + ": a damaged part: its pixels are not the ones it was "
+                                  "written with",
+                   bad.string());
   }
 }
 
