@@ -127,21 +127,31 @@ target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
 # `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.
 target_compile_definitions(mapray PRIVATE MAPRAY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-# Tests: one gtest binary mirroring the tree, run by ctest.
+# Tests: one gtest binary mirroring the tree, run by ctest, and their shared helpers.
 enable_testing()
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp tests/test_util.cpp
-     tests/shadows/shadow_test_scene.cpp)
-add_executable(mapray_tests ${test_sources})
-target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
-# image_test.cpp reads files back through OpenImageIO directly.
-target_link_libraries(mapray_tests PRIVATE mapray_renderer GTest::gtest GTest::gtest_main
-                      PkgConfig::OIIO)
-target_compile_definitions(mapray_tests PRIVATE
+add_library(mapray_test_support STATIC tests/test_util.cpp tests/shadows/shadow_test_scene.cpp)
+target_compile_options(mapray_test_support PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_test_support PUBLIC mapray_renderer GTest::gtest)
+target_compile_definitions(mapray_test_support PUBLIC
                            MAPRAY_EXE="$<TARGET_FILE:mapray>"
                            MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp)
+# image_test.cpp reads files back through OpenImageIO directly: it is a binary of its own, so
+# that the other tests, each a process of its own, do not load OpenImageIO's ~250 libraries
+# (a third of a second per process).
+set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp)
+list(REMOVE_ITEM test_sources ${image_test})
+add_executable(mapray_tests ${test_sources})
+target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main)
 add_dependencies(mapray_tests mapray)
+add_executable(mapray_image_tests ${image_test})
+target_compile_options(mapray_image_tests PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_image_tests PRIVATE mapray_test_support GTest::gtest_main
+                      PkgConfig::OIIO)
 include(GoogleTest)
 gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(mapray_image_tests DISCOVERY_TIMEOUT 60)
 
 # The scene fuzzer (tests/fuzz/scene_fuzz.cpp): a bounded run is part of the suite, a long
 # one is `make fuzz`.
