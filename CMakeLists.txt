@@ -143,6 +143,11 @@ set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp)
 list(REMOVE_ITEM test_sources ${image_test})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
+# Compiled eight files to a unit: most of a test file's compile time is the headers it shares
+# with the others (gtest, the scene types), and `make test` builds the suite twice. So no two
+# test files may define the same name in their unnamed namespaces: shared helpers live in
+# tests/test_util.h.
+set_target_properties(mapray_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main)
 add_dependencies(mapray_tests mapray)
 add_executable(mapray_image_tests ${image_test})

@@ -14,7 +14,29 @@
 
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
+#include "renderer/scene/build.h"
+#include "renderer/scene/scene_loader.h"
+
 namespace mapray::test {
+
+RenderOptions quiet(int threads) {
+  RenderOptions options;
+  options.threads = threads;
+  options.progress = false;
+  return options;
+}
+
+SceneError scene_error(const std::string& text, const std::string& path) {
+  try {
+    build_scene(load_scene_from_string(text, path), 1);
+  } catch (const SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted: " << text;
+  return SceneError({}, "");
+}
 
 std::filesystem::path temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
@@ -45,6 +67,10 @@ int run_command(const std::string& command) {
   int status = std::system(command.c_str());
   if (status == -1 || !WIFEXITED(status)) return -1;
   return WEXITSTATUS(status);
+}
+
+int run_mapray(const std::string& arguments) {
+  return run_command(kMaprayExe + " " + arguments);
 }
 
 std::filesystem::path source_dir() {

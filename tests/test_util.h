@@ -3,11 +3,26 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
+#include "renderer/commands/render.h"
+#include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
 
 namespace mapray::test {
+
+inline constexpr float kPi = std::numbers::pi_v<float>;
+
+// The mapray executable of this build (the CLI tests run it).
+inline const std::string kMaprayExe = MAPRAY_EXE;
+
+// Render options for a test: all cores (or `threads`), no progress line.
+RenderOptions quiet(int threads = 0);
+
+// The SceneError that loading and building `text` (read as from `path`) raises. When the scene
+// is accepted: a test failure, and an error at line 0 with no message.
+SceneError scene_error(const std::string& text, const std::string& path = "s.toml");
 
 // A fresh empty folder under the system temp folder, unique per call.
 std::filesystem::path temp_dir(const std::string& tag);
@@ -20,6 +35,9 @@ std::string read_file(const std::filesystem::path& path);
 
 // Runs a shell command; returns its exit code (or -1 if it did not exit normally).
 int run_command(const std::string& command);
+
+// Runs this build's mapray with `arguments` (shell words): its exit code, as run_command's.
+int run_mapray(const std::string& arguments);
 
 // The repository root (tests find scenes/ and tools/ through it).
 std::filesystem::path source_dir();

@@ -31,16 +31,10 @@ type = "sphere"
 material = "m"
 )";
 
-RenderOptions quiet() {
-  RenderOptions options;
-  options.progress = false;
-  return options;
-}
-
 TEST(Bake, WritesEachBakedTextureAsAVdbFile) {
   const auto dir = test::temp_dir("bake");
   const auto scene = test::write_file(dir / "ball.toml", kBakedBall);
-  const BakeResult result = run_bake(scene.string(), {}, (dir / "out").string(), quiet());
+  const BakeResult result = run_bake(scene.string(), {}, (dir / "out").string(), test::quiet());
   ASSERT_EQ(result.files.size(), 1u);
   EXPECT_EQ(result.files[0], (dir / "out" / "stone.vdb").string());
   const VdbGrid read = VdbGrid::read(result.files[0], "stone");
@@ -68,7 +62,7 @@ TEST(Bake, WritesEachCapturedEnvironmentMapAsAFileThatReadsBack) {
                                          {"envmaps.room.layout", "\"" + layout + "\""},
                                          {"envmaps.room.resolution", "8"},
                                          {"envmaps.room.samples", "1"}};
-    const BakeResult result = run_bake(room, small, (dir / layout).string(), quiet());
+    const BakeResult result = run_bake(room, small, (dir / layout).string(), test::quiet());
     ASSERT_EQ(result.files.size(), 1u);
     EXPECT_EQ(result.files[0], (dir / layout / "room.exr").string());
     const std::vector<Override> loaded = {{"render.resolution", "[8, 6]"},
@@ -91,7 +85,7 @@ TEST(Bake, RefusesASceneThatBakesNothing) {
   std::string plain = kBakedBall;
   plain.replace(plain.find("bake = { voxel_size = 0.05 }\n"), 29, "");
   const auto scene = test::write_file(dir / "plain.toml", plain);
-  EXPECT_THROW(run_bake(scene.string(), {}, (dir / "out").string(), quiet()), UsageError);
+  EXPECT_THROW(run_bake(scene.string(), {}, (dir / "out").string(), test::quiet()), UsageError);
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 

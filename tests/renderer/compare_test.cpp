@@ -54,18 +54,12 @@ radius = 0.5
 transform = { translate = [0, 0.5, 0] }
 )";
 
-RenderOptions quiet() {
-  RenderOptions options;
-  options.progress = false;
-  return options;
-}
-
 TEST(Compare, ExactSceneComparesToItselfWithZeroError) {
   auto dir = test::temp_dir("compare");
   auto scene = test::write_file(dir / "exact.toml", kExactScene);
   CompareOptions options;
   options.out_dir = (dir / "out").string();
-  options.render = quiet();
+  options.render = test::quiet();
   CompareResult result = run_compare(scene.string(), {}, options);
   EXPECT_EQ(result.comparison.image.rmse, 0.0);
   EXPECT_EQ(result.comparison.image.ssim, 1.0);
@@ -98,7 +92,7 @@ TEST(Compare, HigherReferenceSppDiffersAndReportMatchesResult) {
   CompareOptions options;
   options.out_dir = (dir / "out").string();
   options.reference_spp = 8;
-  options.render = quiet();
+  options.render = test::quiet();
   CompareResult result = run_compare(scene.string(), {}, options);
   const ImageMetrics& m = result.comparison.image;
   EXPECT_GT(m.rmse, 0.0);
@@ -151,7 +145,7 @@ TEST(Sweep, OnlyTheConfigurationEqualToTheReferenceHasZeroError) {
   auto scene = test::write_file(dir / "exact.toml", kExactScene);
   SweepOptions options;
   options.out_dir = (dir / "out").string();
-  options.render = quiet();
+  options.render = test::quiet();
   std::vector<Vary> varies = {parse_vary("render.spp=1,2")};
   SweepResult result = run_sweep(scene.string(), {}, varies, options);
   EXPECT_EQ(result.configurations, 2);
@@ -193,7 +187,7 @@ displacement = { texture = "h", scale = 0.01, level = 1 }
 )");
   SweepOptions options;
   options.out_dir = (dir / "out").string();
-  options.render = quiet();
+  options.render = test::quiet();
   const SweepResult result =
       run_sweep(scene.string(), {}, {parse_vary("objects.p.displacement.level=1,3")}, options);
   std::ifstream csv(result.csv_path);
@@ -216,7 +210,7 @@ TEST(Compare, ReportCarriesTechniqueFiguresAndWarnings) {
   auto scene = test::write_file(dir / "exact.toml", kExactScene);
   CompareOptions options;
   options.out_dir = (dir / "out").string();
-  options.render = quiet();
+  options.render = test::quiet();
   // Shadow volumes over an open floor: a warning naming it.
   run_compare(scene.string(), {{"lights.key.shadow.method", "\"volume\""}}, options);
   nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "out" / "report.json"));
@@ -286,7 +280,7 @@ TEST(Compare, OnlySwapsTheNamedApproximationOnTheSameSamples) {
   auto scene = test::write_file(dir / "spot.toml", kSpotOverChecker);
   CompareOptions options;
   options.out_dir = (dir / "out").string();
-  options.render = quiet();
+  options.render = test::quiet();
   const double full = run_compare(scene.string(), {}, options).comparison.image.rmse;
   EXPECT_GT(full, 0.0);  // the filter and the pixel noise
   options.only = "lights.spot.shadow";

@@ -58,7 +58,7 @@ void expect_finite_image(const Image& film, const std::string& what) {
   EXPECT_EQ(bad, 0) << what;
 }
 
-Image render_text(const std::string& text, const std::string& dir = ".") {
+Image render_film(const std::string& text, const std::string& dir = ".") {
   const SceneDesc scene = load_scene_from_string(text, dir + "/extreme.toml");
   RenderOptions options;
   options.threads = 2;
@@ -78,7 +78,7 @@ TEST(FiniteImage, HugeUvScaleWithEveryImageFilter) {
                                     "\"\nfilter = \"" + filter + "\"\nuv_scale = " + scale;
         std::string scene = textured_scene(texture);
         scene.replace(scene.find("spp = 4"), 7, "spp = 4\nlod = \"" + std::string(lod) + "\"");
-        expect_finite_image(render_text(scene), std::string(lod) + " " + filter + " " + scale);
+        expect_finite_image(render_film(scene), std::string(lod) + " " + filter + " " + scale);
       }
     }
   }
@@ -133,7 +133,7 @@ TEST(FiniteImage, HugeUvScaleOnACheckerboard) {
   for (const char* filter : {"point", "box"}) {
     const std::string texture = "type = \"checkerboard\"\nfilter = \"" + std::string(filter) +
                                 "\"\nuv_scale = [3e38, 3e38]";
-    expect_finite_image(render_text(textured_scene(texture)), filter);
+    expect_finite_image(render_film(textured_scene(texture)), filter);
   }
 }
 
@@ -143,7 +143,7 @@ TEST(FiniteImage, BackgroundNearTheFloatMaximumSummedOverSamples) {
       "[objects.floor.transform]\ntranslate = [100, 0, 0]\n";  // out of view: all background
   std::string scene = text;
   scene.replace(scene.find("spp = 4"), 7, "spp = 64\nbackground = [3.4e38, 3.4e38, 3.4e38]");
-  const Image film = render_text(scene);
+  const Image film = render_film(scene);
   expect_finite_image(film, "background");
   EXPECT_GT(film.pixel(0, 0)[0], 1e38f);  // clamped, not dropped
 }
@@ -154,7 +154,7 @@ TEST(FiniteImage, BrightLightAlmostTouchingTheSurface) {
     const std::string light = "position = [0, 2, 0]\nintensity = 10";
     scene.replace(scene.find(light), light.size(),
                   "position = " + std::string(position) + "\nintensity = [3e38, 0, 3e38]");
-    expect_finite_image(render_text(scene), position);
+    expect_finite_image(render_film(scene), position);
   }
 }
 
@@ -173,7 +173,7 @@ TEST(FiniteImage, NonFiniteTexelsAreAnErrorNamingTheTexel) {
   for (float value : {NAN, INFINITY, -INFINITY}) {
     const std::string texture = "type = \"image\"\nfile = \"" + exr_with_texel(dir, value) + "\"";
     try {
-      render_text(textured_scene(texture));
+      render_film(textured_scene(texture));
       ADD_FAILURE() << "no error for texel " << value;
     } catch (const SceneError& e) {
       EXPECT_NE(e.message().find("texel (1, 2)"), std::string::npos) << e.what();
@@ -188,7 +188,7 @@ TEST(FiniteImage, AlbedoTexelsOutsideZeroToOneAreClampedWithAWarning) {
   for (float value : {-1.59f, 40.0f}) {
     take_warnings();
     const std::string texture = "type = \"image\"\nfile = \"" + exr_with_texel(dir, value) + "\"";
-    const Image film = render_text(textured_scene(texture));
+    const Image film = render_film(textured_scene(texture));
     expect_finite_image(film, std::to_string(value));
     const std::vector<std::string> warnings = take_warnings();
     ASSERT_EQ(warnings.size(), 1u) << value;

@@ -16,7 +16,7 @@
 namespace mapray {
 namespace {
 
-constexpr char kScene[] = R"(
+constexpr char kCheckerBallScene[] = R"(
 format = 1
 [render]
 resolution = [200, 150]
@@ -51,7 +51,7 @@ struct Probe {
 class Footprint : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene_ = build_scene(load_scene_from_string(kScene, "footprint.toml"), 1);
+    scene_ = build_scene(load_scene_from_string(kCheckerBallScene, "footprint.toml"), 1);
     integrator_ = std::make_unique<Integrator>(*scene_);
   }
   Probe probe(float x, float y) const {

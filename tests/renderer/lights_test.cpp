@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -17,22 +18,16 @@
 #include "renderer/integrator/integrator.h"
 #include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-RenderOptions quiet_options() {
-  RenderOptions options;
-  options.threads = 0;
-  options.progress = false;
-  return options;
-}
+constexpr double kPi = std::numbers::pi;
 
 RenderResult render_text(const std::string& toml, const std::string& name,
                          const std::vector<Override>& overrides = {}) {
-  return render_scene(load_scene_from_string(toml, name, overrides), quiet_options());
+  return render_scene(load_scene_from_string(toml, name, overrides), test::quiet());
 }
 
 // An orthographic camera looking straight down -y with up = -z maps image x to world +x and

@@ -12,7 +12,7 @@
 namespace mapray {
 namespace {
 
-constexpr char kScene[] = R"(format = 1
+constexpr char kMappedFloorScene[] = R"(format = 1
 [render]
 resolution = [1000, 500]
 [materials.grey]
@@ -38,7 +38,7 @@ uint64_t item_bytes(const MemoryEstimate& estimate, const std::string& what) {
 }
 
 TEST(MemoryBudget, EstimatesTheFilmMapsAndMeshes) {
-  const SceneDesc scene = load_scene_from_string(kScene, "s.toml");
+  const SceneDesc scene = load_scene_from_string(kMappedFloorScene, "s.toml");
   const MemoryEstimate estimate = estimate_render_memory(scene);
   // 9 channels + 2 per light, floats.
   EXPECT_EQ(item_bytes(estimate, "film 1000x500 x 13 channels"), 1000u * 500u * 13u * 4u);
@@ -52,7 +52,7 @@ TEST(MemoryBudget, EstimatesTheFilmMapsAndMeshes) {
 }
 
 TEST(MemoryBudget, RefusesAboveTheBudgetAtTheRenderTable) {
-  const SceneDesc scene = load_scene_from_string(kScene, "s.toml");
+  const SceneDesc scene = load_scene_from_string(kMappedFloorScene, "s.toml");
   const uint64_t total = estimate_render_memory(scene).total_bytes();
   EXPECT_NO_THROW(check_memory_budget(scene, total));
   EXPECT_NO_THROW(check_memory_budget(scene, 0));  // no budget
@@ -70,7 +70,7 @@ TEST(MemoryBudget, RefusesAboveTheBudgetAtTheRenderTable) {
 TEST(MemoryBudget, CountsVdbGrids) {
   const std::string asset = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
   auto scene = [&](const std::string& grid) {
-    return std::string(kScene) + "[textures.smoke]\ntype = \"vdb\"\nfile = \"" + asset +
+    return std::string(kMappedFloorScene) + "[textures.smoke]\ntype = \"vdb\"\nfile = \"" + asset +
            "\"\ngrid = \"" + grid +
            "\"\n[materials.cloud]\ntype = \"diffuse\"\nalbedo = \"smoke\"\n"
            "[objects.ball]\ntype = \"sphere\"\nmaterial = \"cloud\"\n";

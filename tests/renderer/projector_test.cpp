@@ -243,26 +243,17 @@ TEST(ProjectorLight, TheSlideFilterIsAnApproximationWithFigures) {
   EXPECT_GT(mipped.figures.at("lights.slide.image").memory_bytes, level0 * 4 / 3 - 100);
 }
 
-FileLoc error_at(const std::string& text) {
-  try {
-    render_scene(load_scene_from_string(text, "p.toml"), RenderOptions{});
-  } catch (const SceneError& e) {
-    return e.loc();
-  }
-  ADD_FAILURE() << "accepted: " << text;
-  return {};
-}
-
 TEST(ProjectorLight, RefusesBadSettings) {
-  EXPECT_EQ(error_at(wall_scene("missing.png", "ray")).line, 17);  // image = ...
+  // image = ...
+  EXPECT_EQ(test::scene_error(wall_scene("missing.png", "ray"), "p.toml").loc().line, 17);
   std::string parallel =
       wall_scene((test::source_dir() / "scenes/assets/marble_256.png").string(), "ray");
   parallel.replace(parallel.find("fov = 30"), 8, "up = [0, 0, 1]");
-  EXPECT_EQ(error_at(parallel).line, 16);
+  EXPECT_EQ(test::scene_error(parallel, "p.toml").loc().line, 16);
   std::string wide =
       wall_scene((test::source_dir() / "scenes/assets/marble_256.png").string(), "ray");
   wide.replace(wide.find("fov = 30"), 8, "fov = 179.5");
-  EXPECT_EQ(error_at(wide).line, 16);
+  EXPECT_EQ(test::scene_error(wide, "p.toml").loc().line, 16);
 }
 
 }  // namespace

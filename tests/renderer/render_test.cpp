@@ -15,13 +15,6 @@
 namespace mapray {
 namespace {
 
-RenderOptions quiet_options(int threads = 0) {
-  RenderOptions options;
-  options.threads = threads;
-  options.progress = false;
-  return options;
-}
-
 // A 4x4 plane at y = 0 seen from straight above by an orthographic camera, 64x64 pixels,
 // lit by a point light at height 2.
 constexpr char kLambertScene[] = R"(
@@ -51,7 +44,7 @@ size = [4, 4]
 // L = albedo/pi * I * cos(theta) / r^2, with cos(theta) = h / r.
 TEST(RenderClosedForm, LambertianPlaneUnderPointLight) {
   SceneDesc scene = load_scene_from_string(kLambertScene, "lambert.toml");
-  RenderResult result = render_scene(scene, quiet_options());
+  RenderResult result = render_scene(scene, test::quiet());
   const Image& film = result.film;
   const float pixel = 4.0f / 64.0f;
   double worst = 0.0;
@@ -107,7 +100,7 @@ radius = 0.5
 transform = { translate = [0, 1, 0] }
 )",
                                            "shadow.toml");
-  RenderResult result = render_scene(scene, quiet_options());
+  RenderResult result = render_scene(scene, test::quiet());
   const Image& film = result.film;
   const float pixel = extent / res;
   int in_shadow = 0;
@@ -135,8 +128,8 @@ TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
                                {{"render.resolution", "[64, 40]"}, {"render.spp", "2"}});
   ASSERT_EQ(scene.render.width, 64);
   ASSERT_EQ(scene.render.height, 40);
-  RenderResult one = render_scene(scene, quiet_options(1));
-  RenderResult two = render_scene(scene, quiet_options(2));
+  RenderResult one = render_scene(scene, test::quiet(1));
+  RenderResult two = render_scene(scene, test::quiet(2));
   // The features are really exercised: mirror bounces and a rect light's many shadow rays.
   EXPECT_GT(one.reflection_rays, 0u);
   EXPECT_GT(one.shadow_rays, one.camera_rays);
@@ -157,7 +150,7 @@ TEST(RenderRayLog, HoldsTheFramesRaysInTheirBatches) {
                               {{"render.resolution", "[48, 32]"}, {"render.spp", "2"}});
   const auto scene = build_scene(desc, 2);
   RayLog log;
-  const FrameOutput frame = render_frame(*scene, quiet_options(2), &log);
+  const FrameOutput frame = render_frame(*scene, test::quiet(2), &log);
   uint64_t traced = 0, occlusion = 0;
   for (const RayLog::Batch& b : log.batches) {
     EXPECT_GT(b.count, 0u);
@@ -224,7 +217,7 @@ size = [4, 4]
 transform = { translate = [0, 0.5, 0], rotate = [-45, 0, 0] }
 )",
                                            "mirror.toml");
-  RenderResult result = render_scene(scene, quiet_options());
+  RenderResult result = render_scene(scene, test::quiet());
   // Floor radiance = albedo/pi * E * cos(45) = 0.5; seen through a mirror of reflectance 0.5: 0.25.
   EXPECT_NEAR(result.film.at(16, 16, kR), 0.25f, 1e-4f);
   EXPECT_EQ(result.film.at(16, 16, kCoverage), 0.0f);  // mirror pixels shade no direct light

@@ -7,11 +7,10 @@
 
 #include "textures/bump.h"
 #include "textures/sine_texture.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
-
-constexpr float kPi = glm::pi<float>();
 
 SineTexture sine(float amplitude, float wavenumber, SineTexture::Filter filter,
                  SineTexture::Axis axis = SineTexture::Axis::kU) {
@@ -59,7 +58,7 @@ SurfaceHit plane_hit(float u, float v, float side, bool from_above) {
 // derivative times sin(k d) / (k d), so its slope is off by at most the largest slope times
 // (k d)^2 / 6; the test allows that (as an angle) plus float rounding.
 TEST(Bump, PlaneNormalsMatchTheDisplacedSurface) {
-  const float a = 1.0f, k = 2.0f * kPi * 8.0f, side = 2.0f, scale = 0.02f;
+  const float a = 1.0f, k = 2.0f * test::kPi * 8.0f, side = 2.0f, scale = 0.02f;
   const auto h = std::make_shared<SineTexture>(sine(a, k, SineTexture::Filter::kPoint));
   const BumpMap bump{h, scale, BumpTerminator::kNone};
   const float footprint = 2e-3f;  // in uv; the step is half of it

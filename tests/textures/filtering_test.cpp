@@ -11,11 +11,11 @@
 #include "renderer/core/image.h"
 #include "textures/ewa.h"
 #include "textures/image_texture.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 constexpr TextureFilter kFilters[] = {TextureFilter::kNearest, TextureFilter::kBilinear,
                                       TextureFilter::kTrilinear, TextureFilter::kEwa};
 constexpr WrapMode kWraps[] = {WrapMode::kRepeat, WrapMode::kClamp, WrapMode::kMirror};
@@ -26,8 +26,8 @@ Image waves(int width, int height, float period) {
   Image image(width, height, {"R", "G", "B"});
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const float px = 2.0f * kPi * (float(x) + 0.5f) / period;
-      const float py = kPi * (float(y) + 0.5f) / period;
+      const float px = 2.0f * test::kPi * (float(x) + 0.5f) / period;
+      const float py = test::kPi * (float(y) + 0.5f) / period;
       image.at(x, y, 0) = 0.5f + 0.25f * std::sin(px) + 0.15f * std::cos(py);
       image.at(x, y, 1) = 0.5f + 0.3f * std::cos(px + py);
       image.at(x, y, 2) = 0.4f + 0.2f * std::sin(py);
@@ -249,7 +249,7 @@ TEST(Ewa, AnisotropyIsClampedAtTheMaximum) {
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (int i = 0; i < 100; ++i) {
     const glm::vec2 uv(unit(rng), unit(rng));
-    const float angle = 2.0f * kPi * unit(rng);
+    const float angle = 2.0f * test::kPi * unit(rng);
     const glm::vec2 along(std::cos(angle), std::sin(angle));
     const glm::vec2 across(-along.y, along.x);
     const TextureQuery very_thin = query(uv, 40.0f * along, 1e-5f * across, size, size);
@@ -269,7 +269,7 @@ TEST(Ewa, KeepsDetailAlongAGrazingFootprintThatTrilinearBlurs) {
   Image stripes(size, size, {"Y"});
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
-      stripes.at(x, y, 0) = 0.5f + 0.4f * std::cos(2.0f * kPi * (float(x) + 0.5f) / 8.0f);
+      stripes.at(x, y, 0) = 0.5f + 0.4f * std::cos(2.0f * test::kPi * (float(x) + 0.5f) / 8.0f);
     }
   }
   const ImageTexture trilinear(stripes, sampling(TextureFilter::kTrilinear));
@@ -295,7 +295,7 @@ TEST(Ewa, TexelCountFollowsTheEllipseArea) {
   int count = 0;
   const glm::vec3 c = ewa_average(grid, {1.0f, 1.0f}, {0.3f, 0.7f}, e, WrapMode::kRepeat, &count);
   EXPECT_TRUE(finite(c));
-  const float area = kPi * 16.0f * 2.0f;
+  const float area = test::kPi * 16.0f * 2.0f;
   EXPECT_GT(count, int(0.8f * area));
   EXPECT_LT(count, int(1.2f * area));
   const EwaEllipse point;  // zero radii: widened to the unit disc
@@ -320,7 +320,7 @@ TEST(FilterFailureModes, GrazingFootprintsStayFiniteAndInRange) {
       const ImageTexture texture(image, sampling(filter, wrap));
       for (int i = 0; i < 200; ++i) {
         const glm::vec2 uv(4.0f * unit(rng) - 2.0f, 4.0f * unit(rng) - 2.0f);
-        const float angle = 2.0f * kPi * unit(rng);
+        const float angle = 2.0f * test::kPi * unit(rng);
         const glm::vec2 along(std::cos(angle), std::sin(angle));
         const glm::vec2 across(-along.y, along.x);
         for (float stretch : {11.5f, 1e3f, 1e7f, 1e30f}) {
@@ -436,7 +436,7 @@ TEST(FilterFailureModes, NonPowerOfTwoImagesStayNormalisedAndInRange) {
         const ImageTexture texture(noise, sampling(filter, wrap));
         for (int i = 0; i < 200; ++i) {
           const glm::vec2 uv(3.0f * unit(rng) - 1.0f, 3.0f * unit(rng) - 1.0f);
-          const float angle = 2.0f * kPi * unit(rng);
+          const float angle = 2.0f * test::kPi * unit(rng);
           const glm::vec2 along(std::cos(angle), std::sin(angle));
           const glm::vec2 across(-along.y, along.x);
           const float major = std::exp2(20.0f * unit(rng) - 8.0f);  // 1/256 to 4096 texels

@@ -11,8 +11,6 @@ namespace {
 
 using test::read_file;
 
-const std::string kExe = MAPRAY_EXE;
-
 constexpr char kScene[] = R"(
 format = 1
 [render]
@@ -35,10 +33,10 @@ size = [4, 4]
 
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* command : {"render", "compare", "sweep", "bench", "report homework"})
-    EXPECT_EQ(test::run_command(kExe + " " + command + " --help > /dev/null"), 0) << command;
-  EXPECT_EQ(test::run_command(kExe + " --help > /dev/null"), 0);
-  EXPECT_EQ(test::run_command(kExe + " frobnicate 2> /dev/null"), 2);
-  EXPECT_EQ(test::run_command(kExe + " render 2> /dev/null"), 2);  // missing SCENE
+    EXPECT_EQ(test::run_mapray(std::string(command) + " --help > /dev/null"), 0) << command;
+  EXPECT_EQ(test::run_mapray("--help > /dev/null"), 0);
+  EXPECT_EQ(test::run_mapray("frobnicate 2> /dev/null"), 2);
+  EXPECT_EQ(test::run_mapray("render 2> /dev/null"), 2);  // missing SCENE
 }
 
 TEST(Cli, RenderWritesTheImageAndASummary) {
@@ -46,9 +44,9 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
   auto scene = test::write_file(dir / "s.toml", kScene);
   for (const char* name : {"out.png", "out.exr"}) {
     auto out = dir / name;
-    ASSERT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " + out.string() +
-                                " --threads 1 --set lights.key.intensity=20 > " +
-                                (dir / "stdout.txt").string()),
+    ASSERT_EQ(test::run_mapray("render " + scene.string() + " -o " + out.string() +
+                               " --threads 1 --set lights.key.intensity=20 > " +
+                               (dir / "stdout.txt").string()),
               0);
     EXPECT_TRUE(std::filesystem::exists(out)) << name;
     std::string summary = read_file(dir / "stdout.txt");
@@ -57,8 +55,8 @@ TEST(Cli, RenderWritesTheImageAndASummary) {
   }
   // --quiet prints nothing.
   ASSERT_EQ(
-      test::run_command(kExe + " render " + scene.string() + " -o " + (dir / "q.png").string() +
-                        " --quiet > " + (dir / "quiet.txt").string() + " 2>&1"),
+      test::run_mapray("render " + scene.string() + " -o " + (dir / "q.png").string() +
+                       " --quiet > " + (dir / "quiet.txt").string() + " 2>&1"),
       0);
   EXPECT_EQ(read_file(dir / "quiet.txt"), "");
 }
@@ -69,9 +67,9 @@ TEST(Cli, TechniqueWarningsArePrintedOnce) {
   auto dir = test::temp_dir("cli-warnings");
   auto scene = test::write_file(dir / "s.toml", kScene);
   ASSERT_EQ(
-      test::run_command(kExe + " compare " + scene.string() + " -o " + (dir / "out").string() +
-                        " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
-                        (dir / "stderr.txt").string()),
+      test::run_mapray("compare " + scene.string() + " -o " + (dir / "out").string() +
+                       " --quiet --set 'lights.key.shadow.method=\"volume\"' 2> " +
+                       (dir / "stderr.txt").string()),
       0);
   const std::string err = read_file(dir / "stderr.txt");
   const std::string warning = "warning: light 'key': shadow volume: mesh 'floor' is open";
@@ -84,24 +82,24 @@ TEST(Cli, UsageErrorsExitTwoAndWriteNothing) {
   auto dir = test::temp_dir("cli-usage");
   auto scene = test::write_file(dir / "s.toml", kScene);
   auto err = (dir / "err.txt").string();
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "x.jpg").string() + " 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " -o " +
+                             (dir / "x.jpg").string() + " 2> " + err),
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "x.jpg"));
   EXPECT_NE(read_file(err).find(".exr or .png"), std::string::npos) << read_file(err);
 
   // A --set value is validated like the file and its error names the --set argument.
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "y.png").string() + " --set render.spp=0 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " -o " +
+                             (dir / "y.png").string() + " --set render.spp=0 2> " + err),
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "y.png"));
   EXPECT_NE(read_file(err).find("--set render.spp"), std::string::npos) << read_file(err);
 
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "z.png").string() + " --set novalue 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " -o " +
+                             (dir / "z.png").string() + " --set novalue 2> " + err),
             2);
-  EXPECT_EQ(test::run_command(kExe + " render " + (dir / "missing.toml").string() + " -o " +
-                              (dir / "m.png").string() + " 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + (dir / "missing.toml").string() + " -o " +
+                             (dir / "m.png").string() + " 2> " + err),
             2);
   EXPECT_NE(read_file(err).find("missing.toml"), std::string::npos) << read_file(err);
 }
@@ -138,8 +136,8 @@ TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
   for (const char* rebake : {"partial", "full"}) {
     const auto out = dir / rebake;
     ASSERT_EQ(
-        test::run_command(kExe + " render " + scene.string() + " --frames " + frames.string() +
-                          " --rebake " + rebake + " -o " + out.string() + " --frame-reference -q"),
+        test::run_mapray("render " + scene.string() + " --frames " + frames.string() +
+                         " --rebake " + rebake + " -o " + out.string() + " --frame-reference -q"),
         0);
     for (const char* name : {"frame_0000.exr", "frame_0001.exr", "frame_0002.exr"})
       EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
@@ -153,20 +151,20 @@ TEST(Cli, FramesRebakeWhatTheLightReachesAndMatchTheFullRebake) {
   // A frame without '=' is an error at its line and column, and no frame is written.
   auto bad = test::write_file(dir / "bad.txt", "lights.spot.look_at = [1, 0, 0]\n  nonsense\n");
   auto err = (dir / "err.txt").string();
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " + bad.string() +
-                              " -o " + (dir / "bad").string() + " 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " --frames " + bad.string() +
+                             " -o " + (dir / "bad").string() + " 2> " + err),
             2);
   EXPECT_NE(read_file(err).find(bad.string() + ":2:1: error"), std::string::npos) << read_file(err);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   // A bad value in a frame names the frames file's line.
   auto bad_value = test::write_file(dir / "bad_value.txt", "\nrender.spp = 0\n");
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --frames " +
-                              bad_value.string() + " -o " + (dir / "bad").string() + " 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " --frames " +
+                             bad_value.string() + " -o " + (dir / "bad").string() + " 2> " + err),
             2);
   EXPECT_NE(read_file(err).find(bad_value.string() + ":2"), std::string::npos) << read_file(err);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " --rebake full -o " +
-                              (dir / "x.png").string() + " 2> " + err),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " --rebake full -o " +
+                             (dir / "x.png").string() + " 2> " + err),
             2);
 }
 
@@ -175,12 +173,12 @@ TEST(Cli, UnwritableOutputIsARuntimeFailure) {
   auto scene = test::write_file(dir / "s.toml", kScene);
   // The output's folder would have to be made inside a regular file.
   test::write_file(dir / "file", "");
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "file/out.png").string() + " 2> /dev/null"),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " -o " +
+                             (dir / "file/out.png").string() + " 2> /dev/null"),
             1);
   // A missing folder is created.
-  EXPECT_EQ(test::run_command(kExe + " render " + scene.string() + " -o " +
-                              (dir / "new/folder/out.png").string() + " --quiet"),
+  EXPECT_EQ(test::run_mapray("render " + scene.string() + " -o " +
+                             (dir / "new/folder/out.png").string() + " --quiet"),
             0);
   EXPECT_TRUE(std::filesystem::exists(dir / "new/folder/out.png"));
 }
@@ -188,8 +186,8 @@ TEST(Cli, UnwritableOutputIsARuntimeFailure) {
 TEST(Cli, BenchWritesTheRatio) {
   auto dir = test::temp_dir("cli-bench");
   auto scene = test::write_file(dir / "s.toml", kScene);
-  ASSERT_EQ(test::run_command(kExe + " bench " + scene.string() + " -o " + (dir / "b").string() +
-                              " --repeats 1 --quiet"),
+  ASSERT_EQ(test::run_mapray("bench " + scene.string() + " -o " + (dir / "b").string() +
+                             " --repeats 1 --quiet"),
             0);
   std::string json = read_file(dir / "b" / "bench.json");
   for (const char* key : {"embree_rays_per_s", "embree_packet_rays_per_s", "render_rays_per_s",
@@ -200,7 +198,7 @@ TEST(Cli, BenchWritesTheRatio) {
 
 TEST(Cli, BenchDefaultsToTheSourceTreesSceneFromAnyFolder) {
   auto dir = test::temp_dir("cli-bench-default");
-  ASSERT_EQ(test::run_command("cd " + dir.string() + " && " + kExe +
+  ASSERT_EQ(test::run_command("cd " + dir.string() + " && " + test::kMaprayExe +
                               " bench -o b --repeats 1 --quiet --set render.resolution=[16,16]"),
             0);
   const std::string scene = (test::source_dir() / "scenes/bench/cornell.toml").string();

@@ -18,9 +18,7 @@ using test::read_file;
 
 namespace fs = std::filesystem;
 
-const std::string kExe = MAPRAY_EXE;
-
-constexpr char kScene[] = R"(format = 1
+constexpr char kHeader[] = R"(format = 1
 [render]
 resolution = [24, 16]
 spp = 1
@@ -43,13 +41,13 @@ size = [4, 4]
 
 // Runs `mapray ARGS` with a 20 s limit; stderr goes to `err`.
 int mapray(const std::string& args, const fs::path& err) {
-  return test::run_command("timeout 20 " + kExe + " " + args + " 2> " + err.string() +
+  return test::run_command("timeout 20 " + test::kMaprayExe + " " + args + " 2> " + err.string() +
                            " > /dev/null");
 }
 
 // Renders `scene_text` from a fresh folder; expects exit 2, no image, and `message` (with the
 // scene's own file name) on stderr.
-void expect_scene_error(const std::string& tag, const std::string& scene_text,
+void expect_cli_refusal(const std::string& tag, const std::string& scene_text,
                         const std::string& message, const std::string& extra_args = "") {
   const fs::path dir = test::temp_dir(tag);
   const fs::path scene = test::write_file(dir / "s.toml", scene_text);
@@ -71,14 +69,14 @@ std::string repeated(const std::string& part, int times) {
 
 TEST(HostileInput, DeeplyNestedKeysAreRefusedBeforeParsing) {
   const std::string deep = "a" + repeated(".a", 50000);
-  expect_scene_error("nest-header", kScene + ("[" + deep + "]\n") + kFloor,
+  expect_cli_refusal("nest-header", kHeader + ("[" + deep + "]\n") + kFloor,
                      "s.toml:14:2: error: a dotted key or table header has more than 64 parts");
-  expect_scene_error("nest-key", kScene + (deep + " = 1\n") + kFloor,
+  expect_cli_refusal("nest-key", kHeader + (deep + " = 1\n") + kFloor,
                      "s.toml:14:1: error: a dotted key or table header has more than 64 parts");
   // The same bound holds for --set paths and values.
-  expect_scene_error("nest-set-path", std::string(kScene) + kFloor,
+  expect_cli_refusal("nest-set-path", std::string(kHeader) + kFloor,
                      "error: the --set path has 50001 parts", "--set " + deep + "=1");
-  expect_scene_error("nest-set-value", std::string(kScene) + kFloor,
+  expect_cli_refusal("nest-set-value", std::string(kHeader) + kFloor,
                      "error: a dotted key or table header has more than 64 parts",
                      "--set 'render.x={" + deep + "=1}'");
 }
@@ -88,7 +86,7 @@ TEST(HostileInput, OnlyRegularFilesAreAssets) {
   ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);
   fs::create_symlink("/dev/zero", dir / "zero.png");
   fs::create_directory(dir / "folder.gltf");
-  const std::string texture_scene = std::string(kScene) +
+  const std::string texture_scene = std::string(kHeader) +
                                     "[textures.t]\ntype = \"image\"\nfile = \"FILE\"\n"
                                     "[materials.m]\ntype = \"diffuse\"\nalbedo = \"t\"\n"
                                     "[objects.floor]\ntype = \"plane\"\nmaterial = \"m\"\n";
@@ -96,13 +94,13 @@ TEST(HostileInput, OnlyRegularFilesAreAssets) {
        {std::pair{"fifo.png", "a FIFO"}, std::pair{"zero.png", "a character device"}}) {
     std::string text = texture_scene;
     text.replace(text.find("FILE"), 4, (dir / file).string());
-    expect_scene_error(file, text,
+    expect_cli_refusal(file, text,
                        "s.toml:16:8: error: cannot use " + (dir / file).string() +
                            " as a texture file: it is not a regular file (" + kind);
   }
-  const std::string mesh = std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" +
+  const std::string mesh = std::string(kHeader) + "[objects.m]\ntype = \"mesh\"\nfile = \"" +
                            (dir / "folder.gltf").string() + "\"\n";
-  expect_scene_error("folder-mesh", mesh, "as a mesh file: it is a directory");
+  expect_cli_refusal("folder-mesh", mesh, "as a mesh file: it is a directory");
 }
 
 // A glTF file whose buffer is named by `uri`, holding one triangle.
@@ -124,9 +122,9 @@ TEST(HostileInput, GltfBuffersAreRegularFilesToo) {
                                     std::pair{"fifo", "it is not a regular file (a FIFO)"},
                                     std::pair{"zero", "(a character device)"}}) {
     const fs::path gltf = test::write_file(dir / "m.gltf", gltf_with_buffer(uri));
-    expect_scene_error(
+    expect_cli_refusal(
         std::string("buffer-") + uri,
-        std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
+        std::string(kHeader) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
         reason);
   }
 }
@@ -137,32 +135,32 @@ TEST(HostileInput, CountsAFileClaimsMustBeHeldByTheFile) {
   const fs::path gltf = test::write_file(dir / "claim.gltf", R"({"asset": {"version": "2.0"},
   "accessors": [{"componentType": 5126, "count": 268435456, "type": "VEC3"}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]})");
-  expect_scene_error(
+  expect_cli_refusal(
       "claims",
-      std::string(kScene) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
+      std::string(kHeader) + "[objects.m]\ntype = \"mesh\"\nfile = \"" + gltf.string() + "\"\n",
       "POSITION has no buffer view: its 268435456 vertices");
 }
 
 TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
   // The documented maximum resolution: an 11 GiB film, far above a 1 GiB budget.
-  expect_scene_error("budget-film", std::string(kScene) + kFloor,
+  expect_cli_refusal("budget-film", std::string(kHeader) + kFloor,
                      "s.toml:2:1: error: this render would hold an estimated 11.0 GiB (film "
                      "16384x16384 x 11 channels: 11.0 GiB",
                      "--set 'render.resolution=[16384,16384]' --max-memory 1G");
   // A finely subdivided box: 50 million triangles.
-  expect_scene_error(
+  expect_cli_refusal(
       "budget-mesh",
-      std::string(kScene) +
+      std::string(kHeader) +
           "[objects.box]\ntype = \"box\"\nmaterial = \"grey\"\nsubdivisions = 2048\n",
       "(object 'box': 7.5 GiB", "--max-memory 2G");
-  expect_scene_error("budget-map", std::string(kScene) + kFloor,
+  expect_cli_refusal("budget-map", std::string(kHeader) + kFloor,
                      "shadow map of light 'key': 1.5 GiB",
                      "--set lights.key.shadow.method=map --set lights.key.shadow.resolution=8192 "
                      "--max-memory 1G");
   // A sweep checks every configuration before its first render, and writes nothing.
   {
     const fs::path dir = test::temp_dir("budget-sweep");
-    const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
+    const fs::path scene = test::write_file(dir / "s.toml", std::string(kHeader) + kFloor);
     const fs::path err = dir / "err.txt";
     EXPECT_EQ(mapray("sweep " + scene.string() + " -o " + (dir / "out").string() +
                          " --set lights.key.shadow.method=map"
@@ -173,13 +171,13 @@ TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
         << read_file(err);
     EXPECT_FALSE(fs::exists(dir / "out"));
   }
-  expect_scene_error("budget-usage", std::string(kScene) + kFloor,
+  expect_cli_refusal("budget-usage", std::string(kHeader) + kFloor,
                      "--max-memory lots: expected a size such as 8G", "--max-memory lots");
 }
 
 TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
   const fs::path dir = test::temp_dir("lod-png");
-  const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
+  const fs::path scene = test::write_file(dir / "s.toml", std::string(kHeader) + kFloor);
   const fs::path err = dir / "err.txt";
   test::write_file(dir / "file", "");
   // The heatmap cannot be written (its folder would be inside a file): no image either.
@@ -212,13 +210,14 @@ TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
 // SIGINT while the image is being written: the temporary goes, the process dies of SIGINT.
 TEST(HostileInput, InterruptWhileWritingLeavesNothing) {
   const fs::path dir = test::temp_dir("sigint");
-  const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
+  const fs::path scene = test::write_file(dir / "s.toml", std::string(kHeader) + kFloor);
   // The script waits for the temporary to appear, interrupts, and prints the exit status. Job
   // control is on: a script's background job would otherwise start with SIGINT ignored.
   const fs::path script = test::write_file(dir / "interrupt.sh", R"(
 set -m
 cd ")" + dir.string() + R"(" || exit 3
-")" + kExe + R"(" render s.toml -o big.exr --quiet --set 'render.resolution=[4096,4096]' &
+")" + test::kMaprayExe + R"(" render s.toml -o big.exr --quiet \
+  --set 'render.resolution=[4096,4096]' &
 pid=$!
 for i in $(seq 1 20000); do
   if ls | grep -q 'big.*tmp'; then kill -INT $pid; wait $pid; echo "status $?"; exit 0; fi
@@ -241,7 +240,7 @@ TEST(HostileInput, MessagesComeAloneOnOneLine) {
   png[20] = char(png[20] ^ 0xff);
   test::write_file(dir / "bad.png", png);
   const std::string textured =
-      std::string(kScene) + "[textures.t]\ntype = \"image\"\nfile = \"" +
+      std::string(kHeader) + "[textures.t]\ntype = \"image\"\nfile = \"" +
       (dir / "bad.png").string() +
       "\"\n[materials.m]\ntype = \"diffuse\"\nalbedo = \"t\"\n[objects.floor]\ntype = "
       "\"plane\"\nmaterial = \"m\"\n";
@@ -252,12 +251,12 @@ TEST(HostileInput, MessagesComeAloneOnOneLine) {
       << read_file(err);
   // A NUL and an escape sequence in a string are spelt out, not cut short or sent raw.
   const fs::path nul = test::write_file(
-      dir / "nul.toml", std::string(kScene) + "[objects.a]\ntype = \"pl\\u0000ane\\u001b[31m\"\n");
+      dir / "nul.toml", std::string(kHeader) + "[objects.a]\ntype = \"pl\\u0000ane\\u001b[31m\"\n");
   EXPECT_EQ(mapray("render " + nul.string() + " -o " + (dir / "b.png").string(), err), 2);
   EXPECT_NE(read_file(err).find("got \"pl\\x00ane\\x1b[31m\"\n"), std::string::npos)
       << read_file(err);
   // A [[render]] array is the scene's fault, not the --set argument's.
-  std::string array = std::string(kScene) + kFloor;
+  std::string array = std::string(kHeader) + kFloor;
   array.replace(array.find("[render]"), 8, "[[render]]");
   const fs::path arrays = test::write_file(dir / "array.toml", array);
   EXPECT_EQ(
@@ -278,7 +277,7 @@ TEST(HostileInput, CommandLineMistakesExitTwoWithAMessage) {
   EXPECT_EQ(mapray("report homework --scenes /nonexistent -o " + (dir / "hw").string(), err), 2);
   EXPECT_FALSE(fs::exists(dir / "hw"));
   // More threads than TBB allows: capped, and nothing printed with --quiet.
-  const fs::path scene = test::write_file(dir / "s.toml", std::string(kScene) + kFloor);
+  const fs::path scene = test::write_file(dir / "s.toml", std::string(kHeader) + kFloor);
   EXPECT_EQ(mapray("render " + scene.string() + " -o " + (dir / "t.png").string() +
                        " --quiet --threads 1024",
                    err),

@@ -15,12 +15,10 @@
 namespace mapray {
 namespace {
 
-const std::string kExe = MAPRAY_EXE;
-
 // The options `command --help` lists (long names).
 std::vector<std::string> help_options(const std::string& command, const std::string& folder) {
   const std::string help = (std::filesystem::path(folder) / "help.txt").string();
-  EXPECT_EQ(test::run_command(kExe + " " + command + " --help > " + help), 0);
+  EXPECT_EQ(test::run_mapray(command + " --help > " + help), 0);
   std::vector<std::string> names;
   static const std::regex option(R"(^\s+(?:-\w,)?(--[\w-]+))");
   std::istringstream lines(test::read_file(help));
@@ -88,9 +86,9 @@ void expect_every_option_reaches_or_is_refused(const SlurmCommand& c) {
     const std::filesystem::path out = dir / option.substr(2);
     const std::string given = option + (value.empty() ? "" : " " + value);
     const std::string log = (dir / "log.txt").string();
-    const int status = test::run_command(kExe + " " + c.name + " " + c.arguments + " -o " +
-                                         (out / c.output).string() + " --slurm --dry-run -q " +
-                                         given + " > " + log + " 2>&1");
+    const int status = test::run_mapray(std::string(c.name) + " " + c.arguments + " -o " +
+                                        (out / c.output).string() + " --slurm --dry-run -q " +
+                                        given + " > " + log + " 2>&1");
     if (c.refused.count(option)) {
       EXPECT_EQ(status, 2) << c.name << " " << given << " is not refused with --slurm: "
                            << test::read_file(log);

@@ -19,8 +19,6 @@ using test::read_file;
 
 namespace fs = std::filesystem;
 
-const std::string kExe = MAPRAY_EXE;
-
 // 40x36 is three bands of 16-row tiles, the last 4 rows; 40 spp are chunks of 16, 16 and 8.
 const std::string kSmall = " --set render.resolution=[40,36] --spp 40 --threads 2 -q";
 
@@ -29,14 +27,15 @@ std::string scene(const std::string& name) {
 }
 
 int render(const std::string& scene_path, const std::string& extra, const fs::path& out) {
-  return test::run_command(kExe + " render " + scene_path + kSmall + " " + extra + " -o " +
-                           out.string() + " 2> " + out.string() + ".err");
+  return test::run_mapray("render " + scene_path + kSmall + " " + extra + " -o " +
+                          out.string() + " 2> " + out.string() + ".err");
 }
 
 int merge(const std::vector<fs::path>& parts, const fs::path& out) {
-  std::string command = kExe + " merge";
-  for (const fs::path& part : parts) command += " " + part.string();
-  return test::run_command(command + " -q -o " + out.string() + " 2> " + out.string() + ".err");
+  std::string arguments = "merge";
+  for (const fs::path& part : parts) arguments.append(" ").append(part.string());
+  arguments += " -q -o " + out.string() + " 2> " + out.string() + ".err";
+  return test::run_mapray(arguments);
 }
 
 // Merging `parts` into `out` is refused (exit 2) with a message that holds `expected`, and
@@ -261,7 +260,7 @@ TEST(RenderParts, OneTileIsAPartAndTemporariesAreNotParts) {
 // writes a part's last bytes and its line offsets from destructors, which swallow errors.
 TEST(RenderParts, AFailedWriteLeavesNoPart) {
   const fs::path dir = test::temp_dir("render-part-fails");
-  const std::string command = kExe + " render " + scene("shadows/bias.toml") +
+  const std::string command = test::kMaprayExe + " render " + scene("shadows/bias.toml") +
                               " --set render.resolution=[32,16] --spp 1 --threads 1 -q" +
                               " --tile 0/1 -o ";
   ASSERT_EQ(test::run_command(command + (dir / "whole.exr").string()), 0);

@@ -15,8 +15,6 @@ using test::read_file;
 
 namespace fs = std::filesystem;
 
-const std::string kExe = MAPRAY_EXE;
-
 bool ends_with(const std::string& text, const std::string& end) {
   return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
 }
@@ -53,7 +51,7 @@ const std::string kSweep =
 constexpr int kUnits = 1 + 3 * 2;
 
 int sweep(const std::string& args, const fs::path& log) {
-  return test::run_command(kExe + " sweep " + kBias + " " + args + " > " + log.string() + " 2>&1");
+  return test::run_mapray("sweep " + kBias + " " + args + " > " + log.string() + " 2>&1");
 }
 
 TEST(SweepParts, UnitsMergeToTheOneProcessSweep) {
@@ -71,7 +69,7 @@ TEST(SweepParts, UnitsMergeToTheOneProcessSweep) {
         << read_file(dir / "unit.log");
   }
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
-  ASSERT_EQ(test::run_command(kExe + " sweep --merge " + units.string() + " -q"), 0);
+  ASSERT_EQ(test::run_mapray("sweep --merge " + units.string() + " -q"), 0);
   const std::string one = read_file(dir / "one" / "sweep.csv");
   const std::string merged = read_file(units / "sweep.csv");
   ASSERT_FALSE(one.empty());
@@ -90,8 +88,8 @@ TEST(SweepParts, MergeRefusesMissingUnitsAndOtherSweeps) {
                     dir / "unit.log"),
               0);
   const std::string merge =
-      kExe + " sweep --merge " + units.string() + " > " + (dir / "merge.log").string() + " 2>&1";
-  EXPECT_EQ(test::run_command(merge), 2);
+      "sweep --merge " + units.string() + " > " + (dir / "merge.log").string() + " 2>&1";
+  EXPECT_EQ(test::run_mapray(merge), 2);
   EXPECT_NE(read_file(dir / "merge.log").find("units 3 of 6 are missing"), std::string::npos)
       << read_file(dir / "merge.log");
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
@@ -102,7 +100,7 @@ TEST(SweepParts, MergeRefusesMissingUnitsAndOtherSweeps) {
                       units.string() + " --unit 3",
                   dir / "unit.log"),
             0);
-  EXPECT_EQ(test::run_command(merge), 2);
+  EXPECT_EQ(test::run_mapray(merge), 2);
   EXPECT_NE(read_file(dir / "merge.log").find("different jobs"), std::string::npos)
       << read_file(dir / "merge.log");
   EXPECT_FALSE(fs::exists(units / "sweep.csv"));
@@ -113,9 +111,9 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
   const fs::path dir = test::temp_dir("slurm-dry-run");
   const fs::path out = dir / "frame.exr";
   const std::string showcase = (test::source_dir() / "scenes/showcase.toml").string();
-  ASSERT_EQ(test::run_command(kExe + " render " + showcase + " --slurm --dry-run --tiles 4 -o " +
-                              out.string() + " --partition gpu --time 0:30:00 --cpus-per-task 2" +
-                              " --set render.spp=2 -q"),
+  ASSERT_EQ(test::run_mapray("render " + showcase + " --slurm --dry-run --tiles 4 -o " +
+                             out.string() + " --partition gpu --time 0:30:00 --cpus-per-task 2" +
+                             " --set render.spp=2 -q"),
             0);
   const std::string array = read_file(dir / "frame.parts/slurm/array.sh");
   const std::string merge = read_file(dir / "frame.parts/slurm/merge.sh");
@@ -146,8 +144,8 @@ TEST(SlurmScripts, DryRunWritesTheArrayAndTheMergeAndSubmitsNothing) {
   EXPECT_NE(read_file(dir / "sweep/slurm/merge.sh").find("'--merge'"), std::string::npos);
 
   // Slurm's options need --slurm; a bad configuration is found before anything is written.
-  EXPECT_EQ(test::run_command(kExe + " render " + showcase + " --dry-run -o " + out.string() +
-                              " 2> /dev/null"),
+  EXPECT_EQ(test::run_mapray("render " + showcase + " --dry-run -o " + out.string() +
+                             " 2> /dev/null"),
             2);
   EXPECT_EQ(sweep(" --vary lights.nope.shadow.resolution=1,2 -o " + (dir / "bad").string() +
                       " --slurm --dry-run",

@@ -8,11 +8,10 @@
 
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
-
-constexpr float kPi = 3.14159265f;
 
 // `shape` (a sphere, a capped cylinder or a box, centred on the origin) displaced by a
 // constant height of 0.2.
@@ -55,7 +54,7 @@ struct Holes {
 // lattice), that meet nothing.
 Holes escaping_rays(const BuiltScene& built, int count) {
   Holes escaped;
-  const float golden = kPi * (3.0f - std::sqrt(5.0f));
+  const float golden = test::kPi * (3.0f - std::sqrt(5.0f));
   for (int i = 0; i < count; ++i) {
     const float z = 1.0f - 2.0f * (float(i) + 0.5f) / float(count);
     const float r = std::sqrt(1.0f - z * z), phi = golden * float(i);

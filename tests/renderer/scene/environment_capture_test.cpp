@@ -154,17 +154,12 @@ TEST(EnvironmentCapture, TheBackgroundIsTheMapAndAMirrorOfItHasNoParallax) {
   EXPECT_EQ(approx.film.data(), traced.film.data());
 }
 
+// Where the scene errs, and that its message says `expected`.
 FileLoc error_at(const std::string& text, const std::string& expected) {
-  try {
-    render_scene(
-        load_scene_from_string(text, (test::source_dir() / "scenes/envmap/t.toml").string()),
-        RenderOptions{});
-  } catch (const SceneError& e) {
-    EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
-    return e.loc();
-  }
-  ADD_FAILURE() << "accepted: " << text;
-  return {};
+  const SceneError e =
+      test::scene_error(text, (test::source_dir() / "scenes/envmap/t.toml").string());
+  EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
+  return e.loc();
 }
 
 TEST(EnvironmentCapture, RefusesBadMaps) {

@@ -10,8 +10,8 @@
 namespace mapray {
 namespace {
 
-const glm::vec3 kA(0.9f, 0.8f, 0.7f);
-const glm::vec3 kB(0.1f, 0.2f, 0.3f);
+const glm::vec3 kColorA(0.9f, 0.8f, 0.7f);
+const glm::vec3 kColorB(0.1f, 0.2f, 0.3f);
 
 TextureDesc image_desc(const std::string& file, ColorSpace colorspace) {
   TextureDesc desc;
@@ -72,14 +72,14 @@ TEST(LoadImageTexture, MissingFileIsASceneErrorAtTheFileKey) {
 TEST(TextureFactory, BuildsEachType) {
   TextureDesc checker;
   checker.type = TextureType::kCheckerboard;
-  checker.color_a = kA;
-  checker.color_b = kB;
+  checker.color_a = kColorA;
+  checker.color_b = kColorB;
   checker.uv_scale = {2.0f, 2.0f};
   auto board = make_texture(checker);
   ASSERT_NE(dynamic_cast<const CheckerboardTexture*>(board.get()), nullptr);
   TextureQuery query;
   query.uv = {0.75f, 0.25f};  // floor(1.5) + floor(0.5) = 1
-  EXPECT_EQ(board->eval(query), kB);
+  EXPECT_EQ(board->eval(query), kColorB);
 
   TextureDesc constant;
   constant.type = TextureType::kConstant;

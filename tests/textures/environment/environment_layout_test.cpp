@@ -6,11 +6,10 @@
 #include <vector>
 
 #include "textures/environment/environment_layout.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
-
-constexpr float kPi = 3.14159265358979f;
 
 // Directions spread over the sphere (a Fibonacci lattice), none exactly at a pole.
 std::vector<glm::vec3> directions(int count) {
@@ -90,7 +89,8 @@ TEST(EnvironmentLayout, TexelSolidAnglesCoverTheSphereOnce) {
     }
     // The sphere map's disc edge is cut by whole texels: its share of 4 pi is off by about
     // its perimeter's texels (pi n) over its area's (pi n^2 / 4), 4 / n at most.
-    EXPECT_NEAR(total / (4.0 * kPi), 1.0, layout == EnvironmentLayout::kSphere ? 4.0 / n : 1e-3)
+    EXPECT_NEAR(total / (4.0 * test::kPi), 1.0,
+                layout == EnvironmentLayout::kSphere ? 4.0 / n : 1e-3)
         << int(layout);
   }
 }

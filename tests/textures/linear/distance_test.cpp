@@ -35,7 +35,9 @@ TEST(DistanceTexture, LinesAreIntervalApartAndLineWidthWide) {
     if (!line && on && start >= 0.0f) {
       const float centre = 0.5f * (start + x);
       EXPECT_NEAR(x - start, 0.07f, 2.0f * step);
-      if (previous_centre >= 0.0f) EXPECT_NEAR(centre - previous_centre, 0.7f, 2.0f * step);
+      if (previous_centre >= 0.0f) {
+        EXPECT_NEAR(centre - previous_centre, 0.7f, 2.0f * step);
+      }
       EXPECT_NEAR(std::remainder(centre, 0.7f), 0.0f, 2.0f * step);
       previous_centre = centre;
       ++lines;

@@ -12,6 +12,7 @@
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "textures/solid/procedural_solid.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -60,17 +61,11 @@ transform = { rotate = [0, )" +
 )";
 }
 
-RenderOptions quiet() {
-  RenderOptions options;
-  options.progress = false;
-  return options;
-}
-
 double turned_rmse(const std::string& space) {
   const RenderResult before =
-      render_scene(load_scene_from_string(turned_marble(0.0f, space), "a.toml"), quiet());
+      render_scene(load_scene_from_string(turned_marble(0.0f, space), "a.toml"), test::quiet());
   const RenderResult after =
-      render_scene(load_scene_from_string(turned_marble(70.0f, space), "b.toml"), quiet());
+      render_scene(load_scene_from_string(turned_marble(70.0f, space), "b.toml"), test::quiet());
   return compare_images(after.film, before.film).rmse;
 }
 
@@ -87,9 +82,9 @@ TEST(ProceduralSolid, ObjectSpaceTextureTurnsWithItsObject) {
 TEST(ProceduralSolid, BakedTextureCoversTheSurfacesThatUseIt) {
   std::string baked = turned_marble(30.0f, "object");
   baked.replace(baked.find("colors ="), 0, "bake = { voxel_size = 0.02 }\n");
-  const RenderResult grid = render_scene(load_scene_from_string(baked, "b.toml"), quiet());
+  const RenderResult grid = render_scene(load_scene_from_string(baked, "b.toml"), test::quiet());
   const RenderResult exact =
-      render_scene(load_scene_from_string(turned_marble(30.0f, "object"), "e.toml"), quiet());
+      render_scene(load_scene_from_string(turned_marble(30.0f, "object"), "e.toml"), test::quiet());
   const Figures& figures = grid.figures.at("textures.marble");
   ASSERT_TRUE(figures.grid);
   EXPECT_EQ(figures.grid->outside_fraction, 0.0);

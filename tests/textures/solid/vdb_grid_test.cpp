@@ -116,7 +116,7 @@ std::vector<glm::vec3> sphere_points(float spacing) {
   return points;
 }
 
-float smooth(const glm::vec3& p) {
+float wavy(const glm::vec3& p) {
   return std::sin(3.0f * p.x) * std::cos(2.0f * p.y) + 0.5f * std::sin(4.0f * p.z);
 }
 
@@ -132,7 +132,7 @@ TEST(VdbGrid, NarrowBandHoldsWhatLookupsOnTheSurfaceRead) {
        {VdbGrid::Sampling::kPoint, VdbGrid::Sampling::kTrilinear, VdbGrid::Sampling::kQuadratic}) {
     // A point of the unit sphere lies within one lattice spacing of a lattice point.
     const VdbGrid band =
-        VdbGrid::narrow_band(sphere_points(0.5f * s), s, sampling, 0.5f * s, smooth, 9.0f);
+        VdbGrid::narrow_band(sphere_points(0.5f * s), s, sampling, 0.5f * s, wavy, 9.0f);
     size_t missing = 0;
     for (const glm::vec3& p : probes) {
       bool inside = false;
@@ -151,24 +151,24 @@ TEST(VdbGrid, NarrowBandHoldsWhatLookupsOnTheSurfaceRead) {
     EXPECT_LT(band.active_voxel_count(), box / 5);
   }
   const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s,
-                                            VdbGrid::Sampling::kTrilinear, 0.5f * s, smooth, 9.0f);
-  EXPECT_EQ(band.voxel({50, 0, 0}), smooth(glm::vec3(50, 0, 0) * s));  // on the surface: stored
+                                            VdbGrid::Sampling::kTrilinear, 0.5f * s, wavy, 9.0f);
+  EXPECT_EQ(band.voxel({50, 0, 0}), wavy(glm::vec3(50, 0, 0) * s));  // on the surface: stored
   EXPECT_EQ(band.voxel({0, 0, 0}), 9.0f);                              // the centre: background
   EXPECT_LT(band.memory_bytes(), band.dense_bytes());
   EXPECT_GT(band.leaf_count(), 0u);
 }
 
-// Trilinear interpolation of a smooth field errs as the square of the voxel size: the slope
+// Trilinear interpolation of a wavy field errs as the square of the voxel size: the slope
 // of log error against log size over four sizes is about 2.
 TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
   const std::vector<glm::vec3> probes = sphere_points(0.021f);
   std::vector<double> log_size, log_error;
   for (float s : {0.2f, 0.1f, 0.05f, 0.025f}) {
     const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.5f * s), s,
-                                              VdbGrid::Sampling::kTrilinear, 0.5f * s, smooth);
+                                              VdbGrid::Sampling::kTrilinear, 0.5f * s, wavy);
     double squared = 0.0;
     for (const glm::vec3& p : probes) {
-      const double e = band.sample(p, VdbGrid::Sampling::kTrilinear) - smooth(p);
+      const double e = band.sample(p, VdbGrid::Sampling::kTrilinear) - wavy(p);
       squared += e * e;
     }
     log_size.push_back(std::log(double(s)));
@@ -190,7 +190,7 @@ TEST(VdbGrid, TrilinearErrorFallsAsTheSquareOfTheVoxelSize) {
 // metadata.
 TEST(VdbGrid, FileRoundTripIsExact) {
   const VdbGrid band = VdbGrid::narrow_band(sphere_points(0.02f), 0.04f,
-                                            VdbGrid::Sampling::kQuadratic, 0.02f, smooth, 0.5f);
+                                            VdbGrid::Sampling::kQuadratic, 0.02f, wavy, 0.5f);
   const std::string path = (test::temp_dir("vdb-round-trip") / "band.vdb").string();
   band.write(path, "band", {{"mapray.texture", "band"}});
   const VdbGrid read = VdbGrid::read(path, "band");

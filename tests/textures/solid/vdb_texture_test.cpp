@@ -25,41 +25,27 @@ std::string ball_scene(const std::string& file, const std::string& grid, float r
 
 const std::string kAsset = (test::source_dir() / "scenes/assets/smoke_ball.vdb").string();
 
-RenderOptions quiet() {
-  RenderOptions options;
-  options.progress = false;
-  return options;
-}
-
 // Inside the stored ball (radius 1, less the diagonal of a trilinear lookup's eight voxels,
 // sqrt(3) / 16) no lookup reads a voxel that is not stored; a sphere larger than the ball
 // does, and the figures say how often.
 TEST(VdbTexture, CountsLookupsOutsideTheGrid) {
   const RenderResult inside =
-      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 0.85f), "a.toml"), quiet());
+      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 0.85f), "a.toml"),
+                   test::quiet());
   const Figures& figures = inside.figures.at("textures.d");
   ASSERT_TRUE(figures.grid);
   EXPECT_EQ(figures.grid->outside_fraction, 0.0);
   EXPECT_EQ(figures.grid->active_voxels, 17077u);
   const RenderResult outside =
-      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 1.3f), "b.toml"), quiet());
+      render_scene(load_scene_from_string(ball_scene(kAsset, "density", 1.3f), "b.toml"),
+                   test::quiet());
   EXPECT_EQ(outside.figures.at("textures.d").grid->outside_fraction, 1.0);
 }
 
 // The error's position: line and column of the key that names what is wrong.
-FileLoc error_at(const std::string& scene) {
-  try {
-    build_scene(load_scene_from_string(scene, "s.toml"), 1);
-  } catch (const SceneError& e) {
-    return e.loc();
-  }
-  ADD_FAILURE() << "accepted: " << scene;
-  return {};
-}
-
 TEST(VdbTexture, RefusesWhatItCannotRead) {
-  EXPECT_EQ(error_at(ball_scene(kAsset, "mask", 0.9f)).line, 9);  // grid = ...
-  EXPECT_EQ(error_at(ball_scene(kAsset, "smoke", 0.9f)).line, 9);
+  EXPECT_EQ(test::scene_error(ball_scene(kAsset, "mask", 0.9f)).loc().line, 9);  // grid = ...
+  EXPECT_EQ(test::scene_error(ball_scene(kAsset, "smoke", 0.9f)).loc().line, 9);
   try {
     build_scene(load_scene_from_string(ball_scene(kAsset, "smoke", 0.9f), "s.toml"), 1);
   } catch (const SceneError& e) {
@@ -67,7 +53,8 @@ TEST(VdbTexture, RefusesWhatItCannotRead) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(error_at(ball_scene(kAsset + ".missing", "density", 0.9f)).line, 8);  // file = ...
+  // file = ...
+  EXPECT_EQ(test::scene_error(ball_scene(kAsset + ".missing", "density", 0.9f)).loc().line, 8);
 }
 
 }  // namespace
