@@ -7,31 +7,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "renderer/analysis/image_checks.h"
+
 namespace mapray {
 
 namespace {
 
-int require_channel(const Image& image, const std::string& name, const char* which) {
-  const int c = image.channel_index(name);
-  if (c < 0) throw std::invalid_argument(std::string(which) + " film has no channel " + name);
-  return c;
-}
-
-void require_same_size(const Image& a, const Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.width() == 0 || a.height() == 0)
-    throw std::invalid_argument("films of different or empty sizes");
-}
-
-std::array<int, 3> rgb_of(const Image& image, const char* which) {
-  std::array<int, 3> channels{};
-  for (size_t c = 0; c < 3; ++c)
-    channels[c] = require_channel(image, std::string(1, "RGB"[c]), which);
-  return channels;
-}
-
 // The summed squared R, G, B difference of a and b over the pixels where the mask is `on`.
 double squared_error(const Image& a, const Image& b, const Image& mask, bool on) {
-  const std::array<int, 3> ca = rgb_of(a, "first"), cb = rgb_of(b, "second");
+  const std::array<int, 3> ca = rgb_channels(a, "first"), cb = rgb_channels(b, "second");
   double sum = 0.0;
   for (int y = 0; y < b.height(); ++y) {
     for (int x = 0; x < b.width(); ++x) {
@@ -83,7 +67,8 @@ ErrorSources error_sources(const Image& approx, const Image& reference,
 SilhouetteSplit split_error(const Image& approx, const Image& reference, const Image& mask) {
   require_same_size(approx, reference);
   require_same_size(approx, mask);
-  const std::array<int, 3> ca = rgb_of(approx, "approx"), cr = rgb_of(reference, "reference");
+  const std::array<int, 3> ca = rgb_channels(approx, "approx");
+  const std::array<int, 3> cr = rgb_channels(reference, "reference");
   double squared[2] = {0.0, 0.0};  // interior, silhouette
   long long count[2] = {0, 0};
   for (int y = 0; y < reference.height(); ++y) {

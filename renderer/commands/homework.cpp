@@ -78,7 +78,8 @@ Measurement measure(const std::string& scene_path, const std::string& method,
   return m;
 }
 
-std::string percent(double fraction) {
+// A table cell: one decimal, three below 0.1 %.
+std::string pct(double fraction) {
   char text[32];
   std::snprintf(text, sizeof(text), fraction < 0.001 && fraction > 0 ? "%.3f%%" : "%.1f%%",
                 100.0 * fraction);
@@ -143,11 +144,11 @@ std::string run_homework(const HomeworkOptions& options) {
                     {"curved_receiver", to_json(dome)},
                     {"resolution_low", to_json(low)},
                     {"resolution_high", to_json(high)}};
-    md << "| " << method << " | " << percent(self.reproduced) << " | " << percent(dome.reproduced)
+    md << "| " << method << " | " << pct(self.reproduced) << " | " << pct(dome.reproduced)
        << " | " << count(dome.stats.light_view_rays) << " | " << count(dome.stats.extra_primitives)
        << " | "
-       << (image_based ? percent(low.mismatch) + " / " + percent(high.mismatch)
-                       : percent(low.mismatch) + " (no resolution)")
+       << (image_based ? pct(low.mismatch) + " / " + pct(high.mismatch)
+                       : pct(low.mismatch) + " (no resolution)")
        << " |\n";
   }
   json["resolutions"] = {kLowResolution, kHighResolution};

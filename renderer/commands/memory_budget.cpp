@@ -43,8 +43,7 @@ uint64_t displaced_bytes(const ObjectDesc& object, const SceneDesc& scene) {
 
 // A mip pyramid adds a third to its base level.
 constexpr double kPyramidFactor = 4.0 / 3.0;
-// Estimates stop here (2^62 bytes), so that sums of them cannot wrap around.
-constexpr double kSaturated = 4611686018427387904.0;
+constexpr double kSaturated = double(kSaturatedBytes);
 
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels =

@@ -1,14 +1,8 @@
 #include "renderer/materials/diffuse_material.h"
 
-#include <glm/gtc/constants.hpp>
+#include "renderer/core/math_constants.h"
 
 namespace mapray {
-
-namespace {
-
-constexpr float kInvPi = glm::one_over_pi<float>();
-
-}  // namespace
 
 DiffuseMaterial::DiffuseMaterial(const glm::vec3& albedo, std::shared_ptr<const Texture> texture,
                                  BumpMap bump, NormalMap normal_map)

@@ -79,7 +79,7 @@ Approximation solid_texture(const std::string& name, const TextureDesc& texture,
   a.has_grid = true;
   if (!texture.bake) return a;
   const float voxel = texture.bake->voxel_size;
-  a.setting = "bake = { voxel_size = " + (voxel > 0.0f ? format_number(voxel) : "\"auto\"") +
+  a.setting = "bake = { voxel_size = " + (voxel > 0.0f ? exact_decimal(voxel) : "\"auto\"") +
               ", sampling = \"" +
               std::string(name_of(grid_sampling_names(), texture.bake->sampling)) + "\" }";
   a.is_reference = false;
@@ -175,9 +175,9 @@ constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the referen
 // How finely a displacement is refined, as its keys read.
 std::string refinement_setting(const DisplacementDesc& displacement) {
   if (displacement.max_edge_pixels > 0.0f) {
-    return "max_edge_pixels = " + format_number(displacement.max_edge_pixels) +
+    return "max_edge_pixels = " + exact_decimal(displacement.max_edge_pixels) +
            (displacement.flat_stretch > 1.0f
-                ? ", flat_stretch = " + format_number(displacement.flat_stretch)
+                ? ", flat_stretch = " + exact_decimal(displacement.flat_stretch)
                 : "");
   }
   return "level = " + std::to_string(displacement.level);
@@ -278,7 +278,7 @@ void declare_lightmaps(const SceneDesc& scene, std::vector<Approximation>& out) 
     const LightMapDesc& map = object.lightmap;
     if (!map.enabled) continue;
     const std::string size = map.luxel_size > 0.0f
-                                 ? "luxel_size = " + format_number(map.luxel_size)
+                                 ? "luxel_size = " + exact_decimal(map.luxel_size)
                                  : "resolution = " + std::to_string(map.resolution);
     out.push_back({lightmap_name(name),
                    size + ", samples = " + std::to_string(map.samples) + ", " +

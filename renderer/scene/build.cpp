@@ -268,7 +268,7 @@ class Builder {
       if (glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(float(kMaxCoordinate))))) continue;
       throw SceneError(desc.loc, what + "the displaced surface reaches " + format_vec3(p) +
                                      ", beyond the coordinate limit " +
-                                     format_number(kMaxCoordinate) + ": lower 'scale'");
+                                     exact_decimal(kMaxCoordinate) + ": lower 'scale'");
     }
     record_displaced(object, map, result, what);
     DisplacedShapes out{std::make_shared<const MeshShape>(object.name, shape->world_from_object(),
@@ -322,8 +322,8 @@ class Builder {
     std::vector<std::string> warnings;
     if (map.coarsen_to_fit && result.max_edge_pixels > map.max_edge_pixels) {
       const double met = std::round(double(result.max_edge_pixels) * 1000.0) / 1000.0;
-      warnings.push_back("the reference is refined to edges of at most " + format_number(met) +
-                         " pixels, not " + format_number(map.max_edge_pixels) +
+      warnings.push_back("the reference is refined to edges of at most " + exact_decimal(met) +
+                         " pixels, not " + exact_decimal(map.max_edge_pixels) +
                          ": finer would pass " + std::to_string(map.max_triangles) + " triangles");
     }
     if (result.folded_triangles > 0) {

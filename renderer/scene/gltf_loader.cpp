@@ -83,7 +83,7 @@ int component_count(int type) {
   }
 }
 
-const char* type_name(int type) {
+const char* accessor_type_name(int type) {
   switch (type) {
     case TINYGLTF_TYPE_SCALAR:
       return "SCALAR";
@@ -296,8 +296,8 @@ class GltfLoader {
     const std::string name = what + " (accessor " + std::to_string(accessor_index) + ")";
     if (accessor.sparse.isSparse) fail(name + ": sparse accessors are not supported");
     if (accessor.type != expected_type) {
-      fail(name + ": type is " + type_name(accessor.type) + ", expected " +
-           type_name(expected_type));
+      fail(name + ": type is " + accessor_type_name(accessor.type) + ", expected " +
+           accessor_type_name(expected_type));
     }
     const int size = component_size(accessor.componentType);
     if (size == 0) {

@@ -7,23 +7,16 @@
 
 namespace mapray {
 
-namespace {
-
-// Estimates saturate here (as memory_budget.cpp's), so that sums cannot wrap around.
-constexpr uint64_t kSaturated = uint64_t(1) << 62;
-
-}  // namespace
-
 MemoryLedger::MemoryLedger(uint64_t budget_bytes, uint64_t estimated_bytes,
                            std::string estimate_text)
     : budget_(budget_bytes),
-      total_(std::min(estimated_bytes, kSaturated)),
+      total_(std::min(estimated_bytes, kSaturatedBytes)),
       estimate_text_(std::move(estimate_text)) {}
 
 void MemoryLedger::charge(const FileLoc& loc, const std::string& what, uint64_t bytes,
                           const std::string& remedy) {
-  bytes = std::min(bytes, kSaturated);
-  const uint64_t total = std::min(total_ + bytes, kSaturated);
+  bytes = std::min(bytes, kSaturatedBytes);
+  const uint64_t total = std::min(total_ + bytes, kSaturatedBytes);
   if (budget_ > 0 && total > budget_) {
     std::string held = estimate_text_.empty() ? "" : "the estimate of " + estimate_text_;
     for (const Charge& c : charges_)

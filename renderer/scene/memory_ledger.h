@@ -14,6 +14,9 @@
 
 namespace mapray {
 
+// Byte estimates and charges stop here (2^62), so that sums of them cannot wrap around.
+inline constexpr uint64_t kSaturatedBytes = uint64_t(1) << 62;
+
 class MemoryLedger {
  public:
   struct Charge {

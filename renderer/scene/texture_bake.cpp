@@ -157,10 +157,10 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
     const double bytes = estimated_bytes(surfaces, texture);
     if (bytes > cap) {
       const double fit = s * std::sqrt(bytes / cap) * 1.05;
-      report_warning("texture '" + name + "': voxel_size \"auto\" would be " + format_number(s) +
-                     " (" + format_number(std::round(bytes / gib * 10.0) / 10.0) +
-                     " GiB); coarsened to " + format_number(fit) + " to fit " +
-                     format_number(cap / gib) + " GiB");
+      report_warning("texture '" + name + "': voxel_size \"auto\" would be " + exact_decimal(s) +
+                     " (" + exact_decimal(std::round(bytes / gib * 10.0) / 10.0) +
+                     " GiB); coarsened to " + exact_decimal(fit) + " to fit " +
+                     exact_decimal(cap / gib) + " GiB");
       s = fit;
     }
   }
@@ -168,21 +168,21 @@ GridFigures bake_texture(const std::string& name, const SolidBakeDesc& desc,
   texture.set_voxel_size(float(s));
   if (!(surfaces.farthest / s < 0.5 * double(VdbGrid::kMaxIndex))) {
     throw SceneError(
-        desc.loc, "texture '" + name + "': its surfaces reach " + format_number(surfaces.farthest) +
-                      " texture units from its origin, more voxels of " + format_number(s) +
+        desc.loc, "texture '" + name + "': its surfaces reach " + exact_decimal(surfaces.farthest) +
+                      " texture units from its origin, more voxels of " + exact_decimal(s) +
                       " than a grid can address (2^30 on each "
                       "axis); raise 'voxel_size' or move the texture's origin");
   }
   const double bytes = estimated_bytes(surfaces, texture);
   if (bytes > cap * 1.1) {
     throw SceneError(
-        desc.loc, "texture '" + name + "': a bake at voxel_size " + format_number(s) +
-                      " would hold about " + format_number(std::round(bytes / gib * 10.0) / 10.0) +
-                      " GiB for its surfaces' area " + format_number(surfaces.area) +
-                      ", more than " + format_number(cap / gib) + " GiB: raise 'voxel_size'");
+        desc.loc, "texture '" + name + "': a bake at voxel_size " + exact_decimal(s) +
+                      " would hold about " + exact_decimal(std::round(bytes / gib * 10.0) / 10.0) +
+                      " GiB for its surfaces' area " + exact_decimal(surfaces.area) +
+                      ", more than " + exact_decimal(cap / gib) + " GiB: raise 'voxel_size'");
   }
   if (ledger) {
-    ledger->charge(desc.loc, "the bake of texture '" + name + "' at voxel_size " + format_number(s),
+    ledger->charge(desc.loc, "the bake of texture '" + name + "' at voxel_size " + exact_decimal(s),
                    static_cast<uint64_t>(bytes), "raise its 'voxel_size'");
   }
   std::vector<glm::vec3> points;

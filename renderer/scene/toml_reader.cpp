@@ -31,15 +31,15 @@ std::string Range::str() const {
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
   if (min_magnitude > 0 && has_lo && has_hi && lo == -hi) {
-    return "in [" + format_number(lo) + ", " + format_number(-min_magnitude) + "] or [" +
-           format_number(min_magnitude) + ", " + format_number(hi) + "]";
+    return "in [" + exact_decimal(lo) + ", " + exact_decimal(-min_magnitude) + "] or [" +
+           exact_decimal(min_magnitude) + ", " + exact_decimal(hi) + "]";
   }
   if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + exact_decimal(lo) + ", " +
+           exact_decimal(hi) + (hi_open ? ")" : "]");
   }
-  if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
+  if (has_lo) return (lo_open ? "> " : ">= ") + exact_decimal(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + exact_decimal(hi);
   return nonzero ? "nonzero" : "a number";
 }
 
@@ -122,7 +122,7 @@ std::string type_name(const toml::node& node) {
   return "nothing";
 }
 
-std::string format_number(double x) {
+std::string exact_decimal(double x) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
   return std::string(buffer, result.ptr);
@@ -192,14 +192,14 @@ double TableReader::as_number(const toml::node& node, std::string_view what, Ran
     fail(node, "expected a number for " + std::string(what) + ", got " + type_name(node));
   }
   if (!std::isfinite(x)) {
-    fail(node, "value must be finite for " + std::string(what) + ", got " + format_number(x));
+    fail(node, "value must be finite for " + std::string(what) + ", got " + exact_decimal(x));
   }
   // Values are stored as float: a finite double beyond float range is no better than inf.
   if (std::abs(x) > std::numeric_limits<float>::max()) {
-    fail(node, "value is too large for " + std::string(what) + ", got " + format_number(x));
+    fail(node, "value is too large for " + std::string(what) + ", got " + exact_decimal(x));
   }
   if (!range.contains(x)) {
-    fail(node, std::string(what) + " must be " + range.str() + ", got " + format_number(x));
+    fail(node, std::string(what) + " must be " + range.str() + ", got " + exact_decimal(x));
   }
   return x;
 }

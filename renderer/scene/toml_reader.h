@@ -75,7 +75,7 @@ std::string join(const std::vector<std::string>& items, std::string_view separat
 // "string", "integer", "float", "array", ...
 std::string type_name(const toml::node& node);
 // Shortest decimal that reads back as `x` (for messages).
-std::string format_number(double x);
+std::string exact_decimal(double x);
 
 class TableReader {
  public:

@@ -100,8 +100,8 @@ void check_scaled_length(TableReader& r, std::string_view key, int index, float 
     if (node && node->is_array()) node = node->as_array()->get(static_cast<size_t>(index));
   }
   const std::string message = what + " " + format_float(length) + " times the transform's scale " +
-                              format_float(scale) + " is " + format_number(scaled) +
-                              "; the scaled length must be <= " + format_number(kMaxCoordinate);
+                              format_float(scale) + " is " + exact_decimal(scaled) +
+                              "; the scaled length must be <= " + exact_decimal(kMaxCoordinate);
   if (node) r.fail(*node, message);
   r.fail(r.loc(), message);
 }

@@ -5,16 +5,11 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/core/math_constants.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
 
 namespace mapray {
-
-namespace {
-
-constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
-
-}  // namespace
 
 std::shared_ptr<const ShapeDesc> CylinderDesc::read(ShapeReading& reading) {
   auto desc = std::make_shared<CylinderDesc>();

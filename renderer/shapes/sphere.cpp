@@ -5,6 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/core/math_constants.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/mesh_shape.h"
@@ -13,8 +14,6 @@ namespace mapray {
 
 namespace {
 
-constexpr float kInvPi = glm::one_over_pi<float>();
-constexpr float kInvTwoPi = 0.5f * glm::one_over_pi<float>();
 // Level 9 is 5.2 M triangles, the most a benchmark of growth needs.
 constexpr int kMaxTessellation = 9;
 
