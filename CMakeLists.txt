@@ -109,7 +109,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PR
 
 mapray_library(mapray_renderer renderer/commands/*.cpp renderer/integrator/*.cpp
                 renderer/analysis/*.cpp renderer/report/*.cpp renderer/scene/*.cpp
-                renderer/shapes/*.cpp renderer/lights/*.cpp
+                renderer/shapes/*.cpp renderer/textures/*.cpp renderer/lights/*.cpp
                 renderer/materials/*.cpp renderer/parts/*.cpp
                 renderer/cluster/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows

@@ -9,6 +9,7 @@
 #include "renderer/commands/render.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
+#include "renderer/scene/scene_desc.h"
 
 namespace mapray::test {
 
@@ -32,6 +33,13 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
 
 // A file's whole text ("" when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
+
+// Texture `name` of `scene` as its type's record (renderer/textures/); std::bad_cast when it is
+// of another type.
+template <typename Desc>
+const Desc& texture_as(const SceneDesc& scene, const std::string& name) {
+  return dynamic_cast<const Desc&>(*scene.textures.at(name));
+}
 
 // Runs a shell command; returns its exit code (or -1 if it did not exit normally).
 int run_command(const std::string& command);

@@ -24,7 +24,7 @@ void write_grid(const BuiltScene& built, const SceneDesc& scene, const std::stri
     return;
   }
   const VdbGrid& grid = *found->second->grid();
-  const SolidBakeDesc& bake = *scene.textures.at(name).bake;
+  const SolidBakeDesc& bake = *scene.textures.at(name)->bake();
   const std::string path = (std::filesystem::path(out_dir) / (name + ".vdb")).string();
   grid.write(path, name,
              {{"mapray.scene", scene_path},
@@ -62,7 +62,7 @@ BakeResult run_bake(const std::string& scene_path, const std::vector<Override>& 
   const SceneDesc scene = load_scene(scene_path, overrides);
   std::vector<std::string> grids, envmaps;
   for (const auto& [name, texture] : scene.textures)
-    if (texture.bake) grids.push_back(name);
+    if (texture->bake()) grids.push_back(name);
   for (const auto& [name, map] : scene.envmaps)
     if (map.file.empty()) envmaps.push_back(name);
   if (grids.empty() && envmaps.empty()) {

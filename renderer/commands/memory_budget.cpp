@@ -15,7 +15,6 @@
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
-#include "textures/solid/vdb_grid.h"
 
 namespace mapray {
 
@@ -51,21 +50,17 @@ uint64_t film_bytes(const SceneDesc& scene) {
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
 }
 
-// The textures read from files (images and .vdb grids) that the scene's objects use as an
-// albedo, a bump or a displacement height (only those are loaded).
-std::set<std::string> used_file_textures(const SceneDesc& scene) {
+// The textures the scene's objects use as an albedo, a bump or a displacement height, and
+// those that a used texgen feeds (only those are made).
+std::set<std::string> used_textures(const SceneDesc& scene) {
   std::set<std::string> used;
-  auto note = [&](const std::string& texture) {
-    const auto found = scene.textures.find(texture);
+  auto note = [&](const std::string& name) {
+    const auto found = scene.textures.find(name);
     if (found == scene.textures.end()) return;
-    const TextureType type = found->second.type;
-    if (type == TextureType::kImage || type == TextureType::kVdb) used.insert(texture);
+    used.insert(name);
     // A texgen reads the texture it feeds (never another texgen).
-    if (type == TextureType::kTexgen) {
-      const auto fed = scene.textures.find(found->second.texgen.texture);
-      if (fed != scene.textures.end() && fed->second.type == TextureType::kImage)
-        used.insert(fed->first);
-    }
+    if (const std::string fed = found->second->fed_texture(); scene.textures.count(fed))
+      used.insert(fed);
   };
   for (const auto& [name, object] : scene.objects) {
     note(object.displacement.texture);
@@ -100,27 +95,6 @@ uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
   const double pyramid = map.filter == EnvironmentMap::Filter::kTrilinear ? kPyramidFactor : 1.0;
   const double bytes = texels * 3.0 * sizeof(float) * pyramid + film_bytes;
   return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
-}
-
-uint64_t texture_bytes(const TextureDesc& texture) {
-  if (texture.type == TextureType::kVdb) {
-    try {
-      return VdbGrid::file_grid_bytes(texture.file, texture.vdb_grid);
-    } catch (const VdbFileError& e) {
-      throw SceneError(e.about_grid ? texture.vdb_grid_loc : texture.file_loc,
-                       std::string("texture '") + texture.name + "': " + e.what());
-    }
-  }
-  try {
-    const ImageHeader header = read_image_header(texture.file);
-    const double bytes = double(header.width) * double(header.height) * double(header.channels) *
-                         sizeof(float) * kPyramidFactor;
-    // A hostile header can claim more than 64 bits count; it is refused either way.
-    return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
-  } catch (const IoError& e) {
-    throw SceneError(texture.file_loc,
-                     "cannot read texture '" + texture.file + "': " + e.message());
-  }
 }
 
 // The limit of the process's control group (cgroup v2), or 0 when there is none.
@@ -184,9 +158,11 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   auto held = [&](uint64_t bytes) {
     held_during_capture = std::min(held_during_capture + bytes, uint64_t(kSaturated));
   };
-  for (const std::string& name : used_file_textures(scene)) {
-    estimate.items.push_back({"texture '" + name + "'", texture_bytes(scene.textures.at(name))});
-    held(estimate.items.back().bytes);
+  for (const std::string& name : used_textures(scene)) {  // what each reads from files
+    const std::optional<uint64_t> bytes = scene.textures.at(name)->file_bytes();
+    if (!bytes) continue;
+    estimate.items.push_back({"texture '" + name + "'", *bytes});
+    held(*bytes);
   }
   std::vector<MemoryItem> captures;
   for (const auto& [name, map] : scene.envmaps) {

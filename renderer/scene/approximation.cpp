@@ -10,11 +10,6 @@ namespace mapray {
 
 namespace {
 
-template <typename T>
-std::string setting(const char* key, const NamedValues<T>& names, T value) {
-  return std::string(key) + " = \"" + std::string(name_of(names, value)) + "\"";
-}
-
 // A light's shadow method: exact rays are the reference.
 void declare_shadows(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, light] : scene.lights) {
@@ -50,81 +45,16 @@ std::set<std::string> used_textures(const SceneDesc& scene) {
     if (!material->second.bump.texture.empty()) used.insert(material->second.bump.texture);
   }
   for (const auto& [name, texture] : scene.textures)  // what a used texgen feeds is used
-    if (texture.type == TextureType::kTexgen && used.count(name))
-      used.insert(texture.texgen.texture);
+    if (used.count(name) && !texture->fed_texture().empty()) used.insert(texture->fed_texture());
   return used;
 }
 
-// A texture whose `filter` key is the approximation: `field` of its TextureDesc, whose
-// reference is `reference`.
-template <typename Filter>
-Approximation texture_filter(const std::string& name, const TextureDesc& texture, bool in_use,
-                             Filter TextureDesc::*field, const NamedValues<Filter>& names,
-                             Filter reference) {
-  return {texture_name(name),
-          setting("filter", names, texture.*field),
-          setting("filter", names, reference),
-          texture.*field == reference,
-          in_use,
-          false,
-          [name, field, reference](SceneDesc& s) { s.textures.at(name).*field = reference; }};
-}
-
-// A solid texture's filter, or its bake: the reference is the exact function, every octave
-// at every lookup.
-Approximation solid_texture(const std::string& name, const TextureDesc& texture, bool in_use) {
-  using Solid = ProceduralSolidTexture;
-  Approximation a = texture_filter(name, texture, in_use, &TextureDesc::solid_filter,
-                                   Solid::filter_names(), Solid::kReferenceFilter);
-  a.has_grid = true;
-  if (!texture.bake) return a;
-  const float voxel = texture.bake->voxel_size;
-  a.setting = "bake = { voxel_size = " + (voxel > 0.0f ? exact_decimal(voxel) : "\"auto\"") +
-              ", sampling = \"" +
-              std::string(name_of(grid_sampling_names(), texture.bake->sampling)) + "\" }";
-  a.is_reference = false;
-  a.swap_for_reference = [name](SceneDesc& s) {
-    TextureDesc& t = s.textures.at(name);
-    t.bake.reset();
-    t.solid_filter = Solid::kReferenceFilter;
-  };
-  return a;
-}
-
-// A texture's filter: level 0 (images), the exact board (checkerboards), the exact height or
-// the point-sampled ramp and lines (distances), supersampled by the reference's pixel samples.
-// Constants and texgen's linear coordinates are exact (what a texgen feeds has its own).
+// Each texture's own (renderer/textures/): a filter against its reference filter, supersampled
+// by the reference's pixel samples, or a bake against the exact function.
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
   const std::set<std::string> used = used_textures(scene);
-  for (const auto& [name, texture] : scene.textures) {
-    const bool in_use = used.count(name) > 0;
-    if (texture.type == TextureType::kImage) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::image_filter,
-                                   image_filter_names(), kReferenceImageFilter));
-    } else if (texture.type == TextureType::kCheckerboard) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::checker_filter,
-                                   CheckerboardTexture::filter_names(),
-                                   CheckerboardTexture::kReferenceFilter));
-    } else if (texture.type == TextureType::kSine) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::sine_filter,
-                                   SineTexture::filter_names(), SineTexture::kReferenceFilter));
-    } else if (texture.type == TextureType::kBumpGrid) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::grid_filter,
-                                   BumpGridTexture::filter_names(),
-                                   BumpGridTexture::kReferenceFilter));
-    } else if (texture.type == TextureType::kSolid) {
-      out.push_back(solid_texture(name, texture, in_use));
-    } else if (texture.type == TextureType::kDistance) {
-      out.push_back(texture_filter(name, texture, in_use, &TextureDesc::distance_filter,
-                                   DistanceTexture::filter_names(),
-                                   DistanceTexture::kReferenceFilter));
-    } else if (texture.type == TextureType::kVdb) {  // data, its own reference: its figures
-      const std::string setting = "grid = \"" + texture.vdb_grid + "\"";
-      Approximation a{texture_name(name), setting, setting, true, in_use, false, [](SceneDesc&) {}};
-      a.has_grid = true;
-      out.push_back(a);
-    }
-  }
+  for (const auto& [name, texture] : scene.textures)
+    texture->declare_approximation(used.count(name) > 0, out);
 }
 
 // A glTF mesh's own base-colour textures (a scene material replaces them: not in use then).

@@ -42,6 +42,12 @@ struct Approximation {
   }
 };
 
+// `key = "name"`: a setting as the scene writes it, for Approximation::setting and reference.
+template <typename T>
+std::string setting(const char* key, const NamedValues<T>& names, T value) {
+  return std::string(key) + " = \"" + std::string(name_of(names, value)) + "\"";
+}
+
 // In a stable order: lights (shadows, then projectors' slides), textures, environment maps,
 // materials' bumps, then objects, each by name.
 std::vector<Approximation> approximations(const SceneDesc& scene);

@@ -16,7 +16,6 @@
 #include "renderer/scene/environment_capture.h"
 #include "renderer/scene/lightmap_build.h"
 #include "renderer/scene/texture_bake.h"
-#include "renderer/scene/texture_factory.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"
@@ -99,7 +98,7 @@ class Builder {
     TextureContext context;
     context.named = [this](const std::string& fed) { return texture(fed); };
     context.eye_from_world = eye_from_world_;
-    std::shared_ptr<Texture> texture = make_texture(desc_.textures.at(name), context);
+    std::shared_ptr<Texture> texture = desc_.textures.at(name)->make(context);
     StructureStats& stats = out_.structures["texture." + name];
     stats.memory_bytes = texture->memory_bytes();
     stats.build_s = seconds_since(start);
@@ -113,7 +112,7 @@ class Builder {
     }
     if (auto baked = std::dynamic_pointer_cast<BakedSolidTexture>(texture)) baked_[name] = baked;
     if (auto distance = std::dynamic_pointer_cast<DistanceTexture>(texture);
-        distance && desc_.textures.at(name).distance.from == DistanceTexture::From::kObject)
+        distance && !desc_.textures.at(name)->measured_object().empty())
       distances_[name] = distance;
     return texture;
   }
@@ -138,8 +137,8 @@ class Builder {
     const auto start = std::chrono::steady_clock::now();
     std::vector<const Shape*> users;
     for (const auto& shape : baked_users_[name]) users.push_back(shape.get());
-    const GridFigures grid =
-        bake_texture(name, *desc_.textures.at(name).bake, users, *out_.camera, texture, ledger_);
+    const SolidBakeDesc& desc = *desc_.textures.at(name)->bake();
+    const GridFigures grid = bake_texture(name, desc, users, *out_.camera, texture, ledger_);
     Figures& figures = out_.figures[texture_name(name)];
     figures.build_s += seconds_since(start);
     figures.memory_bytes = texture.memory_bytes();
@@ -396,8 +395,9 @@ class Builder {
   // triangles and Embree's copy and BVH.
   void measure_from_object(const std::string& name, DistanceTexture& texture) {
     const auto start = std::chrono::steady_clock::now();
-    const TextureDesc& desc = desc_.textures.at(name);
-    const auto& shapes = object_shapes_[desc.distance_object];
+    FileLoc object_loc;
+    const std::string object = desc_.textures.at(name)->measured_object(&object_loc);
+    const auto& shapes = object_shapes_[object];
     if (shapes.size() == 1) {
       if (const auto* sphere = dynamic_cast<const SphereShape*>(shapes[0].get())) {
         texture.set_object(std::make_shared<SphereSurface>(sphere->center(), sphere->radius()));
@@ -408,7 +408,7 @@ class Builder {
     auto mesh = std::make_shared<TriangleMesh>();
     for (const auto& shape : shapes) {
       if (!std::isfinite(shape->tessellation_error())) {
-        report_warning("texture '" + name + "': object '" + desc.distance_object +
+        report_warning("texture '" + name + "': object '" + object +
                        "' is measured from its control cage, not its limit surface");
       }
       const std::shared_ptr<const TriangleMesh> part = shape->triangles();
@@ -417,8 +417,8 @@ class Builder {
       for (const glm::uvec3& t : part->triangles) mesh->triangles.push_back(t + base);
     }
     if (mesh->triangles.empty()) {
-      throw SceneError(desc.distance_object_loc, "texture '" + name + "': object '" +
-                                                     desc.distance_object + "' has no surface");
+      throw SceneError(object_loc,
+                       "texture '" + name + "': object '" + object + "' has no surface");
     }
     const int64_t embree_before = out_.device->allocated_bytes();
     texture.set_object(std::make_shared<ClosestPoint>(*out_.device, std::move(mesh)));

@@ -13,6 +13,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/subdivision.h"
 #include "renderer/shapes/shape_desc.h"
+#include "renderer/textures/texture_desc.h"
 #include "shadows/shadow_settings.h"
 #include "textures/bump.h"
 #include "textures/bump_grid_texture.h"
@@ -65,84 +66,6 @@ struct CameraDesc {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_deg = 45.0f;  // vertical, perspective only
   float height = 2.0f;    // view height in world units, orthographic only
-  FileLoc loc;
-};
-
-// kSolid: a procedural solid texture, its pattern (fbm, turbulence, marble, wood) in `solid`.
-// kVdb: a float grid read from a .vdb file (textures/solid/vdb_texture.h).
-// kTexgen: linear coordinates feeding another texture (textures/linear/texgen_texture.h).
-// kDistance: a ramp and contour lines over a distance (textures/linear/distance_texture.h).
-// kRamp: colours along u (textures/ramp_texture.h), in `ramp_colors`, `wrap` and `uv_scale`.
-enum class TextureType {
-  kImage,
-  kCheckerboard,
-  kConstant,
-  kSine,
-  kBumpGrid,
-  kSolid,
-  kVdb,
-  kTexgen,
-  kDistance,
-  kRamp
-};
-
-// A texgen texture's keys: the texture it feeds (image, checkerboard, constant or ramp), its space
-// and its two planes.
-struct TexgenDesc {
-  std::string texture;
-  FileLoc texture_loc;
-  TexgenTexture::Space space = TexgenTexture::Space::kObject;
-  glm::vec4 plane_s{1.0f, 0.0f, 0.0f, 0.0f};
-  glm::vec4 plane_t{0.0f, 1.0f, 0.0f, 0.0f};
-};
-
-// A solid texture stored in a narrow-band grid (textures/solid/baked_solid.h).
-struct SolidBakeDesc {
-  float voxel_size = 0.0f;  // in the texture's own units; 0: "auto", from the camera
-  BakedSolidTexture::Sampling sampling = BakedSolidTexture::Sampling::kTrilinear;
-  FileLoc loc;
-};
-
-struct TextureDesc {
-  std::string name;
-  TextureType type = TextureType::kConstant;
-  // image
-  std::string file;  // resolved against the scene file's folder
-  FileLoc file_loc;  // where `file` was written: missing/unreadable files point here
-  ColorSpace colorspace = ColorSpace::kAuto;  // auto: sRGB for 8-bit formats, linear for float
-  WrapMode wrap = WrapMode::kRepeat;
-  // image_filter_names() (texture_filter.h) and CheckerboardTexture::filter_names() list them.
-  TextureFilter image_filter = TextureFilter::kTrilinear;
-  CheckerboardTexture::Filter checker_filter = CheckerboardTexture::Filter::kBox;
-  float max_anisotropy = 8.0f;  // image, ewa: longest/shortest footprint axis kept
-  float lod_bias = 0.0f;        // image, mip-mapped filters: added to the selected level
-  // checkerboard
-  glm::vec3 color_a{0.9f};
-  glm::vec3 color_b{0.1f};
-  // constant
-  glm::vec3 value{0.5f};
-  // sine (a height field)
-  SineTexture::Wave wave;
-  SineTexture::Filter sine_filter = SineTexture::Filter::kBox;
-  // bump_grid (a height field)
-  BumpGridTexture::Grid grid;
-  BumpGridTexture::Filter grid_filter = BumpGridTexture::Filter::kBox;
-  // solid (procedural, in 3D: no uv)
-  ProceduralSolidTexture::Params solid;
-  ProceduralSolidTexture::Filter solid_filter = ProceduralSolidTexture::Filter::kClamp;
-  std::optional<SolidBakeDesc> bake;  // none: evaluated at every lookup
-  // vdb (with `file`, and solid.placement and solid.colors)
-  std::string vdb_grid;
-  FileLoc vdb_grid_loc;
-  VdbGrid::Sampling vdb_sampling = VdbGrid::Sampling::kTrilinear;
-  TexgenDesc texgen;
-  std::vector<glm::vec3> ramp_colors;
-  DistanceTexture::Params distance;
-  std::string distance_object;  // From::kObject: the object's name
-  FileLoc distance_object_loc;
-  DistanceTexture::Filter distance_filter = DistanceTexture::Filter::kBox;
-  // all but solid: uv scale (tiling)
-  glm::vec2 uv_scale{1.0f};
   FileLoc loc;
 };
 
@@ -303,7 +226,7 @@ struct SceneDesc {
   std::string description_digest;
   RenderDesc render;
   CameraDesc camera;
-  std::map<std::string, TextureDesc> textures;
+  TextureTable textures;  // renderer/textures/texture_desc.h
   std::map<std::string, MaterialDesc> materials;
   std::map<std::string, EnvmapDesc> envmaps;
   EnvironmentDesc environment;

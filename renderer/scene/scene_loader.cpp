@@ -4,8 +4,9 @@
 // (overrides.h), and only then is anything validated, so an override is checked exactly like
 // the line it replaces. Every table is read through a TableReader, which makes each key nobody
 // asked for an error. This file reads the sections and the camera, render and transform
-// tables; each other table's reader sits beside the type it configures (texture_reader.h,
-// materials/material_reader.h, lights/light_reader.h, and each shape type's file).
+// tables; each other table's reader sits beside the type it configures (each texture type's
+// file in textures/, materials/material_reader.h, lights/light_reader.h, and each shape type's
+// file).
 #include "renderer/scene/scene_loader.h"
 
 #include <algorithm>
@@ -28,7 +29,6 @@
 #include "renderer/parts/digest.h"
 #include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/lightmap_reader.h"
-#include "renderer/scene/texture_reader.h"
 #include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
@@ -41,50 +41,20 @@ namespace {
 void check_distance_objects(const SceneDesc& scene) {
   std::vector<std::string> names;
   for (const auto& [name, object] : scene.objects) names.push_back(name);
-  auto from_object = [&](const std::string& texture) {
-    const auto found = scene.textures.find(texture);
-    return found != scene.textures.end() && found->second.type == TextureType::kDistance &&
-           found->second.distance.from == DistanceTexture::From::kObject;
-  };
   for (const auto& [name, object] : scene.objects) {
-    if (from_object(object.displacement.texture)) {
+    const auto height = scene.textures.find(object.displacement.texture);
+    if (height != scene.textures.end() && !height->second->measured_object().empty()) {
       throw SceneError(object.displacement.loc,
                        "texture '" + object.displacement.texture +
                            "' measures a distance from an object; it cannot displace one");
     }
   }
   for (const auto& [name, texture] : scene.textures) {
-    if (texture.type != TextureType::kDistance ||
-        texture.distance.from != DistanceTexture::From::kObject)
-      continue;
-    if (!scene.objects.count(texture.distance_object)) {
-      throw SceneError(texture.distance_object_loc,
-                       "no object named '" + texture.distance_object + "' in [objects]" +
-                           did_you_mean(texture.distance_object, names));
-    }
-  }
-}
-
-// Every texgen texture feeds a uv texture of the scene (an image, checkerboard, constant or ramp):
-// not itself, another texgen or a 3D one.
-void check_texgen_references(const std::map<std::string, TextureDesc>& textures) {
-  std::vector<std::string> names;
-  for (const auto& [name, texture] : textures) names.push_back(name);
-  for (const auto& [name, texture] : textures) {
-    if (texture.type != TextureType::kTexgen) continue;
-    const std::string& fed = texture.texgen.texture;
-    const auto found = textures.find(fed);
-    if (found == textures.end()) {
-      throw SceneError(texture.texgen.texture_loc,
-                       "no texture named '" + fed + "' in [textures]" + did_you_mean(fed, names));
-    }
-    const TextureType type = found->second.type;
-    if (type != TextureType::kImage && type != TextureType::kCheckerboard &&
-        type != TextureType::kConstant && type != TextureType::kRamp) {
-      throw SceneError(texture.texgen.texture_loc,
-                       "texture '" + fed +
-                           "' is not a uv texture; a texgen feeds an image, checkerboard, "
-                           "constant or ramp texture");
+    FileLoc where;
+    const std::string measured = texture->measured_object(&where);
+    if (!measured.empty() && !scene.objects.count(measured)) {
+      throw SceneError(where, "no object named '" + measured + "' in [objects]" +
+                                  did_you_mean(measured, names));
     }
   }
 }
@@ -186,11 +156,9 @@ SceneDesc SceneReader::read() {
   scene_.render = read_render(root.table("render"));
   scene_.camera = read_camera(root.table("camera"));
   for_each_entry(root, "textures", "texture", [&](const std::string& name, TableReader& table) {
-    TextureDesc texture = read_texture(table, scene_.dir);
-    texture.name = name;
-    scene_.textures.emplace(name, std::move(texture));
+    scene_.textures.emplace(name, read_texture(table, name, scene_.dir));
   });
-  check_texgen_references(scene_.textures);
+  for (const auto& [name, texture] : scene_.textures) texture->check_textures(scene_.textures);
   for_each_entry(root, "envmaps", "environment map",
                  [&](const std::string& name, TableReader& table) {
                    EnvmapDesc map = read_envmap(table, scene_.dir);
@@ -205,12 +173,11 @@ SceneDesc SceneReader::read() {
     material.name = name;
     // A height field goes negative: it is no colour.
     const std::string& albedo = material.albedo.texture;
-    const TextureType type =
-        albedo.empty() ? TextureType::kConstant : scene_.textures.at(albedo).type;
-    if (type == TextureType::kSine || type == TextureType::kBumpGrid) {
+    const std::string_view height =
+        albedo.empty() ? std::string_view() : scene_.textures.at(albedo)->height_field();
+    if (!height.empty()) {
       throw SceneError(material.albedo.loc,
-                       "texture '" + albedo + "' is a " +
-                           (type == TextureType::kSine ? "sine" : "bump grid") +
+                       "texture '" + albedo + "' is a " + std::string(height) +
                            " height field (values in amplitude's units), not a colour for "
                            "'albedo'; use it as a bump or displacement height");
     }

@@ -31,6 +31,7 @@
 #include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/textures/procedural_solid.h"
 #include "tests/fuzz/asset_mutator.h"
 #include "tests/fuzz/bad_pixel.h"
 #include "tests/fuzz/command_inputs.h"
@@ -131,8 +132,11 @@ void make_small(SceneDesc& scene) {
   // A bake as fine as its scene asks can take a minute on a large plane: coarsened, it still
   // runs every step.
   for (auto& [name, texture] : scene.textures) {
-    if (texture.bake && texture.bake->voxel_size > 0.0f)
-      texture.bake->voxel_size = std::max(texture.bake->voxel_size, 0.1f);
+    const auto* solid = dynamic_cast<const ProceduralSolidTextureDesc*>(texture.get());
+    if (!solid || !solid->grid_bake || !(solid->grid_bake->voxel_size > 0.0f)) continue;
+    auto coarse = std::make_shared<ProceduralSolidTextureDesc>(*solid);
+    coarse->grid_bake->voxel_size = std::max(coarse->grid_bake->voxel_size, 0.1f);
+    texture = coarse;
   }
   for (auto& [name, map] : scene.envmaps) {
     map.resolution = std::min(map.resolution, 16);

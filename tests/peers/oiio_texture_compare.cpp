@@ -31,6 +31,7 @@
 #include "renderer/integrator/integrator.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/textures/image.h"
 #include "textures/image_texture.h"
 
 namespace mapray {
@@ -128,7 +129,8 @@ int run(int argc, char** argv) {
   const SceneDesc desc = load_scene(scene_path);
   // The texture of the first object's material (checker-plane has one object, the ground).
   const ObjectDesc& ground = desc.objects.begin()->second;
-  const TextureDesc& texture = desc.textures.at(desc.materials.at(ground.material).albedo.texture);
+  const auto& texture = dynamic_cast<const ImageTextureDesc&>(
+      *desc.textures.at(desc.materials.at(ground.material).albedo.texture));
   const Image image = linear_image(texture.file);
   const std::vector<Footprint> fps = scene_footprints(desc, ground.name, texture.uv_scale);
 

@@ -11,6 +11,7 @@
 #include "renderer/core/warnings.h"
 #include "renderer/commands/render.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/textures/image.h"
 #include "tests/test_util.h"
 
 namespace mapray {
@@ -96,7 +97,7 @@ TEST(FiniteImage, HugeUvScaleInTheCommittedScenes) {
         std::vector<Override> overrides = {{"render.resolution", "[32, 24]"},
                                            {"render.spp", "2"},
                                            {"textures." + texture + ".uv_scale", "[3e38, 3e38]"}};
-        if (desc.type == TextureType::kImage)
+        if (dynamic_cast<const ImageTextureDesc*>(desc.get()))
           overrides.push_back({"textures." + texture + ".filter", filter});
         RenderOptions options;
         options.threads = 2;

@@ -19,6 +19,9 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/scene_desc.h"
+#include "renderer/textures/checkerboard.h"
+#include "renderer/textures/constant.h"
+#include "renderer/textures/image.h"
 #include "tests/test_util.h"
 
 namespace mapray {
@@ -186,25 +189,26 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   EXPECT_FLOAT_EQ(scene.camera.fov_deg, 50.0f);  // an integer where a float is expected
 
   ASSERT_EQ(scene.textures.size(), 3u);
-  const TextureDesc& bricks = scene.textures.at("bricks");
+  EXPECT_NE(dynamic_cast<const ImageTextureDesc*>(scene.textures.at("bricks").get()), nullptr);
+  const auto& bricks = test::texture_as<ImageTextureDesc>(scene, "bricks");
   EXPECT_EQ(bricks.name, "bricks");
-  EXPECT_EQ(bricks.type, TextureType::kImage);
   EXPECT_EQ(bricks.file, (dir_.path() / "assets" / "bricks.png").string());
   EXPECT_EQ(bricks.file_loc.file, scene_path_);
   EXPECT_EQ(bricks.file_loc.line, 20);
   EXPECT_EQ(bricks.file_loc.column, 8);
   EXPECT_EQ(bricks.colorspace, ColorSpace::kSrgb);
   EXPECT_EQ(bricks.wrap, WrapMode::kMirror);
-  EXPECT_EQ(bricks.image_filter, TextureFilter::kBilinear);
+  EXPECT_EQ(bricks.filter, TextureFilter::kBilinear);
   EXPECT_FLOAT_EQ(bricks.uv_scale.x, 4.0f);
   EXPECT_FLOAT_EQ(bricks.uv_scale.y, 2.0f);
-  const TextureDesc& checker = scene.textures.at("checker");
-  EXPECT_EQ(checker.type, TextureType::kCheckerboard);
+  EXPECT_NE(dynamic_cast<const CheckerboardTextureDesc*>(scene.textures.at("checker").get()),
+            nullptr);
+  const auto& checker = test::texture_as<CheckerboardTextureDesc>(scene, "checker");
   expect_vec3(checker.color_a, {1, 1, 1});
   expect_vec3(checker.color_b, {0, 0, 0.5f});
   EXPECT_FLOAT_EQ(checker.uv_scale.x, 1.0f);
-  const TextureDesc& grey = scene.textures.at("grey");
-  EXPECT_EQ(grey.type, TextureType::kConstant);
+  EXPECT_NE(dynamic_cast<const ConstantTextureDesc*>(scene.textures.at("grey").get()), nullptr);
+  const auto& grey = test::texture_as<ConstantTextureDesc>(scene, "grey");
   expect_vec3(grey.value, glm::vec3(0.25f));
 
   ASSERT_EQ(scene.materials.size(), 3u);
@@ -484,18 +488,20 @@ TEST(Overrides, TextureFilterKeysAreValidated) {
                             "[textures.photo]\ntype = \"image\"\nfile = \"" +
                             image + "\"\n";
   const SceneDesc defaults = load_scene_from_string(scene, "f.toml");
-  EXPECT_EQ(defaults.textures.at("photo").image_filter, TextureFilter::kTrilinear);
-  EXPECT_EQ(defaults.textures.at("board").checker_filter, CheckerboardTexture::Filter::kBox);
-  EXPECT_EQ(defaults.textures.at("photo").max_anisotropy, 8.0f);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(defaults, "photo").filter,
+            TextureFilter::kTrilinear);
+  EXPECT_EQ(test::texture_as<CheckerboardTextureDesc>(defaults, "board").filter,
+            CheckerboardTexture::Filter::kBox);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(defaults, "photo").max_anisotropy, 8.0f);
   EXPECT_EQ(defaults.render.lod, LodMethod::kDifferentials);
   const SceneDesc set = load_scene_from_string(scene, "f.toml",
                                                {{"textures.photo.filter", "ewa"},
                                                 {"textures.photo.max_anisotropy", "16"},
                                                 {"textures.photo.lod_bias", "-0.5"},
                                                 {"render.lod", "cones"}});
-  EXPECT_EQ(set.textures.at("photo").image_filter, TextureFilter::kEwa);
-  EXPECT_EQ(set.textures.at("photo").max_anisotropy, 16.0f);
-  EXPECT_EQ(set.textures.at("photo").lod_bias, -0.5f);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(set, "photo").filter, TextureFilter::kEwa);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(set, "photo").max_anisotropy, 16.0f);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(set, "photo").lod_bias, -0.5f);
   EXPECT_EQ(set.render.lod, LodMethod::kCones);
 
   const std::pair<Override, const char*> bad[] = {
@@ -550,9 +556,10 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
       ShadowMethod::kMap;  // an approximation, once shadow maps exist
   const SceneDesc reference = to_reference(scene);
   EXPECT_EQ(reference.lights.at("a").shadow.method, ShadowMethod::kRay);
-  EXPECT_EQ(reference.textures.at("photo").image_filter,
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(reference, "photo").filter,
             TextureFilter::kBilinear);  // level 0, supersampled
-  EXPECT_EQ(reference.textures.at("board").checker_filter, CheckerboardTexture::Filter::kPoint);
+  EXPECT_EQ(test::texture_as<CheckerboardTextureDesc>(reference, "board").filter,
+            CheckerboardTexture::Filter::kPoint);
   // Constants have no filter: nothing to swap.
   for (const Approximation& approximation : approximations(scene))
     EXPECT_NE(approximation.name, "textures.t");
@@ -560,7 +567,7 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
   EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
   // Pure: the input is untouched.
   EXPECT_EQ(scene.lights.at("a").shadow.method, ShadowMethod::kMap);
-  EXPECT_EQ(scene.textures.at("photo").image_filter, TextureFilter::kEwa);
+  EXPECT_EQ(test::texture_as<ImageTextureDesc>(scene, "photo").filter, TextureFilter::kEwa);
   EXPECT_EQ(scene.render.spp, 4);
 
   // With no reference spp named, an approximating scene gets a supersampled reference...

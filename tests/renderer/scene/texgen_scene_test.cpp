@@ -10,6 +10,7 @@
 #include "renderer/commands/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/textures/distance.h"
 #include "tests/test_util.h"
 
 namespace mapray {
@@ -54,8 +55,10 @@ TEST(TexgenScene, ADistanceTextureIsAnApproximationAndATexgensImageIsInUse) {
   const SceneDesc contours =
       load_scene((test::source_dir() / "scenes/texgen/terrain-contours.toml").string());
   const SceneDesc reference = to_reference(contours, std::nullopt, "textures.height");
-  EXPECT_EQ(contours.textures.at("height").distance_filter, DistanceTexture::Filter::kBox);
-  EXPECT_EQ(reference.textures.at("height").distance_filter, DistanceTexture::kReferenceFilter);
+  EXPECT_EQ(test::texture_as<DistanceTextureDesc>(contours, "height").filter,
+            DistanceTexture::Filter::kBox);
+  EXPECT_EQ(test::texture_as<DistanceTextureDesc>(reference, "height").filter,
+            DistanceTexture::kReferenceFilter);
   const SceneDesc stripes_scene =
       load_scene((test::source_dir() / "scenes/texgen/eye-stripes.toml").string());
   bool image_in_use = false;
