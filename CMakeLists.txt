@@ -65,6 +65,18 @@ endif()
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
 
+# The renderer library and the tests compile eight files to a unit: most of a file's compile
+# time is the headers and inline code it shares with the others (the scene types, toml++, JSON,
+# gtest), and `make test` builds everything twice. So no two files of one target may define the
+# same name in their unnamed namespaces (shared helpers have a header; the tests' are in
+# tests/test_util.h). -DMAPRAY_UNITY_BUILD=OFF rebuilds one edited file alone.
+option(MAPRAY_UNITY_BUILD "Compile the renderer library and the tests eight files to a unit" ON)
+function(mapray_unity_build target)
+  if(MAPRAY_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 # Our headers are included as "renderer/core/x.h", "textures/x.h", "shadows/x.h".
 # Each pattern names one folder (not recursive): a library is the folders it lists.
 function(mapray_library name)
@@ -114,6 +126,7 @@ mapray_library(mapray_renderer renderer/commands/*.cpp renderer/integrator/*.cpp
                 renderer/cluster/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+mapray_unity_build(mapray_renderer)
 # Only renderer/parts/part_exr.cpp includes OpenEXR.
 target_link_libraries(mapray_renderer PRIVATE OpenEXR::OpenEXR)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.
@@ -143,11 +156,7 @@ set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp)
 list(REMOVE_ITEM test_sources ${image_test})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
-# Compiled eight files to a unit: most of a test file's compile time is the headers it shares
-# with the others (gtest, the scene types), and `make test` builds the suite twice. So no two
-# test files may define the same name in their unnamed namespaces: shared helpers live in
-# tests/test_util.h.
-set_target_properties(mapray_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mapray_unity_build(mapray_tests)
 target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main)
 add_dependencies(mapray_tests mapray)
 add_executable(mapray_image_tests ${image_test})

@@ -32,6 +32,10 @@
 
 namespace mapray {
 
+// A pyramid's texels over its base level's: each level adds a quarter of the one before, a
+// third in all (memory estimates use it).
+inline constexpr double kPyramidFactor = 4.0 / 3.0;
+
 // A read-only view of one level's texels, row-major, row 0 at v = 0.
 struct TexelGrid {
   const glm::vec3* texels = nullptr;

@@ -12,9 +12,11 @@
 #include "renderer/core/image.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/integrator.h"
+#include "renderer/scene/approximation.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "shadows/shadow_factory.h"
+#include "textures/mip_pyramid.h"
 
 namespace mapray {
 
@@ -40,36 +42,12 @@ uint64_t displaced_bytes(const ObjectDesc& object, const SceneDesc& scene) {
       std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
 }
 
-// A mip pyramid adds a third to its base level.
-constexpr double kPyramidFactor = 4.0 / 3.0;
 constexpr double kSaturated = double(kSaturatedBytes);
 
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels =
       uint64_t(film_channel_count(scene.lights.size(), has_mirror_channel(scene)));
   return uint64_t(scene.render.width) * uint64_t(scene.render.height) * channels * sizeof(float);
-}
-
-// The textures the scene's objects use as an albedo, a bump or a displacement height, and
-// those that a used texgen feeds (only those are made).
-std::set<std::string> used_textures(const SceneDesc& scene) {
-  std::set<std::string> used;
-  auto note = [&](const std::string& name) {
-    const auto found = scene.textures.find(name);
-    if (found == scene.textures.end()) return;
-    used.insert(name);
-    // A texgen reads the texture it feeds (never another texgen).
-    if (const std::string fed = found->second->fed_texture(); scene.textures.count(fed))
-      used.insert(fed);
-  };
-  for (const auto& [name, object] : scene.objects) {
-    note(object.displacement.texture);
-    const auto material = scene.materials.find(object.material);
-    if (material == scene.materials.end()) continue;
-    note(material->second.albedo.texture);
-    note(material->second.bump.texture);
-  }
-  return used;
 }
 
 // An environment map its mirrors read: every face's mip pyramid (12 bytes a texel), and for a
@@ -158,7 +136,7 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   auto held = [&](uint64_t bytes) {
     held_during_capture = std::min(held_during_capture + bytes, uint64_t(kSaturated));
   };
-  for (const std::string& name : used_textures(scene)) {  // what each reads from files
+  for (const std::string& name : textures_in_use(scene, true)) {  // what each reads from files
     const std::optional<uint64_t> bytes = scene.textures.at(name)->file_bytes();
     if (!bytes) continue;
     estimate.items.push_back({"texture '" + name + "'", *bytes});

@@ -35,24 +35,10 @@ void declare_slides(const SceneDesc& scene, std::vector<Approximation>& out) {
   }
 }
 
-// The textures objects' materials read.
-std::set<std::string> used_textures(const SceneDesc& scene) {
-  std::set<std::string> used;
-  for (const auto& [name, object] : scene.objects) {
-    auto material = scene.materials.find(object.material);
-    if (material == scene.materials.end()) continue;
-    if (!material->second.albedo.texture.empty()) used.insert(material->second.albedo.texture);
-    if (!material->second.bump.texture.empty()) used.insert(material->second.bump.texture);
-  }
-  for (const auto& [name, texture] : scene.textures)  // what a used texgen feeds is used
-    if (used.count(name) && !texture->fed_texture().empty()) used.insert(texture->fed_texture());
-  return used;
-}
-
 // Each texture's own (renderer/textures/): a filter against its reference filter, supersampled
 // by the reference's pixel samples, or a bake against the exact function.
 void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
-  const std::set<std::string> used = used_textures(scene);
+  const std::set<std::string> used = textures_in_use(scene, false);
   for (const auto& [name, texture] : scene.textures)
     texture->declare_approximation(used.count(name) > 0, out);
 }
@@ -220,6 +206,26 @@ void declare_lightmaps(const SceneDesc& scene, std::vector<Approximation>& out) 
 }
 
 }  // namespace
+
+std::set<std::string> textures_in_use(const SceneDesc& scene, bool with_heights) {
+  std::set<std::string> used;
+  auto note = [&](const std::string& name) {
+    const auto found = scene.textures.find(name);
+    if (found == scene.textures.end()) return;
+    used.insert(name);
+    // A texgen reads the texture it feeds (never another texgen).
+    if (const std::string fed = found->second->fed_texture(); scene.textures.count(fed))
+      used.insert(fed);
+  };
+  for (const auto& [name, object] : scene.objects) {
+    if (with_heights) note(object.displacement.texture);
+    const auto material = scene.materials.find(object.material);
+    if (material == scene.materials.end()) continue;
+    note(material->second.albedo.texture);
+    note(material->second.bump.texture);
+  }
+  return used;
+}
 
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;

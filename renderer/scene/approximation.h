@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ template <typename T>
 std::string setting(const char* key, const NamedValues<T>& names, T value) {
   return std::string(key) + " = \"" + std::string(name_of(names, value)) + "\"";
 }
+
+// The textures the objects' materials read (albedo, bump) and, with `with_heights`, their
+// displacement heights; with the texture each texgen among them feeds.
+std::set<std::string> textures_in_use(const SceneDesc& scene, bool with_heights);
 
 // In a stable order: lights (shadows, then projectors' slides), textures, environment maps,
 // materials' bumps, then objects, each by name.

@@ -559,9 +559,13 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
     const double build_s = seconds_since(technique_start);
     if (stats.memory_bytes > 0 || !technique->is_reference())
       out->structures["shadow." + name] = {stats.memory_bytes, build_s};
-    out->figures[light_shadow_name(name)] = {
-        build_s,        stats.memory_bytes, stats.extra_primitives, stats.light_view_rays,
-        stats.warnings, std::nullopt};
+    Figures figures;
+    figures.build_s = build_s;
+    figures.memory_bytes = stats.memory_bytes;
+    figures.extra_primitives = stats.extra_primitives;
+    figures.light_view_rays = stats.light_view_rays;
+    figures.warnings = stats.warnings;
+    out->figures[light_shadow_name(name)] = std::move(figures);
     light->set_shadow(std::move(technique));
     out->lights.push_back(std::move(light));
   }

@@ -9,13 +9,6 @@
 
 namespace mapray {
 
-namespace {
-
-// A mip pyramid adds a third to its base level.
-constexpr double kPyramidFactor = 4.0 / 3.0;
-
-}  // namespace
-
 std::shared_ptr<TextureDesc> ImageTextureDesc::read(TextureReading& reading) {
   TableReader& r = reading.table;
   auto desc = std::make_shared<ImageTextureDesc>();
