@@ -41,6 +41,12 @@ const Desc& texture_as(const SceneDesc& scene, const std::string& name) {
   return dynamic_cast<const Desc&>(*scene.textures.at(name));
 }
 
+// Material `name` of `scene` as its type's record (renderer/materials/), likewise.
+template <typename Desc>
+const Desc& material_as(const SceneDesc& scene, const std::string& name) {
+  return dynamic_cast<const Desc&>(*scene.materials.at(name));
+}
+
 // Runs a shell command; returns its exit code (or -1 if it did not exit normally).
 int run_command(const std::string& command);
 

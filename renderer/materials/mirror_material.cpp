@@ -1,8 +1,56 @@
 #include "renderer/materials/mirror_material.h"
 
 #include "renderer/core/ray.h"
+#include "renderer/scene/value_checks.h"
 
 namespace mapray {
+
+namespace {
+
+void read_reflection(TableReader& r, const std::vector<std::string>& envmap_names,
+                     MirrorMaterialDesc& mirror) {
+  mirror.reflection_loc = r.loc();
+  mirror.reflection = r.required_choice<ReflectionMethod>(
+      "method", {{"ray", ReflectionMethod::kRay}, {"envmap", ReflectionMethod::kEnvmap}});
+  if (mirror.reflection == ReflectionMethod::kEnvmap) {
+    mirror.envmap = r.required_string("map");
+    check_reference(r, "map", mirror.envmap, envmap_names, "environment map");
+  } else if (r.get("map")) {
+    // A traced reflection keeps the map named (a sweep or the reference switches methods).
+    mirror.envmap = r.string("map", "");
+    check_reference(r, "map", mirror.envmap, envmap_names, "environment map");
+  }
+  r.finish();
+}
+
+}  // namespace
+
+std::shared_ptr<MaterialDesc> MirrorMaterialDesc::read(MaterialReading& reading) {
+  TableReader& r = reading.table;
+  auto desc = std::make_shared<MirrorMaterialDesc>();
+  desc->reflectance = r.vec3("reflectance", desc->reflectance, Range::closed(0, 1));
+  if (std::optional<TableReader> reflection = r.table("reflection"))
+    read_reflection(*reflection, reading.envmap_names, *desc);
+  return desc;
+}
+
+std::shared_ptr<const Material> MirrorMaterialDesc::make(const MaterialContext& context) const {
+  auto mirror = std::make_shared<MirrorMaterial>(reflectance);
+  // Its map is made once the objects exist (a capture renders them).
+  if (reflection == ReflectionMethod::kEnvmap) context.reads_map(envmap, mirror);
+  return mirror;
+}
+
+std::string MirrorMaterialDesc::reflection_map() const {
+  return reflection == ReflectionMethod::kEnvmap ? envmap : std::string();
+}
+
+std::shared_ptr<const MaterialDesc> MirrorMaterialDesc::with_traced_reflections() const {
+  if (reflection == ReflectionMethod::kRay) return nullptr;
+  auto traced = std::make_shared<MirrorMaterialDesc>(*this);
+  traced->reflection = ReflectionMethod::kRay;
+  return traced;
+}
 
 void MirrorMaterial::scatter(const SurfaceHit& hit, TracedRay& traced) const {
   Ray& ray = traced.ray;

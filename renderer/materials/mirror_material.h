@@ -1,14 +1,33 @@
-// A perfect mirror: reflectance (linear RGB in [0, 1]) along the mirrored direction, traced,
-// or looked up in an environment map (textures/environment/environment_map.h) instead.
+// `type = "mirror"`: a perfect mirror, keys `reflectance` (linear RGB in [0, 1]) and
+// `reflection = { method, map }`: along the mirrored direction, traced (the reference) or looked
+// up in an environment map (textures/environment/environment_map.h) instead. The environment
+// map declares the approximation (approximation.cpp), since the map is what it costs.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "renderer/materials/material.h"
+#include "renderer/materials/material_desc.h"
 #include "textures/environment/environment_map.h"
 
 namespace mapray {
+
+// How a mirror finds what it reflects: a traced ray (the reference) or an environment map.
+enum class ReflectionMethod { kRay, kEnvmap };
+
+struct MirrorMaterialDesc final : MaterialDesc {
+  glm::vec3 reflectance{1.0f};
+  ReflectionMethod reflection = ReflectionMethod::kRay;
+  std::string envmap;  // [envmaps.NAME]: kEnvmap's, or kept beside kRay for a sweep
+  FileLoc reflection_loc;
+
+  std::shared_ptr<const Material> make(const MaterialContext& context) const override;
+  std::string reflection_map() const override;
+  std::shared_ptr<const MaterialDesc> with_traced_reflections() const override;
+  static std::shared_ptr<MaterialDesc> read(MaterialReading& reading);
+};
 
 class MirrorMaterial final : public Material {
  public:

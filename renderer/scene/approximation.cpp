@@ -86,8 +86,6 @@ std::string bump_name(const std::string& material) {
 
 namespace {
 
-constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the reference)";
-
 // How finely a displacement is refined, as its keys read.
 std::string refinement_setting(const DisplacementDesc& displacement) {
   if (displacement.max_edge_pixels > 0.0f) {
@@ -105,34 +103,9 @@ std::string level_setting(const DisplacementDesc& displacement) {
   return (embree ? "method = \"embree_subdiv\", " : "") + refinement_setting(displacement);
 }
 
-// Bump mapping imitates displacement: its reference displaces every object of the material
-// by the same height and scale, refined below the pixels, and shades it without the bump.
-void declare_bumps(const SceneDesc& scene, std::vector<Approximation>& out) {
-  for (const auto& [name, material] : scene.materials) {
-    if (material.bump.texture.empty()) continue;
-    bool in_use = false;
-    for (const auto& [object_name, object] : scene.objects) in_use |= object.material == name;
-    out.push_back({bump_name(name), "bump (Blinn 1978)",
-                   std::string("displacement, ") + kSubPixelSetting, false, in_use, false,
-                   [name](SceneDesc& s) {
-                     MaterialDesc& m = s.materials.at(name);
-                     for (auto& [object_name, object] : s.objects) {
-                       if (object.material != name) continue;
-                       DisplacementDesc& d = object.displacement;
-                       if (d.texture.empty()) {
-                         d.texture = m.bump.texture;
-                         d.scale = m.bump.scale;
-                         d.loc = m.bump.loc;
-                         d.from_bump = true;
-                       } else {  // displaced and bumped: both heights
-                         d.bump_texture = m.bump.texture;
-                         d.bump_scale = m.bump.scale;
-                       }
-                       d.sub_pixel = true;
-                     }
-                     m.bump = BumpDesc{};
-                   }});
-  }
+// Each material's own (renderer/materials/): a bump against the displacement it imitates.
+void declare_materials(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, material] : scene.materials) material->declare_approximation(scene, out);
 }
 
 // Displacement at a level: the reference refines until every edge is below a quarter pixel.
@@ -172,7 +145,8 @@ void declare_envmaps(const SceneDesc& scene, std::vector<Approximation>& out) {
                        (background ? "; the background at level 0 (filter = \"bilinear\")" : ""),
                    exact, in_use, false, [name](SceneDesc& s) {
                      for (auto& [material_name, material] : s.materials)
-                       if (material.envmap == name) material.reflection = ReflectionMethod::kRay;
+                       if (material->reflection_map() == name)
+                         material = material->with_traced_reflections();
                      if (s.environment.map == name)
                        s.envmaps.at(name).filter = EnvironmentMap::Filter::kBilinear;
                    }});
@@ -221,8 +195,7 @@ std::set<std::string> textures_in_use(const SceneDesc& scene, bool with_heights)
     if (with_heights) note(object.displacement.texture);
     const auto material = scene.materials.find(object.material);
     if (material == scene.materials.end()) continue;
-    note(material->second.albedo.texture);
-    note(material->second.bump.texture);
+    for (const std::string& texture : material->second->textures()) note(texture);
   }
   return used;
 }
@@ -233,7 +206,7 @@ std::vector<Approximation> approximations(const SceneDesc& scene) {
   declare_slides(scene, out);
   declare_textures(scene, out);
   declare_envmaps(scene, out);
-  declare_bumps(scene, out);
+  declare_materials(scene, out);
   declare_mesh_textures(scene, out);
   declare_displacements(scene, out);
   declare_lightmaps(scene, out);

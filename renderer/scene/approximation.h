@@ -49,6 +49,9 @@ std::string setting(const char* key, const NamedValues<T>& names, T value) {
   return std::string(key) + " = \"" + std::string(name_of(names, value)) + "\"";
 }
 
+// The setting of a displacement refined as finely as its reference is.
+inline constexpr const char* kSubPixelSetting = "edges at most 0.25 pixels (the reference)";
+
 // The textures the objects' materials read (albedo, bump) and, with `with_heights`, their
 // displacement heights; with the texture each texgen among them feeds.
 std::set<std::string> textures_in_use(const SceneDesc& scene, bool with_heights);

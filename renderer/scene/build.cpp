@@ -61,34 +61,16 @@ class Builder {
   int material_index(const std::string& name) {
     auto found = material_indices_.find(name);
     if (found != material_indices_.end()) return found->second;
-    const MaterialDesc& desc = desc_.materials.at(name);
-    std::shared_ptr<const Material> material;
-    switch (desc.type) {
-      case MaterialType::kDiffuse:
-        // A texture's colour is the albedo itself (the constant stands in for a missing one).
-        material = desc.albedo.texture.empty()
-                       ? std::make_shared<DiffuseMaterial>(desc.albedo.value, nullptr, bump(desc))
-                       : std::make_shared<DiffuseMaterial>(
-                             glm::vec3(1.0f), texture(desc.albedo.texture), bump(desc));
-        break;
-      case MaterialType::kMirror: {
-        auto mirror = std::make_shared<MirrorMaterial>(desc.reflectance);
-        // Its map is made once the objects exist (a capture renders them).
-        if (desc.reflection == ReflectionMethod::kEnvmap)
-          envmap_mirrors_[desc.envmap].push_back(mirror);
-        material = std::move(mirror);
-        break;
-      }
-    }
+    MaterialContext context;
+    context.texture = [this](const std::string& texture_name) { return texture(texture_name); };
+    context.reads_map = [this](const std::string& map, std::shared_ptr<MirrorMaterial> mirror) {
+      envmap_mirrors_[map].push_back(std::move(mirror));
+    };
+    std::shared_ptr<const Material> material = desc_.materials.at(name)->make(context);
     out_.materials.push_back(std::move(material));
     int index = static_cast<int>(out_.materials.size()) - 1;
     material_indices_[name] = index;
     return index;
-  }
-
-  BumpMap bump(const MaterialDesc& desc) {
-    if (desc.bump.texture.empty()) return {};
-    return {texture(desc.bump.texture), desc.bump.scale, desc.bump.terminator};
   }
 
   std::shared_ptr<const Texture> texture(const std::string& name) {
@@ -128,8 +110,7 @@ class Builder {
 
   // The shapes whose scene material reads a baked texture: the surfaces its band must cover.
   void note_baked_users(const ObjectDesc& object, const std::shared_ptr<const Shape>& shape) {
-    const MaterialDesc& material = desc_.materials.at(object.material);
-    for (const std::string& name : {material.albedo.texture, material.bump.texture})
+    for (const std::string& name : desc_.materials.at(object.material)->textures())
       if (baked_.count(name)) baked_users_[name].push_back(shape);
   }
 
@@ -148,9 +129,8 @@ class Builder {
 
   // The shapes whose mirrors read an environment map: a capture's default centre.
   void note_envmap_users(const ObjectDesc& object, const std::shared_ptr<const Shape>& shape) {
-    const MaterialDesc& material = desc_.materials.at(object.material);
-    if (material.type == MaterialType::kMirror && material.reflection == ReflectionMethod::kEnvmap)
-      envmap_users_[material.envmap].push_back(shape);
+    const std::string map = desc_.materials.at(object.material)->reflection_map();
+    if (!map.empty()) envmap_users_[map].push_back(shape);
   }
 
   // Map `name`, made once (mirrors and the background may share a file's).

@@ -89,7 +89,9 @@ std::vector<Image> capture_cube(const SceneDesc& scene, const std::vector<std::s
                                 int threads) {
   SceneDesc view = scene;
   for (const std::string& name : hidden) view.objects.erase(name);
-  for (auto& [name, material] : view.materials) material.reflection = ReflectionMethod::kRay;
+  for (auto& [name, material] : view.materials) {
+    if (auto traced = material->with_traced_reflections()) material = traced;
+  }
   // Captures do not nest; a file map the scene's surroundings are made of stays.
   for (auto it = view.envmaps.begin(); it != view.envmaps.end();)
     it = it->first == view.environment.map ? std::next(it) : view.envmaps.erase(it);

@@ -18,8 +18,7 @@ std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string&
   std::vector<std::string> users;
   for (const auto& [object_name, object] : scene.objects) {
     const auto material = scene.materials.find(object.material);
-    if (material != scene.materials.end() &&
-        material->second.reflection == ReflectionMethod::kEnvmap && material->second.envmap == name)
+    if (material != scene.materials.end() && material->second->reflection_map() == name)
       users.push_back(object_name);
   }
   return users;

@@ -12,6 +12,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/subdivision.h"
+#include "renderer/materials/material_desc.h"
 #include "renderer/shapes/shape_desc.h"
 #include "renderer/textures/texture_desc.h"
 #include "shadows/shadow_settings.h"
@@ -66,38 +67,6 @@ struct CameraDesc {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_deg = 45.0f;  // vertical, perspective only
   float height = 2.0f;    // view height in world units, orthographic only
-  FileLoc loc;
-};
-
-// A colour that is either a constant or a named texture.
-struct ColorParam {
-  glm::vec3 value{0.8f};
-  std::string texture;  // empty: constant
-  FileLoc loc;
-};
-
-enum class MaterialType { kDiffuse, kMirror };
-
-// A diffuse material's bump map (textures/bump.h): the height texture's name, empty for none.
-struct BumpDesc {
-  std::string texture;
-  float scale = 1.0f;
-  BumpTerminator terminator = BumpTerminator::kChiang;
-  FileLoc loc;
-};
-
-// How a mirror finds what it reflects: a traced ray (the reference) or an environment map.
-enum class ReflectionMethod { kRay, kEnvmap };
-
-struct MaterialDesc {
-  std::string name;
-  MaterialType type = MaterialType::kDiffuse;
-  ColorParam albedo;                                     // diffuse
-  BumpDesc bump;                                         // diffuse
-  glm::vec3 reflectance{1.0f};                           // mirror
-  ReflectionMethod reflection = ReflectionMethod::kRay;  // mirror
-  std::string envmap;                                    // mirror, kEnvmap: [envmaps.NAME]
-  FileLoc reflection_loc;
   FileLoc loc;
 };
 
@@ -227,7 +196,7 @@ struct SceneDesc {
   RenderDesc render;
   CameraDesc camera;
   TextureTable textures;  // renderer/textures/texture_desc.h
-  std::map<std::string, MaterialDesc> materials;
+  MaterialTable materials;  // renderer/materials/material_desc.h
   std::map<std::string, EnvmapDesc> envmaps;
   EnvironmentDesc environment;
   std::map<std::string, LightDesc> lights;

@@ -5,8 +5,8 @@
 // the line it replaces. Every table is read through a TableReader, which makes each key nobody
 // asked for an error. This file reads the sections and the camera, render and transform
 // tables; each other table's reader sits beside the type it configures (each texture type's
-// file in textures/, materials/material_reader.h, lights/light_reader.h, and each shape type's
-// file).
+// file in textures/ and each material type's in materials/, lights/light_reader.h, and each
+// shape type's file).
 #include "renderer/scene/scene_loader.h"
 
 #include <algorithm>
@@ -25,7 +25,6 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/lights/light_reader.h"
-#include "renderer/materials/material_reader.h"
 #include "renderer/parts/digest.h"
 #include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/lightmap_reader.h"
@@ -168,19 +167,9 @@ SceneDesc SceneReader::read() {
   if (std::optional<TableReader> environment = root.table("environment"))
     scene_.environment = read_environment(*environment, scene_.envmaps);
   for_each_entry(root, "materials", "material", [&](const std::string& name, TableReader& table) {
-    MaterialDesc material =
-        read_material(table, names_of(scene_.textures), names_of(scene_.envmaps));
-    material.name = name;
-    // A height field goes negative: it is no colour.
-    const std::string& albedo = material.albedo.texture;
-    const std::string_view height =
-        albedo.empty() ? std::string_view() : scene_.textures.at(albedo)->height_field();
-    if (!height.empty()) {
-      throw SceneError(material.albedo.loc,
-                       "texture '" + albedo + "' is a " + std::string(height) +
-                           " height field (values in amplitude's units), not a colour for "
-                           "'albedo'; use it as a bump or displacement height");
-    }
+    std::shared_ptr<const MaterialDesc> material =
+        read_material(table, name, names_of(scene_.textures), names_of(scene_.envmaps));
+    material->check_textures(scene_.textures);
     scene_.materials.emplace(name, std::move(material));
   });
   if (const toml::node* objects = root.get("objects"); objects && objects->as_table()) {

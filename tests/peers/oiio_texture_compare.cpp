@@ -29,6 +29,7 @@
 
 #include "renderer/core/image.h"
 #include "renderer/integrator/integrator.h"
+#include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/textures/image.h"
@@ -130,7 +131,8 @@ int run(int argc, char** argv) {
   // The texture of the first object's material (checker-plane has one object, the ground).
   const ObjectDesc& ground = desc.objects.begin()->second;
   const auto& texture = dynamic_cast<const ImageTextureDesc&>(
-      *desc.textures.at(desc.materials.at(ground.material).albedo.texture));
+      *desc.textures.at(dynamic_cast<const DiffuseMaterialDesc&>(*desc.materials.at(ground.material))
+                            .albedo.texture));
   const Image image = linear_image(texture.file);
   const std::vector<Footprint> fps = scene_footprints(desc, ground.name, texture.uv_scale);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/core/errors.h"
+#include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/primitives.h"
@@ -188,7 +189,7 @@ TEST(DisplacementScene, BumpReferenceIsSubPixelDisplacement) {
   for (const Approximation& a : approximations(scene)) declared |= a.name == bump_name("m");
   EXPECT_TRUE(declared);
   const SceneDesc reference = to_reference(scene);
-  EXPECT_TRUE(reference.materials.at("m").bump.texture.empty());
+  EXPECT_TRUE(test::material_as<DiffuseMaterialDesc>(reference, "m").bump.texture.empty());
   const DisplacementDesc& displacement = reference.objects.at("p").displacement;
   EXPECT_EQ(displacement.texture, "h");
   EXPECT_EQ(displacement.scale, 0.05f);

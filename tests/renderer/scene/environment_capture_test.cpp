@@ -84,7 +84,7 @@ TEST(EnvironmentCapture, MarksTracedReflectionsThatShowAMirror) {
 TEST(EnvironmentCapture, HidesTheMirrorsThatReadIt) {
   SceneDesc scene = load_scene(kRoom);
   EXPECT_EQ(envmap_users(scene, "room"), std::vector<std::string>{"ball"});
-  scene.materials.at("chrome").reflection = ReflectionMethod::kRay;
+  scene.materials.at("chrome") = scene.materials.at("chrome")->with_traced_reflections();
   EXPECT_TRUE(envmap_users(scene, "room").empty());
   // Seen from in front of the ball, the back face (+z looks back at the camera; the ball
   // lies towards -z) shows the ball only when it is not hidden.

@@ -19,6 +19,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/scene_desc.h"
+#include "renderer/materials/diffuse_material.h"
+#include "renderer/materials/mirror_material.h"
 #include "renderer/textures/checkerboard.h"
 #include "renderer/textures/constant.h"
 #include "renderer/textures/image.h"
@@ -212,13 +214,16 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   expect_vec3(grey.value, glm::vec3(0.25f));
 
   ASSERT_EQ(scene.materials.size(), 3u);
-  EXPECT_EQ(scene.materials.at("wall").albedo.texture, "bricks");
-  EXPECT_EQ(scene.materials.at("wall").albedo.loc.line, 37);
-  EXPECT_EQ(scene.materials.at("red").type, MaterialType::kDiffuse);
-  EXPECT_TRUE(scene.materials.at("red").albedo.texture.empty());
-  expect_vec3(scene.materials.at("red").albedo.value, {0.8f, 0.1f, 0.1f});
-  EXPECT_EQ(scene.materials.at("chrome").type, MaterialType::kMirror);
-  expect_vec3(scene.materials.at("chrome").reflectance, {0.9f, 0.9f, 0.8f});
+  const auto& wall = test::material_as<DiffuseMaterialDesc>(scene, "wall");
+  EXPECT_EQ(wall.albedo.texture, "bricks");
+  EXPECT_EQ(wall.albedo.loc.line, 37);
+  EXPECT_NE(dynamic_cast<const DiffuseMaterialDesc*>(scene.materials.at("red").get()), nullptr);
+  const auto& red = test::material_as<DiffuseMaterialDesc>(scene, "red");
+  EXPECT_TRUE(red.albedo.texture.empty());
+  expect_vec3(red.albedo.value, {0.8f, 0.1f, 0.1f});
+  EXPECT_NE(dynamic_cast<const MirrorMaterialDesc*>(scene.materials.at("chrome").get()), nullptr);
+  expect_vec3(test::material_as<MirrorMaterialDesc>(scene, "chrome").reflectance,
+              {0.9f, 0.9f, 0.8f});
 
   ASSERT_EQ(scene.lights.size(), 4u);
   const LightDesc& key = scene.lights.at("key");
@@ -297,8 +302,9 @@ TEST(SceneLoader, DefaultsApplyWhenKeysAreAbsent) {
   expect_vec3(scene.camera.position, camera.position);
   EXPECT_FLOAT_EQ(scene.camera.fov_deg, camera.fov_deg);
   EXPECT_TRUE(scene.lights.empty());  // zero lights is allowed
-  const MaterialDesc material;
-  expect_vec3(scene.materials.at("m").albedo.value, material.albedo.value);
+  const DiffuseMaterialDesc material;
+  expect_vec3(test::material_as<DiffuseMaterialDesc>(scene, "m").albedo.value,
+              material.albedo.value);
   const ObjectDesc& ball = scene.objects.at("ball");
   EXPECT_EQ(ball.name, "ball");
   EXPECT_EQ(ball.loc.line, 4);
