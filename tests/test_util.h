@@ -47,6 +47,12 @@ const Desc& material_as(const SceneDesc& scene, const std::string& name) {
   return dynamic_cast<const Desc&>(*scene.materials.at(name));
 }
 
+// Light `name` of `scene` as its type's record (renderer/lights/), likewise.
+template <typename Desc>
+const Desc& light_as(const SceneDesc& scene, const std::string& name) {
+  return dynamic_cast<const Desc&>(*scene.lights.at(name));
+}
+
 // Runs a shell command; returns its exit code (or -1 if it did not exit normally).
 int run_command(const std::string& command);
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "renderer/integrator/light_queries.h"
-#include "renderer/lights/light_factory.h"
 
 namespace mapray {
 
@@ -13,13 +12,6 @@ double rmse(const std::vector<float>& a, const std::vector<float>& b) {
   double squared = 0.0;
   for (size_t i = 0; i < a.size(); ++i) squared += double(a[i] - b[i]) * double(a[i] - b[i]);
   return a.empty() ? 0.0 : std::sqrt(squared / static_cast<double>(a.size()));
-}
-
-// The light as desc describes it, with `samples` strata.
-std::unique_ptr<Light> light_with_samples(const LightDesc& desc, int samples) {
-  LightDesc copy = desc;
-  copy.samples = samples;
-  return make_light(copy);
 }
 
 // A one-sample light is asked at the query's own sample: its centre, not the first stratum
@@ -43,7 +35,7 @@ std::vector<EqualErrorRays> equal_error_rays(const SceneDesc& desc, const BuiltS
   std::vector<std::vector<VisibilityQuery>> queries;  // made once, for the first light searched
   size_t l = 0;  // scene.lights is built in desc.lights' order
   for (auto it = desc.lights.begin(); it != desc.lights.end(); ++it, ++l) {
-    const LightDesc& light_desc = it->second;
+    const LightDesc& light_desc = *it->second;
     const Light& light = *scene.lights[l];
     if (light.sample_count() <= 1 || light.shadow().is_reference()) continue;
     if (queries.empty()) queries = primary_hit_queries(scene);
@@ -52,12 +44,12 @@ std::vector<EqualErrorRays> equal_error_rays(const SceneDesc& desc, const BuiltS
     result.light = light.name();
     result.truth_samples = kTruthSamples;
     const QueryAnswers truth =
-        exact_answers(scene, *light_with_samples(light_desc, kTruthSamples), points, threads, 1);
+        exact_answers(scene, *light_desc.make_with_samples(kTruthSamples), points, threads, 1);
     const QueryAnswers technique = answer_queries(light.shadow(), light, points, threads, repeats);
     result.technique_rmse = rmse(technique.visibility, truth.visibility);
     result.technique_s = technique.seconds;
     for (int samples : equal_error_sample_counts()) {
-      const std::unique_ptr<Light> rays_light = light_with_samples(light_desc, samples);
+      const std::unique_ptr<Light> rays_light = light_desc.make_with_samples(samples);
       const QueryAnswers rays = exact_answers(
           scene, *rays_light, single_sample_points(*rays_light, points), threads, repeats);
       const RayBudgetPoint point{samples, rmse(rays.visibility, truth.visibility), rays.seconds};

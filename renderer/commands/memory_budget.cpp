@@ -111,24 +111,11 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
                                 (films > 1 ? " x " + std::to_string(films) + " images" : ""),
                             film_bytes(scene) * uint64_t(std::max(films, 1))});
   for (const auto& [name, light] : scene.lights) {
-    const bool omnidirectional = light.type == LightType::kPoint;
-    if (const uint64_t bytes = estimated_shadow_bytes(light.shadow, omnidirectional)) {
+    if (const uint64_t bytes = estimated_shadow_bytes(light->shadow, light->omnidirectional())) {
       estimate.items.push_back({"shadow map of light '" + name + "'", bytes});
     }
-    if (light.type == LightType::kProjector) {  // its slide, 12 bytes a texel, mip-mapped or not
-      try {
-        const ImageHeader header = read_image_header(light.image);
-        const bool pyramid = light.image_filter == TextureFilter::kTrilinear ||
-                             light.image_filter == TextureFilter::kEwa;
-        const double bytes =
-            double(header.width) * double(header.height) * 12.0 * (pyramid ? kPyramidFactor : 1.0);
-        estimate.items.push_back({"image of light '" + name + "'",
-                                  bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated)});
-      } catch (const IoError& e) {
-        throw SceneError(light.image_loc, "light '" + name + "': cannot read image '" +
-                                              light.image + "': " + e.message());
-      }
-    }
+    if (const std::optional<uint64_t> bytes = light->file_bytes())  // a projector's slide
+      estimate.items.push_back({"image of light '" + name + "'", *bytes});
   }
   // What the frame's build holds while a capture builds the scene again: its textures and
   // objects (captures run before the BVH, the shadow maps and the slides are made).

@@ -2,7 +2,25 @@
 
 #include <cmath>
 
+#include "renderer/scene/value_checks.h"
+
 namespace mapray {
+
+std::shared_ptr<LightDesc> PointLightDesc::read(LightReading& reading) {
+  TableReader& r = reading.table;
+  auto desc = std::make_shared<PointLightDesc>();
+  desc->position = r.vec3("position", desc->position, coordinate_range());
+  desc->intensity = r.scalar_or_vec3("intensity", desc->intensity, Range::at_least(0));
+  return desc;
+}
+
+std::unique_ptr<Light> PointLightDesc::make() const {
+  return std::make_unique<PointLight>(name, position, intensity);
+}
+
+std::shared_ptr<LightDesc> PointLightDesc::clone() const {
+  return std::make_shared<PointLightDesc>(*this);
+}
 
 PointLight::PointLight(std::string name, const glm::vec3& position, const glm::vec3& intensity)
     : Light(std::move(name), 1), position_(position), intensity_(intensity) {}

@@ -1,9 +1,21 @@
+// `type = "point"`, keys `position` and `intensity`.
 // A point light of intensity I (W/sr), the same in every direction.
 #pragma once
 
 #include "renderer/lights/light.h"
+#include "renderer/lights/light_desc.h"
 
 namespace mapray {
+
+struct PointLightDesc final : LightDesc {
+  glm::vec3 position{0.0f, 5.0f, 0.0f};
+  glm::vec3 intensity{10.0f};  // W/sr
+
+  std::unique_ptr<Light> make() const override;
+  std::shared_ptr<LightDesc> clone() const override;
+  bool omnidirectional() const override { return true; }
+  static std::shared_ptr<LightDesc> read(LightReading& reading);
+};
 
 class PointLight final : public Light {
  public:

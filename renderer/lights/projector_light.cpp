@@ -4,9 +4,95 @@
 #include <cassert>
 #include <cmath>
 
+#include "renderer/core/errors.h"
+#include "renderer/core/image.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/memory_ledger.h"
+#include "renderer/scene/value_checks.h"
 
 namespace mapray {
+
+namespace {
+
+// A projector's image as linear RGB (read_linear_rgb), clamped at its edges (nothing is
+// projected outside it), read with its filter.
+std::shared_ptr<const ImageTexture> read_slide(const ProjectorLightDesc& d) {
+  Image image;
+  try {
+    image = read_linear_rgb(d.image);
+  } catch (const IoError& e) {
+    throw SceneError(d.image_loc,
+                     "light '" + d.name + "': cannot read image '" + d.image + "': " + e.message());
+  }
+  ImageSampling sampling;
+  sampling.filter = d.image_filter;
+  sampling.wrap = WrapMode::kClamp;
+  try {
+    return std::make_shared<ImageTexture>(image, sampling);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(d.image_loc, "light '" + d.name + "': image '" + d.image + "': " + e.what());
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<LightDesc> ProjectorLightDesc::read(LightReading& reading) {
+  TableReader& r = reading.table;
+  auto desc = std::make_shared<ProjectorLightDesc>();
+  desc->position = r.vec3("position", desc->position, coordinate_range());
+  desc->look_at = r.vec3("look_at", desc->look_at, coordinate_range());
+  desc->up = r.vec3("up", desc->up, Range::any());
+  // Below 179: a float of 180 would turn the tangent of its half negative.
+  desc->fov_deg = static_cast<float>(r.number("fov", desc->fov_deg, Range::open(0, 179)));
+  desc->intensity = r.scalar_or_vec3("intensity", desc->intensity, Range::at_least(0));
+  desc->image =
+      read_asset_file(r, "image", "projector image", reading.scene_dir, desc->image_loc);
+  desc->image_filter = r.choice("filter", desc->image_filter, image_filter_names());
+  const glm::vec3 axis = require_look_direction(r, desc->position, desc->look_at);
+  const glm::vec3 up = require_direction(r, "up", desc->up);
+  // The image's right is normalize(axis x up): it must be a direction too.
+  if (!(glm::length(glm::cross(axis, up)) > 1e-3f))
+    r.fail(r.loc_of("up"), "'up' must not be parallel to the projector's axis");
+  desc->up = up;
+  return desc;
+}
+
+std::unique_ptr<Light> ProjectorLightDesc::make() const {
+  // Without a depth test the bare texture matrix also projects behind the projector.
+  return std::make_unique<ProjectorLight>(name, position, look_at, up, fov_deg, read_slide(*this),
+                                          intensity, shadow.method == ShadowMethod::kNone);
+}
+
+std::shared_ptr<LightDesc> ProjectorLightDesc::clone() const {
+  return std::make_shared<ProjectorLightDesc>(*this);
+}
+
+// Its slide's filter: bilinear at level 0 is the reference, supersampled.
+void ProjectorLightDesc::declare_approximation(std::vector<Approximation>& out) const {
+  out.push_back({light_slide_name(name), setting("filter", image_filter_names(), image_filter),
+                 setting("filter", image_filter_names(), kReferenceImageFilter),
+                 image_filter == kReferenceImageFilter, true, false, [name = name](SceneDesc& s) {
+                   auto reference = std::make_shared<ProjectorLightDesc>(
+                       dynamic_cast<const ProjectorLightDesc&>(*s.lights.at(name)));
+                   reference->image_filter = kReferenceImageFilter;
+                   s.lights.at(name) = reference;
+                 }});
+}
+
+std::optional<uint64_t> ProjectorLightDesc::file_bytes() const {
+  try {
+    const ImageHeader header = read_image_header(image);
+    const bool pyramid =
+        image_filter == TextureFilter::kTrilinear || image_filter == TextureFilter::kEwa;
+    const double bytes =
+        double(header.width) * double(header.height) * 12.0 * (pyramid ? kPyramidFactor : 1.0);
+    return bytes < double(kSaturatedBytes) ? uint64_t(bytes) : kSaturatedBytes;
+  } catch (const IoError& e) {
+    throw SceneError(image_loc,
+                     "light '" + name + "': cannot read image '" + image + "': " + e.message());
+  }
+}
 
 ProjectorLight::ProjectorLight(std::string name, const glm::vec3& position,
                                const glm::vec3& look_at, const glm::vec3& up, float fov_deg,

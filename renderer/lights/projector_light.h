@@ -1,4 +1,5 @@
-// A slide projector (`type = "projector"`): a point light whose intensity in each direction is
+// A slide projector (`type = "projector"`, keys `position`, `look_at`, `up`, `fov`, `intensity`,
+// `image` and `filter`, the approximation besides its shadow): a point light whose intensity in each direction is
 // an image's colour there (the lecture: "generalise texture coordinates to a 4D homogeneous
 // vector (u, v, r, q); a texture matrix computes the full 4x4 transform; the texture is
 // projected independently of the viewing projection; applications: slide projector").
@@ -29,9 +30,29 @@
 #include <memory>
 
 #include "renderer/lights/light.h"
+#include "renderer/lights/light_desc.h"
 #include "textures/image_texture.h"
 
 namespace mapray {
+
+struct ProjectorLightDesc final : LightDesc {
+  glm::vec3 position{0.0f, 5.0f, 0.0f};
+  glm::vec3 look_at{0.0f};         // along its axis
+  glm::vec3 up{0.0f, 1.0f, 0.0f};  // the image's up
+  float fov_deg = 30.0f;           // vertical field of view
+  glm::vec3 intensity{10.0f};      // W/sr at white
+  std::string image;               // the slide, resolved
+  FileLoc image_loc;
+  TextureFilter image_filter = TextureFilter::kTrilinear;  // how the slide is read
+
+  std::unique_ptr<Light> make() const override;
+  std::shared_ptr<LightDesc> clone() const override;
+  void declare_approximation(std::vector<Approximation>& out) const override;
+  // The slide's texels, 12 bytes each, with its pyramid for the mip-mapped filters.
+  std::optional<uint64_t> file_bytes() const override;
+  bool projects_slide() const override { return true; }
+  static std::shared_ptr<LightDesc> read(LightReading& reading);
+};
 
 class ProjectorLight final : public Light {
  public:

@@ -3,8 +3,33 @@
 #include <cmath>
 
 #include "renderer/core/sampling.h"
+#include "renderer/scene/value_checks.h"
 
 namespace mapray {
+
+std::shared_ptr<LightDesc> RectLightDesc::read(LightReading& reading) {
+  TableReader& r = reading.table;
+  auto desc = std::make_shared<RectLightDesc>();
+  desc->position = r.vec3("position", desc->position, coordinate_range());
+  desc->look_at = r.vec3("look_at", desc->look_at, coordinate_range());
+  desc->size = r.vec2("size", desc->size, length_range());
+  desc->radiance = r.scalar_or_vec3("radiance", desc->radiance, Range::at_least(0));
+  desc->samples = static_cast<int>(r.integer("samples", desc->samples, 1, kMaxLightSamples));
+  require_look_direction(r, desc->position, desc->look_at);
+  return desc;
+}
+
+std::unique_ptr<Light> RectLightDesc::make() const {
+  return std::make_unique<RectLight>(name, position, look_at, size, radiance, samples);
+}
+
+std::unique_ptr<Light> RectLightDesc::make_with_samples(int strata) const {
+  return std::make_unique<RectLight>(name, position, look_at, size, radiance, strata);
+}
+
+std::shared_ptr<LightDesc> RectLightDesc::clone() const {
+  return std::make_shared<RectLightDesc>(*this);
+}
 
 RectLight::RectLight(std::string name, const glm::vec3& position, const glm::vec3& look_at,
                      glm::vec2 size, const glm::vec3& radiance, int samples)

@@ -1,3 +1,4 @@
+// `type = "rect"`, keys `position` (its centre), `look_at`, `size`, `radiance`, `samples`.
 // A one-sided rectangular area light of radiance L (W/(m^2 sr)), emitting from the side that
 // faces `look_at`. Shading points sample it with `samples` stratified points (area sampling,
 // pdf 1/A, converted to solid angle by cos / r^2). Camera and mirror rays see its front face
@@ -5,8 +6,23 @@
 #pragma once
 
 #include "renderer/lights/light.h"
+#include "renderer/lights/light_desc.h"
 
 namespace mapray {
+
+struct RectLightDesc final : LightDesc {
+  glm::vec3 position{0.0f, 5.0f, 0.0f};  // the centre
+  glm::vec3 look_at{0.0f};               // the side it faces
+  glm::vec2 size{1.0f};                  // width, height
+  glm::vec3 radiance{1.0f};              // W/(m^2 sr), emitted from one side
+  int samples = 16;                      // stratified shadow rays per shading point
+
+  std::unique_ptr<Light> make() const override;
+  std::shared_ptr<LightDesc> clone() const override;
+  bool has_area() const override { return true; }
+  std::unique_ptr<Light> make_with_samples(int strata) const override;
+  static std::shared_ptr<LightDesc> read(LightReading& reading);
+};
 
 class RectLight final : public Light {
  public:

@@ -4,8 +4,37 @@
 #include <cmath>
 
 #include "renderer/lights/point_light.h"
+#include "renderer/scene/value_checks.h"
 
 namespace mapray {
+
+std::shared_ptr<LightDesc> SpotLightDesc::read(LightReading& reading) {
+  TableReader& r = reading.table;
+  auto desc = std::make_shared<SpotLightDesc>();
+  desc->position = r.vec3("position", desc->position, coordinate_range());
+  desc->look_at = r.vec3("look_at", desc->look_at, coordinate_range());
+  desc->intensity = r.scalar_or_vec3("intensity", desc->intensity, Range::at_least(0));
+  desc->inner_angle_deg =
+      static_cast<float>(r.number("inner_angle", desc->inner_angle_deg, Range::open(0, 90)));
+  desc->outer_angle_deg =
+      static_cast<float>(r.number("outer_angle", desc->outer_angle_deg, Range::open(0, 90)));
+  require_look_direction(r, desc->position, desc->look_at);
+  if (desc->inner_angle_deg > desc->outer_angle_deg) {
+    r.fail(r.loc_of(r.get("inner_angle") ? "inner_angle" : "outer_angle"),
+           "'inner_angle' (" + format_float(desc->inner_angle_deg) +
+               ") must be <= 'outer_angle' (" + format_float(desc->outer_angle_deg) + ")");
+  }
+  return desc;
+}
+
+std::unique_ptr<Light> SpotLightDesc::make() const {
+  return std::make_unique<SpotLight>(name, position, look_at, intensity, inner_angle_deg,
+                                     outer_angle_deg);
+}
+
+std::shared_ptr<LightDesc> SpotLightDesc::clone() const {
+  return std::make_shared<SpotLightDesc>(*this);
+}
 
 namespace {
 

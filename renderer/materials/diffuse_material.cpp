@@ -72,11 +72,9 @@ void DiffuseMaterialDesc::declare_approximation(const SceneDesc& scene,
   if (bump.texture.empty()) return;
   bool in_use = false;
   for (const auto& [object_name, object] : scene.objects) in_use |= object.material == name;
-  auto unbumped = std::make_shared<DiffuseMaterialDesc>(*this);
-  unbumped->bump = BumpDesc{};
   out.push_back({bump_name(name), "bump (Blinn 1978)",
                  std::string("displacement, ") + kSubPixelSetting, false, in_use, false,
-                 [name = name, bump = bump, unbumped](SceneDesc& s) {
+                 [name = name, bump = bump](SceneDesc& s) {
                    for (auto& [object_name, object] : s.objects) {
                      if (object.material != name) continue;
                      DisplacementDesc& d = object.displacement;
@@ -91,6 +89,9 @@ void DiffuseMaterialDesc::declare_approximation(const SceneDesc& scene,
                      }
                      d.sub_pixel = true;
                    }
+                   auto unbumped = std::make_shared<DiffuseMaterialDesc>(
+                       dynamic_cast<const DiffuseMaterialDesc&>(*s.materials.at(name)));
+                   unbumped->bump = BumpDesc{};
                    s.materials.at(name) = unbumped;
                  }});
 }

@@ -24,7 +24,7 @@ std::string shadow_method(const SceneDesc& scene, const std::string& light) {
   auto it = scene.lights.find(light);
   return it == scene.lights.end()
              ? std::string()
-             : std::string(name_of(shadow_method_names(), it->second.shadow.method));
+             : std::string(name_of(shadow_method_names(), it->second->shadow.method));
 }
 
 bool swapped(const Approximation& a, const std::optional<std::string>& only) {

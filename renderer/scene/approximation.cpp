@@ -10,29 +10,21 @@ namespace mapray {
 
 namespace {
 
-// A light's shadow method: exact rays are the reference.
-void declare_shadows(const SceneDesc& scene, std::vector<Approximation>& out) {
+// A light's shadow method: exact rays are the reference. And each light's own besides
+// (renderer/lights/): a projector's slide filter.
+void declare_lights(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, light] : scene.lights) {
-    const ShadowMethod method = light.shadow.method;
+    const ShadowMethod method = light->shadow.method;
     out.push_back({light_shadow_name(name), setting("method", shadow_method_names(), method),
                    setting("method", shadow_method_names(), kReferenceShadowMethod),
                    method == kReferenceShadowMethod, true, true, [name](SceneDesc& s) {
-                     s.lights.at(name).shadow.method = kReferenceShadowMethod;
+                     std::shared_ptr<LightDesc> traced = s.lights.at(name)->clone();
+                     traced->shadow.method = kReferenceShadowMethod;
+                     s.lights.at(name) = traced;
                    }});
-    out.back().has_projector = light.type == LightType::kProjector;
+    out.back().has_projector = light->projects_slide();
   }
-}
-
-// A projector's slide filter: bilinear at level 0 is the reference, supersampled.
-void declare_slides(const SceneDesc& scene, std::vector<Approximation>& out) {
-  for (const auto& [name, light] : scene.lights) {
-    if (light.type != LightType::kProjector) continue;
-    out.push_back(
-        {light_slide_name(name), setting("filter", image_filter_names(), light.image_filter),
-         setting("filter", image_filter_names(), kReferenceImageFilter),
-         light.image_filter == kReferenceImageFilter, true, false,
-         [name](SceneDesc& s) { s.lights.at(name).image_filter = kReferenceImageFilter; }});
-  }
+  for (const auto& [name, light] : scene.lights) light->declare_approximation(out);
 }
 
 // Each texture's own (renderer/textures/): a filter against its reference filter, supersampled
@@ -202,8 +194,7 @@ std::set<std::string> textures_in_use(const SceneDesc& scene, bool with_heights)
 
 std::vector<Approximation> approximations(const SceneDesc& scene) {
   std::vector<Approximation> out;
-  declare_shadows(scene, out);
-  declare_slides(scene, out);
+  declare_lights(scene, out);
   declare_textures(scene, out);
   declare_envmaps(scene, out);
   declare_materials(scene, out);

@@ -9,7 +9,6 @@
 
 #include "renderer/core/stopwatch.h"
 #include "renderer/core/warnings.h"
-#include "renderer/lights/light_factory.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
@@ -512,15 +511,15 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
 
   for (const auto& [name, light_desc] : desc.lights) {
     auto light_start = std::chrono::steady_clock::now();
-    std::unique_ptr<Light> light = make_light(light_desc);
-    if (light_desc.type == LightType::kProjector) {  // its slide, read and mip-mapped
+    std::unique_ptr<Light> light = light_desc->make();
+    if (light_desc->projects_slide()) {  // its slide, read and mip-mapped
       Figures& slide = out->figures[light_slide_name(name)];
       slide.build_s = seconds_since(light_start);
       slide.memory_bytes = light->memory_bytes();
       out->structures["slide." + name] = {slide.memory_bytes, slide.build_s};
     }
     auto technique_start = std::chrono::steady_clock::now();
-    std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc.shadow);
+    std::unique_ptr<ShadowTechnique> technique = make_shadow_technique(light_desc->shadow);
     ShadowBuildContext context{*out->device,
                                *out->scene,
                                out->shapes,
@@ -530,7 +529,7 @@ std::unique_ptr<BuiltScene> build_scene(const SceneDesc& desc, int threads,
     try {
       technique->build(context);
     } catch (const ShadowSetupError& e) {
-      throw SceneError(light_desc.shadow.loc, "light '" + name + "': " + e.what());
+      throw SceneError(light_desc->shadow.loc, "light '" + name + "': " + e.what());
     }
     TechniqueStats stats = technique->stats();
     for (const std::string& warning : stats.warnings)

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "renderer/core/text.h"
-#include "renderer/lights/light_factory.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/lightmap_bake.h"
 
@@ -69,7 +68,7 @@ PartialRebake partial_rebake(const LightMap& previous, const std::vector<const L
     if (std::find_if(held.begin(), held.end(), [&](const Light* l) { return l->name() == name; }) ==
         held.end())
       continue;
-    out.old_lights.push_back(make_light(old->second));
+    out.old_lights.push_back(old->second->make());
     out.rebake.before.push_back(out.old_lights.back().get());
   }
   return out;

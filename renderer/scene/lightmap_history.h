@@ -1,5 +1,5 @@
-// What a sequence of frames (renderer/commands/frames.h) keeps of its light maps from one build to the
-// next, so that the next frame re-bakes only the luxels a changed light can reach
+// What a sequence of frames (renderer/commands/frames.h) keeps of its light maps from one build
+// to the next, so that the next frame re-bakes only the luxels a changed light can reach
 // (renderer/scene/lightmap_bake.h), or none at all (a stale map, to measure staleness).
 #pragma once
 
@@ -29,7 +29,7 @@ struct LightMapHistory {
   std::optional<std::set<std::string>> changed_lights;
   // Kept by the build: each mesh's map (by object and shape), and the lights it was baked under.
   std::map<std::string, std::shared_ptr<const LightMap>> maps;
-  std::map<std::string, LightDesc> lights;
+  LightTable lights;
 };
 
 }  // namespace mapray

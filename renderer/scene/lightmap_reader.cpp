@@ -10,13 +10,12 @@ namespace {
 
 // The `lights` array: every name a light of the scene's that a map can hold, none twice (the
 // build keeps the scene's order). Absent: every light but projectors.
-std::vector<std::string> read_lights(TableReader& r,
-                                     const std::map<std::string, LightDesc>& lights) {
+std::vector<std::string> read_lights(TableReader& r, const LightTable& lights) {
   std::vector<std::string> names;
   const toml::node* node = r.get("lights");
   if (!node) {
     for (const auto& [name, light] : lights)
-      if (light.type != LightType::kProjector) names.push_back(name);
+      if (!light->projects_slide()) names.push_back(name);
     if (names.empty()) r.fail(r.loc(), "a light map needs a light, and the scene has none to bake");
     return names;
   }
@@ -30,7 +29,7 @@ std::vector<std::string> read_lights(TableReader& r,
     const auto found = lights.find(name);
     if (found == lights.end())
       r.fail(item, "no light named '" + name + "' in [lights]" + did_you_mean(name, known));
-    if (found->second.type == LightType::kProjector)
+    if (found->second->projects_slide())
       r.fail(item, "light '" + name +
                        "' is a projector, whose slide is filtered per pixel; a light map cannot "
                        "hold it");
@@ -43,7 +42,7 @@ std::vector<std::string> read_lights(TableReader& r,
 
 }  // namespace
 
-LightMapDesc read_lightmap(TableReader& r, const std::map<std::string, LightDesc>& lights,
+LightMapDesc read_lightmap(TableReader& r, const LightTable& lights,
                            const ShapeType& type) {
   LightMapDesc map;
   map.enabled = true;

@@ -12,6 +12,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/subdivision.h"
+#include "renderer/lights/light_desc.h"
 #include "renderer/materials/material_desc.h"
 #include "renderer/shapes/shape_desc.h"
 #include "renderer/textures/texture_desc.h"
@@ -81,35 +82,6 @@ struct EnvmapDesc {
   std::optional<glm::vec3> position;  // the capture point; default: its mirrors' centre
   int samples = 4;                    // the capture's samples per texel
   EnvironmentMap::Filter filter = EnvironmentMap::Filter::kTrilinear;
-  FileLoc loc;
-};
-
-enum class LightType { kPoint, kSpot, kDirectional, kRect, kProjector };
-
-// The technique's settings (shadows/shadow_settings.h) and where the scene wrote them.
-struct ShadowDesc : ShadowSettings {
-  FileLoc loc;
-};
-
-struct LightDesc {
-  std::string name;
-  LightType type = LightType::kPoint;
-  glm::vec3 position{0.0f, 5.0f, 0.0f};  // point, spot, rect (centre)
-  glm::vec3 look_at{0.0f};               // spot, projector axis, rect facing
-  glm::vec3 up{0.0f, 1.0f, 0.0f};        // projector: the image's up
-  float fov_deg = 30.0f;                 // projector: vertical field of view
-  std::string image;                     // projector: the slide, resolved
-  FileLoc image_loc;
-  TextureFilter image_filter = TextureFilter::kTrilinear;  // projector: how the slide is read
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
-  glm::vec3 intensity{10.0f};              // point, spot: W/sr; projector: at white
-  glm::vec3 irradiance{1.0f};              // directional: W/m^2 on a surface facing the light
-  glm::vec3 radiance{1.0f};                // rect: W/(m^2 sr), emitted from one side
-  float inner_angle_deg = 20.0f;           // spot: full intensity inside (half-angle)
-  float outer_angle_deg = 30.0f;           // spot: zero outside (half-angle)
-  glm::vec2 size{1.0f};                    // rect: width, height
-  int samples = 16;                        // rect: stratified shadow rays per shading point
-  ShadowDesc shadow;
   FileLoc loc;
 };
 
@@ -199,7 +171,7 @@ struct SceneDesc {
   MaterialTable materials;  // renderer/materials/material_desc.h
   std::map<std::string, EnvmapDesc> envmaps;
   EnvironmentDesc environment;
-  std::map<std::string, LightDesc> lights;
+  LightTable lights;  // renderer/lights/light_desc.h
   std::map<std::string, ObjectDesc> objects;
 };
 
@@ -221,9 +193,9 @@ inline constexpr int kDefaultReferenceSpp = 256;
 // assert and abort the whole process, which no exception can report.
 inline constexpr double kMaxCoordinate = 1e7;
 
-// Whether the scene's films carry mirror_in_mirror (renderer/integrator/integrator.h): when it declares
-// environment maps, used or not, so that an approximation and its reference have the same
-// channels.
+// Whether the scene's films carry mirror_in_mirror (renderer/integrator/integrator.h): when it
+// declares environment maps, used or not, so that an approximation and its reference have the
+// same channels.
 inline bool has_mirror_channel(const SceneDesc& scene) {
   return !scene.envmaps.empty();
 }

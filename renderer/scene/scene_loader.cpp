@@ -5,8 +5,8 @@
 // the line it replaces. Every table is read through a TableReader, which makes each key nobody
 // asked for an error. This file reads the sections and the camera, render and transform
 // tables; each other table's reader sits beside the type it configures (each texture type's
-// file in textures/ and each material type's in materials/, lights/light_reader.h, and each
-// shape type's file).
+// file in textures/, each material type's in materials/, each light type's in lights/ and
+// each shape type's in shapes/).
 #include "renderer/scene/scene_loader.h"
 
 #include <algorithm>
@@ -24,7 +24,6 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
-#include "renderer/lights/light_reader.h"
 #include "renderer/parts/digest.h"
 #include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/lightmap_reader.h"
@@ -176,9 +175,7 @@ SceneDesc SceneReader::read() {
     for (auto&& [key, value] : *objects->as_table()) object_names_.emplace_back(key.str());
   }
   for_each_entry(root, "lights", "light", [&](const std::string& name, TableReader& table) {
-    LightDesc light = read_light(table, object_names_, scene_.dir);
-    light.name = name;
-    scene_.lights.emplace(name, std::move(light));
+    scene_.lights.emplace(name, read_light(table, name, object_names_, scene_.dir));
   });
   for_each_entry(root, "objects", "object", [&](const std::string& name, TableReader& table) {
     ObjectDesc object = read_object(table);

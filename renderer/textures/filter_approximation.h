@@ -13,8 +13,6 @@ namespace mapray {
 template <typename Desc, typename Filter>
 Approximation filter_approximation(const Desc& desc, bool in_use, Filter Desc::*field,
                                    const NamedValues<Filter>& names, Filter reference) {
-  auto swapped = std::make_shared<Desc>(desc);
-  (*swapped).*field = reference;
   const std::string name = desc.name;
   return {texture_name(name),
           setting("filter", names, desc.*field),
@@ -22,7 +20,12 @@ Approximation filter_approximation(const Desc& desc, bool in_use, Filter Desc::*
           desc.*field == reference,
           in_use,
           false,
-          [name, swapped](SceneDesc& s) { s.textures.at(name) = swapped; }};
+          [name, field, reference](SceneDesc& s) {
+            // A copy of the scene's own record, whatever other swaps made of it.
+            auto swapped = std::make_shared<Desc>(dynamic_cast<const Desc&>(*s.textures.at(name)));
+            (*swapped).*field = reference;
+            s.textures.at(name) = swapped;
+          }};
 }
 
 }  // namespace mapray

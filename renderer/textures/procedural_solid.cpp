@@ -89,10 +89,13 @@ void ProceduralSolidTextureDesc::declare_approximation(bool in_use,
                 ", sampling = \"" +
                 std::string(name_of(grid_sampling_names(), grid_bake->sampling)) + "\" }";
     a.is_reference = false;
-    auto exact = std::make_shared<ProceduralSolidTextureDesc>(*this);
-    exact->grid_bake.reset();
-    exact->filter = Solid::kReferenceFilter;
-    a.swap_for_reference = [name = name, exact](SceneDesc& s) { s.textures.at(name) = exact; };
+    a.swap_for_reference = [name = name](SceneDesc& s) {
+      auto exact = std::make_shared<ProceduralSolidTextureDesc>(
+          dynamic_cast<const ProceduralSolidTextureDesc&>(*s.textures.at(name)));
+      exact->grid_bake.reset();
+      exact->filter = Solid::kReferenceFilter;
+      s.textures.at(name) = exact;
+    };
   }
   out.push_back(a);
 }

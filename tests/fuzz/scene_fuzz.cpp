@@ -29,6 +29,7 @@
 #include "renderer/core/warnings.h"
 #include "renderer/commands/memory_budget.h"
 #include "renderer/commands/render.h"
+#include "renderer/lights/rect_light.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/textures/procedural_solid.h"
@@ -126,8 +127,11 @@ void make_small(SceneDesc& scene) {
   scene.render.height = std::min(scene.render.height, 16);
   scene.render.spp = std::min(scene.render.spp, 2);
   for (auto& [name, light] : scene.lights) {
-    light.shadow.resolution = std::min(light.shadow.resolution, 64);
-    light.samples = std::min(light.samples, 4);
+    std::shared_ptr<LightDesc> small = light->clone();
+    small->shadow.resolution = std::min(small->shadow.resolution, 64);
+    if (auto* rect = dynamic_cast<RectLightDesc*>(small.get()))
+      rect->samples = std::min(rect->samples, 4);
+    light = small;
   }
   // A bake as fine as its scene asks can take a minute on a large plane: coarsened, it still
   // runs every step.

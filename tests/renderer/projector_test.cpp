@@ -230,8 +230,10 @@ TEST(ProjectorLight, TheSlideFilterIsAnApproximationWithFigures) {
   const std::string scene = (test::source_dir() / "scenes/projector/fine-slide.toml").string();
   const SceneDesc trilinear = load_scene(scene, {{"render.resolution", "[8, 6]"}});
   const SceneDesc reference = to_reference(trilinear, std::nullopt, "lights.slide.image");
-  EXPECT_EQ(trilinear.lights.at("slide").image_filter, TextureFilter::kTrilinear);
-  EXPECT_EQ(reference.lights.at("slide").image_filter, kReferenceImageFilter);
+  EXPECT_EQ(test::light_as<ProjectorLightDesc>(trilinear, "slide").image_filter,
+            TextureFilter::kTrilinear);
+  EXPECT_EQ(test::light_as<ProjectorLightDesc>(reference, "slide").image_filter,
+            kReferenceImageFilter);
   bool found = false;
   for (const Approximation& a : approximations(reference))
     if (a.name == "lights.slide.image") found = a.is_reference;

@@ -19,6 +19,10 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/scene_desc.h"
+#include "renderer/lights/directional_light.h"
+#include "renderer/lights/point_light.h"
+#include "renderer/lights/rect_light.h"
+#include "renderer/lights/spot_light.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/textures/checkerboard.h"
@@ -226,24 +230,24 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
               {0.9f, 0.9f, 0.8f});
 
   ASSERT_EQ(scene.lights.size(), 4u);
-  const LightDesc& key = scene.lights.at("key");
-  EXPECT_EQ(key.type, LightType::kPoint);
+  EXPECT_NE(dynamic_cast<const PointLightDesc*>(scene.lights.at("key").get()), nullptr);
+  const auto& key = test::light_as<PointLightDesc>(scene, "key");
   expect_vec3(key.position, {1, 4, 2});
   expect_vec3(key.intensity, glm::vec3(50.0f));  // a scalar is grey
   EXPECT_EQ(key.shadow.method, ShadowMethod::kRay);
   EXPECT_EQ(key.shadow.loc.line, 51);
-  const LightDesc& spot = scene.lights.at("spot");
-  EXPECT_EQ(spot.type, LightType::kSpot);
+  EXPECT_NE(dynamic_cast<const SpotLightDesc*>(scene.lights.at("spot").get()), nullptr);
+  const auto& spot = test::light_as<SpotLightDesc>(scene, "spot");
   expect_vec3(spot.intensity, {10, 20, 30});
   EXPECT_FLOAT_EQ(spot.inner_angle_deg, 15.0f);
   EXPECT_FLOAT_EQ(spot.outer_angle_deg, 25.5f);
-  const LightDesc& sun = scene.lights.at("sun");
-  EXPECT_EQ(sun.type, LightType::kDirectional);
+  EXPECT_NE(dynamic_cast<const DirectionalLightDesc*>(scene.lights.at("sun").get()), nullptr);
+  const auto& sun = test::light_as<DirectionalLightDesc>(scene, "sun");
   expect_vec3(sun.direction, {0, -1, -1});
   expect_vec3(sun.irradiance, glm::vec3(2.5f));
   EXPECT_EQ(sun.shadow.method, ShadowMethod::kRay);  // the default
-  const LightDesc& panel = scene.lights.at("panel");
-  EXPECT_EQ(panel.type, LightType::kRect);
+  EXPECT_NE(dynamic_cast<const RectLightDesc*>(scene.lights.at("panel").get()), nullptr);
+  const auto& panel = test::light_as<RectLightDesc>(scene, "panel");
   EXPECT_FLOAT_EQ(panel.size.x, 2.0f);
   EXPECT_FLOAT_EQ(panel.size.y, 0.5f);
   expect_vec3(panel.radiance, {4, 4, 3});
@@ -341,7 +345,7 @@ TEST(SceneLoader, ValuesAtTheLimitsLoad) {
   EXPECT_FLOAT_EQ(scene.objects.at("ball").shape_as<SphereDesc>().radius, 1e4f);
   expect_vec3(scene.objects.at("tiny").transform.scale, {1, 1e7f, 1e-6f});
   EXPECT_FLOAT_EQ(scene.camera.height, 1e7f);
-  expect_vec3(scene.lights.at("sun").direction, {1e-18f, -1e18f, 0});
+  expect_vec3(test::light_as<DirectionalLightDesc>(scene, "sun").direction, {1e-18f, -1e18f, 0});
 }
 
 TEST(SceneLoader, DirIsTheParentFolderOfThePath) {
@@ -428,8 +432,8 @@ TEST(Overrides, ReplaceExistingValuesAndCreateTables) {
   EXPECT_EQ(scene.render.width, 64);
   EXPECT_EQ(scene.render.height, 48);
   EXPECT_FLOAT_EQ(scene.objects.at("ball").shape_as<SphereDesc>().radius, 2.5f);
-  const LightDesc& fill = scene.lights.at("fill");
-  EXPECT_EQ(fill.type, LightType::kSpot);
+  EXPECT_NE(dynamic_cast<const SpotLightDesc*>(scene.lights.at("fill").get()), nullptr);
+  const auto& fill = test::light_as<SpotLightDesc>(scene, "fill");
   expect_vec3(fill.intensity, {1, 2, 3});
   EXPECT_EQ(fill.shadow.method, ShadowMethod::kRay);
   expect_vec3(scene.objects.at("ball").transform.translate, {0, 1, 0});
@@ -558,10 +562,11 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
           "\"\nfilter = \"ewa\"\n"
           "[textures.board]\ntype = \"checkerboard\"\n",
       "r.toml");
-  scene.lights.at("a").shadow.method =
-      ShadowMethod::kMap;  // an approximation, once shadow maps exist
+  std::shared_ptr<LightDesc> mapped = scene.lights.at("a")->clone();
+  mapped->shadow.method = ShadowMethod::kMap;  // an approximation, once shadow maps exist
+  scene.lights.at("a") = mapped;
   const SceneDesc reference = to_reference(scene);
-  EXPECT_EQ(reference.lights.at("a").shadow.method, ShadowMethod::kRay);
+  EXPECT_EQ(reference.lights.at("a")->shadow.method, ShadowMethod::kRay);
   EXPECT_EQ(test::texture_as<ImageTextureDesc>(reference, "photo").filter,
             TextureFilter::kBilinear);  // level 0, supersampled
   EXPECT_EQ(test::texture_as<CheckerboardTextureDesc>(reference, "board").filter,
@@ -572,7 +577,7 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
   EXPECT_EQ(reference.render.spp, 64);
   EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
   // Pure: the input is untouched.
-  EXPECT_EQ(scene.lights.at("a").shadow.method, ShadowMethod::kMap);
+  EXPECT_EQ(scene.lights.at("a")->shadow.method, ShadowMethod::kMap);
   EXPECT_EQ(test::texture_as<ImageTextureDesc>(scene, "photo").filter, TextureFilter::kEwa);
   EXPECT_EQ(scene.render.spp, 4);
 
