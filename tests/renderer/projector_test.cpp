@@ -245,6 +245,19 @@ TEST(ProjectorLight, TheSlideFilterIsAnApproximationWithFigures) {
   EXPECT_GT(mipped.figures.at("lights.slide.image").memory_bytes, level0 * 4 / 3 - 100);
 }
 
+// The whole reference swaps both of a projector's approximations, its shadow method and its
+// slide's filter: each swap keeps what the other made of the light.
+TEST(ProjectorLight, TheReferenceSwapsItsShadowAndItsSlide) {
+  const std::string scene = (test::source_dir() / "scenes/projector/fine-slide.toml").string();
+  const SceneDesc mapped = load_scene(scene, {{"render.resolution", "[8, 6]"},
+                                              {"lights.slide.shadow.method", "\"map\""}});
+  const SceneDesc reference = to_reference(mapped);
+  EXPECT_EQ(reference.lights.at("slide")->shadow.method, kReferenceShadowMethod);
+  EXPECT_EQ(test::light_as<ProjectorLightDesc>(reference, "slide").image_filter,
+            kReferenceImageFilter);
+  EXPECT_EQ(mapped.lights.at("slide")->shadow.method, ShadowMethod::kMap);  // pure
+}
+
 TEST(ProjectorLight, RefusesBadSettings) {
   // image = ...
   EXPECT_EQ(test::scene_error(wall_scene("missing.png", "ray"), "p.toml").loc().line, 17);
