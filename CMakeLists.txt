@@ -65,12 +65,12 @@ endif()
 # sqrt and friends inline to one instruction when they need not set errno; nothing reads it.
 add_compile_options(-fno-math-errno)
 
-# The renderer library and the tests compile eight files to a unit: most of a file's compile
-# time is the headers and inline code it shares with the others (the scene types, toml++, JSON,
-# gtest), and `make test` builds everything twice. So no two files of one target may define the
+# The renderer library, the CLI and the tests compile eight files to a unit: most of a file's
+# compile time is the headers and inline code it shares with the others (the scene types,
+# toml++, JSON, CLI11, gtest), and `make test` builds everything twice. So no two files of one target may define the
 # same name in their unnamed namespaces (shared helpers have a header; the tests' are in
 # tests/test_util.h). -DMAPRAY_UNITY_BUILD=OFF rebuilds one edited file alone.
-option(MAPRAY_UNITY_BUILD "Compile the renderer library and the tests eight files to a unit" ON)
+option(MAPRAY_UNITY_BUILD "Compile the renderer, the CLI and the tests eight files to a unit" ON)
 function(mapray_unity_build target)
   if(MAPRAY_UNITY_BUILD)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
@@ -135,6 +135,7 @@ target_compile_definitions(mapray_renderer PRIVATE
 
 file(GLOB cli_sources CONFIGURE_DEPENDS renderer/cli/*.cpp)
 add_executable(mapray ${cli_sources})
+mapray_unity_build(mapray)
 target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
 # `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.

@@ -3,6 +3,7 @@
 // compares option strings.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -29,6 +30,15 @@ T value_of(const NamedValues<T>& names, std::string_view name) {
   for (const auto& [n, v] : names)
     if (n == name) return v;
   throw std::out_of_range("no option named '" + std::string(name) + "'");
+}
+
+// A family's types (records with a `name`, listed once) by name: what a table's `type` key is
+// read against.
+template <typename Type, size_t N>
+NamedValues<const Type*> named_types(const Type (&types)[N]) {
+  NamedValues<const Type*> named;
+  for (const Type& type : types) named.emplace_back(type.name, &type);
+  return named;
 }
 
 }  // namespace mapray

@@ -16,11 +16,7 @@ const NamedValues<const LightType*>& light_types() {
       {"rect", &RectLightDesc::read},
       {"projector", &ProjectorLightDesc::read},
   };
-  static const NamedValues<const LightType*> named = [] {
-    NamedValues<const LightType*> out;
-    for (const LightType& type : types) out.emplace_back(type.name, &type);
-    return out;
-  }();
+  static const NamedValues<const LightType*> named = named_types(types);
   return named;
 }
 

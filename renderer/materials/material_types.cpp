@@ -10,11 +10,7 @@ const NamedValues<const MaterialType*>& material_types() {
       {"diffuse", &DiffuseMaterialDesc::read},
       {"mirror", &MirrorMaterialDesc::read},
   };
-  static const NamedValues<const MaterialType*> named = [] {
-    NamedValues<const MaterialType*> out;
-    for (const MaterialType& type : types) out.emplace_back(type.name, &type);
-    return out;
-  }();
+  static const NamedValues<const MaterialType*> named = named_types(types);
   return named;
 }
 

@@ -29,11 +29,7 @@ const NamedValues<const TextureType*>& texture_types() {
       {"distance", &DistanceTextureDesc::read},
       {"ramp", &RampTextureDesc::read},
   };
-  static const NamedValues<const TextureType*> named = [] {
-    NamedValues<const TextureType*> out;
-    for (const TextureType& type : types) out.emplace_back(type.name, &type);
-    return out;
-  }();
+  static const NamedValues<const TextureType*> named = named_types(types);
   return named;
 }
 
