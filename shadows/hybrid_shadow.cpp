@@ -4,6 +4,10 @@
 
 namespace mapray {
 
+uint64_t HybridShadow::estimated_bytes(const ShadowSettings& settings, bool omnidirectional) {
+  return ShadowMap::estimated_bytes(settings, omnidirectional);
+}
+
 HybridShadow::HybridShadow(const ShadowSettings& settings)
     : map_(settings), band_(std::max(0.0f, settings.band)) {}
 

@@ -21,6 +21,8 @@ namespace mapray {
 class HybridShadow final : public ShadowTechnique {
  public:
   explicit HybridShadow(const ShadowSettings& settings);
+  // Its shadow map's.
+  static uint64_t estimated_bytes(const ShadowSettings& settings, bool omnidirectional);
 
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,

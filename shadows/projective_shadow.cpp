@@ -11,6 +11,10 @@
 
 namespace mapray {
 
+uint64_t ProjectiveShadow::estimated_bytes(const ShadowSettings& settings, bool) {
+  return uint64_t(settings.resolution) * uint64_t(settings.resolution) * sizeof(uint8_t);
+}
+
 ProjectiveShadow::ProjectiveShadow(const ShadowSettings& settings)
     : settings_(settings), resolution_(std::max(1, settings.resolution)) {}
 

@@ -1,5 +1,8 @@
 #include "shadows/shadow_factory.h"
 
+#include <stdexcept>
+#include <type_traits>
+
 #include "shadows/hybrid_shadow.h"
 #include "shadows/no_shadow.h"
 #include "shadows/planar_shadow.h"
@@ -10,41 +13,66 @@
 
 namespace mapray {
 
-std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings) {
-  switch (settings.method) {
-    case ShadowMethod::kRay:
-      return std::make_unique<RayShadow>();
-    case ShadowMethod::kMap:
-      return std::make_unique<ShadowMap>(settings);
-    case ShadowMethod::kHybrid:
-      return std::make_unique<HybridShadow>(settings);
-    case ShadowMethod::kVolume:
-      return std::make_unique<ShadowVolume>(settings);
-    case ShadowMethod::kPlanar:
-      return std::make_unique<PlanarShadow>(settings);
-    case ShadowMethod::kProjective:
-      return std::make_unique<ProjectiveShadow>(settings);
-    case ShadowMethod::kNone:
-      return std::make_unique<NoShadow>();
+namespace {
+
+template <typename Technique>
+std::unique_ptr<ShadowTechnique> make(const ShadowSettings& settings) {
+  if constexpr (std::is_constructible_v<Technique, const ShadowSettings&>) {
+    return std::make_unique<Technique>(settings);
+  } else {
+    return std::make_unique<Technique>();
   }
-  return nullptr;
+}
+
+// Exact rays store nothing; the geometry of volumes and planar shadows is of the order of the
+// meshes', which are estimated with them.
+uint64_t stores_nothing(const ShadowSettings&, bool) {
+  return 0;
+}
+
+}  // namespace
+
+// One line per technique, in the order the scene's names are listed in messages.
+const std::vector<ShadowTechniqueType>& shadow_technique_types() {
+  static const std::vector<ShadowTechniqueType> types = {
+      {"ray", ShadowMethod::kRay, &make<RayShadow>, &stores_nothing},
+      {"map", ShadowMethod::kMap, &make<ShadowMap>, &ShadowMap::estimated_bytes},
+      {"hybrid", ShadowMethod::kHybrid, &make<HybridShadow>, &HybridShadow::estimated_bytes},
+      {"volume", ShadowMethod::kVolume, &make<ShadowVolume>, &stores_nothing},
+      {"planar", ShadowMethod::kPlanar, &make<PlanarShadow>, &stores_nothing},
+      {"projective", ShadowMethod::kProjective, &make<ProjectiveShadow>,
+       &ProjectiveShadow::estimated_bytes},
+      {"none", ShadowMethod::kNone, &make<NoShadow>, &stores_nothing},
+  };
+  return types;
+}
+
+const NamedValues<ShadowMethod>& shadow_method_names() {
+  static const NamedValues<ShadowMethod> names = [] {
+    NamedValues<ShadowMethod> out;
+    for (const ShadowTechniqueType& type : shadow_technique_types())
+      out.emplace_back(type.name, type.method);
+    return out;
+  }();
+  return names;
+}
+
+namespace {
+
+const ShadowTechniqueType& type_of(ShadowMethod method) {
+  for (const ShadowTechniqueType& type : shadow_technique_types())
+    if (type.method == method) return type;
+  throw std::logic_error("a shadow method without a technique type");
+}
+
+}  // namespace
+
+std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings) {
+  return type_of(settings.method).make(settings);
 }
 
 uint64_t estimated_shadow_bytes(const ShadowSettings& settings, bool omnidirectional) {
-  const uint64_t texels = uint64_t(settings.resolution) * uint64_t(settings.resolution);
-  switch (settings.method) {
-    case ShadowMethod::kMap:
-    case ShadowMethod::kHybrid:
-      return texels * sizeof(float) * (omnidirectional ? 6 : 1);
-    case ShadowMethod::kProjective:
-      return texels * sizeof(uint8_t);
-    case ShadowMethod::kRay:
-    case ShadowMethod::kVolume:
-    case ShadowMethod::kPlanar:
-    case ShadowMethod::kNone:
-      return 0;
-  }
-  return 0;
+  return type_of(settings.method).estimated_bytes(settings, omnidirectional);
 }
 
 }  // namespace mapray

@@ -1,9 +1,12 @@
-// Maps a scene's `shadow.method` name to a technique. Explicit, no self-registration.
+// The shadow techniques, one line each in shadow_factory.cpp: the scene's `shadow.method` name,
+// how the technique is made and what it stores before it is built. Explicit, no
+// self-registration. A new technique is its file pair, its ShadowMethod value and its line.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shadows/shadow_settings.h"
@@ -11,7 +14,17 @@
 
 namespace mapray {
 
-// Every method has one; the enum leaves no name unmatched.
+struct ShadowTechniqueType {
+  std::string_view name;  // the scene's `shadow.method = "..."`
+  ShadowMethod method;
+  std::unique_ptr<ShadowTechnique> (*make)(const ShadowSettings& settings) = nullptr;
+  uint64_t (*estimated_bytes)(const ShadowSettings& settings, bool omnidirectional) = nullptr;
+};
+
+// Every method's type (shadow_method_names() is their names).
+const std::vector<ShadowTechniqueType>& shadow_technique_types();
+
+// The technique of `settings.method`.
 std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& settings);
 
 // The bytes the technique will store, known before it is built (for the memory budget): a

@@ -11,6 +11,11 @@
 
 namespace mapray {
 
+uint64_t ShadowMap::estimated_bytes(const ShadowSettings& settings, bool omnidirectional) {
+  const uint64_t texels = uint64_t(settings.resolution) * uint64_t(settings.resolution);
+  return texels * sizeof(float) * (omnidirectional ? 6 : 1);
+}
+
 namespace {
 
 // Cube faces in the order face_of() returns them: +x, -x, +y, -y, +z, -z.

@@ -89,6 +89,8 @@ class ShadowMap final : public ShadowTechnique {
   static constexpr int kMaxPcssRadius = 128;  // texels: the widest penumbra PCSS filters
 
   explicit ShadowMap(const ShadowSettings& settings);
+  // One float a texel, six faces around a point light (`omnidirectional`).
+  static uint64_t estimated_bytes(const ShadowSettings& settings, bool omnidirectional);
 
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,

@@ -2,15 +2,6 @@
 
 namespace mapray {
 
-const NamedValues<ShadowMethod>& shadow_method_names() {
-  static const NamedValues<ShadowMethod> names = {
-      {"ray", ShadowMethod::kRay},       {"map", ShadowMethod::kMap},
-      {"hybrid", ShadowMethod::kHybrid}, {"volume", ShadowMethod::kVolume},
-      {"planar", ShadowMethod::kPlanar}, {"projective", ShadowMethod::kProjective},
-      {"none", ShadowMethod::kNone}};
-  return names;
-}
-
 const NamedValues<ShadowFilter>& shadow_filter_names() {
   static const NamedValues<ShadowFilter> names = {
       {"pcf", ShadowFilter::kPcf}, {"none", ShadowFilter::kNone}, {"pcss", ShadowFilter::kPcss}};

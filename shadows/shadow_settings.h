@@ -19,7 +19,7 @@ enum class ShadowFilter { kPcf, kNone, kPcss };
 enum class VolumeCounting { kZpass, kZfail };
 
 // The scene's names of each option, in the order the docs list them.
-const NamedValues<ShadowMethod>& shadow_method_names();
+const NamedValues<ShadowMethod>& shadow_method_names();  // the techniques' (shadow_factory.cpp)
 const NamedValues<ShadowFilter>& shadow_filter_names();
 const NamedValues<VolumeCounting>& volume_counting_names();
 
