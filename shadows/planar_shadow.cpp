@@ -62,7 +62,13 @@ std::vector<glm::vec3> clip(const std::vector<glm::vec3>& polygon, Keep keep) {
 
 }  // namespace
 
-PlanarShadow::PlanarShadow(const ShadowSettings& settings) : settings_(settings) {}
+PlanarShadow::PlanarShadow(const ShadowSettings& settings) : settings_(settings) {
+  if (!settings_.receiver.empty()) settings_.receivers = {settings_.receiver};
+}
+
+std::string PlanarShadow::missing_keys(const ShadowSettings& settings) {
+  return settings.receiver.empty() ? "planar shadows need 'receiver': the plane they fall on" : "";
+}
 
 void PlanarShadow::build(const ShadowBuildContext& context) {
   if (settings_.receivers.size() != 1)

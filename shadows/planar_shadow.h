@@ -17,6 +17,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -33,6 +34,8 @@ class PlanarShadow final : public ShadowTechnique {
   static constexpr float kMaxProjectionScale = 1000.0f;
 
   explicit PlanarShadow(const ShadowSettings& settings);
+  // `receiver` is required.
+  static std::string missing_keys(const ShadowSettings& settings);
 
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,

@@ -11,6 +11,11 @@
 
 namespace mapray {
 
+std::string ProjectiveShadow::missing_keys(const ShadowSettings& settings) {
+  if (!settings.occluders.empty()) return "";
+  return "projective shadows need 'occluders': the objects in the image";
+}
+
 uint64_t ProjectiveShadow::estimated_bytes(const ShadowSettings& settings, bool) {
   return uint64_t(settings.resolution) * uint64_t(settings.resolution) * sizeof(uint8_t);
 }

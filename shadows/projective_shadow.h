@@ -36,6 +36,8 @@ class ProjectiveShadow final : public ShadowTechnique {
   static constexpr float kMaxFieldOfView = 2.7925f;  // 160 degrees
 
   explicit ProjectiveShadow(const ShadowSettings& settings);
+  // `occluders` is required.
+  static std::string missing_keys(const ShadowSettings& settings);
   // One byte a texel of its image.
   static uint64_t estimated_bytes(const ShadowSettings& settings, bool omnidirectional);
 

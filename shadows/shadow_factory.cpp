@@ -39,9 +39,10 @@ const std::vector<ShadowTechniqueType>& shadow_technique_types() {
       {"map", ShadowMethod::kMap, &make<ShadowMap>, &ShadowMap::estimated_bytes},
       {"hybrid", ShadowMethod::kHybrid, &make<HybridShadow>, &HybridShadow::estimated_bytes},
       {"volume", ShadowMethod::kVolume, &make<ShadowVolume>, &stores_nothing},
-      {"planar", ShadowMethod::kPlanar, &make<PlanarShadow>, &stores_nothing},
+      {"planar", ShadowMethod::kPlanar, &make<PlanarShadow>, &stores_nothing,
+       &PlanarShadow::missing_keys},
       {"projective", ShadowMethod::kProjective, &make<ProjectiveShadow>,
-       &ProjectiveShadow::estimated_bytes},
+       &ProjectiveShadow::estimated_bytes, &ProjectiveShadow::missing_keys},
       {"none", ShadowMethod::kNone, &make<NoShadow>, &stores_nothing},
   };
   return types;
@@ -73,6 +74,11 @@ std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& set
 
 uint64_t estimated_shadow_bytes(const ShadowSettings& settings, bool omnidirectional) {
   return type_of(settings.method).estimated_bytes(settings, omnidirectional);
+}
+
+std::string missing_shadow_keys(const ShadowSettings& settings) {
+  const ShadowTechniqueType& type = type_of(settings.method);
+  return type.missing_keys ? type.missing_keys(settings) : std::string();
 }
 
 }  // namespace mapray

@@ -19,6 +19,9 @@ struct ShadowTechniqueType {
   ShadowMethod method;
   std::unique_ptr<ShadowTechnique> (*make)(const ShadowSettings& settings) = nullptr;
   uint64_t (*estimated_bytes)(const ShadowSettings& settings, bool omnidirectional) = nullptr;
+  // What the method requires of the settings beyond their ranges: the message when a key it
+  // needs is missing, else empty. Null: nothing.
+  std::string (*missing_keys)(const ShadowSettings& settings) = nullptr;
 };
 
 // Every method's type (shadow_method_names() is their names).
@@ -32,5 +35,9 @@ std::unique_ptr<ShadowTechnique> make_shadow_technique(const ShadowSettings& set
 // projective image one byte per texel; exact rays store nothing, and the geometry of volumes
 // and planar shadows is of the order of the meshes', which are estimated with them.
 uint64_t estimated_shadow_bytes(const ShadowSettings& settings, bool omnidirectional);
+
+// The message when settings.method needs a key the settings lack (planar: `receiver`,
+// projective: `occluders`), else empty.
+std::string missing_shadow_keys(const ShadowSettings& settings);
 
 }  // namespace mapray

@@ -41,6 +41,8 @@ struct ShadowSettings {
   // the receiver; projective: required) and those that receive (planar: exactly one, flat;
   // projective: empty is every object that is not an occluder).
   std::vector<std::string> occluders, receivers;
+  // Planar shadows: the plane they fall on (with it, the one receiver); read for every method.
+  std::string receiver;
 };
 
 }  // namespace mapray

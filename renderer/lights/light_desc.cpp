@@ -4,6 +4,7 @@
 
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/value_checks.h"
+#include "shadows/shadow_factory.h"
 
 namespace mapray {
 
@@ -41,7 +42,6 @@ ShadowDesc read_shadow(TableReader& light, bool has_area,
   if (!table) return shadow;
   shadow.loc = table->loc();
   shadow.method = table->choice("method", shadow.method, shadow_method_names());
-  const ShadowMethod method = shadow.method;
   // Every method's keys are read and checked whatever the method, so that a `--set` or a
   // sweep can switch methods on a scene written for another; a method ignores the others.
   shadow.resolution = static_cast<int>(
@@ -66,16 +66,11 @@ ShadowDesc read_shadow(TableReader& light, bool has_area,
   shadow.occluders = read_object_list(*table, "occluders", object_names);
   shadow.receivers = read_object_list(*table, "receivers", object_names);
   if (table->get("receiver")) {
-    const std::string receiver = table->required_string("receiver");
-    check_reference(*table, "receiver", receiver, object_names, "object");
-    if (method == ShadowMethod::kPlanar) shadow.receivers = {receiver};
+    shadow.receiver = table->required_string("receiver");
+    check_reference(*table, "receiver", shadow.receiver, object_names, "object");
   }
-  if (method == ShadowMethod::kPlanar) {
-    if (!table->get("receiver"))
-      table->fail(table->loc(), "planar shadows need 'receiver': the plane they fall on");
-  }
-  if (method == ShadowMethod::kProjective && shadow.occluders.empty())
-    table->fail(table->loc(), "projective shadows need 'occluders': the objects in the image");
+  if (const std::string missing = missing_shadow_keys(shadow); !missing.empty())
+    table->fail(table->loc(), missing);
   table->finish();
   return shadow;
 }
