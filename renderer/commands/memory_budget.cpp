@@ -42,7 +42,6 @@ uint64_t displaced_bytes(const ObjectDesc& object, const SceneDesc& scene) {
       std::min(2.0 * triangles * double(kEstimatedBytesPerTriangle), 1e18));
 }
 
-constexpr double kSaturated = double(kSaturatedBytes);
 
 uint64_t film_bytes(const SceneDesc& scene) {
   const uint64_t channels =
@@ -72,7 +71,7 @@ uint64_t envmap_bytes(const EnvmapDesc& map, size_t lights) {
   }
   const double pyramid = map.filter == EnvironmentMap::Filter::kTrilinear ? kPyramidFactor : 1.0;
   const double bytes = texels * 3.0 * sizeof(float) * pyramid + film_bytes;
-  return bytes < kSaturated ? uint64_t(bytes) : uint64_t(kSaturated);
+  return saturated_bytes(bytes);
 }
 
 // The limit of the process's control group (cgroup v2), or 0 when there is none.
@@ -89,7 +88,7 @@ uint64_t cgroup_memory_limit() {
 
 uint64_t MemoryEstimate::total_bytes() const {
   uint64_t total = 0;
-  for (const MemoryItem& item : items) total = std::min(total + item.bytes, uint64_t(kSaturated));
+  for (const MemoryItem& item : items) total = std::min(total + item.bytes, kSaturatedBytes);
   return total;
 }
 
@@ -121,7 +120,7 @@ MemoryEstimate estimate_render_memory(const SceneDesc& scene, int films) {
   // objects (captures run before the BVH, the shadow maps and the slides are made).
   uint64_t held_during_capture = 0;
   auto held = [&](uint64_t bytes) {
-    held_during_capture = std::min(held_during_capture + bytes, uint64_t(kSaturated));
+    held_during_capture = std::min(held_during_capture + bytes, kSaturatedBytes);
   };
   for (const std::string& name : textures_in_use(scene, true)) {  // what each reads from files
     const std::optional<uint64_t> bytes = scene.textures.at(name)->file_bytes();

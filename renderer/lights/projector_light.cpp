@@ -87,7 +87,7 @@ std::optional<uint64_t> ProjectorLightDesc::file_bytes() const {
         image_filter == TextureFilter::kTrilinear || image_filter == TextureFilter::kEwa;
     const double bytes =
         double(header.width) * double(header.height) * 12.0 * (pyramid ? kPyramidFactor : 1.0);
-    return bytes < double(kSaturatedBytes) ? uint64_t(bytes) : kSaturatedBytes;
+    return saturated_bytes(bytes);
   } catch (const IoError& e) {
     throw SceneError(image_loc,
                      "light '" + name + "': cannot read image '" + image + "': " + e.message());

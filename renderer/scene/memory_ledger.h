@@ -17,6 +17,11 @@ namespace mapray {
 // Byte estimates and charges stop here (2^62), so that sums of them cannot wrap around.
 inline constexpr uint64_t kSaturatedBytes = uint64_t(1) << 62;
 
+// An estimate computed in doubles (a hostile header may claim more than 64 bits count), capped.
+inline uint64_t saturated_bytes(double bytes) {
+  return bytes < double(kSaturatedBytes) ? uint64_t(bytes) : kSaturatedBytes;
+}
+
 class MemoryLedger {
  public:
   struct Charge {

@@ -54,8 +54,7 @@ std::optional<uint64_t> ImageTextureDesc::file_bytes() const {
     const ImageHeader header = read_image_header(file);
     const double bytes = double(header.width) * double(header.height) * double(header.channels) *
                          sizeof(float) * kPyramidFactor;
-    // A hostile header can claim more than 64 bits count; it is refused either way.
-    return bytes < double(kSaturatedBytes) ? uint64_t(bytes) : kSaturatedBytes;
+    return saturated_bytes(bytes);
   } catch (const IoError& e) {
     throw SceneError(file_loc, "cannot read texture '" + file + "': " + e.message());
   }
