@@ -1,5 +1,5 @@
 // `mapray report homework`: the measured table behaves as the lecture says each method does,
-// and the README's copy of it is exactly what the command writes.
+// and docs/shadows.md's copy of it is exactly what the command writes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -88,7 +88,7 @@ TEST(Homework, TableIsMeasuredAndMatchesTheReadme) {
     EXPECT_LT(j[method]["resolution_low"]["mismatch"].get<double>(), 1e-3) << method;
 
   const std::string table = read_file(dir / "out" / "homework.md");
-  const std::string readme = read_file(source / "README.md");
+  const std::string readme = read_file(source / "docs" / "shadows.md");
   const std::string begin = "<!-- homework table: begin -->\n",
                     end = "<!-- homework table: end -->";
   const size_t a = readme.find(begin), b = readme.find(end);
@@ -100,7 +100,8 @@ TEST(Homework, TableIsMeasuredAndMatchesTheReadme) {
       split_numbers(readme.substr(a + begin.size(), b - a - begin.size()));
   const auto [shape, numbers] = split_numbers(table);
   const std::string stale =
-      "README.md's homework table is stale: paste " + (dir / "out" / "homework.md").string();
+      "docs/shadows.md's homework table is stale: paste " +
+      (dir / "out" / "homework.md").string();
   ASSERT_EQ(readme_shape, shape) << stale;
   ASSERT_EQ(readme_numbers.size(), numbers.size()) << stale;
   for (size_t i = 0; i < numbers.size(); ++i)

@@ -384,10 +384,10 @@ TEST(TransformDesc, ScalesThenRotatesXThenYThenZThenTranslates) {
   EXPECT_EQ(TransformDesc().world_from_object(), glm::mat4(1.0f));
 }
 
-// The README's complete example scene (its last ```toml block) must stay a valid scene. It
-// is anchored in scenes/, where its assets live.
+// The scene reference's complete example (its last ```toml block) must stay a valid scene.
+// It is anchored in scenes/, where its assets live.
 TEST(SceneFormatDoc, CompleteExampleLoads) {
-  const fs::path doc = fs::path(MAPRAY_SOURCE_DIR) / "README.md";
+  const fs::path doc = fs::path(MAPRAY_SOURCE_DIR) / "docs" / "scene-reference.md";
   std::ifstream in(doc);
   ASSERT_TRUE(in) << doc;
   std::stringstream text;
