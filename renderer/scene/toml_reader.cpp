@@ -369,7 +369,15 @@ std::optional<TableReader> TableReader::table(std::string_view key) {
   return TableReader(*sub, sub_name, sources_, loc_);
 }
 
+namespace {
+thread_local KeyRecording* active_recording = nullptr;
+}  // namespace
+
+KeyRecording::KeyRecording() : outer_(active_recording) { active_recording = this; }
+KeyRecording::~KeyRecording() { active_recording = outer_; }
+
 void TableReader::finish() const {
+  if (active_recording) active_recording->tables_.push_back({name_, known_keys_});
   const toml::key* first = nullptr;
   for (auto&& [key, value] : table_) {
     if (std::find(known_keys_.begin(), known_keys_.end(), key.str()) != known_keys_.end()) {

@@ -77,6 +77,29 @@ std::string type_name(const toml::node& node);
 // Shortest decimal that reads back as `x` (for messages).
 std::string exact_decimal(double x);
 
+// The keys one table accepted, as its reader's finish() saw them.
+struct AcceptedKeys {
+  std::string table;  // dotted path: "lights.key.shadow"; "" for the document root
+  std::vector<std::string> keys;
+};
+
+// While one is alive, every TableReader::finish() on this thread appends its table's accepted
+// keys: what the scene reference must document (tests/docs_keys_test.cpp checks that it does).
+class KeyRecording {
+ public:
+  KeyRecording();
+  ~KeyRecording();
+  KeyRecording(const KeyRecording&) = delete;
+  KeyRecording& operator=(const KeyRecording&) = delete;
+
+  const std::vector<AcceptedKeys>& tables() const { return tables_; }
+
+ private:
+  friend class TableReader;
+  std::vector<AcceptedKeys> tables_;
+  KeyRecording* outer_;
+};
+
 class TableReader {
  public:
   // `name` is the dotted path of the table ("lights.key"); `fallback` locates it when the
