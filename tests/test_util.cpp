@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdarg>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -29,13 +31,8 @@ RenderOptions quiet(int threads) {
 }
 
 SceneError scene_error(const std::string& text, const std::string& path) {
-  try {
-    build_scene(load_scene_from_string(text, path), 1);
-  } catch (const SceneError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "accepted: " << text;
-  return SceneError({}, "");
+  return thrown_scene_error([&] { build_scene(load_scene_from_string(text, path), 1); },
+                            "the scene\n" + text);
 }
 
 std::filesystem::path temp_dir(const std::string& tag) {
@@ -75,6 +72,30 @@ int run_mapray(const std::string& arguments) {
 
 std::filesystem::path source_dir() {
   return MAPRAY_SOURCE_DIR;
+}
+
+std::filesystem::path asset(const std::string& name) {
+  return source_dir() / "scenes" / "assets" / name;
+}
+
+glm::vec3 face_normal(const TriangleMesh& mesh, const glm::uvec3& t) {
+  const glm::vec3& p0 = mesh.positions[t.x];
+  return glm::normalize(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
+}
+
+void figure(const char* format, ...) {
+  char text[1024];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  std::string value = text;
+  while (!value.empty() && value.back() == '\n') value.pop_back();
+  // Numbered per test: the test's name and how many figures it has recorded so far.
+  static std::map<std::string, int> counts;
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "";
+  ::testing::Test::RecordProperty("figure_" + std::to_string(++counts[test]), value);
 }
 
 size_t open_edges(const TriangleMesh& mesh) {

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "renderer/commands/render.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
@@ -20,6 +22,24 @@ inline const std::string kMaprayExe = MAPRAY_EXE;
 
 // Render options for a test: all cores (or `threads`), no progress line.
 RenderOptions quiet(int threads = 0);
+
+// A figure a test measured (a mismatch, a count), kept out of the test's output: it is
+// recorded as a property of the running test, "figure_1", "figure_2", ... in order, which
+// `--gtest_output=xml:FILE` (or ctest's `--output-junit`) writes. printf's format.
+void figure(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+// The SceneError that `action` throws. When it throws none: a test failure naming `what`, and
+// an error at line 0 with no message (so the caller's checks of it fail as well).
+template <typename Action>
+SceneError thrown_scene_error(Action&& action, const std::string& what = "the action") {
+  try {
+    action();
+  } catch (const SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a SceneError from " << what;
+  return SceneError({}, "");
+}
 
 // The SceneError that loading and building `text` (read as from `path`) raises. When the scene
 // is accepted: a test failure, and an error at line 0 with no message.
@@ -61,6 +81,12 @@ int run_mapray(const std::string& arguments);
 
 // The repository root (tests find scenes/ and tools/ through it).
 std::filesystem::path source_dir();
+
+// scenes/assets/NAME, the assets the scenes use.
+std::filesystem::path asset(const std::string& name);
+
+// The unit normal of triangle t of the mesh, by its winding.
+glm::vec3 face_normal(const TriangleMesh& mesh, const glm::uvec3& t);
 
 // How many edges of the mesh, its vertices compared by position (exactly), are not shared by
 // exactly two triangles: 0 for a closed surface without cracks or T-junctions.

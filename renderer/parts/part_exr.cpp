@@ -238,4 +238,20 @@ WordImage read_part_words(const std::string& path) {
   return image;
 }
 
+void copy_part_with_description(const std::string& path, const std::string& out,
+                                const std::string& attribute, const std::string& description) {
+  require_scanline_exr(path);
+  bool words = false;
+  try {
+    const Imf::ChannelList& channels = Imf::InputFile(path.c_str()).header().channels();
+    words = channels.begin() != channels.end() && channels.begin().channel().type == Imf::UINT;
+  } catch (const std::exception& e) {
+    throw UsageError(path + ": a damaged part (" + e.what() + ")");
+  }
+  if (words)
+    write_part_words(read_part_words(path), out, attribute, description);
+  else
+    write_part_floats(read_part_floats(path), out, attribute, description);
+}
+
 }  // namespace mapray

@@ -38,4 +38,9 @@ std::string read_part_attribute(const std::string& path, const std::string& attr
 Image read_part_floats(const std::string& path);
 WordImage read_part_words(const std::string& path);
 
+// The part at `path` written to `out` with another description and the same pixels, bit for
+// bit, floats or words as they are (tests and the fuzzer forge descriptions with it).
+void copy_part_with_description(const std::string& path, const std::string& out,
+                                const std::string& attribute, const std::string& description);
+
 }  // namespace mapray

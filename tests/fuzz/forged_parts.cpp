@@ -115,10 +115,7 @@ std::string forged_part(const std::string& bytes, Random& random, std::string& l
   const std::string description = forged_description(own, random, label);
   const std::string forged = scratch + ".forged.exr";
   std::filesystem::remove(forged);
-  if (json::parse(own).at("nodes").empty())
-    write_part_floats(read_part_floats(scratch), forged, kPartAttribute, description);
-  else
-    write_part_words(read_part_words(scratch), forged, kPartAttribute, description);
+  copy_part_with_description(scratch, forged, kPartAttribute, description);
   return read_bytes(forged);
 }
 

@@ -66,17 +66,14 @@ Image render_film(const std::string& text, const std::string& dir = ".") {
   return render_scene(scene, options).film;
 }
 
-std::string asset(const std::string& name) {
-  return (test::source_dir() / "scenes/assets" / name).string();
-}
-
 TEST(FiniteImage, HugeUvScaleWithEveryImageFilter) {
   for (const char* lod : {"differentials", "cones"}) {
     for (const char* filter : {"nearest", "bilinear", "trilinear", "ewa"}) {
       for (const char* scale :
            {"[1e30, 1e30]", "[3e38, -3e38]", "[1e-30, 1e-30]", "[3e38, 1]", "[1e-38, 3e38]"}) {
-        const std::string texture = "type = \"image\"\nfile = \"" + asset("bricks_512.png") +
-                                    "\"\nfilter = \"" + filter + "\"\nuv_scale = " + scale;
+        const std::string texture = "type = \"image\"\nfile = \"" +
+                                    test::asset("bricks_512.png").string() + "\"\nfilter = \"" +
+                                    filter + "\"\nuv_scale = " + scale;
         std::string scene = textured_scene(texture);
         scene.replace(scene.find("spp = 4"), 7, "spp = 4\nlod = \"" + std::string(lod) + "\"");
         expect_finite_image(render_film(scene), std::string(lod) + " " + filter + " " + scale);
@@ -173,14 +170,12 @@ TEST(FiniteImage, NonFiniteTexelsAreAnErrorNamingTheTexel) {
   const std::filesystem::path dir = test::temp_dir("texels");
   for (float value : {NAN, INFINITY, -INFINITY}) {
     const std::string texture = "type = \"image\"\nfile = \"" + exr_with_texel(dir, value) + "\"";
-    try {
-      render_film(textured_scene(texture));
-      ADD_FAILURE() << "no error for texel " << value;
-    } catch (const SceneError& e) {
-      EXPECT_NE(e.message().find("texel (1, 2)"), std::string::npos) << e.what();
-      EXPECT_NE(e.message().find("channel G"), std::string::npos) << e.what();
-      EXPECT_EQ(e.loc().line, 11) << e.what();  // the texture's `file` key
-    }
+    const SceneError e = test::thrown_scene_error(
+        [&] { render_film(textured_scene(texture)); },
+        (testing::Message() << "no error for texel " << value).GetString());
+    EXPECT_NE(e.message().find("texel (1, 2)"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("channel G"), std::string::npos) << e.what();
+    EXPECT_EQ(e.loc().line, 11) << e.what();  // the texture's `file` key
   }
 }
 

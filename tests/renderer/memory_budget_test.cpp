@@ -56,13 +56,9 @@ TEST(MemoryBudget, RefusesAboveTheBudgetAtTheRenderTable) {
   const uint64_t total = estimate_render_memory(scene).total_bytes();
   EXPECT_NO_THROW(check_memory_budget(scene, total));
   EXPECT_NO_THROW(check_memory_budget(scene, 0));  // no budget
-  try {
-    check_memory_budget(scene, total - 1);
-    FAIL() << "no error";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 2);
-    EXPECT_NE(e.message().find("more than the memory budget of"), std::string::npos);
-  }
+  const SceneError e = test::thrown_scene_error([&] { check_memory_budget(scene, total - 1); });
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_NE(e.message().find("more than the memory budget of"), std::string::npos);
 }
 
 // A .vdb texture an object uses counts the bytes its grid will hold, from the file's metadata;
@@ -79,13 +75,10 @@ TEST(MemoryBudget, CountsVdbGrids) {
       estimate_render_memory(load_scene_from_string(scene("density"), "s.toml"));
   EXPECT_EQ(item_bytes(estimate, "texture 'smoke'"),
             VdbGrid::read(asset, "density").memory_bytes());
-  try {
-    estimate_render_memory(load_scene_from_string(scene("smoke"), "s.toml"));
-    FAIL() << "no error";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 20);  // grid = "smoke"
-    EXPECT_NE(e.message().find("has no grid named 'smoke'"), std::string::npos);
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { estimate_render_memory(load_scene_from_string(scene("smoke"), "s.toml")); });
+  EXPECT_EQ(e.loc().line, 20);  // grid = "smoke"
+  EXPECT_NE(e.message().find("has no grid named 'smoke'"), std::string::npos);
 }
 
 // A captured environment map counts its faces' pyramids and the capture's film; a map no

@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <random>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,6 +11,7 @@
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_map.h"
 #include "tests/shadows/shadow_test_scene.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -29,15 +28,6 @@ ShadowSettings settings(const char* method, float constant_bias = 0.0f) {
   return s;
 }
 
-std::vector<ShadingPoint> floor_points(int count) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
-  std::vector<ShadingPoint> points;
-  for (int k = 0; k < count; ++k)
-    points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
-  return points;
-}
-
 struct HybridScene {
   ShadowTestScene s;
   ShadowLight light = spot_light({2.0f, 6.0f, 1.0f}, {0, 0, 0}, 40.0f);
@@ -52,7 +42,7 @@ struct HybridScene {
     ray.build(s.context(light));
   }
   test::Tally run(const ShadowTechnique& t) {
-    return test::tally(t, ray, light, floor_points(60000));
+    return test::tally(t, ray, light, test::floor_points(3.0f, 60000, 11));
   }
 };
 
@@ -64,8 +54,8 @@ TEST(HybridShadow, TracesFewRaysAndFixesTheMapsMistakes) {
   hybrid.build(scene.s.context(scene.light));
   const test::Tally m = scene.run(map), h = scene.run(hybrid);
   const double traced = double(h.technique_rays) / h.points;
-  std::printf("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points\n", m.mismatch(),
-              h.mismatch(), traced);
+  test::figure("map mismatch %.5f; hybrid mismatch %.5f tracing %.4f of the points", m.mismatch(),
+               h.mismatch(), traced);
   EXPECT_GT(m.ray_shadowed, m.points / 50);
   EXPECT_LE(h.mismatch(), 0.001);  // at most 0.1% of the points wrong (measured: none)
   EXPECT_LE(h.mismatch(), m.mismatch());
@@ -81,8 +71,8 @@ TEST(HybridShadow, PeterPanningGapIsTraced) {
   HybridShadow hybrid(settings("hybrid", 0.3f));
   hybrid.build(scene.s.context(scene.light));
   const test::Tally m = scene.run(map), h = scene.run(hybrid);
-  std::printf("bias 0.3: map false lit %d, hybrid false lit %d (traced %.4f)\n", m.false_lit,
-              h.false_lit, double(h.technique_rays) / h.points);
+  test::figure("bias 0.3: map false lit %d, hybrid false lit %d (traced %.4f)", m.false_lit,
+               h.false_lit, double(h.technique_rays) / h.points);
   EXPECT_GT(m.false_lit, 100);
   EXPECT_LE(h.false_lit, m.false_lit / 20);
 }

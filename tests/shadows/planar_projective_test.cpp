@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -13,10 +12,12 @@
 #include "shadows/planar_shadow.h"
 #include "shadows/projective_shadow.h"
 #include "tests/shadows/shadow_test_scene.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
 
+using test::floor_points;
 using test::light_sample;
 using test::point_light;
 using test::shading_point;
@@ -24,16 +25,6 @@ using test::ShadowTestScene;
 
 glm::mat4 translate(const glm::vec3& t) {
   return glm::translate(glm::mat4(1.0f), t);
-}
-
-// Random points on the floor (geometry 0, y = 0, normal +y) in [-half, half]^2.
-std::vector<ShadingPoint> floor_points(float half, int count, unsigned floor_id = 0) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(-half, half);
-  std::vector<ShadingPoint> points;
-  for (int k = 0; k < count; ++k)
-    points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}, floor_id));
-  return points;
 }
 
 ShadowSettings fake_settings(const char* method, std::vector<std::string> occluders,
@@ -60,10 +51,10 @@ TEST(PlanarShadow, AgreesWithRaysOnItsPlane) {
   const ShadowLight light = point_light({0.5f, 6.0f, 1.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
   planar.build(s.context(light));
-  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(5.0f, 40000));
-  std::printf("planar on its plane: shadowed %.3f, mismatch %.5f, %llu projected triangles\n",
-              double(t.ray_shadowed) / t.points, t.mismatch(),
-              static_cast<unsigned long long>(planar.stats().extra_primitives));
+  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(5.0f, 40000, 7));
+  test::figure("planar on its plane: shadowed %.3f, mismatch %.5f, %llu projected triangles",
+               double(t.ray_shadowed) / t.points, t.mismatch(),
+               static_cast<unsigned long long>(planar.stats().extra_primitives));
   EXPECT_GT(t.ray_shadowed, t.points / 50);  // a real shadow
   // Exact geometry: only the sphere's tessellation (3e-4 of its radius) and ties differ.
   EXPECT_LE(t.mismatch(), 1e-3);
@@ -84,7 +75,7 @@ TEST(PlanarShadow, OccludersBelowThePlaneOrBehindTheLightCastNothing) {
   EXPECT_EQ(planar.stats().extra_primitives, 0u);
   ShadowQueryStats stats;
   int shadowed = 0;
-  for (const ShadingPoint& p : floor_points(9.0f, 20000))
+  for (const ShadingPoint& p : floor_points(9.0f, 20000, 7))
     shadowed += planar.visibility(p, light_sample(light, p.position), stats) < 0.5f;
   EXPECT_EQ(shadowed, 0);  // a matrix projection would cast both, as anti-shadows
 }
@@ -98,9 +89,9 @@ TEST(PlanarShadow, StraddlingOccluderIsClippedAtThePlaneAndBelowTheLight) {
   const ShadowLight light = point_light({0.0f, 5.0f, 0.0f});
   PlanarShadow planar(fake_settings("planar", {}, {"floor"}));
   planar.build(s.context(light));
-  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(15.0f, 40000));
-  std::printf("planar, pole through floor and light height: shadowed %.3f, mismatch %.5f\n",
-              double(t.ray_shadowed) / t.points, t.mismatch());
+  const test::Tally t = test::tally_against_rays(planar, s, light, floor_points(15.0f, 40000, 7));
+  test::figure("planar, pole through floor and light height: shadowed %.3f, mismatch %.5f",
+               double(t.ray_shadowed) / t.points, t.mismatch());
   EXPECT_GT(t.ray_shadowed, 100);
   // The part within 1/1000 of the light's height is cut: its shadow lies beyond 1000 x.
   EXPECT_LE(t.mismatch(), 1e-3);
@@ -121,8 +112,8 @@ TEST(PlanarShadow, OtherReceiversGetNoShadowsByDesign) {
   std::uniform_real_distribution<float> u(-0.9f, 0.9f);
   for (int k = 0; k < 5000; ++k) top.push_back(shading_point({u(rng), 1.0f, u(rng)}, {0, 1, 0}, 1));
   const test::Tally t = test::tally_against_rays(planar, s, light, top);
-  std::printf("planar, shadow on another object: ray shadowed %d, planar shadowed %d\n",
-              t.ray_shadowed, t.technique_shadowed);
+  test::figure("planar, shadow on another object: ray shadowed %d, planar shadowed %d",
+               t.ray_shadowed, t.technique_shadowed);
   EXPECT_GT(t.ray_shadowed, 500);
   EXPECT_EQ(t.technique_shadowed, 0);
 }
@@ -151,9 +142,10 @@ TEST(ProjectiveShadow, AgreesWithRaysOnAReceiverBeyondTheOccluders) {
     ProjectiveShadow projective(
         fake_settings("projective", {"box", "ball"}, {"floor"}, resolution));
     projective.build(s.context(light));
-    const test::Tally t = test::tally_against_rays(projective, s, light, floor_points(5.0f, 40000));
-    std::printf("projective %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
-                double(t.ray_shadowed) / t.points, t.mismatch());
+    const test::Tally t =
+        test::tally_against_rays(projective, s, light, floor_points(5.0f, 40000, 7));
+    test::figure("projective %d^2: shadowed %.3f, mismatch %.5f", resolution,
+                 double(t.ray_shadowed) / t.points, t.mismatch());
     EXPECT_GT(t.ray_shadowed, t.points / 50);
     EXPECT_EQ(projective.stats().memory_bytes, size_t(resolution) * resolution);  // a byte each
     mismatch.push_back(t.mismatch());
@@ -178,8 +170,8 @@ TEST(ProjectiveShadow, ReceiverBetweenLightAndOccluderIsFalselyShadowed) {
   for (int k = 0; k < 2000; ++k)
     plate.push_back(shading_point({u(rng), 4.0f, u(rng)}, {0, 1, 0}, 1));
   const test::Tally t = test::tally_against_rays(projective, s, light, plate);
-  std::printf("projective, receiver in front of the occluder: false shadow %.3f\n",
-              double(t.false_shadow) / t.points);
+  test::figure("projective, receiver in front of the occluder: false shadow %.3f",
+               double(t.false_shadow) / t.points);
   EXPECT_EQ(t.ray_shadowed, 0);
   EXPECT_EQ(t.false_shadow, t.points);  // no depth test: every one of them
 }

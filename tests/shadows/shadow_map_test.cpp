@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <random>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_factory.h"
 #include "tests/shadows/shadow_test_scene.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -101,26 +101,26 @@ class AcneTest : public ::testing::Test {
 
 TEST_F(AcneTest, ZeroBiasPointSampledMapShadowsAboutHalfThePlane) {
   const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 0.0f, 0.0f));
-  std::printf("acne, no bias: false shadow %.4f\n", fraction);
+  test::figure("acne, no bias: false shadow %.4f", fraction);
   EXPECT_GT(fraction, 0.25);  // half the points lie behind their texel centre's depth
 }
 
 TEST_F(AcneTest, SlopeScaledBiasRemovesAcne) {
   const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 1.0f, 0.0f));
-  std::printf("acne, slope bias 1: false shadow %.5f\n", fraction);
+  test::figure("acne, slope bias 1: false shadow %.5f", fraction);
   EXPECT_LT(fraction, 0.001);
 }
 
 TEST_F(AcneTest, NormalOffsetRemovesAcne) {
   const double fraction = false_shadow(map_settings(2048, "none", 0.0f, 0.0f, 1.0f));
-  std::printf("acne, normal offset 1: false shadow %.5f\n", fraction);
+  test::figure("acne, normal offset 1: false shadow %.5f", fraction);
   EXPECT_LT(fraction, 0.001);
 }
 
 TEST_F(AcneTest, DefaultsWithPcfMeasured) {
   // Reported, not a closed form: PCF taps 2 texels out need more slope bias at 80 degrees.
   const double fraction = false_shadow(map_settings(2048, "pcf", 0.0f, 1.0f, 1.0f, 5));
-  std::printf("acne, defaults + pcf 5x5: false shadow %.5f\n", fraction);
+  test::figure("acne, defaults + pcf 5x5: false shadow %.5f", fraction);
   EXPECT_LT(fraction, 0.05);
 }
 
@@ -154,8 +154,8 @@ TEST(ShadowMapTest, PeterPanningGapGrowsWithConstantBias) {
       ++gap;
     }
     gaps.push_back(gap * step);
-    std::printf("peter-panning: bias %.2f gap %.4f (closed form %.4f)\n", bias, gap * step,
-                bias * cos_alpha - width);
+    test::figure("peter-panning: bias %.2f gap %.4f (closed form %.4f)", bias, gap * step,
+                 bias * cos_alpha - width);
     EXPECT_NEAR(gap * step, bias * cos_alpha - width, 0.04);  // alpha varies along the line
   }
   EXPECT_GT(gaps[0], 0.0f);
@@ -177,8 +177,8 @@ TEST(ShadowMapTest, SpotPcfAgreesWithRays) {
   Techniques t = build(s, light, map_settings(2048, "pcf", 0.0f, 1.0f, 1.0f, 5));
   const auto points = floor_points_in_cone(light, 1.0f, {-5.0f, -5.0f}, {5.0f, 5.0f}, 20000);
   const Comparison c = compare(*t.map, t.ray, light, points);
-  std::printf("spot pcf 5x5: shadowed %.3f, mismatch %.5f (false shadow %d, false lit %d)\n",
-              double(c.ray_shadowed) / c.points, c.mismatch(), c.false_shadow, c.false_lit);
+  test::figure("spot pcf 5x5: shadowed %.3f, mismatch %.5f (false shadow %d, false lit %d)",
+               double(c.ray_shadowed) / c.points, c.mismatch(), c.false_shadow, c.false_lit);
   EXPECT_GT(c.ray_shadowed, c.points / 20);  // the test sees a real shadow
   EXPECT_LE(c.mismatch(), 0.01);
   EXPECT_EQ(t.map->stats().memory_bytes, 2048u * 2048u * sizeof(float));
@@ -213,8 +213,8 @@ TEST(ShadowMapTest, PcfIsFractionalOnlyAtShadowEdges) {
       ASSERT_EQ(v, expected) << "at " << point.position.x << ", " << point.position.z;
     }
   }
-  std::printf("pcf: %d fractional of %zu, %d far from the edge exact\n", fractional, points.size(),
-              far_from_edge);
+  test::figure("pcf: %d fractional of %zu, %d far from the edge exact", fractional, points.size(),
+               far_from_edge);
   EXPECT_GT(fractional, 20);
   // Degenerate queries: at the light, behind it, outside the frustum, no normal, NaN.
   const glm::vec3 odd[] = {
@@ -280,8 +280,8 @@ TEST(ShadowMapTest, PointLightCubeMapHasNoFieldOfViewHole) {
     points.push_back(shading_point(p, n));
   }
   const Comparison c = compare(*t.map, t.ray, light, points);
-  std::printf("cube map: shadowed %.3f, mismatch %.5f\n", double(c.ray_shadowed) / c.points,
-              c.mismatch());
+  test::figure("cube map: shadowed %.3f, mismatch %.5f", double(c.ray_shadowed) / c.points,
+               c.mismatch());
   EXPECT_GT(c.ray_shadowed, 100);
   EXPECT_LE(c.mismatch(), 0.01);
 }
@@ -299,8 +299,8 @@ TEST(ShadowMapTest, DirectionalOrthographicMapAgreesWithRays) {
   for (int k = 0; k < 20000; ++k)
     points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}));
   const Comparison c = compare(*t.map, t.ray, light, points);
-  std::printf("directional: shadowed %.3f, mismatch %.5f\n", double(c.ray_shadowed) / c.points,
-              c.mismatch());
+  test::figure("directional: shadowed %.3f, mismatch %.5f", double(c.ray_shadowed) / c.points,
+               c.mismatch());
   EXPECT_GT(c.ray_shadowed, c.points / 50);
   EXPECT_LE(c.mismatch(), 0.01);
   // Beyond the map (outside the scene bounds): lit by rule.
@@ -385,8 +385,8 @@ TEST(ShadowMapTest, DuelingFrustaErrorFallsWithResolution) {
   for (int resolution : {256, 1024, 4096}) {
     Techniques t = build(s, light, map_settings(resolution, "none", 0.0f, 1.0f, 1.0f));
     const Comparison c = compare(*t.map, t.ray, light, points);
-    std::printf("dueling frusta %d^2: shadowed %.3f, mismatch %.5f\n", resolution,
-                double(c.ray_shadowed) / c.points, c.mismatch());
+    test::figure("dueling frusta %d^2: shadowed %.3f, mismatch %.5f", resolution,
+                 double(c.ray_shadowed) / c.points, c.mismatch());
     EXPECT_GT(c.ray_shadowed, c.points / 20);
     mismatch.push_back(c.mismatch());
   }
@@ -447,8 +447,8 @@ TEST(ShadowMapTest, PcssFollowsAnAreaLightsPenumbra) {
   }
   const double pcss_rmse = std::sqrt(pcss_squared / penumbra);
   const double pcf_rmse = std::sqrt(pcf_squared / penumbra);
-  std::printf("penumbra points %d: visibility RMSE pcss %.4f, pcf 5x5 %.4f\n", penumbra, pcss_rmse,
-              pcf_rmse);
+  test::figure("penumbra points %d: visibility RMSE pcss %.4f, pcf 5x5 %.4f", penumbra, pcss_rmse,
+               pcf_rmse);
   EXPECT_GT(penumbra, 500);
   EXPECT_LT(pcss_rmse, 0.5 * pcf_rmse);
   EXPECT_LT(pcss_rmse, 0.12);
@@ -480,8 +480,8 @@ TEST(ShadowMapTest, CubePcfContinuesAcrossFaceSeams) {
     EXPECT_EQ(t.ray.visibility(a, light_sample(light, near_seam), stats), 1.0f);
     const float v_near = t.map->visibility(a, light_sample(light, near_seam), stats);
     const float v_inside = t.map->visibility(b, light_sample(light, inside), stats);
-    std::printf("seam: z %.1f, pcf at half a texel from the seam %.2f, 4 texels in %.2f\n", z,
-                v_near, v_inside);
+    test::figure("seam: z %.1f, pcf at half a texel from the seam %.2f, 4 texels in %.2f", z,
+                 v_near, v_inside);
     EXPECT_GT(v_near, 0.0f);
     EXPECT_LT(v_near, 0.9f);  // the neighbouring face's shadow is in the kernel
     EXPECT_EQ(v_inside, 1.0f);

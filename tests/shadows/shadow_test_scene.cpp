@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -69,6 +70,15 @@ ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal, unsigned
   point.geometry_id = geometry_id;
   point.spawn_offset = spawn_offset(p, 5.0f);
   return point;
+}
+
+std::vector<ShadingPoint> floor_points(float half, int count, unsigned seed, unsigned floor_id) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-half, half);
+  std::vector<ShadingPoint> points;
+  for (int k = 0; k < count; ++k)
+    points.push_back(shading_point({u(rng), 0.0f, u(rng)}, {0, 1, 0}, floor_id));
+  return points;
 }
 
 LightSample light_sample(const ShadowLight& light, const glm::vec3& p) {

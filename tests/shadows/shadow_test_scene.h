@@ -39,6 +39,11 @@ ShadowLight directional_light(const glm::vec3& direction);
 ShadingPoint shading_point(const glm::vec3& p, const glm::vec3& normal, unsigned geometry_id = 0);
 LightSample light_sample(const ShadowLight& light, const glm::vec3& p);
 
+// `count` random points on the floor (geometry `floor_id`, y = 0, normal +y) in
+// [-half, half]^2, drawn from a generator seeded with `seed`.
+std::vector<ShadingPoint> floor_points(float half, int count, unsigned seed,
+                                       unsigned floor_id = 0);
+
 // The first hits of an n x n grid of camera rays, as the integrator turns hits into points:
 // normals facing the eye, spheres' points on the analytic surface, view_origin = eye.
 std::vector<ShadingPoint> camera_points(const ShadowTestScene& s, const glm::vec3& eye,

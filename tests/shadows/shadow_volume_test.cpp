@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -18,6 +17,7 @@
 #include "renderer/scene/primitives.h"
 #include "shadows/ray_shadow.h"
 #include "tests/shadows/shadow_test_scene.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -109,8 +109,8 @@ struct BoxSphereFloor {
 TEST(ShadowVolumeTest, UnitSphereIsWithinItsTolerance) {
   const TriangleMesh& sphere = shadow_unit_sphere().mesh;
   const float tolerance = shadow_unit_sphere().tolerance;
-  std::printf("sphere: %zu triangles, silhouette within %.2e of the radius\n",
-              sphere.triangles.size(), tolerance);
+  test::figure("sphere: %zu triangles, silhouette within %.2e of the radius",
+               sphere.triangles.size(), tolerance);
   EXPECT_EQ(sphere.triangles.size(), 20u << (2 * kShadowSphereLevel));
   EXPECT_LT(tolerance, 2e-4f);  // the header's figure
   EXPECT_GT(tolerance, 0.0f);
@@ -140,12 +140,12 @@ TEST(ShadowVolumeTest, ClosedMeshesAgreeWithRays) {
       volume.build(scene.s.context(lights[l]));
       const Agreement a = agree(volume, ray, lights[l], points, {kBallCenter, kBallRadius});
       const TechniqueStats stats = volume.stats();
-      std::printf(
-          "%s light, %s: %d points, shadowed %.3f, mismatched %d (%d at the sphere's shadow "
-          "edge), agreement %.6f; %llu volume triangles, %.2f MB\n",
-          light_names[l], counting, a.points, a.shadowed(), a.mismatched, a.at_sphere_edge,
-          a.agreement(), static_cast<unsigned long long>(stats.extra_primitives),
-          stats.memory_bytes / 1048576.0);
+      test::figure(
+           "%s light, %s: %d points, shadowed %.3f, mismatched %d (%d at the sphere's shadow "
+           "edge), agreement %.6f; %llu volume triangles, %.2f MB",
+           light_names[l], counting, a.points, a.shadowed(), a.mismatched, a.at_sphere_edge,
+           a.agreement(), static_cast<unsigned long long>(stats.extra_primitives),
+           stats.memory_bytes / 1048576.0);
       EXPECT_GT(a.shadowed(), 0.05);     // the points see real shadows
       EXPECT_GE(a.agreement(), 0.9999);  // the spec's 99.99%
       // Elsewhere (an edge-on tie, Embree's non-watertight edges): at most 1 in 50000.
@@ -208,7 +208,7 @@ TEST(ShadowVolumeTest, OpenMeshWarnsAndMismatches) {
   ShadowVolume volume(volume_settings("zfail"));
   volume.build(s.context(light));
   const TechniqueStats stats = volume.stats();
-  for (const std::string& w : stats.warnings) std::printf("warning: %s\n", w.c_str());
+  for (const std::string& w : stats.warnings) test::figure("warning: %s", w.c_str());
   ASSERT_EQ(stats.warnings.size(), 3u);
   EXPECT_TRUE(has_warning(stats,
                           "mesh 'floor' is open (16 boundary edges) or not 2-manifold (0 "
@@ -224,8 +224,8 @@ TEST(ShadowVolumeTest, OpenMeshWarnsAndMismatches) {
   ray.build(s.context(light));
   const auto points = camera_points(s, {3.0f, 4.0f, 5.0f}, {0.0f, 0.5f, 0.0f}, 40.0f, 300);
   const Agreement a = agree(volume, ray, light, points);
-  std::printf("open box lit through its hole: %d points, shadowed %.3f, mismatched %d (%.4f)\n",
-              a.points, a.shadowed(), a.mismatched, 1.0 - a.agreement());
+  test::figure("open box lit through its hole: %d points, shadowed %.3f, mismatched %d (%.4f)",
+               a.points, a.shadowed(), a.mismatched, 1.0 - a.agreement());
   EXPECT_GT(a.mismatched, 200);  // the floor under the box: several hundred pixels
 }
 
@@ -252,8 +252,8 @@ TEST(ShadowVolumeTest, EyeInsideVolumeBreaksZpassNotZfail) {
     ShadowVolume volume(volume_settings(counting));
     volume.build(s.context(light));
     const Agreement a = agree(volume, ray, light, points);
-    std::printf("eye in shadow, %s: %d points, shadowed %.3f, mismatched %d (%.4f)\n", counting,
-                a.points, a.shadowed(), a.mismatched, 1.0 - a.agreement());
+    test::figure("eye in shadow, %s: %d points, shadowed %.3f, mismatched %d (%.4f)", counting,
+                 a.points, a.shadowed(), a.mismatched, 1.0 - a.agreement());
     EXPECT_GT(a.shadowed(), 0.05);
     EXPECT_LT(a.shadowed(), 0.95);
     if (std::string(counting) == "zpass") {
@@ -301,8 +301,8 @@ TEST(ShadowVolumeTest, ExtraPrimitivesMatchHandCount) {
     ShadowVolume volume(volume_settings("zfail"));
     volume.build(s.context(c.light));
     const TechniqueStats stats = volume.stats();
-    std::printf("cube n=%d: %llu volume triangles (%s)\n", c.subdivisions,
-                static_cast<unsigned long long>(stats.extra_primitives), c.why);
+    test::figure("cube n=%d: %llu volume triangles (%s)", c.subdivisions,
+                 static_cast<unsigned long long>(stats.extra_primitives), c.why);
     EXPECT_EQ(stats.extra_primitives, c.expected) << c.why;
     EXPECT_TRUE(stats.warnings.empty());  // 24 split vertices weld into a closed cube
     EXPECT_GT(stats.memory_bytes, 0u);
@@ -319,7 +319,7 @@ TEST(ShadowVolumeTest, TransformedSubdividedBoxIsClosed) {
   s.scene.commit();
   ShadowVolume volume(volume_settings("zpass"));
   volume.build(s.context(point_light({90.0f, 10.0f, 40.0f})));
-  for (const std::string& w : volume.stats().warnings) std::printf("warning: %s\n", w.c_str());
+  for (const std::string& w : volume.stats().warnings) test::figure("warning: %s", w.c_str());
   EXPECT_TRUE(volume.stats().warnings.empty());
 }
 
@@ -346,7 +346,7 @@ TEST(ShadowVolumeTest, OccludersSettingSelectsCasters) {
   volume.build(scene.s.context(light));
   EXPECT_TRUE(volume.stats().warnings.empty());  // the floor is not an occluder now
   const Agreement a = agree(volume, ray, light, scene.points());
-  std::printf("box only: mismatched %d of %d (the sphere's shadow)\n", a.mismatched, a.points);
+  test::figure("box only: mismatched %d of %d (the sphere's shadow)", a.mismatched, a.points);
   EXPECT_GT(a.mismatched, 1000);
   ShadowVolume unknown(volume_settings("zfail", {"no such object"}));
   EXPECT_THROW(unknown.build(scene.s.context(light)), ShadowSetupError);

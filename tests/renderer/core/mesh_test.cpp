@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/core/mesh.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -17,18 +18,12 @@ TriangleMesh slanted_triangle() {
   return mesh;
 }
 
-glm::vec3 face_normal(const TriangleMesh& mesh) {
-  const glm::uvec3 t = mesh.triangles[0];
-  return glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
-                                   mesh.positions[t.z] - mesh.positions[t.x]));
-}
-
 TEST(MeshTransform, NonUniformScaleKeepsNormalsPerpendicular) {
   TriangleMesh mesh = slanted_triangle();
   mesh.transform(glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) *
                  glm::scale(glm::mat4(1.0f), glm::vec3(1, 4, 1)));
   EXPECT_EQ(mesh.positions[2], glm::vec3(1, 6, 4));
-  const glm::vec3 expected = face_normal(mesh);
+  const glm::vec3 expected = test::face_normal(mesh, mesh.triangles[0]);
   for (const glm::vec3& n : mesh.normals) {
     EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
     EXPECT_NEAR(glm::dot(n, expected), 1.0f, 1e-6f);
@@ -37,9 +32,9 @@ TEST(MeshTransform, NonUniformScaleKeepsNormalsPerpendicular) {
 
 TEST(MeshTransform, MirrorKeepsWindingOnTheNormalsSide) {
   TriangleMesh mesh = slanted_triangle();
-  ASSERT_GT(glm::dot(face_normal(mesh), mesh.normals[0]), 0.99f);
+  ASSERT_GT(glm::dot(test::face_normal(mesh, mesh.triangles[0]), mesh.normals[0]), 0.99f);
   mesh.transform(glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)));
-  EXPECT_GT(glm::dot(face_normal(mesh), mesh.normals[0]), 0.99f);
+  EXPECT_GT(glm::dot(test::face_normal(mesh, mesh.triangles[0]), mesh.normals[0]), 0.99f);
 }
 
 }  // namespace

@@ -151,11 +151,7 @@ fs::path edited(const fs::path& part, const std::string& key, const nlohmann::js
                 const fs::path& out) {
   nlohmann::json header = nlohmann::json::parse(read_part_attribute(part.string(), kPartAttribute));
   header[key] = value;
-  if (header.at("nodes").empty()) {
-    write_part_floats(read_part_floats(part.string()), out.string(), kPartAttribute, header.dump());
-  } else {
-    write_part_words(read_part_words(part.string()), out.string(), kPartAttribute, header.dump());
-  }
+  copy_part_with_description(part.string(), out.string(), kPartAttribute, header.dump());
   return out;
 }
 

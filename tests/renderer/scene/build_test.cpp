@@ -57,13 +57,10 @@ size = [4, 4]
 
   // The same broken texture, once used, is a scene error naming the file.
   scene = load_scene(scene_path.string(), {{"objects.floor.material", "\"spare\""}});
-  try {
-    render_scene(scene, options);
-    FAIL() << "a used unreadable texture must fail";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.png"), std::string::npos) << e.what();
-    EXPECT_GT(e.loc().line, 0);
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { render_scene(scene, options); }, "a used unreadable texture must fail");
+  EXPECT_NE(std::string(e.what()).find("broken.png"), std::string::npos) << e.what();
+  EXPECT_GT(e.loc().line, 0);
 }
 
 // A glTF object whose material the scene replaces decodes none of the file's images.

@@ -227,16 +227,12 @@ material = "m"
 tessellation = 1
 displacement = { texture = "h" }
 )";
-  try {
-    build_scene(load_scene_from_string(text, "s.toml"), 1);
-    ADD_FAILURE() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 10);
-    EXPECT_EQ(e.loc().column, 16);
-    EXPECT_NE(e.message().find("object 's': displacement needs texture coordinates"),
-              std::string::npos)
-        << e.what();
-  }
+  const SceneError e = test::scene_error(text, "s.toml");
+  EXPECT_EQ(e.loc().line, 10);
+  EXPECT_EQ(e.loc().column, 16);
+  EXPECT_NE(e.message().find("object 's': displacement needs texture coordinates"),
+            std::string::npos)
+      << e.what();
 }
 
 }  // namespace

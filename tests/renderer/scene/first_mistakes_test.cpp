@@ -25,13 +25,7 @@ material = "m"
 
 // The error loading `text` gives, with where it points.
 SceneError error_of(const std::string& text, const std::string& path = "s.toml") {
-  try {
-    load_scene_from_string(text, path);
-  } catch (const SceneError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "the scene loaded";
-  return SceneError(FileLoc{}, "");
+  return test::thrown_scene_error([&] { load_scene_from_string(text, path); }, "the scene");
 }
 
 TEST(FirstMistakes, AFileAsTheEnvironmentMapShowsTheTwoTables) {

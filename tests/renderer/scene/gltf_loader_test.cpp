@@ -21,10 +21,6 @@ namespace fs = std::filesystem;
 
 const FileLoc kLoc{"scene.toml", 12, 8};
 
-fs::path asset(const char* name) {
-  return test::source_dir() / "scenes" / "assets" / name;
-}
-
 std::string base64(const std::vector<unsigned char>& bytes) {
   static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -98,14 +94,12 @@ void expect_scene_error(const std::string& json, const std::string& tag,
                         const std::string& needle) {
   const fs::path path = test::temp_dir("gltf-" + tag) / "bad.gltf";
   test::write_file(path, json);
-  try {
-    load_gltf(path.string(), kLoc);
-    ADD_FAILURE() << tag << ": expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, kLoc.line) << tag;
-    EXPECT_EQ(e.message().rfind(path.string() + ": ", 0), 0u) << e.message();
-    EXPECT_NE(e.message().find(needle), std::string::npos) << tag << ": " << e.message();
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { load_gltf(path.string(), kLoc); },
+      (testing::Message() << tag << ": expected SceneError").GetString());
+  EXPECT_EQ(e.loc().line, kLoc.line) << tag;
+  EXPECT_EQ(e.message().rfind(path.string() + ": ", 0), 0u) << e.message();
+  EXPECT_NE(e.message().find(needle), std::string::npos) << tag << ": " << e.message();
 }
 
 void check_committed_cube(const std::vector<GltfPrimitive>& primitives) {
@@ -150,24 +144,24 @@ void check_committed_cube(const std::vector<GltfPrimitive>& primitives) {
 }
 
 TEST(GltfLoader, LoadsCommittedTexturedCubeGltf) {
-  check_committed_cube(load_gltf(asset("textured_cube.gltf").string(), kLoc));
+  check_committed_cube(load_gltf(test::asset("textured_cube.gltf").string(), kLoc));
 }
 
 TEST(GltfLoader, LoadsCommittedTexturedCubeGlb) {
-  check_committed_cube(load_gltf(asset("textured_cube.glb").string(), kLoc));
+  check_committed_cube(load_gltf(test::asset("textured_cube.glb").string(), kLoc));
 }
 
 // TEXCOORD_1 is a light map's layout: one per vertex, inside the unit square; a file without
 // one has none.
 TEST(GltfLoader, ReadsTexcoord1AsTheLightMapLayout) {
-  const auto primitives = load_gltf(asset("crate_uv1.gltf").string(), kLoc);
+  const auto primitives = load_gltf(test::asset("crate_uv1.gltf").string(), kLoc);
   ASSERT_EQ(primitives.size(), 1u);
   const TriangleMesh& mesh = primitives[0].mesh;
   ASSERT_EQ(mesh.lightmap_uvs.size(), mesh.positions.size());
   for (const glm::vec2& uv : mesh.lightmap_uvs) {
     EXPECT_TRUE(uv.x > 0.0f && uv.x < 1.0f && uv.y > 0.0f && uv.y < 1.0f) << uv.x << ", " << uv.y;
   }
-  EXPECT_TRUE(load_gltf(asset("l_block.gltf").string(), kLoc)[0].mesh.lightmap_uvs.empty());
+  EXPECT_TRUE(load_gltf(test::asset("l_block.gltf").string(), kLoc)[0].mesh.lightmap_uvs.empty());
 }
 
 // The normal tile (tools/make_assets.py) has NORMAL and TEXCOORD_0 but no TANGENT: its frame
@@ -175,7 +169,7 @@ TEST(GltfLoader, ReadsTexcoord1AsTheLightMapLayout) {
 // the image, so w = +1), and its normal map is
 // read as linear values (a flat texel stores 128/255, which sRGB would decode to 0.22).
 TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
-  const auto primitives = load_gltf(asset("normal_tile.gltf").string(), kLoc);
+  const auto primitives = load_gltf(test::asset("normal_tile.gltf").string(), kLoc);
   ASSERT_EQ(primitives.size(), 1u);
   const GltfPrimitive& tile = primitives[0];
   ASSERT_NE(tile.material.normal_texture, nullptr);
@@ -192,7 +186,7 @@ TEST(GltfLoader, NormalTextureGetsLinearTexelsAndGeneratedTangents) {
 
 // A normal map needs uv (the file still loads, without it) and is read on TEXCOORD_0 only.
 TEST(GltfLoader, NormalTextureNeedsUvAndTexcoordZero) {
-  std::ifstream in(asset("normal_tile.gltf"));
+  std::ifstream in(test::asset("normal_tile.gltf"));
   const nlohmann::json tile = nlohmann::json::parse(in);
   nlohmann::json no_uv = tile;
   no_uv["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
@@ -202,12 +196,9 @@ TEST(GltfLoader, NormalTextureNeedsUvAndTexcoordZero) {
   EXPECT_TRUE(without_uv[0].mesh.tangents.empty());
   nlohmann::json second_set = tile;
   second_set["materials"][0]["normalTexture"]["texCoord"] = 1;
-  try {
-    load_text(second_set.dump(), "normal-texcoord-1");
-    ADD_FAILURE() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_NE(e.message().find("normalTexture uses TEXCOORD_1"), std::string::npos) << e.what();
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { load_text(second_set.dump(), "normal-texcoord-1"); });
+  EXPECT_NE(e.message().find("normalTexture uses TEXCOORD_1"), std::string::npos) << e.what();
 }
 
 TEST(GltfLoader, NonIndexedTriangle) {
@@ -271,17 +262,13 @@ TEST(GltfLoader, WithoutScenesEveryRootNodeIsLoaded) {
 
 TEST(GltfLoader, MissingFile) {
   const std::string path = (test::temp_dir("gltf-missing") / "none.glb").string();
-  try {
-    load_gltf(path, kLoc);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, kLoc.line);
-    EXPECT_EQ(e.message().rfind(path + ": ", 0), 0u) << e.message();
-  }
+  const SceneError e = test::thrown_scene_error([&] { load_gltf(path, kLoc); });
+  EXPECT_EQ(e.loc().line, kLoc.line);
+  EXPECT_EQ(e.message().rfind(path + ": ", 0), 0u) << e.message();
 }
 
 TEST(GltfLoader, TruncatedGlbIsASceneError) {
-  std::ifstream in(asset("textured_cube.glb"), std::ios::binary);
+  std::ifstream in(test::asset("textured_cube.glb"), std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 1000u);
   const fs::path dir = test::temp_dir("gltf-truncated");
@@ -289,17 +276,15 @@ TEST(GltfLoader, TruncatedGlbIsASceneError) {
   for (size_t keep : {size_t(40), bytes.size() / 2, bytes.size() - 3}) {
     const fs::path path = dir / ("cut" + std::to_string(keep) + ".glb");
     std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(keep));
-    try {
-      load_gltf(path.string(), kLoc);
-      ADD_FAILURE() << "expected SceneError for " << keep << " bytes";
-    } catch (const SceneError& e) {
-      EXPECT_EQ(e.message().rfind(path.string() + ": ", 0), 0u) << e.message();
-    }
+    const SceneError e = test::thrown_scene_error(
+        [&] { load_gltf(path.string(), kLoc); },
+        (testing::Message() << "expected SceneError for " << keep << " bytes").GetString());
+    EXPECT_EQ(e.message().rfind(path.string() + ": ", 0), 0u) << e.message();
   }
 }
 
 TEST(GltfLoader, CorruptJsonIsASceneError) {
-  std::ifstream in(asset("textured_cube.gltf"));
+  std::ifstream in(test::asset("textured_cube.gltf"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   expect_scene_error(text.substr(0, text.size() / 2), "corrupt-json", "glTF");
   expect_scene_error("", "empty", "glTF");

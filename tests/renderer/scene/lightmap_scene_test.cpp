@@ -311,14 +311,10 @@ TEST(LightMapScene, AFilesTexcoord1LaysOutItsMapUnlessChartsAreGenerated) {
 TEST(LightMapScene, AnAtlasBeyondTheCapIsASceneErrorAtItsTable) {
   std::string text = kPlaneUnderPoint;
   text.replace(text.find("luxel_size = 0.25"), 17, "luxel_size = 1e-4");
-  try {
-    build_scene(load_scene_from_string(text, "p.toml"), 1);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 15);
-    EXPECT_NE(e.message().find("needs 1.6e+09 luxels, above 1.68e+07"), std::string::npos)
-        << e.what();
-  }
+  const SceneError e = test::scene_error(text, "p.toml");
+  EXPECT_EQ(e.loc().line, 15);
+  EXPECT_NE(e.message().find("needs 1.6e+09 luxels, above 1.68e+07"), std::string::npos)
+      << e.what();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "renderer/commands/memory_budget.h"
 #include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -19,17 +20,17 @@ TEST(MemoryLedger, RefusesTheChargeThatPassesTheBudgetAndNamesWhatItHolds) {
   MemoryLedger ledger(1000, 400, "the film");
   ledger.charge(FileLoc{"s.toml", 3, 1}, "the bake of texture 'a'", 500, "raise it");
   EXPECT_EQ(ledger.total_bytes(), 900u);
-  try {
-    ledger.charge(FileLoc{"s.toml", 9, 1}, "the bake of texture 'b'", 200, "raise its size");
-    FAIL() << "a charge past the budget was taken";
-  } catch (const SceneError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(e.loc().line, 9);
-    EXPECT_NE(message.find("the bake of texture 'b'"), std::string::npos) << message;
-    EXPECT_NE(message.find("the estimate of the film"), std::string::npos) << message;
-    EXPECT_NE(message.find("the bake of texture 'a'"), std::string::npos) << message;
-    EXPECT_NE(message.find("raise its size or raise --max-memory"), std::string::npos) << message;
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] {
+        ledger.charge(FileLoc{"s.toml", 9, 1}, "the bake of texture 'b'", 200, "raise its size");
+      },
+      "a charge past the budget was taken");
+  const std::string message = e.what();
+  EXPECT_EQ(e.loc().line, 9);
+  EXPECT_NE(message.find("the bake of texture 'b'"), std::string::npos) << message;
+  EXPECT_NE(message.find("the estimate of the film"), std::string::npos) << message;
+  EXPECT_NE(message.find("the bake of texture 'a'"), std::string::npos) << message;
+  EXPECT_NE(message.find("raise its size or raise --max-memory"), std::string::npos) << message;
   EXPECT_EQ(ledger.total_bytes(), 900u);  // the refused charge is not held
   ASSERT_EQ(ledger.charges().size(), 1u);
 }
@@ -97,15 +98,12 @@ TEST(MemoryLedger, TwoBakesThatEachFitAreRefusedTogether) {
     const SceneDesc one = load_scene_from_string(spheres(a_alone, !a_alone), "one.toml");
     EXPECT_NO_THROW(build_under(one, budget)) << a_alone;
   }
-  try {
-    build_under(both, budget);
-    FAIL() << "two bakes past the budget were built";
-  } catch (const SceneError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("more than the memory budget"), std::string::npos) << message;
-    EXPECT_NE(message.find("raise its 'voxel_size'"), std::string::npos) << message;
-    EXPECT_NE(message.find("the bake of texture '"), std::string::npos) << message;
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { build_under(both, budget); }, "two bakes past the budget were built");
+  const std::string message = e.what();
+  EXPECT_NE(message.find("more than the memory budget"), std::string::npos) << message;
+  EXPECT_NE(message.find("raise its 'voxel_size'"), std::string::npos) << message;
+  EXPECT_NE(message.find("the bake of texture '"), std::string::npos) << message;
 }
 
 TEST(MemoryLedger, ALightMapIsChargedOnTopOfTheBakes) {
@@ -127,14 +125,11 @@ lightmap = { luxel_size = 0.01 }
   EXPECT_GT(charges[2].bytes, uint64_t(800 * 800 * 12));
   const uint64_t bakes = charges[0].bytes + charges[1].bytes;
   const uint64_t budget = estimate_render_memory(desc).total_bytes() + bakes + charges[2].bytes / 2;
-  try {
-    build_under(desc, budget);
-    FAIL() << "a light map past the budget was built";
-  } catch (const SceneError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("the light map of object 'floor'"), std::string::npos) << message;
-    EXPECT_NE(message.find("'luxel_size'"), std::string::npos) << message;
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { build_under(desc, budget); }, "a light map past the budget was built");
+  const std::string message = e.what();
+  EXPECT_NE(message.find("the light map of object 'floor'"), std::string::npos) << message;
+  EXPECT_NE(message.find("'luxel_size'"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -2,14 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "renderer/scene/primitives.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
-
-glm::vec3 face_normal(const TriangleMesh& mesh, const glm::uvec3& t) {
-  const glm::vec3& p0 = mesh.positions[t.x];
-  return glm::normalize(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
-}
 
 glm::vec3 centroid(const TriangleMesh& mesh, const glm::uvec3& t) {
   return (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
@@ -21,7 +17,7 @@ TEST(Primitives, PlaneFacesUpAndSpansItsSize) {
   EXPECT_EQ(plane.positions.size(), 16u);
   EXPECT_TRUE(plane.normals.empty());  // flat: the geometric normal is the shading normal
   for (const auto& t : plane.triangles)
-    EXPECT_NEAR(glm::length(face_normal(plane, t) - glm::vec3(0, 1, 0)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(test::face_normal(plane, t) - glm::vec3(0, 1, 0)), 0.0f, 1e-6f);
   glm::vec3 lo(1e9f), hi(-1e9f);
   for (const auto& p : plane.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   EXPECT_EQ(lo, glm::vec3(-2.0f, 0.0f, -1.0f));
@@ -35,7 +31,7 @@ TEST(Primitives, BoxIsWoundOutwards) {
   EXPECT_EQ(box.triangles.size(), 6u * 2u * 2u * 2u);
   int faces_per_axis[3][2] = {};
   for (const auto& t : box.triangles) {
-    glm::vec3 n = face_normal(box, t);
+    glm::vec3 n = test::face_normal(box, t);
     // Outward: the normal points away from the centre.
     EXPECT_GT(glm::dot(n, centroid(box, t)), 0.0f);
     for (int axis = 0; axis < 3; ++axis)

@@ -411,28 +411,22 @@ TEST(SceneErrors, EachBadSceneFailsAtItsLineAndColumn) {
   for (const BadScene& scene : bad_scenes()) {
     SCOPED_TRACE(scene.name);
     const std::string path = scene_path(scene);
-    try {
-      load_scene_from_string(scene_text(scene), path);
-      ADD_FAILURE() << "expected SceneError";
-    } catch (const SceneError& e) {
-      EXPECT_EQ(e.loc().file, path);
-      EXPECT_EQ(e.loc().line, scene.line) << e.what();
-      EXPECT_EQ(e.loc().column, scene.column) << e.what();
-      EXPECT_NE(e.message().find(scene.message), std::string::npos) << e.what();
-    }
+    const SceneError e = test::thrown_scene_error(
+        [&] { load_scene_from_string(scene_text(scene), path); });
+    EXPECT_EQ(e.loc().file, path);
+    EXPECT_EQ(e.loc().line, scene.line) << e.what();
+    EXPECT_EQ(e.loc().column, scene.column) << e.what();
+    EXPECT_NE(e.message().find(scene.message), std::string::npos) << e.what();
   }
 }
 
 TEST(SceneErrors, MissingTextureNamesTheResolvedPath) {
   const BadScene& scene = bad_scenes()[5];
   ASSERT_STREQ(scene.name, "missing_texture");
-  try {
-    load_scene_from_string(scene_text(scene), scene_path(scene));
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.message(),
-              "texture file not found: " + (scene_dir() / "no_such_wood.png").string());
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { load_scene_from_string(scene_text(scene), scene_path(scene)); });
+  EXPECT_EQ(e.message(),
+            "texture file not found: " + (scene_dir() / "no_such_wood.png").string());
 }
 
 TEST(SceneErrors, ValidTailAloneLoads) {

@@ -354,14 +354,11 @@ TEST(SceneLoader, DirIsTheParentFolderOfThePath) {
 }
 
 TEST(SceneLoader, MissingFileIsASceneErrorWithoutLine) {
-  try {
-    load_scene("/nonexistent/mapray/scene.toml");
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().file, "/nonexistent/mapray/scene.toml");
-    EXPECT_EQ(e.loc().line, 0);
-    EXPECT_NE(e.message().find("cannot read scene file"), std::string::npos) << e.what();
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { load_scene("/nonexistent/mapray/scene.toml"); });
+  EXPECT_EQ(e.loc().file, "/nonexistent/mapray/scene.toml");
+  EXPECT_EQ(e.loc().line, 0);
+  EXPECT_NE(e.message().find("cannot read scene file"), std::string::npos) << e.what();
 }
 
 TEST(TransformDesc, ScalesThenRotatesXThenYThenZThenTranslates) {
@@ -478,15 +475,12 @@ TEST(Overrides, AreValidatedLikeTheFile) {
           load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)}));
       continue;
     }
-    try {
-      load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)});
-      ADD_FAILURE() << "expected SceneError";
-    } catch (const SceneError& e) {
-      EXPECT_EQ(e.loc().file, c.file) << e.what();
-      EXPECT_EQ(e.loc().line, 1) << e.what();
-      EXPECT_EQ(e.loc().column, c.column) << e.what();
-      EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
-    }
+    const SceneError e = test::thrown_scene_error(
+        [&] { load_scene_from_string(kMinimalScene, "o.toml", {parse_override(c.argument)}); });
+    EXPECT_EQ(e.loc().file, c.file) << e.what();
+    EXPECT_EQ(e.loc().line, 1) << e.what();
+    EXPECT_EQ(e.loc().column, c.column) << e.what();
+    EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
   }
 }
 
@@ -524,27 +518,21 @@ TEST(Overrides, TextureFilterKeysAreValidated) {
   };
   for (const auto& [override_, message] : bad) {
     SCOPED_TRACE(override_.path + "=" + override_.value);
-    try {
-      load_scene_from_string(scene, "f.toml", {override_});
-      ADD_FAILURE() << "expected SceneError";
-    } catch (const SceneError& e) {
-      EXPECT_EQ(e.loc().file, "--set " + override_.path) << e.what();
-      EXPECT_NE(e.message().find(message), std::string::npos) << e.what();
-    }
+    const SceneError e = test::thrown_scene_error(
+        [&] { load_scene_from_string(scene, "f.toml", {override_}); });
+    EXPECT_EQ(e.loc().file, "--set " + override_.path) << e.what();
+    EXPECT_NE(e.message().find(message), std::string::npos) << e.what();
   }
 }
 
 TEST(Overrides, PathThroughANonTableIsAnError) {
   const std::string text = std::string(kMinimalScene) + "[render]\nspp = 4\n";
-  try {
-    load_scene_from_string(text, "o.toml", {parse_override("render.spp.x=1")});
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().file, "--set render.spp.x");
-    EXPECT_EQ(e.loc().line, 1);
-    EXPECT_NE(e.message().find("'render.spp' is integer, not a table"), std::string::npos)
-        << e.what();
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { load_scene_from_string(text, "o.toml", {parse_override("render.spp.x=1")}); });
+  EXPECT_EQ(e.loc().file, "--set render.spp.x");
+  EXPECT_EQ(e.loc().line, 1);
+  EXPECT_NE(e.message().find("'render.spp' is integer, not a table"), std::string::npos)
+      << e.what();
   EXPECT_THROW(load_scene_from_string(text, "o.toml", {parse_override("render..spp=1")}),
                SceneError);
 }

@@ -58,14 +58,11 @@ TEST(LoadImageTexture, CommittedAssetsLoad) {
 TEST(LoadImageTexture, MissingFileIsASceneErrorAtTheFileKey) {
   const auto dir = test::temp_dir("image-texture-missing");
   const std::string path = (dir / "nope.png").string();
-  try {
-    image_desc(path, ColorSpace::kAuto).make({});
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 7);
-    EXPECT_EQ(e.loc().column, 9);
-    EXPECT_EQ(e.message(), "cannot read texture '" + path + "': file not found");
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { image_desc(path, ColorSpace::kAuto).make({}); });
+  EXPECT_EQ(e.loc().line, 7);
+  EXPECT_EQ(e.loc().column, 9);
+  EXPECT_EQ(e.message(), "cannot read texture '" + path + "': file not found");
   const std::string garbage = test::write_file(dir / "bad.png", "garbage").string();
   EXPECT_THROW(image_desc(garbage, ColorSpace::kAuto).make({}), SceneError);
 }
@@ -92,12 +89,8 @@ TEST(TextureFactory, ImageErrorsPointIntoTheScene) {
   desc.file = "/nonexistent/wall.png";
   desc.file_loc = {"scene.toml", 3, 8};
   desc.loc = {"scene.toml", 2, 1};
-  try {
-    desc.make({});
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 3);
-  }
+  const SceneError e = test::thrown_scene_error([&] { desc.make({}); });
+  EXPECT_EQ(e.loc().line, 3);
 }
 
 }  // namespace

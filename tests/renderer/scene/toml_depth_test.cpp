@@ -5,6 +5,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/scene/toml_depth.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -22,13 +23,10 @@ TEST(TomlDepth, AcceptsKeysUpToTheBound) {
 }
 
 TEST(TomlDepth, RefusesOnePartMoreAtTheKeysFirstPart) {
-  try {
-    check_key_depth("x = 1\n  " + dotted(kMaxKeyParts + 1) + " = 2\n", "s.toml");
-    FAIL() << "no error";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 2);
-    EXPECT_EQ(e.loc().column, 3);
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { check_key_depth("x = 1\n  " + dotted(kMaxKeyParts + 1) + " = 2\n", "s.toml"); });
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_EQ(e.loc().column, 3);
   EXPECT_THROW(check_key_depth("[[" + dotted(100) + "]]\n", "s.toml"), SceneError);
   EXPECT_THROW(check_key_depth("x = {" + dotted(100) + " = 1}\n", "s.toml"), SceneError);
   // Quoted parts count like bare ones.
@@ -46,13 +44,10 @@ TEST(TomlDepth, BoundsNestedArraysAndInlineTablesAtTheBracket) {
     return text + "\n";
   };
   EXPECT_NO_THROW(check_key_depth(nested(kMaxValueNesting), "s.toml"));
-  try {
-    check_key_depth("y = 2\n" + nested(kMaxValueNesting + 1), "s.toml");
-    FAIL() << "no error";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.loc().line, 2);
-    EXPECT_NE(e.message().find("nest more than 64 levels"), std::string::npos) << e.what();
-  }
+  const SceneError e = test::thrown_scene_error(
+      [&] { check_key_depth("y = 2\n" + nested(kMaxValueNesting + 1), "s.toml"); });
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_NE(e.message().find("nest more than 64 levels"), std::string::npos) << e.what();
   // Brackets in strings and comments do not count; closed ones free their level.
   EXPECT_NO_THROW(check_key_depth("s = \"" + std::string(500, '[') + "\" # " +
                                       std::string(500, '{') + "\n" + nested(60) + nested(60),

@@ -17,6 +17,7 @@
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_volume.h"
 #include "tests/shadows/shadow_test_scene.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -213,8 +214,8 @@ TEST(Cylinder, ShadowsFollowTheDisc) {
   const std::vector<ShadingPoint> points =
       test::camera_points(s, {3.0f, 4.0f, 5.0f}, {0.0f, 1.0f, 0.0f}, 50.0f, 120);
   const test::Tally t = test::tally_against_rays(volume, s, light, points);
-  std::printf("capped cylinder under shadow volumes: %d points, %d ray-shadowed, %d mismatched\n",
-              t.points, t.ray_shadowed, t.false_shadow + t.false_lit);
+  test::figure("capped cylinder under shadow volumes: %d points, %d ray-shadowed, %d mismatched",
+               t.points, t.ray_shadowed, t.false_shadow + t.false_lit);
   EXPECT_GT(t.ray_shadowed, 100);
   EXPECT_LE(t.mismatch(), 1e-3);
   // The tube's own lit and dark sides come from its exact self-shadowing test.

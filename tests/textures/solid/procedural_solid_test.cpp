@@ -110,25 +110,17 @@ TEST(ProceduralSolid, AutoVoxelSizeFollowsThePixelsAndTheCapIsKept) {
   EXPECT_NEAR(fine / coarse, 0.5, 0.03);
   std::string tiny = turned_marble(0.0f, "object");
   tiny.replace(tiny.find("colors ="), 0, "bake = { voxel_size = 1e-5 }\n");
-  try {
-    build_scene(load_scene_from_string(tiny, "t.toml"), 1);
-    ADD_FAILURE() << "a 1e-5 bake of a sphere was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("raise 'voxel_size'"), std::string::npos) << e.what();
-  }
+  const std::string too_fine = test::scene_error(tiny, "t.toml").what();
+  EXPECT_NE(too_fine.find("GiB"), std::string::npos) << too_fine;
+  EXPECT_NE(too_fine.find("raise 'voxel_size'"), std::string::npos) << too_fine;
   // Far from the texture's origin, voxel indices would pass int32: refused before the samples
   // are made.
   std::string far = turned_marble(0.0f, "object");
   far.replace(far.find("colors ="), 0, "bake = { voxel_size = 1e-3 }\n");
   far.replace(far.find("transform = { scale = 0.5 }"), 27,
               "transform = { translate = [1e6, 0, 0] }");
-  try {
-    build_scene(load_scene_from_string(far, "f.toml"), 1);
-    ADD_FAILURE() << "a bake 1e9 voxels from the origin was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("than a grid can address"), std::string::npos) << e.what();
-  }
+  const std::string too_far = test::scene_error(far, "f.toml").what();
+  EXPECT_NE(too_far.find("than a grid can address"), std::string::npos) << too_far;
 }
 
 TEST(ProceduralSolid, FootprintFadesToTheMean) {

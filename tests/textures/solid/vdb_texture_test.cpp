@@ -46,13 +46,9 @@ TEST(VdbTexture, CountsLookupsOutsideTheGrid) {
 TEST(VdbTexture, RefusesWhatItCannotRead) {
   EXPECT_EQ(test::scene_error(ball_scene(kAsset, "mask", 0.9f)).loc().line, 9);  // grid = ...
   EXPECT_EQ(test::scene_error(ball_scene(kAsset, "smoke", 0.9f)).loc().line, 9);
-  try {
-    build_scene(load_scene_from_string(ball_scene(kAsset, "smoke", 0.9f), "s.toml"), 1);
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("(its grids: 'density', 'mask', 'velocity')"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(std::string(test::scene_error(ball_scene(kAsset, "smoke", 0.9f)).what())
+                .find("(its grids: 'density', 'mask', 'velocity')"),
+            std::string::npos);
   // file = ...
   EXPECT_EQ(test::scene_error(ball_scene(kAsset + ".missing", "density", 0.9f)).loc().line, 8);
 }
