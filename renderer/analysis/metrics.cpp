@@ -139,16 +139,6 @@ void check_region(const std::optional<PixelRegion>& region, int width, int heigh
                      std::to_string(height) + " image");
 }
 
-PixelRegion parse_region(const std::string& text) {
-  PixelRegion r;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &r.x0, &r.y0, &r.x1, &r.y1, &tail) != 4 ||
-      r.x0 < 0 || r.y0 < 0 || r.x1 <= r.x0 || r.y1 <= r.y0)
-    throw UsageError("--region " + text +
-                     ": expected X0,Y0,X1,Y1 in pixels with 0 <= X0 < X1 and 0 <= Y0 < Y1");
-  return r;
-}
-
 VisibilityMetrics compare_visibility(const Image& approx, const Image& reference,
                                      const std::string& light_name) {
   require_same_size(approx, reference);

@@ -41,10 +41,8 @@ struct PixelRegion {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
-// "X0,Y0,X1,Y1" → a region. Throws UsageError when malformed or empty.
 // Throws UsageError when region (if any) leaves a width x height image.
 void check_region(const std::optional<PixelRegion>& region, int width, int height);
-PixelRegion parse_region(const std::string& text);
 
 // A pixel is shadowed when its visibility is below this.
 inline constexpr float kShadowedBelow = 0.5f;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "renderer/cli/option_forms.h"
 #include "renderer/commands/memory_budget.h"
 #include "renderer/commands/progress.h"
 #include "renderer/core/text.h"
@@ -15,7 +16,8 @@ void CommonOptions::add_to(CLI::App& command) {
       .add_option("--max-memory", max_memory,
                   "Refuse a render estimated to hold more memory (e.g. 8G, 512M; default: "
                   "half of the physical memory)")
-      ->type_name("SIZE");
+      ->type_name("SIZE")
+      ->check(byte_size_form());
   command.add_option("--set", sets, "Override a scene value: PATH=VALUE (TOML), repeatable")
       ->type_name("PATH=VALUE");
   command.add_option("--threads", threads, "Worker threads (0: all cores)")
@@ -37,14 +39,20 @@ RenderOptions CommonOptions::render_options(const std::string& label) const {
   options.progress = !quiet && (progress || stderr_is_terminal());
   options.progress_label = label;
   options.max_memory_bytes =
-      max_memory.empty() ? default_memory_budget() : parse_byte_size(max_memory, "--max-memory");
+      max_memory.empty() ? default_memory_budget() : parse_byte_size(max_memory);
   return options;
+}
+
+std::optional<PixelRegion> ReferenceOptions::pixel_region() const {
+  if (region.empty()) return std::nullopt;
+  return region_of(region);
 }
 
 void ReferenceOptions::add_to(CLI::App& command) {
   command.add_option("--reference-spp", reference_spp, "Samples per pixel of the reference")
       ->check(CLI::Range(1, kMaxSpp));
-  command.add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only");
+  command.add_option("--region", region, "Measure metrics over pixels X0,Y0,X1,Y1 only")
+      ->check(region_form());
   command.add_option("--only", only,
                      "Swap only this approximation for its reference (e.g. lights.spot.shadow)");
 }

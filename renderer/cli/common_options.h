@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "renderer/analysis/metrics.h"
 #include "renderer/commands/render.h"
 #include "renderer/scene/overrides.h"
 
@@ -39,6 +40,7 @@ struct ReferenceOptions {
   std::optional<std::string> only;
 
   void add_to(CLI::App& command);
+  std::optional<PixelRegion> pixel_region() const;
 };
 
 std::string megabytes(uint64_t bytes);

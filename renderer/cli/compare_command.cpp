@@ -6,10 +6,10 @@
 
 #include "renderer/cli/command.h"
 #include "renderer/cli/common_options.h"
+#include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/compare.h"
 #include "renderer/commands/memory_budget.h"
-#include "renderer/core/errors.h"
 #include "renderer/parts/render_unit.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
@@ -47,16 +47,24 @@ CompareCommand::CompareCommand(CLI::App& parent)
   c.add_option("scene", scene_path_, "Scene file (.toml)")->required();
   c.add_option("-o,--output", output_, "Output folder")->required();
   reference_.add_to(c);
-  c.add_option("--reference-tile", reference_tile_,
-               "Render only band I of N of the reference, as OUT/parts/reference-I.exr for "
-               "--merge")
-      ->type_name("I/N");
-  c.add_flag("--merge", merge_,
-             "Take the reference from the parts in OUT/parts instead of rendering it");
-  c.add_option("--tiles", tiles_,
-               "With --slurm, split the reference into N bands, a task each (default 1)")
-      ->check(CLI::Range(1, 100000));
+  CLI::Option* reference_tile =
+      c.add_option("--reference-tile", reference_tile_,
+                   "Render only band I of N of the reference, as OUT/parts/reference-I.exr for "
+                   "--merge")
+          ->type_name("I/N")
+          ->check(band_form());
+  CLI::Option* merge =
+      c.add_flag("--merge", merge_,
+                 "Take the reference from the parts in OUT/parts instead of rendering it")
+          ->excludes(reference_tile);
+  CLI::Option* tiles =
+      c.add_option("--tiles", tiles_,
+                   "With --slurm, split the reference into N bands, a task each (default 1)")
+          ->check(CLI::Range(1, 100000));
   slurm_.add_to(c);
+  // --slurm runs every band and the merge itself.
+  tiles->needs(slurm_.slurm_option);
+  slurm_.slurm_option->excludes(reference_tile)->excludes(merge);
   c.add_flag("--error-sources", error_sources_,
              "Also render the reference with shadows from the undisplaced surfaces and report "
              "the error's shares: silhouettes, self-shadowing, the rest");
@@ -67,22 +75,12 @@ int CompareCommand::run() {
   CompareOptions options;
   options.out_dir = output_;
   options.reference_spp = reference_.reference_spp;
-  if (!reference_.region.empty()) options.region = parse_region(reference_.region);
+  options.region = reference_.pixel_region();
   options.only = reference_.only;
   options.error_sources = error_sources_;
   options.render = common_.render_options("compare");
   if (slurm_.slurm) return submit(options);
-  slurm_.refuse_settings();
-  if (tiles_)
-    throw UsageError(
-        "--tiles N splits the reference for --slurm; one band is --reference-tile I/N");
-  if (!reference_tile_.empty() && merge_)
-    throw UsageError("--reference-tile renders a part; --merge uses the parts");
-  if (!reference_tile_.empty()) {
-    RenderUnit unit;
-    parse_tile(reference_tile_, "--reference-tile", unit);
-    options.reference_tile = unit;
-  }
+  if (!reference_tile_.empty()) options.reference_tile = band_of(reference_tile_);
   options.reference_from_parts = merge_;
   CompareResult result = run_compare(scene_path_, common_.overrides(), options);
   if (options.reference_tile) {
@@ -105,8 +103,6 @@ int CompareCommand::run() {
 // --slurm: the reference's bands as tasks; the merge job renders the approximation and writes
 // the report.
 int CompareCommand::submit(const CompareOptions& options) const {
-  if (!reference_tile_.empty() || merge_)
-    throw UsageError("compare --slurm runs every --reference-tile and the --merge itself");
   const int tiles = tiles_ > 0 ? tiles_ : 1;
   const SceneDesc scene = load_scene(scene_path_, common_.overrides());
   const SceneDesc reference = to_reference(scene, reference_.reference_spp, reference_.only);

@@ -94,6 +94,11 @@ int main(int argc, char** argv) {
   CLI::App app{"mapray: texture-mapping approximations rendered beside their ground truth"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mapray 0.1");
+  // A command line CLI11 refuses (a value of the wrong form, a rule of needs or excludes) is
+  // reported as every other usage error is.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "mapray: error: " + std::string(e.what()) + " (see --help)\n";
+  });
   const std::vector<std::unique_ptr<cli::Command>> commands = add_commands(app);
   if (is_unknown_command(app, argc, argv)) return 2;
   try {

@@ -9,6 +9,7 @@
 #include "renderer/analysis/heatmap.h"
 #include "renderer/cli/command.h"
 #include "renderer/cli/common_options.h"
+#include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/frames.h"
 #include "renderer/commands/memory_budget.h"
@@ -58,31 +59,49 @@ RenderCommand::RenderCommand(CLI::App& parent)
     : app_(parent.add_subcommand("render", "Render a scene file to .exr or .png")) {
   CLI::App& c = *app_;
   c.add_option("scene", scene_path_, "Scene file (.toml)")->required();
-  c.add_option("-o,--output", output_, "Output image (.exr keeps AOVs; .png is sRGB)");
+  CLI::Option* output = c.add_option("-o,--output", output_,
+                                     "Output image (.exr keeps AOVs; .png is sRGB)");
   c.add_option("--spp", spp_, "Samples per pixel (overrides render.spp)")
       ->check(CLI::Range(1, kMaxSpp));
-  c.add_option("--lod-png", lod_png_, "Also write the mip level AOV in false colour");
-  c.add_option("--frames", frames_,
-               "Render a sequence: FILE has a frame per line, PATH=VALUE edits separated by ';'; "
-               "-o is then a folder (frame_NNNN.exr and frames.json)");
+  CLI::Option* lod_png =
+      c.add_option("--lod-png", lod_png_, "Also write the mip level AOV in false colour")
+          ->check(file_ending(".png"));
+  CLI::Option* frames =
+      c.add_option("--frames", frames_,
+                   "Render a sequence: FILE has a frame per line, PATH=VALUE edits separated by "
+                   "';'; -o is then a folder (frame_NNNN.exr and frames.json)")
+          ->needs(output)
+          ->excludes(lod_png);
   c.add_option("--rebake", rebake_,
                "With --frames, what a light map re-bakes when only lights change: partial (the "
                "luxels they reach; default), full, or none (stale maps)")
-      ->check(CLI::IsMember({"partial", "full", "none"}));
+      ->check(CLI::IsMember({"partial", "full", "none"}))
+      ->needs(frames);
   c.add_flag("--frame-reference", frame_reference_,
-             "With --frames, also render each frame's reference and report its error");
-  c.add_option("--tile", tile_,
-               "Render band I of N of the film's rows (whole 16-row tiles) as a part for "
-               "`mapray merge`")
-      ->type_name("I/N");
-  c.add_option("--samples", samples_,
-               "Render samples A..B-1 of every pixel as a part of their sums for `mapray merge` "
-               "(A, B multiples of 16, or B the spp)")
-      ->type_name("A:B");
-  c.add_option("--tiles", tiles_, "With --slurm, split the film into N bands, a task each")
-      ->check(CLI::Range(1, 100000));
+             "With --frames, also render each frame's reference and report its error")
+      ->needs(frames);
+  CLI::Option* tile = c.add_option("--tile", tile_,
+                                   "Render band I of N of the film's rows (whole 16-row tiles) "
+                                   "as a part for `mapray merge`")
+                          ->type_name("I/N")
+                          ->check(band_form());
+  CLI::Option* samples =
+      c.add_option("--samples", samples_,
+                   "Render samples A..B-1 of every pixel as a part of their sums for `mapray "
+                   "merge` (A, B multiples of 16, or B the spp)")
+          ->type_name("A:B")
+          ->check(sample_range_form());
+  CLI::Option* tiles =
+      c.add_option("--tiles", tiles_, "With --slurm, split the film into N bands, a task each")
+          ->check(CLI::Range(1, 100000));
   slurm_.add_to(c);
   common_.add_to(c);
+  // A part (--tile, --samples) is an .exr of sums: no heatmap. --slurm runs every band itself.
+  lod_png->excludes(tile)->excludes(samples);
+  tiles->needs(slurm_.slurm_option);
+  slurm_.slurm_option->needs(tiles)->needs(output)->excludes(tile)->excludes(samples)
+      ->excludes(lod_png);
+  frames->excludes(tile)->excludes(samples)->excludes(slurm_.slurm_option);
 }
 
 std::vector<Override> RenderCommand::overrides() const {
@@ -97,23 +116,17 @@ std::string RenderCommand::image_path() const {
 
 int RenderCommand::run() {
   if (!frames_.empty()) return run_frames();
-  if (!rebake_.empty() || frame_reference_)
-    throw UsageError("--rebake and --frame-reference need --frames");
   if (slurm_.slurm) return submit();
-  slurm_.refuse_settings();
-  if (tiles_) throw UsageError("--tiles N splits a render for --slurm; one band is --tile I/N");
   if (tile_.empty() && samples_.empty()) return run_whole();
   RenderUnit unit;
-  if (!tile_.empty()) parse_tile(tile_, "--tile", unit);
-  if (!samples_.empty()) unit.samples = parse_samples(samples_);
+  if (!tile_.empty()) unit = band_of(tile_);
+  if (!samples_.empty()) unit.samples = sample_range_of(samples_);
   return run_unit(unit);
 }
 
 // One unit (--tile, --samples, even tile 0/1): its part, for `mapray merge`.
 int RenderCommand::run_unit(const RenderUnit& unit) const {
   const std::string output = image_path();
-  if (!lod_png_.empty())
-    throw UsageError("--lod-png takes a whole render, not a --tile or --samples part");
   const std::vector<Override> edits = overrides();
   if (std::filesystem::path(output).extension() != ".exr")
     throw UsageError("-o " + output + ": a part of a render (--tile, --samples) is an .exr file");
@@ -135,8 +148,6 @@ int RenderCommand::run_whole() const {
   const std::string output = image_path();
   if (!is_supported_output(output))
     throw UsageError("-o " + output + ": the output must end in .exr or .png");
-  if (!lod_png_.empty() && std::filesystem::path(lod_png_).extension() != ".png")
-    throw UsageError("--lod-png " + lod_png_ + ": the file must end in .png");
   const std::vector<Override> edits = overrides();
   if (!lod_png_.empty() && same_file_path(output, lod_png_))
     throw UsageError("--lod-png " + lod_png_ + " is the -o image; give it another name");
@@ -167,12 +178,8 @@ int RenderCommand::run_whole() const {
 
 // --slurm --tiles N: a task per band, merged into -o.
 int RenderCommand::submit() const {
-  if (tiles_ < 1) throw UsageError("render --slurm needs --tiles N, the number of tasks");
-  if (!tile_.empty() || !samples_.empty() || !lod_png_.empty())
-    throw UsageError(
-        "render --slurm --tiles N runs every tile; it takes no --tile, --samples or --lod-png");
-  if (output_.empty() || !is_supported_output(output_))
-    throw UsageError("render --slurm needs -o, an .exr or .png file for the merged image");
+  if (!is_supported_output(output_))
+    throw UsageError("-o " + output_ + ": the merged image must end in .exr or .png");
   const SceneDesc scene = load_scene(scene_path_, overrides());
   check_render_unit(RenderUnit{0, tiles_, {}}, scene.render.height, scene.render.spp);
   check_memory_budget(scene, common_.render_options("render").max_memory_bytes);
@@ -197,14 +204,6 @@ int RenderCommand::submit() const {
 }
 
 int RenderCommand::run_frames() const {
-  if (output_.empty()) throw UsageError("--frames needs -o, the folder the frames go in");
-  if (!lod_png_.empty())
-    throw UsageError("--lod-png writes one frame's; it does not take --frames");
-  if (!tile_.empty() || !samples_.empty() || tiles_ || slurm_.slurm)
-    throw UsageError(
-        "--frames renders whole frames in one process; it takes no --tile, --samples, "
-        "--tiles or --slurm");
-  slurm_.refuse_settings();
   FramesOptions options;
   options.frames_file = frames_;
   options.out_dir = output_;

@@ -3,30 +3,28 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "renderer/core/errors.h"
 
 namespace mapray::cli {
 
 void SlurmFlags::add_to(CLI::App& command) {
-  command.add_flag("--slurm", slurm,
-                   "Run the units as a Slurm job array, merged by a dependent job; prints the job "
-                   "ids");
+  slurm_option = command.add_flag(
+      "--slurm", slurm,
+      "Run the units as a Slurm job array, merged by a dependent job; prints the job ids");
   command.add_flag("--dry-run", options.dry_run,
-                   "With --slurm, write the job scripts but submit nothing");
-  command.add_option("--partition", options.partition, "With --slurm, the partition");
-  command.add_option("--time", options.time,
-                     "With --slurm, each task's time limit (as sbatch --time takes it)");
+                   "With --slurm, write the job scripts but submit nothing")
+      ->needs(slurm_option);
+  command.add_option("--partition", options.partition, "With --slurm, the partition")
+      ->needs(slurm_option);
+  command
+      .add_option("--time", options.time,
+                  "With --slurm, each task's time limit (as sbatch --time takes it)")
+      ->needs(slurm_option);
   command
       .add_option("--cpus-per-task", options.cpus_per_task,
                   "With --slurm, the cores of each task (and its --threads unless given; "
                   "default 1)")
-      ->check(CLI::Range(1, 1024));
-}
-
-void SlurmFlags::refuse_settings() const {
-  if (options.dry_run || !options.partition.empty() || !options.time.empty() ||
-      options.cpus_per_task != 1)
-    throw UsageError("--dry-run, --partition, --time and --cpus-per-task go with --slurm");
+      ->check(CLI::Range(1, 1024))
+      ->needs(slurm_option);
 }
 
 std::vector<std::string> SlurmFlags::task_options(const CLI::App& command,

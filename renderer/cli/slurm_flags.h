@@ -15,10 +15,10 @@ namespace mapray::cli {
 struct SlurmFlags {
   bool slurm = false;
   SlurmOptions options;
+  CLI::Option* slurm_option = nullptr;  // --slurm, for the command's own needs and excludes
 
+  // The sbatch settings need --slurm.
   void add_to(CLI::App& command);
-  // Throws UsageError when an sbatch setting is given without --slurm.
-  void refuse_settings() const;
   // The options given to `command` on this command line, as its tasks are to take them, then
   // -q (and --threads --cpus-per-task when no --threads is given): every option but the
   // positionals, Slurm's own, --quiet and --progress (the submission's), and `kept` (what the

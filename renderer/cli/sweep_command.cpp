@@ -8,6 +8,7 @@
 
 #include "renderer/cli/command.h"
 #include "renderer/cli/common_options.h"
+#include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/sweep.h"
 #include "renderer/core/errors.h"
@@ -15,16 +16,6 @@
 namespace mapray::cli {
 
 namespace {
-
-// --unit K or A:B.
-SweepOptions::Units parse_units(const std::string& text) {
-  SweepOptions::Units units;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d:%d%c", &units.first, &units.end, &tail) == 2) return units;
-  if (std::sscanf(text.c_str(), "%d%c", &units.first, &tail) == 1)
-    return {units.first, units.first + 1};
-  throw UsageError("--unit " + text + ": expected K or A:B (units A..B-1)");
-}
 
 class SweepCommand final : public Command {
  public:
@@ -57,27 +48,40 @@ SweepCommand::SweepCommand(CLI::App& parent)
           "sweep", "Render every combination of varied settings against one reference")) {
   CLI::App& c = *app_;
   // Not required by CLI11: `sweep --merge DIR` takes neither (run() checks).
-  c.add_option("scene", scene_path_, "Scene file (.toml)");
-  c.add_option("--vary", varies_, "PATH=V1,V2,... (repeatable; cartesian product)")
-      ->type_name("PATH=VALUES");
-  c.add_option("-o,--output", output_, "Output folder");
+  CLI::Option* scene = c.add_option("scene", scene_path_, "Scene file (.toml)");
+  CLI::Option* vary =
+      c.add_option("--vary", varies_, "PATH=V1,V2,... (repeatable; cartesian product)")
+          ->type_name("PATH=VALUES");
+  CLI::Option* output = c.add_option("-o,--output", output_, "Output folder");
   reference_.add_to(c);
   c.add_flag("--reference-row", reference_row_,
              "Also time the reference and write it as the last row");
   c.add_option("--repeats", repeats_,
                "Time each configuration as the best of N renders (default 1)")
       ->check(CLI::Range(1, 100));
-  c.add_option("--unit", unit_,
-               "Run only unit K (0: the reference, K: configuration K), or units A..B-1, "
-               "writing OUT/parts/unit-K.exr for --merge")
-      ->type_name("K|A:B");
-  c.add_option("--units-per-task", units_per_task_,
-               "With --slurm, run P units one after another in each task (default 1)")
-      ->check(CLI::Range(1, 100000));
-  c.add_option("--merge", merge_dir_,
-               "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
-      ->type_name("DIR");
+  CLI::Option* unit =
+      c.add_option("--unit", unit_,
+                   "Run only unit K (0: the reference, K: configuration K), or units A..B-1, "
+                   "writing OUT/parts/unit-K.exr for --merge")
+          ->type_name("K|A:B")
+          ->check(unit_range_form());
+  CLI::Option* units_per_task =
+      c.add_option("--units-per-task", units_per_task_,
+                   "With --slurm, run P units one after another in each task (default 1)")
+          ->check(CLI::Range(1, 100000));
+  // The parts say what they are.
+  CLI::Option* merge =
+      c.add_option("--merge", merge_dir_,
+                   "Write DIR/sweep.csv and sweep.png from the parts in DIR/parts")
+          ->type_name("DIR")
+          ->excludes(scene)
+          ->excludes(vary)
+          ->excludes(output)
+          ->excludes(unit);
   slurm_.add_to(c);
+  // --slurm runs every unit as tasks.
+  units_per_task->needs(slurm_.slurm_option);
+  slurm_.slurm_option->excludes(unit)->excludes(merge);
   common_.add_to(c);
 }
 
@@ -85,22 +89,17 @@ int SweepCommand::run() {
   if (!merge_dir_.empty()) return merge();
   if (scene_path_.empty() || varies_.empty() || output_.empty())
     throw UsageError("sweep needs a scene, at least one --vary and -o (or --merge DIR)");
-  if (slurm_.slurm && !unit_.empty())
-    throw UsageError("--unit runs units here; --slurm runs them all as tasks");
-  if (!slurm_.slurm && units_per_task_ != 1)
-    throw UsageError("--units-per-task goes with --slurm");
-  if (!slurm_.slurm) slurm_.refuse_settings();
   std::vector<Vary> parsed;
   for (const auto& v : varies_) parsed.push_back(parse_vary(v));
   SweepOptions options;
   options.out_dir = output_;
   options.reference_spp = reference_.reference_spp;
-  if (!reference_.region.empty()) options.region = parse_region(reference_.region);
+  options.region = reference_.pixel_region();
   options.repeats = repeats_;
   options.only = reference_.only;
   options.reference_row = reference_row_;
   options.render = common_.render_options("sweep");
-  if (!unit_.empty()) options.units = parse_units(unit_);
+  if (!unit_.empty()) options.units = unit_range_of(unit_);
   if (slurm_.slurm) return submit(options, parsed);
   if (!common_.quiet) options.log = &std::cout;
   SweepResult result = run_sweep(scene_path_, common_.overrides(), parsed, options);
@@ -115,11 +114,6 @@ int SweepCommand::run() {
 }
 
 int SweepCommand::merge() const {
-  if (!scene_path_.empty() || !varies_.empty() || !output_.empty() || slurm_.slurm ||
-      !unit_.empty())
-    throw UsageError(
-        "sweep --merge DIR takes no scene, --vary, -o, --unit or --slurm: the parts say what "
-        "they are");
   const SweepResult result =
       merge_sweep(merge_dir_, common_.threads, common_.quiet ? nullptr : &std::cout);
   if (!common_.quiet)

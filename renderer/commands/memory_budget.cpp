@@ -178,10 +178,9 @@ uint64_t default_memory_budget() {
   return memory / 2;  // 0 (no budget) only when the system does not say
 }
 
-uint64_t parse_byte_size(const std::string& text, const std::string& option) {
-  const auto fail = [&]() -> uint64_t {
-    throw UsageError(option + " " + text +
-                     ": expected a size such as 8G, 512M, 1.5GiB or a number of bytes");
+uint64_t parse_byte_size(const std::string& text) {
+  const auto fail = []() -> uint64_t {
+    throw UsageError("expected a size such as 8G, 512M, 1.5GiB or a number of bytes");
   };
   size_t used = 0;
   double number = 0.0;

@@ -50,7 +50,7 @@ MemoryLedger budget_ledger(const SceneDesc& scene, uint64_t budget_bytes, int fi
 uint64_t default_memory_budget();
 
 // "8G", "512M", "1.5GiB", "2048K" or a byte count ("4000000000"); K, M, G, T are powers of
-// 1024. Throws UsageError naming `option` for anything else or for zero.
-uint64_t parse_byte_size(const std::string& text, const std::string& option);
+// 1024. Throws UsageError for anything else or for zero (its message says what is expected).
+uint64_t parse_byte_size(const std::string& text);
 
 }  // namespace mapray

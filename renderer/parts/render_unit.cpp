@@ -15,25 +15,6 @@ int tile_rows(int height) {
 
 }  // namespace
 
-void parse_tile(const std::string& text, const std::string& option, RenderUnit& unit) {
-  int index = 0, count = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 || index < 0 ||
-      index >= count)
-    throw UsageError(option + " " + text + ": expected I/N with 0 <= I < N");
-  unit.tile = index;
-  unit.tiles = count;
-}
-
-SampleRange parse_samples(const std::string& text) {
-  SampleRange range;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d:%d%c", &range.begin, &range.end, &tail) != 2 ||
-      range.begin < 0 || range.end <= range.begin)
-    throw UsageError("--samples " + text + ": expected A:B with 0 <= A < B");
-  return range;
-}
-
 RowBand band_rows(int tile, int tiles, int height) {
   const long rows = tile_rows(height);
   const int first = static_cast<int>(rows * tile / tiles);

@@ -22,11 +22,6 @@ struct RowBand {
   int y0 = 0, y1 = 0;
 };
 
-// "I/N" with 0 <= I < N; throws UsageError naming the option.
-void parse_tile(const std::string& text, const std::string& option, RenderUnit& unit);
-// "A:B" with 0 <= A < B; throws UsageError.
-SampleRange parse_samples(const std::string& text);
-
 // Band `tile` of `tiles`: tile rows split as evenly as whole rows allow.
 RowBand band_rows(int tile, int tiles, int height);
 

@@ -103,13 +103,13 @@ TEST(MemoryBudget, CountsEnvironmentMapsTheMirrorsRead) {
 }
 
 TEST(MemoryBudget, ParsesSizes) {
-  EXPECT_EQ(parse_byte_size("512", "--max-memory"), 512u);
-  EXPECT_EQ(parse_byte_size("2K", "--max-memory"), 2048u);
-  EXPECT_EQ(parse_byte_size("1.5GiB", "--max-memory"), 1536ull << 20);
-  EXPECT_EQ(parse_byte_size("8g", "--max-memory"), 8ull << 30);
-  EXPECT_EQ(parse_byte_size("3MB", "--max-memory"), 3ull << 20);
+  EXPECT_EQ(parse_byte_size("512"), 512u);
+  EXPECT_EQ(parse_byte_size("2K"), 2048u);
+  EXPECT_EQ(parse_byte_size("1.5GiB"), 1536ull << 20);
+  EXPECT_EQ(parse_byte_size("8g"), 8ull << 30);
+  EXPECT_EQ(parse_byte_size("3MB"), 3ull << 20);
   for (const char* bad : {"", "0", "-1G", "1Q", "G", "1GG", "nan", "inf", "1e30T"})
-    EXPECT_THROW(parse_byte_size(bad, "--max-memory"), UsageError) << bad;
+    EXPECT_THROW(parse_byte_size(bad), UsageError) << bad;
   EXPECT_GT(default_memory_budget(), 0u);
 }
 

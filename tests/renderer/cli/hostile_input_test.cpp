@@ -172,7 +172,7 @@ TEST(HostileInput, ARenderAboveTheMemoryBudgetIsRefusedWithItsEstimate) {
     EXPECT_FALSE(fs::exists(dir / "out"));
   }
   expect_cli_refusal("budget-usage", std::string(kHeader) + kFloor,
-                     "--max-memory lots: expected a size such as 8G", "--max-memory lots");
+                     "--max-memory: lots: expected a size such as 8G", "--max-memory lots");
 }
 
 TEST(HostileInput, TheImageAndItsLodPngAppearTogetherOrNotAtAll) {
