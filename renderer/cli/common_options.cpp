@@ -5,7 +5,7 @@
 
 #include "renderer/cli/option_forms.h"
 #include "renderer/commands/memory_budget.h"
-#include "renderer/commands/progress.h"
+#include "renderer/core/progress.h"
 #include "renderer/core/text.h"
 #include "renderer/scene/scene_desc.h"
 

@@ -10,7 +10,7 @@
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/compare.h"
 #include "renderer/commands/memory_budget.h"
-#include "renderer/parts/render_unit.h"
+#include "renderer/integrator/render_unit.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_loader.h"
 

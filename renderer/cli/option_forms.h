@@ -14,7 +14,7 @@
 
 #include "renderer/analysis/metrics.h"
 #include "renderer/commands/sweep.h"
-#include "renderer/parts/render_unit.h"
+#include "renderer/integrator/render_unit.h"
 
 namespace mapray::cli {
 

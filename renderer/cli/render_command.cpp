@@ -20,7 +20,7 @@
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
 #include "renderer/parts/part_file.h"
-#include "renderer/parts/render_unit.h"
+#include "renderer/integrator/render_unit.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/scene/toml_reader.h"
 

@@ -18,7 +18,7 @@
 #include "renderer/integrator/light_queries.h"
 #include "renderer/lights/projector_light.h"
 #include "renderer/commands/memory_budget.h"
-#include "renderer/commands/progress.h"
+#include "renderer/core/progress.h"
 #include "renderer/scene/approximation.h"
 
 namespace mapray {

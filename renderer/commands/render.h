@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "renderer/core/image.h"
-#include "renderer/analysis/figures.h"
-#include "renderer/parts/pixel_sums.h"
-#include "renderer/parts/render_unit.h"
+#include "renderer/scene/figures.h"
+#include "renderer/integrator/pixel_sums.h"
+#include "renderer/integrator/render_unit.h"
 #include "renderer/scene/lightmap_history.h"
 #include "renderer/scene/scene_desc.h"
 

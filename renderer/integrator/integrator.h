@@ -20,8 +20,8 @@
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/materials/material.h"
-#include "renderer/parts/pixel_sums.h"
-#include "renderer/parts/sample_tree.h"
+#include "renderer/integrator/pixel_sums.h"
+#include "renderer/integrator/sample_tree.h"
 #include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 

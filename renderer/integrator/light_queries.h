@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/integrator/light_query_stats.h"
+#include "renderer/scene/light_query_stats.h"
 #include "renderer/scene/build.h"
 #include "shadows/shadow_technique.h"
 

@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/image.h"
-#include "renderer/parts/pixel_sums.h"
-#include "renderer/parts/render_unit.h"
+#include "renderer/integrator/pixel_sums.h"
+#include "renderer/integrator/render_unit.h"
 #include "renderer/commands/render.h"
 #include "renderer/scene/scene_desc.h"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/analysis/figures.h"
+#include "renderer/scene/figures.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {

@@ -24,7 +24,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
-#include "renderer/parts/digest.h"
+#include "renderer/core/digest.h"
 #include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/lightmap_reader.h"
 #include "renderer/scene/toml_depth.h"

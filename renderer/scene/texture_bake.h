@@ -9,7 +9,7 @@
 
 #include "renderer/core/camera.h"
 #include "renderer/core/shape.h"
-#include "renderer/analysis/figures.h"
+#include "renderer/scene/figures.h"
 #include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"
 #include "textures/solid/baked_solid.h"

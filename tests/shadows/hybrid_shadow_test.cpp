@@ -7,7 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_map.h"
 #include "tests/shadows/shadow_test_scene.h"

@@ -8,7 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "shadows/planar_shadow.h"
 #include "shadows/projective_shadow.h"
 #include "tests/shadows/shadow_test_scene.h"

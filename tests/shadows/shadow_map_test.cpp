@@ -12,7 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_factory.h"
 #include "tests/shadows/shadow_test_scene.h"

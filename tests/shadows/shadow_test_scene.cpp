@@ -7,7 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "renderer/shapes/sphere.h"
 

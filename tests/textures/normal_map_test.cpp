@@ -7,7 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/core/mesh.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "textures/constant_texture.h"
 #include "textures/normal_map.h"
 

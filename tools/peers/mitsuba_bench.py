@@ -49,7 +49,7 @@ import mitsuba as mi  # noqa: E402
 
 
 # ---------------------------------------------------------------------------------------------
-# Geometry, as mapray builds it (renderer/scene/primitives.cpp, renderer/core/mesh.cpp).
+# Geometry, as mapray builds it (renderer/shapes/primitives.cpp, renderer/core/mesh.cpp).
 # Everything in float32 like mapray, so the triangles are the same to rounding.
 
 def grid(origin, edge_u, edge_v, n, base):

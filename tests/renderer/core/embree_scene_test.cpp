@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 
 namespace mapray {
 namespace {

@@ -11,7 +11,7 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/scene/build.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"

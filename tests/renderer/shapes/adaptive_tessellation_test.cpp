@@ -15,7 +15,7 @@
 #include "renderer/core/camera.h"
 #include "renderer/core/embree_scene.h"
 #include "renderer/core/limit_surface.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/adaptive_tessellation.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/sphere.h"

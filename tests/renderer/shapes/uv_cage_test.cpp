@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/sphere.h"

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/integrator/light_query_stats.h"
+#include "renderer/scene/light_query_stats.h"
 
 namespace mapray {
 

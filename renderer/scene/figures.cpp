@@ -1,4 +1,4 @@
-#include "renderer/analysis/figures.h"
+#include "renderer/scene/figures.h"
 
 namespace mapray {
 

@@ -1,4 +1,4 @@
-#include "renderer/parts/render_unit.h"
+#include "renderer/integrator/render_unit.h"
 
 #include <cstdio>
 

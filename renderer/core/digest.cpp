@@ -1,4 +1,4 @@
-#include "renderer/parts/digest.h"
+#include "renderer/core/digest.h"
 
 #include <elf.h>
 #include <link.h>

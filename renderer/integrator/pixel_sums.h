@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "renderer/parts/sample_tree.h"
+#include "renderer/integrator/sample_tree.h"
 
 namespace mapray {
 

@@ -1,7 +1,7 @@
 // Built-in shapes: counts, extents, outward winding, uv coverage.
 #include <gtest/gtest.h>
 
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 #include "tests/test_util.h"
 
 namespace mapray {

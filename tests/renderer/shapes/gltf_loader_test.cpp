@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/errors.h"
-#include "renderer/scene/gltf_loader.h"
+#include "renderer/shapes/gltf_loader.h"
 #include "tests/test_util.h"
 #include "textures/image_texture.h"
 

@@ -1,7 +1,7 @@
 // glTF 2.0 loading through tinygltf (parsing, base64/GLB containers, PNG/JPEG decoding), with
 // every index and byte range checked here: tinygltf validates the JSON, not whether accessors
 // stay inside their buffers, and a malformed file must end in a SceneError, not a crash.
-#include "renderer/scene/gltf_loader.h"
+#include "renderer/shapes/gltf_loader.h"
 #include "renderer/core/warnings.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "renderer/parts/sample_tree.h"
+#include "renderer/integrator/sample_tree.h"
 
 #include <algorithm>
 

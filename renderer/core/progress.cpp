@@ -1,4 +1,4 @@
-#include "renderer/commands/progress.h"
+#include "renderer/core/progress.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "renderer/scene/primitives.h"
+#include "renderer/shapes/primitives.h"
 
 namespace mapray {
 

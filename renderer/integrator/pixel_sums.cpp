@@ -1,4 +1,4 @@
-#include "renderer/parts/pixel_sums.h"
+#include "renderer/integrator/pixel_sums.h"
 
 #include <cstring>
 

@@ -1,6 +1,6 @@
 // The fixed summation tree over sample chunks: any split into chunk-aligned ranges covers the
 // same nodes and adds up to the same bits as the whole.
-#include "renderer/parts/sample_tree.h"
+#include "renderer/integrator/sample_tree.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "renderer/parts/sample_tree.h"
+#include "renderer/integrator/sample_tree.h"
 
 namespace mapray {
 
