@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "renderer/core/image.h"
+#include "renderer/integrator/built_scene.h"
 #include "renderer/integrator/integrator.h"
-#include "renderer/commands/render.h"
-#include "renderer/scene/build.h"
+#include "renderer/integrator/render_options.h"
 
 namespace mapray {
 

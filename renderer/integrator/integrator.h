@@ -22,7 +22,7 @@
 #include "renderer/materials/material.h"
 #include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/sample_tree.h"
-#include "renderer/scene/build.h"
+#include "renderer/integrator/built_scene.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

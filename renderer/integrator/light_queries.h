@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "renderer/scene/light_query_stats.h"
-#include "renderer/scene/build.h"
+#include "renderer/integrator/built_scene.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

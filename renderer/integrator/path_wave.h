@@ -15,7 +15,7 @@
 #include "renderer/core/surface_hit.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
-#include "renderer/scene/build.h"
+#include "renderer/integrator/built_scene.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

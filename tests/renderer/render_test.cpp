@@ -9,6 +9,7 @@
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/integrator.h"
 #include "renderer/commands/render.h"
+#include "renderer/scene/build.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/test_util.h"
 
