@@ -122,7 +122,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PR
 mapray_library(mapray_renderer renderer/commands/*.cpp renderer/integrator/*.cpp
                 renderer/analysis/*.cpp renderer/report/*.cpp renderer/scene/*.cpp
                 renderer/shapes/*.cpp renderer/textures/*.cpp renderer/lights/*.cpp
-                renderer/materials/*.cpp renderer/parts/*.cpp
+                renderer/materials/*.cpp renderer/parts/*.cpp renderer/pipeline/*.cpp
                 renderer/cluster/*.cpp)
 target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
                       tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

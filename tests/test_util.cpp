@@ -18,8 +18,8 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray::test {
 

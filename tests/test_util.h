@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
 #include "renderer/scene/scene_desc.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "renderer/cli/option_forms.h"
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/progress.h"
 #include "renderer/core/text.h"
 #include "renderer/scene/scene_desc.h"

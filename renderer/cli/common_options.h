@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "renderer/analysis/metrics.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/overrides.h"
 
 // Where `mapray bench` and `report homework` find their default scenes: the source tree's

@@ -9,10 +9,10 @@
 #include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/compare.h"
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/integrator/render_unit.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray::cli {
 

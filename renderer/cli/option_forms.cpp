@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/errors.h"
 
 namespace mapray::cli {

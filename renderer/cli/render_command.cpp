@@ -12,8 +12,8 @@
 #include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/frames.h"
-#include "renderer/commands/memory_budget.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
 #include "renderer/core/image_file_module.h"
@@ -21,7 +21,7 @@
 #include "renderer/core/text.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/integrator/render_unit.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/scene/toml_reader.h"
 
 namespace mapray::cli {

@@ -5,10 +5,10 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/frame.h"
-#include "renderer/commands/memory_budget.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/environment_capture.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/environment_capture.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/overrides.h"
 
 namespace mapray {

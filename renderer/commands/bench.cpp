@@ -18,9 +18,9 @@
 #include "renderer/analysis/equal_error_rays.h"
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/light_queries.h"
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 
 namespace mapray {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/commands/render.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 

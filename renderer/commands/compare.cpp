@@ -15,7 +15,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/analysis/heatmap.h"
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/parts/part_file.h"
 
 namespace mapray {

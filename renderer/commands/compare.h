@@ -9,9 +9,9 @@
 
 #include "renderer/analysis/metrics.h"
 #include "renderer/analysis/mirror_pixels.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/analysis/silhouette_split.h"
 
 namespace mapray {

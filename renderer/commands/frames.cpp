@@ -15,7 +15,7 @@
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 

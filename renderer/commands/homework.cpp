@@ -9,8 +9,8 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/light_queries.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 

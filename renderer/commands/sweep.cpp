@@ -22,7 +22,7 @@
 #include "renderer/core/process.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/frame.h"
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/analysis/metrics.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/parts/whole_number.h"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "renderer/analysis/metrics.h"
-#include "renderer/commands/render.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 

@@ -1,6 +1,6 @@
 // A scene built for rendering, as the integrator reads it: the Embree BVH, world-space shapes,
 // materials with their textures, lights with their shadow techniques, the camera, and what
-// building each part cost. renderer/scene/build.h makes it from a scene description.
+// building each part cost. renderer/pipeline/build.h makes it from a scene description.
 #pragma once
 
 #include <cstdint>

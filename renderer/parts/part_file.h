@@ -17,7 +17,7 @@
 #include "renderer/core/image.h"
 #include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/render_unit.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray {

@@ -1,6 +1,6 @@
 // What a sequence of frames (renderer/commands/frames.h) keeps of its light maps from one build
 // to the next, so that the next frame re-bakes only the luxels a changed light can reach
-// (renderer/scene/lightmap_bake.h), or none at all (a stale map, to measure staleness).
+// (renderer/pipeline/lightmap_bake.h), or none at all (a stale map, to measure staleness).
 #pragma once
 
 #include <map>

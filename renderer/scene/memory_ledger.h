@@ -1,4 +1,4 @@
-// What a build holds, charged as it goes. The memory budget (renderer/commands/memory_budget.h) is
+// What a build holds, charged as it goes. The memory budget (renderer/pipeline/memory_budget.h) is
 // checked against an estimate made from the scene description before anything is built; a
 // baked solid texture's band and a light map are sized only once the surfaces they cover
 // exist. Each of those is charged here before it is allocated, on top of that estimate and of

@@ -72,7 +72,7 @@ struct CameraDesc {
 };
 
 // An environment map (textures/environment/environment_map.h): read from an image file, or
-// captured from the scene before the frame (renderer/scene/environment_capture.h).
+// captured from the scene before the frame (renderer/pipeline/environment_capture.h).
 struct EnvmapDesc {
   std::string name;
   EnvironmentLayout layout = EnvironmentLayout::kCube;

@@ -17,7 +17,7 @@
 
 #include "renderer/lights/light_desc.h"
 #include "renderer/materials/material_desc.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/shapes/shape_desc.h"
 #include "renderer/textures/texture_desc.h"

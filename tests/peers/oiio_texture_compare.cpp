@@ -30,8 +30,8 @@
 #include "renderer/core/image.h"
 #include "renderer/integrator/integrator.h"
 #include "renderer/materials/diffuse_material.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/image.h"
 #include "textures/image_texture.h"
 

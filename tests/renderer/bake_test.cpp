@@ -8,8 +8,8 @@
 
 #include "renderer/commands/bake.h"
 #include "renderer/core/errors.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

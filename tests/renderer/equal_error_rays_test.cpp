@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "renderer/analysis/equal_error_rays.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {
 namespace {

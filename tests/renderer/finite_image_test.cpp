@@ -9,8 +9,8 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
 #include "renderer/core/warnings.h"
-#include "renderer/commands/render.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/image.h"
 #include "tests/test_util.h"
 

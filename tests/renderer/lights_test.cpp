@@ -16,8 +16,8 @@
 #include <glm/gtc/constants.hpp>
 
 #include "renderer/integrator/integrator.h"
-#include "renderer/commands/render.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -10,9 +10,9 @@
 #include "renderer/core/errors.h"
 #include "renderer/lights/projector_light.h"
 #include "renderer/analysis/metrics.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "renderer/integrator/light_queries.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "shadows/shadow_map.h"
 #include "tests/test_util.h"
 

@@ -9,7 +9,7 @@
 // voxel holds the exact function at its centre; lookups read the grid at the hit's
 // texture-space point.
 // Before the bake lookups read the exact function; a displacement is given the exact function
-// itself (renderer/scene/build.cpp: the surface must exist before the band around it).
+// itself (renderer/pipeline/build.cpp: the surface must exist before the band around it).
 // Outside the band (a surface the bake did not see): the grid's background, 0.5, the middle of
 // every pattern's range; lookups that read any voxel not stored are counted
 // (outside_fraction).

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <string>
 
-#include "renderer/commands/memory_budget.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "renderer/core/errors.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "renderer/analysis/metrics.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/distance.h"
 #include "tests/test_util.h"
 

@@ -11,8 +11,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/integrator/integrator.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/shapes/cylinder.h"
 #include "shadows/ray_shadow.h"
 #include "shadows/shadow_volume.h"

@@ -1,12 +1,12 @@
 // Environment maps read or captured; see environment_capture.h.
-#include "renderer/scene/environment_capture.h"
+#include "renderer/pipeline/environment_capture.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "renderer/core/errors.h"
 #include "renderer/integrator/frame.h"
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 
 namespace mapray {
 

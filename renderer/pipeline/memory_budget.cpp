@@ -1,4 +1,4 @@
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 
 #include <unistd.h>
 

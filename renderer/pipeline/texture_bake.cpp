@@ -1,4 +1,4 @@
-#include "renderer/scene/texture_bake.h"
+#include "renderer/pipeline/texture_bake.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,8 +3,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
-#include "renderer/commands/memory_budget.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
 #include "tests/test_util.h"
 #include "textures/solid/vdb_grid.h"

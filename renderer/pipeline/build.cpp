@@ -1,4 +1,4 @@
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,9 +12,9 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/environment_capture.h"
-#include "renderer/scene/lightmap_build.h"
-#include "renderer/scene/texture_bake.h"
+#include "renderer/pipeline/environment_capture.h"
+#include "renderer/pipeline/lightmap_build.h"
+#include "renderer/pipeline/texture_bake.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"

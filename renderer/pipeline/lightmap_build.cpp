@@ -1,11 +1,11 @@
-#include "renderer/scene/lightmap_build.h"
+#include "renderer/pipeline/lightmap_build.h"
 
 #include <algorithm>
 #include <limits>
 
 #include "renderer/core/text.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/lightmap_bake.h"
+#include "renderer/pipeline/lightmap_bake.h"
 
 namespace mapray {
 

@@ -1,4 +1,4 @@
-#include "renderer/scene/lightmap_bake.h"
+#include "renderer/pipeline/lightmap_bake.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,8 +1,8 @@
 // The build models no more than the scene needs: what no object uses is never loaded.
 #include <gtest/gtest.h>
 
-#include "renderer/commands/render.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -1,15 +1,15 @@
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 
 #include <sys/resource.h>
 
-#include "renderer/commands/memory_budget.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/light_queries.h"
 #include "renderer/lights/projector_light.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 
 namespace mapray {
 

@@ -9,10 +9,10 @@
 #include "renderer/core/errors.h"
 #include "renderer/integrator/integrator.h"
 #include "renderer/analysis/mirror_pixels.h"
-#include "renderer/commands/render.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/scene/environment_capture.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/environment_capture.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -8,9 +8,9 @@
 
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/integrator.h"
-#include "renderer/commands/render.h"
-#include "renderer/scene/build.h"
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/render.h"
+#include "renderer/pipeline/build.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -7,7 +7,7 @@
 // tables; each other table's reader sits beside the type it configures (each texture type's
 // file in textures/, each material type's in materials/, each light type's in lights/ and
 // each shape type's in shapes/).
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The scene loader on good input: every key lands in its SceneDesc field, defaults apply,
 // `--set` overrides are spliced in and validated like the file, and to_reference swaps
 // approximations for references.
-#include "renderer/scene/scene_loader.h"
+#include "renderer/pipeline/scene_loader.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/gltf_mesh.h"
 #include "renderer/shapes/plane.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "renderer/core/shape.h"
-#include "renderer/scene/build.h"
+#include "renderer/pipeline/build.h"
 
 namespace mapray {
 
