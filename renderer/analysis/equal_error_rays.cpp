@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "renderer/integrator/light_queries.h"
+#include "renderer/lights/light_desc.h"
 
 namespace mapray {
 

@@ -11,7 +11,7 @@
 #include "renderer/commands/compare.h"
 #include "renderer/pipeline/memory_budget.h"
 #include "renderer/integrator/render_unit.h"
-#include "renderer/scene/approximation.h"
+#include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/scene_loader.h"
 
 namespace mapray::cli {

@@ -9,6 +9,7 @@
 #include "renderer/pipeline/build.h"
 #include "renderer/pipeline/environment_capture.h"
 #include "renderer/pipeline/scene_loader.h"
+#include "renderer/textures/texture_desc.h"
 
 namespace mapray {
 

@@ -17,6 +17,7 @@
 #include "renderer/analysis/heatmap.h"
 #include "renderer/pipeline/memory_budget.h"
 #include "renderer/parts/part_file.h"
+#include "renderer/pipeline/approximations.h"
 
 namespace mapray {
 namespace {

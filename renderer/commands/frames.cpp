@@ -14,7 +14,7 @@
 #include "renderer/core/image.h"
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
-#include "renderer/scene/approximation.h"
+#include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/scene_loader.h"
 
 namespace mapray {

@@ -26,6 +26,7 @@
 #include "renderer/analysis/metrics.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/parts/whole_number.h"
+#include "renderer/pipeline/approximations.h"
 
 #ifndef MAPRAY_TOOLS_DIR
 #define MAPRAY_TOOLS_DIR "tools"

@@ -16,17 +16,14 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/named_values.h"
+#include "renderer/scene/family_tables.h"
 #include "renderer/lights/light.h"
 #include "shadows/shadow_settings.h"
 
 namespace mapray {
 
-class LightDesc;
 class TableReader;
 struct Approximation;
-
-// The scene's lights by name.
-using LightTable = std::map<std::string, std::shared_ptr<const LightDesc>>;
 
 // The technique's settings (shadows/shadow_settings.h) and where the scene wrote them.
 struct ShadowDesc : ShadowSettings {

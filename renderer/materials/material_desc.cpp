@@ -1,6 +1,7 @@
 #include "renderer/materials/material_desc.h"
 
 #include "renderer/scene/approximation.h"
+#include "renderer/scene/scene_desc.h"
 #include "renderer/scene/toml_reader.h"
 
 namespace mapray {
@@ -19,6 +20,16 @@ std::shared_ptr<const MaterialDesc> read_material(TableReader& table, const std:
   material->loc = table.loc();
   table.finish();
   return material;
+}
+
+std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name) {
+  std::vector<std::string> users;
+  for (const auto& [object_name, object] : scene.objects) {
+    const auto material = scene.materials.find(object.material);
+    if (material != scene.materials.end() && material->second->reflection_map() == name)
+      users.push_back(object_name);
+  }
+  return users;
 }
 
 }  // namespace mapray

@@ -14,19 +14,16 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/named_values.h"
+#include "renderer/scene/family_tables.h"
 #include "renderer/materials/material.h"
 #include "renderer/textures/texture_desc.h"
 
 namespace mapray {
 
-class MaterialDesc;
 class MirrorMaterial;
 class TableReader;
 struct Approximation;
 struct SceneDesc;
-
-// The scene's materials by name.
-using MaterialTable = std::map<std::string, std::shared_ptr<const MaterialDesc>>;
 
 // What a material needs from the scene builder.
 struct MaterialContext {
@@ -80,5 +77,8 @@ const NamedValues<const MaterialType*>& material_types();
 std::shared_ptr<const MaterialDesc> read_material(TableReader& table, const std::string& name,
                                                   const std::vector<std::string>& texture_names,
                                                   const std::vector<std::string>& envmap_names);
+
+// The names of the objects whose materials read environment map `name` (method "envmap").
+std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name);
 
 }  // namespace mapray

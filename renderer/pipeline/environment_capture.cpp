@@ -6,6 +6,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/integrator/frame.h"
+#include "renderer/materials/material_desc.h"
 #include "renderer/pipeline/build.h"
 
 namespace mapray {

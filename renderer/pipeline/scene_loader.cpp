@@ -25,11 +25,15 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/digest.h"
+#include "renderer/lights/light_desc.h"
+#include "renderer/materials/material_desc.h"
 #include "renderer/scene/envmap_reader.h"
-#include "renderer/scene/lightmap_reader.h"
+#include "renderer/pipeline/lightmap_reader.h"
 #include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"
+#include "renderer/shapes/shape_desc.h"
+#include "renderer/textures/texture_desc.h"
 
 namespace mapray {
 namespace {

@@ -12,6 +12,7 @@
 #include "renderer/scene/figures.h"
 #include "renderer/scene/memory_ledger.h"
 #include "renderer/scene/scene_desc.h"
+#include "renderer/textures/texture_desc.h"
 #include "textures/solid/baked_solid.h"
 
 namespace mapray {

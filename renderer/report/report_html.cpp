@@ -3,6 +3,7 @@
 
 #include "renderer/report/compare_report.h"
 #include "renderer/core/text.h"
+#include "renderer/pipeline/approximations.h"
 
 namespace mapray {
 

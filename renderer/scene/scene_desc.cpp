@@ -14,14 +14,4 @@ glm::mat4 TransformDesc::world_from_object() const {
   return glm::scale(m, scale);
 }
 
-std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name) {
-  std::vector<std::string> users;
-  for (const auto& [object_name, object] : scene.objects) {
-    const auto material = scene.materials.find(object.material);
-    if (material != scene.materials.end() && material->second->reflection_map() == name)
-      users.push_back(object_name);
-  }
-  return users;
-}
-
 }  // namespace mapray

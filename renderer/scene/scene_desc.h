@@ -12,10 +12,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/subdivision.h"
-#include "renderer/lights/light_desc.h"
-#include "renderer/materials/material_desc.h"
-#include "renderer/shapes/shape_desc.h"
-#include "renderer/textures/texture_desc.h"
+#include "renderer/scene/family_tables.h"
 #include "shadows/shadow_settings.h"
 #include "textures/bump.h"
 #include "textures/bump_grid_texture.h"
@@ -199,8 +196,5 @@ inline constexpr double kMaxCoordinate = 1e7;
 inline bool has_mirror_channel(const SceneDesc& scene) {
   return !scene.envmaps.empty();
 }
-
-// The names of the objects whose materials read environment map `name` (method "envmap").
-std::vector<std::string> envmap_users(const SceneDesc& scene, const std::string& name);
 
 }  // namespace mapray

@@ -18,17 +18,14 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/named_values.h"
+#include "renderer/scene/family_tables.h"
 #include "textures/solid/baked_solid.h"
 #include "textures/texture.h"
 
 namespace mapray {
 
 class TableReader;
-class TextureDesc;
 struct Approximation;
-
-// The scene's textures by name.
-using TextureTable = std::map<std::string, std::shared_ptr<const TextureDesc>>;
 
 // What a texture that reads another texture or the camera needs from its scene.
 struct TextureContext {

@@ -30,7 +30,7 @@
 #include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/render.h"
 #include "renderer/lights/rect_light.h"
-#include "renderer/scene/approximation.h"
+#include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/procedural_solid.h"
 #include "tests/fuzz/asset_mutator.h"

@@ -28,6 +28,7 @@
 #include "renderer/textures/checkerboard.h"
 #include "renderer/textures/constant.h"
 #include "renderer/textures/image.h"
+#include "renderer/pipeline/approximations.h"
 #include "tests/test_util.h"
 
 namespace mapray {

@@ -9,7 +9,7 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/materials/diffuse_material.h"
-#include "renderer/scene/approximation.h"
+#include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/build.h"
 #include "renderer/shapes/primitives.h"
 #include "renderer/pipeline/scene_loader.h"

@@ -1,8 +1,10 @@
-#include "renderer/scene/lightmap_reader.h"
+#include "renderer/pipeline/lightmap_reader.h"
 
 #include <algorithm>
 
+#include "renderer/lights/light_desc.h"
 #include "renderer/scene/value_checks.h"
+#include "renderer/shapes/shape_desc.h"
 
 namespace mapray {
 
