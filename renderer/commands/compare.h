@@ -7,12 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "renderer/analysis/comparison.h"
 #include "renderer/analysis/metrics.h"
-#include "renderer/analysis/mirror_pixels.h"
 #include "renderer/pipeline/render.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/pipeline/scene_loader.h"
-#include "renderer/analysis/silhouette_split.h"
 
 namespace mapray {
 
@@ -35,21 +34,7 @@ struct CompareOptions {
   bool reference_from_parts = false;
 };
 
-// The metrics of one approximate film against its reference.
-struct Comparison {
-  ImageMetrics image;
-  SilhouetteSplit silhouette;           // the error on and off the pixels whose surfaces differ
-  std::optional<ErrorSources> sources;  // with CompareOptions::error_sources
-  std::map<std::string, VisibilityMetrics> lights;  // by light name, from the reference
-  MirrorError mirrors;  // on the reference's mirror pixels (mirror_pixels.h)
-};
-
-// Both results must come from the same scene at the same resolution. Throws RuntimeFailure
-// when the films do not match (size, missing channels).
-// Metrics cover `region` when given (UsageError when it leaves the image), else every pixel.
-Comparison compare_renders(const RenderResult& approx, const RenderResult& reference,
-                           const std::optional<PixelRegion>& region = std::nullopt);
-
+// What a compare measured and wrote.
 struct CompareResult {
   Comparison comparison;
   float error_scale = 0.0f;                  // error mapped to the top of error.png's colour bar

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "renderer/core/text.h"
+#include "renderer/lights/light_desc.h"
 #include "renderer/scene/approximation.h"
 #include "renderer/pipeline/lightmap_bake.h"
 

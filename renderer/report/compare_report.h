@@ -8,8 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/commands/compare.h"
+#include "renderer/analysis/comparison.h"
 #include "renderer/analysis/worst_regions.h"
+#include "renderer/scene/approximation.h"
+#include "renderer/scene/overrides.h"
+#include "renderer/scene/scene_desc.h"
 
 namespace mapray {
 
