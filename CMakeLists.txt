@@ -77,16 +77,34 @@ function(mapray_unity_build target)
   endif()
 endfunction()
 
-# Our headers are included as "renderer/core/x.h", "textures/x.h", "shadows/x.h".
-# Each pattern names one folder (not recursive): a library is the folders it lists.
-function(mapray_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${ARGN})
+# Our headers are included as "renderer/core/x.h", "textures/solid/x.h", "shadows/x.h". Every
+# folder of renderer/ (and textures/, shadows/, each with its subfolders) is one library, made
+# by mapray_folder_library: FOLDER's sources, linked to the folders it USES. A folder may
+# include its own headers and those of the folders it uses, directly or through one another;
+# the layering check (tools/check_layers.cmake, run before anything compiles) fails the build
+# on any other include. docs/design.md draws the map.
+function(mapray_folder_library name folder)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "UNITY" "" "USES")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${folder}/*.cpp)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${MAPRAY_WARNINGS})
+  if(arg_UNITY)
+    mapray_unity_build(${name})
+  endif()
+  foreach(used IN LISTS arg_USES)
+    get_property(library GLOBAL PROPERTY "mapray_library_of:${used}")
+    if(NOT library)
+      message(FATAL_ERROR "${folder} uses ${used}, which has no library yet (declare it first)")
+    endif()
+    target_link_libraries(${name} PUBLIC ${library})
+  endforeach()
+  set_property(GLOBAL PROPERTY "mapray_library_of:${folder}" ${name})
+  string(JOIN "," uses ${arg_USES})
+  set_property(GLOBAL APPEND PROPERTY mapray_layers "${folder}=${uses}")
 endfunction()
 
-mapray_library(mapray_core renderer/core/*.cpp)
+mapray_folder_library(mapray_core renderer/core)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm Threads::Threads ${CMAKE_DL_LIBS})
 
 # OpenImageIO and the ~250 libraries it loads live in a module that mapray opens on its first
@@ -98,40 +116,53 @@ target_compile_options(mapray_image_io PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_image_io PRIVATE PkgConfig::OIIO)
 set_target_properties(mapray_image_io PROPERTIES PREFIX "lib" OUTPUT_NAME mapray_image_io
                       CXX_VISIBILITY_PRESET hidden)
+set_property(GLOBAL APPEND PROPERTY mapray_layers "renderer/image_io=renderer/core")
 add_dependencies(mapray_core mapray_image_io)
 # Executables load only the libraries they call into.
 add_link_options(-Wl,--as-needed)
 # Only renderer/core/subdivision*.cpp and limit_surface.cpp include OpenSubdiv.
 target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
-mapray_library(mapray_textures textures/*.cpp textures/solid/*.cpp textures/environment/*.cpp
-               textures/linear/*.cpp textures/lightmap/*.cpp)
-target_link_libraries(mapray_textures PUBLIC mapray_core)
+# The texture and shadow techniques themselves, with no scene around them.
+mapray_folder_library(mapray_textures textures USES renderer/core)
 # Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
 # unit), and two tests that write grids of their own (vdb_grid_test.cpp, fuzz/hostile_grids.cpp);
 # PRIVATE keeps them out of everything that links the textures.
 target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
-
-mapray_library(mapray_shadows shadows/*.cpp)
-target_link_libraries(mapray_shadows PUBLIC mapray_core)
+mapray_folder_library(mapray_shadows shadows USES renderer/core)
 # Its wide lookups must round as the scalar ones do: no fused multiply-adds where AVX-512 has
 # them.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shadows/shadow_map_wide.cpp PROPERTIES
                             COMPILE_OPTIONS -ffp-contract=off)
 
-mapray_library(mapray_renderer renderer/commands/*.cpp renderer/integrator/*.cpp
-                renderer/analysis/*.cpp renderer/report/*.cpp renderer/scene/*.cpp
-                renderer/shapes/*.cpp renderer/textures/*.cpp renderer/lights/*.cpp
-                renderer/materials/*.cpp renderer/parts/*.cpp renderer/pipeline/*.cpp
-                renderer/cluster/*.cpp)
-target_link_libraries(mapray_renderer PUBLIC mapray_textures mapray_shadows
-                      tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-mapray_unity_build(mapray_renderer)
-# Only renderer/parts/part_exr.cpp includes OpenEXR.
-target_link_libraries(mapray_renderer PRIVATE OpenEXR::OpenEXR)
+# The scene description and the tools its readers share; then the families' records, each
+# reading and editing the description.
+mapray_folder_library(mapray_scene renderer/scene UNITY USES textures shadows)
+target_link_libraries(mapray_scene PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+mapray_folder_library(mapray_texture_types renderer/textures UNITY USES renderer/scene)
+mapray_folder_library(mapray_shapes renderer/shapes UNITY USES renderer/scene)
+target_link_libraries(mapray_shapes PRIVATE TinyGLTF::TinyGLTF)  # gltf_loader.cpp alone
+mapray_folder_library(mapray_lights renderer/lights UNITY USES renderer/scene)
+mapray_folder_library(mapray_materials renderer/materials UNITY USES renderer/textures)
+# A built scene traced into a film; then a scene file loaded, budgeted, built and rendered.
+mapray_folder_library(mapray_integrator renderer/integrator UNITY
+                      USES renderer/lights renderer/materials)
+mapray_folder_library(mapray_pipeline renderer/pipeline UNITY
+                      USES renderer/integrator renderer/shapes)
+# What is made of renders: parts of a split one, measurements, reports; Slurm jobs.
+mapray_folder_library(mapray_parts renderer/parts UNITY USES renderer/pipeline)
+target_link_libraries(mapray_parts PRIVATE OpenEXR::OpenEXR)  # part_exr.cpp alone
+mapray_folder_library(mapray_analysis renderer/analysis UNITY USES renderer/pipeline)
+mapray_folder_library(mapray_report renderer/report UNITY USES renderer/analysis)
+mapray_folder_library(mapray_cluster renderer/cluster USES renderer/core)
+# The commands, as the CLI runs them.
+mapray_folder_library(mapray_commands renderer/commands UNITY
+                      USES renderer/report renderer/parts renderer/cluster)
 # Where `mapray sweep` finds tools/plot_sweep.py when run from the build tree.
-target_compile_definitions(mapray_renderer PRIVATE
-                           MAPRAY_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+target_compile_definitions(mapray_commands PRIVATE MAPRAY_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+# Everything but the CLI, for the tests, the fuzzer and the benchmarks.
+add_library(mapray_renderer INTERFACE)
+target_link_libraries(mapray_renderer INTERFACE mapray_commands)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS renderer/cli/*.cpp)
 add_executable(mapray ${cli_sources})
@@ -140,6 +171,23 @@ target_compile_options(mapray PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray PRIVATE mapray_renderer CLI11::CLI11)
 # `mapray bench`'s default scene is the source tree's scenes/bench/cornell.toml, from any folder.
 target_compile_definitions(mapray PRIVATE MAPRAY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+set_property(GLOBAL APPEND PROPERTY mapray_layers "renderer/cli=renderer/commands")
+
+# The layering check, before anything of ours compiles, again whenever a header or source
+# changes.
+get_property(mapray_layers GLOBAL PROPERTY mapray_layers)
+string(JOIN "|" mapray_layers ${mapray_layers})
+file(GLOB_RECURSE layered_files CONFIGURE_DEPENDS renderer/*.h renderer/*.cpp textures/*.h
+     textures/*.cpp shadows/*.h shadows/*.cpp)
+add_custom_command(OUTPUT layers.stamp
+                   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                           -DLAYERS=${mapray_layers} -DSTAMP=layers.stamp
+                           -P ${PROJECT_SOURCE_DIR}/tools/check_layers.cmake
+                   DEPENDS ${layered_files} ${PROJECT_SOURCE_DIR}/tools/check_layers.cmake
+                   COMMENT "Checking that every folder includes only the folders it uses"
+                   VERBATIM)
+add_custom_target(mapray_layering DEPENDS layers.stamp)
+add_dependencies(mapray_core mapray_layering)
 
 # Tests: one gtest binary mirroring the tree, run by ctest, and their shared helpers.
 enable_testing()

@@ -2,6 +2,7 @@
 
 #include "renderer/report/compare_report.h"
 #include "renderer/core/text.h"
+#include "renderer/lights/light_desc.h"
 #include "renderer/pipeline/approximations.h"
 
 namespace mapray {
