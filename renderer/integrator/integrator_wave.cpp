@@ -333,18 +333,30 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
 }
 
 void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
+  std::vector<uint32_t>& turning = wave.turning;
+  turning.clear();
   for (const uint32_t i : wave.active) {
     PathWave::Path& path = wave.paths[i];
     if (!path.tracing) continue;  // ended by a miss, a light or direct lighting
-    const Shading& shading = wave.shading[i];
     path.tracing = false;
     // Still tracing at depth 1: the camera ray's mirror reflected a mirror.
     path.mirror_in_mirror |= depth == 1;
     if (depth >= scene_.render.max_depth) continue;
-    path.throughput *= shading.reflectance;
-    if (path.throughput == glm::vec3(0.0f)) continue;
-    TracedRay& traced = wave.traced[i];
-    shading.material->scatter(wave.hits[i], traced);
+    path.throughput *= wave.shading[i].reflectance;
+    if (path.throughput != glm::vec3(0.0f)) turning.push_back(i);
+  }
+  // Each run of paths on one material turns its rays in one call.
+  for_each_run(
+      turning.size(), [](size_t) { return true; },
+      [&](size_t k) { return wave.shading[turning[k]].material; },
+      [&](size_t first, size_t end) {
+        wave.shading[turning[first]].material->scatter(
+            wave.hits, {turning.data() + first, end - first}, wave.traced);
+      });
+  for (const uint32_t i : turning) {
+    PathWave::Path& path = wave.paths[i];
+    const Shading& shading = wave.shading[i];
+    const TracedRay& traced = wave.traced[i];
     if (shading.environment) {  // looked up instead of traced: the path ends here
       path.radiance =
           path.radiance + path.throughput * shading.environment->lookup(traced.ray.direction,

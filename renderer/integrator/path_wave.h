@@ -53,6 +53,7 @@ struct PathWave {
   std::vector<Ray> batch_rays;
   std::vector<HitRecord> batch_hits;
   std::vector<uint8_t> found;  // per path, at this depth
+  std::vector<uint32_t> turning;  // the paths whose mirrors turn their rays at this depth
 
   // Direct light: the paths shaded diffuse at this depth, and their queries.
   std::vector<uint32_t> lit;

@@ -2,11 +2,12 @@
 // footprint and may replace the hit's shading normal (the slot bump and normal mapping use).
 // Each type is one file (diffuse_material.h, mirror_material.h); build.cpp makes them.
 //
-// Batches: shade() answers a span of hits; a plain loop inside is fine until the loops are
-// SIMD.
+// Batches: shade() answers a span of hits and scatter() turns a span's rays; a plain loop
+// inside is fine until the loops are SIMD.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -61,11 +62,14 @@ class Material {
   // `levels`: also report the albedo lookups' mip levels.
   virtual void shade(std::span<SurfaceHit> hits, std::span<const TextureQuery> queries, bool levels,
                      std::span<Shading> shading) const = 0;
-  // A kMirror surface's next ray: `traced`, which met `hit`, turned into the ray that leaves
-  // it, with its differential or cone. Materials whose paths end at them leave it as it is.
-  virtual void scatter(const SurfaceHit& hit, TracedRay& traced) const {
-    (void)hit;
-    (void)traced;
+  // A kMirror surface's next rays: for each i of `which`, rays[i], which met hits[i], turned
+  // into the ray that leaves it, with its differential or cone. Materials whose paths end at
+  // them leave the rays as they are.
+  virtual void scatter(std::span<const SurfaceHit> hits, std::span<const uint32_t> which,
+                       std::span<TracedRay> rays) const {
+    (void)hits;
+    (void)which;
+    (void)rays;
   }
 };
 

@@ -52,7 +52,10 @@ std::shared_ptr<const MaterialDesc> MirrorMaterialDesc::with_traced_reflections(
   return traced;
 }
 
-void MirrorMaterial::scatter(const SurfaceHit& hit, TracedRay& traced) const {
+namespace {
+
+// `traced`, which met `hit`, reflected about its shading normal.
+void reflect_ray(const SurfaceHit& hit, TracedRay& traced) {
   Ray& ray = traced.ray;
   Ray reflected;
   reflected.direction = glm::normalize(reflect(ray.direction, hit.shading_normal));
@@ -71,6 +74,13 @@ void MirrorMaterial::scatter(const SurfaceHit& hit, TracedRay& traced) const {
     traced.cone = reflect_cone(traced.cone, hit.t, curvature);
   }
   ray = reflected;
+}
+
+}  // namespace
+
+void MirrorMaterial::scatter(std::span<const SurfaceHit> hits, std::span<const uint32_t> which,
+                             std::span<TracedRay> rays) const {
+  for (const uint32_t i : which) reflect_ray(hits[i], rays[i]);
 }
 
 }  // namespace mapray

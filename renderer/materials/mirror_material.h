@@ -51,7 +51,8 @@ class MirrorMaterial final : public Material {
     }
   }
   // The mirrored ray, from just off the surface, with its differential or cone reflected.
-  void scatter(const SurfaceHit& hit, TracedRay& traced) const override;
+  void scatter(std::span<const SurfaceHit> hits, std::span<const uint32_t> which,
+               std::span<TracedRay> rays) const override;
 
  private:
   glm::vec3 reflectance_;
