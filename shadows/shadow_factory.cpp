@@ -35,15 +35,14 @@ uint64_t stores_nothing(const ShadowSettings&, bool) {
 // One line per technique, in the order the scene's names are listed in messages.
 const std::vector<ShadowTechniqueType>& shadow_technique_types() {
   static const std::vector<ShadowTechniqueType> types = {
-      {"ray", ShadowMethod::kRay, &make<RayShadow>, &stores_nothing},
-      {"map", ShadowMethod::kMap, &make<ShadowMap>, &ShadowMap::estimated_bytes},
-      {"hybrid", ShadowMethod::kHybrid, &make<HybridShadow>, &HybridShadow::estimated_bytes},
-      {"volume", ShadowMethod::kVolume, &make<ShadowVolume>, &stores_nothing},
-      {"planar", ShadowMethod::kPlanar, &make<PlanarShadow>, &stores_nothing,
-       &PlanarShadow::missing_keys},
-      {"projective", ShadowMethod::kProjective, &make<ProjectiveShadow>,
-       &ProjectiveShadow::estimated_bytes, &ProjectiveShadow::missing_keys},
-      {"none", ShadowMethod::kNone, &make<NoShadow>, &stores_nothing},
+      {"ray", &make<RayShadow>, &stores_nothing},
+      {"map", &make<ShadowMap>, &ShadowMap::estimated_bytes},
+      {"hybrid", &make<HybridShadow>, &HybridShadow::estimated_bytes},
+      {"volume", &make<ShadowVolume>, &stores_nothing},
+      {"planar", &make<PlanarShadow>, &stores_nothing, &PlanarShadow::missing_keys},
+      {"projective", &make<ProjectiveShadow>, &ProjectiveShadow::estimated_bytes,
+       &ProjectiveShadow::missing_keys},
+      {"none", &make<NoShadow>, &stores_nothing},
   };
   return types;
 }
@@ -52,18 +51,28 @@ const NamedValues<ShadowMethod>& shadow_method_names() {
   static const NamedValues<ShadowMethod> names = [] {
     NamedValues<ShadowMethod> out;
     for (const ShadowTechniqueType& type : shadow_technique_types())
-      out.emplace_back(type.name, type.method);
+      out.emplace_back(type.name, &type);
     return out;
   }();
   return names;
 }
 
+ShadowMethod shadow_method(std::string_view name) {
+  for (const ShadowTechniqueType& type : shadow_technique_types())
+    if (type.name == name) return &type;
+  throw std::logic_error("no shadow technique is named " + std::string(name));
+}
+
+ShadowMethod reference_shadow_method() {
+  static const ShadowMethod ray = shadow_method("ray");
+  return ray;
+}
+
 namespace {
 
 const ShadowTechniqueType& type_of(ShadowMethod method) {
-  for (const ShadowTechniqueType& type : shadow_technique_types())
-    if (type.method == method) return type;
-  throw std::logic_error("a shadow method without a technique type");
+  if (!method) throw std::logic_error("a shadow setting without a technique");
+  return *method;
 }
 
 }  // namespace

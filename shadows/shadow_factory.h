@@ -16,7 +16,6 @@ namespace mapray {
 
 struct ShadowTechniqueType {
   std::string_view name;  // the scene's `shadow.method = "..."`
-  ShadowMethod method;
   std::unique_ptr<ShadowTechnique> (*make)(const ShadowSettings& settings) = nullptr;
   uint64_t (*estimated_bytes)(const ShadowSettings& settings, bool omnidirectional) = nullptr;
   // What the method requires of the settings beyond their ranges: the message when a key it

@@ -2,15 +2,22 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "renderer/core/named_values.h"
 
 namespace mapray {
 
-enum class ShadowMethod { kRay, kMap, kHybrid, kVolume, kPlanar, kProjective, kNone };
+struct ShadowTechniqueType;
+// A technique, as its entry in the factory's list (shadow_factory.h): a new technique is its
+// file and one line there.
+using ShadowMethod = const ShadowTechniqueType*;
+// The technique of scene name `name` ("ray", "map", ...); std::logic_error for a name no
+// technique has.
+ShadowMethod shadow_method(std::string_view name);
 // Exact shadow rays: what compare swaps every other method for.
-inline constexpr ShadowMethod kReferenceShadowMethod = ShadowMethod::kRay;
+ShadowMethod reference_shadow_method();
 // "none" (one texel) | "pcf" (percentage-closer, pcf_size^2) | "pcss" (rect lights: PCF over
 // the penumbra estimated from the blockers' depth)
 enum class ShadowFilter { kPcf, kNone, kPcss };
@@ -24,7 +31,7 @@ const NamedValues<ShadowFilter>& shadow_filter_names();
 const NamedValues<VolumeCounting>& volume_counting_names();
 
 struct ShadowSettings {
-  ShadowMethod method = kReferenceShadowMethod;
+  ShadowMethod method = reference_shadow_method();
   // Shadow maps (methods "map" and "hybrid"); resolution also sizes "projective" images:
   int resolution = 2048;       // texels per side (per cube face for point lights)
   float constant_bias = 0.0f;  // world units subtracted from the compared depth

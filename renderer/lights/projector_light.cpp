@@ -61,7 +61,7 @@ std::shared_ptr<LightDesc> ProjectorLightDesc::read(LightReading& reading) {
 std::unique_ptr<Light> ProjectorLightDesc::make() const {
   // Without a depth test the bare texture matrix also projects behind the projector.
   return std::make_unique<ProjectorLight>(name, position, look_at, up, fov_deg, read_slide(*this),
-                                          intensity, shadow.method == ShadowMethod::kNone);
+                                          intensity, shadow.method == shadow_method("none"));
 }
 
 std::shared_ptr<LightDesc> ProjectorLightDesc::clone() const {

@@ -19,10 +19,10 @@ void declare_lights(const SceneDesc& scene, std::vector<Approximation>& out) {
   for (const auto& [name, light] : scene.lights) {
     const ShadowMethod method = light->shadow.method;
     out.push_back({light_shadow_name(name), setting("method", shadow_method_names(), method),
-                   setting("method", shadow_method_names(), kReferenceShadowMethod),
-                   method == kReferenceShadowMethod, true, true, [name](SceneDesc& s) {
+                   setting("method", shadow_method_names(), reference_shadow_method()),
+                   method == reference_shadow_method(), true, true, [name](SceneDesc& s) {
                      std::shared_ptr<LightDesc> traced = s.lights.at(name)->clone();
-                     traced->shadow.method = kReferenceShadowMethod;
+                     traced->shadow.method = reference_shadow_method();
                      s.lights.at(name) = traced;
                    }});
     out.back().has_projector = light->projects_slide();

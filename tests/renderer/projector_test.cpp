@@ -252,10 +252,10 @@ TEST(ProjectorLight, TheReferenceSwapsItsShadowAndItsSlide) {
   const SceneDesc mapped = load_scene(scene, {{"render.resolution", "[8, 6]"},
                                               {"lights.slide.shadow.method", "\"map\""}});
   const SceneDesc reference = to_reference(mapped);
-  EXPECT_EQ(reference.lights.at("slide")->shadow.method, kReferenceShadowMethod);
+  EXPECT_EQ(reference.lights.at("slide")->shadow.method, reference_shadow_method());
   EXPECT_EQ(test::light_as<ProjectorLightDesc>(reference, "slide").image_filter,
             kReferenceImageFilter);
-  EXPECT_EQ(mapped.lights.at("slide")->shadow.method, ShadowMethod::kMap);  // pure
+  EXPECT_EQ(mapped.lights.at("slide")->shadow.method, shadow_method("map"));  // pure
 }
 
 TEST(ProjectorLight, RefusesBadSettings) {

@@ -29,7 +29,7 @@ using TestScene = test::ShadowTestScene;
 ShadowSettings map_settings(int resolution, const std::string& filter, float constant_bias,
                             float slope_bias, float normal_offset, int pcf_size = 5) {
   ShadowSettings settings;
-  settings.method = ShadowMethod::kMap;
+  settings.method = shadow_method("map");
   settings.resolution = resolution;
   settings.filter = value_of(shadow_filter_names(), filter);
   settings.constant_bias = constant_bias;

@@ -31,7 +31,7 @@ using TestScene = test::ShadowTestScene;
 ShadowSettings volume_settings(const std::string& counting,
                                std::vector<std::string> occluders = {}) {
   ShadowSettings settings;
-  settings.method = ShadowMethod::kVolume;
+  settings.method = shadow_method("volume");
   settings.counting = value_of(volume_counting_names(), counting);
   settings.occluders = std::move(occluders);
   return settings;

@@ -235,7 +235,7 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   const auto& key = test::light_as<PointLightDesc>(scene, "key");
   expect_vec3(key.position, {1, 4, 2});
   expect_vec3(key.intensity, glm::vec3(50.0f));  // a scalar is grey
-  EXPECT_EQ(key.shadow.method, ShadowMethod::kRay);
+  EXPECT_EQ(key.shadow.method, shadow_method("ray"));
   EXPECT_EQ(key.shadow.loc.line, 51);
   EXPECT_NE(dynamic_cast<const SpotLightDesc*>(scene.lights.at("spot").get()), nullptr);
   const auto& spot = test::light_as<SpotLightDesc>(scene, "spot");
@@ -246,7 +246,7 @@ TEST_F(FullSceneTest, EveryKeyRoundTrips) {
   const auto& sun = test::light_as<DirectionalLightDesc>(scene, "sun");
   expect_vec3(sun.direction, {0, -1, -1});
   expect_vec3(sun.irradiance, glm::vec3(2.5f));
-  EXPECT_EQ(sun.shadow.method, ShadowMethod::kRay);  // the default
+  EXPECT_EQ(sun.shadow.method, shadow_method("ray"));  // the default
   EXPECT_NE(dynamic_cast<const RectLightDesc*>(scene.lights.at("panel").get()), nullptr);
   const auto& panel = test::light_as<RectLightDesc>(scene, "panel");
   EXPECT_FLOAT_EQ(panel.size.x, 2.0f);
@@ -433,7 +433,7 @@ TEST(Overrides, ReplaceExistingValuesAndCreateTables) {
   EXPECT_NE(dynamic_cast<const SpotLightDesc*>(scene.lights.at("fill").get()), nullptr);
   const auto& fill = test::light_as<SpotLightDesc>(scene, "fill");
   expect_vec3(fill.intensity, {1, 2, 3});
-  EXPECT_EQ(fill.shadow.method, ShadowMethod::kRay);
+  EXPECT_EQ(fill.shadow.method, shadow_method("ray"));
   expect_vec3(scene.objects.at("ball").transform.translate, {0, 1, 0});
 }
 
@@ -552,10 +552,10 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
           "[textures.board]\ntype = \"checkerboard\"\n",
       "r.toml");
   std::shared_ptr<LightDesc> mapped = scene.lights.at("a")->clone();
-  mapped->shadow.method = ShadowMethod::kMap;  // an approximation, once shadow maps exist
+  mapped->shadow.method = shadow_method("map");  // an approximation, once shadow maps exist
   scene.lights.at("a") = mapped;
   const SceneDesc reference = to_reference(scene);
-  EXPECT_EQ(reference.lights.at("a")->shadow.method, ShadowMethod::kRay);
+  EXPECT_EQ(reference.lights.at("a")->shadow.method, shadow_method("ray"));
   EXPECT_EQ(test::texture_as<ImageTextureDesc>(reference, "photo").filter,
             TextureFilter::kBilinear);  // level 0, supersampled
   EXPECT_EQ(test::texture_as<CheckerboardTextureDesc>(reference, "board").filter,
@@ -566,7 +566,7 @@ TEST(ToReference, SwapsShadowMethodsAndFiltersAndRaisesSpp) {
   EXPECT_EQ(reference.render.spp, 64);
   EXPECT_EQ(to_reference(scene, 1024).render.spp, 1024);
   // Pure: the input is untouched.
-  EXPECT_EQ(scene.lights.at("a")->shadow.method, ShadowMethod::kMap);
+  EXPECT_EQ(scene.lights.at("a")->shadow.method, shadow_method("map"));
   EXPECT_EQ(test::texture_as<ImageTextureDesc>(scene, "photo").filter, TextureFilter::kEwa);
   EXPECT_EQ(scene.render.spp, 4);
 
