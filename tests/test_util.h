@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer/pipeline/render.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray::test {

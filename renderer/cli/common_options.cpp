@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "renderer/cli/option_forms.h"
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/progress.h"
 #include "renderer/core/text.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/scene/scene_desc.h"
 
 namespace mapray::cli {

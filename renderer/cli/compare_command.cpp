@@ -9,9 +9,9 @@
 #include "renderer/cli/option_forms.h"
 #include "renderer/cli/slurm_flags.h"
 #include "renderer/commands/compare.h"
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/integrator/render_unit.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/scene_loader.h"
 
 namespace mapray::cli {

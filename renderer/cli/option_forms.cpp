@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/errors.h"
+#include "renderer/pipeline/memory_budget.h"
 
 namespace mapray::cli {
 

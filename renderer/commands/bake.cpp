@@ -5,9 +5,9 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/frame.h"
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/build.h"
 #include "renderer/pipeline/environment_capture.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/texture_desc.h"
 

@@ -13,14 +13,14 @@
 #include <tbb/task_arena.h>
 #include <nlohmann/json.hpp>
 
+#include "renderer/analysis/equal_error_rays.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
-#include "renderer/analysis/equal_error_rays.h"
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/light_queries.h"
+#include "renderer/pipeline/build.h"
 #include "renderer/pipeline/memory_budget.h"
 #include "renderer/scene/approximation.h"
-#include "renderer/pipeline/build.h"
 
 namespace mapray {
 

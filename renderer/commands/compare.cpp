@@ -11,13 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/report/compare_report.h"
+#include "renderer/analysis/heatmap.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/text.h"
-#include "renderer/analysis/heatmap.h"
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/report/compare_report.h"
 
 namespace mapray {
 namespace {

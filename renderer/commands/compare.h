@@ -10,8 +10,8 @@
 #include "renderer/analysis/comparison.h"
 #include "renderer/analysis/metrics.h"
 #include "renderer/pipeline/render.h"
-#include "renderer/scene/approximation.h"
 #include "renderer/pipeline/scene_loader.h"
+#include "renderer/scene/approximation.h"
 
 namespace mapray {
 

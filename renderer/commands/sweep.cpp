@@ -17,16 +17,16 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/analysis/metrics.h"
 #include "renderer/commands/compare.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/process.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/frame.h"
-#include "renderer/pipeline/memory_budget.h"
-#include "renderer/analysis/metrics.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/parts/whole_number.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/memory_budget.h"
 
 #ifndef MAPRAY_TOOLS_DIR
 #define MAPRAY_TOOLS_DIR "tools"

@@ -19,10 +19,10 @@
 #include "renderer/core/ray_log.h"
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
-#include "renderer/materials/material.h"
+#include "renderer/integrator/built_scene.h"
 #include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/sample_tree.h"
-#include "renderer/integrator/built_scene.h"
+#include "renderer/materials/material.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

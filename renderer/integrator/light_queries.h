@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/scene/light_query_stats.h"
 #include "renderer/integrator/built_scene.h"
+#include "renderer/scene/light_query_stats.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

@@ -13,9 +13,9 @@
 #include "renderer/core/sampling.h"
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
+#include "renderer/integrator/built_scene.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
-#include "renderer/integrator/built_scene.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {

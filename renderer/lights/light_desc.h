@@ -16,8 +16,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/named_values.h"
-#include "renderer/scene/family_tables.h"
 #include "renderer/lights/light.h"
+#include "renderer/scene/family_tables.h"
 #include "shadows/shadow_settings.h"
 
 namespace mapray {

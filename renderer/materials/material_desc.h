@@ -14,8 +14,8 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/named_values.h"
-#include "renderer/scene/family_tables.h"
 #include "renderer/materials/material.h"
+#include "renderer/scene/family_tables.h"
 #include "renderer/textures/texture_desc.h"
 
 namespace mapray {

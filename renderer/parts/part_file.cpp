@@ -7,9 +7,9 @@
 #include <regex>
 #include <set>
 
+#include "renderer/core/digest.h"
 #include "renderer/core/errors.h"
 #include "renderer/integrator/integrator.h"
-#include "renderer/core/digest.h"
 #include "renderer/parts/part_exr.h"
 #include "renderer/parts/whole_number.h"
 

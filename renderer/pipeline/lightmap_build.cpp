@@ -5,8 +5,8 @@
 
 #include "renderer/core/text.h"
 #include "renderer/lights/light_desc.h"
-#include "renderer/scene/approximation.h"
 #include "renderer/pipeline/lightmap_bake.h"
+#include "renderer/scene/approximation.h"
 
 namespace mapray {
 

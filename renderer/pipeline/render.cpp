@@ -2,14 +2,14 @@
 
 #include <sys/resource.h>
 
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/light_queries.h"
 #include "renderer/lights/projector_light.h"
-#include "renderer/scene/approximation.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/scene/approximation.h"
 
 namespace mapray {
 

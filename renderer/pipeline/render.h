@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "renderer/core/image.h"
-#include "renderer/scene/figures.h"
-#include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/built_scene.h"
+#include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/render_options.h"
 #include "renderer/integrator/render_unit.h"
+#include "renderer/scene/figures.h"
 #include "renderer/scene/lightmap_history.h"
 #include "renderer/scene/scene_desc.h"
 

@@ -23,12 +23,12 @@
 #include <toml++/toml.h>
 #include <glm/glm.hpp>
 
-#include "renderer/core/errors.h"
 #include "renderer/core/digest.h"
+#include "renderer/core/errors.h"
 #include "renderer/lights/light_desc.h"
 #include "renderer/materials/material_desc.h"
-#include "renderer/scene/envmap_reader.h"
 #include "renderer/pipeline/lightmap_reader.h"
+#include "renderer/scene/envmap_reader.h"
 #include "renderer/scene/toml_depth.h"
 #include "renderer/scene/toml_reader.h"
 #include "renderer/scene/value_checks.h"

@@ -1,9 +1,9 @@
 #include <cmath>
 
-#include "renderer/report/compare_report.h"
 #include "renderer/core/text.h"
 #include "renderer/lights/light_desc.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/report/compare_report.h"
 
 namespace mapray {
 

@@ -1,9 +1,9 @@
 #include "renderer/shapes/box.h"
 
-#include "renderer/shapes/primitives.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/primitives.h"
 
 namespace mapray {
 

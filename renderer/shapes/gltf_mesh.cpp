@@ -3,9 +3,9 @@
 #include <cctype>
 #include <filesystem>
 
-#include "renderer/shapes/gltf_loader.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
+#include "renderer/shapes/gltf_loader.h"
 #include "renderer/shapes/mesh_shape.h"
 
 namespace mapray {

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <typeinfo>
 
-#include "renderer/core/errors.h"
 #include "renderer/commands/frames.h"
+#include "renderer/core/errors.h"
 #include "renderer/parts/part_file.h"
 #include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"

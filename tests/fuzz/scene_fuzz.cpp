@@ -27,10 +27,10 @@
 
 #include "renderer/core/errors.h"
 #include "renderer/core/warnings.h"
-#include "renderer/pipeline/memory_budget.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/lights/rect_light.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/memory_budget.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/procedural_solid.h"
 #include "tests/fuzz/asset_mutator.h"

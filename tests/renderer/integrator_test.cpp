@@ -5,13 +5,13 @@
 #include <cmath>
 
 #include "renderer/integrator/integrator.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/shapes/mesh_shape.h"
-#include "textures/image_texture.h"
 #include "tests/test_util.h"
+#include "textures/image_texture.h"
 
 namespace mapray {
 namespace {

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "renderer/analysis/metrics.h"
 #include "renderer/core/errors.h"
 #include "renderer/lights/projector_light.h"
-#include "renderer/analysis/metrics.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 

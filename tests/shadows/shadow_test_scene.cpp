@@ -7,8 +7,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
 
 namespace mapray::test {

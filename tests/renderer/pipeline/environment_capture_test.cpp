@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "renderer/analysis/mirror_pixels.h"
 #include "renderer/core/errors.h"
 #include "renderer/integrator/integrator.h"
 #include "renderer/materials/material_desc.h"
-#include "renderer/analysis/mirror_pixels.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/environment_capture.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 

@@ -8,8 +8,8 @@
 
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/integrator.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 

@@ -18,17 +18,17 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/errors.h"
-#include "renderer/scene/scene_desc.h"
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/point_light.h"
 #include "renderer/lights/rect_light.h"
 #include "renderer/lights/spot_light.h"
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/materials/mirror_material.h"
+#include "renderer/pipeline/approximations.h"
+#include "renderer/scene/scene_desc.h"
 #include "renderer/textures/checkerboard.h"
 #include "renderer/textures/constant.h"
 #include "renderer/textures/image.h"
-#include "renderer/pipeline/approximations.h"
 #include "tests/test_util.h"
 
 namespace mapray {

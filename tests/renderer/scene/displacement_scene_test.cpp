@@ -11,11 +11,11 @@
 #include "renderer/materials/diffuse_material.h"
 #include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/build.h"
-#include "renderer/shapes/primitives.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/primitives.h"
 #include "tests/test_util.h"
 #include "textures/sine_texture.h"
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "renderer/commands/compare.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/approximations.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 

@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <string>
 
-#include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/memory_budget.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 

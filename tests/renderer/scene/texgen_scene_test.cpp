@@ -7,8 +7,8 @@
 #include <string>
 
 #include "renderer/analysis/metrics.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/approximations.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "renderer/textures/distance.h"
 #include "tests/test_util.h"

@@ -11,8 +11,8 @@
 #include <glm/gtc/constants.hpp>
 
 #include "renderer/core/camera.h"
-#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/primitives.h"
 #include "textures/constant_texture.h"
 #include "textures/sine_texture.h"
 

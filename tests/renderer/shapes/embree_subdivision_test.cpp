@@ -6,9 +6,9 @@
 
 #include "renderer/core/camera.h"
 #include "renderer/core/embree_scene.h"
-#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
+#include "renderer/shapes/primitives.h"
 #include "textures/constant_texture.h"
 
 namespace mapray {

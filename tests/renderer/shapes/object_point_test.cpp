@@ -8,9 +8,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
 
 namespace mapray {

@@ -10,13 +10,13 @@
 #include <utility>
 
 #include "renderer/core/embree_scene.h"
-#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/displaced_mesh.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
+#include "tests/test_util.h"
 #include "textures/constant_texture.h"
 #include "textures/sine_texture.h"
-#include "tests/test_util.h"
 
 namespace mapray {
 namespace {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <string>
 
-#include "renderer/core/errors.h"
 #include "renderer/analysis/metrics.h"
-#include "renderer/pipeline/render.h"
+#include "renderer/core/errors.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
-#include "textures/solid/procedural_solid.h"
 #include "tests/test_util.h"
+#include "textures/solid/procedural_solid.h"
 
 namespace mapray {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "renderer/core/errors.h"
-#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/build.h"
+#include "renderer/pipeline/render.h"
 #include "renderer/pipeline/scene_loader.h"
 #include "tests/test_util.h"
 
