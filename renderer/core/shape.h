@@ -19,6 +19,8 @@
 
 namespace mapray {
 
+class ClosestSurface;  // closest_point.h
+
 // A ray, its footprint, and the closest hit Embree reported along it.
 struct TracedRay {
   Ray ray;
@@ -66,6 +68,9 @@ class Shape {
   virtual bool faces_away(const glm::vec3& /*p*/, const glm::vec3& /*d*/) const { return false; }
   // Bytes the shape holds beyond Embree's BVH (vertex arrays), for the memory report.
   virtual size_t memory_bytes() const = 0;
+  // The surface itself for closest-point queries when the shape has an exact one (an analytic
+  // sphere), else null: its triangles stand for it.
+  virtual std::shared_ptr<const ClosestSurface> exact_surface() const { return nullptr; }
 
  protected:
   // The object point of a world point, when asked for.

@@ -6,7 +6,7 @@
 #include "renderer/lights/light_desc.h"
 #include "renderer/materials/material_desc.h"
 #include "renderer/scene/toml_reader.h"
-#include "renderer/shapes/gltf_mesh.h"
+#include "renderer/shapes/shape_desc.h"
 #include "renderer/textures/texture_desc.h"
 
 namespace mapray {
@@ -38,23 +38,12 @@ void declare_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
     texture->declare_approximation(used.count(name) > 0, out);
 }
 
-// A glTF mesh's own base-colour textures (a scene material replaces them: not in use then).
-void declare_mesh_textures(const SceneDesc& scene, std::vector<Approximation>& out) {
-  for (const auto& [name, object] : scene.objects) {
-    const auto* mesh = dynamic_cast<const GltfMeshDesc*>(object.shape.get());
-    if (!mesh) continue;
-    out.push_back({object_textures_name(name),
-                   setting("filter", image_filter_names(), mesh->texture_filter),
-                   setting("filter", image_filter_names(), kReferenceImageFilter),
-                   mesh->texture_filter == kReferenceImageFilter, object.material.empty(), false,
-                   [name](SceneDesc& s) {
-                     ObjectDesc& o = s.objects.at(name);
-                     auto swapped = std::make_shared<GltfMeshDesc>(o.shape_as<GltfMeshDesc>());
-                     swapped->texture_filter = kReferenceImageFilter;
-                     o.shape = std::move(swapped);
-                   }});
-  }
+// Each shape's own (renderer/shapes/): a glTF mesh's base-colour textures.
+void declare_shapes(const SceneDesc& scene, std::vector<Approximation>& out) {
+  for (const auto& [name, object] : scene.objects)
+    if (object.shape) object.shape->declare_approximation(name, object, out);
 }
+
 
 
 // How finely a displacement is refined, as its keys read.
@@ -169,7 +158,7 @@ std::vector<Approximation> approximations(const SceneDesc& scene) {
   declare_textures(scene, out);
   declare_envmaps(scene, out);
   declare_materials(scene, out);
-  declare_mesh_textures(scene, out);
+  declare_shapes(scene, out);
   declare_displacements(scene, out);
   declare_lightmaps(scene, out);
   return out;

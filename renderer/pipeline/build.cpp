@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "renderer/core/closest_point.h"
 #include "renderer/core/stopwatch.h"
 #include "renderer/core/warnings.h"
 #include "renderer/materials/diffuse_material.h"
@@ -19,9 +20,7 @@
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
-#include "renderer/shapes/gltf_mesh.h"
 #include "renderer/shapes/mesh_shape.h"
-#include "renderer/shapes/sphere.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
@@ -283,9 +282,7 @@ class Builder {
 
   // A glTF mesh's triangles pair up into the quads it was exported from; the built-in shapes'
   // cages stay triangles.
-  static bool pairs_quads(const ObjectDesc& object) {
-    return dynamic_cast<const GltfMeshDesc*>(object.shape.get()) != nullptr;
-  }
+  static bool pairs_quads(const ObjectDesc& object) { return object.shape->pairs_quads(); }
 
   // Catmull-Clark for a cage with quads (a glTF mesh whose triangles pair up), else Loop.
   static SubdivisionScheme default_scheme(const ObjectDesc& object, const TriangleMesh& cage) {
@@ -378,8 +375,8 @@ class Builder {
     const std::string object = desc_.textures.at(name)->measured_object(&object_loc);
     const auto& shapes = object_shapes_[object];
     if (shapes.size() == 1) {
-      if (const auto* sphere = dynamic_cast<const SphereShape*>(shapes[0].get())) {
-        texture.set_object(std::make_shared<SphereSurface>(sphere->center(), sphere->radius()));
+      if (std::shared_ptr<const ClosestSurface> exact = shapes[0]->exact_surface()) {
+        texture.set_object(std::move(exact));
         out_.figures[texture_name(name)].build_s += seconds_since(start);
         return;
       }

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "renderer/scene/approximation.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
 #include "renderer/shapes/gltf_loader.h"
@@ -53,6 +54,20 @@ uint64_t GltfMeshDesc::estimated_bytes() const {
   const uint64_t file_bytes = std::filesystem::file_size(file, error);
   if (error) return 0;
   return file_bytes / kEstimatedFileBytesPerTriangle * kEstimatedBytesPerTriangle;
+}
+
+void GltfMeshDesc::declare_approximation(const std::string& object, const ObjectDesc& desc,
+                                         std::vector<Approximation>& out) const {
+  out.push_back({object_textures_name(object),
+                 setting("filter", image_filter_names(), texture_filter),
+                 setting("filter", image_filter_names(), kReferenceImageFilter),
+                 texture_filter == kReferenceImageFilter, desc.material.empty(), false,
+                 [object](SceneDesc& s) {
+                   ObjectDesc& o = s.objects.at(object);
+                   auto swapped = std::make_shared<GltfMeshDesc>(o.shape_as<GltfMeshDesc>());
+                   swapped->texture_filter = kReferenceImageFilter;
+                   o.shape = std::move(swapped);
+                 }});
 }
 
 }  // namespace mapray

@@ -22,6 +22,11 @@ struct GltfMeshDesc final : ShapeDesc {
   // From the file's size: its geometry only (the decoded size of its images is not known
   // before they are decoded).
   uint64_t estimated_bytes() const override;
+  bool pairs_quads() const override { return true; }
+  // Its file's base-colour textures, filtered by texture_filter (a scene material replaces
+  // them: not in use then).
+  void declare_approximation(const std::string& object, const ObjectDesc& desc,
+                             std::vector<Approximation>& out) const override;
   static std::shared_ptr<const ShapeDesc> read(ShapeReading& reading);
 };
 

@@ -18,6 +18,7 @@ namespace mapray {
 
 class Texture;
 class TableReader;
+struct Approximation;
 struct ObjectDesc;
 struct TransformDesc;
 
@@ -51,6 +52,17 @@ class ShapeDesc {
   virtual uint64_t estimated_bytes() const { return 0; }
   // The triangles of its displacement cage (Shape::uv_cage), estimated likewise.
   virtual uint64_t estimated_cage_triangles() const;
+  // Whether its cage's triangles pair up into the quads it was made of (a glTF mesh exported
+  // from quads), so that a displacement may refine it as Catmull-Clark quads.
+  virtual bool pairs_quads() const { return false; }
+  // Approximations of its own beyond the object's (a glTF mesh's textures), for object
+  // `object` of the scene (approximations.h lists them).
+  virtual void declare_approximation(const std::string& object, const ObjectDesc& desc,
+                                     std::vector<Approximation>& out) const {
+    (void)object;
+    (void)desc;
+    (void)out;
+  }
 };
 
 // What a type's reader gets: the object's table (it reads its own keys; the table's finish()

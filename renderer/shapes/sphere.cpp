@@ -5,6 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "renderer/core/closest_point.h"
 #include "renderer/core/math_constants.h"
 #include "renderer/scene/scene_desc.h"
 #include "renderer/scene/value_checks.h"
@@ -200,6 +201,10 @@ float SphereShape::tessellation_error() const {
 
 bool SphereShape::faces_away(const glm::vec3& p, const glm::vec3& d) const {
   return glm::dot(p - center_, d) < 0.0f;
+}
+
+std::shared_ptr<const ClosestSurface> SphereShape::exact_surface() const {
+  return std::make_shared<SphereSurface>(center_, radius_);
 }
 
 }  // namespace mapray

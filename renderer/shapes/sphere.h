@@ -46,6 +46,7 @@ class SphereShape final : public Shape {
   bool knows_self_shadowing() const override { return true; }
   bool faces_away(const glm::vec3& p, const glm::vec3& d) const override;
   size_t memory_bytes() const override { return 0; }
+  std::shared_ptr<const ClosestSurface> exact_surface() const override;
 
  private:
   void fill_one(const TracedRay& traced, HitFields fields, SurfaceHit& hit) const;
