@@ -243,7 +243,8 @@ void copy_part_with_description(const std::string& path, const std::string& out,
   require_scanline_exr(path);
   bool words = false;
   try {
-    const Imf::ChannelList& channels = Imf::InputFile(path.c_str()).header().channels();
+    const Imf::InputFile file(path.c_str());
+    const Imf::ChannelList& channels = file.header().channels();
     words = channels.begin() != channels.end() && channels.begin().channel().type == Imf::UINT;
   } catch (const std::exception& e) {
     throw UsageError(path + ": a damaged part (" + e.what() + ")");
