@@ -10,7 +10,9 @@
 #include "renderer/core/closest_point.h"
 #include "renderer/core/stopwatch.h"
 #include "renderer/core/warnings.h"
+#include "renderer/lights/light_desc.h"
 #include "renderer/materials/diffuse_material.h"
+#include "renderer/materials/material_desc.h"
 #include "renderer/materials/mirror_material.h"
 #include "renderer/pipeline/environment_capture.h"
 #include "renderer/pipeline/lightmap_build.h"
@@ -21,6 +23,8 @@
 #include "renderer/shapes/displaced_mesh.h"
 #include "renderer/shapes/embree_subdivision.h"
 #include "renderer/shapes/mesh_shape.h"
+#include "renderer/shapes/shape_desc.h"
+#include "renderer/textures/texture_desc.h"
 #include "shadows/shadow_factory.h"
 
 namespace mapray {
