@@ -1,7 +1,7 @@
 // `type = "mirror"`: a perfect mirror, keys `reflectance` (linear RGB in [0, 1]) and
 // `reflection = { method, map }`: along the mirrored direction, traced (the reference) or looked
 // up in an environment map (textures/environment/environment_map.h) instead. The environment
-// map declares the approximation (approximation.cpp), since the map is what it costs.
+// map declares the approximation (pipeline/approximations.cpp), since the map is what it costs.
 #pragma once
 
 #include <memory>
