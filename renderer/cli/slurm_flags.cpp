@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-
 namespace mapray::cli {
 
 void SlurmFlags::add_to(CLI::App& command) {

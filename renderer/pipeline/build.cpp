@@ -280,18 +280,14 @@ class Builder {
       map.bump_scale = desc.bump_scale;
     }
     map.keep_undisplaced = object.undisplaced_shadows;
-    map.pair_quads = pairs_quads(object) && scheme == SubdivisionScheme::kCatmullClark;
+    map.pair_quads = object.shape->pairs_quads() && scheme == SubdivisionScheme::kCatmullClark;
     return map;
   }
 
-  // A glTF mesh's triangles pair up into the quads it was exported from; the built-in shapes'
-  // cages stay triangles.
-  static bool pairs_quads(const ObjectDesc& object) { return object.shape->pairs_quads(); }
-
   // Catmull-Clark for a cage with quads (a glTF mesh whose triangles pair up), else Loop.
   static SubdivisionScheme default_scheme(const ObjectDesc& object, const TriangleMesh& cage) {
-    return pairs_quads(object) && pairs_into_quads(cage) ? SubdivisionScheme::kCatmullClark
-                                                         : SubdivisionScheme::kLoop;
+    const bool quads = object.shape->pairs_quads() && pairs_into_quads(cage);
+    return quads ? SubdivisionScheme::kCatmullClark : SubdivisionScheme::kLoop;
   }
 
   // A displaced object's figures and warnings: a reference coarsened by its cap, folds.
@@ -336,7 +332,7 @@ class Builder {
     auto start = std::chrono::steady_clock::now();
     PolygonMesh welded;
     try {
-      welded = welded_cage(cage, desc.crease_angle, pairs_quads(object));
+      welded = welded_cage(cage, desc.crease_angle, object.shape->pairs_quads());
     } catch (const DisplacementError& e) {
       throw SceneError(desc.loc, what + e.what());
     }

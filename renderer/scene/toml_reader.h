@@ -84,7 +84,7 @@ struct AcceptedKeys {
 };
 
 // While one is alive, every TableReader::finish() on this thread appends its table's accepted
-// keys: what the scene reference must document (tests/docs_keys_test.cpp checks that it does).
+// keys: what the scene reference must document (tests/docs/docs_keys_test.cpp checks that it does).
 class KeyRecording {
  public:
   KeyRecording();
