@@ -21,6 +21,7 @@ class BenchCommand final : public Command {
     app_->add_option("-o,--output", output_, "Output folder")->required();
     app_->add_option("--repeats", repeats_, "Median of N timings")->check(CLI::Range(1, 100));
     app_->add_flag("--thread-scaling", thread_scaling_, "Also time 1..N threads");
+    app_->add_flag("--stages", stages_, "Also time the render's stages (cycles per pixel)");
     common_.add_to(*app_);
   }
   bool chosen() const override { return bool(*app_); }
@@ -32,6 +33,7 @@ class BenchCommand final : public Command {
     options.render = common_.render_options("bench");
     options.repeats = repeats_;
     options.thread_scaling = thread_scaling_;
+    options.stages = stages_;
     const std::string summary =
         run_bench(scene_path_.empty() ? kDefaultScene : scene_path_, common_.overrides(), options);
     if (!common_.quiet) std::printf("%s\n", summary.c_str());
@@ -44,6 +46,7 @@ class BenchCommand final : public Command {
   std::string scene_path_, output_;
   int repeats_ = 5;
   bool thread_scaling_ = false;
+  bool stages_ = false;
 };
 
 }  // namespace

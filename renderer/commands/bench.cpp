@@ -18,6 +18,7 @@
 #include "renderer/core/text.h"
 #include "renderer/integrator/frame.h"
 #include "renderer/integrator/light_queries.h"
+#include "renderer/integrator/stage_cycles.h"
 #include "renderer/pipeline/build.h"
 #include "renderer/pipeline/memory_budget.h"
 #include "renderer/scene/approximation.h"
@@ -33,10 +34,14 @@ double median(std::vector<double> seconds) {
   return n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
 }
 
+// Which of the recorded batches a replay traces.
+enum class Batches { kAll, kClosestHit, kOcclusion };
+
 // Traces the recorded rays through Embree with no shading: the limits the renderer can reach.
 // `packets`: each batch as the render traced it (coherent 16-wide packets); otherwise every
 // ray alone (rtcIntersect1 / rtcOccluded1).
-double replay_seconds(const EmbreeScene& scene, const RayLog& log, bool packets, int threads) {
+double replay_seconds(const EmbreeScene& scene, const RayLog& log, bool packets, int threads,
+                      Batches which = Batches::kAll) {
   tbb::task_arena arena(threads);
   std::atomic<uint64_t> hits{0};
   auto start = std::chrono::steady_clock::now();
@@ -50,6 +55,8 @@ double replay_seconds(const EmbreeScene& scene, const RayLog& log, bool packets,
           std::vector<uint8_t> occluded;
           for (size_t b = range.begin(); b != range.end(); ++b) {
             const RayLog::Batch& batch = log.batches[b];
+            if (which != Batches::kAll && batch.occlusion != (which == Batches::kOcclusion))
+              continue;
             const std::span<const Ray> rays = log.batch_rays(batch);
             if (!packets) {
               for (const Ray& ray : rays)
@@ -101,6 +108,56 @@ double rebuild_bvh_seconds(const BuiltScene& built) {
   for (const auto& shape : built.shapes) shape->add_to(scene);
   scene.commit();
   return scene.build_s();
+}
+
+// Where the render's cycles go: `repeats` renders with their stages timed (apart from the
+// timed renders, whose ratio stays clean), medians per stage, per pixel of the frame; the
+// replays of the same rays in the same unit beside them, for the budget they leave.
+nlohmann::json stage_json(const BuiltScene& scene, RenderOptions options, const RayLog& log,
+                          int repeats, double packet_s, double single_s) {
+  options.time_stages = true;
+  std::vector<std::vector<double>> stages(kStageCount);
+  std::vector<double> totals, hz, closest_s, occlusion_s;
+  for (int i = 0; i < repeats; ++i) {
+    closest_s.push_back(replay_seconds(*scene.scene, log, true, options.threads,
+                                       Batches::kClosestHit));
+    occlusion_s.push_back(replay_seconds(*scene.scene, log, true, options.threads,
+                                         Batches::kOcclusion));
+    const uint64_t start = read_cycle_counter();
+    const FrameOutput frame = render_frame(scene, options);
+    hz.push_back(static_cast<double>(read_cycle_counter() - start) / frame.render_s);
+    for (int s = 0; s < kStageCount; ++s)
+      stages[s].push_back(static_cast<double>(frame.counts.stages.stage[s]));
+    totals.push_back(static_cast<double>(frame.counts.stages.total));
+  }
+  const double pixels = double(scene.render.width) * scene.render.height;
+  const double counter_hz = median(hz);
+  nlohmann::json cycles = nlohmann::json::object();
+  double staged = 0.0;
+  for (int s = 0; s < kStageCount; ++s) {
+    const double per_pixel = median(stages[s]) / pixels;
+    cycles[kStageNames[s]] = per_pixel;
+    staged += per_pixel;
+  }
+  const double total = median(totals) / pixels;
+  cycles["other"] = total - staged;
+  cycles["total"] = total;
+  // A replay's wall time on `threads` threads, in thread cycles per pixel.
+  const auto per_pixel = [&](double seconds) {
+    return seconds * options.threads * counter_hz / pixels;
+  };
+#if defined(__x86_64__) || defined(__i386__)
+  const char* counter = "tsc";
+#else
+  const char* counter = "ns";
+#endif
+  return {{"counter", counter},
+          {"counter_hz", counter_hz},
+          {"cycles_per_pixel", cycles},
+          {"embree_packet_cycles_per_pixel", per_pixel(packet_s)},
+          {"embree_packet_closest_hit_cycles_per_pixel", per_pixel(median(closest_s))},
+          {"embree_packet_occlusion_cycles_per_pixel", per_pixel(median(occlusion_s))},
+          {"embree_single_cycles_per_pixel", per_pixel(single_s)}};
 }
 
 }  // namespace
@@ -203,6 +260,9 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
                                     {"rays_needed", e.rays_needed},
                                     {"speedup_at_equal_rmse", e.speedup}};
   }
+
+  if (options.stages)
+    json["stages"] = stage_json(*scene, render_options, log, repeats, packet_s, single_s);
 
   if (options.thread_scaling) {
     for (int t = 1; t <= threads; ++t) {

@@ -14,6 +14,7 @@ struct BenchOptions {
   RenderOptions render;
   int repeats = 5;              // median of N for each timing (these machines are noisy)
   bool thread_scaling = false;  // also render at 1, 2, ... threads up to render.threads
+  bool stages = false;          // also time the integrator's stages (stage_cycles.h)
 };
 
 // Writes DIR/bench.json and returns a one-line summary.

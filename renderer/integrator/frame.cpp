@@ -29,7 +29,7 @@ int resolve_threads(int requested) {
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, RayLog* log) {
   // An arena, not a global limit: a reference and an approximation may render side by side.
   tbb::task_arena arena(resolve_threads(options.threads));
-  Integrator integrator(scene);
+  Integrator integrator(scene, options.time_stages);
   const int width = scene.render.width, height = scene.render.height;
   const RenderUnit& unit = options.unit;
   check_render_unit(unit, height, scene.render.spp);
@@ -75,7 +75,9 @@ FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, 
             for (int tile = range.begin(); tile != range.end(); ++tile) {
               const PixelRect t = frame_tile(first_tile + tile, width, height);
               RayCounts counts;
+              const uint64_t tile_start = options.time_stages ? read_cycle_counter() : 0;
               render_tile(t, counts, log ? &tile_logs[tile] : nullptr);
+              if (options.time_stages) counts.stages.total = read_cycle_counter() - tile_start;
               std::lock_guard<std::mutex> lock(counts_mutex);
               output.counts.add(counts);
               progress.advance(1);

@@ -9,8 +9,8 @@
 
 namespace mapray {
 
-Integrator::Integrator(const BuiltScene& scene)
-    : scene_(scene), strata_(strata_grid(scene.render.spp)) {
+Integrator::Integrator(const BuiltScene& scene, bool time_stages)
+    : scene_(scene), strata_(strata_grid(scene.render.spp)), time_stages_(time_stages) {
   for (const auto& material : scene.materials) {
     if (material->uses_footprint()) needs_footprint_ = true;
     hit_fields_.push_back(material->hit_fields());

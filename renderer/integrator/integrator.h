@@ -22,6 +22,7 @@
 #include "renderer/integrator/built_scene.h"
 #include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/sample_tree.h"
+#include "renderer/integrator/stage_cycles.h"
 #include "renderer/materials/material.h"
 #include "shadows/shadow_technique.h"
 
@@ -34,11 +35,13 @@ struct RayCounts {
   // Samples whose radiance came out NaN (a defect): they count as black, so the pixel stays
   // finite.
   uint64_t nan_samples = 0;
+  StageCycles stages;  // when the render times its stages
   void add(const RayCounts& o) {
     camera += o.camera;
     shadow += o.shadow;
     reflection += o.reflection;
     nan_samples += o.nan_samples;
+    stages.add(o.stages);
   }
 };
 
@@ -102,7 +105,8 @@ struct PathWave;
 
 class Integrator {
  public:
-  explicit Integrator(const BuiltScene& scene);
+  // time_stages: each wave's stages are timed into the counts (stage_cycles.h).
+  explicit Integrator(const BuiltScene& scene, bool time_stages = false);
 
   std::vector<std::string> channel_names() const;
   int channel_count() const {
@@ -240,6 +244,7 @@ class Integrator {
   // Ray differentials cost a third of a camera ray's shading; only footprint filters read
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
+  bool time_stages_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
   std::vector<HitFields> hit_fields_;         // by material: what its shading reads from a hit
 };

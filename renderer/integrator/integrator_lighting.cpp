@@ -44,6 +44,7 @@ void Integrator::light_diffuse_paths(PathWave& wave, int depth, RayCounts& count
         path.radiance + path.throughput * glm::min(wave.direct[j], glm::vec3(kMaxRadiance));
     path.tracing = false;
   }
+  wave.laps.end(Stage::kLight);
 }
 
 bool Integrator::find_lightmaps(PathWave& wave) const {
@@ -160,7 +161,9 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
         wave.request_points[r] = wave.points[wave.request_owner[r]];
       points = wave.request_points;
     }
+    wave.laps.end(Stage::kLight);
     shadow.visibility(points, {wave.request_samples.data(), requests}, wave.visible, stats);
+    wave.laps.end(Stage::kShadow);
   }
 
   const size_t lights = scene_.lights.size();

@@ -65,6 +65,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
                               RayCounts& counts, RayLog* log) const {
   // One wave per thread, its storage kept from block to block.
   thread_local PathWave wave;
+  wave.laps.start(time_stages_ ? &counts.stages : nullptr);
   wave.pixels.assign(pixels, pixels + count);
   PixelAccumulator sums[kBlockSize * kBlockSize];
   for (int i = 0; i < count; ++i) {
@@ -80,6 +81,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
     const int s1 = std::min({range.end, s0 + per_wave, chunk_end});
     trace_wave(wave, s0, s1, counts, log);
     add_wave_to_pixels(wave, range.begin, sums, counts);
+    wave.laps.end(Stage::kFilm);
     s0 = s1;
   }
   const int last_chunk = (range.end - 1) / kSampleChunk;
@@ -87,6 +89,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
   if (!node_outs && one_chunk) {
     // The common case, spp <= kSampleChunk: the one chunk's sums are the pixel's.
     for (int i = 0; i < count; ++i) finish_pixel(finish_, sums[i].radiance, sums[i].tally, outs[i]);
+    wave.laps.end(Stage::kFilm);
     return;
   }
   const std::vector<SampleNode> targets =
@@ -102,6 +105,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
     std::copy(root.channels.begin(), root.channels.end(), outs[i] + kDepth);
     finish_pixel(finish_, root.radiance, root.tally, outs[i]);
   }
+  wave.laps.end(Stage::kFilm);
 }
 
 void Integrator::close_chunk(PixelAccumulator& pixel, int chunk) const {
@@ -138,6 +142,7 @@ PixelSums Integrator::node_sums(const PixelAccumulator& pixel, SampleNode target
 
 void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const {
   start_paths(wave, s0, s1);
+  wave.laps.end(Stage::kGenerate);
   for (int depth = 0;; ++depth) {
     wave.active.clear();
     for (uint32_t i = 0; i < wave.paths.size(); ++i)
@@ -145,11 +150,16 @@ void Integrator::trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, R
     if (wave.active.empty()) return;
     (depth == 0 ? counts.camera : counts.reflection) += wave.active.size();
     trace_active(wave, log);
+    wave.laps.end(Stage::kTrace);
     end_missed_paths(wave);
+    wave.laps.end(Stage::kMiss);
     fill_hits(wave);
+    wave.laps.end(Stage::kFill);
     shade_hits(wave, depth);
-    light_diffuse_paths(wave, depth, counts, log);
+    wave.laps.end(Stage::kShade);
+    light_diffuse_paths(wave, depth, counts, log);  // its own laps: light, shadow
     bounce_mirror_paths(wave, depth);
+    wave.laps.end(Stage::kBounce);
   }
 }
 

@@ -14,6 +14,7 @@
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/integrator/built_scene.h"
+#include "renderer/integrator/stage_cycles.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/material.h"
 #include "shadows/shadow_technique.h"
@@ -72,6 +73,8 @@ struct PathWave {
   // (indices into lit) that sample it because no map holds it for them.
   std::vector<const GeometryLightMap*> lightmap;
   std::vector<uint32_t> sampling;
+
+  StageLaps laps;  // where the wave's cycles go, when the render asks
 };
 
 }  // namespace mapray

@@ -25,6 +25,8 @@ struct RenderOptions {
   LightMapHistory* lightmaps = nullptr;
   // A part of the frame (render_unit.h); the film is then its band of rows only.
   RenderUnit unit;
+  // Time each stage of the integrator's waves into the frame's counts (stage_cycles.h).
+  bool time_stages = false;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name

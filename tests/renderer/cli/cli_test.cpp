@@ -187,10 +187,11 @@ TEST(Cli, BenchWritesTheRatio) {
   auto dir = test::temp_dir("cli-bench");
   auto scene = test::write_file(dir / "s.toml", kScene);
   ASSERT_EQ(test::run_mapray("bench " + scene.string() + " -o " + (dir / "b").string() +
-                             " --repeats 1 --quiet"),
+                             " --repeats 1 --quiet --stages"),
             0);
   std::string json = read_file(dir / "b" / "bench.json");
-  for (const char* key : {"embree_rays_per_s", "embree_packet_rays_per_s", "render_rays_per_s",
+  for (const char* key : {"cycles_per_pixel", "embree_packet_closest_hit_cycles_per_pixel",
+                          "embree_rays_per_s", "embree_packet_rays_per_s", "render_rays_per_s",
                           "render_to_embree_ratio", "render_to_packet_ratio", "embree_bvh",
                           "bare_rtc_commit_warm", "batches", "threads", "structures"})
     EXPECT_NE(json.find(key), std::string::npos) << key;

@@ -142,6 +142,31 @@ TEST(RenderDeterminism, OneAndTwoThreadsAreBitIdentical) {
                            one.film.data().size() * sizeof(float)));
 }
 
+// A frame that times its stages (bench --stages) writes the same bits as one that does not,
+// and its stages lie within the tiles' total: every stage the showcase runs took time.
+TEST(RenderStages, TimingChangesNoPixelAndStagesSumWithinTheTotal) {
+  SceneDesc desc = load_scene((test::source_dir() / "scenes" / "showcase.toml").string(),
+                              {{"render.resolution", "[48, 32]"}, {"render.spp", "2"}});
+  const auto scene = build_scene(desc, 2);
+  const FrameOutput plain = render_frame(*scene, test::quiet(2));
+  RenderOptions timed_options = test::quiet(2);
+  timed_options.time_stages = true;
+  const FrameOutput timed = render_frame(*scene, timed_options);
+  ASSERT_EQ(plain.film.data().size(), timed.film.data().size());
+  EXPECT_EQ(0, std::memcmp(plain.film.data().data(), timed.film.data().data(),
+                           plain.film.data().size() * sizeof(float)));
+  for (uint64_t cycles : plain.counts.stages.stage) EXPECT_EQ(cycles, 0u);
+  EXPECT_EQ(plain.counts.stages.total, 0u);
+  const StageCycles& stages = timed.counts.stages;
+  uint64_t staged = 0;
+  for (int s = 0; s < kStageCount; ++s) {
+    // The showcase has a visible rect light, a background, mirrors and lights: every stage runs.
+    EXPECT_GT(stages.stage[s], 0u) << kStageNames[s];
+    staged += stages.stage[s];
+  }
+  EXPECT_LE(staged, stages.total);
+}
+
 // The ray log holds every ray the frame traced, each in the batch it was traced in: camera and
 // mirror rays as intersect batches (at most a wave's 256), shadow rays as occlusion batches,
 // their counts the frame's own; replayed through Embree the intersect batches hit what the
