@@ -17,13 +17,25 @@ inline uint64_t mix64(uint64_t x) {  // splitmix64 finaliser
   return x ^ (x >> 31);
 }
 
+// What the streams of one seed share, found once per frame rather than once per path.
+struct RngSeed {
+  explicit RngSeed(uint64_t seed)
+      : mixed(mix64(seed)), increment((mix64(seed + 0x632be59bd9b4e019ull) << 1u) | 1u) {}
+  // What the streams of one sample index share (every pixel's sample `sample`).
+  uint64_t sample_key(uint64_t sample) const { return mix64(sample ^ mixed); }
+  uint64_t mixed, increment;
+};
+
 // PCG32 (O'Neill 2014): small state, good statistics, cheap.
 class Rng {
  public:
   Rng() = default;  // a placeholder, to be assigned a stream before use
-  Rng(uint64_t pixel, uint64_t sample, uint64_t seed) {
-    state_ = mix64(pixel ^ mix64(sample ^ mix64(seed)));
-    inc_ = (mix64(seed + 0x632be59bd9b4e019ull) << 1u) | 1u;
+  Rng(uint64_t pixel, uint64_t sample, uint64_t seed)
+      : Rng(pixel, RngSeed(seed).sample_key(sample), RngSeed(seed)) {}
+  // The same stream, from its seed's and its sample's shares (sample_key).
+  Rng(uint64_t pixel, uint64_t sample_key, const RngSeed& seed) {
+    state_ = mix64(pixel ^ sample_key);
+    inc_ = seed.increment;
     next_u32();
   }
   uint32_t next_u32() {

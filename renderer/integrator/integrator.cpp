@@ -10,7 +10,10 @@
 namespace mapray {
 
 Integrator::Integrator(const BuiltScene& scene, bool time_stages)
-    : scene_(scene), strata_(strata_grid(scene.render.spp)), time_stages_(time_stages) {
+    : scene_(scene),
+      rng_seed_(scene.render.seed),
+      strata_(strata_grid(scene.render.spp)),
+      time_stages_(time_stages) {
   for (const auto& material : scene.materials) {
     if (material->uses_footprint()) needs_footprint_ = true;
     hit_fields_.push_back(material->hit_fields());

@@ -17,6 +17,7 @@
 
 #include "renderer/core/ray.h"
 #include "renderer/core/ray_log.h"
+#include "renderer/core/sampling.h"
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/integrator/built_scene.h"
@@ -239,6 +240,7 @@ class Integrator {
   bool nearest_emission(const Ray& ray, float tmax, glm::vec3& radiance) const;
 
   const BuiltScene& scene_;
+  RngSeed rng_seed_;
   glm::ivec2 strata_;
   PixelFinish finish_;
   // Ray differentials cost a third of a camera ray's shading; only footprint filters read

@@ -179,14 +179,16 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
   // divisions and square roots: streams and film points, camera rays, footprints.
   wave.film.resize(count);
   size_t i = 0;
+  const uint64_t width = static_cast<uint64_t>(scene_.render.width);
   for (int s = s0; s < s1; ++s) {
+    const uint64_t sample_key = rng_seed_.sample_key(static_cast<uint64_t>(s));
     for (size_t p = 0; p < pixels; ++p, ++i) {
       PathWave::Path& path = wave.paths[i];
       const glm::ivec2 pixel = wave.pixels[p];
       path.pixel = static_cast<int>(p);
       path.sample = s;
-      const uint64_t pixel_index = static_cast<uint64_t>(pixel.y) * scene_.render.width + pixel.x;
-      path.rng = Rng(pixel_index, static_cast<uint64_t>(s), scene_.render.seed);
+      const uint64_t pixel_index = static_cast<uint64_t>(pixel.y) * width + pixel.x;
+      path.rng = Rng(pixel_index, sample_key, rng_seed_);
       const glm::vec2 jitter = path.rng.next_2d();
       wave.film[i] = glm::vec2(pixel) + stratified_sample(s, strata_, jitter);
       path.to_centre = glm::vec2(0.5f) - jitter;
