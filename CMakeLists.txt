@@ -147,6 +147,10 @@ mapray_folder_library(mapray_materials renderer/materials UNITY USES renderer/te
 # A built scene traced into a film; then a scene file loaded, budgeted, built and rendered.
 mapray_folder_library(mapray_integrator renderer/integrator UNITY
                       USES renderer/lights renderer/materials)
+# Its SIMD loops must round as the scalar code does: no fused multiply-adds in the clones for
+# processors that have them (and such a file is never merged into a unity source).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/renderer/integrator/block_film.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off SKIP_UNITY_BUILD_INCLUSION ON)
 mapray_folder_library(mapray_pipeline renderer/pipeline UNITY
                       USES renderer/integrator renderer/shapes)
 # What is made of renders: parts of a split one, measurements, reports; Slurm jobs.

@@ -21,6 +21,7 @@
 #include "renderer/core/shape.h"
 #include "renderer/core/surface_hit.h"
 #include "renderer/integrator/built_scene.h"
+#include "renderer/integrator/film_channels.h"
 #include "renderer/integrator/pixel_sums.h"
 #include "renderer/integrator/sample_tree.h"
 #include "renderer/integrator/stage_cycles.h"
@@ -46,39 +47,6 @@ struct RayCounts {
   }
 };
 
-// Film channel layout shared by the integrator, compare and bench.
-// After the fixed channels: vis.NAME for every light (mean visibility over the light samples
-// that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
-// (the fraction of light samples that can: outside a spot cone or facing away it is 0).
-// kLod: the mean mip level of the textured albedo lookups at the pixel's camera-ray hits (mirror
-// reflections' lookups are not included). Last, in scenes that declare environment maps:
-// mirror_in_mirror, the fraction of the pixel's samples whose camera ray met a mirror whose
-// traced reflection met a mirror again (itself or another: what a map of the surroundings
-// cannot show), 0 where mirrors look their reflections up.
-enum FilmChannel : int {
-  kR,
-  kG,
-  kB,
-  kCoverage,
-  kDepth,
-  kNormalX,
-  kNormalY,
-  kNormalZ,
-  kLod,
-  kFirstLight
-};
-
-// Radiance a sample may carry: the largest finite float (lights, textures and the background
-// are finite, but their products and sums may not be).
-inline constexpr float kMaxRadiance = std::numeric_limits<float>::max();
-
-// The film's channels for a scene with `lights` lights: the fixed ones, then vis and reach, then
-// mirror_in_mirror when the scene declares environment maps.
-inline int film_channel_count(size_t lights, bool mirror_channel) {
-  return kFirstLight + 2 * static_cast<int>(lights) + (mirror_channel ? 1 : 0);
-}
-inline constexpr const char* kMirrorInMirrorChannel = "mirror_in_mirror";
-
 // What a shadow technique is told about a hit. Written in place by the renderer (one per lit
 // hit): a copy from the stack would stall on store forwarding.
 inline void set_shading_point(const SurfaceHit& hit, ShadingPoint& point) {
@@ -103,6 +71,7 @@ struct PixelRect {
 };
 
 struct PathWave;
+class BlockFilm;
 
 class Integrator {
  public:
@@ -136,20 +105,15 @@ class Integrator {
   void render_rect_sums(const PixelRect& rect, SampleRange range, Store&& store,
                         RayCounts& counts) const {
     std::vector<std::vector<PixelSums>> sums(kBlockSize * kBlockSize);
-    std::vector<float> scratch(sums.size() * channel_count());
     std::vector<PixelSums>* node_outs[kBlockSize * kBlockSize];
-    float* outs[kBlockSize * kBlockSize];
-    for (size_t i = 0; i < sums.size(); ++i) {
-      node_outs[i] = &sums[i];
-      outs[i] = scratch.data() + i * channel_count();
-    }
+    for (size_t i = 0; i < sums.size(); ++i) node_outs[i] = &sums[i];
     for (int by = rect.y0; by < rect.y1; by += kBlockSize) {
       for (int bx = rect.x0; bx < rect.x1; bx += kBlockSize) {
         const PixelRect block{bx, by, std::min(bx + kBlockSize, rect.x1),
                               std::min(by + kBlockSize, rect.y1)};
         glm::ivec2 pixels[kBlockSize * kBlockSize];
         const int n = block_pixels(block, pixels);
-        render_block(pixels, n, outs, range, node_outs, counts, nullptr);
+        render_block(pixels, n, nullptr, range, node_outs, counts, nullptr);
         for (int i = 0; i < n; ++i) store(pixels[i].x, pixels[i].y, sums[i]);
       }
     }
@@ -173,14 +137,6 @@ class Integrator {
   static constexpr int kBlockSize = 16;
   static constexpr int kPacketBlockSize = 4;
   static constexpr int kWavePaths = 256;
-  // A pixel's sums over the waves that trace its samples: the current chunk's (its channel
-  // sums in `out`), and the tree nodes of the chunks before it (sample_tree.h).
-  struct PixelAccumulator {
-    float* out = nullptr;
-    glm::dvec3 radiance{0.0};
-    PixelTally tally;
-    std::vector<PixelSums> nodes;
-  };
   SampleRange all_samples() const { return {0, scene_.render.spp}; }
 
   // The block's pixels in wave order (packet blocks row by row, pixels row by row in each);
@@ -188,13 +144,14 @@ class Integrator {
   static int block_pixels(const PixelRect& block, glm::ivec2* pixels);
   // Samples `range` of the pixels. Without node_outs, outs[i] receives pixels[i]'s channels
   // (range is then every sample); with them, node_outs[i] receives its sums per range node and
-  // outs[i] is scratch.
+  // outs is not read.
   void render_block(const glm::ivec2* pixels, int count, float* const* outs, SampleRange range,
                     std::vector<PixelSums>* const* node_outs, RayCounts& counts, RayLog* log) const;
-  // The pixel's current chunk becomes a node (merged with its left sibling up the tree).
-  void close_chunk(PixelAccumulator& pixel, int chunk) const;
-  // The pixel's sums over `target` from its closed nodes.
-  PixelSums node_sums(const PixelAccumulator& pixel, SampleNode target) const;
+  // The pixel's current chunk becomes a node of its closed ones (merged with its left
+  // sibling up the tree).
+  void close_chunk(BlockFilm& film, int pixel, std::vector<PixelSums>& nodes, int chunk) const;
+  // A pixel's sums over `target` from its closed nodes.
+  PixelSums node_sums(const std::vector<PixelSums>& nodes, SampleNode target) const;
   // Samples [s0, s1) of the wave's pixels, traced to the end of their paths.
   void trace_wave(PathWave& wave, int s0, int s1, RayCounts& counts, RayLog* log) const;
   void start_paths(PathWave& wave, int s0, int s1) const;
@@ -219,8 +176,8 @@ class Integrator {
   // Mirror paths go on (next depth) or end.
   void bounce_mirror_paths(PathWave& wave, int depth) const;
   // Adds the wave's finished samples to their pixels, in sample order.
-  void add_wave_to_pixels(const PathWave& wave, int range_begin, PixelAccumulator* sums,
-                          RayCounts& counts) const;
+  void add_wave_to_pixels(const PathWave& wave, int range_begin, BlockFilm& film,
+                          std::vector<PixelSums>* nodes, RayCounts& counts) const;
 
   // The camera ray's footprint: one stratum of the pixel, as a differential or a cone.
   void camera_footprint(const Ray& ray, glm::vec2 film, glm::vec2 stratum, RayDifferential& diff,

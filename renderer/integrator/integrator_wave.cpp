@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "renderer/integrator/block_film.h"
 #include "renderer/integrator/integrator.h"
 #include "renderer/integrator/path_wave.h"
 #include "textures/environment/environment_map.h"
@@ -63,15 +64,14 @@ int Integrator::block_pixels(const PixelRect& block, glm::ivec2* pixels) {
 void Integrator::render_block(const glm::ivec2* pixels, int count, float* const* outs,
                               SampleRange range, std::vector<PixelSums>* const* node_outs,
                               RayCounts& counts, RayLog* log) const {
-  // One wave per thread, its storage kept from block to block.
+  static_assert(kBlockSize * kBlockSize <= BlockFilm::kMaxPixels);
+  // One wave and one block film per thread, their storage kept from block to block.
   thread_local PathWave wave;
+  thread_local BlockFilm film;
   wave.laps.start(time_stages_ ? &counts.stages : nullptr);
   wave.pixels.assign(pixels, pixels + count);
-  PixelAccumulator sums[kBlockSize * kBlockSize];
-  for (int i = 0; i < count; ++i) {
-    sums[i].out = outs[i];
-    std::fill(outs[i], outs[i] + channel_count(), 0.0f);
-  }
+  film.start(count, channel_count());
+  std::vector<PixelSums> nodes[kBlockSize * kBlockSize];  // per pixel: its closed chunks
   const int spp = scene_.render.spp;
   // Waves end at chunk boundaries, so a chunk's waves (and packets) are the same whichever
   // range of samples it is rendered in; with spp <= kSampleChunk nothing is cut.
@@ -80,7 +80,7 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
     const int chunk_end = (s0 / kSampleChunk + 1) * kSampleChunk;
     const int s1 = std::min({range.end, s0 + per_wave, chunk_end});
     trace_wave(wave, s0, s1, counts, log);
-    add_wave_to_pixels(wave, range.begin, sums, counts);
+    add_wave_to_pixels(wave, range.begin, film, nodes, counts);
     wave.laps.end(Stage::kFilm);
     s0 = s1;
   }
@@ -88,53 +88,45 @@ void Integrator::render_block(const glm::ivec2* pixels, int count, float* const*
   const bool one_chunk = range.begin / kSampleChunk == last_chunk;
   if (!node_outs && one_chunk) {
     // The common case, spp <= kSampleChunk: the one chunk's sums are the pixel's.
-    for (int i = 0; i < count; ++i) finish_pixel(finish_, sums[i].radiance, sums[i].tally, outs[i]);
+    film.finish(finish_, outs);
     wave.laps.end(Stage::kFilm);
     return;
   }
   const std::vector<SampleNode> targets =
       node_outs ? sample_range_nodes(range, spp) : std::vector{sample_tree_root(spp)};
   for (int i = 0; i < count; ++i) {
-    close_chunk(sums[i], last_chunk);
+    close_chunk(film, i, nodes[i], last_chunk);
     if (node_outs) {
       node_outs[i]->clear();
-      for (const SampleNode& target : targets) node_outs[i]->push_back(node_sums(sums[i], target));
+      for (const SampleNode& target : targets) node_outs[i]->push_back(node_sums(nodes[i], target));
       continue;
     }
-    const PixelSums root = node_sums(sums[i], targets[0]);
-    std::copy(root.channels.begin(), root.channels.end(), outs[i] + kDepth);
-    finish_pixel(finish_, root.radiance, root.tally, outs[i]);
+    film.put(i, node_sums(nodes[i], targets[0]));
   }
+  if (!node_outs) film.finish(finish_, outs);
   wave.laps.end(Stage::kFilm);
 }
 
-void Integrator::close_chunk(PixelAccumulator& pixel, int chunk) const {
-  PixelSums node;
-  node.node = {0, chunk};
-  node.radiance = pixel.radiance;
-  node.tally = pixel.tally;
-  node.channels.assign(pixel.out + kDepth, pixel.out + channel_count());
-  pixel.radiance = glm::dvec3(0.0);
-  pixel.tally = PixelTally{};
-  std::fill(pixel.out + kDepth, pixel.out + channel_count(), 0.0f);
-  pixel.nodes.push_back(std::move(node));
+void Integrator::close_chunk(BlockFilm& film, int pixel, std::vector<PixelSums>& nodes,
+                             int chunk) const {
+  nodes.push_back(film.take(pixel, {0, chunk}));
   // Siblings become their parent as soon as both are closed (a binary counter), so a pixel holds
   // about two nodes per level.
-  for (size_t n = pixel.nodes.size(); n >= 2; n = pixel.nodes.size()) {
-    const SampleNode left = pixel.nodes[n - 2].node, right = pixel.nodes[n - 1].node;
+  for (size_t n = nodes.size(); n >= 2; n = nodes.size()) {
+    const SampleNode left = nodes[n - 2].node, right = nodes[n - 1].node;
     if (left.level != right.level || left.index % 2 != 0 || right.index != left.index + 1) break;
-    PixelSums parent = add_pixel_sums(pixel.nodes[n - 2], pixel.nodes[n - 1]);
+    PixelSums parent = add_pixel_sums(nodes[n - 2], nodes[n - 1]);
     parent.node = {left.level + 1, left.index / 2};
-    pixel.nodes.resize(n - 2);
-    pixel.nodes.push_back(std::move(parent));
+    nodes.resize(n - 2);
+    nodes.push_back(std::move(parent));
   }
 }
 
-PixelSums Integrator::node_sums(const PixelAccumulator& pixel, SampleNode target) const {
+PixelSums Integrator::node_sums(const std::vector<PixelSums>& nodes, SampleNode target) const {
   std::vector<SampleNode> closed;
-  for (const PixelSums& node : pixel.nodes) closed.push_back(node.node);
+  for (const PixelSums& node : nodes) closed.push_back(node.node);
   std::optional<PixelSums> sum = sum_sample_node<PixelSums>(
-      closed, scene_.render.spp, target, [&](size_t i) { return pixel.nodes[i]; }, add_pixel_sums);
+      closed, scene_.render.spp, target, [&](size_t i) { return nodes[i]; }, add_pixel_sums);
   // Every chunk of the range was closed, and a target is a node of the range.
   sum->node = target;
   return *sum;
@@ -379,39 +371,59 @@ void Integrator::bounce_mirror_paths(PathWave& wave, int depth) const {
   }
 }
 
-void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin, PixelAccumulator* sums,
-                                    RayCounts& counts) const {
+void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin, BlockFilm& film,
+                                    std::vector<PixelSums>* nodes, RayCounts& counts) const {
   const size_t lights = scene_.lights.size();
-  // Sample-major, so every pixel receives its samples in order.
-  for (size_t i = 0; i < wave.paths.size(); ++i) {
-    const PathWave::Path& path = wave.paths[i];
-    PixelAccumulator& pixel = sums[path.pixel];
-    if (path.sample % kSampleChunk == 0 && path.sample != range_begin)
-      close_chunk(pixel, path.sample / kSampleChunk - 1);
-    // Each sample is clamped to the float maximum (a NaN one, a defect, counts as black);
-    // their sum is taken in double so that even spp samples of that maximum do not overflow.
-    if (glm::any(glm::isnan(path.radiance))) {
-      ++counts.nan_samples;
-    } else {
-      pixel.radiance += glm::dvec3(glm::min(path.radiance, glm::vec3(kMaxRadiance)));
+  const size_t pixels = wave.pixels.size();
+  double* const red = film.radiance(0);
+  double* const green = film.radiance(1);
+  double* const blue = film.radiance(2);
+  int* const hits = film.primary_hits();
+  int* const shaded = film.shaded();
+  int* const textured = film.textured();
+  float* const depth = film.channel(kDepth);
+  float* const nx = film.channel(kNormalX);
+  float* const ny = film.channel(kNormalY);
+  float* const nz = film.channel(kNormalZ);
+  float* const lod = film.channel(kLod);
+  float* const mirror = scene_.mirror_channel ? film.channel(channel_count() - 1) : nullptr;
+  // Sample-major, a sample's paths in pixel order: every pixel receives its samples in order.
+  for (size_t first = 0; first < wave.paths.size(); first += pixels) {
+    const int sample = wave.paths[first].sample;
+    if (sample % kSampleChunk == 0 && sample != range_begin) {
+      for (size_t p = 0; p < pixels; ++p)
+        close_chunk(film, static_cast<int>(p), nodes[p], sample / kSampleChunk - 1);
     }
-    const PathWave::Primary& primary = wave.primary[i];
-    if (!primary.hit) continue;
-    float* out = pixel.out;
-    if (scene_.mirror_channel) out[channel_count() - 1] += path.mirror_in_mirror ? 1.0f : 0.0f;
-    ++pixel.tally.primary_hits;
-    out[kDepth] += primary.t;
-    out[kNormalX] += primary.normal.x;
-    out[kNormalY] += primary.normal.y;
-    out[kNormalZ] += primary.normal.z;
-    if (!primary.shaded) continue;
-    ++pixel.tally.shaded;
-    if (primary.textured) {
-      ++pixel.tally.textured;
-      out[kLod] += primary.level;
+    for (size_t p = 0; p < pixels; ++p) {
+      const size_t i = first + p;
+      const PathWave::Path& path = wave.paths[i];
+      // Each sample is clamped to the float maximum (a NaN one, a defect, counts as black);
+      // their sum is taken in double so that even spp samples of that maximum do not overflow.
+      if (glm::any(glm::isnan(path.radiance))) {
+        ++counts.nan_samples;
+      } else {
+        const glm::vec3 radiance = glm::min(path.radiance, glm::vec3(kMaxRadiance));
+        red[p] += static_cast<double>(radiance.x);
+        green[p] += static_cast<double>(radiance.y);
+        blue[p] += static_cast<double>(radiance.z);
+      }
+      const PathWave::Primary& primary = wave.primary[i];
+      if (!primary.hit) continue;
+      if (mirror) mirror[p] += path.mirror_in_mirror ? 1.0f : 0.0f;
+      ++hits[p];
+      depth[p] += primary.t;
+      nx[p] += primary.normal.x;
+      ny[p] += primary.normal.y;
+      nz[p] += primary.normal.z;
+      if (!primary.shaded) continue;
+      ++shaded[p];
+      if (primary.textured) {
+        ++textured[p];
+        lod[p] += primary.level;
+      }
+      const float* light_sums = wave.light_sums.data() + i * 2 * lights;
+      for (size_t l = 0; l < 2 * lights; ++l) film.channel(kFirstLight + l)[p] += light_sums[l];
     }
-    const float* light_sums = wave.light_sums.data() + i * 2 * lights;
-    for (size_t l = 0; l < 2 * lights; ++l) out[kFirstLight + l] += light_sums[l];
   }
 }
 
