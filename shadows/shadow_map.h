@@ -66,16 +66,11 @@
 
 #include <glm/glm.hpp>
 
+#include "renderer/core/simd_lanes.h"
 #include "shadows/shadow_settings.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {
-
-// How many points a span of shadow-map lookups handles at once (shadow_map_wide.cpp).
-enum class SimdLanes { kScalar, k8, k16 };
-// What the processor runs best: AVX2's 8 lanes, else one point at a time (16 lanes, with
-// AVX-512, when MAPRAY_SIMD_LANES=16 asks for them).
-SimdLanes best_simd_lanes();
 
 class ShadowMap final : public ShadowTechnique {
  public:

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 
 #include "shadows/shadow_map.h"
 
@@ -20,32 +19,6 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace mapray {
-
-namespace {
-
-// W lanes of floats and of ints, as GCC vector extensions: +, -, *, /, comparisons (lanes of
-// 0 or -1) and ?: work lane by lane, in IEEE arithmetic.
-template <int W>
-struct Lanes {
-  typedef float F __attribute__((vector_size(4 * W)));
-  typedef int32_t I __attribute__((vector_size(4 * W)));
-};
-
-// std::max / std::min as the scalar code calls them (b when a < b, else a), std::abs.
-template <typename F>
-[[gnu::always_inline]] inline F max_of(const F& a, const F& b) {
-  return a < b ? b : a;
-}
-template <typename F>
-[[gnu::always_inline]] inline F min_of(const F& a, const F& b) {
-  return b < a ? b : a;
-}
-template <typename F, typename I>
-[[gnu::always_inline]] inline F abs_of(const F& a) {
-  return (F)((I)a & 0x7fffffff);
-}
-
-}  // namespace
 
 template <int W>
 [[gnu::always_inline]] inline void ShadowMap::wide_lookups(const ShadingPoint* points, int count,
@@ -175,17 +148,6 @@ template <int W>
 [[gnu::target("avx2")]] void ShadowMap::wide_lookups_8(const ShadingPoint* points, int count,
                                                        float* visible) const {
   wide_lookups<8>(points, count, visible);
-}
-
-SimdLanes best_simd_lanes() {
-  // Eight lanes unless asked: on spot-bench the 16-lane path ran at 0.6-0.8x the 8-lane one (its
-  // lanes are filled and its texels fetched one element at a time, which a wider vector only
-  // makes longer). MAPRAY_SIMD_LANES=1, 8 or 16 chooses, to measure one path against another.
-  const char* choice = std::getenv("MAPRAY_SIMD_LANES");
-  const int most = choice ? std::atoi(choice) : 8;
-  if (most >= 16 && __builtin_cpu_supports("avx512f")) return SimdLanes::k16;
-  if (most >= 8 && __builtin_cpu_supports("avx2")) return SimdLanes::k8;
-  return SimdLanes::kScalar;
 }
 
 }  // namespace mapray

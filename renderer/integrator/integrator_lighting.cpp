@@ -101,7 +101,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
   for (size_t s = 0; s < n; ++s) {
     const size_t j = lit_index(s);
     PathWave::Path& path = wave.paths[wave.lit[j]];
-    const glm::vec3& p = wave.hits[wave.lit[j]].position;
+    const glm::vec3& p = wave.points[j].position;
     for (size_t k = 0; k < count; ++k) {
       LightQuery& query = wave.light_queries[s * count + k];  // in place: no copy to stall on
       query.p = p;
@@ -130,12 +130,12 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
   size_t requests = 0;
   for (size_t s = 0; s < n; ++s) {
     const size_t j = lit_index(s);
-    const SurfaceHit& hit = wave.hits[wave.lit[j]];
+    const ShadingPoint& point = wave.points[j];
     int32_t shared = -1;
     for (size_t k = 0; k < count; ++k) {
       const size_t q = s * count + k;
       wave.request[q] = -1;
-      if (!sample_reaches(wave.answers[q], hit.geometric_normal, hit.shading_normal,
+      if (!sample_reaches(wave.answers[q], point.geometric_normal, point.shading_normal,
                           wave.cos_shading[q]))
         continue;
       if (shared >= 0) {
@@ -182,7 +182,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
       if (!(v > 0.0f)) continue;
       float cosine = wave.cos_shading[q];
       if (shading.bump_shadowing) {
-        cosine *= bump_shadowing(shading.smooth_normal, wave.hits[wave.lit[j]].shading_normal,
+        cosine *= bump_shadowing(shading.smooth_normal, wave.points[j].shading_normal,
                                  wave.answers[q].sample.wi);
       }
       wave.direct[j] += brdf * wave.answers[q].weight * (cosine * v);

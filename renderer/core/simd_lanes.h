@@ -1,0 +1,43 @@
+// W lanes of floats and ints as GCC vector extensions, for the kernels that run a span W
+// records at a time (shadows/shadow_map_wide.cpp, renderer/lights/point_light_wide.cpp, ...),
+// and the run-time choice of W.
+//
+// A wide kernel does its scalar twin's arithmetic operation for operation, in the same order
+// (glm's: a dot product is (x + y) + z), and its file is compiled without floating-point
+// contraction (no fused multiply-adds where AVX2 and AVX-512 have them), so each lane's answer
+// is the scalar answer bit for bit; a test checks every kernel against its scalar path.
+#pragma once
+
+#include <cstdint>
+
+namespace mapray {
+
+// How many records a wide kernel takes at once.
+enum class SimdLanes { kScalar, k8, k16 };
+// What the processor runs best: AVX2's 8 lanes, else one record at a time (16 lanes, with
+// AVX-512, when MAPRAY_SIMD_LANES=16 asks for them; MAPRAY_SIMD_LANES=1 forces the scalar path).
+SimdLanes best_simd_lanes();
+// The same, read once per process.
+SimdLanes process_simd_lanes();
+
+template <int W>
+struct Lanes {
+  typedef float F __attribute__((vector_size(4 * W)));
+  typedef int32_t I __attribute__((vector_size(4 * W)));
+};
+
+// std::max / std::min as the scalar code calls them (b when a < b, else a), std::abs.
+template <typename F>
+[[gnu::always_inline]] inline F max_of(const F& a, const F& b) {
+  return a < b ? b : a;
+}
+template <typename F>
+[[gnu::always_inline]] inline F min_of(const F& a, const F& b) {
+  return b < a ? b : a;
+}
+template <typename F, typename I>
+[[gnu::always_inline]] inline F abs_of(const F& a) {
+  return (F)((I)a & 0x7fffffff);
+}
+
+}  // namespace mapray
