@@ -38,7 +38,16 @@ bool sample_towards(const glm::vec3& position, const glm::vec3& p, LightSample& 
 }
 
 void PointLight::sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const {
-  for (size_t i = 0; i < queries.size(); ++i) {
+  const size_t width = simd_lanes_ == SimdLanes::k16 ? 16 : simd_lanes_ == SimdLanes::k8 ? 8 : 0;
+  size_t i = 0;
+  for (; width > 0 && i + width <= queries.size(); i += width) {
+    if (width == 16) {
+      wide_samples_16(queries.data() + i, answers.data() + i);
+    } else {
+      wide_samples_8(queries.data() + i, answers.data() + i);
+    }
+  }
+  for (; i < queries.size(); ++i) {
     LightAnswer& a = answers[i];
     float dist2 = 0.0f;
     a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);

@@ -2,6 +2,7 @@
 // A point light of intensity I (W/sr), the same in every direction.
 #pragma once
 
+#include "renderer/core/simd_lanes.h"
 #include "renderer/lights/light.h"
 #include "renderer/lights/light_desc.h"
 
@@ -23,9 +24,18 @@ class PointLight final : public Light {
 
   void sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const override;
   ShadowLight shadow_light() const override;
+  // How many queries sample() answers at once (point_light_wide.cpp); for tests and timings.
+  void set_simd_lanes(SimdLanes lanes) { simd_lanes_ = lanes; }
 
  private:
+  // W queries, W answers: the scalar loop's answers, bit for bit.
+  template <int W>
+  void wide_samples(const LightQuery* queries, LightAnswer* answers) const;
+  void wide_samples_8(const LightQuery* queries, LightAnswer* answers) const;
+  void wide_samples_16(const LightQuery* queries, LightAnswer* answers) const;
+
   glm::vec3 position_, intensity_;
+  SimdLanes simd_lanes_ = process_simd_lanes();
 };
 
 // The direction and distance from p to a light at `position`, and their squared distance for
