@@ -153,7 +153,9 @@ int RenderCommand::run_whole() const {
     throw UsageError("--lod-png " + lod_png_ + " is the -o image; give it another name");
   SceneDesc scene = load_scene(scene_path_, edits);
   image_file::module();  // writes the image: found missing before the render, not after it
-  RenderResult result = render_scene(scene, common_.render_options("render"));
+  RenderOptions options = common_.render_options("render");
+  options.colour_only = writes_colour_only(output) && lod_png_.empty();
+  RenderResult result = render_scene(scene, options);
   // Folders are made only now, so a scene error leaves nothing behind; the image and its LOD
   // heatmap appear together or not at all.
   OutputGroup outputs;

@@ -178,21 +178,25 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   const int repeats = std::max(1, options.repeats);
 
   // The same rays (the render is deterministic), replayed through Embree alone one by one and
-  // in the render's packets; the repeats alternate the three so that a slow spell of the
-  // machine touches them alike. Medians of N.
+  // in the render's packets; the repeats alternate the four (the render, the colour-only
+  // render a PNG asks for, the two replays) so that a slow spell of the machine touches them
+  // alike. Medians of N.
   RayLog log;
   render_options.progress = false;
   render_frame(*scene, render_options, &log);
-  std::vector<double> render_times, single_times, packet_times;
+  RenderOptions colour_options = render_options;
+  colour_options.colour_only = true;
+  std::vector<double> render_times, colour_times, single_times, packet_times;
   RayCounts counts;
   for (int i = 0; i < repeats; ++i) {
     FrameOutput frame = render_frame(*scene, render_options);
     render_times.push_back(frame.render_s);
     counts = frame.counts;
+    colour_times.push_back(render_frame(*scene, colour_options).render_s);
     single_times.push_back(replay_seconds(*scene->scene, log, false, threads));
     packet_times.push_back(replay_seconds(*scene->scene, log, true, threads));
   }
-  const double render_s = median(render_times);
+  const double render_s = median(render_times), colour_s = median(colour_times);
   const double single_s = median(single_times), packet_s = median(packet_times);
   const double embree_s = std::min(single_s, packet_s);
 
@@ -209,6 +213,7 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
                   {"total", log.rays.size()},
                   {"batches", log.batches.size()}};
   json["time_s"] = {{"render", render_s},
+                    {"render_colour", colour_s},
                     {"embree_single", single_s},
                     {"embree_packet", packet_s},
                     {"build", scene->build_s}};
@@ -219,6 +224,7 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   json["render_to_embree_ratio"] = embree_s / render_s;
   json["render_to_single_ray_ratio"] = single_s / render_s;
   json["render_to_packet_ratio"] = packet_s / render_s;
+  json["render_colour_to_packet_ratio"] = packet_s / colour_s;
   // The build's parts, and Embree's share against a bare build of the same triangles.
   const BuiltScene::Times& times = scene->build_times;
   // The first build of a process also starts Embree's threads and faults in fresh memory, so
@@ -282,9 +288,9 @@ std::string run_bench(const std::string& scene_path, const std::vector<Override>
   char summary[256];
   std::snprintf(summary, sizeof(summary),
                 "bench: %.0f rays, render %.2f Mrays/s, embree %.2f Mrays/s single, %.2f "
-                "Mrays/s packets, ratio %.3f, %d threads -> %s/bench.json",
+                "Mrays/s packets, ratio %.3f (colour only %.3f), %d threads -> %s/bench.json",
                 ray_count, ray_count / render_s * 1e-6, ray_count / single_s * 1e-6,
-                ray_count / packet_s * 1e-6, embree_s / render_s, threads,
+                ray_count / packet_s * 1e-6, embree_s / render_s, embree_s / colour_s, threads,
                 options.out_dir.c_str());
   return summary;
 }

@@ -116,6 +116,10 @@ bool is_supported_output(const std::string& path) {
   return ext == ".exr" || ext == ".png";
 }
 
+bool writes_colour_only(const std::string& path) {
+  return lower_extension(path) == ".png";
+}
+
 void write_image(const Image& image, const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".exr" && ext != ".png") {

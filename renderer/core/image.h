@@ -77,5 +77,7 @@ Image read_linear_rgb(const std::string& path);
 
 // True when the extension is one write_image understands.
 bool is_supported_output(const std::string& path);
+// True when write_image keeps the colour alone (a .png): a render for it needs no other channel.
+bool writes_colour_only(const std::string& path);
 
 }  // namespace mapray

@@ -26,6 +26,7 @@ namespace {
     for (int p = 0; p < n; ++p)
       rgbc[k * kStride + p] = static_cast<float>(radiance[k * kStride + p] / spp_d);
   for (int p = 0; p < n; ++p) rgbc[3 * kStride + p] = static_cast<float>(shaded[p]) * inv_spp;
+  if (channels <= kDepth) return;  // a colour-only film
 
   const auto sums = [&](int c) { return channel_sums + (c - kDepth) * kStride; };
   float* depth = sums(kDepth);
@@ -75,7 +76,7 @@ void BlockFilm::start(int pixels, int channels) {
   pixels_ = pixels;
   channels_ = channels;
   std::fill(radiance_.begin(), radiance_.end(), 0.0);
-  channels_sums_.assign(static_cast<size_t>(channels - kDepth) * kMaxPixels, 0.0f);
+  channels_sums_.assign(static_cast<size_t>(std::max(channels - kDepth, 0)) * kMaxPixels, 0.0f);
   std::fill(tallies_.begin(), tallies_.end(), 0);
 }
 
@@ -111,7 +112,7 @@ void BlockFilm::finish(const PixelFinish& finish, float* const* outs) {
                finished_.data());
   for (int p = 0; p < pixels_; ++p) {
     float* out = outs[p];
-    for (int c = 0; c < kDepth; ++c) out[c] = finished_[c * kMaxPixels + p];
+    for (int c = 0; c < std::min(channels_, int(kDepth)); ++c) out[c] = finished_[c * kMaxPixels + p];
     for (int c = kDepth; c < channels_; ++c) out[c] = channel(c)[p];
   }
 }

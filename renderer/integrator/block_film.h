@@ -23,7 +23,8 @@ class BlockFilm {
  public:
   static constexpr int kMaxPixels = 256;
 
-  // Zero sums for `pixels` pixels (at most kMaxPixels) of a film of `channels` channels.
+  // Zero sums for `pixels` pixels (at most kMaxPixels) of a film of `channels` channels: the
+  // film's own layout, or kColourChannels (R, G, B only; channel() is then not to be called).
   void start(int pixels, int channels);
   int pixels() const { return pixels_; }
   int channels() const { return channels_; }

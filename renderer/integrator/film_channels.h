@@ -14,6 +14,9 @@ namespace mapray {
 // mirror_in_mirror, the fraction of the pixel's samples whose camera ray met a mirror whose
 // traced reflection met a mirror again (itself or another: what a map of the surroundings
 // cannot show), 0 where mirrors look their reflections up.
+// A colour-only film's channels: R, G, B.
+inline constexpr int kColourChannels = 3;
+
 enum FilmChannel : int {
   kR,
   kG,

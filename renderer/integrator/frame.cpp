@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/core/errors.h"
 #include "renderer/core/progress.h"
 #include "renderer/core/warnings.h"
 #include "renderer/integrator/pixel_sums.h"
@@ -29,10 +30,12 @@ int resolve_threads(int requested) {
 FrameOutput render_frame(const BuiltScene& scene, const RenderOptions& options, RayLog* log) {
   // An arena, not a global limit: a reference and an approximation may render side by side.
   tbb::task_arena arena(resolve_threads(options.threads));
-  Integrator integrator(scene, options.time_stages);
+  Integrator integrator(scene, options.time_stages, options.colour_only);
   const int width = scene.render.width, height = scene.render.height;
   const RenderUnit& unit = options.unit;
   check_render_unit(unit, height, scene.render.spp);
+  if (options.colour_only && !unit.whole())
+    throw RuntimeFailure("a part of the frame holds every channel, not colour alone");
   FrameOutput output;
   output.rows = band_rows(unit.tile, unit.tiles, height);
   const int y0 = output.rows.y0;

@@ -9,11 +9,12 @@
 
 namespace mapray {
 
-Integrator::Integrator(const BuiltScene& scene, bool time_stages)
+Integrator::Integrator(const BuiltScene& scene, bool time_stages, bool colour_only)
     : scene_(scene),
       rng_seed_(scene.render.seed),
       strata_(strata_grid(scene.render.spp)),
-      time_stages_(time_stages) {
+      time_stages_(time_stages),
+      colour_only_(colour_only) {
   for (const auto& material : scene.materials) {
     if (material->uses_footprint()) needs_footprint_ = true;
     hit_fields_.push_back(material->hit_fields());
@@ -44,6 +45,7 @@ bool Integrator::nearest_emission(const Ray& ray, float tmax, glm::vec3& radianc
 }
 
 std::vector<std::string> Integrator::channel_names() const {
+  if (colour_only_) return {"R", "G", "B"};
   std::vector<std::string> names = {"R", "G", "B", "coverage", "depth", "N.x", "N.y", "N.z", "lod"};
   for (const auto& light : scene_.lights) names.push_back("vis." + light->name());
   for (const auto& light : scene_.lights) names.push_back("reach." + light->name());

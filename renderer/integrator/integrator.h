@@ -75,12 +75,14 @@ class BlockFilm;
 
 class Integrator {
  public:
-  // time_stages: each wave's stages are timed into the counts (stage_cycles.h).
-  explicit Integrator(const BuiltScene& scene, bool time_stages = false);
+  // time_stages: each wave's stages are timed into the counts (stage_cycles.h). colour_only:
+  // the film holds R, G and B, and nothing else is summed.
+  explicit Integrator(const BuiltScene& scene, bool time_stages = false, bool colour_only = false);
 
   std::vector<std::string> channel_names() const;
   int channel_count() const {
-    return film_channel_count(scene_.lights.size(), scene_.mirror_channel);
+    return colour_only_ ? kColourChannels
+                        : film_channel_count(scene_.lights.size(), scene_.mirror_channel);
   }
 
   // Renders every sample of every pixel in rect; pixel(x, y) is where (x, y)'s channels go.
@@ -204,6 +206,7 @@ class Integrator {
   // them, so a scene without any (or a reference, whose lookups are point samples) skips them.
   bool needs_footprint_ = false;
   bool time_stages_ = false;
+  bool colour_only_ = false;
   std::vector<const Light*> visible_lights_;  // lights camera and mirror rays can see
   std::vector<HitFields> hit_fields_;         // by material: what its shading reads from a hit
 };

@@ -187,7 +187,7 @@ void Integrator::light_batch(PathWave& wave, size_t l, std::span<const uint32_t>
       }
       wave.direct[j] += brdf * wave.answers[q].weight * (cosine * v);
     }
-    if (depth == 0) {
+    if (depth == 0 && !colour_only_) {
       float* sums = wave.light_sums.data() + wave.lit[j] * 2 * lights;
       sums[l] = visible;
       sums[lights + l] = static_cast<float>(reachable);

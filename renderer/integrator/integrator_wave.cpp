@@ -322,7 +322,7 @@ void Integrator::shade_hits(PathWave& wave, int depth) const {
         std::fill(wave.shading.begin() + first, wave.shading.begin() + end, Shading{});
         scene_.materials[m]->shade({wave.hits.data() + first, n}, queries, depth == 0,
                                    {wave.shading.data() + first, n});
-        if (depth > 0) return;
+        if (depth > 0 || colour_only_) return;
         for (size_t i = first; i < end; ++i) {
           PathWave::Primary& primary = wave.primary[i];
           const Shading& shading = wave.shading[i];
@@ -381,12 +381,14 @@ void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin, Block
   int* const hits = film.primary_hits();
   int* const shaded = film.shaded();
   int* const textured = film.textured();
-  float* const depth = film.channel(kDepth);
-  float* const nx = film.channel(kNormalX);
-  float* const ny = film.channel(kNormalY);
-  float* const nz = film.channel(kNormalZ);
-  float* const lod = film.channel(kLod);
-  float* const mirror = scene_.mirror_channel ? film.channel(channel_count() - 1) : nullptr;
+  // A colour-only film sums no other channel.
+  const auto sums = [&](int c) { return colour_only_ ? nullptr : film.channel(c); };
+  float* const depth = sums(kDepth);
+  float* const nx = sums(kNormalX);
+  float* const ny = sums(kNormalY);
+  float* const nz = sums(kNormalZ);
+  float* const lod = sums(kLod);
+  float* const mirror = scene_.mirror_channel ? sums(channel_count() - 1) : nullptr;
   // Sample-major, a sample's paths in pixel order: every pixel receives its samples in order.
   for (size_t first = 0; first < wave.paths.size(); first += pixels) {
     const int sample = wave.paths[first].sample;
@@ -407,6 +409,7 @@ void Integrator::add_wave_to_pixels(const PathWave& wave, int range_begin, Block
         green[p] += static_cast<double>(radiance.y);
         blue[p] += static_cast<double>(radiance.z);
       }
+      if (colour_only_) continue;
       const PathWave::Primary& primary = wave.primary[i];
       if (!primary.hit) continue;
       if (mirror) mirror[p] += path.mirror_in_mirror ? 1.0f : 0.0f;

@@ -27,6 +27,9 @@ struct RenderOptions {
   RenderUnit unit;
   // Time each stage of the integrator's waves into the frame's counts (stage_cycles.h).
   bool time_stages = false;
+  // A film of R, G and B only (what a PNG holds): the other channels are not computed. Not
+  // with a part of the frame, whose sums hold every channel.
+  bool colour_only = false;
 };
 
 // Per built structure (BVH, textures, meshes, shadow techniques), keyed by a readable name

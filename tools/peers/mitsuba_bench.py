@@ -7,7 +7,9 @@ albedos; meshes built here with numpy, as mapray tessellates them) and rendered 
 `independent` sampler: one camera ray and one shadow ray per pixel, as mapray's bench traces.
 Variants `scalar_rgb` and `llvm_ad_rgb`; a warm-up render first (JIT compilation, caches), then
 the median of --repeats timed renders, the image materialised inside the timing. mapray's time
-is `time_s.render` of `mapray bench` (its median of --repeats).
+is `time_s.render_colour` of `mapray bench` (its median of --repeats): a film of R, G and B, as
+Mitsuba's RGB film and as `mapray render -o x.png` computes; `render_full_s` beside it is the
+film with every AOV (`time_s.render`).
 
 Runs with the virtual environment of tools/peers/setup-mitsuba.sh:
     out/peers-venv/bin/python tools/peers/mitsuba_bench.py --threads 2
@@ -265,7 +267,8 @@ def run_mapray(binary, scene, out_dir, repeats, threads):
            "--threads", str(threads), "--quiet"]
     subprocess.run(cmd, check=True, cwd=ROOT)
     bench = json.loads((out_dir / "bench.json").read_text())
-    return {"render_s": bench["time_s"]["render"], "build_s": bench["time_s"].get("build"),
+    return {"render_s": bench["time_s"]["render_colour"],
+            "render_full_s": bench["time_s"]["render"], "build_s": bench["time_s"].get("build"),
             "rays": bench.get("rays")}
 
 

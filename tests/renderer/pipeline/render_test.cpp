@@ -167,6 +167,30 @@ TEST(RenderStages, TimingChangesNoPixelAndStagesSumWithinTheTotal) {
   EXPECT_LE(staged, stages.total);
 }
 
+// A colour-only film (what a PNG render asks for) holds R, G and B, the full film's bits: the
+// channels it does not compute change nothing of the colour. The showcase has mirrors, textures,
+// a rect light and an environment map.
+TEST(RenderColourOnly, HoldsTheFullFilmsColourBitForBit) {
+  SceneDesc desc = load_scene((test::source_dir() / "scenes" / "showcase.toml").string(),
+                              {{"render.resolution", "[48, 32]"}, {"render.spp", "3"}});
+  const auto scene = build_scene(desc, 2);
+  const FrameOutput full = render_frame(*scene, test::quiet(2));
+  RenderOptions colour_options = test::quiet(2);
+  colour_options.colour_only = true;
+  const FrameOutput colour = render_frame(*scene, colour_options);
+  ASSERT_EQ(colour.film.channel_names(), (std::vector<std::string>{"R", "G", "B"}));
+  ASSERT_GT(full.film.channels(), 3);
+  for (int y = 0; y < full.film.height(); ++y) {
+    for (int x = 0; x < full.film.width(); ++x) {
+      ASSERT_EQ(0, std::memcmp(full.film.pixel(x, y), colour.film.pixel(x, y), 3 * sizeof(float)))
+          << x << ", " << y;
+    }
+  }
+  RenderOptions part = colour_options;
+  part.unit.tiles = 2;
+  EXPECT_THROW(render_frame(*scene, part), RuntimeFailure);
+}
+
 // The ray log holds every ray the frame traced, each in the batch it was traced in: camera and
 // mirror rays as intersect batches (at most a wave's 256), shadow rays as occlusion batches,
 // their counts the frame's own; replayed through Embree the intersect batches hit what the
