@@ -1,6 +1,7 @@
 #include "shadows/hybrid_shadow.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace mapray {
 
@@ -14,6 +15,32 @@ HybridShadow::HybridShadow(const ShadowSettings& settings)
 void HybridShadow::build(const ShadowBuildContext& context) {
   map_.build(context);
   rays_.build(context);
+}
+
+void HybridShadow::visibility(std::span<const ShadingPoint> points,
+                              std::span<const LightSample> samples, std::span<float> visible,
+                              ShadowQueryStats& stats) const {
+  // Per thread, so that a batch costs no allocation once warm.
+  thread_local std::vector<uint32_t> unsure;
+  thread_local std::vector<ShadingPoint> unsure_points;
+  thread_local std::vector<LightSample> unsure_samples;
+  thread_local std::vector<float> traced;
+  unsure.clear();
+  for (size_t i = 0; i < points.size(); ++i) {
+    const ShadowMap::Lookup lookup = map_.lookup(points[i], band_);
+    visible[i] = lookup.visibility;
+    if (lookup.unsure) unsure.push_back(static_cast<uint32_t>(i));
+  }
+  if (unsure.empty()) return;
+  unsure_points.resize(unsure.size());
+  unsure_samples.resize(unsure.size());
+  traced.resize(unsure.size());
+  for (size_t k = 0; k < unsure.size(); ++k) {
+    unsure_points[k] = points[unsure[k]];
+    unsure_samples[k] = samples[unsure[k]];
+  }
+  rays_.visibility(unsure_points, unsure_samples, traced, stats);
+  for (size_t k = 0; k < unsure.size(); ++k) visible[unsure[k]] = traced[k];
 }
 
 float HybridShadow::visibility_at(const ShadingPoint& point, const LightSample& sample,

@@ -77,5 +77,26 @@ TEST(HybridShadow, PeterPanningGapIsTraced) {
   EXPECT_LE(h.false_lit, m.false_lit / 20);
 }
 
+// A span is answered as the points are one by one: the map's sure answers, and exact rays
+// (traced as packets) for the unsure ones, each counted.
+TEST(HybridShadow, ASpanAnswersAsThePointsOneByOne) {
+  HybridScene scene;
+  HybridShadow hybrid(settings("hybrid"));
+  hybrid.build(scene.s.context(scene.light));
+  const std::vector<ShadingPoint> points = test::floor_points(3.0f, 5000, 12);
+  std::vector<LightSample> samples;
+  for (const ShadingPoint& p : points) samples.push_back(test::light_sample(scene.light, p.position));
+  ShadowQueryStats one_stats, span_stats;
+  std::vector<float> one, span(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    one.push_back(hybrid.visibility(points[i], samples[i], one_stats));
+  hybrid.visibility(points, samples, span, span_stats);
+  EXPECT_GT(one_stats.rays, 0u);
+  EXPECT_EQ(span_stats.rays, one_stats.rays);
+  int different = 0;
+  for (size_t i = 0; i < points.size(); ++i) different += one[i] != span[i];
+  EXPECT_EQ(different, 0);
+}
+
 }  // namespace
 }  // namespace mapray

@@ -267,9 +267,12 @@ def run_mapray(binary, scene, out_dir, repeats, threads):
            "--threads", str(threads), "--quiet"]
     subprocess.run(cmd, check=True, cwd=ROOT)
     bench = json.loads((out_dir / "bench.json").read_text())
-    return {"render_s": bench["time_s"]["render_colour"],
-            "render_full_s": bench["time_s"]["render"], "build_s": bench["time_s"].get("build"),
-            "rays": bench.get("rays")}
+    times = bench["time_s"]
+    # A mapray from before the colour-only film times the full one alone: said in "film".
+    colour = "render_colour" in times
+    return {"render_s": times["render_colour" if colour else "render"],
+            "film": "colour" if colour else "full", "render_full_s": times["render"],
+            "build_s": times.get("build"), "rays": bench.get("rays")}
 
 
 def mapray_image(binary, scene, path, threads):
@@ -344,7 +347,9 @@ def main():
         row["mapray"] = run_mapray(binary, scene_path, out_dir / "mapray" / stem, args.repeats,
                                    threads)
         print(f"   mapray               build {row['mapray']['build_s']:.3f} s  "
-              f"render median {row['mapray']['render_s']:.3f} s", flush=True)
+              f"render median {row['mapray']['render_s']:.3f} s "
+              f"({row['mapray']['film']} film; full {row['mapray']['render_full_s']:.3f} s)",
+              flush=True)
         row["ratio"] = {v: row["mitsuba"][v]["render_s"] / row["mapray"]["render_s"]
                         for v in VARIANTS}
         if args.validate:
