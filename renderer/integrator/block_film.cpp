@@ -110,9 +110,10 @@ void BlockFilm::finish(const PixelFinish& finish, float* const* outs) {
                channels_, finish.light_samples.data(),
                static_cast<int>(finish.light_samples.size()), finish.mirror_channel,
                finished_.data());
+  const int finished = std::min(channels_, int(kDepth));  // R, G, B (and coverage)
   for (int p = 0; p < pixels_; ++p) {
     float* out = outs[p];
-    for (int c = 0; c < std::min(channels_, int(kDepth)); ++c) out[c] = finished_[c * kMaxPixels + p];
+    for (int c = 0; c < finished; ++c) out[c] = finished_[c * kMaxPixels + p];
     for (int c = kDepth; c < channels_; ++c) out[c] = channel(c)[p];
   }
 }

@@ -19,7 +19,9 @@ template <int W>
   using I = typename Lanes<W>::I;
   constexpr float kMax = std::numeric_limits<float>::max();
   F px, py, pz;
-  for (int l = 0; l < W; ++l) px[l] = queries[l].p.x, py[l] = queries[l].p.y, pz[l] = queries[l].p.z;
+  for (int l = 0; l < W; ++l) {
+    px[l] = queries[l].p.x, py[l] = queries[l].p.y, pz[l] = queries[l].p.z;
+  }
   // sample_towards(): the way to the light, its length.
   const F tx = position_.x - px, ty = position_.y - py, tz = position_.z - pz;
   const F dist2 = (tx * tx + ty * ty) + tz * tz;

@@ -85,7 +85,8 @@ TEST(HybridShadow, ASpanAnswersAsThePointsOneByOne) {
   hybrid.build(scene.s.context(scene.light));
   const std::vector<ShadingPoint> points = test::floor_points(3.0f, 5000, 12);
   std::vector<LightSample> samples;
-  for (const ShadingPoint& p : points) samples.push_back(test::light_sample(scene.light, p.position));
+  for (const ShadingPoint& p : points)
+    samples.push_back(test::light_sample(scene.light, p.position));
   ShadowQueryStats one_stats, span_stats;
   std::vector<float> one, span(points.size());
   for (size_t i = 0; i < points.size(); ++i)
