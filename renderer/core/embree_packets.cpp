@@ -46,22 +46,26 @@ void load_unused_lane(Packet& packet, int i) {
 
 }  // namespace
 
-void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const {
-  if (rays.size() == 1) {
-    hits[0] = HitRecord{};
-    intersect(rays[0], hits[0]);
+// The packets of n rays, ray(i) the i-th, hit(i) where its hit goes: rtcIntersect16 over
+// coherent packets of kLanes, or one rtcIntersect1 for a batch of one.
+template <typename RayAt, typename HitAt>
+void EmbreeScene::intersect_packets(size_t n, RayAt&& ray_at, HitAt&& hit_at) const {
+  if (n == 1) {
+    HitRecord& hit = hit_at(0);
+    hit = HitRecord{};
+    intersect(ray_at(0), hit);
     return;
   }
-  for (size_t first = 0; first < rays.size(); first += kLanes) {
-    const int n = static_cast<int>(std::min<size_t>(kLanes, rays.size() - first));
+  for (size_t first = 0; first < n; first += kLanes) {
+    const int lanes = static_cast<int>(std::min<size_t>(kLanes, n - first));
     alignas(64) int valid[kLanes];
     alignas(64) RTCRayHit16 packet;
     for (int i = 0; i < kLanes; ++i) {
-      valid[i] = i < n ? -1 : 0;
+      valid[i] = i < lanes ? -1 : 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-      if (i < n) {
-        load_lane(packet.ray, i, rays[first + i], camera_ray_mask_);
+      if (i < lanes) {
+        load_lane(packet.ray, i, ray_at(first + i), camera_ray_mask_);
       } else {
         load_unused_lane(packet.ray, i);
       }
@@ -69,8 +73,8 @@ void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord
     RTCIntersectContext context;
     init_coherent(context);
     rtcIntersect16(valid, scene_, &context, &packet);
-    for (int i = 0; i < n; ++i) {
-      HitRecord& hit = hits[first + i];
+    for (int i = 0; i < lanes; ++i) {
+      HitRecord& hit = hit_at(first + i);
       hit.geom_id = packet.hit.geomID[i];
       if (hit.geom_id == RTC_INVALID_GEOMETRY_ID) {
         hit = HitRecord{};
@@ -83,6 +87,19 @@ void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord
       hit.geometric_normal = {packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]};
     }
   }
+}
+
+void EmbreeScene::intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const {
+  intersect_packets(
+      rays.size(), [&](size_t i) -> const Ray& { return rays[i]; },
+      [&](size_t i) -> HitRecord& { return hits[i]; });
+}
+
+void EmbreeScene::intersect_traced(std::span<TracedRay> traced,
+                                   std::span<const uint32_t> which) const {
+  intersect_packets(
+      which.size(), [&](size_t k) -> const Ray& { return traced[which[k]].ray; },
+      [&](size_t k) -> HitRecord& { return traced[which[k]].record; });
 }
 
 void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> occluded) const {

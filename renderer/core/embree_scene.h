@@ -52,6 +52,14 @@ struct HitRecord {
   float u = 0.0f, v = 0.0f;          // barycentrics of vertices 1 and 2 (triangles)
   glm::vec3 geometric_normal{0.0f};  // unnormalised, as Embree reports it
 };
+// A ray, its footprint, and the closest hit Embree reported along it.
+struct TracedRay {
+  Ray ray;
+  RayDifferential diff;
+  RayCone cone;
+  HitRecord record;
+};
+
 
 // A surface Embree cannot intersect by itself (its user geometry): it reports where the line of
 // a ray crosses it, nearest first, and Embree keeps the first one inside the ray's interval that
@@ -113,6 +121,9 @@ class EmbreeScene {
   // batch of one is a single-ray query.
   static constexpr int kPacketSize = 16;
   void intersect_batch(std::span<const Ray> rays, std::span<HitRecord> hits) const;
+  // The batch of traced[which[k]], k = 0, 1, ...: the same packets as intersect_batch of their
+  // rays in that order, each hit written into its record (no copy of the rays or hits between).
+  void intersect_traced(std::span<TracedRay> traced, std::span<const uint32_t> which) const;
   void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> occluded) const;
 
   // Which rays see a geometry: all (the default), only camera and mirror rays (intersect),
@@ -135,6 +146,9 @@ class EmbreeScene {
   uint64_t primitive_count() const { return primitive_count_; }
 
  private:
+  // intersect_batch and intersect_traced: ray_at(i) and hit_at(i) name the i-th ray and its hit.
+  template <typename RayAt, typename HitAt>
+  void intersect_packets(size_t n, RayAt&& ray_at, HitAt&& hit_at) const;
   unsigned attach(RTCGeometry geometry, uint64_t primitives);
 
   EmbreeDevice& device_;

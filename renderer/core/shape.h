@@ -21,14 +21,6 @@ namespace mapray {
 
 class ClosestSurface;  // closest_point.h
 
-// A ray, its footprint, and the closest hit Embree reported along it.
-struct TracedRay {
-  Ray ray;
-  RayDifferential diff;
-  RayCone cone;
-  HitRecord record;
-};
-
 class Shape {
  public:
   Shape(std::string object, const glm::mat4& world_from_object);

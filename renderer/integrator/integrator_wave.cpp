@@ -208,18 +208,17 @@ void Integrator::start_paths(PathWave& wave, int s0, int s1) const {
 }
 
 void Integrator::trace_active(PathWave& wave, RayLog* log) const {
-  const size_t n = wave.active.size();
-  wave.batch_rays.resize(n);
-  wave.batch_hits.resize(n);
-  for (size_t k = 0; k < n; ++k) wave.batch_rays[k] = wave.traced[wave.active[k]].ray;
-  scene_.scene->intersect_batch(wave.batch_rays, wave.batch_hits);
-  if (log) log->add(wave.batch_rays, false);
-  std::fill(wave.found.begin(), wave.found.end(), 0);
-  for (size_t k = 0; k < n; ++k) {
-    const uint32_t i = wave.active[k];
-    wave.traced[i].record = wave.batch_hits[k];
-    wave.found[i] = wave.batch_hits[k].geom_id != RTC_INVALID_GEOMETRY_ID;
+  // Loaded into packets from the paths' own records and their hits written back in place.
+  scene_.scene->intersect_traced(wave.traced, wave.active);
+  if (log) {
+    wave.batch_rays.resize(wave.active.size());
+    for (size_t k = 0; k < wave.active.size(); ++k)
+      wave.batch_rays[k] = wave.traced[wave.active[k]].ray;
+    log->add(wave.batch_rays, false);
   }
+  std::fill(wave.found.begin(), wave.found.end(), 0);
+  for (const uint32_t i : wave.active)
+    wave.found[i] = wave.traced[i].record.geom_id != RTC_INVALID_GEOMETRY_ID;
 }
 
 namespace {

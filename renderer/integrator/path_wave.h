@@ -49,10 +49,9 @@ struct PathWave {
   std::vector<Primary> primary;
   std::vector<float> light_sums;  // per path: visibility sums, then reaching counts, per light
 
-  // Tracing: the paths with a ray at this depth, gathered into one contiguous batch.
+  // Tracing: the paths with a ray at this depth, traced as one batch.
   std::vector<uint32_t> active;
-  std::vector<Ray> batch_rays;
-  std::vector<HitRecord> batch_hits;
+  std::vector<Ray> batch_rays;  // only for a ray log: the batch's rays in order
   std::vector<uint8_t> found;  // per path, at this depth
   std::vector<uint32_t> turning;  // the paths whose mirrors turn their rays at this depth
 
