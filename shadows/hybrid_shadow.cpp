@@ -21,16 +21,16 @@ void HybridShadow::visibility(std::span<const ShadingPoint> points,
                               std::span<const LightSample> samples, std::span<float> visible,
                               ShadowQueryStats& stats) const {
   // Per thread, so that a batch costs no allocation once warm.
+  thread_local std::vector<uint8_t> flags;
   thread_local std::vector<uint32_t> unsure;
   thread_local std::vector<ShadingPoint> unsure_points;
   thread_local std::vector<LightSample> unsure_samples;
   thread_local std::vector<float> traced;
+  flags.resize(points.size());
+  map_.lookups(points, band_, visible, flags);
   unsure.clear();
-  for (size_t i = 0; i < points.size(); ++i) {
-    const ShadowMap::Lookup lookup = map_.lookup(points[i], band_);
-    visible[i] = lookup.visibility;
-    if (lookup.unsure) unsure.push_back(static_cast<uint32_t>(i));
-  }
+  for (size_t i = 0; i < points.size(); ++i)
+    if (flags[i]) unsure.push_back(static_cast<uint32_t>(i));
   if (unsure.empty()) return;
   unsure_points.resize(unsure.size());
   unsure_samples.resize(unsure.size());

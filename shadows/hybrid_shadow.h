@@ -25,7 +25,8 @@ class HybridShadow final : public ShadowTechnique {
   static uint64_t estimated_bytes(const ShadowSettings& settings, bool omnidirectional);
 
   void build(const ShadowBuildContext& context) override;
-  // The map's lookups one by one, then the unsure points' exact rays as one span (packets).
+  // The map's lookups as a span (8 or 16 at a time where it can), then the unsure points'
+  // exact rays as one span (packets).
   void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
                   std::span<float> visible, ShadowQueryStats& stats) const override;
   using ShadowTechnique::visibility;

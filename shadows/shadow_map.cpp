@@ -205,6 +205,12 @@ float ShadowMap::visibility_at(const ShadingPoint& point, const LightSample& /*s
 void ShadowMap::visibility(std::span<const ShadingPoint> points,
                            std::span<const LightSample> /*samples*/, std::span<float> visible,
                            ShadowQueryStats& /*stats*/) const {
+  lookups(points, -1.0f, visible, {});
+}
+
+void ShadowMap::lookups(std::span<const ShadingPoint> points, float unsure_band,
+                        std::span<float> visible, std::span<uint8_t> unsure) const {
+  const bool asks_unsure = !unsure.empty();
   // The wide path covers one perspective map filtered by "none" or "pcf"; PCSS, cube and
   // orthographic maps look up point by point.
   // (The wide kernel reads a lane off the common case at the map's corner, so the kernel must
@@ -213,16 +219,23 @@ void ShadowMap::visibility(std::span<const ShadingPoint> points,
                     2 * pcf_radius_ + 1 <= resolution_;
   const SimdLanes lanes = wide ? simd_lanes_ : SimdLanes::kScalar;
   if (lanes == SimdLanes::kScalar) {
-    for (size_t i = 0; i < points.size(); ++i) visible[i] = lookup(points[i], -1.0f).visibility;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Lookup answer = lookup(points[i], asks_unsure ? unsure_band : -1.0f);
+      visible[i] = answer.visibility;
+      if (asks_unsure) unsure[i] = answer.unsure;
+    }
     return;
   }
   const size_t width = lanes == SimdLanes::k16 ? 16 : 8;
   for (size_t first = 0; first < points.size(); first += width) {
     const int count = static_cast<int>(std::min(width, points.size() - first));
+    uint8_t* unsure_out = asks_unsure ? unsure.data() + first : nullptr;
     if (lanes == SimdLanes::k16) {
-      wide_lookups_16(points.data() + first, count, visible.data() + first);
+      wide_lookups_16(points.data() + first, count, unsure_band, visible.data() + first,
+                      unsure_out);
     } else {
-      wide_lookups_8(points.data() + first, count, visible.data() + first);
+      wide_lookups_8(points.data() + first, count, unsure_band, visible.data() + first,
+                     unsure_out);
     }
   }
 }

@@ -109,6 +109,10 @@ class ShadowMap final : public ShadowTechnique {
     bool unsure = false;
   };
   Lookup lookup(const ShadingPoint& point, float unsure_band) const;
+  // lookup() of every point: visible[i], and unsure[i] when unsure is not empty (then with
+  // unsure_band >= 0), 8 or 16 points at a time where the map allows (shadow_map_wide.cpp).
+  void lookups(std::span<const ShadingPoint> points, float unsure_band, std::span<float> visible,
+               std::span<uint8_t> unsure) const;
 
   int face_count() const { return face_count_; }
   int resolution() const { return resolution_; }
@@ -187,11 +191,14 @@ class ShadowMap final : public ShadowTechnique {
   // The face a world point falls in (cube maps: the major axis of the direction from the light).
   int face_of(const glm::vec3& p) const;
   int face_of_direction(const glm::vec3& direction_from_light) const;
-  // visibility() on up to W points (W lanes; shadow_map_wide.cpp).
+  // lookups() on up to W points (W lanes; shadow_map_wide.cpp); unsure null when not asked.
   template <int W>
-  void wide_lookups(const ShadingPoint* points, int count, float* visible) const;
-  void wide_lookups_16(const ShadingPoint* points, int count, float* visible) const;
-  void wide_lookups_8(const ShadingPoint* points, int count, float* visible) const;
+  void wide_lookups(const ShadingPoint* points, int count, float unsure_band, float* visible,
+                    uint8_t* unsure) const;
+  void wide_lookups_16(const ShadingPoint* points, int count, float unsure_band, float* visible,
+                       uint8_t* unsure) const;
+  void wide_lookups_8(const ShadingPoint* points, int count, float unsure_band, float* visible,
+                      uint8_t* unsure) const;
 
   SimdLanes simd_lanes_ = best_simd_lanes();
   int resolution_;

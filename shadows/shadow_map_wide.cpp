@@ -22,7 +22,8 @@ namespace mapray {
 
 template <int W>
 [[gnu::always_inline]] inline void ShadowMap::wide_lookups(const ShadingPoint* points, int count,
-                                                           float* visible) const {
+                                                           float unsure_band, float* visible,
+                                                           uint8_t* unsure) const {
   using F = typename Lanes<W>::F;
   using I = typename Lanes<W>::I;
   const Face& face = faces_[0];
@@ -76,6 +77,8 @@ template <int W>
   const I projected = live & finite & (length2 > 0.0f) & (cw > 0.0f) &
                       (abs_of<F, I>(ndc_x) <= 1.0f) & (abs_of<F, I>(ndc_y) <= 1.0f);
   const F bias = constant_bias_ + slope_bias_ * texel * tan_theta;
+  // lookup()'s band: unsure_band * max(total bias, texel), when the hybrid asks.
+  const F band = unsure ? unsure_band * max_of(bias, texel) : F{} + 0.0f;
 
   // The centre texel.
   const F fi_raw = (ndc_x + 1.0f) * 0.5f * static_cast<float>(n);
@@ -93,8 +96,13 @@ template <int W>
   if (r == 0) {  // one tap
     F stored;
     for (int l = 0; l < W; ++l) stored[l] = map[static_cast<size_t>(cj[l]) * n + ci[l]];
-    const F result = stored >= depth - bias ? F{} + 1.0f : F{} + 0.0f;
+    const F threshold = depth - bias;
+    const F result = stored >= threshold ? F{} + 1.0f : F{} + 0.0f;
+    const I near = abs_of<F, I>(stored - threshold) < band;
     for (int l = 0; l < count; ++l) visible[l] = projected[l] ? result[l] : 1.0f;
+    if (unsure) {
+      for (int l = 0; l < count; ++l) unsure[l] = projected[l] && near[l];
+    }
     return;
   }
 
@@ -119,6 +127,7 @@ template <int W>
   // Lanes off the common case read a harmless corner and are answered by the scalar lookup.
   const I corner = common ? (cj - r) * n + (ci - r) : I{} + 0;
   I lit = I{} + 0;
+  I near = I{} + 0;  // a tap within the band of its threshold (0 or -1)
   for (int j = 0; j <= 2 * r; ++j) {
     const F row_first = first + step_j * static_cast<float>(j);
     for (int t = 0; t <= 2 * r; ++t) {
@@ -126,28 +135,33 @@ template <int W>
       F stored;
       for (int l = 0; l < W; ++l) stored[l] = map[static_cast<size_t>(corner[l]) + j * n + t];
       lit -= stored >= threshold;  // a passing lane is -1
+      if (unsure) near |= abs_of<F, I>(stored - threshold) < band;
     }
   }
-  const float taps = static_cast<float>((2 * r + 1) * (2 * r + 1));
+  const int taps = (2 * r + 1) * (2 * r + 1);
   for (int l = 0; l < count; ++l) {
-    if (!projected[l]) {
-      visible[l] = 1.0f;
-    } else if (common[l]) {
-      visible[l] = static_cast<float>(lit[l]) / taps;
-    } else {
-      visible[l] = lookup(points[l], -1.0f).visibility;
+    Lookup answer{1.0f, false};
+    if (common[l]) {
+      answer.visibility = static_cast<float>(lit[l]) / static_cast<float>(taps);
+      answer.unsure = unsure && (near[l] != 0 || (lit[l] != 0 && lit[l] != taps));
+    } else if (projected[l]) {
+      answer = lookup(points[l], unsure ? unsure_band : -1.0f);
     }
+    visible[l] = answer.visibility;
+    if (unsure) unsure[l] = answer.unsure;
   }
 }
 
 [[gnu::target("avx512f")]] void ShadowMap::wide_lookups_16(const ShadingPoint* points, int count,
-                                                           float* visible) const {
-  wide_lookups<16>(points, count, visible);
+                                                           float unsure_band, float* visible,
+                                                           uint8_t* unsure) const {
+  wide_lookups<16>(points, count, unsure_band, visible, unsure);
 }
 
 [[gnu::target("avx2")]] void ShadowMap::wide_lookups_8(const ShadingPoint* points, int count,
-                                                       float* visible) const {
-  wide_lookups<8>(points, count, visible);
+                                                       float unsure_band, float* visible,
+                                                       uint8_t* unsure) const {
+  wide_lookups<8>(points, count, unsure_band, visible, unsure);
 }
 
 }  // namespace mapray

@@ -63,5 +63,49 @@ TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
   }
 }
 
+// With the hybrid's band the wide lookups also say which points they are unsure of, as the
+// scalar lookup does: the band around every tap's threshold, and fractional kernels.
+TEST(ShadowMapWide, TheUnsureBandIsTheScalarLookupsForEveryLaneCount) {
+  const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
+  for (const char* filter : {"resolution = 512, filter = \"none\" }",
+                             "resolution = 512, filter = \"pcf\", pcf_size = 5 }"}) {
+    const std::vector<Override> overrides = {
+        {"render.resolution", "[160, 120]"},
+        {"lights.spot.shadow", std::string("{ method = \"map\", ") + filter}};
+    const SceneDesc desc = load_scene(path, overrides);
+    const auto scene = build_scene(desc, 2);
+    auto* map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
+    ASSERT_NE(map, nullptr);
+    const std::vector<VisibilityQuery> queries = primary_hit_queries(*scene)[0];
+    std::vector<ShadingPoint> points;
+    for (const VisibilityQuery& q : queries) points.push_back(q.point);
+    const float band = 2.0f;  // the hybrid's default
+    std::vector<ShadowMap::Lookup> scalar;
+    int unsure = 0;
+    for (const ShadingPoint& p : points) {
+      scalar.push_back(map->lookup(p, band));
+      unsure += scalar.back().unsure;
+    }
+    EXPECT_GT(unsure, 10) << filter;
+    EXPECT_LT(unsure, int(points.size())) << filter;
+    std::vector<SimdLanes> lanes = {SimdLanes::kScalar};
+    if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
+    if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
+    for (SimdLanes l : lanes) {
+      map->set_simd_lanes(l);
+      const size_t n = points.size() - points.size() % 16 - 5;
+      std::vector<float> visible(n, -1.0f);
+      std::vector<uint8_t> flags(n, 7);
+      map->lookups({points.data(), n}, band, visible, flags);
+      int differ = 0;
+      for (size_t i = 0; i < n; ++i) {
+        differ += std::memcmp(&visible[i], &scalar[i].visibility, sizeof(float)) != 0 ||
+                  flags[i] != uint8_t(scalar[i].unsure);
+      }
+      EXPECT_EQ(differ, 0) << filter << " lanes " << static_cast<int>(l);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mapray
