@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "renderer/integrator/integrator.h"
+#include "renderer/integrator/film_channels.h"
 
 namespace mapray {
 
