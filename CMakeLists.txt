@@ -143,7 +143,8 @@ mapray_folder_library(mapray_texture_types renderer/textures UNITY USES renderer
 mapray_folder_library(mapray_shapes renderer/shapes UNITY USES renderer/scene)
 target_link_libraries(mapray_shapes PRIVATE TinyGLTF::TinyGLTF)  # gltf_loader.cpp alone
 mapray_folder_library(mapray_lights renderer/lights UNITY USES renderer/scene)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/renderer/lights/point_light_wide.cpp PROPERTIES
+set_source_files_properties(${PROJECT_SOURCE_DIR}/renderer/lights/point_light_wide.cpp
+                            ${PROJECT_SOURCE_DIR}/renderer/lights/rect_light_wide.cpp PROPERTIES
                             COMPILE_OPTIONS -ffp-contract=off SKIP_UNITY_BUILD_INCLUSION ON)
 mapray_folder_library(mapray_materials renderer/materials UNITY USES renderer/textures)
 # A built scene traced into a film; then a scene file loaded, budgeted, built and rendered.

@@ -8,6 +8,7 @@
 // is the scalar answer bit for bit; a test checks every kernel against its scalar path.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace mapray {
@@ -19,6 +20,22 @@ enum class SimdLanes { kScalar, k8, k16 };
 SimdLanes best_simd_lanes();
 // The same, read once per process.
 SimdLanes process_simd_lanes();
+
+// A span of n records in whole groups of the lanes' width, wide16(first) or wide8(first) for
+// each, then scalar(i) for the records left over (all of them with SimdLanes::kScalar).
+template <typename Wide8, typename Wide16, typename Scalar>
+void in_lane_groups(SimdLanes lanes, size_t n, Wide8&& wide8, Wide16&& wide16, Scalar&& scalar) {
+  const size_t width = lanes == SimdLanes::k16 ? 16 : lanes == SimdLanes::k8 ? 8 : 0;
+  size_t i = 0;
+  for (; width > 0 && i + width <= n; i += width) {
+    if (width == 16) {
+      wide16(i);
+    } else {
+      wide8(i);
+    }
+  }
+  for (; i < n; ++i) scalar(i);
+}
 
 template <int W>
 struct Lanes {

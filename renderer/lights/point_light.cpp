@@ -38,21 +38,16 @@ bool sample_towards(const glm::vec3& position, const glm::vec3& p, LightSample& 
 }
 
 void PointLight::sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const {
-  const size_t width = simd_lanes_ == SimdLanes::k16 ? 16 : simd_lanes_ == SimdLanes::k8 ? 8 : 0;
-  size_t i = 0;
-  for (; width > 0 && i + width <= queries.size(); i += width) {
-    if (width == 16) {
-      wide_samples_16(queries.data() + i, answers.data() + i);
-    } else {
-      wide_samples_8(queries.data() + i, answers.data() + i);
-    }
-  }
-  for (; i < queries.size(); ++i) {
-    LightAnswer& a = answers[i];
-    float dist2 = 0.0f;
-    a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);
-    if (a.reached) a.weight = light_weight(intensity_, 1.0f, dist2);
-  }
+  in_lane_groups(
+      simd_lanes_, queries.size(),
+      [&](size_t i) { wide_samples_8(queries.data() + i, answers.data() + i); },
+      [&](size_t i) { wide_samples_16(queries.data() + i, answers.data() + i); },
+      [&](size_t i) {
+        LightAnswer& a = answers[i];
+        float dist2 = 0.0f;
+        a.reached = sample_towards(position_, queries[i].p, a.sample, dist2);
+        if (a.reached) a.weight = light_weight(intensity_, 1.0f, dist2);
+      });
 }
 
 ShadowLight PointLight::shadow_light() const {

@@ -66,7 +66,11 @@ LightAnswer RectLight::sample_one_point(const LightQuery& query) const {
 }
 
 void RectLight::sample(std::span<const LightQuery> queries, std::span<LightAnswer> answers) const {
-  for (size_t i = 0; i < queries.size(); ++i) answers[i] = sample_one_point(queries[i]);
+  in_lane_groups(
+      simd_lanes_, queries.size(),
+      [&](size_t i) { wide_samples_8(queries.data() + i, answers.data() + i); },
+      [&](size_t i) { wide_samples_16(queries.data() + i, answers.data() + i); },
+      [&](size_t i) { answers[i] = sample_one_point(queries[i]); });
 }
 
 ShadowLight RectLight::shadow_light() const {

@@ -5,6 +5,7 @@
 // (emission()); from behind it is invisible, and it never blocks a shadow ray.
 #pragma once
 
+#include "renderer/core/simd_lanes.h"
 #include "renderer/lights/light.h"
 #include "renderer/lights/light_desc.h"
 
@@ -33,14 +34,22 @@ class RectLight final : public Light {
   ShadowLight shadow_light() const override;
   bool emission(const Ray& ray, float tmax, float& t, glm::vec3& radiance) const override;
   bool visible() const override { return true; }
+  // How many queries sample() answers at once (rect_light_wide.cpp); for tests and timings.
+  void set_simd_lanes(SimdLanes lanes) { simd_lanes_ = lanes; }
 
  private:
   LightAnswer sample_one_point(const LightQuery& query) const;
+  // W queries, W answers: sample_one_point's, bit for bit.
+  template <int W>
+  void wide_samples(const LightQuery* queries, LightAnswer* answers) const;
+  void wide_samples_8(const LightQuery* queries, LightAnswer* answers) const;
+  void wide_samples_16(const LightQuery* queries, LightAnswer* answers) const;
 
   glm::vec3 position_, axis_, radiance_;
   glm::vec3 edge_u_, edge_v_;  // full edge vectors
   float area_;
   glm::ivec2 strata_;
+  SimdLanes simd_lanes_ = process_simd_lanes();
 };
 
 }  // namespace mapray
