@@ -23,6 +23,14 @@
 
 namespace mapray::test {
 
+std::vector<SimdLanes> simd_lane_choices(bool scalar) {
+  std::vector<SimdLanes> lanes;
+  if (scalar) lanes.push_back(SimdLanes::kScalar);
+  if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
+  if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
+  return lanes;
+}
+
 RenderOptions quiet(int threads) {
   RenderOptions options;
   options.threads = threads;

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/mesh.h"
+#include "renderer/core/simd_lanes.h"
 #include "renderer/pipeline/render.h"
 #include "renderer/scene/scene_desc.h"
 
@@ -22,6 +24,9 @@ inline const std::string kMaprayExe = MAPRAY_EXE;
 
 // Render options for a test: all cores (or `threads`), no progress line.
 RenderOptions quiet(int threads = 0);
+// The lane counts a wide kernel can run with on this processor: the scalar path first when
+// `scalar`, then 8 (AVX2) and 16 (AVX-512) where supported.
+std::vector<SimdLanes> simd_lane_choices(bool scalar);
 
 // A figure a test measured (a mismatch, a count), kept out of the test's output: it is
 // recorded as a property of the running test, "figure_1", "figure_2", ... in order, which

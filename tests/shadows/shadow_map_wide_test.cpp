@@ -46,10 +46,7 @@ TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
     if (std::strstr(filter, "pcf")) {
       EXPECT_GT(fractional, 10) << filter;
     }
-    std::vector<SimdLanes> lanes = {SimdLanes::kScalar};
-    if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
-    if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
-    for (SimdLanes l : lanes) {
+    for (SimdLanes l : test::simd_lane_choices(true)) {
       map->set_simd_lanes(l);
       // A partial last group of lanes: 11 over a multiple of 16 (3 over one of 8).
       const size_t n = points.size() - points.size() % 16 - 5;
@@ -88,10 +85,7 @@ TEST(ShadowMapWide, TheUnsureBandIsTheScalarLookupsForEveryLaneCount) {
     }
     EXPECT_GT(unsure, 10) << filter;
     EXPECT_LT(unsure, int(points.size())) << filter;
-    std::vector<SimdLanes> lanes = {SimdLanes::kScalar};
-    if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
-    if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
-    for (SimdLanes l : lanes) {
+    for (SimdLanes l : test::simd_lane_choices(true)) {
       map->set_simd_lanes(l);
       const size_t n = points.size() - points.size() % 16 - 5;
       std::vector<float> visible(n, -1.0f);

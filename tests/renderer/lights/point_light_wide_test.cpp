@@ -7,6 +7,7 @@
 #include <random>
 
 #include "renderer/lights/point_light.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -46,10 +47,7 @@ TEST(PointLightWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
   }
   ASSERT_GT(unreached, 0);
   ASSERT_GT(overflowed, 0);
-  std::vector<SimdLanes> lanes;
-  if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
-  if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
-  for (SimdLanes l : lanes) {
+  for (SimdLanes l : test::simd_lane_choices(false)) {
     light.set_simd_lanes(l);
     std::vector<LightAnswer> wide(queries.size());
     light.sample(queries, wide);

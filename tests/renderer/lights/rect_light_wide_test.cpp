@@ -7,6 +7,7 @@
 #include <random>
 
 #include "renderer/lights/rect_light.h"
+#include "tests/test_util.h"
 
 namespace mapray {
 namespace {
@@ -36,10 +37,7 @@ TEST(RectLightWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
   for (const LightAnswer& a : scalar) reached += a.reached;
   ASSERT_GT(reached, 0);
   ASSERT_LT(reached, int(queries.size()));
-  std::vector<SimdLanes> lanes;
-  if (__builtin_cpu_supports("avx2")) lanes.push_back(SimdLanes::k8);
-  if (__builtin_cpu_supports("avx512f")) lanes.push_back(SimdLanes::k16);
-  for (SimdLanes l : lanes) {
+  for (SimdLanes l : test::simd_lane_choices(false)) {
     light.set_simd_lanes(l);
     std::vector<LightAnswer> wide(queries.size());
     light.sample(queries, wide);
