@@ -16,21 +16,33 @@
 namespace mapray {
 namespace {
 
+// spot-bench at 160x120, its spot light's map given `filter` (the rest of the shadow table),
+// built, with the frame's primary hits as visibility queries.
+struct SpotBench {
+  explicit SpotBench(const char* filter) {
+    const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
+    const std::vector<Override> overrides = {
+        {"render.resolution", "[160, 120]"},
+        {"lights.spot.shadow", std::string("{ method = \"map\", ") + filter}};
+    scene = build_scene(load_scene(path, overrides), 2);
+    map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
+    queries = primary_hit_queries(*scene)[0];
+  }
+  std::unique_ptr<BuiltScene> scene;
+  ShadowMap* map = nullptr;
+  std::vector<VisibilityQuery> queries;
+};
+
 TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
-  const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
   // The last: a kernel wider than the map (the wide path must not read past it).
   for (const char* filter : {"resolution = 512, filter = \"none\" }",
                              "resolution = 512, filter = \"pcf\", pcf_size = 3 }",
                              "resolution = 512, filter = \"pcf\", pcf_size = 5 }",
                              "resolution = 16, filter = \"pcf\", pcf_size = 17 }"}) {
-    const std::vector<Override> overrides = {
-        {"render.resolution", "[160, 120]"},
-        {"lights.spot.shadow", std::string("{ method = \"map\", ") + filter}};
-    const SceneDesc desc = load_scene(path, overrides);
-    const auto scene = build_scene(desc, 2);
-    auto* map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
+    const SpotBench bench(filter);
+    ShadowMap* map = bench.map;
     ASSERT_NE(map, nullptr);
-    const std::vector<VisibilityQuery> queries = primary_hit_queries(*scene)[0];
+    const std::vector<VisibilityQuery>& queries = bench.queries;
     ASSERT_GT(queries.size(), 1000u);
     std::vector<ShadingPoint> points;
     std::vector<LightSample> samples;
@@ -63,17 +75,12 @@ TEST(ShadowMapWide, EveryLaneCountGivesTheScalarAnswersBitForBit) {
 // With the hybrid's band the wide lookups also say which points they are unsure of, as the
 // scalar lookup does: the band around every tap's threshold, and fractional kernels.
 TEST(ShadowMapWide, TheUnsureBandIsTheScalarLookupsForEveryLaneCount) {
-  const std::string path = (test::source_dir() / "scenes/shadows/spot-bench.toml").string();
   for (const char* filter : {"resolution = 512, filter = \"none\" }",
                              "resolution = 512, filter = \"pcf\", pcf_size = 5 }"}) {
-    const std::vector<Override> overrides = {
-        {"render.resolution", "[160, 120]"},
-        {"lights.spot.shadow", std::string("{ method = \"map\", ") + filter}};
-    const SceneDesc desc = load_scene(path, overrides);
-    const auto scene = build_scene(desc, 2);
-    auto* map = dynamic_cast<ShadowMap*>(&scene->lights[0]->shadow());
+    const SpotBench bench(filter);
+    ShadowMap* map = bench.map;
     ASSERT_NE(map, nullptr);
-    const std::vector<VisibilityQuery> queries = primary_hit_queries(*scene)[0];
+    const std::vector<VisibilityQuery>& queries = bench.queries;
     std::vector<ShadingPoint> points;
     for (const VisibilityQuery& q : queries) points.push_back(q.point);
     const float band = 2.0f;  // the hybrid's default
