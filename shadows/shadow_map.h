@@ -91,7 +91,7 @@ class ShadowMap final : public ShadowTechnique {
   float visibility_at(const ShadingPoint& point, const LightSample& sample,
                       ShadowQueryStats& stats) const override;
   // A span: one perspective map with filter "none" or "pcf" is looked up 16 or 8 points wide
-  // (best_simd_lanes()), with answers identical to the point-by-point lookup's.
+  // (process_simd_lanes()), with answers identical to the point-by-point lookup's.
   void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
                   std::span<float> visible, ShadowQueryStats& stats) const override;
   using ShadowTechnique::visibility;
@@ -200,7 +200,7 @@ class ShadowMap final : public ShadowTechnique {
   void wide_lookups_8(const ShadingPoint* points, int count, float unsure_band, float* visible,
                       uint8_t* unsure) const;
 
-  SimdLanes simd_lanes_ = best_simd_lanes();
+  SimdLanes simd_lanes_ = process_simd_lanes();
   int resolution_;
   float constant_bias_, slope_bias_, normal_offset_;
   int pcf_radius_;  // 0 for filter "none"

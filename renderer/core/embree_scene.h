@@ -52,6 +52,7 @@ struct HitRecord {
   float u = 0.0f, v = 0.0f;          // barycentrics of vertices 1 and 2 (triangles)
   glm::vec3 geometric_normal{0.0f};  // unnormalised, as Embree reports it
 };
+
 // A ray, its footprint, and the closest hit Embree reported along it.
 struct TracedRay {
   Ray ray;
@@ -59,7 +60,6 @@ struct TracedRay {
   RayCone cone;
   HitRecord record;
 };
-
 
 // A surface Embree cannot intersect by itself (its user geometry): it reports where the line of
 // a ray crosses it, nearest first, and Embree keeps the first one inside the ray's interval that

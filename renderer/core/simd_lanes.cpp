@@ -4,6 +4,8 @@
 
 namespace mapray {
 
+namespace {
+
 SimdLanes best_simd_lanes() {
   // Eight lanes unless asked: on spot-bench the 16-lane shadow-map path ran at 0.6-0.8x the
   // 8-lane one (its lanes are filled and its texels fetched one element at a time, which a wider
@@ -15,6 +17,8 @@ SimdLanes best_simd_lanes() {
   if (most >= 8 && __builtin_cpu_supports("avx2")) return SimdLanes::k8;
   return SimdLanes::kScalar;
 }
+
+}  // namespace
 
 SimdLanes process_simd_lanes() {
   static const SimdLanes lanes = best_simd_lanes();

@@ -15,10 +15,9 @@ namespace mapray {
 
 // How many records a wide kernel takes at once.
 enum class SimdLanes { kScalar, k8, k16 };
-// What the processor runs best: AVX2's 8 lanes, else one record at a time (16 lanes, with
-// AVX-512, when MAPRAY_SIMD_LANES=16 asks for them; MAPRAY_SIMD_LANES=1 forces the scalar path).
-SimdLanes best_simd_lanes();
-// The same, read once per process.
+// What the processor runs best, chosen once per process: AVX2's 8 lanes, else one record at a
+// time (16 lanes, with AVX-512, when MAPRAY_SIMD_LANES=16 asks for them; MAPRAY_SIMD_LANES=1
+// forces the scalar path).
 SimdLanes process_simd_lanes();
 
 // A span of n records in whole groups of the lanes' width, wide16(first) or wide8(first) for
@@ -43,6 +42,11 @@ struct Lanes {
   typedef int32_t I __attribute__((vector_size(4 * W)));
 };
 
+// The lane helpers take and return vectors but always inline into the wide kernels (functions
+// with a target attribute), so the ABI GCC warns about never applies.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 // std::max / std::min as the scalar code calls them (b when a < b, else a), std::abs.
 template <typename F>
 [[gnu::always_inline]] inline F max_of(const F& a, const F& b) {
@@ -56,5 +60,7 @@ template <typename F, typename I>
 [[gnu::always_inline]] inline F abs_of(const F& a) {
   return (F)((I)a & 0x7fffffff);
 }
+
+#pragma GCC diagnostic pop
 
 }  // namespace mapray

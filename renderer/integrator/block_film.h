@@ -26,8 +26,6 @@ class BlockFilm {
   // Zero sums for `pixels` pixels (at most kMaxPixels) of a film of `channels` channels: the
   // film's own layout, or kColourChannels (R, G, B only; channel() is then not to be called).
   void start(int pixels, int channels);
-  int pixels() const { return pixels_; }
-  int channels() const { return channels_; }
 
   // Pixel p's sums: radiance in double, the film's channels from kDepth on in float, tallies.
   double* radiance(int component) { return radiance_.data() + component * kMaxPixels; }

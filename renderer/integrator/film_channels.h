@@ -6,6 +6,9 @@
 
 namespace mapray {
 
+// A colour-only film's channels: R, G, B.
+inline constexpr int kColourChannels = 3;
+
 // After the fixed channels: vis.NAME for every light (mean visibility over the light samples
 // that can reach the pixel's shading points, 0 when none can), then reach.NAME for every light
 // (the fraction of light samples that can: outside a spot cone or facing away it is 0).
@@ -14,9 +17,6 @@ namespace mapray {
 // mirror_in_mirror, the fraction of the pixel's samples whose camera ray met a mirror whose
 // traced reflection met a mirror again (itself or another: what a map of the surroundings
 // cannot show), 0 where mirrors look their reflections up.
-// A colour-only film's channels: R, G, B.
-inline constexpr int kColourChannels = 3;
-
 enum FilmChannel : int {
   kR,
   kG,

@@ -19,6 +19,7 @@
 #include <glm/glm.hpp>
 
 #include "renderer/core/ray.h"
+#include "renderer/core/simd_lanes.h"
 #include "shadows/shadow_technique.h"
 
 namespace mapray {
@@ -55,6 +56,18 @@ inline glm::vec3 light_weight(const glm::vec3& power, float numerator, float den
   if (std::isfinite(scale)) return glm::min(power * scale, glm::vec3(kMax));
   return {power.x > 0.0f ? kMax : 0.0f, power.y > 0.0f ? kMax : 0.0f, power.z > 0.0f ? kMax : 0.0f};
 }
+
+// light_weight's one channel of `power` over W lanes of scale (numerator / denominator), for
+// the lights' wide kernels: the same values lane by lane.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // always inlined into a wide kernel (simd_lanes.h)
+template <typename F, typename I>
+[[gnu::always_inline]] inline F light_weight_lanes(float power, const F& scale) {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const I finite = scale - scale == 0.0f;
+  return finite ? min_of(power * scale, F{} + kMax) : F{} + (power > 0.0f ? kMax : 0.0f);
+}
+#pragma GCC diagnostic pop
 
 class Light {
  public:

@@ -3,7 +3,6 @@
 // code chosen at run time. Its divisions and square root, one of each per sample in the scalar
 // loop, are what the wide loop shares across its lanes.
 #include <cmath>
-#include <limits>
 
 #include "renderer/core/simd_lanes.h"
 #include "renderer/lights/point_light.h"
@@ -17,7 +16,6 @@ template <int W>
                                                             LightAnswer* answers) const {
   using F = typename Lanes<W>::F;
   using I = typename Lanes<W>::I;
-  constexpr float kMax = std::numeric_limits<float>::max();
   F px, py, pz;
   for (int l = 0; l < W; ++l) {
     px[l] = queries[l].p.x, py[l] = queries[l].p.y, pz[l] = queries[l].p.z;
@@ -31,11 +29,9 @@ template <int W>
   const F wx = tx / dist, wy = ty / dist, wz = tz / dist;
   // light_weight(intensity, 1, dist2): the largest float where the scale overflows.
   const F scale = 1.0f / dist2;
-  const I finite = scale - scale == 0.0f;
-  const auto weight = [&](float power) {
-    return finite ? min_of(power * scale, F{} + kMax) : F{} + (power > 0.0f ? kMax : 0.0f);
-  };
-  const F rx = weight(intensity_.x), ry = weight(intensity_.y), rz = weight(intensity_.z);
+  const F rx = light_weight_lanes<F, I>(intensity_.x, scale);
+  const F ry = light_weight_lanes<F, I>(intensity_.y, scale);
+  const F rz = light_weight_lanes<F, I>(intensity_.z, scale);
   for (int l = 0; l < W; ++l) {
     LightAnswer& a = answers[l];
     a.reached = reached[l] != 0;

@@ -2,7 +2,6 @@
 // by lane, operation for operation (simd_lanes.h), in AVX-512 (16 lanes) or AVX2 (8 lanes) code
 // chosen at run time. A shading point asks for all its strata at once, so the spans are long.
 #include <cmath>
-#include <limits>
 
 #include "renderer/core/simd_lanes.h"
 #include "renderer/lights/rect_light.h"
@@ -16,7 +15,6 @@ template <int W>
                                                            LightAnswer* answers) const {
   using F = typename Lanes<W>::F;
   using I = typename Lanes<W>::I;
-  constexpr float kMax = std::numeric_limits<float>::max();
   F px, py, pz, ux, uy;
   I index;
   for (int l = 0; l < W; ++l) {
@@ -44,11 +42,9 @@ template <int W>
   const I reached = (dist2 > 0.0f) & ~(cos_light <= 0.0f);
   // light_weight(radiance, cos_light area, dist2 samples).
   const F scale = (cos_light * area_) / (dist2 * static_cast<float>(sample_count()));
-  const I finite = scale - scale == 0.0f;
-  const auto weight = [&](float power) {
-    return finite ? min_of(power * scale, F{} + kMax) : F{} + (power > 0.0f ? kMax : 0.0f);
-  };
-  const F rx = weight(radiance_.x), ry = weight(radiance_.y), rz = weight(radiance_.z);
+  const F rx = light_weight_lanes<F, I>(radiance_.x, scale);
+  const F ry = light_weight_lanes<F, I>(radiance_.y, scale);
+  const F rz = light_weight_lanes<F, I>(radiance_.z, scale);
   for (int l = 0; l < W; ++l) {
     LightAnswer& answer = answers[l];
     answer = LightAnswer{};
