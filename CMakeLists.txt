@@ -19,6 +19,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -106,6 +107,7 @@ endfunction()
 
 mapray_folder_library(mapray_core renderer/core)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(mapray_core PRIVATE PNG::PNG)  # PNG in-process (png_codec.h)
 
 # OpenImageIO and the ~250 libraries it loads live in a module that mapray opens on its first
 # image read or write (renderer/core/image_file_module.h), so a start that reads no image
@@ -205,10 +207,11 @@ target_compile_definitions(mapray_test_support PUBLIC
                            MAPRAY_EXE="$<TARGET_FILE:mapray>"
                            MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp)
-# image_test.cpp reads files back through OpenImageIO directly: it is a binary of its own, so
-# that the other tests, each a process of its own, do not load OpenImageIO's ~250 libraries
-# (a third of a second per process).
-set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp)
+# image_test.cpp reads files back through OpenImageIO directly, and png_codec_test.cpp holds
+# the PNG codec against its module: a binary of their own, so that the other tests, each a
+# process of its own, do not load OpenImageIO's ~250 libraries (a third of a second each).
+set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/renderer/core/png_codec_test.cpp)
 list(REMOVE_ITEM test_sources ${image_test})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
@@ -218,7 +221,7 @@ add_dependencies(mapray_tests mapray)
 add_executable(mapray_image_tests ${image_test})
 target_compile_options(mapray_image_tests PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_image_tests PRIVATE mapray_test_support GTest::gtest_main
-                      PkgConfig::OIIO)
+                      PkgConfig::OIIO PNG::PNG)
 include(GoogleTest)
 gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(mapray_image_tests DISCOVERY_TIMEOUT 60)

@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev            # ray traversal (Embree 3)
-  libopenimageio-dev       # image textures, EXR/PNG output
+  libopenimageio-dev       # image textures and EXR output, every format but PNG
+  libpng-dev               # PNG textures and output, in-process (renderer/core/png_codec.h)
   libopenexr-dev           # part files of split jobs (renderer/parts/part_exr.cpp)
   libosd-dev               # OpenSubdiv (displacement issues)
   libopenvdb-dev libboost-iostreams-dev   # solid textures in VDB grids

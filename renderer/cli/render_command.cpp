@@ -14,7 +14,6 @@
 #include "renderer/commands/frames.h"
 #include "renderer/core/errors.h"
 #include "renderer/core/image.h"
-#include "renderer/core/image_file_module.h"
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
 #include "renderer/integrator/render_unit.h"
@@ -152,7 +151,7 @@ int RenderCommand::run_whole() const {
   if (!lod_png_.empty() && same_file_path(output, lod_png_))
     throw UsageError("--lod-png " + lod_png_ + " is the -o image; give it another name");
   SceneDesc scene = load_scene(scene_path_, edits);
-  image_file::module();  // writes the image: found missing before the render, not after it
+  load_image_writer(output);  // a missing module is found before the render, not after it
   RenderOptions options = common_.render_options("render");
   options.colour_only = writes_colour_only(output) && lod_png_.empty();
   RenderResult result = render_scene(scene, options);

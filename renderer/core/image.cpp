@@ -1,4 +1,5 @@
-// Image I/O through OpenImageIO, in the image-file module (image_file_module.h).
+// Image I/O: PNG through libpng in this process (png_codec.h), every other format through
+// OpenImageIO in the image-file module (image_file_module.h).
 //
 // Writes go to a temporary file beside the target ("name.PID-N.tmp.exr": OIIO picks the format
 // from the last extension) which is renamed into place, so a reader never sees a half-written image
@@ -18,6 +19,7 @@
 #include "renderer/core/errors.h"
 #include "renderer/core/image_file_module.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/png_codec.h"
 #include "renderer/core/stderr_capture.h"
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
@@ -40,10 +42,21 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+// An 8-bit grey or RGB PNG is libpng's to write; anything else the module's.
+const image_file::Functions& writer_for(const std::string& path, bool uint8, int channels) {
+  const bool png = uint8 && (channels == 1 || channels == 3) && lower_extension(path) == ".png";
+  return png ? image_file::png_codec() : image_file::module();
+}
+
+// A file is read by its content: one with PNG's signature is libpng's, whatever its name.
+const image_file::Functions& reader_for(const std::string& path) {
+  return image_file::has_png_signature(path) ? image_file::png_codec() : image_file::module();
+}
+
 // Writes `pixels` (laid out as `spec` says) to `path` through a temporary file.
 void write_through_temp(const std::string& path, const image_file::WriteSpec& spec,
                         const void* pixels) {
-  const image_file::Functions& io = image_file::module();
+  const image_file::Functions& io = writer_for(path, spec.uint8, spec.channels);
   TemporaryFile tmp(unique_temporary_name(path, "tmp"));
   const std::string failure = io.write(tmp.path(), spec, pixels);
   if (!failure.empty()) throw IoError(path, one_line(failure));
@@ -158,6 +171,10 @@ void write_image(const Image& image, const std::string& path) {
   write_png_rgb8(path, w, h, rgb);
 }
 
+void load_image_writer(const std::string& path) {
+  writer_for(path, lower_extension(path) == ".png", 3);  // write_image's PNGs are 8-bit RGB
+}
+
 void write_png_rgb8(const std::string& path, int width, int height,
                     const std::vector<unsigned char>& rgb) {
   if (lower_extension(path) != ".png") {
@@ -195,7 +212,7 @@ void report_library_output(StderrCapture& capture, const std::string& path) {
 // The file's spec, or IoError naming the path.
 image_file::Spec read_spec(const std::string& path) {
   image_file::Spec spec;
-  const std::string failure = image_file::module().read_spec(path, spec);
+  const std::string failure = reader_for(path).read_spec(path, spec);
   if (!failure.empty()) throw IoError(path, one_line(failure, "cannot open as an image"));
   return spec;
 }
@@ -226,7 +243,7 @@ Image read_image(const std::string& path, bool* float_samples) {
                             ")");
   }
   Image image(spec.width, spec.height, spec.channel_names);
-  const std::string failure = image_file::module().read_pixels(path, spec, image.data().data());
+  const std::string failure = reader_for(path).read_pixels(path, spec, image.data().data());
   if (!failure.empty()) throw IoError(path, one_line(failure, "read failed"));
   report_library_output(capture, path);
   if (float_samples) *float_samples = spec.float_samples;
