@@ -146,7 +146,8 @@ struct Writer {
 
 // The chunks and settings of OpenImageIO's writer (pngoutput.cpp, png_pvt.h write_info) for
 // what mapray asks of it, so the files are the same bytes: zlib level 6 and its default
-// strategy with no row filters asked for, an oFFs of 0, sRGB with its gAMA and cHRM, and the colour space as a tEXt.
+// strategy with no row filters asked for, an oFFs of 0, sRGB with its gAMA and cHRM, and the
+// colour space as a tEXt.
 bool write_png(Writer& w, std::FILE* file, const WriteSpec& spec, std::vector<png_bytep>& rows,
                png_text* text) {
   if (setjmp(png_jmpbuf(w.png))) return false;
