@@ -23,8 +23,9 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config names a missing opencv include dir on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# Part files (renderer/parts/part_exr.cpp) are EXRs written with OpenEXR alone: its ten
-# libraries load in milliseconds, where the image-file module's take a third of a second.
+# Part files (renderer/parts/part_exr.cpp) and EXR images (renderer/core/exr_codec.cpp) are
+# written with OpenEXR alone: its ten libraries load in milliseconds, where the image-file
+# module's take a third of a second.
 find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # OpenSubdiv's CMake config names a static libosdCPU.a that Debian does not ship: find the
@@ -107,7 +108,8 @@ endfunction()
 
 mapray_folder_library(mapray_core renderer/core)
 target_link_libraries(mapray_core PUBLIC embree TBB::tbb glm::glm Threads::Threads ${CMAKE_DL_LIBS})
-target_link_libraries(mapray_core PRIVATE PNG::PNG)  # PNG in-process (png_codec.h)
+# PNG and EXR output in-process (png_codec.h, exr_codec.h)
+target_link_libraries(mapray_core PRIVATE PNG::PNG OpenEXR::OpenEXR)
 
 # OpenImageIO and the ~250 libraries it loads live in a module that mapray opens on its first
 # image read or write (renderer/core/image_file_module.h), so a start that reads no image
@@ -160,7 +162,7 @@ mapray_folder_library(mapray_pipeline renderer/pipeline UNITY
                       USES renderer/integrator renderer/shapes)
 # What is made of renders: parts of a split one, measurements, reports; Slurm jobs.
 mapray_folder_library(mapray_parts renderer/parts UNITY USES renderer/pipeline)
-target_link_libraries(mapray_parts PRIVATE OpenEXR::OpenEXR)  # part_exr.cpp alone
+target_link_libraries(mapray_parts PRIVATE OpenEXR::OpenEXR)  # part_exr.cpp
 mapray_folder_library(mapray_analysis renderer/analysis UNITY USES renderer/pipeline)
 mapray_folder_library(mapray_report renderer/report UNITY USES renderer/analysis)
 mapray_folder_library(mapray_cluster renderer/cluster USES renderer/core)
@@ -207,11 +209,12 @@ target_compile_definitions(mapray_test_support PUBLIC
                            MAPRAY_EXE="$<TARGET_FILE:mapray>"
                            MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp)
-# image_test.cpp reads files back through OpenImageIO directly, and png_codec_test.cpp holds
-# the PNG codec against its module: a binary of their own, so that the other tests, each a
-# process of its own, do not load OpenImageIO's ~250 libraries (a third of a second each).
+# image_test.cpp reads files back through OpenImageIO directly, and the codec tests hold the
+# in-process PNG and EXR codecs against its module: a binary of their own, so that the other
+# tests, each a process of its own, do not load OpenImageIO's ~250 libraries (0.3 s each).
 set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp
-               ${PROJECT_SOURCE_DIR}/tests/renderer/core/png_codec_test.cpp)
+               ${PROJECT_SOURCE_DIR}/tests/renderer/core/png_codec_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/renderer/core/exr_codec_test.cpp)
 list(REMOVE_ITEM test_sources ${image_test})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})

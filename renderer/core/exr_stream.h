@@ -1,5 +1,6 @@
-// What mapray's own EXR writers share (part files: renderer/parts/part_exr.cpp): slices over
-// interleaved pixels, and an output stream that reports every failure.
+// What mapray's own EXR writers share (part files: renderer/parts/part_exr.cpp; images:
+// exr_codec.cpp): slices over interleaved pixels, and an output stream that reports every
+// failure.
 #pragma once
 
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -34,14 +35,17 @@ Imf::FrameBuffer interleaved(const std::vector<std::string>& channels, const Sam
 // An OpenEXR output stream on a file descriptor that keeps the first error it meets. OpenEXR
 // writes the line-offset table from OutputFile's destructor and swallows what that throws, and
 // std::ofstream's last buffer is flushed by its destructor unchecked: on a full disk either
-// would leave a truncated part behind a successful exit. finish() reports every write, the
+// would leave a truncated file behind a successful exit. finish() reports every write, the
 // fsync and the close.
 class CheckedFileStream : public Imf::OStream {
  public:
-  // Creates `path` (which must not exist); `target` names the part in messages.
-  CheckedFileStream(const std::string& path, const std::string& target)
+  // Creates `path` (which must not exist); `target` names the file in messages, `noun` says
+  // what it is ("cannot write the part: ...").
+  CheckedFileStream(const std::string& path, const std::string& target,
+                    const char* noun = "part")
       : Imf::OStream(path.c_str()),
         target_(target),
+        noun_(noun),
         fd_(open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)) {
     if (fd_ < 0) throw IoError(target_, "cannot create " + path + ": " + std::strerror(errno));
     buffer_.reserve(kBufferBytes);
@@ -65,11 +69,12 @@ class CheckedFileStream : public Imf::OStream {
     position_ = pos;
   }
 
-  // Everything written, on the disk and closed; throws IoError with the first failure.
-  void finish() {
+  // Everything written (on the disk too when `sync`) and closed; throws IoError with the first
+  // failure.
+  void finish(bool sync = true) {
     flush();
     check();
-    if (fsync(fd_) != 0) record("cannot sync");
+    if (sync && fsync(fd_) != 0) record("cannot sync");
     const int fd = fd_;
     fd_ = -1;
     if (close(fd) != 0 && error_.empty()) record("cannot close");
@@ -80,7 +85,7 @@ class CheckedFileStream : public Imf::OStream {
   static constexpr size_t kBufferBytes = size_t(1) << 20;
 
   void record(const char* what) {
-    if (error_.empty()) error_ = std::string(what) + " the part: " + std::strerror(errno);
+    if (error_.empty()) error_ = std::string(what) + " the " + noun_ + ": " + std::strerror(errno);
   }
   void check() const {
     if (!error_.empty()) throw IoError(target_, error_);
@@ -101,6 +106,7 @@ class CheckedFileStream : public Imf::OStream {
   }
 
   std::string target_;
+  std::string noun_;
   int fd_;
   std::vector<char> buffer_;
   uint64_t position_ = 0;

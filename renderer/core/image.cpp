@@ -1,5 +1,6 @@
-// Image I/O: PNG through libpng in this process (png_codec.h), every other format through
-// OpenImageIO in the image-file module (image_file_module.h).
+// Image I/O: PNG read and written by libpng and EXR written by OpenEXR in this process
+// (png_codec.h, exr_codec.h), every other format and every EXR read through OpenImageIO in the
+// image-file module (image_file_module.h).
 //
 // Writes go to a temporary file beside the target ("name.PID-N.tmp.exr": OIIO picks the format
 // from the last extension) which is renamed into place, so a reader never sees a half-written image
@@ -17,6 +18,7 @@
 #include <system_error>
 
 #include "renderer/core/errors.h"
+#include "renderer/core/exr_codec.h"
 #include "renderer/core/image_file_module.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/png_codec.h"
@@ -42,10 +44,16 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// An 8-bit grey or RGB PNG is libpng's to write; anything else the module's.
-const image_file::Functions& writer_for(const std::string& path, bool uint8, int channels) {
-  const bool png = uint8 && (channels == 1 || channels == 3) && lower_extension(path) == ".png";
-  return png ? image_file::png_codec() : image_file::module();
+using WriteFunction = std::string (*)(const std::string&, const image_file::WriteSpec&,
+                                      const void*);
+
+// An 8-bit grey or RGB PNG is libpng's to write, a float EXR OpenEXR's; anything else the
+// module's.
+WriteFunction writer_for(const std::string& path, bool uint8, int channels) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png" && uint8 && (channels == 1 || channels == 3)) return image_file::png_codec().write;
+  if (ext == ".exr" && !uint8) return image_file::write_exr;
+  return image_file::module().write;
 }
 
 // A file is read by its content: one with PNG's signature is libpng's, whatever its name.
@@ -56,9 +64,9 @@ const image_file::Functions& reader_for(const std::string& path) {
 // Writes `pixels` (laid out as `spec` says) to `path` through a temporary file.
 void write_through_temp(const std::string& path, const image_file::WriteSpec& spec,
                         const void* pixels) {
-  const image_file::Functions& io = writer_for(path, spec.uint8, spec.channels);
+  const WriteFunction write = writer_for(path, spec.uint8, spec.channels);
   TemporaryFile tmp(unique_temporary_name(path, "tmp"));
-  const std::string failure = io.write(tmp.path(), spec, pixels);
+  const std::string failure = write(tmp.path(), spec, pixels);
   if (!failure.empty()) throw IoError(path, one_line(failure));
   tmp.commit(path);
 }
@@ -172,7 +180,8 @@ void write_image(const Image& image, const std::string& path) {
 }
 
 void load_image_writer(const std::string& path) {
-  writer_for(path, lower_extension(path) == ".png", 3);  // write_image's PNGs are 8-bit RGB
+  // write_image's PNGs are 8-bit RGB, its EXRs float.
+  writer_for(path, lower_extension(path) == ".png", 3);
 }
 
 void write_png_rgb8(const std::string& path, int width, int height,
