@@ -51,7 +51,8 @@ using WriteFunction = std::string (*)(const std::string&, const image_file::Writ
 // module's.
 WriteFunction writer_for(const std::string& path, bool uint8, int channels) {
   const std::string ext = lower_extension(path);
-  if (ext == ".png" && uint8 && (channels == 1 || channels == 3)) return image_file::png_codec().write;
+  const bool grey_or_rgb = channels == 1 || channels == 3;
+  if (ext == ".png" && uint8 && grey_or_rgb) return image_file::png_codec().write;
   if (ext == ".exr" && !uint8) return image_file::write_exr;
   return image_file::module().write;
 }

@@ -46,7 +46,7 @@ class Image {
 float srgb_to_linear(float v);
 float linear_to_srgb(float v);
 
-// Writes by extension: `.exr` keeps every channel as float; `.png` writes the first three
+// Writes by extension (both in-process, image.cpp): `.exr` keeps every channel as float; `.png` writes the first three
 // channels sRGB-encoded and clamped. Writes to a temporary file beside `path` and renames it,
 // so a failed write leaves no partial file. Throws IoError.
 // Two writes of one image are byte-identical files: an EXR's date (OpenImageIO's `DateTime`,
@@ -62,9 +62,9 @@ void load_image_writer(const std::string& path);
 void write_png_rgb8(const std::string& path, int width, int height,
                     const std::vector<unsigned char>& rgb);
 
-// Reads PNG (libpng) and any format OpenImageIO knows. Throws IoError naming the path. float_samples, when
-// given, receives whether the file stores floating-point samples (EXR, HDR, float TIFF): those
-// are linear by convention, integer samples display-encoded (sRGB).
+// Reads PNG (libpng) and any format OpenImageIO knows. Throws IoError naming the path.
+// float_samples, when given, receives whether the file stores floating-point samples (EXR,
+// HDR, float TIFF): those are linear by convention, integer samples display-encoded (sRGB).
 Image read_image(const std::string& path, bool* float_samples = nullptr);
 
 // An image file's size as its header states it, without reading the pixels. Throws IoError.
