@@ -25,7 +25,6 @@ class BenchCommand final : public Command {
     common_.add_to(*app_);
   }
   bool chosen() const override { return bool(*app_); }
-  bool writes_images() const override { return false; }
 
   int run() override {
     BenchOptions options;

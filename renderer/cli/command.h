@@ -13,9 +13,6 @@ class Command {
   virtual ~Command() = default;
   // Whether this subcommand was the one given.
   virtual bool chosen() const = 0;
-  // Whether the work may write images (bake writes captured environment maps), so that a
-  // missing image-file module is found before the work, not after it.
-  virtual bool writes_images() const { return true; }
   // Throws the typed errors of renderer/core/errors.h; main turns them into exit codes.
   virtual int run() = 0;
 };

@@ -22,7 +22,6 @@ class CompareCommand final : public Command {
  public:
   explicit CompareCommand(CLI::App& app);
   bool chosen() const override { return bool(*app_); }
-  bool writes_images() const override { return slurm_.slurm || reference_tile_.empty(); }
   int run() override;
 
  private:

@@ -14,7 +14,6 @@
 
 #include "renderer/cli/command.h"
 #include "renderer/core/errors.h"
-#include "renderer/core/image_file_module.h"
 #include "renderer/core/temporary_file.h"
 #include "renderer/core/text.h"
 #include "renderer/core/warnings.h"
@@ -50,11 +49,6 @@ std::vector<std::unique_ptr<cli::Command>> add_commands(CLI::App& app) {
 // Runs the parsed command; typed errors become messages and exit codes.
 int run_command(cli::Command& command) {
   try {
-    // A bench, a part, a sweep's unit or its merged CSV write no image (parts are OpenEXR's
-    // alone, part_exr.h), so a cluster task does not load OpenImageIO unless its scene reads an
-    // image; a plain render loads it once its scene has loaded (a bad scene is reported
-    // without the 0.3 s it takes).
-    if (command.writes_images()) image_file::module();
     return command.run();
   } catch (const SceneError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -31,7 +31,6 @@ class RenderCommand final : public Command {
  public:
   explicit RenderCommand(CLI::App& app);
   bool chosen() const override { return bool(*app_); }
-  bool writes_images() const override { return slurm_.slurm || !frames_.empty(); }
   int run() override;
 
  private:
@@ -151,7 +150,6 @@ int RenderCommand::run_whole() const {
   if (!lod_png_.empty() && same_file_path(output, lod_png_))
     throw UsageError("--lod-png " + lod_png_ + " is the -o image; give it another name");
   SceneDesc scene = load_scene(scene_path_, edits);
-  load_image_writer(output);  // a missing module is found before the render, not after it
   RenderOptions options = common_.render_options("render");
   options.colour_only = writes_colour_only(output) && lod_png_.empty();
   RenderResult result = render_scene(scene, options);

@@ -21,9 +21,6 @@ class SweepCommand final : public Command {
  public:
   explicit SweepCommand(CLI::App& app);
   bool chosen() const override { return bool(*app_); }
-  bool writes_images() const override {
-    return slurm_.slurm || (unit_.empty() && merge_dir_.empty());
-  }
   int run() override;
 
  private:

@@ -180,11 +180,6 @@ void write_image(const Image& image, const std::string& path) {
   write_png_rgb8(path, w, h, rgb);
 }
 
-void load_image_writer(const std::string& path) {
-  // write_image's PNGs are 8-bit RGB, its EXRs float.
-  writer_for(path, lower_extension(path) == ".png", 3);
-}
-
 void write_png_rgb8(const std::string& path, int width, int height,
                     const std::vector<unsigned char>& rgb) {
   if (lower_extension(path) != ".png") {

@@ -54,10 +54,6 @@ float linear_to_srgb(float v);
 void write_image(const Image& image, const std::string& path);
 inline constexpr char kExrDateTime[] = "1970:01:01 00:00:00";
 
-// Loads now whatever writing `path` will need (OpenImageIO's module for an EXR), so that a
-// missing module is reported before a render rather than after it. Throws RuntimeFailure.
-void load_image_writer(const std::string& path);
-
 // Writes 8-bit RGB pixels that are already display-encoded (heatmaps, charts) as PNG.
 void write_png_rgb8(const std::string& path, int width, int height,
                     const std::vector<unsigned char>& rgb);
