@@ -224,7 +224,7 @@ add_dependencies(mapray_tests mapray)
 add_executable(mapray_image_tests ${image_test})
 target_compile_options(mapray_image_tests PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_image_tests PRIVATE mapray_test_support GTest::gtest_main
-                      PkgConfig::OIIO PNG::PNG)
+                      PkgConfig::OIIO PNG::PNG OpenEXR::OpenEXR)
 include(GoogleTest)
 gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(mapray_image_tests DISCOVERY_TIMEOUT 60)

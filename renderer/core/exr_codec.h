@@ -1,8 +1,12 @@
-// EXR written by OpenEXR in this process, as the image-file module (image_file_module.h) would
-// write it: a render or a compare whose inputs are PNG then never opens the module, whose
-// OpenImageIO and its ~250 libraries take about 0.3 s to load. OpenEXR is loaded already (part
-// files are written with it). The files are OpenImageIO's to the byte (exr_codec_test).
-// Reading EXR stays the module's: its channel order and pixel conversions are OpenImageIO's.
+// EXR read and written by OpenEXR in this process, as the image-file module
+// (image_file_module.h) would: a run whose images are PNG and plain EXR then never opens the
+// module, whose OpenImageIO and its ~250 libraries take about 0.3 s to load. OpenEXR is loaded
+// already (part files are written with it).
+//
+// Written: flat scanline files of float samples, OpenImageIO's to the byte. Read: the files
+// exr_codec_reads() accepts, with OpenImageIO's channel order and the same floats (half
+// samples widen exactly); any other EXR (deep, multi-part, mip-mapped, subsampled or integer
+// channels) is the module's. exr_codec_test holds both against the module.
 #pragma once
 
 #include <string>
@@ -11,9 +15,14 @@
 
 namespace mapray::image_file {
 
-// Writes a flat scanline EXR of float samples with the spec's channel names, compression
-// ("none", "rle", "zips", "zip", "piz") and date (capDate); "" or what failed. Alpha and depth
-// channels are named, nothing more: OpenImageIO stores no attribute for them.
-std::string write_exr(const std::string& path, const WriteSpec& spec, const void* pixels);
+// write: the spec's channel names, compression ("none", "rle", "zips", "zip", "piz") and date
+// (capDate); float samples only. Alpha and depth channels are named, nothing more (OpenImageIO
+// stores no attribute for them). read_spec and read_pixels: the files exr_codec_reads takes.
+const Functions& exr_codec();
+
+// Whether the file is an EXR that exr_codec reads as the module would: a single part, flat,
+// scanline or single-level tiled, every channel half or float at full resolution. False for
+// anything else, a damaged file included (the module then says what is wrong with it).
+bool exr_codec_reads(const std::string& path);
 
 }  // namespace mapray::image_file

@@ -1,5 +1,5 @@
-// Image I/O: PNG read and written by libpng and EXR written by OpenEXR in this process
-// (png_codec.h, exr_codec.h), every other format and every EXR read through OpenImageIO in the
+// Image I/O: PNG by libpng and EXR by OpenEXR in this process (png_codec.h, exr_codec.h),
+// every other format (and the EXRs exr_codec does not read) through OpenImageIO in the
 // image-file module (image_file_module.h).
 //
 // Writes go to a temporary file beside the target ("name.PID-N.tmp.exr": OIIO picks the format
@@ -53,13 +53,15 @@ WriteFunction writer_for(const std::string& path, bool uint8, int channels) {
   const std::string ext = lower_extension(path);
   const bool grey_or_rgb = channels == 1 || channels == 3;
   if (ext == ".png" && uint8 && grey_or_rgb) return image_file::png_codec().write;
-  if (ext == ".exr" && !uint8) return image_file::write_exr;
+  if (ext == ".exr" && !uint8) return image_file::exr_codec().write;
   return image_file::module().write;
 }
 
-// A file is read by its content: one with PNG's signature is libpng's, whatever its name.
+// A file is read by its content, whatever its name: a PNG by libpng, a plain EXR by OpenEXR.
 const image_file::Functions& reader_for(const std::string& path) {
-  return image_file::has_png_signature(path) ? image_file::png_codec() : image_file::module();
+  if (image_file::has_png_signature(path)) return image_file::png_codec();
+  if (image_file::exr_codec_reads(path)) return image_file::exr_codec();
+  return image_file::module();
 }
 
 // Writes `pixels` (laid out as `spec` says) to `path` through a temporary file.

@@ -1,8 +1,8 @@
 // The image-file module: OpenImageIO, with the 250-odd shared libraries it pulls in, is linked
 // only into libmapray_image_io.so (renderer/image_io/), which mapray opens beside its own
-// executable on the first read of an image that is neither PNG (png_codec.h) nor written by
-// mapray as EXR (exr_codec.h writes those; reading any EXR is the module's). A run whose
-// images are all PNG never pays the dynamic loader for those libraries.
+// executable on the first read of an image that is neither PNG (png_codec.h) nor a plain EXR
+// (exr_codec.h); every image mapray writes is one of those. A run whose images are all such
+// never pays the dynamic loader for those libraries.
 //
 // The interface is plain data and function pointers; the module knows nothing of mapray's
 // errors, temporary files or warnings (image.cpp keeps those), so no state is duplicated.

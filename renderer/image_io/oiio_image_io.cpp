@@ -1,5 +1,6 @@
 // The image-file module (image_file_module.h): the only code that links OpenImageIO. Built as
-// libmapray_image_io.so and opened by mapray on its first read of an image that is not a PNG.
+// libmapray_image_io.so and opened by mapray on its first read of an image that is neither a
+// PNG nor a plain EXR (png_codec.h, exr_codec.h).
 #include <OpenImageIO/imageio.h>
 
 #include "renderer/core/image_file_module.h"
