@@ -361,20 +361,19 @@ void ShadowVolume::build(const ShadowBuildContext& context) {
   volumes_->commit();
 }
 
-int ShadowVolume::count(const ShadingPoint& point, unsigned skip_geometry) const {
-  if (!volumes_ || !all_finite(point.position) || !all_finite(point.view_origin)) return 0;
+bool ShadowVolume::counting_ray(const ShadingPoint& point, Ray& ray) const {
+  if (!volumes_ || !all_finite(point.position) || !all_finite(point.view_origin)) return false;
   const glm::vec3 n = all_finite(point.geometric_normal) ? point.geometric_normal : glm::vec3(0.0f);
   // The shadow ray's origin (header): off the surface to the light's side.
   const glm::vec3 q = spawn_origin(point.position, n, to_light(point.position), point.spawn_offset);
   // Embree rejects rays starting beyond about 1.8e18; nothing is built out there.
   constexpr float kFarthest = 1e18f;
-  if (!(max_abs(q) < kFarthest && max_abs(point.view_origin) < kFarthest)) return 0;
+  if (!(max_abs(q) < kFarthest && max_abs(point.view_origin) < kFarthest)) return false;
   const glm::vec3 d = q - point.view_origin;
   const float length = glm::length(d);
-  Ray ray;
   ray.tmin = 0.0f;
   if (!zfail_) {
-    if (!(length > 0.0f) || !std::isfinite(length)) return 0;  // the eye is the point
+    if (!(length > 0.0f) || !std::isfinite(length)) return false;  // the eye is the point
     ray.origin = point.view_origin;
     ray.direction = d / length;
     ray.tmax = length;
@@ -384,9 +383,10 @@ int ShadowVolume::count(const ShadingPoint& point, unsigned skip_geometry) const
     ray.direction = length > 0.0f && std::isfinite(length) ? d / length : glm::vec3(0, -1, 0);
     ray.tmax = kInfinity;
   }
-  // Most rays cross no volume face at all: an occlusion query settles those without the
-  // all-hits traversal (a count of zero).
-  if (!volumes_->occluded(ray)) return 0;
+  return true;
+}
+
+int ShadowVolume::crossings_along(const Ray& ray, unsigned skip_geometry) const {
   thread_local std::vector<HitRecord> hits;
   volumes_->all_hits(ray, hits);
   int sum = 0;
@@ -399,25 +399,64 @@ int ShadowVolume::count(const ShadingPoint& point, unsigned skip_geometry) const
   return zfail_ ? -sum : sum;
 }
 
-int ShadowVolume::crossing_count(const ShadingPoint& point) const {
-  unsigned skip = kNone;
+unsigned ShadowVolume::skipped_volume(const ShadingPoint& point) const {
   if (point.geometry_id < volume_of_.size()) {
     const unsigned v = volume_of_[point.geometry_id];
-    if (v != kNone && volume_info_[v].exact) skip = v;
+    if (v != kNone && volume_info_[v].exact) return v;
   }
-  return count(point, skip);
+  return kNone;
+}
+
+bool ShadowVolume::faces_away_exactly(const ShadingPoint& point) const {
+  const unsigned v = skipped_volume(point);
+  // Exact self-shadowing of the analytic surface, towards the light the volume uses.
+  return v != kNone && volume_info_[v].exact->faces_away(point.position, to_light(point.position));
+}
+
+int ShadowVolume::crossing_count(const ShadingPoint& point) const {
+  Ray ray;
+  // Most rays cross no volume face at all: an occlusion query settles those without the
+  // all-hits traversal (a count of zero).
+  if (!counting_ray(point, ray) || !volumes_->occluded(ray)) return 0;
+  return crossings_along(ray, skipped_volume(point));
 }
 
 float ShadowVolume::visibility_at(const ShadingPoint& point, const LightSample& /*sample*/,
                                   ShadowQueryStats& /*stats*/) const {
   if (!volumes_ || !all_finite(point.position)) return 1.0f;
-  if (point.geometry_id < volume_of_.size()) {
-    const unsigned v = volume_of_[point.geometry_id];
-    const Shape* exact = v != kNone ? volume_info_[v].exact : nullptr;
-    // Exact self-shadowing of the analytic surface, towards the light the volume uses.
-    if (exact && exact->faces_away(point.position, to_light(point.position))) return 0.0f;
-  }
+  if (faces_away_exactly(point)) return 0.0f;
   return crossing_count(point) == 0 ? 1.0f : 0.0f;
+}
+
+void ShadowVolume::visibility(std::span<const ShadingPoint> points,
+                              std::span<const LightSample> /*samples*/, std::span<float> visible,
+                              ShadowQueryStats& /*stats*/) const {
+  // visibility_at's steps, with the occlusion pre-tests of the whole span traced as packets.
+  thread_local std::vector<Ray> rays;
+  thread_local std::vector<uint32_t> which;
+  thread_local std::vector<uint8_t> crossed;
+  rays.clear();
+  which.clear();
+  for (size_t i = 0; i < points.size(); ++i) {
+    visible[i] = 1.0f;
+    if (!volumes_ || !all_finite(points[i].position)) continue;
+    if (faces_away_exactly(points[i])) {
+      visible[i] = 0.0f;
+      continue;
+    }
+    Ray ray;
+    if (!counting_ray(points[i], ray)) continue;
+    rays.push_back(ray);
+    which.push_back(uint32_t(i));
+  }
+  if (rays.empty()) return;
+  crossed.resize(rays.size());
+  volumes_->occluded_batch(rays, crossed);
+  for (size_t k = 0; k < rays.size(); ++k) {
+    if (!crossed[k]) continue;
+    const uint32_t i = which[k];
+    if (crossings_along(rays[k], skipped_volume(points[i])) != 0) visible[i] = 0.0f;
+  }
 }
 
 TechniqueStats ShadowVolume::stats() const {

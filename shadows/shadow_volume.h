@@ -65,6 +65,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,6 +87,11 @@ class ShadowVolume final : public ShadowTechnique {
   void build(const ShadowBuildContext& context) override;
   float visibility_at(const ShadingPoint& point, const LightSample& sample,
                       ShadowQueryStats& stats) const override;
+  // The same, with the span's occlusion pre-tests (most points cross no volume face) traced as
+  // packets and only the points whose ray meets a face counted one by one.
+  void visibility(std::span<const ShadingPoint> points, std::span<const LightSample> samples,
+                  std::span<float> visible, ShadowQueryStats& stats) const override;
+  using ShadowTechnique::visibility;
   TechniqueStats stats() const override;
   bool is_reference() const override { return false; }
   bool uses_light_sample() const override { return false; }
@@ -126,7 +132,14 @@ class ShadowVolume final : public ShadowTechnique {
   TriangleMesh extrude(const TriangleMesh& welded, const std::vector<bool>& lit,
                        const std::vector<std::pair<unsigned, unsigned>>& silhouette,
                        float far) const;
-  int count(const ShadingPoint& point, unsigned skip_geometry) const;
+  // The ray whose crossings make the point's count; false when there is none (a count of 0).
+  bool counting_ray(const ShadingPoint& point, Ray& ray) const;
+  // The signed count of the volume faces the ray crosses, but skip_geometry's (W as above).
+  int crossings_along(const Ray& ray, unsigned skip_geometry) const;
+  // The volume of the point's own exact surface, which its count leaves out; or kNone.
+  unsigned skipped_volume(const ShadingPoint& point) const;
+  // Whether that exact surface faces away from the light at the point (its own shadow).
+  bool faces_away_exactly(const ShadingPoint& point) const;
   glm::vec3 to_light(const glm::vec3& p) const {
     return light_.directional ? -light_.direction : light_.position - p;
   }

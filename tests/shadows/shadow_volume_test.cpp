@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -156,6 +158,41 @@ TEST(ShadowVolumeTest, ClosedMeshesAgreeWithRays) {
       EXPECT_GT(stats.memory_bytes, stats.extra_primitives * 3 * sizeof(float));
       EXPECT_FALSE(volume.is_reference());
     }
+  }
+}
+
+// The span form (its occlusion pre-tests traced as packets) answers every point as the point
+// form does, both countings, with exact-surface points and points that are not finite among
+// them; spans of every length, so packets end part-full.
+TEST(ShadowVolumeTest, SpansAnswerAsPointsDo) {
+  BoxSphereFloor scene;
+  std::vector<ShadingPoint> points = scene.points();
+  points[7].position = glm::vec3(std::nanf(""));
+  points[11].view_origin = points[11].position;  // the eye is the point: no z-pass ray
+  const ShadowLight light = point_light({2.0f, 6.0f, 3.0f});
+  for (const char* counting : {"zpass", "zfail"}) {
+    ShadowVolume volume(volume_settings(counting));
+    volume.build(scene.s.context(light));
+    std::vector<LightSample> samples;
+    for (const ShadingPoint& point : points) samples.push_back(light_sample(light, point.position));
+    std::vector<float> one_by_one(points.size());
+    ShadowQueryStats stats;
+    for (size_t i = 0; i < points.size(); ++i)
+      one_by_one[i] = volume.visibility(points[i], samples[i], stats);
+    size_t shadowed = 0;
+    for (const float v : one_by_one) shadowed += v == 0.0f;
+    EXPECT_GT(shadowed, points.size() / 20) << counting;  // the spans meet real shadows
+    for (const size_t span : {size_t(1), size_t(7), size_t(64), size_t(1000), points.size()}) {
+      std::vector<float> spans(points.size(), -1.0f);
+      for (size_t first = 0; first < points.size(); first += span) {
+        const size_t n = std::min(span, points.size() - first);
+        volume.visibility(std::span(points).subspan(first, n),
+                          std::span(samples).subspan(first, n),
+                          std::span(spans).subspan(first, n), stats);
+      }
+      EXPECT_EQ(spans, one_by_one) << counting << ", spans of " << span;
+    }
+    EXPECT_EQ(stats.rays, 0u);
   }
 }
 
