@@ -10,29 +10,25 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <set>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/core/exr_codec.h"
 #include "renderer/core/image_file_module.h"
+#include "tests/renderer/core/image_file_reads.h"
 #include "tests/test_util.h"
 
 namespace mapray::image_file {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test_reads::expect_same_read;
+using test_reads::read_with;
 
 WriteSpec float_spec(std::vector<std::string> names, const std::string& compression) {
   WriteSpec spec;
@@ -81,7 +77,7 @@ TEST(ExrCodec, WritesTheBytesOpenImageIoWrites) {
       ++n;
       ASSERT_EQ(exr_codec().write(ours.string(), spec, pixels.data()), "") << tag;
       ASSERT_EQ(module().write(theirs.string(), spec, pixels.data()), "") << tag;
-      const std::string a = read_bytes(ours), b = read_bytes(theirs);
+      const std::string a = test::read_file(ours), b = test::read_file(theirs);
       if (spec.date_time.empty()) {
         // Without a date OpenImageIO stamps the time of writing: compare the sizes only.
         EXPECT_EQ(a.size() + std::string("capDate").size() + 1 + 7 + 4 + 19, b.size()) << tag;
@@ -116,47 +112,23 @@ TEST(ExrCodec, RefusesWhatItCannotWrite) {
   EXPECT_NE(exr_codec().write((dir / "taken.exr").string(), float_spec({"R", "G", "B"}, "zip"),
                       pixels.data()),
             "");
-  EXPECT_EQ(read_bytes(dir / "taken.exr"), "x");
-}
-
-struct Read {
-  std::string failure;
-  Spec spec;
-  std::vector<float> pixels;
-};
-
-Read read_with(const Functions& io, const fs::path& path) {
-  Read r;
-  r.failure = io.read_spec(path.string(), r.spec);
-  if (!r.failure.empty()) return r;
-  r.pixels.assign(size_t(r.spec.width) * r.spec.height * r.spec.channels, -1.0f);
-  r.failure = io.read_pixels(path.string(), r.spec, r.pixels.data());
-  return r;
+  EXPECT_EQ(test::read_file(dir / "taken.exr"), "x");
 }
 
 void expect_read_as_module(const fs::path& path) {
   ASSERT_TRUE(exr_codec_reads(path.string())) << path;
-  const Read ours = read_with(exr_codec(), path);
-  const Read theirs = read_with(module(), path);
-  ASSERT_EQ(ours.failure, "") << path;
-  ASSERT_EQ(theirs.failure, "") << path;
-  EXPECT_EQ(ours.spec.width, theirs.spec.width) << path;
-  EXPECT_EQ(ours.spec.height, theirs.spec.height) << path;
-  EXPECT_EQ(ours.spec.channel_names, theirs.spec.channel_names) << path;
-  EXPECT_EQ(ours.spec.float_samples, theirs.spec.float_samples) << path;
-  EXPECT_EQ(ours.spec.deep, theirs.spec.deep) << path;
-  EXPECT_EQ(ours.spec.depth, theirs.spec.depth) << path;
-  ASSERT_EQ(ours.pixels.size(), theirs.pixels.size()) << path;
-  EXPECT_EQ(std::memcmp(ours.pixels.data(), theirs.pixels.data(), ours.pixels.size() * 4), 0)
-      << path;
+  expect_same_read(read_with(exr_codec(), path), read_with(module(), path), path.string());
 }
 
 // An EXR as another tool might store it: these channels (half unless named in `floats`),
 // over a data window that need not start at (0, 0), scanline or tiled.
 struct Layout {
+  explicit Layout(std::vector<std::string> names, std::set<std::string> float_names = {},
+                  Imath::Box2i data = Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(30, 20)))
+      : channels(std::move(names)), floats(std::move(float_names)), window(data) {}
   std::vector<std::string> channels;
   std::set<std::string> floats;
-  Imath::Box2i window{Imath::V2i(0, 0), Imath::V2i(30, 20)};
+  Imath::Box2i window;
   std::optional<Imf::TileDescription> tiles;
   Imf::PixelType other_type = Imf::HALF;
   int x_sampling = 1;
@@ -260,7 +232,7 @@ TEST(ExrCodec, LeavesOtherFilesToTheModule) {
     write_layout(path, *layout);
     EXPECT_FALSE(exr_codec_reads(path.string())) << name;
   }
-  const std::string good = read_bytes(test::source_dir() / "scenes/assets/room_cube_64.exr");
+  const std::string good = test::read_file(test::source_dir() / "scenes/assets/room_cube_64.exr");
   const fs::path cut = test::write_file(dir / "cut.exr", good.substr(0, 200));
   EXPECT_FALSE(exr_codec_reads(cut.string()));
   EXPECT_FALSE(exr_codec_reads(test::write_file(dir / "text.exr", "not an image").string()));

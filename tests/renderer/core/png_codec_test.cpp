@@ -8,24 +8,21 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "renderer/core/image_file_module.h"
 #include "renderer/core/png_codec.h"
+#include "tests/renderer/core/image_file_reads.h"
 #include "tests/test_util.h"
 
 namespace mapray::image_file {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test_reads::expect_same_read;
+using test_reads::Read;
+using test_reads::read_with;
 
 // A PNG file of any layout, written with libpng directly: what a user's tool might store.
 struct Layout {
@@ -77,21 +74,6 @@ void write_layout(const fs::path& path, const Layout& layout, int width, int hei
   ASSERT_TRUE(written) << layout.name;
 }
 
-struct Read {
-  std::string failure;
-  Spec spec;
-  std::vector<float> pixels;
-};
-
-Read read_with(const Functions& io, const fs::path& path) {
-  Read r;
-  r.failure = io.read_spec(path.string(), r.spec);
-  if (!r.failure.empty()) return r;
-  r.pixels.assign(size_t(r.spec.width) * r.spec.height * r.spec.channels, -1.0f);
-  r.failure = io.read_pixels(path.string(), r.spec, r.pixels.data());
-  return r;
-}
-
 TEST(PngCodec, ReadsEveryLayoutAsOpenImageIoDoes) {
   const fs::path dir = test::temp_dir("png-codec-layouts");
   const Layout layouts[] = {
@@ -118,33 +100,14 @@ TEST(PngCodec, ReadsEveryLayoutAsOpenImageIoDoes) {
     const fs::path path = dir / (std::string(layout.name) + ".png");
     write_layout(path, layout, 37, 29);
     ASSERT_TRUE(has_png_signature(path.string())) << layout.name;
-    const Read ours = read_with(png_codec(), path);
-    const Read theirs = read_with(module(), path);
-    ASSERT_EQ(ours.failure, "") << layout.name;
-    ASSERT_EQ(theirs.failure, "") << layout.name;
-    EXPECT_EQ(ours.spec.width, theirs.spec.width) << layout.name;
-    EXPECT_EQ(ours.spec.height, theirs.spec.height) << layout.name;
-    EXPECT_EQ(ours.spec.channels, theirs.spec.channels) << layout.name;
-    EXPECT_EQ(ours.spec.channel_names, theirs.spec.channel_names) << layout.name;
-    EXPECT_EQ(ours.spec.float_samples, theirs.spec.float_samples) << layout.name;
-    EXPECT_EQ(ours.spec.deep, theirs.spec.deep) << layout.name;
-    EXPECT_EQ(ours.spec.depth, theirs.spec.depth) << layout.name;
-    ASSERT_EQ(ours.pixels.size(), theirs.pixels.size()) << layout.name;
-    EXPECT_EQ(std::memcmp(ours.pixels.data(), theirs.pixels.data(), ours.pixels.size() * 4), 0)
-        << layout.name;
+    expect_same_read(read_with(png_codec(), path), read_with(module(), path), layout.name);
   }
 }
 
 TEST(PngCodec, ReadsTheRepositorysTexturesAsOpenImageIoDoes) {
   for (const char* name : {"bricks_512.png", "sky_latlong_512.png", "spot_falloff_256.png"}) {
     const fs::path path = test::source_dir() / "scenes/assets" / name;
-    const Read ours = read_with(png_codec(), path);
-    const Read theirs = read_with(module(), path);
-    ASSERT_EQ(ours.failure, "") << name;
-    EXPECT_EQ(ours.spec.channel_names, theirs.spec.channel_names) << name;
-    ASSERT_EQ(ours.pixels.size(), theirs.pixels.size()) << name;
-    EXPECT_EQ(std::memcmp(ours.pixels.data(), theirs.pixels.data(), ours.pixels.size() * 4), 0)
-        << name;
+    expect_same_read(read_with(png_codec(), path), read_with(module(), path), name);
   }
 }
 
@@ -164,7 +127,7 @@ TEST(PngCodec, WritesTheBytesOpenImageIoWrites) {
       const fs::path ours = dir / ("ours" + tag + ".png"), theirs = dir / ("theirs" + tag + ".png");
       ASSERT_EQ(png_codec().write(ours.string(), spec, pixels.data()), "") << tag;
       ASSERT_EQ(module().write(theirs.string(), spec, pixels.data()), "") << tag;
-      const std::string a = read_bytes(ours), b = read_bytes(theirs);
+      const std::string a = test::read_file(ours), b = test::read_file(theirs);
       EXPECT_TRUE(a == b) << tag << ": " << a.size() << " bytes against " << b.size();
     }
   }
@@ -172,7 +135,7 @@ TEST(PngCodec, WritesTheBytesOpenImageIoWrites) {
 
 TEST(PngCodec, CorruptAndTruncatedFilesFailWithAMessage) {
   const fs::path dir = test::temp_dir("png-codec-bad");
-  const std::string good = read_bytes(test::source_dir() / "scenes/assets/bricks_512.png");
+  const std::string good = test::read_file(test::source_dir() / "scenes/assets/bricks_512.png");
   std::string flipped = good;
   flipped[20] = char(flipped[20] ^ 0xff);  // inside IHDR: its CRC no longer matches
   const std::string cut = good.substr(0, good.size() / 2);
