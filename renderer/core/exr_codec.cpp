@@ -15,6 +15,7 @@
 #include <optional>
 #include <set>
 #include <string_view>
+#include <utility>
 
 #include "renderer/core/errors.h"
 #include "renderer/core/exr_stream.h"
@@ -97,11 +98,13 @@ int reserved_rank(std::string_view suffix, bool xyz) {
 // the layer, then by suffix.
 std::vector<std::string> module_channel_order(const Imf::ChannelList& list) {
   std::vector<ChannelKey> keys;
-  for (auto c = list.begin(); c != list.end(); ++c) keys.push_back({c.name()});
-  for (ChannelKey& key : keys) {
+  for (auto c = list.begin(); c != list.end(); ++c) {
+    ChannelKey key;
+    key.name = c.name();
     const size_t dot = key.name.find_last_of('.');
     key.layer = dot == std::string::npos ? "" : key.name.substr(0, dot + 1);
     key.suffix = dot == std::string::npos ? key.name : key.name.substr(dot + 1);
+    keys.push_back(std::move(key));
   }
   const auto layer_has = [&](std::string_view layer, std::string_view suffix) {
     return std::any_of(keys.begin(), keys.end(), [&](const ChannelKey& k) {
