@@ -132,6 +132,7 @@ mapray_folder_library(mapray_textures textures USES renderer/core)
 # Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
 # unit), and two tests that write grids of their own (vdb_grid_test.cpp, fuzz/hostile_grids.cpp);
 # PRIVATE keeps them out of everything that links the textures.
+target_sources(mapray_textures PRIVATE renderer/vdb_io/openvdb_grid.cpp)
 target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
 mapray_folder_library(mapray_shadows shadows USES renderer/core)
 # Its wide lookups must round as the scalar ones do: no fused multiply-adds where AVX-512 has
