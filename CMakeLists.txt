@@ -129,11 +129,19 @@ target_link_libraries(mapray_core PRIVATE mapray_opensubdiv)
 
 # The texture and shadow techniques themselves, with no scene around them.
 mapray_folder_library(mapray_textures textures USES renderer/core)
-# Only textures/solid/vdb_grid.cpp includes OpenVDB (its headers cost ~20 s per translation
-# unit), and two tests that write grids of their own (vdb_grid_test.cpp, fuzz/hostile_grids.cpp);
-# PRIVATE keeps them out of everything that links the textures.
-target_sources(mapray_textures PRIVATE renderer/vdb_io/openvdb_grid.cpp)
-target_link_libraries(mapray_textures PRIVATE OpenVDB::openvdb)
+# OpenVDB lives in a module too (textures/solid/vdb_grid_impl.h): linked into the executable,
+# its library cost every process 50 ms of symbol binding, for the one texture type that reads
+# it. Only the module and two tests that write grids of their own (vdb_grid_test.cpp,
+# fuzz/hostile_grids.cpp) include OpenVDB (its headers cost ~20 s per translation unit).
+add_library(mapray_vdb MODULE renderer/vdb_io/openvdb_grid.cpp)
+target_include_directories(mapray_vdb PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(mapray_vdb PRIVATE ${MAPRAY_WARNINGS})
+target_link_libraries(mapray_vdb PRIVATE OpenVDB::openvdb glm::glm)
+# Default visibility: OpenVDB's templates keep static members (type names, registries) that
+# must be the library's own copies, not hidden ones of the module's.
+set_target_properties(mapray_vdb PROPERTIES PREFIX "lib" OUTPUT_NAME mapray_vdb)
+set_property(GLOBAL APPEND PROPERTY mapray_layers "renderer/vdb_io=textures")
+add_dependencies(mapray_textures mapray_vdb)
 mapray_folder_library(mapray_shadows shadows USES renderer/core)
 # Its wide lookups must round as the scalar ones do: no fused multiply-adds where AVX-512 has
 # them.
@@ -220,7 +228,7 @@ list(REMOVE_ITEM test_sources ${image_test})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
 mapray_unity_build(mapray_tests)
-target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main)
+target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main OpenVDB::openvdb)
 add_dependencies(mapray_tests mapray)
 add_executable(mapray_image_tests ${image_test})
 target_compile_options(mapray_image_tests PRIVATE ${MAPRAY_WARNINGS})
@@ -235,7 +243,7 @@ gtest_discover_tests(mapray_image_tests DISCOVERY_TIMEOUT 60)
 file(GLOB fuzz_sources CONFIGURE_DEPENDS tests/fuzz/*.cpp)
 add_executable(mapray_fuzz ${fuzz_sources})
 target_compile_options(mapray_fuzz PRIVATE ${MAPRAY_WARNINGS})
-target_link_libraries(mapray_fuzz PRIVATE mapray_renderer)
+target_link_libraries(mapray_fuzz PRIVATE mapray_renderer OpenVDB::openvdb)
 set(MAPRAY_FUZZ_SECONDS 20 CACHE STRING "How long the suite's fuzz run lasts")
 # A sweep and a tiled render through a local Slurm (tools/slurm-local.sh), against one process,
 # and the faults a cluster has; skipped (exit 77) only where the daemons cannot start.

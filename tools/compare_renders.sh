@@ -7,7 +7,7 @@
 #   HEAD   a commit too; when left out, the work tree as it is (uncommitted edits included).
 #
 # Each commit is built (Release, Ninja) from a temporary `git worktree`, and only its `mapray`
-# binary (with the image-file module it opens, libmapray_image_io.so) is kept, in
+# binary (with the modules it opens, libmapray_image_io.so and libmapray_vdb.so) is kept, in
 # ${TMPDIR:-/tmp}/mapray-compare-renders/COMMIT-HASH/, so a second run with the same commit does
 # not build again. The work tree is built into a build folder of the
 # same cache (keyed by the work tree's path), incrementally.
@@ -91,18 +91,22 @@ configure_and_build() {  # SOURCE BUILD-DIR LOG
 # Prints the path of a mapray binary built from commit $1, building it when not cached.
 binary_of_commit() {
   local hash="$1" dir="$cache/$1"
-  # Commits that open OpenImageIO as a module need it beside the binary.
-  local module=""
+  # Commits that open OpenImageIO or OpenVDB as a module need it beside the binary.
+  local modules=() module missing=""
   if git -C "$repo" cat-file -e "$hash:renderer/image_io/oiio_image_io.cpp" 2>/dev/null; then
-    module="libmapray_image_io.so"
+    modules+=(libmapray_image_io.so)
   fi
-  if [ ! -x "$dir/mapray" ] || { [ -n "$module" ] && [ ! -f "$dir/$module" ]; }; then
+  if git -C "$repo" cat-file -e "$hash:textures/solid/vdb_grid_impl.h" 2>/dev/null; then
+    modules+=(libmapray_vdb.so)
+  fi
+  for module in "${modules[@]}"; do [ -f "$dir/$module" ] || missing=1; done
+  if [ ! -x "$dir/mapray" ] || [ -n "$missing" ]; then
     echo "compare_renders: building ${hash:0:12} (once; cached in $dir)" >&2
     local src="$work/src-$hash" build="$work/build-$hash"
     git -C "$repo" worktree add --detach --quiet "$src" "$hash" >&2
     configure_and_build "$src" "$build" "$work/build-$hash.log"
     mkdir -p "$dir"
-    if [ -n "$module" ]; then cp "$build/$module" "$dir/$module"; fi
+    for module in "${modules[@]}"; do cp "$build/$module" "$dir/$module"; done
     cp "$build/mapray" "$dir/mapray.partial" && mv "$dir/mapray.partial" "$dir/mapray"
     git -C "$repo" worktree remove --force "$src" >/dev/null 2>&1 || true
     rm -rf "$build"

@@ -1,5 +1,7 @@
-// The only translation unit that includes OpenVDB (see vdb_grid.h).
-#include "textures/solid/vdb_grid.h"
+// The VDB module (textures/solid/vdb_grid_impl.h): VdbGrid's work over OpenVDB, the only code
+// that links it. Built as libmapray_vdb.so and opened by mapray on the first grid made or read;
+// it calls nothing of mapray's but what its headers define inline.
+#include "textures/solid/vdb_grid_impl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,45 +18,58 @@
 
 namespace mapray {
 
-struct VdbGrid::Impl {
+namespace {
+
+using Sampling = VdbGrid::Sampling;
+
+class OpenVdbGrid final : public VdbGridImpl {
+ public:
   openvdb::FloatGrid::Ptr grid;    // a float grid, or
   openvdb::Vec3SGrid::Ptr vector;  // a vector grid (read from a file)
-  float voxel_size = 1.0f;
+  float voxel_width = 1.0f;
 
   const openvdb::GridBase& base() const {
     return grid ? static_cast<const openvdb::GridBase&>(*grid) : *vector;
   }
+
+  float sample(const glm::vec3& p, Sampling sampling, bool* inside) const override;
+  glm::vec3 sample_rgb(const glm::vec3& p, Sampling sampling, bool* inside) const override;
+  bool is_vector() const override { return vector != nullptr; }
+  void write(const std::string& path, const std::string& name,
+             const std::vector<std::pair<std::string, std::string>>& metadata) const override;
+  std::string metadata(const std::string& key) const override;
+  float voxel(const glm::ivec3& ijk) const override;
+  float voxel_size() const override { return voxel_width; }
+  float background() const override;
+  uint64_t active_voxel_count() const override;
+  uint64_t leaf_count() const override;
+  uint64_t dense_bytes() const override;
+  uint64_t memory_bytes() const override;
 };
 
-VdbGrid::VdbGrid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-VdbGrid::VdbGrid(VdbGrid&&) noexcept = default;
-VdbGrid& VdbGrid::operator=(VdbGrid&&) noexcept = default;
-VdbGrid::~VdbGrid() = default;
-
-std::unique_ptr<VdbGrid::Impl> VdbGrid::empty(float voxel_size, float background) {
+// A grid with no voxels; throws for a voxel size that is not positive and finite.
+std::unique_ptr<OpenVdbGrid> empty(float voxel_size, float background) {
   if (!(voxel_size > 0.0f) || !std::isfinite(voxel_size)) {
     throw std::invalid_argument("VdbGrid: the voxel size must be positive and finite, got " +
                                 std::to_string(voxel_size));
   }
   openvdb::initialize();  // registers the grid types; cheap and idempotent
-  auto impl = std::make_unique<VdbGrid::Impl>();
-  impl->voxel_size = voxel_size;
+  auto impl = std::make_unique<OpenVdbGrid>();
+  impl->voxel_width = voxel_size;
   impl->grid = openvdb::FloatGrid::create(background);
   impl->grid->setTransform(openvdb::math::Transform::createLinearTransform(voxel_size));
   return impl;
 }
 
-namespace {
-
 // The voxels a lookup of each kind reads around index point x on one axis: the nearest
 // (PointSampler rounds), floor..floor + 1 (BoxSampler) or floor - 1..floor + 1
 // (QuadraticSampler).
-int stencil_low(double x, VdbGrid::Sampling sampling) {
-  if (sampling == VdbGrid::Sampling::kPoint) return int(std::floor(x + 0.5));
-  return int(std::floor(x)) - (sampling == VdbGrid::Sampling::kQuadratic ? 1 : 0);
+int stencil_low(double x, Sampling sampling) {
+  if (sampling == Sampling::kPoint) return int(std::floor(x + 0.5));
+  return int(std::floor(x)) - (sampling == Sampling::kQuadratic ? 1 : 0);
 }
-int stencil_high(double x, VdbGrid::Sampling sampling) {
-  if (sampling == VdbGrid::Sampling::kPoint) return int(std::floor(x + 0.5));
+int stencil_high(double x, Sampling sampling) {
+  if (sampling == Sampling::kPoint) return int(std::floor(x + 0.5));
   return int(std::floor(x)) + 1;
 }
 
@@ -62,10 +77,10 @@ int stencil_high(double x, VdbGrid::Sampling sampling) {
 // one pass also tells whether all of them are active (the samplers report whether any is).
 // Reading the tree directly (no accessor cache) keeps lookups const and thread-safe.
 template <typename Tree, typename Value>
-Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampling sampling,
+Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, Sampling sampling,
                   bool& inside) {
   using openvdb::Coord;
-  if (sampling == VdbGrid::Sampling::kPoint) {
+  if (sampling == Sampling::kPoint) {
     Value value{};
     inside = tree.probeValue(Coord::round(index), value);
     return value;
@@ -73,7 +88,7 @@ Value sample_tree(const Tree& tree, const openvdb::Vec3d& index, VdbGrid::Sampli
   const Coord low = Coord::floor(index);
   const openvdb::Vec3d uvw = index - low.asVec3d();
   inside = true;
-  if (sampling == VdbGrid::Sampling::kTrilinear) {
+  if (sampling == Sampling::kTrilinear) {
     Value data[2][2][2];
     for (int dx = 0; dx < 2; ++dx)
       for (int dy = 0; dy < 2; ++dy)
@@ -100,14 +115,8 @@ float luminance(const openvdb::Vec3s& v) {
   return 0.2126f * v.x() + 0.7152f * v.y() + 0.0722f * v.z();
 }
 
-}  // namespace
-
-int VdbGrid::stencil_width(Sampling sampling) {
-  return sampling == Sampling::kPoint ? 1 : sampling == Sampling::kTrilinear ? 2 : 3;
-}
-
-VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
-                            const std::function<float(const glm::vec3&)>& field, float background) {
+std::unique_ptr<VdbGridImpl> from_field(const VoxelBox& box, float voxel_size,
+                                        const VoxelField& field, float background) {
   auto impl = empty(voxel_size, background);
   openvdb::FloatGrid::Accessor accessor = impl->grid->getAccessor();
   for (int k = box.lower.z; k <= box.upper.z; ++k) {
@@ -118,13 +127,12 @@ VdbGrid VdbGrid::from_field(const VoxelBox& box, float voxel_size,
       }
     }
   }
-  return VdbGrid(std::move(impl));
+  return impl;
 }
 
-VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
-                             Sampling sampling, float tolerance,
-                             const std::function<float(const glm::vec3&)>& field,
-                             float background) {
+std::unique_ptr<VdbGridImpl> narrow_band(const std::vector<glm::vec3>& points, float voxel_size,
+                                         Sampling sampling, float tolerance,
+                                         const VoxelField& field, float background) {
   auto impl = empty(voxel_size, background);
   openvdb::FloatGrid& grid = *impl->grid;
   const openvdb::math::Transform& transform = grid.transform();
@@ -154,43 +162,41 @@ VdbGrid VdbGrid::narrow_band(const std::vector<glm::vec3>& points, float voxel_s
       voxel.setValue(field(glm::vec3(float(centre.x()), float(centre.y()), float(centre.z()))));
     }
   });
-  return VdbGrid(std::move(impl));
+  return impl;
 }
 
-float VdbGrid::sample(const glm::vec3& p, Sampling sampling, bool* inside) const {
+}  // namespace
+
+float OpenVdbGrid::sample(const glm::vec3& p, Sampling sampling, bool* inside) const {
   const openvdb::Vec3d index =
-      impl_->base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+      base().transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
   if (!addressable(index)) {
     if (inside) *inside = false;
     return background();
   }
   bool all_active = false;
-  const float value = impl_->vector ? luminance(sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
-                                          impl_->vector->tree(), index, sampling, all_active))
+  const float value = vector ? luminance(sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
+                                          vector->tree(), index, sampling, all_active))
                                     : sample_tree<openvdb::FloatTree, float>(
-                                          impl_->grid->tree(), index, sampling, all_active);
+                                          grid->tree(), index, sampling, all_active);
   if (inside) *inside = all_active;
   return value;
 }
 
-glm::vec3 VdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling, bool* inside) const {
-  if (!impl_->vector) return glm::vec3(sample(p, sampling, inside));
+glm::vec3 OpenVdbGrid::sample_rgb(const glm::vec3& p, Sampling sampling, bool* inside) const {
+  if (!vector) return glm::vec3(sample(p, sampling, inside));
   const openvdb::Vec3d index =
-      impl_->vector->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
+      vector->transform().worldToIndex(openvdb::Vec3d(p.x, p.y, p.z));
   if (!addressable(index)) {
     if (inside) *inside = false;
-    const openvdb::Vec3s b = impl_->vector->background();
+    const openvdb::Vec3s b = vector->background();
     return {b.x(), b.y(), b.z()};
   }
   bool all_active = false;
   const openvdb::Vec3s v = sample_tree<openvdb::Vec3STree, openvdb::Vec3s>(
-      impl_->vector->tree(), index, sampling, all_active);
+      vector->tree(), index, sampling, all_active);
   if (inside) *inside = all_active;
   return {v.x(), v.y(), v.z()};
-}
-
-bool VdbGrid::is_vector() const {
-  return impl_->vector != nullptr;
 }
 
 namespace {
@@ -318,9 +324,7 @@ void check_complete(const std::string& path) {
   }
 }
 
-}  // namespace
-
-VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
+std::unique_ptr<VdbGridImpl> read(const std::string& path, const std::string& name) {
   openvdb::initialize();
   check_complete(path);
   openvdb::GridBase::Ptr base;
@@ -337,7 +341,7 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
   } catch (const std::length_error&) {
     throw damaged(path);
   }
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<OpenVdbGrid>();
   impl->grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   impl->vector = openvdb::gridPtrCast<openvdb::Vec3SGrid>(base);
   if (!impl->grid && !impl->vector) {
@@ -345,11 +349,11 @@ VdbGrid VdbGrid::read(const std::string& path, const std::string& name) {
                            " values; a float or vec3s grid is needed",
                        true);
   }
-  impl->voxel_size = float(base->voxelSize()[0]);
-  return VdbGrid(std::move(impl));
+  impl->voxel_width = float(base->voxelSize()[0]);
+  return impl;
 }
 
-uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& name) {
+uint64_t file_grid_bytes(const std::string& path, const std::string& name) {
   openvdb::initialize();
   check_complete(path);
   try {
@@ -376,9 +380,11 @@ uint64_t VdbGrid::file_grid_bytes(const std::string& path, const std::string& na
   }
 }
 
-void VdbGrid::write(const std::string& path, const std::string& name,
-                    const std::vector<std::pair<std::string, std::string>>& metadata) const {
-  openvdb::GridBase::Ptr grid = impl_->base().deepCopyGrid();
+}  // namespace
+
+void OpenVdbGrid::write(const std::string& path, const std::string& name,
+                        const std::vector<std::pair<std::string, std::string>>& metadata) const {
+  openvdb::GridBase::Ptr grid = base().deepCopyGrid();
   grid->setName(name);
   for (const auto& [key, value] : metadata) grid->insertMeta(key, openvdb::StringMetadata(value));
   const std::string temporary = path + ".partial";
@@ -398,35 +404,28 @@ void VdbGrid::write(const std::string& path, const std::string& name,
   }
 }
 
-std::string VdbGrid::metadata(const std::string& key) const {
-  const auto value = impl_->base().getMetadata<openvdb::StringMetadata>(key);
+std::string OpenVdbGrid::metadata(const std::string& key) const {
+  const auto value = base().getMetadata<openvdb::StringMetadata>(key);
   return value ? value->value() : std::string();
 }
 
-float VdbGrid::sample(const glm::vec3& p) const {
-  return sample(p, Sampling::kTrilinear, nullptr);
-}
-
-float VdbGrid::voxel(const glm::ivec3& ijk) const {
+float OpenVdbGrid::voxel(const glm::ivec3& ijk) const {
   const openvdb::Coord at(ijk.x, ijk.y, ijk.z);
-  return impl_->vector ? luminance(impl_->vector->tree().getValue(at))
-                       : impl_->grid->tree().getValue(at);
+  return vector ? luminance(vector->tree().getValue(at))
+                       : grid->tree().getValue(at);
 }
 
-float VdbGrid::voxel_size() const {
-  return impl_->voxel_size;
+float OpenVdbGrid::background() const {
+  return vector ? luminance(vector->background()) : grid->background();
 }
-float VdbGrid::background() const {
-  return impl_->vector ? luminance(impl_->vector->background()) : impl_->grid->background();
+uint64_t OpenVdbGrid::active_voxel_count() const {
+  return base().activeVoxelCount();
 }
-uint64_t VdbGrid::active_voxel_count() const {
-  return impl_->base().activeVoxelCount();
+uint64_t OpenVdbGrid::leaf_count() const {
+  return base().baseTree().leafCount();
 }
-uint64_t VdbGrid::leaf_count() const {
-  return impl_->base().baseTree().leafCount();
-}
-uint64_t VdbGrid::dense_bytes() const {
-  const openvdb::CoordBBox box = impl_->base().evalActiveVoxelBoundingBox();
+uint64_t OpenVdbGrid::dense_bytes() const {
+  const openvdb::CoordBBox box = base().evalActiveVoxelBoundingBox();
   if (box.empty()) return 0;
   using Leaf = openvdb::FloatTree::LeafNodeType;
   uint64_t leaves = 1;
@@ -434,12 +433,24 @@ uint64_t VdbGrid::dense_bytes() const {
     leaves *= uint64_t((box.dim()[axis] + int(Leaf::DIM) - 1) / int(Leaf::DIM));
   // This grid's tree above its leaves, and every leaf of the box.
   const uint64_t leaf_bytes =
-      impl_->vector ? openvdb::Vec3STree::LeafNodeType().memUsage() : Leaf().memUsage();
+      vector ? openvdb::Vec3STree::LeafNodeType().memUsage() : Leaf().memUsage();
   const uint64_t tree_bytes = memory_bytes() - leaf_count() * leaf_bytes;
   return tree_bytes + leaves * leaf_bytes;
 }
-uint64_t VdbGrid::memory_bytes() const {
-  return impl_->base().memUsage();
+uint64_t OpenVdbGrid::memory_bytes() const {
+  return base().memUsage();
 }
 
+namespace {
+
+const VdbModuleFunctions kFunctions = {kVdbModuleAbiVersion, sizeof(VoxelBox), &from_field,
+                                       &narrow_band,         &read,            &file_grid_bytes};
+
+}  // namespace
+
 }  // namespace mapray
+
+extern "C" __attribute__((visibility("default"))) const mapray::VdbModuleFunctions*
+mapray_vdb_functions() {
+  return &mapray::kFunctions;
+}

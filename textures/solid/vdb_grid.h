@@ -8,8 +8,9 @@
 // Known failure modes: detail finer than two voxels is lost (a bake is a low-pass filter), and
 // within one voxel of the filled box's faces the lookup blends with the background value.
 //
-// OpenVDB's headers cost about half a minute of compile time per translation unit, so they stay
-// inside vdb_grid.cpp: this header names no OpenVDB type.
+// OpenVDB's headers cost about half a minute of compile time per translation unit, and its
+// library 50 ms of every process's start: both stay in the VDB module (vdb_grid_impl.h), and
+// this header names no OpenVDB type.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +25,8 @@
 
 namespace mapray {
 
+class VdbGridImpl;  // vdb_grid_impl.h
+
 // Voxel indices from `lower` to `upper`, both included.
 struct VoxelBox {
   glm::ivec3 lower{0};
@@ -37,8 +40,9 @@ struct VoxelBox {
   }
 };
 
-// A .vdb file that cannot be read or written as asked, as a sentence naming the file.
-class VdbFileError : public std::runtime_error {
+// A .vdb file that cannot be read or written as asked, as a sentence naming the file. Thrown
+// by the VDB module and caught in mapray: its type is visible across the module's boundary.
+class [[gnu::visibility("default")]] VdbFileError : public std::runtime_error {
  public:
   VdbFileError(const std::string& what, bool about_grid)
       : std::runtime_error(what), about_grid(about_grid) {}
@@ -55,7 +59,9 @@ class VdbGrid {
   // background, and bands are not made there.
   static constexpr int kMaxIndex = 1 << 30;
   // How many voxels a lookup of each kind reads along each axis: 1, 2 or 3.
-  static int stencil_width(Sampling sampling);
+  static int stencil_width(Sampling sampling) {
+    return sampling == Sampling::kPoint ? 1 : sampling == Sampling::kTrilinear ? 2 : 3;
+  }
 
   // Fills every voxel of `box` with `field(centre)`, the centre in world units. Every filled
   // voxel is stored and active, even where its value equals the background; every other point
@@ -118,11 +124,8 @@ class VdbGrid {
   uint64_t memory_bytes() const;
 
  private:
-  struct Impl;
-  // A grid with no voxels; throws for a voxel size that is not positive and finite.
-  static std::unique_ptr<Impl> empty(float voxel_size, float background);
-  explicit VdbGrid(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit VdbGrid(std::unique_ptr<VdbGridImpl> impl);
+  std::unique_ptr<VdbGridImpl> impl_;  // made by the VDB module
 };
 
 }  // namespace mapray
