@@ -218,22 +218,25 @@ target_compile_definitions(mapray_test_support PUBLIC
                            MAPRAY_EXE="$<TARGET_FILE:mapray>"
                            MAPRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS tests/*_test.cpp)
-# image_test.cpp reads files back through OpenImageIO directly, and the codec tests hold the
-# in-process PNG and EXR codecs against its module: a binary of their own, so that the other
-# tests, each a process of its own, do not load OpenImageIO's ~250 libraries (0.3 s each).
-set(image_test ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp
-               ${PROJECT_SOURCE_DIR}/tests/renderer/core/png_codec_test.cpp
-               ${PROJECT_SOURCE_DIR}/tests/renderer/core/exr_codec_test.cpp)
-list(REMOVE_ITEM test_sources ${image_test})
+# The tests that link a module's library themselves: image_test.cpp reads files back through
+# OpenImageIO, the codec tests hold the in-process PNG and EXR codecs against its module, and
+# vdb_grid_test.cpp writes grids with OpenVDB. They are a binary of their own, so that the
+# other tests, each a process of its own, do not load OpenImageIO's ~250 libraries (0.3 s each)
+# or bind OpenVDB's symbols (50 ms each).
+set(library_tests ${PROJECT_SOURCE_DIR}/tests/renderer/core/image_test.cpp
+                  ${PROJECT_SOURCE_DIR}/tests/renderer/core/png_codec_test.cpp
+                  ${PROJECT_SOURCE_DIR}/tests/renderer/core/exr_codec_test.cpp
+                  ${PROJECT_SOURCE_DIR}/tests/textures/solid/vdb_grid_test.cpp)
+list(REMOVE_ITEM test_sources ${library_tests})
 add_executable(mapray_tests ${test_sources})
 target_compile_options(mapray_tests PRIVATE ${MAPRAY_WARNINGS})
 mapray_unity_build(mapray_tests)
-target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main OpenVDB::openvdb)
+target_link_libraries(mapray_tests PRIVATE mapray_test_support GTest::gtest_main)
 add_dependencies(mapray_tests mapray)
-add_executable(mapray_image_tests ${image_test})
+add_executable(mapray_image_tests ${library_tests})
 target_compile_options(mapray_image_tests PRIVATE ${MAPRAY_WARNINGS})
 target_link_libraries(mapray_image_tests PRIVATE mapray_test_support GTest::gtest_main
-                      PkgConfig::OIIO PNG::PNG OpenEXR::OpenEXR)
+                      PkgConfig::OIIO PNG::PNG OpenEXR::OpenEXR OpenVDB::openvdb)
 include(GoogleTest)
 gtest_discover_tests(mapray_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(mapray_image_tests DISCOVERY_TIMEOUT 60)
