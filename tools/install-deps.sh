@@ -6,9 +6,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev            # ray traversal (Embree 3)
-  libopenimageio-dev       # image textures and EXR output, every format but PNG
+  libopenimageio-dev       # image files other than PNG and plain EXR (the image-file module)
   libpng-dev               # PNG textures and output, in-process (renderer/core/png_codec.h)
-  libopenexr-dev           # part files of split jobs (renderer/parts/part_exr.cpp)
+  libopenexr-dev           # EXR images and part files, in-process (renderer/core/exr_codec.h)
   libosd-dev               # OpenSubdiv (displacement issues)
   libopenvdb-dev libboost-iostreams-dev   # solid textures in VDB grids
   libglm-dev libtbb-dev
