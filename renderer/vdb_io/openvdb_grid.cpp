@@ -22,6 +22,7 @@ namespace {
 
 using Sampling = VdbGrid::Sampling;
 
+// A float grid (baked) or a vector grid (read), answering VdbGrid's calls.
 class OpenVdbGrid final : public VdbGridImpl {
  public:
   openvdb::FloatGrid::Ptr grid;    // a float grid, or
