@@ -435,11 +435,12 @@ void ShadowVolume::visibility(std::span<const ShadingPoint> points,
   thread_local std::vector<Ray> rays;
   thread_local std::vector<uint32_t> which;
   thread_local std::vector<uint8_t> crossed;
+  std::fill(visible.begin(), visible.end(), 1.0f);
+  if (!volumes_) return;  // nothing casts
   rays.clear();
   which.clear();
   for (size_t i = 0; i < points.size(); ++i) {
-    visible[i] = 1.0f;
-    if (!volumes_ || !all_finite(points[i].position)) continue;
+    if (!all_finite(points[i].position)) continue;
     if (faces_away_exactly(points[i])) {
       visible[i] = 0.0f;
       continue;
